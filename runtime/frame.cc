@@ -1,0 +1,66 @@
+#include "runtime/frame.h"
+
+#include <cmath>
+
+namespace weldc {
+
+Mat3 rot_x(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat3 R;
+  R << 1, 0, 0,
+       0, c, -s,
+       0, s, c;
+  return R;
+}
+
+Mat3 rot_y(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat3 R;
+  R << c, 0, s,
+       0, 1, 0,
+       -s, 0, c;
+  return R;
+}
+
+Mat3 rot_z(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat3 R;
+  R << c, -s, 0,
+       s, c, 0,
+       0, 0, 1;
+  return R;
+}
+
+Frame frame_from(const XyzZyx& pose) {
+  return {rot_z(pose.rz) * rot_y(pose.ry) * rot_x(pose.rx), Vec3(pose.x, pose.y, pose.z)};
+}
+
+XyzZyx xyz_zyx_of(const Frame& frame) {
+  const Mat3& R = frame.R;
+  XyzZyx pose;
+  pose.x = frame.p.x();
+  pose.y = frame.p.y();
+  pose.z = frame.p.z();
+  // R = Rz(a) Ry(b) Rx(c): R20 = -sin b, R21 = cos b sin c, R22 = cos b cos c,
+  // R10 = sin a cos b, R00 = cos a cos b.
+  const double cos_b = std::hypot(R(0, 0), R(1, 0));
+  pose.ry = std::atan2(-R(2, 0), cos_b);
+  if (cos_b > 1e-12) {
+    pose.rz = std::atan2(R(1, 0), R(0, 0));
+    pose.rx = std::atan2(R(2, 1), R(2, 2));
+  } else {
+    // Gimbal lock: only rz -+ rx is defined; put it all in rz.
+    pose.rx = 0;
+    pose.rz = std::atan2(-R(0, 1), R(1, 1));
+  }
+  return pose;
+}
+
+Vec3 rotation_vector(const Mat3& R) {
+  // Through the unit quaternion (Shepperd's method in Eigen) and atan2, which keeps full
+  // precision for tiny angles, where acos((trace - 1) / 2) would lose half the digits.
+  const Eigen::AngleAxisd axis_angle(Eigen::Quaterniond(R).normalized());
+  return axis_angle.angle() * axis_angle.axis();
+}
+
+}  // namespace weldc

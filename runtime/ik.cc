@@ -1,0 +1,466 @@
+#include "runtime/ik.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// The arm's own length scale, so that millimetres and radians weigh alike in the error.
+double arm_length(const RobotModel& robot) {
+  double length = 0;
+  for (const HayatiLink& l : robot.links) length += std::abs(l.a) + std::abs(l.d);
+  return length > 0 ? length : 1.0;
+}
+
+bool all_finite(const Joints& q) { return q.allFinite(); }
+
+bool all_finite(const Frame& f) { return f.R.allFinite() && f.p.allFinite(); }
+
+// How far the current configuration is from the target.
+struct Error {
+  Vec6 scaled;            // flange: position / arm length, then rotation vector
+  double merit = 0;       // |scaled|^2, what every accepted step must reduce
+  double tip_position_mm = 0;
+  double orientation_rad = 0;
+};
+
+// The target, restated for the flange, and the measures of error.
+class Problem {
+ public:
+  Problem(const Kinematics& kinematics, const Frame& target, const IkOptions& options)
+      : kinematics_(kinematics),
+        options_(options),
+        target_flange_(target * kinematics.tool().inverse()),
+        scale_(1.0 / arm_length(kinematics.robot())) {}
+
+  const Kinematics& kinematics() const { return kinematics_; }
+  const IkOptions& options() const { return options_; }
+  double scale() const { return scale_; }
+
+  Error error(const Joints& q, int* evaluations) const {
+    ++*evaluations;
+    return error_of(kinematics_.flange(q));
+  }
+
+  // The Jacobian of the flange with its position rows scaled like Error::scaled.
+  Mat6 scaled_jacobian(const Joints& q) const {
+    Frame unused;
+    Jacobian J;
+    kinematics_.flange_and_jacobian(q, &unused, &J);
+    J.topRows<3>() *= scale_;
+    return J;
+  }
+
+  bool converged(const Error& e) const {
+    return e.tip_position_mm <= options_.position_tolerance_mm &&
+           e.orientation_rad <= options_.orientation_tolerance_rad;
+  }
+
+ private:
+  Error error_of(const Frame& flange) const {
+    Error e;
+    const Vec3 dp = target_flange_.p - flange.p;
+    const Vec3 dw = rotation_vector(target_flange_.R * flange.R.transpose());
+    e.scaled << dp * scale_, dw;
+    e.merit = e.scaled.squaredNorm();
+    // The tip is the flange carried by the tool: its error adds the rotation's lever arm.
+    const Vec3& tool_p = kinematics_.tool().p;
+    e.tip_position_mm = (dp + (target_flange_.R - flange.R) * tool_p).norm();
+    e.orientation_rad = dw.norm();
+    return e;
+  }
+
+  const Kinematics& kinematics_;
+  const IkOptions& options_;
+  Frame target_flange_;
+  double scale_;
+};
+
+Joints clamp_to(const std::array<JointRange, kAxes>* box, Joints q) {
+  if (box == nullptr) return q;
+  for (int i = 0; i < kAxes; ++i) q[i] = std::clamp(q[i], (*box)[i].min, (*box)[i].max);
+  return q;
+}
+
+// Scales a step down so that no joint moves more than the trust region allows.
+Vec6 within_trust_region(Vec6 step, double max_step) {
+  const double largest = step.cwiseAbs().maxCoeff();
+  return largest > max_step ? Vec6(step * (max_step / largest)) : step;
+}
+
+struct LocalResult {
+  Joints q;
+  Error error;
+  int iterations = 0;
+  bool stalled = false;  // no step reduces the error any more: a local minimum
+};
+
+// Damped Newton from `q`: Newton and chord steps while they reduce the error, damped
+// least squares where they do not. With `box`, every trial point is clamped into it.
+LocalResult local_solve(const Problem& problem, Joints q,
+                        const std::array<JointRange, kAxes>* box, int* evaluations) {
+  const IkOptions& options = problem.options();
+  LocalResult out;
+  Error current = problem.error(q, evaluations);
+  double damping = 0;  // 0: Newton; otherwise the Levenberg-Marquardt parameter
+
+  auto try_step = [&](const Vec6& step) {
+    const Joints trial = clamp_to(box, q + step);
+    const Error e = problem.error(trial, evaluations);
+    if (!(e.merit < current.merit)) return false;
+    q = trial;
+    current = e;
+    return true;
+  };
+
+  while (!problem.converged(current) && out.iterations < options.max_iterations) {
+    ++out.iterations;
+    const Mat6 J = problem.scaled_jacobian(q);
+    if (damping == 0) {
+      const Eigen::PartialPivLU<Mat6> lu(J);
+      const Vec6 newton = lu.solve(current.scaled);
+      if (newton.allFinite() && newton.cwiseAbs().maxCoeff() <= options.max_step_rad &&
+          try_step(newton)) {
+        // The chord step: the same factorisation against the new error. Cheap, and it
+        // makes each iteration third order.
+        if (!problem.converged(current)) {
+          const Vec6 chord = lu.solve(current.scaled);
+          if (chord.allFinite() && chord.cwiseAbs().maxCoeff() <= options.max_step_rad) {
+            try_step(chord);
+          }
+        }
+        continue;
+      }
+      // Near singular, or the full step overshoots: damp, starting small relative to J.
+      damping = 1e-6 * (J.transpose() * J).trace() / kAxes;
+    }
+    const Mat6 normal = J.transpose() * J;
+    const Vec6 gradient = J.transpose() * current.scaled;
+    bool accepted = false;
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+      const Mat6 damped = normal + damping * Mat6::Identity();
+      const Vec6 step = within_trust_region(damped.llt().solve(gradient), options.max_step_rad);
+      if (step.allFinite() && step.cwiseAbs().maxCoeff() < 1e-15) break;
+      accepted = step.allFinite() && try_step(step);
+      damping *= accepted ? 0.1 : 10.0;
+    }
+    if (!accepted) {
+      out.stalled = true;
+      break;
+    }
+    // Damping this small no longer changes the step: back to Newton.
+    if (damping < 1e-12) damping = 0;
+  }
+  out.q = q;
+  out.error = current;
+  return out;
+}
+
+
+// Among q_i + 2*pi*k, the value within the joint's range closest to the seed; a joint
+// with no such value keeps the equivalent closest to its range.
+Joints nearest_equivalent(const RobotModel& robot, const Joints& q, const Joints& seed) {
+  Joints out = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const JointRange& range = robot.limits[i];
+    double best = q[i];
+    double best_cost = INFINITY;
+    for (int k = -3; k <= 3; ++k) {
+      const double candidate = q[i] + 2 * kPi * k;
+      const double outside = std::max({0.0, range.min - candidate, candidate - range.max});
+      // Being within range comes first, then nearness to the seed.
+      const double cost = outside * 1e6 + std::abs(candidate - seed[i]);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = candidate;
+      }
+    }
+    out[i] = best;
+  }
+  return out;
+}
+
+// The joint furthest beyond its range, and by how much (0 when all are within).
+std::pair<int, double> worst_limit_violation(const RobotModel& robot, const Joints& q) {
+  int joint = -1;
+  double excess = 0;
+  for (int i = 0; i < kAxes; ++i) {
+    const JointRange& range = robot.limits[i];
+    const double beyond = std::max(range.min - q[i], q[i] - range.max);
+    if (beyond > excess) {
+      excess = beyond;
+      joint = i;
+    }
+  }
+  return {joint, excess};
+}
+
+// How close the tip's position alone can get to the target's: damped least squares on the
+// three position rows, from the best configuration the full solve found.
+double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints q,
+                       const IkOptions& options, int* evaluations) {
+  Frame tip;
+  Jacobian J;
+  kinematics.tip_and_jacobian(q, &tip, &J);
+  ++*evaluations;
+  double distance = (target.p - tip.p).norm();
+  double damping = 1.0;  // mm^2
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    if (distance <= options.position_tolerance_mm) break;
+    const Eigen::Matrix<double, 3, kAxes> Jp = J.topRows<3>();
+    const Vec3 dp = target.p - tip.p;
+    bool accepted = false;
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+      const Eigen::Matrix3d damped = Jp * Jp.transpose() + damping * Eigen::Matrix3d::Identity();
+      const Vec6 step = within_trust_region(Jp.transpose() * damped.ldlt().solve(dp),
+                                            options.max_step_rad);
+      const Joints trial = q + step;
+      Frame trial_tip;
+      Jacobian trial_J;
+      kinematics.tip_and_jacobian(trial, &trial_tip, &trial_J);
+      ++*evaluations;
+      const double trial_distance = (target.p - trial_tip.p).norm();
+      if (trial_distance < distance) {
+        q = trial;
+        tip = trial_tip;
+        J = trial_J;
+        distance = trial_distance;
+        accepted = true;
+        damping *= 0.1;
+      } else {
+        damping *= 10.0;
+      }
+    }
+    if (!accepted) break;
+  }
+  return distance;
+}
+
+IkResult result_from(const LocalResult& local, IkStatus status) {
+  IkResult r;
+  r.status = status;
+  r.joints = local.q;
+  r.iterations = local.iterations;
+  r.position_error_mm = local.error.tip_position_mm;
+  r.orientation_error_rad = local.error.orientation_rad;
+  return r;
+}
+
+// One seed: the unconstrained path first (the branch the seed is on), then, if that lands
+// beyond a limit, the same path kept inside the limits.
+IkResult solve_from(const Problem& problem, const Frame& target, const Joints& seed) {
+  const Kinematics& kinematics = problem.kinematics();
+  const RobotModel& robot = kinematics.robot();
+  const IkOptions& options = problem.options();
+  int evaluations = 0;
+  int iterations = 0;
+
+  LocalResult free = local_solve(problem, seed, nullptr, &evaluations);
+  iterations += free.iterations;
+  IkResult r;
+  if (problem.converged(free.error)) {
+    free.q = nearest_equivalent(robot, free.q, seed);
+    const auto [joint, excess] = worst_limit_violation(robot, free.q);
+    if (joint < 0) {
+      r = result_from(free, IkStatus::kConverged);
+    } else {
+      LocalResult boxed = local_solve(problem, seed, &robot.limits, &evaluations);
+      iterations += boxed.iterations;
+      if (problem.converged(boxed.error)) {
+        boxed.q = nearest_equivalent(robot, boxed.q, seed);
+        r = result_from(boxed, IkStatus::kConverged);
+      } else {
+        r = result_from(free, IkStatus::kJointLimit);
+        r.joint = joint;
+        r.limit_excess_rad = excess;
+      }
+    }
+    r.smallest_singular_value = smallest_singular_value(kinematics, r.joints);
+    if (r.status == IkStatus::kConverged && r.smallest_singular_value < options.singular_threshold) {
+      r.status = IkStatus::kSingular;
+    }
+  } else {
+    r = result_from(free, IkStatus::kNotConverged);
+    r.smallest_singular_value = smallest_singular_value(kinematics, free.q);
+    r.reach_shortfall_mm = reach_shortfall(kinematics, target, free.q, options, &evaluations);
+    if (r.reach_shortfall_mm > options.position_tolerance_mm) {
+      r.status = IkStatus::kUnreachable;
+    } else if (r.smallest_singular_value < options.singular_threshold) {
+      r.status = IkStatus::kSingular;
+    } else if (free.stalled) {
+      // The position can be reached, but not with this orientation.
+      r.status = IkStatus::kUnreachable;
+    }
+  }
+  r.iterations = iterations;
+  r.evaluations = evaluations;
+  return r;
+}
+
+// The n-th point (from 1) of the six-dimensional Halton sequence, in [0, 1)^6: well
+// spread, and the same on every run.
+Joints halton_point(int n) {
+  static constexpr int kBases[kAxes] = {2, 3, 5, 7, 11, 13};
+  Joints u;
+  for (int axis = 0; axis < kAxes; ++axis) {
+    double f = 1, value = 0;
+    for (int i = n; i > 0; i /= kBases[axis]) {
+      f /= kBases[axis];
+      value += f * (i % kBases[axis]);
+    }
+    u[axis] = value;
+  }
+  return u;
+}
+
+Joints restart_seed(const RobotModel& robot, int index) {
+  const Joints u = index == 0 ? Joints::Constant(0.5) : halton_point(index);
+  Joints q;
+  for (int i = 0; i < kAxes; ++i) {
+    const JointRange& range = robot.limits[i];
+    // A joint that turns further than a full circle gains nothing from the extra range.
+    const double span = std::min(range.max - range.min, 2 * kPi);
+    const double mid = 0.5 * (range.min + range.max);
+    q[i] = mid + (u[i] - 0.5) * span;
+  }
+  return q;
+}
+
+// Near a singular surface the seed's own branch can fold away before it reaches the
+// target, while the solution the user means lies just across the surface. Seeds spread
+// around the given one find it; the answer closest to the seed wins.
+IkResult solve_around_seed(const Problem& problem, const Frame& target, const Joints& seed) {
+  constexpr int kSeeds = 16;
+  constexpr double kSpread = 0.15;  // rad, each way
+  IkResult best;
+  double best_distance = INFINITY;
+  int iterations = 0, evaluations = 0;
+  for (int n = 1; n <= kSeeds; ++n) {
+    const Joints nearby = seed + (2 * halton_point(n) - Joints::Ones()) * kSpread;
+    const IkResult r = solve_from(problem, target, nearby);
+    iterations += r.iterations;
+    evaluations += r.evaluations;
+    const double distance = (r.joints - seed).cwiseAbs().maxCoeff();
+    if (r.ok() && distance < best_distance) {
+      best = r;
+      best_distance = distance;
+    }
+  }
+  best.iterations = iterations;
+  best.evaluations = evaluations;
+  return best;
+}
+
+// The seed first; then restart seeds from `first_restart` on, until one gives an answer.
+IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
+                             const Joints& seed, int first_restart, const IkOptions& options) {
+  if (!all_finite(target) || !all_finite(seed)) {
+    IkResult r;
+    r.status = IkStatus::kInvalidInput;
+    return r;
+  }
+  const Problem problem(kinematics, target, options);
+  IkResult best = solve_from(problem, target, seed);
+  int iterations = best.iterations, evaluations = best.evaluations;
+  // A long step near a singularity can land on another branch: walk from the seed again
+  // with shorter steps, then, if need be, from seeds around it.
+  if (!best.ok() && best.status != IkStatus::kUnreachable) {
+    IkOptions careful = options;
+    careful.max_step_rad = options.max_step_rad / 4;
+    const IkResult shorter = solve_from(Problem(kinematics, target, careful), target, seed);
+    iterations += shorter.iterations;
+    evaluations += shorter.evaluations;
+    if (shorter.ok()) best = shorter;
+  }
+  if (!best.ok() && best.status != IkStatus::kUnreachable) {
+    const IkResult around = solve_around_seed(problem, target, seed);
+    iterations += around.iterations;
+    evaluations += around.evaluations;
+    if (around.ok()) best = around;
+  }
+  for (int i = 0; i < options.restarts && !best.ok(); ++i) {
+    const IkResult again =
+        solve_from(problem, target, restart_seed(kinematics.robot(), first_restart + i));
+    iterations += again.iterations;
+    evaluations += again.evaluations;
+    if (again.ok()) best = again;
+  }
+  best.iterations = iterations;
+  best.evaluations = evaluations;
+  return best;
+}
+
+}  // namespace
+
+double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
+  Jacobian J = kinematics.jacobian(q);
+  J.topRows<3>() /= arm_length(kinematics.robot());
+  return Eigen::JacobiSVD<Mat6>(J).singularValues()[kAxes - 1];
+}
+
+const char* to_string(IkStatus status) {
+  switch (status) {
+    case IkStatus::kConverged: return "converged";
+    case IkStatus::kUnreachable: return "unreachable";
+    case IkStatus::kJointLimit: return "joint limit";
+    case IkStatus::kSingular: return "singular";
+    case IkStatus::kNotConverged: return "not converged";
+    case IkStatus::kInvalidInput: return "invalid input";
+  }
+  return "?";
+}
+
+std::string IkResult::describe() const {
+  switch (status) {
+    case IkStatus::kConverged:
+      return fmt::format("converged in {} iterations (position error {:.3g} mm, orientation "
+                         "error {:.3g} rad)",
+                         iterations, position_error_mm, orientation_error_rad);
+    case IkStatus::kUnreachable:
+      if (reach_shortfall_mm > 0 && position_error_mm > 0 &&
+          reach_shortfall_mm >= 0.5 * position_error_mm) {
+        return fmt::format("out of reach by {:.3f} mm", reach_shortfall_mm);
+      }
+      return fmt::format("the position is within reach but not with this orientation: the "
+                         "closest pose found is {:.3f} mm and {:.3f} deg away",
+                         position_error_mm, to_deg(orientation_error_rad));
+    case IkStatus::kJointLimit:
+      return fmt::format("the pose needs joint {} at {:.3f} deg, {:.3f} deg beyond its limit",
+                         joint + 1, to_deg(joints[joint]), to_deg(limit_excess_rad));
+    case IkStatus::kSingular:
+      return fmt::format("the pose is met only at a singular configuration (smallest singular "
+                         "value {:.3g})",
+                         smallest_singular_value);
+    case IkStatus::kInvalidInput:
+      return "the target or the seed is not a finite number";
+    case IkStatus::kNotConverged:
+      return fmt::format("not converged after {} iterations (position error {:.3g} mm, "
+                         "orientation error {:.3g} rad)",
+                         iterations, position_error_mm, orientation_error_rad);
+  }
+  return "?";
+}
+
+IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joints& seed,
+                  const IkOptions& options) {
+  return solve_with_restarts(kinematics, target, seed, 0, options);
+}
+
+IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,
+                           const IkOptions& options) {
+  IkOptions with_restarts = options;
+  with_restarts.restarts = std::max(options.restarts, 32);
+  return solve_with_restarts(kinematics, target, restart_seed(kinematics.robot(), 0), 1,
+                             with_restarts);
+}
+
+}  // namespace weldc

@@ -1,0 +1,75 @@
+// Calibrated inverse kinematics (SPEC §2.5): the joints that put the torch tip at a pose
+// in [W], for a robot whose calibrated model has no closed-form inverse.
+//
+// The solver iterates on the flange pose, as the paper does (eq. 20). Each iteration takes
+// one Newton step from the Jacobian and one chord step that reuses its factorisation
+// (Traub's third-order scheme), inside a trust region on the joint change, and falls back
+// to damped least squares (Levenberg-Marquardt) where the Jacobian is near singular or a
+// step would not reduce the error. docs/kinematics.md explains it and what it guarantees.
+#pragma once
+
+#include <string>
+
+#include "runtime/frame.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+
+enum class IkStatus {
+  kConverged,     // the pose is met within tolerance, joints within limits
+  kUnreachable,   // no configuration gets the tip there: reach_shortfall_mm says by how much
+  kJointLimit,    // the pose is met only beyond a joint limit: joint, limit_excess_rad
+  kSingular,      // the pose is met only at a singular configuration: joints not determined
+  kNotConverged,  // the iteration cap was hit while still making progress
+  kInvalidInput,  // the target or the seed holds a NaN or an infinity
+};
+
+const char* to_string(IkStatus status);
+
+struct IkOptions {
+  double position_tolerance_mm = 1e-6;      // of the torch tip
+  double orientation_tolerance_rad = 1e-9;  // of the torch
+  int max_iterations = 64;
+  // Trust region: the largest change of any one joint in one update.
+  double max_step_rad = 0.5;
+  // Below this smallest singular value of the scaled Jacobian (positions divided by the
+  // arm's length, so both halves are dimensionless) a configuration counts as singular.
+  double singular_threshold = 1e-4;
+  // Further starting points tried, in a fixed order, when the seed does not lead to an
+  // answer within limits. 0 keeps the answer on the seed's branch or refuses.
+  int restarts = 0;
+};
+
+struct IkResult {
+  IkStatus status = IkStatus::kNotConverged;
+  Joints joints = Joints::Zero();  // the answer, or the best configuration found
+  int iterations = 0;   // Newton updates, each one Jacobian and one factorisation
+  int evaluations = 0;  // forward-kinematics evaluations, trial steps included
+  double position_error_mm = 0;
+  double orientation_error_rad = 0;
+  double smallest_singular_value = 0;  // of the scaled Jacobian at `joints`
+  int joint = -1;                 // kJointLimit: the joint (0-based) beyond its range
+  double limit_excess_rad = 0;    // kJointLimit: by how much
+  double reach_shortfall_mm = 0;  // kUnreachable: closest tip position to the target
+
+  bool ok() const { return status == IkStatus::kConverged; }
+  // One line for a person: "converged in 4 iterations", "out of reach by 12.300 mm", ...
+  std::string describe() const;
+};
+
+// The smallest singular value of the Jacobian at q, positions scaled by the arm's length:
+// 0 at a singularity, of the order of 1 far from one.
+double smallest_singular_value(const Kinematics& kinematics, const Joints& q);
+
+// The solution continuous with `seed`: the one the damped Newton path from the seed
+// reaches, among its 2*pi-equivalents within limits the one closest to the seed.
+IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joints& seed,
+                  const IkOptions& options = {});
+
+// For a target without a taught configuration: tries the middle of the joint ranges and
+// then a fixed quasi-random sequence of seeds (options.restarts of them, at least 32), and
+// returns the first answer within limits. Deterministic.
+IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,
+                           const IkOptions& options = {});
+
+}  // namespace weldc

@@ -1,0 +1,187 @@
+#include "runtime/ik.h"
+
+#include <random>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "runtime/paper_robots.h"
+
+namespace weldc {
+namespace {
+
+// The pose error measured independently of the solver: FK of its answer against the target.
+void expect_meets(const Kinematics& k, const Frame& target, const Joints& q) {
+  const Frame tip = k.tip(q);
+  EXPECT_LE((tip.p - target.p).norm(), 1e-6);
+  EXPECT_LE(rotation_vector(target.R * tip.R.transpose()).norm(), 1e-9);
+}
+
+void expect_joints(const Joints& got, const Joints& want, double tolerance) {
+  EXPECT_LT((got - want).cwiseAbs().maxCoeff(), tolerance) << "got (rad) " << got.transpose()
+                                                           << "\nwant " << want.transpose();
+}
+
+const Joints kTable2Start = joints_deg(20, -10, 40, -30, 60, -50);
+
+TEST(Table2, Example1ReachesTheExactSolutionInFourUpdates) {
+  const Kinematics cart01(paper_cart01());
+  const Joints exact = joints_deg(10, -20, 30, -40, 50, -60);
+  const Frame target = cart01.tip(exact);
+  const IkResult r = solve_ik(cart01, target, kTable2Start);
+  ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe();
+  EXPECT_LE(r.iterations, 4);
+  expect_joints(r.joints, exact, 1e-9);
+  expect_meets(cart01, target, r.joints);
+}
+
+TEST(Table2, Example2NearTheWristSingularityInSixUpdates) {
+  const Kinematics cart01(paper_cart01());
+  const Joints exact = joints_deg(10, -20, 30, -40, 0, -60);
+  const Frame target = cart01.tip(exact);
+  const IkResult r = solve_ik(cart01, target, kTable2Start);
+  ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe();
+  EXPECT_LE(r.iterations, 6);
+  expect_joints(r.joints, exact, 1e-9);
+  expect_meets(cart01, target, r.joints);
+}
+
+// Random configurations well inside the limits, so that a seed near them is a fair one,
+// and ten times further from a singularity than IkOptions::singular_threshold (singular
+// targets have their own tests).
+std::vector<Joints> random_configurations(const Kinematics& k, int count, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Joints> out;
+  while (static_cast<int>(out.size()) < count) {
+    Joints q;
+    for (int i = 0; i < kAxes; ++i) {
+      const JointRange& r = k.robot().limits[i];
+      const double margin = 0.2;
+      q[i] = r.min + margin + unit(random) * (r.max - r.min - 2 * margin);
+    }
+    if (smallest_singular_value(k, q) >= 10 * IkOptions{}.singular_threshold) out.push_back(q);
+  }
+  return out;
+}
+
+// Seeded `distance` away in a random direction: every joint off by up to `distance`.
+// Every target is met; the answer is the solution nearest the seed as far as a local
+// solver can know: no farther from it than the configuration the target came from, except
+// for a small share close to singular surfaces, where another exact solution lies between.
+void round_trips_from_nearby_seeds(double distance, double share_no_farther) {
+  const Kinematics cart01(paper_cart01());
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> offset(-distance, distance);
+  int no_farther = 0;
+  const auto configurations = random_configurations(cart01, 3000, 3);
+  for (const Joints& q : configurations) {
+    Joints seed = q;
+    for (int i = 0; i < kAxes; ++i) seed[i] += offset(random);
+    const Frame target = cart01.tip(q);
+    const IkResult r = solve_ik(cart01, target, seed);
+    ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe() << "\nfor " << q.transpose();
+    expect_meets(cart01, target, r.joints);
+    EXPECT_FALSE(joint_outside_limits(cart01.robot(), r.joints));
+    const double answer_to_seed = (r.joints - seed).cwiseAbs().maxCoeff();
+    if (answer_to_seed <= (q - seed).cwiseAbs().maxCoeff() + 1e-6) ++no_farther;
+  }
+  EXPECT_GE(no_farther, share_no_farther * configurations.size());
+}
+
+TEST(IkRoundTrip, SeededPointOneRadianAway) { round_trips_from_nearby_seeds(0.1, 0.985); }
+
+TEST(IkRoundTrip, SeededTenDegreesAway) { round_trips_from_nearby_seeds(deg(10), 0.97); }
+
+TEST(IkRoundTrip, Unseeded) {
+  const Kinematics cart01(paper_cart01());
+  for (const Joints& q : random_configurations(cart01, 1000, 5)) {
+    const Frame target = cart01.tip(q);
+    const IkResult r = solve_ik_seedless(cart01, target);
+    ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe() << "\nfor " << q.transpose();
+    expect_meets(cart01, target, r.joints);
+    EXPECT_FALSE(joint_outside_limits(cart01.robot(), r.joints));
+  }
+}
+
+TEST(IkRoundTrip, Deterministic) {
+  const Kinematics cart01(paper_cart01());
+  const Frame target = cart01.tip(joints_deg(-30, 10, 80, 100, -70, 200));
+  const IkResult a = solve_ik_seedless(cart01, target);
+  const IkResult b = solve_ik_seedless(cart01, target);
+  EXPECT_EQ(a.joints, b.joints);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+}
+
+TEST(IkStatusTest, FarTargetIsOutOfReachByItsDistance) {
+  const Kinematics cart01(paper_cart01());
+  // The base is at (428, 814, 343) in [W]; the arm and torch together are under 1.3 m.
+  Frame target = cart01.tip(Joints::Zero());
+  target.p = Vec3(428, 814 + 5000, 343);
+  const IkResult r = solve_ik(cart01, target, Joints::Zero());
+  EXPECT_EQ(r.status, IkStatus::kUnreachable) << r.describe();
+  EXPECT_GT(r.reach_shortfall_mm, 5000 - 1300);
+  EXPECT_LT(r.reach_shortfall_mm, 5000 - 500);
+  EXPECT_EQ(r.describe(), fmt::format("out of reach by {:.3f} mm", r.reach_shortfall_mm));
+}
+
+TEST(IkStatusTest, PoseBeyondAJointLimitNamesTheJoint) {
+  const Kinematics cart01(paper_cart01());
+  // Joint 1 at 175 deg, 5 deg past its +170 deg limit.
+  const Joints beyond = joints_deg(175, -20, 30, -40, 50, -60);
+  const IkResult r = solve_ik(cart01, cart01.tip(beyond), joints_deg(172, -20, 30, -40, 50, -60));
+  ASSERT_EQ(r.status, IkStatus::kJointLimit) << r.describe();
+  EXPECT_EQ(r.joint, 0);
+  EXPECT_NEAR(to_deg(r.limit_excess_rad), 5, 1e-6);
+  EXPECT_EQ(r.describe(), "the pose needs joint 1 at 175.000 deg, 5.000 deg beyond its limit");
+}
+
+TEST(IkStatusTest, SixthJointWrapsToTheTurnNearestTheSeed) {
+  const Kinematics cart01(paper_cart01());
+  const Joints q = joints_deg(10, -20, 30, -40, 50, 300);
+  // Seeded near -60 deg, the same flange pose: the answer stays at -60, not 300.
+  const IkResult r = solve_ik(cart01, cart01.tip(q), joints_deg(12, -22, 31, -41, 52, -55));
+  ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe();
+  EXPECT_NEAR(to_deg(r.joints[5]), -60, 1e-7);
+}
+
+// A configuration on the wrist singularity of cart01, found by bisection on det J over
+// joint 5 (it changes sign between 8 and 12 deg for these other joints).
+Joints wrist_singular_configuration(const Kinematics& k) {
+  double low = deg(8), high = deg(12);
+  auto det = [&](double j5) {
+    Joints q = joints_deg(10, -20, 30, -40, 0, -60);
+    q[4] = j5;
+    return k.jacobian(q).determinant();
+  };
+  const bool low_positive = det(low) > 0;
+  EXPECT_NE(low_positive, det(high) > 0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (low + high);
+    ((det(mid) > 0) == low_positive ? low : high) = mid;
+  }
+  Joints q = joints_deg(10, -20, 30, -40, 0, -60);
+  q[4] = 0.5 * (low + high);
+  return q;
+}
+
+TEST(IkStatusTest, SingularTargetIsReportedSingular) {
+  const Kinematics cart01(paper_cart01());
+  const Joints singular = wrist_singular_configuration(cart01);
+  const Joints seed = singular + Joints::Constant(0.05);
+  const IkResult r = solve_ik(cart01, cart01.tip(singular), seed);
+  EXPECT_EQ(r.status, IkStatus::kSingular) << r.describe();
+  EXPECT_LT(r.smallest_singular_value, IkOptions{}.singular_threshold);
+}
+
+TEST(IkStatusTest, NotANumberIsRefused) {
+  const Kinematics cart01(paper_cart01());
+  Frame target = cart01.tip(Joints::Zero());
+  target.p.x() = NAN;
+  const IkResult r = solve_ik(cart01, target, Joints::Zero());
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  EXPECT_EQ(r.describe(), "the target or the seed is not a finite number");
+}
+
+}  // namespace
+}  // namespace weldc

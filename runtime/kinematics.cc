@@ -1,0 +1,78 @@
+#include "runtime/kinematics.h"
+
+#include <cmath>
+#include <utility>
+
+namespace weldc {
+
+Kinematics::Kinematics(RobotModel robot)
+    : robot_(std::move(robot)), base_(frame_from(robot_.base)), tool_(frame_from(robot_.tool)) {
+  for (int i = 0; i < kAxes; ++i) {
+    const HayatiLink& l = robot_.links[i];
+    link_constant_[i] = Frame{rot_x(l.alpha) * rot_y(l.beta), Vec3(l.a, 0, l.d)};
+  }
+}
+
+Frame Kinematics::link(int i, double q) const {
+  // Rotz(theta) * C touches only the first two rows of C: cheaper than a full product.
+  const double theta = q + robot_.links[i].dtheta;
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Frame& C = link_constant_[i];
+  Frame A;
+  A.R.row(0) = c * C.R.row(0) - s * C.R.row(1);
+  A.R.row(1) = s * C.R.row(0) + c * C.R.row(1);
+  A.R.row(2) = C.R.row(2);
+  A.p << c * C.p.x() - s * C.p.y(), s * C.p.x() + c * C.p.y(), C.p.z();
+  return A;
+}
+
+Frame Kinematics::flange(const Joints& q) const {
+  Frame T = base_;
+  for (int i = 0; i < kAxes; ++i) T = T * link(i, q[i]);
+  return T;
+}
+
+Frame Kinematics::tip(const Joints& q) const { return flange(q) * tool_; }
+
+std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
+  std::array<Frame, kAxes + 2> out;
+  out[0] = base_;
+  for (int i = 0; i < kAxes; ++i) out[i + 1] = out[i] * link(i, q[i]);
+  out[kAxes + 1] = out[kAxes] * tool_;
+  return out;
+}
+
+Frame Kinematics::flange_and_jacobian_at(const Joints& q, const Vec3& reference,
+                                         Jacobian* J) const {
+  // Joint i turns about the z axis of the frame before A_i, through that frame's origin.
+  std::array<Vec3, kAxes> axis, origin;
+  Frame T = base_;
+  for (int i = 0; i < kAxes; ++i) {
+    axis[i] = T.R.col(2);
+    origin[i] = T.p;
+    T = T * link(i, q[i]);
+  }
+  const Vec3 point = T * reference;
+  for (int i = 0; i < kAxes; ++i) {
+    J->col(i).head<3>() = axis[i].cross(point - origin[i]);
+    J->col(i).tail<3>() = axis[i];
+  }
+  return T;
+}
+
+void Kinematics::tip_and_jacobian(const Joints& q, Frame* tip, Jacobian* J) const {
+  *tip = flange_and_jacobian_at(q, tool_.p, J) * tool_;
+}
+
+void Kinematics::flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const {
+  *flange = flange_and_jacobian_at(q, Vec3::Zero(), J);
+}
+
+Jacobian Kinematics::jacobian(const Joints& q) const {
+  Frame unused;
+  Jacobian J;
+  tip_and_jacobian(q, &unused, &J);
+  return J;
+}
+
+}  // namespace weldc

@@ -1,0 +1,57 @@
+// Forward kinematics and the geometric Jacobian of a RobotModel (SPEC §2.1, eq. 4):
+//   W_T_E = W_T_R * A_1(q_1) * ... * A_6(q_6) * 6_T_E
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "runtime/frame.h"
+#include "runtime/robot_model.h"
+
+namespace weldc {
+
+// Rows: linear velocity of the torch tip (mm/rad), then angular velocity (rad/rad), both
+// in [W]; column i is joint i.
+using Jacobian = Eigen::Matrix<double, 6, kAxes>;
+
+class Kinematics {
+ public:
+  explicit Kinematics(RobotModel robot);
+
+  const RobotModel& robot() const { return robot_; }
+
+  // The torch tip [E] in [W].
+  Frame tip(const Joints& q) const;
+
+  // [W]-frames of the base (index 0) and of links 1..6 (index i = after A_i), then the
+  // tip (index 7).
+  std::array<Frame, kAxes + 2> frames(const Joints& q) const;
+
+  // The analytic geometric Jacobian at the torch tip, in [W].
+  Jacobian jacobian(const Joints& q) const;
+
+  // Tip and Jacobian from one pass over the chain.
+  void tip_and_jacobian(const Joints& q, Frame* tip, Jacobian* J) const;
+
+  // The flange [6] in [W], and the Jacobian of the flange's origin: what the inverse
+  // kinematics iterates on (the paper solves t_6(p, theta) = R_T_6, eq. 20).
+  Frame flange(const Joints& q) const;
+  void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
+
+  const Frame& tool() const { return tool_; }
+
+ private:
+  // A_i = Rotz(q_i + dtheta_i) * link_constant_[i]
+  Frame link(int i, double q) const;
+
+  // The flange, and the Jacobian of the point `reference` (in flange coordinates).
+  Frame flange_and_jacobian_at(const Joints& q, const Vec3& reference, Jacobian* J) const;
+
+  RobotModel robot_;
+  Frame base_;
+  Frame tool_;
+  std::array<Frame, kAxes> link_constant_;  // Trans(a, 0, d) * Rotx(alpha) * Roty(beta)
+};
+
+}  // namespace weldc

@@ -1,0 +1,102 @@
+#include "runtime/kinematics.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "runtime/paper_robots.h"
+
+namespace weldc {
+namespace {
+
+void expect_position(const Frame& f, double x, double y, double z) {
+  EXPECT_NEAR(f.p.x(), x, 1e-9);
+  EXPECT_NEAR(f.p.y(), y, 1e-9);
+  EXPECT_NEAR(f.p.z(), z, 1e-9);
+}
+
+// mini6 at zero: the upper arm along the base's x, the forearm straight down, the torch
+// down below the flange. In [R] the tip is at (350, 0, -760); the base turns that by -90
+// about z and sets it at (430, 810, 340) in [W].
+TEST(Kinematics, Mini6AtZeroByHand) {
+  const Kinematics mini6(paper_mini6());
+  expect_position(mini6.tip(Joints::Zero()), 430, 460, -420);
+  expect_position(mini6.flange(Joints::Zero()), 430, 460, -10);
+  // The flange looks straight down [W]'s -z; the torch leans 18 deg about the flange's y.
+  const Frame tip = mini6.tip(Joints::Zero());
+  EXPECT_TRUE((tip.R * Vec3::UnitZ())
+                  .isApprox(mini6.flange(Joints::Zero()).R * rot_y(deg(-18)) * Vec3::UnitZ(),
+                            1e-15));
+  EXPECT_NEAR((tip.R * Vec3::UnitZ()).z(), -std::cos(deg(18)), 1e-15);
+}
+
+TEST(Kinematics, Mini6FirstJointTurnsTheWholeArm) {
+  const Kinematics mini6(paper_mini6());
+  // In [R] the tip goes to (0, 350, -760).
+  expect_position(mini6.tip(joints_deg(90, 0, 0, 0, 0, 0)), 780, 810, -420);
+}
+
+TEST(Kinematics, Mini6SecondJointLiftsTheArm) {
+  const Kinematics mini6(paper_mini6());
+  // A quarter turn about [R]'s y: (350, 0, -760) goes to (-760, 0, -350).
+  expect_position(mini6.tip(joints_deg(0, 90, 0, 0, 0, 0)), 430, 1570, -10);
+}
+
+TEST(Kinematics, Cart01Example1AsSpecified) {
+  // SPEC §2.6: FK of Table 2's example 1 on cart01.
+  const Kinematics cart01(paper_cart01());
+  const Frame tip = cart01.tip(joints_deg(10, -20, 30, -40, 50, -60));
+  EXPECT_NEAR(tip.p.x(), 262.23, 0.005);
+  EXPECT_NEAR(tip.p.y(), 750.87, 0.005);
+  EXPECT_NEAR(tip.p.z(), -128.89, 0.005);
+}
+
+TEST(Kinematics, FramesEndAtTheTip) {
+  const Kinematics cart01(paper_cart01());
+  const Joints q = joints_deg(5, -30, 60, 20, -40, 90);
+  const auto frames = cart01.frames(q);
+  EXPECT_TRUE(frames[0].p.isApprox(frame_from(cart01.robot().base).p));
+  EXPECT_TRUE(frames[6].p.isApprox(cart01.flange(q).p, 1e-12));
+  EXPECT_TRUE(frames[7].p.isApprox(cart01.tip(q).p, 1e-12));
+  EXPECT_TRUE(frames[7].R.isApprox(cart01.tip(q).R, 1e-12));
+}
+
+// Central differences of the tip's position and orientation against the analytic Jacobian.
+TEST(Kinematics, JacobianMatchesFiniteDifferences) {
+  const Kinematics cart01(paper_cart01());
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> angle(-2.5, 2.5);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 200; ++trial) {
+    Joints q;
+    for (int i = 0; i < kAxes; ++i) q[i] = angle(random);
+    const Jacobian J = cart01.jacobian(q);
+    for (int i = 0; i < kAxes; ++i) {
+      Joints plus = q, minus = q;
+      plus[i] += h;
+      minus[i] -= h;
+      const Frame a = cart01.tip(plus), b = cart01.tip(minus);
+      const Vec3 linear = (a.p - b.p) / (2 * h);
+      const Vec3 angular = rotation_vector(a.R * b.R.transpose()) / (2 * h);
+      EXPECT_LT((J.col(i).head<3>() - linear).norm(), 1e-5) << "trial " << trial << " joint " << i;
+      EXPECT_LT((J.col(i).tail<3>() - angular).norm(), 1e-8) << "trial " << trial << " joint " << i;
+    }
+  }
+}
+
+TEST(Kinematics, FlangeJacobianIsTheTipJacobianMovedToTheFlange) {
+  const Kinematics cart01(paper_cart01());
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  Frame tip, flange;
+  Jacobian Jt, Jf;
+  cart01.tip_and_jacobian(q, &tip, &Jt);
+  cart01.flange_and_jacobian(q, &flange, &Jf);
+  for (int i = 0; i < kAxes; ++i) {
+    const Vec3 w = Jt.col(i).tail<3>();
+    const Vec3 moved = Jt.col(i).head<3>() + w.cross(flange.p - tip.p);
+    EXPECT_LT((Jf.col(i).head<3>() - moved).norm(), 1e-10) << "joint " << i;
+  }
+}
+
+}  // namespace
+}  // namespace weldc

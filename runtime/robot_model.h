@@ -1,0 +1,50 @@
+// A six-axis arm as the paper models it (SPEC §2.1): Hayati-modified DH links, joint
+// limits and speeds, and the base and tool transforms. A robot model (nominal values) and
+// a robot system (one calibrated machine) are both a RobotModel; they differ in their
+// numbers only.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "runtime/frame.h"
+
+namespace weldc {
+
+constexpr int kAxes = 6;
+using Joints = Eigen::Matrix<double, kAxes, 1>;
+
+// A_i = Rotz(theta_i + dtheta) * Trans(a, 0, d) * Rotx(alpha) * Roty(beta)   (eq. 3)
+struct HayatiLink {
+  double dtheta = 0;  // rad, joint zero offset
+  double a = 0;       // mm
+  double d = 0;       // mm
+  double alpha = 0;   // rad, twist about the new x
+  double beta = 0;    // rad, twist about the new y: the Hayati parameter for parallel axes
+};
+
+struct JointRange {
+  double min = 0;  // rad
+  double max = 0;  // rad
+  bool contains(double q) const { return q >= min && q <= max; }
+};
+
+struct RobotModel {
+  std::string name;
+  std::array<HayatiLink, kAxes> links;
+  std::array<JointRange, kAxes> limits;
+  std::array<double, kAxes> max_speed{};  // rad/s
+  XyzZyx base;  // W_T_R   (eq. 1)
+  XyzZyx tool;  // 6_T_E   (eq. 2)
+};
+
+// Joints from degrees, in the order j1..j6.
+Joints joints_deg(double j1, double j2, double j3, double j4, double j5, double j6);
+
+// The first joint (0-based) outside its range, if any.
+std::optional<int> joint_outside_limits(const RobotModel& robot, const Joints& q);
+
+}  // namespace weldc

@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(WELDC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -34,7 +34,7 @@ function(weldc_test name)
 endfunction()
 
 add_subdirectory(runtime)
-# compiler: added with its first source
+add_subdirectory(compiler)
 if(WELDC_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()

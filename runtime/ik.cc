@@ -5,7 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 namespace weldc {
@@ -19,6 +19,12 @@ double arm_length(const RobotModel& robot) {
   double length = 0;
   for (const HayatiLink& l : robot.links) length += std::abs(l.a) + std::abs(l.d);
   return length > 0 ? length : 1.0;
+}
+
+Jacobian scaled_tip_jacobian(const Kinematics& kinematics, const Joints& q) {
+  Jacobian J = kinematics.jacobian(q);
+  J.topRows<3>() /= arm_length(kinematics.robot());
+  return J;
 }
 
 bool all_finite(const Joints& q) { return q.allFinite(); }
@@ -146,7 +152,8 @@ LocalResult local_solve(const Problem& problem, Joints q,
     const Mat6 normal = J.transpose() * J;
     const Vec6 gradient = J.transpose() * current.scaled;
     bool accepted = false;
-    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+    // Ten times more damping each time: 12 tries span the useful range.
+    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
       const Mat6 damped = normal + damping * Mat6::Identity();
       const Vec6 step = within_trust_region(damped.llt().solve(gradient), options.max_step_rad);
       if (step.allFinite() && step.cwiseAbs().maxCoeff() < 1e-15) break;
@@ -245,6 +252,19 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
   return distance;
 }
 
+// Whether q is singular by the options' threshold; the exact smallest singular value only
+// when it could be below it. 1 / |J^-1|_F bounds the smallest singular value from below
+// (within a factor sqrt(6)) at the cost of one small inverse, so most answers skip the
+// eigenvalue solve.
+bool is_singular(const Kinematics& kinematics, const Joints& q, double threshold,
+                 double* smallest) {
+  const Eigen::PartialPivLU<Mat6> lu(scaled_tip_jacobian(kinematics, q));
+  const double inverse_norm = lu.inverse().norm();
+  if (std::isfinite(inverse_norm) && 1.0 / inverse_norm >= threshold) return false;
+  *smallest = smallest_singular_value(kinematics, q);
+  return *smallest < threshold;
+}
+
 IkResult result_from(const LocalResult& local, IkStatus status) {
   IkResult r;
   r.status = status;
@@ -284,18 +304,21 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
         r.limit_excess_rad = excess;
       }
     }
-    r.smallest_singular_value = smallest_singular_value(kinematics, r.joints);
-    if (r.status == IkStatus::kConverged && r.smallest_singular_value < options.singular_threshold) {
+    double smallest = 0;
+    if (r.status == IkStatus::kConverged &&
+        is_singular(kinematics, r.joints, options.singular_threshold, &smallest)) {
       r.status = IkStatus::kSingular;
+      r.smallest_singular_value = smallest;
     }
   } else {
     r = result_from(free, IkStatus::kNotConverged);
-    r.smallest_singular_value = smallest_singular_value(kinematics, free.q);
     r.reach_shortfall_mm = reach_shortfall(kinematics, target, free.q, options, &evaluations);
+    double smallest = 0;
     if (r.reach_shortfall_mm > options.position_tolerance_mm) {
       r.status = IkStatus::kUnreachable;
-    } else if (r.smallest_singular_value < options.singular_threshold) {
+    } else if (is_singular(kinematics, free.q, options.singular_threshold, &smallest)) {
       r.status = IkStatus::kSingular;
+      r.smallest_singular_value = smallest;
     } else if (free.stalled) {
       // The position can be reached, but not with this orientation.
       r.status = IkStatus::kUnreachable;
@@ -360,6 +383,9 @@ IkResult solve_around_seed(const Problem& problem, const Frame& target, const Jo
   return best;
 }
 
+// A fallback that has not converged in this many iterations is on the wrong track.
+constexpr int kFallbackIterations = 16;
+
 // The seed first; then restart seeds from `first_restart` on, until one gives an answer.
 IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
                              const Joints& seed, int first_restart, const IkOptions& options) {
@@ -376,13 +402,16 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
   if (!best.ok() && best.status != IkStatus::kUnreachable) {
     IkOptions careful = options;
     careful.max_step_rad = options.max_step_rad / 4;
+    careful.max_iterations = std::min(options.max_iterations, kFallbackIterations);
     const IkResult shorter = solve_from(Problem(kinematics, target, careful), target, seed);
     iterations += shorter.iterations;
     evaluations += shorter.evaluations;
     if (shorter.ok()) best = shorter;
   }
   if (!best.ok() && best.status != IkStatus::kUnreachable) {
-    const IkResult around = solve_around_seed(problem, target, seed);
+    IkOptions brief = options;
+    brief.max_iterations = std::min(options.max_iterations, kFallbackIterations);
+    const IkResult around = solve_around_seed(Problem(kinematics, target, brief), target, seed);
     iterations += around.iterations;
     evaluations += around.evaluations;
     if (around.ok()) best = around;
@@ -402,9 +431,11 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
 }  // namespace
 
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
-  Jacobian J = kinematics.jacobian(q);
-  J.topRows<3>() /= arm_length(kinematics.robot());
-  return Eigen::JacobiSVD<Mat6>(J).singularValues()[kAxes - 1];
+  const Jacobian J = scaled_tip_jacobian(kinematics, q);
+  // sqrt of the smallest eigenvalue of J^T J: a third of the cost of an SVD, and accurate
+  // to ~1e-8 absolute, far below any threshold that matters here.
+  const Eigen::SelfAdjointEigenSolver<Mat6> eigen(J.transpose() * J, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
 }
 
 const char* to_string(IkStatus status) {

@@ -47,7 +47,7 @@ struct IkResult {
   int evaluations = 0;  // forward-kinematics evaluations, trial steps included
   double position_error_mm = 0;
   double orientation_error_rad = 0;
-  double smallest_singular_value = 0;  // of the scaled Jacobian at `joints`
+  double smallest_singular_value = 0;  // kSingular: of the scaled Jacobian at `joints`
   int joint = -1;                 // kJointLimit: the joint (0-based) beyond its range
   double limit_excess_rad = 0;    // kJointLimit: by how much
   double reach_shortfall_mm = 0;  // kUnreachable: closest tip position to the target

@@ -1,0 +1,8 @@
+# Benchmarks: Google Benchmark, Release builds only make sense. The anchors (Orocos KDL)
+# are linked here and nowhere else: the product never depends on them.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+add_executable(kinematics_bench kinematics_bench.cc)
+target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kinematics_bench PRIVATE weldc_runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})

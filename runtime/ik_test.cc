@@ -24,26 +24,23 @@ void expect_joints(const Joints& got, const Joints& want, double tolerance) {
 
 const Joints kTable2Start = joints_deg(20, -10, 40, -30, 60, -50);
 
-TEST(Table2, Example1ReachesTheExactSolutionInFourUpdates) {
+// From the paper's start to the exact solution, in no more updates than the paper took.
+void expect_table2(const Joints& exact, int paper_updates) {
   const Kinematics cart01(paper_cart01());
-  const Joints exact = joints_deg(10, -20, 30, -40, 50, -60);
   const Frame target = cart01.tip(exact);
   const IkResult r = solve_ik(cart01, target, kTable2Start);
   ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe();
-  EXPECT_LE(r.iterations, 4);
+  EXPECT_LE(r.iterations, paper_updates);
   expect_joints(r.joints, exact, 1e-9);
   expect_meets(cart01, target, r.joints);
 }
 
+TEST(Table2, Example1ReachesTheExactSolutionInFourUpdates) {
+  expect_table2(joints_deg(10, -20, 30, -40, 50, -60), 4);
+}
+
 TEST(Table2, Example2NearTheWristSingularityInSixUpdates) {
-  const Kinematics cart01(paper_cart01());
-  const Joints exact = joints_deg(10, -20, 30, -40, 0, -60);
-  const Frame target = cart01.tip(exact);
-  const IkResult r = solve_ik(cart01, target, kTable2Start);
-  ASSERT_EQ(r.status, IkStatus::kConverged) << r.describe();
-  EXPECT_LE(r.iterations, 6);
-  expect_joints(r.joints, exact, 1e-9);
-  expect_meets(cart01, target, r.joints);
+  expect_table2(joints_deg(10, -20, 30, -40, 0, -60), 6);
 }
 
 // Random configurations well inside the limits, so that a seed near them is a fair one,

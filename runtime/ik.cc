@@ -33,6 +33,8 @@ bool all_finite(const Frame& f) { return f.R.allFinite() && f.p.allFinite(); }
 
 // How far the current configuration is from the target.
 struct Error {
+  JointAxes axes;         // of the configuration measured, for its Jacobian
+  Vec3 flange_p;
   Vec6 scaled;            // flange: position / arm length, then rotation vector
   double merit = 0;       // |scaled|^2, what every accepted step must reduce
   double tip_position_mm = 0;
@@ -54,14 +56,18 @@ class Problem {
 
   Error error(const Joints& q, int* evaluations) const {
     ++*evaluations;
-    return error_of(kinematics_.flange(q));
+    JointAxes axes;
+    const Frame flange = kinematics_.flange(q, &axes);
+    Error e = error_of(flange);
+    e.axes = axes;
+    e.flange_p = flange.p;
+    return e;
   }
 
-  // The Jacobian of the flange with its position rows scaled like Error::scaled.
-  Mat6 scaled_jacobian(const Joints& q) const {
-    Frame unused;
-    Jacobian J;
-    kinematics_.flange_and_jacobian(q, &unused, &J);
+  // The Jacobian of the flange where `e` was measured, position rows scaled like
+  // Error::scaled.
+  Mat6 scaled_jacobian(const Error& e) const {
+    Jacobian J = jacobian_of(e.axes, e.flange_p);
     J.topRows<3>() *= scale_;
     return J;
   }
@@ -130,7 +136,7 @@ LocalResult local_solve(const Problem& problem, Joints q,
 
   while (!problem.converged(current) && out.iterations < options.max_iterations) {
     ++out.iterations;
-    const Mat6 J = problem.scaled_jacobian(q);
+    const Mat6 J = problem.scaled_jacobian(current);
     if (damping == 0) {
       const Eigen::PartialPivLU<Mat6> lu(J);
       const Vec6 newton = lu.solve(current.scaled);

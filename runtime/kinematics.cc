@@ -42,30 +42,36 @@ std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
   return out;
 }
 
-Frame Kinematics::flange_and_jacobian_at(const Joints& q, const Vec3& reference,
-                                         Jacobian* J) const {
+Frame Kinematics::flange(const Joints& q, JointAxes* axes) const {
   // Joint i turns about the z axis of the frame before A_i, through that frame's origin.
-  std::array<Vec3, kAxes> axis, origin;
   Frame T = base_;
   for (int i = 0; i < kAxes; ++i) {
-    axis[i] = T.R.col(2);
-    origin[i] = T.p;
+    axes->axis[i] = T.R.col(2);
+    axes->origin[i] = T.p;
     T = T * link(i, q[i]);
-  }
-  const Vec3 point = T * reference;
-  for (int i = 0; i < kAxes; ++i) {
-    J->col(i).head<3>() = axis[i].cross(point - origin[i]);
-    J->col(i).tail<3>() = axis[i];
   }
   return T;
 }
 
-void Kinematics::tip_and_jacobian(const Joints& q, Frame* tip, Jacobian* J) const {
-  *tip = flange_and_jacobian_at(q, tool_.p, J) * tool_;
+Jacobian jacobian_of(const JointAxes& axes, const Vec3& point) {
+  Jacobian J;
+  for (int i = 0; i < kAxes; ++i) {
+    J.col(i).head<3>() = axes.axis[i].cross(point - axes.origin[i]);
+    J.col(i).tail<3>() = axes.axis[i];
+  }
+  return J;
 }
 
-void Kinematics::flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const {
-  *flange = flange_and_jacobian_at(q, Vec3::Zero(), J);
+void Kinematics::tip_and_jacobian(const Joints& q, Frame* tip, Jacobian* J) const {
+  JointAxes axes;
+  *tip = flange(q, &axes) * tool_;
+  *J = jacobian_of(axes, tip->p);
+}
+
+void Kinematics::flange_and_jacobian(const Joints& q, Frame* flange_out, Jacobian* J) const {
+  JointAxes axes;
+  *flange_out = flange(q, &axes);
+  *J = jacobian_of(axes, flange_out->p);
 }
 
 Jacobian Kinematics::jacobian(const Joints& q) const {

@@ -15,6 +15,15 @@ namespace weldc {
 // in [W]; column i is joint i.
 using Jacobian = Eigen::Matrix<double, 6, kAxes>;
 
+// Where each joint's axis lies for one configuration, in [W]: what a Jacobian is made of.
+struct JointAxes {
+  std::array<Vec3, kAxes> axis;    // unit direction
+  std::array<Vec3, kAxes> origin;  // a point on it
+};
+
+// The geometric Jacobian of `point` (in [W]) from the axes.
+Jacobian jacobian_of(const JointAxes& axes, const Vec3& point);
+
 class Kinematics {
  public:
   explicit Kinematics(RobotModel robot);
@@ -37,6 +46,8 @@ class Kinematics {
   // The flange [6] in [W], and the Jacobian of the flange's origin: what the inverse
   // kinematics iterates on (the paper solves t_6(p, theta) = R_T_6, eq. 20).
   Frame flange(const Joints& q) const;
+  // The flange, noting the joint axes on the way (for a Jacobian at no further cost).
+  Frame flange(const Joints& q, JointAxes* axes) const;
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
   const Frame& tool() const { return tool_; }
@@ -44,9 +55,6 @@ class Kinematics {
  private:
   // A_i = Rotz(q_i + dtheta_i) * link_constant_[i]
   Frame link(int i, double q) const;
-
-  // The flange, and the Jacobian of the point `reference` (in flange coordinates).
-  Frame flange_and_jacobian_at(const Joints& q, const Vec3& reference, Jacobian* J) const;
 
   RobotModel robot_;
   Frame base_;

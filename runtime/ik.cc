@@ -52,7 +52,6 @@ class Problem {
 
   const Kinematics& kinematics() const { return kinematics_; }
   const IkOptions& options() const { return options_; }
-  double scale() const { return scale_; }
 
   Error error(const Joints& q, int* evaluations) const {
     ++*evaluations;

@@ -57,8 +57,17 @@ XyzZyx xyz_zyx_of(const Frame& frame) {
 }
 
 Vec3 rotation_vector(const Mat3& R) {
-  // Through the unit quaternion (Shepperd's method in Eigen) and atan2, which keeps full
-  // precision for tiny angles, where acos((trace - 1) / 2) would lose half the digits.
+  // The skew part of R is 2 sin(angle) * axis, exact to the last bit for small angles, where
+  // acos((trace - 1) / 2) would lose half the digits; atan2 takes the angle from it.
+  const Vec3 skew(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  const double sin_angle = 0.5 * skew.norm();
+  const double cos_angle = 0.5 * (R.trace() - 1);
+  if (cos_angle > -0.9) {
+    if (sin_angle == 0) return Vec3::Zero();
+    return skew * (0.5 * std::atan2(sin_angle, cos_angle) / sin_angle);
+  }
+  // Near a half turn the skew part vanishes: take the axis from the unit quaternion
+  // (Shepperd's method in Eigen) instead.
   const Eigen::AngleAxisd axis_angle(Eigen::Quaterniond(R).normalized());
   return axis_angle.angle() * axis_angle.axis();
 }

@@ -33,8 +33,9 @@ bool all_finite(const Frame& f) { return f.R.allFinite() && f.p.allFinite(); }
 
 // How far the current configuration is from the target.
 struct Error {
-  JointAxes axes;         // of the configuration measured, for its Jacobian
+  JointAxes axes;         // of the configuration measured, for its Jacobians
   Vec3 flange_p;
+  Vec3 tip_p;
   Vec6 scaled;            // flange: position / arm length, then rotation vector
   double merit = 0;       // |scaled|^2, what every accepted step must reduce
   double tip_position_mm = 0;
@@ -60,6 +61,7 @@ class Problem {
     Error e = error_of(flange);
     e.axes = axes;
     e.flange_p = flange.p;
+    e.tip_p = flange * kinematics_.tool().p;
     return e;
   }
 
@@ -67,6 +69,13 @@ class Problem {
   // Error::scaled.
   Mat6 scaled_jacobian(const Error& e) const {
     Jacobian J = jacobian_of(e.axes, e.flange_p);
+    J.topRows<3>() *= scale_;
+    return J;
+  }
+
+  // The same for the torch tip: the Jacobian whose singular values say how singular q is.
+  Mat6 scaled_tip_jacobian(const Error& e) const {
+    Jacobian J = jacobian_of(e.axes, e.tip_p);
     J.topRows<3>() *= scale_;
     return J;
   }
@@ -181,6 +190,9 @@ LocalResult local_solve(const Problem& problem, Joints q,
 // Among q_i + 2*pi*k, the value within the joint's range closest to the seed; a joint
 // with no such value keeps the equivalent closest to its range.
 Joints nearest_equivalent(const RobotModel& robot, const Joints& q, const Joints& seed) {
+  // The common case: within limits and within half a turn of the seed, where no other
+  // turn can be nearer.
+  if (!joint_outside_limits(robot, q) && ((q - seed).cwiseAbs().array() <= kPi).all()) return q;
   Joints out = q;
   for (int i = 0; i < kAxes; ++i) {
     const JointRange& range = robot.limits[i];
@@ -257,16 +269,16 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
   return distance;
 }
 
-// Whether q is singular by the options' threshold; the exact smallest singular value only
-// when it could be below it. 1 / |J^-1|_F bounds the smallest singular value from below
-// (within a factor sqrt(6)) at the cost of one small inverse, so most answers skip the
-// eigenvalue solve.
-bool is_singular(const Kinematics& kinematics, const Joints& q, double threshold,
-                 double* smallest) {
-  const Eigen::PartialPivLU<Mat6> lu(scaled_tip_jacobian(kinematics, q));
-  const double inverse_norm = lu.inverse().norm();
-  if (std::isfinite(inverse_norm) && 1.0 / inverse_norm >= threshold) return false;
-  *smallest = smallest_singular_value(kinematics, q);
+// Whether the configuration where `at` ended is singular by the options' threshold t.
+// J^T J - t^2 I has a Cholesky factorisation exactly when every singular value of J exceeds
+// t: one small factorisation decides, and the exact smallest singular value is computed
+// only for the configurations that fail it.
+bool is_singular(const Problem& problem, const LocalResult& at, double* smallest) {
+  const double threshold = problem.options().singular_threshold;
+  const Mat6 J = problem.scaled_tip_jacobian(at.error);
+  const Mat6 shifted = J.transpose() * J - threshold * threshold * Mat6::Identity();
+  if (Eigen::LLT<Mat6>(shifted).info() == Eigen::Success) return false;
+  *smallest = smallest_singular_value(problem.kinematics(), at.q);
   return *smallest < threshold;
 }
 
@@ -295,14 +307,17 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
   if (problem.converged(free.error)) {
     free.q = nearest_equivalent(robot, free.q, seed);
     const auto [joint, excess] = worst_limit_violation(robot, free.q);
+    LocalResult boxed;
+    const LocalResult* answer = &free;
     if (joint < 0) {
       r = result_from(free, IkStatus::kConverged);
     } else {
-      LocalResult boxed = local_solve(problem, seed, &robot.limits, &evaluations);
+      boxed = local_solve(problem, seed, &robot.limits, &evaluations);
       iterations += boxed.iterations;
       if (problem.converged(boxed.error)) {
         boxed.q = nearest_equivalent(robot, boxed.q, seed);
         r = result_from(boxed, IkStatus::kConverged);
+        answer = &boxed;
       } else {
         r = result_from(free, IkStatus::kJointLimit);
         r.joint = joint;
@@ -310,8 +325,7 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
       }
     }
     double smallest = 0;
-    if (r.status == IkStatus::kConverged &&
-        is_singular(kinematics, r.joints, options.singular_threshold, &smallest)) {
+    if (r.status == IkStatus::kConverged && is_singular(problem, *answer, &smallest)) {
       r.status = IkStatus::kSingular;
       r.smallest_singular_value = smallest;
     }
@@ -321,7 +335,7 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
     double smallest = 0;
     if (r.reach_shortfall_mm > options.position_tolerance_mm) {
       r.status = IkStatus::kUnreachable;
-    } else if (is_singular(kinematics, free.q, options.singular_threshold, &smallest)) {
+    } else if (is_singular(problem, free, &smallest)) {
       r.status = IkStatus::kSingular;
       r.smallest_singular_value = smallest;
     } else if (free.stalled) {

@@ -24,6 +24,7 @@ namespace weldc {
 namespace {
 
 constexpr int kTargets = 1000;
+constexpr int kPasses = 5;  // over the targets, per IK benchmark run
 constexpr double kMetre = 1000.0;  // mm
 
 KDL::Frame kdl_pose(const XyzZyx& p) {
@@ -108,11 +109,16 @@ Joints from_kdl(const KDL::JntArray& q) {
   return out;
 }
 
-void report(benchmark::State& state, int solved, long iterations) {
-  state.counters["solved_%"] =
-      benchmark::Counter(100.0 * solved, benchmark::Counter::kAvgIterations);
+// Solve rate and iterations, judged after the timed loop so that the check costs no one
+// time: every answer of the last pass over the targets is kept.
+void report(benchmark::State& state, const Workload& w, const std::vector<Joints>& answers,
+            const std::vector<bool>& claimed, long iterations) {
+  int solved = 0;
+  for (int n = 0; n < kTargets; ++n) solved += claimed[n] && w.meets(n, answers[n]);
+  state.counters["solved_%"] = 100.0 * solved / kTargets;
   if (iterations > 0) {
-    state.counters["iter/solve"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+    state.counters["iter/solve"] =
+        benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   }
 }
 
@@ -172,15 +178,18 @@ void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts) {
   const Workload& w = workload();
   IkOptions options;
   options.restarts = restarts;
-  int n = 0, solved = 0;
+  std::vector<Joints> answers(kTargets);
+  std::vector<bool> claimed(kTargets);
+  int n = 0;
   long iterations = 0;
   for (auto _ : state) {
     const IkResult r = solve_ik(w.kinematics, w.targets[n], seeds_of(w, seeds)[n], options);
-    solved += r.ok() && w.meets(n, r.joints);
+    answers[n] = r.joints;
+    claimed[n] = r.ok();
     iterations += r.iterations;
     n = (n + 1) % kTargets;
   }
-  report(state, solved, iterations);
+  report(state, w, answers, claimed, iterations);
 }
 
 enum class KdlSolver { kNrPinv, kNrWdls, kNrJl, kLma };
@@ -212,24 +221,27 @@ void BM_IK_KDL(benchmark::State& state, Seeds seeds, KdlSolver which) {
     kdl_targets.push_back(target);
   }
   KDL::JntArray out(kAxes);
-  int n = 0, solved = 0;
+  std::vector<Joints> answers(kTargets);
+  std::vector<bool> claimed(kTargets);
+  int n = 0;
   for (auto _ : state) {
-    const int code = solver->CartToJnt(kdl_seeds[n], kdl_targets[n], out);
-    // KDL leaves 2*pi turns as they fall: wrap into the limits before judging.
-    Joints q = from_kdl(out);
+    claimed[n] = solver->CartToJnt(kdl_seeds[n], kdl_targets[n], out) >= 0;
+    answers[n] = from_kdl(out);
+    n = (n + 1) % kTargets;
+  }
+  // KDL leaves 2*pi turns as they fall: wrap into the limits before judging.
+  for (Joints& q : answers) {
     for (int i = 0; i < kAxes; ++i) {
       const JointRange& r = w.kinematics.robot().limits[i];
       while (q[i] > r.max) q[i] -= 2 * kPi;
       while (q[i] < r.min) q[i] += 2 * kPi;
     }
-    solved += code >= 0 && w.meets(n, q);
-    n = (n + 1) % kTargets;
   }
-  report(state, solved, 0);
+  report(state, w, answers, claimed, 0);
 }
 
-// Each runs a whole number of passes over the targets, so the solve rates are exact.
-#define WELDC_IK_BENCH(...) BENCHMARK_CAPTURE(__VA_ARGS__)->Iterations(2 * kTargets)
+// Each runs whole passes over the targets, so the solve rates are exact.
+#define WELDC_IK_BENCH(...) BENCHMARK_CAPTURE(__VA_ARGS__)->Iterations(kPasses * kTargets)
 
 BENCHMARK(BM_FK_weldc);
 BENCHMARK(BM_FK_KDL);

@@ -62,10 +62,13 @@ Vec3 rotation_vector(const Mat3& R) {
   const Vec3 skew(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
   const double sin_angle = 0.5 * skew.norm();
   const double cos_angle = 0.5 * (R.trace() - 1);
-  if (cos_angle > -0.9) {
-    if (sin_angle == 0) return Vec3::Zero();
-    return skew * (0.5 * std::atan2(sin_angle, cos_angle) / sin_angle);
+  if (cos_angle > 0 && sin_angle < 1e-3) {
+    // angle / sin(angle) = asin(s) / s as a series: exact to 1e-24 here, and no atan2 on
+    // the path every converging solver step takes.
+    const double s2 = sin_angle * sin_angle;
+    return skew * (0.5 * (1 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112)))));
   }
+  if (cos_angle > -0.9) return skew * (0.5 * std::atan2(sin_angle, cos_angle) / sin_angle);
   // Near a half turn the skew part vanishes: take the axis from the unit quaternion
   // (Shepperd's method in Eigen) instead.
   const Eigen::AngleAxisd axis_angle(Eigen::Quaterniond(R).normalized());

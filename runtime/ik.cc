@@ -150,12 +150,15 @@ LocalResult local_solve(const Problem& problem, Joints q,
       const Vec6 newton = lu.solve(current.scaled);
       if (newton.allFinite() && newton.cwiseAbs().maxCoeff() <= options.max_step_rad &&
           try_step(newton)) {
-        // The chord step: the same factorisation against the new error. Cheap, and it
-        // makes each iteration third order.
-        if (!problem.converged(current)) {
+        // Chord steps: the same factorisation against the new error. The first makes the
+        // iteration third order; more follow while each shrinks the error a hundredfold,
+        // which is cheaper than a new Jacobian and factorisation.
+        for (int chords = 0; chords < 3 && !problem.converged(current); ++chords) {
+          const double before = current.merit;
           const Vec6 chord = lu.solve(current.scaled);
-          if (chord.allFinite() && chord.cwiseAbs().maxCoeff() <= options.max_step_rad) {
-            try_step(chord);
+          if (!chord.allFinite() || chord.cwiseAbs().maxCoeff() > options.max_step_rad ||
+              !try_step(chord) || current.merit > 1e-4 * before) {
+            break;
           }
         }
         continue;

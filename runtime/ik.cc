@@ -33,6 +33,7 @@ bool all_finite(const Frame& f) { return f.R.allFinite() && f.p.allFinite(); }
 
 // How far the current configuration is from the target.
 struct Error {
+  LinkAngles angles;      // of the configuration measured, to start the next one from
   JointAxes axes;         // of the configuration measured, for its Jacobians
   Vec3 flange_p;
   Vec3 tip_p;
@@ -55,10 +56,20 @@ class Problem {
   const IkOptions& options() const { return options_; }
 
   Error error(const Joints& q, int* evaluations) const {
+    return error(kinematics_.link_angles(q), evaluations);
+  }
+
+  // The error at a configuration near one already measured, reusing its link angles.
+  Error error(const Joints& q, const Error& near, int* evaluations) const {
+    return error(kinematics_.link_angles(q, near.angles), evaluations);
+  }
+
+  Error error(const LinkAngles& angles, int* evaluations) const {
     ++*evaluations;
     JointAxes axes;
-    const Frame flange = kinematics_.flange(q, &axes);
+    const Frame flange = kinematics_.flange(angles, &axes);
     Error e = error_of(flange);
+    e.angles = angles;
     e.axes = axes;
     e.flange_p = flange.p;
     e.tip_p = flange * kinematics_.tool().p;
@@ -135,7 +146,7 @@ LocalResult local_solve(const Problem& problem, Joints q,
 
   auto try_step = [&](const Vec6& step) {
     const Joints trial = clamp_to(box, q + step);
-    const Error e = problem.error(trial, evaluations);
+    const Error e = problem.error(trial, current, evaluations);
     if (!(e.merit < current.merit)) return false;
     q = trial;
     current = e;

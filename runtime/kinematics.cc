@@ -13,10 +13,8 @@ Kinematics::Kinematics(RobotModel robot)
   }
 }
 
-Frame Kinematics::link(int i, double q) const {
+Frame Kinematics::link(int i, double c, double s) const {
   // Rotz(theta) * C touches only the first two rows of C: cheaper than a full product.
-  const double theta = q + robot_.links[i].dtheta;
-  const double c = std::cos(theta), s = std::sin(theta);
   const Frame& C = link_constant_[i];
   Frame A;
   A.R.row(0) = c * C.R.row(0) - s * C.R.row(1);
@@ -24,6 +22,53 @@ Frame Kinematics::link(int i, double q) const {
   A.R.row(2) = C.R.row(2);
   A.p << c * C.p.x() - s * C.p.y(), s * C.p.x() + c * C.p.y(), C.p.z();
   return A;
+}
+
+Frame Kinematics::link(int i, double q) const {
+  const double theta = q + robot_.links[i].dtheta;
+  return link(i, std::cos(theta), std::sin(theta));
+}
+
+LinkAngles Kinematics::link_angles(const Joints& q) const {
+  LinkAngles out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const double theta = q[i] + robot_.links[i].dtheta;
+    out.cos[i] = std::cos(theta);
+    out.sin[i] = std::sin(theta);
+  }
+  return out;
+}
+
+LinkAngles Kinematics::link_angles(const Joints& q, const LinkAngles& near) const {
+  LinkAngles out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const double step = q[i] - near.q[i];
+    if (std::abs(step) < 1e-3) {
+      const double h = step * step;
+      const double sin_step = step * (1 - h / 6 * (1 - h / 20 * (1 - h / 42)));
+      const double cos_step = 1 - h / 2 * (1 - h / 12 * (1 - h / 30));
+      out.cos[i] = near.cos[i] * cos_step - near.sin[i] * sin_step;
+      out.sin[i] = near.sin[i] * cos_step + near.cos[i] * sin_step;
+    } else {
+      const double theta = q[i] + robot_.links[i].dtheta;
+      out.cos[i] = std::cos(theta);
+      out.sin[i] = std::sin(theta);
+    }
+  }
+  return out;
+}
+
+Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
+  // Joint i turns about the z axis of the frame before A_i, through that frame's origin.
+  Frame T = base_;
+  for (int i = 0; i < kAxes; ++i) {
+    axes->axis[i] = T.R.col(2);
+    axes->origin[i] = T.p;
+    T = T * link(i, angles.cos[i], angles.sin[i]);
+  }
+  return T;
 }
 
 Frame Kinematics::flange(const Joints& q) const {
@@ -43,14 +88,7 @@ std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
 }
 
 Frame Kinematics::flange(const Joints& q, JointAxes* axes) const {
-  // Joint i turns about the z axis of the frame before A_i, through that frame's origin.
-  Frame T = base_;
-  for (int i = 0; i < kAxes; ++i) {
-    axes->axis[i] = T.R.col(2);
-    axes->origin[i] = T.p;
-    T = T * link(i, q[i]);
-  }
-  return T;
+  return flange(link_angles(q), axes);
 }
 
 Jacobian jacobian_of(const JointAxes& axes, const Vec3& point) {

@@ -24,6 +24,13 @@ struct JointAxes {
 // The geometric Jacobian of `point` (in [W]) from the axes.
 Jacobian jacobian_of(const JointAxes& axes, const Vec3& point);
 
+// The cosines and sines of the six link angles theta_i = q_i + dtheta_i of a configuration:
+// the only transcendental part of forward kinematics.
+struct LinkAngles {
+  Joints q = Joints::Zero();  // the configuration they belong to
+  std::array<double, kAxes> cos{}, sin{};
+};
+
 class Kinematics {
  public:
   explicit Kinematics(RobotModel robot);
@@ -48,12 +55,20 @@ class Kinematics {
   Frame flange(const Joints& q) const;
   // The flange, noting the joint axes on the way (for a Jacobian at no further cost).
   Frame flange(const Joints& q, JointAxes* axes) const;
+  Frame flange(const LinkAngles& angles, JointAxes* axes) const;
+
+  LinkAngles link_angles(const Joints& q) const;
+  // The same, reusing the angles of a nearby configuration: a joint that moved less than
+  // 1e-3 rad is advanced by the angle-addition formulas, with its step's sine and cosine
+  // from their series (exact to 1e-28), which costs less than a fresh sine and cosine.
+  LinkAngles link_angles(const Joints& q, const LinkAngles& near) const;
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
   const Frame& tool() const { return tool_; }
 
  private:
-  // A_i = Rotz(q_i + dtheta_i) * link_constant_[i]
+  // A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of theta_i = q_i + dtheta_i
+  Frame link(int i, double cos_theta, double sin_theta) const;
   Frame link(int i, double q) const;
 
   RobotModel robot_;

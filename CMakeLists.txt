@@ -34,6 +34,7 @@ function(weldc_test name)
 endfunction()
 
 add_subdirectory(runtime)
+add_subdirectory(grammar)
 add_subdirectory(compiler)
 if(WELDC_BENCHMARKS)
   add_subdirectory(tests/bench)

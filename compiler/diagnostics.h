@@ -1,0 +1,72 @@
+// Diagnostics: one sink that every phase appends to, and never exits (STYLE: rustc, clang).
+//
+//   path:3:11: error: cannot add a length and an angle [E0301]
+//       3 |   let x = 10 mm + 2 deg
+//         |           ^^^^^ length
+//         |                   ----- angle
+//         = help: convert one side, or fix the unit
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/source.h"
+
+namespace weldc {
+
+enum class Severity { Error, Warning, Note };
+
+enum class DiagId {
+#define DIAGNOSTIC(id, severity, summary) id,
+#include "compiler/diagnostic_ids.def"
+#undef DIAGNOSTIC
+};
+
+struct DiagInfo {
+  const char* id;
+  Severity severity;
+  const char* summary;
+};
+const DiagInfo& info(DiagId id);
+const std::vector<DiagInfo>& all_diagnostics();
+
+struct Label {
+  Span span;
+  std::string message;
+};
+
+struct Diagnostic {
+  DiagId id;
+  Span span;  // the primary location: the caret goes under it
+  std::string message;
+  std::string primary_label;      // text beside the caret, may be empty
+  std::vector<Label> secondary;   // other spans that explain it
+  std::vector<std::string> notes;
+  std::string help;               // how to fix it, when we know
+
+  Severity severity() const { return info(id).severity; }
+};
+
+class Diagnostics {
+ public:
+  // Adds a diagnostic; an exact repeat of the one before is dropped.
+  void report(Diagnostic d);
+  Diagnostic& error(DiagId id, Span span, std::string message);
+
+  const std::vector<Diagnostic>& all() const { return list_; }
+  int error_count() const;
+  bool has_errors() const { return error_count() > 0; }
+
+ private:
+  std::vector<Diagnostic> list_;
+};
+
+// The text form above, ending in a newline.
+std::string render_text(const Diagnostic& d, const SourceManager& sources);
+// All of them, then a count line ("2 errors") when there are any.
+std::string render_text(const Diagnostics& diags, const SourceManager& sources);
+// {"diagnostics": [...], "errors": N}: positions 1-based, columns in characters.
+std::string render_json(const Diagnostics& diags, const SourceManager& sources);
+
+}  // namespace weldc

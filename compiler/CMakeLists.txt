@@ -1,12 +1,27 @@
-# The compiler front end, back-ends and driver. For now: the command line and the Table 2
-# example, the main job until the block compiler lands.
+# The compiler: front end (source, diagnostics, parse, units, check), and the driver.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(weldc_front
+  diagnostics.cc
+  parse.cc
+  source.cc
+  units.cc
+)
+target_include_directories(weldc_front PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nlohmann_json::nlohmann_json)
+
 add_library(weldc_driver table2.cc)
 target_include_directories(weldc_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(weldc_driver PUBLIC weldc_runtime)
+target_link_libraries(weldc_driver PUBLIC weldc_front)
 
 add_executable(weldc main.cc)
 target_link_libraries(weldc PRIVATE weldc_driver CLI11::CLI11)
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-weldc_test(compiler_test table2_test.cc)
+weldc_test(compiler_test
+  diagnostics_test.cc
+  parse_test.cc
+  table2_test.cc
+  units_test.cc
+)
 target_link_libraries(compiler_test PRIVATE weldc_driver)

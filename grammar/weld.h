@@ -131,7 +131,8 @@ struct elements : list<expression, comma> {};
 struct paren_list : if_must<one<'('>, sp, elements, sp, close_paren> {};
 // f(a, b, ...): pose(...), joints(...), box(...), min(...), ...
 struct call_args : if_must<one<'('>, sp, opt<list<expression, comma>>, sp, close_paren> {};
-struct call : seq<name, call_args> {};
+struct function_name : name {};
+struct call : seq<function_name, call_args> {};
 // A number, a list or a call, with a unit.
 struct with_unit : seq<sor<number, paren_list, call>, opt<star<one<' ', '\t'>>, unit>> {};
 struct reference : name {};

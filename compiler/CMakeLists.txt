@@ -3,11 +3,16 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(weldc_front
   diagnostics.cc
+  eval.cc
   parse.cc
+  robots.cc
   source.cc
   units.cc
+  workspace.cc
 )
 target_include_directories(weldc_front PUBLIC ${PROJECT_SOURCE_DIR})
+# The standard library weldc is built with; $WELDC_STDLIB overrides it at run time.
+target_compile_definitions(weldc_front PRIVATE WELDC_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nlohmann_json::nlohmann_json)
 
 add_library(weldc_driver table2.cc)
@@ -21,6 +26,7 @@ set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 weldc_test(compiler_test
   diagnostics_test.cc
   parse_test.cc
+  robots_test.cc
   table2_test.cc
   units_test.cc
 )

@@ -142,7 +142,8 @@ std::string render_text(const Diagnostic& d, const SourceManager& sources) {
     for (const Label& l : d.secondary) {
       if (l.span.valid()) gutter = std::max(gutter, digits(sources.file(l.span.file).line_column(l.span.begin).line));
     }
-    render_snippet(out, file, d.span, '^', d.primary_label, gutter, true);
+    // A file that could not be read has no text to show.
+    if (!file.text().empty()) render_snippet(out, file, d.span, '^', d.primary_label, gutter, true);
     int shown_line = at.line;
     for (const Label& l : d.secondary) {
       if (!l.span.valid()) continue;

@@ -2,6 +2,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(weldc_front
+  check.cc
   diagnostics.cc
   eval.cc
   parse.cc
@@ -15,7 +16,7 @@ target_include_directories(weldc_front PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(weldc_front PRIVATE WELDC_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nlohmann_json::nlohmann_json)
 
-add_library(weldc_driver table2.cc)
+add_library(weldc_driver commands.cc table2.cc)
 target_include_directories(weldc_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(weldc_driver PUBLIC weldc_front)
 

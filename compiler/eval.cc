@@ -71,7 +71,8 @@ std::optional<Value> Evaluator::eval(const ast::Expr& e) {
           return call(e, node);
         } else if constexpr (std::is_same_v<T, ast::Reference>) {
           if (auto found = lookup_(node.name)) return found;
-          diags_.error(DiagId::E0200, e.span, fmt::format("unknown name '{}'", node.name));
+          Diagnostic& d = diags_.error(DiagId::E0200, e.span, fmt::format("unknown name '{}'", node.name));
+          if (help_) help_(d, node.name);
           return std::nullopt;
         } else if constexpr (std::is_same_v<T, ast::String>) {
           Value s;

@@ -47,9 +47,13 @@ std::string describe(const Value& v);
 // What a name means where an expression is evaluated: a value, or nothing (unknown).
 using Lookup = std::function<std::optional<Value>(const std::string&)>;
 
+// Adds what the scope knows to an "unknown name" error (a note, a suggestion).
+using UnknownNameHelp = std::function<void(Diagnostic&, const std::string&)>;
+
 class Evaluator {
  public:
-  Evaluator(Diagnostics& diags, Lookup lookup) : diags_(diags), lookup_(std::move(lookup)) {}
+  Evaluator(Diagnostics& diags, Lookup lookup, UnknownNameHelp help = {})
+      : diags_(diags), lookup_(std::move(lookup)), help_(std::move(help)) {}
 
   // The value of `e`, or nothing after reporting why.
   std::optional<Value> eval(const ast::Expr& e);
@@ -70,6 +74,7 @@ class Evaluator {
 
   Diagnostics& diags_;
   Lookup lookup_;
+  UnknownNameHelp help_;
 };
 
 }  // namespace weldc

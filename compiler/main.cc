@@ -1,13 +1,52 @@
-// weldc: the command line (SPEC §9). Each subcommand lives in its own file.
+// weldc: the command line (SPEC §9). The subcommands' work is in commands.cc and
+// table2.cc; this file only reads the arguments.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "compiler/commands.h"
 #include "compiler/table2.h"
+
+namespace {
+
+// --format=text|json and --stdlib DIR, shared by the subcommands that read weld files.
+void add_common(CLI::App* command, std::string* format, std::vector<std::string>* stdlib) {
+  command->add_option("--format", *format, "output: text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  command->add_option("--stdlib", *stdlib,
+                      "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"weldc: compiles arc-welding robot programs for ship blocks"};
   app.require_subcommand(1);
+
+  std::string format = "text";
+  std::vector<std::string> stdlib;
+
+  std::vector<std::string> files;
+  CLI::App* check = app.add_subcommand("check", "parse and type-check weld files; exit 0 / 1 / 2");
+  check->add_option("files", files, "the .weld files")->required();
+  add_common(check, &format, &stdlib);
+
+  std::string robot, joints, pose, seed;
+  bool radians = false;
+  CLI::App* fk = app.add_subcommand("fk", "forward kinematics: the torch tip's pose in [W] for given joints");
+  fk->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
+      ->required();
+  fk->add_option("--joints", joints, "j1,j2,j3,j4,j5,j6 (degrees, or radians with --rad)")->required();
+  fk->add_flag("--rad", radians, "the joints are in radians");
+  add_common(fk, &format, &stdlib);
+
+  CLI::App* ik = app.add_subcommand("ik", "calibrated inverse kinematics: the joints for a torch-tip pose in [W]");
+  ik->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
+      ->required();
+  ik->add_option("--pose", pose, "x,y,z,rz,ry,rx: mm, and degrees (radians with --rad)")->required();
+  ik->add_option("--seed", seed, "j1,...,j6 to start from (degrees, or radians with --rad); none: search");
+  ik->add_flag("--rad", radians, "the angles are in radians");
+  add_common(ik, &format, &stdlib);
 
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
@@ -19,6 +58,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  weldc::CommonOptions options;
+  options.format = format == "json" ? weldc::OutputFormat::kJson : weldc::OutputFormat::kText;
+  options.stdlib = stdlib;
+  if (*check) return weldc::run_check(files, options, std::cout, std::cerr);
+  if (*fk) return weldc::run_fk(robot, joints, radians, options, std::cout, std::cerr);
+  if (*ik) return weldc::run_ik(robot, pose, seed, radians, options, std::cout, std::cerr);
   if (*table2) return weldc::run_table2(std::cout);
   return 2;
 }

@@ -189,4 +189,18 @@ std::vector<std::string> Workspace::robot_names() const {
   return out;
 }
 
+std::vector<const ast::Rules*> Workspace::all_rules() const {
+  std::vector<const ast::Rules*> out;
+  for (const auto& [_, r] : rules_) out.push_back(r.decl);
+  return out;
+}
+
+std::vector<const ast::Program*> Workspace::programs_for(const std::string& section) const {
+  std::vector<const ast::Program*> out;
+  for (const auto& [_, p] : programs_) {
+    if (p.decl->section.text == section) out.push_back(p.decl);
+  }
+  return out;
+}
+
 }  // namespace weldc

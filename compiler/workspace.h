@@ -53,6 +53,8 @@ class Workspace {
 
   // Names of a kind, for "did you mean" help.
   std::vector<std::string> robot_names() const;
+  std::vector<const ast::Rules*> all_rules() const;
+  std::vector<const ast::Program*> programs_for(const std::string& section) const;
 
  private:
   template <typename T>

@@ -1,0 +1,31 @@
+// The checks of `weldc check` (SPEC §3), for every kind of declaration: section types,
+// rule files, standard programs, robots and systems, block manifests. Diagnostics go to
+// the workspace's sink; checking never stops at the first error.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "compiler/eval.h"
+#include "compiler/workspace.h"
+
+namespace weldc {
+
+// Checks every declaration of one loaded file.
+void check_file(Workspace& workspace, int source);
+
+// The names a section type's expressions see, with values: its parameters (bound to
+// `values`, or else to their defaults, or else to the middle of their range) and its
+// lets. Empty if the section type has errors.
+using Scope = std::map<std::string, Value>;
+std::optional<Scope> section_scope(Workspace& workspace, const ast::Section& section,
+                                   const std::map<std::string, Value>& values = {});
+
+// The H-points of the rules for a section type, evaluated in `scope`.
+std::optional<Scope> rule_points(Workspace& workspace, const ast::Rules& rules, const Scope& scope);
+
+// The dimension named in a param declaration: length, angle, speed, ...
+std::optional<Dimension> dimension_named(const std::string& name);
+
+}  // namespace weldc

@@ -117,7 +117,7 @@ Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string w
       [&scope, where](Diagnostic& d, const std::string& name) {
         const std::vector<std::string> known = names_of(scope);
         if (auto near = closest(name, known)) d.help = fmt::format("did you mean '{}'?", *near);
-        d.notes.push_back(fmt::format("{} knows {}", where, joined(known)));
+        d.notes.push_back(fmt::format("the names in {} are {}", where, joined(known)));
       });
 }
 
@@ -148,7 +148,8 @@ std::optional<Dimension> dimension_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const std::map<std::string, Value>& values) {
+std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const std::map<std::string, Value>& values,
+                                   Span values_span) {
   Diagnostics& diags = ws.diagnostics();
   const int errors = diags.error_count();
   bool ok = true;
@@ -184,9 +185,12 @@ std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const s
               diags.error(DiagId::E0302, i.condition->span,
                           fmt::format("a requirement must be a comparison, not {}", describe(*v)));
             } else if (v && !values.empty() && v->x[0] == 0) {
-              // Only with a section's own values: the samples may miss a requirement.
-              Diagnostic& d = diags.error(DiagId::E0307, i.span, i.message.empty() ? "requirement not met" : i.message);
-              d.primary_label = "not met by this section's values";
+              // Only with a section's own values: the samples may miss a requirement. The
+              // error is the values', where they are given; the requirement explains it.
+              Diagnostic& d = diags.error(DiagId::E0307, values_span.valid() ? values_span : i.span,
+                                          fmt::format("requirement of '{}' not met{}{}", s.name.text,
+                                                      i.message.empty() ? "" : ": ", i.message));
+              d.secondary.push_back({i.condition->span, "this is false for these values"});
             }
           }
         },
@@ -331,7 +335,7 @@ class ProgramChecker {
     if (section) {
       if (p_.proven_on) {
         if (auto values = parameter_values(ws_, *section.decl, *p_.proven_on, "the standard member")) {
-          if (auto scope = section_scope(ws_, *section.decl, *values)) {
+          if (auto scope = section_scope(ws_, *section.decl, *values, p_.proven_on->span)) {
             const Declared<ast::Rules> rules = ws_.rules_for(p_.section.text);
             if (rules) points = rule_points(ws_, *rules.decl, *scope);
           }
@@ -526,7 +530,9 @@ void check_block(Workspace& ws, const ast::Block& b) {
     const Declared<ast::Section> type = section_named(ws, s.type);
     if (type) {
       const std::string who = fmt::format("section '{}'", s.id.text);
-      if (auto values = parameter_values(ws, *type.decl, s.values, who)) section_scope(ws, *type.decl, *values);
+      if (auto values = parameter_values(ws, *type.decl, s.values, who)) {
+        section_scope(ws, *type.decl, *values, s.values.span);
+      }
     }
     if (robots_checked.insert(s.robot.text).second) {
       const Declared<ast::Robot> robot = ws.robot(s.robot.text);

@@ -17,10 +17,11 @@ void check_file(Workspace& workspace, int source);
 
 // The names a section type's expressions see, with values: its parameters (bound to
 // `values`, or else to their defaults, or else to the middle of their range) and its
-// lets. Empty if the section type has errors.
+// lets. Empty if the section type has errors. With `values`, its requirements must hold,
+// and a requirement that does not is reported at `values_span`.
 using Scope = std::map<std::string, Value>;
 std::optional<Scope> section_scope(Workspace& workspace, const ast::Section& section,
-                                   const std::map<std::string, Value>& values = {});
+                                   const std::map<std::string, Value>& values = {}, Span values_span = {});
 
 // The H-points of the rules for a section type, evaluated in `scope`.
 std::optional<Scope> rule_points(Workspace& workspace, const ast::Rules& rules, const Scope& scope);

@@ -76,6 +76,16 @@ DisplayLine display(std::string_view line) {
   return out;
 }
 
+// Lines longer than this many columns are shown as a window around the span.
+constexpr int kLongLine = 100;
+
+// The first byte of a line shown at or after a display column.
+size_t byte_at_column(const DisplayLine& shown, int column) {
+  size_t i = 0;
+  while (i + 1 < shown.column.size() && shown.column[i] < column) ++i;
+  return i;
+}
+
 int digits(int n) { return static_cast<int>(fmt::format("{}", n).size()); }
 
 // "  3 |   let x = ..." then the marker line for [begin, end) with `mark` and its label.
@@ -88,9 +98,20 @@ void render_snippet(std::string& out, const SourceFile& file, Span span, char ma
   const uint32_t begin = std::min<uint32_t>(span.begin - line_start, line.size());
   const uint32_t end = std::clamp<uint32_t>(span.end > line_start ? span.end - line_start : 0,
                                             begin, line.size());
-  const int from = shown.column[begin];
-  const int width = std::max(1, shown.column[end] - from);
-  if (show_line) out += fmt::format("{:>{}} | {}\n", at.line, gutter, shown.text);
+  int from = shown.column[begin];
+  int width = std::max(1, shown.column[end] - from);
+  std::string text = shown.text;
+  if (shown.column[line.size()] > kLongLine) {
+    // Show a window of the line around the span, marked with "...".
+    const int first_column = std::max(0, from - kLongLine / 2);
+    const DisplayLine window = display(line.substr(byte_at_column(shown, first_column),
+                                                   byte_at_column(shown, first_column + kLongLine) -
+                                                       byte_at_column(shown, first_column)));
+    text = (first_column > 0 ? "..." : "") + window.text + "...";
+    from = from - first_column + (first_column > 0 ? 3 : 0);
+    width = std::min(width, kLongLine);
+  }
+  if (show_line) out += fmt::format("{:>{}} | {}\n", at.line, gutter, text);
   out += fmt::format("{:>{}} | {}{}", "", gutter, std::string(from, ' '), std::string(width, mark));
   if (!label.empty()) out += " " + label;
   out += "\n";

@@ -135,13 +135,13 @@ std::optional<Value> Evaluator::apply_unit(const ast::Expr& e, Value v, const st
 
 std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
   std::vector<Value> items;
-  bool ok = true;
   for (const ast::ExprPtr& item : l.items) {
     std::optional<Value> v = eval(*item);
+    // One unit for the whole list: one error for it, at the first item it does not fit.
     if (v && !l.unit.empty()) v = apply_unit(*item, *v, l.unit, l.unit_span);
-    if (v) items.push_back(*v); else ok = false;
+    if (!v) return std::nullopt;
+    items.push_back(*v);
   }
-  if (!ok) return std::nullopt;
   if (items.size() == 1) return items[0];  // (a): a group
   if (items.size() != 3) {
     diags_.error(DiagId::E0305, e.span,
@@ -169,13 +169,12 @@ std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
 
 std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
   std::vector<Value> args;
-  bool ok = true;
   for (const ast::ExprPtr& a : c.args) {
     std::optional<Value> v = eval(*a);
     if (v && !c.unit.empty()) v = apply_unit(*a, *v, c.unit, c.unit_span);
-    if (v) args.push_back(*v); else ok = false;
+    if (!v) return std::nullopt;
+    args.push_back(*v);
   }
-  if (!ok) return std::nullopt;
   const std::string& f = c.function.text;
 
   // Checks that argument i is a number of dimension `want`.

@@ -108,12 +108,18 @@ class RobotReader {
       read_one(item);
     }
     if (!model) return;
+    std::vector<int> missing;
     for (int i = 0; i < kAxes; ++i) {
-      if (seen[i] == nullptr) {
-        diags_.error(DiagId::E0401, robot_.name.span, fmt::format("robot '{}' has no {} {}", robot_.name.text, kind, i + 1))
-            .help = fmt::format("a robot model gives all six {}s", kind);
-      }
+      if (seen[i] == nullptr) missing.push_back(i + 1);
     }
+    if (missing.empty()) return;
+    std::string list;
+    for (size_t i = 0; i < missing.size(); ++i) {
+      list += fmt::format("{}{}", i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ", missing[i]);
+    }
+    diags_.error(DiagId::E0401, robot_.name.span,
+                 fmt::format("robot '{}' has no {} {}", robot_.name.text, missing.size() == 1 ? kind : std::string(kind) + "s", list))
+        .help = fmt::format("a robot model gives all six {}s", kind);
   }
 
   // A field's value as a quantity of `dimension`; missing fields are an error for a model.

@@ -102,7 +102,9 @@ int Workspace::load_stdlib(const std::string& name, Span from) {
   return -1;
 }
 
-int Workspace::load_file(const fs::path& path, Span from) {
+int Workspace::load_file(const fs::path& given, Span from) {
+  // a/b/../c.weld prints as a/c.weld.
+  const fs::path path = given.lexically_normal();
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(path, ec);
   const fs::path key = ec ? path : canonical;

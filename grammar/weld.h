@@ -135,7 +135,9 @@ struct function_name : name {};
 struct call : seq<function_name, call_args> {};
 // A number, a list or a call, with a unit.
 struct with_unit : seq<sor<number, paren_list, call>, opt<star<one<' ', '\t'>>, unit>> {};
-struct reference : name {};
+// Any word can be a reference, a parameter named `speed` too: where an expression may
+// end, the next word is never taken as part of it.
+struct reference : word {};
 struct primary : sor<with_unit, string_literal, reference> {};
 
 // a.x: a component of a point.
@@ -187,7 +189,8 @@ struct fields : if_must<open_brace, sp, opt<list<field, comma>, opt<comma>>, sp,
 // --- Robots and systems --------------------------------------------------------------------
 
 struct description : string_literal {};
-struct decl_name : name {};
+// What a declaration is called: any word, after the keyword that says what it is.
+struct decl_name : word {};
 struct link_number : integer {};
 struct link_fields : fields {};
 // link 2 { dtheta = 0.482 deg, a = 349.515 mm, ... }
@@ -212,7 +215,7 @@ struct system_decl
 
 // --- Section types -------------------------------------------------------------------------
 
-struct dimension_name : name {};
+struct dimension_name : word {};
 struct range_to : string<'.', '.'> {};
 struct param_range : if_must<kw_in, sp, value, sp, range_to, sp, range_high> {};
 struct param_default : if_must<one<'='>, sp, value> {};

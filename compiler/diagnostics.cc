@@ -123,7 +123,22 @@ const DiagInfo& info(DiagId id) { return kDiagnostics[static_cast<size_t>(id)]; 
 
 const std::vector<DiagInfo>& all_diagnostics() { return kDiagnostics; }
 
+namespace {
+
+// A message quoting a megabyte-long name from a hostile file stays readable.
+constexpr size_t kMaxMessage = 300;
+
+void shorten(std::string& message) {
+  if (message.size() <= kMaxMessage) return;
+  size_t cut = kMaxMessage;
+  while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+  message = message.substr(0, cut) + "...";
+}
+
+}  // namespace
+
 void Diagnostics::report(Diagnostic d) {
+  shorten(d.message);
   if (!list_.empty()) {
     const Diagnostic& last = list_.back();
     if (last.id == d.id && last.span.file == d.span.file && last.span.begin == d.span.begin &&
@@ -139,6 +154,7 @@ Diagnostic& Diagnostics::error(DiagId id, Span span, std::string message) {
   d.id = id;
   d.span = span;
   d.message = std::move(message);
+  shorten(d.message);
   list_.push_back(std::move(d));
   return list_.back();
 }

@@ -6,3 +6,7 @@ find_package(orocos_kdl REQUIRED)
 add_executable(kinematics_bench kinematics_bench.cc)
 target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinematics_bench PRIVATE weldc_runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
+
+add_executable(front_bench front_bench.cc)
+target_link_libraries(front_bench PRIVATE weldc_driver benchmark::benchmark)
+target_compile_definitions(front_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

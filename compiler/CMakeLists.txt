@@ -32,3 +32,4 @@ weldc_test(compiler_test
   units_test.cc
 )
 target_link_libraries(compiler_test PRIVATE weldc_driver)
+target_compile_definitions(compiler_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

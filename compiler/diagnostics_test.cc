@@ -1,6 +1,8 @@
 #include "compiler/diagnostics.h"
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -111,6 +113,22 @@ TEST(Diagnostics, EveryIdIsListedOnce) {
   std::set<std::string> ids;
   for (const DiagInfo& i : all_diagnostics()) EXPECT_TRUE(ids.insert(i.id).second) << i.id;
   EXPECT_STREQ(info(DiagId::E0301).id, "E0301");
+}
+
+}  // namespace
+}  // namespace weldc
+
+namespace weldc {
+namespace {
+
+// docs/language.md explains every diagnostic: each id has a row in its table.
+TEST(Diagnostics, EveryIdIsDocumented) {
+  std::ifstream in(WELDC_SOURCE_DIR "/docs/language.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const DiagInfo& i : all_diagnostics()) {
+    EXPECT_NE(text.str().find(std::string("| ") + i.id + " |"), std::string::npos) << i.id << " is not in docs/language.md";
+  }
 }
 
 }  // namespace

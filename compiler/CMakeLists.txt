@@ -25,6 +25,7 @@ target_link_libraries(weldc PRIVATE weldc_driver CLI11::CLI11)
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 weldc_test(compiler_test
+  commands_test.cc
   diagnostics_test.cc
   parse_test.cc
   robots_test.cc

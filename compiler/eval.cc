@@ -133,15 +133,23 @@ std::optional<Value> Evaluator::apply_unit(const ast::Expr& e, Value v, const st
   return v;
 }
 
-std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
-  std::vector<Value> items;
-  for (const ast::ExprPtr& item : l.items) {
-    std::optional<Value> v = eval(*item);
-    // One unit for the whole list: one error for it, at the first item it does not fit.
-    if (v && !l.unit.empty()) v = apply_unit(*item, *v, l.unit, l.unit_span);
+std::optional<std::vector<Value>> Evaluator::eval_all(const std::vector<ast::ExprPtr>& exprs,
+                                                       const std::string& unit, Span unit_span) {
+  std::vector<Value> out;
+  for (const ast::ExprPtr& e : exprs) {
+    std::optional<Value> v = eval(*e);
+    // One unit for them all: one error for it, at the first value it does not fit.
+    if (v && !unit.empty()) v = apply_unit(*e, *v, unit, unit_span);
     if (!v) return std::nullopt;
-    items.push_back(*v);
+    out.push_back(*v);
   }
+  return out;
+}
+
+std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
+  const std::optional<std::vector<Value>> values = eval_all(l.items, l.unit, l.unit_span);
+  if (!values) return std::nullopt;
+  const std::vector<Value>& items = *values;
   if (items.size() == 1) return items[0];  // (a): a group
   if (items.size() != 3) {
     diags_.error(DiagId::E0305, e.span,
@@ -168,13 +176,9 @@ std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
 }
 
 std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
-  std::vector<Value> args;
-  for (const ast::ExprPtr& a : c.args) {
-    std::optional<Value> v = eval(*a);
-    if (v && !c.unit.empty()) v = apply_unit(*a, *v, c.unit, c.unit_span);
-    if (!v) return std::nullopt;
-    args.push_back(*v);
-  }
+  const std::optional<std::vector<Value>> values = eval_all(c.args, c.unit, c.unit_span);
+  if (!values) return std::nullopt;
+  const std::vector<Value>& args = *values;
   const std::string& f = c.function.text;
 
   // Checks that argument i is a number of dimension `want`.

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "compiler/ast.h"
 #include "compiler/diagnostics.h"
@@ -68,6 +69,9 @@ class Evaluator {
   std::optional<Value> member(const ast::Member& m);
   std::optional<Value> unary(const ast::Expr& e, const ast::Unary& u);
   std::optional<Value> binary(const ast::Binary& b);
+  // Every expression's value, the unit (if any) applied to each; nothing if one fails.
+  std::optional<std::vector<Value>> eval_all(const std::vector<ast::ExprPtr>& exprs, const std::string& unit,
+                                             Span unit_span);
   // A unit written after a list or call: scales plain numbers into it.
   std::optional<Value> apply_unit(const ast::Expr& e, Value v, const std::string& unit, Span unit_span);
   std::optional<Unit> unit_of(const std::string& unit, Span span);

@@ -337,7 +337,8 @@ class ProgramChecker {
         if (auto values = parameter_values(ws_, *section.decl, *p_.proven_on, "the standard member")) {
           if (auto scope = section_scope(ws_, *section.decl, *values, p_.proven_on->span)) {
             const Declared<ast::Rules> rules = ws_.rules_for(p_.section.text);
-            if (rules) points = rule_points(ws_, *rules.decl, *scope);
+            // No rules at all: no H-point is defined, and every bound point says so.
+            points = rules ? rule_points(ws_, *rules.decl, *scope) : Scope{};
           }
         }
       } else {

@@ -172,10 +172,18 @@ class RobotReader {
     } else if (model) {
       diags_.error(DiagId::E0401, item.fields.span, fmt::format("joint {} has no 'range'", item.number));
     }
-    read_quantity(fields, item, "joint", "speed", kAngularSpeed, model, speed);
-    if (speed < 0 || (model && fields.get("speed") && speed == 0)) {
-      diags_.error(DiagId::E0303, fields.get("speed")->value->span, fmt::format("joint {}'s speed must be above 0", item.number));
+    const ast::Field* given = fields.get("speed");
+    if (given == nullptr || given->value == nullptr) {
+      read_quantity(fields, item, "joint", "speed", kAngularSpeed, model, speed);
+      return;
     }
+    double value = 0;
+    read_quantity(fields, item, "joint", "speed", kAngularSpeed, model, value);
+    if (value <= 0) {
+      diags_.error(DiagId::E0303, given->value->span, fmt::format("joint {}'s speed must be above 0", item.number));
+      return;
+    }
+    speed = value;
   }
 
   void read_pose(const ast::Field* f, const char* name, bool model, XyzZyx& into) {

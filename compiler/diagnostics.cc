@@ -137,16 +137,24 @@ void shorten(std::string& message) {
 
 }  // namespace
 
-void Diagnostics::report(Diagnostic d) {
-  shorten(d.message);
+bool Diagnostics::keep(const Diagnostic& d) {
   if (!list_.empty()) {
     const Diagnostic& last = list_.back();
     if (last.id == d.id && last.span.file == d.span.file && last.span.begin == d.span.begin &&
         last.message == d.message) {
-      return;
+      return false;
     }
   }
-  list_.push_back(std::move(d));
+  if (d.severity() != Severity::Error) return true;
+  ++errors_;
+  if (shown_errors_ >= kMaxShown) return false;
+  ++shown_errors_;
+  return true;
+}
+
+void Diagnostics::report(Diagnostic d) {
+  shorten(d.message);
+  if (keep(d)) list_.push_back(std::move(d));
 }
 
 Diagnostic& Diagnostics::error(DiagId id, Span span, std::string message) {
@@ -155,14 +163,12 @@ Diagnostic& Diagnostics::error(DiagId id, Span span, std::string message) {
   d.span = span;
   d.message = std::move(message);
   shorten(d.message);
+  if (!keep(d)) {
+    discarded_ = std::move(d);
+    return discarded_;
+  }
   list_.push_back(std::move(d));
   return list_.back();
-}
-
-int Diagnostics::error_count() const {
-  return static_cast<int>(std::count_if(list_.begin(), list_.end(), [](const Diagnostic& d) {
-    return d.severity() == Severity::Error;
-  }));
 }
 
 std::string render_text(const Diagnostic& d, const SourceManager& sources) {
@@ -207,6 +213,7 @@ std::string render_text(const Diagnostic& d, const SourceManager& sources) {
 std::string render_text(const Diagnostics& diags, const SourceManager& sources) {
   std::string out;
   for (const Diagnostic& d : diags.all()) out += render_text(d, sources);
+  if (diags.not_shown() > 0) out += fmt::format("weldc: note: {} more errors not shown\n", diags.not_shown());
   const int errors = diags.error_count();
   if (errors > 0) out += fmt::format("{} error{}\n", errors, errors == 1 ? "" : "s");
   return out;

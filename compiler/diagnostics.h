@@ -50,16 +50,27 @@ struct Diagnostic {
 
 class Diagnostics {
  public:
+  // As compilers do: past this many, errors are counted but not kept or shown.
+  static constexpr int kMaxShown = 100;
+
   // Adds a diagnostic; an exact repeat of the one before is dropped.
   void report(Diagnostic d);
+  // Adds an error and returns it, to add labels, notes and help to.
   Diagnostic& error(DiagId id, Span span, std::string message);
 
   const std::vector<Diagnostic>& all() const { return list_; }
-  int error_count() const;
-  bool has_errors() const { return error_count() > 0; }
+  int error_count() const { return errors_; }
+  bool has_errors() const { return errors_ > 0; }
+  // Errors counted beyond kMaxShown.
+  int not_shown() const { return errors_ - shown_errors_; }
 
  private:
+  bool keep(const Diagnostic& d);
+
   std::vector<Diagnostic> list_;
+  int errors_ = 0;
+  int shown_errors_ = 0;
+  Diagnostic discarded_;  // what error() returns for an error past the limit
 };
 
 // The text form above, ending in a newline.

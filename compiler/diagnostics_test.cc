@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace weldc {
@@ -107,6 +108,19 @@ TEST(Diagnostics, RepeatsAreDroppedAndErrorsCounted) {
   diags.report(d);
   EXPECT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.error_count(), 1);
+}
+
+TEST(Diagnostics, PastTheLimitErrorsAreCountedNotKept) {
+  SourceManager sources;
+  const int f = sources.add("r.weld", "x\n");
+  Diagnostics diags;
+  for (int i = 0; i < Diagnostics::kMaxShown + 5; ++i) {
+    diags.error(DiagId::E0200, {f, 0, 1}, fmt::format("unknown name 'x{}'", i)).help = "ignored past the limit";
+  }
+  EXPECT_EQ(diags.all().size(), static_cast<size_t>(Diagnostics::kMaxShown));
+  EXPECT_EQ(diags.error_count(), Diagnostics::kMaxShown + 5);
+  const std::string text = render_text(diags, sources);
+  EXPECT_NE(text.find("weldc: note: 5 more errors not shown\n105 errors\n"), std::string::npos);
 }
 
 TEST(Diagnostics, EveryIdIsListedOnce) {

@@ -104,6 +104,16 @@ TEST_F(Hostile, TwentyMegabytes) {
   EXPECT_NE(first.find("[E0003]"), std::string::npos) << first;
 }
 
+TEST_F(Hostile, AHundredThousandErrorsPrintAHundred) {
+  std::string text;
+  for (int i = 0; i < 100000; ++i) text += "robot a {}\n";
+  CommonOptions options;
+  std::ostringstream out, err;
+  EXPECT_EQ(run_check({write("many.weld", text)}, options, out, err), 1);
+  EXPECT_LT(err.str().size(), 100000u);
+  EXPECT_NE(err.str().find("more errors not shown"), std::string::npos);
+}
+
 TEST_F(Hostile, MissingFileAndDirectory) {
   EXPECT_EQ(check_fails((dir_ / "missing.weld").string()),
             (dir_ / "missing.weld").string() + ":1:1: error: cannot read '" + (dir_ / "missing.weld").string() +

@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(weldc_front
   check.cc
+  csv_manifest.cc
   diagnostics.cc
   eval.cc
   parse.cc
@@ -26,6 +27,7 @@ set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 
 weldc_test(compiler_test
   commands_test.cc
+  csv_manifest_test.cc
   diagnostics_test.cc
   parse_test.cc
   robots_test.cc

@@ -2,11 +2,13 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
 
+#include "compiler/csv_manifest.h"
 #include "compiler/parse.h"
 
 #ifndef WELDC_STDLIB_DIR
@@ -102,6 +104,29 @@ int Workspace::load_stdlib(const std::string& name, Span from) {
   return -1;
 }
 
+// A table cannot import: the section types and robots it names come from the standard
+// library when it has them (and otherwise from the other files of the run).
+void Workspace::load_what_a_table_names(const ast::File& table) {
+  for (const ast::Declaration& decl : table.declarations) {
+    const ast::Block* block = std::get_if<ast::Block>(&decl);
+    if (block == nullptr) continue;
+    std::set<std::string> wanted;
+    for (const ast::BlockSection& s : block->sections) {
+      wanted.insert("sections/" + s.type.text);
+      wanted.insert("robots/" + s.robot.text);
+    }
+    for (const std::string& name : wanted) {
+      for (const fs::path& dir : stdlib_path_) {
+        std::error_code ec;
+        if (fs::is_regular_file(dir / (name + ".weld"), ec)) {
+          load_file(dir / (name + ".weld"), {});
+          break;
+        }
+      }
+    }
+  }
+}
+
 int Workspace::load_file(const fs::path& given, Span from) {
   // a/b/../c.weld prints as a/c.weld.
   const fs::path path = given.lexically_normal();
@@ -132,9 +157,12 @@ int Workspace::load_file(const fs::path& given, Span from) {
                         : fmt::format("byte 0x{:02X} is not UTF-8 text", b));
     return -1;
   }
-  std::optional<ast::File> parsed = parse(sources_, source, diags_);
+  const bool table = path.extension() == ".csv";
+  std::optional<ast::File> parsed =
+      table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_);
   if (!parsed) return -1;
   files_[source] = std::make_unique<ast::File>(std::move(*parsed));
+  if (table) load_what_a_table_names(*files_[source]);
 
   loading_.push_back(key);
   for (const ast::Import& import : files_[source]->imports) {

@@ -1,5 +1,5 @@
 // The files of one run: read, parsed, their imports followed, their declarations indexed
-// by name. Imports are by path (relative to the importing file) or by standard-library
+// by name. A .csv file is a block manifest as a table (compiler/csv_manifest.h). Imports are by path (relative to the importing file) or by standard-library
 // name (robots/mini6 is <stdlib>/robots/mini6.weld, searched along the stdlib path).
 #pragma once
 
@@ -66,6 +66,7 @@ class Workspace {
   }
 
   int load_file(const std::filesystem::path& path, Span from);
+  void load_what_a_table_names(const ast::File& table);
   void index(int source);
   template <typename T>
   void add(Index<T>& index, const std::string& name, Span span, const T& decl, int source,

@@ -12,13 +12,17 @@
 #include "compiler/commands.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // Through a real file, so that reading, UTF-8 checks, imports and all are exercised.
-  static const std::string path =
-      (std::filesystem::temp_directory_path() / ("weldc-fuzz-" + std::to_string(::getpid()) + ".weld")).string();
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
-  weldc::CommonOptions options;
-  std::ostringstream out, err;
-  const int code = weldc::run_check({path}, options, out, err);
-  if (code != 0 && code != 1) __builtin_trap();  // a file is never a usage error
+  // Through real files, so that reading, UTF-8 checks, imports and all are exercised; the
+  // same bytes as a weld file and as a CSV manifest.
+  static const std::string stem =
+      (std::filesystem::temp_directory_path() / ("weldc-fuzz-" + std::to_string(::getpid()))).string();
+  for (const char* extension : {".weld", ".csv"}) {
+    const std::string path = stem + extension;
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
+    weldc::CommonOptions options;
+    std::ostringstream out, err;
+    const int code = weldc::run_check({path}, options, out, err);
+    if (code != 0 && code != 1) __builtin_trap();  // a file is never a usage error
+  }
   return 0;
 }

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "compiler/commands.h"
 
@@ -16,7 +18,9 @@ namespace fs = std::filesystem;
 // `weldc check corner_v.weld TABLE.csv` on a table written to a temporary file named
 // `name`; the diagnostics, with the table's path shortened to its name.
 std::string check_table(const std::string& name, const std::string& table, int expected_code) {
-  const fs::path dir = fs::temp_directory_path() / "weldc-csv-test";
+  // A folder of the test's own: ctest runs tests in parallel processes.
+  const fs::path dir = fs::temp_directory_path() /
+                       fmt::format("weldc-csv-{}-{}", testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path, std::ios::binary) << table;

@@ -86,6 +86,21 @@ size_t byte_at_column(const DisplayLine& shown, int column) {
   return i;
 }
 
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
 int digits(int n) { return static_cast<int>(fmt::format("{}", n).size()); }
 
 // "  3 |   let x = ..." then the marker line for [begin, end) with `mark` and its label.
@@ -118,6 +133,19 @@ void render_snippet(std::string& out, const SourceFile& file, Span span, char ma
 }
 
 }  // namespace
+
+std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  int best_distance = 3;
+  for (const std::string& c : candidates) {
+    const int d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
 
 const DiagInfo& info(DiagId id) { return kDiagnostics[static_cast<size_t>(id)]; }
 

@@ -73,6 +73,9 @@ class Diagnostics {
   Diagnostic discarded_;  // what error() returns for an error past the limit
 };
 
+// The closest of `candidates` to `word` within two edits: what a "did you mean" help offers.
+std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates);
+
 // The text form above, ending in a newline.
 std::string render_text(const Diagnostic& d, const SourceManager& sources);
 // All of them, then a count line ("2 errors") when there are any.

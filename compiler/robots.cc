@@ -14,21 +14,6 @@ const Dimension kLength = Dimension::of(Dimension::kLength);
 const Dimension kAngle = Dimension::of(Dimension::kAngle);
 const Dimension kAngularSpeed = kAngle / Dimension::of(Dimension::kTime);
 
-int edit_distance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const int up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // Reads the fields of one block against the names it may have. Reports unknown fields
 // (with a suggestion) and fields given twice; `get` returns the field or null.
 class FieldSet {
@@ -211,19 +196,6 @@ class RobotReader {
 };
 
 }  // namespace
-
-std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::optional<std::string> best;
-  int best_distance = 3;
-  for (const std::string& c : candidates) {
-    const int d = edit_distance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best;
-}
 
 std::optional<RobotModel> robot_model(Workspace& ws, const ast::Robot& robot) {
   if (!robot.system) return RobotReader(ws, robot).read(std::nullopt);

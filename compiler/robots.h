@@ -21,7 +21,4 @@ std::optional<RobotModel> robot_model(Workspace& workspace, const ast::Robot& ro
 // declaring one robot or system.
 std::optional<RobotModel> robot_from_argument(Workspace& workspace, const std::string& argument);
 
-// The closest of `candidates` to `word` within two edits, for "did you mean".
-std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates);
-
 }  // namespace weldc

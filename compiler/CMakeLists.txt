@@ -6,6 +6,7 @@ add_library(weldc_front
   csv_manifest.cc
   diagnostics.cc
   eval.cc
+  lower.cc
   parse.cc
   robots.cc
   source.cc
@@ -17,7 +18,15 @@ target_include_directories(weldc_front PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(weldc_front PRIVATE WELDC_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nlohmann_json::nlohmann_json)
 
-add_library(weldc_driver commands.cc table2.cc)
+add_library(weldc_driver
+  backend.cc
+  backend_ref.cc
+  commands.cc
+  compile.cc
+  output.cc
+  section_job.cc
+  table2.cc
+)
 target_include_directories(weldc_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(weldc_driver PUBLIC weldc_front)
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "compiler/lower.h"
 #include "compiler/robots.h"
 #include "runtime/frame.h"
 
@@ -148,9 +149,8 @@ std::optional<Dimension> dimension_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const std::map<std::string, Value>& values,
-                                   Span values_span) {
-  Diagnostics& diags = ws.diagnostics();
+std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, const std::map<std::string, Value>& values,
+                                   Span values_span, Scope* plates) {
   const int errors = diags.error_count();
   bool ok = true;
   const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
@@ -176,6 +176,8 @@ std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const s
             if (v && v->kind != Value::Kind::kBox) {
               diags.error(DiagId::E0302, i.shape->span, fmt::format("plate '{}' must be a box, not {}", i.name.text, describe(*v)))
                   .help = "plate name = box(corner, opposite corner), both points in [W]";
+            } else if (v && plates != nullptr) {
+              (*plates)[i.name.text] = *v;
             }
           } else {
             static_assert(std::is_same_v<T, ast::Require>);
@@ -200,8 +202,7 @@ std::optional<Scope> section_scope(Workspace& ws, const ast::Section& s, const s
   return scope;
 }
 
-std::optional<Scope> rule_points(Workspace& ws, const ast::Rules& rules, const Scope& section) {
-  Diagnostics& diags = ws.diagnostics();
+std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& section) {
   const int errors = diags.error_count();
   Scope scope = section;
   Scope points;
@@ -236,7 +237,7 @@ std::optional<Scope> rule_points(Workspace& ws, const ast::Rules& rules, const S
 
 namespace {
 
-void check_section(Workspace& ws, const ast::Section& s) { section_scope(ws, s); }
+void check_section(Workspace& ws, const ast::Section& s) { section_scope(ws.diagnostics(), s); }
 
 // The section type a declaration names, or an error at the name.
 Declared<ast::Section> section_named(Workspace& ws, const ast::Name& name) {
@@ -248,14 +249,15 @@ Declared<ast::Section> section_named(Workspace& ws, const ast::Name& name) {
 void check_rules(Workspace& ws, const ast::Rules& r) {
   const Declared<ast::Section> s = section_named(ws, r.section);
   if (!s) return;
-  if (const auto scope = section_scope(ws, *s.decl)) rule_points(ws, r, *scope);
+  if (const auto scope = section_scope(ws.diagnostics(), *s.decl)) rule_points(ws.diagnostics(), r, *scope);
 }
 
 // A section's parameter values from `name = value` fields: known, of their dimension,
 // within range, and complete (defaults fill in).
-std::optional<std::map<std::string, Value>> parameter_values(Workspace& ws, const ast::Section& s,
+}  // namespace
+
+std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
                                                              const ast::Fields& fields, std::string_view who) {
-  Diagnostics& diags = ws.diagnostics();
   const int errors = diags.error_count();
   bool ok = true;
   const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
@@ -310,6 +312,8 @@ std::optional<std::map<std::string, Value>> parameter_values(Workspace& ws, cons
   return values;
 }
 
+namespace {
+
 // --- programs
 
 const std::vector<std::string> kConditionFields = {
@@ -334,11 +338,11 @@ class ProgramChecker {
     std::optional<Scope> points;
     if (section) {
       if (p_.proven_on) {
-        if (auto values = parameter_values(ws_, *section.decl, *p_.proven_on, "the standard member")) {
-          if (auto scope = section_scope(ws_, *section.decl, *values, p_.proven_on->span)) {
+        if (auto values = parameter_values(diags_, *section.decl, *p_.proven_on, "the standard member")) {
+          if (auto scope = section_scope(diags_, *section.decl, *values, p_.proven_on->span)) {
             const Declared<ast::Rules> rules = ws_.rules_for(p_.section.text);
             // No rules at all: no H-point is defined, and every bound point says so.
-            points = rules ? rule_points(ws_, *rules.decl, *scope) : Scope{};
+            points = rules ? rule_points(diags_, *rules.decl, *scope) : Scope{};
           }
         }
       } else {
@@ -531,8 +535,8 @@ void check_block(Workspace& ws, const ast::Block& b) {
     const Declared<ast::Section> type = section_named(ws, s.type);
     if (type) {
       const std::string who = fmt::format("section '{}'", s.id.text);
-      if (auto values = parameter_values(ws, *type.decl, s.values, who)) {
-        section_scope(ws, *type.decl, *values, s.values.span);
+      if (auto values = parameter_values(diags, *type.decl, s.values, who)) {
+        section_scope(diags, *type.decl, *values, s.values.span);
       }
     }
     if (robots_checked.insert(s.robot.text).second) {
@@ -563,24 +567,34 @@ void check_block(Workspace& ws, const ast::Block& b) {
 
 }  // namespace
 
+bool check_declaration(Workspace& ws, const ast::Declaration& decl) {
+  const int errors = ws.diagnostics().error_count();
+  std::visit(
+      [&](const auto& d) {
+        using T = std::decay_t<decltype(d)>;
+        if constexpr (std::is_same_v<T, ast::Robot>) {
+          robot_model(ws, d);
+        } else if constexpr (std::is_same_v<T, ast::Section>) {
+          check_section(ws, d);
+        } else if constexpr (std::is_same_v<T, ast::Rules>) {
+          check_rules(ws, d);
+        } else if constexpr (std::is_same_v<T, ast::Program>) {
+          ProgramChecker(ws, d).check();
+          // What only the lowered program shows (a weave without a speed, ...).
+          if (ws.diagnostics().error_count() == errors) lower_program(ws, d);
+        } else {
+          static_assert(std::is_same_v<T, ast::Block>);
+          check_block(ws, d);
+        }
+      },
+      decl);
+  return ws.diagnostics().error_count() == errors;
+}
+
 void check_file(Workspace& ws, int source) {
   const ast::File* file = ws.file(source);
   if (file == nullptr) return;
-  for (const ast::Declaration& decl : file->declarations) {
-    std::visit(
-        [&](const auto& d) {
-          using T = std::decay_t<decltype(d)>;
-          if constexpr (std::is_same_v<T, ast::Robot>) robot_model(ws, d);
-          else if constexpr (std::is_same_v<T, ast::Section>) check_section(ws, d);
-          else if constexpr (std::is_same_v<T, ast::Rules>) check_rules(ws, d);
-          else if constexpr (std::is_same_v<T, ast::Program>) ProgramChecker(ws, d).check();
-          else {
-            static_assert(std::is_same_v<T, ast::Block>);
-            check_block(ws, d);
-          }
-        },
-        decl);
-  }
+  for (const ast::Declaration& decl : file->declarations) check_declaration(ws, decl);
 }
 
 }  // namespace weldc

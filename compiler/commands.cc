@@ -3,10 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "compiler/check.h"
@@ -90,6 +92,28 @@ std::string list(const Joints& q, int decimals) {
   std::string out;
   for (int i = 0; i < kAxes; ++i) out += fmt::format("{}{:.{}f}", i ? " " : "", q[i], decimals);
   return out;
+}
+
+// The joints at `target` reached as a pendant's jog reaches them: from `from` (if any) in
+// small steps of the torch pose, each solved from the one before, so the arm keeps its
+// configuration on the way instead of jumping to another branch.
+std::optional<IkResult> jog(const Kinematics& kinematics, const std::optional<Joints>& from, const Frame& target) {
+  if (!from) return solve_ik_seedless(kinematics, target);
+  constexpr int kSteps = 50;
+  const Frame start = kinematics.tip(*from);
+  const Eigen::Vector3d turn = rotation_vector(start.R.transpose() * target.R);
+  IkResult r;
+  r.joints = *from;
+  for (int k = 1; k <= kSteps; ++k) {
+    const double s = static_cast<double>(k) / kSteps;
+    Frame step;
+    step.p = start.p + s * (target.p - start.p);
+    step.R = start.R * Eigen::AngleAxisd(s * turn.norm(), turn.normalized()).toRotationMatrix();
+    if (turn.norm() == 0) step.R = start.R;
+    r = solve_ik(kinematics, step, r.joints);
+    if (!r.ok()) return r;
+  }
+  return r;
 }
 
 }  // namespace
@@ -188,6 +212,70 @@ int run_ik(const std::string& robot, const std::string& pose_text, const std::st
   }
   if (!r.ok()) fmt::print(err, "weldc ik: error: no solution on '{}': {}\n", model->name, r.describe());
   return r.ok() ? 0 : 1;
+}
+
+int run_teach(const std::vector<std::string>& files, const std::string& program_name,
+              const std::vector<std::string>& torches, const CommonOptions& options, std::ostream& out,
+              std::ostream& err) {
+  std::map<std::string, Frame> torch;  // rotation only
+  for (const std::string& t : torches) {
+    const size_t eq = t.find('=');
+    std::string why;
+    const auto angles = eq == std::string::npos ? std::nullopt : numbers(t.substr(eq + 1), 3, &why);
+    if (!angles) return usage_error(err, "teach", fmt::format("--torch '{}' needs POINT=rz,ry,rx (degrees)", t));
+    torch[t.substr(0, eq)] = frame_from({0, 0, 0, deg((*angles)[0]), deg((*angles)[1]), deg((*angles)[2])});
+  }
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_of(options));
+  for (const std::string& f : files) {
+    if (const int source = ws.load(f); source >= 0) check_file(ws, source);
+  }
+  const Declared<ast::Program> program = ws.program(program_name);
+  if (!diags.has_errors() && !program) {
+    diags.error(DiagId::E0200, {}, fmt::format("no standard program '{}' in the files given", program_name));
+  }
+  if (diags.has_errors()) return report(diags, ws.sources(), options, out, err);
+  const ast::Program& p = *program.decl;
+  const ast::Section& section = *ws.section(p.section.text).decl;
+  // The standard member's H-points, and the robot the program is taught on.
+  const auto values = parameter_values(diags, section, *p.proven_on, "the standard member");
+  const auto scope = section_scope(diags, section, *values, p.proven_on->span);
+  const auto hpoints = rule_points(diags, *ws.rules_for(p.section.text).decl, *scope);
+  const std::optional<RobotModel> model = robot_model(ws, p.taught_on->text, p.taught_on->span);
+  const Kinematics kinematics(*model);
+  Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
+
+  std::string text = "  teach {\n";
+  std::optional<Joints> previous;
+  for (const ast::TeachPoint& t : p.teach) {
+    const Value written = *eval.eval(*t.joints);
+    Joints q;
+    for (int i = 0; i < kAxes; ++i) q[i] = written.x[i];
+    if (t.at) {
+      const auto it = torch.find(t.name.text);
+      if (it == torch.end()) {
+        return usage_error(err, "teach", fmt::format("'{}' is bound to '{}': give its torch, --torch {}=rz,ry,rx",
+                                                     t.name.text, t.at->text, t.name.text));
+      }
+      const Value& h = hpoints->at(t.at->text);
+      const Frame target{it->second.R, Eigen::Vector3d(h.x[0], h.x[1], h.x[2])};
+      std::optional<IkResult> r = jog(kinematics, previous, target);
+      if (!r->ok()) {
+        fmt::print(err, "weldc teach: error: '{}' at '{}' on '{}': {}\n", t.name.text, t.at->text, model->name,
+                   r->describe());
+        return 1;
+      }
+      // Rounded as a pendant shows them; the torch pose kept is that of the rounded joints.
+      for (int i = 0; i < kAxes; ++i) q[i] = deg(std::round(to_deg(r->joints[i]) * 100) / 100);
+    }
+    previous = q;
+    std::string joints;
+    for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{:.2f}", i ? ", " : "", to_deg(q[i]) + 0.0);
+    text += fmt::format("    {}{} joints({}) deg\n", t.name.text, t.at ? " at " + t.at->text : " fixed", joints);
+  }
+  text += "  }\n";
+  out << text;
+  return 0;
 }
 
 }  // namespace weldc

@@ -28,4 +28,11 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
 int run_ik(const std::string& robot, const std::string& pose, const std::string& seed, bool radians,
            const CommonOptions& options, std::ostream& out, std::ostream& err);
 
+// weldc teach FILE... --program P --torch T01=rz,ry,rx ...: the teach block of a standard
+// program as a pendant would record it on its standard member: each bound point's joints
+// from the taught-on robot's IK at its H-point, with the torch orientation given (pose
+// angles in [W], degrees), seeded by the point before it; fixed points as written.
+int run_teach(const std::vector<std::string>& files, const std::string& program, const std::vector<std::string>& torches,
+              const CommonOptions& options, std::ostream& out, std::ostream& err);
+
 }  // namespace weldc

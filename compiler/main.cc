@@ -2,9 +2,12 @@
 // table2.cc; this file only reads the arguments.
 #include <iostream>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "compiler/commands.h"
+#include "compiler/compile.h"
 #include "compiler/table2.h"
 
 namespace {
@@ -48,6 +51,29 @@ int main(int argc, char** argv) {
   ik->add_flag("--rad", radians, "the angles are in radians");
   add_common(ik, &format, &stdlib);
 
+  std::vector<std::string> manifests;
+  weldc::CompileOptions compile_options;
+  std::string targets = "ref";
+  CLI::App* compile = app.add_subcommand(
+      "compile", "compile a block manifest into job files, with each robot system's calibrated IK");
+  compile->add_option("manifest", manifests,
+                      "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  compile->add_option("-o,--output", compile_options.out_dir, "the output folder (default: out)");
+  compile->add_option("--target", targets, "controller formats, comma-separated: ref (default)");
+  compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
+      ->check(CLI::Range(1, 256));
+  add_common(compile, &format, &stdlib);
+
+  std::string program;
+  std::vector<std::string> torches;
+  CLI::App* teach = app.add_subcommand(
+      "teach", "print a standard program's teach block, its bound points' joints from IK on its standard member");
+  teach->add_option("files", files, "the .weld files with the program")->required();
+  teach->add_option("--program", program, "the standard program")->required();
+  teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees");
+  add_common(teach, &format, &stdlib);
+
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
 
@@ -64,6 +90,18 @@ int main(int argc, char** argv) {
   if (*check) return weldc::run_check(files, options, std::cout, std::cerr);
   if (*fk) return weldc::run_fk(robot, joints, radians, options, std::cout, std::cerr);
   if (*ik) return weldc::run_ik(robot, pose, seed, radians, options, std::cout, std::cerr);
+  if (*compile) {
+    compile_options.common = options;
+    compile_options.targets.clear();
+    for (size_t begin = 0; begin <= targets.size();) {
+      const size_t end = std::min(targets.find(',', begin), targets.size());
+      compile_options.targets.push_back(targets.substr(begin, end - begin));
+      begin = end + 1;
+    }
+    compile_options.progress = isatty(STDERR_FILENO) != 0;
+    return weldc::run_compile(manifests, compile_options, std::cout, std::cerr);
+  }
+  if (*teach) return weldc::run_teach(files, program, torches, options, std::cout, std::cerr);
   if (*table2) return weldc::run_table2(std::cout);
   return 2;
 }

@@ -112,7 +112,8 @@ void Workspace::load_what_a_table_names(const ast::File& table) {
     if (block == nullptr) continue;
     std::set<std::string> wanted;
     for (const ast::BlockSection& s : block->sections) {
-      wanted.insert("sections/" + s.type.text);
+      // The section type, its rules and its standard programs, where the stdlib has them.
+      for (const char* kind : {"sections", "rules", "programs"}) wanted.insert(fmt::format("{}/{}", kind, s.type.text));
       wanted.insert("robots/" + s.robot.text);
     }
     for (const std::string& name : wanted) {

@@ -318,7 +318,8 @@ struct block_decl : if_must<kw_block, sp, decl_name, sp, opt<description, sp>, b
 // --- Files ---------------------------------------------------------------------------------
 
 // import "relative/path.weld"  or  import robots/mini6 (from the standard library)
-struct stdlib_path : list<name, one<'/'>> {};
+// Keywords may name its folders and files: import rules/boxing.
+struct stdlib_path : list<word, one<'/'>> {};
 struct import_target : sor<string_literal, stdlib_path> {};
 struct import_decl : if_must<kw_import, sp, import_target> {};
 struct declaration : sor<robot_decl, system_decl, section_decl, rules_decl, program_decl, block_decl> {};

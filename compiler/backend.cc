@@ -1,0 +1,41 @@
+#include "compiler/backend.h"
+
+#include "compiler/backend_ref.h"
+
+namespace weldc {
+namespace {
+
+const std::vector<const Backend*>& backends() {
+  static const RefBackend ref;
+  static const std::vector<const Backend*> all = {&ref};
+  return all;
+}
+
+}  // namespace
+
+const Backend* backend_named(std::string_view name) {
+  for (const Backend* b : backends()) {
+    if (b->name() == name) return b;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> backend_names() {
+  std::vector<std::string> out;
+  for (const Backend* b : backends()) out.emplace_back(b->name());
+  return out;
+}
+
+std::string file_stem(std::string_view name) {
+  std::string out;
+  for (const char c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '_' || c == '.';
+    out += keep ? c : '_';
+  }
+  // No hidden files, no "." or "..".
+  if (out.empty() || out[0] == '.') out.insert(0, "_");
+  return out;
+}
+
+}  // namespace weldc

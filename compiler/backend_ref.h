@@ -1,0 +1,16 @@
+// The reference job format (SPEC §2.7): the seed paper's Table 3. Numbered program lines,
+// ';', then one `Tnn = j1 ... j6` line per teaching point, joints in radians with four
+// decimals, and ';'. docs/backends.md describes every line.
+#pragma once
+
+#include "compiler/backend.h"
+
+namespace weldc {
+
+class RefBackend : public Backend {
+ public:
+  std::string_view name() const override { return "ref"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+};
+
+}  // namespace weldc

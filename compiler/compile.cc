@@ -1,0 +1,397 @@
+#include "compiler/compile.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/backend.h"
+#include "compiler/check.h"
+#include "compiler/lower.h"
+#include "compiler/robots.h"
+#include "compiler/section_job.h"
+#include "compiler/workspace.h"
+
+namespace weldc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// One section of a block, from the manifest to its files.
+struct Work {
+  const ast::BlockSection* section = nullptr;
+  SectionInputs inputs;
+  bool resolved = false;     // its type, rules, program and robot are usable
+  Diagnostics diags;         // its own, merged in manifest order at the end
+  std::optional<job::Job> job;
+  std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
+};
+
+// The declarations a block's sections share, checked and prepared once.
+class Resources {
+ public:
+  Resources(Workspace& ws, const std::vector<int>& given) : ws_(ws) {
+    for (int source = 0; source < ws.sources().size(); ++source) {
+      const ast::File* file = ws.file(source);
+      if (file == nullptr) continue;
+      for (const ast::Declaration& decl : file->declarations) {
+        if (std::holds_alternative<ast::Block>(decl)) continue;
+        if (check_declaration(ws, decl)) continue;
+        std::visit(
+            [&](const auto& d) {
+              using T = std::decay_t<decltype(d)>;
+              if constexpr (std::is_same_v<T, ast::Rules>) bad_.insert("rules:" + d.section.text);
+              else if constexpr (!std::is_same_v<T, ast::Block>) bad_.insert(kind<T>() + d.name.text);
+            },
+            decl);
+      }
+    }
+    for (const int source : given) {
+      for (const ast::Declaration& decl : ws.file(source)->declarations) {
+        if (const ast::Block* b = std::get_if<ast::Block>(&decl)) blocks.push_back(b);
+      }
+    }
+  }
+
+  std::vector<const ast::Block*> blocks;
+
+  // Resolves what a section needs, or reports to `w.diags` why it cannot be compiled.
+  void resolve(Work& w) {
+    const ast::BlockSection& s = *w.section;
+    Diagnostics& diags = w.diags;
+    auto cannot = [&](std::string why) -> Diagnostic& {
+      return diags.error(DiagId::E0706, s.id.span, fmt::format("section '{}' cannot be compiled: {}", s.id.text, why));
+    };
+    const Declared<ast::Section> type = ws_.section(s.type.text);
+    if (!type) {
+      Diagnostic& d = diags.error(DiagId::E0200, s.type.span, fmt::format("unknown section type '{}'", s.type.text));
+      std::vector<std::string> names;
+      for (const ast::Rules* r : ws_.all_rules()) names.push_back(r->section.text);
+      if (auto near = closest(s.type.text, names)) d.help = fmt::format("did you mean '{}'?", *near);
+      return;
+    }
+    if (bad_.count("section:" + s.type.text)) {
+      cannot(fmt::format("its section type '{}' has errors", s.type.text));
+      return;
+    }
+    const Declared<ast::Rules> rules = ws_.rules_for(s.type.text);
+    if (!rules) {
+      cannot(fmt::format("there are no rules for section type '{}'", s.type.text)).help =
+          fmt::format("import the file with 'rules for {}'", s.type.text);
+      return;
+    }
+    if (bad_.count("rules:" + s.type.text)) {
+      cannot(fmt::format("the rules for '{}' have errors", s.type.text));
+      return;
+    }
+    const ast::Program* program = nullptr;
+    if (s.program) {
+      const Declared<ast::Program> named = ws_.program(s.program->text);
+      if (!named) {
+        diags.error(DiagId::E0200, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
+        return;
+      }
+      if (named.decl->section.text != s.type.text) {
+        diags.error(DiagId::E0204, s.program->span,
+                    fmt::format("program '{}' is for section type '{}', not '{}'", s.program->text,
+                                named.decl->section.text, s.type.text));
+        return;
+      }
+      program = named.decl;
+    } else {
+      const std::vector<const ast::Program*> candidates = ws_.programs_for(s.type.text);
+      if (candidates.empty()) {
+        cannot(fmt::format("there is no standard program for section type '{}'", s.type.text)).help =
+            "import one, or name it: ... robot cart01 program NAME";
+        return;
+      }
+      if (candidates.size() > 1) {
+        cannot(fmt::format("section type '{}' has {} standard programs", s.type.text, candidates.size())).help =
+            fmt::format("name one: ... program {}", candidates[0]->name.text);
+        return;
+      }
+      program = candidates[0];
+    }
+    const job::Program* lowered = lowered_program(*program);
+    if (lowered == nullptr) {
+      cannot(fmt::format("its standard program '{}' has errors", program->name.text));
+      return;
+    }
+    const Kinematics* robot = robot_system(s.robot, diags);
+    if (robot == nullptr) return;
+    w.inputs.section = &s;
+    w.inputs.type = type.decl;
+    w.inputs.rules = rules.decl;
+    w.inputs.program = lowered;
+    w.inputs.robot = robot;
+    w.resolved = true;
+  }
+
+ private:
+  template <typename T>
+  static std::string kind() {
+    if constexpr (std::is_same_v<T, ast::Robot>) return "robot:";
+    else if constexpr (std::is_same_v<T, ast::Section>) return "section:";
+    else return "program:";
+  }
+
+  const job::Program* lowered_program(const ast::Program& p) {
+    const auto [it, inserted] = programs_.try_emplace(p.name.text);
+    if (inserted && !bad_.count("program:" + p.name.text)) it->second = lower_program(ws_, p);
+    return it->second ? &*it->second : nullptr;
+  }
+
+  const Kinematics* robot_system(const ast::Name& name, Diagnostics& diags) {
+    const Declared<ast::Robot> robot = ws_.robot(name.text);
+    if (!robot) {
+      Diagnostic& d = diags.error(DiagId::E0200, name.span, fmt::format("unknown robot system '{}'", name.text));
+      if (auto near = closest(name.text, ws_.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+      return nullptr;
+    }
+    const auto [it, inserted] = robots_.try_emplace(name.text);
+    if (inserted && !bad_.count("robot:" + name.text)) {
+      if (auto model = robot_model(ws_, *robot.decl)) it->second = std::make_unique<Kinematics>(*model);
+    }
+    if (!it->second) {
+      diags.error(DiagId::E0706, name.span, fmt::format("robot system '{}' has errors", name.text));
+    }
+    return it->second.get();
+  }
+
+  Workspace& ws_;
+  std::set<std::string> bad_;  // "kind:name" of declarations with errors
+  std::map<std::string, std::optional<job::Program>> programs_;
+  std::map<std::string, std::unique_ptr<Kinematics>> robots_;
+};
+
+// Compiles and emits every resolved section, on `threads` threads; each section's result
+// depends on that section alone, so the output is the same for any thread count.
+void compile_all(std::vector<Work>& work, const std::vector<const Backend*>& targets, int threads,
+                 const std::string& progress_label, std::ostream* progress) {
+  std::atomic<size_t> next{0}, done{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < work.size(); i = next++) {
+      Work& w = work[i];
+      if (w.resolved) {
+        w.job = compile_section(w.inputs, w.diags);
+        for (const Backend* target : targets) {
+          if (!w.job) break;
+          auto files = target->emit(*w.job, w.diags, w.section->id.span);
+          if (!files) {
+            w.job.reset();
+            w.files.clear();
+            break;
+          }
+          w.files.emplace_back(target, std::move(*files));
+        }
+      }
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  if (progress == nullptr) {
+    worker();
+  } else {
+    std::thread last(worker);
+    while (done < work.size()) {
+      fmt::print(*progress, "\rweldc: compiling {}: {}/{} sections", progress_label, done.load(), work.size());
+      progress->flush();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    last.join();
+    fmt::print(*progress, "\r\x1b[K");
+    progress->flush();
+  }
+  for (std::thread& t : pool) t.join();
+}
+
+double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+
+// 5123.4 s as "1 h 25 min 23 s"; under a minute as "42.1 s".
+std::string duration(double seconds) {
+  if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+  const long s = std::lround(seconds);
+  if (s < 3600) return fmt::format("{} min {:02} s", s / 60, s % 60);
+  return fmt::format("{} h {:02} min {:02} s", s / 3600, (s % 3600) / 60, s % 60);
+}
+
+Json point_json(const job::Point& p) {
+  const XyzZyx pose = xyz_zyx_of(p.tip);
+  Json joints = Json::array();
+  for (int i = 0; i < kAxes; ++i) joints.push_back(to_deg(p.joints[i]));
+  return Json{{"name", p.name},
+              {"kind", p.retargeted ? "retargeted" : "fixed"},
+              {"pose", {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)}},
+              {"joints_deg", joints}};
+}
+
+// The files of one block: the jobs, index.json and a summary per robot system.
+std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
+  std::map<std::string, std::string> files;
+  Json jobs = Json::array();
+  Json failed = Json::array();
+  std::vector<std::string> robot_order;
+  std::map<std::string, std::vector<const Work*>> by_robot;
+  for (const Work& w : work) {
+    const std::string& robot = w.section->robot.text;
+    if (!by_robot.count(robot)) robot_order.push_back(robot);
+    by_robot[robot].push_back(&w);
+    if (!w.job) {
+      failed.push_back(w.section->id.text);
+      continue;
+    }
+    const job::Job& j = *w.job;
+    const std::string folder = file_stem(j.robot);
+    for (const auto& [target, outputs] : w.files) {
+      Json paths = Json::array();
+      for (const OutputFile& f : outputs) {
+        paths.push_back(folder + "/" + f.name);
+        files[folder + "/" + f.name] = f.contents;
+      }
+      Json points = Json::array();
+      for (const job::Point& p : j.points) points.push_back(point_json(p));
+      jobs.push_back(Json{{"section", j.section},
+                          {"type", j.program->section_type},
+                          {"program", j.program->name},
+                          {"robot", j.robot},
+                          {"target", target->name()},
+                          {"files", paths},
+                          {"estimated_cycle_s", rounded(j.estimated_cycle_s, 0.1)},
+                          {"points", points}});
+    }
+  }
+  files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
+
+  for (const std::string& robot : robot_order) {
+    std::string text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
+    text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10} {:>10}\n", "#", "section", "type", "program", "cycle s", "arc s");
+    double cycle = 0, arc = 0;
+    int compiled = 0, refused = 0, n = 0;
+    for (const Work* w : by_robot[robot]) {
+      ++n;
+      if (!w->job) {
+        ++refused;
+        text += fmt::format("{:>4}  {:<12} {:<20} refused: see the compiler's messages\n", n, w->section->id.text,
+                            w->section->type.text);
+        continue;
+      }
+      ++compiled;
+      cycle += w->job->estimated_cycle_s;
+      arc += w->job->arc_time_s;
+      text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10.1f} {:>10.1f}\n", n, w->job->section,
+                          w->job->program->section_type, w->job->program->name, w->job->estimated_cycle_s,
+                          w->job->arc_time_s);
+    }
+    text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), home moves not counted\n", compiled,
+                        refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc));
+    files[file_stem(robot) + "/summary.txt"] = text;
+  }
+  return files;
+}
+
+}  // namespace
+
+int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
+                std::ostream& err) {
+  std::vector<const Backend*> targets;
+  for (const std::string& name : options.targets) {
+    const Backend* b = backend_named(name);
+    if (b == nullptr) {
+      std::string known;
+      for (const std::string& k : backend_names()) known += (known.empty() ? "" : ", ") + k;
+      fmt::print(err, "weldc compile: error: unknown target '{}' (this weldc has: {})\nRun with --help for more information.\n",
+                 name, known);
+      return 2;
+    }
+    if (std::find(targets.begin(), targets.end(), b) == targets.end()) targets.push_back(b);
+  }
+  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+
+  Diagnostics diags;
+  Workspace ws(diags, options.common.stdlib.empty()
+                          ? default_stdlib_path()
+                          : std::vector<std::filesystem::path>(options.common.stdlib.begin(), options.common.stdlib.end()));
+  std::vector<int> given;
+  for (const std::string& path : paths) given.push_back(ws.load(path));
+  auto report = [&] {
+    if (options.common.format == OutputFormat::kJson) {
+      out << render_json(diags, ws.sources());
+    } else {
+      err << render_text(diags, ws.sources());
+    }
+  };
+  if (std::find(given.begin(), given.end(), -1) != given.end()) {
+    report();
+    return 1;
+  }
+  Resources resources(ws, given);
+  if (resources.blocks.empty()) {
+    diags.error(DiagId::E0401, {}, "no block manifest among the files given").help =
+        "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";
+  }
+
+  RealDisk real_disk;
+  Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
+  std::string summary;
+  bool refused = false;
+  for (const ast::Block* block : resources.blocks) {
+    std::vector<Work> work(block->sections.size());
+    std::map<std::string, const ast::BlockSection*> ids;
+    std::map<std::string, const ast::BlockSection*> stems;
+    for (size_t i = 0; i < work.size(); ++i) {
+      Work& w = work[i];
+      const ast::BlockSection& s = block->sections[i];
+      w.section = &s;
+      w.inputs.block = block->name.text;
+      if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
+        Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
+        d.secondary.push_back({it->second->id.span, "first given here"});
+        continue;
+      }
+      if (const auto [it, inserted] = stems.emplace(file_stem(s.id.text), &s); !inserted) {
+        Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span,
+                                      fmt::format("sections '{}' and '{}' would write the same file '{}'",
+                                                  it->second->id.text, s.id.text, file_stem(s.id.text)));
+        d.secondary.push_back({it->second->id.span, "the other one"});
+        continue;
+      }
+      resources.resolve(w);
+    }
+    compile_all(work, targets, threads, block->name.text, options.progress ? &err : nullptr);
+
+    int compiled = 0;
+    for (Work& w : work) {
+      for (const Diagnostic& d : w.diags.all()) diags.report(d);
+      if (w.job) ++compiled;
+    }
+    const std::string folder = file_stem(block->name.text);
+    std::string error;
+    const bool written = disk.make_dirs(options.out_dir, &error) &&
+                         replace_folder(disk, options.out_dir, folder, block_files(*block, work), &error);
+    if (!written) {
+      diags.error(DiagId::E0709, block->name.span,
+                  fmt::format("block '{}' not written: {}", block->name.text, error))
+          .notes.push_back("its output folder is as it was before this run");
+      continue;
+    }
+    if (compiled < static_cast<int>(work.size())) refused = true;
+    summary += fmt::format("block {}: {} of {} sections compiled{} -> {}\n", block->name.text, compiled, work.size(),
+                           compiled < static_cast<int>(work.size())
+                               ? fmt::format(", {} refused", work.size() - compiled)
+                               : "",
+                           (std::filesystem::path(options.out_dir) / folder).string());
+  }
+  report();
+  if (options.common.format == OutputFormat::kText) out << summary;
+  return diags.has_errors() || refused ? 1 : 0;
+}
+
+}  // namespace weldc

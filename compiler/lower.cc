@@ -1,0 +1,166 @@
+#include "compiler/lower.h"
+
+#include <fmt/format.h>
+
+#include "compiler/eval.h"
+#include "compiler/robots.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+namespace {
+
+class Lowering {
+ public:
+  Lowering(Workspace& ws, const ast::Program& p)
+      : diags_(ws.diagnostics()), eval_(diags_, [](const std::string&) { return std::optional<Value>(); }), p_(p) {}
+
+  // False if something did not evaluate (the checker has said why).
+  bool ok() const { return ok_; }
+
+  job::Speed speed(const ast::Expr* e) {
+    job::Speed s;
+    if (e == nullptr) return s;
+    const auto v = eval_.eval(*e);
+    if (!v || v->kind != Value::Kind::kNumber) {
+      ok_ = false;
+      return s;
+    }
+    s.value = v->x[0];
+    s.percent = v->dimension.dimensionless();
+    return s;
+  }
+
+  double number(const ast::Expr& e) {
+    const auto v = eval_.eval(e);
+    if (!v || v->kind != Value::Kind::kNumber) {
+      ok_ = false;
+      return 0;
+    }
+    return v->x[0];
+  }
+
+  Eigen::Vector3d vector(const ast::Expr& e) {
+    const auto v = eval_.eval(e);
+    if (!v || v->kind != Value::Kind::kVector) {
+      ok_ = false;
+      return Eigen::Vector3d::Zero();
+    }
+    return {v->x[0], v->x[1], v->x[2]};
+  }
+
+  std::vector<job::Condition> conditions() {
+    std::vector<job::Condition> out;
+    for (const ast::Condition& c : p_.conditions) {
+      job::Condition cond;
+      cond.name = c.name.text;
+      cond.number = static_cast<int>(out.size()) + 1;
+      for (const ast::Field& f : c.fields.items) {
+        if (!f.value) continue;
+        const double v = number(*f.value);
+        if (f.key.text == "file") cond.number = static_cast<int>(v);
+        else if (f.key.text == "current") cond.current_a = v;
+        else if (f.key.text == "voltage") cond.voltage_v = v;
+        else if (f.key.text == "speed") cond.speed_mm_s = v;
+        else if (f.key.text == "weave_width") cond.weave_width_mm = v;
+        else if (f.key.text == "weave_frequency") cond.weave_frequency_hz = v;
+      }
+      out.push_back(cond);
+    }
+    return out;
+  }
+
+  int condition_index(const std::vector<job::Condition>& conditions, const std::string& name) {
+    for (size_t i = 0; i < conditions.size(); ++i) {
+      if (conditions[i].name == name) return static_cast<int>(i);
+    }
+    ok_ = false;
+    return 0;
+  }
+
+  std::vector<job::Op> ops(const std::vector<job::Condition>& conditions) {
+    std::vector<job::Op> out;
+    int arc = -1;  // the active condition, while the arc is on
+    for (const ast::Instruction& in : p_.body) {
+      const bool weaving = (std::holds_alternative<ast::MoveL>(in.op) && !std::get<ast::MoveL>(in.op).speed) ||
+                           (std::holds_alternative<ast::MoveC>(in.op) && !std::get<ast::MoveC>(in.op).speed);
+      if (weaving && (arc < 0 || !conditions[arc].speed_mm_s)) {
+        Diagnostic& d = diags_.error(DiagId::E0503, in.span, "a weaving move needs the arc on, with a condition that gives its speed");
+        d.help = "arc on COND before it, with speed = ... in COND";
+        ok_ = false;
+      }
+      std::visit(
+          [&](const auto& op) {
+            using T = std::decay_t<decltype(op)>;
+            if constexpr (std::is_same_v<T, ast::Home>) {
+              out.push_back(job::Home{op.number, speed(op.speed.get())});
+            } else if constexpr (std::is_same_v<T, ast::MoveJ>) {
+              out.push_back(job::MoveJ{op.target.text, speed(op.speed.get()), op.pl.value_or(0)});
+            } else if constexpr (std::is_same_v<T, ast::MoveL>) {
+              out.push_back(job::MoveL{op.target.text, optional_speed(op.speed.get()), op.pl.value_or(0)});
+            } else if constexpr (std::is_same_v<T, ast::MoveC>) {
+              out.push_back(job::MoveC{op.via.text, op.target.text, optional_speed(op.speed.get())});
+            } else if constexpr (std::is_same_v<T, ast::IMov>) {
+              out.push_back(job::IMov{vector(*op.offset), speed(op.speed.get())});
+            } else if constexpr (std::is_same_v<T, ast::Touch>) {
+              out.push_back(job::Touch{op.axis - 'x', op.sign == '-' ? -1 : 1, speed(op.speed.get()),
+                                       number(*op.within), op.result.text});
+            } else if constexpr (std::is_same_v<T, ast::GetP>) {
+              out.push_back(job::GetP{op.result.text});
+            } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
+              arc = condition_index(conditions, op.condition.text);
+              out.push_back(job::ArcOn{arc});
+            } else {
+              static_assert(std::is_same_v<T, ast::ArcOff>);
+              arc = -1;
+              out.push_back(job::ArcOff{op.end.value_or(1)});
+            }
+          },
+          in.op);
+    }
+    return out;
+  }
+
+ private:
+  std::optional<job::Speed> optional_speed(const ast::Expr* e) {
+    if (e == nullptr) return std::nullopt;
+    return speed(e);
+  }
+
+  Diagnostics& diags_;
+  Evaluator eval_;
+  const ast::Program& p_;
+  bool ok_ = true;
+};
+
+}  // namespace
+
+std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) {
+  if (!p.taught_on) return std::nullopt;
+  const std::optional<RobotModel> taught_on = robot_model(ws, p.taught_on->text, p.taught_on->span);
+  if (!taught_on) return std::nullopt;
+  const Kinematics kinematics(*taught_on);
+  Lowering lowering(ws, p);
+  job::Program out;
+  out.name = p.name.text;
+  out.section_type = p.section.text;
+  out.taught_on = p.taught_on->text;
+  Evaluator eval(ws.diagnostics(), [](const std::string&) { return std::optional<Value>(); });
+  for (const ast::TeachPoint& t : p.teach) {
+    const auto v = eval.eval(*t.joints);
+    if (!v || v->kind != Value::Kind::kJoints) return std::nullopt;
+    job::TaughtPoint point;
+    point.name = t.name.text;
+    point.hpoint = t.at ? t.at->text : "";
+    for (int i = 0; i < kAxes; ++i) point.joints[i] = v->x[i];
+    point.tip = kinematics.tip(point.joints);
+    point.span = t.name.span;
+    out.teach.push_back(point);
+  }
+  out.conditions = lowering.conditions();
+  out.ops = lowering.ops(out.conditions);
+  for (const ast::Instruction& in : p.body) out.op_spans.push_back(in.span);
+  if (!lowering.ok()) return std::nullopt;
+  return out;
+}
+
+}  // namespace weldc

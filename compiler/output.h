@@ -1,0 +1,40 @@
+// Writing a block's output all at once (SPEC §4, §11): the new folder is written beside the
+// old one under a hidden name and swapped in by renames, so a reader sees the old output or
+// the new, never a partial file, and nothing stale from an earlier run survives.
+//
+// The file system is behind an interface, as ninja's DiskInterface is, so that tests can
+// make a write fail halfway.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace weldc {
+
+class Disk {
+ public:
+  virtual ~Disk() = default;
+  // Each returns false and sets *error (a sentence) on failure.
+  virtual bool make_dirs(const std::filesystem::path& dir, std::string* error) = 0;
+  virtual bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) = 0;
+  virtual bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
+  virtual bool remove_all(const std::filesystem::path& path, std::string* error) = 0;
+  virtual bool exists(const std::filesystem::path& path) = 0;
+};
+
+class RealDisk : public Disk {
+ public:
+  bool make_dirs(const std::filesystem::path& dir, std::string* error) override;
+  bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) override;
+  bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
+  bool remove_all(const std::filesystem::path& path, std::string* error) override;
+  bool exists(const std::filesystem::path& path) override;
+};
+
+// Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated). On
+// failure the folder is as it was before, and *error says what failed.
+bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,
+                    const std::map<std::string, std::string>& files, std::string* error);
+
+}  // namespace weldc

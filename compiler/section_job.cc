@@ -155,7 +155,16 @@ class SectionCompiler {
         return std::nullopt;
       }
       case IkStatus::kSingular:
-        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
+        if (r.position_error_mm > 1e-3 || r.orientation_error_rad > 1e-6) {
+          // The solver stopped at a singular configuration short of the pose: the edge of
+          // what the arm reaches with this torch orientation.
+          explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
+                                                    "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
+                                                    point, robot.robot().name, r.position_error_mm,
+                                                    to_deg(r.orientation_error_rad))));
+        } else {
+          explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
+        }
         return std::nullopt;
       case IkStatus::kNotConverged:
       case IkStatus::kInvalidInput:

@@ -6,3 +6,11 @@ target_compile_definitions(golden_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURC
 weldc_test(hostile_test hostile_test.cc)
 target_link_libraries(hostile_test PRIVATE weldc_driver)
 target_compile_definitions(hostile_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+weldc_test(compile_test compile_test.cc)
+target_link_libraries(compile_test PRIVATE weldc_driver)
+target_compile_definitions(compile_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The stdlib's standard programs hold the joints weldc teach gives them now.
+add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
+         bash ${PROJECT_SOURCE_DIR}/scripts/teach-stdlib --check)

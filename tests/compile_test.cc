@@ -1,0 +1,276 @@
+// weldc compile end to end, on examples/blocks: golden job files, every retargeted point
+// put back through its system's forward kinematics, the error manifest, thread-count
+// independence, and output that is never partial or stale.
+//
+// WELDC_BLESS=1 rewrites the golden files in tests/golden/compile from what weldc writes
+// now: review the diff.
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "compiler/check.h"
+#include "compiler/compile.h"
+#include "compiler/robots.h"
+#include "compiler/workspace.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const fs::path kRoot = WELDC_SOURCE_DIR;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file under `dir`, by its path relative to it.
+std::map<std::string, std::string> tree(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read(e.path());
+  }
+  return out;
+}
+
+// A folder of its own for each test: ctest runs them as parallel processes.
+fs::path scratch() {
+  const auto* test = testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("weldc-compile-") + test->name() + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+struct CompileRun {
+  int code;
+  std::string out, err;
+};
+
+CompileRun compile(const std::vector<std::string>& files, const fs::path& out_dir, int threads = 2, Disk* disk = nullptr) {
+  // Paths print as given: relative to the repository, the same on every machine.
+  fs::current_path(kRoot);
+  CompileOptions options;
+  options.out_dir = out_dir.string();
+  options.threads = threads;
+  options.common.stdlib = {"stdlib"};
+  options.disk = disk;
+  std::ostringstream out, err;
+  const int code = run_compile(files, options, out, err);
+  return {code, out.str(), err.str()};
+}
+
+void expect_golden(const std::string& actual, const fs::path& relative) {
+  const fs::path expected = kRoot / "tests/golden/compile" / relative;
+  if (const char* bless = std::getenv("WELDC_BLESS"); bless && std::string(bless) == "1") {
+    fs::create_directories(expected.parent_path());
+    std::ofstream(expected, std::ios::binary) << actual;
+    return;
+  }
+  ASSERT_TRUE(fs::exists(expected)) << "no " << expected << "; run with WELDC_BLESS=1 to write it";
+  EXPECT_EQ(actual, read(expected)) << "differs from " << expected;
+}
+
+TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out);
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out, "block B21P: 192 of 192 sections compiled -> " + (out / "B21P").string() + "\n");
+  const auto files = tree(out / "B21P");
+  // One job a section, a summary per robot, the index.
+  EXPECT_EQ(files.size(), 192u + 6u + 1u);
+  for (const char* f : {"cart01/S45FG.job", "cart01/S45FL1.job", "cart02/S46AL1.job", "cart03/S48FL3H.job",
+                        "cart01/summary.txt"}) {
+    ASSERT_TRUE(files.count(f)) << f;
+    expect_golden(files.at(f), fs::path("B21P") / f);
+  }
+  const Json index = Json::parse(files.at("index.json"));
+  EXPECT_EQ(index["block"], "B21P");
+  ASSERT_EQ(index["jobs"].size(), 192u);
+  const Json& first = index["jobs"][0];
+  EXPECT_EQ(first["section"], "S45FG");
+  EXPECT_EQ(first["type"], "vertical_fillet");
+  EXPECT_EQ(first["program"], "vertical_fillet_std");
+  EXPECT_EQ(first["robot"], "cart01");
+  EXPECT_EQ(first["target"], "ref");
+  EXPECT_EQ(first["files"], Json::array({"cart01/S45FG.job"}));
+  EXPECT_GT(first["estimated_cycle_s"].get<double>(), 0);
+  EXPECT_EQ(first["points"][0]["name"], "T00");
+  EXPECT_EQ(first["points"][0]["kind"], "fixed");
+  EXPECT_EQ(first["points"][1]["kind"], "retargeted");
+  EXPECT_EQ(first["points"][1]["pose"].size(), 6u);
+  EXPECT_EQ(first["points"][1]["joints_deg"].size(), 6u);
+  EXPECT_EQ(index["failed"], Json::array());
+}
+
+TEST(CompileExample, TheCsvTableGivesTheSameOutputAsTheWeldManifest) {
+  const fs::path out = scratch();
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "weld").code, 0);
+  std::vector<std::string> files = {"examples/blocks/B21P.csv"};
+  for (int n = 2; n <= 6; ++n) files.push_back("examples/blocks/systems/cart0" + std::to_string(n) + ".weld");
+  const CompileRun run = compile(files, out / "csv");
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(tree(out / "weld"), tree(out / "csv"));
+}
+
+// Every retargeted point's joints, through its system's FK, land on the rule's H-point with
+// the orientation taught: computed here again from the manifest, independently of compile.
+TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation) {
+  const fs::path out = scratch();
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  const Json index = Json::parse(read(out / "B21P/index.json"));
+
+  Diagnostics diags;
+  Workspace ws(diags, {"stdlib"});
+  ASSERT_GE(ws.load("examples/blocks/B21P.weld"), 0);
+  const ast::Block& block = *ws.block("B21P").decl;
+  std::map<std::string, const ast::BlockSection*> sections;
+  for (const ast::BlockSection& s : block.sections) sections[s.id.text] = &s;
+
+  int checked = 0;
+  double worst_mm = 0, worst_rad = 0;
+  for (const Json& job : index["jobs"]) {
+    const ast::BlockSection& s = *sections.at(job["section"].get<std::string>());
+    const ast::Section& type = *ws.section(s.type.text).decl;
+    const auto values = parameter_values(diags, type, s.values, "test");
+    const auto scope = section_scope(diags, type, *values);
+    const auto hpoints = rule_points(diags, *ws.rules_for(s.type.text).decl, *scope);
+    const ast::Program& program = *ws.programs_for(s.type.text).at(0);
+    const Kinematics system(*robot_model(ws, s.robot.text));
+    const Kinematics taught_on(*robot_model(ws, program.taught_on->text));
+    Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
+    ASSERT_EQ(job["points"].size(), program.teach.size());
+    for (size_t k = 0; k < program.teach.size(); ++k) {
+      const ast::TeachPoint& t = program.teach[k];
+      const Json& point = job["points"][k];
+      Joints q;
+      for (int i = 0; i < kAxes; ++i) q[i] = deg(point["joints_deg"][i].get<double>());
+      const Frame reached = system.tip(q);
+      const Value taught_joints = *eval.eval(*t.joints);
+      Joints taught;
+      for (int i = 0; i < kAxes; ++i) taught[i] = taught_joints.x[i];
+      if (!t.at) {
+        EXPECT_EQ(point["kind"], "fixed");
+        EXPECT_LT((q - taught).norm(), 1e-12) << "a fixed point is copied";
+        continue;
+      }
+      EXPECT_EQ(point["kind"], "retargeted");
+      const Value& h = hpoints->at(t.at->text);
+      const double mm = (reached.p - Eigen::Vector3d(h.x[0], h.x[1], h.x[2])).norm();
+      const double rad = rotation_vector(taught_on.tip(taught).R.transpose() * reached.R).norm();
+      EXPECT_LT(mm, 1e-6) << s.id.text << " " << t.name.text;
+      EXPECT_LT(rad, 1e-9) << s.id.text << " " << t.name.text;
+      worst_mm = std::max(worst_mm, mm);
+      worst_rad = std::max(worst_rad, rad);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(diags.error_count(), 0);
+  EXPECT_GT(checked, 1000);
+  std::cout << checked << " retargeted points; worst " << worst_mm << " mm, " << worst_rad << " rad\n";
+}
+
+TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {
+  const fs::path out = scratch();
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j1", 1).code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j2", 2).code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j7", 7).code, 0);
+  const auto one = tree(out / "j1");
+  EXPECT_EQ(one.size(), 199u);
+  EXPECT_EQ(one, tree(out / "j2"));
+  EXPECT_EQ(one, tree(out / "j7"));
+}
+
+TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/errors/B21P-errors.weld"}, out);
+  EXPECT_EQ(run.code, 1);
+  expect_golden(run.err, "B21P-errors.stderr");
+  EXPECT_EQ(run.out, "block B21PX: 2 of 5 sections compiled, 3 refused -> " + (out / "B21PX").string() + "\n");
+  const auto files = tree(out / "B21PX");
+  std::vector<std::string> names;
+  for (const auto& [name, _] : files) names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"cart01/S45AL1.job", "cart01/S45FG.job", "cart01/summary.txt",
+                                             "cart07/summary.txt", "index.json"}));
+  const Json index = Json::parse(files.at("index.json"));
+  EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
+}
+
+// A disk that fails the n-th file write, as a full disk or a killed run would.
+class FailingDisk : public RealDisk {
+ public:
+  explicit FailingDisk(int fail_at) : fail_at_(fail_at) {}
+  bool write_file(const fs::path& path, const std::string& contents, std::string* error) override {
+    if (++writes_ == fail_at_) {
+      // Half the file, then the failure: what a full disk leaves.
+      RealDisk::write_file(path, contents.substr(0, contents.size() / 2), error);
+      *error = "cannot write '" + path.filename().string() + "': No space left on device";
+      return false;
+    }
+    return RealDisk::write_file(path, contents, error);
+  }
+
+ private:
+  int fail_at_;
+  int writes_ = 0;
+};
+
+TEST(CompileOutput, AFailingWriteLeavesNoPartialFileAndTheEarlierOutputAsItWas) {
+  const fs::path out = scratch();
+  FailingDisk first_run(50);
+  const CompileRun failed = compile({"examples/blocks/B21P.weld"}, out, 2, &first_run);
+  EXPECT_EQ(failed.code, 1);
+  EXPECT_NE(failed.err.find("error: block 'B21P' not written: cannot write 'S"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("No space left on device"), std::string::npos) << failed.err;
+  EXPECT_EQ(tree(out), (std::map<std::string, std::string>{})) << "nothing at all, not even a hidden folder";
+
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  const auto good = tree(out);
+  FailingDisk second_run(120);
+  EXPECT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, &second_run).code, 1);
+  EXPECT_EQ(tree(out), good);
+}
+
+TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
+  const fs::path out = scratch();
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  // The same block, now with one section that does not compile and one gone.
+  const fs::path manifest = out.string() + "-manifest.weld";
+  std::ofstream(manifest) << "import programs/vertical_fillet\nimport robots/cart01\n"
+                             "block B21P \"smaller\" {\n"
+                             "  section S45FG : vertical_fillet { depth = 309 mm } robot cart01\n"
+                             "  section S45FL1 : vertical_fillet { depth = 500 mm } robot cart01\n"
+                             "}\n";
+  const CompileRun run = compile({manifest.string()}, out);
+  EXPECT_EQ(run.code, 1);
+  const auto files = tree(out);
+  std::vector<std::string> names;
+  for (const auto& [name, _] : files) names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"B21P/cart01/S45FG.job", "B21P/cart01/summary.txt", "B21P/index.json"}));
+  fs::remove(manifest);
+}
+
+TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
+  CompileOptions options;
+  options.targets = {"ref", "kuka"};
+  std::ostringstream out, err;
+  EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
+  EXPECT_EQ(err.str(),
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref)\n"
+            "Run with --help for more information.\n");
+}
+
+}  // namespace
+}  // namespace weldc

@@ -213,7 +213,8 @@ void compile_all(std::vector<Work>& work, const std::vector<const Backend*>& tar
   for (std::thread& t : pool) t.join();
 }
 
-double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+// To a tenth, as a person reads it: 122.1, not 122.10000000000001.
+double tenths(double v) { return std::round(v * 10) / 10; }
 
 // 5123.4 s as "1 h 25 min 23 s"; under a minute as "42.1 s".
 std::string duration(double seconds) {
@@ -264,7 +265,7 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
                           {"robot", j.robot},
                           {"target", target->name()},
                           {"files", paths},
-                          {"estimated_cycle_s", rounded(j.estimated_cycle_s, 0.1)},
+                          {"estimated_cycle_s", tenths(j.estimated_cycle_s)},
                           {"points", points}});
     }
   }

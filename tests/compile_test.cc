@@ -16,7 +16,9 @@
 #include "compiler/check.h"
 #include "compiler/compile.h"
 #include "compiler/robots.h"
+#include "compiler/section_job.h"
 #include "compiler/workspace.h"
+#include "runtime/ik.h"
 #include "runtime/kinematics.h"
 
 namespace weldc {
@@ -140,7 +142,7 @@ TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation
   for (const ast::BlockSection& s : block.sections) sections[s.id.text] = &s;
 
   int checked = 0;
-  double worst_mm = 0, worst_rad = 0;
+  double worst_mm = 0, worst_rad = 0, lowest_sigma = 1e9;
   for (const Json& job : index["jobs"]) {
     const ast::BlockSection& s = *sections.at(job["section"].get<std::string>());
     const ast::Section& type = *ws.section(s.type.text).decl;
@@ -172,6 +174,7 @@ TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation
       const double rad = rotation_vector(taught_on.tip(taught).R.transpose() * reached.R).norm();
       EXPECT_LT(mm, 1e-6) << s.id.text << " " << t.name.text;
       EXPECT_LT(rad, 1e-9) << s.id.text << " " << t.name.text;
+      lowest_sigma = std::min(lowest_sigma, smallest_singular_value(system, q));
       worst_mm = std::max(worst_mm, mm);
       worst_rad = std::max(worst_rad, rad);
       ++checked;
@@ -179,7 +182,9 @@ TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation
   }
   EXPECT_EQ(diags.error_count(), 0);
   EXPECT_GT(checked, 1000);
-  std::cout << checked << " retargeted points; worst " << worst_mm << " mm, " << worst_rad << " rad\n";
+  EXPECT_GE(lowest_sigma, RetargetLimits{}.singularity_margin);
+  std::cout << checked << " retargeted points; worst " << worst_mm << " mm, " << worst_rad
+            << " rad; lowest smallest singular value " << lowest_sigma << "\n";
 }
 
 TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -171,44 +172,39 @@ class Resources {
   std::map<std::string, std::unique_ptr<Kinematics>> robots_;
 };
 
-// Compiles and emits every resolved section, on `threads` threads; each section's result
-// depends on that section alone, so the output is the same for any thread count.
-void compile_all(std::vector<Work>& work, const std::vector<const Backend*>& targets, int threads,
-                 const std::string& progress_label, std::ostream* progress) {
-  std::atomic<size_t> next{0}, done{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < work.size(); i = next++) {
-      Work& w = work[i];
-      if (w.resolved) {
-        w.job = compile_section(w.inputs, w.diags);
-        for (const Backend* target : targets) {
-          if (!w.job) break;
-          auto files = target->emit(*w.job, w.diags, w.section->id.span);
-          if (!files) {
-            w.job.reset();
-            w.files.clear();
-            break;
-          }
-          w.files.emplace_back(target, std::move(*files));
-        }
-      }
-      ++done;
+// Compiles one resolved section and emits it for every target; a target that refuses it
+// leaves the section with no files at all.
+void compile_one(Work& w, const std::vector<const Backend*>& targets) {
+  if (!w.resolved) return;
+  w.job = compile_section(w.inputs, w.diags);
+  for (const Backend* target : targets) {
+    if (!w.job) break;
+    auto files = target->emit(*w.job, w.diags, w.section->id.span);
+    if (!files) {
+      w.job.reset();
+      w.files.clear();
+      break;
     }
+    w.files.emplace_back(target, std::move(*files));
+  }
+}
+
+// Runs task(0 .. count-1) on `threads` threads. Each task writes only to its own slot, so the
+// result is the same for any thread count. While it runs, `progress` (if any) is called
+// every 100 ms on this thread.
+void parallel_for(size_t count, int threads, const std::function<void(size_t)>& task,
+                  const std::function<void()>& progress) {
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < count; i = next++) task(i);
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  if (progress == nullptr) {
-    worker();
-  } else {
-    std::thread last(worker);
-    while (done < work.size()) {
-      fmt::print(*progress, "\rweldc: compiling {}: {}/{} sections", progress_label, done.load(), work.size());
-      progress->flush();
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  if (progress) {
+    while (next < count) {
+      progress();
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    last.join();
-    fmt::print(*progress, "\r\x1b[K");
-    progress->flush();
   }
   for (std::thread& t : pool) t.join();
 }
@@ -298,6 +294,40 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
   return files;
 }
 
+struct BlockWork {
+  const ast::Block* block = nullptr;
+  std::vector<Work> work;  // a section each, in manifest order
+  int compiled = 0;
+  bool written = false;
+  std::string error;  // why not written
+};
+
+// The sections of a block, each resolved or with the reason it cannot be.
+std::vector<Work> resolve_block(const ast::Block& block, Resources& resources) {
+  std::vector<Work> work(block.sections.size());
+  std::map<std::string, const ast::BlockSection*> ids, stems;
+  for (size_t i = 0; i < work.size(); ++i) {
+    Work& w = work[i];
+    const ast::BlockSection& s = block.sections[i];
+    w.section = &s;
+    w.inputs.block = block.name.text;
+    if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
+      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
+      d.secondary.push_back({it->second->id.span, "first given here"});
+      continue;
+    }
+    if (const auto [it, inserted] = stems.emplace(file_stem(s.id.text), &s); !inserted) {
+      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span,
+                                    fmt::format("sections '{}' and '{}' would write the same file '{}'",
+                                                it->second->id.text, s.id.text, file_stem(s.id.text)));
+      d.secondary.push_back({it->second->id.span, "the other one"});
+      continue;
+    }
+    resources.resolve(w);
+  }
+  return work;
+}
+
 }  // namespace
 
 int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
@@ -341,54 +371,75 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
 
   RealDisk real_disk;
   Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
+  std::string error;
+  if (!resources.blocks.empty() && !disk.make_dirs(options.out_dir, &error)) {
+    diags.error(DiagId::E0709, {}, error);
+    report();
+    return 1;
+  }
+
+  // Resolving is serial (it fills the shared caches); what follows is not.
+  std::vector<BlockWork> blocks(resources.blocks.size());
+  size_t total = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    blocks[b].block = resources.blocks[b];
+    blocks[b].work = resolve_block(*blocks[b].block, resources);
+    total += blocks[b].work.size();
+  }
+  std::atomic<size_t> done{0};
+  auto finish_block = [&](BlockWork& bw) {
+    bw.written = replace_folder(disk, options.out_dir, file_stem(bw.block->name.text), block_files(*bw.block, bw.work),
+                                &bw.error);
+    for (Work& w : bw.work) {
+      if (w.job) ++bw.compiled;
+      w.job.reset();  // the files are written: only the messages are kept
+      w.files.clear();
+    }
+  };
+  std::function<void()> progress;
+  if (options.progress) {
+    progress = [&] {
+      fmt::print(err, "\rweldc: compiling: {}/{} sections", done.load(), total);
+      err.flush();
+    };
+  }
+  if (blocks.size() >= static_cast<size_t>(threads)) {
+    // A ship: a block per thread at a time, so that only that many are in memory.
+    parallel_for(blocks.size(), threads, [&](size_t b) {
+      for (Work& w : blocks[b].work) {
+        compile_one(w, targets);
+        ++done;
+      }
+      finish_block(blocks[b]);
+    }, progress);
+  } else {
+    for (BlockWork& bw : blocks) {
+      parallel_for(bw.work.size(), threads, [&](size_t i) {
+        compile_one(bw.work[i], targets);
+        ++done;
+      }, progress);
+      finish_block(bw);
+    }
+  }
+  if (options.progress) fmt::print(err, "\r\x1b[K");
+
   std::string summary;
   bool refused = false;
-  for (const ast::Block* block : resources.blocks) {
-    std::vector<Work> work(block->sections.size());
-    std::map<std::string, const ast::BlockSection*> ids;
-    std::map<std::string, const ast::BlockSection*> stems;
-    for (size_t i = 0; i < work.size(); ++i) {
-      Work& w = work[i];
-      const ast::BlockSection& s = block->sections[i];
-      w.section = &s;
-      w.inputs.block = block->name.text;
-      if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
-        Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
-        d.secondary.push_back({it->second->id.span, "first given here"});
-        continue;
-      }
-      if (const auto [it, inserted] = stems.emplace(file_stem(s.id.text), &s); !inserted) {
-        Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span,
-                                      fmt::format("sections '{}' and '{}' would write the same file '{}'",
-                                                  it->second->id.text, s.id.text, file_stem(s.id.text)));
-        d.secondary.push_back({it->second->id.span, "the other one"});
-        continue;
-      }
-      resources.resolve(w);
-    }
-    compile_all(work, targets, threads, block->name.text, options.progress ? &err : nullptr);
-
-    int compiled = 0;
-    for (Work& w : work) {
+  for (const BlockWork& bw : blocks) {
+    for (const Work& w : bw.work) {
       for (const Diagnostic& d : w.diags.all()) diags.report(d);
-      if (w.job) ++compiled;
     }
-    const std::string folder = file_stem(block->name.text);
-    std::string error;
-    const bool written = disk.make_dirs(options.out_dir, &error) &&
-                         replace_folder(disk, options.out_dir, folder, block_files(*block, work), &error);
-    if (!written) {
-      diags.error(DiagId::E0709, block->name.span,
-                  fmt::format("block '{}' not written: {}", block->name.text, error))
+    const std::string& name = bw.block->name.text;
+    if (!bw.written) {
+      diags.error(DiagId::E0709, bw.block->name.span, fmt::format("block '{}' not written: {}", name, bw.error))
           .notes.push_back("its output folder is as it was before this run");
       continue;
     }
-    if (compiled < static_cast<int>(work.size())) refused = true;
-    summary += fmt::format("block {}: {} of {} sections compiled{} -> {}\n", block->name.text, compiled, work.size(),
-                           compiled < static_cast<int>(work.size())
-                               ? fmt::format(", {} refused", work.size() - compiled)
-                               : "",
-                           (std::filesystem::path(options.out_dir) / folder).string());
+    const size_t count = bw.work.size();
+    if (bw.compiled < static_cast<int>(count)) refused = true;
+    summary += fmt::format("block {}: {} of {} sections compiled{} -> {}\n", name, bw.compiled, count,
+                           bw.compiled < static_cast<int>(count) ? fmt::format(", {} refused", count - bw.compiled) : "",
+                           (std::filesystem::path(options.out_dir) / file_stem(name)).string());
   }
   report();
   if (options.common.format == OutputFormat::kText) out << summary;

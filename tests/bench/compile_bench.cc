@@ -1,0 +1,66 @@
+// Compile throughput: `weldc compile` of the example block B21P (192 sections, 1248
+// retargeted teaching points), with files kept in memory so that the disk is not what is
+// measured. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
+// check), the front end alone. Reports sections/s and IK solves/s. The whole ship is
+// tests/bench/ship (a script: it writes to disk and measures peak memory).
+#include <atomic>
+#include <mutex>
+#include <sstream>
+
+#include <benchmark/benchmark.h>
+
+#include "compiler/commands.h"
+#include "compiler/compile.h"
+
+namespace {
+
+// Keeps nothing; counts the retargeted points in what index.json would say.
+class NullDisk : public weldc::Disk {
+ public:
+  bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
+  bool write_file(const std::filesystem::path& path, const std::string& contents, std::string*) override {
+    if (path.filename() == "index.json") {
+      size_t n = 0;
+      for (size_t at = contents.find("\"retargeted\""); at != std::string::npos; at = contents.find("\"retargeted\"", at + 1)) ++n;
+      retargeted = n;
+    }
+    return true;
+  }
+  bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
+  bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
+  bool exists(const std::filesystem::path&) override { return false; }
+  std::atomic<size_t> retargeted{0};
+};
+
+const std::string kManifest = WELDC_SOURCE_DIR "/examples/blocks/B21P.weld";
+constexpr int kSections = 192;
+
+void BM_CheckBlock(benchmark::State& state) {
+  weldc::CommonOptions options;
+  options.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  for (auto _ : state) {
+    std::ostringstream out, err;
+    if (weldc::run_check({kManifest}, options, out, err) != 0) state.SkipWithError("check failed");
+  }
+  state.counters["sections/s"] = benchmark::Counter(kSections, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CompileBlock(benchmark::State& state) {
+  NullDisk disk;
+  weldc::CompileOptions options;
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.threads = static_cast<int>(state.range(0));
+  options.disk = &disk;
+  for (auto _ : state) {
+    std::ostringstream out, err;
+    if (weldc::run_compile({kManifest}, options, out, err) != 0) state.SkipWithError(err.str().c_str());
+  }
+  state.counters["sections/s"] = benchmark::Counter(kSections, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["IK/s"] = benchmark::Counter(static_cast<double>(disk.retargeted), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_CompileBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -35,6 +35,7 @@ target_link_libraries(weldc PRIVATE weldc_driver CLI11::CLI11)
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 weldc_test(compiler_test
+  backend_ref_test.cc
   commands_test.cc
   csv_manifest_test.cc
   diagnostics_test.cc

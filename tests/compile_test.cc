@@ -213,6 +213,22 @@ TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
   EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
 }
 
+TEST(CompileErrors, ATouchThatWouldFindNoPlateRefusesTheSection) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"tests/cases/compile/ok_short_touch.weld"}, out);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_EQ(run.err,
+            "tests/cases/compile/ok_short_touch.weld:22:11: error: section 'S1': touch -y from (680.0, 270.0, -285.0) mm "
+            "finds no plate within 15 mm: the nearest, 'floor', is 20.0 mm away [E0705]\n"
+            "22 |   section S1 : vertical_fillet { depth = 330 mm } robot cart01 program vf_short_touch\n"
+            "   |           ^^ welded by 'cart01'\n"
+            "16 |     touch -y speed 10 mm/s within 15 mm -> P30\n"
+            "   |     ------------------------------------------ this touch\n"
+            "   = note: the touch would fail on the controller: move its start, or lengthen its search\n"
+            "1 error\n");
+  EXPECT_EQ(tree(out / "SHORT").count("cart01/S1.job"), 0u);
+}
+
 // A disk that fails the n-th file write, as a full disk or a killed run would.
 class FailingDisk : public RealDisk {
  public:

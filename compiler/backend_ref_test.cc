@@ -1,0 +1,99 @@
+#include "compiler/backend_ref.h"
+
+#include <gtest/gtest.h>
+
+namespace weldc {
+namespace {
+
+// A two-point program: every instruction kind of the reference format once.
+job::Program program() {
+  job::Program p;
+  p.name = "demo_std";
+  p.section_type = "demo";
+  p.taught_on = "mini6";
+  job::Condition c;
+  c.name = "vup";
+  c.number = 12;
+  c.speed_mm_s = 2;
+  c.weave_width_mm = 5;
+  p.conditions = {c};
+  p.ops = {job::Home{1, {0.2, true}},
+           job::MoveJ{"T00", {0.2, true}, 0},
+           job::MoveL{"T01", job::Speed{50, false}, 0},
+           job::Touch{1, -1, {10, false}, 50, "P30"},
+           job::IMov{Eigen::Vector3d(0, 10, -2.5), {30, false}},
+           job::GetP{"P01"},
+           job::ArcOn{0},
+           job::MoveL{"P30", std::nullopt, 0},
+           job::MoveC{"P01", "T01", std::nullopt},
+           job::ArcOff{2}};
+  return p;
+}
+
+job::Job one_job(const job::Program& p) {
+  job::Job j;
+  j.section = "S/01";
+  j.robot = "cart01";
+  j.program = &p;
+  j.points = {{"T00", false, {}, Joints::Zero()},
+              {"T01", true, {}, (Joints() << -0.00001, 0.12345, -1.5, 3.14159, 0.5, -0.25).finished()}};
+  return j;
+}
+
+TEST(RefBackend, WritesTheTable3Layout) {
+  const job::Program p = program();
+  Diagnostics diags;
+  const auto files = RefBackend().emit(one_job(p), diags, {});
+  ASSERT_TRUE(files) << diags.all().size();
+  ASSERT_EQ(files->size(), 1u);
+  EXPECT_EQ((*files)[0].name, "S_01.job");
+  EXPECT_EQ((*files)[0].contents,
+            "001 HOME V=20.0% HF=1\n"
+            "002 MOVJ T00 V=20.0% PL=0\n"
+            "003 MOVL T01 V=50.0 PL=0 D0\n"
+            "004 TOUCH V=10.0 X0 Y-1 Z0 L50 P30\n"
+            "005 IMOV V=30.0 x=0 y=10 z=-2.5\n"
+            "006 GETP P01\n"
+            "007 WSET MAIN=12 SENSOR=1\n"
+            "008 ARCON\n"
+            "009 WEAVE P30 POS WD0 AD0 WVF12\n"
+            "010 MOVC P01 T01 V=2.0\n"
+            "011 ARCOF END=2\n"
+            ";\n"
+            "T00 = 0.0000 0.0000 0.0000 0.0000 0.0000 0.0000\n"
+            "T01 = 0.0000 0.1235 -1.5000 3.1416 0.5000 -0.2500\n"
+            ";\n");
+}
+
+TEST(RefBackend, RefusesANameTheFormatCannotWrite) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.points[1].name = "T100";
+  Diagnostics diags;
+  EXPECT_FALSE(RefBackend().emit(j, diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S/01': teaching point 'T100' is not named T00 .. T99, as the reference format needs");
+}
+
+TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
+  job::Program p = program();
+  p.ops.assign(1000, job::GetP{"P01"});
+  Diagnostics diags;
+  EXPECT_FALSE(RefBackend().emit(one_job(p), diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S/01': the job has 1000 lines; the reference format numbers at most 999");
+}
+
+TEST(FileStem, KeepsNamesInsideTheirFolder) {
+  EXPECT_EQ(file_stem("S45FL1H"), "S45FL1H");
+  EXPECT_EQ(file_stem("../../etc/passwd"), "_.._.._etc_passwd");
+  EXPECT_EQ(file_stem(".."), "_..");
+  EXPECT_EQ(file_stem(".hidden"), "_.hidden");
+  EXPECT_EQ(file_stem(""), "_");
+  EXPECT_EQ(file_stem("B 21/P"), "B_21_P");
+}
+
+}  // namespace
+}  // namespace weldc

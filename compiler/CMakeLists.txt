@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(weldc_front
   check.cc
+  csv.cc
   csv_manifest.cc
   diagnostics.cc
   eval.cc

@@ -7,21 +7,11 @@
 
 #include <fmt/format.h>
 
+#include "compiler/csv.h"
 #include "compiler/units.h"
 
 namespace weldc {
 namespace {
-
-struct Cell {
-  std::string text;
-  uint32_t begin = 0, end = 0;  // the cell's bytes in the file (inside any quotes)
-};
-
-struct Row {
-  int line = 0;
-  uint32_t begin = 0, end = 0;
-  std::vector<Cell> cells;
-};
 
 bool is_word(std::string_view s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -37,7 +27,7 @@ class Reader {
 
   std::optional<ast::File> read() {
     const int errors = diags_.error_count();
-    std::vector<Row> rows = split();
+    std::vector<CsvRow> rows = split_csv(file_, source_, diags_);
     if (diags_.error_count() > errors) return std::nullopt;
     if (rows.empty()) {
       diags_.error(DiagId::E0601, {source_, 0, 0}, "the table is empty: it needs a header and a row a section");
@@ -59,71 +49,12 @@ class Reader {
  private:
   Span span(uint32_t begin, uint32_t end) const { return {source_, begin, end}; }
 
-  // Lines into cells; blank lines are skipped.
-  std::vector<Row> split() {
-    std::vector<Row> rows;
-    const std::string& text = file_.text();
-    for (int line = 1; line <= file_.line_count(); ++line) {
-      const uint32_t start = file_.line_start(line);
-      const std::string_view content = file_.line(line);
-      if (content.find_first_not_of(" \t") == std::string_view::npos) continue;
-      Row row;
-      row.line = line;
-      row.begin = start;
-      row.end = start + static_cast<uint32_t>(content.size());
-      uint32_t i = start;
-      while (true) {
-        Cell cell;
-        while (i < row.end && (text[i] == ' ' || text[i] == '\t')) ++i;
-        if (i < row.end && text[i] == '"') {
-          const uint32_t open = i++;
-          cell.begin = i;
-          bool closed = false;
-          while (i < row.end) {
-            if (text[i] == '"') {
-              if (i + 1 < row.end && text[i + 1] == '"') {
-                cell.text += '"';
-                i += 2;
-                continue;
-              }
-              closed = true;
-              break;
-            }
-            cell.text += text[i++];
-          }
-          cell.end = i;
-          if (!closed) {
-            diags_.error(DiagId::E0600, span(open, open + 1), "this quoted field is not closed on its line");
-            return {};
-          }
-          ++i;  // the closing quote
-          while (i < row.end && (text[i] == ' ' || text[i] == '\t')) ++i;
-          if (i < row.end && text[i] != ',') {
-            diags_.error(DiagId::E0600, span(i, i + 1), "expected ',' after a quoted field");
-            return {};
-          }
-        } else {
-          cell.begin = i;
-          while (i < row.end && text[i] != ',') ++i;
-          uint32_t end = i;
-          while (end > cell.begin && (text[end - 1] == ' ' || text[end - 1] == '\t')) --end;
-          cell.end = end;
-          cell.text = text.substr(cell.begin, end - cell.begin);
-        }
-        row.cells.push_back(std::move(cell));
-        if (i >= row.end) break;
-        ++i;  // the comma
-      }
-      rows.push_back(std::move(row));
-    }
-    return rows;
-  }
 
-  bool read_header(const Row& header) {
+  bool read_header(const CsvRow& header) {
     bool ok = true;
     std::map<std::string, Span> seen;
     for (size_t c = 0; c < header.cells.size(); ++c) {
-      const Cell& cell = header.cells[c];
+      const CsvCell& cell = header.cells[c];
       std::string name = cell.text;
       std::string unit;
       uint32_t name_end = cell.end;
@@ -167,7 +98,7 @@ class Reader {
     return ok;
   }
 
-  std::optional<ast::Name> word(const Cell& cell, const char* what) {
+  std::optional<ast::Name> word(const CsvCell& cell, const char* what) {
     if (is_word(cell.text)) return ast::Name{cell.text, span(cell.begin, cell.end)};
     diags_.error(DiagId::E0602, span(cell.begin, std::max(cell.end, cell.begin + 1)),
                  cell.text.empty() ? fmt::format("no {} in this row", what) : fmt::format("'{}' is not a {} name", cell.text, what));
@@ -175,7 +106,7 @@ class Reader {
   }
 
   // "640", "640 mm", "12.5mm": the number, and the unit if the cell has one.
-  ast::ExprPtr number(const Cell& cell, const std::string& header_unit) {
+  ast::ExprPtr number(const CsvCell& cell, const std::string& header_unit) {
     double value = 0;
     const char* first = cell.text.data();
     const char* last = first + cell.text.size();
@@ -196,7 +127,7 @@ class Reader {
     return e;
   }
 
-  std::optional<ast::BlockSection> section(const Row& row) {
+  std::optional<ast::BlockSection> section(const CsvRow& row) {
     if (row.cells.size() != columns_.size()) {
       const uint32_t at = row.cells.size() > columns_.size() ? row.cells[columns_.size()].begin : row.end;
       diags_.error(DiagId::E0600, span(at, std::max(at + 1, row.end)),
@@ -209,7 +140,7 @@ class Reader {
     bool ok = true;
     for (size_t c = 0; c < columns_.size(); ++c) {
       const Column& column = columns_[c];
-      const Cell& cell = row.cells[c];
+      const CsvCell& cell = row.cells[c];
       if (column.name == "section" || column.name == "type" || column.name == "robot") {
         auto n = word(cell, column.name == "section" ? "section" : column.name == "type" ? "section type" : "robot system");
         if (!n) {

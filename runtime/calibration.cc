@@ -1,0 +1,424 @@
+#include "runtime/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include "runtime/ik.h"
+
+namespace weldc {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+
+constexpr const char* kLinkFields[kParametersPerLink] = {"dtheta", "a", "d", "alpha", "beta"};
+constexpr const char* kBaseFields[6] = {"x", "y", "z", "rz", "ry", "rx"};
+constexpr int kBase = kParametersPerLink * kAxes;
+constexpr int kTool = kBase + 6;
+// An angle's column is compared with a length's as the tip moves at this lever arm (mm).
+constexpr double kLever = 1000;
+
+int link_index(int link, int field) { return kParametersPerLink * link + field; }
+
+// Uniform in [0, 1) and standard normal from one 64-bit generator: the same numbers on
+// every platform (std's distributions are not specified exactly).
+class Random {
+ public:
+  explicit Random(uint64_t seed) : engine_(seed) {}
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  double normal() {
+    const double u = 1 - uniform(), v = uniform();
+    return std::sqrt(-2 * std::log(u)) * std::cos(2 * kPi * v);
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+double median_abs(const Vector& r, const std::vector<bool>& use) {
+  std::vector<double> a;
+  for (int k = 0; k < r.size(); ++k) {
+    if (use[k]) a.push_back(std::abs(r[k]));
+  }
+  if (a.empty()) return 0;
+  std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+  return a[a.size() / 2];
+}
+
+// Parameters the model's structure makes inseparable from others, whatever the data
+// (SPEC §2.2), with the reason.
+std::vector<std::string> fixed_by_model(const RobotModel& nominal) {
+  std::vector<std::string> reason(kCalibrationParameters);
+  for (int i = 0; i < kAxes; ++i) {
+    if (i == kAxes - 1) break;  // the last link: below
+    const bool parallel_to_next = std::abs(std::sin(nominal.links[i].alpha)) < 1e-6;
+    if (!parallel_to_next) {
+      reason[link_index(i, 4)] = fmt::format("axes {} and {} are not parallel: beta is for parallel axes", i + 1, i + 2);
+    } else {
+      reason[link_index(i, 2)] = fmt::format("axes {} and {} are parallel: d is not separable from link {}'s d (beta "
+                                             "takes their misalignment)",
+                                             i + 1, i + 2, i + 2);
+    }
+  }
+  reason[link_index(0, 0)] = "joint 1 turns about the base's z: link 1's dtheta is base rz";
+  reason[link_index(0, 2)] = "link 1's d moves along the base's z: it is base z";
+  for (int f = 0; f < kParametersPerLink; ++f) {
+    reason[link_index(kAxes - 1, f)] = "the tool's position takes the last link's offsets";
+  }
+  return reason;
+}
+
+}  // namespace
+
+ParameterVector parameters_of(const RobotModel& robot) {
+  ParameterVector p;
+  for (int i = 0; i < kAxes; ++i) {
+    const HayatiLink& l = robot.links[i];
+    p.segment<kParametersPerLink>(link_index(i, 0)) << l.dtheta, l.a, l.d, l.alpha, l.beta;
+  }
+  p.segment<6>(kBase) << robot.base.x, robot.base.y, robot.base.z, robot.base.rz, robot.base.ry, robot.base.rx;
+  p.segment<3>(kTool) << robot.tool.x, robot.tool.y, robot.tool.z;
+  return p;
+}
+
+RobotModel with_parameters(RobotModel robot, const ParameterVector& p) {
+  for (int i = 0; i < kAxes; ++i) {
+    HayatiLink& l = robot.links[i];
+    l.dtheta = p[link_index(i, 0)];
+    l.a = p[link_index(i, 1)];
+    l.d = p[link_index(i, 2)];
+    l.alpha = p[link_index(i, 3)];
+    l.beta = p[link_index(i, 4)];
+  }
+  robot.base = {p[kBase], p[kBase + 1], p[kBase + 2], p[kBase + 3], p[kBase + 4], p[kBase + 5]};
+  robot.tool.x = p[kTool];
+  robot.tool.y = p[kTool + 1];
+  robot.tool.z = p[kTool + 2];
+  return robot;
+}
+
+std::string parameter_name(int index) {
+  if (index < kBase) return fmt::format("link {} {}", index / kParametersPerLink + 1, kLinkFields[index % kParametersPerLink]);
+  if (index < kTool) return fmt::format("base {}", kBaseFields[index - kBase]);
+  return fmt::format("tool {}", kBaseFields[index - kTool]);
+}
+
+bool parameter_is_angle(int index) {
+  if (index < kBase) {
+    const int f = index % kParametersPerLink;
+    return f == 0 || f == 3 || f == 4;
+  }
+  return index >= kBase + 3 && index < kTool;
+}
+
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q) {
+  Eigen::Matrix<double, 3, kCalibrationParameters> J;
+  const auto frames = robot.frames(q);
+  const Vec3 p = frames[kAxes + 1].p;
+  for (int i = 0; i < kAxes; ++i) {
+    const HayatiLink& l = robot.robot().links[i];
+    const Frame& before = frames[i];
+    const Frame G = before * Frame{rot_z(q[i] + l.dtheta), Vec3::Zero()};
+    const Frame H = G * Frame{Mat3::Identity(), Vec3(l.a, 0, l.d)};
+    const Mat3 K = H.R * rot_x(l.alpha);
+    J.col(link_index(i, 0)) = before.R.col(2).cross(p - before.p);
+    J.col(link_index(i, 1)) = G.R.col(0);
+    J.col(link_index(i, 2)) = G.R.col(2);
+    J.col(link_index(i, 3)) = H.R.col(0).cross(p - H.p);
+    J.col(link_index(i, 4)) = K.col(1).cross(p - H.p);
+  }
+  const XyzZyx& b = robot.robot().base;
+  const Vec3 to_tip = p - Vec3(b.x, b.y, b.z);
+  J.block<3, 3>(0, kBase).setIdentity();
+  J.col(kBase + 3) = Vec3::UnitZ().cross(to_tip);
+  J.col(kBase + 4) = (rot_z(b.rz) * Vec3::UnitY()).cross(to_tip);
+  J.col(kBase + 5) = (rot_z(b.rz) * rot_y(b.ry) * Vec3::UnitX()).cross(to_tip);
+  J.block<3, 3>(0, kTool) = frames[kAxes].R;
+  return J;
+}
+
+CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTouch>& touches,
+                            const CalibrationOptions& options) {
+  CalibrationResult out;
+  out.model = nominal;
+  const int m = static_cast<int>(touches.size());
+  const ParameterVector start = parameters_of(nominal);
+  ParameterVector p = start;
+
+  // Residuals (measured - predicted) and the identification Jacobian's rows.
+  auto evaluate = [&](const ParameterVector& at, Vector* r, Matrix* E) {
+    const Kinematics robot(with_parameters(nominal, at));
+    r->resize(m);
+    if (E) E->resize(m, kCalibrationParameters);
+    for (int k = 0; k < m; ++k) {
+      const PlaneTouch& t = touches[k];
+      (*r)[k] = t.value_mm - robot.tip(t.joints).p[t.axis];
+      if (E) E->row(k) = identification_jacobian(robot, t.joints).row(t.axis);
+    }
+  };
+
+  std::vector<std::string> reason = fixed_by_model(nominal);
+  std::vector<ParameterStatus> status(kCalibrationParameters, ParameterStatus::kEstimated);
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (!reason[j].empty()) status[j] = ParameterStatus::kFixedByModel;
+  }
+  Vector r;
+  Matrix E;
+  evaluate(p, &r, &E);
+  out.residuals_before.assign(r.data(), r.data() + m);
+  out.residuals_after = out.residuals_before;
+  out.rms_before_mm = out.rms_after_mm = m ? std::sqrt(r.squaredNorm() / m) : 0;
+  out.max_before_mm = out.max_after_mm = m ? r.cwiseAbs().maxCoeff() : 0;
+  out.identifiable = static_cast<int>(std::count(status.begin(), status.end(), ParameterStatus::kEstimated));
+  if (m < out.identifiable) {
+    out.warnings.push_back(fmt::format("{} touches cannot determine the model's {} identifiable parameters: the "
+                                       "nominal values are kept",
+                                       m, out.identifiable));
+    for (int j = 0; j < kCalibrationParameters; ++j) {
+      out.parameters.push_back({parameter_name(j), parameter_is_angle(j), start[j], start[j], 0, status[j], reason[j]});
+    }
+    return out;
+  }
+
+  // Identifiability from these data: drop the parameter that dominates the weakest
+  // direction of the column-scaled Jacobian until every direction is well determined.
+  auto free_columns = [&] {
+    std::vector<int> cols;
+    for (int j = 0; j < kCalibrationParameters; ++j) {
+      if (status[j] == ParameterStatus::kEstimated) cols.push_back(j);
+    }
+    return cols;
+  };
+  auto scaled = [&](const Matrix& Efull, const std::vector<int>& cols, Vector* scale) {
+    Matrix A(Efull.rows(), static_cast<int>(cols.size()));
+    scale->resize(static_cast<int>(cols.size()));
+    for (size_t c = 0; c < cols.size(); ++c) {
+      const double norm = Efull.col(cols[c]).norm();
+      (*scale)[c] = norm > 0 ? 1 / norm : 0;
+      A.col(c) = Efull.col(cols[c]) * (*scale)[c];
+    }
+    return A;
+  };
+  for (int j : free_columns()) {
+    if (E.col(j).norm() < 1e-9 * (parameter_is_angle(j) ? kLever : 1) * std::sqrt(std::max(m, 1))) {
+      status[j] = ParameterStatus::kFixedByData;
+      reason[j] = "the touches do not move the tip with it";
+    }
+  }
+  while (true) {
+    const std::vector<int> cols = free_columns();
+    if (cols.empty() || m == 0) break;
+    Vector scale;
+    const Matrix A = scaled(E, cols, &scale);
+    const Eigen::JacobiSVD<Matrix> svd(A, Eigen::ComputeThinV);
+    const Vector& s = svd.singularValues();
+    const int n = static_cast<int>(cols.size());
+    const double smallest = n <= m ? s[n - 1] : 0;
+    if (smallest > options.rank_tolerance * s[0]) {
+      out.condition_number = s[0] / smallest;
+      break;
+    }
+    // The weakest direction: its largest component is the parameter to fix; the next
+    // largest is the one it cannot be told apart from.
+    const Vector v = n <= m ? Vector(svd.matrixV().col(n - 1).cwiseAbs()) : Vector(Vector::Ones(n));
+    int worst = 0, partner = -1;
+    for (int c = 1; c < n; ++c) {
+      if (v[c] > v[worst]) worst = c;
+    }
+    for (int c = 0; c < n; ++c) {
+      if (c != worst && (partner < 0 || v[c] > v[partner])) partner = c;
+    }
+    status[cols[worst]] = ParameterStatus::kFixedByData;
+    reason[cols[worst]] = n > m ? "more parameters than touches"
+                                : fmt::format("these touches do not separate it from {}", parameter_name(cols[partner]));
+  }
+  const std::vector<int> cols = free_columns();
+  const int n = static_cast<int>(cols.size());
+  out.estimated = n;
+
+  std::vector<bool> inlier(m, true);
+  if (n > 0) {
+    for (int round = 0; round < 5; ++round) {
+      for (int it = 0; it < options.max_iterations; ++it) {
+        evaluate(p, &r, &E);
+        // Huber weights at the residuals' robust scale: a touch far off pulls less.
+        const double sigma = std::max(1.4826 * median_abs(r, inlier), 1e-6);
+        Vector scale;
+        Matrix A = scaled(E, cols, &scale);
+        Vector b = r;
+        for (int k = 0; k < m; ++k) {
+          const double w = !inlier[k] ? 0 : std::abs(r[k]) <= 1.345 * sigma ? 1 : 1.345 * sigma / std::abs(r[k]);
+          A.row(k) *= std::sqrt(w);
+          b[k] *= std::sqrt(w);
+        }
+        const Vector step = A.colPivHouseholderQr().solve(b);
+        double largest = 0;
+        for (int c = 0; c < n; ++c) {
+          const double d = step[c] * scale[c];
+          p[cols[c]] += d;
+          largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? kLever : 1));
+        }
+        ++out.iterations;
+        if (largest < options.step_tolerance_mm) {
+          out.converged = true;
+          break;
+        }
+      }
+      evaluate(p, &r, &E);
+      const double sigma = 1.4826 * median_abs(r, inlier);
+      bool more = false;
+      for (int k = 0; k < m; ++k) {
+        if (inlier[k] && std::abs(r[k]) > std::max(options.outlier_sigmas * sigma, options.outlier_floor_mm)) {
+          inlier[k] = false;
+          out.outliers.push_back(k);
+          more = true;
+        }
+      }
+      if (!more) break;
+      out.converged = false;
+    }
+  }
+
+  evaluate(p, &r, &E);
+  out.residuals_after.assign(r.data(), r.data() + m);
+  int kept = 0;
+  double sum = 0, worst = 0;
+  for (int k = 0; k < m; ++k) {
+    if (!inlier[k]) continue;
+    ++kept;
+    sum += r[k] * r[k];
+    worst = std::max(worst, std::abs(r[k]));
+  }
+  out.rms_after_mm = kept ? std::sqrt(sum / kept) : 0;
+  out.max_after_mm = worst;
+
+  // Standard errors from the residual variance: sigma^2 (E^T E)^-1 on the touches kept.
+  std::vector<double> standard_error(kCalibrationParameters, 0);
+  if (n > 0 && kept > n) {
+    out.residual_sigma_mm = std::sqrt(sum / (kept - n));
+    Vector scale;
+    Matrix A = scaled(E, cols, &scale);
+    for (int k = 0; k < m; ++k) {
+      if (!inlier[k]) A.row(k).setZero();
+    }
+    const Matrix covariance = (A.transpose() * A).inverse();
+    for (int c = 0; c < n; ++c) {
+      standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(covariance(c, c)) * scale[c];
+    }
+  }
+
+  out.model = with_parameters(nominal, p);
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    out.parameters.push_back({parameter_name(j), parameter_is_angle(j), start[j], p[j], standard_error[j], status[j], reason[j]});
+  }
+  if (m > 0 && m < 3 * n) {
+    out.warnings.push_back(fmt::format("{} touches for {} parameters: three times as many or more make the estimates "
+                                       "and their errors trustworthy",
+                                       m, n));
+  }
+  if (out.condition_number > 100) {
+    out.warnings.push_back(fmt::format("the touches are poorly spread: the condition number {:.0f} is above 100, the "
+                                       "usual acceptance limit; touch more faces, in more postures",
+                                       out.condition_number));
+  }
+  int per_axis[3] = {0, 0, 0};
+  for (const PlaneTouch& t : touches) ++per_axis[t.axis];
+  for (int a = 0; a < 3; ++a) {
+    if (m > 0 && per_axis[a] < std::max(3, m / 10)) {
+      out.warnings.push_back(fmt::format("only {} of the {} touches are on {}-faces: the {} direction is poorly measured",
+                                         per_axis[a], m, "xyz"[a], "xyz"[a]));
+    }
+  }
+  return out;
+}
+
+std::vector<JigFace> reference_jig() {
+  // A stepped block standing on the bottom plate, touched from the robot's side, and a post
+  // behind the base: faces normal to x, y and z spread over the working region.
+  return {
+      {2, -200, {300, 380, 0}, {600, 650, 0}, -1},      // the block's top
+      {2, -320, {620, 380, 0}, {800, 650, 0}, -1},      // the lower step's top
+      {0, 300, {0, 380, -320}, {0, 650, -200}, +1},     // the block's -x face
+      {0, 600, {0, 380, -320}, {0, 650, -200}, -1},     // the riser between the steps, facing +x
+      {0, 800, {0, 380, -340}, {0, 650, -320}, -1},     // the step's end, facing +x
+      {1, 650, {300, 0, -320}, {800, 0, -200}, -1},     // the block's back, facing +y
+      {1, 1100, {250, 0, -300}, {650, 0, -100}, +1},    // the post's face, facing -y
+      {2, -100, {250, 1100, 0}, {650, 1250, 0}, -1},    // the post's top
+  };
+}
+
+namespace {
+
+// A torch orientation pointing along `direction`, turned `roll` about it.
+Mat3 torch_along(const Vec3& direction, double roll) {
+  const Vec3 z = direction.normalized();
+  const Vec3 helper = std::abs(z.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 x = (helper - helper.dot(z) * z).normalized();
+  Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R * rot_z(roll);
+}
+
+// `direction` tilted by up to `max_tilt` toward a random side.
+Vec3 tilted(const Vec3& direction, double max_tilt, Random& random) {
+  const double tilt = random.uniform(0, max_tilt), azimuth = random.uniform(0, 2 * kPi);
+  const Mat3 frame = torch_along(direction, azimuth);
+  return frame * Vec3(std::sin(tilt), 0, std::cos(tilt));
+}
+
+}  // namespace
+
+std::vector<PlaneTouch> simulate_touches(const Kinematics& truth, const std::vector<JigFace>& jig, int count,
+                                         double noise_mm, uint64_t seed) {
+  Random random(seed);
+  std::vector<PlaneTouch> out;
+  IkOptions options;
+  options.restarts = 32;
+  for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 50 * count; ++attempt) {
+    const JigFace& face = jig[out.size() % jig.size()];
+    Vec3 point;
+    for (int k = 0; k < 3; ++k) point[k] = k == face.axis ? face.value_mm : random.uniform(face.lo[k], face.hi[k]);
+    Vec3 approach = Vec3::Zero();
+    approach[face.axis] = face.approach;
+    // The torch points into the face from above it: down, and toward the face.
+    const Vec3 direction = tilted((approach + (face.axis == 2 ? Vec3::Zero() : Vec3(0, 0, -1))).normalized(), deg(25), random);
+    const Frame target{torch_along(direction, random.uniform(-kPi, kPi)), point};
+    const double noise = noise_mm * random.normal();
+    Frame touched = target;
+    touched.p[face.axis] += noise;
+    const IkResult r = solve_ik_seedless(truth, touched, options);
+    if (!r.ok() || smallest_singular_value(truth, r.joints) < 0.05) continue;
+    out.push_back({face.axis, face.value_mm, r.joints});
+  }
+  return out;
+}
+
+TipError tip_error(const Kinematics& truth, const Kinematics& model, int samples, uint64_t seed) {
+  Random random(seed);
+  TipError out;
+  double sum = 0;
+  int n = 0;
+  for (int attempt = 0; n < samples && attempt < 20 * samples; ++attempt) {
+    const Vec3 point(random.uniform(150, 800), random.uniform(250, 1200), random.uniform(-380, -50));
+    const Vec3 direction = tilted(Vec3(0, 0, -1), deg(40), random);
+    const IkResult r = solve_ik_seedless(truth, {torch_along(direction, random.uniform(-kPi, kPi)), point});
+    if (!r.ok()) continue;
+    const double e = (model.tip(r.joints).p - truth.tip(r.joints).p).norm();
+    sum += e * e;
+    out.max_mm = std::max(out.max_mm, e);
+    ++n;
+  }
+  out.rms_mm = n ? std::sqrt(sum / n) : 0;
+  return out;
+}
+
+}  // namespace weldc

@@ -1,0 +1,128 @@
+// Calibration of one robot from touch-sensing data (SPEC §2.2, §6; the paper's §5).
+//
+// The torch tip touches faces of a precise jig: a touch on a face normal to x gives the
+// tip's x in [W], and so on. From the joints recorded at each touch and the faces' known
+// coordinates, Gauss-Newton identifies the Hayati link parameters, the base transform and
+// the tool's position (eqs. 9-19), with the analytic identification Jacobian. Before that,
+// the parameters the data cannot tell apart are found and fixed: those the model's
+// structure makes inseparable (SPEC §2.2's list), then those the SVD of the column-scaled
+// identification Jacobian shows these particular data do not separate. The fit is robust
+// (Huber weights) and a touch that disagrees by many robust standard deviations is set
+// aside and reported, so that one missed touch does not spoil the model.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "runtime/kinematics.h"
+
+namespace weldc {
+
+// One touch: the tip's coordinate along `axis` (0 x, 1 y, 2 z) is `value_mm` in [W] at
+// these joints.
+struct PlaneTouch {
+  int axis = 0;
+  double value_mm = 0;
+  Joints joints = Joints::Zero();
+};
+
+// The identified parameters, in this order: for links 1..6 dtheta, a, d, alpha, beta; then
+// the base's x, y, z, rz, ry, rx; then the tool's x, y, z. The tool's orientation is
+// invisible to tip positions and is not among them.
+constexpr int kParametersPerLink = 5;
+constexpr int kCalibrationParameters = kParametersPerLink * kAxes + 6 + 3;
+using ParameterVector = Eigen::Matrix<double, kCalibrationParameters, 1>;
+
+ParameterVector parameters_of(const RobotModel& robot);
+RobotModel with_parameters(RobotModel robot, const ParameterVector& p);
+// "link 2 dtheta", "base rz", "tool z"
+std::string parameter_name(int index);
+bool parameter_is_angle(int index);
+
+// d(tip position)/d(parameters) at q: the identification Jacobian, analytic.
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q);
+
+enum class ParameterStatus {
+  kEstimated,
+  kFixedByModel,  // the model's structure makes it inseparable from another
+  kFixedByData,   // these data do not separate it (SVD)
+};
+
+struct ParameterEstimate {
+  std::string name;
+  bool angle = false;  // rad (else mm)
+  double nominal = 0, estimate = 0;
+  double standard_error = 0;  // estimated parameters only
+  ParameterStatus status = ParameterStatus::kEstimated;
+  std::string reason;  // why fixed
+};
+
+struct CalibrationOptions {
+  int max_iterations = 100;
+  // Stop when the largest parameter change is below this (mm, or rad times the arm's length).
+  double step_tolerance_mm = 1e-9;
+  // A direction of the column-scaled identification Jacobian with a singular value below
+  // this fraction of the largest is taken as not identifiable from the data.
+  double rank_tolerance = 1e-4;
+  // A touch whose residual exceeds this many robust standard deviations is an outlier.
+  double outlier_sigmas = 5;
+  // ... and a residual below this (mm) never is: it is within what a touch sensor repeats.
+  double outlier_floor_mm = 0.2;
+};
+
+struct CalibrationResult {
+  RobotModel model;  // the nominal model with the estimates in
+  std::vector<ParameterEstimate> parameters;  // all kCalibrationParameters
+  std::vector<int> outliers;  // indices of the touches set aside
+  std::vector<double> residuals_before, residuals_after;  // per touch, mm: measured - predicted
+  double rms_before_mm = 0, max_before_mm = 0;  // all touches, nominal model
+  double rms_after_mm = 0, max_after_mm = 0;    // the touches kept, calibrated model
+  double condition_number = 0;  // of the column-scaled Jacobian of the estimated parameters
+  double residual_sigma_mm = 0;  // the residuals' standard deviation, from which the errors come
+  int identifiable = 0;  // the parameters the model's structure leaves to estimate
+  int estimated = 0;     // those of them these data determine
+  int iterations = 0;
+  bool converged = false;
+  std::vector<std::string> warnings;
+};
+
+// Identifies `nominal`'s parameters from `touches`. Needs at least as many touches as the
+// model has identifiable parameters; with fewer, the result keeps the nominal values and
+// says so in `warnings` (estimated is 0).
+CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTouch>& touches,
+                            const CalibrationOptions& options = {});
+
+// --- planning a calibration
+
+// A face of the jig: the plane `axis` = `value_mm`, its extent in [W], and the direction the
+// torch moves to touch it (+1: toward +axis).
+struct JigFace {
+  int axis = 0;
+  double value_mm = 0;
+  Eigen::Vector3d lo, hi;
+  int approach = -1;
+};
+
+// The stdlib's reference jig: a stepped block inside the working region of a robot set on
+// its cart as the sections assume (docs/calibration.md).
+std::vector<JigFace> reference_jig();
+
+// `count` touches of `truth` on the jig's faces, spread over them in turn, at points and
+// torch tilts drawn from a fixed pseudo-random sequence (`seed`), the tip `noise_mm` (one
+// standard deviation) off the face along its normal, as a real touch sensor is.
+std::vector<PlaneTouch> simulate_touches(const Kinematics& truth, const std::vector<JigFace>& jig, int count,
+                                         double noise_mm, uint64_t seed);
+
+// Tip position differences of `model` against `truth` at the same joints, over `samples`
+// configurations that put truth's tip in the working region (x 150..800, y 250..1200,
+// z -380..-50 mm in [W]) with the torch pointing down: RMS and max, mm.
+struct TipError {
+  double rms_mm = 0, max_mm = 0;
+};
+TipError tip_error(const Kinematics& truth, const Kinematics& model, int samples, uint64_t seed);
+
+}  // namespace weldc

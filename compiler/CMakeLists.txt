@@ -22,6 +22,7 @@ target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nl
 add_library(weldc_driver
   backend.cc
   backend_ref.cc
+  calibrate.cc
   commands.cc
   compile.cc
   output.cc
@@ -37,6 +38,7 @@ set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 
 weldc_test(compiler_test
   backend_ref_test.cc
+  calibrate_test.cc
   commands_test.cc
   csv_manifest_test.cc
   diagnostics_test.cc

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "compiler/calibrate.h"
 #include "compiler/commands.h"
 #include "compiler/compile.h"
 #include "compiler/table2.h"
@@ -74,6 +75,24 @@ int main(int argc, char** argv) {
   teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees");
   add_common(teach, &format, &stdlib);
 
+  weldc::CalibrateOptions calibrate_options;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "identify a robot system from touch measurements on a jig, or simulate such touches");
+  calibrate->add_option("--robot", calibrate_options.robot, "the robot model to start from (its nominal values): mini6 or a file");
+  calibrate->add_option("--measurements", calibrate_options.measurements, "the touches: CSV plane,value_mm,j1,...,j6 (degrees)");
+  calibrate->add_option("-o,--output", calibrate_options.output,
+                        "the robot system file to write (with --simulate: the CSV of touches)")
+      ->required();
+  calibrate->add_option("--report", calibrate_options.report, "also write the full report as JSON");
+  calibrate->add_option("--name", calibrate_options.name, "the system's name (default: the output file's name)");
+  calibrate->add_option("--date", calibrate_options.date, "the calibration's date, YYYY-MM-DD (default: today)");
+  calibrate->add_option("--simulate", calibrate_options.simulate,
+                        "a robot system: write simulated touches of it on the reference jig, and what they would give");
+  calibrate->add_option("--touches", calibrate_options.touches, "with --simulate: how many (default 90)");
+  calibrate->add_option("--noise", calibrate_options.noise_mm, "with --simulate: touch noise, mm (one sigma, default 0.05)");
+  calibrate->add_option("--seed", calibrate_options.seed, "with --simulate: the pseudo-random sequence (default 1)");
+  add_common(calibrate, &format, &stdlib);
+
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
 
@@ -100,6 +119,10 @@ int main(int argc, char** argv) {
     }
     compile_options.progress = isatty(STDERR_FILENO) != 0;
     return weldc::run_compile(manifests, compile_options, std::cout, std::cerr);
+  }
+  if (*calibrate) {
+    calibrate_options.common = options;
+    return weldc::run_calibrate(calibrate_options, std::cout, std::cerr);
   }
   if (*teach) return weldc::run_teach(files, program, torches, options, std::cout, std::cerr);
   if (*table2) return weldc::run_table2(std::cout);

@@ -87,6 +87,28 @@ std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
 
 int Workspace::load(const fs::path& path) { return load_file(path, {}); }
 
+int Workspace::read_data(const fs::path& given) {
+  const fs::path path = given.lexically_normal();
+  std::optional<std::string> text = read(path, {});
+  if (!text) return -1;
+  int source = -1;
+  return add_text(path, std::move(*text), &source) ? source : -1;
+}
+
+bool Workspace::add_text(const fs::path& path, std::string text, int* source) {
+  *source = sources_.add(path.string(), std::move(text));
+  files_.emplace_back();
+  if (const auto bad = first_bad_byte(sources_.file(*source).text())) {
+    const uint32_t at = static_cast<uint32_t>(*bad);
+    const unsigned char b = sources_.file(*source).text()[at];
+    diags_.error(DiagId::E0002, {*source, at, at + 1},
+                 b == 0 ? std::string("a NUL byte: this is not a text file")
+                        : fmt::format("byte 0x{:02X} is not UTF-8 text", b));
+    return false;
+  }
+  return true;
+}
+
 int Workspace::load_stdlib(const std::string& name, Span from) {
   for (const fs::path& dir : stdlib_path_) {
     const fs::path candidate = dir / (name + ".weld");
@@ -147,17 +169,10 @@ int Workspace::load_file(const fs::path& given, Span from) {
 
   std::optional<std::string> text = read(path, from);
   if (!text) return -1;
-  const int source = sources_.add(path.string(), std::move(*text));
-  files_.emplace_back();
+  int source = -1;
+  const bool text_ok = add_text(path, std::move(*text), &source);
   loaded_[key] = source;
-  if (const auto bad = first_bad_byte(sources_.file(source).text())) {
-    const uint32_t at = static_cast<uint32_t>(*bad);
-    const unsigned char b = sources_.file(source).text()[at];
-    diags_.error(DiagId::E0002, {source, at, at + 1},
-                 b == 0 ? std::string("a NUL byte: this is not a text file")
-                        : fmt::format("byte 0x{:02X} is not UTF-8 text", b));
-    return -1;
-  }
+  if (!text_ok) return -1;
   const bool table = path.extension() == ".csv";
   std::optional<ast::File> parsed =
       table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_);

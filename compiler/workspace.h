@@ -37,6 +37,9 @@ class Workspace {
   // Loads a file and all it imports. The file's index in sources(), or -1 if it could not
   // be read or parsed (the reason is in the diagnostics).
   int load(const std::filesystem::path& path);
+  // Reads a data file (a table of measurements) as a source, checked as text but not
+  // parsed; its index in sources(), or -1 (the reason is in the diagnostics).
+  int read_data(const std::filesystem::path& path);
   // Loads a standard-library file by name ("robots/mini6"); -1 if there is none.
   int load_stdlib(const std::string& name, Span from = {});
 
@@ -72,6 +75,8 @@ class Workspace {
   void add(Index<T>& index, const std::string& name, Span span, const T& decl, int source,
            const char* kind);
   std::optional<std::string> read(const std::filesystem::path& path, Span from);
+  // Adds a file's text as a source (*source); false after reporting a byte that is not UTF-8.
+  bool add_text(const std::filesystem::path& path, std::string text, int* source);
 
   Diagnostics& diags_;
   std::vector<std::filesystem::path> stdlib_path_;

@@ -177,7 +177,8 @@ TEST(Calibrate, SimulationSaysWhatTheTouchesWouldGive) {
       << r.out;
   // 60 touches for 25 parameters: the plan says it is thin.
   EXPECT_NE(r.out.find("warning: 60 touches for 25 parameters"), std::string::npos) << r.out;
-  EXPECT_EQ(std::count(read(o.output).begin(), read(o.output).end(), '\n'), 61);
+  const std::string table = read(o.output);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 61);
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
       t.touch.joints[i] = deg(degrees);
       if (ok && !robot.limits[i].contains(t.touch.joints[i])) {
         diags.error(DiagId::E0303, cell_span(row.cells[column.at(name)]),
-                    fmt::format("joint {} at {:g} deg is outside '{}''s range {:g} .. {:g} deg", i + 1, degrees, robot.name,
+                    fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, degrees, robot.name,
                                 to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
         ok = false;
       }

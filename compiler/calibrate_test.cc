@@ -158,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nz,-200,1,2,3,4,5\n",
                  ":2:1: error: this row has 7 fields; the header has 8 [E0600]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nx,300,1,2,3,4,140,6\n",
-                 ":2:17: error: joint 5 at 140 deg is outside 'mini6''s range -135 .. 135 deg [E0303]"},
+                 ":2:15: error: joint 5 at 140 deg is outside the range of 'mini6', -135 .. 135 deg [E0303]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nz,-200,1,2,3,4,5,6\nz,-200,1,2,3,4,5,7\n",
                  ":1:1: error: 2 touches are fewer than the 27 parameters the model leaves to identify [E0710]"},
         BadTable{"", ":1:1: error: the table is empty: it needs the header plane,value_mm,j1,...,j6 [E0601]"}));

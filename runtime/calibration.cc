@@ -118,10 +118,12 @@ bool parameter_is_angle(int index) {
   return index >= kBase + 3 && index < kTool;
 }
 
-Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q) {
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
+                                                                          Vec3* tip) {
   Eigen::Matrix<double, 3, kCalibrationParameters> J;
   const auto frames = robot.frames(q);
   const Vec3 p = frames[kAxes + 1].p;
+  if (tip != nullptr) *tip = p;
   for (int i = 0; i < kAxes; ++i) {
     const HayatiLink& l = robot.robot().links[i];
     const Frame& before = frames[i];
@@ -159,8 +161,13 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     if (E) E->resize(m, kCalibrationParameters);
     for (int k = 0; k < m; ++k) {
       const PlaneTouch& t = touches[k];
-      (*r)[k] = t.value_mm - robot.tip(t.joints).p[t.axis];
-      if (E) E->row(k) = identification_jacobian(robot, t.joints).row(t.axis);
+      Vec3 tip;
+      if (E) {
+        E->row(k) = identification_jacobian(robot, t.joints, &tip).row(t.axis);
+      } else {
+        tip = robot.tip(t.joints).p;
+      }
+      (*r)[k] = t.value_mm - tip[t.axis];
     }
   };
 
@@ -217,17 +224,20 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     if (cols.empty() || m == 0) break;
     Vector scale;
     const Matrix A = scaled(E, cols, &scale);
-    const Eigen::JacobiSVD<Matrix> svd(A, Eigen::ComputeThinV);
-    const Vector& s = svd.singularValues();
+    // The singular values and right singular vectors of A, from the eigen-decomposition
+    // of A^T A (ascending): squaring costs digits only far below the rank tolerance.
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(A.transpose() * A);
+    const Vector& lambda = eigen.eigenvalues();
     const int n = static_cast<int>(cols.size());
-    const double smallest = n <= m ? s[n - 1] : 0;
-    if (smallest > options.rank_tolerance * s[0]) {
-      out.condition_number = s[0] / smallest;
+    const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
+    const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
+    if (smallest > options.rank_tolerance * largest) {
+      out.condition_number = largest / smallest;
       break;
     }
     // The weakest direction: its largest component is the parameter to fix; the next
     // largest is the one it cannot be told apart from.
-    const Vector v = n <= m ? Vector(svd.matrixV().col(n - 1).cwiseAbs()) : Vector(Vector::Ones(n));
+    const Vector v = n <= m ? Vector(eigen.eigenvectors().col(0).cwiseAbs()) : Vector(Vector::Ones(n));
     int worst = 0, partner = -1;
     for (int c = 1; c < n; ++c) {
       if (v[c] > v[worst]) worst = c;
@@ -244,46 +254,55 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   out.estimated = n;
 
   std::vector<bool> inlier(m, true);
-  if (n > 0) {
-    for (int round = 0; round < 5; ++round) {
-      for (int it = 0; it < options.max_iterations; ++it) {
-        evaluate(p, &r, &E);
-        // Huber weights at the residuals' robust scale: a touch far off pulls less.
-        const double sigma = std::max(1.4826 * median_abs(r, inlier), 1e-6);
-        Vector scale;
-        Matrix A = scaled(E, cols, &scale);
-        Vector b = r;
-        for (int k = 0; k < m; ++k) {
-          const double w = !inlier[k] ? 0 : std::abs(r[k]) <= 1.345 * sigma ? 1 : 1.345 * sigma / std::abs(r[k]);
-          A.row(k) *= std::sqrt(w);
-          b[k] *= std::sqrt(w);
-        }
-        const Vector step = A.colPivHouseholderQr().solve(b);
-        double largest = 0;
-        for (int c = 0; c < n; ++c) {
-          const double d = step[c] * scale[c];
-          p[cols[c]] += d;
-          largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? kLever : 1));
-        }
-        ++out.iterations;
-        if (largest < options.step_tolerance_mm) {
-          out.converged = true;
-          break;
-        }
-      }
+  // Gauss-Newton steps until the largest change is below `tolerance`: with Huber weights
+  // (robust: a touch far off pulls less), or plain least squares on the touches kept (the
+  // efficient estimate once the outliers are out). True if converged.
+  auto fit = [&](bool robust, double tolerance) {
+    for (int it = 0; it < options.max_iterations; ++it) {
       evaluate(p, &r, &E);
-      const double sigma = 1.4826 * median_abs(r, inlier);
-      bool more = false;
+      const double sigma = std::max(1.4826 * median_abs(r, inlier), 1e-6);
+      Vector scale;
+      Matrix A = scaled(E, cols, &scale);
+      Vector b = r;
       for (int k = 0; k < m; ++k) {
-        if (inlier[k] && std::abs(r[k]) > std::max(options.outlier_sigmas * sigma, options.outlier_floor_mm)) {
-          inlier[k] = false;
-          out.outliers.push_back(k);
-          more = true;
+        double w = inlier[k] ? 1 : 0;
+        if (robust && inlier[k] && std::abs(r[k]) > 1.345 * sigma) w = 1.345 * sigma / std::abs(r[k]);
+        A.row(k) *= std::sqrt(w);
+        b[k] *= std::sqrt(w);
+      }
+      const Vector step = A.colPivHouseholderQr().solve(b);
+      double largest = 0;
+      for (int c = 0; c < n; ++c) {
+        const double d = step[c] * scale[c];
+        p[cols[c]] += d;
+        largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? kLever : 1));
+      }
+      ++out.iterations;
+      if (largest < tolerance) return true;
+    }
+    return false;
+  };
+  if (n > 0) {
+    // Robust to a loose tolerance, outliers out, then least squares to the end; again while
+    // the final fit shows further outliers.
+    for (int round = 0; round < 5; ++round) {
+      fit(true, 1e-3);
+      bool more = false;
+      for (int pass = 0; pass < 2; ++pass) {
+        evaluate(p, &r, nullptr);
+        const double sigma = 1.4826 * median_abs(r, inlier);
+        for (int k = 0; k < m; ++k) {
+          if (inlier[k] && std::abs(r[k]) > std::max(options.outlier_sigmas * sigma, options.outlier_floor_mm)) {
+            inlier[k] = false;
+            out.outliers.push_back(k);
+            more = true;
+          }
         }
+        if (pass == 0) out.converged = fit(false, options.step_tolerance_mm);
       }
       if (!more) break;
-      out.converged = false;
     }
+    std::sort(out.outliers.begin(), out.outliers.end());
   }
 
   evaluate(p, &r, &E);

@@ -43,8 +43,10 @@ RobotModel with_parameters(RobotModel robot, const ParameterVector& p);
 std::string parameter_name(int index);
 bool parameter_is_angle(int index);
 
-// d(tip position)/d(parameters) at q: the identification Jacobian, analytic.
-Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q);
+// d(tip position)/d(parameters) at q: the identification Jacobian, analytic. `tip`, if
+// given, receives the tip's position, from the same pass over the chain.
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
+                                                                          Eigen::Vector3d* tip = nullptr);
 
 enum class ParameterStatus {
   kEstimated,

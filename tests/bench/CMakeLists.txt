@@ -14,3 +14,8 @@ target_compile_definitions(front_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURC
 add_executable(compile_bench compile_bench.cc)
 target_link_libraries(compile_bench PRIVATE weldc_driver benchmark::benchmark)
 target_compile_definitions(compile_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Ceres is the calibration's anchor: linked here only.
+find_package(Ceres REQUIRED)
+add_executable(calibration_bench calibration_bench.cc)
+target_link_libraries(calibration_bench PRIVATE weldc_runtime benchmark::benchmark Ceres::ceres)

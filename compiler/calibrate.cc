@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 const std::vector<std::string> kColumns = {"plane", "value_mm", "j1", "j2", "j3", "j4", "j5", "j6"};
+const std::vector<std::string> kJigColumns = {"plane", "value_mm", "x_min", "y_min", "z_min",
+                                              "x_max", "y_max", "z_max", "approach"};
 
 std::optional<double> finite_number(const std::string& text) {
   double v = 0;
@@ -135,9 +137,22 @@ int simulate(const CalibrateOptions& o, Workspace& ws, std::ostream& out, std::o
     err << render_text(diags, ws.sources());
     return 1;
   }
+  std::vector<JigFace> jig = reference_jig();
+  if (!o.jig.empty()) {
+    const int source = ws.read_data(o.jig);
+    const auto faces = source < 0 ? std::nullopt : read_jig(ws.sources(), source, diags);
+    if (!faces) {
+      err << render_text(diags, ws.sources());
+      return 1;
+    }
+    jig = *faces;
+  }
   const Kinematics kinematics(truth->robot);
-  const std::vector<PlaneTouch> touches =
-      simulate_touches(kinematics, reference_jig(), o.touches, o.noise_mm, o.seed);
+  const std::vector<PlaneTouch> touches = simulate_touches(kinematics, jig, o.touches, o.noise_mm, o.seed);
+  if (touches.size() < static_cast<size_t>(o.touches)) {
+    fmt::print(err, "weldc calibrate: warning: only {} of {} touches could be made: the jig's faces are out of reach "
+               "in many postures\n", touches.size(), o.touches);
+  }
   std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
   for (const PlaneTouch& t : touches) {
     csv += fmt::format("{},{:.4f}", "xyz"[t.axis], t.value_mm);
@@ -149,8 +164,8 @@ int simulate(const CalibrateOptions& o, Workspace& ws, std::ostream& out, std::o
     fmt::print(err, "weldc calibrate: error: {}\n", error);
     return 1;
   }
-  fmt::print(out, "wrote {} simulated touches of '{}' on the reference jig (noise {} mm) to {}\n", touches.size(),
-             truth->robot.name, o.noise_mm, o.output);
+  fmt::print(out, "wrote {} simulated touches of '{}' on {} (noise {} mm) to {}\n", touches.size(),
+             truth->robot.name, o.jig.empty() ? "the reference jig" : "the jig of " + o.jig, o.noise_mm, o.output);
   // What a calibration from them would give: the plan a technician wants.
   const auto nominal = robot_model(ws, truth->model);
   if (!nominal) return 0;
@@ -167,79 +182,152 @@ int simulate(const CalibrateOptions& o, Workspace& ws, std::ostream& out, std::o
 
 }  // namespace
 
-std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
-                                                            const RobotModel& robot, Diagnostics& diags) {
-  const SourceFile& file = sources.file(source);
-  const int errors = diags.error_count();
-  const std::vector<CsvRow> rows = split_csv(file, source, diags);
-  if (diags.error_count() > errors) return std::nullopt;
-  if (rows.empty()) {
-    diags.error(DiagId::E0601, {source, 0, 0}, "the table is empty: it needs the header plane,value_mm,j1,...,j6");
+namespace {
+
+// A table of named columns, each once and no others, in any order; rows with the wrong
+// number of fields are reported and left out. Cells are read with errors at their place.
+class Table {
+ public:
+  Table(const SourceManager& sources, int source, Diagnostics& diags, std::vector<std::string> columns)
+      : source_(source), diags_(diags), columns_(std::move(columns)) {
+    const int errors = diags.error_count();
+    std::string list;
+    for (const std::string& c : columns_) list += (list.empty() ? "" : ",") + c;
+    const std::vector<CsvRow> rows = split_csv(sources.file(source), source, diags);
+    if (diags.error_count() > errors) return;
+    if (rows.empty()) {
+      diags.error(DiagId::E0601, {source, 0, 0}, fmt::format("the table is empty: it needs the header {}", list));
+      return;
+    }
+    const CsvRow& header = rows.front();
+    for (size_t c = 0; c < header.cells.size(); ++c) {
+      const CsvCell& cell = header.cells[c];
+      if (std::find(columns_.begin(), columns_.end(), cell.text) == columns_.end()) {
+        Diagnostic& d = diags.error(DiagId::E0600, span(cell), fmt::format("'{}' is not a column of this table", cell.text));
+        if (auto near = closest(cell.text, columns_)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back("the columns are " + list);
+      } else if (!column_.emplace(cell.text, c).second) {
+        diags.error(DiagId::E0600, span(cell), fmt::format("column '{}' is given twice", cell.text));
+      }
+    }
+    for (const std::string& name : columns_) {
+      if (!column_.count(name)) {
+        diags.error(DiagId::E0601, {source, header.begin, header.end}, fmt::format("the header has no '{}' column", name))
+            .notes.push_back("the columns are " + list);
+      }
+    }
+    if (diags.error_count() > errors) return;
+    ok_ = true;
+    for (size_t r = 1; r < rows.size(); ++r) {
+      if (rows[r].cells.size() == header.cells.size()) {
+        rows_.push_back(rows[r]);
+      } else {
+        diags.error(DiagId::E0600, {source, rows[r].begin, rows[r].end},
+                    fmt::format("this row has {} fields; the header has {}", rows[r].cells.size(), header.cells.size()));
+      }
+    }
+  }
+
+  bool ok() const { return ok_; }
+  const std::vector<CsvRow>& rows() const { return rows_; }
+  const CsvCell& cell(const CsvRow& row, const std::string& name) const { return row.cells[column_.at(name)]; }
+  Span span(const CsvCell& c) const { return {source_, c.begin, std::max(c.end, c.begin + 1)}; }
+
+  std::optional<double> number(const CsvRow& row, const std::string& name) {
+    const CsvCell& c = cell(row, name);
+    const auto v = finite_number(c.text);
+    if (!v) diags_.error(DiagId::E0602, span(c), fmt::format("'{}' is not a number ({})", c.text, name));
+    return v;
+  }
+  // x, y or z, as 0, 1, 2.
+  std::optional<int> plane(const CsvRow& row) {
+    const CsvCell& c = cell(row, "plane");
+    if (c.text.size() == 1 && std::string_view("xyz").find(c.text[0]) != std::string_view::npos) return c.text[0] - 'x';
+    diags_.error(DiagId::E0602, span(c), fmt::format("the plane must be x, y or z, not '{}'", c.text))
+        .notes.push_back("the axis normal to the face: x for a face where the tip's x is known");
     return std::nullopt;
   }
-  auto cell_span = [&](const CsvCell& c) { return Span{source, c.begin, std::max(c.end, c.begin + 1)}; };
-  // Which column holds what.
-  std::map<std::string, size_t> column;
-  const CsvRow& header = rows.front();
-  for (size_t c = 0; c < header.cells.size(); ++c) {
-    const CsvCell& cell = header.cells[c];
-    if (std::find(kColumns.begin(), kColumns.end(), cell.text) == kColumns.end()) {
-      Diagnostic& d = diags.error(DiagId::E0600, cell_span(cell), fmt::format("'{}' is not a column of a measurement table", cell.text));
-      if (auto near = closest(cell.text, kColumns)) d.help = fmt::format("did you mean '{}'?", *near);
-      d.notes.push_back("the columns are plane,value_mm,j1,j2,j3,j4,j5,j6");
-    } else if (!column.emplace(cell.text, c).second) {
-      diags.error(DiagId::E0600, cell_span(cell), fmt::format("column '{}' is given twice", cell.text));
-    }
-  }
-  for (const std::string& name : kColumns) {
-    if (!column.count(name)) {
-      diags.error(DiagId::E0601, {source, header.begin, header.end}, fmt::format("the header has no '{}' column", name))
-          .notes.push_back("the columns are plane,value_mm,j1,j2,j3,j4,j5,j6");
-    }
-  }
-  if (diags.error_count() > errors) return std::nullopt;
 
+ private:
+  int source_;
+  Diagnostics& diags_;
+  std::vector<std::string> columns_;
+  std::map<std::string, size_t> column_;
+  std::vector<CsvRow> rows_;
+  bool ok_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
+                                                            const RobotModel& robot, Diagnostics& diags) {
+  const int errors = diags.error_count();
+  Table table(sources, source, diags, kColumns);
+  if (!table.ok()) return std::nullopt;
   std::vector<MeasuredTouch> out;
-  for (size_t r = 1; r < rows.size(); ++r) {
-    const CsvRow& row = rows[r];
-    if (row.cells.size() != header.cells.size()) {
-      diags.error(DiagId::E0600, {source, row.begin, row.end},
-                  fmt::format("this row has {} fields; the header has {}", row.cells.size(), header.cells.size()));
-      continue;
-    }
+  for (const CsvRow& row : table.rows()) {
     MeasuredTouch t;
     t.line = row.line;
-    const CsvCell& plane = row.cells[column.at("plane")];
-    if (plane.text.size() != 1 || std::string_view("xyz").find(plane.text[0]) == std::string_view::npos) {
-      diags.error(DiagId::E0602, cell_span(plane), fmt::format("the plane must be x, y or z, not '{}'", plane.text))
-          .notes.push_back("the axis normal to the face touched: x for a face where the tip's x is known");
-      continue;
-    }
-    t.touch.axis = plane.text[0] - 'x';
-    bool ok = true;
-    auto number = [&](const std::string& name) -> double {
-      const CsvCell& cell = row.cells[column.at(name)];
-      const auto v = finite_number(cell.text);
-      if (!v) {
-        diags.error(DiagId::E0602, cell_span(cell), fmt::format("'{}' is not a number ({})", cell.text, name));
-        ok = false;
-        return 0;
-      }
-      return *v;
-    };
-    t.touch.value_mm = number("value_mm");
-    for (int i = 0; i < kAxes; ++i) {
+    const auto plane = table.plane(row);
+    const auto value = table.number(row, "value_mm");
+    bool ok = plane && value;
+    for (int i = 0; i < kAxes && ok; ++i) {
       const std::string name = fmt::format("j{}", i + 1);
-      const double degrees = number(name);
-      t.touch.joints[i] = deg(degrees);
-      if (ok && !robot.limits[i].contains(t.touch.joints[i])) {
-        diags.error(DiagId::E0303, cell_span(row.cells[column.at(name)]),
-                    fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, degrees, robot.name,
-                                to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
+      const auto degrees = table.number(row, name);
+      if (!degrees) {
+        ok = false;
+        break;
+      }
+      t.touch.joints[i] = deg(*degrees);
+      if (!robot.limits[i].contains(t.touch.joints[i])) {
+        diags.error(DiagId::E0303, table.span(table.cell(row, name)),
+                    fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, *degrees,
+                                robot.name, to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
         ok = false;
       }
     }
-    if (ok) out.push_back(t);
+    if (!ok) continue;
+    t.touch.axis = *plane;
+    t.touch.value_mm = *value;
+    out.push_back(t);
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return out;
+}
+
+std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags) {
+  const int errors = diags.error_count();
+  Table table(sources, source, diags, kJigColumns);
+  if (!table.ok()) return std::nullopt;
+  std::vector<JigFace> out;
+  for (const CsvRow& row : table.rows()) {
+    JigFace face;
+    const auto plane = table.plane(row);
+    const auto value = table.number(row, "value_mm");
+    bool ok = plane && value;
+    for (int k = 0; k < 3 && ok; ++k) {
+      const auto lo = table.number(row, fmt::format("{}_min", "xyz"[k]));
+      const auto hi = table.number(row, fmt::format("{}_max", "xyz"[k]));
+      ok = lo && hi;
+      if (ok) {
+        face.lo[k] = *lo;
+        face.hi[k] = *hi;
+      }
+    }
+    const CsvCell& approach = table.cell(row, "approach");
+    if (approach.text != "+" && approach.text != "-") {
+      diags.error(DiagId::E0602, table.span(approach), fmt::format("the approach must be + or -, not '{}'", approach.text))
+          .notes.push_back("+: the torch moves toward +plane to touch the face");
+      ok = false;
+    }
+    if (!ok) continue;
+    face.axis = *plane;
+    face.value_mm = *value;
+    face.approach = approach.text == "+" ? 1 : -1;
+    out.push_back(face);
+  }
+  if (out.empty() && diags.error_count() == errors) {
+    diags.error(DiagId::E0601, {source, 0, 0}, "the jig has no faces: a row a face");
   }
   if (diags.error_count() > errors) return std::nullopt;
   return out;

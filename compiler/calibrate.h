@@ -24,6 +24,7 @@ struct CalibrateOptions {
   std::string date;          // calibrated on; default: today (UTC)
   // --simulate SYSTEM: write `touches` simulated touches of SYSTEM to `output` (CSV).
   std::string simulate;
+  std::string jig;  // the jig's faces (CSV); default: the reference jig
   int touches = 90;
   double noise_mm = 0.05;
   uint64_t seed = 1;
@@ -43,6 +44,11 @@ struct MeasuredTouch {
 // `robot`'s limits. Empty after reporting, at file:line:column, every row that is not.
 std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
                                                             const RobotModel& robot, Diagnostics& diags);
+
+// A jig's faces: `plane,value_mm,x_min,y_min,z_min,x_max,y_max,z_max,approach`, one face a
+// row: the plane `plane` = value_mm in [W], its extent, and the direction the torch moves
+// to touch it (+ or -).
+std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags);
 
 // The robot system file of a calibration: `system NAME : MODEL calibrated DATE from "DATA"`,
 // every link's five values, base and tool.

@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5\nz,-200,1,2,3,4,5\n",
                  ":1:1: error: the header has no 'j6' column [E0601]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6,operator\nz,-200,1,2,3,4,5,6,kim\n",
-                 ":1:34: error: 'operator' is not a column of a measurement table [E0600]"},
+                 ":1:34: error: 'operator' is not a column of this table [E0600]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nz,-200,1,2,3,4,5,6\nw,-200,1,2,3,4,5,6\n",
                  ":3:1: error: the plane must be x, y or z, not 'w' [E0602]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nz,-200,1,2,3,4,5,6\nz,-2o0,1,2,3,4,5,6\n",
@@ -161,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(
                  ":2:15: error: joint 5 at 140 deg is outside the range of 'mini6', -135 .. 135 deg [E0303]"},
         BadTable{"plane,value_mm,j1,j2,j3,j4,j5,j6\nz,-200,1,2,3,4,5,6\nz,-200,1,2,3,4,5,7\n",
                  ":1:1: error: 2 touches are fewer than the 27 parameters the model leaves to identify [E0710]"},
-        BadTable{"", ":1:1: error: the table is empty: it needs the header plane,value_mm,j1,...,j6 [E0601]"}));
+        BadTable{"", ":1:1: error: the table is empty: it needs the header plane,value_mm,j1,j2,j3,j4,j5,j6 [E0601]"}));
 
 TEST(Calibrate, SimulationSaysWhatTheTouchesWouldGive) {
   const fs::path dir = scratch();
@@ -179,6 +179,29 @@ TEST(Calibrate, SimulationSaysWhatTheTouchesWouldGive) {
   EXPECT_NE(r.out.find("warning: 60 touches for 25 parameters"), std::string::npos) << r.out;
   const std::string table = read(o.output);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 61);
+}
+
+TEST(Calibrate, SimulatesTouchesOnAJigDescribedInATable) {
+  const fs::path dir = scratch();
+  CalibrateOptions o;
+  o.simulate = "cart01";
+  o.jig = WELDC_SOURCE_DIR "/examples/calibration/reference_jig.csv";
+  o.output = (dir / "a.csv").string();
+  ASSERT_EQ(run(o).code, 0);
+  CalibrateOptions builtin = o;
+  builtin.jig.clear();
+  builtin.output = (dir / "b.csv").string();
+  ASSERT_EQ(run(builtin).code, 0);
+  EXPECT_EQ(read(o.output), read(builtin.output)) << "the file describes the built-in reference jig";
+
+  const fs::path bad = dir / "jig.csv";
+  std::ofstream(bad) << "plane,value_mm,x_min,y_min,z_min,x_max,y_max,z_max,approach\nz,-200,300,380,0,600,650,0,down\n";
+  o.jig = bad.string();
+  o.output = (dir / "c.csv").string();
+  const CalibrateRun r = run(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), bad.string() + ":2:28: error: the approach must be + or -, not 'down' [E0602]");
+  EXPECT_FALSE(fs::exists(o.output));
 }
 
 }  // namespace

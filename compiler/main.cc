@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   calibrate->add_option("--simulate", calibrate_options.simulate,
                         "a robot system: write simulated touches of it on the reference jig, and what they would give");
   calibrate->add_option("--touches", calibrate_options.touches, "with --simulate: how many (default 90)");
+  calibrate->add_option("--jig", calibrate_options.jig,
+                        "with --simulate: the jig's faces, CSV plane,value_mm,x_min,...,z_max,approach (default: the reference jig)");
   calibrate->add_option("--noise", calibrate_options.noise_mm, "with --simulate: touch noise, mm (one sigma, default 0.05)");
   calibrate->add_option("--seed", calibrate_options.seed, "with --simulate: the pseudo-random sequence (default 1)");
   add_common(calibrate, &format, &stdlib);

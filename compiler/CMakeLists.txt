@@ -26,6 +26,7 @@ add_library(weldc_driver
   commands.cc
   compile.cc
   output.cc
+  ref_reader.cc
   section_job.cc
   table2.cc
 )
@@ -43,6 +44,7 @@ weldc_test(compiler_test
   csv_manifest_test.cc
   diagnostics_test.cc
   parse_test.cc
+  ref_reader_test.cc
   robots_test.cc
   table2_test.cc
   units_test.cc

@@ -50,9 +50,9 @@ class Writer {
       if (!valid_name(t.name, 'T')) {
         refuse(fmt::format("teaching point '{}' is not named T00 .. T99, as the reference format needs", t.name));
       }
-      out += t.name + " =";
-      for (int i = 0; i < kAxes; ++i) out += " " + radians(t.joints[i]);
-      out += "\n";
+      out += fmt::format("{} =", t.name);
+      for (int i = 0; i < kAxes; ++i) out += fmt::format(" {}", radians(t.joints[i]));
+      out += '\n';
     }
     out += ";\n";
     if (failed_) return std::nullopt;

@@ -25,6 +25,7 @@ add_library(weldc_driver
   calibrate.cc
   commands.cc
   compile.cc
+  import.cc
   output.cc
   ref_reader.cc
   section_job.cc
@@ -43,6 +44,7 @@ weldc_test(compiler_test
   commands_test.cc
   csv_manifest_test.cc
   diagnostics_test.cc
+  import_test.cc
   parse_test.cc
   ref_reader_test.cc
   robots_test.cc

@@ -9,6 +9,7 @@
 #include "compiler/calibrate.h"
 #include "compiler/commands.h"
 #include "compiler/compile.h"
+#include "compiler/import.h"
 #include "compiler/table2.h"
 
 namespace {
@@ -95,6 +96,18 @@ int main(int argc, char** argv) {
   calibrate->add_option("--seed", calibrate_options.seed, "with --simulate: the pseudo-random sequence (default 1)");
   add_common(calibrate, &format, &stdlib);
 
+  weldc::ImportOptions import_options;
+  CLI::App* import = app.add_subcommand(
+      "import", "make a standard program of a job in the reference format, as a pendant exports it");
+  import->add_option("job", import_options.job, "the .job file")->required();
+  import->add_option("files", import_options.files, "further .weld files with the section type and its rules");
+  import->add_option("--section", import_options.section, "the section type it welds")->required();
+  import->add_option("--taught-on", import_options.taught_on, "the robot it was taught on: mini6 or a file")->required();
+  import->add_option("--name", import_options.name, "the program's name")->required();
+  import->add_option("--bind", import_options.bind, "T01=H1: a teaching point bound to an H-point (the others stay fixed)");
+  import->add_option("-o,--output", import_options.output, "the .weld file to write (default: standard output)");
+  add_common(import, &format, &stdlib);
+
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
 
@@ -125,6 +138,10 @@ int main(int argc, char** argv) {
   if (*calibrate) {
     calibrate_options.common = options;
     return weldc::run_calibrate(calibrate_options, std::cout, std::cerr);
+  }
+  if (*import) {
+    import_options.common = options;
+    return weldc::run_import(import_options, std::cout, std::cerr);
   }
   if (*teach) return weldc::run_teach(files, program, torches, options, std::cout, std::cerr);
   if (*table2) return weldc::run_table2(std::cout);

@@ -1,13 +1,15 @@
 #include "compiler/backend.h"
 
 #include "compiler/backend_ref.h"
+#include "compiler/backend_tp.h"
 
 namespace weldc {
 namespace {
 
 const std::vector<const Backend*>& backends() {
   static const RefBackend ref;
-  static const std::vector<const Backend*> all = {&ref};
+  static const TpBackend tp;
+  static const std::vector<const Backend*> all = {&ref, &tp};
   return all;
 }
 

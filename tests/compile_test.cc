@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -283,13 +284,82 @@ TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
   fs::remove(manifest);
 }
 
+// Every FANUC TP file of the block: its structure holds, and its joints are the index's.
+TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
+  const fs::path out = scratch();
+  fs::current_path(kRoot);
+  CompileOptions options;
+  options.out_dir = out.string();
+  options.targets = {"ref", "tp"};
+  options.common.stdlib = {"stdlib"};
+  std::ostringstream o, e;
+  ASSERT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, o, e), 0) << e.str();
+  const auto files = tree(out / "B21P");
+  EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u);
+  for (const char* f : {"cart01/S45FG.ls", "cart01/S45FL1.ls"}) expect_golden(files.at(f), fs::path("B21P") / f);
+
+  const Json index = Json::parse(files.at("index.json"));
+  ASSERT_EQ(index["jobs"].size(), 2 * 192u);
+  int checked = 0;
+  for (const Json& job : index["jobs"]) {
+    if (job["target"] != "tp") continue;
+    const std::string& text = files.at(job["files"][0].get<std::string>());
+    std::istringstream in(text);
+    std::string line;
+    std::vector<std::string> sections;
+    int numbered = 0, line_count = -1;
+    std::set<int> used, defined;
+    std::map<int, std::vector<double>> joints;
+    std::string section;
+    int current = 0;
+    while (std::getline(in, line)) {
+      if (line[0] == '/') {
+        section = line.substr(0, line.find(' '));
+        sections.push_back(section);
+        continue;
+      }
+      if (section == "/ATTR" && line.starts_with("LINE_COUNT")) line_count = std::stoi(line.substr(line.find('=') + 1));
+      if (section == "/MN" && line.find(':') != std::string::npos && line.substr(0, line.find(':')).find_first_not_of(' ') != std::string::npos) {
+        EXPECT_EQ(std::stoi(line.substr(0, line.find(':'))), ++numbered) << line;
+      }
+      if (section == "/MN") {
+        for (size_t at = line.find(" P["); at != std::string::npos; at = line.find(" P[", at + 1)) used.insert(std::stoi(line.substr(at + 3)));
+      }
+      if (section == "/POS" && line.starts_with("P[")) {
+        current = std::stoi(line.substr(2));
+        defined.insert(current);
+      }
+      if (section == "/POS" && line.find("deg") != std::string::npos && line.find('J') != std::string::npos) {
+        // \tJ1=     0.000 deg,\tJ2= ...: the values after each "Jn=".
+        std::istringstream values(line);
+        for (std::string w; values >> w;) {
+          double v;
+          if (w[0] == 'J' && w.back() == '=' && values >> v) joints[current].push_back(v);
+        }
+      }
+    }
+    EXPECT_EQ(sections, (std::vector<std::string>{"/PROG", "/ATTR", "/MN", "/POS", "/END"}));
+    EXPECT_EQ(line_count, numbered);
+    for (int p : used) EXPECT_TRUE(defined.count(p)) << "P[" << p << "] is used and not defined";
+    const Json& points = job["points"];
+    for (size_t k = 0; k < points.size(); ++k) {
+      ASSERT_EQ(joints[static_cast<int>(k) + 1].size(), 6u);
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(joints[static_cast<int>(k) + 1][i], points[k]["joints_deg"][i].get<double>(), 0.0005 + 1e-9);
+      }
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 192);
+}
+
 TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   CompileOptions options;
   options.targets = {"ref", "kuka"};
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
   EXPECT_EQ(err.str(),
-            "weldc compile: error: unknown target 'kuka' (this weldc has: ref)\n"
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, tp)\n"
             "Run with --help for more information.\n");
 }
 

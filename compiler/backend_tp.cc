@@ -1,0 +1,158 @@
+#include "compiler/backend_tp.h"
+
+#include <cctype>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// R-30iB program names: a letter first, then letters, digits and '_', at most 36.
+constexpr size_t kMaxNameLength = 36;
+// Position registers PR[1..100] on a standard controller hold the touched positions.
+constexpr int kPositionRegisters = 100;
+
+std::string mm(double v) {
+  const double rounded = std::round(v * 1000) / 1000;
+  return fmt::format("{:.3f}", rounded == 0 ? 0.0 : rounded);
+}
+
+// "P30" -> 30: the position register a P variable lives in.
+int register_of(const std::string& p) { return std::stoi(p.substr(1)); }
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  std::optional<std::string> write(std::string* program) {
+    *program = program_name();
+    for (size_t i = 0; i < job_.points.size(); ++i) index_[job_.points[i].name] = static_cast<int>(i) + 1;
+    line("UFRAME_NUM=0");
+    line("UTOOL_NUM=1");
+    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    if (failed_) return std::nullopt;
+
+    std::string out = fmt::format("/PROG  {}\n/ATTR\n", *program);
+    out += "OWNER\t\t= MNEDITOR;\n";
+    out += fmt::format("COMMENT\t\t= \"{} {}\";\n", job_.program->name.substr(0, 16), job_.robot.substr(0, 10));
+    out += "PROG_SIZE\t= 0;\nCREATE\t\t= DATE 00-01-01  TIME 00:00:00;\nMODIFIED\t= DATE 00-01-01  TIME 00:00:00;\n";
+    out += fmt::format("FILE_NAME\t= ;\nVERSION\t\t= 0;\nLINE_COUNT\t= {};\nMEMORY_SIZE\t= 0;\n", lines_.size());
+    out += "PROTECT\t\t= READ_WRITE;\n";
+    out += "TCD:  STACK_SIZE\t= 0,\n      TASK_PRIORITY\t= 50,\n      TIME_SLICE\t= 0,\n      BUSY_LAMP_OFF\t= 0,\n"
+           "      ABORT_REQUEST\t= 0,\n      PAUSE_REQUEST\t= 0;\n";
+    out += "DEFAULT_GROUP\t= 1,*,*,*,*;\nCONTROL_CODE\t= 00000000 00000000;\n/MN\n";
+    for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:>4}:{}\n", i + 1, lines_[i]);
+    out += "/POS\n";
+    for (size_t i = 0; i < job_.points.size(); ++i) {
+      const Joints& q = job_.points[i].joints;
+      out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\tUF : 0, UT : 1,\n", i + 1, job_.points[i].name);
+      out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", mm(to_deg(q[0])), mm(to_deg(q[1])),
+                         mm(to_deg(q[2])));
+      out += fmt::format("\tJ4= {:>10} deg,\tJ5= {:>10} deg,\tJ6= {:>10} deg\n}};\n", mm(to_deg(q[3])), mm(to_deg(q[4])),
+                         mm(to_deg(q[5])));
+    }
+    for (size_t k = 0; k < offsets_.size(); ++k) {
+      const Eigen::Vector3d& d = offsets_[k];
+      out += fmt::format("P[{}]{{\n   GP1:\n\tUF : 0, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n", job_.points.size() + k + 1);
+      out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", mm(d.x()), mm(d.y()), mm(d.z()));
+      out += "\tW =      0.000 deg,\tP =      0.000 deg,\tR =      0.000 deg\n};\n";
+    }
+    out += "/END\n";
+    return out;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'tp'";
+  }
+
+  std::string program_name() {
+    std::string name;
+    for (const char c : job_.section) {
+      name += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
+    }
+    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(0, "S_");
+    if (name.size() > kMaxNameLength) {
+      refuse(fmt::format("the program name '{}' is longer than the {} characters a FANUC controller takes", name,
+                         kMaxNameLength));
+    }
+    return name;
+  }
+
+  void line(const std::string& text) { lines_.push_back(fmt::format("  {} ;", text)); }
+  void move(char kind, const std::string& text) { lines_.push_back(fmt::format("{} {} ;", kind, text)); }
+
+  // P[n] for a teaching point, PR[n] for a P variable.
+  std::string position(const std::string& name) {
+    if (const auto it = index_.find(name); it != index_.end()) return fmt::format("P[{}]", it->second);
+    const int r = register_of(name);
+    if (r < 1 || r > kPositionRegisters) {
+      refuse(fmt::format("'{}' needs position register PR[{}]; a FANUC controller has PR[1] .. PR[{}]", name, r,
+                         kPositionRegisters));
+    }
+    return fmt::format("PR[{}]", r);
+  }
+
+  static std::string termination(int pl) { return pl == 0 ? "FINE" : fmt::format("CNT{}", std::min(100, pl * 12)); }
+  // Slow (welding) speeds in cm/min, where a whole number keeps them exact: 32 cm/min, not 5 mm/sec.
+  static std::string speed(const job::Speed& s) {
+    if (s.percent) return fmt::format("{:.0f}%", s.value * 100);
+    if (s.value < 20) return fmt::format("{:.0f}cm/min", s.value * 6);
+    return fmt::format("{:.0f}mm/sec", s.value);
+  }
+  std::string linear_speed(const std::optional<job::Speed>& s) const { return s ? speed(*s) : "WELD_SPEED"; }
+
+  void emit(const job::Home& h) { line(fmt::format("CALL HOME({},{:.0f})", h.number, h.speed.value * 100)); }
+  void emit(const job::MoveJ& m) { move('J', fmt::format("{} {} {}", position(m.target), speed(m.speed), termination(m.pl))); }
+  void emit(const job::MoveL& m) {
+    if (!m.speed) line(fmt::format("Weave Sine[{}]", weave_schedule_));
+    move('L', fmt::format("{} {} {}", position(m.target), linear_speed(m.speed), termination(m.pl)));
+    if (!m.speed) line("Weave End");
+  }
+  void emit(const job::MoveC& m) {
+    if (!m.speed) line(fmt::format("Weave Sine[{}]", weave_schedule_));
+    // One numbered line, continued on the next: C via, then the end point and speed.
+    lines_.push_back(fmt::format("C {}\n    :  {} {} FINE ;", position(m.via), position(m.target), linear_speed(m.speed)));
+    if (!m.speed) line("Weave End");
+  }
+  void emit(const job::IMov& m) {
+    offsets_.push_back(m.offset_mm);
+    move('L', fmt::format("P[{}] {} FINE INC", job_.points.size() + offsets_.size(), speed(m.speed)));
+  }
+  void emit(const job::Touch& t) {
+    // The touch-sensing program the controller must have (docs/backends.md): it searches
+    // along the axis and leaves the found position in the register.
+    line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, mm(t.within_mm), mm(t.speed.value),
+                     register_of(t.result)));
+    position(t.result);
+  }
+  void emit(const job::GetP& g) { line(fmt::format("{}=LPOS", position(g.result))); }
+  void emit(const job::ArcOn& a) {
+    weave_schedule_ = job_.program->conditions[a.condition].number;
+    line(fmt::format("Arc Start[{}]", weave_schedule_));
+  }
+  void emit(const job::ArcOff& a) { line(fmt::format("Arc End[{}]", a.end)); }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::map<std::string, int> index_;  // teaching point -> P[n]
+  std::vector<std::string> lines_;
+  std::vector<Eigen::Vector3d> offsets_;  // incremental moves, P[n] after the teaching points
+  int weave_schedule_ = 1;
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> TpBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  std::string program;
+  auto text = Writer(job, diags, where).write(&program);
+  if (!text) return std::nullopt;
+  return std::vector<OutputFile>{{file_stem(job.section) + ".ls", std::move(*text)}};
+}
+
+}  // namespace weldc

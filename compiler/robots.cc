@@ -67,6 +67,7 @@ class RobotReader {
     });
     read_numbered(robot_.joints, "joint", model, [&](const ast::Numbered& item) {
       read_joint(item, out.limits[item.number - 1], out.max_speed[item.number - 1], model);
+      read_pulses(item, out.pulses_per_degree[item.number - 1]);
     });
     FieldSet properties(robot_.properties, {"base", "tool"}, fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
@@ -137,7 +138,7 @@ class RobotReader {
   }
 
   void read_joint(const ast::Numbered& item, JointRange& range, double& speed, bool model) {
-    const FieldSet fields(item.fields.items, {"range", "speed"}, fmt::format("joint {}", item.number), diags_);
+    const FieldSet fields(item.fields.items, {"range", "speed", "pulses_per_degree"}, fmt::format("joint {}", item.number), diags_);
     if (const ast::Field* f = fields.get("range")) {
       if (!f->value || !f->high) {
         diags_.error(DiagId::E0302, f->key.span, "'range' is a range: low .. high")
@@ -169,6 +170,19 @@ class RobotReader {
       return;
     }
     speed = value;
+  }
+
+  // Encoder pulses per degree (optional: the back-ends that write pulses need it).
+  void read_pulses(const ast::Numbered& item, double& into) {
+    for (const ast::Field& f : item.fields.items) {
+      if (f.key.text != "pulses_per_degree" || !f.value) continue;
+      const auto v = eval_.quantity(*f.value, Dimension::none(), "'pulses_per_degree'");
+      if (v && *v <= 0) {
+        diags_.error(DiagId::E0303, f.value->span, fmt::format("joint {}'s pulses_per_degree must be above 0", item.number));
+      } else if (v) {
+        into = *v;
+      }
+    }
   }
 
   void read_pose(const ast::Field* f, const char* name, bool model, XyzZyx& into) {

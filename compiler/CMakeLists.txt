@@ -21,6 +21,7 @@ target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nl
 
 add_library(weldc_driver
   backend.cc
+  backend_inform.cc
   backend_ref.cc
   backend_tp.cc
   calibrate.cc
@@ -40,7 +41,7 @@ target_link_libraries(weldc PRIVATE weldc_driver CLI11::CLI11)
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 weldc_test(compiler_test
-  backend_ref_test.cc
+  backend_test.cc
   calibrate_test.cc
   commands_test.cc
   csv_manifest_test.cc

@@ -1,5 +1,6 @@
 #include "compiler/backend.h"
 
+#include "compiler/backend_inform.h"
 #include "compiler/backend_ref.h"
 #include "compiler/backend_tp.h"
 
@@ -9,7 +10,8 @@ namespace {
 const std::vector<const Backend*>& backends() {
   static const RefBackend ref;
   static const TpBackend tp;
-  static const std::vector<const Backend*> all = {&ref, &tp};
+  static const InformBackend inform;
+  static const std::vector<const Backend*> all = {&ref, &inform, &tp};
   return all;
 }
 

@@ -102,6 +102,7 @@ struct Job {
   std::string block;
   std::string section;
   std::string robot;  // the robot system
+  const RobotModel* model = nullptr;  // its model: limits, encoders
   const Program* program = nullptr;
   std::vector<Point> points;  // in the program's teach order
   double estimated_cycle_s = 0;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -61,7 +62,8 @@ struct CompileRun {
   std::string out, err;
 };
 
-CompileRun compile(const std::vector<std::string>& files, const fs::path& out_dir, int threads = 2, Disk* disk = nullptr) {
+CompileRun compile(const std::vector<std::string>& files, const fs::path& out_dir, int threads = 2, Disk* disk = nullptr,
+                   std::vector<std::string> targets = {"ref"}) {
   // Paths print as given: relative to the repository, the same on every machine.
   fs::current_path(kRoot);
   CompileOptions options;
@@ -69,6 +71,7 @@ CompileRun compile(const std::vector<std::string>& files, const fs::path& out_di
   options.threads = threads;
   options.common.stdlib = {"stdlib"};
   options.disk = disk;
+  options.targets = std::move(targets);
   std::ostringstream out, err;
   const int code = run_compile(files, options, out, err);
   return {code, out.str(), err.str()};
@@ -287,13 +290,8 @@ TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
 // Every FANUC TP file of the block: its structure holds, and its joints are the index's.
 TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   const fs::path out = scratch();
-  fs::current_path(kRoot);
-  CompileOptions options;
-  options.out_dir = out.string();
-  options.targets = {"ref", "tp"};
-  options.common.stdlib = {"stdlib"};
-  std::ostringstream o, e;
-  ASSERT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, o, e), 0) << e.str();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"});
+  ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u);
   for (const char* f : {"cart01/S45FG.ls", "cart01/S45FL1.ls"}) expect_golden(files.at(f), fs::path("B21P") / f);
@@ -353,13 +351,62 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   EXPECT_EQ(checked, 192);
 }
 
+// Every INFORM job of the block: CRLF lines, the header in its order, NPOS that counts the
+// positions, and pulses that are the index's joints times mini6's pulses per degree.
+TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"inform"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto files = tree(out / "B21P");
+  for (const char* f : {"cart01/S45FG.JBI", "cart01/S45FL1.JBI"}) expect_golden(files.at(f), fs::path("B21P") / f);
+  const double per_degree[6] = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};  // stdlib/robots/mini6.weld
+  const Json index = Json::parse(files.at("index.json"));
+  int checked = 0;
+  for (const Json& job : index["jobs"]) {
+    ASSERT_EQ(job["target"], "inform");
+    const std::string& text = files.at(job["files"][0].get<std::string>());
+    ASSERT_TRUE(text.ends_with("END\r\n"));
+    std::vector<std::string> lines;
+    for (size_t begin = 0; begin < text.size();) {
+      const size_t end = text.find("\r\n", begin);
+      ASSERT_NE(end, std::string::npos);
+      lines.push_back(text.substr(begin, end - begin));
+      EXPECT_EQ(lines.back().find('\n'), std::string::npos) << "a bare LF";
+      begin = end + 2;
+    }
+    const size_t n = job["points"].size();
+    EXPECT_EQ(lines[0], "/JOB");
+    EXPECT_EQ(lines[1], "//NAME " + job["section"].get<std::string>());
+    EXPECT_EQ(lines[2], "//POS");
+    EXPECT_EQ(lines[3], fmt::format("///NPOS {},0,0,0,0,0", n));
+    EXPECT_EQ(lines[5], "///POSTYPE PULSE");
+    EXPECT_EQ(lines[6], "///PULSE");
+    for (size_t k = 0; k < n; ++k) {
+      std::string expected = fmt::format("C{:05}=", k);
+      for (int i = 0; i < 6; ++i) {
+        expected += fmt::format("{}{}", i ? "," : "", std::lround(job["points"][k]["joints_deg"][i].get<double>() * per_degree[i]));
+      }
+      EXPECT_EQ(lines[7 + k], expected);
+    }
+    EXPECT_EQ(lines[7 + n], "//INST");
+    EXPECT_TRUE(lines[8 + n].starts_with("///DATE "));
+    EXPECT_TRUE(lines[9 + n].starts_with("///COMM "));
+    EXPECT_EQ(lines[10 + n], "///ATTR SC,RW");
+    EXPECT_EQ(lines[11 + n], "///GROUP1 RB1");
+    EXPECT_EQ(lines[12 + n], "NOP");
+    EXPECT_EQ(lines.back(), "END");
+    ++checked;
+  }
+  EXPECT_EQ(checked, 192);
+}
+
 TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   CompileOptions options;
   options.targets = {"ref", "kuka"};
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
   EXPECT_EQ(err.str(),
-            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, tp)\n"
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, tp)\n"
             "Run with --help for more information.\n");
 }
 

@@ -1,4 +1,7 @@
+#include "compiler/backend_inform.h"
 #include "compiler/backend_ref.h"
+#include "compiler/backend_tp.h"
+#include "runtime/paper_robots.h"
 
 #include <gtest/gtest.h>
 
@@ -84,6 +87,48 @@ TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
   ASSERT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.all()[0].message,
             "section 'S/01': the job has 1000 lines; the reference format numbers at most 999");
+}
+
+// What the controllers would reject, each back-end refuses with the reason.
+TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
+  const job::Program p = program();
+  RobotModel robot = paper_cart01();
+  job::Job j = one_job(p);
+  j.model = &robot;
+  j.section = "S45FL1H_PORT";  // 12 characters
+  Diagnostics diags;
+  EXPECT_FALSE(InformBackend().emit(j, diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S45FL1H_PORT': the job name 'S45FL1H_PORT' is longer than the 8 characters of //NAME on older "
+            "controllers");
+
+  j.section = "S45FG";
+  robot.pulses_per_degree[2] = 0;
+  Diagnostics no_pulses;
+  EXPECT_FALSE(InformBackend().emit(j, no_pulses, {}));
+  ASSERT_GE(no_pulses.all().size(), 1u);
+  EXPECT_EQ(no_pulses.all()[0].message,
+            "section 'S45FG': 'cart01' gives no pulses_per_degree for joint 3: INFORM writes joint targets in encoder pulses");
+
+  job::Program registers = program();
+  registers.ops.push_back(job::GetP{"P00"});
+  job::Job k = one_job(registers);
+  k.model = &robot;
+  k.section = "S1";
+  robot.pulses_per_degree[2] = 1137.78;
+  Diagnostics no_register;
+  EXPECT_FALSE(TpBackend().emit(k, no_register, {}));
+  ASSERT_EQ(no_register.all().size(), 1u);
+  EXPECT_EQ(no_register.all()[0].message,
+            "section 'S1': 'P00' needs position register PR[0]; a FANUC controller has PR[1] .. PR[100]");
+  Diagnostics fine;
+  EXPECT_TRUE(TpBackend().emit(one_job(p), fine, {}));  // P01, P30: within PR[1..100]
+  registers.ops.back() = job::GetP{"P90"};
+  Diagnostics reserved;
+  EXPECT_FALSE(InformBackend().emit(k, reserved, {}));
+  ASSERT_EQ(reserved.all().size(), 1u);
+  EXPECT_EQ(reserved.all()[0].message, "section 'S1': 'P90' is P090, which the INFORM back-end sets for incremental moves");
 }
 
 TEST(FileStem, KeepsNamesInsideTheirFolder) {

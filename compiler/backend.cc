@@ -1,6 +1,7 @@
 #include "compiler/backend.h"
 
 #include "compiler/backend_inform.h"
+#include "compiler/backend_rapid.h"
 #include "compiler/backend_ref.h"
 #include "compiler/backend_tp.h"
 
@@ -11,7 +12,8 @@ const std::vector<const Backend*>& backends() {
   static const RefBackend ref;
   static const TpBackend tp;
   static const InformBackend inform;
-  static const std::vector<const Backend*> all = {&ref, &inform, &tp};
+  static const RapidBackend rapid;
+  static const std::vector<const Backend*> all = {&ref, &inform, &rapid, &tp};
   return all;
 }
 

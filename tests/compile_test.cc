@@ -400,13 +400,68 @@ TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
   EXPECT_EQ(checked, 192);
 }
 
+// Every RAPID module of the block: MODULE/PROC framing, every arc started is ended, every
+// identifier used is declared, and the jointtargets are the index's joints.
+TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"rapid"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto files = tree(out / "B21P");
+  for (const char* f : {"cart01/S45FG.mod", "cart01/S45FL1.mod"}) expect_golden(files.at(f), fs::path("B21P") / f);
+  const Json index = Json::parse(files.at("index.json"));
+  int checked = 0;
+  for (const Json& job : index["jobs"]) {
+    const std::string& text = files.at(job["files"][0].get<std::string>());
+    EXPECT_TRUE(text.starts_with("MODULE " + job["section"].get<std::string>() + "\n"));
+    EXPECT_TRUE(text.ends_with("  ENDPROC\nENDMODULE\n"));
+    EXPECT_NE(text.find("\n  PROC main()\n"), std::string::npos);
+    std::istringstream in(text);
+    std::set<std::string> declared;
+    int open_arcs = 0;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::string first, type, name;
+      words >> first;
+      if (first == "CONST" || first == "VAR") {
+        words >> type >> name;
+        declared.insert(name.substr(0, name.find_first_of(" ;")));
+      }
+      if (first == "ArcLStart") ++open_arcs;
+      if (first == "ArcLEnd" || first == "ArcCEnd") --open_arcs;
+      EXPECT_GE(open_arcs, 0) << line;
+      EXPECT_LE(open_arcs, 1) << line;
+      for (const char* prefix : {"jT", "pP", "vw"}) {
+        for (size_t at = line.find(prefix); at != std::string::npos; at = line.find(prefix, at + 1)) {
+          if (at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_')) continue;
+          const size_t end = line.find_first_of(",;) ", at);
+          const std::string id = line.substr(at, end - at);
+          if (first != "CONST" && first != "VAR") EXPECT_TRUE(declared.count(id)) << id << " in: " << line;
+        }
+      }
+    }
+    EXPECT_EQ(open_arcs, 0);
+    for (const Json& point : job["points"]) {
+      std::string joints;
+      for (int i = 0; i < 6; ++i) {
+        const double v = std::round(point["joints_deg"][i].get<double>() * 1e4) / 1e4;
+        joints += fmt::format("{}{:.4f}", i ? "," : "", v == 0 ? 0.0 : v);
+      }
+      EXPECT_NE(text.find(fmt::format("CONST jointtarget j{} := [[{}],", point["name"].get<std::string>(), joints)),
+                std::string::npos)
+          << point["name"];
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 192);
+}
+
 TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   CompileOptions options;
   options.targets = {"ref", "kuka"};
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
   EXPECT_EQ(err.str(),
-            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, tp)\n"
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, rapid, tp)\n"
             "Run with --help for more information.\n");
 }
 

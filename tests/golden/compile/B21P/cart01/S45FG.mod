@@ -1,0 +1,45 @@
+MODULE S45FG
+  ! vertical_fillet_std on cart01, section S45FG of block B21P: written by weldc compile
+  CONST jointtarget jT00 := [[0.0000,-28.8400,62.0900,0.0000,-96.2500,0.0000],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT01 := [[-76.3527,7.6423,33.6573,-94.0872,-46.9816,-47.0237],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT02 := [[-11.7650,11.1528,12.1419,-50.5506,-75.0958,-19.7728],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT03 := [[-12.4285,-20.1771,40.8630,-51.4202,-72.9872,-18.0492],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT04 := [[-77.9189,-21.0685,59.3861,-97.9204,-46.0387,-42.7219],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  VAR robtarget pP01;
+  VAR robtarget pP02;
+  VAR robtarget pP30;
+  VAR robtarget pP31;
+  VAR robtarget pP32;
+  VAR robtarget pP33;
+  CONST speeddata vw3 := [30.0,500,5000,1000];
+  CONST speeddata vw2 := [50.0,500,5000,1000];
+  CONST speeddata vw1 := [100.0,500,5000,1000];
+
+  PROC main()
+    WHome 1;
+    VelSet 20,5000;
+    MoveAbsJ jT00,vmax,fine,tWeld;
+    VelSet 100,5000;
+    MoveL CalcRobT(jT01,tWeld),vw1,fine,tWeld;
+    MoveL CalcRobT(jT02,tWeld),vw2,fine,tWeld;
+    WTouch 2,-1,50.0,10.0,pP30;
+    MoveL Offs(CRobT(\Tool:=tWeld),0.000,10.000,0.000),vw3,fine,tWeld;
+    WTouch 1,1,50.0,10.0,pP31;
+    MoveL Offs(CRobT(\Tool:=tWeld),-10.000,0.000,0.000),vw3,fine,tWeld;
+    pP01 := CRobT(\Tool:=tWeld);
+    MoveL CalcRobT(jT03,tWeld),vw2,fine,tWeld;
+    WTouch 2,-1,50.0,10.0,pP32;
+    MoveL Offs(CRobT(\Tool:=tWeld),0.000,10.000,0.000),vw3,fine,tWeld;
+    WTouch 1,1,50.0,10.0,pP33;
+    MoveL Offs(CRobT(\Tool:=tWeld),-10.000,0.000,0.000),vw3,fine,tWeld;
+    pP02 := CRobT(\Tool:=tWeld);
+    MoveL pP01,vw2,fine,tWeld;
+    ArcLStart CRobT(\Tool:=tWeld),v10,seam12,weld12,fine,tWeld;
+    ArcLEnd pP02,v10,seam12,weld12\Weave:=weave12,fine,tWeld;
+    MoveL CalcRobT(jT04,tWeld),vw2,fine,tWeld;
+    VelSet 20,5000;
+    MoveAbsJ jT00,vmax,fine,tWeld;
+    VelSet 100,5000;
+    WHome 1;
+  ENDPROC
+ENDMODULE

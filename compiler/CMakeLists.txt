@@ -22,6 +22,7 @@ target_link_libraries(weldc_front PUBLIC weldc_runtime weldc_grammar fmt::fmt nl
 add_library(weldc_driver
   backend.cc
   backend_inform.cc
+  backend_krl.cc
   backend_rapid.cc
   backend_ref.cc
   backend_tp.cc

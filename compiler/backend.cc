@@ -1,6 +1,7 @@
 #include "compiler/backend.h"
 
 #include "compiler/backend_inform.h"
+#include "compiler/backend_krl.h"
 #include "compiler/backend_rapid.h"
 #include "compiler/backend_ref.h"
 #include "compiler/backend_tp.h"
@@ -13,7 +14,8 @@ const std::vector<const Backend*>& backends() {
   static const TpBackend tp;
   static const InformBackend inform;
   static const RapidBackend rapid;
-  static const std::vector<const Backend*> all = {&ref, &inform, &rapid, &tp};
+  static const KrlBackend krl;
+  static const std::vector<const Backend*> all = {&ref, &inform, &krl, &rapid, &tp};
   return all;
 }
 

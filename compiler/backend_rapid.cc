@@ -71,7 +71,7 @@ class Writer {
   std::string target(const std::string& name) {
     if (taught_.count(name)) return fmt::format("CalcRobT(j{},{})", name, kTool);
     robtargets_.insert(name);
-    return "p" + name;
+    return fmt::format("p{}", name);
   }
 
   std::string speed(const job::Speed& s) {

@@ -1,4 +1,6 @@
 #include "compiler/backend_inform.h"
+#include "compiler/backend_krl.h"
+#include "compiler/backend_rapid.h"
 #include "compiler/backend_ref.h"
 #include "compiler/backend_tp.h"
 #include "runtime/paper_robots.h"
@@ -129,6 +131,27 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   EXPECT_FALSE(InformBackend().emit(k, reserved, {}));
   ASSERT_EQ(reserved.all().size(), 1u);
   EXPECT_EQ(reserved.all()[0].message, "section 'S1': 'P90' is P090, which the INFORM back-end sets for incremental moves");
+}
+
+TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
+  const job::Program p = program();
+  RobotModel robot = paper_cart01();
+  job::Job j = one_job(p);
+  j.model = &robot;
+  j.section = "S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER";  // 38 characters
+  Diagnostics krl, rapid, tp;
+  EXPECT_FALSE(KrlBackend().emit(j, krl, {}));
+  EXPECT_EQ(krl.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 24 characters of a KRL name");
+  EXPECT_FALSE(RapidBackend().emit(j, rapid, {}));
+  EXPECT_EQ(rapid.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the module name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 32 characters of a RAPID identifier");
+  EXPECT_FALSE(TpBackend().emit(j, tp, {}));
+  EXPECT_EQ(tp.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 36 characters a FANUC controller takes");
 }
 
 TEST(FileStem, KeepsNamesInsideTheirFolder) {

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
                       "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
       ->required();
   compile->add_option("-o,--output", compile_options.out_dir, "the output folder (default: out)");
-  compile->add_option("--target", targets, "controller formats, comma-separated: ref (default), inform, rapid, tp");
+  compile->add_option("--target", targets, "controller formats, comma-separated: ref (default), inform, krl, rapid, tp");
   compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
       ->check(CLI::Range(1, 256));
   add_common(compile, &format, &stdlib);

@@ -435,7 +435,9 @@ TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
           if (at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_')) continue;
           const size_t end = line.find_first_of(",;) ", at);
           const std::string id = line.substr(at, end - at);
-          if (first != "CONST" && first != "VAR") EXPECT_TRUE(declared.count(id)) << id << " in: " << line;
+          if (first != "CONST" && first != "VAR") {
+            EXPECT_TRUE(declared.count(id)) << id << " in: " << line;
+          }
         }
       }
     }
@@ -455,13 +457,88 @@ TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
   EXPECT_EQ(checked, 192);
 }
 
+// Every KRL program of the block: a .src and a .dat of one name, DEF/END and DEFDAT/ENDDAT,
+// every point the .src moves to declared in the .dat, E6AXIS values the index's joints.
+TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"krl"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto files = tree(out / "B21P");
+  for (const char* f : {"cart01/S45FG.src", "cart01/S45FG.dat"}) expect_golden(files.at(f), fs::path("B21P") / f);
+  const Json index = Json::parse(files.at("index.json"));
+  int checked = 0;
+  for (const Json& job : index["jobs"]) {
+    const std::string name = job["section"].get<std::string>();
+    ASSERT_EQ(job["files"].size(), 2u);
+    const std::string& src = files.at(job["files"][0].get<std::string>());
+    const std::string& dat = files.at(job["files"][1].get<std::string>());
+    EXPECT_TRUE(src.starts_with("&ACCESS RVP\n&REL 1\nDEF " + name + "( )\n"));
+    EXPECT_TRUE(src.ends_with("\nEND\n"));
+    EXPECT_TRUE(dat.starts_with("&ACCESS RVP\n&REL 1\nDEFDAT " + name + "\n"));
+    EXPECT_TRUE(dat.ends_with("\nENDDAT\n"));
+    std::istringstream in(src);
+    for (std::string line; std::getline(in, line);) {
+      for (size_t at = line.find('X'); at != std::string::npos; at = line.find('X', at + 1)) {
+        if (at + 1 >= line.size() || (line[at + 1] != 'T' && line[at + 1] != 'P')) continue;
+        if (at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_')) continue;
+        const std::string id = line.substr(at, line.find_first_of(",)= ", at) - at);
+        const bool declared = dat.find("DECL E6AXIS " + id + "=") != std::string::npos ||
+                              dat.find("DECL E6POS " + id + "\n") != std::string::npos;
+        EXPECT_TRUE(declared) << id << " is not declared in the .dat";
+      }
+    }
+    for (const Json& point : job["points"]) {
+      std::string axes;
+      for (int i = 0; i < 6; ++i) {
+        const double v = std::round(point["joints_deg"][i].get<double>() * 1e4) / 1e4;
+        axes += fmt::format("{}A{} {:.4f}", i ? "," : "", i + 1, v == 0 ? 0.0 : v);
+      }
+      EXPECT_NE(dat.find(fmt::format("DECL E6AXIS X{}={{{},", point["name"].get<std::string>(), axes)), std::string::npos)
+          << point["name"];
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 192);
+}
+
+// With every target at once: one joint solution for all of them, and the index lists each file.
+TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto files = tree(out / "B21P");
+  const Json index = Json::parse(files.at("index.json"));
+  ASSERT_EQ(index["jobs"].size(), 5 * 192u);
+  std::set<std::string> listed = {"index.json"};
+  for (size_t k = 0; k < index["jobs"].size(); k += 5) {
+    const Json& first = index["jobs"][k];
+    std::vector<std::string> targets;
+    for (size_t t = 0; t < 5; ++t) {
+      const Json& job = index["jobs"][k + t];
+      EXPECT_EQ(job["section"], first["section"]);
+      EXPECT_EQ(job["points"], first["points"]) << "every target of a section has the same joints";
+      targets.push_back(job["target"]);
+      for (const Json& f : job["files"]) {
+        EXPECT_TRUE(files.count(f.get<std::string>())) << f;
+        listed.insert(f.get<std::string>());
+      }
+    }
+    EXPECT_EQ(targets, (std::vector<std::string>{"ref", "inform", "krl", "rapid", "tp"}));
+  }
+  for (const auto& [name, _] : files) {
+    if (!name.ends_with("summary.txt")) {
+      EXPECT_TRUE(listed.count(name)) << name << " is not in the index";
+    }
+  }
+}
+
 TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   CompileOptions options;
   options.targets = {"ref", "kuka"};
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
   EXPECT_EQ(err.str(),
-            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, rapid, tp)\n"
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, krl, rapid, tp)\n"
             "Run with --help for more information.\n");
 }
 

@@ -1,0 +1,138 @@
+#include "compiler/backend_krl.h"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// KRL names: a letter first, then letters, digits and '_', at most 24.
+constexpr size_t kMaxName = 24;
+
+std::string number(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double rounded = std::round(v * scale) / scale;
+  return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
+}
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  bool write(std::string* src, std::string* dat, std::string* name) {
+    *name = program_name();
+    for (const job::Point& p : job_.points) taught_.insert(p.name);
+    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    if (failed_) return false;
+
+    *src = fmt::format("&ACCESS RVP\n&REL 1\nDEF {}( )\n", *name);
+    *src += fmt::format("  ; {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name,
+                        job_.robot, job_.section, job_.block);
+    *src += "  BAS(#INITMOV,0)\n";
+    for (const std::string& l : lines_) *src += fmt::format("  {}\n", l);
+    *src += "END\n";
+
+    *dat = fmt::format("&ACCESS RVP\n&REL 1\nDEFDAT {}\n", *name);
+    for (const job::Point& p : job_.points) {
+      std::string axes;
+      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, number(to_deg(p.joints[i]), 4));
+      *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);
+    }
+    for (const std::string& p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", p);
+    *dat += "ENDDAT\n";
+    return true;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'krl'";
+  }
+
+  std::string program_name() {
+    std::string name;
+    for (const char c : job_.section) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(0, "S_");
+    if (name.size() > kMaxName) {
+      refuse(fmt::format("the program name '{}' is longer than the {} characters of a KRL name", name, kMaxName));
+    }
+    return name;
+  }
+
+  std::string target(const std::string& name) {
+    if (!taught_.count(name)) positions_.insert(name);
+    return fmt::format("X{}", name);
+  }
+
+  // LIN and CIRC speeds are $VEL.CP in m/s.
+  void path_speed(double mm_s) {
+    if (mm_s == cp_speed_) return;
+    lines_.push_back(fmt::format("$VEL.CP={}", number(mm_s / 1000, 5)));
+    cp_speed_ = mm_s;
+  }
+  static std::string approximation(int pl) { return pl == 0 ? "" : " C_DIS"; }
+
+  void emit(const job::Home& h) { lines_.push_back(fmt::format("WHOME({})", h.number)); }
+  void emit(const job::MoveJ& m) {
+    if (m.speed.percent) {
+      lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", number(m.speed.value * 100, 0)));
+    } else {
+      refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage", m.target));
+    }
+    lines_.push_back(fmt::format("PTP {}{}", target(m.target), approximation(m.pl)));
+  }
+  void emit(const job::MoveL& m) {
+    const bool weaving = !m.speed;
+    if (weaving) lines_.push_back(fmt::format("WWEAVE_ON({})", number_));
+    path_speed(m.speed ? m.speed->value : weld_speed_);
+    lines_.push_back(fmt::format("LIN {}{}", target(m.target), approximation(m.pl)));
+    if (weaving) lines_.push_back("WWEAVE_OFF()");
+  }
+  void emit(const job::MoveC& m) {
+    const bool weaving = !m.speed;
+    if (weaving) lines_.push_back(fmt::format("WWEAVE_ON({})", number_));
+    path_speed(m.speed ? m.speed->value : weld_speed_);
+    lines_.push_back(fmt::format("CIRC {},{}", target(m.via), target(m.target)));
+    if (weaving) lines_.push_back("WWEAVE_OFF()");
+  }
+  void emit(const job::IMov& m) {
+    path_speed(m.speed.value);
+    lines_.push_back(fmt::format("LIN_REL {{X {},Y {},Z {}}} #BASE", number(m.offset_mm.x(), 3), number(m.offset_mm.y(), 3),
+                                 number(m.offset_mm.z(), 3)));
+  }
+  void emit(const job::Touch& t) {
+    lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, number(t.within_mm, 1),
+                                 number(t.speed.value, 1), target(t.result)));
+  }
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", target(g.result))); }
+  void emit(const job::ArcOn& a) {
+    const job::Condition& c = job_.program->conditions[a.condition];
+    number_ = c.number;
+    weld_speed_ = c.speed_mm_s.value_or(cp_speed_ > 0 ? cp_speed_ : 10);
+    lines_.push_back(fmt::format("WARC_ON({})", c.number));
+  }
+  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("WARC_OFF({})", a.end)); }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::set<std::string> taught_, positions_;
+  std::vector<std::string> lines_;
+  double cp_speed_ = -1, weld_speed_ = 0;
+  int number_ = 1;
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> KrlBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  std::string src, dat, name;
+  if (!Writer(job, diags, where).write(&src, &dat, &name)) return std::nullopt;
+  // The controller pairs the two files by name, and the name is the program's.
+  return std::vector<OutputFile>{{name + ".src", std::move(src)}, {name + ".dat", std::move(dat)}};
+}
+
+}  // namespace weldc

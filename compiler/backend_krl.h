@@ -1,0 +1,16 @@
+// KUKA KRL (`.src` + `.dat`): DEF name( ) ... END with PTP/LIN/CIRC, and DEFDAT name ...
+// ENDDAT with the teaching points as DECL E6AXIS (A1 .. A6 in degrees). docs/backends.md
+// lists what is emitted and what the controller must have.
+#pragma once
+
+#include "compiler/backend.h"
+
+namespace weldc {
+
+class KrlBackend : public Backend {
+ public:
+  std::string_view name() const override { return "krl"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+};
+
+}  // namespace weldc

@@ -73,7 +73,15 @@ class Writer {
     lines_.push_back(fmt::format("$VEL.CP={}", number(mm_s / 1000, 5)));
     cp_speed_ = mm_s;
   }
-  static std::string approximation(int pl) { return pl == 0 ? "" : " C_DIS"; }
+  // PL n > 0: approximate the point within 5 n mm ($APO.CDIS), as PL's levels grow.
+  std::string approximation(int pl) {
+    if (pl == 0) return "";
+    if (pl * 5.0 != apo_) {
+      lines_.push_back(fmt::format("$APO.CDIS={}", pl * 5));
+      apo_ = pl * 5.0;
+    }
+    return " C_DIS";
+  }
 
   void emit(const job::Home& h) { lines_.push_back(fmt::format("WHOME({})", h.number)); }
   void emit(const job::MoveJ& m) {
@@ -82,13 +90,15 @@ class Writer {
     } else {
       refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage", m.target));
     }
-    lines_.push_back(fmt::format("PTP {}{}", target(m.target), approximation(m.pl)));
+    const std::string zone = approximation(m.pl);
+    lines_.push_back(fmt::format("PTP {}{}", target(m.target), zone));
   }
   void emit(const job::MoveL& m) {
     const bool weaving = !m.speed;
     if (weaving) lines_.push_back(fmt::format("WWEAVE_ON({})", number_));
     path_speed(m.speed ? m.speed->value : weld_speed_);
-    lines_.push_back(fmt::format("LIN {}{}", target(m.target), approximation(m.pl)));
+    const std::string zone = approximation(m.pl);
+    lines_.push_back(fmt::format("LIN {}{}", target(m.target), zone));
     if (weaving) lines_.push_back("WWEAVE_OFF()");
   }
   void emit(const job::MoveC& m) {
@@ -121,7 +131,7 @@ class Writer {
   Span where_;
   std::set<std::string> taught_, positions_;
   std::vector<std::string> lines_;
-  double cp_speed_ = -1, weld_speed_ = 0;
+  double cp_speed_ = -1, weld_speed_ = 0, apo_ = -1;
   int number_ = 1;
   bool failed_ = false;
 };

@@ -103,7 +103,9 @@ int run_import(const ImportOptions& o, std::ostream& out, std::ostream& err) {
   const auto hpoints = scope ? rule_points(diags, *rules.decl, *scope) : std::nullopt;
   if (!hpoints) return fail();
   for (const auto& [t, h] : bound) {
-    const bool known_point = std::any_of(job->points.begin(), job->points.end(), [&](const job::Point& p) { return p.name == t; });
+    const std::string& name = t;  // a lambda cannot capture a structured binding before C++20 in clang 14
+    const bool known_point =
+        std::any_of(job->points.begin(), job->points.end(), [&name](const job::Point& p) { return p.name == name; });
     if (!known_point) diags.error(DiagId::E0200, {}, fmt::format("--bind {}={}: the job has no teaching point '{}'", t, h, t));
     if (!hpoints->count(h)) {
       diags.error(DiagId::E0502, {}, fmt::format("--bind {}={}: the rules for '{}' define no H-point '{}'", t, h, o.section, h));

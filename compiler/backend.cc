@@ -1,5 +1,10 @@
 #include "compiler/backend.h"
 
+#include <cctype>
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "compiler/backend_inform.h"
 #include "compiler/backend_krl.h"
 #include "compiler/backend_rapid.h"
@@ -44,6 +49,22 @@ std::string file_stem(std::string_view name) {
   // No hidden files, no "." or "..".
   if (out.empty() || out[0] == '.') out.insert(0, "_");
   return out;
+}
+
+std::string controller_name(std::string_view section, bool upper) {
+  std::string name;
+  for (const char c : section) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    name += std::isalnum(u) ? (upper ? static_cast<char>(std::toupper(u)) : c) : '_';
+  }
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return fmt::format("S_{}", name);
+  return name;
+}
+
+std::string fixed(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double rounded = std::round(v * scale) / scale;
+  return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
 }
 
 }  // namespace weldc

@@ -37,4 +37,11 @@ std::vector<std::string> backend_names();
 // folder or hide in it.
 std::string file_stem(std::string_view name);
 
+// A controller-language name made of a section id: letters and digits kept (in capitals
+// with `upper`), anything else '_', and "S_" before a name that does not start with a letter.
+std::string controller_name(std::string_view section, bool upper);
+
+// `v` with `decimals` decimals, never "-0.000".
+std::string fixed(double v, int decimals);
+
 }  // namespace weldc

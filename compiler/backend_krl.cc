@@ -12,12 +12,6 @@ namespace {
 // KRL names: a letter first, then letters, digits and '_', at most 24.
 constexpr size_t kMaxName = 24;
 
-std::string number(double v, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  const double rounded = std::round(v * scale) / scale;
-  return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
-}
-
 class Writer {
  public:
   Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
@@ -38,7 +32,7 @@ class Writer {
     *dat = fmt::format("&ACCESS RVP\n&REL 1\nDEFDAT {}\n", *name);
     for (const job::Point& p : job_.points) {
       std::string axes;
-      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, number(to_deg(p.joints[i]), 4));
+      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(p.joints[i]), 4));
       *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);
     }
     for (const std::string& p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", p);
@@ -53,9 +47,7 @@ class Writer {
   }
 
   std::string program_name() {
-    std::string name;
-    for (const char c : job_.section) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(0, "S_");
+    const std::string name = controller_name(job_.section, false);
     if (name.size() > kMaxName) {
       refuse(fmt::format("the program name '{}' is longer than the {} characters of a KRL name", name, kMaxName));
     }
@@ -70,7 +62,7 @@ class Writer {
   // LIN and CIRC speeds are $VEL.CP in m/s.
   void path_speed(double mm_s) {
     if (mm_s == cp_speed_) return;
-    lines_.push_back(fmt::format("$VEL.CP={}", number(mm_s / 1000, 5)));
+    lines_.push_back(fmt::format("$VEL.CP={}", fixed(mm_s / 1000, 5)));
     cp_speed_ = mm_s;
   }
   // PL n > 0: approximate the point within 5 n mm ($APO.CDIS), as PL's levels grow.
@@ -86,7 +78,7 @@ class Writer {
   void emit(const job::Home& h) { lines_.push_back(fmt::format("WHOME({})", h.number)); }
   void emit(const job::MoveJ& m) {
     if (m.speed.percent) {
-      lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", number(m.speed.value * 100, 0)));
+      lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", fixed(m.speed.value * 100, 0)));
     } else {
       refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage", m.target));
     }
@@ -110,12 +102,12 @@ class Writer {
   }
   void emit(const job::IMov& m) {
     path_speed(m.speed.value);
-    lines_.push_back(fmt::format("LIN_REL {{X {},Y {},Z {}}} #BASE", number(m.offset_mm.x(), 3), number(m.offset_mm.y(), 3),
-                                 number(m.offset_mm.z(), 3)));
+    lines_.push_back(fmt::format("LIN_REL {{X {},Y {},Z {}}} #BASE", fixed(m.offset_mm.x(), 3), fixed(m.offset_mm.y(), 3),
+                                 fixed(m.offset_mm.z(), 3)));
   }
   void emit(const job::Touch& t) {
-    lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, number(t.within_mm, 1),
-                                 number(t.speed.value, 1), target(t.result)));
+    lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed(t.within_mm, 1),
+                                 fixed(t.speed.value, 1), target(t.result)));
   }
   void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", target(g.result))); }
   void emit(const job::ArcOn& a) {

@@ -16,12 +16,6 @@ constexpr size_t kMaxIdentifier = 32;
 constexpr const char* kZones[] = {"fine", "z5", "z10", "z15", "z20", "z30", "z40", "z50", "z60"};
 constexpr const char* kTool = "tWeld";
 
-std::string number(double v, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  const double rounded = std::round(v * scale) / scale;
-  return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
-}
-
 class Writer {
  public:
   Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
@@ -37,12 +31,12 @@ class Writer {
                        job_.section, job_.block);
     for (const job::Point& p : job_.points) {
       std::string joints;
-      for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", number(to_deg(p.joints[i]), 4));
+      for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(p.joints[i]), 4));
       out += fmt::format("  CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);
     }
     for (const std::string& p : robtargets_) out += fmt::format("  VAR robtarget p{};\n", p);
     for (const auto& [mm_s, name] : speeds_) {
-      out += fmt::format("  CONST speeddata {} := [{},500,5000,1000];\n", name, number(mm_s, 1));
+      out += fmt::format("  CONST speeddata {} := [{},500,5000,1000];\n", name, fixed(mm_s, 1));
     }
     out += "\n  PROC main()\n";
     for (const std::string& l : lines_) out += fmt::format("    {}\n", l);
@@ -57,9 +51,7 @@ class Writer {
   }
 
   std::string module_name() {
-    std::string name;
-    for (const char c : job_.section) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(0, "S_");
+    const std::string name = controller_name(job_.section, false);
     if (name.size() > kMaxIdentifier) {
       refuse(fmt::format("the module name '{}' is longer than the {} characters of a RAPID identifier", name,
                          kMaxIdentifier));
@@ -88,7 +80,7 @@ class Writer {
       return;
     }
     // A percentage of the robot's speed: the speed override around a move at full speed.
-    if (m.speed.percent) lines_.push_back(fmt::format("VelSet {},5000;", number(m.speed.value * 100, 0)));
+    if (m.speed.percent) lines_.push_back(fmt::format("VelSet {},5000;", fixed(m.speed.value * 100, 0)));
     lines_.push_back(fmt::format("MoveAbsJ j{},{},{},{};", m.target, m.speed.percent ? "vmax" : speed(m.speed),
                                  zone(m.pl), kTool));
     if (m.speed.percent) lines_.push_back("VelSet 100,5000;");
@@ -110,12 +102,12 @@ class Writer {
     lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(*m.speed), kTool));
   }
   void emit(const job::IMov& m) {
-    lines_.push_back(fmt::format("MoveL Offs(CRobT(\\Tool:={}),{},{},{}),{},fine,{};", kTool, number(m.offset_mm.x(), 3),
-                                 number(m.offset_mm.y(), 3), number(m.offset_mm.z(), 3), speed(m.speed), kTool));
+    lines_.push_back(fmt::format("MoveL Offs(CRobT(\\Tool:={}),{},{},{}),{},fine,{};", kTool, fixed(m.offset_mm.x(), 3),
+                                 fixed(m.offset_mm.y(), 3), fixed(m.offset_mm.z(), 3), speed(m.speed), kTool));
   }
   void emit(const job::Touch& t) {
-    lines_.push_back(fmt::format("WTouch {},{},{},{},{};", t.axis + 1, t.sign, number(t.within_mm, 1),
-                                 number(t.speed.value, 1), target(t.result)));
+    lines_.push_back(fmt::format("WTouch {},{},{},{},{};", t.axis + 1, t.sign, fixed(t.within_mm, 1),
+                                 fixed(t.speed.value, 1), target(t.result)));
   }
   void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := CRobT(\\Tool:={});", target(g.result), kTool)); }
   void emit(const job::ArcOn& a) {

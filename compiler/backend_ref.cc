@@ -23,10 +23,7 @@ std::string number(double v) {
 }
 
 // Radians with four decimals, never "-0.0000".
-std::string radians(double v) {
-  std::string s = fmt::format("{:.4f}", v);
-  return s == "-0.0000" ? "0.0000" : s;
-}
+std::string radians(double v) { return fixed(v, 4); }
 
 bool valid_name(const std::string& name, char letter) {
   return name.size() == 3 && name[0] == letter && std::isdigit(static_cast<unsigned char>(name[1])) &&

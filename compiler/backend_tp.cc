@@ -14,10 +14,7 @@ constexpr size_t kMaxNameLength = 36;
 // Position registers PR[1..100] on a standard controller hold the touched positions.
 constexpr int kPositionRegisters = 100;
 
-std::string mm(double v) {
-  const double rounded = std::round(v * 1000) / 1000;
-  return fmt::format("{:.3f}", rounded == 0 ? 0.0 : rounded);
-}
+std::string fixed3(double v) { return fixed(v, 3); }
 
 // "P30" -> 30: the position register a P variable lives in.
 int register_of(const std::string& p) { return std::stoi(p.substr(1)); }
@@ -48,15 +45,15 @@ class Writer {
     for (size_t i = 0; i < job_.points.size(); ++i) {
       const Joints& q = job_.points[i].joints;
       out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\tUF : 0, UT : 1,\n", i + 1, job_.points[i].name);
-      out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", mm(to_deg(q[0])), mm(to_deg(q[1])),
-                         mm(to_deg(q[2])));
-      out += fmt::format("\tJ4= {:>10} deg,\tJ5= {:>10} deg,\tJ6= {:>10} deg\n}};\n", mm(to_deg(q[3])), mm(to_deg(q[4])),
-                         mm(to_deg(q[5])));
+      out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", fixed3(to_deg(q[0])), fixed3(to_deg(q[1])),
+                         fixed3(to_deg(q[2])));
+      out += fmt::format("\tJ4= {:>10} deg,\tJ5= {:>10} deg,\tJ6= {:>10} deg\n}};\n", fixed3(to_deg(q[3])), fixed3(to_deg(q[4])),
+                         fixed3(to_deg(q[5])));
     }
     for (size_t k = 0; k < offsets_.size(); ++k) {
       const Eigen::Vector3d& d = offsets_[k];
       out += fmt::format("P[{}]{{\n   GP1:\n\tUF : 0, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n", job_.points.size() + k + 1);
-      out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", mm(d.x()), mm(d.y()), mm(d.z()));
+      out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", fixed3(d.x()), fixed3(d.y()), fixed3(d.z()));
       out += "\tW =      0.000 deg,\tP =      0.000 deg,\tR =      0.000 deg\n};\n";
     }
     out += "/END\n";
@@ -70,11 +67,7 @@ class Writer {
   }
 
   std::string program_name() {
-    std::string name;
-    for (const char c : job_.section) {
-      name += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
-    }
-    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(0, "S_");
+    const std::string name = controller_name(job_.section, true);
     if (name.size() > kMaxNameLength) {
       refuse(fmt::format("the program name '{}' is longer than the {} characters a FANUC controller takes", name,
                          kMaxNameLength));
@@ -125,7 +118,7 @@ class Writer {
   void emit(const job::Touch& t) {
     // The touch-sensing program the controller must have (docs/backends.md): it searches
     // along the axis and leaves the found position in the register.
-    line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, mm(t.within_mm), mm(t.speed.value),
+    line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed3(t.within_mm), fixed3(t.speed.value),
                      register_of(t.result)));
     position(t.result);
   }

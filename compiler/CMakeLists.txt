@@ -7,6 +7,7 @@ add_library(weldc_front
   csv_manifest.cc
   diagnostics.cc
   eval.cc
+  job.cc
   lower.cc
   parse.cc
   robots.cc

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -16,6 +17,18 @@ struct Name {
   std::string text;
   Span span;
 };
+
+// The number of a P variable's name (P30 -> 30): P and one to three digits, as the
+// grammar takes them after a touch or getp; nothing for any other name.
+inline std::optional<int> variable_number(std::string_view name) {
+  if (name.size() < 2 || name.size() > 4 || name[0] != 'P') return std::nullopt;
+  int n = 0;
+  for (const char c : name.substr(1)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + (c - '0');
+  }
+  return n;
+}
 
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;

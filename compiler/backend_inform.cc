@@ -17,7 +17,7 @@ constexpr int kPositionVariables = 128;
 // variables it passes to the touch-sensing job (docs/backends.md).
 constexpr int kOffsetVariable = 90;
 
-std::string variable(const std::string& p) { return fmt::format("P{:03}", std::stoi(p.substr(1))); }
+std::string variable(job::Variable v) { return fmt::format("P{:03}", v.number); }
 
 class Writer {
  public:
@@ -25,10 +25,12 @@ class Writer {
 
   std::optional<std::string> write() {
     const std::string name = job_name();
-    for (size_t i = 0; i < job_.points.size(); ++i) index_[job_.points[i].name] = static_cast<int>(i);
     std::vector<std::string> positions;
     for (size_t i = 0; i < job_.points.size(); ++i) positions.push_back(pulses(static_cast<int>(i)));
-    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
     if (failed_) return std::nullopt;
 
     std::vector<std::string> out = {"/JOB", fmt::format("//NAME {}", name), "//POS",
@@ -92,24 +94,26 @@ class Writer {
   }
 
   // C00001 for a teaching point, P030 for a P variable.
-  std::string position(const std::string& name) {
-    if (const auto it = index_.find(name); it != index_.end()) return fmt::format("C{:05}", it->second);
-    const int n = std::stoi(name.substr(1));
-    if (n >= kPositionVariables) {
-      refuse(fmt::format("'{}' needs position variable {}; a controller has P000 .. P{:03}", name, variable(name),
-                         kPositionVariables - 1));
-    } else if (n == kOffsetVariable) {
-      refuse(fmt::format("'{}' is P{:03}, which the INFORM back-end sets for incremental moves", name, kOffsetVariable));
+  std::string position(const job::Target& t) {
+    if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return fmt::format("C{:05}", r->index);
+    return variable_checked(std::get<job::Variable>(t));
+  }
+  std::string variable_checked(job::Variable v) {
+    if (v.number >= kPositionVariables) {
+      refuse(fmt::format("'{}' needs position variable {}; a controller has P000 .. P{:03}", job::variable_name(v),
+                         variable(v), kPositionVariables - 1));
+    } else if (v.number == kOffsetVariable) {
+      refuse(fmt::format("'{}' is P{:03}, which the INFORM back-end sets for incremental moves", job::variable_name(v),
+                         kOffsetVariable));
     }
-    return variable(name);
+    return variable(v);
   }
 
   static std::string speed(const job::Speed& s) {
     return s.percent ? fmt::format("VJ={:.2f}", s.value * 100) : fmt::format("V={:.1f}", s.value);
   }
-  std::string linear_speed(const std::optional<job::Speed>& s) const {
-    return s ? speed(*s) : fmt::format("V={:.1f}", weld_speed_);
-  }
+  // The weaving schedule: the number of the condition the arc is on with.
+  int weave_number() const { return job_.program->conditions[*current_->arc].number; }
 
   void emit(const job::Home& h) { lines_.push_back(fmt::format("CALL JOB:HOME{}", h.number)); }
   void emit(const job::MoveJ& m) {
@@ -117,22 +121,22 @@ class Writer {
     last_ = m.target;
   }
   void emit(const job::MoveL& m) {
-    if (!m.speed) lines_.push_back(fmt::format("WVON WEV#({})", condition_number_));
-    lines_.push_back(fmt::format("MOVL {} {} PL={}", position(m.target), linear_speed(m.speed), m.pl));
-    if (!m.speed) lines_.push_back("WVOF");
+    if (m.weave) lines_.push_back(fmt::format("WVON WEV#({})", weave_number()));
+    lines_.push_back(fmt::format("MOVL {} {} PL={}", position(m.target), speed(m.speed), m.pl));
+    if (m.weave) lines_.push_back("WVOF");
     last_ = m.target;
   }
   void emit(const job::MoveC& m) {
     // INFORM's arc is three consecutive MOVC points: where it starts, a point on it, its end.
-    if (last_.empty()) {
+    if (!last_) {
       refuse("a circular move must follow a move to a point: INFORM's MOVC needs its start point");
       return;
     }
-    if (!m.speed) lines_.push_back(fmt::format("WVON WEV#({})", condition_number_));
-    for (const std::string& p : {last_, m.via, m.target}) {
-      lines_.push_back(fmt::format("MOVC {} {}", position(p), linear_speed(m.speed)));
+    if (m.weave) lines_.push_back(fmt::format("WVON WEV#({})", weave_number()));
+    for (const job::Target& p : {*last_, m.via, m.target}) {
+      lines_.push_back(fmt::format("MOVC {} {}", position(p), speed(m.speed)));
     }
-    if (!m.speed) lines_.push_back("WVOF");
+    if (m.weave) lines_.push_back("WVOF");
     last_ = m.target;
   }
   void emit(const job::IMov& m) {
@@ -140,35 +144,32 @@ class Writer {
       lines_.push_back(fmt::format("SETE P{:03} ({}) {}", kOffsetVariable, k + 1, std::lround(m.offset_mm[k] * 1000)));
     }
     lines_.push_back(fmt::format("IMOV P{:03} {} BF", kOffsetVariable, speed(m.speed)));
-    last_.clear();
+    last_.reset();
   }
   void emit(const job::Touch& t) {
     // The touch-sensing job the controller must have reads these (docs/backends.md).
+    variable_checked(t.result);
     lines_.push_back(fmt::format("SET I090 {}", t.axis + 1));
     lines_.push_back(fmt::format("SET I091 {}", t.sign));
     lines_.push_back(fmt::format("SET D090 {}", std::lround(t.within_mm * 1000)));
     lines_.push_back(fmt::format("SET D091 {}", std::lround(t.speed.value * 10)));
-    lines_.push_back(fmt::format("SET I092 {}", std::stoi(position(t.result).substr(1))));
+    lines_.push_back(fmt::format("SET I092 {}", t.result.number));
     lines_.push_back("CALL JOB:WTOUCH");
-    last_.clear();
+    last_.reset();
   }
-  void emit(const job::GetP& g) { lines_.push_back(fmt::format("GETS PX{} $PX001", position(g.result).substr(1))); }
-  void emit(const job::ArcOn& a) {
-    const job::Condition& c = job_.program->conditions[a.condition];
-    condition_number_ = c.number;
-    weld_speed_ = c.speed_mm_s.value_or(0);
-    lines_.push_back(fmt::format("ARCON ASF#({})", c.number));
+  void emit(const job::GetP& g) {
+    variable_checked(g.result);
+    lines_.push_back(fmt::format("GETS PX{:03} $PX001", g.result.number));
   }
+  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("ARCON ASF#({})", weave_number())); }
   void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF AEF#({})", a.end)); }
 
   const job::Job& job_;
   Diagnostics& diags_;
   Span where_;
-  std::map<std::string, int> index_;  // teaching point -> C index
   std::vector<std::string> lines_;
-  std::string last_;  // the point the last move went to; empty after an incremental move or a touch
-  int condition_number_ = 1;
-  double weld_speed_ = 0;
+  const job::Instruction* current_ = nullptr;
+  std::optional<job::Target> last_;  // where the last move went; none after an incremental move or a touch
   bool failed_ = false;
 };
 

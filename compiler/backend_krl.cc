@@ -18,8 +18,10 @@ class Writer {
 
   bool write(std::string* src, std::string* dat, std::string* name) {
     *name = program_name();
-    for (const job::Point& p : job_.points) taught_.insert(p.name);
-    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
     if (failed_) return false;
 
     *src = fmt::format("&ACCESS RVP\n&REL 1\nDEF {}( )\n", *name);
@@ -35,7 +37,7 @@ class Writer {
       for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(p.joints[i]), 4));
       *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);
     }
-    for (const std::string& p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", p);
+    for (const int p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", job::variable_name({p}));
     *dat += "ENDDAT\n";
     return true;
   }
@@ -54,10 +56,17 @@ class Writer {
     return name;
   }
 
-  std::string target(const std::string& name) {
-    if (!taught_.count(name)) positions_.insert(name);
-    return fmt::format("X{}", name);
+  // XT01 for a teaching point (an E6AXIS), XP30 for a P variable (an E6POS the touch sets).
+  std::string target(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return fmt::format("X{}", job::target_name(*job_.program, t));
   }
+  std::string variable(job::Variable v) {
+    positions_.insert(v.number);
+    return fmt::format("X{}", job::variable_name(v));
+  }
+  // The number of the condition the arc is on with: its ArcTech data set.
+  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
 
   // LIN and CIRC speeds are $VEL.CP in m/s.
   void path_speed(double mm_s) {
@@ -80,25 +89,24 @@ class Writer {
     if (m.speed.percent) {
       lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", fixed(m.speed.value * 100, 0)));
     } else {
-      refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage", m.target));
+      refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage",
+                         job::target_name(*job_.program, m.target)));
     }
     const std::string zone = approximation(m.pl);
     lines_.push_back(fmt::format("PTP {}{}", target(m.target), zone));
   }
   void emit(const job::MoveL& m) {
-    const bool weaving = !m.speed;
-    if (weaving) lines_.push_back(fmt::format("WWEAVE_ON({})", number_));
-    path_speed(m.speed ? m.speed->value : weld_speed_);
+    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    path_speed(m.speed.value);
     const std::string zone = approximation(m.pl);
     lines_.push_back(fmt::format("LIN {}{}", target(m.target), zone));
-    if (weaving) lines_.push_back("WWEAVE_OFF()");
+    if (m.weave) lines_.push_back("WWEAVE_OFF()");
   }
   void emit(const job::MoveC& m) {
-    const bool weaving = !m.speed;
-    if (weaving) lines_.push_back(fmt::format("WWEAVE_ON({})", number_));
-    path_speed(m.speed ? m.speed->value : weld_speed_);
+    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    path_speed(m.speed.value);
     lines_.push_back(fmt::format("CIRC {},{}", target(m.via), target(m.target)));
-    if (weaving) lines_.push_back("WWEAVE_OFF()");
+    if (m.weave) lines_.push_back("WWEAVE_OFF()");
   }
   void emit(const job::IMov& m) {
     path_speed(m.speed.value);
@@ -107,24 +115,19 @@ class Writer {
   }
   void emit(const job::Touch& t) {
     lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed(t.within_mm, 1),
-                                 fixed(t.speed.value, 1), target(t.result)));
+                                 fixed(t.speed.value, 1), variable(t.result)));
   }
-  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", target(g.result))); }
-  void emit(const job::ArcOn& a) {
-    const job::Condition& c = job_.program->conditions[a.condition];
-    number_ = c.number;
-    weld_speed_ = c.speed_mm_s.value_or(cp_speed_ > 0 ? cp_speed_ : 10);
-    lines_.push_back(fmt::format("WARC_ON({})", c.number));
-  }
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", variable(g.result))); }
+  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("WARC_ON({})", condition_number())); }
   void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("WARC_OFF({})", a.end)); }
 
   const job::Job& job_;
   Diagnostics& diags_;
   Span where_;
-  std::set<std::string> taught_, positions_;
+  std::set<int> positions_;  // P variables, declared as E6POS
   std::vector<std::string> lines_;
-  double cp_speed_ = -1, weld_speed_ = 0, apo_ = -1;
-  int number_ = 1;
+  const job::Instruction* current_ = nullptr;
+  double cp_speed_ = -1, apo_ = -1;
   bool failed_ = false;
 };
 

@@ -22,8 +22,10 @@ class Writer {
 
   std::optional<std::string> write() {
     const std::string module = module_name();
-    for (const job::Point& p : job_.points) taught_.insert(p.name);
-    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
     if (failed_) return std::nullopt;
 
     std::string out = fmt::format("MODULE {}\n", module);
@@ -34,7 +36,7 @@ class Writer {
       for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(p.joints[i]), 4));
       out += fmt::format("  CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);
     }
-    for (const std::string& p : robtargets_) out += fmt::format("  VAR robtarget p{};\n", p);
+    for (const int p : robtargets_) out += fmt::format("  VAR robtarget p{};\n", job::variable_name({p}));
     for (const auto& [mm_s, name] : speeds_) {
       out += fmt::format("  CONST speeddata {} := [{},500,5000,1000];\n", name, fixed(mm_s, 1));
     }
@@ -60,10 +62,13 @@ class Writer {
   }
 
   // A teaching point as the robtarget its joints give on the controller; a P variable as is.
-  std::string target(const std::string& name) {
-    if (taught_.count(name)) return fmt::format("CalcRobT(j{},{})", name, kTool);
-    robtargets_.insert(name);
-    return fmt::format("p{}", name);
+  std::string target(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return fmt::format("CalcRobT(j{},{})", job::target_name(*job_.program, t), kTool);
+  }
+  std::string variable(job::Variable v) {
+    robtargets_.insert(v.number);
+    return fmt::format("p{}", job::variable_name(v));
   }
 
   std::string speed(const job::Speed& s) {
@@ -75,31 +80,34 @@ class Writer {
 
   void emit(const job::Home& h) { lines_.push_back(fmt::format("WHome {};", h.number)); }
   void emit(const job::MoveJ& m) {
-    if (!taught_.count(m.target)) {
-      refuse(fmt::format("a joint move to '{}', which is not a teaching point: MoveAbsJ needs a joint target", m.target));
+    const std::string name = job::target_name(*job_.program, m.target);
+    if (!std::holds_alternative<job::TeachRef>(m.target)) {
+      refuse(fmt::format("a joint move to '{}', which is not a teaching point: MoveAbsJ needs a joint target", name));
       return;
     }
     // A percentage of the robot's speed: the speed override around a move at full speed.
     if (m.speed.percent) lines_.push_back(fmt::format("VelSet {},5000;", fixed(m.speed.value * 100, 0)));
-    lines_.push_back(fmt::format("MoveAbsJ j{},{},{},{};", m.target, m.speed.percent ? "vmax" : speed(m.speed),
+    lines_.push_back(fmt::format("MoveAbsJ j{},{},{},{};", name, m.speed.percent ? "vmax" : speed(m.speed),
                                  zone(m.pl), kTool));
     if (m.speed.percent) lines_.push_back("VelSet 100,5000;");
   }
   void emit(const job::MoveL& m) {
-    if (arc_ >= 0) {
-      weld_move(fmt::format("ArcL {},v10,seam{},weld{}{},fine,{};", target(m.target), number_, number_,
-                            m.speed ? "" : fmt::format("\\Weave:=weave{}", number_), kTool));
+    if (current_->arc) {
+      const int n = condition_number();
+      weld_move(fmt::format("ArcL {},v10,seam{},weld{}{},fine,{};", target(m.target), n, n,
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
       return;
     }
-    lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(*m.speed), zone(m.pl), kTool));
+    lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(m.speed), zone(m.pl), kTool));
   }
   void emit(const job::MoveC& m) {
-    if (arc_ >= 0) {
-      weld_move(fmt::format("ArcC {},{},v10,seam{},weld{}{},fine,{};", target(m.via), target(m.target), number_, number_,
-                            m.speed ? "" : fmt::format("\\Weave:=weave{}", number_), kTool));
+    if (current_->arc) {
+      const int n = condition_number();
+      weld_move(fmt::format("ArcC {},{},v10,seam{},weld{}{},fine,{};", target(m.via), target(m.target), n, n,
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
       return;
     }
-    lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(*m.speed), kTool));
+    lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(m.speed), kTool));
   }
   void emit(const job::IMov& m) {
     lines_.push_back(fmt::format("MoveL Offs(CRobT(\\Tool:={}),{},{},{}),{},fine,{};", kTool, fixed(m.offset_mm.x(), 3),
@@ -107,26 +115,27 @@ class Writer {
   }
   void emit(const job::Touch& t) {
     lines_.push_back(fmt::format("WTouch {},{},{},{},{};", t.axis + 1, t.sign, fixed(t.within_mm, 1),
-                                 fixed(t.speed.value, 1), target(t.result)));
+                                 fixed(t.speed.value, 1), variable(t.result)));
   }
-  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := CRobT(\\Tool:={});", target(g.result), kTool)); }
-  void emit(const job::ArcOn& a) {
-    arc_ = a.condition;
-    number_ = job_.program->conditions[a.condition].number;
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := CRobT(\\Tool:={});", variable(g.result), kTool)); }
+  void emit(const job::ArcOn&) {
+    const int n = condition_number();
     // The arc starts where the torch is.
-    lines_.push_back(fmt::format("ArcLStart CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, number_, number_, kTool));
+    lines_.push_back(fmt::format("ArcLStart CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
     last_weld_ = -1;
   }
   void emit(const job::ArcOff&) {
     // The last weld move ends the arc: ArcL becomes ArcLEnd, ArcC ArcCEnd.
     if (last_weld_ < 0) {
-      lines_.push_back(fmt::format("ArcLEnd CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, number_, number_, kTool));
+      const int n = condition_number();
+      lines_.push_back(fmt::format("ArcLEnd CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
     } else {
       std::string& l = lines_[last_weld_];
       l.insert(l.find(' '), "End");
     }
-    arc_ = -1;
   }
+  // The number of the condition the arc is on with: its seam, weld and weave data.
+  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
 
   void weld_move(std::string line) {
     lines_.push_back(std::move(line));
@@ -136,11 +145,11 @@ class Writer {
   const job::Job& job_;
   Diagnostics& diags_;
   Span where_;
-  std::set<std::string> taught_;
-  std::set<std::string> robtargets_;           // P variables, declared as robtargets
+  std::set<int> robtargets_;                   // P variables, declared as robtargets
   std::map<double, std::string> speeds_;       // mm/s -> speeddata name
   std::vector<std::string> lines_;
-  int arc_ = -1, number_ = 1, last_weld_ = -1;
+  const job::Instruction* current_ = nullptr;
+  int last_weld_ = -1;
   bool failed_ = false;
 };
 

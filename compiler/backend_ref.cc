@@ -36,7 +36,10 @@ class Writer {
 
   std::optional<std::string> write() {
     const job::Program& p = *job_.program;
-    for (const job::Op& op : p.ops) std::visit([&](const auto& o) { line(o); }, op);
+    for (const job::Instruction& in : p.body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { line(o); }, in.op);
+    }
     if (lines_.size() > kMaxLines) {
       refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_.size(), kMaxLines));
     }
@@ -62,61 +65,58 @@ class Writer {
     diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'ref'";
   }
 
-  void variable(const std::string& name) {
-    if (!valid_name(name, 'T') && !valid_name(name, 'P')) {
-      refuse(fmt::format("'{}' is not named Tnn or Pnn, as the reference format needs", name));
+  // A target as the format names it: a teaching point Tnn (checked where the points are
+  // written), a position variable P00 .. P99.
+  std::string name(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return job::target_name(*job_.program, t);
+  }
+  std::string variable(job::Variable v) {
+    if (v.number > 99) {
+      refuse(fmt::format("'{}' is beyond P99, the last position variable of the reference format", job::variable_name(v)));
     }
+    return job::variable_name(v);
   }
 
   void line(const job::Home& h) { lines_.push_back(fmt::format("HOME {} HF={}", speed(h.speed), h.number)); }
-  void line(const job::MoveJ& m) {
-    variable(m.target);
-    lines_.push_back(fmt::format("MOVJ {} {} PL={}", m.target, speed(m.speed), m.pl));
-  }
+  void line(const job::MoveJ& m) { lines_.push_back(fmt::format("MOVJ {} {} PL={}", name(m.target), speed(m.speed), m.pl)); }
   void line(const job::MoveL& m) {
-    variable(m.target);
-    if (m.speed) {
-      lines_.push_back(fmt::format("MOVL {} {} PL={} D0", m.target, speed(*m.speed), m.pl));
+    if (m.weave) {
+      lines_.push_back(fmt::format("WEAVE {} POS WD0 AD0 WVF{}", name(m.target), condition().number));
     } else {
-      lines_.push_back(fmt::format("WEAVE {} POS WD0 AD0 WVF{}", m.target, weave_file_));
+      lines_.push_back(fmt::format("MOVL {} {} PL={} D0", name(m.target), speed(m.speed), m.pl));
     }
   }
   void line(const job::MoveC& m) {
-    variable(m.via);
-    variable(m.target);
-    const job::Speed s = m.speed ? *m.speed : job::Speed{weld_speed_, false};
-    lines_.push_back(fmt::format("MOVC {} {} {}", m.via, m.target, speed(s)));
+    lines_.push_back(fmt::format("MOVC {} {} {}", name(m.via), name(m.target), speed(m.speed)));
   }
   void line(const job::IMov& m) {
     lines_.push_back(fmt::format("IMOV {} x={} y={} z={}", speed(m.speed), number(m.offset_mm.x()), number(m.offset_mm.y()),
                                  number(m.offset_mm.z())));
   }
   void line(const job::Touch& t) {
-    variable(t.result);
     int d[3] = {0, 0, 0};
     d[t.axis] = t.sign;
-    lines_.push_back(fmt::format("TOUCH {} X{} Y{} Z{} L{} {}", speed(t.speed), d[0], d[1], d[2], number(t.within_mm), t.result));
+    lines_.push_back(
+        fmt::format("TOUCH {} X{} Y{} Z{} L{} {}", speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result)));
   }
-  void line(const job::GetP& g) {
-    variable(g.result);
-    lines_.push_back(fmt::format("GETP {}", g.result));
-  }
-  void line(const job::ArcOn& a) {
-    const job::Condition& c = job_.program->conditions[a.condition];
-    weave_file_ = c.number;
-    weld_speed_ = c.speed_mm_s.value_or(0);
-    // The arc sensor tracks the seam while weaving (SPEC §2.4).
+  void line(const job::GetP& g) { lines_.push_back(fmt::format("GETP {}", variable(g.result))); }
+  void line(const job::ArcOn&) {
+    const job::Condition& c = condition();
+    // The arc sensor tracks the seam while weaving.
     lines_.push_back(fmt::format("WSET MAIN={} SENSOR={}", c.number, c.weave_width_mm ? 1 : 0));
     lines_.push_back("ARCON");
   }
   void line(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF END={}", a.end)); }
 
+  // The condition the arc is on with, for the instruction being written.
+  const job::Condition& condition() const { return job_.program->conditions[*current_->arc]; }
+
   const job::Job& job_;
   Diagnostics& diags_;
   Span where_;
   std::vector<std::string> lines_;
-  int weave_file_ = 1;
-  double weld_speed_ = 0;
+  const job::Instruction* current_ = nullptr;
   bool failed_ = false;
 };
 

@@ -10,6 +10,20 @@
 namespace weldc {
 namespace {
 
+// Instructions with the arc state lowering gives them: on from `arc on` to `arc off`.
+std::vector<job::Instruction> instructions(const std::vector<job::Op>& ops) {
+  std::vector<job::Instruction> out;
+  std::optional<int> arc;
+  for (const job::Op& op : ops) {
+    if (const job::ArcOn* on = std::get_if<job::ArcOn>(&op)) arc = on->condition;
+    out.push_back({op, arc, {}});
+    if (std::holds_alternative<job::ArcOff>(op)) arc.reset();
+  }
+  return out;
+}
+
+constexpr job::TeachRef kT00{0}, kT01{1};
+
 // A two-point program: every instruction kind of the reference format once.
 job::Program program() {
   job::Program p;
@@ -22,16 +36,17 @@ job::Program program() {
   c.speed_mm_s = 2;
   c.weave_width_mm = 5;
   p.conditions = {c};
-  p.ops = {job::Home{1, {0.2, true}},
-           job::MoveJ{"T00", {0.2, true}, 0},
-           job::MoveL{"T01", job::Speed{50, false}, 0},
-           job::Touch{1, -1, {10, false}, 50, "P30"},
-           job::IMov{Eigen::Vector3d(0, 10, -2.5), {30, false}},
-           job::GetP{"P01"},
-           job::ArcOn{0},
-           job::MoveL{"P30", std::nullopt, 0},
-           job::MoveC{"P01", "T01", std::nullopt},
-           job::ArcOff{2}};
+  p.teach = {{"T00", "", Joints::Zero(), {}, {}}, {"T01", "H1", Joints::Zero(), {}, {}}};
+  p.body = instructions({job::Home{1, {0.2, true}},
+                         job::MoveJ{kT00, {0.2, true}, 0},
+                         job::MoveL{kT01, job::Speed{50, false}, false, 0},
+                         job::Touch{1, -1, {10, false}, 50, job::Variable{30}},
+                         job::IMov{Eigen::Vector3d(0, 10, -2.5), {30, false}},
+                         job::GetP{job::Variable{1}},
+                         job::ArcOn{0},
+                         job::MoveL{job::Variable{30}, {2, false}, true, 0},
+                         job::MoveC{job::Variable{1}, kT01, {2, false}, true},
+                         job::ArcOff{2}});
   return p;
 }
 
@@ -83,7 +98,7 @@ TEST(RefBackend, RefusesANameTheFormatCannotWrite) {
 
 TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
   job::Program p = program();
-  p.ops.assign(1000, job::GetP{"P01"});
+  p.body = instructions(std::vector<job::Op>(1000, job::GetP{job::Variable{1}}));
   Diagnostics diags;
   EXPECT_FALSE(RefBackend().emit(one_job(p), diags, {}));
   ASSERT_EQ(diags.all().size(), 1u);
@@ -114,7 +129,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
             "section 'S45FG': 'cart01' gives no pulses_per_degree for joint 3: INFORM writes joint targets in encoder pulses");
 
   job::Program registers = program();
-  registers.ops.push_back(job::GetP{"P00"});
+  registers.body.push_back({job::GetP{job::Variable{0}}, std::nullopt, {}});
   job::Job k = one_job(registers);
   k.model = &robot;
   k.section = "S1";
@@ -126,7 +141,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
             "section 'S1': 'P00' needs position register PR[0]; a FANUC controller has PR[1] .. PR[100]");
   Diagnostics fine;
   EXPECT_TRUE(TpBackend().emit(one_job(p), fine, {}));  // P01, P30: within PR[1..100]
-  registers.ops.back() = job::GetP{"P90"};
+  registers.body.back().op = job::GetP{job::Variable{90}};
   Diagnostics reserved;
   EXPECT_FALSE(InformBackend().emit(k, reserved, {}));
   ASSERT_EQ(reserved.all().size(), 1u);

@@ -2,7 +2,7 @@
 
 #include <cctype>
 #include <cmath>
-#include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -16,19 +16,18 @@ constexpr int kPositionRegisters = 100;
 
 std::string fixed3(double v) { return fixed(v, 3); }
 
-// "P30" -> 30: the position register a P variable lives in.
-int register_of(const std::string& p) { return std::stoi(p.substr(1)); }
-
 class Writer {
  public:
   Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
 
   std::optional<std::string> write(std::string* program) {
     *program = program_name();
-    for (size_t i = 0; i < job_.points.size(); ++i) index_[job_.points[i].name] = static_cast<int>(i) + 1;
     line("UFRAME_NUM=0");
     line("UTOOL_NUM=1");
-    for (const job::Op& op : job_.program->ops) std::visit([&](const auto& o) { emit(o); }, op);
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
     if (failed_) return std::nullopt;
 
     std::string out = fmt::format("/PROG  {}\n/ATTR\n", *program);
@@ -66,6 +65,10 @@ class Writer {
     diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'tp'";
   }
 
+  void warn(std::string what) {
+    diags_.warning(DiagId::W0700, where_, fmt::format("section '{}': {}", job_.section, what)).primary_label = "target 'tp'";
+  }
+
   std::string program_name() {
     const std::string name = controller_name(job_.section, true);
     if (name.size() > kMaxNameLength) {
@@ -79,37 +82,59 @@ class Writer {
   void move(char kind, const std::string& text) { lines_.push_back(fmt::format("{} {} ;", kind, text)); }
 
   // P[n] for a teaching point, PR[n] for a P variable.
-  std::string position(const std::string& name) {
-    if (const auto it = index_.find(name); it != index_.end()) return fmt::format("P[{}]", it->second);
-    const int r = register_of(name);
-    if (r < 1 || r > kPositionRegisters) {
-      refuse(fmt::format("'{}' needs position register PR[{}]; a FANUC controller has PR[1] .. PR[{}]", name, r,
-                         kPositionRegisters));
+  std::string position(const job::Target& t) {
+    if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return fmt::format("P[{}]", r->index + 1);
+    return register_of(std::get<job::Variable>(t));
+  }
+  std::string register_of(job::Variable v) {
+    if (v.number < 1 || v.number > kPositionRegisters) {
+      refuse(fmt::format("'{}' needs position register PR[{}]; a FANUC controller has PR[1] .. PR[{}]", job::variable_name(v),
+                         v.number, kPositionRegisters));
     }
-    return fmt::format("PR[{}]", r);
+    return fmt::format("PR[{}]", v.number);
   }
 
   static std::string termination(int pl) { return pl == 0 ? "FINE" : fmt::format("CNT{}", std::min(100, pl * 12)); }
-  // Slow (welding) speeds in cm/min, where a whole number keeps them exact: 32 cm/min, not 5 mm/sec.
-  static std::string speed(const job::Speed& s) {
-    if (s.percent) return fmt::format("{:.0f}%", s.value * 100);
-    if (s.value < 20) return fmt::format("{:.0f}cm/min", s.value * 6);
-    return fmt::format("{:.0f}mm/sec", s.value);
+  // TP speeds are whole numbers. Slow (welding) speeds go in cm/min, where a whole number
+  // is closer (38 cm/min, not 6 mm/sec); a speed that no whole number of its unit holds is
+  // written rounded and said so, once per speed, as a warning.
+  std::string speed(const job::Speed& s) {
+    if (s.percent) return whole(s.value * 100, "%", s);
+    if (s.value < 20) return whole(s.value * 6, "cm/min", s);
+    return whole(s.value, "mm/sec", s);
   }
-  std::string linear_speed(const std::optional<job::Speed>& s) const { return s ? speed(*s) : "WELD_SPEED"; }
+  std::string whole(double value, const char* unit, const job::Speed& s) {
+    const long rounded = std::lround(value);
+    if (std::abs(value - static_cast<double>(rounded)) > 1e-9 && rounded_.insert(value).second) {
+      warn(fmt::format("speed {} is written as {}{}: TP speeds are whole numbers",
+                       s.percent ? fmt::format("{:g} %", s.value * 100) : fmt::format("{:g} mm/s", s.value), rounded, unit));
+    }
+    return fmt::format("{}{}", rounded, unit);
+  }
+  std::string linear_speed(const job::MoveL& m) { return m.weave ? "WELD_SPEED" : speed(m.speed); }
+  // The arc and weave schedule: the number of the condition the arc is on with.
+  int schedule() const { return job_.program->conditions[*current_->arc].number; }
 
-  void emit(const job::Home& h) { line(fmt::format("CALL HOME({},{:.0f})", h.number, h.speed.value * 100)); }
+  void emit(const job::Home& h) {
+    if (!h.speed.percent) {
+      refuse(fmt::format("'home {}' at {:g} mm/s: the controller's HOME program takes a percentage of the robot's speed",
+                         h.number, h.speed.value));
+      return;
+    }
+    line(fmt::format("CALL HOME({},{})", h.number, whole(h.speed.value * 100, "", h.speed)));
+  }
   void emit(const job::MoveJ& m) { move('J', fmt::format("{} {} {}", position(m.target), speed(m.speed), termination(m.pl))); }
   void emit(const job::MoveL& m) {
-    if (!m.speed) line(fmt::format("Weave Sine[{}]", weave_schedule_));
-    move('L', fmt::format("{} {} {}", position(m.target), linear_speed(m.speed), termination(m.pl)));
-    if (!m.speed) line("Weave End");
+    if (m.weave) line(fmt::format("Weave Sine[{}]", schedule()));
+    move('L', fmt::format("{} {} {}", position(m.target), linear_speed(m), termination(m.pl)));
+    if (m.weave) line("Weave End");
   }
   void emit(const job::MoveC& m) {
-    if (!m.speed) line(fmt::format("Weave Sine[{}]", weave_schedule_));
+    if (m.weave) line(fmt::format("Weave Sine[{}]", schedule()));
     // One numbered line, continued on the next: C via, then the end point and speed.
-    lines_.push_back(fmt::format("C {}\n    :  {} {} FINE ;", position(m.via), position(m.target), linear_speed(m.speed)));
-    if (!m.speed) line("Weave End");
+    lines_.push_back(fmt::format("C {}\n    :  {} {} FINE ;", position(m.via), position(m.target),
+                                 m.weave ? "WELD_SPEED" : speed(m.speed)));
+    if (m.weave) line("Weave End");
   }
   void emit(const job::IMov& m) {
     offsets_.push_back(m.offset_mm);
@@ -118,24 +143,21 @@ class Writer {
   void emit(const job::Touch& t) {
     // The touch-sensing program the controller must have (docs/backends.md): it searches
     // along the axis and leaves the found position in the register.
+    register_of(t.result);
     line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed3(t.within_mm), fixed3(t.speed.value),
-                     register_of(t.result)));
-    position(t.result);
+                     t.result.number));
   }
-  void emit(const job::GetP& g) { line(fmt::format("{}=LPOS", position(g.result))); }
-  void emit(const job::ArcOn& a) {
-    weave_schedule_ = job_.program->conditions[a.condition].number;
-    line(fmt::format("Arc Start[{}]", weave_schedule_));
-  }
+  void emit(const job::GetP& g) { line(fmt::format("{}=LPOS", register_of(g.result))); }
+  void emit(const job::ArcOn&) { line(fmt::format("Arc Start[{}]", schedule())); }
   void emit(const job::ArcOff& a) { line(fmt::format("Arc End[{}]", a.end)); }
 
   const job::Job& job_;
   Diagnostics& diags_;
   Span where_;
-  std::map<std::string, int> index_;  // teaching point -> P[n]
   std::vector<std::string> lines_;
   std::vector<Eigen::Vector3d> offsets_;  // incremental moves, P[n] after the teaching points
-  int weave_schedule_ = 1;
+  const job::Instruction* current_ = nullptr;
+  std::set<double> rounded_;  // speeds already warned of
   bool failed_ = false;
 };
 

@@ -1,5 +1,7 @@
 #include "compiler/calibrate.h"
 
+#include "compiler/output.h"
+
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -30,30 +32,6 @@ std::optional<double> finite_number(const std::string& text) {
   const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
-}
-
-// Writes `contents` to `path` all at once: a temporary file beside it, then a rename.
-bool write_atomically(const fs::path& path, const std::string& contents, std::string* error) {
-  const fs::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << contents;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      *error = fmt::format("cannot write '{}'", path.string());
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    *error = fmt::format("cannot write '{}': {}", path.string(), ec.message());
-    return false;
-  }
-  return true;
 }
 
 std::string today() {
@@ -130,7 +108,7 @@ Json report_json(const CalibrationResult& r, const std::vector<MeasuredTouch>& t
               {"warnings", r.warnings}};
 }
 
-int simulate(const CalibrateOptions& o, Workspace& ws, std::ostream& out, std::ostream& err) {
+int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
   Diagnostics& diags = ws.diagnostics();
   const auto truth = start_robot(ws, o.simulate);
   if (!truth) {
@@ -160,7 +138,7 @@ int simulate(const CalibrateOptions& o, Workspace& ws, std::ostream& out, std::o
     csv += "\n";
   }
   std::string error;
-  if (!write_atomically(o.output, csv, &error)) {
+  if (!write_file_atomically(disk, o.output, csv, &error)) {
     fmt::print(err, "weldc calibrate: error: {}\n", error);
     return 1;
   }
@@ -353,6 +331,16 @@ std::string system_file(const RobotModel& r, const std::string& name, const std:
   return text;
 }
 
+// Why `r` is not a calibration to write: it did not converge, or an estimate is not finite.
+std::optional<std::string> not_a_calibration(const CalibrationResult& r) {
+  for (const ParameterEstimate& p : r.parameters) {
+    if (!std::isfinite(p.estimate)) return fmt::format("the estimate of {} is not a finite number", p.name);
+  }
+  if (!std::isfinite(r.rms_after_mm)) return std::string("the residuals are not finite numbers");
+  if (!r.converged) return fmt::format("the identification did not converge in {} iterations", r.iterations);
+  return std::nullopt;
+}
+
 int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& err) {
   auto usage = [&](const std::string& message) {
     fmt::print(err, "weldc calibrate: error: {}\nRun with --help for more information.\n", message);
@@ -364,7 +352,8 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   Diagnostics diags;
   Workspace ws(diags, o.common.stdlib.empty() ? default_stdlib_path()
                                              : std::vector<fs::path>(o.common.stdlib.begin(), o.common.stdlib.end()));
-  if (!o.simulate.empty()) return simulate(o, ws, out, err);
+  RealDisk disk;
+  if (!o.simulate.empty()) return simulate(o, ws, disk, out, err);
   if (o.robot.empty() || o.measurements.empty()) return usage("--robot MODEL and --measurements FILE.csv are required");
   const std::string name = o.name.empty() ? fs::path(o.output).stem().string() : o.name;
   if (!is_identifier(name)) return usage(fmt::format("'{}' cannot name a system: give --name NAME (letters, digits, _)", name));
@@ -383,7 +372,9 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   if (!touches) return fail();
   std::vector<PlaneTouch> plain;
   for (const MeasuredTouch& t : *touches) plain.push_back(t.touch);
-  const CalibrationResult r = calibrate(start->robot, plain);
+  CalibrationOptions options;
+  options.max_iterations = o.max_iterations;
+  const CalibrationResult r = calibrate(start->robot, plain, options);
   if (r.estimated == 0) {
     Diagnostic& d = diags.error(DiagId::E0710, {source, 0, 0},
                                 fmt::format("{} touches are fewer than the {} parameters the model leaves to identify",
@@ -392,16 +383,30 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
     return fail();
   }
 
-  const std::string system = system_file(r.model, name, start->model, date, o.measurements);
-  std::string error;
-  if (!write_atomically(o.output, system, &error) ||
-      (!o.report.empty() && !write_atomically(o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error))) {
-    fmt::print(err, "weldc calibrate: error: {}\n", error);
-    return 1;
+  const std::optional<std::string> unfinished = not_a_calibration(r);
+  if (unfinished) {
+    Diagnostic& d = o.force ? diags.warning(DiagId::W0710, {source, 0, 0}, fmt::format("{}: written as asked (--force), marked as such", *unfinished))
+                            : diags.error(DiagId::E0712, {source, 0, 0}, fmt::format("{}: no system file written", *unfinished));
+    d.notes.push_back(fmt::format("after {} iterations the residuals are {:.3f} mm RMS", r.iterations, r.rms_after_mm));
+    if (!o.force) {
+      d.help = "check the table (joints in degrees, the faces' values in [W]); --force writes the estimate anyway, marked";
+      return fail();
+    }
   }
 
+  std::string system = system_file(r.model, name, start->model, date, o.measurements);
+  if (unfinished) system = fmt::format("// NOT A CALIBRATION: {}; written with --force.\n", *unfinished) + system;
+  std::string error;
+  if (!write_file_atomically(disk, o.output, system, &error) ||
+      (!o.report.empty() &&
+       !write_file_atomically(disk, o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error))) {
+    diags.error(DiagId::E0709, {}, error);
+    return fail();
+  }
+  if (diags.warning_count() > 0) err << render_text(diags, ws.sources());
+
   fmt::print(out, "calibrated '{}' from {} touches of {} ({} iterations{})\n", name, touches->size(), o.measurements,
-             r.iterations, r.converged ? "" : ", NOT converged");
+             r.iterations, unfinished ? ", NOT A CALIBRATION" : "");
   fmt::print(out, "  residuals before: {:.3f} mm RMS, {:.3f} mm max (nominal '{}')\n", r.rms_before_mm, r.max_before_mm,
              start->robot.name);
   fmt::print(out, "  residuals after:  {:.3f} mm RMS, {:.3f} mm max\n", r.rms_after_mm, r.max_after_mm);

@@ -28,6 +28,8 @@ struct CalibrateOptions {
   int touches = 90;
   double noise_mm = 0.05;
   uint64_t seed = 1;
+  int max_iterations = 100;  // of the identification
+  bool force = false;        // write the system file even if the identification did not converge
   CommonOptions common;
 };
 

@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "compiler/lower.h"
 #include "compiler/robots.h"
 #include "runtime/frame.h"
 
@@ -368,6 +367,11 @@ class ProgramChecker {
     Evaluator eval = constant_evaluator(diags_);
     for (const ast::TeachPoint& t : p_.teach) {
       if (!names.add(t.name)) continue;
+      if (ast::variable_number(t.name.text)) {
+        diags_.error(DiagId::E0204, t.name.span, fmt::format("teaching point '{}' is named like a P variable", t.name.text))
+            .help = "name teaching points T00, T01, ...; P30 is a position a touch or getp sets";
+        continue;
+      }
       teach_points_.insert(t.name.text);
       if (t.at && points && !points->count(t.at->text)) report_unknown_hpoint(*t.at, *points);
       const auto v = eval.eval(*t.joints);
@@ -419,6 +423,9 @@ class ProgramChecker {
       if (!names.add(c.name)) continue;
       conditions_.insert(c.name.text);
       for (const ast::Field& f : c.fields.items) {
+        if (f.key.text == "speed") welding_speed_.insert(c.name.text);
+      }
+      for (const ast::Field& f : c.fields.items) {
         if (std::find(kConditionFields.begin(), kConditionFields.end(), f.key.text) == kConditionFields.end()) {
           Diagnostic& d = diags_.error(DiagId::E0400, f.key.span, fmt::format("a welding condition has no field '{}'", f.key.text));
           if (auto near = closest(f.key.text, kConditionFields)) d.help = fmt::format("did you mean '{}'?", *near);
@@ -452,8 +459,8 @@ class ProgramChecker {
 
   void read_target(const ast::Name& t) {
     if (teach_points_.count(t.text)) return;
-    if (!t.text.empty() && t.text[0] == 'P') {
-      if (set_.count(t.text)) return;
+    if (const std::optional<int> number = ast::variable_number(t.text)) {
+      if (set_.count(*number)) return;
       Diagnostic& d = diags_.error(DiagId::E0500, t.span, fmt::format("'{}' is read before a touch or getp sets it", t.text));
       d.help = fmt::format("touch ... -> {} or getp {} before this line", t.text, t.text);
       return;
@@ -461,10 +468,22 @@ class ProgramChecker {
     Diagnostic& d = diags_.error(DiagId::E0200, t.span, fmt::format("unknown teaching point '{}'", t.text));
     std::vector<std::string> known(teach_points_.begin(), teach_points_.end());
     if (auto near = closest(t.text, known)) d.help = fmt::format("did you mean '{}'?", *near);
+    else d.notes.push_back("a target is a teaching point of the program, or a P variable set before it (P30)");
+  }
+
+  // A weaving move runs at the welding speed of the condition the arc is on with.
+  void check_weave(const ast::Instruction& in, const ast::Expr* speed, const std::optional<std::string>& arc) {
+    if (speed != nullptr) return;
+    if (arc && welding_speed_.count(*arc)) return;
+    Diagnostic& d = diags_.error(DiagId::E0503, in.span,
+                                 arc ? fmt::format("a weaving move needs a welding speed, and condition '{}' gives none", *arc)
+                                     : std::string("a weaving move needs the arc on, with a condition that gives its speed"));
+    d.help = arc ? fmt::format("add speed = ... to condition '{}'", *arc) : "arc on COND before it, with speed = ... in COND";
   }
 
   void check_body() {
     std::optional<Span> arc_on;  // where the arc was switched on, while it is on
+    std::optional<std::string> arc_condition;  // and with which condition
     Evaluator eval = constant_evaluator(diags_);
     for (const ast::Instruction& in : p_.body) {
       std::visit(
@@ -478,10 +497,12 @@ class ProgramChecker {
             } else if constexpr (std::is_same_v<T, ast::MoveL>) {
               read_target(op.target);
               check_speed(op.speed.get(), false);
+              check_weave(in, op.speed.get(), arc_condition);
             } else if constexpr (std::is_same_v<T, ast::MoveC>) {
               read_target(op.via);
               read_target(op.target);
               check_speed(op.speed.get(), false);
+              check_weave(in, op.speed.get(), arc_condition);
             } else if constexpr (std::is_same_v<T, ast::IMov>) {
               const auto v = eval.eval(*op.offset);
               if (v && (v->kind != Value::Kind::kVector || v->dimension != kLength)) {
@@ -492,9 +513,9 @@ class ProgramChecker {
               check_speed(op.speed.get(), false);
               const auto length = eval.quantity(*op.within, kLength, "a touch's search length");
               if (length && *length <= 0) diags_.error(DiagId::E0303, op.within->span, "a touch's search length must be above 0");
-              set_.insert(op.result.text);
+              set_.insert(ast::variable_number(op.result.text).value_or(-1));
             } else if constexpr (std::is_same_v<T, ast::GetP>) {
-              set_.insert(op.result.text);
+              set_.insert(ast::variable_number(op.result.text).value_or(-1));
             } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
               if (!conditions_.count(op.condition.text)) {
                 diags_.error(DiagId::E0200, op.condition.span, fmt::format("unknown welding condition '{}'", op.condition.text));
@@ -504,10 +525,12 @@ class ProgramChecker {
                 d.secondary.push_back({*arc_on, "switched on here"});
               }
               arc_on = in.span;
+              arc_condition = op.condition.text;
             } else {
               static_assert(std::is_same_v<T, ast::ArcOff>);
               if (!arc_on) diags_.error(DiagId::E0501, in.span, "arc off while the arc is off");
               arc_on.reset();
+              arc_condition.reset();
             }
           },
           in.op);
@@ -521,7 +544,9 @@ class ProgramChecker {
   Workspace& ws_;
   Diagnostics& diags_;
   const ast::Program& p_;
-  std::set<std::string> teach_points_, conditions_, set_;  // set_: P variables written so far
+  std::set<std::string> teach_points_, conditions_;
+  std::set<std::string> welding_speed_;  // conditions that give a welding speed
+  std::set<int> set_;                    // numbers of the P variables written so far
 };
 
 // --- blocks
@@ -580,8 +605,6 @@ bool check_declaration(Workspace& ws, const ast::Declaration& decl) {
           check_rules(ws, d);
         } else if constexpr (std::is_same_v<T, ast::Program>) {
           ProgramChecker(ws, d).check();
-          // What only the lowered program shows (a weave without a speed, ...).
-          if (ws.diagnostics().error_count() == errors) lower_program(ws, d);
         } else {
           static_assert(std::is_same_v<T, ast::Block>);
           check_block(ws, d);

@@ -1,5 +1,6 @@
 #include "compiler/commands.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -236,12 +237,27 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   }
   if (diags.has_errors()) return report(diags, ws.sources(), options, out, err);
   const ast::Program& p = *program.decl;
-  const ast::Section& section = *ws.section(p.section.text).decl;
-  // The standard member's H-points, and the robot the program is taught on.
-  const auto values = parameter_values(diags, section, *p.proven_on, "the standard member");
-  const auto scope = section_scope(diags, section, *values, p.proven_on->span);
-  const auto hpoints = rule_points(diags, *ws.rules_for(p.section.text).decl, *scope);
-  const std::optional<RobotModel> model = robot_model(ws, p.taught_on->text, p.taught_on->span);
+  // The standard member's H-points (none for a program of fixed points only), and the robot
+  // the program is taught on. The checks above have reported whatever is missing.
+  const Declared<ast::Section> section = ws.section(p.section.text);
+  const Declared<ast::Rules> rules = ws.rules_for(p.section.text);
+  const bool bound = std::any_of(p.teach.begin(), p.teach.end(), [](const ast::TeachPoint& t) { return t.at.has_value(); });
+  std::optional<Scope> hpoints = Scope{};
+  if (bound) {
+    if (!section || !rules || !p.proven_on) {
+      diags.error(DiagId::E0706, p.name.span,
+                  fmt::format("program '{}' binds points to H-points, but section type '{}' has no rules here", p.name.text,
+                              p.section.text))
+          .help = fmt::format("give the file with 'rules for {}' too", p.section.text);
+      return report(diags, ws.sources(), options, out, err);
+    }
+    const auto values = parameter_values(diags, *section.decl, *p.proven_on, "the standard member");
+    const auto scope = values ? section_scope(diags, *section.decl, *values, p.proven_on->span) : std::nullopt;
+    hpoints = scope ? rule_points(diags, *rules.decl, *scope) : std::nullopt;
+  }
+  const std::optional<RobotModel> model =
+      p.taught_on ? robot_model(ws, p.taught_on->text, p.taught_on->span) : std::nullopt;
+  if (!hpoints || !model || diags.has_errors()) return report(diags, ws.sources(), options, out, err);
   const Kinematics kinematics(*model);
   Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
 

@@ -173,6 +173,7 @@ bool Diagnostics::keep(const Diagnostic& d) {
       return false;
     }
   }
+  if (d.severity() == Severity::Warning) ++warnings_;
   if (d.severity() != Severity::Error) return true;
   ++errors_;
   if (shown_errors_ >= kMaxShown) return false;
@@ -185,7 +186,7 @@ void Diagnostics::report(Diagnostic d) {
   if (keep(d)) list_.push_back(std::move(d));
 }
 
-Diagnostic& Diagnostics::error(DiagId id, Span span, std::string message) {
+Diagnostic& Diagnostics::add(DiagId id, Span span, std::string message) {
   Diagnostic d;
   d.id = id;
   d.span = span;
@@ -242,8 +243,11 @@ std::string render_text(const Diagnostics& diags, const SourceManager& sources) 
   std::string out;
   for (const Diagnostic& d : diags.all()) out += render_text(d, sources);
   if (diags.not_shown() > 0) out += fmt::format("weldc: note: {} more errors not shown\n", diags.not_shown());
-  const int errors = diags.error_count();
-  if (errors > 0) out += fmt::format("{} error{}\n", errors, errors == 1 ? "" : "s");
+  const int errors = diags.error_count(), warnings = diags.warning_count();
+  auto count = [](int n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); };
+  if (errors > 0 && warnings > 0) out += fmt::format("{}, {}\n", count(errors, "error"), count(warnings, "warning"));
+  else if (errors > 0) out += count(errors, "error") + "\n";
+  else if (warnings > 0) out += count(warnings, "warning") + "\n";
   return out;
 }
 
@@ -289,6 +293,7 @@ std::string render_json(const Diagnostics& diags, const SourceManager& sources) 
   nlohmann::ordered_json out;
   out["diagnostics"] = list;
   out["errors"] = diags.error_count();
+  out["warnings"] = diags.warning_count();
   // Invalid UTF-8 in a message (a name quoted from a bad file) must not throw.
   return out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }

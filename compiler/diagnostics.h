@@ -56,19 +56,24 @@ class Diagnostics {
   // Adds a diagnostic; an exact repeat of the one before is dropped.
   void report(Diagnostic d);
   // Adds an error and returns it, to add labels, notes and help to.
-  Diagnostic& error(DiagId id, Span span, std::string message);
+  Diagnostic& error(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
+  // The same for a warning: shown and counted, but it fails nothing.
+  Diagnostic& warning(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
 
   const std::vector<Diagnostic>& all() const { return list_; }
   int error_count() const { return errors_; }
+  int warning_count() const { return warnings_; }
   bool has_errors() const { return errors_ > 0; }
   // Errors counted beyond kMaxShown.
   int not_shown() const { return errors_ - shown_errors_; }
 
  private:
   bool keep(const Diagnostic& d);
+  Diagnostic& add(DiagId id, Span span, std::string message);
 
   std::vector<Diagnostic> list_;
   int errors_ = 0;
+  int warnings_ = 0;
   int shown_errors_ = 0;
   Diagnostic discarded_;  // what error() returns for an error past the limit
 };
@@ -78,9 +83,9 @@ std::optional<std::string> closest(const std::string& word, const std::vector<st
 
 // The text form above, ending in a newline.
 std::string render_text(const Diagnostic& d, const SourceManager& sources);
-// All of them, then a count line ("2 errors") when there are any.
+// All of them, then a count line ("2 errors", "1 error, 3 warnings") when there are any.
 std::string render_text(const Diagnostics& diags, const SourceManager& sources);
-// {"diagnostics": [...], "errors": N}: positions 1-based, columns in characters.
+// {"diagnostics": [...], "errors": N, "warnings": N}: positions 1-based, columns in characters.
 std::string render_json(const Diagnostics& diags, const SourceManager& sources);
 
 }  // namespace weldc

@@ -91,7 +91,8 @@ TEST(Diagnostics, JsonHasPositionsAndLabels) {
       ]
     }
   ],
-  "errors": 1
+  "errors": 1,
+  "warnings": 0
 }
 )");
 }

@@ -28,7 +28,8 @@ std::string speed(const job::Speed& s) {
   return s.percent ? fmt::format("speed {} %", plain(s.value * 100)) : fmt::format("speed {} mm/s", plain(s.value));
 }
 
-std::string instruction(const job::Op& op, const job::Program& p) {
+std::string instruction(const job::Instruction& in, const job::Program& p) {
+  auto name = [&p](const job::Target& t) { return job::target_name(p, t); };
   return std::visit(
       [&](const auto& o) -> std::string {
         using T = std::decay_t<decltype(o)>;
@@ -36,19 +37,19 @@ std::string instruction(const job::Op& op, const job::Program& p) {
         if constexpr (std::is_same_v<T, job::Home>) {
           return fmt::format("home {} {}", o.number, speed(o.speed));
         } else if constexpr (std::is_same_v<T, job::MoveJ>) {
-          return fmt::format("movej {} {}{}", o.target, speed(o.speed), pl(o.pl));
+          return fmt::format("movej {} {}{}", name(o.target), speed(o.speed), pl(o.pl));
         } else if constexpr (std::is_same_v<T, job::MoveL>) {
-          return fmt::format("movel {} {}{}", o.target, o.speed ? speed(*o.speed) : "weave", pl(o.pl));
+          return fmt::format("movel {} {}{}", name(o.target), o.weave ? "weave" : speed(o.speed), pl(o.pl));
         } else if constexpr (std::is_same_v<T, job::MoveC>) {
-          return fmt::format("movec {} {} {}", o.via, o.target, o.speed ? speed(*o.speed) : "weave");
+          return fmt::format("movec {} {} {}", name(o.via), name(o.target), o.weave ? "weave" : speed(o.speed));
         } else if constexpr (std::is_same_v<T, job::IMov>) {
           return fmt::format("imov ({}, {}, {}) mm {}", plain(o.offset_mm.x()), plain(o.offset_mm.y()),
                              plain(o.offset_mm.z()), speed(o.speed));
         } else if constexpr (std::is_same_v<T, job::Touch>) {
           return fmt::format("touch {}{} {} within {} mm -> {}", o.sign > 0 ? '+' : '-', "xyz"[o.axis], speed(o.speed),
-                             plain(o.within_mm), o.result);
+                             plain(o.within_mm), job::variable_name(o.result));
         } else if constexpr (std::is_same_v<T, job::GetP>) {
-          return fmt::format("getp {}", o.result);
+          return fmt::format("getp {}", job::variable_name(o.result));
         } else if constexpr (std::is_same_v<T, job::ArcOn>) {
           return fmt::format("arc on {}", p.conditions[o.condition].name);
         } else {
@@ -56,7 +57,7 @@ std::string instruction(const job::Op& op, const job::Program& p) {
           return fmt::format("arc off end {}", o.end);
         }
       },
-      op);
+      in.op);
 }
 
 }  // namespace
@@ -150,7 +151,7 @@ int run_import(const ImportOptions& o, std::ostream& out, std::ostream& err) {
                         c.weave_width_mm ? "  // weaves: give its speed, weave_width and weave_frequency" : "");
   }
   text += "  do {\n";
-  for (const job::Op& op : job->program.ops) text += "    " + instruction(op, job->program) + "\n";
+  for (const job::Instruction& in : job->program.body) text += "    " + instruction(in, job->program) + "\n";
   text += "  }\n}\n";
 
   if (o.output.empty()) {

@@ -1,7 +1,9 @@
 // What `weldc compile` makes of a standard program and of one section: the program lowered
 // to plain numbers once (the same for every section of its type), and the job of one
 // section (its teaching points retargeted). Back-ends read these and nothing else, so a
-// back-end never sees the syntax tree or evaluates an expression.
+// back-end never sees the syntax tree, evaluates an expression, resolves a name or tracks
+// the arc: every instruction says where it goes, at what speed in mm/s, and with which
+// welding condition the arc is on while it runs. A back-end only formats.
 #pragma once
 
 #include <optional>
@@ -16,6 +18,19 @@
 #include "runtime/robot_model.h"
 
 namespace weldc::job {
+
+// A teaching point of the program: an index into Program::teach and Job::points.
+struct TeachRef {
+  int index = 0;
+  friend bool operator==(const TeachRef&, const TeachRef&) = default;
+};
+// A position variable (P30), set on the controller by a touch or a get-position.
+struct Variable {
+  int number = 0;
+  friend bool operator==(const Variable&, const Variable&) = default;
+};
+// Where a move goes: resolved once, when the program is lowered.
+using Target = std::variant<TeachRef, Variable>;
 
 // A move's speed: mm/s, or a fraction of the robot's joint speeds (20 % = 0.2).
 struct Speed {
@@ -35,19 +50,21 @@ struct Home {
   Speed speed;
 };
 struct MoveJ {
-  std::string target;
+  Target target;
   Speed speed;
   int pl = 0;
 };
-// A linear move; while weaving, at the active condition's speed.
+// A linear move. A weaving one runs at its condition's welding speed, resolved into `speed`.
 struct MoveL {
-  std::string target;
-  std::optional<Speed> speed;  // empty: weaving
+  Target target;
+  Speed speed;
+  bool weave = false;
   int pl = 0;
 };
 struct MoveC {
-  std::string via, target;
-  std::optional<Speed> speed;  // empty: weaving
+  Target via, target;
+  Speed speed;
+  bool weave = false;
 };
 struct IMov {
   Eigen::Vector3d offset_mm;
@@ -58,10 +75,10 @@ struct Touch {
   int sign = 1;  // +1 or -1
   Speed speed;
   double within_mm = 0;
-  std::string result;
+  Variable result;
 };
 struct GetP {
-  std::string result;
+  Variable result;
 };
 struct ArcOn {
   int condition = 0;  // index into Program::conditions
@@ -70,6 +87,15 @@ struct ArcOff {
   int end = 1;
 };
 using Op = std::variant<Home, MoveJ, MoveL, MoveC, IMov, Touch, GetP, ArcOn, ArcOff>;
+
+// One instruction with the state it runs in.
+struct Instruction {
+  Op op;
+  // The condition (index into Program::conditions) the arc is on with while this runs;
+  // for `arc on` the one it switches on, for `arc off` the one it switches off.
+  std::optional<int> arc;
+  Span span;  // of the instruction in the program, for messages
+};
 
 // A teaching point of the standard program as taught.
 struct TaughtPoint {
@@ -86,9 +112,13 @@ struct Program {
   std::string taught_on;
   std::vector<TaughtPoint> teach;
   std::vector<Condition> conditions;
-  std::vector<Op> ops;
-  std::vector<Span> op_spans;  // of each op's instruction
+  std::vector<Instruction> body;
 };
+
+// "P30": a variable's name as the program and the reference format write it.
+std::string variable_name(Variable v);
+// The name of a target: the teaching point's, or the variable's.
+std::string target_name(const Program& program, const Target& target);
 
 // A teaching point of one section's job.
 struct Point {

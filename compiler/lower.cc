@@ -77,45 +77,67 @@ class Lowering {
     return 0;
   }
 
-  std::vector<job::Op> ops(const std::vector<job::Condition>& conditions) {
-    std::vector<job::Op> out;
-    int arc = -1;  // the active condition, while the arc is on
+  // A name the checker accepted as a target: a teaching point, else a P variable.
+  job::Target target(const ast::Name& name) {
+    for (size_t i = 0; i < p_.teach.size(); ++i) {
+      if (p_.teach[i].name.text == name.text) return job::TeachRef{static_cast<int>(i)};
+    }
+    return variable(name);
+  }
+
+  job::Variable variable(const ast::Name& name) {
+    const std::optional<int> number = ast::variable_number(name.text);
+    if (!number) ok_ = false;
+    return job::Variable{number.value_or(0)};
+  }
+
+  // A move's speed; a weaving move's is its condition's welding speed.
+  job::Speed move_speed(const ast::Expr* e, const std::vector<job::Condition>& conditions, std::optional<int> arc) {
+    if (e != nullptr) return speed(e);
+    if (!arc || !conditions[*arc].speed_mm_s) {
+      ok_ = false;  // the checker has said so (E0503)
+      return {};
+    }
+    return job::Speed{*conditions[*arc].speed_mm_s, false};
+  }
+
+  std::vector<job::Instruction> body(const std::vector<job::Condition>& conditions) {
+    std::vector<job::Instruction> out;
+    std::optional<int> arc;  // the active condition, while the arc is on
     for (const ast::Instruction& in : p_.body) {
-      const bool weaving = (std::holds_alternative<ast::MoveL>(in.op) && !std::get<ast::MoveL>(in.op).speed) ||
-                           (std::holds_alternative<ast::MoveC>(in.op) && !std::get<ast::MoveC>(in.op).speed);
-      if (weaving && (arc < 0 || !conditions[arc].speed_mm_s)) {
-        Diagnostic& d = diags_.error(DiagId::E0503, in.span, "a weaving move needs the arc on, with a condition that gives its speed");
-        d.help = "arc on COND before it, with speed = ... in COND";
-        ok_ = false;
-      }
-      std::visit(
-          [&](const auto& op) {
+      job::Instruction lowered;
+      lowered.span = in.span;
+      lowered.op = std::visit(
+          [&](const auto& op) -> job::Op {
             using T = std::decay_t<decltype(op)>;
             if constexpr (std::is_same_v<T, ast::Home>) {
-              out.push_back(job::Home{op.number, speed(op.speed.get())});
+              return job::Home{op.number, speed(op.speed.get())};
             } else if constexpr (std::is_same_v<T, ast::MoveJ>) {
-              out.push_back(job::MoveJ{op.target.text, speed(op.speed.get()), op.pl.value_or(0)});
+              return job::MoveJ{target(op.target), speed(op.speed.get()), op.pl.value_or(0)};
             } else if constexpr (std::is_same_v<T, ast::MoveL>) {
-              out.push_back(job::MoveL{op.target.text, optional_speed(op.speed.get()), op.pl.value_or(0)});
+              return job::MoveL{target(op.target), move_speed(op.speed.get(), conditions, arc), !op.speed,
+                                op.pl.value_or(0)};
             } else if constexpr (std::is_same_v<T, ast::MoveC>) {
-              out.push_back(job::MoveC{op.via.text, op.target.text, optional_speed(op.speed.get())});
+              return job::MoveC{target(op.via), target(op.target), move_speed(op.speed.get(), conditions, arc), !op.speed};
             } else if constexpr (std::is_same_v<T, ast::IMov>) {
-              out.push_back(job::IMov{vector(*op.offset), speed(op.speed.get())});
+              return job::IMov{vector(*op.offset), speed(op.speed.get())};
             } else if constexpr (std::is_same_v<T, ast::Touch>) {
-              out.push_back(job::Touch{op.axis - 'x', op.sign == '-' ? -1 : 1, speed(op.speed.get()),
-                                       number(*op.within), op.result.text});
+              return job::Touch{op.axis - 'x', op.sign == '-' ? -1 : 1, speed(op.speed.get()), number(*op.within),
+                                variable(op.result)};
             } else if constexpr (std::is_same_v<T, ast::GetP>) {
-              out.push_back(job::GetP{op.result.text});
+              return job::GetP{variable(op.result)};
             } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
               arc = condition_index(conditions, op.condition.text);
-              out.push_back(job::ArcOn{arc});
+              return job::ArcOn{*arc};
             } else {
               static_assert(std::is_same_v<T, ast::ArcOff>);
-              arc = -1;
-              out.push_back(job::ArcOff{op.end.value_or(1)});
+              return job::ArcOff{op.end.value_or(1)};
             }
           },
           in.op);
+      lowered.arc = arc;
+      if (std::holds_alternative<job::ArcOff>(lowered.op)) arc.reset();
+      out.push_back(std::move(lowered));
     }
     return out;
   }
@@ -157,8 +179,7 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
     out.teach.push_back(point);
   }
   out.conditions = lowering.conditions();
-  out.ops = lowering.ops(out.conditions);
-  for (const ast::Instruction& in : p.body) out.op_spans.push_back(in.span);
+  out.body = lowering.body(out.conditions);
   if (!lowering.ok()) return std::nullopt;
   return out;
 }

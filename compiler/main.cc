@@ -19,7 +19,8 @@ void add_common(CLI::App* command, std::string* format, std::vector<std::string>
   command->add_option("--format", *format, "output: text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
   command->add_option("--stdlib", *stdlib,
-                      "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)");
+                      "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
+      ->allow_extra_args(false);
 }
 
 }  // namespace
@@ -73,7 +74,8 @@ int main(int argc, char** argv) {
       "teach", "print a standard program's teach block, its bound points' joints from IK on its standard member");
   teach->add_option("files", files, "the .weld files with the program")->required();
   teach->add_option("--program", program, "the standard program")->required();
-  teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees");
+  teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees")
+      ->allow_extra_args(false);
   add_common(teach, &format, &stdlib);
 
   weldc::CalibrateOptions calibrate_options;
@@ -94,6 +96,11 @@ int main(int argc, char** argv) {
                         "with --simulate: the jig's faces, CSV plane,value_mm,x_min,...,z_max,approach (default: the reference jig)");
   calibrate->add_option("--noise", calibrate_options.noise_mm, "with --simulate: touch noise, mm (one sigma, default 0.05)");
   calibrate->add_option("--seed", calibrate_options.seed, "with --simulate: the pseudo-random sequence (default 1)");
+  calibrate->add_option("--max-iterations", calibrate_options.max_iterations,
+                        "of the identification (default 100); one that does not converge writes no file")
+      ->check(CLI::Range(1, 10000));
+  calibrate->add_flag("--force", calibrate_options.force,
+                      "write the system file even if the identification did not converge (marked as such)");
   add_common(calibrate, &format, &stdlib);
 
   weldc::ImportOptions import_options;
@@ -104,7 +111,8 @@ int main(int argc, char** argv) {
   import->add_option("--section", import_options.section, "the section type it welds")->required();
   import->add_option("--taught-on", import_options.taught_on, "the robot it was taught on: mini6 or a file")->required();
   import->add_option("--name", import_options.name, "the program's name")->required();
-  import->add_option("--bind", import_options.bind, "T01=H1: a teaching point bound to an H-point (the others stay fixed)");
+  import->add_option("--bind", import_options.bind, "T01=H1: a teaching point bound to an H-point (the others stay fixed)")
+      ->allow_extra_args(false);
   import->add_option("-o,--output", import_options.output, "the .weld file to write (default: standard output)");
   add_common(import, &format, &stdlib);
 

@@ -55,6 +55,14 @@ bool RealDisk::exists(const fs::path& path) {
   return fs::exists(fs::symlink_status(path, ec));
 }
 
+bool write_file_atomically(Disk& disk, const fs::path& path, const std::string& contents, std::string* error) {
+  const fs::path temporary = path.string() + ".tmp";
+  if (disk.write_file(temporary, contents, error) && disk.rename(temporary, path, error)) return true;
+  std::string ignored;
+  disk.remove_all(temporary, &ignored);
+  return false;
+}
+
 bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folder,
                     const std::map<std::string, std::string>& files, std::string* error) {
   const fs::path target = parent / folder;

@@ -32,6 +32,11 @@ class RealDisk : public Disk {
   bool exists(const std::filesystem::path& path) override;
 };
 
+// Writes `path` all at once: a temporary file beside it, then a rename, so that `path` is
+// the old file or the new one, never a part. On failure nothing is left behind.
+bool write_file_atomically(Disk& disk, const std::filesystem::path& path, const std::string& contents,
+                           std::string* error);
+
 // Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated). On
 // failure the folder is as it was before, and *error says what failed.
 bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,

@@ -1,9 +1,12 @@
 #include "compiler/ref_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "compiler/ast.h"
 
 namespace weldc {
 namespace {
@@ -43,7 +46,6 @@ class Reader {
   Reader(const SourceFile& file, int source, Diagnostics& diags) : file_(file), source_(source), diags_(diags) {}
 
   std::optional<RefJob> read() {
-    const int errors = diags_.error_count();
     int part = 0;  // 0: program lines, 1: teaching points, 2: after the last ';'
     int expected_number = 1;
     for (int n = 1; n <= file_.line_count(); ++n) {
@@ -69,27 +71,33 @@ class Reader {
           fail(t[0], "a numbered line without an instruction");
           continue;
         }
-        instruction(t);
+        program_lines_.push_back(t);
       } else if (part == 1) {
         point(t);
       } else {
         fail(t[0], "text after the job's last ';'");
       }
     }
-    if (part < 2 && diags_.error_count() == errors) {
-      diags_.error(DiagId::E0800, {source_, static_cast<uint32_t>(file_.text().size()), static_cast<uint32_t>(file_.text().size())},
+    // The teaching points come after the program: its lines are read once their names are known.
+    for (const std::vector<Token>& t : program_lines_) instruction(t);
+    if (part < 2 && !found_.has_errors()) {
+      found_.error(DiagId::E0800, {source_, static_cast<uint32_t>(file_.text().size()), static_cast<uint32_t>(file_.text().size())},
                    "the job ends before its two ';' lines (after the program, after the teaching points)");
     }
-    if (arc_ >= 0 && diags_.error_count() == errors) {
-      diags_.error(DiagId::E0800, {source_, 0, 0}, "the job ends with the arc on");
+    if (arc_ >= 0 && !found_.has_errors()) {
+      found_.error(DiagId::E0800, {source_, 0, 0}, "the job ends with the arc on");
     }
-    if (diags_.error_count() > errors) return std::nullopt;
+    // In the file's order, though the program's lines were read after the points.
+    std::vector<Diagnostic> all = found_.all();
+    std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.span.begin < b.span.begin; });
+    for (Diagnostic& d : all) diags_.report(std::move(d));
+    if (found_.has_errors()) return std::nullopt;
     return std::move(job_);
   }
 
  private:
   void fail(const Token& at, std::string message) {
-    diags_.error(DiagId::E0800, {source_, at.begin, at.begin + static_cast<uint32_t>(std::max<size_t>(at.text.size(), 1))},
+    found_.error(DiagId::E0800, {source_, at.begin, at.begin + static_cast<uint32_t>(std::max<size_t>(at.text.size(), 1))},
                  std::move(message));
   }
 
@@ -114,9 +122,26 @@ class Reader {
     return static_cast<int>(*v);
   }
 
-  std::optional<std::string> variable(const Token& t) {
+  // A move's target: a teaching point of the job, or a position variable.
+  std::optional<job::Target> target(const Token& t) {
     if (!is_variable(t.text)) return fail(t, "expected a teaching point Tnn or a position variable Pnn"), std::nullopt;
-    return std::string(t.text);
+    if (t.text[0] == 'P') return job::Variable{*ast::variable_number(t.text)};
+    for (size_t i = 0; i < job_.program.teach.size(); ++i) {
+      if (job_.program.teach[i].name == t.text) return job::TeachRef{static_cast<int>(i)};
+    }
+    return fail(t, fmt::format("'{}' is not among the job's teaching points", t.text)), std::nullopt;
+  }
+
+  std::optional<job::Variable> variable(const Token& t) {
+    if (!is_variable(t.text) || t.text[0] != 'P') return fail(t, "expected a position variable Pnn"), std::nullopt;
+    return job::Variable{*ast::variable_number(t.text)};
+  }
+
+  void push(job::Op op) {
+    job::Instruction in;
+    in.op = std::move(op);
+    if (arc_ >= 0) in.arc = arc_;
+    job_.program.body.push_back(std::move(in));
   }
 
   bool count(const std::vector<Token>& t, size_t n) {
@@ -127,24 +152,23 @@ class Reader {
 
   void instruction(const std::vector<Token>& t) {
     const std::string_view op = t[1].text;
-    std::vector<job::Op>& ops = job_.program.ops;
     if (op == "HOME" && count(t, 4)) {
       const auto s = speed(t[2]);
       const auto hf = field(t[3], "HF");
-      if (s && hf) ops.push_back(job::Home{*hf, *s});
+      if (s && hf) push(job::Home{*hf, *s});
     } else if (op == "MOVJ" && count(t, 5)) {
-      const auto to = variable(t[2]);
+      const auto to = target(t[2]);
       const auto s = speed(t[3]);
       const auto pl = field(t[4], "PL");
-      if (to && s && pl) ops.push_back(job::MoveJ{*to, *s, *pl});
+      if (to && s && pl) push(job::MoveJ{*to, *s, *pl});
     } else if (op == "MOVL" && count(t, 6)) {
-      const auto to = variable(t[2]);
+      const auto to = target(t[2]);
       const auto s = speed(t[3]);
       const auto pl = field(t[4], "PL");
       if (t[5].text != "D0") fail(t[5], "expected D0");
-      if (to && s && pl) ops.push_back(job::MoveL{*to, *s, *pl});
+      if (to && s && pl) push(job::MoveL{*to, *s, false, *pl});
     } else if (op == "WEAVE" && count(t, 7)) {
-      const auto to = variable(t[2]);
+      const auto to = target(t[2]);
       for (size_t k = 3; k < 6; ++k) {
         const char* want = k == 3 ? "POS" : k == 4 ? "WD0" : "AD0";
         if (t[k].text != want) fail(t[k], fmt::format("expected {}", want));
@@ -154,12 +178,13 @@ class Reader {
         fail(t[6], "a weaving move's weave file is the number of the condition the arc is on with");
         return;
       }
-      if (to) ops.push_back(job::MoveL{*to, std::nullopt, 0});
+      // The format does not say the welding speed: the condition's, unknown here.
+      if (to && arc_ >= 0) push(job::MoveL{*to, job::Speed{job_.program.conditions[arc_].speed_mm_s.value_or(0), false}, true, 0});
     } else if (op == "MOVC" && count(t, 5)) {
-      const auto via = variable(t[2]);
-      const auto to = variable(t[3]);
+      const auto via = target(t[2]);
+      const auto to = target(t[3]);
       const auto s = speed(t[4]);
-      if (via && to && s) ops.push_back(job::MoveC{*via, *to, *s});
+      if (via && to && s) push(job::MoveC{*via, *to, *s, false});
     } else if (op == "IMOV" && count(t, 6)) {
       const auto s = speed(t[2]);
       Eigen::Vector3d offset;
@@ -174,7 +199,7 @@ class Reader {
           offset[k] = *v;
         }
       }
-      if (s && ok) ops.push_back(job::IMov{offset, *s});
+      if (s && ok) push(job::IMov{offset, *s});
     } else if (op == "TOUCH" && count(t, 8)) {
       const auto s = speed(t[2]);
       int axis = -1, sign = 0;
@@ -195,9 +220,9 @@ class Reader {
       }
       const auto result = variable(t[7]);
       if (axis < 0) fail(t[3], "a touch needs a direction: one of X, Y, Z is 1 or -1");
-      if (s && axis >= 0 && length > 0 && result) ops.push_back(job::Touch{axis, sign, *s, length, *result});
+      if (s && axis >= 0 && length > 0 && result) push(job::Touch{axis, sign, *s, length, *result});
     } else if (op == "GETP" && count(t, 3)) {
-      if (const auto to = variable(t[2])) ops.push_back(job::GetP{*to});
+      if (const auto to = variable(t[2])) push(job::GetP{*to});
     } else if (op == "WSET" && count(t, 4)) {
       const auto main = field(t[2], "MAIN");
       const auto sensor = field(t[3], "SENSOR");
@@ -213,11 +238,11 @@ class Reader {
       }
       arc_ = condition(wset_->first, wset_->second);
       wset_.reset();
-      ops.push_back(job::ArcOn{arc_});
+      push(job::ArcOn{arc_});
     } else if (op == "ARCOF" && count(t, 3)) {
       const auto end = field(t[2], "END");
       if (arc_ < 0) fail(t[1], "ARCOF while the arc is off");
-      if (end && arc_ >= 0) ops.push_back(job::ArcOff{*end});
+      if (end && arc_ >= 0) push(job::ArcOff{*end});
       arc_ = -1;
     } else if (op != "HOME" && op != "MOVJ" && op != "MOVL" && op != "WEAVE" && op != "MOVC" && op != "IMOV" &&
                op != "TOUCH" && op != "GETP" && op != "WSET" && op != "ARCON" && op != "ARCOF") {
@@ -255,13 +280,19 @@ class Reader {
       }
       p.joints[i] = *v;
     }
+    job::TaughtPoint taught;
+    taught.name = p.name;
+    taught.joints = p.joints;
+    job_.program.teach.push_back(taught);
     job_.points.push_back(p);
   }
 
   const SourceFile& file_;
   int source_;
   Diagnostics& diags_;
+  Diagnostics found_;  // what this file has, reported to diags_ in the file's order
   RefJob job_;
+  std::vector<std::vector<Token>> program_lines_;  // read after the teaching points
   std::optional<std::pair<int, bool>> wset_;  // condition number and arc sensor of the last WSET
   int arc_ = -1;                              // the condition the arc is on with
 };

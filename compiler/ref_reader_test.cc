@@ -76,6 +76,9 @@ TEST(RefReader, ReportsWhatItCannotReadWithItsPlace) {
             "job.job:3:1: error: expected the line number 004 [E0800]\n"
             "3 | 002 MOVL T01 V=fast PL=0 D0\n"
             "  | ^^^\n"
+            "job.job:3:10: error: 'T01' is not among the job's teaching points [E0800]\n"
+            "3 | 002 MOVL T01 V=fast PL=0 D0\n"
+            "  |          ^^^\n"
             "job.job:3:14: error: expected a speed above 0 [E0800]\n"
             "3 | 002 MOVL T01 V=fast PL=0 D0\n"
             "  |              ^^^^^^\n"
@@ -88,7 +91,7 @@ TEST(RefReader, ReportsWhatItCannotReadWithItsPlace) {
             "job.job:6:1: error: expected a teaching point: Tnn = j1 j2 j3 j4 j5 j6 (radians) [E0800]\n"
             "6 | T00 = 1 2 3\n"
             "  | ^^^\n"
-            "6 errors\n");
+            "7 errors\n");
 }
 
 }  // namespace

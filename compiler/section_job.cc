@@ -197,25 +197,27 @@ class SectionCompiler {
 
   // Walks the program where the plates are nominal: checks each touch, estimates the time.
   void simulate(job::Job& job) {
-    std::map<std::string, Vec3> positions;  // T points and P variables
-    std::map<std::string, const job::Point*> points;
-    for (const job::Point& p : job.points) {
-      positions[p.name] = p.tip.p;
-      points[p.name] = &p;
-    }
+    std::map<int, Vec3> variables;  // P variables set so far, by number
+    auto position = [&](const job::Target& t) -> std::optional<Vec3> {
+      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].tip.p;
+      const auto it = variables.find(std::get<job::Variable>(t).number);
+      if (it == variables.end()) return std::nullopt;  // set where weldc could not follow the torch
+      return it->second;
+    };
+    auto taught_joints = [&](const job::Target& t) -> std::optional<Joints> {
+      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].joints;
+      return std::nullopt;  // a variable's joints are the controller's
+    };
     std::optional<Vec3> at;         // the tip; unknown after a home move
     std::optional<Joints> joints;  // of the last teaching point moved to
-    std::optional<int> arc;
     const RobotModel& robot = in_.robot->robot();
     double total = 0, arc_time = 0;
-    auto add = [&](double seconds) {
-      total += seconds;
-      if (arc) arc_time += seconds;
-    };
-    auto linear_speed = [&](const std::optional<job::Speed>& s) {
-      return s ? s->value : *p_.conditions[*arc].speed_mm_s;  // weaving: lower_program checked it
-    };
-    for (size_t k = 0; k < p_.ops.size() && !touch_failed_; ++k) {
+    for (size_t k = 0; k < p_.body.size() && !touch_failed_; ++k) {
+      const job::Instruction& in = p_.body[k];
+      auto add = [&](double seconds) {
+        total += seconds;
+        if (in.arc) arc_time += seconds;
+      };
       std::visit(
           [&](const auto& op) {
             using T = std::decay_t<decltype(op)>;
@@ -223,67 +225,65 @@ class SectionCompiler {
               at.reset();  // home positions are the controller's: not timed
               joints.reset();
             } else if constexpr (std::is_same_v<T, job::MoveJ>) {
-              const job::Point& to = *points.at(op.target);
-              if (joints && op.speed.percent) {
+              const std::optional<Vec3> to = position(op.target);
+              const std::optional<Joints> to_joints = taught_joints(op.target);
+              if (joints && to_joints && op.speed.percent) {
                 double t = 0;
                 for (int i = 0; i < kAxes; ++i) {
-                  t = std::max(t, std::abs(to.joints[i] - (*joints)[i]) / (op.speed.value * robot.max_speed[i]));
+                  t = std::max(t, std::abs((*to_joints)[i] - (*joints)[i]) / (op.speed.value * robot.max_speed[i]));
                 }
                 add(t);
-              } else if (at && !op.speed.percent) {
-                add((to.tip.p - *at).norm() / op.speed.value);
+              } else if (at && to && !op.speed.percent) {
+                add((*to - *at).norm() / op.speed.value);
               }
-              at = to.tip.p;
-              joints = to.joints;
+              at = to;
+              joints = to_joints;
             } else if constexpr (std::is_same_v<T, job::MoveL>) {
-              const Vec3& to = positions.at(op.target);
-              if (at) add((to - *at).norm() / linear_speed(op.speed));
+              const std::optional<Vec3> to = position(op.target);
+              if (at && to) add((*to - *at).norm() / op.speed.value);
               at = to;
-              if (points.count(op.target)) joints = points.at(op.target)->joints;
+              joints = taught_joints(op.target);
             } else if constexpr (std::is_same_v<T, job::MoveC>) {
-              const Vec3& via = positions.at(op.via);
-              const Vec3& to = positions.at(op.target);
-              if (at) add(arc_length(*at, via, to) / linear_speed(op.speed));
+              const std::optional<Vec3> via = position(op.via), to = position(op.target);
+              if (at && via && to) add(arc_length(*at, *via, *to) / op.speed.value);
               at = to;
+              joints = taught_joints(op.target);
             } else if constexpr (std::is_same_v<T, job::IMov>) {
               add(op.offset_mm.norm() / op.speed.value);
               if (at) *at += op.offset_mm;
             } else if constexpr (std::is_same_v<T, job::Touch>) {
-              if (!touch(op, k, at)) {
+              if (!touch(op, in, at)) {
                 touch_failed_ = true;  // where the torch is next is unknown: stop here
                 return;
               }
               add(touch_travel_ / op.speed.value);
-              positions[op.result] = *at;
+              variables[op.result.number] = *at;
             } else if constexpr (std::is_same_v<T, job::GetP>) {
-              if (at) positions[op.result] = *at;
-            } else if constexpr (std::is_same_v<T, job::ArcOn>) {
-              arc = op.condition;
+              if (at) variables[op.result.number] = *at;
             } else {
-              static_assert(std::is_same_v<T, job::ArcOff>);
-              arc.reset();
+              static_assert(std::is_same_v<T, job::ArcOn> || std::is_same_v<T, job::ArcOff>);
             }
           },
-          p_.ops[k]);
+          in.op);
     }
     job.estimated_cycle_s = total;
     job.arc_time_s = arc_time;
   }
 
   // Checks that the touch meets a plate within its search length, and moves `at` there.
-  bool touch(const job::Touch& op, size_t k, std::optional<Vec3>& at) {
+  bool touch(const job::Touch& op, const job::Instruction& in, std::optional<Vec3>& at) {
     touch_travel_ = 0;
     const std::string what = fmt::format("touch {}{}", op.sign > 0 ? '+' : '-', axis_name(op.axis));
     if (!at) {
       Diagnostic& d = refuse(DiagId::E0504, fmt::format("{} starts where weldc cannot know the torch is", what));
-      d.secondary.push_back({p_.op_spans[k], "this touch"});
+      d.secondary.push_back({in.span, "this touch"});
       d.notes.push_back("a touch must follow a move to a teaching point, not a home move");
       return false;
     }
     const TouchHit hit = cast(plates_, *at, op.axis, op.sign);
     if (hit.plate != nullptr && hit.starts_inside) {
       Diagnostic& d = refuse(DiagId::E0705, fmt::format("{} starts inside plate '{}', at {}", what, hit.plate->name, format_point(*at)));
-      d.secondary.push_back({p_.op_spans[k], "this touch"});
+      d.secondary.push_back({in.span, "this touch"});
       return false;
     }
     if (hit.plate == nullptr || hit.distance > op.within_mm) {
@@ -293,7 +293,7 @@ class SectionCompiler {
               ? fmt::format("{} from {} finds no plate in its direction", what, format_point(*at))
               : fmt::format("{} from {} finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", what,
                             format_point(*at), op.within_mm, hit.plate->name, hit.distance));
-      d.secondary.push_back({p_.op_spans[k], "this touch"});
+      d.secondary.push_back({in.span, "this touch"});
       d.notes.push_back("the touch would fail on the controller: move its start, or lengthen its search");
       return false;
     }

@@ -25,6 +25,7 @@ using pegtl::one;
 using pegtl::opt;
 using pegtl::plus;
 using pegtl::rep;
+using pegtl::rep_min_max;
 using pegtl::seq;
 using pegtl::sor;
 using pegtl::star;
@@ -281,7 +282,9 @@ struct imov : if_must<kw_imov, sp, offset, sp, required_speed> {};
 // touch +y speed 10 mm/s within 100 mm -> P30
 struct direction : seq<one<'+', '-'>, one<'x', 'y', 'z'>, not_at<name_char>> {};
 struct within : if_must<kw_within, sp, value> {};
-struct result_var : name {};
+// A P variable: P and one to three digits (P30), as every controller numbers them.
+struct p_variable : seq<one<'P'>, rep_min_max<1, 3, digit>, not_at<name_char>> {};
+struct result_var : p_variable {};
 struct arrow : string<'-', '>'> {};
 struct touch : if_must<kw_touch, sp, direction, sp, required_speed, sp, within, sp, arrow, sp, result_var> {};
 struct getp : if_must<kw_getp, sp, result_var> {};

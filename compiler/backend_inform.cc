@@ -82,7 +82,7 @@ class Writer {
     const job::Point& p = job_.points[i];
     std::string values;
     for (int k = 0; k < kAxes; ++k) {
-      const double per_degree = job_.model->pulses_per_degree[k];
+      const double per_degree = job_.controller.pulses_per_degree[k];
       if (per_degree <= 0) {
         refuse(fmt::format("'{}' gives no pulses_per_degree for joint {}: INFORM writes joint targets in encoder pulses",
                            job_.robot, k + 1));

@@ -3,7 +3,6 @@
 #include "compiler/backend_rapid.h"
 #include "compiler/backend_ref.h"
 #include "compiler/backend_tp.h"
-#include "runtime/paper_robots.h"
 
 #include <gtest/gtest.h>
 
@@ -54,6 +53,7 @@ job::Job one_job(const job::Program& p) {
   job::Job j;
   j.section = "S/01";
   j.robot = "cart01";
+  j.controller.pulses_per_degree = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};
   j.program = &p;
   j.points = {{"T00", false, {}, Joints::Zero()},
               {"T01", true, {}, (Joints() << -0.00001, 0.12345, -1.5, 3.14159, 0.5, -0.25).finished()}};
@@ -109,9 +109,7 @@ TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
 // What the controllers would reject, each back-end refuses with the reason.
 TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   const job::Program p = program();
-  RobotModel robot = paper_cart01();
   job::Job j = one_job(p);
-  j.model = &robot;
   j.section = "S45FL1H_PORT";  // 12 characters
   Diagnostics diags;
   EXPECT_FALSE(InformBackend().emit(j, diags, {}));
@@ -121,7 +119,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
             "controllers");
 
   j.section = "S45FG";
-  robot.pulses_per_degree[2] = 0;
+  j.controller.pulses_per_degree[2] = 0;
   Diagnostics no_pulses;
   EXPECT_FALSE(InformBackend().emit(j, no_pulses, {}));
   ASSERT_GE(no_pulses.all().size(), 1u);
@@ -131,9 +129,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   job::Program registers = program();
   registers.body.push_back({job::GetP{job::Variable{0}}, std::nullopt, {}});
   job::Job k = one_job(registers);
-  k.model = &robot;
   k.section = "S1";
-  robot.pulses_per_degree[2] = 1137.78;
   Diagnostics no_register;
   EXPECT_FALSE(TpBackend().emit(k, no_register, {}));
   ASSERT_EQ(no_register.all().size(), 1u);
@@ -150,9 +146,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
 
 TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
   const job::Program p = program();
-  RobotModel robot = paper_cart01();
   job::Job j = one_job(p);
-  j.model = &robot;
   j.section = "S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER";  // 38 characters
   Diagnostics krl, rapid, tp;
   EXPECT_FALSE(KrlBackend().emit(j, krl, {}));

@@ -125,13 +125,14 @@ class Resources {
       cannot(fmt::format("its standard program '{}' has errors", program->name.text));
       return;
     }
-    const Kinematics* robot = robot_system(s.robot, diags);
+    const LoadedSystem* robot = robot_system(s.robot, diags);
     if (robot == nullptr) return;
     w.inputs.section = &s;
     w.inputs.type = type.decl;
     w.inputs.rules = rules.decl;
     w.inputs.program = lowered;
-    w.inputs.robot = robot;
+    w.inputs.robot = &robot->kinematics;
+    w.inputs.controller = {robot->controller.pulses_per_degree, robot->controller.tip_tolerance_mm};
     w.resolved = true;
   }
 
@@ -149,7 +150,13 @@ class Resources {
     return it->second ? &*it->second : nullptr;
   }
 
-  const Kinematics* robot_system(const ast::Name& name, Diagnostics& diags) {
+  // A robot system ready for the sections: its kinematics and its controller.
+  struct LoadedSystem {
+    Kinematics kinematics;
+    ControllerSettings controller;
+  };
+
+  const LoadedSystem* robot_system(const ast::Name& name, Diagnostics& diags) {
     const Declared<ast::Robot> robot = ws_.robot(name.text);
     if (!robot) {
       Diagnostic& d = diags.error(DiagId::E0200, name.span, fmt::format("unknown robot system '{}'", name.text));
@@ -158,7 +165,9 @@ class Resources {
     }
     const auto [it, inserted] = robots_.try_emplace(name.text);
     if (inserted && !bad_.count("robot:" + name.text)) {
-      if (auto model = robot_model(ws_, *robot.decl)) it->second = std::make_unique<Kinematics>(*model);
+      if (auto system = weldc::robot_system(ws_, *robot.decl)) {
+        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller});
+      }
     }
     if (!it->second) {
       diags.error(DiagId::E0706, name.span, fmt::format("robot system '{}' has errors", name.text));
@@ -169,7 +178,7 @@ class Resources {
   Workspace& ws_;
   std::set<std::string> bad_;  // "kind:name" of declarations with errors
   std::map<std::string, std::optional<job::Program>> programs_;
-  std::map<std::string, std::unique_ptr<Kinematics>> robots_;
+  std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
 };
 
 // Compiles one resolved section and emits it for every target; a target that refuses it

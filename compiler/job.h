@@ -6,6 +6,7 @@
 // welding condition the arc is on while it runs. A back-end only formats.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <variant>
@@ -128,11 +129,17 @@ struct Point {
   Joints joints;  // rad
 };
 
+// What the job's robot system says of its controller.
+struct Controller {
+  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
+};
+
 struct Job {
   std::string block;
   std::string section;
   std::string robot;  // the robot system
-  const RobotModel* model = nullptr;  // its model: limits, encoders
+  Controller controller;
   const Program* program = nullptr;
   std::vector<Point> points;  // in the program's teach order
   double estimated_cycle_s = 0;

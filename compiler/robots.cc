@@ -57,23 +57,25 @@ class RobotReader {
           return std::optional<Value>();
         }) {}
 
-  std::optional<RobotModel> read(std::optional<RobotModel> base) {
+  std::optional<RobotSystem> read(std::optional<RobotSystem> base) {
     const int errors = diags_.error_count();
     const bool model = !base.has_value();
-    RobotModel out = base ? *base : RobotModel{};
+    RobotSystem system = base ? *base : RobotSystem{};
+    RobotModel& out = system.model;
     out.name = robot_.name.text;
     read_numbered(robot_.links, "link", model, [&](const ast::Numbered& item) {
       read_link(item, out.links[item.number - 1], model);
     });
     read_numbered(robot_.joints, "joint", model, [&](const ast::Numbered& item) {
       read_joint(item, out.limits[item.number - 1], out.max_speed[item.number - 1], model);
-      read_pulses(item, out.pulses_per_degree[item.number - 1]);
+      read_pulses(item, system.controller.pulses_per_degree[item.number - 1]);
     });
-    FieldSet properties(robot_.properties, {"base", "tool"}, fmt::format("robot '{}'", out.name), diags_);
+    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance"}, fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
+    read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
     if (diags_.error_count() > errors) return std::nullopt;
-    return out;
+    return system;
   }
 
  private:
@@ -185,6 +187,14 @@ class RobotReader {
     }
   }
 
+  // How far written joints may move the tip (optional; the default is 0.05 mm).
+  void read_tolerance(const ast::Field* f, double& into) {
+    if (f == nullptr || !f->value) return;
+    const auto v = eval_.quantity(*f->value, kLength, "'tip_tolerance'");
+    if (v && *v <= 0) diags_.error(DiagId::E0303, f->value->span, "'tip_tolerance' must be above 0 mm");
+    else if (v) into = *v;
+  }
+
   void read_pose(const ast::Field* f, const char* name, bool model, XyzZyx& into) {
     if (f == nullptr) {
       if (model) {
@@ -212,6 +222,12 @@ class RobotReader {
 }  // namespace
 
 std::optional<RobotModel> robot_model(Workspace& ws, const ast::Robot& robot) {
+  std::optional<RobotSystem> system = robot_system(ws, robot);
+  if (!system) return std::nullopt;
+  return std::move(system->model);
+}
+
+std::optional<RobotSystem> robot_system(Workspace& ws, const ast::Robot& robot) {
   if (!robot.system) return RobotReader(ws, robot).read(std::nullopt);
   const ast::Name& model_name = robot.system->model;
   const Declared<ast::Robot> model = ws.robot(model_name.text);
@@ -229,7 +245,7 @@ std::optional<RobotModel> robot_model(Workspace& ws, const ast::Robot& robot) {
     d.help = fmt::format("name the model '{}' is calibrated from", model_name.text);
     return std::nullopt;
   }
-  const std::optional<RobotModel> base = RobotReader(ws, *model.decl).read(std::nullopt);
+  const std::optional<RobotSystem> base = RobotReader(ws, *model.decl).read(std::nullopt);
   if (!base) return std::nullopt;
   return RobotReader(ws, robot).read(base);
 }

@@ -3,6 +3,7 @@
 // model and overrides what its calibration measured.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,23 @@
 #include "runtime/robot_model.h"
 
 namespace weldc {
+
+// What the controller back-ends need of a robot system beyond its kinematics.
+struct ControllerSettings {
+  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  // How far the joints as a back-end writes them (rounded to its format) may put the tip
+  // from the target before weldc warns.
+  double tip_tolerance_mm = 0.05;
+};
+
+struct RobotSystem {
+  RobotModel model;
+  ControllerSettings controller;
+};
+
+// A robot model or system, checked: its kinematics and its controller settings (a system
+// takes its model's, and may change them).
+std::optional<RobotSystem> robot_system(Workspace& workspace, const ast::Robot& robot);
 
 // The robot or system `name` as a RobotModel; diagnostics say why there is none.
 std::optional<RobotModel> robot_model(Workspace& workspace, const std::string& name, Span from = {});

@@ -18,7 +18,6 @@ void expect_same(const RobotModel& a, const RobotModel& b) {
     EXPECT_EQ(a.limits[i].min, b.limits[i].min) << "joint " << i + 1;
     EXPECT_EQ(a.limits[i].max, b.limits[i].max) << "joint " << i + 1;
     EXPECT_EQ(a.max_speed[i], b.max_speed[i]) << "joint " << i + 1;
-    EXPECT_EQ(a.pulses_per_degree[i], b.pulses_per_degree[i]) << "joint " << i + 1;
   }
   for (const auto& [p, q] : {std::pair{a.base, b.base}, std::pair{a.tool, b.tool}}) {
     EXPECT_EQ(p.x, q.x);

@@ -85,7 +85,7 @@ class SectionCompiler {
     job.block = in_.block;
     job.section = s_.id.text;
     job.robot = in_.robot->robot().name;
-    job.model = &in_.robot->robot();
+    job.controller = in_.controller;
     job.program = &p_;
     for (const job::TaughtPoint& t : p_.teach) {
       if (auto point = retarget(t, *hpoints)) job.points.push_back(*point);

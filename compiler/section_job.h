@@ -32,6 +32,7 @@ struct SectionInputs {
   const ast::Rules* rules = nullptr;
   const job::Program* program = nullptr;
   const Kinematics* robot = nullptr;  // the section's robot system
+  job::Controller controller;         // and its controller
   RetargetLimits limits;
 };
 

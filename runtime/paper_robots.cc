@@ -23,7 +23,6 @@ RobotModel paper_mini6() {
               JointRange{deg(-90), deg(200)},  JointRange{deg(-190), deg(190)},
               JointRange{deg(-135), deg(135)}, JointRange{deg(-360), deg(360)}};
   r.max_speed = {deg(180), deg(180), deg(180), deg(360), deg(360), deg(360)};
-  r.pulses_per_degree = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};  // assumed, as the limits
   r.base = pose_deg(430, 810, 340, -90, 0, 0);
   r.tool = pose_deg(0, 0, 410, 0, -18, 0);
   return r;

@@ -37,7 +37,6 @@ struct RobotModel {
   std::array<HayatiLink, kAxes> links;
   std::array<JointRange, kAxes> limits;
   std::array<double, kAxes> max_speed{};  // rad/s
-  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
   XyzZyx base;  // W_T_R   (eq. 1)
   XyzZyx tool;  // 6_T_E   (eq. 2)
 };

@@ -79,8 +79,7 @@ class Writer {
   }
 
   std::string pulses(int i) {
-    const job::Point& p = job_.points[i];
-    std::string values;
+    std::array<double, kAxes> pulse{};  // in radians
     for (int k = 0; k < kAxes; ++k) {
       const double per_degree = job_.controller.pulses_per_degree[k];
       if (per_degree <= 0) {
@@ -88,8 +87,11 @@ class Writer {
                            job_.robot, k + 1));
         return "";
       }
-      values += fmt::format("{}{}", k ? "," : "", std::lround(to_deg(p.joints[k]) * per_degree));
+      pulse[k] = kDegrees[k] / per_degree;
     }
+    const Joints q = round_for_tip(job_.points[i], pulse, job_.controller.limits);
+    std::string values;
+    for (int k = 0; k < kAxes; ++k) values += fmt::format("{}{}", k ? "," : "", std::lround(q[k] / pulse[k]));
     return fmt::format("C{:05}={}", i, values);
   }
 
@@ -179,6 +181,16 @@ std::optional<std::vector<OutputFile>> InformBackend::emit(const job::Job& job, 
   auto text = Writer(job, diags, where).write();
   if (!text) return std::nullopt;
   return std::vector<OutputFile>{{file_stem(job.section) + ".JBI", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "C00001=p1,...,p6" in encoder pulses, a point's index in its name.
+  std::array<double, kAxes> per_pulse{};
+  for (int k = 0; k < kAxes; ++k) per_pulse[k] = kDegrees[k] / job.controller.pulses_per_degree[k];
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < job.points.size(); ++i) index[job.points[i].name] = static_cast<int>(i);
+  return joints_from_text(
+      job, files.at(0).contents, [&](const std::string& name) { return fmt::format("\nC{:05}=", index.at(name)); }, per_pulse);
 }
 
 }  // namespace weldc

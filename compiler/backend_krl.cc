@@ -33,8 +33,9 @@ class Writer {
 
     *dat = fmt::format("&ACCESS RVP\n&REL 1\nDEFDAT {}\n", *name);
     for (const job::Point& p : job_.points) {
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
       std::string axes;
-      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(p.joints[i]), 4));
+      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(q[i]), 4));
       *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);
     }
     for (const int p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", job::variable_name({p}));
@@ -138,6 +139,12 @@ std::optional<std::vector<OutputFile>> KrlBackend::emit(const job::Job& job, Dia
   if (!Writer(job, diags, where).write(&src, &dat, &name)) return std::nullopt;
   // The controller pairs the two files by name, and the name is the program's.
   return std::vector<OutputFile>{{name + ".src", std::move(src)}, {name + ".dat", std::move(dat)}};
+}
+
+std::optional<std::vector<Joints>> KrlBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "DECL E6AXIS XT01={A1 10.0000,...}" in degrees, in the .dat file.
+  return joints_from_text(job, files.at(1).contents, [](const std::string& name) { return fmt::format("DECL E6AXIS X{}={{", name); },
+                          kDegrees);
 }
 
 }  // namespace weldc

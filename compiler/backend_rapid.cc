@@ -32,8 +32,9 @@ class Writer {
     out += fmt::format("  ! {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name, job_.robot,
                        job_.section, job_.block);
     for (const job::Point& p : job_.points) {
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
       std::string joints;
-      for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(p.joints[i]), 4));
+      for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(q[i]), 4));
       out += fmt::format("  CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);
     }
     for (const int p : robtargets_) out += fmt::format("  VAR robtarget p{};\n", job::variable_name({p}));
@@ -159,6 +160,12 @@ std::optional<std::vector<OutputFile>> RapidBackend::emit(const job::Job& job, D
   auto text = Writer(job, diags, where).write();
   if (!text) return std::nullopt;
   return std::vector<OutputFile>{{file_stem(job.section) + ".mod", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> RapidBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "CONST jointtarget jT01 := [[j1,...,j6],[9E9,...]];" in degrees.
+  return joints_from_text(job, files.at(0).contents,
+                          [](const std::string& name) { return fmt::format("CONST jointtarget j{} := [[", name); }, kDegrees);
 }
 
 }  // namespace weldc

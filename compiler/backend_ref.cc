@@ -22,6 +22,9 @@ std::string number(double v) {
   return fmt::format("{:g}", rounded == 0 ? 0.0 : rounded);
 }
 
+// The joints' grid: four decimals of a radian.
+constexpr std::array<double, kAxes> kStep = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
+
 // Radians with four decimals, never "-0.0000".
 std::string radians(double v) { return fixed(v, 4); }
 
@@ -51,7 +54,8 @@ class Writer {
         refuse(fmt::format("teaching point '{}' is not named T00 .. T99, as the reference format needs", t.name));
       }
       out += fmt::format("{} =", t.name);
-      for (int i = 0; i < kAxes; ++i) out += fmt::format(" {}", radians(t.joints[i]));
+      const Joints q = round_for_tip(t, kStep, job_.controller.limits);
+      for (int i = 0; i < kAxes; ++i) out += fmt::format(" {}", radians(q[i]));
       out += '\n';
     }
     out += ";\n";
@@ -126,6 +130,12 @@ std::optional<std::vector<OutputFile>> RefBackend::emit(const job::Job& job, Dia
   auto text = Writer(job, diags, where).write();
   if (!text) return std::nullopt;
   return std::vector<OutputFile>{{file_stem(job.section) + ".job", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "T01 = j1 ... j6" in radians, after the program's ';'.
+  constexpr std::array<double, kAxes> kRadians = {1, 1, 1, 1, 1, 1};
+  return joints_from_text(job, files.at(0).contents, [](const std::string& name) { return "\n" + name + " ="; }, kRadians);
 }
 
 }  // namespace weldc

@@ -11,6 +11,7 @@ class RefBackend : public Backend {
  public:
   std::string_view name() const override { return "ref"; }
   std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
 };
 
 }  // namespace weldc

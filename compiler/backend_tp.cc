@@ -16,6 +16,10 @@ constexpr int kPositionRegisters = 100;
 
 std::string fixed3(double v) { return fixed(v, 3); }
 
+// The joints' grid: three decimals of a degree.
+constexpr std::array<double, kAxes> kThousandthDegrees = {kDegrees[0] / 1000, kDegrees[1] / 1000, kDegrees[2] / 1000,
+                                                          kDegrees[3] / 1000, kDegrees[4] / 1000, kDegrees[5] / 1000};
+
 class Writer {
  public:
   Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
@@ -42,7 +46,7 @@ class Writer {
     for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:>4}:{}\n", i + 1, lines_[i]);
     out += "/POS\n";
     for (size_t i = 0; i < job_.points.size(); ++i) {
-      const Joints& q = job_.points[i].joints;
+      const Joints q = round_for_tip(job_.points[i], kThousandthDegrees, job_.controller.limits);
       out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\tUF : 0, UT : 1,\n", i + 1, job_.points[i].name);
       out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", fixed3(to_deg(q[0])), fixed3(to_deg(q[1])),
                          fixed3(to_deg(q[2])));
@@ -168,6 +172,12 @@ std::optional<std::vector<OutputFile>> TpBackend::emit(const job::Job& job, Diag
   auto text = Writer(job, diags, where).write(&program);
   if (!text) return std::nullopt;
   return std::vector<OutputFile>{{file_stem(job.section) + ".ls", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> TpBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // P[n:"T01"]{ GP1: UF : 0, UT : 1, J1= 10.000 deg, ... }; in degrees, after UF and UT.
+  return joints_from_text(
+      job, files.at(0).contents, [](const std::string& name) { return fmt::format(":\"{}\"]{{", name); }, kDegrees, "};", 2);
 }
 
 }  // namespace weldc

@@ -12,6 +12,7 @@ class TpBackend : public Backend {
  public:
   std::string_view name() const override { return "tp"; }
   std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
 };
 
 }  // namespace weldc

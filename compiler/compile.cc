@@ -33,6 +33,7 @@ struct Work {
   Diagnostics diags;         // its own, merged in manifest order at the end
   std::optional<job::Job> job;
   std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
+  std::vector<double> written_deviation_mm;  // per target: the worst tip error of the joints as written
 };
 
 // The declarations a block's sections share, checked and prepared once.
@@ -132,7 +133,8 @@ class Resources {
     w.inputs.rules = rules.decl;
     w.inputs.program = lowered;
     w.inputs.robot = &robot->kinematics;
-    w.inputs.controller = {robot->controller.pulses_per_degree, robot->controller.tip_tolerance_mm};
+    w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
+                           robot->controller.tip_tolerance_mm};
     w.resolved = true;
   }
 
@@ -181,20 +183,66 @@ class Resources {
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
 };
 
+// How far the joints as `target` wrote them put the tip from where the job wants it: the
+// worst over the job's points, mm. Reports, and gives nothing, if they cannot be read back.
+std::optional<double> written_deviation(const job::Job& job, const Backend& target, const std::vector<OutputFile>& files,
+                                        const Kinematics& robot, Diagnostics& diags, Span where) {
+  const std::optional<std::vector<Joints>> written = target.written_joints(job, files);
+  if (!written || written->size() != job.points.size()) {
+    diags.error(DiagId::E0711, where,
+                fmt::format("section '{}': the files of target '{}' do not read back to the job's {} teaching points",
+                            job.section, target.name(), job.points.size()));
+    return std::nullopt;
+  }
+  double worst = 0;
+  const job::Point* worst_point = nullptr;
+  for (size_t i = 0; i < written->size(); ++i) {
+    const double d = (robot.tip((*written)[i]).p - job.points[i].tip.p).norm();
+    if (!(d <= worst)) {  // NaN is the worst of all
+      worst = d;
+      worst_point = &job.points[i];
+    }
+  }
+  if (worst_point != nullptr && !(worst <= job.controller.tip_tolerance_mm)) {
+    Diagnostic& d = diags.warning(
+        DiagId::W0701, where,
+        fmt::format("section '{}': the joints target '{}' writes put the tip of '{}' {:.3f} mm from its target, beyond "
+                    "the tolerance {:g} mm of '{}'",
+                    job.section, target.name(), worst_point->name, worst, job.controller.tip_tolerance_mm, job.robot));
+    d.notes.push_back("the format rounds the joints; the rounded joints are what the controller drives to");
+    d.help = fmt::format("a format with more decimals, or tip_tolerance = ... mm in robot system '{}'", job.robot);
+  }
+  return worst;
+}
+
 // Compiles one resolved section and emits it for every target; a target that refuses it
-// leaves the section with no files at all.
+// leaves the section with no files at all. Whatever goes wrong in here stays in this
+// section: an exception (a bug in weldc) becomes its error, and the other sections go on.
 void compile_one(Work& w, const std::vector<const Backend*>& targets) {
   if (!w.resolved) return;
-  w.job = compile_section(w.inputs, w.diags);
-  for (const Backend* target : targets) {
-    if (!w.job) break;
-    auto files = target->emit(*w.job, w.diags, w.section->id.span);
-    if (!files) {
-      w.job.reset();
-      w.files.clear();
-      break;
+  try {
+    w.job = compile_section(w.inputs, w.diags);
+    for (const Backend* target : targets) {
+      if (!w.job) break;
+      auto files = target->emit(*w.job, w.diags, w.section->id.span);
+      const std::optional<double> deviation =
+          files ? written_deviation(*w.job, *target, *files, *w.inputs.robot, w.diags, w.section->id.span) : std::nullopt;
+      if (!deviation) {
+        w.job.reset();
+        w.files.clear();
+        w.written_deviation_mm.clear();
+        break;
+      }
+      w.files.emplace_back(target, std::move(*files));
+      w.written_deviation_mm.push_back(*deviation);
     }
-    w.files.emplace_back(target, std::move(*files));
+  } catch (const std::exception& e) {
+    w.job.reset();
+    w.files.clear();
+    w.written_deviation_mm.clear();
+    w.diags.error(DiagId::E0711, w.section->id.span,
+                  fmt::format("section '{}': internal error in weldc: {}", w.section->id.text, e.what()))
+        .help = "please report it with this section; the other sections are compiled";
   }
 }
 
@@ -256,7 +304,8 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     }
     const job::Job& j = *w.job;
     const std::string folder = file_stem(j.robot);
-    for (const auto& [target, outputs] : w.files) {
+    for (size_t t = 0; t < w.files.size(); ++t) {
+      const auto& [target, outputs] = w.files[t];
       Json paths = Json::array();
       for (const OutputFile& f : outputs) {
         paths.push_back(folder + "/" + f.name);
@@ -271,6 +320,7 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
                           {"target", target->name()},
                           {"files", paths},
                           {"estimated_cycle_s", tenths(j.estimated_cycle_s)},
+                          {"written_tip_deviation_mm", std::round(w.written_deviation_mm[t] * 1e6) / 1e6},
                           {"points", points}});
     }
   }

@@ -127,10 +127,14 @@ struct Point {
   bool retargeted = false;
   Frame tip;     // the torch tip in [W] on the section's robot system
   Joints joints;  // rad
+  // How the tip moves with each joint there (mm/rad): what a back-end that rounds the
+  // joints needs to round them where the tip moves least (round_for_tip in backend.h).
+  Eigen::Matrix<double, 3, kAxes> tip_jacobian = Eigen::Matrix<double, 3, kAxes>::Zero();
 };
 
 // What the job's robot system says of its controller.
 struct Controller {
+  std::array<JointRange, kAxes> limits{};         // joint ranges, rad
   std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
   double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
 };

@@ -91,6 +91,7 @@ class SectionCompiler {
       if (auto point = retarget(t, *hpoints)) job.points.push_back(*point);
     }
     if (diags_.error_count() > errors) return std::nullopt;
+    for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
     simulate(job);
     if (diags_.error_count() > errors) return std::nullopt;
     return job;

@@ -131,6 +131,60 @@ TEST(CompileExample, TheCsvTableGivesTheSameOutputAsTheWeldManifest) {
   EXPECT_EQ(tree(out / "weld"), tree(out / "csv"));
 }
 
+// `values` (six numbers between `separator`s, degrees) are the index point's joints, each
+// rounded down or up to the format's `step`.
+void expect_within_step(const std::string& values, char separator, const Json& point, double step) {
+  std::istringstream in(values);
+  for (int i = 0; i < 6; ++i) {
+    double v = 0;
+    ASSERT_TRUE(in >> v) << values;
+    if (i < 5) {
+      char c = 0;
+      in >> c;
+      ASSERT_EQ(c, separator) << values;
+    }
+    EXPECT_LE(std::abs(v - point["joints_deg"][i].get<double>()), step + 1e-9) << point["name"] << ": " << values;
+  }
+}
+
+// The joints as the files write them (rounded to each format's decimals or pulses), read
+// back here from the reference format and driven through each system's FK: the tip lands
+// within the default tolerance of where the index says, and index.json reports that deviation.
+TEST(CompileExample, WrittenJointsKeepTheTipWithinTheTolerance) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
+  const auto files = tree(out / "B21P");
+  const Json index = Json::parse(files.at("index.json"));
+  Diagnostics diags;
+  Workspace ws(diags, {"stdlib"});
+  ASSERT_GE(ws.load("examples/blocks/B21P.weld"), 0);
+  std::map<std::string, double> worst;  // per target
+  for (const Json& job : index["jobs"]) {
+    const double reported = job["written_tip_deviation_mm"].get<double>();
+    EXPECT_LE(reported, 0.05) << job["section"] << " " << job["target"];
+    worst[job["target"]] = std::max(worst[job["target"]], reported);
+    if (job["target"] != "ref") continue;
+    const Kinematics system(*robot_model(ws, job["robot"].get<std::string>()));
+    std::istringstream text(files.at(job["files"][0].get<std::string>()));
+    double deviation = 0;
+    size_t k = 0;
+    for (std::string line; std::getline(text, line);) {
+      if (!line.starts_with("T")) continue;
+      std::istringstream words(line.substr(line.find('=') + 1));
+      Joints q;
+      for (int i = 0; i < kAxes; ++i) words >> q[i];
+      const Json& pose = job["points"][k++]["pose"];
+      deviation = std::max(deviation, (system.tip(q).p - Eigen::Vector3d(pose[0], pose[1], pose[2])).norm());
+    }
+    EXPECT_EQ(k, job["points"].size());
+    EXPECT_NEAR(deviation, reported, 2e-6) << job["section"];
+  }
+  for (const auto& [target, mm] : worst) std::cout << target << ": worst written tip deviation " << mm << " mm\n";
+  EXPECT_GT(worst["ref"], 0.001) << "four decimals of a radian do move the tip";
+}
+
 // Every retargeted point's joints, through its system's FK, land on the rule's H-point with
 // the orientation taught: computed here again from the manifest, independently of compile.
 TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation) {
@@ -343,7 +397,8 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
     for (size_t k = 0; k < points.size(); ++k) {
       ASSERT_EQ(joints[static_cast<int>(k) + 1].size(), 6u);
       for (int i = 0; i < 6; ++i) {
-        EXPECT_NEAR(joints[static_cast<int>(k) + 1][i], points[k]["joints_deg"][i].get<double>(), 0.0005 + 1e-9);
+        // Rounded down or up to the 0.001 deg the format writes (where the tip moves least).
+        EXPECT_NEAR(joints[static_cast<int>(k) + 1][i], points[k]["joints_deg"][i].get<double>(), 0.001 + 1e-9);
       }
     }
     ++checked;
@@ -382,11 +437,18 @@ TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
     EXPECT_EQ(lines[5], "///POSTYPE PULSE");
     EXPECT_EQ(lines[6], "///PULSE");
     for (size_t k = 0; k < n; ++k) {
-      std::string expected = fmt::format("C{:05}=", k);
+      // C0000k=p1,...,p6: each the joint in pulses, rounded down or up (where the tip moves least).
+      const std::string prefix = fmt::format("C{:05}=", k);
+      ASSERT_TRUE(lines[7 + k].starts_with(prefix)) << lines[7 + k];
+      std::istringstream values(lines[7 + k].substr(prefix.size()));
       for (int i = 0; i < 6; ++i) {
-        expected += fmt::format("{}{}", i ? "," : "", std::lround(job["points"][k]["joints_deg"][i].get<double>() * per_degree[i]));
+        long pulses = 0;
+        char comma = 0;
+        ASSERT_TRUE(values >> pulses) << lines[7 + k];
+        if (i < 5) values >> comma;
+        EXPECT_LE(std::abs(pulses - job["points"][k]["joints_deg"][i].get<double>() * per_degree[i]), 1.0 + 1e-6)
+            << lines[7 + k];
       }
-      EXPECT_EQ(lines[7 + k], expected);
     }
     EXPECT_EQ(lines[7 + n], "//INST");
     EXPECT_TRUE(lines[8 + n].starts_with("///DATE "));
@@ -443,14 +505,10 @@ TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
     }
     EXPECT_EQ(open_arcs, 0);
     for (const Json& point : job["points"]) {
-      std::string joints;
-      for (int i = 0; i < 6; ++i) {
-        const double v = std::round(point["joints_deg"][i].get<double>() * 1e4) / 1e4;
-        joints += fmt::format("{}{:.4f}", i ? "," : "", v == 0 ? 0.0 : v);
-      }
-      EXPECT_NE(text.find(fmt::format("CONST jointtarget j{} := [[{}],", point["name"].get<std::string>(), joints)),
-                std::string::npos)
-          << point["name"];
+      const std::string prefix = fmt::format("CONST jointtarget j{} := [[", point["name"].get<std::string>());
+      const size_t at = text.find(prefix);
+      ASSERT_NE(at, std::string::npos) << point["name"];
+      expect_within_step(text.substr(at + prefix.size(), text.find(']', at) - at - prefix.size()), ',', point, 1e-4);
     }
     ++checked;
   }
@@ -488,13 +546,12 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
       }
     }
     for (const Json& point : job["points"]) {
-      std::string axes;
-      for (int i = 0; i < 6; ++i) {
-        const double v = std::round(point["joints_deg"][i].get<double>() * 1e4) / 1e4;
-        axes += fmt::format("{}A{} {:.4f}", i ? "," : "", i + 1, v == 0 ? 0.0 : v);
-      }
-      EXPECT_NE(dat.find(fmt::format("DECL E6AXIS X{}={{{},", point["name"].get<std::string>(), axes)), std::string::npos)
-          << point["name"];
+      const std::string prefix = fmt::format("DECL E6AXIS X{}={{", point["name"].get<std::string>());
+      const size_t at = dat.find(prefix);
+      ASSERT_NE(at, std::string::npos) << point["name"];
+      std::string axes = dat.substr(at + prefix.size(), dat.find(",E1", at) - at - prefix.size());
+      for (int i = 1; i <= 6; ++i) axes.replace(axes.find(fmt::format("A{} ", i)), 3, "");
+      expect_within_step(axes, ',', point, 1e-4);
     }
     ++checked;
   }

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "runtime/paper_robots.h"
+#include "runtime/testdata/paper_robots.h"
 
 namespace weldc {
 namespace {

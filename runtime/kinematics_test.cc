@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/paper_robots.h"
+#include "runtime/testdata/paper_robots.h"
 
 namespace weldc {
 namespace {

@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "compiler/check.h"
-#include "compiler/compile.h"
-#include "compiler/robots.h"
-#include "compiler/section_job.h"
-#include "compiler/workspace.h"
+#include "compiler/sema/check.h"
+#include "compiler/driver/compile.h"
+#include "compiler/sema/robots.h"
+#include "compiler/lower/section_job.h"
+#include "compiler/front/workspace.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compiler/commands.h"
+#include "compiler/driver/commands.h"
 
 namespace weldc {
 namespace {

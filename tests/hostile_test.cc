@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compiler/commands.h"
+#include "compiler/driver/commands.h"
 
 namespace weldc {
 namespace {

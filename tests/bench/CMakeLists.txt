@@ -5,7 +5,7 @@ find_package(orocos_kdl REQUIRED)
 
 add_executable(kinematics_bench kinematics_bench.cc)
 target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(kinematics_bench PRIVATE weldc_runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
+target_link_libraries(kinematics_bench PRIVATE weldc_runtime weldc_runtime_testdata benchmark::benchmark ${orocos_kdl_LIBRARIES})
 
 add_executable(front_bench front_bench.cc)
 target_link_libraries(front_bench PRIVATE weldc_driver benchmark::benchmark)
@@ -18,4 +18,4 @@ target_compile_definitions(compile_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOU
 # Ceres is the calibration's anchor: linked here only.
 find_package(Ceres REQUIRED)
 add_executable(calibration_bench calibration_bench.cc)
-target_link_libraries(calibration_bench PRIVATE weldc_runtime benchmark::benchmark Ceres::ceres)
+target_link_libraries(calibration_bench PRIVATE weldc_runtime weldc_runtime_testdata benchmark::benchmark Ceres::ceres)

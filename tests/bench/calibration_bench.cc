@@ -10,7 +10,7 @@
 #include <ceres/ceres.h>
 
 #include "runtime/calibration.h"
-#include "runtime/paper_robots.h"
+#include "runtime/testdata/paper_robots.h"
 
 namespace {
 

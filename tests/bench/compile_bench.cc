@@ -9,8 +9,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "compiler/commands.h"
-#include "compiler/compile.h"
+#include "compiler/driver/commands.h"
+#include "compiler/driver/compile.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include "compiler/commands.h"
+#include "compiler/driver/commands.h"
 
 namespace {
 

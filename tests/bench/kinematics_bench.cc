@@ -18,7 +18,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include "runtime/ik.h"
-#include "runtime/paper_robots.h"
+#include "runtime/testdata/paper_robots.h"
 
 namespace weldc {
 namespace {

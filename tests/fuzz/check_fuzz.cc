@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-#include "compiler/commands.h"
+#include "compiler/driver/commands.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Through real files, so that reading, UTF-8 checks, imports and all are exercised; the

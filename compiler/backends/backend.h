@@ -1,0 +1,82 @@
+// Controller back-ends (SPEC §5): a job in, its files out. Each back-end owns its format's
+// limits and refuses, with a diagnostic, a job its controller would refuse. They share this
+// interface so that the vendor formats plug in beside the reference one.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/front/diagnostics.h"
+#include "compiler/lower/job.h"
+
+namespace weldc {
+
+struct OutputFile {
+  std::string name;  // a file name, no folder: the compiler puts it in the robot's folder
+  std::string contents;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  // The name `--target` takes: ref, inform, ...
+  virtual std::string_view name() const = 0;
+  // The job's files, or nothing after reporting at `where` (the section's manifest line)
+  // what the format cannot hold.
+  virtual std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const = 0;
+  // The joints of the job's teaching points as `files` (what emit wrote) hold them, read
+  // back from the text, in the job's point order: what the controller will drive to, after
+  // the format's rounding. Nothing if the files do not hold every point once.
+  virtual std::optional<std::vector<Joints>> written_joints(const job::Job& job,
+                                                            const std::vector<OutputFile>& files) const = 0;
+};
+
+// The back-end called `name`, or null.
+const Backend* backend_named(std::string_view name);
+std::vector<std::string> backend_names();
+
+// A file name made of a user's name (a section or block id): letters, digits, '-', '_'
+// and '.' kept, anything else '_', never starting with '.', so a name cannot leave its
+// folder or hide in it.
+std::string file_stem(std::string_view name);
+
+// A controller-language name made of a section id: letters and digits kept (in capitals
+// with `upper`), anything else '_', and "S_" before a name that does not start with a letter.
+std::string controller_name(std::string_view section, bool upper);
+
+// `v` with `decimals` decimals, never "-0.000".
+std::string fixed(double v, int decimals);
+
+// The joints of `point` on the grid of `step` (radians per joint: what a file's last digit
+// or an encoder pulse is worth) that put the tip nearest where the point's joints put it:
+// of the 64 ways to round each joint down or up, the one within the joint limits whose tip
+// moves least by the point's Jacobian (the nearest grid point when no other is better; a
+// joint already on the grid stays). Rounding each joint to its nearest lets the errors
+// add up along the arm (0.09 mm at the reference format's 1e-4 rad); this keeps the tip
+// where the calibrated IK put it, within what the grid allows.
+Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,
+                     const std::array<JointRange, kAxes>& limits);
+
+// The numbers in `text`, in order: what read-back finds in a line such as
+// "J1=   10.000 deg,  J2= -20.5 deg". Letters and other characters separate them.
+std::vector<double> numbers_in(std::string_view text);
+
+// Joints read back from the text of each point: `start_of(name)` is what starts the text of
+// the point called `name` (once in the file), `end` what ends it; its numbers from `skip` on
+// are the six joints, each times `radians_per_unit` (what one unit of the file is).
+std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::string_view text,
+                                                    const std::function<std::string(const std::string&)>& start_of,
+                                                    const std::array<double, kAxes>& radians_per_unit,
+                                                    std::string_view end = "\n", size_t skip = 0);
+
+// One unit of the file in radians: degrees for every joint.
+constexpr std::array<double, kAxes> kDegrees = {kPi / 180, kPi / 180, kPi / 180, kPi / 180, kPi / 180, kPi / 180};
+// The grid of four decimals of a degree (KRL, RAPID).
+constexpr std::array<double, kAxes> kFourDecimalDegrees = {kPi / 180e4, kPi / 180e4, kPi / 180e4,
+                                                           kPi / 180e4, kPi / 180e4, kPi / 180e4};
+
+}  // namespace weldc

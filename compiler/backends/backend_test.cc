@@ -1,0 +1,176 @@
+#include "compiler/backends/inform.h"
+#include "compiler/backends/krl.h"
+#include "compiler/backends/rapid.h"
+#include "compiler/backends/ref.h"
+#include "compiler/backends/tp.h"
+
+#include <gtest/gtest.h>
+
+namespace weldc {
+namespace {
+
+// Instructions with the arc state lowering gives them: on from `arc on` to `arc off`.
+std::vector<job::Instruction> instructions(const std::vector<job::Op>& ops) {
+  std::vector<job::Instruction> out;
+  std::optional<int> arc;
+  for (const job::Op& op : ops) {
+    if (const job::ArcOn* on = std::get_if<job::ArcOn>(&op)) arc = on->condition;
+    out.push_back({op, arc, {}});
+    if (std::holds_alternative<job::ArcOff>(op)) arc.reset();
+  }
+  return out;
+}
+
+constexpr job::TeachRef kT00{0}, kT01{1};
+
+// A two-point program: every instruction kind of the reference format once.
+job::Program program() {
+  job::Program p;
+  p.name = "demo_std";
+  p.section_type = "demo";
+  p.taught_on = "mini6";
+  job::Condition c;
+  c.name = "vup";
+  c.number = 12;
+  c.speed_mm_s = 2;
+  c.weave_width_mm = 5;
+  p.conditions = {c};
+  p.teach = {{"T00", "", Joints::Zero(), {}, {}}, {"T01", "H1", Joints::Zero(), {}, {}}};
+  p.body = instructions({job::Home{1, {0.2, true}},
+                         job::MoveJ{kT00, {0.2, true}, 0},
+                         job::MoveL{kT01, job::Speed{50, false}, false, 0},
+                         job::Touch{1, -1, {10, false}, 50, job::Variable{30}},
+                         job::IMov{Eigen::Vector3d(0, 10, -2.5), {30, false}},
+                         job::GetP{job::Variable{1}},
+                         job::ArcOn{0},
+                         job::MoveL{job::Variable{30}, {2, false}, true, 0},
+                         job::MoveC{job::Variable{1}, kT01, {2, false}, true},
+                         job::ArcOff{2}});
+  return p;
+}
+
+job::Job one_job(const job::Program& p) {
+  job::Job j;
+  j.section = "S/01";
+  j.robot = "cart01";
+  j.controller.pulses_per_degree = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};
+  j.program = &p;
+  j.points = {{"T00", false, {}, Joints::Zero()},
+              {"T01", true, {}, (Joints() << -0.00001, 0.12345, -1.5, 3.14159, 0.5, -0.25).finished()}};
+  return j;
+}
+
+TEST(RefBackend, WritesTheTable3Layout) {
+  const job::Program p = program();
+  Diagnostics diags;
+  const auto files = RefBackend().emit(one_job(p), diags, {});
+  ASSERT_TRUE(files) << diags.all().size();
+  ASSERT_EQ(files->size(), 1u);
+  EXPECT_EQ((*files)[0].name, "S_01.job");
+  EXPECT_EQ((*files)[0].contents,
+            "001 HOME V=20.0% HF=1\n"
+            "002 MOVJ T00 V=20.0% PL=0\n"
+            "003 MOVL T01 V=50.0 PL=0 D0\n"
+            "004 TOUCH V=10.0 X0 Y-1 Z0 L50 P30\n"
+            "005 IMOV V=30.0 x=0 y=10 z=-2.5\n"
+            "006 GETP P01\n"
+            "007 WSET MAIN=12 SENSOR=1\n"
+            "008 ARCON\n"
+            "009 WEAVE P30 POS WD0 AD0 WVF12\n"
+            "010 MOVC P01 T01 V=2.0\n"
+            "011 ARCOF END=2\n"
+            ";\n"
+            "T00 = 0.0000 0.0000 0.0000 0.0000 0.0000 0.0000\n"
+            "T01 = 0.0000 0.1235 -1.5000 3.1416 0.5000 -0.2500\n"
+            ";\n");
+}
+
+TEST(RefBackend, RefusesANameTheFormatCannotWrite) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.points[1].name = "T100";
+  Diagnostics diags;
+  EXPECT_FALSE(RefBackend().emit(j, diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S/01': teaching point 'T100' is not named T00 .. T99, as the reference format needs");
+}
+
+TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
+  job::Program p = program();
+  p.body = instructions(std::vector<job::Op>(1000, job::GetP{job::Variable{1}}));
+  Diagnostics diags;
+  EXPECT_FALSE(RefBackend().emit(one_job(p), diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S/01': the job has 1000 lines; the reference format numbers at most 999");
+}
+
+// What the controllers would reject, each back-end refuses with the reason.
+TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.section = "S45FL1H_PORT";  // 12 characters
+  Diagnostics diags;
+  EXPECT_FALSE(InformBackend().emit(j, diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S45FL1H_PORT': the job name 'S45FL1H_PORT' is longer than the 8 characters of //NAME on older "
+            "controllers");
+
+  j.section = "S45FG";
+  j.controller.pulses_per_degree[2] = 0;
+  Diagnostics no_pulses;
+  EXPECT_FALSE(InformBackend().emit(j, no_pulses, {}));
+  ASSERT_GE(no_pulses.all().size(), 1u);
+  EXPECT_EQ(no_pulses.all()[0].message,
+            "section 'S45FG': 'cart01' gives no pulses_per_degree for joint 3: INFORM writes joint targets in encoder pulses");
+
+  job::Program registers = program();
+  registers.body.push_back({job::GetP{job::Variable{0}}, std::nullopt, {}});
+  job::Job k = one_job(registers);
+  k.section = "S1";
+  Diagnostics no_register;
+  EXPECT_FALSE(TpBackend().emit(k, no_register, {}));
+  ASSERT_EQ(no_register.all().size(), 1u);
+  EXPECT_EQ(no_register.all()[0].message,
+            "section 'S1': 'P00' needs position register PR[0]; a FANUC controller has PR[1] .. PR[100]");
+  Diagnostics fine;
+  EXPECT_TRUE(TpBackend().emit(one_job(p), fine, {}));  // P01, P30: within PR[1..100]
+  registers.body.back().op = job::GetP{job::Variable{90}};
+  Diagnostics reserved;
+  EXPECT_FALSE(InformBackend().emit(k, reserved, {}));
+  ASSERT_EQ(reserved.all().size(), 1u);
+  EXPECT_EQ(reserved.all()[0].message, "section 'S1': 'P90' is P090, which the INFORM back-end sets for incremental moves");
+}
+
+TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.section = "S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER";  // 38 characters
+  Diagnostics krl, rapid, tp;
+  EXPECT_FALSE(KrlBackend().emit(j, krl, {}));
+  EXPECT_EQ(krl.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 24 characters of a KRL name");
+  EXPECT_FALSE(RapidBackend().emit(j, rapid, {}));
+  EXPECT_EQ(rapid.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the module name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 32 characters of a RAPID identifier");
+  EXPECT_FALSE(TpBackend().emit(j, tp, {}));
+  EXPECT_EQ(tp.all().at(0).message,
+            "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
+            "is longer than the 36 characters a FANUC controller takes");
+}
+
+TEST(FileStem, KeepsNamesInsideTheirFolder) {
+  EXPECT_EQ(file_stem("S45FL1H"), "S45FL1H");
+  EXPECT_EQ(file_stem("../../etc/passwd"), "_.._.._etc_passwd");
+  EXPECT_EQ(file_stem(".."), "_..");
+  EXPECT_EQ(file_stem(".hidden"), "_.hidden");
+  EXPECT_EQ(file_stem(""), "_");
+  EXPECT_EQ(file_stem("B 21/P"), "B_21_P");
+}
+
+}  // namespace
+}  // namespace weldc

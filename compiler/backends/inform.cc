@@ -1,0 +1,196 @@
+#include "compiler/backends/inform.h"
+
+#include <cctype>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// //NAME on older controllers (XRC, NX100): at most 8 characters.
+constexpr size_t kMaxNameLength = 8;
+// Position variables P000..P127 on a standard controller.
+constexpr int kPositionVariables = 128;
+// The position variable weldc sets for incremental moves, and the integer and double
+// variables it passes to the touch-sensing job (docs/backends.md).
+constexpr int kOffsetVariable = 90;
+
+std::string variable(job::Variable v) { return fmt::format("P{:03}", v.number); }
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  std::optional<std::string> write() {
+    const std::string name = job_name();
+    std::vector<std::string> positions;
+    for (size_t i = 0; i < job_.points.size(); ++i) positions.push_back(pulses(static_cast<int>(i)));
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
+    if (failed_) return std::nullopt;
+
+    std::vector<std::string> out = {"/JOB", fmt::format("//NAME {}", name), "//POS",
+                                    fmt::format("///NPOS {},0,0,0,0,0", job_.points.size()), "///TOOL 0",
+                                    "///POSTYPE PULSE", "///PULSE"};
+    out.insert(out.end(), positions.begin(), positions.end());
+    out.push_back("//INST");
+    out.push_back("///DATE 2000/01/01 00:00");
+    out.push_back(fmt::format("///COMM {}", comment()));
+    out.push_back("///ATTR SC,RW");
+    out.push_back("///GROUP1 RB1");
+    out.push_back("NOP");
+    out.insert(out.end(), lines_.begin(), lines_.end());
+    out.push_back("END");
+    std::string text;
+    for (const std::string& l : out) {
+      text += l;
+      text += "\r\n";
+    }
+    return text;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'inform'";
+  }
+
+  std::string job_name() {
+    std::string name;
+    for (const char c : job_.section) {
+      name += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
+    }
+    if (name.size() > kMaxNameLength) {
+      refuse(fmt::format("the job name '{}' is longer than the {} characters of //NAME on older controllers", name,
+                         kMaxNameLength));
+    }
+    return name;
+  }
+
+  // The program's name and robot, in the characters a comment may hold (32 of them).
+  std::string comment() const {
+    std::string c = fmt::format("{} {}", job_.program->name, job_.robot);
+    for (char& ch : c) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return c.substr(0, 32);
+  }
+
+  std::string pulses(int i) {
+    std::array<double, kAxes> pulse{};  // in radians
+    for (int k = 0; k < kAxes; ++k) {
+      const double per_degree = job_.controller.pulses_per_degree[k];
+      if (per_degree <= 0) {
+        refuse(fmt::format("'{}' gives no pulses_per_degree for joint {}: INFORM writes joint targets in encoder pulses",
+                           job_.robot, k + 1));
+        return "";
+      }
+      pulse[k] = kDegrees[k] / per_degree;
+    }
+    const Joints q = round_for_tip(job_.points[i], pulse, job_.controller.limits);
+    std::string values;
+    for (int k = 0; k < kAxes; ++k) values += fmt::format("{}{}", k ? "," : "", std::lround(q[k] / pulse[k]));
+    return fmt::format("C{:05}={}", i, values);
+  }
+
+  // C00001 for a teaching point, P030 for a P variable.
+  std::string position(const job::Target& t) {
+    if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return fmt::format("C{:05}", r->index);
+    return variable_checked(std::get<job::Variable>(t));
+  }
+  std::string variable_checked(job::Variable v) {
+    if (v.number >= kPositionVariables) {
+      refuse(fmt::format("'{}' needs position variable {}; a controller has P000 .. P{:03}", job::variable_name(v),
+                         variable(v), kPositionVariables - 1));
+    } else if (v.number == kOffsetVariable) {
+      refuse(fmt::format("'{}' is P{:03}, which the INFORM back-end sets for incremental moves", job::variable_name(v),
+                         kOffsetVariable));
+    }
+    return variable(v);
+  }
+
+  static std::string speed(const job::Speed& s) {
+    return s.percent ? fmt::format("VJ={:.2f}", s.value * 100) : fmt::format("V={:.1f}", s.value);
+  }
+  // The weaving schedule: the number of the condition the arc is on with.
+  int weave_number() const { return job_.program->conditions[*current_->arc].number; }
+
+  void emit(const job::Home& h) { lines_.push_back(fmt::format("CALL JOB:HOME{}", h.number)); }
+  void emit(const job::MoveJ& m) {
+    lines_.push_back(fmt::format("MOVJ {} {} PL={}", position(m.target), speed(m.speed), m.pl));
+    last_ = m.target;
+  }
+  void emit(const job::MoveL& m) {
+    if (m.weave) lines_.push_back(fmt::format("WVON WEV#({})", weave_number()));
+    lines_.push_back(fmt::format("MOVL {} {} PL={}", position(m.target), speed(m.speed), m.pl));
+    if (m.weave) lines_.push_back("WVOF");
+    last_ = m.target;
+  }
+  void emit(const job::MoveC& m) {
+    // INFORM's arc is three consecutive MOVC points: where it starts, a point on it, its end.
+    if (!last_) {
+      refuse("a circular move must follow a move to a point: INFORM's MOVC needs its start point");
+      return;
+    }
+    if (m.weave) lines_.push_back(fmt::format("WVON WEV#({})", weave_number()));
+    for (const job::Target& p : {*last_, m.via, m.target}) {
+      lines_.push_back(fmt::format("MOVC {} {}", position(p), speed(m.speed)));
+    }
+    if (m.weave) lines_.push_back("WVOF");
+    last_ = m.target;
+  }
+  void emit(const job::IMov& m) {
+    for (int k = 0; k < 3; ++k) {
+      lines_.push_back(fmt::format("SETE P{:03} ({}) {}", kOffsetVariable, k + 1, std::lround(m.offset_mm[k] * 1000)));
+    }
+    lines_.push_back(fmt::format("IMOV P{:03} {} BF", kOffsetVariable, speed(m.speed)));
+    last_.reset();
+  }
+  void emit(const job::Touch& t) {
+    // The touch-sensing job the controller must have reads these (docs/backends.md).
+    variable_checked(t.result);
+    lines_.push_back(fmt::format("SET I090 {}", t.axis + 1));
+    lines_.push_back(fmt::format("SET I091 {}", t.sign));
+    lines_.push_back(fmt::format("SET D090 {}", std::lround(t.within_mm * 1000)));
+    lines_.push_back(fmt::format("SET D091 {}", std::lround(t.speed.value * 10)));
+    lines_.push_back(fmt::format("SET I092 {}", t.result.number));
+    lines_.push_back("CALL JOB:WTOUCH");
+    last_.reset();
+  }
+  void emit(const job::GetP& g) {
+    variable_checked(g.result);
+    lines_.push_back(fmt::format("GETS PX{:03} $PX001", g.result.number));
+  }
+  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("ARCON ASF#({})", weave_number())); }
+  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF AEF#({})", a.end)); }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::vector<std::string> lines_;
+  const job::Instruction* current_ = nullptr;
+  std::optional<job::Target> last_;  // where the last move went; none after an incremental move or a touch
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> InformBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  auto text = Writer(job, diags, where).write();
+  if (!text) return std::nullopt;
+  return std::vector<OutputFile>{{file_stem(job.section) + ".JBI", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "C00001=p1,...,p6" in encoder pulses, a point's index in its name.
+  std::array<double, kAxes> per_pulse{};
+  for (int k = 0; k < kAxes; ++k) per_pulse[k] = kDegrees[k] / job.controller.pulses_per_degree[k];
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < job.points.size(); ++i) index[job.points[i].name] = static_cast<int>(i);
+  return joints_from_text(
+      job, files.at(0).contents, [&](const std::string& name) { return fmt::format("\nC{:05}=", index.at(name)); }, per_pulse);
+}
+
+}  // namespace weldc

@@ -1,0 +1,150 @@
+#include "compiler/backends/krl.h"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// KRL names: a letter first, then letters, digits and '_', at most 24.
+constexpr size_t kMaxName = 24;
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  bool write(std::string* src, std::string* dat, std::string* name) {
+    *name = program_name();
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
+    if (failed_) return false;
+
+    *src = fmt::format("&ACCESS RVP\n&REL 1\nDEF {}( )\n", *name);
+    *src += fmt::format("  ; {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name,
+                        job_.robot, job_.section, job_.block);
+    *src += "  BAS(#INITMOV,0)\n";
+    for (const std::string& l : lines_) *src += fmt::format("  {}\n", l);
+    *src += "END\n";
+
+    *dat = fmt::format("&ACCESS RVP\n&REL 1\nDEFDAT {}\n", *name);
+    for (const job::Point& p : job_.points) {
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
+      std::string axes;
+      for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(q[i]), 4));
+      *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);
+    }
+    for (const int p : positions_) *dat += fmt::format("  DECL E6POS X{}\n", job::variable_name({p}));
+    *dat += "ENDDAT\n";
+    return true;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'krl'";
+  }
+
+  std::string program_name() {
+    const std::string name = controller_name(job_.section, false);
+    if (name.size() > kMaxName) {
+      refuse(fmt::format("the program name '{}' is longer than the {} characters of a KRL name", name, kMaxName));
+    }
+    return name;
+  }
+
+  // XT01 for a teaching point (an E6AXIS), XP30 for a P variable (an E6POS the touch sets).
+  std::string target(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return fmt::format("X{}", job::target_name(*job_.program, t));
+  }
+  std::string variable(job::Variable v) {
+    positions_.insert(v.number);
+    return fmt::format("X{}", job::variable_name(v));
+  }
+  // The number of the condition the arc is on with: its ArcTech data set.
+  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
+
+  // LIN and CIRC speeds are $VEL.CP in m/s.
+  void path_speed(double mm_s) {
+    if (mm_s == cp_speed_) return;
+    lines_.push_back(fmt::format("$VEL.CP={}", fixed(mm_s / 1000, 5)));
+    cp_speed_ = mm_s;
+  }
+  // PL n > 0: approximate the point within 5 n mm ($APO.CDIS), as PL's levels grow.
+  std::string approximation(int pl) {
+    if (pl == 0) return "";
+    if (pl * 5.0 != apo_) {
+      lines_.push_back(fmt::format("$APO.CDIS={}", pl * 5));
+      apo_ = pl * 5.0;
+    }
+    return " C_DIS";
+  }
+
+  void emit(const job::Home& h) { lines_.push_back(fmt::format("WHOME({})", h.number)); }
+  void emit(const job::MoveJ& m) {
+    if (m.speed.percent) {
+      lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", fixed(m.speed.value * 100, 0)));
+    } else {
+      refuse(fmt::format("a joint move to '{}' at a path speed: a KRL PTP takes a percentage",
+                         job::target_name(*job_.program, m.target)));
+    }
+    const std::string zone = approximation(m.pl);
+    lines_.push_back(fmt::format("PTP {}{}", target(m.target), zone));
+  }
+  void emit(const job::MoveL& m) {
+    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    path_speed(m.speed.value);
+    const std::string zone = approximation(m.pl);
+    lines_.push_back(fmt::format("LIN {}{}", target(m.target), zone));
+    if (m.weave) lines_.push_back("WWEAVE_OFF()");
+  }
+  void emit(const job::MoveC& m) {
+    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    path_speed(m.speed.value);
+    lines_.push_back(fmt::format("CIRC {},{}", target(m.via), target(m.target)));
+    if (m.weave) lines_.push_back("WWEAVE_OFF()");
+  }
+  void emit(const job::IMov& m) {
+    path_speed(m.speed.value);
+    lines_.push_back(fmt::format("LIN_REL {{X {},Y {},Z {}}} #BASE", fixed(m.offset_mm.x(), 3), fixed(m.offset_mm.y(), 3),
+                                 fixed(m.offset_mm.z(), 3)));
+  }
+  void emit(const job::Touch& t) {
+    lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed(t.within_mm, 1),
+                                 fixed(t.speed.value, 1), variable(t.result)));
+  }
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", variable(g.result))); }
+  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("WARC_ON({})", condition_number())); }
+  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("WARC_OFF({})", a.end)); }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::set<int> positions_;  // P variables, declared as E6POS
+  std::vector<std::string> lines_;
+  const job::Instruction* current_ = nullptr;
+  double cp_speed_ = -1, apo_ = -1;
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> KrlBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  std::string src, dat, name;
+  if (!Writer(job, diags, where).write(&src, &dat, &name)) return std::nullopt;
+  // The controller pairs the two files by name, and the name is the program's.
+  return std::vector<OutputFile>{{name + ".src", std::move(src)}, {name + ".dat", std::move(dat)}};
+}
+
+std::optional<std::vector<Joints>> KrlBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "DECL E6AXIS XT01={A1 10.0000,...}" in degrees, in the .dat file.
+  return joints_from_text(job, files.at(1).contents, [](const std::string& name) { return fmt::format("DECL E6AXIS X{}={{", name); },
+                          kDegrees);
+}
+
+}  // namespace weldc

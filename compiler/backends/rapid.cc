@@ -1,0 +1,171 @@
+#include "compiler/backends/rapid.h"
+
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// RAPID identifiers: a letter first, then letters, digits and '_', at most 32.
+constexpr size_t kMaxIdentifier = 32;
+// PL n as the predefined zone data nearest to it (PL 0 is fine).
+constexpr const char* kZones[] = {"fine", "z5", "z10", "z15", "z20", "z30", "z40", "z50", "z60"};
+constexpr const char* kTool = "tWeld";
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  std::optional<std::string> write() {
+    const std::string module = module_name();
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
+    if (failed_) return std::nullopt;
+
+    std::string out = fmt::format("MODULE {}\n", module);
+    out += fmt::format("  ! {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name, job_.robot,
+                       job_.section, job_.block);
+    for (const job::Point& p : job_.points) {
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
+      std::string joints;
+      for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(q[i]), 4));
+      out += fmt::format("  CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);
+    }
+    for (const int p : robtargets_) out += fmt::format("  VAR robtarget p{};\n", job::variable_name({p}));
+    for (const auto& [mm_s, name] : speeds_) {
+      out += fmt::format("  CONST speeddata {} := [{},500,5000,1000];\n", name, fixed(mm_s, 1));
+    }
+    out += "\n  PROC main()\n";
+    for (const std::string& l : lines_) out += fmt::format("    {}\n", l);
+    out += "  ENDPROC\nENDMODULE\n";
+    return out;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'rapid'";
+  }
+
+  std::string module_name() {
+    const std::string name = controller_name(job_.section, false);
+    if (name.size() > kMaxIdentifier) {
+      refuse(fmt::format("the module name '{}' is longer than the {} characters of a RAPID identifier", name,
+                         kMaxIdentifier));
+    }
+    return name;
+  }
+
+  // A teaching point as the robtarget its joints give on the controller; a P variable as is.
+  std::string target(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return fmt::format("CalcRobT(j{},{})", job::target_name(*job_.program, t), kTool);
+  }
+  std::string variable(job::Variable v) {
+    robtargets_.insert(v.number);
+    return fmt::format("p{}", job::variable_name(v));
+  }
+
+  std::string speed(const job::Speed& s) {
+    const auto [it, inserted] = speeds_.try_emplace(s.value, fmt::format("vw{}", speeds_.size() + 1));
+    return it->second;
+  }
+
+  static const char* zone(int pl) { return kZones[std::clamp(pl, 0, 8)]; }
+
+  void emit(const job::Home& h) { lines_.push_back(fmt::format("WHome {};", h.number)); }
+  void emit(const job::MoveJ& m) {
+    const std::string name = job::target_name(*job_.program, m.target);
+    if (!std::holds_alternative<job::TeachRef>(m.target)) {
+      refuse(fmt::format("a joint move to '{}', which is not a teaching point: MoveAbsJ needs a joint target", name));
+      return;
+    }
+    // A percentage of the robot's speed: the speed override around a move at full speed.
+    if (m.speed.percent) lines_.push_back(fmt::format("VelSet {},5000;", fixed(m.speed.value * 100, 0)));
+    lines_.push_back(fmt::format("MoveAbsJ j{},{},{},{};", name, m.speed.percent ? "vmax" : speed(m.speed),
+                                 zone(m.pl), kTool));
+    if (m.speed.percent) lines_.push_back("VelSet 100,5000;");
+  }
+  void emit(const job::MoveL& m) {
+    if (current_->arc) {
+      const int n = condition_number();
+      weld_move(fmt::format("ArcL {},v10,seam{},weld{}{},fine,{};", target(m.target), n, n,
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
+      return;
+    }
+    lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(m.speed), zone(m.pl), kTool));
+  }
+  void emit(const job::MoveC& m) {
+    if (current_->arc) {
+      const int n = condition_number();
+      weld_move(fmt::format("ArcC {},{},v10,seam{},weld{}{},fine,{};", target(m.via), target(m.target), n, n,
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
+      return;
+    }
+    lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(m.speed), kTool));
+  }
+  void emit(const job::IMov& m) {
+    lines_.push_back(fmt::format("MoveL Offs(CRobT(\\Tool:={}),{},{},{}),{},fine,{};", kTool, fixed(m.offset_mm.x(), 3),
+                                 fixed(m.offset_mm.y(), 3), fixed(m.offset_mm.z(), 3), speed(m.speed), kTool));
+  }
+  void emit(const job::Touch& t) {
+    lines_.push_back(fmt::format("WTouch {},{},{},{},{};", t.axis + 1, t.sign, fixed(t.within_mm, 1),
+                                 fixed(t.speed.value, 1), variable(t.result)));
+  }
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := CRobT(\\Tool:={});", variable(g.result), kTool)); }
+  void emit(const job::ArcOn&) {
+    const int n = condition_number();
+    // The arc starts where the torch is.
+    lines_.push_back(fmt::format("ArcLStart CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
+    last_weld_ = -1;
+  }
+  void emit(const job::ArcOff&) {
+    // The last weld move ends the arc: ArcL becomes ArcLEnd, ArcC ArcCEnd.
+    if (last_weld_ < 0) {
+      const int n = condition_number();
+      lines_.push_back(fmt::format("ArcLEnd CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
+    } else {
+      std::string& l = lines_[last_weld_];
+      l.insert(l.find(' '), "End");
+    }
+  }
+  // The number of the condition the arc is on with: its seam, weld and weave data.
+  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
+
+  void weld_move(std::string line) {
+    lines_.push_back(std::move(line));
+    last_weld_ = static_cast<int>(lines_.size()) - 1;
+  }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::set<int> robtargets_;                   // P variables, declared as robtargets
+  std::map<double, std::string> speeds_;       // mm/s -> speeddata name
+  std::vector<std::string> lines_;
+  const job::Instruction* current_ = nullptr;
+  int last_weld_ = -1;
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> RapidBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  auto text = Writer(job, diags, where).write();
+  if (!text) return std::nullopt;
+  return std::vector<OutputFile>{{file_stem(job.section) + ".mod", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> RapidBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "CONST jointtarget jT01 := [[j1,...,j6],[9E9,...]];" in degrees.
+  return joints_from_text(job, files.at(0).contents,
+                          [](const std::string& name) { return fmt::format("CONST jointtarget j{} := [[", name); }, kDegrees);
+}
+
+}  // namespace weldc

@@ -1,0 +1,141 @@
+#include "compiler/backends/ref.h"
+
+#include <cmath>
+#include <cctype>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// The format numbers its lines with three digits.
+constexpr int kMaxLines = 999;
+
+// 20 % as 20.0%, 50 mm/s as 50.0.
+std::string speed(const job::Speed& s) {
+  return s.percent ? fmt::format("V={:.1f}%", s.value * 100) : fmt::format("V={:.1f}", s.value);
+}
+
+// A coordinate or offset the way Table 3 writes them: 0, -10, 7.5.
+std::string number(double v) {
+  const double rounded = std::round(v * 1000) / 1000;
+  return fmt::format("{:g}", rounded == 0 ? 0.0 : rounded);
+}
+
+// The joints' grid: four decimals of a radian.
+constexpr std::array<double, kAxes> kStep = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
+
+// Radians with four decimals, never "-0.0000".
+std::string radians(double v) { return fixed(v, 4); }
+
+bool valid_name(const std::string& name, char letter) {
+  return name.size() == 3 && name[0] == letter && std::isdigit(static_cast<unsigned char>(name[1])) &&
+         std::isdigit(static_cast<unsigned char>(name[2]));
+}
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  std::optional<std::string> write() {
+    const job::Program& p = *job_.program;
+    for (const job::Instruction& in : p.body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { line(o); }, in.op);
+    }
+    if (lines_.size() > kMaxLines) {
+      refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_.size(), kMaxLines));
+    }
+    std::string out;
+    for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:03} {}\n", i + 1, lines_[i]);
+    out += ";\n";
+    for (const job::Point& t : job_.points) {
+      if (!valid_name(t.name, 'T')) {
+        refuse(fmt::format("teaching point '{}' is not named T00 .. T99, as the reference format needs", t.name));
+      }
+      out += fmt::format("{} =", t.name);
+      const Joints q = round_for_tip(t, kStep, job_.controller.limits);
+      for (int i = 0; i < kAxes; ++i) out += fmt::format(" {}", radians(q[i]));
+      out += '\n';
+    }
+    out += ";\n";
+    if (failed_) return std::nullopt;
+    return out;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'ref'";
+  }
+
+  // A target as the format names it: a teaching point Tnn (checked where the points are
+  // written), a position variable P00 .. P99.
+  std::string name(const job::Target& t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
+    return job::target_name(*job_.program, t);
+  }
+  std::string variable(job::Variable v) {
+    if (v.number > 99) {
+      refuse(fmt::format("'{}' is beyond P99, the last position variable of the reference format", job::variable_name(v)));
+    }
+    return job::variable_name(v);
+  }
+
+  void line(const job::Home& h) { lines_.push_back(fmt::format("HOME {} HF={}", speed(h.speed), h.number)); }
+  void line(const job::MoveJ& m) { lines_.push_back(fmt::format("MOVJ {} {} PL={}", name(m.target), speed(m.speed), m.pl)); }
+  void line(const job::MoveL& m) {
+    if (m.weave) {
+      lines_.push_back(fmt::format("WEAVE {} POS WD0 AD0 WVF{}", name(m.target), condition().number));
+    } else {
+      lines_.push_back(fmt::format("MOVL {} {} PL={} D0", name(m.target), speed(m.speed), m.pl));
+    }
+  }
+  void line(const job::MoveC& m) {
+    lines_.push_back(fmt::format("MOVC {} {} {}", name(m.via), name(m.target), speed(m.speed)));
+  }
+  void line(const job::IMov& m) {
+    lines_.push_back(fmt::format("IMOV {} x={} y={} z={}", speed(m.speed), number(m.offset_mm.x()), number(m.offset_mm.y()),
+                                 number(m.offset_mm.z())));
+  }
+  void line(const job::Touch& t) {
+    int d[3] = {0, 0, 0};
+    d[t.axis] = t.sign;
+    lines_.push_back(
+        fmt::format("TOUCH {} X{} Y{} Z{} L{} {}", speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result)));
+  }
+  void line(const job::GetP& g) { lines_.push_back(fmt::format("GETP {}", variable(g.result))); }
+  void line(const job::ArcOn&) {
+    const job::Condition& c = condition();
+    // The arc sensor tracks the seam while weaving.
+    lines_.push_back(fmt::format("WSET MAIN={} SENSOR={}", c.number, c.weave_width_mm ? 1 : 0));
+    lines_.push_back("ARCON");
+  }
+  void line(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF END={}", a.end)); }
+
+  // The condition the arc is on with, for the instruction being written.
+  const job::Condition& condition() const { return job_.program->conditions[*current_->arc]; }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::vector<std::string> lines_;
+  const job::Instruction* current_ = nullptr;
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> RefBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  auto text = Writer(job, diags, where).write();
+  if (!text) return std::nullopt;
+  return std::vector<OutputFile>{{file_stem(job.section) + ".job", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // "T01 = j1 ... j6" in radians, after the program's ';'.
+  constexpr std::array<double, kAxes> kRadians = {1, 1, 1, 1, 1, 1};
+  return joints_from_text(job, files.at(0).contents, [](const std::string& name) { return "\n" + name + " ="; }, kRadians);
+}
+
+}  // namespace weldc

@@ -1,0 +1,23 @@
+// The reference job format read back (SPEC §2.7, §5): a job file as `weldc compile` writes
+// it, or as a pendant exports a program taught by hand in that layout, into the lowered
+// program and its teaching points. Writing what is read gives the same text again.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "compiler/front/diagnostics.h"
+#include "compiler/lower/job.h"
+#include "compiler/front/source.h"
+
+namespace weldc {
+
+struct RefJob {
+  job::Program program;             // conditions named c<number>; what the format does not say is unset
+  std::vector<job::Point> points;   // all fixed: the format does not say which were retargeted
+};
+
+// The job in `source`, or nothing after reporting every line it cannot read (file:line:col).
+std::optional<RefJob> read_ref_job(const SourceManager& sources, int source, Diagnostics& diags);
+
+}  // namespace weldc

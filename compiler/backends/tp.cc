@@ -1,0 +1,183 @@
+#include "compiler/backends/tp.h"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+// R-30iB program names: a letter first, then letters, digits and '_', at most 36.
+constexpr size_t kMaxNameLength = 36;
+// Position registers PR[1..100] on a standard controller hold the touched positions.
+constexpr int kPositionRegisters = 100;
+
+std::string fixed3(double v) { return fixed(v, 3); }
+
+// The joints' grid: three decimals of a degree.
+constexpr std::array<double, kAxes> kThousandthDegrees = {kDegrees[0] / 1000, kDegrees[1] / 1000, kDegrees[2] / 1000,
+                                                          kDegrees[3] / 1000, kDegrees[4] / 1000, kDegrees[5] / 1000};
+
+class Writer {
+ public:
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+
+  std::optional<std::string> write(std::string* program) {
+    *program = program_name();
+    line("UFRAME_NUM=0");
+    line("UTOOL_NUM=1");
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&](const auto& o) { emit(o); }, in.op);
+    }
+    if (failed_) return std::nullopt;
+
+    std::string out = fmt::format("/PROG  {}\n/ATTR\n", *program);
+    out += "OWNER\t\t= MNEDITOR;\n";
+    out += fmt::format("COMMENT\t\t= \"{} {}\";\n", job_.program->name.substr(0, 16), job_.robot.substr(0, 10));
+    out += "PROG_SIZE\t= 0;\nCREATE\t\t= DATE 00-01-01  TIME 00:00:00;\nMODIFIED\t= DATE 00-01-01  TIME 00:00:00;\n";
+    out += fmt::format("FILE_NAME\t= ;\nVERSION\t\t= 0;\nLINE_COUNT\t= {};\nMEMORY_SIZE\t= 0;\n", lines_.size());
+    out += "PROTECT\t\t= READ_WRITE;\n";
+    out += "TCD:  STACK_SIZE\t= 0,\n      TASK_PRIORITY\t= 50,\n      TIME_SLICE\t= 0,\n      BUSY_LAMP_OFF\t= 0,\n"
+           "      ABORT_REQUEST\t= 0,\n      PAUSE_REQUEST\t= 0;\n";
+    out += "DEFAULT_GROUP\t= 1,*,*,*,*;\nCONTROL_CODE\t= 00000000 00000000;\n/MN\n";
+    for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:>4}:{}\n", i + 1, lines_[i]);
+    out += "/POS\n";
+    for (size_t i = 0; i < job_.points.size(); ++i) {
+      const Joints q = round_for_tip(job_.points[i], kThousandthDegrees, job_.controller.limits);
+      out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\tUF : 0, UT : 1,\n", i + 1, job_.points[i].name);
+      out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", fixed3(to_deg(q[0])), fixed3(to_deg(q[1])),
+                         fixed3(to_deg(q[2])));
+      out += fmt::format("\tJ4= {:>10} deg,\tJ5= {:>10} deg,\tJ6= {:>10} deg\n}};\n", fixed3(to_deg(q[3])), fixed3(to_deg(q[4])),
+                         fixed3(to_deg(q[5])));
+    }
+    for (size_t k = 0; k < offsets_.size(); ++k) {
+      const Eigen::Vector3d& d = offsets_[k];
+      out += fmt::format("P[{}]{{\n   GP1:\n\tUF : 0, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n", job_.points.size() + k + 1);
+      out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", fixed3(d.x()), fixed3(d.y()), fixed3(d.z()));
+      out += "\tW =      0.000 deg,\tP =      0.000 deg,\tR =      0.000 deg\n};\n";
+    }
+    out += "/END\n";
+    return out;
+  }
+
+ private:
+  void refuse(std::string why) {
+    failed_ = true;
+    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'tp'";
+  }
+
+  void warn(std::string what) {
+    diags_.warning(DiagId::W0700, where_, fmt::format("section '{}': {}", job_.section, what)).primary_label = "target 'tp'";
+  }
+
+  std::string program_name() {
+    const std::string name = controller_name(job_.section, true);
+    if (name.size() > kMaxNameLength) {
+      refuse(fmt::format("the program name '{}' is longer than the {} characters a FANUC controller takes", name,
+                         kMaxNameLength));
+    }
+    return name;
+  }
+
+  void line(const std::string& text) { lines_.push_back(fmt::format("  {} ;", text)); }
+  void move(char kind, const std::string& text) { lines_.push_back(fmt::format("{} {} ;", kind, text)); }
+
+  // P[n] for a teaching point, PR[n] for a P variable.
+  std::string position(const job::Target& t) {
+    if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return fmt::format("P[{}]", r->index + 1);
+    return register_of(std::get<job::Variable>(t));
+  }
+  std::string register_of(job::Variable v) {
+    if (v.number < 1 || v.number > kPositionRegisters) {
+      refuse(fmt::format("'{}' needs position register PR[{}]; a FANUC controller has PR[1] .. PR[{}]", job::variable_name(v),
+                         v.number, kPositionRegisters));
+    }
+    return fmt::format("PR[{}]", v.number);
+  }
+
+  static std::string termination(int pl) { return pl == 0 ? "FINE" : fmt::format("CNT{}", std::min(100, pl * 12)); }
+  // TP speeds are whole numbers. Slow (welding) speeds go in cm/min, where a whole number
+  // is closer (38 cm/min, not 6 mm/sec); a speed that no whole number of its unit holds is
+  // written rounded and said so, once per speed, as a warning.
+  std::string speed(const job::Speed& s) {
+    if (s.percent) return whole(s.value * 100, "%", s);
+    if (s.value < 20) return whole(s.value * 6, "cm/min", s);
+    return whole(s.value, "mm/sec", s);
+  }
+  std::string whole(double value, const char* unit, const job::Speed& s) {
+    const long rounded = std::lround(value);
+    if (std::abs(value - static_cast<double>(rounded)) > 1e-9 && rounded_.insert(value).second) {
+      warn(fmt::format("speed {} is written as {}{}: TP speeds are whole numbers",
+                       s.percent ? fmt::format("{:g} %", s.value * 100) : fmt::format("{:g} mm/s", s.value), rounded, unit));
+    }
+    return fmt::format("{}{}", rounded, unit);
+  }
+  std::string linear_speed(const job::MoveL& m) { return m.weave ? "WELD_SPEED" : speed(m.speed); }
+  // The arc and weave schedule: the number of the condition the arc is on with.
+  int schedule() const { return job_.program->conditions[*current_->arc].number; }
+
+  void emit(const job::Home& h) {
+    if (!h.speed.percent) {
+      refuse(fmt::format("'home {}' at {:g} mm/s: the controller's HOME program takes a percentage of the robot's speed",
+                         h.number, h.speed.value));
+      return;
+    }
+    line(fmt::format("CALL HOME({},{})", h.number, whole(h.speed.value * 100, "", h.speed)));
+  }
+  void emit(const job::MoveJ& m) { move('J', fmt::format("{} {} {}", position(m.target), speed(m.speed), termination(m.pl))); }
+  void emit(const job::MoveL& m) {
+    if (m.weave) line(fmt::format("Weave Sine[{}]", schedule()));
+    move('L', fmt::format("{} {} {}", position(m.target), linear_speed(m), termination(m.pl)));
+    if (m.weave) line("Weave End");
+  }
+  void emit(const job::MoveC& m) {
+    if (m.weave) line(fmt::format("Weave Sine[{}]", schedule()));
+    // One numbered line, continued on the next: C via, then the end point and speed.
+    lines_.push_back(fmt::format("C {}\n    :  {} {} FINE ;", position(m.via), position(m.target),
+                                 m.weave ? "WELD_SPEED" : speed(m.speed)));
+    if (m.weave) line("Weave End");
+  }
+  void emit(const job::IMov& m) {
+    offsets_.push_back(m.offset_mm);
+    move('L', fmt::format("P[{}] {} FINE INC", job_.points.size() + offsets_.size(), speed(m.speed)));
+  }
+  void emit(const job::Touch& t) {
+    // The touch-sensing program the controller must have (docs/backends.md): it searches
+    // along the axis and leaves the found position in the register.
+    register_of(t.result);
+    line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed3(t.within_mm), fixed3(t.speed.value),
+                     t.result.number));
+  }
+  void emit(const job::GetP& g) { line(fmt::format("{}=LPOS", register_of(g.result))); }
+  void emit(const job::ArcOn&) { line(fmt::format("Arc Start[{}]", schedule())); }
+  void emit(const job::ArcOff& a) { line(fmt::format("Arc End[{}]", a.end)); }
+
+  const job::Job& job_;
+  Diagnostics& diags_;
+  Span where_;
+  std::vector<std::string> lines_;
+  std::vector<Eigen::Vector3d> offsets_;  // incremental moves, P[n] after the teaching points
+  const job::Instruction* current_ = nullptr;
+  std::set<double> rounded_;  // speeds already warned of
+  bool failed_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<OutputFile>> TpBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
+  std::string program;
+  auto text = Writer(job, diags, where).write(&program);
+  if (!text) return std::nullopt;
+  return std::vector<OutputFile>{{file_stem(job.section) + ".ls", std::move(*text)}};
+}
+
+std::optional<std::vector<Joints>> TpBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
+  // P[n:"T01"]{ GP1: UF : 0, UT : 1, J1= 10.000 deg, ... }; in degrees, after UF and UT.
+  return joints_from_text(
+      job, files.at(0).contents, [](const std::string& name) { return fmt::format(":\"{}\"]{{", name); }, kDegrees, "};", 2);
+}
+
+}  // namespace weldc

@@ -1,0 +1,427 @@
+#include "compiler/driver/calibrate.h"
+
+#include "compiler/driver/output.h"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/front/csv.h"
+#include "compiler/sema/robots.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+const std::vector<std::string> kColumns = {"plane", "value_mm", "j1", "j2", "j3", "j4", "j5", "j6"};
+const std::vector<std::string> kJigColumns = {"plane", "value_mm", "x_min", "y_min", "z_min",
+                                              "x_max", "y_max", "z_max", "approach"};
+
+std::optional<double> finite_number(const std::string& text) {
+  double v = 0;
+  const char* first = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string today() {
+  const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
+  const std::chrono::year_month_day ymd{now};
+  return fmt::format("{:04}-{:02}-{:02}", static_cast<int>(ymd.year()), static_cast<unsigned>(ymd.month()),
+                     static_cast<unsigned>(ymd.day()));
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+// The robot the command line names, and the model a system of it is declared on.
+struct Start {
+  RobotModel robot;
+  std::string model;
+};
+std::optional<Start> start_robot(Workspace& ws, const std::string& argument) {
+  const auto robot = robot_from_argument(ws, argument);
+  if (!robot) return std::nullopt;
+  const Declared<ast::Robot> decl = ws.robot(robot->name);
+  return Start{*robot, decl && decl.decl->system ? decl.decl->system->model.text : robot->name};
+}
+
+double shown(const ParameterEstimate& p, double v) { return p.angle ? to_deg(v) : v; }
+
+Json report_json(const CalibrationResult& r, const std::vector<MeasuredTouch>& touches, const std::string& robot,
+                 const std::string& measurements) {
+  Json parameters = Json::array();
+  for (const ParameterEstimate& p : r.parameters) {
+    Json j{{"name", p.name},
+           {"unit", p.angle ? "deg" : "mm"},
+           {"nominal", shown(p, p.nominal)},
+           {"estimate", shown(p, p.estimate)},
+           {"status", p.status == ParameterStatus::kEstimated      ? "estimated"
+                      : p.status == ParameterStatus::kFixedByModel ? "fixed: model"
+                                                                   : "fixed: data"}};
+    if (p.status == ParameterStatus::kEstimated) {
+      j["standard_error"] = shown(p, p.standard_error);
+    } else {
+      j["reason"] = p.reason;
+    }
+    parameters.push_back(j);
+  }
+  Json outliers = Json::array();
+  for (int k : r.outliers) {
+    outliers.push_back({{"line", touches[k].line},
+                        {"plane", std::string(1, "xyz"[touches[k].touch.axis])},
+                        {"value_mm", touches[k].touch.value_mm},
+                        {"residual_mm", r.residuals_after[k]}});
+  }
+  int coverage[3] = {0, 0, 0};
+  for (const MeasuredTouch& t : touches) ++coverage[t.touch.axis];
+  return Json{{"robot", robot},
+              {"measurements", measurements},
+              {"touches", touches.size()},
+              {"coverage", {{"x", coverage[0]}, {"y", coverage[1]}, {"z", coverage[2]}}},
+              {"residual_mm",
+               {{"before", {{"rms", r.rms_before_mm}, {"max", r.max_before_mm}}},
+                {"after", {{"rms", r.rms_after_mm}, {"max", r.max_after_mm}}}}},
+              {"residual_sigma_mm", r.residual_sigma_mm},
+              {"condition_number", r.condition_number},
+              {"identifiable", r.identifiable},
+              {"estimated", r.estimated},
+              {"iterations", r.iterations},
+              {"converged", r.converged},
+              {"parameters", parameters},
+              {"outliers", outliers},
+              {"warnings", r.warnings}};
+}
+
+int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
+  Diagnostics& diags = ws.diagnostics();
+  const auto truth = start_robot(ws, o.simulate);
+  if (!truth) {
+    err << render_text(diags, ws.sources());
+    return 1;
+  }
+  std::vector<JigFace> jig = reference_jig();
+  if (!o.jig.empty()) {
+    const int source = ws.read_data(o.jig);
+    const auto faces = source < 0 ? std::nullopt : read_jig(ws.sources(), source, diags);
+    if (!faces) {
+      err << render_text(diags, ws.sources());
+      return 1;
+    }
+    jig = *faces;
+  }
+  const Kinematics kinematics(truth->robot);
+  const std::vector<PlaneTouch> touches = simulate_touches(kinematics, jig, o.touches, o.noise_mm, o.seed);
+  if (touches.size() < static_cast<size_t>(o.touches)) {
+    fmt::print(err, "weldc calibrate: warning: only {} of {} touches could be made: the jig's faces are out of reach "
+               "in many postures\n", touches.size(), o.touches);
+  }
+  std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
+  for (const PlaneTouch& t : touches) {
+    csv += fmt::format("{},{:.4f}", "xyz"[t.axis], t.value_mm);
+    for (int i = 0; i < kAxes; ++i) csv += fmt::format(",{:.5f}", to_deg(t.joints[i]));
+    csv += "\n";
+  }
+  std::string error;
+  if (!write_file_atomically(disk, o.output, csv, &error)) {
+    fmt::print(err, "weldc calibrate: error: {}\n", error);
+    return 1;
+  }
+  fmt::print(out, "wrote {} simulated touches of '{}' on {} (noise {} mm) to {}\n", touches.size(),
+             truth->robot.name, o.jig.empty() ? "the reference jig" : "the jig of " + o.jig, o.noise_mm, o.output);
+  // What a calibration from them would give: the plan a technician wants.
+  const auto nominal = robot_model(ws, truth->model);
+  if (!nominal) return 0;
+  const CalibrationResult r = calibrate(*nominal, touches);
+  const TipError before = tip_error(kinematics, Kinematics(*nominal), 300, o.seed + 1);
+  const TipError after = tip_error(kinematics, Kinematics(r.model), 300, o.seed + 1);
+  fmt::print(out,
+             "calibrating '{}' from them: tip error over the working region {:.3f} mm RMS, {:.3f} mm max "
+             "(nominal: {:.3f} mm RMS); {} parameters estimated, condition number {:.0f}\n",
+             truth->model, after.rms_mm, after.max_mm, before.rms_mm, r.estimated, r.condition_number);
+  for (const std::string& w : r.warnings) fmt::print(out, "warning: {}\n", w);
+  return 0;
+}
+
+}  // namespace
+
+namespace {
+
+// A table of named columns, each once and no others, in any order; rows with the wrong
+// number of fields are reported and left out. Cells are read with errors at their place.
+class Table {
+ public:
+  Table(const SourceManager& sources, int source, Diagnostics& diags, std::vector<std::string> columns)
+      : source_(source), diags_(diags), columns_(std::move(columns)) {
+    const int errors = diags.error_count();
+    std::string list;
+    for (const std::string& c : columns_) list += (list.empty() ? "" : ",") + c;
+    const std::vector<CsvRow> rows = split_csv(sources.file(source), source, diags);
+    if (diags.error_count() > errors) return;
+    if (rows.empty()) {
+      diags.error(DiagId::E0601, {source, 0, 0}, fmt::format("the table is empty: it needs the header {}", list));
+      return;
+    }
+    const CsvRow& header = rows.front();
+    for (size_t c = 0; c < header.cells.size(); ++c) {
+      const CsvCell& cell = header.cells[c];
+      if (std::find(columns_.begin(), columns_.end(), cell.text) == columns_.end()) {
+        Diagnostic& d = diags.error(DiagId::E0600, span(cell), fmt::format("'{}' is not a column of this table", cell.text));
+        if (auto near = closest(cell.text, columns_)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back("the columns are " + list);
+      } else if (!column_.emplace(cell.text, c).second) {
+        diags.error(DiagId::E0600, span(cell), fmt::format("column '{}' is given twice", cell.text));
+      }
+    }
+    for (const std::string& name : columns_) {
+      if (!column_.count(name)) {
+        diags.error(DiagId::E0601, {source, header.begin, header.end}, fmt::format("the header has no '{}' column", name))
+            .notes.push_back("the columns are " + list);
+      }
+    }
+    if (diags.error_count() > errors) return;
+    ok_ = true;
+    for (size_t r = 1; r < rows.size(); ++r) {
+      if (rows[r].cells.size() == header.cells.size()) {
+        rows_.push_back(rows[r]);
+      } else {
+        diags.error(DiagId::E0600, {source, rows[r].begin, rows[r].end},
+                    fmt::format("this row has {} fields; the header has {}", rows[r].cells.size(), header.cells.size()));
+      }
+    }
+  }
+
+  bool ok() const { return ok_; }
+  const std::vector<CsvRow>& rows() const { return rows_; }
+  const CsvCell& cell(const CsvRow& row, const std::string& name) const { return row.cells[column_.at(name)]; }
+  Span span(const CsvCell& c) const { return {source_, c.begin, std::max(c.end, c.begin + 1)}; }
+
+  std::optional<double> number(const CsvRow& row, const std::string& name) {
+    const CsvCell& c = cell(row, name);
+    const auto v = finite_number(c.text);
+    if (!v) diags_.error(DiagId::E0602, span(c), fmt::format("'{}' is not a number ({})", c.text, name));
+    return v;
+  }
+  // x, y or z, as 0, 1, 2.
+  std::optional<int> plane(const CsvRow& row) {
+    const CsvCell& c = cell(row, "plane");
+    if (c.text.size() == 1 && std::string_view("xyz").find(c.text[0]) != std::string_view::npos) return c.text[0] - 'x';
+    diags_.error(DiagId::E0602, span(c), fmt::format("the plane must be x, y or z, not '{}'", c.text))
+        .notes.push_back("the axis normal to the face: x for a face where the tip's x is known");
+    return std::nullopt;
+  }
+
+ private:
+  int source_;
+  Diagnostics& diags_;
+  std::vector<std::string> columns_;
+  std::map<std::string, size_t> column_;
+  std::vector<CsvRow> rows_;
+  bool ok_ = false;
+};
+
+}  // namespace
+
+std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
+                                                            const RobotModel& robot, Diagnostics& diags) {
+  const int errors = diags.error_count();
+  Table table(sources, source, diags, kColumns);
+  if (!table.ok()) return std::nullopt;
+  std::vector<MeasuredTouch> out;
+  for (const CsvRow& row : table.rows()) {
+    MeasuredTouch t;
+    t.line = row.line;
+    const auto plane = table.plane(row);
+    const auto value = table.number(row, "value_mm");
+    bool ok = plane && value;
+    for (int i = 0; i < kAxes && ok; ++i) {
+      const std::string name = fmt::format("j{}", i + 1);
+      const auto degrees = table.number(row, name);
+      if (!degrees) {
+        ok = false;
+        break;
+      }
+      t.touch.joints[i] = deg(*degrees);
+      if (!robot.limits[i].contains(t.touch.joints[i])) {
+        diags.error(DiagId::E0303, table.span(table.cell(row, name)),
+                    fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, *degrees,
+                                robot.name, to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    t.touch.axis = *plane;
+    t.touch.value_mm = *value;
+    out.push_back(t);
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return out;
+}
+
+std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags) {
+  const int errors = diags.error_count();
+  Table table(sources, source, diags, kJigColumns);
+  if (!table.ok()) return std::nullopt;
+  std::vector<JigFace> out;
+  for (const CsvRow& row : table.rows()) {
+    JigFace face;
+    const auto plane = table.plane(row);
+    const auto value = table.number(row, "value_mm");
+    bool ok = plane && value;
+    for (int k = 0; k < 3 && ok; ++k) {
+      const auto lo = table.number(row, fmt::format("{}_min", "xyz"[k]));
+      const auto hi = table.number(row, fmt::format("{}_max", "xyz"[k]));
+      ok = lo && hi;
+      if (ok) {
+        face.lo[k] = *lo;
+        face.hi[k] = *hi;
+      }
+    }
+    const CsvCell& approach = table.cell(row, "approach");
+    if (approach.text != "+" && approach.text != "-") {
+      diags.error(DiagId::E0602, table.span(approach), fmt::format("the approach must be + or -, not '{}'", approach.text))
+          .notes.push_back("+: the torch moves toward +plane to touch the face");
+      ok = false;
+    }
+    if (!ok) continue;
+    face.axis = *plane;
+    face.value_mm = *value;
+    face.approach = approach.text == "+" ? 1 : -1;
+    out.push_back(face);
+  }
+  if (out.empty() && diags.error_count() == errors) {
+    diags.error(DiagId::E0601, {source, 0, 0}, "the jig has no faces: a row a face");
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return out;
+}
+
+std::string system_file(const RobotModel& r, const std::string& name, const std::string& model, const std::string& date,
+                        const std::string& data) {
+  std::string text = fmt::format(
+      "// {}: a {} calibrated by weldc calibrate from the touches in \"{}\".\n\nimport robots/{}\n\n"
+      "system {} : {} calibrated {} from \"{}\" {{\n",
+      name, model, data, model, name, model, date, data);
+  for (int i = 0; i < kAxes; ++i) {
+    const HayatiLink& l = r.links[i];
+    text += fmt::format("  link {} {{ dtheta = {:.6f} deg, a = {:.6f} mm, d = {:.6f} mm, alpha = {:.6f} deg, beta = {:.6f} deg }}\n",
+                        i + 1, to_deg(l.dtheta), l.a, l.d, to_deg(l.alpha), to_deg(l.beta));
+  }
+  auto pose = [](const XyzZyx& p) {
+    return fmt::format("pose({:.6f} mm, {:.6f} mm, {:.6f} mm, {:.6f} deg, {:.6f} deg, {:.6f} deg)", p.x, p.y, p.z,
+                       to_deg(p.rz), to_deg(p.ry), to_deg(p.rx));
+  };
+  text += "\n  base = " + pose(r.base) + "\n";
+  text += "  tool = " + pose(r.tool) + "\n}\n";
+  return text;
+}
+
+// Why `r` is not a calibration to write: it did not converge, or an estimate is not finite.
+std::optional<std::string> not_a_calibration(const CalibrationResult& r) {
+  for (const ParameterEstimate& p : r.parameters) {
+    if (!std::isfinite(p.estimate)) return fmt::format("the estimate of {} is not a finite number", p.name);
+  }
+  if (!std::isfinite(r.rms_after_mm)) return std::string("the residuals are not finite numbers");
+  if (!r.converged) return fmt::format("the identification did not converge in {} iterations", r.iterations);
+  return std::nullopt;
+}
+
+int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& err) {
+  auto usage = [&](const std::string& message) {
+    fmt::print(err, "weldc calibrate: error: {}\nRun with --help for more information.\n", message);
+    return 2;
+  };
+  if (o.output.empty()) return usage("-o FILE is required");
+  if (o.touches < 1 || o.touches > 100000) return usage("--touches must be 1 to 100000");
+  if (!(o.noise_mm >= 0 && o.noise_mm < 100)) return usage("--noise must be 0 to 100 mm");
+  Diagnostics diags;
+  Workspace ws(diags, o.common.stdlib.empty() ? default_stdlib_path()
+                                             : std::vector<fs::path>(o.common.stdlib.begin(), o.common.stdlib.end()));
+  RealDisk disk;
+  if (!o.simulate.empty()) return simulate(o, ws, disk, out, err);
+  if (o.robot.empty() || o.measurements.empty()) return usage("--robot MODEL and --measurements FILE.csv are required");
+  const std::string name = o.name.empty() ? fs::path(o.output).stem().string() : o.name;
+  if (!is_identifier(name)) return usage(fmt::format("'{}' cannot name a system: give --name NAME (letters, digits, _)", name));
+  const std::string date = o.date.empty() ? today() : o.date;
+
+  auto fail = [&] {
+    if (o.common.format == OutputFormat::kJson) out << render_json(diags, ws.sources());
+    else err << render_text(diags, ws.sources());
+    return 1;
+  };
+  const auto start = start_robot(ws, o.robot);
+  if (!start) return fail();
+  const int source = ws.read_data(o.measurements);
+  if (source < 0) return fail();
+  const auto touches = read_measurements(ws.sources(), source, start->robot, diags);
+  if (!touches) return fail();
+  std::vector<PlaneTouch> plain;
+  for (const MeasuredTouch& t : *touches) plain.push_back(t.touch);
+  CalibrationOptions options;
+  options.max_iterations = o.max_iterations;
+  const CalibrationResult r = calibrate(start->robot, plain, options);
+  if (r.estimated == 0) {
+    Diagnostic& d = diags.error(DiagId::E0710, {source, 0, 0},
+                                fmt::format("{} touches are fewer than the {} parameters the model leaves to identify",
+                                            touches->size(), r.identifiable));
+    d.help = fmt::format("touch the jig at least {} times, better {}: docs/calibration.md", r.identifiable, 3 * r.identifiable);
+    return fail();
+  }
+
+  const std::optional<std::string> unfinished = not_a_calibration(r);
+  if (unfinished) {
+    Diagnostic& d = o.force ? diags.warning(DiagId::W0710, {source, 0, 0}, fmt::format("{}: written as asked (--force), marked as such", *unfinished))
+                            : diags.error(DiagId::E0712, {source, 0, 0}, fmt::format("{}: no system file written", *unfinished));
+    d.notes.push_back(fmt::format("after {} iterations the residuals are {:.3f} mm RMS", r.iterations, r.rms_after_mm));
+    if (!o.force) {
+      d.help = "check the table (joints in degrees, the faces' values in [W]); --force writes the estimate anyway, marked";
+      return fail();
+    }
+  }
+
+  std::string system = system_file(r.model, name, start->model, date, o.measurements);
+  if (unfinished) system = fmt::format("// NOT A CALIBRATION: {}; written with --force.\n", *unfinished) + system;
+  std::string error;
+  if (!write_file_atomically(disk, o.output, system, &error) ||
+      (!o.report.empty() &&
+       !write_file_atomically(disk, o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error))) {
+    diags.error(DiagId::E0709, {}, error);
+    return fail();
+  }
+  if (diags.warning_count() > 0) err << render_text(diags, ws.sources());
+
+  fmt::print(out, "calibrated '{}' from {} touches of {} ({} iterations{})\n", name, touches->size(), o.measurements,
+             r.iterations, unfinished ? ", NOT A CALIBRATION" : "");
+  fmt::print(out, "  residuals before: {:.3f} mm RMS, {:.3f} mm max (nominal '{}')\n", r.rms_before_mm, r.max_before_mm,
+             start->robot.name);
+  fmt::print(out, "  residuals after:  {:.3f} mm RMS, {:.3f} mm max\n", r.rms_after_mm, r.max_after_mm);
+  fmt::print(out, "  {} of {} identifiable parameters estimated, condition number {:.1f}\n", r.estimated, r.identifiable,
+             r.condition_number);
+  for (const ParameterEstimate& p : r.parameters) {
+    if (p.status != ParameterStatus::kEstimated) fmt::print(out, "  fixed {}: {}\n", p.name, p.reason);
+  }
+  for (int k : r.outliers) {
+    fmt::print(out, "  outlier: {}:{}: a touch on {} = {:g} mm is {:+.3f} mm off the model: set aside\n", o.measurements,
+               (*touches)[k].line, "xyz"[(*touches)[k].touch.axis], (*touches)[k].touch.value_mm, r.residuals_after[k]);
+  }
+  for (const std::string& w : r.warnings) fmt::print(out, "warning: {}\n", w);
+  fmt::print(out, "wrote {}{}\n", o.output, o.report.empty() ? "" : " and " + o.report);
+  return 0;
+}
+
+}  // namespace weldc

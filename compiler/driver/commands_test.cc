@@ -1,0 +1,84 @@
+#include "compiler/driver/commands.h"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace weldc {
+namespace {
+
+struct Output {
+  int code;
+  std::string out, err;
+};
+
+CommonOptions json() {
+  CommonOptions o;
+  o.format = OutputFormat::kJson;
+  o.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  return o;
+}
+
+Output fk(const std::string& robot, const std::string& joints, CommonOptions options = json()) {
+  std::ostringstream out, err;
+  const int code = run_fk(robot, joints, false, options, out, err);
+  return {code, out.str(), err.str()};
+}
+
+Output ik(const std::string& robot, const std::string& pose, const std::string& seed) {
+  std::ostringstream out, err;
+  const int code = run_ik(robot, pose, seed, false, json(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+// Table 2 end to end: fk of example 1's exact solution, then ik of that pose from the
+// paper's start gives the exact solution back.
+TEST(Commands, Table2ThroughFkAndIk) {
+  const Output f = fk("cart01", "10,-20,30,-40,50,-60");
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto j = nlohmann::json::parse(f.out);
+  EXPECT_NEAR(j["position_mm"][0].get<double>(), 262.2317, 5e-5);
+  EXPECT_NEAR(j["position_mm"][1].get<double>(), 750.8658, 5e-5);
+  EXPECT_NEAR(j["position_mm"][2].get<double>(), -128.8888, 5e-5);
+  ASSERT_EQ(j["rotation"].size(), 3u);
+  std::string pose;
+  for (int i = 0; i < 6; ++i) pose += fmt::format("{}{:.17g}", i ? "," : "", j["pose"][i].get<double>());
+
+  const Output i = ik("cart01", pose, "20,-10,40,-30,60,-50");
+  ASSERT_EQ(i.code, 0) << i.err;
+  const auto r = nlohmann::json::parse(i.out);
+  const double exact[6] = {10, -20, 30, -40, 50, -60};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(r["joints_deg"][k].get<double>(), exact[k], 1e-7) << k;
+  EXPECT_LE(r["iterations"].get<int>(), 4);
+  EXPECT_LE(r["position_error_mm"].get<double>(), 1e-6);
+  EXPECT_LE(r["orientation_error_rad"].get<double>(), 1e-9);
+}
+
+TEST(Commands, IkOutOfReachExitsOneWithTheReason) {
+  const Output i = ik("mini6", "5000,0,0,0,0,0", "0,0,0,0,0,0");
+  EXPECT_EQ(i.code, 1);
+  const auto r = nlohmann::json::parse(i.out);
+  EXPECT_EQ(r["status"], "unreachable");
+  EXPECT_GT(r["reach_shortfall_mm"].get<double>(), 3000);
+  EXPECT_EQ(i.err.rfind("weldc ik: error: no solution on 'mini6': out of reach by ", 0), 0u) << i.err;
+}
+
+TEST(Commands, BadJointsAreAUsageError) {
+  const Output f = fk("cart01", "10,-20,abc,1,2,3");
+  EXPECT_EQ(f.code, 2);
+  EXPECT_EQ(f.err, "weldc fk: error: --joints needs 'abc' is not a number\nRun with --help for more information.\n");
+}
+
+TEST(Commands, UnknownRobotIsAnInputError) {
+  CommonOptions text = json();
+  text.format = OutputFormat::kText;
+  const Output f = fk("cart99", "0,0,0,0,0,0", text);
+  EXPECT_EQ(f.code, 1);
+  EXPECT_EQ(f.err, "weldc: error: no 'robots/cart99' in the standard library (searched " WELDC_SOURCE_DIR
+                   "/stdlib) [E0202]\n1 error\n");
+}
+
+}  // namespace
+}  // namespace weldc

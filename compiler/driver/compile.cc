@@ -1,0 +1,508 @@
+#include "compiler/driver/compile.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/backends/backend.h"
+#include "compiler/sema/check.h"
+#include "compiler/lower/lower.h"
+#include "compiler/sema/robots.h"
+#include "compiler/lower/section_job.h"
+#include "compiler/front/workspace.h"
+
+namespace weldc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// One section of a block, from the manifest to its files.
+struct Work {
+  const ast::BlockSection* section = nullptr;
+  SectionInputs inputs;
+  bool resolved = false;     // its type, rules, program and robot are usable
+  Diagnostics diags;         // its own, merged in manifest order at the end
+  std::optional<job::Job> job;
+  std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
+  std::vector<double> written_deviation_mm;  // per target: the worst tip error of the joints as written
+};
+
+// The declarations a block's sections share, checked and prepared once.
+class Resources {
+ public:
+  Resources(Workspace& ws, const std::vector<int>& given) : ws_(ws) {
+    for (int source = 0; source < ws.sources().size(); ++source) {
+      const ast::File* file = ws.file(source);
+      if (file == nullptr) continue;
+      for (const ast::Declaration& decl : file->declarations) {
+        if (std::holds_alternative<ast::Block>(decl)) continue;
+        if (check_declaration(ws, decl)) continue;
+        std::visit(
+            [&](const auto& d) {
+              using T = std::decay_t<decltype(d)>;
+              if constexpr (std::is_same_v<T, ast::Rules>) bad_.insert("rules:" + d.section.text);
+              else if constexpr (!std::is_same_v<T, ast::Block>) bad_.insert(kind<T>() + d.name.text);
+            },
+            decl);
+      }
+    }
+    for (const int source : given) {
+      for (const ast::Declaration& decl : ws.file(source)->declarations) {
+        if (const ast::Block* b = std::get_if<ast::Block>(&decl)) blocks.push_back(b);
+      }
+    }
+  }
+
+  std::vector<const ast::Block*> blocks;
+
+  // Resolves what a section needs, or reports to `w.diags` why it cannot be compiled.
+  void resolve(Work& w) {
+    const ast::BlockSection& s = *w.section;
+    Diagnostics& diags = w.diags;
+    auto cannot = [&](std::string why) -> Diagnostic& {
+      return diags.error(DiagId::E0706, s.id.span, fmt::format("section '{}' cannot be compiled: {}", s.id.text, why));
+    };
+    const Declared<ast::Section> type = ws_.section(s.type.text);
+    if (!type) {
+      Diagnostic& d = diags.error(DiagId::E0200, s.type.span, fmt::format("unknown section type '{}'", s.type.text));
+      std::vector<std::string> names;
+      for (const ast::Rules* r : ws_.all_rules()) names.push_back(r->section.text);
+      if (auto near = closest(s.type.text, names)) d.help = fmt::format("did you mean '{}'?", *near);
+      return;
+    }
+    if (bad_.count("section:" + s.type.text)) {
+      cannot(fmt::format("its section type '{}' has errors", s.type.text));
+      return;
+    }
+    const Declared<ast::Rules> rules = ws_.rules_for(s.type.text);
+    if (!rules) {
+      cannot(fmt::format("there are no rules for section type '{}'", s.type.text)).help =
+          fmt::format("import the file with 'rules for {}'", s.type.text);
+      return;
+    }
+    if (bad_.count("rules:" + s.type.text)) {
+      cannot(fmt::format("the rules for '{}' have errors", s.type.text));
+      return;
+    }
+    const ast::Program* program = nullptr;
+    if (s.program) {
+      const Declared<ast::Program> named = ws_.program(s.program->text);
+      if (!named) {
+        diags.error(DiagId::E0200, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
+        return;
+      }
+      if (named.decl->section.text != s.type.text) {
+        diags.error(DiagId::E0204, s.program->span,
+                    fmt::format("program '{}' is for section type '{}', not '{}'", s.program->text,
+                                named.decl->section.text, s.type.text));
+        return;
+      }
+      program = named.decl;
+    } else {
+      const std::vector<const ast::Program*> candidates = ws_.programs_for(s.type.text);
+      if (candidates.empty()) {
+        cannot(fmt::format("there is no standard program for section type '{}'", s.type.text)).help =
+            "import one, or name it: ... robot cart01 program NAME";
+        return;
+      }
+      if (candidates.size() > 1) {
+        cannot(fmt::format("section type '{}' has {} standard programs", s.type.text, candidates.size())).help =
+            fmt::format("name one: ... program {}", candidates[0]->name.text);
+        return;
+      }
+      program = candidates[0];
+    }
+    const job::Program* lowered = lowered_program(*program);
+    if (lowered == nullptr) {
+      cannot(fmt::format("its standard program '{}' has errors", program->name.text));
+      return;
+    }
+    const LoadedSystem* robot = robot_system(s.robot, diags);
+    if (robot == nullptr) return;
+    w.inputs.section = &s;
+    w.inputs.type = type.decl;
+    w.inputs.rules = rules.decl;
+    w.inputs.program = lowered;
+    w.inputs.robot = &robot->kinematics;
+    w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
+                           robot->controller.tip_tolerance_mm};
+    w.resolved = true;
+  }
+
+ private:
+  template <typename T>
+  static std::string kind() {
+    if constexpr (std::is_same_v<T, ast::Robot>) return "robot:";
+    else if constexpr (std::is_same_v<T, ast::Section>) return "section:";
+    else return "program:";
+  }
+
+  const job::Program* lowered_program(const ast::Program& p) {
+    const auto [it, inserted] = programs_.try_emplace(p.name.text);
+    if (inserted && !bad_.count("program:" + p.name.text)) it->second = lower_program(ws_, p);
+    return it->second ? &*it->second : nullptr;
+  }
+
+  // A robot system ready for the sections: its kinematics and its controller.
+  struct LoadedSystem {
+    Kinematics kinematics;
+    ControllerSettings controller;
+  };
+
+  const LoadedSystem* robot_system(const ast::Name& name, Diagnostics& diags) {
+    const Declared<ast::Robot> robot = ws_.robot(name.text);
+    if (!robot) {
+      Diagnostic& d = diags.error(DiagId::E0200, name.span, fmt::format("unknown robot system '{}'", name.text));
+      if (auto near = closest(name.text, ws_.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+      return nullptr;
+    }
+    const auto [it, inserted] = robots_.try_emplace(name.text);
+    if (inserted && !bad_.count("robot:" + name.text)) {
+      if (auto system = weldc::robot_system(ws_, *robot.decl)) {
+        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller});
+      }
+    }
+    if (!it->second) {
+      diags.error(DiagId::E0706, name.span, fmt::format("robot system '{}' has errors", name.text));
+    }
+    return it->second.get();
+  }
+
+  Workspace& ws_;
+  std::set<std::string> bad_;  // "kind:name" of declarations with errors
+  std::map<std::string, std::optional<job::Program>> programs_;
+  std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
+};
+
+// How far the joints as `target` wrote them put the tip from where the job wants it: the
+// worst over the job's points, mm. Reports, and gives nothing, if they cannot be read back.
+std::optional<double> written_deviation(const job::Job& job, const Backend& target, const std::vector<OutputFile>& files,
+                                        const Kinematics& robot, Diagnostics& diags, Span where) {
+  const std::optional<std::vector<Joints>> written = target.written_joints(job, files);
+  if (!written || written->size() != job.points.size()) {
+    diags.error(DiagId::E0711, where,
+                fmt::format("section '{}': the files of target '{}' do not read back to the job's {} teaching points",
+                            job.section, target.name(), job.points.size()));
+    return std::nullopt;
+  }
+  double worst = 0;
+  const job::Point* worst_point = nullptr;
+  for (size_t i = 0; i < written->size(); ++i) {
+    const double d = (robot.tip((*written)[i]).p - job.points[i].tip.p).norm();
+    if (!(d <= worst)) {  // NaN is the worst of all
+      worst = d;
+      worst_point = &job.points[i];
+    }
+  }
+  if (worst_point != nullptr && !(worst <= job.controller.tip_tolerance_mm)) {
+    Diagnostic& d = diags.warning(
+        DiagId::W0701, where,
+        fmt::format("section '{}': the joints target '{}' writes put the tip of '{}' {:.3f} mm from its target, beyond "
+                    "the tolerance {:g} mm of '{}'",
+                    job.section, target.name(), worst_point->name, worst, job.controller.tip_tolerance_mm, job.robot));
+    d.notes.push_back("the format rounds the joints; the rounded joints are what the controller drives to");
+    d.help = fmt::format("a format with more decimals, or tip_tolerance = ... mm in robot system '{}'", job.robot);
+  }
+  return worst;
+}
+
+// Compiles one resolved section and emits it for every target; a target that refuses it
+// leaves the section with no files at all. Whatever goes wrong in here stays in this
+// section: an exception (a bug in weldc) becomes its error, and the other sections go on.
+void compile_one(Work& w, const std::vector<const Backend*>& targets) {
+  if (!w.resolved) return;
+  try {
+    w.job = compile_section(w.inputs, w.diags);
+    for (const Backend* target : targets) {
+      if (!w.job) break;
+      auto files = target->emit(*w.job, w.diags, w.section->id.span);
+      const std::optional<double> deviation =
+          files ? written_deviation(*w.job, *target, *files, *w.inputs.robot, w.diags, w.section->id.span) : std::nullopt;
+      if (!deviation) {
+        w.job.reset();
+        w.files.clear();
+        w.written_deviation_mm.clear();
+        break;
+      }
+      w.files.emplace_back(target, std::move(*files));
+      w.written_deviation_mm.push_back(*deviation);
+    }
+  } catch (const std::exception& e) {
+    w.job.reset();
+    w.files.clear();
+    w.written_deviation_mm.clear();
+    w.diags.error(DiagId::E0711, w.section->id.span,
+                  fmt::format("section '{}': internal error in weldc: {}", w.section->id.text, e.what()))
+        .help = "please report it with this section; the other sections are compiled";
+  }
+}
+
+// Runs task(0 .. count-1) on `threads` threads. Each task writes only to its own slot, so the
+// result is the same for any thread count. While it runs, `progress` (if any) is called
+// every 100 ms on this thread.
+void parallel_for(size_t count, int threads, const std::function<void(size_t)>& task,
+                  const std::function<void()>& progress) {
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < count; i = next++) task(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  if (progress) {
+    while (next < count) {
+      progress();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  for (std::thread& t : pool) t.join();
+}
+
+// To a tenth, as a person reads it: 122.1, not 122.10000000000001.
+double tenths(double v) { return std::round(v * 10) / 10; }
+
+// 5123.4 s as "1 h 25 min 23 s"; under a minute as "42.1 s".
+std::string duration(double seconds) {
+  if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+  const long s = std::lround(seconds);
+  if (s < 3600) return fmt::format("{} min {:02} s", s / 60, s % 60);
+  return fmt::format("{} h {:02} min {:02} s", s / 3600, (s % 3600) / 60, s % 60);
+}
+
+Json point_json(const job::Point& p) {
+  const XyzZyx pose = xyz_zyx_of(p.tip);
+  Json joints = Json::array();
+  for (int i = 0; i < kAxes; ++i) joints.push_back(to_deg(p.joints[i]));
+  return Json{{"name", p.name},
+              {"kind", p.retargeted ? "retargeted" : "fixed"},
+              {"pose", {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)}},
+              {"joints_deg", joints}};
+}
+
+// The files of one block: the jobs, index.json and a summary per robot system.
+std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
+  std::map<std::string, std::string> files;
+  Json jobs = Json::array();
+  Json failed = Json::array();
+  std::vector<std::string> robot_order;
+  std::map<std::string, std::vector<const Work*>> by_robot;
+  for (const Work& w : work) {
+    const std::string& robot = w.section->robot.text;
+    if (!by_robot.count(robot)) robot_order.push_back(robot);
+    by_robot[robot].push_back(&w);
+    if (!w.job) {
+      failed.push_back(w.section->id.text);
+      continue;
+    }
+    const job::Job& j = *w.job;
+    const std::string folder = file_stem(j.robot);
+    for (size_t t = 0; t < w.files.size(); ++t) {
+      const auto& [target, outputs] = w.files[t];
+      Json paths = Json::array();
+      for (const OutputFile& f : outputs) {
+        paths.push_back(folder + "/" + f.name);
+        files[folder + "/" + f.name] = f.contents;
+      }
+      Json points = Json::array();
+      for (const job::Point& p : j.points) points.push_back(point_json(p));
+      jobs.push_back(Json{{"section", j.section},
+                          {"type", j.program->section_type},
+                          {"program", j.program->name},
+                          {"robot", j.robot},
+                          {"target", target->name()},
+                          {"files", paths},
+                          {"estimated_cycle_s", tenths(j.estimated_cycle_s)},
+                          {"written_tip_deviation_mm", std::round(w.written_deviation_mm[t] * 1e6) / 1e6},
+                          {"points", points}});
+    }
+  }
+  files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
+
+  for (const std::string& robot : robot_order) {
+    std::string text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
+    text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10} {:>10}\n", "#", "section", "type", "program", "cycle s", "arc s");
+    double cycle = 0, arc = 0;
+    int compiled = 0, refused = 0, n = 0;
+    for (const Work* w : by_robot[robot]) {
+      ++n;
+      if (!w->job) {
+        ++refused;
+        text += fmt::format("{:>4}  {:<12} {:<20} refused: see the compiler's messages\n", n, w->section->id.text,
+                            w->section->type.text);
+        continue;
+      }
+      ++compiled;
+      cycle += w->job->estimated_cycle_s;
+      arc += w->job->arc_time_s;
+      text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10.1f} {:>10.1f}\n", n, w->job->section,
+                          w->job->program->section_type, w->job->program->name, w->job->estimated_cycle_s,
+                          w->job->arc_time_s);
+    }
+    text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), home moves not counted\n", compiled,
+                        refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc));
+    files[file_stem(robot) + "/summary.txt"] = text;
+  }
+  return files;
+}
+
+struct BlockWork {
+  const ast::Block* block = nullptr;
+  std::vector<Work> work;  // a section each, in manifest order
+  int compiled = 0;
+  bool written = false;
+  std::string error;  // why not written
+};
+
+// The sections of a block, each resolved or with the reason it cannot be.
+std::vector<Work> resolve_block(const ast::Block& block, Resources& resources) {
+  std::vector<Work> work(block.sections.size());
+  std::map<std::string, const ast::BlockSection*> ids, stems;
+  for (size_t i = 0; i < work.size(); ++i) {
+    Work& w = work[i];
+    const ast::BlockSection& s = block.sections[i];
+    w.section = &s;
+    w.inputs.block = block.name.text;
+    if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
+      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
+      d.secondary.push_back({it->second->id.span, "first given here"});
+      continue;
+    }
+    if (const auto [it, inserted] = stems.emplace(file_stem(s.id.text), &s); !inserted) {
+      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span,
+                                    fmt::format("sections '{}' and '{}' would write the same file '{}'",
+                                                it->second->id.text, s.id.text, file_stem(s.id.text)));
+      d.secondary.push_back({it->second->id.span, "the other one"});
+      continue;
+    }
+    resources.resolve(w);
+  }
+  return work;
+}
+
+}  // namespace
+
+int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
+                std::ostream& err) {
+  std::vector<const Backend*> targets;
+  for (const std::string& name : options.targets) {
+    const Backend* b = backend_named(name);
+    if (b == nullptr) {
+      std::string known;
+      for (const std::string& k : backend_names()) known += (known.empty() ? "" : ", ") + k;
+      fmt::print(err, "weldc compile: error: unknown target '{}' (this weldc has: {})\nRun with --help for more information.\n",
+                 name, known);
+      return 2;
+    }
+    if (std::find(targets.begin(), targets.end(), b) == targets.end()) targets.push_back(b);
+  }
+  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+
+  Diagnostics diags;
+  Workspace ws(diags, options.common.stdlib.empty()
+                          ? default_stdlib_path()
+                          : std::vector<std::filesystem::path>(options.common.stdlib.begin(), options.common.stdlib.end()));
+  std::vector<int> given;
+  for (const std::string& path : paths) given.push_back(ws.load(path));
+  auto report = [&] {
+    if (options.common.format == OutputFormat::kJson) {
+      out << render_json(diags, ws.sources());
+    } else {
+      err << render_text(diags, ws.sources());
+    }
+  };
+  if (std::find(given.begin(), given.end(), -1) != given.end()) {
+    report();
+    return 1;
+  }
+  Resources resources(ws, given);
+  if (resources.blocks.empty()) {
+    diags.error(DiagId::E0401, {}, "no block manifest among the files given").help =
+        "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";
+  }
+
+  RealDisk real_disk;
+  Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
+  std::string error;
+  if (!resources.blocks.empty() && !disk.make_dirs(options.out_dir, &error)) {
+    diags.error(DiagId::E0709, {}, error);
+    report();
+    return 1;
+  }
+
+  // Resolving is serial (it fills the shared caches); what follows is not.
+  std::vector<BlockWork> blocks(resources.blocks.size());
+  size_t total = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    blocks[b].block = resources.blocks[b];
+    blocks[b].work = resolve_block(*blocks[b].block, resources);
+    total += blocks[b].work.size();
+  }
+  std::atomic<size_t> done{0};
+  auto finish_block = [&](BlockWork& bw) {
+    bw.written = replace_folder(disk, options.out_dir, file_stem(bw.block->name.text), block_files(*bw.block, bw.work),
+                                &bw.error);
+    for (Work& w : bw.work) {
+      if (w.job) ++bw.compiled;
+      w.job.reset();  // the files are written: only the messages are kept
+      w.files.clear();
+    }
+  };
+  std::function<void()> progress;
+  if (options.progress) {
+    progress = [&] {
+      fmt::print(err, "\rweldc: compiling: {}/{} sections", done.load(), total);
+      err.flush();
+    };
+  }
+  if (blocks.size() >= static_cast<size_t>(threads)) {
+    // A ship: a block per thread at a time, so that only that many are in memory.
+    parallel_for(blocks.size(), threads, [&](size_t b) {
+      for (Work& w : blocks[b].work) {
+        compile_one(w, targets);
+        ++done;
+      }
+      finish_block(blocks[b]);
+    }, progress);
+  } else {
+    for (BlockWork& bw : blocks) {
+      parallel_for(bw.work.size(), threads, [&](size_t i) {
+        compile_one(bw.work[i], targets);
+        ++done;
+      }, progress);
+      finish_block(bw);
+    }
+  }
+  if (options.progress) fmt::print(err, "\r\x1b[K");
+
+  std::string summary;
+  bool refused = false;
+  for (const BlockWork& bw : blocks) {
+    for (const Work& w : bw.work) {
+      for (const Diagnostic& d : w.diags.all()) diags.report(d);
+    }
+    const std::string& name = bw.block->name.text;
+    if (!bw.written) {
+      diags.error(DiagId::E0709, bw.block->name.span, fmt::format("block '{}' not written: {}", name, bw.error))
+          .notes.push_back("its output folder is as it was before this run");
+      continue;
+    }
+    const size_t count = bw.work.size();
+    if (bw.compiled < static_cast<int>(count)) refused = true;
+    summary += fmt::format("block {}: {} of {} sections compiled{} -> {}\n", name, bw.compiled, count,
+                           bw.compiled < static_cast<int>(count) ? fmt::format(", {} refused", count - bw.compiled) : "",
+                           (std::filesystem::path(options.out_dir) / file_stem(name)).string());
+  }
+  report();
+  if (options.common.format == OutputFormat::kText) out << summary;
+  return diags.has_errors() || refused ? 1 : 0;
+}
+
+}  // namespace weldc

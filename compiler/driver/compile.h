@@ -1,0 +1,30 @@
+// weldc compile (SPEC §4): every section of a block manifest into one job file per
+// controller target, joint targets from its robot system's calibrated IK, written to
+// OUT/<block>/<robot system>/ with OUT/<block>/index.json and a summary per robot.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/commands.h"
+#include "compiler/driver/output.h"
+
+namespace weldc {
+
+struct CompileOptions {
+  std::string out_dir = "out";
+  int threads = 0;  // 0: one per core
+  std::vector<std::string> targets = {"ref"};
+  bool progress = false;  // a progress line on `err` (main sets it when that is a terminal)
+  CommonOptions common;
+  Disk* disk = nullptr;  // null: the real file system
+};
+
+// Compiles every block declared in `files` (the manifests; with a CSV manifest, also the
+// .weld files its robots or section types are in). Exit code 0, 1 (a section refused, or
+// errors in the input) or 2 (usage).
+int run_compile(const std::vector<std::string>& files, const CompileOptions& options, std::ostream& out,
+                std::ostream& err);
+
+}  // namespace weldc

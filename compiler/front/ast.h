@@ -1,0 +1,253 @@
+// The typed syntax tree of a weld file: what compiler/parse.cc makes of PEGTL's parse tree,
+// and all that the later phases see. Every node keeps its source span.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "compiler/front/source.h"
+
+namespace weldc::ast {
+
+struct Name {
+  std::string text;
+  Span span;
+};
+
+// The number of a P variable's name (P30 -> 30): P and one to three digits, as the
+// grammar takes them after a touch or getp; nothing for any other name.
+inline std::optional<int> variable_number(std::string_view name) {
+  if (name.size() < 2 || name.size() > 4 || name[0] != 'P') return std::nullopt;
+  int n = 0;
+  for (const char c : name.substr(1)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + (c - '0');
+  }
+  return n;
+}
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+// 12.5 mm; `unit` is empty for a plain number.
+struct Number {
+  double value = 0;
+  std::string unit;
+  Span unit_span;
+};
+// (a) groups; (a, b, c) lists; a unit after it applies to every element: (0, -10, 0) mm.
+struct List {
+  std::vector<ExprPtr> items;
+  std::string unit;
+  Span unit_span;
+};
+// pose(...), joints(...) deg, box(...), ...
+struct Call {
+  Name function;
+  std::vector<ExprPtr> args;
+  std::string unit;
+  Span unit_span;
+};
+struct Reference {
+  std::string name;
+};
+struct String {
+  std::string value;
+};
+// p.x
+struct Member {
+  ExprPtr object;
+  Name field;
+};
+struct Unary {
+  char op = '-';
+  ExprPtr operand;
+};
+// + - * / < <= > >= == !=
+struct Binary {
+  std::string op;
+  Span op_span;
+  ExprPtr lhs, rhs;
+};
+
+struct Expr {
+  Span span;
+  std::variant<Number, List, Call, Reference, String, Member, Unary, Binary> node;
+};
+
+// name = value, name = low .. high, or a bare flag (no value).
+struct Field {
+  Name key;
+  ExprPtr value;
+  ExprPtr high;
+};
+struct Fields {
+  std::vector<Field> items;
+  Span span;
+};
+
+// --- robots and systems
+
+// link 2 { ... } or joint 2 [assumed] { ... }
+struct Numbered {
+  int number = 0;
+  Span number_span;
+  bool assumed = false;
+  Fields fields;
+};
+struct SystemHeader {
+  Name model;
+  std::string date;
+  Span date_span;
+  std::string source;
+};
+struct Robot {
+  Name name;
+  std::string description;
+  std::optional<SystemHeader> system;  // set for `system NAME : MODEL calibrated ...`
+  std::vector<Numbered> links;
+  std::vector<Numbered> joints;
+  std::vector<Field> properties;
+};
+
+// --- section types and rules
+
+struct Param {
+  Name name;
+  Name dimension;
+  ExprPtr low, high;      // the allowed range, if given
+  ExprPtr default_value;
+  std::string description;
+};
+struct Let {
+  Name name;
+  ExprPtr value;
+};
+struct Require {
+  ExprPtr condition;
+  std::string message;
+  Span span;
+};
+struct Plate {
+  Name name;
+  ExprPtr shape;
+};
+struct Point {
+  Name name;
+  ExprPtr position;
+};
+using SectionItem = std::variant<Param, Let, Require, Plate>;
+struct Section {
+  Name name;
+  std::string description;
+  std::vector<SectionItem> items;
+};
+using RulesItem = std::variant<Let, Point>;
+struct Rules {
+  Name section;
+  std::vector<RulesItem> items;
+  Span span;
+};
+
+// --- standard programs
+
+struct TeachPoint {
+  Name name;
+  std::optional<Name> at;  // the H-point it is bound to; empty: fixed
+  ExprPtr joints;
+};
+struct Condition {
+  Name name;
+  Fields fields;
+};
+struct Home {
+  int number = 0;
+  ExprPtr speed;
+};
+struct MoveJ {
+  Name target;
+  ExprPtr speed;
+  std::optional<int> pl;
+};
+struct MoveL {
+  Name target;
+  ExprPtr speed;  // null when weaving
+  std::optional<int> pl;
+};
+struct MoveC {
+  Name via, target;
+  ExprPtr speed;  // null when weaving
+};
+struct IMov {
+  ExprPtr offset;
+  ExprPtr speed;
+};
+struct Touch {
+  char sign = '+';
+  char axis = 'x';
+  Span direction_span;
+  ExprPtr speed;
+  ExprPtr within;
+  Name result;
+};
+struct GetP {
+  Name result;
+};
+struct ArcOn {
+  Name condition;
+};
+struct ArcOff {
+  std::optional<int> end;
+};
+struct Instruction {
+  Span span;
+  std::variant<Home, MoveJ, MoveL, MoveC, IMov, Touch, GetP, ArcOn, ArcOff> op;
+};
+struct Program {
+  Name name;
+  Name section;
+  std::string description;
+  std::optional<Fields> proven_on;
+  std::optional<Name> taught_on;
+  std::vector<TeachPoint> teach;
+  std::vector<Condition> conditions;
+  std::vector<Instruction> body;
+};
+
+// --- block manifests
+
+struct BlockSection {
+  Name id;
+  Name type;
+  Fields values;
+  Name robot;
+  std::optional<Name> program;
+  Span span;
+};
+struct Block {
+  Name name;
+  std::string description;
+  std::vector<BlockSection> sections;
+};
+
+// --- files
+
+struct Import {
+  std::string target;  // a path (as written) or a stdlib name: robots/mini6
+  bool stdlib = false;
+  Span span;
+};
+
+using Declaration = std::variant<Robot, Section, Rules, Program, Block>;
+
+struct File {
+  int source = -1;
+  std::vector<Import> imports;
+  std::vector<Declaration> declarations;
+};
+
+}  // namespace weldc::ast

@@ -1,0 +1,91 @@
+// Diagnostics: one sink that every phase appends to, and never exits (STYLE: rustc, clang).
+//
+//   path:3:11: error: cannot add a length and an angle [E0301]
+//       3 |   let x = 10 mm + 2 deg
+//         |           ^^^^^ length
+//         |                   ----- angle
+//         = help: convert one side, or fix the unit
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/front/source.h"
+
+namespace weldc {
+
+enum class Severity { Error, Warning, Note };
+
+enum class DiagId {
+#define DIAGNOSTIC(id, severity, summary) id,
+#include "compiler/front/diagnostic_ids.def"
+#undef DIAGNOSTIC
+};
+
+struct DiagInfo {
+  const char* id;
+  Severity severity;
+  const char* summary;
+};
+const DiagInfo& info(DiagId id);
+const std::vector<DiagInfo>& all_diagnostics();
+
+struct Label {
+  Span span;
+  std::string message;
+};
+
+struct Diagnostic {
+  DiagId id;
+  Span span;  // the primary location: the caret goes under it
+  std::string message;
+  std::string primary_label;      // text beside the caret, may be empty
+  std::vector<Label> secondary;   // other spans that explain it
+  std::vector<std::string> notes;
+  std::string help;               // how to fix it, when we know
+
+  Severity severity() const { return info(id).severity; }
+};
+
+class Diagnostics {
+ public:
+  // As compilers do: past this many, errors are counted but not kept or shown.
+  static constexpr int kMaxShown = 100;
+
+  // Adds a diagnostic; an exact repeat of the one before is dropped.
+  void report(Diagnostic d);
+  // Adds an error and returns it, to add labels, notes and help to.
+  Diagnostic& error(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
+  // The same for a warning: shown and counted, but it fails nothing.
+  Diagnostic& warning(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
+
+  const std::vector<Diagnostic>& all() const { return list_; }
+  int error_count() const { return errors_; }
+  int warning_count() const { return warnings_; }
+  bool has_errors() const { return errors_ > 0; }
+  // Errors counted beyond kMaxShown.
+  int not_shown() const { return errors_ - shown_errors_; }
+
+ private:
+  bool keep(const Diagnostic& d);
+  Diagnostic& add(DiagId id, Span span, std::string message);
+
+  std::vector<Diagnostic> list_;
+  int errors_ = 0;
+  int warnings_ = 0;
+  int shown_errors_ = 0;
+  Diagnostic discarded_;  // what error() returns for an error past the limit
+};
+
+// The closest of `candidates` to `word` within two edits: what a "did you mean" help offers.
+std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates);
+
+// The text form above, ending in a newline.
+std::string render_text(const Diagnostic& d, const SourceManager& sources);
+// All of them, then a count line ("2 errors", "1 error, 3 warnings") when there are any.
+std::string render_text(const Diagnostics& diags, const SourceManager& sources);
+// {"diagnostics": [...], "errors": N, "warnings": N}: positions 1-based, columns in characters.
+std::string render_json(const Diagnostics& diags, const SourceManager& sources);
+
+}  // namespace weldc

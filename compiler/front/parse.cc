@@ -1,0 +1,443 @@
+#include "compiler/front/parse.h"
+
+#include <charconv>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <tao/pegtl/contrib/limit_depth.hpp>
+#include <tao/pegtl/contrib/parse_tree.hpp>
+
+#include "grammar/weld.h"
+#include "grammar/weld_errors.h"
+
+namespace weldc {
+namespace {
+
+namespace pegtl = tao::pegtl;
+namespace pt = tao::pegtl::parse_tree;
+namespace g = grammar;
+using Node = pt::node;
+
+// A node with one child is replaced by it; others keep their text and position.
+struct fold : pt::apply<fold> {
+  template <typename N, typename... States>
+  static void transform(std::unique_ptr<N>& n, States&&...) {
+    if (n->children.size() == 1) n = std::move(n->children.front());
+  }
+};
+
+// The rules whose nodes the conversion reads.
+template <typename Rule>
+using selector = pt::selector<
+    Rule,
+    pt::store_content::on<
+        // words and literals
+        g::decl_name, g::key_name, g::model_name, g::dimension_name, g::section_type_name,
+        g::robot_name, g::point_name, g::teach_point_name, g::target, g::result_var,
+        g::condition_name, g::system_name, g::program_name, g::field_name, g::reference,
+        g::function_name, g::stdlib_path, g::number, g::unit, g::string_literal, g::date,
+        g::direction, g::link_number, g::home_number, g::pl_number, g::end_number, g::sign,
+        g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed, g::weave_flag,
+        // expressions and fields
+        g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
+        // declarations and their items
+        g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
+        g::section_decl, g::param_item, g::param_range, g::param_default, g::let_item,
+        g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
+        g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
+        g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
+        g::block_decl, g::block_section, g::section_program, g::description, g::source_data>,
+    fold::on<g::expression, g::value, g::range_high, g::offset, g::field_value, g::comparison,
+             g::compared, g::sum, g::term, g::product, g::operand, g::unary, g::postfix,
+             g::with_unit>>;
+
+// Every rule counts towards the depth limit, so that no input can exhaust the stack.
+template <typename>
+struct depth_action : pegtl::limit_depth<kMaxRuleDepth> {};
+
+// Walks the parse tree of one file into its AST.
+class Converter {
+ public:
+  Converter(int file, Diagnostics& diags) : file_(file), diags_(diags) {}
+
+  ast::File convert(const Node& root) {
+    ast::File out;
+    out.source = file_;
+    for (const auto& child : root.children) {
+      const Node& n = *child;
+      if (n.is_type<g::import_decl>()) {
+        out.imports.push_back(import(n));
+      } else if (n.is_type<g::robot_decl>() || n.is_type<g::system_decl>()) {
+        out.declarations.emplace_back(robot(n));
+      } else if (n.is_type<g::section_decl>()) {
+        out.declarations.emplace_back(section(n));
+      } else if (n.is_type<g::rules_decl>()) {
+        out.declarations.emplace_back(rules(n));
+      } else if (n.is_type<g::program_decl>()) {
+        out.declarations.emplace_back(program(n));
+      } else if (n.is_type<g::block_decl>()) {
+        out.declarations.emplace_back(block(n));
+      }
+    }
+    return out;
+  }
+
+ private:
+  Span span(const Node& n) const {
+    const uint32_t begin = static_cast<uint32_t>(n.begin().byte);
+    const uint32_t end = n.has_content() ? static_cast<uint32_t>(n.end().byte) : begin;
+    return {file_, begin, end};
+  }
+  // A node's span reaching to the end of its last descendant.
+  Span full_span(const Node& n) const {
+    Span s = span(n);
+    const Node* last = &n;
+    while (!last->has_content() && !last->children.empty()) last = last->children.back().get();
+    if (last->has_content()) s.end = static_cast<uint32_t>(last->end().byte);
+    return s;
+  }
+  ast::Name name(const Node& n) const { return {n.string(), span(n)}; }
+
+  std::string string_value(const Node& n) const {
+    const std::string_view raw = n.string_view();
+    std::string out;
+    for (size_t i = 1; i + 1 < raw.size(); ++i) {
+      if (raw[i] == '\\' && i + 2 < raw.size()) ++i;
+      out += raw[i];
+    }
+    return out;
+  }
+
+  int integer(const Node& n) {
+    int value = 0;
+    const std::string_view text = n.string_view();
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr != text.data() + text.size()) {
+      diags_.error(DiagId::E0102, span(n), fmt::format("'{}' is too large for a whole number", text));
+    }
+    return value;
+  }
+
+  double number(const Node& n) {
+    double value = 0;
+    const std::string_view text = n.string_view();
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || !std::isfinite(value)) {
+      diags_.error(DiagId::E0102, span(n), fmt::format("'{}' is outside the range of numbers", text));
+      return 0;
+    }
+    return value;
+  }
+
+  const Node* find(const Node& n, auto is) const {
+    for (const auto& c : n.children) {
+      if (is(*c)) return c.get();
+    }
+    return nullptr;
+  }
+  template <typename Rule>
+  const Node* child(const Node& n) const {
+    return find(n, [](const Node& c) { return c.is_type<Rule>(); });
+  }
+
+  std::string description_of(const Node& n) const {
+    const Node* d = child<g::description>(n);
+    return d ? string_value(*d) : std::string();
+  }
+
+  // --- expressions
+
+  static bool is_operator(const Node& n) {
+    return n.is_type<g::mul_op>() || n.is_type<g::add_op>() || n.is_type<g::compare_op>();
+  }
+
+  ast::ExprPtr expr(const Node& n) {
+    auto e = std::make_unique<ast::Expr>();
+    e->span = full_span(n);
+    if (n.is_type<g::number>()) {
+      e->node = ast::Number{number(n), "", {}};
+    } else if (n.is_type<g::reference>()) {
+      e->node = ast::Reference{n.string()};
+    } else if (n.is_type<g::string_literal>()) {
+      e->node = ast::String{string_value(n)};
+    } else if (n.is_type<g::paren_list>()) {
+      ast::List list;
+      for (const auto& c : n.children) list.items.push_back(expr(*c));
+      e->node = std::move(list);
+    } else if (n.is_type<g::call>()) {
+      ast::Call call;
+      call.function = name(*n.children.front());
+      for (size_t i = 1; i < n.children.size(); ++i) call.args.push_back(expr(*n.children[i]));
+      e->node = std::move(call);
+    } else if (n.children.size() == 2 && n.children.back()->is_type<g::unit>()) {
+      // with_unit: the unit goes on the number, list or call before it.
+      ast::ExprPtr inner = expr(*n.children.front());
+      const Node& unit = *n.children.back();
+      std::visit(
+          [&](auto& v) {
+            if constexpr (requires { v.unit; }) {
+              v.unit = unit.string();
+              v.unit_span = span(unit);
+            }
+          },
+          inner->node);
+      inner->span = e->span;
+      return inner;
+    } else if (!n.children.empty() && n.children.front()->is_type<g::sign>()) {
+      e->node = ast::Unary{n.children.front()->string_view()[0], expr(*n.children.back())};
+    } else if (n.children.size() >= 2 && n.children[1]->is_type<g::member>()) {
+      // postfix: a.x.y
+      ast::ExprPtr object = expr(*n.children.front());
+      for (size_t i = 1; i < n.children.size(); ++i) {
+        auto m = std::make_unique<ast::Expr>();
+        m->span = {file_, object->span.begin, span(*n.children[i]).end};
+        m->node = ast::Member{std::move(object), name(*n.children[i]->children.front())};
+        object = std::move(m);
+      }
+      return object;
+    } else if (n.children.size() >= 3 && is_operator(*n.children[1])) {
+      // a op b op c ...: left to right.
+      ast::ExprPtr lhs = expr(*n.children.front());
+      for (size_t i = 1; i + 1 < n.children.size(); i += 2) {
+        auto b = std::make_unique<ast::Expr>();
+        ast::ExprPtr rhs = expr(*n.children[i + 1]);
+        b->span = {file_, lhs->span.begin, rhs->span.end};
+        b->node = ast::Binary{n.children[i]->string(), span(*n.children[i]), std::move(lhs), std::move(rhs)};
+        lhs = std::move(b);
+      }
+      return lhs;
+    }
+    return e;
+  }
+
+  ast::Field field(const Node& n) {
+    ast::Field f;
+    f.key = name(*n.children.front());
+    if (n.children.size() >= 2) {
+      // field_value folds to the value alone, or keeps [value, range_high].
+      const Node& v = *n.children[1];
+      if (v.is_type<g::field_value>()) {
+        f.value = expr(*v.children.front());
+        f.high = expr(*v.children.back());
+      } else {
+        f.value = expr(v);
+      }
+    }
+    return f;
+  }
+
+  ast::Fields fields(const Node& n) {
+    ast::Fields out;
+    out.span = span(n);
+    for (const auto& c : n.children) out.items.push_back(field(*c));
+    return out;
+  }
+
+  // --- declarations
+
+  ast::Import import(const Node& n) {
+    const Node& target = *n.children.front();
+    return {target.is_type<g::string_literal>() ? string_value(target) : target.string(),
+            target.is_type<g::stdlib_path>(), span(n)};
+  }
+
+  ast::Robot robot(const Node& n) {
+    ast::Robot r;
+    r.name = name(*child<g::decl_name>(n));
+    r.description = description_of(n);
+    if (n.is_type<g::system_decl>()) {
+      ast::SystemHeader h;
+      h.model = name(*child<g::model_name>(n));
+      const Node& date = *child<g::date>(n);
+      h.date = date.string();
+      h.date_span = span(date);
+      h.source = string_value(*child<g::source_data>(n));
+      r.system = std::move(h);
+    }
+    for (const auto& c : n.children) {
+      if (c->is_type<g::link_item>() || c->is_type<g::joint_item>()) {
+        ast::Numbered item;
+        const Node& number = *child<g::link_number>(*c);
+        item.number = integer(number);
+        item.number_span = span(number);
+        item.assumed = child<g::assumed>(*c) != nullptr;
+        item.fields = fields(*child<g::link_fields>(*c));
+        (c->is_type<g::link_item>() ? r.links : r.joints).push_back(std::move(item));
+      } else if (c->is_type<g::property>()) {
+        r.properties.push_back(field(*c));
+      }
+    }
+    return r;
+  }
+
+  ast::Let let(const Node& n) { return {name(*n.children[0]), expr(*n.children[1])}; }
+
+  ast::Section section(const Node& n) {
+    ast::Section s;
+    s.name = name(*child<g::decl_name>(n));
+    s.description = description_of(n);
+    for (const auto& c : n.children) {
+      const Node& item = *c;
+      if (item.is_type<g::param_item>()) {
+        ast::Param p;
+        p.name = name(*item.children[0]);
+        p.dimension = name(*item.children[1]);
+        if (const Node* range = child<g::param_range>(item)) {
+          p.low = expr(*range->children[0]);
+          p.high = expr(*range->children[1]);
+        }
+        if (const Node* d = child<g::param_default>(item)) p.default_value = expr(*d->children[0]);
+        p.description = description_of(item);
+        s.items.emplace_back(std::move(p));
+      } else if (item.is_type<g::let_item>()) {
+        s.items.emplace_back(let(item));
+      } else if (item.is_type<g::require_item>()) {
+        s.items.emplace_back(ast::Require{expr(*item.children[0]), description_of(item), span(item)});
+      } else if (item.is_type<g::plate_item>()) {
+        s.items.emplace_back(ast::Plate{name(*item.children[0]), expr(*item.children[1])});
+      }
+    }
+    return s;
+  }
+
+  ast::Rules rules(const Node& n) {
+    ast::Rules r;
+    r.section = name(*child<g::section_type_name>(n));
+    r.span = span(n);
+    for (const auto& c : n.children) {
+      if (c->is_type<g::let_item>()) {
+        r.items.emplace_back(let(*c));
+      } else if (c->is_type<g::point_item>()) {
+        r.items.emplace_back(ast::Point{name(*c->children[0]), expr(*c->children[1])});
+      }
+    }
+    return r;
+  }
+
+  std::optional<int> pl_of(const Node& n) {
+    if (const Node* pl = child<g::pl_number>(n)) return integer(*pl);
+    return std::nullopt;
+  }
+
+  ast::Instruction instruction(const Node& n) {
+    ast::Instruction in;
+    in.span = span(n);
+    const bool weaving = child<g::weave_flag>(n) != nullptr;
+    if (n.is_type<g::home>()) {
+      in.op = ast::Home{integer(*n.children[0]), expr(*n.children[1])};
+    } else if (n.is_type<g::movej>()) {
+      in.op = ast::MoveJ{name(*n.children[0]), expr(*n.children[1]), pl_of(n)};
+    } else if (n.is_type<g::movel>()) {
+      in.op = ast::MoveL{name(*n.children[0]), weaving ? nullptr : expr(*n.children[1]), pl_of(n)};
+    } else if (n.is_type<g::movec>()) {
+      in.op = ast::MoveC{name(*n.children[0]), name(*n.children[1]),
+                         weaving ? nullptr : expr(*n.children[2])};
+    } else if (n.is_type<g::imov>()) {
+      in.op = ast::IMov{expr(*n.children[0]), expr(*n.children[1])};
+    } else if (n.is_type<g::touch>()) {
+      ast::Touch t;
+      const Node& direction = *n.children[0];
+      t.sign = direction.string_view()[0];
+      t.axis = direction.string_view()[1];
+      t.direction_span = span(direction);
+      t.speed = expr(*n.children[1]);
+      t.within = expr(*n.children[2]);
+      t.result = name(*n.children[3]);
+      in.op = std::move(t);
+    } else if (n.is_type<g::getp>()) {
+      in.op = ast::GetP{name(*n.children[0])};
+    } else if (n.is_type<g::arc_on>()) {
+      in.op = ast::ArcOn{name(*n.children[0])};
+    } else if (n.is_type<g::arc_off>()) {
+      ast::ArcOff off;
+      if (const Node* end = child<g::end_number>(n)) off.end = integer(*end);
+      in.op = off;
+    }
+    return in;
+  }
+
+  static bool is_instruction(const Node& n) {
+    return n.is_type<g::home>() || n.is_type<g::movej>() || n.is_type<g::movel>() ||
+           n.is_type<g::movec>() || n.is_type<g::imov>() || n.is_type<g::touch>() ||
+           n.is_type<g::getp>() || n.is_type<g::arc_on>() || n.is_type<g::arc_off>();
+  }
+
+  ast::Program program(const Node& n) {
+    ast::Program p;
+    p.name = name(*child<g::decl_name>(n));
+    p.section = name(*child<g::section_type_name>(n));
+    p.description = description_of(n);
+    for (const auto& c : n.children) {
+      const Node& item = *c;
+      if (item.is_type<g::proven_item>()) {
+        p.proven_on = fields(*item.children[0]);
+      } else if (item.is_type<g::taught_item>()) {
+        p.taught_on = name(*item.children[0]);
+      } else if (item.is_type<g::teach_point>()) {
+        ast::TeachPoint t;
+        t.name = name(*item.children[0]);
+        if (const Node* at = child<g::bound_to>(item)) t.at = name(*at->children[0]);
+        t.joints = expr(*item.children.back());
+        p.teach.push_back(std::move(t));
+      } else if (item.is_type<g::condition_item>()) {
+        p.conditions.push_back({name(*item.children[0]), fields(*item.children[1])});
+      } else if (is_instruction(item)) {
+        p.body.push_back(instruction(item));
+      }
+    }
+    return p;
+  }
+
+  ast::Block block(const Node& n) {
+    ast::Block b;
+    b.name = name(*child<g::decl_name>(n));
+    b.description = description_of(n);
+    for (const auto& c : n.children) {
+      if (!c->is_type<g::block_section>()) continue;
+      ast::BlockSection s;
+      s.id = name(*c->children[0]);
+      s.type = name(*c->children[1]);
+      s.values = fields(*c->children[2]);
+      s.robot = name(*c->children[3]);
+      if (const Node* p = child<g::section_program>(*c)) s.program = name(*p->children[0]);
+      s.span = span(*c);
+      b.sections.push_back(std::move(s));
+    }
+    return b;
+  }
+
+  int file_;
+  Diagnostics& diags_;
+};
+
+}  // namespace
+
+std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags) {
+  const SourceFile& file = sources.file(source);
+  pegtl::memory_input in(file.text().data(), file.text().size(), file.path());
+  try {
+    const auto root = pt::parse<g::file, selector, depth_action, g::control>(in);
+    if (!root) {
+      diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
+      return std::nullopt;
+    }
+    const int errors_before = diags.error_count();
+    ast::File out = Converter(source, diags).convert(*root);
+    if (diags.error_count() > errors_before) return std::nullopt;
+    return out;
+  } catch (const pegtl::parse_error& e) {
+    const pegtl::position& p = e.positions().front();
+    const uint32_t at = static_cast<uint32_t>(p.byte);
+    const bool too_deep = e.message() == "maximum parser rule nesting depth exceeded";
+    if (too_deep) {
+      diags.error(DiagId::E0101, {source, at, at + 1},
+                  "expressions or blocks nest too deeply here")
+          .help = "a real weld file nests a few levels; this one goes past the parser's limit";
+    } else {
+      diags.error(DiagId::E0100, {source, at, at + 1}, std::string(e.message()));
+    }
+    return std::nullopt;
+  }
+}
+
+}  // namespace weldc

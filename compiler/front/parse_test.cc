@@ -1,0 +1,104 @@
+#include "compiler/front/parse.h"
+
+#include <gtest/gtest.h>
+
+namespace weldc {
+namespace {
+
+struct Parsed {
+  SourceManager sources;
+  Diagnostics diags;
+  std::optional<ast::File> file;
+  std::string errors() const { return render_text(diags, sources); }
+};
+
+std::unique_ptr<Parsed> parse_text(std::string text) {
+  auto p = std::make_unique<Parsed>();
+  const int f = p->sources.add("test.weld", std::move(text));
+  p->file = parse(p->sources, f, p->diags);
+  return p;
+}
+
+TEST(Parse, RobotWithLinksJointsAndProperties) {
+  const auto p = parse_text(R"(robot mini6 "the paper's robot" {
+  link 2 { dtheta = 0 deg, a = 350 mm, d = 0 mm, alpha = 0 deg, beta = 0 deg }
+  joint 2 assumed { range = -120 deg .. 100 deg, speed = 180 deg/s }
+  base = pose(430 mm, 810 mm, 340 mm, -90 deg, 0 deg, 0 deg)
+})");
+  ASSERT_TRUE(p->file) << p->errors();
+  const auto& robot = std::get<ast::Robot>(p->file->declarations.at(0));
+  EXPECT_EQ(robot.name.text, "mini6");
+  EXPECT_EQ(robot.description, "the paper's robot");
+  ASSERT_EQ(robot.links.size(), 1u);
+  EXPECT_EQ(robot.links[0].number, 2);
+  ASSERT_EQ(robot.links[0].fields.items.size(), 5u);
+  const ast::Field& a = robot.links[0].fields.items[1];
+  EXPECT_EQ(a.key.text, "a");
+  const auto& number = std::get<ast::Number>(a.value->node);
+  EXPECT_EQ(number.value, 350);
+  EXPECT_EQ(number.unit, "mm");
+  ASSERT_EQ(robot.joints.size(), 1u);
+  EXPECT_TRUE(robot.joints[0].assumed);
+  EXPECT_TRUE(robot.joints[0].fields.items[0].high);
+  const auto& base = std::get<ast::Call>(robot.properties.at(0).value->node);
+  EXPECT_EQ(base.function.text, "pose");
+  EXPECT_EQ(base.args.size(), 6u);
+}
+
+TEST(Parse, ExpressionsKeepPrecedenceAndSpans) {
+  const auto p = parse_text("rules for s {\n  let x = 1 mm + 2 mm * 3 - y.z\n}\n");
+  ASSERT_TRUE(p->file) << p->errors();
+  const auto& rules = std::get<ast::Rules>(p->file->declarations.at(0));
+  const auto& let = std::get<ast::Let>(rules.items.at(0));
+  // ((1 mm + (2 mm * 3)) - y.z)
+  const auto& minus = std::get<ast::Binary>(let.value->node);
+  EXPECT_EQ(minus.op, "-");
+  EXPECT_TRUE(std::holds_alternative<ast::Member>(minus.rhs->node));
+  const auto& plus = std::get<ast::Binary>(minus.lhs->node);
+  EXPECT_EQ(plus.op, "+");
+  EXPECT_EQ(std::get<ast::Binary>(plus.rhs->node).op, "*");
+  const std::string& text = p->sources.file(0).text();
+  EXPECT_EQ(text.substr(let.value->span.begin, let.value->span.end - let.value->span.begin),
+            "1 mm + 2 mm * 3 - y.z");
+}
+
+TEST(Parse, ListWithAUnit) {
+  const auto p = parse_text("program p for s { do { imov (0, -10, 0) mm speed 30 mm/s } }");
+  ASSERT_TRUE(p->file) << p->errors();
+  const auto& program = std::get<ast::Program>(p->file->declarations.at(0));
+  const auto& imov = std::get<ast::IMov>(program.body.at(0).op);
+  const auto& list = std::get<ast::List>(imov.offset->node);
+  EXPECT_EQ(list.items.size(), 3u);
+  EXPECT_EQ(list.unit, "mm");
+  EXPECT_EQ(std::get<ast::Number>(imov.speed->node).unit, "mm/s");
+}
+
+TEST(Parse, SyntaxErrorIsLocated) {
+  const auto p = parse_text("robot r {\n  link 1 { a = 1 mm b = 2 mm }\n}\n");
+  EXPECT_FALSE(p->file);
+  EXPECT_EQ(p->errors(),
+            "test.weld:2:21: error: expected ',' or '}' [E0100]\n"
+            "2 |   link 1 { a = 1 mm b = 2 mm }\n"
+            "  |                     ^\n"
+            "1 error\n");
+}
+
+TEST(Parse, HugeNumberIsOutOfRange) {
+  const auto p = parse_text("rules for s { let x = 1e999 mm }");
+  EXPECT_FALSE(p->file);
+  EXPECT_EQ(p->errors(),
+            "test.weld:1:23: error: '1e999' is outside the range of numbers [E0102]\n"
+            "1 | rules for s { let x = 1e999 mm }\n"
+            "  |                       ^^^^^\n"
+            "1 error\n");
+}
+
+TEST(Parse, DeepNestingIsRefusedNotOverflowed) {
+  const auto p = parse_text("rules for s { let x = " + std::string(100000, '(') + "1");
+  EXPECT_FALSE(p->file);
+  ASSERT_EQ(p->diags.all().size(), 1u);
+  EXPECT_EQ(p->diags.all()[0].id, DiagId::E0101);
+}
+
+}  // namespace
+}  // namespace weldc

@@ -1,0 +1,94 @@
+// The files of one run: read, parsed, their imports followed, their declarations indexed
+// by name. A .csv file is a block manifest as a table (compiler/csv_manifest.h). Imports are by path (relative to the importing file) or by standard-library
+// name (robots/mini6 is <stdlib>/robots/mini6.weld, searched along the stdlib path).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/front/ast.h"
+#include "compiler/front/diagnostics.h"
+#include "compiler/front/source.h"
+
+namespace weldc {
+
+// Files larger than this are refused (E0003): no real weld file comes near it.
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+
+// Where the standard library is: $WELDC_STDLIB if set, else the one built with weldc.
+std::vector<std::filesystem::path> default_stdlib_path();
+
+// A declaration and the file it is in.
+template <typename T>
+struct Declared {
+  const T* decl = nullptr;
+  int file = -1;
+  explicit operator bool() const { return decl != nullptr; }
+};
+
+class Workspace {
+ public:
+  Workspace(Diagnostics& diags, std::vector<std::filesystem::path> stdlib_path);
+
+  // Loads a file and all it imports. The file's index in sources(), or -1 if it could not
+  // be read or parsed (the reason is in the diagnostics).
+  int load(const std::filesystem::path& path);
+  // Reads a data file (a table of measurements) as a source, checked as text but not
+  // parsed; its index in sources(), or -1 (the reason is in the diagnostics).
+  int read_data(const std::filesystem::path& path);
+  // Loads a standard-library file by name ("robots/mini6"); -1 if there is none.
+  int load_stdlib(const std::string& name, Span from = {});
+
+  const SourceManager& sources() const { return sources_; }
+  Diagnostics& diagnostics() { return diags_; }
+  // The parsed file of a source index; null for files that failed.
+  const ast::File* file(int source) const { return files_.at(source).get(); }
+
+  Declared<ast::Robot> robot(const std::string& name) const { return find(robots_, name); }
+  Declared<ast::Section> section(const std::string& name) const { return find(sections_, name); }
+  Declared<ast::Rules> rules_for(const std::string& section) const { return find(rules_, section); }
+  Declared<ast::Program> program(const std::string& name) const { return find(programs_, name); }
+  Declared<ast::Block> block(const std::string& name) const { return find(blocks_, name); }
+
+  // Names of a kind, for "did you mean" help.
+  std::vector<std::string> robot_names() const;
+  std::vector<const ast::Rules*> all_rules() const;
+  std::vector<const ast::Program*> programs_for(const std::string& section) const;
+
+ private:
+  template <typename T>
+  using Index = std::map<std::string, Declared<T>>;
+  template <typename T>
+  static Declared<T> find(const Index<T>& index, const std::string& name) {
+    const auto it = index.find(name);
+    return it == index.end() ? Declared<T>{} : it->second;
+  }
+
+  int load_file(const std::filesystem::path& path, Span from);
+  void load_what_a_table_names(const ast::File& table);
+  void index(int source);
+  template <typename T>
+  void add(Index<T>& index, const std::string& name, Span span, const T& decl, int source,
+           const char* kind);
+  std::optional<std::string> read(const std::filesystem::path& path, Span from);
+  // Adds a file's text as a source (*source); false after reporting a byte that is not UTF-8.
+  bool add_text(const std::filesystem::path& path, std::string text, int* source);
+
+  Diagnostics& diags_;
+  std::vector<std::filesystem::path> stdlib_path_;
+  SourceManager sources_;
+  std::vector<std::unique_ptr<ast::File>> files_;  // by source index; they never move
+  std::map<std::filesystem::path, int> loaded_;  // canonical path -> source index
+  std::vector<std::filesystem::path> loading_;   // the import chain being loaded
+  Index<ast::Robot> robots_;
+  Index<ast::Section> sections_;
+  Index<ast::Rules> rules_;
+  Index<ast::Program> programs_;
+  Index<ast::Block> blocks_;
+};
+
+}  // namespace weldc

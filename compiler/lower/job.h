@@ -1,0 +1,153 @@
+// What `weldc compile` makes of a standard program and of one section: the program lowered
+// to plain numbers once (the same for every section of its type), and the job of one
+// section (its teaching points retargeted). Back-ends read these and nothing else, so a
+// back-end never sees the syntax tree, evaluates an expression, resolves a name or tracks
+// the arc: every instruction says where it goes, at what speed in mm/s, and with which
+// welding condition the arc is on while it runs. A back-end only formats.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "compiler/front/source.h"
+#include "runtime/frame.h"
+#include "runtime/robot_model.h"
+
+namespace weldc::job {
+
+// A teaching point of the program: an index into Program::teach and Job::points.
+struct TeachRef {
+  int index = 0;
+  friend bool operator==(const TeachRef&, const TeachRef&) = default;
+};
+// A position variable (P30), set on the controller by a touch or a get-position.
+struct Variable {
+  int number = 0;
+  friend bool operator==(const Variable&, const Variable&) = default;
+};
+// Where a move goes: resolved once, when the program is lowered.
+using Target = std::variant<TeachRef, Variable>;
+
+// A move's speed: mm/s, or a fraction of the robot's joint speeds (20 % = 0.2).
+struct Speed {
+  double value = 0;
+  bool percent = false;
+};
+
+// A welding condition: the controller's condition number and what the program says of it.
+struct Condition {
+  std::string name;
+  int number = 1;  // `file = n`, else its place among the program's conditions, from 1
+  std::optional<double> current_a, voltage_v, speed_mm_s, weave_width_mm, weave_frequency_hz;
+};
+
+struct Home {
+  int number = 1;
+  Speed speed;
+};
+struct MoveJ {
+  Target target;
+  Speed speed;
+  int pl = 0;
+};
+// A linear move. A weaving one runs at its condition's welding speed, resolved into `speed`.
+struct MoveL {
+  Target target;
+  Speed speed;
+  bool weave = false;
+  int pl = 0;
+};
+struct MoveC {
+  Target via, target;
+  Speed speed;
+  bool weave = false;
+};
+struct IMov {
+  Eigen::Vector3d offset_mm;
+  Speed speed;
+};
+struct Touch {
+  int axis = 0;  // 0 x, 1 y, 2 z
+  int sign = 1;  // +1 or -1
+  Speed speed;
+  double within_mm = 0;
+  Variable result;
+};
+struct GetP {
+  Variable result;
+};
+struct ArcOn {
+  int condition = 0;  // index into Program::conditions
+};
+struct ArcOff {
+  int end = 1;
+};
+using Op = std::variant<Home, MoveJ, MoveL, MoveC, IMov, Touch, GetP, ArcOn, ArcOff>;
+
+// One instruction with the state it runs in.
+struct Instruction {
+  Op op;
+  // The condition (index into Program::conditions) the arc is on with while this runs;
+  // for `arc on` the one it switches on, for `arc off` the one it switches off.
+  std::optional<int> arc;
+  Span span;  // of the instruction in the program, for messages
+};
+
+// A teaching point of the standard program as taught.
+struct TaughtPoint {
+  std::string name;
+  std::string hpoint;  // empty: fixed
+  Joints joints;       // rad, as taught on the taught-on robot
+  Frame tip;           // their forward kinematics there: the torch pose to keep
+  Span span;           // of its name in the program, for messages
+};
+
+struct Program {
+  std::string name;
+  std::string section_type;
+  std::string taught_on;
+  std::vector<TaughtPoint> teach;
+  std::vector<Condition> conditions;
+  std::vector<Instruction> body;
+};
+
+// "P30": a variable's name as the program and the reference format write it.
+std::string variable_name(Variable v);
+// The name of a target: the teaching point's, or the variable's.
+std::string target_name(const Program& program, const Target& target);
+
+// A teaching point of one section's job.
+struct Point {
+  std::string name;
+  bool retargeted = false;
+  Frame tip;     // the torch tip in [W] on the section's robot system
+  Joints joints;  // rad
+  // How the tip moves with each joint there (mm/rad): what a back-end that rounds the
+  // joints needs to round them where the tip moves least (round_for_tip in backend.h).
+  Eigen::Matrix<double, 3, kAxes> tip_jacobian = Eigen::Matrix<double, 3, kAxes>::Zero();
+};
+
+// What the job's robot system says of its controller.
+struct Controller {
+  std::array<JointRange, kAxes> limits{};         // joint ranges, rad
+  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
+};
+
+struct Job {
+  std::string block;
+  std::string section;
+  std::string robot;  // the robot system
+  Controller controller;
+  const Program* program = nullptr;
+  std::vector<Point> points;  // in the program's teach order
+  double estimated_cycle_s = 0;
+  double arc_time_s = 0;
+};
+
+}  // namespace weldc::job

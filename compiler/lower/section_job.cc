@@ -1,0 +1,321 @@
+#include "compiler/lower/section_job.h"
+
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "compiler/sema/check.h"
+#include "runtime/ik.h"
+
+namespace weldc {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+std::string format_point(const Vec3& p) { return fmt::format("({:.1f}, {:.1f}, {:.1f}) mm", p.x(), p.y(), p.z()); }
+
+const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
+
+// The length of the circular arc from a through b to c; the two chords if they are in line.
+double arc_length(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = b - a, v = c - a, w = u.cross(v);
+  if (w.squaredNorm() < 1e-12 * u.squaredNorm() * v.squaredNorm() || w.squaredNorm() == 0) {
+    return u.norm() + (c - b).norm();
+  }
+  const Vec3 center = a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2 * w.squaredNorm());
+  const Vec3 n = w.normalized();
+  auto angle = [&](const Vec3& from, const Vec3& to) {
+    const Vec3 x = from - center, y = to - center;
+    double t = std::atan2(x.cross(y).dot(n), x.dot(y));
+    return t < 0 ? t + 2 * kPi : t;
+  };
+  return (a - center).norm() * (angle(a, b) + angle(b, c));
+}
+
+struct Box {
+  std::string name;
+  Vec3 lo, hi;
+};
+
+// Where a touch from `start` along sign * axis meets the nearest plate.
+struct TouchHit {
+  const Box* plate = nullptr;
+  double distance = 0;
+  bool starts_inside = false;
+};
+TouchHit cast(const std::vector<Box>& plates, const Vec3& start, int axis, int sign) {
+  TouchHit best;
+  for (const Box& b : plates) {
+    bool across = true;  // the ray's line passes through the box's cross-section
+    for (int k = 0; k < 3; ++k) {
+      if (k != axis && (start[k] < b.lo[k] || start[k] > b.hi[k])) across = false;
+    }
+    if (!across) continue;
+    if (start[axis] > b.lo[axis] && start[axis] < b.hi[axis]) {
+      return {&b, 0, true};
+    }
+    const double d = sign > 0 ? b.lo[axis] - start[axis] : start[axis] - b.hi[axis];
+    if (d < 0) continue;
+    if (best.plate == nullptr || d < best.distance) best = {&b, d, false};
+  }
+  return best;
+}
+
+class SectionCompiler {
+ public:
+  SectionCompiler(const SectionInputs& in, Diagnostics& diags)
+      : in_(in), s_(*in.section), p_(*in.program), diags_(diags) {}
+
+  std::optional<job::Job> compile() {
+    const int errors = diags_.error_count();
+    const auto values = parameter_values(diags_, *in_.type, s_.values, who());
+    if (!values) return std::nullopt;
+    Scope plates;
+    const auto scope = section_scope(diags_, *in_.type, *values, s_.values.span, &plates);
+    if (!scope) return std::nullopt;
+    for (const auto& [name, v] : plates) {
+      plates_.push_back({name, Vec3(std::min(v.x[0], v.x[3]), std::min(v.x[1], v.x[4]), std::min(v.x[2], v.x[5])),
+                         Vec3(std::max(v.x[0], v.x[3]), std::max(v.x[1], v.x[4]), std::max(v.x[2], v.x[5]))});
+    }
+    const auto hpoints = rule_points(diags_, *in_.rules, *scope);
+    if (!hpoints) return std::nullopt;
+
+    job::Job job;
+    job.block = in_.block;
+    job.section = s_.id.text;
+    job.robot = in_.robot->robot().name;
+    job.controller = in_.controller;
+    job.program = &p_;
+    for (const job::TaughtPoint& t : p_.teach) {
+      if (auto point = retarget(t, *hpoints)) job.points.push_back(*point);
+    }
+    if (diags_.error_count() > errors) return std::nullopt;
+    for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
+    simulate(job);
+    if (diags_.error_count() > errors) return std::nullopt;
+    return job;
+  }
+
+ private:
+  std::string who() const { return fmt::format("section '{}'", s_.id.text); }
+
+  Diagnostic& refuse(DiagId id, std::string message) {
+    Diagnostic& d = diags_.error(id, s_.id.span, fmt::format("{}: {}", who(), message));
+    d.primary_label = fmt::format("welded by '{}'", in_.robot->robot().name);
+    return d;
+  }
+
+  Span rule_span(const std::string& hpoint) const {
+    for (const ast::RulesItem& item : in_.rules->items) {
+      const ast::Point* p = std::get_if<ast::Point>(&item);
+      if (p != nullptr && p->name.text == hpoint) return p->name.span;
+    }
+    return {};
+  }
+
+  std::optional<job::Point> retarget(const job::TaughtPoint& t, const Scope& hpoints) {
+    const Kinematics& robot = *in_.robot;
+    job::Point out;
+    out.name = t.name;
+    if (t.hpoint.empty()) {  // fixed: the joints as taught; where they put this robot's tip
+      out.joints = t.joints;
+      out.tip = robot.tip(t.joints);
+      if (const auto j = joint_outside_limits(robot.robot(), t.joints)) {
+        refuse(DiagId::E0701, fmt::format("fixed point '{}' has joint {} beyond the limits of '{}'", t.name, *j + 1,
+                                          robot.robot().name));
+        return std::nullopt;
+      }
+      return out;
+    }
+    const Value& h = hpoints.at(t.hpoint);
+    out.retargeted = true;
+    out.tip.R = t.tip.R;
+    out.tip.p = Vec3(h.x[0], h.x[1], h.x[2]);
+    const IkResult r = solve_ik(robot, out.tip, t.joints);
+    const std::string point = fmt::format("'{}' (at '{}')", t.name, t.hpoint);
+    auto explain = [&](Diagnostic& d) {
+      d.secondary.push_back({rule_span(t.hpoint), fmt::format("the rule for '{}'", t.hpoint)});
+      d.secondary.push_back({t.span, fmt::format("taught in '{}'", p_.name)});
+      d.notes.push_back(fmt::format("the target is {} in [W], with the torch as taught on '{}'", format_point(out.tip.p),
+                                    p_.taught_on));
+    };
+    switch (r.status) {
+      case IkStatus::kConverged:
+        break;
+      case IkStatus::kUnreachable:
+        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' by {:.1f} mm", point, robot.robot().name,
+                                                  r.reach_shortfall_mm)));
+        return std::nullopt;
+      case IkStatus::kJointLimit: {
+        const JointRange& range = robot.robot().limits[r.joint];
+        const double value = r.joints[r.joint];
+        explain(refuse(DiagId::E0701, fmt::format("{} needs joint {} at {:.1f} deg, beyond the limit {:.1f} deg of '{}' by {:.1f} deg",
+                                                  point, r.joint + 1, to_deg(value),
+                                                  to_deg(value > range.max ? range.max : range.min), robot.robot().name,
+                                                  to_deg(r.limit_excess_rad))));
+        return std::nullopt;
+      }
+      case IkStatus::kSingular:
+        if (r.position_error_mm > 1e-3 || r.orientation_error_rad > 1e-6) {
+          // The solver stopped at a singular configuration short of the pose: the edge of
+          // what the arm reaches with this torch orientation.
+          explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
+                                                    "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
+                                                    point, robot.robot().name, r.position_error_mm,
+                                                    to_deg(r.orientation_error_rad))));
+        } else {
+          explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
+        }
+        return std::nullopt;
+      case IkStatus::kNotConverged:
+      case IkStatus::kInvalidInput:
+        explain(refuse(DiagId::E0704, fmt::format("{}: {}", point, r.describe())));
+        return std::nullopt;
+    }
+    out.joints = r.joints;
+    const double sigma = smallest_singular_value(robot, r.joints);
+    if (sigma < in_.limits.singularity_margin) {
+      Diagnostic& d = refuse(DiagId::E0702, fmt::format("{} is too near a singularity of '{}': smallest singular value {:.4f}, below the margin {}",
+                                                        point, robot.robot().name, sigma, in_.limits.singularity_margin));
+      explain(d);
+      return std::nullopt;
+    }
+    for (int i = 0; i < kAxes; ++i) {
+      const double change = std::abs(r.joints[i] - t.joints[i]);
+      const bool wrist_flip = i == 4 && std::signbit(r.joints[i]) != std::signbit(t.joints[i]);
+      if (change <= in_.limits.max_joint_change_rad && !wrist_flip) continue;
+      Diagnostic& d = refuse(DiagId::E0703,
+                             wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point,
+                                                      to_deg(r.joints[i]), to_deg(t.joints[i]))
+                                        : fmt::format("{} would move joint {} by {:.1f} deg from its taught value: another arm configuration",
+                                                      point, i + 1, to_deg(change)));
+      explain(d);
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  // Walks the program where the plates are nominal: checks each touch, estimates the time.
+  void simulate(job::Job& job) {
+    std::map<int, Vec3> variables;  // P variables set so far, by number
+    auto position = [&](const job::Target& t) -> std::optional<Vec3> {
+      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].tip.p;
+      const auto it = variables.find(std::get<job::Variable>(t).number);
+      if (it == variables.end()) return std::nullopt;  // set where weldc could not follow the torch
+      return it->second;
+    };
+    auto taught_joints = [&](const job::Target& t) -> std::optional<Joints> {
+      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].joints;
+      return std::nullopt;  // a variable's joints are the controller's
+    };
+    std::optional<Vec3> at;         // the tip; unknown after a home move
+    std::optional<Joints> joints;  // of the last teaching point moved to
+    const RobotModel& robot = in_.robot->robot();
+    double total = 0, arc_time = 0;
+    for (size_t k = 0; k < p_.body.size() && !touch_failed_; ++k) {
+      const job::Instruction& in = p_.body[k];
+      auto add = [&](double seconds) {
+        total += seconds;
+        if (in.arc) arc_time += seconds;
+      };
+      std::visit(
+          [&](const auto& op) {
+            using T = std::decay_t<decltype(op)>;
+            if constexpr (std::is_same_v<T, job::Home>) {
+              at.reset();  // home positions are the controller's: not timed
+              joints.reset();
+            } else if constexpr (std::is_same_v<T, job::MoveJ>) {
+              const std::optional<Vec3> to = position(op.target);
+              const std::optional<Joints> to_joints = taught_joints(op.target);
+              if (joints && to_joints && op.speed.percent) {
+                double t = 0;
+                for (int i = 0; i < kAxes; ++i) {
+                  t = std::max(t, std::abs((*to_joints)[i] - (*joints)[i]) / (op.speed.value * robot.max_speed[i]));
+                }
+                add(t);
+              } else if (at && to && !op.speed.percent) {
+                add((*to - *at).norm() / op.speed.value);
+              }
+              at = to;
+              joints = to_joints;
+            } else if constexpr (std::is_same_v<T, job::MoveL>) {
+              const std::optional<Vec3> to = position(op.target);
+              if (at && to) add((*to - *at).norm() / op.speed.value);
+              at = to;
+              joints = taught_joints(op.target);
+            } else if constexpr (std::is_same_v<T, job::MoveC>) {
+              const std::optional<Vec3> via = position(op.via), to = position(op.target);
+              if (at && via && to) add(arc_length(*at, *via, *to) / op.speed.value);
+              at = to;
+              joints = taught_joints(op.target);
+            } else if constexpr (std::is_same_v<T, job::IMov>) {
+              add(op.offset_mm.norm() / op.speed.value);
+              if (at) *at += op.offset_mm;
+            } else if constexpr (std::is_same_v<T, job::Touch>) {
+              if (!touch(op, in, at)) {
+                touch_failed_ = true;  // where the torch is next is unknown: stop here
+                return;
+              }
+              add(touch_travel_ / op.speed.value);
+              variables[op.result.number] = *at;
+            } else if constexpr (std::is_same_v<T, job::GetP>) {
+              if (at) variables[op.result.number] = *at;
+            } else {
+              static_assert(std::is_same_v<T, job::ArcOn> || std::is_same_v<T, job::ArcOff>);
+            }
+          },
+          in.op);
+    }
+    job.estimated_cycle_s = total;
+    job.arc_time_s = arc_time;
+  }
+
+  // Checks that the touch meets a plate within its search length, and moves `at` there.
+  bool touch(const job::Touch& op, const job::Instruction& in, std::optional<Vec3>& at) {
+    touch_travel_ = 0;
+    const std::string what = fmt::format("touch {}{}", op.sign > 0 ? '+' : '-', axis_name(op.axis));
+    if (!at) {
+      Diagnostic& d = refuse(DiagId::E0504, fmt::format("{} starts where weldc cannot know the torch is", what));
+      d.secondary.push_back({in.span, "this touch"});
+      d.notes.push_back("a touch must follow a move to a teaching point, not a home move");
+      return false;
+    }
+    const TouchHit hit = cast(plates_, *at, op.axis, op.sign);
+    if (hit.plate != nullptr && hit.starts_inside) {
+      Diagnostic& d = refuse(DiagId::E0705, fmt::format("{} starts inside plate '{}', at {}", what, hit.plate->name, format_point(*at)));
+      d.secondary.push_back({in.span, "this touch"});
+      return false;
+    }
+    if (hit.plate == nullptr || hit.distance > op.within_mm) {
+      Diagnostic& d = refuse(
+          DiagId::E0705,
+          hit.plate == nullptr
+              ? fmt::format("{} from {} finds no plate in its direction", what, format_point(*at))
+              : fmt::format("{} from {} finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", what,
+                            format_point(*at), op.within_mm, hit.plate->name, hit.distance));
+      d.secondary.push_back({in.span, "this touch"});
+      d.notes.push_back("the touch would fail on the controller: move its start, or lengthen its search");
+      return false;
+    }
+    touch_travel_ = hit.distance;
+    (*at)[op.axis] += op.sign * hit.distance;
+    return true;
+  }
+
+  const SectionInputs& in_;
+  const ast::BlockSection& s_;
+  const job::Program& p_;
+  Diagnostics& diags_;
+  std::vector<Box> plates_;
+  double touch_travel_ = 0;
+  bool touch_failed_ = false;
+};
+
+}  // namespace
+
+std::optional<job::Job> compile_section(const SectionInputs& in, Diagnostics& diags) {
+  return SectionCompiler(in, diags).compile();
+}
+
+}  // namespace weldc

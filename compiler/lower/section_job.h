@@ -1,0 +1,42 @@
+// One section of a block manifest compiled into a job (SPEC §4): its parameter values
+// checked, its rules evaluated, the standard program's bound teaching points retargeted by
+// the calibrated IK of the section's robot system, its touches checked against its plates,
+// its cycle time estimated. Pure: it reads its inputs and writes only to its own
+// diagnostics, so sections compile on any number of threads.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "compiler/front/ast.h"
+#include "compiler/front/diagnostics.h"
+#include "compiler/lower/job.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+
+// What a retargeted point must keep clear of, beyond being reachable within limits.
+struct RetargetLimits {
+  // Smallest singular value of the scaled Jacobian (runtime/ik.h) below which a target is
+  // refused: there the torch's speed along some direction needs joint speeds without bound.
+  double singularity_margin = 0.02;
+  // Largest change of one joint from its taught value: beyond it the answer is taken for
+  // another configuration of the arm, not the taught one moved along.
+  double max_joint_change_rad = 1.5707963267948966;
+};
+
+struct SectionInputs {
+  std::string block;
+  const ast::BlockSection* section = nullptr;
+  const ast::Section* type = nullptr;
+  const ast::Rules* rules = nullptr;
+  const job::Program* program = nullptr;
+  const Kinematics* robot = nullptr;  // the section's robot system
+  job::Controller controller;         // and its controller
+  RetargetLimits limits;
+};
+
+// The job, or nothing after reporting why to `diags`, every message naming the section.
+std::optional<job::Job> compile_section(const SectionInputs& in, Diagnostics& diags);
+
+}  // namespace weldc

@@ -1,0 +1,11 @@
+# Meaning: evaluation with dimensional analysis, the checks of every kind of declaration,
+# and robot models and systems into the runtime's RobotModel.
+add_library(weldc_sema
+  check.cc
+  eval.cc
+  robots.cc
+)
+target_link_libraries(weldc_sema PUBLIC weldc_front weldc_runtime)
+
+weldc_test(sema_test robots_test.cc)
+target_link_libraries(sema_test PRIVATE weldc_sema weldc_runtime_testdata)

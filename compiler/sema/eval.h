@@ -1,0 +1,84 @@
+// Values of the weld language and the evaluation of expressions, with dimensional analysis.
+//
+// Evaluation and type checking are one walk: a constant file (a robot, a block) is
+// evaluated outright; a section's or a rule's expressions are evaluated with the
+// parameters bound to sample values, which checks every dimension on the way. Errors go to
+// the diagnostics sink with both spans labelled, and yield no value.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/front/ast.h"
+#include "compiler/front/diagnostics.h"
+#include "compiler/front/units.h"
+
+namespace weldc {
+
+struct Value {
+  enum class Kind { kNumber, kVector, kJoints, kPose, kBox, kBool, kString };
+  Kind kind = Kind::kNumber;
+  // kNumber, kVector: the dimension of every component. kJoints: angle. kPose: x, y, z are
+  // lengths and rz, ry, rx angles. kBox: two corners, lengths.
+  Dimension dimension;
+  std::array<double, 6> x{};
+  std::string text;  // kString
+
+  static Value number(double v, Dimension d) {
+    Value out;
+    out.dimension = d;
+    out.x[0] = v;
+    return out;
+  }
+  static Value boolean(bool b) {
+    Value out;
+    out.kind = Kind::kBool;
+    out.x[0] = b ? 1 : 0;
+    return out;
+  }
+};
+
+// "a length", "a point (mm)", "six joint angles", ... for messages.
+std::string describe(const Value& v);
+
+// What a name means where an expression is evaluated: a value, or nothing (unknown).
+using Lookup = std::function<std::optional<Value>(const std::string&)>;
+
+// Adds what the scope knows to an "unknown name" error (a note, a suggestion).
+using UnknownNameHelp = std::function<void(Diagnostic&, const std::string&)>;
+
+class Evaluator {
+ public:
+  Evaluator(Diagnostics& diags, Lookup lookup, UnknownNameHelp help = {})
+      : diags_(diags), lookup_(std::move(lookup)), help_(std::move(help)) {}
+
+  // The value of `e`, or nothing after reporting why.
+  std::optional<Value> eval(const ast::Expr& e);
+
+  // eval, then a check that the result is a number of `want` (E0302 otherwise).
+  std::optional<double> quantity(const ast::Expr& e, Dimension want, std::string_view what);
+
+ private:
+  std::optional<Value> number(const ast::Expr& e, const ast::Number& n);
+  std::optional<Value> list(const ast::Expr& e, const ast::List& l);
+  std::optional<Value> call(const ast::Expr& e, const ast::Call& c);
+  std::optional<Value> member(const ast::Member& m);
+  std::optional<Value> unary(const ast::Expr& e, const ast::Unary& u);
+  std::optional<Value> binary(const ast::Binary& b);
+  // Every expression's value, the unit (if any) applied to each; nothing if one fails.
+  std::optional<std::vector<Value>> eval_all(const std::vector<ast::ExprPtr>& exprs, const std::string& unit,
+                                             Span unit_span);
+  // A unit written after a list or call: scales plain numbers into it.
+  std::optional<Value> apply_unit(const ast::Expr& e, Value v, const std::string& unit, Span unit_span);
+  std::optional<Unit> unit_of(const std::string& unit, Span span);
+
+  Diagnostics& diags_;
+  Lookup lookup_;
+  UnknownNameHelp help_;
+};
+
+}  // namespace weldc

@@ -1,0 +1,290 @@
+#include "compiler/sema/robots.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "compiler/sema/eval.h"
+
+namespace weldc {
+
+namespace {
+
+const Dimension kLength = Dimension::of(Dimension::kLength);
+const Dimension kAngle = Dimension::of(Dimension::kAngle);
+const Dimension kAngularSpeed = kAngle / Dimension::of(Dimension::kTime);
+
+// Reads the fields of one block against the names it may have. Reports unknown fields
+// (with a suggestion) and fields given twice; `get` returns the field or null.
+class FieldSet {
+ public:
+  FieldSet(const std::vector<ast::Field>& fields, std::vector<std::string> allowed, std::string_view where,
+           Diagnostics& diags)
+      : fields_(fields) {
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const ast::Field& f = fields[i];
+      if (std::find(allowed.begin(), allowed.end(), f.key.text) == allowed.end()) {
+        Diagnostic& d = diags.error(DiagId::E0400, f.key.span, fmt::format("{} has no field '{}'", where, f.key.text));
+        if (auto near = closest(f.key.text, allowed)) d.help = fmt::format("did you mean '{}'?", *near);
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        d.notes.push_back(fmt::format("the fields of {} are {}", where, list));
+        continue;
+      }
+      for (size_t k = 0; k < i; ++k) {
+        if (fields[k].key.text != f.key.text) continue;
+        Diagnostic& d = diags.error(DiagId::E0402, f.key.span, fmt::format("'{}' is given twice", f.key.text));
+        d.secondary.push_back({fields[k].key.span, "first given here"});
+      }
+    }
+  }
+  const ast::Field* get(const std::string& name) const {
+    for (const ast::Field& f : fields_) {
+      if (f.key.text == name) return &f;
+    }
+    return nullptr;
+  }
+
+ private:
+  const std::vector<ast::Field>& fields_;
+};
+
+// Builds a RobotModel out of one declaration; `base` holds the model's values for a system.
+class RobotReader {
+ public:
+  RobotReader(Workspace& ws, const ast::Robot& robot)
+      : diags_(ws.diagnostics()), robot_(robot), eval_(diags_, [](const std::string&) {
+          return std::optional<Value>();
+        }) {}
+
+  std::optional<RobotSystem> read(std::optional<RobotSystem> base) {
+    const int errors = diags_.error_count();
+    const bool model = !base.has_value();
+    RobotSystem system = base ? *base : RobotSystem{};
+    RobotModel& out = system.model;
+    out.name = robot_.name.text;
+    read_numbered(robot_.links, "link", model, [&](const ast::Numbered& item) {
+      read_link(item, out.links[item.number - 1], model);
+    });
+    read_numbered(robot_.joints, "joint", model, [&](const ast::Numbered& item) {
+      read_joint(item, out.limits[item.number - 1], out.max_speed[item.number - 1], model);
+      read_pulses(item, system.controller.pulses_per_degree[item.number - 1]);
+    });
+    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance"}, fmt::format("robot '{}'", out.name), diags_);
+    read_pose(properties.get("base"), "base", model, out.base);
+    read_pose(properties.get("tool"), "tool", model, out.tool);
+    read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
+    if (diags_.error_count() > errors) return std::nullopt;
+    return system;
+  }
+
+ private:
+  template <typename F>
+  void read_numbered(const std::vector<ast::Numbered>& items, const char* kind, bool model, F read_one) {
+    std::array<const ast::Numbered*, kAxes> seen{};
+    for (const ast::Numbered& item : items) {
+      if (item.number < 1 || item.number > kAxes) {
+        diags_.error(DiagId::E0403, item.number_span, fmt::format("there is no {} {}: a six-axis arm has {}s 1 to 6", kind, item.number, kind));
+        continue;
+      }
+      if (const ast::Numbered* first = seen[item.number - 1]) {
+        Diagnostic& d = diags_.error(DiagId::E0402, item.number_span, fmt::format("{} {} is given twice", kind, item.number));
+        d.secondary.push_back({first->number_span, "first given here"});
+        continue;
+      }
+      seen[item.number - 1] = &item;
+      read_one(item);
+    }
+    if (!model) return;
+    std::vector<int> missing;
+    for (int i = 0; i < kAxes; ++i) {
+      if (seen[i] == nullptr) missing.push_back(i + 1);
+    }
+    if (missing.empty()) return;
+    std::string list;
+    for (size_t i = 0; i < missing.size(); ++i) {
+      list += fmt::format("{}{}", i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ", missing[i]);
+    }
+    diags_.error(DiagId::E0401, robot_.name.span,
+                 fmt::format("robot '{}' has no {} {}", robot_.name.text, missing.size() == 1 ? kind : std::string(kind) + "s", list))
+        .help = fmt::format("a robot model gives all six {}s", kind);
+  }
+
+  // A field's value as a quantity of `dimension`; missing fields are an error for a model.
+  template <typename Set>
+  void read_quantity(const Set& fields, const ast::Numbered& item, const char* kind, const std::string& name,
+                     Dimension dimension, bool model, double& into) {
+    const ast::Field* f = fields.get(name);
+    if (f == nullptr) {
+      if (model) {
+        diags_.error(DiagId::E0401, item.fields.span, fmt::format("{} {} has no '{}'", kind, item.number, name))
+            .help = fmt::format("give it, even when it is 0: {} = 0 {}", name, dimension == kLength ? "mm" : "deg");
+      }
+      return;
+    }
+    if (!f->value) {
+      diags_.error(DiagId::E0401, f->key.span, fmt::format("'{}' needs a value", name));
+      return;
+    }
+    if (auto v = eval_.quantity(*f->value, dimension, fmt::format("'{}'", name))) into = *v;
+  }
+
+  void read_link(const ast::Numbered& item, HayatiLink& link, bool model) {
+    const FieldSet fields(item.fields.items, {"dtheta", "a", "d", "alpha", "beta"},
+                          fmt::format("link {}", item.number), diags_);
+    read_quantity(fields, item, "link", "dtheta", kAngle, model, link.dtheta);
+    read_quantity(fields, item, "link", "a", kLength, model, link.a);
+    read_quantity(fields, item, "link", "d", kLength, model, link.d);
+    read_quantity(fields, item, "link", "alpha", kAngle, model, link.alpha);
+    read_quantity(fields, item, "link", "beta", kAngle, model, link.beta);
+  }
+
+  void read_joint(const ast::Numbered& item, JointRange& range, double& speed, bool model) {
+    const FieldSet fields(item.fields.items, {"range", "speed", "pulses_per_degree"}, fmt::format("joint {}", item.number), diags_);
+    if (const ast::Field* f = fields.get("range")) {
+      if (!f->value || !f->high) {
+        diags_.error(DiagId::E0302, f->key.span, "'range' is a range: low .. high")
+            .help = "for example: range = -170 deg .. 170 deg";
+      } else {
+        const auto low = eval_.quantity(*f->value, kAngle, "the low end of 'range'");
+        const auto high = eval_.quantity(*f->high, kAngle, "the high end of 'range'");
+        if (low && high) {
+          if (*low >= *high) {
+            Diagnostic& d = diags_.error(DiagId::E0404, f->value->span, fmt::format("joint {}'s range is empty", item.number));
+            d.secondary.push_back({f->high->span, "is not above the low end"});
+          } else {
+            range = {*low, *high};
+          }
+        }
+      }
+    } else if (model) {
+      diags_.error(DiagId::E0401, item.fields.span, fmt::format("joint {} has no 'range'", item.number));
+    }
+    const ast::Field* given = fields.get("speed");
+    if (given == nullptr || given->value == nullptr) {
+      read_quantity(fields, item, "joint", "speed", kAngularSpeed, model, speed);
+      return;
+    }
+    double value = 0;
+    read_quantity(fields, item, "joint", "speed", kAngularSpeed, model, value);
+    if (value <= 0) {
+      diags_.error(DiagId::E0303, given->value->span, fmt::format("joint {}'s speed must be above 0", item.number));
+      return;
+    }
+    speed = value;
+  }
+
+  // Encoder pulses per degree (optional: the back-ends that write pulses need it).
+  void read_pulses(const ast::Numbered& item, double& into) {
+    for (const ast::Field& f : item.fields.items) {
+      if (f.key.text != "pulses_per_degree" || !f.value) continue;
+      const auto v = eval_.quantity(*f.value, Dimension::none(), "'pulses_per_degree'");
+      if (v && *v <= 0) {
+        diags_.error(DiagId::E0303, f.value->span, fmt::format("joint {}'s pulses_per_degree must be above 0", item.number));
+      } else if (v) {
+        into = *v;
+      }
+    }
+  }
+
+  // How far written joints may move the tip (optional; the default is 0.05 mm).
+  void read_tolerance(const ast::Field* f, double& into) {
+    if (f == nullptr || !f->value) return;
+    const auto v = eval_.quantity(*f->value, kLength, "'tip_tolerance'");
+    if (v && *v <= 0) diags_.error(DiagId::E0303, f->value->span, "'tip_tolerance' must be above 0 mm");
+    else if (v) into = *v;
+  }
+
+  void read_pose(const ast::Field* f, const char* name, bool model, XyzZyx& into) {
+    if (f == nullptr) {
+      if (model) {
+        diags_.error(DiagId::E0401, robot_.name.span, fmt::format("robot '{}' has no '{}'", robot_.name.text, name))
+            .help = fmt::format("{} = pose(x, y, z, rz, ry, rx), with units", name);
+      }
+      return;
+    }
+    if (!f->value) return;
+    const std::optional<Value> v = eval_.eval(*f->value);
+    if (!v) return;
+    if (v->kind != Value::Kind::kPose) {
+      diags_.error(DiagId::E0302, f->value->span, fmt::format("'{}' must be a pose, not {}", name, describe(*v)))
+          .help = fmt::format("{} = pose(x, y, z, rz, ry, rx), with units", name);
+      return;
+    }
+    into = {v->x[0], v->x[1], v->x[2], v->x[3], v->x[4], v->x[5]};
+  }
+
+  Diagnostics& diags_;
+  const ast::Robot& robot_;
+  Evaluator eval_;
+};
+
+}  // namespace
+
+std::optional<RobotModel> robot_model(Workspace& ws, const ast::Robot& robot) {
+  std::optional<RobotSystem> system = robot_system(ws, robot);
+  if (!system) return std::nullopt;
+  return std::move(system->model);
+}
+
+std::optional<RobotSystem> robot_system(Workspace& ws, const ast::Robot& robot) {
+  if (!robot.system) return RobotReader(ws, robot).read(std::nullopt);
+  const ast::Name& model_name = robot.system->model;
+  const Declared<ast::Robot> model = ws.robot(model_name.text);
+  Diagnostics& diags = ws.diagnostics();
+  if (!model) {
+    Diagnostic& d = diags.error(DiagId::E0200, model_name.span, fmt::format("unknown robot model '{}'", model_name.text));
+    if (auto near = closest(model_name.text, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+    else d.help = fmt::format("import the file that declares it, e.g. import robots/{}", model_name.text);
+    return std::nullopt;
+  }
+  if (model.decl->system) {
+    Diagnostic& d = diags.error(DiagId::E0204, model_name.span,
+                                fmt::format("'{}' is a robot system, not a robot model", model_name.text));
+    d.secondary.push_back({model.decl->name.span, "declared as a system here"});
+    d.help = fmt::format("name the model '{}' is calibrated from", model_name.text);
+    return std::nullopt;
+  }
+  const std::optional<RobotSystem> base = RobotReader(ws, *model.decl).read(std::nullopt);
+  if (!base) return std::nullopt;
+  return RobotReader(ws, robot).read(base);
+}
+
+std::optional<RobotModel> robot_model(Workspace& ws, const std::string& name, Span from) {
+  const Declared<ast::Robot> robot = ws.robot(name);
+  if (!robot) {
+    Diagnostic& d = ws.diagnostics().error(DiagId::E0200, from, fmt::format("unknown robot '{}'", name));
+    if (auto near = closest(name, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+    return std::nullopt;
+  }
+  return robot_model(ws, *robot.decl);
+}
+
+std::optional<RobotModel> robot_from_argument(Workspace& ws, const std::string& argument) {
+  const bool is_file = argument.ends_with(".weld") || argument.find('/') != std::string::npos;
+  if (!is_file) {
+    if (ws.load_stdlib("robots/" + argument) < 0) return std::nullopt;
+    return robot_model(ws, argument);
+  }
+  const int source = ws.load(argument);
+  if (source < 0) return std::nullopt;
+  const ast::Robot* found = nullptr;
+  for (const ast::Declaration& d : ws.file(source)->declarations) {
+    const ast::Robot* r = std::get_if<ast::Robot>(&d);
+    if (r == nullptr) continue;
+    if (found != nullptr) {
+      ws.diagnostics().error(DiagId::E0900, r->name.span,
+                             fmt::format("'{}' declares more than one robot: '{}' and '{}'", argument, found->name.text, r->name.text))
+          .help = "give a file with one robot or system, or its name from the standard library";
+      return std::nullopt;
+    }
+    found = r;
+  }
+  if (found == nullptr) {
+    ws.diagnostics().error(DiagId::E0900, {source, 0, 0}, fmt::format("'{}' declares no robot or robot system", argument));
+    return std::nullopt;
+  }
+  return robot_model(ws, *found);
+}
+
+}  // namespace weldc

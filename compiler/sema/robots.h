@@ -1,0 +1,42 @@
+// Robot models and robot systems (SPEC §3): checked, and turned into the runtime's
+// RobotModel. A model gives all six links and joints, base and tool; a system names its
+// model and overrides what its calibration measured.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "compiler/front/workspace.h"
+#include "runtime/robot_model.h"
+
+namespace weldc {
+
+// What the controller back-ends need of a robot system beyond its kinematics.
+struct ControllerSettings {
+  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  // How far the joints as a back-end writes them (rounded to its format) may put the tip
+  // from the target before weldc warns.
+  double tip_tolerance_mm = 0.05;
+};
+
+struct RobotSystem {
+  RobotModel model;
+  ControllerSettings controller;
+};
+
+// A robot model or system, checked: its kinematics and its controller settings (a system
+// takes its model's, and may change them).
+std::optional<RobotSystem> robot_system(Workspace& workspace, const ast::Robot& robot);
+
+// The robot or system `name` as a RobotModel; diagnostics say why there is none.
+std::optional<RobotModel> robot_model(Workspace& workspace, const std::string& name, Span from = {});
+
+// Checks one robot or system declaration (what `weldc check` runs on it).
+std::optional<RobotModel> robot_model(Workspace& workspace, const ast::Robot& robot);
+
+// A robot by the command line's --robot: a stdlib name (mini6, cart01) or a .weld file
+// declaring one robot or system.
+std::optional<RobotModel> robot_from_argument(Workspace& workspace, const std::string& argument);
+
+}  // namespace weldc

@@ -1,0 +1,59 @@
+#include "compiler/sema/robots.h"
+
+#include <gtest/gtest.h>
+
+#include "runtime/testdata/paper_robots.h"
+
+namespace weldc {
+namespace {
+
+void expect_same(const RobotModel& a, const RobotModel& b) {
+  EXPECT_EQ(a.name, b.name);
+  for (int i = 0; i < kAxes; ++i) {
+    EXPECT_EQ(a.links[i].dtheta, b.links[i].dtheta) << "link " << i + 1;
+    EXPECT_EQ(a.links[i].a, b.links[i].a) << "link " << i + 1;
+    EXPECT_EQ(a.links[i].d, b.links[i].d) << "link " << i + 1;
+    EXPECT_EQ(a.links[i].alpha, b.links[i].alpha) << "link " << i + 1;
+    EXPECT_EQ(a.links[i].beta, b.links[i].beta) << "link " << i + 1;
+    EXPECT_EQ(a.limits[i].min, b.limits[i].min) << "joint " << i + 1;
+    EXPECT_EQ(a.limits[i].max, b.limits[i].max) << "joint " << i + 1;
+    EXPECT_EQ(a.max_speed[i], b.max_speed[i]) << "joint " << i + 1;
+  }
+  for (const auto& [p, q] : {std::pair{a.base, b.base}, std::pair{a.tool, b.tool}}) {
+    EXPECT_EQ(p.x, q.x);
+    EXPECT_EQ(p.y, q.y);
+    EXPECT_EQ(p.z, q.z);
+    EXPECT_EQ(p.rz, q.rz);
+    EXPECT_EQ(p.ry, q.ry);
+    EXPECT_EQ(p.rx, q.rx);
+  }
+}
+
+// The stdlib files say, bit for bit, what SPEC §2.6 says (runtime/paper_robots.cc).
+TEST(StdlibRobots, Mini6IsTheNominalModel) {
+  Diagnostics diags;
+  Workspace ws(diags, default_stdlib_path());
+  const auto mini6 = robot_from_argument(ws, "mini6");
+  ASSERT_TRUE(mini6) << render_text(diags, ws.sources());
+  expect_same(*mini6, paper_mini6());
+}
+
+TEST(StdlibRobots, Cart01IsTheCalibratedSystem) {
+  Diagnostics diags;
+  Workspace ws(diags, default_stdlib_path());
+  const auto cart01 = robot_from_argument(ws, "cart01");
+  ASSERT_TRUE(cart01) << render_text(diags, ws.sources());
+  expect_same(*cart01, paper_cart01());
+}
+
+TEST(StdlibRobots, UnknownNameIsAnImportError) {
+  Diagnostics diags;
+  Workspace ws(diags, {"/nonexistent"});
+  EXPECT_FALSE(robot_from_argument(ws, "cart99"));
+  EXPECT_EQ(render_text(diags, ws.sources()),
+            "weldc: error: no 'robots/cart99' in the standard library (searched /nonexistent) [E0202]\n"
+            "1 error\n");
+}
+
+}  // namespace
+}  // namespace weldc

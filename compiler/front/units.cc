@@ -89,4 +89,6 @@ double to_canonical(double value, const Unit& unit) { return value * unit.multip
 
 double from_canonical(double value, const Unit& unit) { return value * unit.divide / unit.multiply; }
 
+double in_degrees(double radians) { return radians * 180 / std::numbers::pi; }
+
 }  // namespace weldc

@@ -51,4 +51,7 @@ const std::array<Unit, 18>& all_units();
 double to_canonical(double value, const Unit& unit);
 double from_canonical(double value, const Unit& unit);
 
+// Radians (the canonical angle) in degrees, for messages.
+double in_degrees(double radians);
+
 }  // namespace weldc

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "compiler/sema/check.h"
+#include "compiler/sema/scope.h"
 #include "runtime/ik.h"
 
 namespace weldc {

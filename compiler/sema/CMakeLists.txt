@@ -2,8 +2,11 @@
 # and robot models and systems into the runtime's RobotModel.
 add_library(weldc_sema
   check.cc
+  check_block.cc
+  check_program.cc
   eval.cc
   robots.cc
+  scope.cc
 )
 target_link_libraries(weldc_sema PUBLIC weldc_front weldc_runtime)
 

@@ -1,0 +1,58 @@
+// What the checks of every kind of declaration share: dimensions by name, lists of names
+// for messages, duplicate-name reports, an evaluator of constants. Internal to sema/.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "compiler/sema/eval.h"
+
+namespace weldc {
+
+inline const Dimension kLength = Dimension::of(Dimension::kLength);
+inline const Dimension kAngle = Dimension::of(Dimension::kAngle);
+inline const Dimension kTime = Dimension::of(Dimension::kTime);
+inline const Dimension kSpeed = kLength / kTime;
+
+// 'a', 'b', 'c' (or "none"): names in a message.
+inline std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out.empty() ? "none" : out;
+}
+
+// Reports E0201 for a name seen before in the same declaration.
+class NameSet {
+ public:
+  NameSet(Diagnostics& diags, const char* what) : diags_(diags), what_(what) {}
+  bool add(const ast::Name& n) {
+    const auto [it, inserted] = seen_.emplace(n.text, n.span);
+    if (inserted) return true;
+    Diagnostic& d = diags_.error(DiagId::E0201, n.span, fmt::format("{} '{}' is defined twice", what_, n.text));
+    d.secondary.push_back({it->second, "first defined here"});
+    return false;
+  }
+
+ private:
+  Diagnostics& diags_;
+  const char* what_;
+  std::map<std::string, Span> seen_;
+};
+
+// An evaluator of expressions that name nothing.
+inline Evaluator constant_evaluator(Diagnostics& diags) {
+  return Evaluator(diags, [](const std::string&) { return std::optional<Value>(); });
+}
+
+// The names a scope binds, in order.
+template <typename Map>
+std::vector<std::string> names_of(const Map& scope) {
+  std::vector<std::string> out;
+  for (const auto& [name, _] : scope) out.push_back(name);
+  return out;
+}
+
+}  // namespace weldc

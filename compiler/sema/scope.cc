@@ -1,0 +1,249 @@
+#include "compiler/sema/scope.h"
+
+#include <fmt/format.h>
+
+#include "compiler/sema/check_helpers.h"
+
+namespace weldc {
+namespace {
+
+std::string format_value(const Value& v) {
+  if (v.kind != Value::Kind::kNumber) return describe(v);
+  if (v.dimension == kAngle) return fmt::format("{:g} deg", in_degrees(v.x[0]));
+  const std::string unit = canonical_unit(v.dimension);
+  return fmt::format("{:g}{}{}", v.x[0], unit.empty() ? "" : " ", unit);
+}
+
+
+struct ParamInfo {
+  const ast::Param* decl = nullptr;
+  Dimension dimension;
+  std::optional<double> low, high, default_value;
+};
+
+std::optional<ParamInfo> check_param(Diagnostics& diags, const ast::Param& p) {
+  ParamInfo info;
+  info.decl = &p;
+  const std::optional<Dimension> d = dimension_named(p.dimension.text);
+  if (!d) {
+    Diagnostic& e = diags.error(DiagId::E0200, p.dimension.span, fmt::format("unknown dimension '{}'", p.dimension.text));
+    const std::vector<std::string> names = {"length", "angle", "time", "speed", "angular_speed", "current",
+                                            "voltage", "frequency", "number"};
+    if (auto near = closest(p.dimension.text, names)) e.help = fmt::format("did you mean '{}'?", *near);
+    e.notes.push_back("the dimensions are " + joined(names));
+    return std::nullopt;
+  }
+  info.dimension = *d;
+  Evaluator eval = constant_evaluator(diags);
+  const std::string what = fmt::format("the range of '{}'", p.name.text);
+  if (p.low) info.low = eval.quantity(*p.low, *d, what);
+  if (p.high) info.high = eval.quantity(*p.high, *d, what);
+  if (p.low && (!info.low || !info.high)) return std::nullopt;
+  if (info.low && *info.low >= *info.high) {
+    Diagnostic& e = diags.error(DiagId::E0404, p.low->span, fmt::format("the range of '{}' is empty", p.name.text));
+    e.secondary.push_back({p.high->span, "is not above the low end"});
+    return std::nullopt;
+  }
+  if (p.default_value) {
+    info.default_value = eval.quantity(*p.default_value, *d, fmt::format("the default of '{}'", p.name.text));
+    if (!info.default_value) return std::nullopt;
+    if (info.low && (*info.default_value < *info.low || *info.default_value > *info.high)) {
+      Diagnostic& e = diags.error(DiagId::E0303, p.default_value->span,
+                                  fmt::format("the default of '{}' is outside its range", p.name.text));
+      e.secondary.push_back({{p.low->span.file, p.low->span.begin, p.high->span.end}, "the range"});
+      return std::nullopt;
+    }
+  }
+  return info;
+}
+
+// The value a parameter takes when no section gives one: for checking the expressions.
+Value sample(const ParamInfo& p) {
+  if (p.default_value) return Value::number(*p.default_value, p.dimension);
+  if (p.low) return Value::number(0.5 * (*p.low + *p.high), p.dimension);
+  return Value::number(1, p.dimension);
+}
+
+Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string where) {
+  return Evaluator(
+      diags,
+      [&scope](const std::string& name) -> std::optional<Value> {
+        const auto it = scope.find(name);
+        if (it == scope.end()) return std::nullopt;
+        return it->second;
+      },
+      [&scope, where](Diagnostic& d, const std::string& name) {
+        const std::vector<std::string> known = names_of(scope);
+        if (auto near = closest(name, known)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back(fmt::format("the names in {} are {}", where, joined(known)));
+      });
+}
+
+std::map<std::string, ParamInfo> params_of(Diagnostics& diags, const ast::Section& s, bool* ok) {
+  std::map<std::string, ParamInfo> out;
+  for (const ast::SectionItem& item : s.items) {
+    const ast::Param* p = std::get_if<ast::Param>(&item);
+    if (p == nullptr) continue;
+    if (auto info = check_param(diags, *p)) out.emplace(p->name.text, *info); else *ok = false;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Dimension> dimension_named(const std::string& name) {
+  if (name == "length") return kLength;
+  if (name == "angle") return kAngle;
+  if (name == "time") return kTime;
+  if (name == "speed") return kSpeed;
+  if (name == "angular_speed") return kAngle / kTime;
+  if (name == "current") return Dimension::of(Dimension::kCurrent);
+  if (name == "voltage") return Dimension::of(Dimension::kVoltage);
+  if (name == "frequency") return Dimension::of(Dimension::kTime, -1);
+  if (name == "number") return Dimension::none();
+  return std::nullopt;
+}
+
+std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, const std::map<std::string, Value>& values,
+                                   Span values_span, Scope* plates) {
+  const int errors = diags.error_count();
+  bool ok = true;
+  const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
+  if (!ok) return std::nullopt;
+  Scope scope;
+  NameSet names(diags, "name");
+  for (const ast::SectionItem& item : s.items) {
+    std::visit(
+        [&](const auto& i) {
+          using T = std::decay_t<decltype(i)>;
+          if constexpr (std::is_same_v<T, ast::Param>) {
+            if (!names.add(i.name)) return;
+            const auto given = values.find(i.name.text);
+            scope[i.name.text] = given != values.end() ? given->second : sample(params.at(i.name.text));
+          } else if constexpr (std::is_same_v<T, ast::Let>) {
+            if (!names.add(i.name)) return;
+            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            if (auto v = eval.eval(*i.value)) scope[i.name.text] = *v;
+          } else if constexpr (std::is_same_v<T, ast::Plate>) {
+            if (!names.add(i.name)) return;
+            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            const auto v = eval.eval(*i.shape);
+            if (v && v->kind != Value::Kind::kBox) {
+              diags.error(DiagId::E0302, i.shape->span, fmt::format("plate '{}' must be a box, not {}", i.name.text, describe(*v)))
+                  .help = "plate name = box(corner, opposite corner), both points in [W]";
+            } else if (v && plates != nullptr) {
+              (*plates)[i.name.text] = *v;
+            }
+          } else {
+            static_assert(std::is_same_v<T, ast::Require>);
+            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            const auto v = eval.eval(*i.condition);
+            if (v && v->kind != Value::Kind::kBool) {
+              diags.error(DiagId::E0302, i.condition->span,
+                          fmt::format("a requirement must be a comparison, not {}", describe(*v)));
+            } else if (v && !values.empty() && v->x[0] == 0) {
+              // Only with a section's own values: the samples may miss a requirement. The
+              // error is the values', where they are given; the requirement explains it.
+              Diagnostic& d = diags.error(DiagId::E0307, values_span.valid() ? values_span : i.span,
+                                          fmt::format("requirement of '{}' not met{}{}", s.name.text,
+                                                      i.message.empty() ? "" : ": ", i.message));
+              d.secondary.push_back({i.condition->span, "this is false for these values"});
+            }
+          }
+        },
+        item);
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return scope;
+}
+
+std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& section) {
+  const int errors = diags.error_count();
+  Scope scope = section;
+  Scope points;
+  NameSet names(diags, "name");
+  for (const auto& [name, _] : section) names.add({name, {}});
+  for (const ast::RulesItem& item : rules.items) {
+    const ast::Name& name = std::visit([](const auto& i) -> const ast::Name& { return i.name; }, item);
+    const ast::Expr& expr = std::visit(
+        [](const auto& i) -> const ast::Expr& {
+          if constexpr (std::is_same_v<std::decay_t<decltype(i)>, ast::Let>) return *i.value;
+          else return *i.position;
+        },
+        item);
+    Evaluator eval = scoped_evaluator(diags, scope, fmt::format("the rules for '{}'", rules.section.text));
+    const std::optional<Value> v = eval.eval(expr);
+    if (!names.add(name) || !v) continue;
+    if (std::holds_alternative<ast::Point>(item)) {
+      if (v->kind != Value::Kind::kVector || v->dimension != kLength) {
+        Diagnostic& d = diags.error(DiagId::E0302, expr.span,
+                                    fmt::format("H-point '{}' must be a point in mm, not {}", name.text, describe(*v)));
+        d.primary_label = describe(*v);
+        d.help = "point H1 = (x, y, z), each a length";
+        continue;
+      }
+      points[name.text] = *v;
+    }
+    scope[name.text] = *v;
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return points;
+}
+
+std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
+                                                             const ast::Fields& fields, std::string_view who) {
+  const int errors = diags.error_count();
+  bool ok = true;
+  const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
+  if (!ok) return std::nullopt;
+  std::map<std::string, Value> values;
+  Evaluator eval = constant_evaluator(diags);
+  std::map<std::string, Span> given;
+  for (const ast::Field& f : fields.items) {
+    const auto p = params.find(f.key.text);
+    if (p == params.end()) {
+      std::vector<std::string> names;
+      for (const auto& [n, _] : params) names.push_back(n);
+      Diagnostic& d = diags.error(DiagId::E0400, f.key.span,
+                                  fmt::format("section type '{}' has no parameter '{}'", s.name.text, f.key.text));
+      if (auto near = closest(f.key.text, names)) d.help = fmt::format("did you mean '{}'?", *near);
+      d.notes.push_back(fmt::format("its parameters are {}", joined(names)));
+      continue;
+    }
+    if (const auto [it, inserted] = given.emplace(f.key.text, f.key.span); !inserted) {
+      Diagnostic& d = diags.error(DiagId::E0402, f.key.span, fmt::format("'{}' is given twice", f.key.text));
+      d.secondary.push_back({it->second, "first given here"});
+      continue;
+    }
+    if (!f.value || f.high) {
+      diags.error(DiagId::E0302, f.key.span, fmt::format("'{}' needs one value", f.key.text));
+      continue;
+    }
+    const ParamInfo& info = p->second;
+    const auto v = eval.quantity(*f.value, info.dimension, fmt::format("'{}'", f.key.text));
+    if (!v) continue;
+    if (info.low && (*v < *info.low || *v > *info.high)) {
+      const Value low = Value::number(*info.low, info.dimension), high = Value::number(*info.high, info.dimension);
+      Diagnostic& d = diags.error(DiagId::E0303, f.value->span,
+                                  fmt::format("'{}' = {} is outside the range of section type '{}': {} .. {}", f.key.text,
+                                              format_value(Value::number(*v, info.dimension)), s.name.text,
+                                              format_value(low), format_value(high)));
+      d.secondary.push_back({{info.decl->low->span.file, info.decl->low->span.begin, info.decl->high->span.end}, "the range"});
+      continue;
+    }
+    values[f.key.text] = Value::number(*v, info.dimension);
+  }
+  for (const auto& [name, info] : params) {
+    if (values.count(name) || given.count(name)) continue;
+    if (info.default_value) {
+      values[name] = Value::number(*info.default_value, info.dimension);
+    } else {
+      diags.error(DiagId::E0401, fields.span, fmt::format("{} gives no '{}', and it has no default", who, name))
+          .help = fmt::format("add {} = ... ({})", name, dimension_name(info.dimension));
+    }
+  }
+  if (diags.error_count() > errors) return std::nullopt;
+  return values;
+}
+
+}  // namespace weldc

@@ -1,0 +1,40 @@
+// A section type's names evaluated: its parameters' values as a section gives them, its
+// lets and plates, and the H-points of its rules. What the checker proves of every section
+// type, and what `weldc compile` evaluates for each section. They report to a sink of their
+// own rather than the workspace's, so that sections can be evaluated on several threads,
+// each with its own diagnostics.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "compiler/front/ast.h"
+#include "compiler/front/diagnostics.h"
+#include "compiler/sema/eval.h"
+
+namespace weldc {
+
+// A section's parameter values from `name = value` fields: known, of their dimension,
+// within range, and complete (defaults fill in). `who` names the giver in messages.
+std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& section,
+                                                             const ast::Fields& fields, std::string_view who);
+
+// The names a section type's expressions see, with values: its parameters (bound to
+// `values`, or else to their defaults, or else to the middle of their range) and its
+// lets. Empty if the section type has errors. With `values`, its requirements must hold,
+// and a requirement that does not is reported at `values_span`. `plates`, if given,
+// receives the plates' boxes.
+using Scope = std::map<std::string, Value>;
+std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& section,
+                                   const std::map<std::string, Value>& values = {}, Span values_span = {},
+                                   Scope* plates = nullptr);
+
+// The H-points of the rules for a section type, evaluated in `scope`.
+std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& scope);
+
+// The dimension named in a param declaration: length, angle, speed, ...
+std::optional<Dimension> dimension_named(const std::string& name);
+
+}  // namespace weldc

@@ -7,22 +7,20 @@
 
 #include <fmt/format.h>
 
-#include "compiler/backends/inform.h"
-#include "compiler/backends/krl.h"
-#include "compiler/backends/rapid.h"
-#include "compiler/backends/ref.h"
-#include "compiler/backends/tp.h"
-
 namespace weldc {
+
+#define BACKEND(name) const Backend& name##_backend();
+#include "compiler/backends/backends.def"
+#undef BACKEND
+
 namespace {
 
 const std::vector<const Backend*>& backends() {
-  static const RefBackend ref;
-  static const TpBackend tp;
-  static const InformBackend inform;
-  static const RapidBackend rapid;
-  static const KrlBackend krl;
-  static const std::vector<const Backend*> all = {&ref, &inform, &krl, &rapid, &tp};
+  static const std::vector<const Backend*> all = {
+#define BACKEND(name) &name##_backend(),
+#include "compiler/backends/backends.def"
+#undef BACKEND
+  };
   return all;
 }
 
@@ -39,6 +37,17 @@ std::vector<std::string> backend_names() {
   std::vector<std::string> out;
   for (const Backend* b : backends()) out.emplace_back(b->name());
   return out;
+}
+
+void JobWriter::refuse(const std::string& why) {
+  failed_ = true;
+  diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label =
+      fmt::format("target '{}'", target_);
+}
+
+void JobWriter::warn(const std::string& what) {
+  diags_.warning(DiagId::W0700, where_, fmt::format("section '{}': {}", job_.section, what)).primary_label =
+      fmt::format("target '{}'", target_);
 }
 
 std::string file_stem(std::string_view name) {

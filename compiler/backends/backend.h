@@ -1,6 +1,6 @@
-// Controller back-ends (SPEC §5): a job in, its files out. Each back-end owns its format's
-// limits and refuses, with a diagnostic, a job its controller would refuse. They share this
-// interface so that the vendor formats plug in beside the reference one.
+// Controller back-ends: a job in, its files out. Each back-end owns its format's limits and
+// refuses, with a diagnostic, a job its controller would refuse. They share this interface
+// and register in backends.def, so that a new format is a file of its own and one line.
 #pragma once
 
 #include <array>
@@ -37,7 +37,45 @@ class Backend {
 
 // The back-end called `name`, or null.
 const Backend* backend_named(std::string_view name);
+// Every back-end's name, in backends.def's order: what `--target` takes.
 std::vector<std::string> backend_names();
+
+// What the writer of every format shares: the job, where its refusals are reported (the
+// section's manifest line), and the refusal. A format's writer derives from it and formats.
+class JobWriter {
+ public:
+  JobWriter(std::string_view target, const job::Job& job, Diagnostics& diags, Span where)
+      : job_(job), target_(target), diags_(diags), where_(where) {}
+  // True once the writer refused the job: it gets no files.
+  bool failed() const { return failed_; }
+
+ protected:
+  // E0707: the job holds what the format cannot, and says what.
+  void refuse(const std::string& why);
+  // W0700: written, but as the format holds it (rounded), and says how.
+  void warn(const std::string& what);
+  // Calls `writer.emit(op)` for every instruction of the program in order; while it runs,
+  // current() is the instruction being written.
+  template <typename Writer>
+  void write_instructions(Writer& writer) {
+    for (const job::Instruction& in : job_.program->body) {
+      current_ = &in;
+      std::visit([&writer](const auto& op) { writer.emit(op); }, in.op);
+    }
+  }
+  const job::Instruction& current() const { return *current_; }
+  // The welding condition the arc is on with while the current instruction runs.
+  const job::Condition& arc_condition() const { return job_.program->conditions[current_->arc.value()]; }
+
+  const job::Job& job_;
+
+ private:
+  const job::Instruction* current_ = nullptr;
+  std::string target_;
+  Diagnostics& diags_;
+  Span where_;
+  bool failed_ = false;
+};
 
 // A file name made of a user's name (a section or block id): letters, digits, '-', '_'
 // and '.' kept, anything else '_', never starting with '.', so a name cannot leave its

@@ -1,13 +1,11 @@
-#include "compiler/backends/inform.h"
-#include "compiler/backends/krl.h"
-#include "compiler/backends/rapid.h"
-#include "compiler/backends/ref.h"
-#include "compiler/backends/tp.h"
+#include "compiler/backends/backend.h"
 
 #include <gtest/gtest.h>
 
 namespace weldc {
 namespace {
+
+const Backend& backend(std::string_view name) { return *backend_named(name); }
 
 // Instructions with the arc state lowering gives them: on from `arc on` to `arc off`.
 std::vector<job::Instruction> instructions(const std::vector<job::Op>& ops) {
@@ -63,7 +61,7 @@ job::Job one_job(const job::Program& p) {
 TEST(RefBackend, WritesTheTable3Layout) {
   const job::Program p = program();
   Diagnostics diags;
-  const auto files = RefBackend().emit(one_job(p), diags, {});
+  const auto files = backend("ref").emit(one_job(p), diags, {});
   ASSERT_TRUE(files) << diags.all().size();
   ASSERT_EQ(files->size(), 1u);
   EXPECT_EQ((*files)[0].name, "S_01.job");
@@ -90,7 +88,7 @@ TEST(RefBackend, RefusesANameTheFormatCannotWrite) {
   job::Job j = one_job(p);
   j.points[1].name = "T100";
   Diagnostics diags;
-  EXPECT_FALSE(RefBackend().emit(j, diags, {}));
+  EXPECT_FALSE(backend("ref").emit(j, diags, {}));
   ASSERT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.all()[0].message,
             "section 'S/01': teaching point 'T100' is not named T00 .. T99, as the reference format needs");
@@ -100,7 +98,7 @@ TEST(RefBackend, RefusesMoreLinesThanItNumbers) {
   job::Program p = program();
   p.body = instructions(std::vector<job::Op>(1000, job::GetP{job::Variable{1}}));
   Diagnostics diags;
-  EXPECT_FALSE(RefBackend().emit(one_job(p), diags, {}));
+  EXPECT_FALSE(backend("ref").emit(one_job(p), diags, {}));
   ASSERT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.all()[0].message,
             "section 'S/01': the job has 1000 lines; the reference format numbers at most 999");
@@ -112,7 +110,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   job::Job j = one_job(p);
   j.section = "S45FL1H_PORT";  // 12 characters
   Diagnostics diags;
-  EXPECT_FALSE(InformBackend().emit(j, diags, {}));
+  EXPECT_FALSE(backend("inform").emit(j, diags, {}));
   ASSERT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.all()[0].message,
             "section 'S45FL1H_PORT': the job name 'S45FL1H_PORT' is longer than the 8 characters of //NAME on older "
@@ -121,7 +119,7 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   j.section = "S45FG";
   j.controller.pulses_per_degree[2] = 0;
   Diagnostics no_pulses;
-  EXPECT_FALSE(InformBackend().emit(j, no_pulses, {}));
+  EXPECT_FALSE(backend("inform").emit(j, no_pulses, {}));
   ASSERT_GE(no_pulses.all().size(), 1u);
   EXPECT_EQ(no_pulses.all()[0].message,
             "section 'S45FG': 'cart01' gives no pulses_per_degree for joint 3: INFORM writes joint targets in encoder pulses");
@@ -131,15 +129,15 @@ TEST(VendorBackends, RefuseWhatTheirControllersWouldReject) {
   job::Job k = one_job(registers);
   k.section = "S1";
   Diagnostics no_register;
-  EXPECT_FALSE(TpBackend().emit(k, no_register, {}));
+  EXPECT_FALSE(backend("tp").emit(k, no_register, {}));
   ASSERT_EQ(no_register.all().size(), 1u);
   EXPECT_EQ(no_register.all()[0].message,
             "section 'S1': 'P00' needs position register PR[0]; a FANUC controller has PR[1] .. PR[100]");
   Diagnostics fine;
-  EXPECT_TRUE(TpBackend().emit(one_job(p), fine, {}));  // P01, P30: within PR[1..100]
+  EXPECT_TRUE(backend("tp").emit(one_job(p), fine, {}));  // P01, P30: within PR[1..100]
   registers.body.back().op = job::GetP{job::Variable{90}};
   Diagnostics reserved;
-  EXPECT_FALSE(InformBackend().emit(k, reserved, {}));
+  EXPECT_FALSE(backend("inform").emit(k, reserved, {}));
   ASSERT_EQ(reserved.all().size(), 1u);
   EXPECT_EQ(reserved.all()[0].message, "section 'S1': 'P90' is P090, which the INFORM back-end sets for incremental moves");
 }
@@ -149,15 +147,15 @@ TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
   job::Job j = one_job(p);
   j.section = "S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER";  // 38 characters
   Diagnostics krl, rapid, tp;
-  EXPECT_FALSE(KrlBackend().emit(j, krl, {}));
+  EXPECT_FALSE(backend("krl").emit(j, krl, {}));
   EXPECT_EQ(krl.all().at(0).message,
             "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
             "is longer than the 24 characters of a KRL name");
-  EXPECT_FALSE(RapidBackend().emit(j, rapid, {}));
+  EXPECT_FALSE(backend("rapid").emit(j, rapid, {}));
   EXPECT_EQ(rapid.all().at(0).message,
             "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the module name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
             "is longer than the 32 characters of a RAPID identifier");
-  EXPECT_FALSE(TpBackend().emit(j, tp, {}));
+  EXPECT_FALSE(backend("tp").emit(j, tp, {}));
   EXPECT_EQ(tp.all().at(0).message,
             "section 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER': the program name 'S45FL1H_PORT_SIDE_OF_THE_CENTRE_GIRDER' "
             "is longer than the 36 characters a FANUC controller takes");

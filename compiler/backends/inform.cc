@@ -1,4 +1,8 @@
-#include "compiler/backends/inform.h"
+// Yaskawa INFORM (`.JBI`, the job files of DX100/YRC1000 controllers): /JOB, //NAME, //POS
+// with the teaching points as pulse positions (C00000=...), //INST with its attributes,
+// NOP ... END, CRLF line endings. docs/backends.md lists what is emitted and what the
+// controller must have.
+#include "compiler/backends/backend.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,6 +12,13 @@
 
 namespace weldc {
 namespace {
+
+class InformBackend : public Backend {
+ public:
+  std::string_view name() const override { return "inform"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
+};
 
 // //NAME on older controllers (XRC, NX100): at most 8 characters.
 constexpr size_t kMaxNameLength = 8;
@@ -19,19 +30,16 @@ constexpr int kOffsetVariable = 90;
 
 std::string variable(job::Variable v) { return fmt::format("P{:03}", v.number); }
 
-class Writer {
+class Writer : public JobWriter {
  public:
-  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("inform", job, diags, where) {}
 
   std::optional<std::string> write() {
     const std::string name = job_name();
     std::vector<std::string> positions;
     for (size_t i = 0; i < job_.points.size(); ++i) positions.push_back(pulses(static_cast<int>(i)));
-    for (const job::Instruction& in : job_.program->body) {
-      current_ = &in;
-      std::visit([&](const auto& o) { emit(o); }, in.op);
-    }
-    if (failed_) return std::nullopt;
+    write_instructions(*this);
+    if (failed()) return std::nullopt;
 
     std::vector<std::string> out = {"/JOB", fmt::format("//NAME {}", name), "//POS",
                                     fmt::format("///NPOS {},0,0,0,0,0", job_.points.size()), "///TOOL 0",
@@ -54,10 +62,7 @@ class Writer {
   }
 
  private:
-  void refuse(std::string why) {
-    failed_ = true;
-    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'inform'";
-  }
+  friend class JobWriter;  // write_instructions calls emit
 
   std::string job_name() {
     std::string name;
@@ -115,7 +120,7 @@ class Writer {
     return s.percent ? fmt::format("VJ={:.2f}", s.value * 100) : fmt::format("V={:.1f}", s.value);
   }
   // The weaving schedule: the number of the condition the arc is on with.
-  int weave_number() const { return job_.program->conditions[*current_->arc].number; }
+  int weave_number() const { return arc_condition().number; }
 
   void emit(const job::Home& h) { lines_.push_back(fmt::format("CALL JOB:HOME{}", h.number)); }
   void emit(const job::MoveJ& m) {
@@ -166,13 +171,8 @@ class Writer {
   void emit(const job::ArcOn&) { lines_.push_back(fmt::format("ARCON ASF#({})", weave_number())); }
   void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF AEF#({})", a.end)); }
 
-  const job::Job& job_;
-  Diagnostics& diags_;
-  Span where_;
   std::vector<std::string> lines_;
-  const job::Instruction* current_ = nullptr;
   std::optional<job::Target> last_;  // where the last move went; none after an incremental move or a touch
-  bool failed_ = false;
 };
 
 }  // namespace
@@ -191,6 +191,11 @@ std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job&
   for (size_t i = 0; i < job.points.size(); ++i) index[job.points[i].name] = static_cast<int>(i);
   return joints_from_text(
       job, files.at(0).contents, [&](const std::string& name) { return fmt::format("\nC{:05}=", index.at(name)); }, per_pulse);
+}
+
+const Backend& inform_backend() {
+  static const InformBackend backend;
+  return backend;
 }
 
 }  // namespace weldc

@@ -1,4 +1,7 @@
-#include "compiler/backends/krl.h"
+// KUKA KRL (`.src` + `.dat`): DEF name( ) ... END with PTP/LIN/CIRC, and DEFDAT name ...
+// ENDDAT with the teaching points as DECL E6AXIS (A1 .. A6 in degrees). docs/backends.md
+// lists what is emitted and what the controller must have.
+#include "compiler/backends/backend.h"
 
 #include <cctype>
 #include <cmath>
@@ -9,20 +12,24 @@
 namespace weldc {
 namespace {
 
+class KrlBackend : public Backend {
+ public:
+  std::string_view name() const override { return "krl"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
+};
+
 // KRL names: a letter first, then letters, digits and '_', at most 24.
 constexpr size_t kMaxName = 24;
 
-class Writer {
+class Writer : public JobWriter {
  public:
-  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("krl", job, diags, where) {}
 
   bool write(std::string* src, std::string* dat, std::string* name) {
     *name = program_name();
-    for (const job::Instruction& in : job_.program->body) {
-      current_ = &in;
-      std::visit([&](const auto& o) { emit(o); }, in.op);
-    }
-    if (failed_) return false;
+    write_instructions(*this);
+    if (failed()) return false;
 
     *src = fmt::format("&ACCESS RVP\n&REL 1\nDEF {}( )\n", *name);
     *src += fmt::format("  ; {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name,
@@ -44,10 +51,7 @@ class Writer {
   }
 
  private:
-  void refuse(std::string why) {
-    failed_ = true;
-    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'krl'";
-  }
+  friend class JobWriter;  // write_instructions calls emit
 
   std::string program_name() {
     const std::string name = controller_name(job_.section, false);
@@ -67,7 +71,7 @@ class Writer {
     return fmt::format("X{}", job::variable_name(v));
   }
   // The number of the condition the arc is on with: its ArcTech data set.
-  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
+  int condition_number() const { return arc_condition().number; }
 
   // LIN and CIRC speeds are $VEL.CP in m/s.
   void path_speed(double mm_s) {
@@ -122,14 +126,9 @@ class Writer {
   void emit(const job::ArcOn&) { lines_.push_back(fmt::format("WARC_ON({})", condition_number())); }
   void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("WARC_OFF({})", a.end)); }
 
-  const job::Job& job_;
-  Diagnostics& diags_;
-  Span where_;
   std::set<int> positions_;  // P variables, declared as E6POS
   std::vector<std::string> lines_;
-  const job::Instruction* current_ = nullptr;
   double cp_speed_ = -1, apo_ = -1;
-  bool failed_ = false;
 };
 
 }  // namespace
@@ -145,6 +144,11 @@ std::optional<std::vector<Joints>> KrlBackend::written_joints(const job::Job& jo
   // "DECL E6AXIS XT01={A1 10.0000,...}" in degrees, in the .dat file.
   return joints_from_text(job, files.at(1).contents, [](const std::string& name) { return fmt::format("DECL E6AXIS X{}={{", name); },
                           kDegrees);
+}
+
+const Backend& krl_backend() {
+  static const KrlBackend backend;
+  return backend;
 }
 
 }  // namespace weldc

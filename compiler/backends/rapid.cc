@@ -1,4 +1,8 @@
-#include "compiler/backends/rapid.h"
+// ABB RAPID (`.mod`): a MODULE with the teaching points as jointtarget constants, a PROC
+// main with MoveAbsJ for joint moves and the arc instructions (ArcLStart / ArcL / ArcLEnd,
+// ArcC) with seam, weld and weave data. docs/backends.md lists what is emitted and what
+// the controller must have.
+#include "compiler/backends/backend.h"
 
 #include <cctype>
 #include <cmath>
@@ -10,23 +14,27 @@
 namespace weldc {
 namespace {
 
+class RapidBackend : public Backend {
+ public:
+  std::string_view name() const override { return "rapid"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
+};
+
 // RAPID identifiers: a letter first, then letters, digits and '_', at most 32.
 constexpr size_t kMaxIdentifier = 32;
 // PL n as the predefined zone data nearest to it (PL 0 is fine).
 constexpr const char* kZones[] = {"fine", "z5", "z10", "z15", "z20", "z30", "z40", "z50", "z60"};
 constexpr const char* kTool = "tWeld";
 
-class Writer {
+class Writer : public JobWriter {
  public:
-  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("rapid", job, diags, where) {}
 
   std::optional<std::string> write() {
     const std::string module = module_name();
-    for (const job::Instruction& in : job_.program->body) {
-      current_ = &in;
-      std::visit([&](const auto& o) { emit(o); }, in.op);
-    }
-    if (failed_) return std::nullopt;
+    write_instructions(*this);
+    if (failed()) return std::nullopt;
 
     std::string out = fmt::format("MODULE {}\n", module);
     out += fmt::format("  ! {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name, job_.robot,
@@ -48,10 +56,7 @@ class Writer {
   }
 
  private:
-  void refuse(std::string why) {
-    failed_ = true;
-    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'rapid'";
-  }
+  friend class JobWriter;  // write_instructions calls emit
 
   std::string module_name() {
     const std::string name = controller_name(job_.section, false);
@@ -93,7 +98,7 @@ class Writer {
     if (m.speed.percent) lines_.push_back("VelSet 100,5000;");
   }
   void emit(const job::MoveL& m) {
-    if (current_->arc) {
+    if (current().arc) {
       const int n = condition_number();
       weld_move(fmt::format("ArcL {},v10,seam{},weld{}{},fine,{};", target(m.target), n, n,
                             m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
@@ -102,7 +107,7 @@ class Writer {
     lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(m.speed), zone(m.pl), kTool));
   }
   void emit(const job::MoveC& m) {
-    if (current_->arc) {
+    if (current().arc) {
       const int n = condition_number();
       weld_move(fmt::format("ArcC {},{},v10,seam{},weld{}{},fine,{};", target(m.via), target(m.target), n, n,
                             m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
@@ -136,22 +141,17 @@ class Writer {
     }
   }
   // The number of the condition the arc is on with: its seam, weld and weave data.
-  int condition_number() const { return job_.program->conditions[*current_->arc].number; }
+  int condition_number() const { return arc_condition().number; }
 
   void weld_move(std::string line) {
     lines_.push_back(std::move(line));
     last_weld_ = static_cast<int>(lines_.size()) - 1;
   }
 
-  const job::Job& job_;
-  Diagnostics& diags_;
-  Span where_;
   std::set<int> robtargets_;                   // P variables, declared as robtargets
   std::map<double, std::string> speeds_;       // mm/s -> speeddata name
   std::vector<std::string> lines_;
-  const job::Instruction* current_ = nullptr;
   int last_weld_ = -1;
-  bool failed_ = false;
 };
 
 }  // namespace
@@ -166,6 +166,11 @@ std::optional<std::vector<Joints>> RapidBackend::written_joints(const job::Job& 
   // "CONST jointtarget jT01 := [[j1,...,j6],[9E9,...]];" in degrees.
   return joints_from_text(job, files.at(0).contents,
                           [](const std::string& name) { return fmt::format("CONST jointtarget j{} := [[", name); }, kDegrees);
+}
+
+const Backend& rapid_backend() {
+  static const RapidBackend backend;
+  return backend;
 }
 
 }  // namespace weldc

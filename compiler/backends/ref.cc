@@ -1,4 +1,7 @@
-#include "compiler/backends/ref.h"
+// The reference job format (SPEC §2.7): the seed paper's Table 3. Numbered program lines,
+// ';', then one `Tnn = j1 ... j6` line per teaching point, joints in radians with four
+// decimals, and ';'. docs/backends.md describes every line.
+#include "compiler/backends/backend.h"
 
 #include <cmath>
 #include <cctype>
@@ -7,6 +10,13 @@
 
 namespace weldc {
 namespace {
+
+class RefBackend : public Backend {
+ public:
+  std::string_view name() const override { return "ref"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
+};
 
 // The format numbers its lines with three digits.
 constexpr int kMaxLines = 999;
@@ -33,16 +43,13 @@ bool valid_name(const std::string& name, char letter) {
          std::isdigit(static_cast<unsigned char>(name[2]));
 }
 
-class Writer {
+class Writer : public JobWriter {
  public:
-  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("ref", job, diags, where) {}
 
   std::optional<std::string> write() {
     const job::Program& p = *job_.program;
-    for (const job::Instruction& in : p.body) {
-      current_ = &in;
-      std::visit([&](const auto& o) { line(o); }, in.op);
-    }
+    write_instructions(*this);
     if (lines_.size() > kMaxLines) {
       refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_.size(), kMaxLines));
     }
@@ -59,15 +66,12 @@ class Writer {
       out += '\n';
     }
     out += ";\n";
-    if (failed_) return std::nullopt;
+    if (failed()) return std::nullopt;
     return out;
   }
 
  private:
-  void refuse(std::string why) {
-    failed_ = true;
-    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'ref'";
-  }
+  friend class JobWriter;  // write_instructions calls emit
 
   // A target as the format names it: a teaching point Tnn (checked where the points are
   // written), a position variable P00 .. P99.
@@ -82,46 +86,41 @@ class Writer {
     return job::variable_name(v);
   }
 
-  void line(const job::Home& h) { lines_.push_back(fmt::format("HOME {} HF={}", speed(h.speed), h.number)); }
-  void line(const job::MoveJ& m) { lines_.push_back(fmt::format("MOVJ {} {} PL={}", name(m.target), speed(m.speed), m.pl)); }
-  void line(const job::MoveL& m) {
+  void emit(const job::Home& h) { lines_.push_back(fmt::format("HOME {} HF={}", speed(h.speed), h.number)); }
+  void emit(const job::MoveJ& m) { lines_.push_back(fmt::format("MOVJ {} {} PL={}", name(m.target), speed(m.speed), m.pl)); }
+  void emit(const job::MoveL& m) {
     if (m.weave) {
       lines_.push_back(fmt::format("WEAVE {} POS WD0 AD0 WVF{}", name(m.target), condition().number));
     } else {
       lines_.push_back(fmt::format("MOVL {} {} PL={} D0", name(m.target), speed(m.speed), m.pl));
     }
   }
-  void line(const job::MoveC& m) {
+  void emit(const job::MoveC& m) {
     lines_.push_back(fmt::format("MOVC {} {} {}", name(m.via), name(m.target), speed(m.speed)));
   }
-  void line(const job::IMov& m) {
+  void emit(const job::IMov& m) {
     lines_.push_back(fmt::format("IMOV {} x={} y={} z={}", speed(m.speed), number(m.offset_mm.x()), number(m.offset_mm.y()),
                                  number(m.offset_mm.z())));
   }
-  void line(const job::Touch& t) {
+  void emit(const job::Touch& t) {
     int d[3] = {0, 0, 0};
     d[t.axis] = t.sign;
     lines_.push_back(
         fmt::format("TOUCH {} X{} Y{} Z{} L{} {}", speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result)));
   }
-  void line(const job::GetP& g) { lines_.push_back(fmt::format("GETP {}", variable(g.result))); }
-  void line(const job::ArcOn&) {
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("GETP {}", variable(g.result))); }
+  void emit(const job::ArcOn&) {
     const job::Condition& c = condition();
     // The arc sensor tracks the seam while weaving.
     lines_.push_back(fmt::format("WSET MAIN={} SENSOR={}", c.number, c.weave_width_mm ? 1 : 0));
     lines_.push_back("ARCON");
   }
-  void line(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF END={}", a.end)); }
+  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF END={}", a.end)); }
 
   // The condition the arc is on with, for the instruction being written.
-  const job::Condition& condition() const { return job_.program->conditions[*current_->arc]; }
+  const job::Condition& condition() const { return arc_condition(); }
 
-  const job::Job& job_;
-  Diagnostics& diags_;
-  Span where_;
   std::vector<std::string> lines_;
-  const job::Instruction* current_ = nullptr;
-  bool failed_ = false;
 };
 
 }  // namespace
@@ -136,6 +135,11 @@ std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& jo
   // "T01 = j1 ... j6" in radians, after the program's ';'.
   constexpr std::array<double, kAxes> kRadians = {1, 1, 1, 1, 1, 1};
   return joints_from_text(job, files.at(0).contents, [](const std::string& name) { return "\n" + name + " ="; }, kRadians);
+}
+
+const Backend& ref_backend() {
+  static const RefBackend backend;
+  return backend;
 }
 
 }  // namespace weldc

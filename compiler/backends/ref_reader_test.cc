@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compiler/backends/ref.h"
+#include "compiler/backends/backend.h"
 
 namespace weldc {
 namespace {
@@ -32,7 +32,7 @@ std::string round_trip(const std::string& text, std::string* errors) {
   j.section = "S";
   j.program = &job->program;
   j.points = job->points;
-  const auto files = RefBackend().emit(j, diags, {});
+  const auto files = backend_named("ref")->emit(j, diags, {});
   return files ? (*files)[0].contents : "";
 }
 

@@ -1,4 +1,8 @@
-#include "compiler/backends/tp.h"
+// FANUC TP (`.ls`, the ASCII form of a teach-pendant program): /PROG, /ATTR with its
+// LINE_COUNT, /MN with numbered lines, /POS with the teaching points as joint
+// representations (J1 .. J6 in degrees), /END. docs/backends.md lists what is emitted and
+// what the controller must have.
+#include "compiler/backends/backend.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,6 +12,13 @@
 
 namespace weldc {
 namespace {
+
+class TpBackend : public Backend {
+ public:
+  std::string_view name() const override { return "tp"; }
+  std::optional<std::vector<OutputFile>> emit(const job::Job& job, Diagnostics& diags, Span where) const override;
+  std::optional<std::vector<Joints>> written_joints(const job::Job& job, const std::vector<OutputFile>& files) const override;
+};
 
 // R-30iB program names: a letter first, then letters, digits and '_', at most 36.
 constexpr size_t kMaxNameLength = 36;
@@ -20,19 +31,16 @@ std::string fixed3(double v) { return fixed(v, 3); }
 constexpr std::array<double, kAxes> kThousandthDegrees = {kDegrees[0] / 1000, kDegrees[1] / 1000, kDegrees[2] / 1000,
                                                           kDegrees[3] / 1000, kDegrees[4] / 1000, kDegrees[5] / 1000};
 
-class Writer {
+class Writer : public JobWriter {
  public:
-  Writer(const job::Job& job, Diagnostics& diags, Span where) : job_(job), diags_(diags), where_(where) {}
+  Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("tp", job, diags, where) {}
 
   std::optional<std::string> write(std::string* program) {
     *program = program_name();
     line("UFRAME_NUM=0");
     line("UTOOL_NUM=1");
-    for (const job::Instruction& in : job_.program->body) {
-      current_ = &in;
-      std::visit([&](const auto& o) { emit(o); }, in.op);
-    }
-    if (failed_) return std::nullopt;
+    write_instructions(*this);
+    if (failed()) return std::nullopt;
 
     std::string out = fmt::format("/PROG  {}\n/ATTR\n", *program);
     out += "OWNER\t\t= MNEDITOR;\n";
@@ -64,14 +72,7 @@ class Writer {
   }
 
  private:
-  void refuse(std::string why) {
-    failed_ = true;
-    diags_.error(DiagId::E0707, where_, fmt::format("section '{}': {}", job_.section, why)).primary_label = "target 'tp'";
-  }
-
-  void warn(std::string what) {
-    diags_.warning(DiagId::W0700, where_, fmt::format("section '{}': {}", job_.section, what)).primary_label = "target 'tp'";
-  }
+  friend class JobWriter;  // write_instructions calls emit
 
   std::string program_name() {
     const std::string name = controller_name(job_.section, true);
@@ -117,7 +118,7 @@ class Writer {
   }
   std::string linear_speed(const job::MoveL& m) { return m.weave ? "WELD_SPEED" : speed(m.speed); }
   // The arc and weave schedule: the number of the condition the arc is on with.
-  int schedule() const { return job_.program->conditions[*current_->arc].number; }
+  int schedule() const { return arc_condition().number; }
 
   void emit(const job::Home& h) {
     if (!h.speed.percent) {
@@ -155,14 +156,9 @@ class Writer {
   void emit(const job::ArcOn&) { line(fmt::format("Arc Start[{}]", schedule())); }
   void emit(const job::ArcOff& a) { line(fmt::format("Arc End[{}]", a.end)); }
 
-  const job::Job& job_;
-  Diagnostics& diags_;
-  Span where_;
   std::vector<std::string> lines_;
   std::vector<Eigen::Vector3d> offsets_;  // incremental moves, P[n] after the teaching points
-  const job::Instruction* current_ = nullptr;
   std::set<double> rounded_;  // speeds already warned of
-  bool failed_ = false;
 };
 
 }  // namespace
@@ -178,6 +174,11 @@ std::optional<std::vector<Joints>> TpBackend::written_joints(const job::Job& job
   // P[n:"T01"]{ GP1: UF : 0, UT : 1, J1= 10.000 deg, ... }; in degrees, after UF and UT.
   return joints_from_text(
       job, files.at(0).contents, [](const std::string& name) { return fmt::format(":\"{}\"]{{", name); }, kDegrees, "};", 2);
+}
+
+const Backend& tp_backend() {
+  static const TpBackend backend;
+  return backend;
 }
 
 }  // namespace weldc

@@ -1,11 +1,14 @@
 # The driver: the command line and one file per command; the only place that knows every phase.
 add_library(weldc_driver
   calibrate.cc
-  commands.cc
+  check.cc
   compile.cc
   import.cc
+  kinematics.cc
+  options.cc
   output.cc
   table2.cc
+  teach.cc
 )
 target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends)
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/driver/commands.h"
+#include "compiler/driver/options.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/workspace.h"
 #include "runtime/calibration.h"

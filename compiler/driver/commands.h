@@ -1,20 +1,14 @@
-// The subcommands of weldc that work on weld files and robots (SPEC §9). Each returns the
-// exit code: 0 success, 1 errors in the input, 2 usage error. Output goes to `out`,
-// diagnostics to `err` (or to `out` as JSON with --format=json).
+// The commands of weldc that work on weld files and robots: check (check.cc), fk and ik
+// (kinematics.cc), teach (teach.cc). Each returns the exit code (options.h).
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "compiler/driver/options.h"
+
 namespace weldc {
-
-enum class OutputFormat { kText, kJson };
-
-struct CommonOptions {
-  OutputFormat format = OutputFormat::kText;
-  std::vector<std::string> stdlib;  // empty: default_stdlib_path()
-};
 
 // weldc check FILE...
 int run_check(const std::vector<std::string>& files, const CommonOptions& options, std::ostream& out,

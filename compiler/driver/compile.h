@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/driver/commands.h"
+#include "compiler/driver/options.h"
 #include "compiler/driver/output.h"
 
 namespace weldc {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/driver/commands.h"
+#include "compiler/driver/options.h"
 
 namespace weldc {
 

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "compiler/driver/commands.h"
+
 namespace weldc {
 namespace {
 

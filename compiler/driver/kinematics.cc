@@ -1,0 +1,122 @@
+// weldc fk and weldc ik: a robot's forward and inverse kinematics at the command line.
+#include <nlohmann/json.hpp>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "compiler/driver/commands.h"
+#include "compiler/front/workspace.h"
+#include "compiler/sema/robots.h"
+#include "runtime/ik.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json array_of(const Joints& q) {
+  Json a = Json::array();
+  for (int i = 0; i < kAxes; ++i) a.push_back(q[i]);
+  return a;
+}
+
+Joints degrees_of(const Joints& q) {
+  Joints out;
+  for (int i = 0; i < kAxes; ++i) out[i] = to_deg(q[i]);
+  return out;
+}
+
+std::string list(const Joints& q, int decimals) {
+  std::string out;
+  for (int i = 0; i < kAxes; ++i) out += fmt::format("{}{:.{}f}", i ? " " : "", q[i], decimals);
+  return out;
+}
+
+}  // namespace
+
+int run_fk(const std::string& robot, const std::string& joints, bool radians, const CommonOptions& options,
+           std::ostream& out, std::ostream& err) {
+  std::string why;
+  const auto values = numbers(joints, kAxes, &why);
+  if (!values) return usage_error(err, "fk", "--joints needs " + why);
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_of(options));
+  const std::optional<RobotModel> model = robot_from_argument(ws, robot);
+  if (!model) return report(diags, ws.sources(), options, out, err);
+  const Joints q = joints_from(*values, radians);
+  const Frame tip = Kinematics(*model).tip(q);
+  const XyzZyx pose = xyz_zyx_of(tip);
+  if (options.format == OutputFormat::kJson) {
+    Json j;
+    j["position_mm"] = {tip.p.x(), tip.p.y(), tip.p.z()};
+    Json rotation = Json::array();
+    for (int r = 0; r < 3; ++r) rotation.push_back({tip.R(r, 0), tip.R(r, 1), tip.R(r, 2)});
+    j["rotation"] = rotation;
+    j["pose"] = {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)};
+    out << j.dump(2) << "\n";
+  } else {
+    fmt::print(out, "robot        {}\n", model->name);
+    fmt::print(out, "position     {:.4f} {:.4f} {:.4f} mm\n", tip.p.x(), tip.p.y(), tip.p.z());
+    fmt::print(out, "pose         {:.4f} {:.4f} {:.4f} mm  {:.4f} {:.4f} {:.4f} deg (x y z rz ry rx)\n", pose.x,
+               pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx));
+    for (int r = 0; r < 3; ++r) {
+      fmt::print(out, "{}  {:10.7f} {:10.7f} {:10.7f}\n", r == 0 ? "rotation   " : "           ", tip.R(r, 0),
+                 tip.R(r, 1), tip.R(r, 2));
+    }
+  }
+  if (const auto outside = joint_outside_limits(*model, q)) {
+    fmt::print(err, "weldc fk: warning: joint {} is outside its range\n", *outside + 1);
+  }
+  return 0;
+}
+
+int run_ik(const std::string& robot, const std::string& pose_text, const std::string& seed_text, bool radians,
+           const CommonOptions& options, std::ostream& out, std::ostream& err) {
+  std::string why;
+  const auto pose = numbers(pose_text, 6, &why);
+  if (!pose) return usage_error(err, "ik", "--pose needs " + why + ": x,y,z,rz,ry,rx");
+  std::optional<std::vector<double>> seed;
+  if (!seed_text.empty()) {
+    seed = numbers(seed_text, kAxes, &why);
+    if (!seed) return usage_error(err, "ik", "--seed needs " + why);
+  }
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_of(options));
+  const std::optional<RobotModel> model = robot_from_argument(ws, robot);
+  if (!model) return report(diags, ws.sources(), options, out, err);
+  const auto angle = [&](double v) { return radians ? v : deg(v); };
+  const Frame target = frame_from({(*pose)[0], (*pose)[1], (*pose)[2], angle((*pose)[3]), angle((*pose)[4]),
+                                   angle((*pose)[5])});
+  const Kinematics kinematics(*model);
+  const IkResult r = seed ? solve_ik(kinematics, target, joints_from(*seed, radians))
+                          : solve_ik_seedless(kinematics, target);
+  if (options.format == OutputFormat::kJson) {
+    Json j;
+    if (r.ok()) {
+      j["joints_deg"] = array_of(degrees_of(r.joints));
+      j["iterations"] = r.iterations;
+      j["position_error_mm"] = r.position_error_mm;
+      j["orientation_error_rad"] = r.orientation_error_rad;
+    } else {
+      j["status"] = to_string(r.status);
+      j["reason"] = r.describe();
+      j["iterations"] = r.iterations;
+      if (r.status == IkStatus::kUnreachable) j["reach_shortfall_mm"] = r.reach_shortfall_mm;
+      if (r.status == IkStatus::kJointLimit) {
+        j["joint"] = r.joint + 1;
+        j["limit_excess_deg"] = to_deg(r.limit_excess_rad);
+      }
+      if (r.status == IkStatus::kSingular) j["smallest_singular_value"] = r.smallest_singular_value;
+    }
+    out << j.dump(2) << "\n";
+  } else if (r.ok()) {
+    fmt::print(out, "joints       {} deg\n", list(degrees_of(r.joints), 4));
+    fmt::print(out, "iterations   {}\n", r.iterations);
+    fmt::print(out, "errors       {:.3g} mm, {:.3g} rad\n", r.position_error_mm, r.orientation_error_rad);
+  }
+  if (!r.ok()) fmt::print(err, "weldc ik: error: no solution on '{}': {}\n", model->name, r.describe());
+  return r.ok() ? 0 : 1;
+}
+
+}  // namespace weldc

@@ -1,0 +1,41 @@
+// What every command of weldc shares: the common options, and how a command reports.
+// Each command returns the exit code: 0 success, 1 errors in the input, 2 usage error.
+// Output goes to `out`, diagnostics to `err` (or to `out` as JSON with --format=json).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "compiler/front/diagnostics.h"
+#include "runtime/robot_model.h"
+
+namespace weldc {
+
+enum class OutputFormat { kText, kJson };
+
+struct CommonOptions {
+  OutputFormat format = OutputFormat::kText;
+  std::vector<std::string> stdlib;  // --stdlib; empty: default_stdlib_path()
+};
+
+// Where the standard library is for these options.
+std::vector<std::filesystem::path> stdlib_of(const CommonOptions& options);
+
+// Writes the run's diagnostics, errors and warnings alike, as the options ask; returns 1 if
+// there were errors, else 0.
+int report(const Diagnostics& diags, const SourceManager& sources, const CommonOptions& options, std::ostream& out,
+           std::ostream& err);
+
+// "weldc CMD: error: MESSAGE" and the hint to --help; returns 2.
+int usage_error(std::ostream& err, const std::string& command, const std::string& message);
+
+// "1.5,-2,3": exactly `count` finite numbers, or why not.
+std::optional<std::vector<double>> numbers(const std::string& text, size_t count, std::string* why);
+
+// Six joints given in degrees (or radians with `radians`), in radians.
+Joints joints_from(const std::vector<double>& values, bool radians);
+
+}  // namespace weldc

@@ -2,6 +2,7 @@
 add_library(weldc_driver
   calibrate.cc
   check.cc
+  cli.cc
   compile.cc
   import.cc
   kinematics.cc
@@ -10,10 +11,10 @@ add_library(weldc_driver
   table2.cc
   teach.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends)
+target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends PRIVATE CLI11::CLI11)
 
 add_executable(weldc main.cc)
-target_link_libraries(weldc PRIVATE weldc_driver CLI11::CLI11)
+target_link_libraries(weldc PRIVATE weldc_driver)
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 weldc_test(driver_test

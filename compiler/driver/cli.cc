@@ -1,0 +1,169 @@
+// The command line: CLI11 reads the arguments, and each command's function does the work.
+#include "compiler/driver/cli.h"
+
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+#include "compiler/backends/backend.h"
+#include "compiler/driver/calibrate.h"
+#include "compiler/driver/commands.h"
+#include "compiler/driver/compile.h"
+#include "compiler/driver/import.h"
+#include "compiler/driver/table2.h"
+
+namespace weldc {
+namespace {
+
+// --format=text|json and --stdlib DIR, shared by the subcommands that read weld files.
+void add_common(CLI::App* command, std::string* format, std::vector<std::string>* stdlib) {
+  command->add_option("--format", *format, "output: text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  command->add_option("--stdlib", *stdlib,
+                      "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
+      ->allow_extra_args(false);
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
+  CLI::App app{"weldc: compiles arc-welding robot programs for ship blocks", "weldc"};
+  app.require_subcommand(1);
+
+  std::string format = "text";
+  std::vector<std::string> stdlib;
+
+  std::vector<std::string> files;
+  CLI::App* check = app.add_subcommand("check", "parse and type-check weld files; exit 0 / 1 / 2");
+  check->add_option("files", files, "the .weld files")->required();
+  add_common(check, &format, &stdlib);
+
+  std::string robot, joints, pose, seed;
+  bool radians = false;
+  CLI::App* fk = app.add_subcommand("fk", "forward kinematics: the torch tip's pose in [W] for given joints");
+  fk->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
+      ->required();
+  fk->add_option("--joints", joints, "j1,j2,j3,j4,j5,j6 (degrees, or radians with --rad)")->required();
+  fk->add_flag("--rad", radians, "the joints are in radians");
+  add_common(fk, &format, &stdlib);
+
+  CLI::App* ik = app.add_subcommand("ik", "calibrated inverse kinematics: the joints for a torch-tip pose in [W]");
+  ik->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
+      ->required();
+  ik->add_option("--pose", pose, "x,y,z,rz,ry,rx: mm, and degrees (radians with --rad)")->required();
+  ik->add_option("--seed", seed, "j1,...,j6 to start from (degrees, or radians with --rad); none: search");
+  ik->add_flag("--rad", radians, "the angles are in radians");
+  add_common(ik, &format, &stdlib);
+
+  std::vector<std::string> manifests;
+  CompileOptions compile_options;
+  std::string targets = "ref";
+  CLI::App* compile = app.add_subcommand(
+      "compile", "compile a block manifest into job files, with each robot system's calibrated IK");
+  compile->add_option("manifest", manifests,
+                      "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  compile->add_option("-o,--output", compile_options.out_dir, "the output folder (default: out)");
+  std::string target_list;
+  for (const std::string& name : backend_names()) target_list += (target_list.empty() ? "" : ", ") + name;
+  compile->add_option("--target", targets, "controller formats, comma-separated (default ref): " + target_list);
+  compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
+      ->check(CLI::Range(1, 256));
+  add_common(compile, &format, &stdlib);
+
+  std::string program;
+  std::vector<std::string> torches;
+  CLI::App* teach = app.add_subcommand(
+      "teach", "print a standard program's teach block, its bound points' joints from IK on its standard member");
+  teach->add_option("files", files, "the .weld files with the program")->required();
+  teach->add_option("--program", program, "the standard program")->required();
+  teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees")
+      ->allow_extra_args(false);
+  add_common(teach, &format, &stdlib);
+
+  CalibrateOptions calibrate_options;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "identify a robot system from touch measurements on a jig, or simulate such touches");
+  calibrate->add_option("--robot", calibrate_options.robot, "the robot model to start from (its nominal values): mini6 or a file");
+  calibrate->add_option("--measurements", calibrate_options.measurements, "the touches: CSV plane,value_mm,j1,...,j6 (degrees)");
+  calibrate->add_option("-o,--output", calibrate_options.output,
+                        "the robot system file to write (with --simulate: the CSV of touches)")
+      ->required();
+  calibrate->add_option("--report", calibrate_options.report, "also write the full report as JSON");
+  calibrate->add_option("--name", calibrate_options.name, "the system's name (default: the output file's name)");
+  calibrate->add_option("--date", calibrate_options.date, "the calibration's date, YYYY-MM-DD (default: today)");
+  calibrate->add_option("--simulate", calibrate_options.simulate,
+                        "a robot system: write simulated touches of it on the reference jig, and what they would give");
+  calibrate->add_option("--touches", calibrate_options.touches, "with --simulate: how many (default 90)");
+  calibrate->add_option("--jig", calibrate_options.jig,
+                        "with --simulate: the jig's faces, CSV plane,value_mm,x_min,...,z_max,approach (default: the reference jig)");
+  calibrate->add_option("--noise", calibrate_options.noise_mm, "with --simulate: touch noise, mm (one sigma, default 0.05)");
+  calibrate->add_option("--seed", calibrate_options.seed, "with --simulate: the pseudo-random sequence (default 1)");
+  calibrate->add_option("--max-iterations", calibrate_options.max_iterations,
+                        "of the identification (default 100); one that does not converge writes no file")
+      ->check(CLI::Range(1, 10000));
+  calibrate->add_flag("--force", calibrate_options.force,
+                      "write the system file even if the identification did not converge (marked as such)");
+  add_common(calibrate, &format, &stdlib);
+
+  ImportOptions import_options;
+  CLI::App* import = app.add_subcommand(
+      "import", "make a standard program of a job in the reference format, as a pendant exports it");
+  import->add_option("job", import_options.job, "the .job file")->required();
+  import->add_option("files", import_options.files, "further .weld files with the section type and its rules");
+  import->add_option("--section", import_options.section, "the section type it welds")->required();
+  import->add_option("--taught-on", import_options.taught_on, "the robot it was taught on: mini6 or a file")->required();
+  import->add_option("--name", import_options.name, "the program's name")->required();
+  import->add_option("--bind", import_options.bind, "T01=H1: a teaching point bound to an H-point (the others stay fixed)")
+      ->allow_extra_args(false);
+  import->add_option("-o,--output", import_options.output, "the .weld file to write (default: standard output)");
+  add_common(import, &format, &stdlib);
+
+  CLI::App* table2 = app.add_subcommand(
+      "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
+  table2->add_option("--stdlib", stdlib, "where the standard library is")->allow_extra_args(false);
+
+  try {
+    // CLI11 takes the arguments last first, without the program's name.
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 reports --help as a "success" error: exit 0 there, 2 for real usage errors.
+    const int code = app.exit(e, out, err);
+    return code == 0 ? 0 : 2;
+  }
+  CommonOptions options;
+  options.format = format == "json" ? OutputFormat::kJson : OutputFormat::kText;
+  options.stdlib = stdlib;
+  if (*check) return run_check(files, options, out, err);
+  if (*fk) return run_fk(robot, joints, radians, options, out, err);
+  if (*ik) return run_ik(robot, pose, seed, radians, options, out, err);
+  if (*compile) {
+    compile_options.common = options;
+    compile_options.targets.clear();
+    for (size_t begin = 0; begin <= targets.size();) {
+      const size_t end = std::min(targets.find(',', begin), targets.size());
+      compile_options.targets.push_back(targets.substr(begin, end - begin));
+      begin = end + 1;
+    }
+    compile_options.progress = terminal;
+    return run_compile(manifests, compile_options, out, err);
+  }
+  if (*calibrate) {
+    calibrate_options.common = options;
+    return run_calibrate(calibrate_options, out, err);
+  }
+  if (*import) {
+    import_options.common = options;
+    return run_import(import_options, out, err);
+  }
+  if (*teach) return run_teach(files, program, torches, options, out, err);
+  if (*table2) {
+    return run_table2(stdlib.empty() ? default_stdlib_path()
+                                            : std::vector<std::filesystem::path>(stdlib.begin(), stdlib.end()),
+                             out, err);
+  }
+  return 2;
+}
+
+}  // namespace weldc

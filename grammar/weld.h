@@ -283,7 +283,9 @@ struct imov : if_must<kw_imov, sp, offset, sp, required_speed> {};
 struct direction : seq<one<'+', '-'>, one<'x', 'y', 'z'>, not_at<name_char>> {};
 struct within : if_must<kw_within, sp, value> {};
 // A P variable: P and one to three digits (P30), as every controller numbers them.
-struct p_variable : seq<one<'P'>, rep_min_max<1, 3, digit>, not_at<name_char>> {};
+// (Looked at before it is taken, so that an error's caret stands under the whole name.)
+struct p_variable_text : seq<one<'P'>, rep_min_max<1, 3, digit>, not_at<name_char>> {};
+struct p_variable : seq<at<p_variable_text>, p_variable_text> {};
 struct result_var : p_variable {};
 struct arrow : string<'-', '>'> {};
 struct touch : if_must<kw_touch, sp, direction, sp, required_speed, sp, within, sp, arrow, sp, result_var> {};

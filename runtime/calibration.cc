@@ -21,8 +21,6 @@ constexpr const char* kLinkFields[kParametersPerLink] = {"dtheta", "a", "d", "al
 constexpr const char* kBaseFields[6] = {"x", "y", "z", "rz", "ry", "rx"};
 constexpr int kBase = kParametersPerLink * kAxes;
 constexpr int kTool = kBase + 6;
-// An angle's column is compared with a length's as the tip moves at this lever arm (mm).
-constexpr double kLever = 1000;
 
 int link_index(int link, int field) { return kParametersPerLink * link + field; }
 
@@ -150,6 +148,9 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
                             const CalibrationOptions& options) {
   CalibrationResult out;
   out.model = nominal;
+  // An angle's column and step are compared with a length's as the tip moves at the arm's
+  // length, as the IK weighs them.
+  const double lever = arm_length(nominal);
   const int m = static_cast<int>(touches.size());
   const ParameterVector start = parameters_of(nominal);
   ParameterVector p = start;
@@ -214,7 +215,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     return A;
   };
   for (int j : free_columns()) {
-    if (E.col(j).norm() < 1e-9 * (parameter_is_angle(j) ? kLever : 1) * std::sqrt(std::max(m, 1))) {
+    if (E.col(j).norm() < 1e-9 * (parameter_is_angle(j) ? lever : 1) * std::sqrt(std::max(m, 1))) {
       status[j] = ParameterStatus::kFixedByData;
       reason[j] = "the touches do not move the tip with it";
     }
@@ -275,7 +276,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
       for (int c = 0; c < n; ++c) {
         const double d = step[c] * scale[c];
         p[cols[c]] += d;
-        largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? kLever : 1));
+        largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? lever : 1));
       }
       ++out.iterations;
       if (largest < tolerance) return true;
@@ -415,7 +416,7 @@ std::vector<PlaneTouch> simulate_touches(const Kinematics& truth, const std::vec
     Frame touched = target;
     touched.p[face.axis] += noise;
     const IkResult r = solve_ik_seedless(truth, touched, options);
-    if (!r.ok() || smallest_singular_value(truth, r.joints) < 0.05) continue;
+    if (!r.ok() || smallest_singular_value(truth, r.joints) < thresholds::kTouchPostureMargin) continue;
     out.push_back({face.axis, face.value_mm, r.joints});
   }
   return out;

@@ -65,7 +65,7 @@ struct ParameterEstimate {
 
 struct CalibrationOptions {
   int max_iterations = 100;
-  // Stop when the largest parameter change is below this (mm, or rad times the arm's length).
+  // Stop when the largest parameter change is below this (mm, or rad times arm_length).
   double step_tolerance_mm = 1e-9;
   // A direction of the column-scaled identification Jacobian with a singular value below
   // this fraction of the largest is taken as not identifiable from the data.

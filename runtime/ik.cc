@@ -14,13 +14,6 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-// The arm's own length scale, so that millimetres and radians weigh alike in the error.
-double arm_length(const RobotModel& robot) {
-  double length = 0;
-  for (const HayatiLink& l : robot.links) length += std::abs(l.a) + std::abs(l.d);
-  return length > 0 ? length : 1.0;
-}
-
 Jacobian scaled_tip_jacobian(const Kinematics& kinematics, const Joints& q) {
   Jacobian J = kinematics.jacobian(q);
   J.topRows<3>() /= arm_length(kinematics.robot());
@@ -252,7 +245,10 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
   ++*evaluations;
   double distance = (target.p - tip.p).norm();
   double damping = 1.0;  // mm^2
-  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+  // A search of its own, not held to the solve's iteration cap: whether the position can be
+  // reached at all must not depend on how long the pose was searched for.
+  constexpr int kShortfallIterations = 100;
+  for (int iteration = 0; iteration < kShortfallIterations; ++iteration) {
     if (distance <= options.position_tolerance_mm) break;
     const Eigen::Matrix<double, 3, kAxes> Jp = J.topRows<3>();
     const Vec3 dp = target.p - tip.p;
@@ -350,7 +346,7 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
     if (r.reach_shortfall_mm > options.position_tolerance_mm) {
       r.status = IkStatus::kUnreachable;
     } else if (is_singular(problem, free, &smallest)) {
-      r.status = IkStatus::kSingular;
+      r.status = IkStatus::kSingularStop;
       r.smallest_singular_value = smallest;
     } else if (free.stalled) {
       // The position can be reached, but not with this orientation.
@@ -477,6 +473,7 @@ const char* to_string(IkStatus status) {
     case IkStatus::kUnreachable: return "unreachable";
     case IkStatus::kJointLimit: return "joint limit";
     case IkStatus::kSingular: return "singular";
+    case IkStatus::kSingularStop: return "stopped at a singularity";
     case IkStatus::kNotConverged: return "not converged";
     case IkStatus::kInvalidInput: return "invalid input";
   }
@@ -504,6 +501,10 @@ std::string IkResult::describe() const {
       return fmt::format("the pose is met only at a singular configuration (smallest singular "
                          "value {:.3g})",
                          smallest_singular_value);
+    case IkStatus::kSingularStop:
+      return fmt::format("out of reach with this orientation: the closest configuration, {:.3f} mm and "
+                         "{:.3f} deg away, is singular (smallest singular value {:.3g})",
+                         position_error_mm, to_deg(orientation_error_rad), smallest_singular_value);
     case IkStatus::kInvalidInput:
       return "the target or the seed is not a finite number";
     case IkStatus::kNotConverged:

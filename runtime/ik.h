@@ -1,4 +1,4 @@
-// Calibrated inverse kinematics (SPEC §2.5): the joints that put the torch tip at a pose
+// Calibrated inverse kinematics: the joints that put the torch tip at a pose
 // in [W], for a robot whose calibrated model has no closed-form inverse.
 //
 // The solver iterates on the flange pose, as the paper does (eq. 20). Each iteration takes
@@ -12,6 +12,7 @@
 
 #include "runtime/frame.h"
 #include "runtime/kinematics.h"
+#include "runtime/thresholds.h"
 
 namespace weldc {
 
@@ -20,6 +21,8 @@ enum class IkStatus {
   kUnreachable,   // no configuration gets the tip there: reach_shortfall_mm says by how much
   kJointLimit,    // the pose is met only beyond a joint limit: joint, limit_excess_rad
   kSingular,      // the pose is met only at a singular configuration: joints not determined
+  kSingularStop,  // the solver stopped at a singular configuration short of the pose: the edge
+                  // of what the arm reaches with this orientation (errors say how far)
   kNotConverged,  // the iteration cap was hit while still making progress
   kInvalidInput,  // the target or the seed holds a NaN or an infinity
 };
@@ -27,14 +30,14 @@ enum class IkStatus {
 const char* to_string(IkStatus status);
 
 struct IkOptions {
-  double position_tolerance_mm = 1e-6;      // of the torch tip
-  double orientation_tolerance_rad = 1e-9;  // of the torch
+  double position_tolerance_mm = thresholds::kIkPosition_mm;        // of the torch tip
+  double orientation_tolerance_rad = thresholds::kIkOrientation_rad;  // of the torch
   int max_iterations = 64;
   // Trust region: the largest change of any one joint in one update.
   double max_step_rad = 0.5;
   // Below this smallest singular value of the scaled Jacobian (positions divided by the
   // arm's length, so both halves are dimensionless) a configuration counts as singular.
-  double singular_threshold = 1e-4;
+  double singular_threshold = thresholds::kSingular;
   // Further starting points tried, in a fixed order, when the seed does not lead to an
   // answer within limits. 0 keeps the answer on the seed's branch or refuses.
   int restarts = 0;
@@ -47,7 +50,7 @@ struct IkResult {
   int evaluations = 0;  // forward-kinematics evaluations, trial steps included
   double position_error_mm = 0;
   double orientation_error_rad = 0;
-  double smallest_singular_value = 0;  // kSingular: of the scaled Jacobian at `joints`
+  double smallest_singular_value = 0;  // kSingular, kSingularStop: of the scaled Jacobian at `joints`
   int joint = -1;                 // kJointLimit: the joint (0-based) beyond its range
   double limit_excess_rad = 0;    // kJointLimit: by how much
   double reach_shortfall_mm = 0;  // kUnreachable: closest tip position to the target

@@ -5,6 +5,12 @@
 
 namespace weldc {
 
+double arm_length(const RobotModel& robot) {
+  double length = 0;
+  for (const HayatiLink& l : robot.links) length += std::abs(l.a) + std::abs(l.d);
+  return length > 0 ? length : 1.0;
+}
+
 Kinematics::Kinematics(RobotModel robot)
     : robot_(std::move(robot)), base_(frame_from(robot_.base)), tool_(frame_from(robot_.tool)) {
   for (int i = 0; i < kAxes; ++i) {

@@ -31,6 +31,10 @@ struct LinkAngles {
   std::array<double, kAxes> cos{}, sin{};
 };
 
+// The arm's own length scale (the sum of its links' offsets, mm): what turns an angle into
+// a length where the two are weighed together, in the IK's error and the calibration's.
+double arm_length(const RobotModel& robot);
+
 class Kinematics {
  public:
   explicit Kinematics(RobotModel robot);

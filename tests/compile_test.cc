@@ -312,7 +312,7 @@ TEST(CompileOutput, AFailingWriteLeavesNoPartialFileAndTheEarlierOutputAsItWas) 
   const CompileRun failed = compile({"examples/blocks/B21P.weld"}, out, 2, &first_run);
   EXPECT_EQ(failed.code, 1);
   EXPECT_NE(failed.err.find("error: block 'B21P' not written: cannot write 'S"), std::string::npos) << failed.err;
-  EXPECT_NE(failed.err.find("No space left on device"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("No space left on device [E0709]"), std::string::npos) << failed.err;
   EXPECT_EQ(tree(out), (std::map<std::string, std::string>{})) << "nothing at all, not even a hidden folder";
 
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);

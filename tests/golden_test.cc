@@ -1,7 +1,13 @@
-// Golden tests in the style of rustc's UI tests: every tests/cases/**/*.weld is checked
-// with `weldc check`, and what it prints must equal the .stderr file beside it. A case
-// named fail_* must fail (exit 1); any other must pass (exit 0) and print nothing.
-// Files under a lib/ folder are imported by cases, not cases themselves.
+// Golden tests in the style of rustc's UI tests and LLVM's lit: every tests/cases/**/*.weld
+// and *.csv is run through weldc, and what it prints on stderr must equal the .stderr file
+// beside it. The command is `weldc check FILE`, unless the case's first line says another:
+//
+//   // RUN: weldc compile %s --target tp -o %t
+//
+// with %s the case file and %t a scratch folder (the standard library is always the
+// repository's). A case named fail_* must fail (exit 1); warn_* must pass (exit 0) and say
+// what the .stderr holds; any other must pass and print nothing on stderr. Files under a
+// lib/ folder are used by cases, not cases themselves.
 //
 // WELDC_BLESS=1 rewrites the .stderr files from what weldc prints now: review the diff.
 #include <cstdlib>
@@ -9,9 +15,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "compiler/driver/commands.h"
+#include <unistd.h>
+
+#include "compiler/driver/cli.h"
+#include "compiler/front/diagnostics.h"
 
 namespace weldc {
 namespace {
@@ -24,7 +34,7 @@ std::vector<std::string> case_files(const fs::path& folder) {
   std::vector<std::string> out;
   for (const auto& entry : fs::recursive_directory_iterator(kRoot / folder)) {
     const fs::path relative = fs::relative(entry.path(), kRoot);
-    if (entry.path().extension() != ".weld") continue;
+    if (entry.path().extension() != ".weld" && entry.path().extension() != ".csv") continue;
     if (relative.string().find("/lib/") != std::string::npos) continue;
     out.push_back(relative.string());
   }
@@ -44,30 +54,55 @@ struct CheckRun {
   std::string out, err;
 };
 
-CheckRun check(const std::string& relative) {
+// The case's command: its RUN line, or `check FILE`.
+std::vector<std::string> command_of(const std::string& relative, const fs::path& scratch) {
+  const std::string text = read(kRoot / relative);
+  const std::string run = "// RUN: weldc ";
+  if (!text.starts_with(run)) return {"check", "--stdlib", "stdlib", relative};
+  std::vector<std::string> args;
+  std::istringstream words(text.substr(run.size(), text.find('\n') - run.size()));
+  for (std::string w; words >> w;) {
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"%s", relative}, {"%t", scratch.string()}}) {
+      for (size_t at = w.find(from); at != std::string::npos; at = w.find(from, at + to.size())) w.replace(at, 2, to);
+    }
+    args.push_back(w);
+    if (args.size() == 1) {
+      args.push_back("--stdlib");
+      args.push_back("stdlib");
+    }
+  }
+  return args;
+}
+
+CheckRun run_case(const std::string& relative) {
   // Paths print as given: relative to the repository, the same on every machine.
   fs::current_path(kRoot);
-  CommonOptions options;
-  options.stdlib = {"stdlib"};
+  static int cases = 0;
+  const fs::path scratch = fs::temp_directory_path() / fmt::format("weldc-golden-{}-{}", getpid(), ++cases);
+  fs::create_directories(scratch);
   std::ostringstream out, err;
-  const int code = run_check({relative}, options, out, err);
+  const int code = run_cli(command_of(relative, scratch), out, err, false);
+  fs::remove_all(scratch);
   return {code, out.str(), err.str()};
 }
+
+CheckRun check(const std::string& relative) { return run_case(relative); }
 
 class Golden : public testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, MatchesExpectedDiagnostics) {
   const std::string& file = GetParam();
-  const CheckRun run = check(file);
-  const bool should_fail = fs::path(file).filename().string().starts_with("fail_");
+  const CheckRun run = run_case(file);
+  const std::string name = fs::path(file).filename().string();
+  const bool should_fail = name.starts_with("fail_");
+  const bool says_something = should_fail || name.starts_with("warn_");
   EXPECT_EQ(run.code, should_fail ? 1 : 0) << run.err;
-  EXPECT_EQ(run.out, "");
   const fs::path expected = kRoot / fs::path(file).replace_extension(".stderr");
   if (const char* bless = std::getenv("WELDC_BLESS"); bless && std::string(bless) == "1") {
-    if (should_fail) std::ofstream(expected, std::ios::binary) << run.err;
+    if (says_something) std::ofstream(expected, std::ios::binary) << run.err;
     return;
   }
-  if (!should_fail) {
+  if (!says_something) {
     EXPECT_EQ(run.err, "");
     EXPECT_FALSE(fs::exists(expected)) << "a passing case has no .stderr";
     return;
@@ -102,6 +137,33 @@ INSTANTIATE_TEST_SUITE_P(Files, Stdlib, testing::ValuesIn(case_files("stdlib")),
                            }
                            return name;
                          });
+
+// Every diagnostic weldc can report is shown by at least one golden case (here, or in
+// tests/golden: the example block's refusals), so that its whole text is reviewed. The few no input file can cause are listed with the test that makes
+// them, and that test must name the id.
+TEST(Golden, EveryDiagnosticHasACase) {
+  const std::map<std::string, std::string> elsewhere = {
+      {"E0003", "tests/hostile_test.cc"},         // a file over 16 MB
+      {"E0709", "tests/compile_test.cc"},  // a disk that fails
+      {"E0711", "compiler/driver/readback_test.cc"},  // a bug in weldc
+      {"E0800", "compiler/backends/ref_reader_test.cc"},  // a job file, read by weldc import
+      {"E0704", "compiler/lower/section_job_test.cc"},    // an IK held to one iteration
+  };
+  std::string shown;
+  for (const char* folder : {"tests/cases", "tests/golden"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(kRoot / folder)) {
+      if (entry.path().extension() == ".stderr") shown += read(entry.path());
+    }
+  }
+  for (const DiagInfo& d : all_diagnostics()) {
+    const std::string id = d.id;
+    if (const auto it = elsewhere.find(id); it != elsewhere.end()) {
+      EXPECT_NE(read(kRoot / it->second).find(id), std::string::npos) << id << " is not in " << it->second;
+      continue;
+    }
+    EXPECT_NE(shown.find("[" + id + "]"), std::string::npos) << id << " has no golden case";
+  }
+}
 
 }  // namespace
 }  // namespace weldc

@@ -8,6 +8,7 @@ add_library(weldc_driver
   kinematics.cc
   options.cc
   output.cc
+  readback.cc
   table2.cc
   teach.cc
 )
@@ -21,6 +22,7 @@ weldc_test(driver_test
   calibrate_test.cc
   commands_test.cc
   import_test.cc
+  readback_test.cc
   table2_test.cc
 )
 target_link_libraries(driver_test PRIVATE weldc_driver weldc_runtime_testdata)

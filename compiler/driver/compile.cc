@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/backends/backend.h"
+#include "compiler/driver/readback.h"
 #include "compiler/sema/check.h"
 #include "compiler/lower/lower.h"
 #include "compiler/sema/robots.h"
@@ -183,38 +184,6 @@ class Resources {
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
 };
 
-// How far the joints as `target` wrote them put the tip from where the job wants it: the
-// worst over the job's points, mm. Reports, and gives nothing, if they cannot be read back.
-std::optional<double> written_deviation(const job::Job& job, const Backend& target, const std::vector<OutputFile>& files,
-                                        const Kinematics& robot, Diagnostics& diags, Span where) {
-  const std::optional<std::vector<Joints>> written = target.written_joints(job, files);
-  if (!written || written->size() != job.points.size()) {
-    diags.error(DiagId::E0711, where,
-                fmt::format("section '{}': the files of target '{}' do not read back to the job's {} teaching points",
-                            job.section, target.name(), job.points.size()));
-    return std::nullopt;
-  }
-  double worst = 0;
-  const job::Point* worst_point = nullptr;
-  for (size_t i = 0; i < written->size(); ++i) {
-    const double d = (robot.tip((*written)[i]).p - job.points[i].tip.p).norm();
-    if (!(d <= worst)) {  // NaN is the worst of all
-      worst = d;
-      worst_point = &job.points[i];
-    }
-  }
-  if (worst_point != nullptr && !(worst <= job.controller.tip_tolerance_mm)) {
-    Diagnostic& d = diags.warning(
-        DiagId::W0701, where,
-        fmt::format("section '{}': the joints target '{}' writes put the tip of '{}' {:.3f} mm from its target, beyond "
-                    "the tolerance {:g} mm of '{}'",
-                    job.section, target.name(), worst_point->name, worst, job.controller.tip_tolerance_mm, job.robot));
-    d.notes.push_back("the format rounds the joints; the rounded joints are what the controller drives to");
-    d.help = fmt::format("a format with more decimals, or tip_tolerance = ... mm in robot system '{}'", job.robot);
-  }
-  return worst;
-}
-
 // Compiles one resolved section and emits it for every target; a target that refuses it
 // leaves the section with no files at all. Whatever goes wrong in here stays in this
 // section: an exception (a bug in weldc) becomes its error, and the other sections go on.
@@ -364,7 +333,7 @@ struct BlockWork {
 // The sections of a block, each resolved or with the reason it cannot be.
 std::vector<Work> resolve_block(const ast::Block& block, Resources& resources) {
   std::vector<Work> work(block.sections.size());
-  std::map<std::string, const ast::BlockSection*> ids, stems;
+  std::map<std::string, const ast::BlockSection*> ids;
   for (size_t i = 0; i < work.size(); ++i) {
     Work& w = work[i];
     const ast::BlockSection& s = block.sections[i];
@@ -373,13 +342,6 @@ std::vector<Work> resolve_block(const ast::Block& block, Resources& resources) {
     if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
       Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
       d.secondary.push_back({it->second->id.span, "first given here"});
-      continue;
-    }
-    if (const auto [it, inserted] = stems.emplace(file_stem(s.id.text), &s); !inserted) {
-      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span,
-                                    fmt::format("sections '{}' and '{}' would write the same file '{}'",
-                                                it->second->id.text, s.id.text, file_stem(s.id.text)));
-      d.secondary.push_back({it->second->id.span, "the other one"});
       continue;
     }
     resources.resolve(w);

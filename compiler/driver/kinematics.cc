@@ -107,7 +107,9 @@ int run_ik(const std::string& robot, const std::string& pose_text, const std::st
         j["joint"] = r.joint + 1;
         j["limit_excess_deg"] = to_deg(r.limit_excess_rad);
       }
-      if (r.status == IkStatus::kSingular) j["smallest_singular_value"] = r.smallest_singular_value;
+      if (r.status == IkStatus::kSingular || r.status == IkStatus::kSingularStop) {
+        j["smallest_singular_value"] = r.smallest_singular_value;
+      }
     }
     out << j.dump(2) << "\n";
   } else if (r.ok()) {

@@ -9,3 +9,7 @@ add_library(weldc_lower
   section_job.cc
 )
 target_link_libraries(weldc_lower PUBLIC weldc_job weldc_sema)
+
+weldc_test(lower_test section_job_test.cc)
+target_link_libraries(lower_test PRIVATE weldc_lower)
+target_compile_definitions(lower_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

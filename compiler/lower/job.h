@@ -104,6 +104,7 @@ struct TaughtPoint {
   std::string hpoint;  // empty: fixed
   Joints joints;       // rad, as taught on the taught-on robot
   Frame tip;           // their forward kinematics there: the torch pose to keep
+  double wrist_angle = 0;  // joint 5's link angle there (its joint plus dtheta): the wrist's side
   Span span;           // of its name in the program, for messages
 };
 

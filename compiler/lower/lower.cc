@@ -175,6 +175,7 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
     point.hpoint = t.at ? t.at->text : "";
     for (int i = 0; i < kAxes; ++i) point.joints[i] = v->x[i];
     point.tip = kinematics.tip(point.joints);
+    point.wrist_angle = point.joints[4] + taught_on->links[4].dtheta;
     point.span = t.name.span;
     out.teach.push_back(point);
   }

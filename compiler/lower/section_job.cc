@@ -132,7 +132,7 @@ class SectionCompiler {
     out.retargeted = true;
     out.tip.R = t.tip.R;
     out.tip.p = Vec3(h.x[0], h.x[1], h.x[2]);
-    const IkResult r = solve_ik(robot, out.tip, t.joints);
+    const IkResult r = solve_ik(robot, out.tip, t.joints, in_.limits.ik);
     const std::string point = fmt::format("'{}' (at '{}')", t.name, t.hpoint);
     auto explain = [&](Diagnostic& d) {
       d.secondary.push_back({rule_span(t.hpoint), fmt::format("the rule for '{}'", t.hpoint)});
@@ -156,17 +156,15 @@ class SectionCompiler {
                                                   to_deg(r.limit_excess_rad))));
         return std::nullopt;
       }
+      case IkStatus::kSingularStop:
+        // The edge of what the arm reaches with this torch orientation.
+        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
+                                                  "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
+                                                  point, robot.robot().name, r.position_error_mm,
+                                                  to_deg(r.orientation_error_rad))));
+        return std::nullopt;
       case IkStatus::kSingular:
-        if (r.position_error_mm > 1e-3 || r.orientation_error_rad > 1e-6) {
-          // The solver stopped at a singular configuration short of the pose: the edge of
-          // what the arm reaches with this torch orientation.
-          explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
-                                                    "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
-                                                    point, robot.robot().name, r.position_error_mm,
-                                                    to_deg(r.orientation_error_rad))));
-        } else {
-          explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
-        }
+        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
         return std::nullopt;
       case IkStatus::kNotConverged:
       case IkStatus::kInvalidInput:
@@ -181,9 +179,11 @@ class SectionCompiler {
       explain(d);
       return std::nullopt;
     }
+    // The wrist flips when joint 5's link angle (its joint plus its dtheta) changes sign.
+    const double wrist_angle = r.joints[4] + robot.robot().links[4].dtheta;
     for (int i = 0; i < kAxes; ++i) {
       const double change = std::abs(r.joints[i] - t.joints[i]);
-      const bool wrist_flip = i == 4 && std::signbit(r.joints[i]) != std::signbit(t.joints[i]);
+      const bool wrist_flip = i == 4 && std::signbit(wrist_angle) != std::signbit(t.wrist_angle);
       if (change <= in_.limits.max_joint_change_rad && !wrist_flip) continue;
       Diagnostic& d = refuse(DiagId::E0703,
                              wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point,

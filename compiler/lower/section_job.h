@@ -11,7 +11,9 @@
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/lower/job.h"
+#include "runtime/ik.h"
 #include "runtime/kinematics.h"
+#include "runtime/thresholds.h"
 
 namespace weldc {
 
@@ -19,10 +21,12 @@ namespace weldc {
 struct RetargetLimits {
   // Smallest singular value of the scaled Jacobian (runtime/ik.h) below which a target is
   // refused: there the torch's speed along some direction needs joint speeds without bound.
-  double singularity_margin = 0.02;
+  double singularity_margin = thresholds::kRetargetMargin;
   // Largest change of one joint from its taught value: beyond it the answer is taken for
   // another configuration of the arm, not the taught one moved along.
-  double max_joint_change_rad = 1.5707963267948966;
+  double max_joint_change_rad = thresholds::kMaxJointChange_rad;
+  // The IK's tolerances and iterations.
+  IkOptions ik;
 };
 
 struct SectionInputs {

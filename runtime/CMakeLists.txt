@@ -7,8 +7,24 @@ add_library(weldc_runtime
   kinematics.cc
   robot_model.cc
 )
-target_include_directories(weldc_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/weldc>)
 target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt)
+
+# Installed as a CMake package: an outside project does find_package(weldc) and links
+# weldc::runtime, and includes "runtime/ik.h" as weldc does.
+set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
+install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES calibration.h frame.h ik.h kinematics.h robot_model.h thresholds.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
+install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/weldcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/weldcConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/weldcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/weldcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 
 # The paper's robots built in code, as test data for the runtime's tests and the
 # benchmarks: the product loads them from stdlib/robots/ instead.

@@ -14,3 +14,12 @@ target_compile_definitions(compile_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOUR
 # The stdlib's standard programs hold the joints weldc teach gives them now.
 add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
          bash ${PROJECT_SOURCE_DIR}/scripts/teach-stdlib --check)
+
+# The dependency rule of docs/architecture.md, over every include of the code.
+add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps)
+
+# The runtime as an installed CMake package, used by a project outside this tree (in the
+# plain build: an instrumented library needs its sanitizers in the consumer too).
+if(NOT WELDC_SANITIZE AND NOT WELDC_FUZZ)
+  add_test(NAME InstalledPackage COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/run ${PROJECT_BINARY_DIR})
+endif()

@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "compiler/front/ast.h"
-
 namespace weldc {
 namespace {
 
@@ -40,6 +38,9 @@ bool is_variable(std::string_view s) {
   return s.size() == 3 && (s[0] == 'T' || s[0] == 'P') && std::isdigit(static_cast<unsigned char>(s[1])) &&
          std::isdigit(static_cast<unsigned char>(s[2]));
 }
+
+// The number of a variable is_variable accepts: P30 -> 30.
+int number_of(std::string_view s) { return (s[1] - '0') * 10 + (s[2] - '0'); }
 
 class Reader {
  public:
@@ -125,7 +126,7 @@ class Reader {
   // A move's target: a teaching point of the job, or a position variable.
   std::optional<job::Target> target(const Token& t) {
     if (!is_variable(t.text)) return fail(t, "expected a teaching point Tnn or a position variable Pnn"), std::nullopt;
-    if (t.text[0] == 'P') return job::Variable{*ast::variable_number(t.text)};
+    if (t.text[0] == 'P') return job::Variable{number_of(t.text)};
     for (size_t i = 0; i < job_.program.teach.size(); ++i) {
       if (job_.program.teach[i].name == t.text) return job::TeachRef{static_cast<int>(i)};
     }
@@ -134,7 +135,7 @@ class Reader {
 
   std::optional<job::Variable> variable(const Token& t) {
     if (!is_variable(t.text) || t.text[0] != 'P') return fail(t, "expected a position variable Pnn"), std::nullopt;
-    return job::Variable{*ast::variable_number(t.text)};
+    return job::Variable{number_of(t.text)};
   }
 
   void push(job::Op op) {

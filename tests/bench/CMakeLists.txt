@@ -1,7 +1,5 @@
 # Benchmarks: Google Benchmark, Release builds only make sense. The anchors (Orocos KDL)
 # are linked here and nowhere else: the product never depends on them.
-find_package(benchmark REQUIRED)
-find_package(orocos_kdl REQUIRED)
 
 add_executable(kinematics_bench kinematics_bench.cc)
 target_include_directories(kinematics_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -16,6 +14,5 @@ target_link_libraries(compile_bench PRIVATE weldc_driver benchmark::benchmark)
 target_compile_definitions(compile_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Ceres is the calibration's anchor: linked here only.
-find_package(Ceres REQUIRED)
 add_executable(calibration_bench calibration_bench.cc)
 target_link_libraries(calibration_bench PRIVATE weldc_runtime weldc_runtime_testdata benchmark::benchmark Ceres::ceres)

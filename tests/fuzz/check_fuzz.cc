@@ -1,5 +1,7 @@
 // libFuzzer target: any bytes through the parser and the checker, as `weldc check` would
-// see them in a file. Built by tests/fuzz/run with clang's -fsanitize=fuzzer,address,undefined.
+// see them in a file; and whatever checks clean through `weldc compile` with every target,
+// since what check accepts must never crash compile. Built by tests/fuzz/run with clang's
+// -fsanitize=fuzzer,address,undefined.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -9,7 +11,23 @@
 
 #include <unistd.h>
 
+#include "compiler/backends/backend.h"
 #include "compiler/driver/commands.h"
+#include "compiler/driver/compile.h"
+
+namespace {
+
+// The compiler's output, thrown away: the fuzzer is after crashes, not files.
+class DiscardingDisk : public weldc::Disk {
+ public:
+  bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
+  bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
+  bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
+  bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
+  bool exists(const std::filesystem::path&) override { return false; }
+};
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Through real files, so that reading, UTF-8 checks, imports and all are exercised; the
@@ -23,6 +41,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::ostringstream out, err;
     const int code = weldc::run_check({path}, options, out, err);
     if (code != 0 && code != 1) __builtin_trap();  // a file is never a usage error
+    if (code != 0) continue;
+    static DiscardingDisk disk;
+    weldc::CompileOptions compile;
+    compile.threads = 1;
+    compile.targets = weldc::backend_names();
+    compile.disk = &disk;
+    const int compiled = weldc::run_compile({path}, compile, out, err);
+    if (compiled < 0 || compiled > 2) __builtin_trap();
+    // An internal error is a crash caught: the fuzzer must see it as one.
+    if (err.str().find("[E0711]") != std::string::npos) __builtin_trap();
   }
   return 0;
 }

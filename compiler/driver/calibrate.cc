@@ -128,8 +128,8 @@ int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream&
   const Kinematics kinematics(truth->robot);
   const std::vector<PlaneTouch> touches = simulate_touches(kinematics, jig, o.touches, o.noise_mm, o.seed);
   if (touches.size() < static_cast<size_t>(o.touches)) {
-    fmt::print(err, "weldc calibrate: warning: only {} of {} touches could be made: the jig's faces are out of reach "
-               "in many postures\n", touches.size(), o.touches);
+    diags.warning(DiagId::W0711, {}, fmt::format("only {} of {} touches could be made: the jig's faces are out of reach "
+                                                 "in many postures", touches.size(), o.touches));
   }
   std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
   for (const PlaneTouch& t : touches) {
@@ -154,7 +154,8 @@ int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream&
              "calibrating '{}' from them: tip error over the working region {:.3f} mm RMS, {:.3f} mm max "
              "(nominal: {:.3f} mm RMS); {} parameters estimated, condition number {:.0f}\n",
              truth->model, after.rms_mm, after.max_mm, before.rms_mm, r.estimated, r.condition_number);
-  for (const std::string& w : r.warnings) fmt::print(out, "warning: {}\n", w);
+  for (const std::string& w : r.warnings) diags.warning(DiagId::W0711, {}, w);
+  err << render_text(diags, ws.sources());
   return 0;
 }
 
@@ -403,7 +404,12 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
     diags.error(DiagId::E0709, {}, error);
     return fail();
   }
-  if (diags.warning_count() > 0) err << render_text(diags, ws.sources());
+  for (const std::string& w : r.warnings) diags.warning(DiagId::W0711, {source, 0, 0}, w);
+  if (o.common.format == OutputFormat::kJson) {
+    out << render_json(diags, ws.sources());  // the numbers are in --report
+    return 0;
+  }
+  err << render_text(diags, ws.sources());
 
   fmt::print(out, "calibrated '{}' from {} touches of {} ({} iterations{})\n", name, touches->size(), o.measurements,
              r.iterations, unfinished ? ", NOT A CALIBRATION" : "");
@@ -419,7 +425,6 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
     fmt::print(out, "  outlier: {}:{}: a touch on {} = {:g} mm is {:+.3f} mm off the model: set aside\n", o.measurements,
                (*touches)[k].line, "xyz"[(*touches)[k].touch.axis], (*touches)[k].touch.value_mm, r.residuals_after[k]);
   }
-  for (const std::string& w : r.warnings) fmt::print(out, "warning: {}\n", w);
   fmt::print(out, "wrote {}{}\n", o.output, o.report.empty() ? "" : " and " + o.report);
   return 0;
 }

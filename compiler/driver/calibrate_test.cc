@@ -176,7 +176,10 @@ TEST(Calibrate, SimulationSaysWhatTheTouchesWouldGive) {
   EXPECT_NE(r.out.find("calibrating 'mini6' from them: tip error over the working region "), std::string::npos)
       << r.out;
   // 60 touches for 25 parameters: the plan says it is thin.
-  EXPECT_NE(r.out.find("warning: 60 touches for 25 parameters"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err,
+            "weldc: warning: 60 touches for 25 parameters: three times as many or more make the estimates and their "
+            "errors trustworthy [W0711]\n"
+            "1 warning\n");
   const std::string table = read(o.output);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 61);
 }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 
 #include "compiler/sema/check.h"
 #include "compiler/backends/ref_reader.h"
+#include "compiler/driver/output.h"
 #include "compiler/sema/robots.h"
 #include "compiler/front/workspace.h"
 
@@ -158,16 +158,11 @@ int run_import(const ImportOptions& o, std::ostream& out, std::ostream& err) {
     out << text;
     return 0;
   }
-  const fs::path temporary = o.output + ".tmp";
-  std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-  file << text;
-  file.close();
-  std::error_code ec;
-  if (file) fs::rename(temporary, o.output, ec);
-  if (!file || ec) {
-    fs::remove(temporary, ec);
-    fmt::print(err, "weldc import: error: cannot write '{}'\n", o.output);
-    return 1;
+  RealDisk disk;
+  std::string error;
+  if (!write_file_atomically(disk, o.output, text, &error)) {
+    diags.error(DiagId::E0709, {}, error);
+    return fail();
   }
   fmt::print(out, "wrote {}: program '{}' for '{}', {} teaching points ({} bound)\n", o.output, o.name, o.section,
              job->points.size(), bound.size());

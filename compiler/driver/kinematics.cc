@@ -47,28 +47,33 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
   const Joints q = joints_from(*values, radians);
   const Frame tip = Kinematics(*model).tip(q);
   const XyzZyx pose = xyz_zyx_of(tip);
+  if (const auto outside = joint_outside_limits(*model, q)) {
+    const JointRange& range = model->limits[*outside];
+    diags.warning(DiagId::W0900, {}, fmt::format("joint {} at {:g} deg is outside the range {:g} .. {:g} deg of '{}'",
+                                                 *outside + 1, to_deg(q[*outside]), to_deg(range.min), to_deg(range.max),
+                                                 model->name));
+  }
   if (options.format == OutputFormat::kJson) {
+    // One document: the pose, and the run's diagnostics as every command gives them.
     Json j;
     j["position_mm"] = {tip.p.x(), tip.p.y(), tip.p.z()};
     Json rotation = Json::array();
     for (int r = 0; r < 3; ++r) rotation.push_back({tip.R(r, 0), tip.R(r, 1), tip.R(r, 2)});
     j["rotation"] = rotation;
     j["pose"] = {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)};
+    j["diagnostics"] = Json::parse(render_json(diags, ws.sources()))["diagnostics"];
     out << j.dump(2) << "\n";
-  } else {
-    fmt::print(out, "robot        {}\n", model->name);
-    fmt::print(out, "position     {:.4f} {:.4f} {:.4f} mm\n", tip.p.x(), tip.p.y(), tip.p.z());
-    fmt::print(out, "pose         {:.4f} {:.4f} {:.4f} mm  {:.4f} {:.4f} {:.4f} deg (x y z rz ry rx)\n", pose.x,
-               pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx));
-    for (int r = 0; r < 3; ++r) {
-      fmt::print(out, "{}  {:10.7f} {:10.7f} {:10.7f}\n", r == 0 ? "rotation   " : "           ", tip.R(r, 0),
-                 tip.R(r, 1), tip.R(r, 2));
-    }
+    return 0;
   }
-  if (const auto outside = joint_outside_limits(*model, q)) {
-    fmt::print(err, "weldc fk: warning: joint {} is outside its range\n", *outside + 1);
+  fmt::print(out, "robot        {}\n", model->name);
+  fmt::print(out, "position     {:.4f} {:.4f} {:.4f} mm\n", tip.p.x(), tip.p.y(), tip.p.z());
+  fmt::print(out, "pose         {:.4f} {:.4f} {:.4f} mm  {:.4f} {:.4f} {:.4f} deg (x y z rz ry rx)\n", pose.x, pose.y,
+             pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx));
+  for (int r = 0; r < 3; ++r) {
+    fmt::print(out, "{}  {:10.7f} {:10.7f} {:10.7f}\n", r == 0 ? "rotation   " : "           ", tip.R(r, 0), tip.R(r, 1),
+               tip.R(r, 2));
   }
-  return 0;
+  return report(diags, ws.sources(), options, out, err);
 }
 
 int run_ik(const std::string& robot, const std::string& pose_text, const std::string& seed_text, bool radians,

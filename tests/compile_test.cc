@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "compiler/sema/check.h"
 #include "compiler/driver/compile.h"
-#include "compiler/sema/robots.h"
-#include "compiler/lower/section_job.h"
 #include "compiler/front/workspace.h"
+#include "compiler/lower/section_job.h"
+#include "compiler/sema/check.h"
+#include "compiler/sema/robots.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 

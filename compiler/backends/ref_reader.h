@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "compiler/front/diagnostics.h"
-#include "compiler/lower/job.h"
 #include "compiler/front/source.h"
+#include "compiler/lower/job.h"
 
 namespace weldc {
 

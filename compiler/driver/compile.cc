@@ -15,11 +15,11 @@
 
 #include "compiler/backends/backend.h"
 #include "compiler/driver/readback.h"
-#include "compiler/sema/check.h"
-#include "compiler/lower/lower.h"
-#include "compiler/sema/robots.h"
-#include "compiler/lower/section_job.h"
 #include "compiler/front/workspace.h"
+#include "compiler/lower/lower.h"
+#include "compiler/lower/section_job.h"
+#include "compiler/sema/check.h"
+#include "compiler/sema/robots.h"
 
 namespace weldc {
 namespace {

@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "compiler/sema/check.h"
 #include "compiler/backends/ref_reader.h"
 #include "compiler/driver/output.h"
-#include "compiler/sema/robots.h"
 #include "compiler/front/workspace.h"
+#include "compiler/sema/check.h"
+#include "compiler/sema/robots.h"
 
 namespace weldc {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "compiler/lower/job.h"
 #include "compiler/front/workspace.h"
+#include "compiler/lower/job.h"
 
 namespace weldc {
 

@@ -51,7 +51,7 @@ double median_abs(const Vector& r, const std::vector<bool>& use) {
 }
 
 // Parameters the model's structure makes inseparable from others, whatever the data
-// (SPEC §2.2), with the reason.
+//, with the reason.
 std::vector<std::string> fixed_by_model(const RobotModel& nominal) {
   std::vector<std::string> reason(kCalibrationParameters);
   for (int i = 0; i < kAxes; ++i) {

@@ -1,11 +1,11 @@
-// Calibration of one robot from touch-sensing data (SPEC §2.2, §6; the paper's §5).
+// Calibration of one robot from touch-sensing data (the seed paper's §5; docs/calibration.md).
 //
 // The torch tip touches faces of a precise jig: a touch on a face normal to x gives the
 // tip's x in [W], and so on. From the joints recorded at each touch and the faces' known
 // coordinates, Gauss-Newton identifies the Hayati link parameters, the base transform and
 // the tool's position (eqs. 9-19), with the analytic identification Jacobian. Before that,
 // the parameters the data cannot tell apart are found and fixed: those the model's
-// structure makes inseparable (SPEC §2.2's list), then those the SVD of the column-scaled
+// structure makes inseparable (docs/calibration.md lists them), then those the SVD of the column-scaled
 // identification Jacobian shows these particular data do not separate. The fit is robust
 // (Huber weights) and a touch that disagrees by many robust standard deviations is set
 // aside and reported, so that one missed touch does not spoil the model.

@@ -45,7 +45,7 @@ TEST(Calibration, RecoversCart01FromSimulatedTouches) {
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
-// SPEC §2.2's parameters that tip-position data cannot separate are reported fixed, with why.
+// The parameters that tip-position data cannot separate are reported fixed, with why.
 TEST(Calibration, ReportsTheKnownUnidentifiableParameters) {
   const Kinematics truth(paper_cart01());
   const CalibrationResult r = calibrate(paper_mini6(), simulate_touches(truth, reference_jig(), 90, 0.05, 7));

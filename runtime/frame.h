@@ -1,4 +1,4 @@
-// Rigid transforms in the paper's conventions (SPEC §2.1).
+// Rigid transforms in the paper's conventions.
 //
 // A Frame maps coordinates of a child frame into its parent: p_parent = R * p_child + p.
 // Lengths are millimetres and angles radians everywhere inside the runtime; conversions

@@ -1,4 +1,4 @@
-// Forward kinematics and the geometric Jacobian of a RobotModel (SPEC §2.1, eq. 4):
+// Forward kinematics and the geometric Jacobian of a RobotModel (the seed paper's eq. 4; docs/kinematics.md):
 //   W_T_E = W_T_R * A_1(q_1) * ... * A_6(q_6) * 6_T_E
 #pragma once
 

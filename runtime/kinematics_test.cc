@@ -43,7 +43,7 @@ TEST(Kinematics, Mini6SecondJointLiftsTheArm) {
 }
 
 TEST(Kinematics, Cart01Example1AsSpecified) {
-  // SPEC §2.6: FK of Table 2's example 1 on cart01.
+  // The paper's robot: FK of Table 2's example 1 on cart01.
   const Kinematics cart01(paper_cart01());
   const Frame tip = cart01.tip(joints_deg(10, -20, 30, -40, 50, -60));
   EXPECT_NEAR(tip.p.x(), 262.23, 0.005);

@@ -1,4 +1,4 @@
-// A six-axis arm as the paper models it (SPEC §2.1): Hayati-modified DH links, joint
+// A six-axis arm as the paper models it: Hayati-modified DH links, joint
 // limits and speeds, and the base and tool transforms. A robot model (nominal values) and
 // a robot system (one calibrated machine) are both a RobotModel; they differ in their
 // numbers only.

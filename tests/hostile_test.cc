@@ -1,4 +1,4 @@
-// Hostile input (SPEC §11): whatever the bytes, `weldc check` ends with exit code 1 or 2
+// Hostile input: whatever the bytes, `weldc check` ends with exit code 1 or 2
 // and a located error -- no crash, no hang, no stack overflow. The suite's own running
 // time shows it is quick; CI runs these under ASan and UBSan too.
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The reference job format (SPEC §2.7): the seed paper's Table 3. Numbered program lines,
+// The reference job format: the seed paper's Table 3. Numbered program lines,
 // ';', then one `Tnn = j1 ... j6` line per teaching point, joints in radians with four
 // decimals, and ';'. docs/backends.md describes every line.
 #include "compiler/backends/backend.h"

@@ -1,4 +1,4 @@
-// The reference job format read back (SPEC §2.7, §5): a job file as `weldc compile` writes
+// The reference job format read back: a job file as `weldc compile` writes
 // it, or as a pendant exports a program taught by hand in that layout, into the lowered
 // program and its teaching points. Writing what is read gives the same text again.
 #pragma once

@@ -1,4 +1,4 @@
-// weldc calibrate (SPEC §6): touch measurements in, a robot system file and a report out;
+// weldc calibrate: touch measurements in, a robot system file and a report out;
 // or, with --simulate, touches of a known system written as such a table, to plan how many
 // touches give what accuracy. docs/calibration.md describes the jig, the data and the report.
 #pragma once

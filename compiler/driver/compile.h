@@ -1,4 +1,4 @@
-// weldc compile (SPEC §4): every section of a block manifest into one job file per
+// weldc compile: every section of a block manifest into one job file per
 // controller target, joint targets from its robot system's calibrated IK, written to
 // OUT/<block>/<robot system>/ with OUT/<block>/index.json and a summary per robot.
 #pragma once

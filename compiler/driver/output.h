@@ -1,4 +1,4 @@
-// Writing a block's output all at once (SPEC §4, §11): the new folder is written beside the
+// Writing a block's output all at once: the new folder is written beside the
 // old one under a hidden name and swapped in by renames, so a reader sees the old output or
 // the new, never a partial file, and nothing stale from an earlier run survives.
 //

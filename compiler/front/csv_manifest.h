@@ -1,4 +1,4 @@
-// A block manifest as a CSV table, as a CAD export gives it (SPEC §3): one row a section.
+// A block manifest as a CSV table, as a CAD export gives it: one row a section.
 //
 //   section,type,robot,program,height [mm],floor_t [mm],girder_t
 //   S001,corner_v,cart01,,640,13,12 mm

@@ -1,4 +1,4 @@
-// Dimensions and units of the weld language (SPEC §3).
+// Dimensions and units of the weld language.
 //
 // Every value carries a dimension: exponents over five base dimensions. Angle is one of
 // them, so `10 mm + 2 deg` is an error and an angle never passes for a plain number.

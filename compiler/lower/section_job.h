@@ -1,4 +1,4 @@
-// One section of a block manifest compiled into a job (SPEC §4): its parameter values
+// One section of a block manifest compiled into a job: its parameter values
 // checked, its rules evaluated, the standard program's bound teaching points retargeted by
 // the calibrated IK of the section's robot system, its touches checked against its plates,
 // its cycle time estimated. Pure: it reads its inputs and writes only to its own

@@ -1,4 +1,4 @@
-// Robot models and robot systems (SPEC §3): checked, and turned into the runtime's
+// Robot models and robot systems: checked, and turned into the runtime's
 // RobotModel. A model gives all six links and joints, base and tool; a system names its
 // model and overrides what its calibration measured.
 #pragma once

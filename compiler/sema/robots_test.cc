@@ -29,7 +29,7 @@ void expect_same(const RobotModel& a, const RobotModel& b) {
   }
 }
 
-// The stdlib files say, bit for bit, what SPEC §2.6 says (runtime/paper_robots.cc).
+// The stdlib files say, bit for bit, what the paper's Table 1 says (runtime/testdata/paper_robots.cc).
 TEST(StdlibRobots, Mini6IsTheNominalModel) {
   Diagnostics diags;
   Workspace ws(diags, default_stdlib_path());

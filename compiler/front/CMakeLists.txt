@@ -4,6 +4,7 @@ add_library(weldc_front
   csv.cc
   csv_manifest.cc
   diagnostics.cc
+  file_reader.cc
   parse.cc
   source.cc
   units.cc
@@ -16,6 +17,7 @@ target_link_libraries(weldc_front PUBLIC weldc_grammar fmt::fmt nlohmann_json::n
 
 weldc_test(front_test
   diagnostics_test.cc
+  workspace_test.cc
   parse_test.cc
   units_test.cc
 )

@@ -54,8 +54,11 @@ std::vector<fs::path> default_stdlib_path() {
   return {fs::path(WELDC_STDLIB_DIR)};
 }
 
-Workspace::Workspace(Diagnostics& diags, std::vector<fs::path> stdlib_path)
-    : diags_(diags), stdlib_path_(std::move(stdlib_path)) {}
+Workspace::Workspace(Diagnostics& diags, std::vector<fs::path> stdlib_path, FileReader* reader)
+    : diags_(diags), stdlib_path_(std::move(stdlib_path)), reader_(reader) {
+  static RealFileReader real;
+  if (reader_ == nullptr) reader_ = &real;
+}
 
 std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
   // Where to point: the import that asked for the file, or the file itself.
@@ -69,20 +72,21 @@ std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
     diags_.error(id, where, std::move(message));
     return std::nullopt;
   };
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return fail(DiagId::E0001, fmt::format("cannot read '{}': no such file", path.string()));
-  if (fs::is_directory(status)) return fail(DiagId::E0001, fmt::format("cannot read '{}': it is a directory", path.string()));
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    return fail(DiagId::E0003, fmt::format("'{}' is {:.1f} MB, more than the {} MB a weld file may have",
-                                           path.string(), size / 1e6, kMaxFileBytes >> 20));
+  FileReader::Result file = reader_->read(path, kMaxFileBytes);
+  switch (file.status) {
+    case FileReader::Status::kRead:
+      return std::move(file.text);
+    case FileReader::Status::kMissing:
+      return fail(DiagId::E0001, fmt::format("cannot read '{}': no such file", path.string()));
+    case FileReader::Status::kDirectory:
+      return fail(DiagId::E0001, fmt::format("cannot read '{}': it is a directory", path.string()));
+    case FileReader::Status::kTooLarge:
+      return fail(DiagId::E0003, fmt::format("'{}' is {:.1f} MB, more than the {} MB a weld file may have",
+                                             path.string(), file.size / 1e6, kMaxFileBytes >> 20));
+    case FileReader::Status::kUnreadable:
+      break;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) return fail(DiagId::E0001, fmt::format("cannot read '{}'", path.string()));
-  return text.str();
+  return fail(DiagId::E0001, fmt::format("cannot read '{}'", path.string()));
 }
 
 int Workspace::load(const fs::path& path) { return load_file(path, {}); }
@@ -112,8 +116,7 @@ bool Workspace::add_text(const fs::path& path, std::string text, int* source) {
 int Workspace::load_stdlib(const std::string& name, Span from) {
   for (const fs::path& dir : stdlib_path_) {
     const fs::path candidate = dir / (name + ".weld");
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return load_file(candidate, from);
+    if (reader_->is_file(candidate)) return load_file(candidate, from);
   }
   std::string searched;
   for (const fs::path& dir : stdlib_path_) searched += (searched.empty() ? "" : ", ") + dir.string();
@@ -140,8 +143,7 @@ void Workspace::load_what_a_table_names(const ast::File& table) {
     }
     for (const std::string& name : wanted) {
       for (const fs::path& dir : stdlib_path_) {
-        std::error_code ec;
-        if (fs::is_regular_file(dir / (name + ".weld"), ec)) {
+        if (reader_->is_file(dir / (name + ".weld"))) {
           load_file(dir / (name + ".weld"), {});
           break;
         }
@@ -153,9 +155,7 @@ void Workspace::load_what_a_table_names(const ast::File& table) {
 int Workspace::load_file(const fs::path& given, Span from) {
   // a/b/../c.weld prints as a/c.weld.
   const fs::path path = given.lexically_normal();
-  std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(path, ec);
-  const fs::path key = ec ? path : canonical;
+  const fs::path key = reader_->identity(path);
   for (size_t i = 0; i < loading_.size(); ++i) {
     if (loading_[i] != key) continue;
     std::string chain;

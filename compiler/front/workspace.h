@@ -1,6 +1,8 @@
 // The files of one run: read, parsed, their imports followed, their declarations indexed
-// by name. A .csv file is a block manifest as a table (compiler/csv_manifest.h). Imports are by path (relative to the importing file) or by standard-library
-// name (robots/mini6 is <stdlib>/robots/mini6.weld, searched along the stdlib path).
+// by name. A .csv file is a block manifest as a table (csv_manifest.h). Imports are by path
+// (relative to the importing file) or by standard-library name (robots/mini6 is
+// <stdlib>/robots/mini6.weld, searched along the stdlib path). Files are read through a
+// FileReader (file_reader.h).
 #pragma once
 
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
+#include "compiler/front/file_reader.h"
 #include "compiler/front/source.h"
 
 namespace weldc {
@@ -32,7 +35,8 @@ struct Declared {
 
 class Workspace {
  public:
-  Workspace(Diagnostics& diags, std::vector<std::filesystem::path> stdlib_path);
+  // Files are read through `reader`; null: the file system.
+  Workspace(Diagnostics& diags, std::vector<std::filesystem::path> stdlib_path, FileReader* reader = nullptr);
 
   // Loads a file and all it imports. The file's index in sources(), or -1 if it could not
   // be read or parsed (the reason is in the diagnostics).
@@ -80,6 +84,7 @@ class Workspace {
 
   Diagnostics& diags_;
   std::vector<std::filesystem::path> stdlib_path_;
+  FileReader* reader_;
   SourceManager sources_;
   std::vector<std::unique_ptr<ast::File>> files_;  // by source index; they never move
   std::map<std::filesystem::path, int> loaded_;  // canonical path -> source index

@@ -22,8 +22,10 @@ weldc_test(driver_test
   calibrate_test.cc
   commands_test.cc
   import_test.cc
+  cli_test.cc
   readback_test.cc
   table2_test.cc
+  teach_test.cc
 )
 target_link_libraries(driver_test PRIVATE weldc_driver weldc_runtime_testdata)
 target_compile_definitions(driver_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

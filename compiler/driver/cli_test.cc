@@ -1,0 +1,72 @@
+#include "compiler/driver/cli.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+CliRun weldc(const std::vector<std::string>& args) {
+  fs::current_path(WELDC_SOURCE_DIR);
+  std::ostringstream out, err;
+  const int code = run_cli(args, out, err, false);
+  return {code, out.str(), err.str()};
+}
+
+TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
+  const CliRun help = weldc({"--help"});
+  EXPECT_EQ(help.code, 0);
+  for (const char* command : {"check", "fk", "ik", "compile", "teach", "calibrate", "import", "table2"}) {
+    EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << "\n" << help.out;
+  }
+  const CliRun compile = weldc({"compile", "--help"});
+  EXPECT_EQ(compile.code, 0);
+  EXPECT_NE(compile.out.find("(default ref): ref, inform, krl, rapid, tp"), std::string::npos) << compile.out;
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(weldc({}).code, 2);
+  EXPECT_EQ(weldc({"check"}).code, 2) << "no files";
+  EXPECT_EQ(weldc({"fk", "--robot", "mini6"}).code, 2) << "no joints";
+  const CliRun bad_jobs = weldc({"compile", "examples/blocks/B21P.weld", "-j", "0"});
+  EXPECT_EQ(bad_jobs.code, 2);
+  const CliRun bad_target = weldc({"compile", "examples/blocks/B21P.weld", "--target", "ref,vax"});
+  EXPECT_EQ(bad_target.code, 2);
+  EXPECT_EQ(bad_target.err,
+            "weldc compile: error: unknown target 'vax' (this weldc has: ref, inform, krl, rapid, tp)\n"
+            "Run with --help for more information.\n");
+}
+
+// An option that takes a list takes one value each time it is given: `--stdlib DIR` before
+// the manifest once swallowed the manifest.
+TEST(Cli, AListOptionTakesOneValueEachTime) {
+  const CliRun check = weldc({"check", "--stdlib", "stdlib", "tests/cases/blocks/ok_block.weld"});
+  EXPECT_EQ(check.code, 0) << check.err;
+  EXPECT_EQ(check.err, "");
+  const fs::path out = fs::temp_directory_path() / ("weldc-cli-" + std::to_string(getpid()));
+  const CliRun compile = weldc({"compile", "--stdlib", "stdlib", "--stdlib", "stdlib",
+                                "tests/cases/compile/lib/movej_to_variable.weld", "-o", out.string()});
+  EXPECT_EQ(compile.code, 0) << compile.err;
+  EXPECT_TRUE(fs::exists(out / "MOVEJ/cart01/S1.job"));
+  fs::remove_all(out);
+}
+
+TEST(Cli, JsonGoesToStandardOutput) {
+  const CliRun run = weldc({"check", "--format=json", "tests/cases/units/fail_unknown_unit.weld"});
+  EXPECT_EQ(run.code, 1);
+  EXPECT_EQ(run.err, "");
+  EXPECT_TRUE(run.out.starts_with("{\n  \"diagnostics\": [")) << run.out;
+}
+
+}  // namespace
+}  // namespace weldc

@@ -1,0 +1,78 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "compiler/driver/commands.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TeachRun {
+  int code;
+  std::string out, err;
+};
+
+TeachRun teach(const std::string& text, const std::string& program, const std::vector<std::string>& torches) {
+  const fs::path file = fs::temp_directory_path() / fmt::format("weldc-teach-{}-{}.weld", getpid(), program);
+  std::ofstream(file) << text;
+  CommonOptions options;
+  options.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  std::ostringstream out, err;
+  const int code = run_teach({file.string()}, program, torches, options, out, err);
+  fs::remove(file);
+  return {code, out.str(), err.str()};
+}
+
+// A program of fixed points only needs no rules: teach prints its points as written. (It once
+// read the rules of the section type without asking whether there were any.)
+TEST(Teach, AProgramOfFixedPointsNeedsNoRules) {
+  const TeachRun run = teach(
+      "import sections/vertical_fillet\nimport robots/mini6\n"
+      "program fixed_only for vertical_fillet \"home and clear\" {\n"
+      "  proven on { depth = 330 mm }\n  taught on mini6\n"
+      "  teach {\n    T00 fixed joints(0, -28.84, 62.09, 0, -96.25, 0) deg\n  }\n"
+      "  do {\n    movej T00 speed 20 %\n  }\n}\n",
+      "fixed_only", {});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "  teach {\n    T00 fixed joints(0.00, -28.84, 62.09, 0.00, -96.25, 0.00) deg\n  }\n");
+  EXPECT_EQ(run.err, "");
+}
+
+// A bound point is taught by IK at its H-point on the standard member, with the torch given.
+TEST(Teach, ABoundPointIsTaughtWithTheTorchGiven) {
+  const TeachRun run = teach(
+      "import rules/vertical_fillet\nimport robots/mini6\n"
+      "program one_point for vertical_fillet \"one bound point\" {\n"
+      "  proven on { depth = 330 mm, floor_t = 12 mm, girder_t = 12 mm, scallop = 35 mm, seam = 250 mm }\n"
+      "  taught on mini6\n"
+      "  teach {\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
+      "  do {\n    movel T02 speed 50 mm/s\n  }\n}\n",
+      "one_point", {"T02=-45,-45,180"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  // The joints the stdlib's own program holds for this point, taught the same way.
+  EXPECT_EQ(run.out, "  teach {\n    T02 at H2 joints(-6.72, 14.71, 4.05, -46.29, -75.38, -15.12) deg\n  }\n");
+  EXPECT_EQ(run.err, "");
+}
+
+TEST(Teach, ABoundPointWithoutItsTorchIsAUsageError) {
+  const TeachRun run = teach(
+      "import rules/vertical_fillet\nimport robots/mini6\n"
+      "program no_torch for vertical_fillet \"one bound point\" {\n"
+      "  proven on { depth = 330 mm }\n  taught on mini6\n"
+      "  teach {\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
+      "  do {\n    movel T02 speed 50 mm/s\n  }\n}\n",
+      "no_torch", {});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(run.err,
+            "weldc teach: error: 'T02' is bound to 'H2': give its torch, --torch T02=rz,ry,rx\n"
+            "Run with --help for more information.\n");
+}
+
+}  // namespace
+}  // namespace weldc

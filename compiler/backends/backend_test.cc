@@ -161,6 +161,54 @@ TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
             "is longer than the 36 characters a FANUC controller takes");
 }
 
+// The refusal of `target` for a job of `ops` on one_job's points: its whole message.
+std::string refusal(const char* target, const std::vector<job::Op>& ops) {
+  job::Program p = program();
+  p.body = instructions(ops);
+  job::Job j = one_job(p);
+  j.section = "S1";
+  Diagnostics diags;
+  EXPECT_FALSE(backend(target).emit(j, diags, {})) << target;
+  EXPECT_EQ(diags.error_count(), 1) << target;
+  return diags.all().empty() ? "" : diags.all()[0].message;
+}
+
+// Every refusal of every format, from the job that makes it.
+TEST(VendorBackends, EachRefusesWhatItsFormatCannotHold) {
+  EXPECT_EQ(refusal("ref", {job::GetP{job::Variable{100}}}),
+            "section 'S1': 'P100' is beyond P99, the last position variable of the reference format");
+  EXPECT_EQ(refusal("inform", {job::GetP{job::Variable{128}}}),
+            "section 'S1': 'P128' needs position variable P128; a controller has P000 .. P127");
+  EXPECT_EQ(refusal("inform", {job::Touch{0, 1, {10, false}, 50, job::Variable{2}}, job::MoveC{kT00, kT01, {5, false}, false}}),
+            "section 'S1': a circular move must follow a move to a point: INFORM's MOVC needs its start point");
+  EXPECT_EQ(refusal("krl", {job::MoveJ{kT01, {100, false}, 0}}),
+            "section 'S1': a joint move to 'T01' at a path speed: a KRL PTP takes a percentage");
+  EXPECT_EQ(refusal("rapid", {job::MoveJ{job::Variable{30}, {0.2, true}, 0}}),
+            "section 'S1': a joint move to 'P30', which is not a teaching point: MoveAbsJ needs a joint target");
+  EXPECT_EQ(refusal("tp", {job::Home{2, {50, false}}}),
+            "section 'S1': 'home 2' at 50 mm/s: the controller's HOME program takes a percentage of the robot's speed");
+  EXPECT_EQ(refusal("tp", {job::GetP{job::Variable{101}}}),
+            "section 'S1': 'P101' needs position register PR[101]; a FANUC controller has PR[1] .. PR[100]");
+}
+
+// The joints each format writes read back to what it was given, to its rounding.
+TEST(VendorBackends, WrittenJointsReadBack) {
+  const job::Program p = program();
+  const job::Job j = one_job(p);
+  for (const std::string& name : backend_names()) {
+    Diagnostics diags;
+    const auto files = backend(name).emit(j, diags, {});
+    ASSERT_TRUE(files) << name;
+    const auto written = backend(name).written_joints(j, *files);
+    ASSERT_TRUE(written) << name;
+    ASSERT_EQ(written->size(), j.points.size()) << name;
+    for (size_t k = 0; k < j.points.size(); ++k) {
+      // One step of the coarsest grid: a pulse of joint 6 (1/455.11 deg) or 1e-4 rad.
+      EXPECT_LT(((*written)[k] - j.points[k].joints).cwiseAbs().maxCoeff(), 1e-4 + 1e-9) << name << " " << k;
+    }
+  }
+}
+
 TEST(FileStem, KeepsNamesInsideTheirFolder) {
   EXPECT_EQ(file_stem("S45FL1H"), "S45FL1H");
   EXPECT_EQ(file_stem("../../etc/passwd"), "_.._.._etc_passwd");

@@ -29,6 +29,7 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest 1.12 REQUIRED)
 

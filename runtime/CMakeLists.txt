@@ -1,21 +1,23 @@
 # The kinematics runtime: a library the compiler links and a user could embed. It depends
-# on Eigen and fmt only, and never on compiler/.
+# on Eigen, fmt and FCL (distances, behind runtime/geometry.h) only, and never on compiler/.
 add_library(weldc_runtime
-  frame.cc
   calibration.cc
+  clearance.cc
+  frame.cc
+  geometry.cc
   ik.cc
   kinematics.cc
   robot_model.cc
 )
 target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/weldc>)
-target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 
 # Installed as a CMake package: an outside project does find_package(weldc) and links
 # weldc::runtime, and includes "runtime/ik.h" as weldc does.
 set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES calibration.h frame.h ik.h kinematics.h robot_model.h thresholds.h
+install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h robot_model.h thresholds.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
 install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
@@ -33,7 +35,9 @@ target_link_libraries(weldc_runtime_testdata PUBLIC weldc_runtime)
 
 weldc_test(runtime_test
   calibration_test.cc
+  clearance_test.cc
   frame_test.cc
+  geometry_test.cc
   ik_test.cc
   kinematics_test.cc
 )

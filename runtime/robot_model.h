@@ -7,10 +7,12 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "runtime/frame.h"
+#include "runtime/geometry.h"
 
 namespace weldc {
 
@@ -32,6 +34,18 @@ struct JointRange {
   bool contains(double q) const { return q >= min && q <= max; }
 };
 
+// The robot's solids, for clearance and collisions: capsules per link in that link's frame
+// (the frame after A_i), the torch's in the tool frame [E] (the tip at its origin), the
+// cart's body and datum bars as boxes in the base frame [R]. Empty where a file gives none.
+struct ArmVolume {
+  std::array<std::vector<Capsule>, kAxes> links;
+  std::vector<Capsule> torch;
+  // The torch's last millimetres (the wire's stick-out and the contact tip): within this
+  // distance of the tip it may touch a plate while touch-sensing or welding.
+  double tip_zone_mm = 0;
+  std::vector<Box> cart;
+};
+
 struct RobotModel {
   std::string name;
   std::array<HayatiLink, kAxes> links;
@@ -39,6 +53,7 @@ struct RobotModel {
   std::array<double, kAxes> max_speed{};  // rad/s
   XyzZyx base;  // W_T_R   (eq. 1)
   XyzZyx tool;  // 6_T_E   (eq. 2)
+  ArmVolume volume;
 };
 
 // Joints from degrees, in the order j1..j6.

@@ -58,7 +58,7 @@ std::string file_stem(std::string_view name) {
     out += keep ? c : '_';
   }
   // No hidden files, no "." or "..".
-  if (out.empty() || out[0] == '.') out.insert(0, "_");
+  if (out.empty() || out[0] == '.') out = "_" + out;
   return out;
 }
 

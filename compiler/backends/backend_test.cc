@@ -33,7 +33,7 @@ job::Program program() {
   c.speed_mm_s = 2;
   c.weave_width_mm = 5;
   p.conditions = {c};
-  p.teach = {{"T00", "", Joints::Zero(), {}, {}}, {"T01", "H1", Joints::Zero(), {}, {}}};
+  p.teach = {{"T00", "", Joints::Zero(), {}, 0, {}}, {"T01", "H1", Joints::Zero(), {}, 0, {}}};
   p.body = instructions({job::Home{1, {0.2, true}},
                          job::MoveJ{kT00, {0.2, true}, 0},
                          job::MoveL{kT01, job::Speed{50, false}, false, 0},

@@ -48,7 +48,6 @@ class Writer : public JobWriter {
   Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("ref", job, diags, where) {}
 
   std::optional<std::string> write() {
-    const job::Program& p = *job_.program;
     write_instructions(*this);
     if (lines_.size() > kMaxLines) {
       refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_.size(), kMaxLines));

@@ -1,0 +1,66 @@
+#include "runtime/clearance.h"
+
+#include <gtest/gtest.h>
+
+#include "runtime/testdata/paper_robots.h"
+
+namespace weldc {
+namespace {
+
+// mini6 with a torch of one capsule from the tip back 300 mm along the tool's z axis, its
+// last 10 mm the tip zone, and one capsule on link 2.
+RobotModel robot_with_a_torch() {
+  RobotModel r = paper_mini6();
+  r.volume.torch = {{{0, 0, 0}, {0, 0, -300}, 10}};
+  r.volume.tip_zone_mm = 10;
+  r.volume.links[1] = {{{0, 0, 0}, {-350, 0, 0}, 50}};
+  return r;
+}
+
+TEST(Clearance, IsTheNearestPartAndObstacle) {
+  const Kinematics robot(robot_with_a_torch());
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  const Vec3 tip = robot.tip(q).p;
+  // A plate 100 mm under the tip, as wide as the cell.
+  const Obstacle floor{"floor", box_between(tip - Vec3(2000, 2000, 110), tip + Vec3(2000, 2000, -100))};
+  const Clearance c = clearance(robot, q, {floor}, false);
+  ASSERT_TRUE(c.measured());
+  EXPECT_EQ(c.part, "torch");
+  EXPECT_EQ(c.other, "floor");
+  EXPECT_NEAR(c.mm, 100 - 10, 1e-3) << "the torch's lowest point is its tip, 10 mm of radius around it";
+}
+
+TEST(Clearance, TheTipZoneMayTouchOnlyWhenAsked) {
+  // The wire (15 mm of stick-out, its tip zone), then the nozzle, 10 mm of radius.
+  RobotModel model = paper_mini6();
+  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
+  model.volume.tip_zone_mm = 15;
+  const Kinematics robot(model);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  // A plate square to the torch that the wire's end is 0.5 mm into.
+  Box box;
+  box.pose = robot.tip(q) * Frame{Eigen::Matrix3d::Identity(), Vec3(0, 0, 5 - 0.5)};
+  box.size = {200, 200, 10};
+  const Obstacle plate{"plate", box};
+  const Clearance moving = clearance(robot, q, {plate}, false);
+  EXPECT_LE(moving.mm, 0) << "moving, the torch may not touch";
+  EXPECT_EQ(moving.part, "torch");
+  const Clearance welding = clearance(robot, q, {plate}, true);
+  EXPECT_NEAR(welding.mm, 15 - 0.5 - 10, 1e-3) << "welding, the nozzle keeps its distance: " << welding.part;
+}
+
+TEST(Clearance, ARobotWithoutSolidsMeasuresNothing) {
+  const Kinematics robot(paper_mini6());
+  EXPECT_FALSE(clearance(robot, Joints::Zero(), {{"floor", box_between({0, 0, 0}, {1, 1, 1})}}, false).measured());
+}
+
+TEST(Clearance, TheTipZoneIsCutFromTheTorch) {
+  const std::vector<Capsule> torch = {{{0, 0, 0}, {0, 0, -300}, 10}, {{0, 0, 0}, {0, 0, -5}, 1}};
+  const std::vector<Capsule> cut = torch_outside_tip_zone(torch, 10);
+  ASSERT_EQ(cut.size(), 1u) << "the short one is wholly in the zone";
+  EXPECT_LT((cut[0].a - Vec3(0, 0, -10)).norm(), 1e-12);
+  EXPECT_LT((cut[0].b - Vec3(0, 0, -300)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace weldc

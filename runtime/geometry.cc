@@ -1,0 +1,67 @@
+#include "runtime/geometry.h"
+
+#include <algorithm>
+#include <memory>
+
+#include <fcl/narrowphase/distance.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/sphere.h>
+
+namespace weldc {
+namespace {
+
+using Transform = fcl::Transform3d;
+
+Transform transform_of(const Frame& f) {
+  Transform t = Transform::Identity();
+  t.linear() = f.R;
+  t.translation() = f.p;
+  return t;
+}
+
+// A capsule as FCL has it: along z, centred; a segment of no length is a sphere.
+fcl::CollisionObjectd object_of(const Capsule& c) {
+  const Vec3 axis = c.b - c.a;
+  const double length = axis.norm();
+  Transform t = Transform::Identity();
+  t.translation() = 0.5 * (c.a + c.b);
+  if (length == 0) return fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(c.radius), t);
+  t.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis / length).toRotationMatrix();
+  return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(c.radius, length), t);
+}
+
+fcl::CollisionObjectd object_of(const Box& b) {
+  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()), transform_of(b.pose));
+}
+
+double distance_between(const fcl::CollisionObjectd& one, const fcl::CollisionObjectd& other) {
+  fcl::DistanceRequestd request;
+  request.enable_signed_distance = true;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd result;
+  fcl::distance(&one, &other, request, result);
+  return result.min_distance;
+}
+
+}  // namespace
+
+Box box_between(const Vec3& corner, const Vec3& opposite) {
+  Box b;
+  b.pose.R = Eigen::Matrix3d::Identity();
+  b.pose.p = 0.5 * (corner + opposite);
+  b.size = (opposite - corner).cwiseAbs();
+  return b;
+}
+
+Capsule operator*(const Frame& f, const Capsule& c) { return {f.R * c.a + f.p, f.R * c.b + f.p, c.radius}; }
+
+Box operator*(const Frame& f, const Box& b) { return {f * b.pose, b.size}; }
+
+double distance(const Capsule& capsule, const Box& box) { return distance_between(object_of(capsule), object_of(box)); }
+
+double distance(const Capsule& capsule, const Capsule& other) {
+  return distance_between(object_of(capsule), object_of(other));
+}
+
+}  // namespace weldc

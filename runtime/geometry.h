@@ -1,0 +1,36 @@
+// Solids for clearance and collision checks: capsules (a segment swept by a sphere: what an
+// arm's link, a torch neck or a cable looks like) and boxes (plates, a cart's body and its
+// datum bars), and the distance between them. FCL, the collision library MoveIt uses, does
+// the work behind this small interface; nothing outside geometry.cc sees it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/frame.h"
+
+namespace weldc {
+
+struct Capsule {
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the segment's ends, mm
+  double radius = 0;                         // mm
+};
+
+// A box: its centre and axes are `pose`'s origin and axes, `size` its full edge lengths (mm).
+struct Box {
+  Frame pose;
+  Vec3 size = Vec3::Zero();
+};
+
+// The box of a plate given by two opposite corners in [W], its edges along [W]'s axes.
+Box box_between(const Vec3& corner, const Vec3& opposite);
+
+Capsule operator*(const Frame& frame, const Capsule& capsule);
+Box operator*(const Frame& frame, const Box& box);
+
+// The distance between the two solids' surfaces, mm: positive while they are apart, 0 or
+// less (as deep as they overlap) where they touch or overlap.
+double distance(const Capsule& capsule, const Box& box);
+double distance(const Capsule& capsule, const Capsule& other);
+
+}  // namespace weldc

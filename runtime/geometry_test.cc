@@ -1,0 +1,55 @@
+#include "runtime/geometry.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+namespace weldc {
+namespace {
+
+// Distances worked by hand, to the micrometre.
+constexpr double kTolerance = 1e-3;
+
+TEST(Geometry, CapsuleToBox) {
+  const Capsule link{{0, 0, 0}, {100, 0, 0}, 10};
+  const Box plate = box_between({40, 40, -10}, {60, 60, 10});  // its near face at y = 40
+  EXPECT_NEAR(distance(link, plate), 30, kTolerance);
+  // Beyond the segment's end: from (100, 0, 0) to the box corner edge at (110, 40).
+  const Box beyond = box_between({110, 40, -10}, {130, 60, 10});
+  EXPECT_NEAR(distance(link, beyond), std::hypot(10, 40) - 10, kTolerance);
+}
+
+TEST(Geometry, ABoxTurnedAboutItsCentre) {
+  Box box;
+  box.size = {20, 20, 20};
+  box.pose.R = Eigen::AngleAxisd(kPi / 4, Vec3::UnitZ()).toRotationMatrix();
+  const Capsule sphere{{30, 0, 0}, {30, 0, 0}, 5};  // a segment of no length: a sphere
+  EXPECT_NEAR(distance(sphere, box), 30 - 10 * std::sqrt(2.0) - 5, kTolerance);
+}
+
+TEST(Geometry, CapsuleToCapsule) {
+  const Capsule one{{0, 0, 0}, {100, 0, 0}, 10};
+  EXPECT_NEAR(distance(one, Capsule{{0, 50, 0}, {100, 50, 0}, 5}), 35, kTolerance);
+  // Crossing at right angles, 20 mm apart along z.
+  EXPECT_NEAR(distance(one, Capsule{{50, -50, 20}, {50, 50, 20}, 5}), 5, kTolerance);
+}
+
+TEST(Geometry, TouchingAndOverlappingAreNotApart) {
+  const Box plate = box_between({0, 0, 0}, {100, 100, 10});
+  EXPECT_NEAR(distance(Capsule{{0, 50, 20}, {100, 50, 20}, 10}, plate), 0, kTolerance);
+  EXPECT_LE(distance(Capsule{{0, 50, 15}, {100, 50, 15}, 10}, plate), kTolerance);
+}
+
+TEST(Geometry, SolidsMoveWithTheirFrame) {
+  Frame f;
+  f.R = Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()).toRotationMatrix();
+  f.p = {1000, 0, 0};
+  const Capsule moved = f * Capsule{{0, 0, 0}, {100, 0, 0}, 10};
+  EXPECT_LT((moved.b - Vec3(1000, 100, 0)).norm(), 1e-12);
+  const Box box = f * box_between({0, 0, 0}, {10, 20, 30});
+  EXPECT_LT((box.pose.p - Vec3(990, 5, 15)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace weldc

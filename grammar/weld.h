@@ -59,6 +59,10 @@ struct kw_calibrated : key<'c', 'a', 'l', 'i', 'b', 'r', 'a', 't', 'e', 'd'> {};
 struct kw_from : key<'f', 'r', 'o', 'm'> {};
 struct kw_link : key<'l', 'i', 'n', 'k'> {};
 struct kw_joint : key<'j', 'o', 'i', 'n', 't'> {};
+// Not reserved: only a robot's body reads them, as the start of an item.
+struct kw_volume : key<'v', 'o', 'l', 'u', 'm', 'e'> {};
+struct kw_torch : key<'t', 'o', 'r', 'c', 'h'> {};
+struct kw_cart : key<'c', 'a', 'r', 't'> {};
 struct kw_assumed : key<'a', 's', 's', 'u', 'm', 'e', 'd'> {};
 struct kw_param : key<'p', 'a', 'r', 'a', 'm'> {};
 struct kw_in : key<'i', 'n'> {};
@@ -199,9 +203,17 @@ struct link_item : if_must<kw_link, sp, link_number, sp, link_fields> {};
 struct assumed : kw_assumed {};
 // joint 1 assumed { range = -170 deg .. 170 deg, speed = 180 deg/s }
 struct joint_item : if_must<kw_joint, sp, link_number, sp, opt<assumed, sp>, link_fields> {};
+// What a solid of the robot's volume belongs to: a link (in its frame), the torch (in the tool
+// frame) or the cart (in the base frame).
+struct volume_link : seq<kw_link, sp, must<link_number>> {};
+struct volume_torch : kw_torch {};
+struct volume_cart : kw_cart {};
+struct volume_part : sor<volume_link, volume_torch, volume_cart> {};
+// volume link 2 assumed { from = (0, 0, 0) mm, to = (-350, 0, 0) mm, radius = 60 mm }
+struct volume_item : if_must<kw_volume, sp, volume_part, sp, opt<assumed, sp>, link_fields> {};
 // base = pose(...), or any other named property
 struct property : seq<key_name, sp, equals, sp, must<field_value>> {};
-struct robot_item : sor<link_item, joint_item, property> {};
+struct robot_item : sor<link_item, joint_item, volume_item, property> {};
 struct robot_end : one<'}'> {};
 struct robot_body : if_must<open_brace, sp, star<robot_item, sp>, robot_end> {};
 struct robot_decl : if_must<kw_robot, sp, decl_name, sp, opt<description, sp>, robot_body> {};

@@ -105,12 +105,24 @@ struct SystemHeader {
   Span date_span;
   std::string source;
 };
+// One solid of a robot's volume: `volume link 2 { from = ..., to = ..., radius = ... }` (a
+// capsule), `volume cart { corner = ..., opposite = ... }` (a box).
+struct Volume {
+  enum class Part { kLink, kTorch, kCart };
+  Part part = Part::kLink;
+  int link = 0;  // kLink: 1 to 6
+  Span part_span;
+  bool assumed = false;
+  Fields fields;
+};
+
 struct Robot {
   Name name;
   std::string description;
   std::optional<SystemHeader> system;  // set for `system NAME : MODEL calibrated ...`
   std::vector<Numbered> links;
   std::vector<Numbered> joints;
+  std::vector<Volume> volumes;
   std::vector<Field> properties;
 };
 

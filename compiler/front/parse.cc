@@ -42,6 +42,7 @@ using selector = pt::selector<
         g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
         // declarations and their items
         g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
+        g::volume_item, g::volume_link, g::volume_torch, g::volume_cart,
         g::section_decl, g::param_item, g::param_range, g::param_default, g::let_item,
         g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
         g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
@@ -263,6 +264,21 @@ class Converter {
         item.assumed = child<g::assumed>(*c) != nullptr;
         item.fields = fields(*child<g::link_fields>(*c));
         (c->is_type<g::link_item>() ? r.links : r.joints).push_back(std::move(item));
+      } else if (c->is_type<g::volume_item>()) {
+        ast::Volume v;
+        const Node& part = *c->children.at(0);
+        v.part_span = span(part);
+        if (part.is_type<g::volume_link>()) {
+          v.part = ast::Volume::Part::kLink;
+          const Node& number = *child<g::link_number>(part);
+          v.link = integer(number);
+          v.part_span = span(number);
+        } else {
+          v.part = part.is_type<g::volume_torch>() ? ast::Volume::Part::kTorch : ast::Volume::Part::kCart;
+        }
+        v.assumed = child<g::assumed>(*c) != nullptr;
+        v.fields = fields(*child<g::link_fields>(*c));
+        r.volumes.push_back(std::move(v));
       } else if (c->is_type<g::property>()) {
         r.properties.push_back(field(*c));
       }

@@ -12,3 +12,4 @@ target_link_libraries(weldc_sema PUBLIC weldc_front weldc_runtime)
 
 weldc_test(sema_test robots_test.cc)
 target_link_libraries(sema_test PRIVATE weldc_sema weldc_runtime_testdata)
+target_compile_definitions(sema_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

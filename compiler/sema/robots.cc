@@ -70,10 +70,15 @@ class RobotReader {
       read_joint(item, out.limits[item.number - 1], out.max_speed[item.number - 1], model);
       read_pulses(item, system.controller.pulses_per_degree[item.number - 1]);
     });
-    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance"}, fmt::format("robot '{}'", out.name), diags_);
+    // A system that gives solids gives its whole volume; else it keeps its model's.
+    if (!robot_.volumes.empty()) out.volume = ArmVolume{};
+    for (const ast::Volume& v : robot_.volumes) read_volume(v, out.volume);
+    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance", "tip_zone"}, fmt::format("robot '{}'", out.name),
+                        diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
     read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
+    read_tip_zone(properties.get("tip_zone"), out.volume.tip_zone_mm);
     if (diags_.error_count() > errors) return std::nullopt;
     return system;
   }
@@ -185,6 +190,63 @@ class RobotReader {
         into = *v;
       }
     }
+  }
+
+  // One solid: a capsule of a link or the torch, a box of the cart.
+  void read_volume(const ast::Volume& v, ArmVolume& into) {
+    if (v.part == ast::Volume::Part::kLink && (v.link < 1 || v.link > kAxes)) {
+      diags_.error(DiagId::E0403, v.part_span, fmt::format("there is no link {}: a six-axis arm has links 1 to 6", v.link));
+      return;
+    }
+    const std::string where = v.part == ast::Volume::Part::kLink  ? fmt::format("the volume of link {}", v.link)
+                              : v.part == ast::Volume::Part::kTorch ? std::string("the torch's volume")
+                                                                    : std::string("the cart's volume");
+    if (v.part == ast::Volume::Part::kCart) {
+      const FieldSet fields(v.fields.items, {"corner", "opposite"}, where, diags_);
+      const auto corner = read_point(fields, v, "corner", where);
+      const auto opposite = read_point(fields, v, "opposite", where);
+      if (corner && opposite) into.cart.push_back(box_between(*corner, *opposite));
+      return;
+    }
+    const FieldSet fields(v.fields.items, {"from", "to", "radius"}, where, diags_);
+    const auto from = read_point(fields, v, "from", where);
+    const auto to = read_point(fields, v, "to", where);
+    std::optional<double> radius;
+    if (const ast::Field* f = fields.get("radius"); f == nullptr || !f->value) {
+      diags_.error(DiagId::E0401, v.fields.span, fmt::format("{} has no 'radius'", where)).help = "radius = 40 mm";
+    } else if ((radius = eval_.quantity(*f->value, kLength, "'radius'")) && *radius <= 0) {
+      diags_.error(DiagId::E0303, f->value->span, "a capsule's radius must be above 0 mm");
+      radius.reset();
+    }
+    if (!from || !to || !radius) return;
+    const Capsule c{*from, *to, *radius};
+    if (v.part == ast::Volume::Part::kTorch) into.torch.push_back(c);
+    else into.links[v.link - 1].push_back(c);
+  }
+
+  std::optional<Vec3> read_point(const FieldSet& fields, const ast::Volume& v, const char* name, const std::string& where) {
+    const ast::Field* f = fields.get(name);
+    if (f == nullptr || !f->value) {
+      diags_.error(DiagId::E0401, v.fields.span, fmt::format("{} has no '{}'", where, name)).help =
+          fmt::format("{} = (x, y, z) mm", name);
+      return std::nullopt;
+    }
+    const std::optional<Value> p = eval_.eval(*f->value);
+    if (!p) return std::nullopt;
+    if (p->kind != Value::Kind::kVector || p->dimension != kLength) {
+      diags_.error(DiagId::E0302, f->value->span, fmt::format("'{}' must be a point, not {}", name, describe(*p)))
+          .help = fmt::format("{} = (x, y, z) mm", name);
+      return std::nullopt;
+    }
+    return Vec3(p->x[0], p->x[1], p->x[2]);
+  }
+
+  // The torch's last millimetres, which may touch a plate while touch-sensing or welding.
+  void read_tip_zone(const ast::Field* f, double& into) {
+    if (f == nullptr || !f->value) return;
+    const auto v = eval_.quantity(*f->value, kLength, "'tip_zone'");
+    if (v && *v < 0) diags_.error(DiagId::E0303, f->value->span, "'tip_zone' must be 0 mm or more");
+    else if (v) into = *v;
   }
 
   // How far written joints may move the tip (optional; the default is 0.05 mm).

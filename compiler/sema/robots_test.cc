@@ -55,5 +55,30 @@ TEST(StdlibRobots, UnknownNameIsAnImportError) {
             "1 error\n");
 }
 
+// The solids of a robot file reach the runtime's model as written: each link's capsules in
+// its frame, the torch's, its tip zone, the cart's boxes; a system's replace its model's.
+TEST(RobotVolume, IsLoadedIntoTheModel) {
+  Diagnostics diags;
+  Workspace ws(diags, default_stdlib_path());
+  const auto robot = robot_from_argument(ws, WELDC_SOURCE_DIR "/tests/cases/robots/ok_volume.weld");
+  ASSERT_TRUE(robot) << render_text(diags, ws.sources());
+  const ArmVolume& v = robot->volume;
+  ASSERT_EQ(v.links[1].size(), 1u);
+  EXPECT_EQ(v.links[1][0].a, Vec3(-350, 0, 0));
+  EXPECT_EQ(v.links[1][0].b, Vec3(0, 0, 0));
+  EXPECT_EQ(v.links[1][0].radius, 50);
+  EXPECT_EQ(v.links[3].size(), 1u);
+  for (int i : {0, 2, 4, 5}) EXPECT_TRUE(v.links[i].empty()) << "link " << i + 1;
+  ASSERT_EQ(v.torch.size(), 2u);
+  EXPECT_EQ(v.torch[1].b, Vec3(-126.7, 0, -389.9));
+  EXPECT_EQ(v.tip_zone_mm, 15);
+  ASSERT_EQ(v.cart.size(), 1u);
+  EXPECT_EQ(v.cart[0].pose.p, Vec3(135, 0, 310));
+  EXPECT_EQ(v.cart[0].size, Vec3(850, 600, 100));
+  const auto mini6 = robot_from_argument(ws, "mini6");
+  ASSERT_TRUE(mini6);
+  EXPECT_TRUE(mini6->volume.torch.empty()) << "the stdlib's mini6 has no volume yet";
+}
+
 }  // namespace
 }  // namespace weldc

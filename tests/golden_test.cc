@@ -86,8 +86,6 @@ CheckRun run_case(const std::string& relative) {
   return {code, out.str(), err.str()};
 }
 
-CheckRun check(const std::string& relative) { return run_case(relative); }
-
 class Golden : public testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, MatchesExpectedDiagnostics) {
@@ -124,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, Golden, testing::ValuesIn(case_files("tests/case
 class Stdlib : public testing::TestWithParam<std::string> {};
 
 TEST_P(Stdlib, ChecksClean) {
-  const CheckRun run = check(GetParam());
+  const CheckRun run = run_case(GetParam());
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err, "");
 }

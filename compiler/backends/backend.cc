@@ -132,12 +132,12 @@ std::vector<double> numbers_in(std::string_view text) {
 }
 
 std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::string_view text,
-                                                    const std::function<std::string(const std::string&)>& start_of,
+                                                    const std::function<std::string(size_t, const std::string&)>& start_of,
                                                     const std::array<double, kAxes>& radians_per_unit,
                                                     std::string_view end, size_t skip) {
   std::vector<Joints> out;
-  for (const job::Point& p : job.points) {
-    const std::string prefix = start_of(p.name);
+  for (size_t i = 0; i < job.points.size(); ++i) {
+    const std::string prefix = start_of(i, job.points[i].name);
     const size_t at = text.find(prefix);
     if (at == std::string_view::npos || text.find(prefix, at + 1) != std::string_view::npos) return std::nullopt;
     const size_t begin = at + prefix.size();
@@ -145,7 +145,7 @@ std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::st
     const std::vector<double> v = numbers_in(text.substr(begin, stop == std::string_view::npos ? std::string_view::npos : stop - begin));
     if (v.size() < skip + kAxes) return std::nullopt;
     Joints q;
-    for (int i = 0; i < kAxes; ++i) q[i] = v[skip + i] * radians_per_unit[i];
+    for (int k = 0; k < kAxes; ++k) q[k] = v[skip + k] * radians_per_unit[k];
     out.push_back(q);
   }
   return out;

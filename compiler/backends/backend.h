@@ -103,11 +103,11 @@ Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& s
 // "J1=   10.000 deg,  J2= -20.5 deg". Letters and other characters separate them.
 std::vector<double> numbers_in(std::string_view text);
 
-// Joints read back from the text of each point: `start_of(name)` is what starts the text of
-// the point called `name` (once in the file), `end` what ends it; its numbers from `skip` on
+// Joints read back from the text of each point: `start_of(index, name)` is what starts the
+// text of the job's point `index`, called `name` (once in the file), `end` what ends it; its numbers from `skip` on
 // are the six joints, each times `radians_per_unit` (what one unit of the file is).
 std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::string_view text,
-                                                    const std::function<std::string(const std::string&)>& start_of,
+                                                    const std::function<std::string(size_t, const std::string&)>& start_of,
                                                     const std::array<double, kAxes>& radians_per_unit,
                                                     std::string_view end = "\n", size_t skip = 0);
 

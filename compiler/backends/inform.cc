@@ -6,7 +6,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -187,10 +186,8 @@ std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job&
   // "C00001=p1,...,p6" in encoder pulses, a point's index in its name.
   std::array<double, kAxes> per_pulse{};
   for (int k = 0; k < kAxes; ++k) per_pulse[k] = kDegrees[k] / job.controller.pulses_per_degree[k];
-  std::map<std::string, int> index;
-  for (size_t i = 0; i < job.points.size(); ++i) index[job.points[i].name] = static_cast<int>(i);
   return joints_from_text(
-      job, files.at(0).contents, [&](const std::string& name) { return fmt::format("\nC{:05}=", index.at(name)); }, per_pulse);
+      job, files.at(0).contents, [](size_t index, const std::string&) { return fmt::format("\nC{:05}=", index); }, per_pulse);
 }
 
 const Backend& inform_backend() {

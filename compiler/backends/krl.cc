@@ -142,7 +142,7 @@ std::optional<std::vector<OutputFile>> KrlBackend::emit(const job::Job& job, Dia
 
 std::optional<std::vector<Joints>> KrlBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
   // "DECL E6AXIS XT01={A1 10.0000,...}" in degrees, in the .dat file.
-  return joints_from_text(job, files.at(1).contents, [](const std::string& name) { return fmt::format("DECL E6AXIS X{}={{", name); },
+  return joints_from_text(job, files.at(1).contents, [](size_t, const std::string& name) { return fmt::format("DECL E6AXIS X{}={{", name); },
                           kDegrees);
 }
 

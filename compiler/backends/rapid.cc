@@ -165,7 +165,7 @@ std::optional<std::vector<OutputFile>> RapidBackend::emit(const job::Job& job, D
 std::optional<std::vector<Joints>> RapidBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
   // "CONST jointtarget jT01 := [[j1,...,j6],[9E9,...]];" in degrees.
   return joints_from_text(job, files.at(0).contents,
-                          [](const std::string& name) { return fmt::format("CONST jointtarget j{} := [[", name); }, kDegrees);
+                          [](size_t, const std::string& name) { return fmt::format("CONST jointtarget j{} := [[", name); }, kDegrees);
 }
 
 const Backend& rapid_backend() {

@@ -133,7 +133,7 @@ std::optional<std::vector<OutputFile>> RefBackend::emit(const job::Job& job, Dia
 std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
   // "T01 = j1 ... j6" in radians, after the program's ';'.
   constexpr std::array<double, kAxes> kRadians = {1, 1, 1, 1, 1, 1};
-  return joints_from_text(job, files.at(0).contents, [](const std::string& name) { return "\n" + name + " ="; }, kRadians);
+  return joints_from_text(job, files.at(0).contents, [](size_t, const std::string& name) { return "\n" + name + " ="; }, kRadians);
 }
 
 const Backend& ref_backend() {

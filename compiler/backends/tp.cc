@@ -173,7 +173,7 @@ std::optional<std::vector<OutputFile>> TpBackend::emit(const job::Job& job, Diag
 std::optional<std::vector<Joints>> TpBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
   // P[n:"T01"]{ GP1: UF : 0, UT : 1, J1= 10.000 deg, ... }; in degrees, after UF and UT.
   return joints_from_text(
-      job, files.at(0).contents, [](const std::string& name) { return fmt::format(":\"{}\"]{{", name); }, kDegrees, "};", 2);
+      job, files.at(0).contents, [](size_t, const std::string& name) { return fmt::format(":\"{}\"]{{", name); }, kDegrees, "};", 2);
 }
 
 const Backend& tp_backend() {

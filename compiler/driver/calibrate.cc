@@ -1,7 +1,5 @@
 #include "compiler/driver/calibrate.h"
 
-#include "compiler/driver/output.h"
-
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/driver/output.h"
 #include "compiler/front/csv.h"
 #include "compiler/sema/robots.h"
 
@@ -139,7 +138,8 @@ int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream&
   }
   std::string error;
   if (!write_file_atomically(disk, o.output, csv, &error)) {
-    fmt::print(err, "weldc calibrate: error: {}\n", error);
+    diags.error(DiagId::E0709, {}, error);
+    err << render_text(diags, ws.sources());
     return 1;
   }
   fmt::print(out, "wrote {} simulated touches of '{}' on {} (noise {} mm) to {}\n", touches.size(),

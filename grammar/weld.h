@@ -3,7 +3,7 @@
 // One struct per rule. A rule handles the padding inside it, not around it. Once a leading
 // keyword commits to a construct, the rest is under must<>/if_must<>, and every rule that can
 // fail under a must has an error message (weld_errors.h), so that no syntax error reads
-// like a grammar dump. The parse tree this produces is turned into compiler/ast.h at once.
+// like a grammar dump. The parse tree this produces is turned into compiler/front/ast.h at once.
 #pragma once
 
 #include <tao/pegtl.hpp>

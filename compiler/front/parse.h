@@ -1,4 +1,4 @@
-// Text to syntax tree: PEGTL's parse of grammar/weld.h, turned into compiler/ast.h at once,
+// Text to syntax tree: PEGTL's parse of grammar/weld.h, turned into compiler/front/ast.h at once,
 // so that no later phase sees PEGTL. Syntax errors go to the diagnostics sink.
 #pragma once
 

@@ -8,6 +8,7 @@ add_library(weldc_runtime
   ik.cc
   kinematics.cc
   robot_model.cc
+  simulator.cc
 )
 target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/weldc>)
@@ -17,7 +18,7 @@ target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 # weldc::runtime, and includes "runtime/ik.h" as weldc does.
 set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h robot_model.h thresholds.h
+install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h robot_model.h simulator.h thresholds.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
 install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
@@ -40,5 +41,6 @@ weldc_test(runtime_test
   geometry_test.cc
   ik_test.cc
   kinematics_test.cc
+  simulator_test.cc
 )
 target_link_libraries(runtime_test PRIVATE weldc_runtime weldc_runtime_testdata)

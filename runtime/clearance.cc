@@ -75,7 +75,6 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
     const Placed plate{o.name, -1, {}, {o.box}};
     for (const Placed& p : parts) keep_nearer(best, nearest(p, plate), p.part, o.name);
     keep_nearer(best, nearest(torch_near_plates, plate), "torch", o.name);
-    keep_nearer(best, nearest(cart, plate), "cart", o.name);
   }
   for (int i = 0; i < kAxes; ++i) {
     for (int j = i + 2; j < kAxes; ++j) keep_nearer(best, nearest(parts[i], parts[j]), parts[i].part, parts[j].part);

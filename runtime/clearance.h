@@ -1,6 +1,7 @@
-// How far a robot at given joints is from what it could hit: every solid of its volume (its
-// links' capsules, the torch, the cart) against the obstacles (a section's plates), and its
-// links against each other where they are not neighbours. The nearest pair, and how near.
+// How far a robot at given joints is from what it could hit: its links' capsules and the torch
+// against the obstacles (a section's plates), and its links, torch and cart against each other
+// where they are not neighbours. The nearest pair, and how near. The cart is not measured
+// against the plates: it stands on them, its datum bars in contact by design.
 #pragma once
 
 #include <limits>

@@ -1,6 +1,8 @@
 #include "runtime/geometry.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include <fcl/narrowphase/distance.h>
@@ -62,6 +64,30 @@ double distance(const Capsule& capsule, const Box& box) { return distance_betwee
 
 double distance(const Capsule& capsule, const Capsule& other) {
   return distance_between(object_of(capsule), object_of(other));
+}
+
+bool strictly_inside(const Box& box, const Vec3& point) {
+  const Vec3 local = box.pose.R.transpose() * (point - box.pose.p);
+  return (local.cwiseAbs().array() < 0.5 * box.size.array()).all();
+}
+
+std::optional<double> ray_entry(const Box& box, const Vec3& origin, const Vec3& direction) {
+  if (strictly_inside(box, origin)) return 0.0;
+  const Vec3 o = box.pose.R.transpose() * (origin - box.pose.p), d = box.pose.R.transpose() * direction;
+  const Vec3 half = 0.5 * box.size;
+  double enter = 0, leave = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) {  // parallel to this pair of faces: between them or never in
+      if (std::abs(o[k]) > half[k]) return std::nullopt;
+      continue;
+    }
+    double t1 = (-half[k] - o[k]) / d[k], t2 = (half[k] - o[k]) / d[k];
+    if (t1 > t2) std::swap(t1, t2);
+    enter = std::max(enter, t1);
+    leave = std::min(leave, t2);
+  }
+  if (enter > leave) return std::nullopt;
+  return enter;
 }
 
 }  // namespace weldc

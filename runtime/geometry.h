@@ -4,6 +4,7 @@
 // the work behind this small interface; nothing outside geometry.cc sees it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,11 @@ Box operator*(const Frame& frame, const Box& box);
 // less (as deep as they overlap) where they touch or overlap.
 double distance(const Capsule& capsule, const Box& box);
 double distance(const Capsule& capsule, const Capsule& other);
+
+// Where a ray from `origin` along the unit vector `direction` enters the box: its distance
+// (mm), 0 when the origin is strictly inside, none when the ray misses. A ray that only runs
+// along a face or touches an edge counts as entering there.
+std::optional<double> ray_entry(const Box& box, const Vec3& origin, const Vec3& direction);
+bool strictly_inside(const Box& box, const Vec3& point);
 
 }  // namespace weldc

@@ -1,0 +1,477 @@
+#include "runtime/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+namespace weldc {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A joint change in one sample beyond which the IK is taken to have left the branch, once the
+// sample is as short as kFinestStep allows.
+constexpr double kJump_rad = 0.35;
+// The finest a move's sampling goes, as a fraction of its coarsest step.
+constexpr double kFinestStep = 1.0 / 4096;
+// How fast the torch turns on a move whose tip stays put (a controller's orientation speed).
+constexpr double kOrientationSpeed_rad_s = deg(90);
+
+// The rotation taking `from` to `to`, `fraction` of the way (slerp).
+Mat3 slerp(const Mat3& from, const Mat3& to, double fraction) {
+  const Eigen::Quaterniond a(from), b(to);
+  return a.slerp(fraction, b).toRotationMatrix();
+}
+
+double rotation_angle(const Mat3& from, const Mat3& to) { return rotation_vector(from.transpose() * to).norm(); }
+
+// The side of the seam a weave swings to: across the travel and the torch's axis.
+Vec3 weave_side(const Vec3& tangent, const Mat3& torch) {
+  const Vec3 side = tangent.cross(torch.col(2));
+  return side.norm() < 1e-9 ? Vec3::Zero() : side.normalized();
+}
+
+// The weave's offset at `time_s` into a move of `duration_s`: whole periods only, so the
+// tip ends the move on its seam.
+double weave_offset(const Weave& w, double time_s, double duration_s) {
+  const double periods = std::floor(duration_s * w.frequency_hz);
+  if (time_s * w.frequency_hz >= periods) return 0;
+  return 0.5 * w.width_mm * std::sin(2 * kPi * w.frequency_hz * time_s);
+}
+
+PathFault make_fault(PathFaultKind kind, double fraction, const Vec3& tip, int joint = -1, double value = 0,
+                     double limit = 0) {
+  PathFault f;
+  f.kind = kind;
+  f.fraction = fraction;
+  f.tip = tip;
+  f.joint = joint;
+  f.value = value;
+  f.limit = limit;
+  return f;
+}
+
+PathFault fault_of(const IkResult& r, const RobotModel& robot, double fraction, const Vec3& tip, double margin) {
+  PathFault f;
+  f.fraction = fraction;
+  f.tip = tip;
+  switch (r.status) {
+    case IkStatus::kJointLimit: {
+      f.kind = PathFaultKind::kJointLimit;
+      f.joint = r.joint;
+      f.value = r.joints[r.joint];
+      const JointRange& range = robot.limits[r.joint];
+      f.limit = f.value > range.max ? range.max : range.min;
+      break;
+    }
+    case IkStatus::kSingular:
+    case IkStatus::kSingularStop:
+      f.kind = PathFaultKind::kSingular;
+      f.value = r.smallest_singular_value;
+      f.limit = margin;
+      break;
+    case IkStatus::kUnreachable:
+      f.kind = PathFaultKind::kUnreachable;
+      f.value = r.reach_shortfall_mm;
+      break;
+    case IkStatus::kConverged:
+    case IkStatus::kNotConverged:
+    case IkStatus::kInvalidInput:
+      f.kind = PathFaultKind::kUnreachable;
+      f.value = r.position_error_mm;
+      break;
+  }
+  return f;
+}
+
+}  // namespace
+
+std::string PathFault::describe() const {
+  switch (kind) {
+    case PathFaultKind::kUnreachable:
+      return fmt::format("the tip cannot follow the path: out of reach by {:.1f} mm", value);
+    case PathFaultKind::kJointLimit:
+      return fmt::format("joint {} would go to {:.1f} deg, beyond its limit {:.1f} deg", joint + 1, to_deg(value),
+                         to_deg(limit));
+    case PathFaultKind::kJointSpeed:
+      return fmt::format("joint {} would turn at {:.0f} deg/s, above its limit {:.0f} deg/s: the move keeps it at "
+                         "{:.1f} mm/s or slower",
+                         joint + 1, to_deg(value), to_deg(limit), slower_mm_s);
+    case PathFaultKind::kSingular:
+      return fmt::format("the arm comes near a singularity: smallest singular value {:.4f}, below the margin {:g}", value,
+                         limit);
+    case PathFaultKind::kWristFlip:
+      return fmt::format("the wrist flips: joint 5 crosses 0 deg at {:.1f} deg", to_deg(value));
+    case PathFaultKind::kJointTurnsBack:
+      return fmt::format("joint {} turns back by {:.1f} deg within {:g} mm of tip travel: the arm changes configuration",
+                         joint + 1, to_deg(value), limit);
+    case PathFaultKind::kJointJump:
+      return fmt::format("joint {} jumps by {:.1f} deg between two samples: the arm changes configuration", joint + 1,
+                         to_deg(value));
+    case PathFaultKind::kCollision:
+      if (value <= 0) return fmt::format("{} hits {}, {:.1f} mm deep", contact.part, contact.other, -value);
+      return fmt::format("{} comes {:.1f} mm from {}, nearer than the clearance {:g} mm", contact.part, value,
+                         contact.other, limit);
+    case PathFaultKind::kTouchMissed:
+      if (std::isinf(value)) return "the touch finds no plate in its direction";
+      return fmt::format("the touch finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", limit,
+                         contact.other, value);
+    case PathFaultKind::kTouchStartsInside:
+      return fmt::format("the touch starts inside plate '{}'", contact.other);
+    case PathFaultKind::kDegenerateCircle:
+      return "the circle's three points are in line";
+  }
+  return {};
+}
+
+std::array<double, kAxes> solid_reach(const RobotModel& robot) {
+  // Joint i turns about an axis through the origin of the frame before link i, and moves
+  // links i..6 and the torch. A point of link k's solids is no farther from that origin than
+  // the links' lengths between them plus the point's distance from link k's own origin.
+  std::array<double, kAxes + 1> solid{};  // per link (and the torch, at 6): farthest point, mm
+  for (int k = 0; k < kAxes; ++k) {
+    for (const Capsule& c : robot.volume.links[k]) solid[k] = std::max(solid[k], std::max(c.a.norm(), c.b.norm()) + c.radius);
+  }
+  const Frame tool = frame_from(robot.tool);
+  for (const Capsule& c : robot.volume.torch) {
+    solid[kAxes] = std::max(solid[kAxes], std::max((tool * c.a).norm(), (tool * c.b).norm()) + c.radius);
+  }
+  solid[kAxes] = std::max(solid[kAxes], tool.p.norm());  // the tip itself
+  std::array<double, kAxes> reach{};
+  for (int i = 0; i < kAxes; ++i) {
+    double chain = 0;
+    for (int k = i; k < kAxes; ++k) {
+      chain += std::hypot(robot.links[k].a, robot.links[k].d);
+      reach[i] = std::max(reach[i], chain + solid[k]);
+    }
+    reach[i] = std::max(reach[i], chain + solid[kAxes]);
+  }
+  return reach;
+}
+
+double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq) {
+  double bound = 0;
+  for (int i = 0; i < kAxes; ++i) bound += std::abs(dq[i]) * reach[i];
+  return bound;
+}
+
+PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits)
+    : robot_(robot), plates_(std::move(plates)), limits_(limits), reach_(solid_reach(robot.robot())) {
+  const ArmVolume& v = robot.robot().volume;
+  has_solids_ = !v.torch.empty() || std::any_of(v.links.begin(), v.links.end(), [](const auto& l) { return !l.empty(); });
+  ik_.restarts = 0;  // stay on the branch the path is on
+}
+
+void PathSimulator::place(const Joints& q) {
+  q_ = q;
+  placed_ = true;
+  if (trace_ != nullptr) trace_->push_back({time_s_, q_, robot_.tip(q_)});
+}
+
+void PathSimulator::accept(const Joints& q, const Frame& tip, double dt) {
+  q_ = q;
+  time_s_ += dt;
+  if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip});
+}
+
+bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, double* allowed) {
+  if (!has_solids_) {
+    *allowed = kInfinity;
+    return true;
+  }
+  const Clearance c = clearance(robot_, q, plates_, tip_may_touch);
+  if (!c.measured()) {
+    *allowed = kInfinity;
+    return true;
+  }
+  if (!report.nearest.measured() || c.mm < report.nearest.mm) {
+    report.nearest = c;
+    report.nearest_tip = robot_.tip(q).p;
+    report.nearest_fraction = fraction;
+  }
+  if (c.mm < limits_.clearance_mm) {
+    PathFault f;
+    f.kind = PathFaultKind::kCollision;
+    f.fraction = fraction;
+    f.tip = robot_.tip(q).p;
+    f.value = c.mm;
+    f.limit = limits_.clearance_mm;
+    f.contact = c;
+    report.fault = f;
+    return false;
+  }
+  *allowed = c.mm - limits_.clearance_mm + limits_.clearance_tolerance_mm;
+  return true;
+}
+
+MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s) {
+  MoveReport report;
+  report.seconds = duration_s;
+  const Joints from = q_, dq = to - from;
+  double allowed = kInfinity;
+  if (!measure(report, q_, 0, false, &allowed)) return report;
+  if (!limits_.whole_path) {
+    accept(to, robot_.tip(to), duration_s);
+    report.samples = 1;
+    measure(report, q_, 1, false, &allowed);
+    return report;
+  }
+  // Joint interpolation passes singular configurations freely and keeps within the limits
+  // its ends are within: only the clearance is left to check on the way.
+  const double widest = dq.cwiseAbs().maxCoeff();
+  const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
+  double s = 0, ds = coarsest, moved = 0;
+  while (s < 1) {
+    const double next = std::min(1.0, s + ds);
+    const double bound = motion_bound(reach_, (next - s) * dq);
+    if (moved + bound > allowed) {
+      if (moved > 0) {
+        if (!measure(report, q_, s, false, &allowed)) return report;
+        moved = 0;
+      } else {
+        ds /= 2;
+      }
+      continue;
+    }
+    const Joints q = from + next * dq;
+    accept(q, robot_.tip(q), (next - s) * duration_s);
+    ++report.samples;
+    moved += bound;
+    s = next;
+    ds = std::min(coarsest, 2 * ds);
+  }
+  measure(report, q_, 1, false, &allowed);
+  return report;
+}
+
+MoveReport PathSimulator::joint_move(const Joints& to, double fraction) {
+  double duration = 0;
+  for (int i = 0; i < kAxes; ++i) {
+    duration = std::max(duration, std::abs(to[i] - q_[i]) / (fraction * robot_.robot().max_speed[i]));
+  }
+  return interpolate_joints(to, duration);
+}
+
+MoveReport PathSimulator::joint_move_at(const Joints& to, double speed_mm_s) {
+  double duration = (robot_.tip(to).p - tip().p).norm() / speed_mm_s;
+  for (int i = 0; i < kAxes; ++i) duration = std::max(duration, std::abs(to[i] - q_[i]) / robot_.robot().max_speed[i]);
+  return interpolate_joints(to, duration);
+}
+
+// What one Cartesian move carries through its samples: the joints' course, for the
+// configuration checks.
+struct PathSimulator::Course {
+  struct Run {
+    int direction = 0;          // of the joint's current monotone run: -1, 0 (none yet), +1
+    double start = 0;           // the joint's value where the run began
+    double start_travel = 0;    // the tip's travel there
+    double previous = 0;        // how far the run before turned
+    double previous_start_travel = 0;
+  };
+  std::array<Run, kAxes> runs;
+  double travel = 0;
+};
+
+template <typename PoseAt>
+MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s,
+                                 bool tip_may_touch) {
+  MoveReport report;
+  report.seconds = duration_s;
+  const RobotModel& robot = robot_.robot();
+  double allowed = kInfinity;
+  if (!measure(report, q_, 0, tip_may_touch, &allowed)) return report;
+  if (!limits_.whole_path) {
+    const Frame end = pose_at(1.0, duration_s);
+    const IkResult r = solve_ik(robot_, end, q_, ik_);
+    if (!r.ok()) {
+      report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
+      return report;
+    }
+    report.least_singular_value = smallest_singular_value(robot_, r.joints);
+    if (report.least_singular_value < limits_.singularity_margin) {
+      report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
+      return report;
+    }
+    accept(r.joints, end, duration_s);
+    report.samples = 1;
+    measure(report, q_, 1, tip_may_touch, &allowed);
+    return report;
+  }
+  const double wrist_offset = robot.links[4].dtheta;
+  const bool wrist_side = std::signbit(q_[4] + wrist_offset);
+  Course course;
+  Vec3 last_tip = tip().p;
+  std::optional<PathFault> too_fast;
+  double too_fast_ratio = 0;
+  // A fault that stops the move (a collision, a singularity, a limit) is the one to fix
+  // first: slowing down does not help it. A joint too fast is reported when nothing else is.
+  auto finish = [&]() -> MoveReport {
+    if (too_fast && !report.fault) report.fault = too_fast;
+    return report;
+  };
+  const double finest = max_fraction_step * kFinestStep;
+  double s = 0, ds = max_fraction_step, moved = 0;
+  while (s < 1) {
+    const double next = std::min(1.0, s + ds);
+    const Frame target = pose_at(next, next * duration_s);
+    const IkResult r = solve_ik(robot_, target, q_, ik_);
+    const Joints dq = r.joints - q_;
+    Eigen::Index widest = 0;
+    const double jump = dq.cwiseAbs().maxCoeff(&widest);
+    if ((!r.ok() || jump > kJump_rad) && ds > finest) {
+      ds /= 2;  // a long step may leave the branch where a short one does not
+      continue;
+    }
+    if (!r.ok()) {
+      report.fault = fault_of(r, robot, next, target.p, limits_.singularity_margin);
+      return finish();
+    }
+    if (jump > kJump_rad) {
+      report.fault = make_fault(PathFaultKind::kJointJump, next, target.p, static_cast<int>(widest), jump, kJump_rad);
+      return finish();
+    }
+    const double bound = motion_bound(reach_, dq);
+    if (moved + bound > allowed) {
+      if (moved > 0) {
+        if (!measure(report, q_, s, tip_may_touch, &allowed)) return finish();
+        moved = 0;
+      } else {
+        ds /= 2;
+      }
+      continue;
+    }
+    const double dt = (next - s) * duration_s;
+    // A joint too fast: the move goes on, to say how slow all of it must run.
+    for (int i = 0; i < kAxes && dt > 0; ++i) {
+      const double ratio = std::abs(dq[i]) / dt / robot.max_speed[i];
+      if (ratio > 1 + 1e-9 && (!too_fast || ratio > too_fast_ratio)) {
+        too_fast = make_fault(PathFaultKind::kJointSpeed, next, target.p, i, std::abs(dq[i]) / dt, robot.max_speed[i]);
+        too_fast_ratio = ratio;
+        too_fast->slower_mm_s = speed_mm_s / ratio;
+      }
+    }
+    const double sigma = smallest_singular_value(robot_, r.joints);
+    report.least_singular_value = std::min(report.least_singular_value, sigma);
+    if (sigma < limits_.singularity_margin) {
+      report.fault = make_fault(PathFaultKind::kSingular, next, target.p, -1, sigma, limits_.singularity_margin);
+      return finish();
+    }
+    if (std::signbit(r.joints[4] + wrist_offset) != wrist_side) {
+      report.fault = make_fault(PathFaultKind::kWristFlip, next, target.p, 4, r.joints[4], -wrist_offset);
+      return finish();
+    }
+    const double travel_before = course.travel;
+    course.travel += (target.p - last_tip).norm();
+    for (int i = 0; i < kAxes; ++i) {
+      Course::Run& run = course.runs[i];
+      if (dq[i] == 0) continue;
+      const int direction = dq[i] > 0 ? 1 : -1;
+      if (run.direction != direction) {
+        if (run.direction != 0) {
+          run.previous = std::abs(q_[i] - run.start);
+          run.previous_start_travel = run.start_travel;
+        }
+        run = {direction, q_[i], travel_before, run.previous, run.previous_start_travel};
+      }
+      const double back = std::abs(r.joints[i] - run.start);
+      if (run.previous > limits_.reversal_rad && back > limits_.reversal_rad &&
+          course.travel - run.previous_start_travel < limits_.reversal_travel_mm) {
+        report.fault = make_fault(PathFaultKind::kJointTurnsBack, next, target.p, i, back, limits_.reversal_travel_mm);
+        return finish();
+      }
+    }
+    last_tip = target.p;
+    accept(r.joints, target, dt);
+    ++report.samples;
+    moved += bound;
+    s = next;
+    ds = std::min(max_fraction_step, 2 * ds);
+  }
+  measure(report, q_, 1, tip_may_touch, &allowed);
+  return finish();
+}
+
+MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch) {
+  const Frame from = tip();
+  const Vec3 chord = to.p - from.p;
+  const double length = chord.norm(), turn = rotation_angle(from.R, to.R);
+  const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
+  double step = 1;
+  if (length > 0) step = std::min(step, limits_.step_mm / length);
+  if (turn > 0) step = std::min(step, limits_.step_rad / turn);
+  if (weave && weave->frequency_hz > 0 && duration > 0) {
+    step = std::min(step, 1 / (weave->frequency_hz * limits_.weave_samples * duration));
+  }
+  const Vec3 tangent = length > 0 ? Vec3(chord / length) : Vec3::Zero();
+  auto pose_at = [&](double s, double t) {
+    Frame f{slerp(from.R, to.R, s), from.p + s * chord};
+    if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
+    return f;
+  };
+  return follow(pose_at, duration, step, speed_mm_s, tip_may_touch);
+}
+
+MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
+                                        bool tip_may_touch) {
+  const Frame from = tip();
+  const Vec3 u = via - from.p, v = to.p - from.p, w = u.cross(v);
+  if (w.squaredNorm() <= 1e-12 * u.squaredNorm() * v.squaredNorm() || w.squaredNorm() == 0) {
+    MoveReport report;
+    report.fault = make_fault(PathFaultKind::kDegenerateCircle, 0, from.p);
+    return report;
+  }
+  const Vec3 center = from.p + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2 * w.squaredNorm());
+  const Vec3 normal = w.normalized();
+  const double radius = (from.p - center).norm();
+  const Vec3 x_axis = (from.p - center) / radius, y_axis = normal.cross(x_axis);
+  auto angle_to = [&](const Vec3& p) {
+    const Vec3 r = p - center;
+    const double a = std::atan2(r.dot(y_axis), r.dot(x_axis));
+    return a < 0 ? a + 2 * kPi : a;
+  };
+  const double sweep = angle_to(to.p);  // via lies between 0 and it, by the normal's choice
+  const double length = radius * sweep, turn = rotation_angle(from.R, to.R);
+  const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
+  double step = std::min(1.0, limits_.step_mm / length);
+  if (turn > 0) step = std::min(step, limits_.step_rad / turn);
+  if (weave && weave->frequency_hz > 0) step = std::min(step, 1 / (weave->frequency_hz * limits_.weave_samples * duration));
+  auto pose_at = [&](double s, double t) {
+    const double a = s * sweep;
+    const Vec3 radial = std::cos(a) * x_axis + std::sin(a) * y_axis;
+    Frame f{slerp(from.R, to.R, s), s == 1 ? to.p : Vec3(center + radius * radial)};
+    if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(normal.cross(radial), f.R);
+    return f;
+  };
+  return follow(pose_at, duration, step, speed_mm_s, tip_may_touch);
+}
+
+MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {
+  const Frame from = tip();
+  double nearest = kInfinity;
+  const Obstacle* plate = nullptr;
+  for (const Obstacle& o : plates_) {
+    const std::optional<double> d = ray_entry(o.box, from.p, direction);
+    if (d && *d < nearest) {
+      nearest = *d;
+      plate = &o;
+    }
+  }
+  MoveReport report;
+  if (plate != nullptr && strictly_inside(plate->box, from.p)) {
+    report.fault = make_fault(PathFaultKind::kTouchStartsInside, 0, from.p, -1, 0, search_mm);
+    report.fault->contact.other = plate->name;
+    return report;
+  }
+  if (plate == nullptr || nearest > search_mm) {
+    report.fault = make_fault(PathFaultKind::kTouchMissed, 1, from.p, -1, nearest, search_mm);
+    if (plate != nullptr) report.fault->contact.other = plate->name;
+    return report;
+  }
+  report = linear_move({from.R, from.p + nearest * direction}, speed_mm_s, std::nullopt, true);
+  report.touch_travel_mm = nearest;
+  return report;
+}
+
+}  // namespace weldc

@@ -1,0 +1,159 @@
+// The motion between teaching points, as a controller makes it, checked along the whole path:
+// joint moves interpolated in the joints, linear and circular moves of the tip solved by the
+// IK at every sample (seeded with the sample before, so the arm never jumps to another
+// branch), weaving as a side offset, touches cast until they meet a plate. At every sample the
+// joints are checked against their limits and speeds, the Jacobian against the singularity
+// margin, the joints' course against a change of configuration; the clearance is measured
+// often enough that no collision falls between two samples (conservative advancement: the next
+// measure comes before the arm can have moved as far as the last one said it was clear).
+// Knows nothing of the language: the compiler drives it instruction by instruction.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/clearance.h"
+#include "runtime/ik.h"
+#include "runtime/kinematics.h"
+#include "runtime/thresholds.h"
+
+namespace weldc {
+
+struct SimulationLimits {
+  // Every solid keeps this far from the plates and from the robot's other parts; the torch's
+  // tip zone may touch the plates while touch-sensing or welding.
+  double clearance_mm = 5;
+  // How much nearer than `clearance_mm` the arm may come between two measures unnoticed: the
+  // step between measures is chosen so that it cannot come nearer.
+  double clearance_tolerance_mm = 0.5;
+  // The smallest singular value of the scaled Jacobian (runtime/ik.h) the path keeps above.
+  double singularity_margin = thresholds::kRetargetMargin;
+  // A joint that turns back by more than `reversal_rad` after turning one way by as much,
+  // within `reversal_travel_mm` of tip travel, is the arm changing its configuration.
+  double reversal_rad = deg(10);
+  double reversal_travel_mm = 50;
+  // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
+  // samples, and the samples per weaving period.
+  double step_mm = 2;
+  double step_rad = deg(1);
+  int weave_samples = 12;
+  // False: each move is checked only where it ends (the touches still cast), with no joint
+  // speed or path check. What the placement tolerance check runs, many times per job.
+  bool whole_path = true;
+};
+
+// Weaving: a sinusoidal offset of the tip across the seam (perpendicular to the travel and to
+// the torch's axis), `width_mm` from side to side, at `frequency_hz`.
+struct Weave {
+  double width_mm = 0;
+  double frequency_hz = 0;
+};
+
+enum class PathFaultKind {
+  kUnreachable,          // the IK finds no pose on the path (out of reach, stopped short)
+  kJointLimit,           // a joint would go beyond its range
+  kJointSpeed,           // a joint would turn faster than its speed limit
+  kSingular,             // the path comes nearer a singularity than the margin
+  kWristFlip,            // joint 5 crosses its zero: the wrist changes side
+  kJointTurnsBack,       // a joint swings one way and back within a short tip travel
+  kJointJump,            // the IK's answer jumps between two samples however short
+  kCollision,            // a solid nearer than the clearance to a plate or another part
+  kTouchMissed,          // a touch finds no plate within its search length
+  kTouchStartsInside,    // a touch starts inside a plate
+  kDegenerateCircle,     // a circle's three points are in line or coincide
+};
+
+// What stops a move, where, and by how much.
+struct PathFault {
+  PathFaultKind kind = PathFaultKind::kUnreachable;
+  double fraction = 0;     // how far along the move, 0 to 1
+  Vec3 tip = Vec3::Zero();  // where the tip is (or was to be) there, in [W]
+  int joint = -1;          // 0-based, for the joint faults
+  double value = 0;        // rad, rad/s, the singular value, mm (clearance, touch distance)
+  double limit = 0;        // what `value` is held against, in the same unit
+  double slower_mm_s = 0;  // kJointSpeed: the tip speed at which the joint keeps its limit
+  Clearance contact;       // kCollision: the pair
+  // One line for a person: "joint 4 needs 412.3 deg/s, above its limit 360 deg/s: ..."
+  std::string describe() const;
+};
+
+// One sample of the simulated motion: what the view animates and the tests compare to FK.
+struct PathSample {
+  double time_s = 0;  // since the start of the job
+  Joints joints;
+  Frame tip;  // the pose the sample was solved for, in [W]
+};
+
+struct MoveReport {
+  double seconds = 0;
+  int samples = 0;
+  // The least clearance measured along the move, where the tip was then, how far along.
+  Clearance nearest;
+  Vec3 nearest_tip = Vec3::Zero();
+  double nearest_fraction = 0;
+  double least_singular_value = std::numeric_limits<double>::infinity();
+  double touch_travel_mm = 0;  // a touch: how far it went to meet the plate
+  std::optional<PathFault> fault;
+  bool ok() const { return !fault; }
+};
+
+class PathSimulator {
+ public:
+  PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits = {});
+
+  // Puts the arm at `q` without a move: where a job starts.
+  void place(const Joints& q);
+  bool placed() const { return placed_; }
+  const Joints& joints() const { return q_; }
+  Frame tip() const { return robot_.tip(q_); }
+  double time_s() const { return time_s_; }
+  const Kinematics& robot() const { return robot_; }
+  const std::vector<Obstacle>& plates() const { return plates_; }
+
+  // Synchronous joint interpolation, every joint at `fraction` of its speed or slower.
+  MoveReport joint_move(const Joints& to, double fraction);
+  // The same, timed by the tip's chord at `speed_mm_s`, no joint faster than its limit.
+  MoveReport joint_move_at(const Joints& to, double speed_mm_s);
+  // The tip along a straight line, the torch's orientation slerped from where it is to `to`.
+  MoveReport linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch);
+  // The tip along the circle from where it is through `via` to `to`'s position.
+  MoveReport circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
+                           bool tip_may_touch);
+  // Touch-sensing: the tip along `direction` (a unit vector) until it meets a plate, if one
+  // lies within `search_mm`; the arm stops there, the tip in contact.
+  MoveReport touch(const Vec3& direction, double speed_mm_s, double search_mm);
+
+  // Where every accepted sample goes from now on (none: not kept).
+  void record(std::vector<PathSample>* trace) { trace_ = trace; }
+
+ private:
+  struct Course;  // the per-move state of the sampling loop
+  template <typename PoseAt>
+  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s, bool tip_may_touch);
+  MoveReport interpolate_joints(const Joints& to, double duration_s);
+  bool measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, double* allowed);
+  void accept(const Joints& q, const Frame& tip, double dt);
+
+  Kinematics robot_;
+  std::vector<Obstacle> plates_;
+  SimulationLimits limits_;
+  std::array<double, kAxes> reach_{};  // how far from joint i's axis any solid it moves can be, mm
+  bool has_solids_ = false;
+  IkOptions ik_;
+  Joints q_ = Joints::Zero();
+  bool placed_ = false;
+  double time_s_ = 0;
+  std::vector<PathSample>* trace_ = nullptr;
+};
+
+// The bound of the motion conservative advancement steps by: how far any point of the robot's
+// solids can move when the joints change by `dq`, mm (the sum over joints of the change times
+// the farthest a solid moved by that joint can be from its axis).
+double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq);
+
+// The `reach` of motion_bound for a robot, from its links and volume (configuration-free).
+std::array<double, kAxes> solid_reach(const RobotModel& robot);
+
+}  // namespace weldc

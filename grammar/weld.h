@@ -211,9 +211,12 @@ struct volume_cart : kw_cart {};
 struct volume_part : sor<volume_link, volume_torch, volume_cart> {};
 // volume link 2 assumed { from = (0, 0, 0) mm, to = (-350, 0, 0) mm, radius = 60 mm }
 struct volume_item : if_must<kw_volume, sp, volume_part, sp, opt<assumed, sp>, link_fields> {};
+// home 1 = joints(0, -30, 60, 0, -90, 0) deg: where the controller's home position 1 is
+struct home_position : integer {};
+struct home_item : if_must<kw_home, sp, home_position, sp, assign, sp, field_value> {};
 // base = pose(...), or any other named property
 struct property : seq<key_name, sp, equals, sp, must<field_value>> {};
-struct robot_item : sor<link_item, joint_item, volume_item, property> {};
+struct robot_item : sor<link_item, joint_item, volume_item, home_item, property> {};
 struct robot_end : one<'}'> {};
 struct robot_body : if_must<open_brace, sp, star<robot_item, sp>, robot_end> {};
 struct robot_decl : if_must<kw_robot, sp, decl_name, sp, opt<description, sp>, robot_body> {};

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,8 @@ struct RobotModel {
   XyzZyx base;  // W_T_R   (eq. 1)
   XyzZyx tool;  // 6_T_E   (eq. 2)
   ArmVolume volume;
+  // The controller's home positions by number (`home 1` in a program): the joints.
+  std::map<int, Joints> homes;
 };
 
 // Joints from degrees, in the order j1..j6.

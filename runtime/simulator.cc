@@ -112,7 +112,7 @@ std::string PathFault::describe() const {
                          to_deg(value));
     case PathFaultKind::kCollision:
       if (value <= 0) return fmt::format("{} hits {}, {:.1f} mm deep", contact.part, contact.other, -value);
-      return fmt::format("{} comes {:.1f} mm from {}, nearer than the clearance {:g} mm", contact.part, value,
+      return fmt::format("{} comes {:.2f} mm from {}, nearer than the clearance {:g} mm", contact.part, value,
                          contact.other, limit);
     case PathFaultKind::kTouchMissed:
       if (std::isinf(value)) return "the touch finds no plate in its direction";

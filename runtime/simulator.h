@@ -32,7 +32,7 @@ struct SimulationLimits {
   double singularity_margin = thresholds::kRetargetMargin;
   // A joint that turns back by more than `reversal_rad` after turning one way by as much,
   // within `reversal_travel_mm` of tip travel, is the arm changing its configuration.
-  double reversal_rad = deg(10);
+  double reversal_rad = deg(20);
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
   // samples, and the samples per weaving period.

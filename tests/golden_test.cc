@@ -146,6 +146,8 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0711", "compiler/driver/readback_test.cc"},  // a bug in weldc
       {"E0800", "compiler/backends/ref_reader_test.cc"},  // a job file, read by weldc import
       {"E0704", "compiler/lower/section_job_test.cc"},    // an IK held to one iteration
+      {"E0720", "compiler/lower/section_job_test.cc"},    // joint ranges narrowed to the job's points
+      {"E0723", "compiler/lower/section_job_test.cc"},    // a configuration-change limit made tight
   };
   std::string shown;
   for (const char* folder : {"tests/cases", "tests/golden"}) {

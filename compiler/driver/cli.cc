@@ -69,6 +69,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   compile->add_option("--target", targets, "controller formats, comma-separated (default ref): " + target_list);
   compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
       ->check(CLI::Range(1, 256));
+  std::string placement;
+  compile->add_flag("--simulate", compile_options.simulate,
+                    "simulate every job's whole path: limits, joint speeds, singularities, collisions, placement");
+  compile->add_option("--clearance", compile_options.clearance_mm, "with --simulate: the clearance every solid keeps, mm (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  compile->add_option("--placement", placement,
+                      "with --simulate: OFFSET,TURN, the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
   add_common(compile, &format, &stdlib);
 
   std::string program;
@@ -147,6 +154,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       begin = end + 1;
     }
     compile_options.progress = terminal;
+    if (!placement.empty()) {
+      std::string why;
+      compile_options.placement = placement_from(placement, &why);
+      if (!compile_options.placement) return usage_error(err, "compile", "--placement: " + why);
+    }
     return run_compile(manifests, compile_options, out, err);
   }
   if (*calibrate) {

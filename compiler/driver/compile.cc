@@ -40,7 +40,7 @@ struct Work {
 // The declarations a block's sections share, checked and prepared once.
 class Resources {
  public:
-  Resources(Workspace& ws, const std::vector<int>& given) : ws_(ws) {
+  Resources(Workspace& ws, const std::vector<int>& given, const CompileOptions& options) : ws_(ws), options_(options) {
     for (int source = 0; source < ws.sources().size(); ++source) {
       const ast::File* file = ws.file(source);
       if (file == nullptr) continue;
@@ -136,6 +136,7 @@ class Resources {
     w.inputs.robot = &robot->kinematics;
     w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
                            robot->controller.tip_tolerance_mm};
+    if (options_.simulate) w.inputs.simulation = &robot->simulation;
     w.resolved = true;
   }
 
@@ -157,6 +158,7 @@ class Resources {
   struct LoadedSystem {
     Kinematics kinematics;
     ControllerSettings controller;
+    SimulationOptions simulation;
   };
 
   const LoadedSystem* robot_system(const ast::Name& name, Diagnostics& diags) {
@@ -169,7 +171,11 @@ class Resources {
     const auto [it, inserted] = robots_.try_emplace(name.text);
     if (inserted && !bad_.count("robot:" + name.text)) {
       if (auto system = weldc::robot_system(ws_, *robot.decl)) {
-        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller});
+        SimulationOptions simulation;
+        simulation.limits.clearance_mm = options_.clearance_mm;
+        const Placement placement = options_.placement.value_or(system->placement);
+        if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
+        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation});
       }
     }
     if (!it->second) {
@@ -179,6 +185,7 @@ class Resources {
   }
 
   Workspace& ws_;
+  const CompileOptions& options_;
   std::set<std::string> bad_;  // "kind:name" of declarations with errors
   std::map<std::string, std::optional<job::Program>> programs_;
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
@@ -282,22 +289,39 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
       }
       Json points = Json::array();
       for (const job::Point& p : j.points) points.push_back(point_json(p));
-      jobs.push_back(Json{{"section", j.section},
-                          {"type", j.program->section_type},
-                          {"program", j.program->name},
-                          {"robot", j.robot},
-                          {"target", target->name()},
-                          {"files", paths},
-                          {"estimated_cycle_s", tenths(j.estimated_cycle_s)},
-                          {"written_tip_deviation_mm", std::round(w.written_deviation_mm[t] * 1e6) / 1e6},
-                          {"points", points}});
+      Json entry{{"section", j.section},
+                 {"type", j.program->section_type},
+                 {"program", j.program->name},
+                 {"robot", j.robot},
+                 {"target", target->name()},
+                 {"files", paths}};
+      if (const auto& sim = j.simulation) {
+        entry["simulated_cycle_s"] = tenths(sim->cycle_s);
+        entry["min_clearance_mm"] = sim->nearest.measured() ? Json(tenths(sim->nearest.mm)) : Json(nullptr);
+        if (sim->nearest.measured()) {
+          entry["min_clearance_between"] = {sim->nearest.part, sim->nearest.other};
+          entry["min_clearance_at"] = sim->nearest_at;
+        }
+        entry["placement"] = sim->placement.empty() ? Json(nullptr) : Json(sim->placement);
+      } else {
+        entry["estimated_cycle_s"] = tenths(j.estimated_cycle_s);
+      }
+      entry["written_tip_deviation_mm"] = std::round(w.written_deviation_mm[t] * 1e6) / 1e6;
+      entry["points"] = points;
+      jobs.push_back(std::move(entry));
     }
   }
   files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
 
   for (const std::string& robot : robot_order) {
     std::string text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
-    text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10} {:>10}\n", "#", "section", "type", "program", "cycle s", "arc s");
+    // Simulated jobs (compile --simulate) say their least clearance too.
+    const std::vector<const Work*>& jobs_of_robot = by_robot[robot];
+    const bool simulated = std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->job; }) &&
+                           std::all_of(jobs_of_robot.begin(), jobs_of_robot.end(),
+                                       [](const Work* w) { return !w->job || w->job->simulation; });
+    text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10} {:>10}{}\n", "#", "section", "type", "program", "cycle s",
+                        "arc s", simulated ? "  clearance mm" : "");
     double cycle = 0, arc = 0;
     int compiled = 0, refused = 0, n = 0;
     for (const Work* w : by_robot[robot]) {
@@ -309,14 +333,19 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
         continue;
       }
       ++compiled;
-      cycle += w->job->estimated_cycle_s;
-      arc += w->job->arc_time_s;
-      text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10.1f} {:>10.1f}\n", n, w->job->section,
-                          w->job->program->section_type, w->job->program->name, w->job->estimated_cycle_s,
-                          w->job->arc_time_s);
+      const auto& sim = w->job->simulation;
+      const double job_cycle = sim ? sim->cycle_s : w->job->estimated_cycle_s;
+      const double job_arc = sim ? sim->arc_time_s : w->job->arc_time_s;
+      cycle += job_cycle;
+      arc += job_arc;
+      std::string clearance;
+      if (sim) clearance = fmt::format("  {:>12}", sim->nearest.measured() ? fmt::format("{:.1f}", sim->nearest.mm) : "-");
+      text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10.1f} {:>10.1f}{}\n", n, w->job->section,
+                          w->job->program->section_type, w->job->program->name, job_cycle, job_arc, clearance);
     }
-    text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), home moves not counted\n", compiled,
-                        refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc));
+    text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", compiled,
+                        refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),
+                        simulated ? "simulated" : "home moves not counted");
     files[file_stem(robot) + "/summary.txt"] = text;
   }
   return files;
@@ -384,7 +413,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     report();
     return 1;
   }
-  Resources resources(ws, given);
+  Resources resources(ws, given, options);
   if (resources.blocks.empty()) {
     diags.error(DiagId::E0401, {}, "no block manifest among the files given").help =
         "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";

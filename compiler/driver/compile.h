@@ -3,12 +3,14 @@
 // OUT/<block>/<robot system>/ with OUT/<block>/index.json and a summary per robot.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "compiler/driver/options.h"
 #include "compiler/driver/output.h"
+#include "runtime/placement.h"
 
 namespace weldc {
 
@@ -19,6 +21,12 @@ struct CompileOptions {
   bool progress = false;  // a progress line on `err` (main sets it when that is a terminal)
   CommonOptions common;
   Disk* disk = nullptr;  // null: the real file system
+  // The path simulation of every job (--simulate), the clearance every solid keeps
+  // (--clearance), and the placement tolerance (--placement; none: each robot system's).
+  // Not yet the default: the standard programs do not all pass it (docs/compile.md).
+  bool simulate = false;
+  double clearance_mm = 5;
+  std::optional<Placement> placement;
 };
 
 // Compiles every block declared in `files` (the manifests; with a CSV manifest, also the

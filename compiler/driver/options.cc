@@ -1,11 +1,13 @@
 #include "compiler/driver/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "compiler/front/units.h"
 #include "compiler/front/workspace.h"
 
 namespace weldc {
@@ -27,6 +29,32 @@ int report(const Diagnostics& diags, const SourceManager& sources, const CommonO
 }
 
 // "1.5,-2,3": exactly `count` finite numbers, or why not.
+std::optional<Placement> placement_from(const std::string& text, std::string* why) {
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos) {
+    *why = fmt::format("'{}' is not OFFSET,TURN (such as 8mm,1deg)", text);
+    return std::nullopt;
+  }
+  // One quantity: a number and its unit, which must be of `dimension`.
+  auto quantity = [&](std::string item, const Dimension& dimension, const char* what) -> std::optional<double> {
+    item.erase(std::remove(item.begin(), item.end(), ' '), item.end());
+    double v = 0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    const std::optional<Unit> unit = find_unit(std::string_view(ptr, item.data() + item.size() - ptr));
+    if (ec != std::errc() || !std::isfinite(v) || v < 0 || !unit || unit->dimension != dimension) {
+      *why = fmt::format("'{}' is not {} (a number of 0 or more and its unit: {})", item, what,
+                         dimension == Dimension::of(Dimension::kLength) ? "8mm" : "1deg");
+      return std::nullopt;
+    }
+    return to_canonical(v, *unit);
+  };
+  const auto offset = quantity(text.substr(0, comma), Dimension::of(Dimension::kLength), "an offset");
+  if (!offset) return std::nullopt;
+  const auto turn = quantity(text.substr(comma + 1), Dimension::of(Dimension::kAngle), "a turn");
+  if (!turn) return std::nullopt;
+  return Placement{*offset, *turn};
+}
+
 std::optional<std::vector<double>> numbers(const std::string& text, size_t count, std::string* why) {
   std::vector<double> out;
   size_t begin = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/front/diagnostics.h"
+#include "runtime/placement.h"
 #include "runtime/robot_model.h"
 
 namespace weldc {
@@ -34,6 +35,9 @@ int usage_error(std::ostream& err, const std::string& command, const std::string
 
 // "1.5,-2,3": exactly `count` finite numbers, or why not.
 std::optional<std::vector<double>> numbers(const std::string& text, size_t count, std::string* why);
+
+// "8mm,1deg": a placement tolerance, an offset and a turn each with its unit, or why not.
+std::optional<Placement> placement_from(const std::string& text, std::string* why);
 
 // Six joints given in degrees (or radians with `radians`), in radians.
 Joints joints_from(const std::vector<double>& values, bool radians);

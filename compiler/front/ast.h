@@ -116,6 +116,13 @@ struct Volume {
   Fields fields;
 };
 
+// home 1 = joints(...) deg: a home position of the controller.
+struct HomePosition {
+  int number = 0;
+  Span number_span;
+  ExprPtr joints;
+};
+
 struct Robot {
   Name name;
   std::string description;
@@ -123,6 +130,7 @@ struct Robot {
   std::vector<Numbered> links;
   std::vector<Numbered> joints;
   std::vector<Volume> volumes;
+  std::vector<HomePosition> homes;
   std::vector<Field> properties;
 };
 

@@ -42,7 +42,7 @@ using selector = pt::selector<
         g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
         // declarations and their items
         g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
-        g::volume_item, g::volume_link, g::volume_torch, g::volume_cart,
+        g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::home_item, g::home_position,
         g::section_decl, g::param_item, g::param_range, g::param_default, g::let_item,
         g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
         g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
@@ -279,6 +279,9 @@ class Converter {
         v.assumed = child<g::assumed>(*c) != nullptr;
         v.fields = fields(*child<g::link_fields>(*c));
         r.volumes.push_back(std::move(v));
+      } else if (c->is_type<g::home_item>()) {
+        const Node& number = *child<g::home_position>(*c);
+        r.homes.push_back({integer(number), span(number), expr(*c->children.at(1))});
       } else if (c->is_type<g::property>()) {
         r.properties.push_back(field(*c));
       }

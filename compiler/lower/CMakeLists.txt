@@ -7,6 +7,7 @@ target_link_libraries(weldc_job PUBLIC weldc_front weldc_runtime)
 add_library(weldc_lower
   lower.cc
   section_job.cc
+  simulate_job.cc
 )
 target_link_libraries(weldc_lower PUBLIC weldc_job weldc_sema)
 

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "compiler/front/source.h"
+#include "runtime/clearance.h"
 #include "runtime/frame.h"
 #include "runtime/robot_model.h"
 
@@ -96,6 +97,7 @@ struct Instruction {
   // for `arc on` the one it switches on, for `arc off` the one it switches off.
   std::optional<int> arc;
   Span span;  // of the instruction in the program, for messages
+  int line = 0;  // where it starts in the program's file, for reports without a caret
 };
 
 // A teaching point of the standard program as taught.
@@ -140,6 +142,18 @@ struct Controller {
   double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
 };
 
+// What the path simulation of a job found (compiler/lower/simulate_job.h).
+struct Simulation {
+  double cycle_s = 0;     // the simulated motion's time, joint-speed saturation included
+  double arc_time_s = 0;  // of it, with the arc on
+  int samples = 0;
+  Clearance nearest;         // the least clearance along the whole job
+  std::string nearest_at;    // the move and how far along it: "movel T03 (line 54), 40% along"
+  Vec3 nearest_tip = Vec3::Zero();
+  double least_singular_value = 0;  // of the Cartesian moves
+  std::string placement;     // "robust", "fails: ...", or empty when not checked
+};
+
 struct Job {
   std::string block;
   std::string section;
@@ -147,8 +161,9 @@ struct Job {
   Controller controller;
   const Program* program = nullptr;
   std::vector<Point> points;  // in the program's teach order
-  double estimated_cycle_s = 0;
+  double estimated_cycle_s = 0;  // the walk's estimate, from the distances and speeds
   double arc_time_s = 0;
+  std::optional<Simulation> simulation;  // none: not simulated (--no-simulate)
 };
 
 }  // namespace weldc::job

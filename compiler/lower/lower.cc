@@ -1,7 +1,5 @@
 #include "compiler/lower/lower.h"
 
-#include <fmt/format.h>
-
 #include "compiler/sema/eval.h"
 #include "compiler/sema/robots.h"
 #include "runtime/kinematics.h"
@@ -12,7 +10,7 @@ namespace {
 class Lowering {
  public:
   Lowering(Workspace& ws, const ast::Program& p)
-      : diags_(ws.diagnostics()), eval_(diags_, [](const std::string&) { return std::optional<Value>(); }), p_(p) {}
+      : sources_(ws.sources()), eval_(ws.diagnostics(), [](const std::string&) { return std::optional<Value>(); }), p_(p) {}
 
   // False if something did not evaluate (the checker has said why).
   bool ok() const { return ok_; }
@@ -107,6 +105,7 @@ class Lowering {
     for (const ast::Instruction& in : p_.body) {
       job::Instruction lowered;
       lowered.span = in.span;
+      lowered.line = sources_.file(in.span.file).line_column(in.span.begin).line;
       lowered.op = std::visit(
           [&](const auto& op) -> job::Op {
             using T = std::decay_t<decltype(op)>;
@@ -148,7 +147,7 @@ class Lowering {
     return speed(e);
   }
 
-  Diagnostics& diags_;
+  const SourceManager& sources_;
   Evaluator eval_;
   const ast::Program& p_;
   bool ok_ = true;

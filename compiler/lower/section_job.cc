@@ -33,31 +33,20 @@ double arc_length(const Vec3& a, const Vec3& b, const Vec3& c) {
   return (a - center).norm() * (angle(a, b) + angle(b, c));
 }
 
-struct Box {
-  std::string name;
-  Vec3 lo, hi;
-};
-
 // Where a touch from `start` along sign * axis meets the nearest plate.
 struct TouchHit {
-  const Box* plate = nullptr;
+  const Obstacle* plate = nullptr;
   double distance = 0;
   bool starts_inside = false;
 };
-TouchHit cast(const std::vector<Box>& plates, const Vec3& start, int axis, int sign) {
+TouchHit cast(const std::vector<Obstacle>& plates, const Vec3& start, int axis, int sign) {
+  Vec3 direction = Vec3::Zero();
+  direction[axis] = sign;
   TouchHit best;
-  for (const Box& b : plates) {
-    bool across = true;  // the ray's line passes through the box's cross-section
-    for (int k = 0; k < 3; ++k) {
-      if (k != axis && (start[k] < b.lo[k] || start[k] > b.hi[k])) across = false;
-    }
-    if (!across) continue;
-    if (start[axis] > b.lo[axis] && start[axis] < b.hi[axis]) {
-      return {&b, 0, true};
-    }
-    const double d = sign > 0 ? b.lo[axis] - start[axis] : start[axis] - b.hi[axis];
-    if (d < 0) continue;
-    if (best.plate == nullptr || d < best.distance) best = {&b, d, false};
+  for (const Obstacle& o : plates) {
+    if (strictly_inside(o.box, start)) return {&o, 0, true};
+    const std::optional<double> d = ray_entry(o.box, start, direction);
+    if (d && (best.plate == nullptr || *d < best.distance)) best = {&o, *d, false};
   }
   return best;
 }
@@ -74,10 +63,7 @@ class SectionCompiler {
     Scope plates;
     const auto scope = section_scope(diags_, *in_.type, *values, s_.values.span, &plates);
     if (!scope) return std::nullopt;
-    for (const auto& [name, v] : plates) {
-      plates_.push_back({name, Vec3(std::min(v.x[0], v.x[3]), std::min(v.x[1], v.x[4]), std::min(v.x[2], v.x[5])),
-                         Vec3(std::max(v.x[0], v.x[3]), std::max(v.x[1], v.x[4]), std::max(v.x[2], v.x[5]))});
-    }
+    for (const auto& [name, v] : plates) plates_.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
     const auto hpoints = rule_points(diags_, *in_.rules, *scope);
     if (!hpoints) return std::nullopt;
 
@@ -92,8 +78,12 @@ class SectionCompiler {
     }
     if (diags_.error_count() > errors) return std::nullopt;
     for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
-    simulate(job);
+    walk(job);
     if (diags_.error_count() > errors) return std::nullopt;
+    if (in_.simulation != nullptr) {
+      job.simulation = simulate_job(job, *in_.robot, plates_, *in_.simulation, s_.id.span, diags_);
+      if (!job.simulation) return std::nullopt;
+    }
     return job;
   }
 
@@ -197,7 +187,7 @@ class SectionCompiler {
   }
 
   // Walks the program where the plates are nominal: checks each touch, estimates the time.
-  void simulate(job::Job& job) {
+  void walk(job::Job& job) {
     std::map<int, Vec3> variables;  // P variables set so far, by number
     auto position = [&](const job::Target& t) -> std::optional<Vec3> {
       if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].tip.p;
@@ -307,7 +297,7 @@ class SectionCompiler {
   const ast::BlockSection& s_;
   const job::Program& p_;
   Diagnostics& diags_;
-  std::vector<Box> plates_;
+  std::vector<Obstacle> plates_;
   double touch_travel_ = 0;
   bool touch_failed_ = false;
 };

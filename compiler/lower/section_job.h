@@ -1,7 +1,7 @@
 // One section of a block manifest compiled into a job: its parameter values
 // checked, its rules evaluated, the standard program's bound teaching points retargeted by
 // the calibrated IK of the section's robot system, its touches checked against its plates,
-// its cycle time estimated. Pure: it reads its inputs and writes only to its own
+// its cycle time estimated, and (unless told not to) its whole path simulated. Pure: it reads its inputs and writes only to its own
 // diagnostics, so sections compile on any number of threads.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/lower/job.h"
+#include "compiler/lower/simulate_job.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 #include "runtime/thresholds.h"
@@ -38,6 +39,7 @@ struct SectionInputs {
   const Kinematics* robot = nullptr;  // the section's robot system
   job::Controller controller;         // and its controller
   RetargetLimits limits;
+  const SimulationOptions* simulation = nullptr;  // none: the job is not simulated
 };
 
 // The job, or nothing after reporting why to `diags`, every message naming the section.

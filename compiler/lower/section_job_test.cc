@@ -63,5 +63,63 @@ TEST_F(OneSection, RefusesWhatIsNearerASingularityThanTheMargin) {
   EXPECT_EQ(info(diags.all()[0].id).id, std::string("E0702"));
 }
 
+// Simulated, the section's job keeps its clearance and says where it came nearest; its cycle
+// counts the home moves and the joint moves' real duration, which the walk leaves out.
+TEST_F(OneSection, SimulatedItKeepsItsClearanceAndSaysWhere) {
+  SimulationOptions simulation;
+  in_.simulation = &simulation;
+  Diagnostics diags;
+  const auto job = compile_section(in_, diags);
+  ASSERT_TRUE(job) << diags.all().at(0).message;
+  ASSERT_TRUE(job->simulation);
+  const job::Simulation& sim = *job->simulation;
+  ASSERT_TRUE(sim.nearest.measured());
+  EXPECT_GE(sim.nearest.mm, simulation.limits.clearance_mm - simulation.limits.clearance_tolerance_mm);
+  EXPECT_FALSE(sim.nearest_at.empty());
+  EXPECT_GT(sim.samples, 100);
+  EXPECT_GT(sim.cycle_s, 0.9 * job->estimated_cycle_s);
+  EXPECT_NEAR(sim.arc_time_s, job->arc_time_s, 0.05 * job->arc_time_s) << "the welds run at their speed either way";
+  EXPECT_TRUE(sim.placement.empty()) << "no tolerance was asked for";
+}
+
+// A joint that swings back and forth is the arm changing configuration (here with a limit so
+// tight that the section's ordinary wrist motion counts).
+TEST_F(OneSection, AJointTurningBackIsAConfigurationChange) {
+  SimulationOptions simulation;
+  simulation.limits.reversal_rad = deg(0.2);
+  simulation.limits.reversal_travel_mm = 1000;
+  in_.simulation = &simulation;
+  Diagnostics diags;
+  EXPECT_FALSE(compile_section(in_, diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(info(diags.all()[0].id).id, std::string("E0723"));
+  EXPECT_NE(diags.all()[0].message.find("turns back by"), std::string::npos) << diags.all()[0].message;
+}
+
+// Joint ranges that only just hold the job's points: somewhere between them a move leaves one.
+TEST_F(OneSection, AJointLeavingItsRangeBetweenThePointsIsRefused) {
+  Diagnostics first;
+  const auto job = compile_section(in_, first);
+  ASSERT_TRUE(job);
+  RobotModel narrow = robot_->robot();
+  for (int i = 0; i < kAxes; ++i) {
+    narrow.limits[i] = {1e9, -1e9};
+    for (const job::Point& p : job->points) {
+      narrow.limits[i] = {std::min(narrow.limits[i].min, p.joints[i] - 1e-3), std::max(narrow.limits[i].max, p.joints[i] + 1e-3)};
+    }
+  }
+  narrow.homes.clear();
+  narrow.homes[1] = job->points[0].joints;
+  const Kinematics robot(narrow);
+  in_.robot = &robot;
+  SimulationOptions simulation;
+  in_.simulation = &simulation;
+  Diagnostics diags;
+  EXPECT_FALSE(compile_section(in_, diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(info(diags.all()[0].id).id, std::string("E0720")) << diags.all()[0].message;
+  EXPECT_NE(diags.all()[0].message.find("beyond its limit"), std::string::npos) << diags.all()[0].message;
+}
+
 }  // namespace
 }  // namespace weldc

@@ -1,9 +1,11 @@
 #include "compiler/sema/robots.h"
 
 #include <algorithm>
+#include <map>
 
 #include <fmt/format.h>
 
+#include "compiler/front/units.h"
 #include "compiler/sema/eval.h"
 
 namespace weldc {
@@ -73,12 +75,15 @@ class RobotReader {
     // A system that gives solids gives its whole volume; else it keeps its model's.
     if (!robot_.volumes.empty()) out.volume = ArmVolume{};
     for (const ast::Volume& v : robot_.volumes) read_volume(v, out.volume);
-    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance", "tip_zone"}, fmt::format("robot '{}'", out.name),
+    read_homes(out);
+    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn"}, fmt::format("robot '{}'", out.name),
                         diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
     read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
     read_tip_zone(properties.get("tip_zone"), out.volume.tip_zone_mm);
+    read_at_least_zero(properties.get("placement_offset"), kLength, "placement_offset", system.placement.offset_mm);
+    read_at_least_zero(properties.get("placement_turn"), kAngle, "placement_turn", system.placement.turn_rad);
     if (diags_.error_count() > errors) return std::nullopt;
     return system;
   }
@@ -192,6 +197,39 @@ class RobotReader {
     }
   }
 
+  // home N = joints(...) deg: six joint angles within the limits (a system's limits, which
+  // may be its own); each number once. A system keeps its model's others.
+  void read_homes(RobotModel& out) {
+    std::map<int, const ast::HomePosition*> seen;
+    for (const ast::HomePosition& h : robot_.homes) {
+      if (h.number < 1) {
+        diags_.error(DiagId::E0403, h.number_span, fmt::format("there is no home {}: home positions are numbered from 1", h.number));
+        continue;
+      }
+      if (const auto [it, fresh] = seen.emplace(h.number, &h); !fresh) {
+        Diagnostic& d = diags_.error(DiagId::E0402, h.number_span, fmt::format("home {} is given twice", h.number));
+        d.secondary.push_back({it->second->number_span, "first given here"});
+        continue;
+      }
+      const std::optional<Value> v = eval_.eval(*h.joints);
+      if (!v) continue;
+      if (v->kind != Value::Kind::kJoints) {
+        diags_.error(DiagId::E0302, h.joints->span, fmt::format("home {} must be six joint angles, not {}", h.number, describe(*v)))
+            .help = "home 1 = joints(j1, j2, j3, j4, j5, j6) deg";
+        continue;
+      }
+      Joints q;
+      for (int i = 0; i < kAxes; ++i) q[i] = v->x[i];
+      if (const auto j = joint_outside_limits(out, q)) {
+        diags_.error(DiagId::E0303, h.joints->span,
+                     fmt::format("home {} has joint {} at {:g} deg, outside the range {:g} .. {:g} deg", h.number, *j + 1,
+                                 in_degrees(q[*j]), in_degrees(out.limits[*j].min), in_degrees(out.limits[*j].max)));
+        continue;
+      }
+      out.homes[h.number] = q;
+    }
+  }
+
   // One solid: a capsule of a link or the torch, a box of the cart.
   void read_volume(const ast::Volume& v, ArmVolume& into) {
     if (v.part == ast::Volume::Part::kLink && (v.link < 1 || v.link > kAxes)) {
@@ -242,11 +280,17 @@ class RobotReader {
   }
 
   // The torch's last millimetres, which may touch a plate while touch-sensing or welding.
-  void read_tip_zone(const ast::Field* f, double& into) {
+  void read_tip_zone(const ast::Field* f, double& into) { read_at_least_zero(f, kLength, "tip_zone", into); }
+
+  void read_at_least_zero(const ast::Field* f, const Dimension& dimension, const char* name, double& into) {
     if (f == nullptr || !f->value) return;
-    const auto v = eval_.quantity(*f->value, kLength, "'tip_zone'");
-    if (v && *v < 0) diags_.error(DiagId::E0303, f->value->span, "'tip_zone' must be 0 mm or more");
-    else if (v) into = *v;
+    const auto v = eval_.quantity(*f->value, dimension, fmt::format("'{}'", name));
+    if (v && *v < 0) {
+      diags_.error(DiagId::E0303, f->value->span,
+                   fmt::format("'{}' must be 0 {} or more", name, dimension == kLength ? "mm" : "deg"));
+    } else if (v) {
+      into = *v;
+    }
   }
 
   // How far written joints may move the tip (optional; the default is 0.05 mm).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "compiler/front/workspace.h"
+#include "runtime/placement.h"
 #include "runtime/robot_model.h"
 
 namespace weldc {
@@ -23,6 +24,9 @@ struct ControllerSettings {
 struct RobotSystem {
   RobotModel model;
   ControllerSettings controller;
+  // How far its cart may stand from where the jobs assume it (`placement_offset`,
+  // `placement_turn`): what `weldc compile` checks every job within.
+  Placement placement;
 };
 
 // A robot model or system, checked: its kinematics and its controller settings (a system

@@ -77,7 +77,23 @@ TEST(RobotVolume, IsLoadedIntoTheModel) {
   EXPECT_EQ(v.cart[0].size, Vec3(850, 600, 100));
   const auto mini6 = robot_from_argument(ws, "mini6");
   ASSERT_TRUE(mini6);
-  EXPECT_TRUE(mini6->volume.torch.empty()) << "the stdlib's mini6 has no volume yet";
+  EXPECT_EQ(mini6->volume.torch.size(), 4u) << "the stdlib's mini6 gives its solids";
+  EXPECT_EQ(mini6->volume.tip_zone_mm, 30);
+  for (int i = 0; i < kAxes; ++i) EXPECT_EQ(mini6->volume.links[i].size(), 1u) << "link " << i + 1;
+}
+
+TEST(RobotHome, ASystemKeepsItsModelsHomesAndMayChangeThem) {
+  Diagnostics diags;
+  Workspace ws(diags, default_stdlib_path());
+  const auto cart01 = robot_from_argument(ws, "cart01");
+  ASSERT_TRUE(cart01) << render_text(diags, ws.sources());
+  ASSERT_EQ(cart01->homes.count(1), 1u) << "mini6's home 1";
+  EXPECT_NEAR(cart01->homes.at(1)[1], deg(-28.84), 1e-12);
+  const auto robot = robot_from_argument(ws, WELDC_SOURCE_DIR "/tests/cases/robots/ok_home.weld");
+  ASSERT_TRUE(robot) << render_text(diags, ws.sources());
+  ASSERT_EQ(robot->homes.size(), 2u);
+  EXPECT_NEAR(robot->homes.at(1)[2], deg(80), 1e-12) << "its own home 1";
+  EXPECT_NEAR(robot->homes.at(2)[0], deg(90), 1e-12);
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+// A section's job run through the path simulator (runtime/simulator.h) as its controller
+// would run it: every move from where the last one ended, touches cast against the section's
+// plates, P variables set by touches and get-positions, the tip zone allowed on the plates
+// while touch-sensing, leaving a touch's contact and welding. A fault refuses the job with
+// its place (the instruction, how far along, the joint or part) and amount. Then, within the
+// placement tolerance, the same job with the cart displaced: robust, or the first offset that
+// breaks it and why.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "compiler/front/diagnostics.h"
+#include "compiler/lower/job.h"
+#include "runtime/placement.h"
+#include "runtime/simulator.h"
+
+namespace weldc {
+
+struct SimulationOptions {
+  SimulationLimits limits;
+  std::optional<Placement> placement;  // none: not checked
+  std::vector<PathSample>* trace = nullptr;  // where the job's samples go, for the view
+};
+
+// The simulation of `job` on `robot` (its robot system) among `plates`, or nothing after
+// reporting the fault to `diags` against `section` (the section's id in its block).
+std::optional<job::Simulation> simulate_job(const job::Job& job, const Kinematics& robot,
+                                            const std::vector<Obstacle>& plates, const SimulationOptions& options,
+                                            Span section, Diagnostics& diags);
+
+}  // namespace weldc

@@ -1,8 +1,8 @@
 #include "runtime/clearance.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace weldc {
 namespace {
@@ -10,25 +10,107 @@ namespace {
 // A part of the robot, placed in [W].
 struct Placed {
   std::string part;
-  int link = -1;  // 0..5 for a link's capsules; -1 otherwise
+  int link = 0;  // what moves it: 0 the base (the cart, the plates), 1..6 a link (the torch: 6)
   std::vector<Capsule> capsules;
   std::vector<Box> boxes;
 };
 
-void keep_nearer(Clearance& best, double mm, const std::string& part, const std::string& other) {
-  if (mm < best.mm || best.part.empty()) best = {mm, part, other};
+// A sphere holding a capsule: what a pair's cheap lower bound is taken from.
+struct Bound {
+  Vec3 centre;
+  double radius;
+};
+Bound bound_of(const Capsule& c) { return {0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius}; }
+
+double point_to_box(const Vec3& p, const Box& box) {
+  const Vec3 local = box.pose.R.transpose() * (p - box.pose.p);
+  return (local.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
 }
 
-double nearest(const Placed& a, const Placed& b) {
-  double d = std::numeric_limits<double>::infinity();
+// Two solids to measure, and a distance they cannot be nearer than.
+// Groups: kTorchGroup, or lo * (kAxes + 1) + hi for a pair moved apart by joints lo+1 .. hi.
+constexpr int kTorchGroup = (kAxes + 1) * (kAxes + 1);
+constexpr int kGroups = kTorchGroup + 1;
+
+struct Pair {
+  int group;
+  double lower_bound;
+  const Capsule* capsule;
+  const Capsule* other_capsule;  // or
+  const Box* box;
+  const std::string* part;
+  const std::string* other;
+};
+
+void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, bool torch_to_plate = false) {
+  const int group = torch_to_plate ? kTorchGroup
+                                   : std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
   for (const Capsule& c : a.capsules) {
-    for (const Capsule& e : b.capsules) d = std::min(d, distance(c, e));
-    for (const Box& x : b.boxes) d = std::min(d, distance(c, x));
+    const Bound s = bound_of(c);
+    for (const Capsule& e : b.capsules) {
+      const Bound t = bound_of(e);
+      pairs.push_back({group, (s.centre - t.centre).norm() - s.radius - t.radius, &c, &e, nullptr, &a.part, &b.part});
+    }
+    for (const Box& x : b.boxes) {
+      pairs.push_back({group, point_to_box(s.centre, x) - s.radius, &c, nullptr, &x, &a.part, &b.part});
+    }
   }
   for (const Box& x : a.boxes) {
-    for (const Capsule& e : b.capsules) d = std::min(d, distance(e, x));
+    for (const Capsule& e : b.capsules) {
+      const Bound t = bound_of(e);
+      pairs.push_back({group, point_to_box(t.centre, x) - t.radius, &e, nullptr, &x, &a.part, &b.part});
+    }
   }
-  return d;
+}
+
+double exact(const Pair& pair) {
+  return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
+}
+
+// The nearest pair of a group: the exact distance of the pair with the nearest bound first,
+// then of those whose bound is below the nearest found (most pairs are far apart, and their
+// bound alone says so).
+Clearance nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first) {
+  Clearance best{exact(*first), *first->part, *first->other};
+  for (const Pair& pair : pairs) {
+    if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
+    const double d = exact(pair);
+    if (d < best.mm) best = {d, *pair.part, *pair.other};
+  }
+  return best;
+}
+
+// The nearest pair of every group, or where every pair of a group is `far_mm` apart or more by
+// its bound, that bound (and the group is marked in `bounded`).
+std::array<Clearance, kGroups> nearest_by_group(const std::vector<Pair>& pairs, double far_mm,
+                                                std::array<const Pair*, kGroups>* bounded) {
+  std::array<const Pair*, kGroups> first{};
+  for (const Pair& pair : pairs) {
+    const Pair*& f = first[pair.group];
+    if (f == nullptr || pair.lower_bound < f->lower_bound) f = &pair;
+  }
+  std::array<Clearance, kGroups> nearest;
+  for (int g = 0; g < kGroups; ++g) {
+    (*bounded)[g] = nullptr;
+    if (first[g] == nullptr) continue;
+    if (first[g]->lower_bound >= far_mm) {
+      nearest[g] = {first[g]->lower_bound, *first[g]->part, *first[g]->other};
+      (*bounded)[g] = first[g];
+    } else {
+      nearest[g] = nearest_in(pairs, g, first[g]);
+    }
+  }
+  // The nearest of all must be a distance, not a bound.
+  for (;;) {
+    int g_min = -1;
+    for (int g = 0; g < kGroups; ++g) {
+      if (first[g] != nullptr && (g_min < 0 || nearest[g].mm < nearest[g_min].mm)) g_min = g;
+    }
+    if (g_min < 0 || (*bounded)[g_min] == nullptr) break;
+    nearest[g_min] = nearest_in(pairs, g_min, (*bounded)[g_min]);
+    (*bounded)[g_min] = nullptr;
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -52,38 +134,62 @@ std::vector<Capsule> torch_outside_tip_zone(const std::vector<Capsule>& torch, d
   return out;
 }
 
+Clearance SplitClearance::nearest() const {
+  Clearance best = torch;
+  for (const auto& row : by_joints) {
+    for (const Clearance& c : row) {
+      if (c.measured() && (!best.measured() || c.mm < best.mm)) best = c;
+    }
+  }
+  return best;
+}
+
 Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                     bool tip_may_touch) {
+  return split_clearance(robot, q, obstacles, tip_may_touch).nearest();
+}
+
+SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
+                               bool tip_may_touch, double far_mm) {
   const ArmVolume& volume = robot.robot().volume;
   const auto frames = robot.frames(q);  // base, links 1..6, tip
+  static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
   std::vector<Placed> parts;
   for (int i = 0; i < kAxes; ++i) {
-    Placed link{fmt::format("link {}", i + 1), i, {}, {}};
+    Placed link{kLinkNames[i], i + 1, {}, {}};
     for (const Capsule& c : volume.links[i]) link.capsules.push_back(frames[i + 1] * c);
     parts.push_back(std::move(link));
   }
-  Placed torch{"torch", -1, {}, {}}, torch_near_plates{"torch", -1, {}, {}};
+  Placed torch{"torch", kAxes, {}, {}}, torch_near_plates{"torch", kAxes, {}, {}};
   for (const Capsule& c : volume.torch) torch.capsules.push_back(frames[kAxes + 1] * c);
   for (const Capsule& c : tip_may_touch ? torch_outside_tip_zone(volume.torch, volume.tip_zone_mm) : volume.torch) {
     torch_near_plates.capsules.push_back(frames[kAxes + 1] * c);
   }
-  Placed cart{"cart", -1, {}, {}};
+  Placed cart{"cart", 0, {}, {}};
   for (const Box& b : volume.cart) cart.boxes.push_back(frames[0] * b);
+  std::vector<Placed> plates;
+  for (const Obstacle& o : obstacles) plates.push_back({o.name, 0, {}, {o.box}});
 
-  Clearance best;
-  for (const Obstacle& o : obstacles) {
-    const Placed plate{o.name, -1, {}, {o.box}};
-    for (const Placed& p : parts) keep_nearer(best, nearest(p, plate), p.part, o.name);
-    keep_nearer(best, nearest(torch_near_plates, plate), "torch", o.name);
+  std::vector<Pair> pairs;
+  pairs.reserve(64);
+  for (const Placed& plate : plates) {
+    for (const Placed& p : parts) add_pairs(pairs, p, plate);
+    add_pairs(pairs, torch_near_plates, plate, true);
   }
   for (int i = 0; i < kAxes; ++i) {
-    for (int j = i + 2; j < kAxes; ++j) keep_nearer(best, nearest(parts[i], parts[j]), parts[i].part, parts[j].part);
+    for (int j = i + 2; j < kAxes; ++j) add_pairs(pairs, parts[i], parts[j]);
   }
-  for (int i = 0; i < 4; ++i) keep_nearer(best, nearest(torch, parts[i]), "torch", parts[i].part);
-  for (int i = 2; i < kAxes; ++i) keep_nearer(best, nearest(cart, parts[i]), "cart", parts[i].part);
-  keep_nearer(best, nearest(cart, torch), "cart", "torch");
-  if (std::isinf(best.mm)) return {};  // no solids to measure
-  return best;
+  for (int i = 0; i < 4; ++i) add_pairs(pairs, torch, parts[i]);
+  for (int i = 2; i < kAxes; ++i) add_pairs(pairs, cart, parts[i]);
+  add_pairs(pairs, cart, torch);
+  std::array<const Pair*, kGroups> bounded;
+  const std::array<Clearance, kGroups> nearest = nearest_by_group(pairs, far_mm, &bounded);
+  SplitClearance out;
+  out.torch = nearest[kTorchGroup];
+  for (int lo = 0; lo <= kAxes; ++lo) {
+    for (int hi = 0; hi <= kAxes; ++hi) out.by_joints[lo][hi] = nearest[lo * (kAxes + 1) + hi];
+  }
+  return out;
 }
 
 }  // namespace weldc

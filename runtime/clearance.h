@@ -4,6 +4,7 @@
 // against the plates: it stands on them, its datum bars in contact by design.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -31,6 +32,22 @@ struct Clearance {
 // torch; the others are joined, or too near by build to be told from touching.
 Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                     bool tip_may_touch);
+
+// The same, by what moves the two solids of a pair apart: the torch against the plates (the
+// tip's motion bounds it), and every other pair by the joints between its parts (a link against
+// a plate: joints 1 to the link; link 4 against link 6: joints 5 and 6). The path simulator
+// steps by each.
+struct SplitClearance {
+  Clearance torch;  // the torch against the plates
+  // [lo][hi]: pairs moved apart by joints lo+1 .. hi (0: the plates or the cart; 6: link 6 or
+  // the torch)
+  std::array<std::array<Clearance, kAxes + 1>, kAxes + 1> by_joints;
+  Clearance nearest() const;
+};
+// A group whose pairs are all at least `far_mm` apart by a cheap bound (their bounding spheres)
+// gets that bound instead of an exact distance: enough to step by. The nearest of all is exact.
+SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
+                               bool tip_may_touch, double far_mm = std::numeric_limits<double>::infinity());
 
 // The torch's capsules without the tip zone: each end within `tip_zone_mm` of the tip moved
 // out along its capsule to that distance; a capsule wholly inside is left out.

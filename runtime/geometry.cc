@@ -23,27 +23,40 @@ Transform transform_of(const Frame& f) {
 }
 
 // A capsule as FCL has it: along z, centred; a segment of no length is a sphere.
-fcl::CollisionObjectd object_of(const Capsule& c) {
-  const Vec3 axis = c.b - c.a;
-  const double length = axis.norm();
-  Transform t = Transform::Identity();
-  t.translation() = 0.5 * (c.a + c.b);
-  if (length == 0) return fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(c.radius), t);
-  t.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis / length).toRotationMatrix();
-  return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(c.radius, length), t);
-}
+struct FclCapsule {
+  explicit FclCapsule(const Capsule& c) : transform(Transform::Identity()) {
+    const Vec3 axis = c.b - c.a;
+    const double length = axis.norm();
+    transform.translation() = 0.5 * (c.a + c.b);
+    if (length == 0) {
+      sphere.emplace(c.radius);
+      return;
+    }
+    transform.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis / length).toRotationMatrix();
+    capsule.emplace(c.radius, length);
+  }
+  const fcl::CollisionGeometryd* geometry() const {
+    return capsule ? static_cast<const fcl::CollisionGeometryd*>(&*capsule) : &*sphere;
+  }
+  std::optional<fcl::Capsuled> capsule;
+  std::optional<fcl::Sphered> sphere;
+  Transform transform;
+};
 
-fcl::CollisionObjectd object_of(const Box& b) {
-  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()), transform_of(b.pose));
-}
-
-double distance_between(const fcl::CollisionObjectd& one, const fcl::CollisionObjectd& other) {
-  fcl::DistanceRequestd request;
-  request.enable_signed_distance = true;
-  request.gjk_solver_type = fcl::GST_LIBCCD;
+double distance_between(const fcl::CollisionGeometryd* one, const Transform& at, const fcl::CollisionGeometryd* other,
+                        const Transform& other_at) {
+  // FCL's own GJK is the fast one apart; only libccd's gives the depth of an overlap.
+  fcl::DistanceRequestd apart;
+  apart.gjk_solver_type = fcl::GST_INDEP;
   fcl::DistanceResultd result;
-  fcl::distance(&one, &other, request, result);
-  return result.min_distance;
+  fcl::distance(one, at, other, other_at, apart, result);
+  if (result.min_distance > 0) return result.min_distance;
+  fcl::DistanceRequestd overlapping;
+  overlapping.enable_signed_distance = true;
+  overlapping.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd depth;
+  fcl::distance(one, at, other, other_at, overlapping, depth);
+  return depth.min_distance;
 }
 
 }  // namespace
@@ -60,10 +73,15 @@ Capsule operator*(const Frame& f, const Capsule& c) { return {f.R * c.a + f.p, f
 
 Box operator*(const Frame& f, const Box& b) { return {f * b.pose, b.size}; }
 
-double distance(const Capsule& capsule, const Box& box) { return distance_between(object_of(capsule), object_of(box)); }
+double distance(const Capsule& capsule, const Box& box) {
+  const FclCapsule c(capsule);
+  const fcl::Boxd b(box.size.x(), box.size.y(), box.size.z());
+  return distance_between(c.geometry(), c.transform, &b, transform_of(box.pose));
+}
 
 double distance(const Capsule& capsule, const Capsule& other) {
-  return distance_between(object_of(capsule), object_of(other));
+  const FclCapsule c(capsule), e(other);
+  return distance_between(c.geometry(), c.transform, e.geometry(), e.transform);
 }
 
 bool strictly_inside(const Box& box, const Vec3& point) {

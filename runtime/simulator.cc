@@ -41,6 +41,13 @@ double weave_offset(const Weave& w, double time_s, double duration_s) {
   return 0.5 * w.width_mm * std::sin(2 * kPi * w.frequency_hz * time_s);
 }
 
+// An eighth of a weave's largest acceleration across the seam, mm/s^2 (0 without one).
+double weave_bend(const std::optional<Weave>& w) {
+  if (!w) return 0;
+  const double omega = 2 * kPi * w->frequency_hz;
+  return 0.5 * w->width_mm * omega * omega / 8;
+}
+
 PathFault make_fault(PathFaultKind kind, double fraction, const Vec3& tip, int joint = -1, double value = 0,
                      double limit = 0) {
   PathFault f;
@@ -161,6 +168,7 @@ PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plat
     : robot_(robot), plates_(std::move(plates)), limits_(limits), reach_(solid_reach(robot.robot())) {
   const ArmVolume& v = robot.robot().volume;
   has_solids_ = !v.torch.empty() || std::any_of(v.links.begin(), v.links.end(), [](const auto& l) { return !l.empty(); });
+  for (const Capsule& c : v.torch) torch_reach_ = std::max(torch_reach_, std::max(c.a.norm(), c.b.norm()) + c.radius);
   ik_.restarts = 0;  // stay on the branch the path is on
 }
 
@@ -176,16 +184,14 @@ void PathSimulator::accept(const Joints& q, const Frame& tip, double dt) {
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip});
 }
 
-bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, double* allowed) {
-  if (!has_solids_) {
-    *allowed = kInfinity;
-    return true;
-  }
-  const Clearance c = clearance(robot_, q, plates_, tip_may_touch);
-  if (!c.measured()) {
-    *allowed = kInfinity;
-    return true;
-  }
+bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, Budget* budget) {
+  *budget = Budget();
+  if (!has_solids_) return true;
+  // Pairs farther apart than this by their bound are taken at their bound: it steps far enough.
+  const double far_mm = limits_.clearance_mm + 50;
+  const SplitClearance split = split_clearance(robot_, q, plates_, tip_may_touch, far_mm);
+  const Clearance c = split.nearest();
+  if (!c.measured()) return true;
   if (!report.nearest.measured() || c.mm < report.nearest.mm) {
     report.nearest = c;
     report.nearest_tip = robot_.tip(q).p;
@@ -202,47 +208,97 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
     report.fault = f;
     return false;
   }
-  *allowed = c.mm - limits_.clearance_mm + limits_.clearance_tolerance_mm;
+  const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
+  if (split.torch.measured()) budget->torch = split.torch.mm + slack;
+  for (int lo = 0; lo <= kAxes; ++lo) {
+    for (int hi = lo; hi <= kAxes; ++hi) {
+      const Clearance& pair = split.by_joints[lo][hi];
+      if (pair.measured()) budget->joints[lo][hi] = pair.mm + slack;
+    }
+  }
   return true;
+}
+
+PathSimulator::Budget::Budget(double each) : torch(each) {
+  for (auto& row : joints) row.fill(each);
+}
+
+namespace {
+// moved[k]: how far joints 1..k can have moved a point, mm (the motion bound, summed).
+std::array<double, kAxes + 1> motion_by_joint(const std::array<double, kAxes>& reach, const Joints& dq) {
+  std::array<double, kAxes + 1> moved{};
+  for (int i = 0; i < kAxes; ++i) moved[i + 1] = moved[i] + std::abs(dq[i]) * reach[i];
+  return moved;
+}
+}  // namespace
+
+double PathSimulator::room(const Budget& budget, const Budget& spent, double torch_step, const Joints& dq) const {
+  double factor = torch_step > 0 ? (budget.torch - spent.torch) / torch_step : kInfinity;
+  const auto moved = motion_by_joint(reach_, dq);
+  for (int lo = 0; lo <= kAxes; ++lo) {
+    for (int hi = lo + 1; hi <= kAxes; ++hi) {
+      const double step = moved[hi] - moved[lo];
+      if (step > 0 && budget.joints[lo][hi] < kInfinity) {
+        factor = std::min(factor, (budget.joints[lo][hi] - spent.joints[lo][hi]) / step);
+      }
+    }
+  }
+  return factor;
+}
+
+void PathSimulator::spend(Budget& spent, double torch_step, const Joints& dq) const {
+  spent.torch += torch_step;
+  const auto moved = motion_by_joint(reach_, dq);
+  for (int lo = 0; lo <= kAxes; ++lo) {
+    for (int hi = lo + 1; hi <= kAxes; ++hi) spent.joints[lo][hi] += moved[hi] - moved[lo];
+  }
 }
 
 MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s) {
   MoveReport report;
   report.seconds = duration_s;
   const Joints from = q_, dq = to - from;
-  double allowed = kInfinity;
-  if (!measure(report, q_, 0, false, &allowed)) return report;
+  Budget budget;
+  if (!measure(report, q_, 0, false, &budget)) return report;
   if (!limits_.whole_path) {
     accept(to, robot_.tip(to), duration_s);
     report.samples = 1;
-    measure(report, q_, 1, false, &allowed);
+    measure(report, q_, 1, false, &budget);
     return report;
   }
   // Joint interpolation passes singular configurations freely and keeps within the limits
   // its ends are within: only the clearance is left to check on the way.
   const double widest = dq.cwiseAbs().maxCoeff();
   const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
-  double s = 0, ds = coarsest, moved = 0;
+  double s = 0, ds = coarsest;
+  const Budget nothing(0);
+  Budget spent = nothing;
+  bool fresh = true;  // nothing moved since the last measure
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
-    const double bound = motion_bound(reach_, (next - s) * dq);
-    if (moved + bound > allowed) {
-      if (moved > 0) {
-        if (!measure(report, q_, s, false, &allowed)) return report;
-        moved = 0;
+    const Joints step = (next - s) * dq;
+    // Joint interpolation: the torch moves with all the joints, by their bound.
+    const double torch_step = motion_bound(reach_, step);
+    const double factor = room(budget, spent, torch_step, step);
+    if (factor < 1) {
+      if (!fresh) {  // measure here, where the samples so far are proven clear
+        if (!measure(report, q_, s, false, &budget)) return report;
+        spent = nothing;
+        fresh = true;
       } else {
-        ds /= 2;
+        ds *= std::max(0.1, 0.9 * factor);
       }
       continue;
     }
     const Joints q = from + next * dq;
     accept(q, robot_.tip(q), (next - s) * duration_s);
     ++report.samples;
-    moved += bound;
+    spend(spent, torch_step, step);
+    fresh = false;
     s = next;
     ds = std::min(coarsest, 2 * ds);
   }
-  measure(report, q_, 1, false, &allowed);
+  measure(report, q_, 1, false, &budget);
   return report;
 }
 
@@ -276,12 +332,12 @@ struct PathSimulator::Course {
 
 template <typename PoseAt>
 MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s,
-                                 bool tip_may_touch) {
+                                 double bend_mm_s2, bool tip_may_touch) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
-  double allowed = kInfinity;
-  if (!measure(report, q_, 0, tip_may_touch, &allowed)) return report;
+  Budget budget;
+  if (!measure(report, q_, 0, tip_may_touch, &budget)) return report;
   if (!limits_.whole_path) {
     const Frame end = pose_at(1.0, duration_s);
     const IkResult r = solve_ik(robot_, end, q_, ik_);
@@ -296,7 +352,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     accept(r.joints, end, duration_s);
     report.samples = 1;
-    measure(report, q_, 1, tip_may_touch, &allowed);
+    measure(report, q_, 1, tip_may_touch, &budget);
     return report;
   }
   const double wrist_offset = robot.links[4].dtheta;
@@ -312,7 +368,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     return report;
   };
   const double finest = max_fraction_step * kFinestStep;
-  double s = 0, ds = max_fraction_step, moved = 0;
+  double s = 0, ds = max_fraction_step;
+  const Budget nothing(0);
+  Budget spent = nothing;
+  bool fresh = true;  // nothing moved since the last measure
+  Frame last_target = tip();
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
     const Frame target = pose_at(next, next * duration_s);
@@ -332,13 +392,20 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       report.fault = make_fault(PathFaultKind::kJointJump, next, target.p, static_cast<int>(widest), jump, kJump_rad);
       return finish();
     }
-    const double bound = motion_bound(reach_, dq);
-    if (moved + bound > allowed) {
-      if (moved > 0) {
-        if (!measure(report, q_, s, tip_may_touch, &allowed)) return finish();
-        moved = 0;
+    // The arm moves with the joints; the torch as the controller moves the tool between the
+    // samples: its tip along the chord (a weave's curve strays from it by less than its bend)
+    // while it turns, no point of it farther from the tip than torch_reach_.
+    const double step_s = (next - s) * duration_s;
+    const double torch_step = (target.p - last_target.p).norm() + bend_mm_s2 * step_s * step_s +
+                              rotation_angle(last_target.R, target.R) * torch_reach_;
+    const double factor = room(budget, spent, torch_step, dq);
+    if (factor < 1) {
+      if (!fresh) {  // measure here, where the samples so far are proven clear
+        if (!measure(report, q_, s, tip_may_touch, &budget)) return finish();
+        spent = nothing;
+        fresh = true;
       } else {
-        ds /= 2;
+        ds *= std::max(0.1, 0.9 * factor);
       }
       continue;
     }
@@ -385,11 +452,13 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     last_tip = target.p;
     accept(r.joints, target, dt);
     ++report.samples;
-    moved += bound;
+    spend(spent, torch_step, dq);
+    fresh = false;
+    last_target = target;
     s = next;
     ds = std::min(max_fraction_step, 2 * ds);
   }
-  measure(report, q_, 1, tip_may_touch, &allowed);
+  measure(report, q_, 1, tip_may_touch, &budget);
   return finish();
 }
 
@@ -410,7 +479,7 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, step, speed_mm_s, tip_may_touch);
+  return follow(pose_at, duration, step, speed_mm_s, weave_bend(weave), tip_may_touch);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
@@ -444,7 +513,8 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(normal.cross(radial), f.R);
     return f;
   };
-  return follow(pose_at, duration, step, speed_mm_s, tip_may_touch);
+  const double speed = length / duration;
+  return follow(pose_at, duration, step, speed_mm_s, weave_bend(weave) + speed * speed / radius / 8, tip_may_touch);
 }
 
 MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {

@@ -9,7 +9,9 @@
 // Knows nothing of the language: the compiler drives it instruction by instruction.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -131,15 +133,31 @@ class PathSimulator {
  private:
   struct Course;  // the per-move state of the sampling loop
   template <typename PoseAt>
-  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s, bool tip_may_touch);
+  // `bend_mm_s2`: an eighth of the tip's largest acceleration along the path (its weave's, its
+  // circle's), so that bend_mm_s2 * dt^2 bounds how far the path strays from a sample's chord.
+  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s, double bend_mm_s2,
+                    bool tip_may_touch);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
-  bool measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, double* allowed);
+  // How far the parts may move before the next measure, by the groups of SplitClearance:
+  // the torch against the plates by the tip's motion, every other pair by its joints'. The
+  // same shape counts what a move has spent since the last measure.
+  struct Budget {
+    explicit Budget(double each = std::numeric_limits<double>::infinity());
+    double torch;
+    std::array<std::array<double, kAxes + 1>, kAxes + 1> joints;
+  };
+  // Whether a step that moves the torch by `torch_step` mm and the joints by `dq` keeps within
+  // what is left of `budget` after `spent`; if not, by what factor the step must shrink.
+  double room(const Budget& budget, const Budget& spent, double torch_step, const Joints& dq) const;
+  void spend(Budget& spent, double torch_step, const Joints& dq) const;
+  bool measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, Budget* budget);
   void accept(const Joints& q, const Frame& tip, double dt);
 
   Kinematics robot_;
   std::vector<Obstacle> plates_;
   SimulationLimits limits_;
   std::array<double, kAxes> reach_{};  // how far from joint i's axis any solid it moves can be, mm
+  double torch_reach_ = 0;  // how far from the tip any point of the torch is, mm
   bool has_solids_ = false;
   IkOptions ik_;
   Joints q_ = Joints::Zero();

@@ -78,6 +78,22 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                       "with --simulate: OFFSET,TURN, the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
   add_common(compile, &format, &stdlib);
 
+  std::vector<std::string> simulated;
+  CompileOptions simulate_options;
+  std::string simulate_placement;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "simulate every job of a block manifest along its whole path and report it, writing no job");
+  simulate->add_option("manifest", simulated,
+                       "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  simulate->add_option("--section", simulate_options.section, "only this section");
+  simulate->add_option("--clearance", simulate_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  simulate->add_option("--placement", simulate_placement,
+                       "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+  simulate->add_option("-j,--jobs", simulate_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_common(simulate, &format, &stdlib);
+
   std::string program;
   std::vector<std::string> torches;
   CLI::App* teach = app.add_subcommand(
@@ -160,6 +176,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       if (!compile_options.placement) return usage_error(err, "compile", "--placement: " + why);
     }
     return run_compile(manifests, compile_options, out, err);
+  }
+  if (*simulate) {
+    simulate_options.common = options;
+    if (!simulate_placement.empty()) {
+      std::string why;
+      simulate_options.placement = placement_from(simulate_placement, &why);
+      if (!simulate_options.placement) return usage_error(err, "simulate", "--placement: " + why);
+    }
+    return run_simulate(simulated, simulate_options, out, err);
   }
   if (*calibrate) {
     calibrate_options.common = options;

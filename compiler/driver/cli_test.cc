@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 namespace weldc {
@@ -26,7 +27,7 @@ CliRun weldc(const std::vector<std::string>& args) {
 TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
   const CliRun help = weldc({"--help"});
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"check", "fk", "ik", "compile", "teach", "calibrate", "import", "table2"}) {
+  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "teach", "calibrate", "import", "table2"}) {
     EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << "\n" << help.out;
   }
   const CliRun compile = weldc({"compile", "--help"});
@@ -66,6 +67,35 @@ TEST(Cli, JsonGoesToStandardOutput) {
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err, "");
   EXPECT_TRUE(run.out.starts_with("{\n  \"diagnostics\": [")) << run.out;
+}
+
+// weldc simulate: the report alone, every section's line, and no folder written.
+TEST(Simulate, ReportsEveryJobAndWritesNothing) {
+  fs::remove_all(WELDC_SOURCE_DIR "/out/SIMULATED");
+  const CliRun text = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-j", "2"});
+  EXPECT_EQ(text.code, 1) << "two sections are refused";
+  EXPECT_FALSE(fs::exists(WELDC_SOURCE_DIR "/out/SIMULATED")) << "compile's default folder";
+  EXPECT_NE(text.out.find("block SIMULATED\n  S45FG        vertical_fillet    cart01   cycle "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("placement fails (see the warning)\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  S45AL1       boxing             cart01   refused: see the messages\n"), std::string::npos);
+  EXPECT_NE(text.err.find("[E0721]"), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("[E0724]"), std::string::npos) << text.err;
+
+  const CliRun json = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib",
+                             "--section", "S45FG", "--format=json"});
+  EXPECT_EQ(json.code, 0) << "a placement that fails is a warning";
+  const auto report = nlohmann::json::parse(json.out);
+  ASSERT_EQ(report["blocks"][0]["jobs"].size(), 1u);
+  const auto& job = report["blocks"][0]["jobs"][0];
+  EXPECT_EQ(job["section"], "S45FG");
+  EXPECT_GE(job["min_clearance_mm"].get<double>(), 4.5);
+  EXPECT_EQ(job["placement"].get<std::string>().rfind("fails: with the cart off by (", 0), 0u) << job.dump();
+  EXPECT_EQ(report["diagnostics"]["warnings"], 1);
+
+  const CliRun unknown = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib",
+                                "--section", "S99"});
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_NE(unknown.err.find("error: no section 'S99' in the manifest [E0200]"), std::string::npos) << unknown.err;
 }
 
 }  // namespace

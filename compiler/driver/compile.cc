@@ -357,15 +357,70 @@ struct BlockWork {
   int compiled = 0;
   bool written = false;
   std::string error;  // why not written
+  Json report;        // weldc simulate: the block's jobs as simulated
 };
 
-// The sections of a block, each resolved or with the reason it cannot be.
-std::vector<Work> resolve_block(const ast::Block& block, Resources& resources) {
-  std::vector<Work> work(block.sections.size());
+// weldc simulate's report of a block: per section, what its simulation found, or that it was
+// refused (the diagnostics say why).
+Json simulation_report(const ast::Block& block, const std::vector<Work>& work) {
+  Json jobs = Json::array();
+  for (const Work& w : work) {
+    Json entry{{"section", w.section->id.text}, {"type", w.section->type.text}, {"robot", w.section->robot.text}};
+    if (!w.job || !w.job->simulation) {
+      entry["refused"] = true;
+      jobs.push_back(std::move(entry));
+      continue;
+    }
+    const job::Simulation& sim = *w.job->simulation;
+    entry["program"] = w.job->program->name;
+    entry["simulated_cycle_s"] = tenths(sim.cycle_s);
+    entry["arc_s"] = tenths(sim.arc_time_s);
+    entry["samples"] = sim.samples;
+    entry["min_clearance_mm"] = sim.nearest.measured() ? Json(tenths(sim.nearest.mm)) : Json(nullptr);
+    if (sim.nearest.measured()) {
+      entry["min_clearance_between"] = {sim.nearest.part, sim.nearest.other};
+      entry["min_clearance_at"] = sim.nearest_at;
+    }
+    entry["least_singular_value"] = std::round(sim.least_singular_value * 1e4) / 1e4;
+    entry["placement"] = sim.placement.empty() ? Json(nullptr) : Json(sim.placement);
+    jobs.push_back(std::move(entry));
+  }
+  return Json{{"block", block.name.text}, {"jobs", jobs}};
+}
+
+std::string simulation_text(const Json& report) {
+  std::string text = fmt::format("block {}\n", report["block"].get<std::string>());
+  for (const Json& j : report["jobs"]) {
+    text += fmt::format("  {:<12} {:<18} {:<8} ", j["section"].get<std::string>(), j["type"].get<std::string>(),
+                        j["robot"].get<std::string>());
+    if (j.contains("refused")) {
+      text += "refused: see the messages\n";
+      continue;
+    }
+    text += fmt::format("cycle {:.1f} s (arc {:.1f} s), margin {:.3f}", j["simulated_cycle_s"].get<double>(),
+                        j["arc_s"].get<double>(), j["least_singular_value"].get<double>());
+    if (!j["min_clearance_mm"].is_null()) {
+      text += fmt::format(", clearance {:.1f} mm ({} to {}, {})", j["min_clearance_mm"].get<double>(),
+                          j["min_clearance_between"][0].get<std::string>(), j["min_clearance_between"][1].get<std::string>(),
+                          j["min_clearance_at"].get<std::string>());
+    }
+    if (!j["placement"].is_null()) {
+      const std::string placement = j["placement"].get<std::string>();
+      text += placement == "robust" ? ", placement robust" : ", placement fails (see the warning)";
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+// The sections of a block (all, or the one `only` names), each resolved or with the reason it
+// cannot be.
+std::vector<Work> resolve_block(const ast::Block& block, Resources& resources, const std::string& only) {
+  std::vector<Work> work;
   std::map<std::string, const ast::BlockSection*> ids;
-  for (size_t i = 0; i < work.size(); ++i) {
-    Work& w = work[i];
-    const ast::BlockSection& s = block.sections[i];
+  for (const ast::BlockSection& s : block.sections) {
+    if (!only.empty() && s.id.text != only) continue;
+    Work& w = work.emplace_back();
     w.section = &s;
     w.inputs.block = block.name.text;
     if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
@@ -422,7 +477,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   RealDisk real_disk;
   Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
   std::string error;
-  if (!resources.blocks.empty() && !disk.make_dirs(options.out_dir, &error)) {
+  if (!resources.blocks.empty() && !options.report_only && !disk.make_dirs(options.out_dir, &error)) {
     diags.error(DiagId::E0709, {}, error);
     report();
     return 1;
@@ -433,11 +488,19 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   size_t total = 0;
   for (size_t b = 0; b < blocks.size(); ++b) {
     blocks[b].block = resources.blocks[b];
-    blocks[b].work = resolve_block(*blocks[b].block, resources);
+    blocks[b].work = resolve_block(*blocks[b].block, resources, options.section);
     total += blocks[b].work.size();
+  }
+  if (!options.section.empty() && total == 0 && !resources.blocks.empty()) {
+    diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }
   std::atomic<size_t> done{0};
   auto finish_block = [&](BlockWork& bw) {
+    if (options.report_only) {
+      bw.report = simulation_report(*bw.block, bw.work);
+      for (Work& w : bw.work) bw.compiled += w.job ? 1 : 0;
+      return;
+    }
     bw.written = replace_folder(disk, options.out_dir, file_stem(bw.block->name.text), block_files(*bw.block, bw.work),
                                 &bw.error);
     for (Work& w : bw.work) {
@@ -475,11 +538,18 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
 
   std::string summary;
   bool refused = false;
+  Json reports = Json::array();
   for (const BlockWork& bw : blocks) {
     for (const Work& w : bw.work) {
       for (const Diagnostic& d : w.diags.all()) diags.report(d);
     }
     const std::string& name = bw.block->name.text;
+    if (options.report_only) {
+      if (bw.compiled < static_cast<int>(bw.work.size())) refused = true;
+      reports.push_back(bw.report);
+      summary += simulation_text(bw.report);
+      continue;
+    }
     if (!bw.written) {
       diags.error(DiagId::E0709, bw.block->name.span, fmt::format("block '{}' not written: {}", name, bw.error))
           .notes.push_back("its output folder is as it was before this run");
@@ -491,9 +561,20 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
                            bw.compiled < static_cast<int>(count) ? fmt::format(", {} refused", count - bw.compiled) : "",
                            (std::filesystem::path(options.out_dir) / file_stem(name)).string());
   }
-  report();
-  if (options.common.format == OutputFormat::kText) out << summary;
+  if (options.report_only && options.common.format == OutputFormat::kJson) {
+    out << Json{{"blocks", reports}, {"diagnostics", Json::parse(render_json(diags, ws.sources()))}}.dump(2) << "\n";
+  } else {
+    report();
+    if (options.common.format == OutputFormat::kText) out << summary;
+  }
   return diags.has_errors() || refused ? 1 : 0;
+}
+
+int run_simulate(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err) {
+  options.simulate = true;
+  options.report_only = true;
+  options.targets.clear();
+  return run_compile(files, options, out, err);
 }
 
 }  // namespace weldc

@@ -27,6 +27,10 @@ struct CompileOptions {
   bool simulate = false;
   double clearance_mm = 5;
   std::optional<Placement> placement;
+  // weldc simulate: no job files, the simulation's report on `out` instead (of the one section
+  // `section` names, if any).
+  bool report_only = false;
+  std::string section;
 };
 
 // Compiles every block declared in `files` (the manifests; with a CSV manifest, also the
@@ -34,5 +38,9 @@ struct CompileOptions {
 // errors in the input) or 2 (usage).
 int run_compile(const std::vector<std::string>& files, const CompileOptions& options, std::ostream& out,
                 std::ostream& err);
+
+// weldc simulate: every job of the manifest (or the --section one) simulated along its path,
+// the report alone (text or JSON), no file written. Exit codes as compile's.
+int run_simulate(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err);
 
 }  // namespace weldc

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
@@ -60,6 +61,32 @@ void BM_CompileBlock(benchmark::State& state) {
   state.counters["IK/s"] = benchmark::Counter(static_cast<double>(disk.retargeted), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_CompileBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `weldc simulate` of the block: every job along its whole path, with collision checks and the
+// placement tolerance. Sections the simulation refuses stop at their fault (the count is
+// reported: `simulated` of 192).
+void BM_SimulateBlock(benchmark::State& state) {
+  weldc::CompileOptions options;
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.common.format = weldc::OutputFormat::kJson;
+  options.threads = static_cast<int>(state.range(0));
+  double samples = 0, simulated = 0;
+  for (auto _ : state) {
+    std::ostringstream out, err;
+    if (weldc::run_simulate({kManifest}, options, out, err) == 2) state.SkipWithError(err.str().c_str());
+    samples = simulated = 0;
+    const nlohmann::json report = nlohmann::json::parse(out.str());
+    for (const auto& job : report["blocks"][0]["jobs"]) {
+      if (job.contains("refused")) continue;
+      samples += job["samples"].get<double>();
+      ++simulated;
+    }
+  }
+  state.counters["simulated"] = simulated;
+  state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sections/s"] = benchmark::Counter(kSections, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SimulateBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -9,7 +9,7 @@ namespace {
 
 // A part of the robot, placed in [W].
 struct Placed {
-  std::string part;
+  const std::string* part;
   int link = 0;  // what moves it: 0 the base (the cart, the plates), 1..6 a link (the torch: 6)
   std::vector<Capsule> capsules;
   std::vector<Box> boxes;
@@ -42,6 +42,7 @@ struct Pair {
   const std::string* other;
 };
 
+
 void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, bool torch_to_plate = false) {
   const int group = torch_to_plate ? kTorchGroup
                                    : std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
@@ -49,16 +50,16 @@ void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, bool 
     const Bound s = bound_of(c);
     for (const Capsule& e : b.capsules) {
       const Bound t = bound_of(e);
-      pairs.push_back({group, (s.centre - t.centre).norm() - s.radius - t.radius, &c, &e, nullptr, &a.part, &b.part});
+      pairs.push_back({group, (s.centre - t.centre).norm() - s.radius - t.radius, &c, &e, nullptr, a.part, b.part});
     }
     for (const Box& x : b.boxes) {
-      pairs.push_back({group, point_to_box(s.centre, x) - s.radius, &c, nullptr, &x, &a.part, &b.part});
+      pairs.push_back({group, point_to_box(s.centre, x) - s.radius, &c, nullptr, &x, a.part, b.part});
     }
   }
   for (const Box& x : a.boxes) {
     for (const Capsule& e : b.capsules) {
       const Bound t = bound_of(e);
-      pairs.push_back({group, point_to_box(t.centre, x) - t.radius, &e, nullptr, &x, &a.part, &b.part});
+      pairs.push_back({group, point_to_box(t.centre, x) - t.radius, &e, nullptr, &x, a.part, b.part});
     }
   }
 }
@@ -67,50 +68,56 @@ double exact(const Pair& pair) {
   return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
 }
 
-// The nearest pair of a group: the exact distance of the pair with the nearest bound first,
+// A group's nearest pair found so far: its distance (or bound) and which pair.
+struct Nearest {
+  double mm = SplitClearance::kNone;
+  const Pair* pair = nullptr;
+  bool bound_only = false;  // `mm` is the pair's bound, not measured
+};
+
+// The nearest pair of a group: the exact distance of `first` (the pair with the nearest bound),
 // then of those whose bound is below the nearest found (most pairs are far apart, and their
 // bound alone says so).
-Clearance nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first) {
-  Clearance best{exact(*first), *first->part, *first->other};
+Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first) {
+  Nearest best{exact(*first), first, false};
   for (const Pair& pair : pairs) {
     if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
     const double d = exact(pair);
-    if (d < best.mm) best = {d, *pair.part, *pair.other};
+    if (d < best.mm) best = {d, &pair, false};
   }
   return best;
 }
 
 // The nearest pair of every group, or where every pair of a group is `far_mm` apart or more by
-// its bound, that bound (and the group is marked in `bounded`).
-std::array<Clearance, kGroups> nearest_by_group(const std::vector<Pair>& pairs, double far_mm,
-                                                std::array<const Pair*, kGroups>* bounded) {
+// its bound, that bound; the nearest of all exact.
+SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
   std::array<const Pair*, kGroups> first{};
   for (const Pair& pair : pairs) {
     const Pair*& f = first[pair.group];
     if (f == nullptr || pair.lower_bound < f->lower_bound) f = &pair;
   }
-  std::array<Clearance, kGroups> nearest;
+  std::array<Nearest, kGroups> nearest;
   for (int g = 0; g < kGroups; ++g) {
-    (*bounded)[g] = nullptr;
     if (first[g] == nullptr) continue;
-    if (first[g]->lower_bound >= far_mm) {
-      nearest[g] = {first[g]->lower_bound, *first[g]->part, *first[g]->other};
-      (*bounded)[g] = first[g];
-    } else {
-      nearest[g] = nearest_in(pairs, g, first[g]);
-    }
+    nearest[g] = first[g]->lower_bound >= far_mm ? Nearest{first[g]->lower_bound, first[g], true}
+                                                 : nearest_in(pairs, g, first[g]);
   }
-  // The nearest of all must be a distance, not a bound.
-  for (;;) {
-    int g_min = -1;
+  int least = -1;
+  for (;;) {  // the nearest of all must be a distance, not a bound
+    least = -1;
     for (int g = 0; g < kGroups; ++g) {
-      if (first[g] != nullptr && (g_min < 0 || nearest[g].mm < nearest[g_min].mm)) g_min = g;
+      if (nearest[g].pair != nullptr && (least < 0 || nearest[g].mm < nearest[least].mm)) least = g;
     }
-    if (g_min < 0 || (*bounded)[g_min] == nullptr) break;
-    nearest[g_min] = nearest_in(pairs, g_min, (*bounded)[g_min]);
-    (*bounded)[g_min] = nullptr;
+    if (least < 0 || !nearest[least].bound_only) break;
+    nearest[least] = nearest_in(pairs, least, nearest[least].pair);
   }
-  return nearest;
+  SplitClearance out;
+  out.torch_mm = nearest[kTorchGroup].mm;
+  for (int lo = 0; lo <= kAxes; ++lo) {
+    for (int hi = 0; hi <= kAxes; ++hi) out.by_joints_mm[lo][hi] = nearest[lo * (kAxes + 1) + hi].mm;
+  }
+  if (least >= 0) out.nearest = {nearest[least].mm, *nearest[least].pair->part, *nearest[least].pair->other};
+  return out;
 }
 
 }  // namespace
@@ -134,19 +141,9 @@ std::vector<Capsule> torch_outside_tip_zone(const std::vector<Capsule>& torch, d
   return out;
 }
 
-Clearance SplitClearance::nearest() const {
-  Clearance best = torch;
-  for (const auto& row : by_joints) {
-    for (const Clearance& c : row) {
-      if (c.measured() && (!best.measured() || c.mm < best.mm)) best = c;
-    }
-  }
-  return best;
-}
-
 Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                     bool tip_may_touch) {
-  return split_clearance(robot, q, obstacles, tip_may_touch).nearest();
+  return split_clearance(robot, q, obstacles, tip_may_touch).nearest;
 }
 
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
@@ -154,21 +151,24 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
   const ArmVolume& volume = robot.robot().volume;
   const auto frames = robot.frames(q);  // base, links 1..6, tip
   static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
+  static const std::string kTorch = "torch", kCart = "cart";
   std::vector<Placed> parts;
+  parts.reserve(kAxes);
   for (int i = 0; i < kAxes; ++i) {
-    Placed link{kLinkNames[i], i + 1, {}, {}};
+    Placed link{&kLinkNames[i], i + 1, {}, {}};
     for (const Capsule& c : volume.links[i]) link.capsules.push_back(frames[i + 1] * c);
     parts.push_back(std::move(link));
   }
-  Placed torch{"torch", kAxes, {}, {}}, torch_near_plates{"torch", kAxes, {}, {}};
+  Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}};
   for (const Capsule& c : volume.torch) torch.capsules.push_back(frames[kAxes + 1] * c);
   for (const Capsule& c : tip_may_touch ? torch_outside_tip_zone(volume.torch, volume.tip_zone_mm) : volume.torch) {
     torch_near_plates.capsules.push_back(frames[kAxes + 1] * c);
   }
-  Placed cart{"cart", 0, {}, {}};
+  Placed cart{&kCart, 0, {}, {}};
   for (const Box& b : volume.cart) cart.boxes.push_back(frames[0] * b);
   std::vector<Placed> plates;
-  for (const Obstacle& o : obstacles) plates.push_back({o.name, 0, {}, {o.box}});
+  plates.reserve(obstacles.size());
+  for (const Obstacle& o : obstacles) plates.push_back({&o.name, 0, {}, {o.box}});
 
   std::vector<Pair> pairs;
   pairs.reserve(64);
@@ -182,14 +182,7 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
   for (int i = 0; i < 4; ++i) add_pairs(pairs, torch, parts[i]);
   for (int i = 2; i < kAxes; ++i) add_pairs(pairs, cart, parts[i]);
   add_pairs(pairs, cart, torch);
-  std::array<const Pair*, kGroups> bounded;
-  const std::array<Clearance, kGroups> nearest = nearest_by_group(pairs, far_mm, &bounded);
-  SplitClearance out;
-  out.torch = nearest[kTorchGroup];
-  for (int lo = 0; lo <= kAxes; ++lo) {
-    for (int hi = 0; hi <= kAxes; ++hi) out.by_joints[lo][hi] = nearest[lo * (kAxes + 1) + hi];
-  }
-  return out;
+  return nearest_by_group(pairs, far_mm);
 }
 
 }  // namespace weldc

@@ -38,11 +38,12 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 // a plate: joints 1 to the link; link 4 against link 6: joints 5 and 6). The path simulator
 // steps by each.
 struct SplitClearance {
-  Clearance torch;  // the torch against the plates
+  static constexpr double kNone = std::numeric_limits<double>::infinity();  // no such pair
+  double torch_mm = kNone;  // the torch against the plates
   // [lo][hi]: pairs moved apart by joints lo+1 .. hi (0: the plates or the cart; 6: link 6 or
-  // the torch)
-  std::array<std::array<Clearance, kAxes + 1>, kAxes + 1> by_joints;
-  Clearance nearest() const;
+  // the torch), mm
+  std::array<std::array<double, kAxes + 1>, kAxes + 1> by_joints_mm;
+  Clearance nearest;  // of all, exact
 };
 // A group whose pairs are all at least `far_mm` apart by a cheap bound (their bounding spheres)
 // gets that bound instead of an exact distance: enough to step by. The nearest of all is exact.

@@ -467,6 +467,12 @@ double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
   return std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
 }
 
+bool singular_values_above(const Kinematics& kinematics, const Joints& q, double margin) {
+  const Jacobian J = scaled_tip_jacobian(kinematics, q);
+  const Eigen::LLT<Mat6> llt(J.transpose() * J - margin * margin * Mat6::Identity());
+  return llt.info() == Eigen::Success;
+}
+
 const char* to_string(IkStatus status) {
   switch (status) {
     case IkStatus::kConverged: return "converged";

@@ -64,6 +64,11 @@ struct IkResult {
 // 0 at a singularity, of the order of 1 far from one.
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q);
 
+// Whether that smallest singular value is above `margin`: one Cholesky factorisation of
+// J^T J - margin^2 I (it exists exactly when every singular value is above the margin), a
+// fraction of the cost of the value itself.
+bool singular_values_above(const Kinematics& kinematics, const Joints& q, double margin);
+
 // The solution continuous with `seed`: the one the damped Newton path from the seed
 // reaches, among its 2*pi-equivalents within limits the one closest to the seed.
 IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joints& seed,

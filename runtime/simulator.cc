@@ -190,7 +190,7 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
   // Pairs farther apart than this by their bound are taken at their bound: it steps far enough.
   const double far_mm = limits_.clearance_mm + 50;
   const SplitClearance split = split_clearance(robot_, q, plates_, tip_may_touch, far_mm);
-  const Clearance c = split.nearest();
+  const Clearance& c = split.nearest;
   if (!c.measured()) return true;
   if (!report.nearest.measured() || c.mm < report.nearest.mm) {
     report.nearest = c;
@@ -209,12 +209,9 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
     return false;
   }
   const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
-  if (split.torch.measured()) budget->torch = split.torch.mm + slack;
+  budget->torch = split.torch_mm + slack;  // infinite where there is no such pair
   for (int lo = 0; lo <= kAxes; ++lo) {
-    for (int hi = lo; hi <= kAxes; ++hi) {
-      const Clearance& pair = split.by_joints[lo][hi];
-      if (pair.measured()) budget->joints[lo][hi] = pair.mm + slack;
-    }
+    for (int hi = lo; hi <= kAxes; ++hi) budget->joints[lo][hi] = split.by_joints_mm[lo][hi] + slack;
   }
   return true;
 }
@@ -419,11 +416,16 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
         too_fast->slower_mm_s = speed_mm_s / ratio;
       }
     }
-    const double sigma = smallest_singular_value(robot_, r.joints);
-    report.least_singular_value = std::min(report.least_singular_value, sigma);
-    if (sigma < limits_.singularity_margin) {
-      report.fault = make_fault(PathFaultKind::kSingular, next, target.p, -1, sigma, limits_.singularity_margin);
-      return finish();
+    // The margin at every sample, by a Cholesky factorisation; the value itself where it is
+    // within three margins, and at every eighth sample, for the report.
+    const double margin = limits_.singularity_margin;
+    if (!singular_values_above(robot_, r.joints, 3 * margin) || report.samples % 8 == 0) {
+      const double sigma = smallest_singular_value(robot_, r.joints);
+      report.least_singular_value = std::min(report.least_singular_value, sigma);
+      if (sigma < margin) {
+        report.fault = make_fault(PathFaultKind::kSingular, next, target.p, -1, sigma, margin);
+        return finish();
+      }
     }
     if (std::signbit(r.joints[4] + wrist_offset) != wrist_side) {
       report.fault = make_fault(PathFaultKind::kWristFlip, next, target.p, 4, r.joints[4], -wrist_offset);

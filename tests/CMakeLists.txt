@@ -15,6 +15,10 @@ target_compile_definitions(compile_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOUR
 add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
          bash ${PROJECT_SOURCE_DIR}/scripts/teach-stdlib --check)
 
+# The section types' drawings in docs/sections are what weldc sketch draws now.
+add_test(NAME SketchStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
+         bash ${PROJECT_SOURCE_DIR}/scripts/sketch-stdlib --check)
+
 # The dependency rule of docs/architecture.md, over every include of the code.
 add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps)
 

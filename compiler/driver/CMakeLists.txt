@@ -10,6 +10,7 @@ add_library(weldc_driver
   output.cc
   readback.cc
   table2.cc
+  sketch.cc
   teach.cc
 )
 target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends PRIVATE CLI11::CLI11)

@@ -94,6 +94,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   simulate->add_option("-j,--jobs", simulate_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
   add_common(simulate, &format, &stdlib);
 
+  std::vector<std::string> sketched;
+  std::string sketch_program, sketch_output;
+  CLI::App* sketch = app.add_subcommand(
+      "sketch", "a standard program on its standard member as an SVG: plates, H-points, the simulated tip path");
+  sketch->add_option("files", sketched, "the .weld files with the program")->required();
+  sketch->add_option("--program", sketch_program, "the standard program")->required();
+  sketch->add_option("-o,--output", sketch_output, "the SVG file (default: the standard output)");
+  add_common(sketch, &format, &stdlib);
+
   std::string program;
   std::vector<std::string> torches;
   CLI::App* teach = app.add_subcommand(
@@ -177,6 +186,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     return run_compile(manifests, compile_options, out, err);
   }
+  if (*sketch) return run_sketch(sketched, sketch_program, sketch_output, options, out, err);
   if (*simulate) {
     simulate_options.common = options;
     if (!simulate_placement.empty()) {

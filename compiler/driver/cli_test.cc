@@ -27,7 +27,7 @@ CliRun weldc(const std::vector<std::string>& args) {
 TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
   const CliRun help = weldc({"--help"});
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "teach", "calibrate", "import", "table2"}) {
+  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "sketch", "teach", "calibrate", "import", "table2"}) {
     EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << "\n" << help.out;
   }
   const CliRun compile = weldc({"compile", "--help"});
@@ -96,6 +96,24 @@ TEST(Simulate, ReportsEveryJobAndWritesNothing) {
                                 "--section", "S99"});
   EXPECT_EQ(unknown.code, 1);
   EXPECT_NE(unknown.err.find("error: no section 'S99' in the manifest [E0200]"), std::string::npos) << unknown.err;
+}
+
+// weldc sketch: the program's standard member drawn, its H-points named, its path in welds,
+// moves and touches, and a refusal of the simulation marked, not reported as an error.
+TEST(Sketch, DrawsThePlatesTheHPointsAndThePath) {
+  const CliRun vf = weldc({"sketch", "stdlib/programs/vertical_fillet.weld", "--program", "vertical_fillet_std",
+                           "--stdlib", "stdlib"});
+  EXPECT_EQ(vf.code, 0) << vf.err;
+  EXPECT_EQ(vf.out.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  for (const char* h : {">H1<", ">H2<", ">H3<", ">H4<"}) EXPECT_NE(vf.out.find(h), std::string::npos) << h;
+  for (const char* colour : {"stroke=\"#d22\"", "stroke=\"#36c\"", "stroke=\"#2a2\""}) {
+    EXPECT_NE(vf.out.find(colour), std::string::npos) << colour;
+  }
+  EXPECT_EQ(vf.out.find("the simulation stops here"), std::string::npos);
+  const CliRun boxing = weldc({"sketch", "stdlib/programs/boxing.weld", "--program", "boxing_std", "--stdlib", "stdlib"});
+  EXPECT_EQ(boxing.code, 0) << boxing.err;
+  EXPECT_NE(boxing.out.find("x: the simulation stops here: section 'standard': movel T01 (line 26)"), std::string::npos)
+      << boxing.out.substr(boxing.out.size() - 400);
 }
 
 }  // namespace

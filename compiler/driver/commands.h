@@ -29,4 +29,10 @@ int run_ik(const std::string& robot, const std::string& pose, const std::string&
 int run_teach(const std::vector<std::string>& files, const std::string& program, const std::vector<std::string>& torches,
               const CommonOptions& options, std::ostream& out, std::ostream& err);
 
+// weldc sketch FILE... --program P [-o FILE.svg]: the program on its standard member as an SVG
+// (plan and elevation: plates, H-points, the simulated tip path; a refusal marked where it
+// happens).
+int run_sketch(const std::vector<std::string>& files, const std::string& program, const std::string& output,
+               const CommonOptions& options, std::ostream& out, std::ostream& err);
+
 }  // namespace weldc

@@ -58,10 +58,11 @@ class SectionCompiler {
 
   std::optional<job::Job> compile() {
     const int errors = diags_.error_count();
-    const auto values = parameter_values(diags_, *in_.type, s_.values, who());
+    const ast::Fields& given = in_.values != nullptr ? *in_.values : s_.values;
+    const auto values = parameter_values(diags_, *in_.type, given, who());
     if (!values) return std::nullopt;
     Scope plates;
-    const auto scope = section_scope(diags_, *in_.type, *values, s_.values.span, &plates);
+    const auto scope = section_scope(diags_, *in_.type, *values, given.span, &plates);
     if (!scope) return std::nullopt;
     for (const auto& [name, v] : plates) plates_.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
     const auto hpoints = rule_points(diags_, *in_.rules, *scope);

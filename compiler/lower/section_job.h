@@ -33,6 +33,7 @@ struct RetargetLimits {
 struct SectionInputs {
   std::string block;
   const ast::BlockSection* section = nullptr;
+  const ast::Fields* values = nullptr;  // the section's values if not its own (a standard member's)
   const ast::Section* type = nullptr;
   const ast::Rules* rules = nullptr;
   const job::Program* program = nullptr;

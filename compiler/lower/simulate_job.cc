@@ -75,15 +75,17 @@ struct Failure {
 class JobRun {
  public:
   JobRun(const job::Job& job, const Kinematics& robot, const std::vector<Obstacle>& plates,
-         const SimulationLimits& limits, std::vector<PathSample>* trace)
-      : job_(job), p_(*job.program), sim_(robot, plates, limits) {
+         const SimulationLimits& limits, std::vector<PathSample>* trace, std::vector<TraceSegment>* segments)
+      : job_(job), p_(*job.program), sim_(robot, plates, limits), trace_(trace), segments_(segments) {
     sim_.record(trace);
   }
 
   std::variant<job::Simulation, Failure> run() {
     for (size_t k = 0; k < p_.body.size(); ++k) {
       const job::Instruction& in = p_.body[k];
+      const size_t first = trace_ != nullptr ? trace_->size() : 0;
       std::optional<Failure> failed = std::visit([&](const auto& op) { return step(k, in, op); }, in.op);
+      if (segments_ != nullptr && trace_ != nullptr && trace_->size() > first) segments_->push_back({first, trace_->size(), k});
       if (failed) return *failed;
     }
     result_.least_singular_value = least_sigma_;
@@ -220,6 +222,8 @@ class JobRun {
   const job::Job& job_;
   const job::Program& p_;
   PathSimulator sim_;
+  std::vector<PathSample>* trace_;
+  std::vector<TraceSegment>* segments_;
   std::map<int, Frame> variables_;  // P variables set so far, by number
   bool leaving_contact_ = false;    // the last move was a touch: the tip starts in contact
   job::Simulation result_;
@@ -235,7 +239,7 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
   limits.whole_path = false;
   for (const Displacement& d : placement_samples(*options.placement)) {
     const Kinematics moved(displaced(robot.robot(), d));
-    const auto outcome = JobRun(job, moved, plates, limits, nullptr).run();
+    const auto outcome = JobRun(job, moved, plates, limits, nullptr, nullptr).run();
     if (const Failure* f = std::get_if<Failure>(&outcome)) {
       return fmt::format("fails: with the cart off by ({}, {}, {}) mm and {:+.1f} deg, {}", signed_mm(d.offset_mm.x()),
                          signed_mm(d.offset_mm.y()), signed_mm(d.offset_mm.z()), to_deg(d.turn_rad), f->message);
@@ -249,7 +253,7 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
 std::optional<job::Simulation> simulate_job(const job::Job& job, const Kinematics& robot,
                                             const std::vector<Obstacle>& plates, const SimulationOptions& options,
                                             Span section, Diagnostics& diags) {
-  auto outcome = JobRun(job, robot, plates, options.limits, options.trace).run();
+  auto outcome = JobRun(job, robot, plates, options.limits, options.trace, options.segments).run();
   if (const Failure* f = std::get_if<Failure>(&outcome)) {
     Diagnostic& d = diags.error(f->id, section, fmt::format("section '{}': {}", job.section, f->message));
     d.primary_label = fmt::format("welded by '{}'", job.robot);

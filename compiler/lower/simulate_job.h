@@ -17,10 +17,18 @@
 
 namespace weldc {
 
+// The samples of one instruction: trace[first, end).
+struct TraceSegment {
+  size_t first = 0, end = 0;
+  size_t instruction = 0;  // index into the program's body
+};
+
 struct SimulationOptions {
   SimulationLimits limits;
   std::optional<Placement> placement;  // none: not checked
-  std::vector<PathSample>* trace = nullptr;  // where the job's samples go, for the view
+  // Where the job's samples go, and which instruction made each (for a picture of the path).
+  std::vector<PathSample>* trace = nullptr;
+  std::vector<TraceSegment>* segments = nullptr;
 };
 
 // The simulation of `job` on `robot` (its robot system) among `plates`, or nothing after

@@ -158,11 +158,16 @@ std::array<double, kAxes> solid_reach(const RobotModel& robot) {
   return reach;
 }
 
-double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq) {
-  double bound = 0;
-  for (int i = 0; i < kAxes; ++i) bound += std::abs(dq[i]) * reach[i];
-  return bound;
+namespace {
+// moved[k]: how far joints 1..k can have moved a point, mm (the motion bound, summed).
+std::array<double, kAxes + 1> motion_by_joint(const std::array<double, kAxes>& reach, const Joints& dq) {
+  std::array<double, kAxes + 1> moved{};
+  for (int i = 0; i < kAxes; ++i) moved[i + 1] = moved[i] + std::abs(dq[i]) * reach[i];
+  return moved;
 }
+}  // namespace
+
+double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq) { return motion_by_joint(reach, dq)[kAxes]; }
 
 PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits)
     : robot_(robot), plates_(std::move(plates)), limits_(limits), reach_(solid_reach(robot.robot())) {
@@ -219,15 +224,6 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
 PathSimulator::Budget::Budget(double each) : torch(each) {
   for (auto& row : joints) row.fill(each);
 }
-
-namespace {
-// moved[k]: how far joints 1..k can have moved a point, mm (the motion bound, summed).
-std::array<double, kAxes + 1> motion_by_joint(const std::array<double, kAxes>& reach, const Joints& dq) {
-  std::array<double, kAxes + 1> moved{};
-  for (int i = 0; i < kAxes; ++i) moved[i + 1] = moved[i] + std::abs(dq[i]) * reach[i];
-  return moved;
-}
-}  // namespace
 
 double PathSimulator::room(const Budget& budget, const Budget& spent, double torch_step, const Joints& dq) const {
   double factor = torch_step > 0 ? (budget.torch - spent.torch) / torch_step : kInfinity;

@@ -110,9 +110,7 @@ class PathSimulator {
   bool placed() const { return placed_; }
   const Joints& joints() const { return q_; }
   Frame tip() const { return robot_.tip(q_); }
-  double time_s() const { return time_s_; }
   const Kinematics& robot() const { return robot_; }
-  const std::vector<Obstacle>& plates() const { return plates_; }
 
   // Synchronous joint interpolation, every joint at `fraction` of its speed or slower.
   MoveReport joint_move(const Joints& to, double fraction);

@@ -170,6 +170,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (*check) return run_check(files, options, out, err);
   if (*fk) return run_fk(robot, joints, radians, options, out, err);
   if (*ik) return run_ik(robot, pose, seed, radians, options, out, err);
+  // --placement, if given: false after a usage error.
+  auto parse_placement = [&](const std::string& text, const char* command, std::optional<Placement>* into) {
+    if (text.empty()) return true;
+    std::string why;
+    *into = placement_from(text, &why);
+    if (!*into) usage_error(err, command, "--placement: " + why);
+    return into->has_value();
+  };
   if (*compile) {
     compile_options.common = options;
     compile_options.targets.clear();
@@ -179,21 +187,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       begin = end + 1;
     }
     compile_options.progress = terminal;
-    if (!placement.empty()) {
-      std::string why;
-      compile_options.placement = placement_from(placement, &why);
-      if (!compile_options.placement) return usage_error(err, "compile", "--placement: " + why);
-    }
+    if (!parse_placement(placement, "compile", &compile_options.placement)) return 2;
     return run_compile(manifests, compile_options, out, err);
   }
   if (*sketch) return run_sketch(sketched, sketch_program, sketch_output, options, out, err);
   if (*simulate) {
     simulate_options.common = options;
-    if (!simulate_placement.empty()) {
-      std::string why;
-      simulate_options.placement = placement_from(simulate_placement, &why);
-      if (!simulate_options.placement) return usage_error(err, "simulate", "--placement: " + why);
-    }
+    if (!parse_placement(simulate_placement, "simulate", &simulate_options.placement)) return 2;
     return run_simulate(simulated, simulate_options, out, err);
   }
   if (*calibrate) {

@@ -9,6 +9,7 @@
 
 #include "compiler/front/units.h"
 #include "compiler/front/workspace.h"
+#include "compiler/sema/check.h"
 
 namespace weldc {
 
@@ -29,6 +30,18 @@ int report(const Diagnostics& diags, const SourceManager& sources, const CommonO
 }
 
 // "1.5,-2,3": exactly `count` finite numbers, or why not.
+const ast::Program* checked_program(Workspace& ws, const std::vector<std::string>& files, const std::string& name) {
+  Diagnostics& diags = ws.diagnostics();
+  for (const std::string& f : files) {
+    if (const int source = ws.load(f); source >= 0) check_file(ws, source);
+  }
+  const Declared<ast::Program> program = ws.program(name);
+  if (!diags.has_errors() && !program) {
+    diags.error(DiagId::E0200, {}, fmt::format("no standard program '{}' in the files given", name));
+  }
+  return diags.has_errors() ? nullptr : program.decl;
+}
+
 std::optional<Placement> placement_from(const std::string& text, std::string* why) {
   const size_t comma = text.find(',');
   if (comma == std::string::npos) {

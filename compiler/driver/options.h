@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/front/diagnostics.h"
+#include "compiler/front/workspace.h"
 #include "runtime/placement.h"
 #include "runtime/robot_model.h"
 
@@ -35,6 +36,10 @@ int usage_error(std::ostream& err, const std::string& command, const std::string
 
 // "1.5,-2,3": exactly `count` finite numbers, or why not.
 std::optional<std::vector<double>> numbers(const std::string& text, size_t count, std::string* why);
+
+// Loads and checks `files` in `ws`, and finds the standard program `name` among them: it, or
+// null with the reason in the workspace's diagnostics (the files' errors, or no such program).
+const ast::Program* checked_program(Workspace& ws, const std::vector<std::string>& files, const std::string& name);
 
 // "8mm,1deg": a placement tolerance, an offset and a turn each with its unit, or why not.
 std::optional<Placement> placement_from(const std::string& text, std::string* why);

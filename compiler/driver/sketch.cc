@@ -13,7 +13,6 @@
 #include "compiler/front/workspace.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"
-#include "compiler/sema/check.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 
@@ -132,15 +131,9 @@ int run_sketch(const std::vector<std::string>& files, const std::string& program
                const CommonOptions& options, std::ostream& out, std::ostream& err) {
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
-  for (const std::string& f : files) {
-    if (const int source = ws.load(f); source >= 0) check_file(ws, source);
-  }
-  const Declared<ast::Program> program = ws.program(program_name);
-  if (!diags.has_errors() && !program) {
-    diags.error(DiagId::E0200, {}, fmt::format("no standard program '{}' in the files given", program_name));
-  }
-  if (diags.has_errors()) return report(diags, ws.sources(), options, out, err);
-  const ast::Program& p = *program.decl;
+  const ast::Program* program = checked_program(ws, files, program_name);
+  if (program == nullptr) return report(diags, ws.sources(), options, out, err);
+  const ast::Program& p = *program;
   const Declared<ast::Section> section = ws.section(p.section.text);
   const Declared<ast::Rules> rules = ws.rules_for(p.section.text);
   if (!section || !rules || !p.proven_on || !p.taught_on) {

@@ -9,8 +9,8 @@
 
 #include "compiler/driver/commands.h"
 #include "compiler/front/workspace.h"
-#include "compiler/sema/check.h"
 #include "compiler/sema/robots.h"
+#include "compiler/sema/scope.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 
@@ -54,15 +54,9 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   }
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
-  for (const std::string& f : files) {
-    if (const int source = ws.load(f); source >= 0) check_file(ws, source);
-  }
-  const Declared<ast::Program> program = ws.program(program_name);
-  if (!diags.has_errors() && !program) {
-    diags.error(DiagId::E0200, {}, fmt::format("no standard program '{}' in the files given", program_name));
-  }
-  if (diags.has_errors()) return report(diags, ws.sources(), options, out, err);
-  const ast::Program& p = *program.decl;
+  const ast::Program* program = checked_program(ws, files, program_name);
+  if (program == nullptr) return report(diags, ws.sources(), options, out, err);
+  const ast::Program& p = *program;
   // The standard member's H-points (none for a program of fixed points only), and the robot
   // the program is taught on. The checks above have reported whatever is missing.
   const Declared<ast::Section> section = ws.section(p.section.text);

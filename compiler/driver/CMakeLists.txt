@@ -12,8 +12,24 @@ add_library(weldc_driver
   table2.cc
   sketch.cc
   teach.cc
+  view.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
 target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends PRIVATE CLI11::CLI11)
+
+# weldc view's page is written for three.js r111, Debian 12's libjs-three: weldc copies it
+# beside every page it writes, so the page opens with no network.
+find_file(WELDC_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED
+          DOC "three.js r111 (Debian package libjs-three)")
+file(STRINGS ${WELDC_THREE_JS} three_revision REGEX "REVISION=\"111\"" LIMIT_COUNT 1)
+if(NOT three_revision)
+  message(FATAL_ERROR "${WELDC_THREE_JS} is not three.js r111 (the page of weldc view is written for it)")
+endif()
+get_filename_component(three_dir ${WELDC_THREE_JS} DIRECTORY)
+target_compile_definitions(weldc_driver PRIVATE WELDC_THREE_JS_DIR="${three_dir}")
+file(READ view/page.html WELDC_VIEW_PAGE)
+configure_file(view/page.cc.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view/page.html)
 
 add_executable(weldc main.cc)
 target_link_libraries(weldc PRIVATE weldc_driver)

@@ -76,6 +76,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->check(CLI::NonNegativeNumber);
   compile->add_option("--placement", placement,
                       "with --simulate: OFFSET,TURN, the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+  compile->add_option("--view", compile_options.view_dir,
+                      "with --simulate: also write a page per block into DIR that shows every section's simulated job");
   add_common(compile, &format, &stdlib);
 
   std::vector<std::string> simulated;
@@ -92,7 +94,24 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   simulate->add_option("--placement", simulate_placement,
                        "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
   simulate->add_option("-j,--jobs", simulate_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  simulate->add_option("--view", simulate_options.view_dir, "also write a page per block into DIR that shows every section's simulated job");
   add_common(simulate, &format, &stdlib);
+
+  std::vector<std::string> viewed;
+  CompileOptions view_options;
+  std::string view_placement;
+  CLI::App* view = app.add_subcommand(
+      "view", "simulate a block manifest and write a page per block that shows every section's job (opens with no network)");
+  view->add_option("manifest", viewed, "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  view->add_option("-o,--output", view_options.view_dir, "the folder for the pages (default: view)");
+  view->add_option("--section", view_options.section, "only this section");
+  view->add_option("--clearance", view_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_option("--placement", view_placement,
+                   "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+  view->add_option("-j,--jobs", view_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_common(view, &format, &stdlib);
 
   std::vector<std::string> sketched;
   std::string sketch_program, sketch_output;
@@ -188,6 +207,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     compile_options.progress = terminal;
     if (!parse_placement(placement, "compile", &compile_options.placement)) return 2;
+    if (!compile_options.view_dir.empty() && !compile_options.simulate) {
+      usage_error(err, "compile", "--view needs --simulate: the page shows the simulated jobs");
+      return 2;
+    }
     return run_compile(manifests, compile_options, out, err);
   }
   if (*sketch) return run_sketch(sketched, sketch_program, sketch_output, options, out, err);
@@ -195,6 +218,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     simulate_options.common = options;
     if (!parse_placement(simulate_placement, "simulate", &simulate_options.placement)) return 2;
     return run_simulate(simulated, simulate_options, out, err);
+  }
+  if (*view) {
+    view_options.common = options;
+    if (!parse_placement(view_placement, "view", &view_options.placement)) return 2;
+    return run_view(viewed, view_options, out, err);
   }
   if (*calibrate) {
     calibrate_options.common = options;

@@ -15,6 +15,7 @@
 
 #include "compiler/backends/backend.h"
 #include "compiler/driver/readback.h"
+#include "compiler/driver/view.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"
@@ -35,6 +36,7 @@ struct Work {
   std::optional<job::Job> job;
   std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
   std::vector<double> written_deviation_mm;  // per target: the worst tip error of the joints as written
+  SectionScene scene;  // --view: what its picture is drawn from
 };
 
 // The declarations a block's sections share, checked and prepared once.
@@ -358,7 +360,32 @@ struct BlockWork {
   bool written = false;
   std::string error;  // why not written
   Json report;        // weldc simulate: the block's jobs as simulated
+  std::string view_error;  // --view: why its page was not written
 };
+
+// The page of a block's sections as far as each got (--view).
+std::string block_view(const ast::Block& block, const std::vector<Work>& work) {
+  std::vector<ViewSection> sections;
+  for (const Work& w : work) {
+    ViewSection& v = sections.emplace_back();
+    v.id = w.section->id.text;
+    v.type = w.section->type.text;
+    v.robot = w.section->robot.text;
+    if (w.resolved) {
+      v.program = w.inputs.program;
+      v.model = &w.inputs.robot->robot();
+      v.scene = &w.scene;
+    }
+    if (w.job && w.job->simulation) v.simulation = &*w.job->simulation;
+    for (const Diagnostic& d : w.diags.all()) {
+      if (d.severity() == Severity::Error) {
+        v.refusal = d.message;
+        break;
+      }
+    }
+  }
+  return view_page(block.name.text, sections);
+}
 
 // weldc simulate's report of a block: per section, what its simulation found, or that it was
 // refused (the diagnostics say why).
@@ -489,6 +516,9 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   for (size_t b = 0; b < blocks.size(); ++b) {
     blocks[b].block = resources.blocks[b];
     blocks[b].work = resolve_block(*blocks[b].block, resources, options.section);
+    if (!options.view_dir.empty()) {
+      for (Work& w : blocks[b].work) w.inputs.scene = &w.scene;  // the vector is final: the addresses hold
+    }
     total += blocks[b].work.size();
   }
   if (!options.section.empty() && total == 0 && !resources.blocks.empty()) {
@@ -496,6 +526,13 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   }
   std::atomic<size_t> done{0};
   auto finish_block = [&](BlockWork& bw) {
+    if (!options.view_dir.empty()) {
+      if (!write_view(disk, options.view_dir, file_stem(bw.block->name.text), block_view(*bw.block, bw.work),
+                      &bw.view_error)) {
+        bw.view_error = fmt::format("the view of block '{}' not written: {}", bw.block->name.text, bw.view_error);
+      }
+      for (Work& w : bw.work) w.scene = {};
+    }
     if (options.report_only) {
       bw.report = simulation_report(*bw.block, bw.work);
       for (Work& w : bw.work) bw.compiled += w.job ? 1 : 0;
@@ -544,6 +581,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
       for (const Diagnostic& d : w.diags.all()) diags.report(d);
     }
     const std::string& name = bw.block->name.text;
+    if (!bw.view_error.empty()) diags.error(DiagId::E0709, bw.block->name.span, bw.view_error);
     if (options.report_only) {
       if (bw.compiled < static_cast<int>(bw.work.size())) refused = true;
       reports.push_back(bw.report);
@@ -575,6 +613,11 @@ int run_simulate(const std::vector<std::string>& files, CompileOptions options, 
   options.report_only = true;
   options.targets.clear();
   return run_compile(files, options, out, err);
+}
+
+int run_view(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err) {
+  if (options.view_dir.empty()) options.view_dir = "view";
+  return run_simulate(files, std::move(options), out, err);
 }
 
 }  // namespace weldc

@@ -31,6 +31,9 @@ struct CompileOptions {
   // `section` names, if any).
   bool report_only = false;
   std::string section;
+  // --view DIR: a page per block there that shows every section and its simulated job
+  // (compiler/driver/view.h); empty: none.
+  std::string view_dir;
 };
 
 // Compiles every block declared in `files` (the manifests; with a CSV manifest, also the
@@ -42,5 +45,8 @@ int run_compile(const std::vector<std::string>& files, const CompileOptions& opt
 // weldc simulate: every job of the manifest (or the --section one) simulated along its path,
 // the report alone (text or JSON), no file written. Exit codes as compile's.
 int run_simulate(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err);
+
+// weldc view: weldc simulate, its pages written to options.view_dir.
+int run_view(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err);
 
 }  // namespace weldc

@@ -56,14 +56,27 @@ class Panel {
   double left_, top_, height_, scale_ = 1, width_ = 0;
 };
 
+// What may stand in an SVG's text.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
 const char* colour_of(const job::Instruction& in) {
   if (std::holds_alternative<job::Touch>(in.op)) return "#2a2";
   return in.arc ? "#d22" : "#36c";
 }
 
 std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, const Scope& hpoints,
-                   const job::Program& program, const std::vector<PathSample>& trace,
-                   const std::vector<TraceSegment>& segments, const std::string& refusal) {
+                   const job::Program& program, const PathRecord& path) {
+  const std::vector<PathSample>& trace = path.trace;
+  const std::string refusal = escaped(path.refusal);
   // The region of interest: the H-points and the path, with a margin.
   Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
   auto include = [&](const Vec3& q) {
@@ -85,7 +98,7 @@ std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, cons
   for (const auto& [panel, id] : {std::pair{&plan, "plan"}, std::pair{&elevation, "elevation"}}) {
     svg += panel->frame(id);
     for (const Plate& plate : plates) svg += panel->plate(plate, id);
-    for (const TraceSegment& seg : segments) {
+    for (const TraceSegment& seg : path.segments) {
       std::string points;
       const size_t first = seg.first > 0 ? seg.first - 1 : seg.first;  // joined to the move before
       const size_t stride = std::max<size_t>(1, (seg.end - first) / 200);
@@ -100,8 +113,8 @@ std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, cons
       svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\"/><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
                          panel->x(h), panel->y(h), panel->x(h) + 5, panel->y(h) - 5, name);
     }
-    if (!refusal.empty() && !trace.empty()) {
-      const Vec3& at = trace.back().tip.p;
+    if (path.refused_at) {
+      const Vec3& at = *path.refused_at;
       svg += fmt::format("<path d=\"M{:.1f},{:.1f}l8,8m0,-8l-8,8\" stroke=\"#d00\" stroke-width=\"2\"/>\n", panel->x(at) - 4,
                          panel->y(at) - 4);
     }
@@ -111,18 +124,6 @@ std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, cons
   if (!refusal.empty()) svg += fmt::format("<text x=\"20\" y=\"452\" fill=\"#d00\">x: the simulation stops here: {}</text>\n", refusal);
   svg += "</svg>\n";
   return svg;
-}
-
-// What may stand in an SVG's text.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
 }
 
 }  // namespace
@@ -171,15 +172,12 @@ int run_sketch(const std::vector<std::string>& files, const std::string& program
     plates.push_back({name, a.cwiseMin(b), a.cwiseMax(b)});
     obstacles.push_back({name, box_between(a, b)});
   }
-  std::vector<PathSample> trace;
-  std::vector<TraceSegment> segments;
+  PathRecord path;
   SimulationOptions simulation;
-  simulation.trace = &trace;
-  simulation.segments = &segments;
+  simulation.record = &path;
   Diagnostics refused;  // a refusal is drawn where it happens, not reported as this command's error
-  const bool ok = simulate_job(*job, robot, obstacles, simulation, member.id.span, refused).has_value();
-  const std::string refusal = ok || refused.all().empty() ? "" : escaped(refused.all().front().message);
-  const std::string svg = svg_of(p, plates, *hpoints, *lowered, trace, segments, refusal);
+  simulate_job(*job, robot, obstacles, simulation, member.id.span, refused);
+  const std::string svg = svg_of(p, plates, *hpoints, *lowered, path);
   if (output.empty()) {
     out << svg;
   } else {

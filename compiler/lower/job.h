@@ -124,6 +124,9 @@ std::string variable_name(Variable v);
 // The name of a target: the teaching point's, or the variable's.
 std::string target_name(const Program& program, const Target& target);
 
+// An instruction as the program writes it, short: "movel T03", "touch -z", "home 1".
+std::string describe(const Program& program, const Instruction& in);
+
 // A teaching point of one section's job.
 struct Point {
   std::string name;

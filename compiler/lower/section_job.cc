@@ -67,6 +67,10 @@ class SectionCompiler {
     for (const auto& [name, v] : plates) plates_.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
     const auto hpoints = rule_points(diags_, *in_.rules, *scope);
     if (!hpoints) return std::nullopt;
+    if (in_.scene != nullptr) {
+      in_.scene->plates = plates_;
+      for (const auto& [name, v] : *hpoints) in_.scene->hpoints.emplace_back(name, Vec3(v.x[0], v.x[1], v.x[2]));
+    }
 
     job::Job job;
     job.block = in_.block;
@@ -81,8 +85,13 @@ class SectionCompiler {
     for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
     walk(job);
     if (diags_.error_count() > errors) return std::nullopt;
+    if (in_.scene != nullptr) {
+      for (const job::Point& p : job.points) in_.scene->points.emplace_back(p.name, p.tip.p);
+    }
     if (in_.simulation != nullptr) {
-      job.simulation = simulate_job(job, *in_.robot, plates_, *in_.simulation, s_.id.span, diags_);
+      SimulationOptions simulation = *in_.simulation;
+      if (in_.scene != nullptr) simulation.record = &in_.scene->path;
+      job.simulation = simulate_job(job, *in_.robot, plates_, simulation, s_.id.span, diags_);
       if (!job.simulation) return std::nullopt;
     }
     return job;

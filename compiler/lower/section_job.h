@@ -30,6 +30,15 @@ struct RetargetLimits {
   IkOptions ik;
 };
 
+// What a picture of a section's job is drawn from (weldc view), filled as far as its compile
+// gets: the plates, the rules' H-points, the job's teaching points and its simulated path.
+struct SectionScene {
+  std::vector<Obstacle> plates;
+  std::vector<std::pair<std::string, Vec3>> hpoints;
+  std::vector<std::pair<std::string, Vec3>> points;  // the teaching points' tips on this robot
+  PathRecord path;
+};
+
 struct SectionInputs {
   std::string block;
   const ast::BlockSection* section = nullptr;
@@ -41,6 +50,7 @@ struct SectionInputs {
   job::Controller controller;         // and its controller
   RetargetLimits limits;
   const SimulationOptions* simulation = nullptr;  // none: the job is not simulated
+  SectionScene* scene = nullptr;                  // none: no picture is drawn
 };
 
 // The job, or nothing after reporting why to `diags`, every message naming the section.

@@ -9,30 +9,6 @@
 namespace weldc {
 namespace {
 
-const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
-
-// An instruction as the program writes it, short: "movel T03", "touch -z", "home 1".
-std::string describe(const job::Program& p, const job::Instruction& in) {
-  return std::visit(
-      [&](const auto& op) -> std::string {
-        using T = std::decay_t<decltype(op)>;
-        if constexpr (std::is_same_v<T, job::Home>) return fmt::format("home {}", op.number);
-        if constexpr (std::is_same_v<T, job::MoveJ>) return "movej " + job::target_name(p, op.target);
-        if constexpr (std::is_same_v<T, job::MoveL>) return "movel " + job::target_name(p, op.target);
-        if constexpr (std::is_same_v<T, job::MoveC>) {
-          return fmt::format("movec {} {}", job::target_name(p, op.via), job::target_name(p, op.target));
-        }
-        if constexpr (std::is_same_v<T, job::IMov>) {
-          return fmt::format("imov ({:g}, {:g}, {:g}) mm", op.offset_mm.x(), op.offset_mm.y(), op.offset_mm.z());
-        }
-        if constexpr (std::is_same_v<T, job::Touch>) return fmt::format("touch {}{}", op.sign > 0 ? '+' : '-', axis_name(op.axis));
-        if constexpr (std::is_same_v<T, job::GetP>) return "getp " + job::variable_name(op.result);
-        if constexpr (std::is_same_v<T, job::ArcOn>) return "arc on " + p.conditions[op.condition].name;
-        if constexpr (std::is_same_v<T, job::ArcOff>) return "arc off";
-      },
-      in.op);
-}
-
 DiagId id_of(PathFaultKind kind) {
   switch (kind) {
     case PathFaultKind::kJointLimit: return DiagId::E0720;
@@ -95,13 +71,13 @@ class JobRun {
  private:
   std::string place(size_t k, double fraction) const {
     const job::Instruction& in = p_.body[k];
-    return fmt::format("{} (line {}), {:.0f}% along", describe(p_, in), in.line, 100 * fraction);
+    return fmt::format("{} (line {}), {:.0f}% along", job::describe(p_, in), in.line, 100 * fraction);
   }
 
   Failure fail(size_t k, DiagId id, std::string why, std::string help = {}) const {
     std::optional<Vec3> tip;
     if (sim_.placed()) tip = sim_.tip().p;
-    return {id, k, fmt::format("{} (line {}): {}", describe(p_, p_.body[k]), p_.body[k].line, why), tip, std::move(help)};
+    return {id, k, fmt::format("{} (line {}): {}", job::describe(p_, p_.body[k]), p_.body[k].line, why), tip, std::move(help)};
   }
 
   // Books a move's time and clearance; its fault, if any, as the job's failure.
@@ -253,8 +229,14 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
 std::optional<job::Simulation> simulate_job(const job::Job& job, const Kinematics& robot,
                                             const std::vector<Obstacle>& plates, const SimulationOptions& options,
                                             Span section, Diagnostics& diags) {
-  auto outcome = JobRun(job, robot, plates, options.limits, options.trace, options.segments).run();
+  PathRecord* record = options.record;
+  auto outcome = JobRun(job, robot, plates, options.limits, record ? &record->trace : nullptr,
+                        record ? &record->segments : nullptr).run();
   if (const Failure* f = std::get_if<Failure>(&outcome)) {
+    if (record != nullptr) {
+      record->refusal = f->message;
+      record->refused_at = f->tip;
+    }
     Diagnostic& d = diags.error(f->id, section, fmt::format("section '{}': {}", job.section, f->message));
     d.primary_label = fmt::format("welded by '{}'", job.robot);
     d.secondary.push_back({job.program->body[f->instruction].span, fmt::format("in '{}'", job.program->name)});

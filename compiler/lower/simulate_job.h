@@ -23,12 +23,19 @@ struct TraceSegment {
   size_t instruction = 0;  // index into the program's body
 };
 
+// What a picture of a job's path is drawn from (weldc sketch, weldc view): its samples, which
+// instruction made each, and where and why the simulation stopped, if it did.
+struct PathRecord {
+  std::vector<PathSample> trace;
+  std::vector<TraceSegment> segments;
+  std::string refusal;             // the refusal's message; empty: the job ran to its end
+  std::optional<Vec3> refused_at;  // where the tip was then, in [W]
+};
+
 struct SimulationOptions {
   SimulationLimits limits;
   std::optional<Placement> placement;  // none: not checked
-  // Where the job's samples go, and which instruction made each (for a picture of the path).
-  std::vector<PathSample>* trace = nullptr;
-  std::vector<TraceSegment>* segments = nullptr;
+  PathRecord* record = nullptr;        // none: the path is not kept
 };
 
 // The simulation of `job` on `robot` (its robot system) among `plates`, or nothing after

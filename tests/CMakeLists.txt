@@ -19,6 +19,13 @@ add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:we
 add_test(NAME SketchStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
          bash ${PROJECT_SOURCE_DIR}/scripts/sketch-stdlib --check)
 
+# The page of weldc view in a real browser (headless Chromium): the example block's page
+# loads with no error, its robot's forward kinematics agree with the simulated path, and it
+# draws something; once on the first section, once on a refused one.
+add_test(NAME ViewInBrowser COMMAND bash ${PROJECT_SOURCE_DIR}/tests/view/run $<TARGET_FILE:weldc>
+         ${CMAKE_CURRENT_BINARY_DIR}/view)
+set_tests_properties(ViewInBrowser PROPERTIES TIMEOUT 300)
+
 # The dependency rule of docs/architecture.md, over every include of the code.
 add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps)
 

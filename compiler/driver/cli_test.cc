@@ -1,6 +1,7 @@
 #include "compiler/driver/cli.h"
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -27,7 +28,7 @@ CliRun weldc(const std::vector<std::string>& args) {
 TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
   const CliRun help = weldc({"--help"});
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "sketch", "teach", "calibrate", "import", "table2"}) {
+  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "view", "sketch", "teach", "calibrate", "import", "table2"}) {
     EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << "\n" << help.out;
   }
   const CliRun compile = weldc({"compile", "--help"});
@@ -112,8 +113,74 @@ TEST(Sketch, DrawsThePlatesTheHPointsAndThePath) {
   EXPECT_EQ(vf.out.find("the simulation stops here"), std::string::npos);
   const CliRun boxing = weldc({"sketch", "stdlib/programs/boxing.weld", "--program", "boxing_std", "--stdlib", "stdlib"});
   EXPECT_EQ(boxing.code, 0) << boxing.err;
-  EXPECT_NE(boxing.out.find("x: the simulation stops here: section 'standard': movel T01 (line 26)"), std::string::npos)
+  EXPECT_NE(boxing.out.find("x: the simulation stops here: movel T01 (line 26)"), std::string::npos)
       << boxing.out.substr(boxing.out.size() - 400);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The data a page of weldc view draws from: the JSON weldc inlines in it.
+nlohmann::json page_data(const std::string& page) {
+  const std::string start = "const WELDC = ";
+  const size_t from = page.find(start) + start.size();
+  std::string json = page.substr(from, page.find(";\n", from) - from);
+  for (size_t at = json.find("<\\/"); at != std::string::npos; at = json.find("<\\/", at)) json.erase(at + 1, 1);
+  return nlohmann::json::parse(json);
+}
+
+// weldc view: a page per block with three.js beside it, each section's plates, points, path
+// and robot in its data, a refused section with its reason and where; the same page on one
+// thread as on two.
+TEST(View, WritesAPagePerBlockWithThreeJsBeside) {
+  const fs::path out = fs::temp_directory_path() / ("weldc-view-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const CliRun run = weldc({"view", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-o",
+                            out.string(), "-j", "1"});
+  EXPECT_EQ(run.code, 1) << "sections are refused, and the page shows them";
+  EXPECT_NE(run.out.find("block SIMULATED\n"), std::string::npos) << "the simulation's report too";
+  const std::string page = read_file(out / "SIMULATED.html");
+  EXPECT_EQ(read_file(out / "three/three.min.js"), read_file(WELDC_THREE_JS_DIR "/three.min.js"));
+  EXPECT_TRUE(fs::exists(out / "three/OrbitControls.js"));
+  EXPECT_TRUE(fs::exists(out / "three/CSS2DRenderer.js"));
+  EXPECT_NE(page.find("<script src=\"three/three.min.js\"></script>"), std::string::npos);
+
+  const nlohmann::json data = page_data(page);
+  EXPECT_EQ(data["block"], "SIMULATED");
+  ASSERT_EQ(data["sections"].size(), 3u);
+  const auto& vf = data["sections"][0];
+  EXPECT_EQ(vf["id"], "S45FG");
+  EXPECT_TRUE(vf["refusal"].is_null());
+  EXPECT_EQ(vf["plates"].size(), 3u) << "floor, girder and bottom";
+  EXPECT_EQ(vf["hpoints"].size(), 4u);
+  EXPECT_EQ(vf["points"].size(), 5u) << "T00 to T04";
+  EXPECT_GE(vf["touches"].size(), 1u);
+  EXPECT_GE(vf["nearest"]["mm"].get<double>(), 4.5);
+  const auto& path = vf["path"];
+  EXPECT_EQ(path["q"].size(), 6 * path["t"].size());
+  EXPECT_EQ(path["p"].size(), 3 * path["t"].size());
+  EXPECT_LE(path["t"].size(), 700u) << "at most 600 samples and each segment's ends";
+  EXPECT_TRUE(data["robots"].contains("cart01"));
+  EXPECT_EQ(data["robots"]["cart01"]["links"].size(), 6u);
+
+  const auto& refused = data["sections"][1];
+  EXPECT_EQ(refused["id"], "S45AL1");
+  EXPECT_EQ(refused["refusal"].get<std::string>().rfind("section 'S45AL1': movel T01 (line 26), 11% along: joint 1", 0), 0u)
+      << refused["refusal"];
+  EXPECT_EQ(refused["refused_at"].size(), 3u);
+
+  const fs::path twice = out / "again";
+  weldc({"view", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-o", twice.string(), "-j", "2"});
+  EXPECT_EQ(read_file(twice / "SIMULATED.html"), page) << "deterministic, whatever the thread count";
+
+  const CliRun no_simulation = weldc({"compile", "tests/cases/compile/fail_simulated_path.weld", "--view", out.string()});
+  EXPECT_EQ(no_simulation.code, 2);
+  EXPECT_NE(no_simulation.err.find("--view needs --simulate"), std::string::npos) << no_simulation.err;
+  fs::remove_all(out);
 }
 
 }  // namespace

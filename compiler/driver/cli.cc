@@ -24,6 +24,17 @@ void add_common(CLI::App* command, std::string* format, std::vector<std::string>
       ->allow_extra_args(false);
 }
 
+// What weldc simulate and weldc view share: the section, the clearance, the placement
+// tolerance (parsed later, into `placement`), the threads.
+void add_simulation(CLI::App* command, CompileOptions* options, std::string* placement) {
+  command->add_option("--section", options->section, "only this section");
+  command->add_option("--clearance", options->clearance_mm, "the clearance every solid keeps, mm (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--placement", *placement,
+                      "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+  command->add_option("-j,--jobs", options->threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
@@ -88,12 +99,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   simulate->add_option("manifest", simulated,
                        "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
       ->required();
-  simulate->add_option("--section", simulate_options.section, "only this section");
-  simulate->add_option("--clearance", simulate_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
-      ->check(CLI::NonNegativeNumber);
-  simulate->add_option("--placement", simulate_placement,
-                       "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
-  simulate->add_option("-j,--jobs", simulate_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_simulation(simulate, &simulate_options, &simulate_placement);
   simulate->add_option("--view", simulate_options.view_dir, "also write a page per block into DIR that shows every section's simulated job");
   add_common(simulate, &format, &stdlib);
 
@@ -105,12 +111,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   view->add_option("manifest", viewed, "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
       ->required();
   view->add_option("-o,--output", view_options.view_dir, "the folder for the pages (default: view)");
-  view->add_option("--section", view_options.section, "only this section");
-  view->add_option("--clearance", view_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
-      ->check(CLI::NonNegativeNumber);
-  view->add_option("--placement", view_placement,
-                   "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
-  view->add_option("-j,--jobs", view_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_simulation(view, &view_options, &view_placement);
   add_common(view, &format, &stdlib);
 
   std::vector<std::string> sketched;

@@ -28,9 +28,11 @@ double point_to_box(const Vec3& p, const Box& box) {
 }
 
 // Two solids to measure, and a distance they cannot be nearer than.
-// Groups: kTorchGroup, or lo * (kAxes + 1) + hi for a pair moved apart by joints lo+1 .. hi.
+// Groups: kTorchGroup, kTipZoneGroup, or lo * (kAxes + 1) + hi for a pair moved apart by
+// joints lo+1 .. hi.
 constexpr int kTorchGroup = (kAxes + 1) * (kAxes + 1);
-constexpr int kGroups = kTorchGroup + 1;
+constexpr int kTipZoneGroup = kTorchGroup + 1;
+constexpr int kGroups = kTipZoneGroup + 1;
 
 struct Pair {
   int group;
@@ -43,9 +45,9 @@ struct Pair {
 };
 
 
-void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, bool torch_to_plate = false) {
-  const int group = torch_to_plate ? kTorchGroup
-                                   : std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
+// The pairs of `a` and `b`, in `group` (default: by the joints between them).
+void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, int group = -1) {
+  if (group < 0) group = std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
   for (const Capsule& c : a.capsules) {
     const Bound s = bound_of(c);
     for (const Capsule& e : b.capsules) {
@@ -105,7 +107,7 @@ SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
   int least = -1;
   for (;;) {  // the nearest of all must be a distance, not a bound
     least = -1;
-    for (int g = 0; g < kGroups; ++g) {
+    for (int g = 0; g < kTipZoneGroup; ++g) {
       if (nearest[g].pair != nullptr && (least < 0 || nearest[g].mm < nearest[least].mm)) least = g;
     }
     if (least < 0 || !nearest[least].bound_only) break;
@@ -117,33 +119,49 @@ SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
     for (int hi = 0; hi <= kAxes; ++hi) out.by_joints_mm[lo][hi] = nearest[lo * (kAxes + 1) + hi].mm;
   }
   if (least >= 0) out.nearest = {nearest[least].mm, *nearest[least].pair->part, *nearest[least].pair->other};
+  if (const Nearest& tip = nearest[kTipZoneGroup]; tip.pair != nullptr) {
+    out.tip_zone = {tip.mm, *tip.pair->part, *tip.pair->other};
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+// The torch's capsules cut where they cross the sphere of radius `zone` about the tip (the
+// origin): the parts inside it, or the parts outside.
+std::vector<Capsule> cut_at_tip_zone(const std::vector<Capsule>& torch, double zone, bool keep_inside) {
+  std::vector<Capsule> out;
+  for (Capsule c : torch) {
+    const bool a_in = c.a.norm() < zone, b_in = c.b.norm() < zone;
+    if (a_in == b_in) {
+      if (a_in == keep_inside) out.push_back(c);
+      continue;
+    }
+    const Vec3 inside = a_in ? c.a : c.b, d = (a_in ? c.b : c.a) - inside;
+    const double p = inside.dot(d) / d.squaredNorm(), q = (inside.squaredNorm() - zone * zone) / d.squaredNorm();
+    const Vec3 crossing = inside + (-p + std::sqrt(std::max(0.0, p * p - q))) * d;
+    (a_in == keep_inside ? c.b : c.a) = crossing;
+    out.push_back(c);
+  }
   return out;
 }
 
 }  // namespace
 
 std::vector<Capsule> torch_outside_tip_zone(const std::vector<Capsule>& torch, double zone) {
-  std::vector<Capsule> out;
-  for (Capsule c : torch) {
-    const bool a_in = c.a.norm() < zone, b_in = c.b.norm() < zone;
-    if (a_in && b_in) continue;
-    if (a_in || b_in) {
-      // Where the segment leaves the sphere of radius `zone` about the tip.
-      Vec3& inside = a_in ? c.a : c.b;
-      const Vec3& outside = a_in ? c.b : c.a;
-      const Vec3 d = outside - inside;
-      const double p = inside.dot(d) / d.squaredNorm(), q = (inside.squaredNorm() - zone * zone) / d.squaredNorm();
-      const double t = -p + std::sqrt(std::max(0.0, p * p - q));
-      inside = inside + t * d;
-    }
-    out.push_back(c);
-  }
-  return out;
+  return cut_at_tip_zone(torch, zone, false);
+}
+
+std::vector<Capsule> torch_inside_tip_zone(const std::vector<Capsule>& torch, double zone) {
+  return cut_at_tip_zone(torch, zone, true);
 }
 
 Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                     bool tip_may_touch) {
-  return split_clearance(robot, q, obstacles, tip_may_touch).nearest;
+  const SplitClearance split = split_clearance(robot, q, obstacles, tip_may_touch);
+  return split.tip_zone.measured() && split.tip_zone.mm < split.nearest.mm ? split.tip_zone : split.nearest;
 }
 
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
@@ -159,10 +177,16 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
     for (const Capsule& c : volume.links[i]) link.capsules.push_back(frames[i + 1] * c);
     parts.push_back(std::move(link));
   }
-  Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}};
+  static const std::string kTipZone = "torch tip";
+  Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}}, tip_zone{&kTipZone, kAxes, {}, {}};
   for (const Capsule& c : volume.torch) torch.capsules.push_back(frames[kAxes + 1] * c);
-  for (const Capsule& c : tip_may_touch ? torch_outside_tip_zone(volume.torch, volume.tip_zone_mm) : volume.torch) {
+  for (const Capsule& c : torch_outside_tip_zone(volume.torch, volume.tip_zone_mm)) {
     torch_near_plates.capsules.push_back(frames[kAxes + 1] * c);
+  }
+  if (!tip_may_touch) {
+    for (const Capsule& c : torch_inside_tip_zone(volume.torch, volume.tip_zone_mm)) {
+      tip_zone.capsules.push_back(frames[kAxes + 1] * c);
+    }
   }
   Placed cart{&kCart, 0, {}, {}};
   for (const Box& b : volume.cart) cart.boxes.push_back(frames[0] * b);
@@ -174,7 +198,8 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
   pairs.reserve(64);
   for (const Placed& plate : plates) {
     for (const Placed& p : parts) add_pairs(pairs, p, plate);
-    add_pairs(pairs, torch_near_plates, plate, true);
+    add_pairs(pairs, torch_near_plates, plate, kTorchGroup);
+    add_pairs(pairs, tip_zone, plate, kTipZoneGroup);
   }
   for (int i = 0; i < kAxes; ++i) {
     for (int j = i + 2; j < kAxes; ++j) add_pairs(pairs, parts[i], parts[j]);

@@ -36,14 +36,16 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 // The same, by what moves the two solids of a pair apart: the torch against the plates (the
 // tip's motion bounds it), and every other pair by the joints between its parts (a link against
 // a plate: joints 1 to the link; link 4 against link 6: joints 5 and 6). The path simulator
-// steps by each.
+// steps by each. Without `tip_may_touch`, the tip zone against the plates is a pair of its own:
+// it may come nearer than the rest (the wire at a seam's start) as long as it does not touch.
 struct SplitClearance {
   static constexpr double kNone = std::numeric_limits<double>::infinity();  // no such pair
-  double torch_mm = kNone;  // the torch against the plates
+  double torch_mm = kNone;  // the torch (outside its tip zone) against the plates
   // [lo][hi]: pairs moved apart by joints lo+1 .. hi (0: the plates or the cart; 6: link 6 or
   // the torch), mm
   std::array<std::array<double, kAxes + 1>, kAxes + 1> by_joints_mm;
-  Clearance nearest;  // of all, exact
+  Clearance nearest;   // of all but the tip zone, exact
+  Clearance tip_zone;  // the tip zone against the plates (exact when nearer than far_mm), if measured
 };
 // A group whose pairs are all at least `far_mm` apart by a cheap bound (their bounding spheres)
 // gets that bound instead of an exact distance: enough to step by. The nearest of all is exact.
@@ -53,5 +55,7 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
 // The torch's capsules without the tip zone: each end within `tip_zone_mm` of the tip moved
 // out along its capsule to that distance; a capsule wholly inside is left out.
 std::vector<Capsule> torch_outside_tip_zone(const std::vector<Capsule>& torch, double tip_zone_mm);
+// The rest: each capsule's part within `tip_zone_mm` of the tip.
+std::vector<Capsule> torch_inside_tip_zone(const std::vector<Capsule>& torch, double tip_zone_mm);
 
 }  // namespace weldc

@@ -25,7 +25,7 @@ TEST(Clearance, IsTheNearestPartAndObstacle) {
   const Obstacle floor{"floor", box_between(tip - Vec3(2000, 2000, 110), tip + Vec3(2000, 2000, -100))};
   const Clearance c = clearance(robot, q, {floor}, false);
   ASSERT_TRUE(c.measured());
-  EXPECT_EQ(c.part, "torch");
+  EXPECT_EQ(c.part, "torch tip");
   EXPECT_EQ(c.other, "floor");
   EXPECT_NEAR(c.mm, 100 - 10, 1e-3) << "the torch's lowest point is its tip, 10 mm of radius around it";
 }
@@ -44,7 +44,11 @@ TEST(Clearance, TheTipZoneMayTouchOnlyWhenAsked) {
   const Obstacle plate{"plate", box};
   const Clearance moving = clearance(robot, q, {plate}, false);
   EXPECT_LE(moving.mm, 0) << "moving, the torch may not touch";
-  EXPECT_EQ(moving.part, "torch");
+  EXPECT_EQ(moving.part, "torch tip");
+  // Split, the tip zone is a pair of its own (the simulator holds it to a clearance of its own).
+  const SplitClearance split = split_clearance(robot, q, {plate}, false);
+  EXPECT_NEAR(split.tip_zone.mm, -1.5, 1e-3) << "the wire (1 mm of radius) 0.5 mm into the plate";
+  EXPECT_NEAR(split.nearest.mm, 15 - 0.5 - 10, 1e-3) << split.nearest.part;
   const Clearance welding = clearance(robot, q, {plate}, true);
   EXPECT_NEAR(welding.mm, 15 - 0.5 - 10, 1e-3) << "welding, the nozzle keeps its distance: " << welding.part;
 }
@@ -60,6 +64,11 @@ TEST(Clearance, TheTipZoneIsCutFromTheTorch) {
   ASSERT_EQ(cut.size(), 1u) << "the short one is wholly in the zone";
   EXPECT_LT((cut[0].a - Vec3(0, 0, -10)).norm(), 1e-12);
   EXPECT_LT((cut[0].b - Vec3(0, 0, -300)).norm(), 1e-12);
+  const std::vector<Capsule> zone = torch_inside_tip_zone(torch, 10);
+  ASSERT_EQ(zone.size(), 2u) << "what is cut off, and the short one whole";
+  EXPECT_LT((zone[0].a - Vec3(0, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((zone[0].b - Vec3(0, 0, -10)).norm(), 1e-12);
+  EXPECT_LT((zone[1].b - Vec3(0, 0, -5)).norm(), 1e-12);
 }
 
 }  // namespace

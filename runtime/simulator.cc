@@ -202,19 +202,26 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
     report.nearest_tip = robot_.tip(q).p;
     report.nearest_fraction = fraction;
   }
-  if (c.mm < limits_.clearance_mm) {
-    PathFault f;
-    f.kind = PathFaultKind::kCollision;
-    f.fraction = fraction;
-    f.tip = robot_.tip(q).p;
-    f.value = c.mm;
-    f.limit = limits_.clearance_mm;
-    f.contact = c;
-    report.fault = f;
-    return false;
+  const Clearance& tip_zone = split.tip_zone;
+  for (const auto& [pair, limit] : {std::pair{&c, limits_.clearance_mm}, std::pair{&tip_zone, limits_.tip_zone_clearance_mm}}) {
+    if (pair->measured() && pair->mm < limit) {
+      PathFault f;
+      f.kind = PathFaultKind::kCollision;
+      f.fraction = fraction;
+      f.tip = robot_.tip(q).p;
+      f.value = pair->mm;
+      f.limit = limit;
+      f.contact = *pair;
+      report.fault = f;
+      return false;
+    }
   }
   const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
+  // The tip zone moves with the torch: one budget for both, the tighter of the two.
   budget->torch = split.torch_mm + slack;  // infinite where there is no such pair
+  if (tip_zone.measured()) {
+    budget->torch = std::min(budget->torch, tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm);
+  }
   for (int lo = 0; lo <= kAxes; ++lo) {
     for (int hi = lo; hi <= kAxes; ++hi) budget->joints[lo][hi] = split.by_joints_mm[lo][hi] + slack;
   }
@@ -316,11 +323,14 @@ struct PathSimulator::Course {
     int direction = 0;          // of the joint's current monotone run: -1, 0 (none yet), +1
     double start = 0;           // the joint's value where the run began
     double start_travel = 0;    // the tip's travel there
+    double start_turn = 0;      // the torch's turning there
     double previous = 0;        // how far the run before turned
     double previous_start_travel = 0;
+    double previous_start_turn = 0;
   };
   std::array<Run, kAxes> runs;
-  double travel = 0;
+  double travel = 0;  // mm, of the tip so far
+  double turn = 0;    // rad, of the torch so far (the sum of its turns between samples)
 };
 
 template <typename PoseAt>
@@ -427,8 +437,9 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       report.fault = make_fault(PathFaultKind::kWristFlip, next, target.p, 4, r.joints[4], -wrist_offset);
       return finish();
     }
-    const double travel_before = course.travel;
+    const double travel_before = course.travel, turn_before = course.turn;
     course.travel += (target.p - last_tip).norm();
+    course.turn += rotation_angle(last_target.R, target.R);
     for (int i = 0; i < kAxes; ++i) {
       Course::Run& run = course.runs[i];
       if (dq[i] == 0) continue;
@@ -437,11 +448,16 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
         if (run.direction != 0) {
           run.previous = std::abs(q_[i] - run.start);
           run.previous_start_travel = run.start_travel;
+          run.previous_start_turn = run.start_turn;
         }
-        run = {direction, q_[i], travel_before, run.previous, run.previous_start_travel};
+        run = {direction, q_[i], travel_before, turn_before, run.previous, run.previous_start_travel, run.previous_start_turn};
       }
+      // A swing there and back that the torch's own turning over the same stretch does not
+      // ask for: the wrap of a seam over an edge turns the wrist and back by as much as the
+      // torch turns, a change of configuration by much more.
       const double back = std::abs(r.joints[i] - run.start);
-      if (run.previous > limits_.reversal_rad && back > limits_.reversal_rad &&
+      const double allowed = limits_.reversal_rad + (course.turn - run.previous_start_turn);
+      if (run.previous > allowed && back > allowed &&
           course.travel - run.previous_start_travel < limits_.reversal_travel_mm) {
         report.fault = make_fault(PathFaultKind::kJointTurnsBack, next, target.p, i, back, limits_.reversal_travel_mm);
         return finish();

@@ -27,13 +27,17 @@ struct SimulationLimits {
   // Every solid keeps this far from the plates and from the robot's other parts; the torch's
   // tip zone may touch the plates while touch-sensing or welding.
   double clearance_mm = 5;
+  // What the tip zone keeps from the plates the rest of the time: it may come near (the wire
+  // at a seam's start, 3 mm off its walls) but must not touch.
+  double tip_zone_clearance_mm = 1;
   // How much nearer than `clearance_mm` the arm may come between two measures unnoticed: the
   // step between measures is chosen so that it cannot come nearer.
   double clearance_tolerance_mm = 0.5;
   // The smallest singular value of the scaled Jacobian (runtime/ik.h) the path keeps above.
   double singularity_margin = thresholds::kRetargetMargin;
   // A joint that turns back by more than `reversal_rad` after turning one way by as much,
-  // within `reversal_travel_mm` of tip travel, is the arm changing its configuration.
+  // within `reversal_travel_mm` of tip travel, is the arm changing its configuration; where
+  // the torch turns over that stretch, the joint may swing by that much more.
   double reversal_rad = deg(20);
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two

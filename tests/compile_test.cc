@@ -112,7 +112,11 @@ TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
   EXPECT_EQ(first["robot"], "cart01");
   EXPECT_EQ(first["target"], "ref");
   EXPECT_EQ(first["files"], Json::array({"cart01/S45FG.job"}));
-  EXPECT_GT(first["estimated_cycle_s"].get<double>(), 0);
+  EXPECT_GT(first["simulated_cycle_s"].get<double>(), 0) << "simulated, by default";
+  EXPECT_FALSE(first.contains("estimated_cycle_s")) << "the simulation's cycle replaces the estimate";
+  EXPECT_GE(first["min_clearance_mm"].get<double>(), 4.5);
+  EXPECT_EQ(first["placement"], "robust");
+  for (const Json& job : index["jobs"]) EXPECT_EQ(job["placement"], "robust") << job["section"];
   EXPECT_EQ(first["points"][0]["name"], "T00");
   EXPECT_EQ(first["points"][0]["kind"], "fixed");
   EXPECT_EQ(first["points"][1]["kind"], "retargeted");
@@ -276,8 +280,8 @@ TEST(CompileErrors, ATouchThatWouldFindNoPlateRefusesTheSection) {
   const CompileRun run = compile({"tests/cases/compile/ok_short_touch.weld"}, out);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err,
-            "tests/cases/compile/ok_short_touch.weld:22:11: error: section 'S1': touch -y from (680.0, 270.0, -285.0) mm "
-            "finds no plate within 15 mm: the nearest, 'floor', is 20.0 mm away [E0705]\n"
+            "tests/cases/compile/ok_short_touch.weld:22:11: error: section 'S1': touch -y from (670.0, 280.0, -285.0) mm "
+            "finds no plate within 15 mm: the nearest, 'floor', is 30.0 mm away [E0705]\n"
             "22 |   section S1 : vertical_fillet { depth = 330 mm } robot cart01 program vf_short_touch\n"
             "   |           ^^ welded by 'cart01'\n"
             "16 |     touch -y speed 10 mm/s within 15 mm -> P30\n"

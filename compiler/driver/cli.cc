@@ -81,14 +81,16 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
       ->check(CLI::Range(1, 256));
   std::string placement;
-  compile->add_flag("--simulate", compile_options.simulate,
-                    "simulate every job's whole path: limits, joint speeds, singularities, collisions, placement");
-  compile->add_option("--clearance", compile_options.clearance_mm, "with --simulate: the clearance every solid keeps, mm (default 5)")
+  bool no_simulate = false;
+  compile->add_flag("--no-simulate", no_simulate,
+                    "do not simulate the jobs' paths (limits, joint speeds, singularities, collisions, placement): "
+                    "only the teaching points are checked");
+  compile->add_option("--clearance", compile_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
       ->check(CLI::NonNegativeNumber);
   compile->add_option("--placement", placement,
-                      "with --simulate: OFFSET,TURN, the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+                      "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
   compile->add_option("--view", compile_options.view_dir,
-                      "with --simulate: also write a page per block into DIR that shows every section's simulated job");
+                      "also write a page per block into DIR that shows every section's simulated job");
   add_common(compile, &format, &stdlib);
 
   std::vector<std::string> simulated;
@@ -208,8 +210,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     compile_options.progress = terminal;
     if (!parse_placement(placement, "compile", &compile_options.placement)) return 2;
-    if (!compile_options.view_dir.empty() && !compile_options.simulate) {
-      usage_error(err, "compile", "--view needs --simulate: the page shows the simulated jobs");
+    compile_options.simulate = !no_simulate;
+    if (!compile_options.view_dir.empty() && no_simulate) {
+      usage_error(err, "compile", "--view shows the simulated jobs: it cannot go with --no-simulate");
       return 2;
     }
     return run_compile(manifests, compile_options, out, err);

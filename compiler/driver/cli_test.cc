@@ -73,22 +73,24 @@ TEST(Cli, JsonGoesToStandardOutput) {
 // weldc simulate: the report alone, every section's line, and no folder written.
 TEST(Simulate, ReportsEveryJobAndWritesNothing) {
   fs::remove_all(WELDC_SOURCE_DIR "/out/SIMULATED");
-  const CliRun text = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-j", "2"});
-  EXPECT_EQ(text.code, 1) << "two sections are refused";
+  const CliRun text = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-j", "2",
+                             "--placement", "6mm,0deg"});
+  EXPECT_EQ(text.code, 1) << "three sections are refused";
   EXPECT_FALSE(fs::exists(WELDC_SOURCE_DIR "/out/SIMULATED")) << "compile's default folder";
-  EXPECT_NE(text.out.find("block SIMULATED\n  S45FG        vertical_fillet    cart01   cycle "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("block SIMULATED\n  FAST         boxing             cart01   refused: see the messages\n"),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  SHORT        vertical_fillet    cart01   cycle "), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("placement fails (see the warning)\n"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("  S45AL1       boxing             cart01   refused: see the messages\n"), std::string::npos);
   EXPECT_NE(text.err.find("[E0721]"), std::string::npos) << text.err;
   EXPECT_NE(text.err.find("[E0724]"), std::string::npos) << text.err;
 
   const CliRun json = weldc({"simulate", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib",
-                             "--section", "S45FG", "--format=json"});
+                             "--section", "SHORT", "--placement", "6mm,0deg", "--format=json"});
   EXPECT_EQ(json.code, 0) << "a placement that fails is a warning";
   const auto report = nlohmann::json::parse(json.out);
   ASSERT_EQ(report["blocks"][0]["jobs"].size(), 1u);
   const auto& job = report["blocks"][0]["jobs"][0];
-  EXPECT_EQ(job["section"], "S45FG");
+  EXPECT_EQ(job["section"], "SHORT");
   EXPECT_GE(job["min_clearance_mm"].get<double>(), 4.5);
   EXPECT_EQ(job["placement"].get<std::string>().rfind("fails: with the cart off by (", 0), 0u) << job.dump();
   EXPECT_EQ(report["diagnostics"]["warnings"], 1);
@@ -111,10 +113,10 @@ TEST(Sketch, DrawsThePlatesTheHPointsAndThePath) {
     EXPECT_NE(vf.out.find(colour), std::string::npos) << colour;
   }
   EXPECT_EQ(vf.out.find("the simulation stops here"), std::string::npos);
-  const CliRun boxing = weldc({"sketch", "stdlib/programs/boxing.weld", "--program", "boxing_std", "--stdlib", "stdlib"});
-  EXPECT_EQ(boxing.code, 0) << boxing.err;
-  EXPECT_NE(boxing.out.find("x: the simulation stops here: movel T01 (line 26)"), std::string::npos)
-      << boxing.out.substr(boxing.out.size() - 400);
+  const CliRun fast = weldc({"sketch", "tests/cases/compile/fail_simulated_path.weld", "--program", "bx_fast", "--stdlib", "stdlib"});
+  EXPECT_EQ(fast.code, 0) << fast.err;
+  EXPECT_NE(fast.out.find("x: the simulation stops here: movel T01 (line 21)"), std::string::npos)
+      << fast.out.substr(fast.out.size() - 400);
 }
 
 std::string read_file(const fs::path& path) {
@@ -151,14 +153,16 @@ TEST(View, WritesAPagePerBlockWithThreeJsBeside) {
 
   const nlohmann::json data = page_data(page);
   EXPECT_EQ(data["block"], "SIMULATED");
-  ASSERT_EQ(data["sections"].size(), 3u);
-  const auto& vf = data["sections"][0];
-  EXPECT_EQ(vf["id"], "S45FG");
+  ASSERT_EQ(data["sections"].size(), 4u);
+  const auto& vf = data["sections"][3];
+  EXPECT_EQ(vf["id"], "SHORT");
   EXPECT_TRUE(vf["refusal"].is_null());
   EXPECT_EQ(vf["plates"].size(), 3u) << "floor, girder and bottom";
   EXPECT_EQ(vf["hpoints"].size(), 4u);
-  EXPECT_EQ(vf["points"].size(), 5u) << "T00 to T04";
-  EXPECT_GE(vf["touches"].size(), 1u);
+  EXPECT_EQ(vf["points"].size(), 3u) << "T00 to T02";
+  ASSERT_EQ(vf["touches"].size(), 1u);
+  EXPECT_EQ(vf["touches"][0]["within_mm"], 33);
+  EXPECT_FALSE(vf["touches"][0]["contact"].is_null());
   EXPECT_GE(vf["nearest"]["mm"].get<double>(), 4.5);
   const auto& path = vf["path"];
   EXPECT_EQ(path["q"].size(), 6 * path["t"].size());
@@ -167,9 +171,9 @@ TEST(View, WritesAPagePerBlockWithThreeJsBeside) {
   EXPECT_TRUE(data["robots"].contains("cart01"));
   EXPECT_EQ(data["robots"]["cart01"]["links"].size(), 6u);
 
-  const auto& refused = data["sections"][1];
-  EXPECT_EQ(refused["id"], "S45AL1");
-  EXPECT_EQ(refused["refusal"].get<std::string>().rfind("section 'S45AL1': movel T01 (line 26), 11% along: joint 1", 0), 0u)
+  const auto& refused = data["sections"][0];
+  EXPECT_EQ(refused["id"], "FAST");
+  EXPECT_EQ(refused["refusal"].get<std::string>().rfind("section 'FAST': movel T01 (line 21), 15% along: joint 1", 0), 0u)
       << refused["refusal"];
   EXPECT_EQ(refused["refused_at"].size(), 3u);
 
@@ -177,9 +181,11 @@ TEST(View, WritesAPagePerBlockWithThreeJsBeside) {
   weldc({"view", "tests/cases/compile/fail_simulated_path.weld", "--stdlib", "stdlib", "-o", twice.string(), "-j", "2"});
   EXPECT_EQ(read_file(twice / "SIMULATED.html"), page) << "deterministic, whatever the thread count";
 
-  const CliRun no_simulation = weldc({"compile", "tests/cases/compile/fail_simulated_path.weld", "--view", out.string()});
+  const CliRun no_simulation =
+      weldc({"compile", "tests/cases/compile/fail_simulated_path.weld", "--no-simulate", "--view", out.string()});
   EXPECT_EQ(no_simulation.code, 2);
-  EXPECT_NE(no_simulation.err.find("--view needs --simulate"), std::string::npos) << no_simulation.err;
+  EXPECT_NE(no_simulation.err.find("--view shows the simulated jobs: it cannot go with --no-simulate"), std::string::npos)
+      << no_simulation.err;
   fs::remove_all(out);
 }
 

@@ -21,10 +21,9 @@ struct CompileOptions {
   bool progress = false;  // a progress line on `err` (main sets it when that is a terminal)
   CommonOptions common;
   Disk* disk = nullptr;  // null: the real file system
-  // The path simulation of every job (--simulate), the clearance every solid keeps
-  // (--clearance), and the placement tolerance (--placement; none: each robot system's).
-  // Not yet the default: the standard programs do not all pass it (docs/compile.md).
-  bool simulate = false;
+  // The path simulation of every job (off with --no-simulate), the clearance every solid
+  // keeps (--clearance), and the placement tolerance (--placement; none: each robot system's).
+  bool simulate = true;
   double clearance_mm = 5;
   std::optional<Placement> placement;
   // weldc simulate: no job files, the simulation's report on `out` instead (of the one section

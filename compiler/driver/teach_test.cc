@@ -56,7 +56,7 @@ TEST(Teach, ABoundPointIsTaughtWithTheTorchGiven) {
       "one_point", {"T02=-45,-45,180"});
   EXPECT_EQ(run.code, 0) << run.err;
   // The joints the stdlib's own program holds for this point, taught the same way.
-  EXPECT_EQ(run.out, "  teach {\n    T02 at H2 joints(-6.72, 14.71, 4.05, -46.29, -75.38, -15.12) deg\n  }\n");
+  EXPECT_EQ(run.out, "  teach {\n    T02 at H2 joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg\n  }\n");
   EXPECT_EQ(run.err, "");
 }
 

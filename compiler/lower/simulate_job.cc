@@ -206,7 +206,11 @@ class JobRun {
   double least_sigma_ = std::numeric_limits<double>::infinity();
 };
 
-std::string signed_mm(double v) { return fmt::format("{:+.0f}", v); }
+// With its sign always, and never "-0".
+std::string signed_value(double v, int decimals) {
+  const double unit = std::pow(10.0, -decimals);
+  return fmt::format("{:+.{}f}", std::abs(v) < 0.5 * unit ? 0.0 : v, decimals);
+}
 
 // Robust, or the first displacement within the tolerance that breaks the job, and why.
 std::string check_placement(const job::Job& job, const Kinematics& robot, const std::vector<Obstacle>& plates,
@@ -217,8 +221,9 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
     const Kinematics moved(displaced(robot.robot(), d));
     const auto outcome = JobRun(job, moved, plates, limits, nullptr, nullptr).run();
     if (const Failure* f = std::get_if<Failure>(&outcome)) {
-      return fmt::format("fails: with the cart off by ({}, {}, {}) mm and {:+.1f} deg, {}", signed_mm(d.offset_mm.x()),
-                         signed_mm(d.offset_mm.y()), signed_mm(d.offset_mm.z()), to_deg(d.turn_rad), f->message);
+      return fmt::format("fails: with the cart off by ({}, {}, {}) mm and {} deg, {}", signed_value(d.offset_mm.x(), 0),
+                         signed_value(d.offset_mm.y(), 0), signed_value(d.offset_mm.z(), 0),
+                         signed_value(to_deg(d.turn_rad), 1), f->message);
     }
   }
   return "robust";

@@ -2,8 +2,8 @@ MODULE S45FG
   ! vertical_fillet_std on cart01, section S45FG of block B21P: written by weldc compile
   CONST jointtarget jT00 := [[0.0000,-28.8400,62.0900,0.0000,-96.2500,0.0000],[9E9,9E9,9E9,9E9,9E9,9E9]];
   CONST jointtarget jT01 := [[-76.3528,7.6423,33.6573,-94.0872,-46.9816,-47.0236],[9E9,9E9,9E9,9E9,9E9,9E9]];
-  CONST jointtarget jT02 := [[-11.7651,11.1528,12.1419,-50.5507,-75.0957,-19.7728],[9E9,9E9,9E9,9E9,9E9,9E9]];
-  CONST jointtarget jT03 := [[-12.4284,-20.1771,40.8630,-51.4201,-72.9872,-18.0491],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT02 := [[-15.1193,11.4348,13.7083,-53.0436,-75.1101,-22.1224],[9E9,9E9,9E9,9E9,9E9,9E9]];
+  CONST jointtarget jT03 := [[-15.7556,-19.9174,42.5890,-53.8636,-73.1562,-20.4318],[9E9,9E9,9E9,9E9,9E9,9E9]];
   CONST jointtarget jT04 := [[-77.9189,-21.0685,59.3861,-97.9204,-46.0387,-42.7220],[9E9,9E9,9E9,9E9,9E9,9E9]];
   VAR robtarget pP01;
   VAR robtarget pP02;

@@ -7,7 +7,7 @@ CREATE		= DATE 00-01-01  TIME 00:00:00;
 MODIFIED	= DATE 00-01-01  TIME 00:00:00;
 FILE_NAME	= ;
 VERSION		= 0;
-LINE_COUNT	= 70;
+LINE_COUNT	= 89;
 MEMORY_SIZE	= 0;
 PROTECT		= READ_WRITE;
 TCD:  STACK_SIZE	= 0,
@@ -23,7 +23,7 @@ CONTROL_CODE	= 00000000 00000000;
    2:  UTOOL_NUM=1 ;
    3:  CALL HOME(1,20) ;
    4:J P[1] 20% FINE ;
-   5:L P[2] 100mm/sec FINE ;
+   5:L P[2] 50mm/sec FINE ;
    6:L P[3] 50mm/sec FINE ;
    7:  CALL TOUCH(3,-1,50.000,10.000,30) ;
    8:L P[13] 30mm/sec FINE INC ;
@@ -46,50 +46,69 @@ CONTROL_CODE	= 00000000 00000000;
   25:  CALL TOUCH(1,1,50.000,10.000,35) ;
   26:L P[18] 30mm/sec FINE INC ;
   27:  PR[3]=LPOS ;
-  28:L P[7] 50mm/sec FINE ;
-  29:  CALL TOUCH(3,-1,50.000,10.000,36) ;
+  28:L P[6] 50mm/sec FINE ;
+  29:  CALL TOUCH(2,-1,50.000,10.000,36) ;
   30:L P[19] 30mm/sec FINE INC ;
-  31:  PR[4]=LPOS ;
-  32:L P[9] 50mm/sec FINE ;
-  33:  CALL TOUCH(2,-1,50.000,10.000,37) ;
-  34:L P[20] 30mm/sec FINE INC ;
-  35:  CALL TOUCH(1,-1,50.000,10.000,38) ;
-  36:L P[21] 30mm/sec FINE INC ;
-  37:  PR[5]=LPOS ;
-  38:L PR[3] 50mm/sec FINE ;
-  39:  Arc Start[12] ;
-  40:  Weave Sine[12] ;
-  41:L P[6] WELD_SPEED FINE ;
-  42:  Weave End ;
-  43:  Arc End[1] ;
-  44:  Arc Start[11] ;
-  45:C PR[4]
-    :  P[8] 20cm/min FINE ;
-  46:  Arc End[1] ;
-  47:  Arc Start[12] ;
-  48:  Weave Sine[12] ;
-  49:L PR[5] WELD_SPEED FINE ;
-  50:  Weave End ;
-  51:  Arc End[2] ;
-  52:L P[10] 50mm/sec FINE ;
-  53:  CALL TOUCH(3,-1,50.000,10.000,39) ;
-  54:L P[22] 30mm/sec FINE INC ;
-  55:  CALL TOUCH(2,-1,50.000,10.000,40) ;
-  56:L P[23] 30mm/sec FINE INC ;
-  57:  PR[6]=LPOS ;
-  58:L P[11] 50mm/sec FINE ;
-  59:  CALL TOUCH(3,-1,50.000,10.000,41) ;
-  60:L P[24] 30mm/sec FINE INC ;
-  61:  CALL TOUCH(2,-1,50.000,10.000,42) ;
-  62:L P[25] 30mm/sec FINE INC ;
-  63:  PR[7]=LPOS ;
-  64:L PR[6] 50mm/sec FINE ;
-  65:  Arc Start[22] ;
-  66:L PR[7] 32cm/min FINE ;
-  67:  Arc End[2] ;
-  68:L P[12] 50mm/sec FINE ;
-  69:J P[1] 20% FINE ;
-  70:  CALL HOME(1,20) ;
+  31:  CALL TOUCH(1,1,50.000,10.000,37) ;
+  32:L P[20] 30mm/sec FINE INC ;
+  33:  PR[4]=LPOS ;
+  34:L P[21] 30mm/sec FINE INC ;
+  35:L P[22] 30mm/sec FINE INC ;
+  36:L P[23] 30mm/sec FINE INC ;
+  37:  CALL TOUCH(3,-1,50.000,10.000,38) ;
+  38:L P[24] 30mm/sec FINE INC ;
+  39:  PR[5]=LPOS ;
+  40:L P[7] 60cm/min FINE ;
+  41:L P[8] 20mm/sec FINE ;
+  42:  CALL TOUCH(2,-1,50.000,10.000,39) ;
+  43:L P[25] 30mm/sec FINE INC ;
+  44:  CALL TOUCH(1,-1,50.000,10.000,40) ;
+  45:L P[26] 30mm/sec FINE INC ;
+  46:  PR[6]=LPOS ;
+  47:L P[9] 25mm/sec FINE ;
+  48:  CALL TOUCH(2,-1,50.000,10.000,41) ;
+  49:L P[27] 30mm/sec FINE INC ;
+  50:  CALL TOUCH(1,-1,50.000,10.000,42) ;
+  51:L P[28] 30mm/sec FINE INC ;
+  52:  PR[7]=LPOS ;
+  53:L P[8] 50mm/sec FINE ;
+  54:L P[7] 20mm/sec FINE ;
+  55:L P[6] 20mm/sec FINE ;
+  56:L PR[3] 50mm/sec FINE ;
+  57:  Arc Start[12] ;
+  58:  Weave Sine[12] ;
+  59:L PR[4] WELD_SPEED FINE ;
+  60:  Weave End ;
+  61:  Arc End[1] ;
+  62:  Arc Start[11] ;
+  63:C PR[5]
+    :  PR[6] 20cm/min FINE ;
+  64:  Arc End[1] ;
+  65:  Arc Start[12] ;
+  66:  Weave Sine[12] ;
+  67:L PR[7] WELD_SPEED FINE ;
+  68:  Weave End ;
+  69:  Arc End[2] ;
+  70:L P[10] 50mm/sec FINE ;
+  71:  CALL TOUCH(3,-1,50.000,10.000,43) ;
+  72:L P[29] 30mm/sec FINE INC ;
+  73:  CALL TOUCH(2,-1,50.000,10.000,44) ;
+  74:L P[30] 30mm/sec FINE INC ;
+  75:  PR[8]=LPOS ;
+  76:L P[11] 50mm/sec FINE ;
+  77:  CALL TOUCH(3,-1,50.000,10.000,45) ;
+  78:L P[31] 30mm/sec FINE INC ;
+  79:  CALL TOUCH(2,-1,50.000,10.000,46) ;
+  80:L P[32] 30mm/sec FINE INC ;
+  81:  PR[9]=LPOS ;
+  82:L PR[8] 50mm/sec FINE ;
+  83:  Arc Start[22] ;
+  84:L PR[9] 32cm/min FINE ;
+  85:  Arc End[2] ;
+  86:L P[12] 50mm/sec FINE ;
+  87:L P[33] 50mm/sec FINE INC ;
+  88:J P[1] 20% FINE ;
+  89:  CALL HOME(1,20) ;
 /POS
 P[1:"T00"]{
    GP1:
@@ -112,44 +131,44 @@ P[3:"T02"]{
 P[4:"T03"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=    -21.427 deg,	J2=     20.672 deg,	J3=     12.024 deg,
-	J4=    -19.622 deg,	J5=    -92.370 deg,	J6=    -12.549 deg
+	J1=    -64.589 deg,	J2=     12.763 deg,	J3=      6.007 deg,
+	J4=    -85.601 deg,	J5=    -60.721 deg,	J6=    -20.655 deg
 };
 P[5:"T04"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=    -64.151 deg,	J2=      8.071 deg,	J3=     -1.196 deg,
-	J4=   -107.004 deg,	J5=    -58.824 deg,	J6=     -6.006 deg
+	J1=    -66.685 deg,	J2=      8.078 deg,	J3=     -1.409 deg,
+	J4=   -109.715 deg,	J5=    -58.605 deg,	J6=     -5.629 deg
 };
 P[6:"T05"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=    -60.109 deg,	J2=    -19.726 deg,	J3=     23.995 deg,
-	J4=   -104.273 deg,	J5=    -59.566 deg,	J6=     -3.198 deg
+	J1=    -66.926 deg,	J2=    -17.916 deg,	J3=     22.470 deg,
+	J4=   -111.113 deg,	J5=    -59.023 deg,	J6=     -3.169 deg
 };
 P[7:"T06"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=     -2.262 deg,	J2=    -15.048 deg,	J3=     46.859 deg,
-	J4=     -2.645 deg,	J5=    -93.749 deg,	J6=     -2.742 deg
+	J1=     -2.475 deg,	J2=    -13.835 deg,	J3=     47.970 deg,
+	J4=     -2.895 deg,	J5=    -96.059 deg,	J6=     -2.976 deg
 };
 P[8:"T07"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=     32.591 deg,	J2=    -19.131 deg,	J3=     -3.880 deg,
-	J4=     90.040 deg,	J5=    -61.021 deg,	J6=    -26.577 deg
+	J1=     37.288 deg,	J2=    -17.394 deg,	J3=     -5.098 deg,
+	J4=     94.023 deg,	J5=    -62.780 deg,	J6=    -25.823 deg
 };
 P[9:"T08"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=     36.336 deg,	J2=      8.563 deg,	J3=    -28.910 deg,
-	J4=     92.078 deg,	J5=    -62.013 deg,	J6=    -23.468 deg
+	J1=     38.048 deg,	J2=      8.549 deg,	J3=    -28.981 deg,
+	J4=     93.716 deg,	J5=    -62.604 deg,	J6=    -23.507 deg
 };
 P[10:"T09"]{
    GP1:
 	UF : 0, UT : 1,
-	J1=     16.955 deg,	J2=     20.715 deg,	J3=      4.125 deg,
-	J4=     14.206 deg,	J5=    -86.243 deg,	J6=      6.141 deg
+	J1=     39.639 deg,	J2=     13.077 deg,	J3=    -21.209 deg,
+	J4=     73.532 deg,	J5=    -60.388 deg,	J6=     -9.260 deg
 };
 P[11:"T10"]{
    GP1:
@@ -196,37 +215,37 @@ P[17]{
 P[18]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -10.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
+	X =     -3.000  mm,	Y =     -7.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[19]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      0.000  mm,	Y =      0.000  mm,	Z =     10.000  mm,
+	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[20]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	X =     -3.000  mm,	Y =     -7.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[21]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     10.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
+	X =    -10.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[22]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      0.000  mm,	Y =      0.000  mm,	Z =     10.000  mm,
+	X =      0.000  mm,	Y =      0.000  mm,	Z =     40.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[23]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	X =     16.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[24]{
@@ -239,6 +258,54 @@ P[25]{
    GP1:
 	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[26]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      3.000  mm,	Y =     -7.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[27]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[28]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      3.000  mm,	Y =     -7.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[29]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =      0.000  mm,	Z =     10.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[30]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[31]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =      0.000  mm,	Z =     10.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[32]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
+	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[33]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      0.000  mm,	Y =     80.000  mm,	Z =     80.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 /END

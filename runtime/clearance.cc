@@ -70,6 +70,14 @@ double exact(const Pair& pair) {
   return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
 }
 
+// How near two solids can be at most, to 0.01 mm (while apart), cheaper than FCL measures it:
+// which of a group's pairs need measuring.
+constexpr double kTightness_mm = 0.01;
+double tight_bound(const Pair& pair) {
+  return pair.box != nullptr ? distance_lower_bound(*pair.capsule, *pair.box, kTightness_mm)
+                             : distance_lower_bound(*pair.capsule, *pair.other_capsule);
+}
+
 // A group's nearest pair found so far: its distance (or bound) and which pair.
 struct Nearest {
   double mm = SplitClearance::kNone;
@@ -77,15 +85,40 @@ struct Nearest {
   bool bound_only = false;  // `mm` is the pair's bound, not measured
 };
 
-// The nearest pair of a group: the exact distance of `first` (the pair with the nearest bound),
-// then of those whose bound is below the nearest found (most pairs are far apart, and their
-// bound alone says so).
-Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first) {
-  Nearest best{exact(*first), first, false};
+// The nearest pair of a group. Each pair's tight bound where its sphere bound is below the
+// least found (most pairs are far apart, and the sphere alone says so); where the least is
+// `far_mm` or more, it stands as the group's. Else FCL measures that pair, and any other whose
+// tight bound is below what it measured.
+Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first, double far_mm) {
+  struct Candidate {
+    double bound;
+    const Pair* pair;
+  };
+  std::array<Candidate, 64> near;  // a group's pairs with the least bounds
+  size_t count = 0;
+  Nearest best{tight_bound(*first), first, true};
+  near[count++] = {best.mm, first};
   for (const Pair& pair : pairs) {
     if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
-    const double d = exact(pair);
-    if (d < best.mm) best = {d, &pair, false};
+    const double b = tight_bound(pair);
+    if (count < near.size()) near[count++] = {b, &pair};
+    if (b < best.mm) best = {b, &pair, true};
+  }
+  if (best.mm >= far_mm && count < near.size()) return best;
+  if (count == near.size()) {  // too many to keep: measure them all, as before
+    best = {exact(*first), first, false};
+    for (const Pair& pair : pairs) {
+      if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
+      const double d = exact(pair);
+      if (d < best.mm) best = {d, &pair, false};
+    }
+    return best;
+  }
+  best = {exact(*best.pair), best.pair, false};
+  for (size_t k = 0; k < count; ++k) {
+    if (near[k].pair == best.pair || near[k].bound >= best.mm) continue;
+    const double d = exact(*near[k].pair);
+    if (d < best.mm) best = {d, near[k].pair, false};
   }
   return best;
 }
@@ -102,7 +135,7 @@ SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
   for (int g = 0; g < kGroups; ++g) {
     if (first[g] == nullptr) continue;
     nearest[g] = first[g]->lower_bound >= far_mm ? Nearest{first[g]->lower_bound, first[g], true}
-                                                 : nearest_in(pairs, g, first[g]);
+                                                 : nearest_in(pairs, g, first[g], far_mm);
   }
   int least = -1;
   for (;;) {  // the nearest of all must be a distance, not a bound
@@ -111,7 +144,7 @@ SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
       if (nearest[g].pair != nullptr && (least < 0 || nearest[g].mm < nearest[least].mm)) least = g;
     }
     if (least < 0 || !nearest[least].bound_only) break;
-    nearest[least] = nearest_in(pairs, least, nearest[least].pair);
+    nearest[least] = nearest_in(pairs, least, first[least], SplitClearance::kNone);  // measured, whatever its bound
   }
   SplitClearance out;
   out.torch_mm = nearest[kTorchGroup].mm;
@@ -166,47 +199,54 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                                bool tip_may_touch, double far_mm) {
+  static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
+  static const std::string kTorch = "torch", kTipZone = "torch tip", kCart = "cart";
+  // The solids placed and their pairs, in buffers kept from one call to the next (the path
+  // simulator measures hundreds of thousands of times per block): refilled, not reallocated.
+  struct Scratch {
+    std::array<Placed, kAxes> links;
+    Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}}, tip_zone{&kTipZone, kAxes, {}, {}};
+    Placed cart{&kCart, 0, {}, {}};
+    std::vector<Placed> plates;
+    std::vector<Pair> pairs;
+  };
+  thread_local Scratch s;
   const ArmVolume& volume = robot.robot().volume;
   const auto frames = robot.frames(q);  // base, links 1..6, tip
-  static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
-  static const std::string kTorch = "torch", kCart = "cart";
-  std::vector<Placed> parts;
-  parts.reserve(kAxes);
+  auto place = [](Placed& part, const Frame& frame, const std::vector<Capsule>& capsules) {
+    part.capsules.clear();
+    for (const Capsule& c : capsules) part.capsules.push_back(frame * c);
+  };
   for (int i = 0; i < kAxes; ++i) {
-    Placed link{&kLinkNames[i], i + 1, {}, {}};
-    for (const Capsule& c : volume.links[i]) link.capsules.push_back(frames[i + 1] * c);
-    parts.push_back(std::move(link));
+    s.links[i].part = &kLinkNames[i];
+    s.links[i].link = i + 1;
+    place(s.links[i], frames[i + 1], volume.links[i]);
   }
-  static const std::string kTipZone = "torch tip";
-  Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}}, tip_zone{&kTipZone, kAxes, {}, {}};
-  for (const Capsule& c : volume.torch) torch.capsules.push_back(frames[kAxes + 1] * c);
-  for (const Capsule& c : torch_outside_tip_zone(volume.torch, volume.tip_zone_mm)) {
-    torch_near_plates.capsules.push_back(frames[kAxes + 1] * c);
+  const Frame& tip = frames[kAxes + 1];
+  place(s.torch, tip, volume.torch);
+  place(s.torch_near_plates, tip, torch_outside_tip_zone(volume.torch, volume.tip_zone_mm));
+  place(s.tip_zone, tip, tip_may_touch ? std::vector<Capsule>{} : torch_inside_tip_zone(volume.torch, volume.tip_zone_mm));
+  s.cart.boxes.clear();
+  for (const Box& b : volume.cart) s.cart.boxes.push_back(frames[0] * b);
+  s.plates.resize(obstacles.size());
+  for (size_t k = 0; k < obstacles.size(); ++k) {
+    s.plates[k].part = &obstacles[k].name;
+    s.plates[k].boxes.assign(1, obstacles[k].box);
   }
-  if (!tip_may_touch) {
-    for (const Capsule& c : torch_inside_tip_zone(volume.torch, volume.tip_zone_mm)) {
-      tip_zone.capsules.push_back(frames[kAxes + 1] * c);
-    }
-  }
-  Placed cart{&kCart, 0, {}, {}};
-  for (const Box& b : volume.cart) cart.boxes.push_back(frames[0] * b);
-  std::vector<Placed> plates;
-  plates.reserve(obstacles.size());
-  for (const Obstacle& o : obstacles) plates.push_back({&o.name, 0, {}, {o.box}});
 
-  std::vector<Pair> pairs;
-  pairs.reserve(64);
-  for (const Placed& plate : plates) {
-    for (const Placed& p : parts) add_pairs(pairs, p, plate);
-    add_pairs(pairs, torch_near_plates, plate, kTorchGroup);
-    add_pairs(pairs, tip_zone, plate, kTipZoneGroup);
+  std::vector<Pair>& pairs = s.pairs;
+  pairs.clear();
+  for (const Placed& plate : s.plates) {
+    for (const Placed& p : s.links) add_pairs(pairs, p, plate);
+    add_pairs(pairs, s.torch_near_plates, plate, kTorchGroup);
+    add_pairs(pairs, s.tip_zone, plate, kTipZoneGroup);
   }
   for (int i = 0; i < kAxes; ++i) {
-    for (int j = i + 2; j < kAxes; ++j) add_pairs(pairs, parts[i], parts[j]);
+    for (int j = i + 2; j < kAxes; ++j) add_pairs(pairs, s.links[i], s.links[j]);
   }
-  for (int i = 0; i < 4; ++i) add_pairs(pairs, torch, parts[i]);
-  for (int i = 2; i < kAxes; ++i) add_pairs(pairs, cart, parts[i]);
-  add_pairs(pairs, cart, torch);
+  for (int i = 0; i < 4; ++i) add_pairs(pairs, s.torch, s.links[i]);
+  for (int i = 2; i < kAxes; ++i) add_pairs(pairs, s.cart, s.links[i]);
+  add_pairs(pairs, s.cart, s.torch);
   return nearest_by_group(pairs, far_mm);
 }
 

@@ -84,6 +84,44 @@ double distance(const Capsule& capsule, const Capsule& other) {
   return distance_between(c.geometry(), c.transform, e.geometry(), e.transform);
 }
 
+double distance_lower_bound(const Capsule& capsule, const Box& box, double tolerance_mm) {
+  const Vec3 a = box.pose.R.transpose() * (capsule.a - box.pose.p);
+  const Vec3 d = box.pose.R.transpose() * (capsule.b - capsule.a);
+  const Vec3 half = 0.5 * box.size;
+  auto apart = [&](double t) { return ((a + t * d).cwiseAbs() - half).cwiseMax(0.0).norm(); };
+  const double length = d.norm();
+  constexpr double kShrink = 0.6180339887498949;  // of the interval, each step
+  double lo = 0, hi = 1, x = hi - kShrink, y = lo + kShrink;
+  double fx = apart(x), fy = apart(y), best = std::min({apart(0), apart(1), fx, fy});
+  while ((hi - lo) * length > tolerance_mm) {
+    if (fx <= fy) {
+      hi = y, y = x, fy = fx, x = hi - kShrink * (hi - lo), fx = apart(x);
+      best = std::min(best, fx);
+    } else {
+      lo = x, x = y, fx = fy, y = lo + kShrink * (hi - lo), fy = apart(y);
+      best = std::min(best, fy);
+    }
+  }
+  // The least value lies in [lo, hi]; the distance moves by at most `length` per unit of t.
+  return std::max(0.0, best - (hi - lo) * length) - capsule.radius;
+}
+
+double distance_lower_bound(const Capsule& one, const Capsule& other) {
+  // The closest points of the segments a + s u and c + t v, s and t clamped to [0, 1].
+  const Vec3 u = one.b - one.a, v = other.b - other.a, w = one.a - other.a;
+  const double uu = u.dot(u), vv = v.dot(v), uv = u.dot(v), uw = u.dot(w), vw = v.dot(w);
+  const double denominator = uu * vv - uv * uv;
+  double s = denominator > 1e-12 * uu * vv ? std::clamp((uv * vw - vv * uw) / denominator, 0.0, 1.0) : 0.0;
+  double t = vv > 0 ? (uv * s + vw) / vv : 0.0;
+  if (t < 0 || t > 1) {
+    t = std::clamp(t, 0.0, 1.0);
+    s = uu > 0 ? std::clamp((uv * t - uw) / uu, 0.0, 1.0) : 0.0;
+  }
+  const double apart = (w + s * u - t * v).norm();
+  // Rounding: a micrometre less, so that it stays a bound.
+  return apart - one.radius - other.radius - 1e-3;
+}
+
 bool strictly_inside(const Box& box, const Vec3& point) {
   const Vec3 local = box.pose.R.transpose() * (point - box.pose.p);
   return (local.cwiseAbs().array() < 0.5 * box.size.array()).all();

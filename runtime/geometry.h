@@ -38,6 +38,15 @@ double distance(const Capsule& capsule, const Capsule& other);
 // (mm), 0 when the origin is strictly inside, none when the ray misses. A ray that only runs
 // along a face or touches an edge counts as entering there.
 std::optional<double> ray_entry(const Box& box, const Vec3& origin, const Vec3& direction);
+
+// While the two are apart, no more than distance(capsule, box) and within `tolerance_mm` of it;
+// where they touch or overlap, 0 or less (how deep is FCL's to say): what tells, without FCL,
+// which pairs FCL need not measure. (The distance from a point of
+// the segment to the box is convex along the segment: a golden-section search finds its
+// least value, and the search's last interval bounds how far it can be from the true one.)
+double distance_lower_bound(const Capsule& capsule, const Box& box, double tolerance_mm);
+// The same for two capsules: their segments' distance in closed form, less the radii.
+double distance_lower_bound(const Capsule& capsule, const Capsule& other);
 bool strictly_inside(const Box& box, const Vec3& point);
 
 }  // namespace weldc

@@ -1,6 +1,7 @@
 #include "runtime/geometry.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -49,6 +50,40 @@ TEST(Geometry, SolidsMoveWithTheirFrame) {
   EXPECT_LT((moved.b - Vec3(1000, 100, 0)).norm(), 1e-12);
   const Box box = f * box_between({0, 0, 0}, {10, 20, 30});
   EXPECT_LT((box.pose.p - Vec3(990, 5, 15)).norm(), 1e-12);
+}
+
+// The cheap bounds the clearance culls pairs by: while the solids are apart, never above FCL's
+// distance and within their tolerance of it; where they overlap, 0 or less (an overlap's depth
+// is FCL's to measure), over capsules and boxes placed at random.
+TEST(Geometry, TheLowerBoundsHoldAndAreTight) {
+  std::srand(7);
+  auto random = [](double lo, double hi) { return lo + (hi - lo) * std::rand() / RAND_MAX; };
+  auto point = [&](double r) { return Vec3(random(-r, r), random(-r, r), random(-r, r)); };
+  int apart = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Capsule c{point(300), point(300), random(1, 20)};
+    const Capsule e{point(300), point(300), random(1, 20)};
+    Box box;
+    box.pose.R = Eigen::AngleAxisd(random(0, 3), point(1).normalized()).toRotationMatrix();
+    box.pose.p = point(100);
+    box.size = Vec3(random(5, 400), random(5, 400), random(5, 40));
+    const double to_box = distance(c, box), bound = distance_lower_bound(c, box, 0.01);
+    if (to_box > 0) {
+      ++apart;
+      EXPECT_LE(bound, to_box + 1e-6) << k;
+      EXPECT_LE(to_box - bound, 0.01 + 1e-3) << k << ": within the tolerance, and FCL's own GJK accuracy";
+    } else {
+      EXPECT_LE(bound, 1e-6) << k;
+    }
+    const double to_capsule = distance(c, e), capsule_bound = distance_lower_bound(c, e);
+    if (to_capsule > 0) {
+      EXPECT_LE(capsule_bound, to_capsule + 1e-6) << k;
+      EXPECT_LE(to_capsule - capsule_bound, 1e-3 + 1e-6) << k;
+    } else {
+      EXPECT_LE(capsule_bound, 1e-6) << k;
+    }
+  }
+  EXPECT_GT(apart, 500) << "enough of them apart to say the bound is tight";
 }
 
 }  // namespace

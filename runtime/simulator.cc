@@ -193,8 +193,12 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
   *budget = Budget();
   if (!has_solids_) return true;
   // Pairs farther apart than this by their bound are taken at their bound: it steps far enough.
-  const double far_mm = limits_.clearance_mm + 50;
-  const SplitClearance split = split_clearance(robot_, q, plates_, tip_may_touch, far_mm);
+  const double far_mm = limits_.clearance_mm + 1;
+  // A move starts where the one before it ended: that measure, taken again.
+  if (!last_measure_ || last_measure_->q != q || last_measure_->tip_may_touch != tip_may_touch) {
+    last_measure_ = LastMeasure{q, tip_may_touch, split_clearance(robot_, q, plates_, tip_may_touch, far_mm)};
+  }
+  const SplitClearance& split = last_measure_->split;
   const Clearance& c = split.nearest;
   if (!c.measured()) return true;
   if (!report.nearest.measured() || c.mm < report.nearest.mm) {
@@ -348,10 +352,13 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
       return report;
     }
-    report.least_singular_value = smallest_singular_value(robot_, r.joints);
-    if (report.least_singular_value < limits_.singularity_margin) {
-      report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
-      return report;
+    // The value itself only where the factorisation says it is near the margin.
+    if (!singular_values_above(robot_, r.joints, 3 * limits_.singularity_margin)) {
+      report.least_singular_value = smallest_singular_value(robot_, r.joints);
+      if (report.least_singular_value < limits_.singularity_margin) {
+        report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
+        return report;
+      }
     }
     accept(r.joints, end, duration_s);
     report.samples = 1;

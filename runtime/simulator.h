@@ -161,6 +161,12 @@ class PathSimulator {
   std::array<double, kAxes> reach_{};  // how far from joint i's axis any solid it moves can be, mm
   double torch_reach_ = 0;  // how far from the tip any point of the torch is, mm
   bool has_solids_ = false;
+  struct LastMeasure {
+    Joints q;
+    bool tip_may_touch;
+    SplitClearance split;
+  };
+  std::optional<LastMeasure> last_measure_;
   IkOptions ik_;
   Joints q_ = Joints::Zero();
   bool placed_ = false;

@@ -62,8 +62,10 @@ struct CompileRun {
   std::string out, err;
 };
 
+// Tests of what the path simulation does not change (the job files, the writes) pass
+// `simulate` false: the simulation is the slow part of a compile, and has tests of its own.
 CompileRun compile(const std::vector<std::string>& files, const fs::path& out_dir, int threads = 2, Disk* disk = nullptr,
-                   std::vector<std::string> targets = {"ref"}) {
+                   std::vector<std::string> targets = {"ref"}, bool simulate = true) {
   // Paths print as given: relative to the repository, the same on every machine.
   fs::current_path(kRoot);
   CompileOptions options;
@@ -72,6 +74,7 @@ CompileRun compile(const std::vector<std::string>& files, const fs::path& out_di
   options.common.stdlib = {"stdlib"};
   options.disk = disk;
   options.targets = std::move(targets);
+  options.simulate = simulate;
   std::ostringstream out, err;
   const int code = run_compile(files, options, out, err);
   return {code, out.str(), err.str()};
@@ -127,10 +130,10 @@ TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
 
 TEST(CompileExample, TheCsvTableGivesTheSameOutputAsTheWeldManifest) {
   const fs::path out = scratch();
-  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "weld").code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "weld", 2, nullptr, {"ref"}, false).code, 0);
   std::vector<std::string> files = {"examples/blocks/B21P.csv"};
   for (int n = 2; n <= 6; ++n) files.push_back("examples/blocks/systems/cart0" + std::to_string(n) + ".weld");
-  const CompileRun run = compile(files, out / "csv");
+  const CompileRun run = compile(files, out / "csv", 2, nullptr, {"ref"}, false);
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(tree(out / "weld"), tree(out / "csv"));
 }
@@ -156,7 +159,7 @@ void expect_within_step(const std::string& values, char separator, const Json& p
 // within the default tolerance of where the index says, and index.json reports that deviation.
 TEST(CompileExample, WrittenJointsKeepTheTipWithinTheTolerance) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
   const auto files = tree(out / "B21P");
@@ -193,7 +196,7 @@ TEST(CompileExample, WrittenJointsKeepTheTipWithinTheTolerance) {
 // the orientation taught: computed here again from the manifest, independently of compile.
 TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation) {
   const fs::path out = scratch();
-  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref"}, false).code, 0);
   const Json index = Json::parse(read(out / "B21P/index.json"));
 
   Diagnostics diags;
@@ -313,22 +316,22 @@ class FailingDisk : public RealDisk {
 TEST(CompileOutput, AFailingWriteLeavesNoPartialFileAndTheEarlierOutputAsItWas) {
   const fs::path out = scratch();
   FailingDisk first_run(50);
-  const CompileRun failed = compile({"examples/blocks/B21P.weld"}, out, 2, &first_run);
+  const CompileRun failed = compile({"examples/blocks/B21P.weld"}, out, 2, &first_run, {"ref"}, false);
   EXPECT_EQ(failed.code, 1);
   EXPECT_NE(failed.err.find("error: block 'B21P' not written: cannot write 'S"), std::string::npos) << failed.err;
   EXPECT_NE(failed.err.find("No space left on device [E0709]"), std::string::npos) << failed.err;
   EXPECT_EQ(tree(out), (std::map<std::string, std::string>{})) << "nothing at all, not even a hidden folder";
 
-  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref"}, false).code, 0);
   const auto good = tree(out);
   FailingDisk second_run(120);
-  EXPECT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, &second_run).code, 1);
+  EXPECT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, &second_run, {"ref"}, false).code, 1);
   EXPECT_EQ(tree(out), good);
 }
 
 TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
   const fs::path out = scratch();
-  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out).code, 0);
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref"}, false).code, 0);
   // The same block, now with one section that does not compile and one gone.
   const fs::path manifest = out.string() + "-manifest.weld";
   std::ofstream(manifest) << "import programs/vertical_fillet\nimport robots/cart01\n"
@@ -348,7 +351,7 @@ TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
 // Every FANUC TP file of the block: its structure holds, and its joints are the index's.
 TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u);
@@ -414,7 +417,7 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
 // positions, and pulses that are the index's joints times mini6's pulses per degree.
 TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"inform"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"inform"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   for (const char* f : {"cart01/S45FG.JBI", "cart01/S45FL1.JBI"}) expect_golden(files.at(f), fs::path("B21P") / f);
@@ -470,7 +473,7 @@ TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
 // identifier used is declared, and the jointtargets are the index's joints.
 TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"rapid"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"rapid"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   for (const char* f : {"cart01/S45FG.mod", "cart01/S45FL1.mod"}) expect_golden(files.at(f), fs::path("B21P") / f);
@@ -523,7 +526,7 @@ TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
 // every point the .src moves to declared in the .dat, E6AXIS values the index's joints.
 TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"krl"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"krl"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   for (const char* f : {"cart01/S45FG.src", "cart01/S45FG.dat"}) expect_golden(files.at(f), fs::path("B21P") / f);
@@ -565,7 +568,7 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
 // With every target at once: one joint solution for all of them, and the index lists each file.
 TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
   const fs::path out = scratch();
-  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"});
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "inform", "krl", "rapid", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   const Json index = Json::parse(files.at("index.json"));

@@ -69,6 +69,8 @@ class Kinematics {
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
   const Frame& tool() const { return tool_; }
+  // Trans(a, 0, d) * Rotx(alpha) * Roty(beta) of link i (0-based): A_i without its joint's turn.
+  const Frame& link_constant(int i) const { return link_constant_[i]; }
 
  private:
   // A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of theta_i = q_i + dtheta_i

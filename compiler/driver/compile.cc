@@ -373,7 +373,7 @@ std::string block_view(const ast::Block& block, const std::vector<Work>& work) {
     v.robot = w.section->robot.text;
     if (w.resolved) {
       v.program = w.inputs.program;
-      v.model = &w.inputs.robot->robot();
+      v.robot_system = w.inputs.robot;
       v.scene = &w.scene;
     }
     if (w.job && w.job->simulation) v.simulation = &*w.job->simulation;

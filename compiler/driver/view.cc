@@ -39,16 +39,17 @@ Json box_json(const Box& box) { return {{"pose", frame_json(box.pose)}, {"size",
 
 // The robot as the page's forward kinematics needs it, exactly as runtime/kinematics does it:
 // W_T_E = base * A_1(q_1) ... A_6(q_6) * tool, A_i = Rotz(q_i + dtheta_i) * constant_i.
-Json robot_json(const RobotModel& robot) {
+Json robot_json(const Kinematics& kinematics) {
+  const RobotModel& robot = kinematics.robot();
   Json links = Json::array();
   for (int i = 0; i < kAxes; ++i) {
-    const HayatiLink& l = robot.links[i];
-    const Frame constant{rot_x(l.alpha) * rot_y(l.beta), Vec3(l.a, 0, l.d)};
-    links.push_back({{"dtheta", l.dtheta}, {"constant", frame_json(constant)}, {"capsules", capsules_json(robot.volume.links[i])}});
+    links.push_back({{"dtheta", robot.links[i].dtheta},
+                     {"constant", frame_json(kinematics.link_constant(i))},
+                     {"capsules", capsules_json(robot.volume.links[i])}});
   }
   Json cart = Json::array();
   for (const Box& b : robot.volume.cart) cart.push_back(box_json(b));
-  return {{"base", frame_json(frame_from(robot.base))}, {"tool", frame_json(frame_from(robot.tool))}, {"links", links},
+  return {{"base", frame_json(frame_from(robot.base))}, {"tool", frame_json(kinematics.tool())}, {"links", links},
           {"torch", capsules_json(robot.volume.torch)}, {"tip_zone_mm", robot.volume.tip_zone_mm}, {"cart", cart}};
 }
 
@@ -87,11 +88,9 @@ Json path_json(const job::Program& program, const PathRecord& path, Json* touche
     if (in.arc) seg["condition"] = *in.arc;
     segments.push_back(std::move(seg));
     if (const job::Touch* touch = std::get_if<job::Touch>(&in.op)) {
-      Vec3 direction = Vec3::Zero();
-      direction[touch->axis] = touch->sign;
       const Vec3& start = trace[s.first > 0 ? s.first - 1 : s.first].tip.p;
       const bool refused_here = !path.refusal.empty() && &s == &path.segments.back();
-      touches->push_back({{"from", mm(start)}, {"direction", mm(direction)}, {"within_mm", touch->within_mm},
+      touches->push_back({{"from", mm(start)}, {"direction", mm(touch->direction())}, {"within_mm", touch->within_mm},
                           {"contact", refused_here ? Json(nullptr) : mm(trace[s.end - 1].tip.p)}});
     }
   }
@@ -165,7 +164,7 @@ std::optional<std::string> read_whole(const std::filesystem::path& path) {
 std::string view_page(const std::string& block, const std::vector<ViewSection>& sections) {
   Json robots = Json::object(), list = Json::array();
   for (const ViewSection& s : sections) {
-    if (s.model != nullptr && !robots.contains(s.robot)) robots[s.robot] = robot_json(*s.model);
+    if (s.robot_system != nullptr && !robots.contains(s.robot)) robots[s.robot] = robot_json(*s.robot_system);
     list.push_back(section_json(s));
   }
   const Json data{{"block", block}, {"robots", robots}, {"sections", list}};

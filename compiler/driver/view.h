@@ -18,7 +18,7 @@ namespace weldc {
 struct ViewSection {
   std::string id, type, robot;
   const job::Program* program = nullptr;     // none: the section never got that far
-  const RobotModel* model = nullptr;         // its robot system; none: not loaded
+  const Kinematics* robot_system = nullptr;  // none: not loaded
   const SectionScene* scene = nullptr;       // none: nothing to draw
   const job::Simulation* simulation = nullptr;  // none: refused (or not simulated)
   std::string refusal;                       // the first error's message, if refused

@@ -78,6 +78,12 @@ struct Touch {
   Speed speed;
   double within_mm = 0;
   Variable result;
+  // The unit vector it searches along, in [W].
+  Eigen::Vector3d direction() const {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[axis] = sign;
+    return d;
+  }
 };
 struct GetP {
   Variable result;

@@ -39,9 +39,7 @@ struct TouchHit {
   double distance = 0;
   bool starts_inside = false;
 };
-TouchHit cast(const std::vector<Obstacle>& plates, const Vec3& start, int axis, int sign) {
-  Vec3 direction = Vec3::Zero();
-  direction[axis] = sign;
+TouchHit cast(const std::vector<Obstacle>& plates, const Vec3& start, const Vec3& direction) {
   TouchHit best;
   for (const Obstacle& o : plates) {
     if (strictly_inside(o.box, start)) return {&o, 0, true};
@@ -281,7 +279,7 @@ class SectionCompiler {
       d.notes.push_back("a touch must follow a move to a teaching point, not a home move");
       return false;
     }
-    const TouchHit hit = cast(plates_, *at, op.axis, op.sign);
+    const TouchHit hit = cast(plates_, *at, op.direction());
     if (hit.plate != nullptr && hit.starts_inside) {
       Diagnostic& d = refuse(DiagId::E0705, fmt::format("{} starts inside plate '{}', at {}", what, hit.plate->name, format_point(*at)));
       d.secondary.push_back({in.span, "this touch"});

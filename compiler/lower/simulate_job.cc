@@ -176,10 +176,8 @@ class JobRun {
 
   std::optional<Failure> step(size_t k, const job::Instruction&, const job::Touch& op) {
     if (!sim_.placed()) return not_placed(k);
-    Vec3 direction = Vec3::Zero();
-    direction[op.axis] = op.sign;
     leaving_contact_ = false;
-    std::optional<Failure> failed = book(k, sim_.touch(direction, op.speed.value, op.within_mm));
+    std::optional<Failure> failed = book(k, sim_.touch(op.direction(), op.speed.value, op.within_mm));
     if (failed) return failed;
     variables_[op.result.number] = sim_.tip();
     leaving_contact_ = true;

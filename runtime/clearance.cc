@@ -7,14 +7,6 @@
 namespace weldc {
 namespace {
 
-// A part of the robot, placed in [W].
-struct Placed {
-  const std::string* part;
-  int link = 0;  // what moves it: 0 the base (the cart, the plates), 1..6 a link (the torch: 6)
-  std::vector<Capsule> capsules;
-  std::vector<Box> boxes;
-};
-
 // A sphere holding a capsule: what a pair's cheap lower bound is taken from.
 struct Bound {
   Vec3 centre;
@@ -22,20 +14,22 @@ struct Bound {
 };
 Bound bound_of(const Capsule& c) { return {0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius}; }
 
+// A part of the robot, placed in [W], each capsule with its sphere.
+struct Placed {
+  const std::string* part;
+  int link = 0;  // what moves it: 0 the base (the cart, the plates), 1..6 a link (the torch: 6)
+  std::vector<Capsule> capsules;
+  std::vector<Bound> spheres;
+  std::vector<Box> boxes;
+};
+
 double point_to_box(const Vec3& p, const Box& box) {
   const Vec3 local = box.pose.R.transpose() * (p - box.pose.p);
   return (local.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
 }
 
 // Two solids to measure, and a distance they cannot be nearer than.
-// Groups: kTorchGroup, kTipZoneGroup, or lo * (kAxes + 1) + hi for a pair moved apart by
-// joints lo+1 .. hi.
-constexpr int kTorchGroup = (kAxes + 1) * (kAxes + 1);
-constexpr int kTipZoneGroup = kTorchGroup + 1;
-constexpr int kGroups = kTipZoneGroup + 1;
-
 struct Pair {
-  int group;
   double lower_bound;
   const Capsule* capsule;
   const Capsule* other_capsule;  // or
@@ -44,24 +38,31 @@ struct Pair {
   const std::string* other;
 };
 
+// Pairs by group: lo * (kAxes + 1) + hi for a pair moved apart by joints lo+1 .. hi,
+// kTorchGroup + k for part k of the torch against the plates, kTipZoneGroup.
+constexpr int kTorchGroup = (kAxes + 1) * (kAxes + 1);
+constexpr int kTipZoneGroup = kTorchGroup + SplitClearance::kTorchParts;
+constexpr int kGroups = kTipZoneGroup + 1;
+using Groups = std::array<std::vector<Pair>, kGroups>;
 
 // The pairs of `a` and `b`, in `group` (default: by the joints between them).
-void add_pairs(std::vector<Pair>& pairs, const Placed& a, const Placed& b, int group = -1) {
+void add_pairs(Groups& groups, const Placed& a, const Placed& b, int group = -1) {
   if (group < 0) group = std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
-  for (const Capsule& c : a.capsules) {
-    const Bound s = bound_of(c);
-    for (const Capsule& e : b.capsules) {
-      const Bound t = bound_of(e);
-      pairs.push_back({group, (s.centre - t.centre).norm() - s.radius - t.radius, &c, &e, nullptr, a.part, b.part});
+  std::vector<Pair>& pairs = groups[group];
+  for (size_t i = 0; i < a.capsules.size(); ++i) {
+    const Bound& s = a.spheres[i];
+    for (size_t j = 0; j < b.capsules.size(); ++j) {
+      const Bound& t = b.spheres[j];
+      pairs.push_back({(s.centre - t.centre).norm() - s.radius - t.radius, &a.capsules[i], &b.capsules[j], nullptr, a.part, b.part});
     }
     for (const Box& x : b.boxes) {
-      pairs.push_back({group, point_to_box(s.centre, x) - s.radius, &c, nullptr, &x, a.part, b.part});
+      pairs.push_back({point_to_box(s.centre, x) - s.radius, &a.capsules[i], nullptr, &x, a.part, b.part});
     }
   }
   for (const Box& x : a.boxes) {
-    for (const Capsule& e : b.capsules) {
-      const Bound t = bound_of(e);
-      pairs.push_back({group, point_to_box(t.centre, x) - t.radius, &e, nullptr, &x, a.part, b.part});
+    for (size_t j = 0; j < b.capsules.size(); ++j) {
+      const Bound& t = b.spheres[j];
+      pairs.push_back({point_to_box(t.centre, x) - t.radius, &b.capsules[j], nullptr, &x, a.part, b.part});
     }
   }
 }
@@ -70,11 +71,9 @@ double exact(const Pair& pair) {
   return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
 }
 
-// How near two solids can be at most, to 0.01 mm (while apart), cheaper than FCL measures it:
-// which of a group's pairs need measuring.
-constexpr double kTightness_mm = 0.01;
+// How near two solids can be at most, to a micrometre (while apart), cheaper than FCL measures it.
 double tight_bound(const Pair& pair) {
-  return pair.box != nullptr ? distance_lower_bound(*pair.capsule, *pair.box, kTightness_mm)
+  return pair.box != nullptr ? distance_lower_bound(*pair.capsule, *pair.box)
                              : distance_lower_bound(*pair.capsule, *pair.other_capsule);
 }
 
@@ -85,11 +84,21 @@ struct Nearest {
   bool bound_only = false;  // `mm` is the pair's bound, not measured
 };
 
-// The nearest pair of a group. Each pair's tight bound where its sphere bound is below the
-// least found (most pairs are far apart, and the sphere alone says so); where the least is
-// `far_mm` or more, it stands as the group's. Else FCL measures that pair, and any other whose
-// tight bound is below what it measured.
-Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first, double far_mm) {
+// A group's nearest pair by the pairs' tight bounds, each taken where the pair's sphere bound is
+// below the least found (most pairs are far apart, and the sphere alone says so). Enough to step
+// by: it is within a micrometre of the distance while the two are apart.
+Nearest bounded_in(const std::vector<Pair>& pairs, const Pair* first) {
+  Nearest best{tight_bound(*first), first, true};
+  for (const Pair& pair : pairs) {
+    if (&pair == first || pair.lower_bound >= best.mm) continue;
+    if (const double b = tight_bound(pair); b < best.mm) best = {b, &pair, true};
+  }
+  return best;
+}
+
+// A group's nearest pair, measured: FCL measures the pair of the least tight bound, and any
+// other whose tight bound is below what it measured.
+Nearest measured_in(const std::vector<Pair>& pairs, const Pair* first) {
   struct Candidate {
     double bound;
     const Pair* pair;
@@ -99,16 +108,15 @@ Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first,
   Nearest best{tight_bound(*first), first, true};
   near[count++] = {best.mm, first};
   for (const Pair& pair : pairs) {
-    if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
+    if (&pair == first || pair.lower_bound >= best.mm) continue;
     const double b = tight_bound(pair);
     if (count < near.size()) near[count++] = {b, &pair};
     if (b < best.mm) best = {b, &pair, true};
   }
-  if (best.mm >= far_mm && count < near.size()) return best;
-  if (count == near.size()) {  // too many to keep: measure them all, as before
+  if (count == near.size()) {  // too many to keep: measure them all
     best = {exact(*first), first, false};
     for (const Pair& pair : pairs) {
-      if (pair.group != group || &pair == first || pair.lower_bound >= best.mm) continue;
+      if (&pair == first || pair.lower_bound >= best.mm) continue;
       const double d = exact(pair);
       if (d < best.mm) best = {d, &pair, false};
     }
@@ -123,38 +131,42 @@ Nearest nearest_in(const std::vector<Pair>& pairs, int group, const Pair* first,
   return best;
 }
 
-// The nearest pair of every group, or where every pair of a group is `far_mm` apart or more by
-// its bound, that bound; the nearest of all exact.
-SplitClearance nearest_by_group(const std::vector<Pair>& pairs, double far_mm) {
+// The nearest pair of every group by its bounds (where every pair of a group is `far_mm` apart
+// or more by its sphere, that bound); measured where `exact` asks for it.
+SplitClearance nearest_by_group(const Groups& groups, double far_mm, const ExactBelow& exact) {
   std::array<const Pair*, kGroups> first{};
-  for (const Pair& pair : pairs) {
-    const Pair*& f = first[pair.group];
-    if (f == nullptr || pair.lower_bound < f->lower_bound) f = &pair;
-  }
   std::array<Nearest, kGroups> nearest;
   for (int g = 0; g < kGroups; ++g) {
+    for (const Pair& pair : groups[g]) {
+      if (first[g] == nullptr || pair.lower_bound < first[g]->lower_bound) first[g] = &pair;
+    }
     if (first[g] == nullptr) continue;
     nearest[g] = first[g]->lower_bound >= far_mm ? Nearest{first[g]->lower_bound, first[g], true}
-                                                 : nearest_in(pairs, g, first[g], far_mm);
+                                                 : bounded_in(groups[g], first[g]);
   }
   int least = -1;
-  for (;;) {  // the nearest of all must be a distance, not a bound
+  for (;;) {  // the nearest of all measured, where it is nearer than asked
     least = -1;
     for (int g = 0; g < kTipZoneGroup; ++g) {
       if (nearest[g].pair != nullptr && (least < 0 || nearest[g].mm < nearest[least].mm)) least = g;
     }
-    if (least < 0 || !nearest[least].bound_only) break;
-    nearest[least] = nearest_in(pairs, least, first[least], SplitClearance::kNone);  // measured, whatever its bound
+    if (least < 0 || !nearest[least].bound_only || nearest[least].mm >= exact.nearest_mm) break;
+    nearest[least] = measured_in(groups[least], first[least]);
+  }
+  Nearest& tip = nearest[kTipZoneGroup];
+  if (tip.pair != nullptr && tip.bound_only && tip.mm < exact.tip_zone_mm) {
+    tip = measured_in(groups[kTipZoneGroup], first[kTipZoneGroup]);
   }
   SplitClearance out;
-  out.torch_mm = nearest[kTorchGroup].mm;
+  for (int k = 0; k < SplitClearance::kTorchParts; ++k) out.torch[k].mm = nearest[kTorchGroup + k].mm;
   for (int lo = 0; lo <= kAxes; ++lo) {
     for (int hi = 0; hi <= kAxes; ++hi) out.by_joints_mm[lo][hi] = nearest[lo * (kAxes + 1) + hi].mm;
   }
-  if (least >= 0) out.nearest = {nearest[least].mm, *nearest[least].pair->part, *nearest[least].pair->other};
-  if (const Nearest& tip = nearest[kTipZoneGroup]; tip.pair != nullptr) {
-    out.tip_zone = {tip.mm, *tip.pair->part, *tip.pair->other};
+  if (least >= 0) {
+    const Nearest& n = nearest[least];
+    out.nearest = {n.mm, *n.pair->part, *n.pair->other, n.bound_only};
   }
+  if (tip.pair != nullptr) out.tip_zone = {tip.mm, *tip.pair->part, *tip.pair->other, tip.bound_only};
   return out;
 }
 
@@ -198,24 +210,52 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 }
 
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
-                               bool tip_may_touch, double far_mm) {
+                               bool tip_may_touch, double far_mm, const ExactBelow& exact) {
   static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
   static const std::string kTorch = "torch", kTipZone = "torch tip", kCart = "cart";
   // The solids placed and their pairs, in buffers kept from one call to the next (the path
   // simulator measures hundreds of thousands of times per block): refilled, not reallocated.
   struct Scratch {
     std::array<Placed, kAxes> links;
-    Placed torch{&kTorch, kAxes, {}, {}}, torch_near_plates{&kTorch, kAxes, {}, {}}, tip_zone{&kTipZone, kAxes, {}, {}};
-    Placed cart{&kCart, 0, {}, {}};
+    Placed torch{&kTorch, kAxes, {}, {}, {}}, tip_zone{&kTipZone, kAxes, {}, {}, {}};
+    std::array<Placed, SplitClearance::kTorchParts> torch_parts;
+    Placed cart{&kCart, 0, {}, {}, {}};
     std::vector<Placed> plates;
-    std::vector<Pair> pairs;
+    Groups groups;
+    // The torch cut at its tip zone, in the tool frame, for the torch and zone it was cut from.
+    std::vector<Capsule> cut_from;
+    double cut_zone = -1;
+    std::array<std::vector<Capsule>, SplitClearance::kTorchParts> outside;
+    std::array<double, SplitClearance::kTorchParts> outside_reach{};
+    std::vector<Capsule> inside;
+    double inside_reach = 0;
   };
   thread_local Scratch s;
   const ArmVolume& volume = robot.robot().volume;
+  if (s.cut_zone != volume.tip_zone_mm || s.cut_from != volume.torch) {
+    s.cut_from = volume.torch;
+    s.cut_zone = volume.tip_zone_mm;
+    auto reach = [](const Capsule& c) { return std::max(c.a.norm(), c.b.norm()) + c.radius; };
+    const std::vector<Capsule> outside = torch_outside_tip_zone(volume.torch, volume.tip_zone_mm);
+    for (auto& part : s.outside) part.clear();
+    s.outside_reach.fill(0);
+    for (size_t i = 0; i < outside.size(); ++i) {
+      const size_t k = std::min(i, s.outside.size() - 1);
+      s.outside[k].push_back(outside[i]);
+      s.outside_reach[k] = std::max(s.outside_reach[k], reach(outside[i]));
+    }
+    s.inside = torch_inside_tip_zone(volume.torch, volume.tip_zone_mm);
+    s.inside_reach = 0;
+    for (const Capsule& c : s.inside) s.inside_reach = std::max(s.inside_reach, reach(c));
+  }
   const auto frames = robot.frames(q);  // base, links 1..6, tip
   auto place = [](Placed& part, const Frame& frame, const std::vector<Capsule>& capsules) {
     part.capsules.clear();
-    for (const Capsule& c : capsules) part.capsules.push_back(frame * c);
+    part.spheres.clear();
+    for (const Capsule& c : capsules) {
+      part.capsules.push_back(frame * c);
+      part.spheres.push_back(bound_of(part.capsules.back()));
+    }
   };
   for (int i = 0; i < kAxes; ++i) {
     s.links[i].part = &kLinkNames[i];
@@ -224,8 +264,13 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
   }
   const Frame& tip = frames[kAxes + 1];
   place(s.torch, tip, volume.torch);
-  place(s.torch_near_plates, tip, torch_outside_tip_zone(volume.torch, volume.tip_zone_mm));
-  place(s.tip_zone, tip, tip_may_touch ? std::vector<Capsule>{} : torch_inside_tip_zone(volume.torch, volume.tip_zone_mm));
+  for (size_t k = 0; k < s.torch_parts.size(); ++k) {
+    s.torch_parts[k].part = &kTorch;
+    s.torch_parts[k].link = kAxes;
+    place(s.torch_parts[k], tip, s.outside[k]);
+  }
+  static const std::vector<Capsule> kNone;
+  place(s.tip_zone, tip, tip_may_touch ? kNone : s.inside);
   s.cart.boxes.clear();
   for (const Box& b : volume.cart) s.cart.boxes.push_back(frames[0] * b);
   s.plates.resize(obstacles.size());
@@ -234,20 +279,23 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
     s.plates[k].boxes.assign(1, obstacles[k].box);
   }
 
-  std::vector<Pair>& pairs = s.pairs;
-  pairs.clear();
+  Groups& groups = s.groups;
+  for (auto& group : groups) group.clear();
   for (const Placed& plate : s.plates) {
-    for (const Placed& p : s.links) add_pairs(pairs, p, plate);
-    add_pairs(pairs, s.torch_near_plates, plate, kTorchGroup);
-    add_pairs(pairs, s.tip_zone, plate, kTipZoneGroup);
+    for (const Placed& p : s.links) add_pairs(groups, p, plate);
+    for (size_t k = 0; k < s.torch_parts.size(); ++k) add_pairs(groups, s.torch_parts[k], plate, kTorchGroup + static_cast<int>(k));
+    add_pairs(groups, s.tip_zone, plate, kTipZoneGroup);
   }
   for (int i = 0; i < kAxes; ++i) {
-    for (int j = i + 2; j < kAxes; ++j) add_pairs(pairs, s.links[i], s.links[j]);
+    for (int j = i + 2; j < kAxes; ++j) add_pairs(groups, s.links[i], s.links[j]);
   }
-  for (int i = 0; i < 4; ++i) add_pairs(pairs, s.torch, s.links[i]);
-  for (int i = 2; i < kAxes; ++i) add_pairs(pairs, s.cart, s.links[i]);
-  add_pairs(pairs, s.cart, s.torch);
-  return nearest_by_group(pairs, far_mm);
+  for (int i = 0; i < 4; ++i) add_pairs(groups, s.torch, s.links[i]);
+  for (int i = 2; i < kAxes; ++i) add_pairs(groups, s.cart, s.links[i]);
+  add_pairs(groups, s.cart, s.torch);
+  SplitClearance out = nearest_by_group(groups, far_mm, exact);
+  for (size_t k = 0; k < s.torch_parts.size(); ++k) out.torch[k].reach_mm = s.outside_reach[k];
+  out.tip_zone_reach_mm = s.inside_reach;
+  return out;
 }
 
 }  // namespace weldc

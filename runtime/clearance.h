@@ -23,6 +23,7 @@ struct Clearance {
   double mm = std::numeric_limits<double>::infinity();  // the least distance; 0 or less: in contact
   std::string part;   // of the robot: "link 3", "torch", "cart"
   std::string other;  // an obstacle's name, or another part of the robot
+  bool bound = false;  // `mm` is a lower bound of the distance, within a micrometre of it while apart
   bool measured() const { return !part.empty(); }  // false: the robot has no solids
 };
 
@@ -40,17 +41,33 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 // it may come nearer than the rest (the wire at a seam's start) as long as it does not touch.
 struct SplitClearance {
   static constexpr double kNone = std::numeric_limits<double>::infinity();  // no such pair
-  double torch_mm = kNone;  // the torch (outside its tip zone) against the plates
+  // The torch outside its tip zone against the plates, by its parts (its capsules as cut, the
+  // last holding any beyond): as it turns, a part moves by the turn times its reach.
+  static constexpr int kTorchParts = 6;
+  struct TorchPart {
+    double reach_mm = 0;  // the farthest any point of the part is from the tip
+    double mm = kNone;
+  };
+  std::array<TorchPart, kTorchParts> torch;
+  double tip_zone_reach_mm = 0;  // the same for the tip zone
   // [lo][hi]: pairs moved apart by joints lo+1 .. hi (0: the plates or the cart; 6: link 6 or
   // the torch), mm
   std::array<std::array<double, kAxes + 1>, kAxes + 1> by_joints_mm;
-  Clearance nearest;   // of all but the tip zone, exact
-  Clearance tip_zone;  // the tip zone against the plates (exact when nearer than far_mm), if measured
+  Clearance nearest;   // of all but the tip zone
+  Clearance tip_zone;  // the tip zone against the plates, if measured
 };
-// A group whose pairs are all at least `far_mm` apart by a cheap bound (their bounding spheres)
-// gets that bound instead of an exact distance: enough to step by. The nearest of all is exact.
+// Which of split_clearance's answers FCL measures: the nearest pair of all where its bound is
+// below `nearest_mm`, the tip zone where below `tip_zone_mm`. The rest are bounds.
+struct ExactBelow {
+  double nearest_mm = SplitClearance::kNone;
+  double tip_zone_mm = SplitClearance::kNone;
+};
+// Each group's distance is a lower bound within a micrometre of it (a group whose pairs are all at
+// least `far_mm` apart by their bounding spheres: that cruder bound), which is enough to step
+// by; FCL measures only what `exact` asks for (by default the nearest and the tip zone).
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
-                               bool tip_may_touch, double far_mm = std::numeric_limits<double>::infinity());
+                               bool tip_may_touch, double far_mm = std::numeric_limits<double>::infinity(),
+                               const ExactBelow& exact = {});
 
 // The torch's capsules without the tip zone: each end within `tip_zone_mm` of the tip moved
 // out along its capsule to that distance; a capsule wholly inside is left out.

@@ -53,6 +53,34 @@ TEST(Clearance, TheTipZoneMayTouchOnlyWhenAsked) {
   EXPECT_NEAR(welding.mm, 15 - 0.5 - 10, 1e-3) << "welding, the nozzle keeps its distance: " << welding.part;
 }
 
+// What the simulator steps by: bounds within a micrometre of the distances, FCL's measure only
+// where asked; and the torch's parts each with how far it reaches from the tip.
+TEST(Clearance, SplitGivesBoundsWhereNoMeasureIsAsked) {
+  RobotModel model = paper_mini6();
+  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
+  model.volume.tip_zone_mm = 20;  // the wire wholly inside
+  const Kinematics robot(model);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  Box box;
+  box.pose = robot.tip(q) * Frame{Eigen::Matrix3d::Identity(), Vec3(0, 40, 0)};
+  box.size = {200, 20, 200};  // beside the torch, 30 mm from its axis
+  const std::vector<Obstacle> plates = {{"plate", box}};
+  const SplitClearance measured = split_clearance(robot, q, plates, true);
+  ASSERT_TRUE(measured.nearest.measured());
+  EXPECT_FALSE(measured.nearest.bound);
+  EXPECT_NEAR(measured.nearest.mm, 30 - 10, 1e-3) << measured.nearest.part;
+  const SplitClearance bounded = split_clearance(robot, q, plates, true, SplitClearance::kNone, {0, 0});
+  EXPECT_TRUE(bounded.nearest.bound);
+  EXPECT_LE(bounded.nearest.mm, measured.nearest.mm);
+  EXPECT_GT(bounded.nearest.mm, measured.nearest.mm - 2e-3);
+  // Asked to measure below 25 mm: the nearest, at 20, is measured.
+  EXPECT_FALSE(split_clearance(robot, q, plates, true, SplitClearance::kNone, {25, 0}).nearest.bound);
+  // The torch beyond its tip zone is one part, 300 mm and its radius from the tip at most.
+  EXPECT_NEAR(measured.torch[0].reach_mm, 310, 1e-9);
+  EXPECT_NEAR(measured.torch[0].mm, 20, 2e-3);
+  EXPECT_EQ(measured.torch[1].mm, SplitClearance::kNone) << "no second part";
+}
+
 TEST(Clearance, ARobotWithoutSolidsMeasuresNothing) {
   const Kinematics robot(paper_mini6());
   EXPECT_FALSE(clearance(robot, Joints::Zero(), {{"floor", box_between({0, 0, 0}, {1, 1, 1})}}, false).measured());

@@ -1,6 +1,7 @@
 #include "runtime/geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -84,26 +85,43 @@ double distance(const Capsule& capsule, const Capsule& other) {
   return distance_between(c.geometry(), c.transform, e.geometry(), e.transform);
 }
 
-double distance_lower_bound(const Capsule& capsule, const Box& box, double tolerance_mm) {
+double distance_lower_bound(const Capsule& capsule, const Box& box) {
+  // In the box's frame the segment is a + t d, t in [0, 1]. Its squared distance from the box
+  // is the sum over the axes of (|a_k + t d_k| - h_k)^2 where that is positive: a convex
+  // quadratic in t between the points where a term starts or stops counting (at most six).
   const Vec3 a = box.pose.R.transpose() * (capsule.a - box.pose.p);
   const Vec3 d = box.pose.R.transpose() * (capsule.b - capsule.a);
   const Vec3 half = 0.5 * box.size;
-  auto apart = [&](double t) { return ((a + t * d).cwiseAbs() - half).cwiseMax(0.0).norm(); };
-  const double length = d.norm();
-  constexpr double kShrink = 0.6180339887498949;  // of the interval, each step
-  double lo = 0, hi = 1, x = hi - kShrink, y = lo + kShrink;
-  double fx = apart(x), fy = apart(y), best = std::min({apart(0), apart(1), fx, fy});
-  while ((hi - lo) * length > tolerance_mm) {
-    if (fx <= fy) {
-      hi = y, y = x, fy = fx, x = hi - kShrink * (hi - lo), fx = apart(x);
-      best = std::min(best, fx);
-    } else {
-      lo = x, x = y, fx = fy, y = lo + kShrink * (hi - lo), fy = apart(y);
-      best = std::min(best, fy);
+  std::array<double, 8> knots{0, 1};
+  size_t count = 2;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) continue;
+    for (const double face : {-half[k], half[k]}) {
+      const double t = (face - a[k]) / d[k];
+      if (t > 0 && t < 1) knots[count++] = t;
     }
   }
-  // The least value lies in [lo, hi]; the distance moves by at most `length` per unit of t.
-  return std::max(0.0, best - (hi - lo) * length) - capsule.radius;
+  for (size_t i = 1; i < count; ++i) {  // insertion sort: eight at most
+    for (size_t j = i; j > 0 && knots[j] < knots[j - 1]; --j) std::swap(knots[j], knots[j - 1]);
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < count; ++i) {
+    const double lo = knots[i], hi = knots[i + 1], mid = 0.5 * (lo + hi);
+    // On [lo, hi] each counting term is (s (a_k + t d_k) - h_k)^2 for the side s it is on.
+    double qa = 0, qb = 0, qc = 0;  // qa t^2 + qb t + qc
+    for (int k = 0; k < 3; ++k) {
+      const double u = a[k] + mid * d[k];
+      if (std::abs(u) <= half[k]) continue;
+      const double s = u > 0 ? 1 : -1, slope = s * d[k], offset = s * a[k] - half[k];
+      qa += slope * slope;
+      qb += 2 * slope * offset;
+      qc += offset * offset;
+    }
+    const double t = qa > 0 ? std::clamp(-qb / (2 * qa), lo, hi) : lo;
+    least = std::min(least, (qa * t + qb) * t + qc);
+  }
+  // Rounding, and FCL's own accuracy: a micrometre less, so that it stays a bound.
+  return std::sqrt(std::max(0.0, least)) - capsule.radius - 1e-3;
 }
 
 double distance_lower_bound(const Capsule& one, const Capsule& other) {

@@ -15,6 +15,7 @@ namespace weldc {
 struct Capsule {
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the segment's ends, mm
   double radius = 0;                         // mm
+  bool operator==(const Capsule&) const = default;
 };
 
 // A box: its centre and axes are `pose`'s origin and axes, `size` its full edge lengths (mm).
@@ -39,12 +40,12 @@ double distance(const Capsule& capsule, const Capsule& other);
 // along a face or touches an edge counts as entering there.
 std::optional<double> ray_entry(const Box& box, const Vec3& origin, const Vec3& direction);
 
-// While the two are apart, no more than distance(capsule, box) and within `tolerance_mm` of it;
+// While the two are apart, no more than distance(capsule, box) and within a micrometre of it;
 // where they touch or overlap, 0 or less (how deep is FCL's to say): what tells, without FCL,
-// which pairs FCL need not measure. (The distance from a point of
-// the segment to the box is convex along the segment: a golden-section search finds its
-// least value, and the search's last interval bounds how far it can be from the true one.)
-double distance_lower_bound(const Capsule& capsule, const Box& box, double tolerance_mm);
+// which pairs FCL need not measure. (The squared distance from a point of the segment to the
+// box is a convex quadratic along the segment between the points where it crosses the planes
+// of the box's faces: its least value in closed form, piece by piece.)
+double distance_lower_bound(const Capsule& capsule, const Box& box);
 // The same for two capsules: their segments' distance in closed form, less the radii.
 double distance_lower_bound(const Capsule& capsule, const Capsule& other);
 bool strictly_inside(const Box& box, const Vec3& point);

@@ -53,7 +53,7 @@ TEST(Geometry, SolidsMoveWithTheirFrame) {
 }
 
 // The cheap bounds the clearance culls pairs by: while the solids are apart, never above FCL's
-// distance and within their tolerance of it; where they overlap, 0 or less (an overlap's depth
+// distance and within a micrometre of it; where they overlap, 0 or less (an overlap's depth
 // is FCL's to measure), over capsules and boxes placed at random.
 TEST(Geometry, TheLowerBoundsHoldAndAreTight) {
   std::srand(7);
@@ -67,11 +67,11 @@ TEST(Geometry, TheLowerBoundsHoldAndAreTight) {
     box.pose.R = Eigen::AngleAxisd(random(0, 3), point(1).normalized()).toRotationMatrix();
     box.pose.p = point(100);
     box.size = Vec3(random(5, 400), random(5, 400), random(5, 40));
-    const double to_box = distance(c, box), bound = distance_lower_bound(c, box, 0.01);
+    const double to_box = distance(c, box), bound = distance_lower_bound(c, box);
     if (to_box > 0) {
       ++apart;
       EXPECT_LE(bound, to_box + 1e-6) << k;
-      EXPECT_LE(to_box - bound, 0.01 + 1e-3) << k << ": within the tolerance, and FCL's own GJK accuracy";
+      EXPECT_LE(to_box - bound, 1e-3 + 5e-4) << k << ": a micrometre, and FCL's GJK stopping within half of one";
     } else {
       EXPECT_LE(bound, 1e-6) << k;
     }

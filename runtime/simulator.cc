@@ -133,7 +133,7 @@ std::string PathFault::describe() const {
   return {};
 }
 
-std::array<double, kAxes> solid_reach(const RobotModel& robot) {
+SolidReach solid_reach(const RobotModel& robot) {
   // Joint i turns about an axis through the origin of the frame before link i, and moves
   // links i..6 and the torch. A point of link k's solids is no farther from that origin than
   // the links' lengths between them plus the point's distance from link k's own origin.
@@ -146,34 +146,28 @@ std::array<double, kAxes> solid_reach(const RobotModel& robot) {
     solid[kAxes] = std::max(solid[kAxes], std::max((tool * c.a).norm(), (tool * c.b).norm()) + c.radius);
   }
   solid[kAxes] = std::max(solid[kAxes], tool.p.norm());  // the tip itself
-  std::array<double, kAxes> reach{};
+  SolidReach reach{};
   for (int i = 0; i < kAxes; ++i) {
     double chain = 0;
     for (int k = i; k < kAxes; ++k) {
       chain += std::hypot(robot.links[k].a, robot.links[k].d);
-      reach[i] = std::max(reach[i], chain + solid[k]);
+      reach[i][k + 1] = chain + solid[k];
     }
-    reach[i] = std::max(reach[i], chain + solid[kAxes]);
+    reach[i][kAxes] = std::max(reach[i][kAxes], chain + solid[kAxes]);
   }
   return reach;
 }
 
-namespace {
-// moved[k]: how far joints 1..k can have moved a point, mm (the motion bound, summed).
-std::array<double, kAxes + 1> motion_by_joint(const std::array<double, kAxes>& reach, const Joints& dq) {
-  std::array<double, kAxes + 1> moved{};
-  for (int i = 0; i < kAxes; ++i) moved[i + 1] = moved[i] + std::abs(dq[i]) * reach[i];
+double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link) {
+  double moved = 0;
+  for (int i = from_link; i < link; ++i) moved += std::abs(dq[i]) * reach[i][link];
   return moved;
 }
-}  // namespace
-
-double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq) { return motion_by_joint(reach, dq)[kAxes]; }
 
 PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits)
     : robot_(robot), plates_(std::move(plates)), limits_(limits), reach_(solid_reach(robot.robot())) {
   const ArmVolume& v = robot.robot().volume;
   has_solids_ = !v.torch.empty() || std::any_of(v.links.begin(), v.links.end(), [](const auto& l) { return !l.empty(); });
-  for (const Capsule& c : v.torch) torch_reach_ = std::max(torch_reach_, std::max(c.a.norm(), c.b.norm()) + c.radius);
   ik_.restarts = 0;  // stay on the branch the path is on
 }
 
@@ -194,14 +188,24 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
   if (!has_solids_) return true;
   // Pairs farther apart than this by their bound are taken at their bound: it steps far enough.
   const double far_mm = limits_.clearance_mm + 1;
-  // A move starts where the one before it ended: that measure, taken again.
-  if (!last_measure_ || last_measure_->q != q || last_measure_->tip_may_touch != tip_may_touch) {
-    last_measure_ = LastMeasure{q, tip_may_touch, split_clearance(robot_, q, plates_, tip_may_touch, far_mm)};
+  // FCL measures only what may be a fault or the move's least clearance so far (the
+  // placement runs report none); the rest are bounds, enough to step by.
+  ExactBelow exact{limits_.clearance_mm, limits_.tip_zone_clearance_mm};
+  if (limits_.whole_path) exact.nearest_mm = report.nearest.measured() ? std::max(exact.nearest_mm, report.nearest.mm) : kInfinity;
+  // A move starts where the one before it ended: that measure, taken again if it measured as
+  // much as this one asks for.
+  const auto covers = [&](const LastMeasure& m) {
+    return m.q == q && m.tip_may_touch == tip_may_touch &&
+           (!m.split.nearest.bound || m.exact.nearest_mm >= exact.nearest_mm) &&
+           (!m.split.tip_zone.bound || m.exact.tip_zone_mm >= exact.tip_zone_mm);
+  };
+  if (!last_measure_ || !covers(*last_measure_)) {
+    last_measure_ = LastMeasure{q, tip_may_touch, exact, split_clearance(robot_, q, plates_, tip_may_touch, far_mm, exact)};
   }
   const SplitClearance& split = last_measure_->split;
   const Clearance& c = split.nearest;
   if (!c.measured()) return true;
-  if (!report.nearest.measured() || c.mm < report.nearest.mm) {
+  if (!c.bound && (!report.nearest.measured() || c.mm < report.nearest.mm)) {
     report.nearest = c;
     report.nearest_tip = robot_.tip(q).p;
     report.nearest_fraction = fraction;
@@ -221,10 +225,12 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
     }
   }
   const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
-  // The tip zone moves with the torch: one budget for both, the tighter of the two.
-  budget->torch = split.torch_mm + slack;  // infinite where there is no such pair
+  // The torch's parts and its tip zone, each by how far it is from the tip (infinite where
+  // there is no such pair).
+  for (size_t k = 0; k < split.torch.size(); ++k) budget->torch[k] = {split.torch[k].reach_mm, split.torch[k].mm + slack};
   if (tip_zone.measured()) {
-    budget->torch = std::min(budget->torch, tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm);
+    budget->torch.back() = {split.tip_zone_reach_mm,
+                            tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm};
   }
   for (int lo = 0; lo <= kAxes; ++lo) {
     for (int hi = lo; hi <= kAxes; ++hi) budget->joints[lo][hi] = split.by_joints_mm[lo][hi] + slack;
@@ -232,30 +238,25 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
   return true;
 }
 
-PathSimulator::Budget::Budget(double each) : torch(each) {
+PathSimulator::Budget::Budget(double each) {
+  torch.fill({0, each});
   for (auto& row : joints) row.fill(each);
 }
 
-double PathSimulator::room(const Budget& budget, const Budget& spent, double torch_step, const Joints& dq) const {
-  double factor = torch_step > 0 ? (budget.torch - spent.torch) / torch_step : kInfinity;
-  const auto moved = motion_by_joint(reach_, dq);
+double PathSimulator::room(const Budget& budget, const Excursion& excursion) const {
+  double factor = kInfinity;
+  for (const TorchBudget& part : budget.torch) {
+    const double moved = excursion.tip_mm + excursion.turn_rad * part.reach_mm;
+    if (moved > 0 && part.mm < kInfinity) factor = std::min(factor, part.mm / moved);
+  }
   for (int lo = 0; lo <= kAxes; ++lo) {
     for (int hi = lo + 1; hi <= kAxes; ++hi) {
-      const double step = moved[hi] - moved[lo];
-      if (step > 0 && budget.joints[lo][hi] < kInfinity) {
-        factor = std::min(factor, (budget.joints[lo][hi] - spent.joints[lo][hi]) / step);
-      }
+      if (budget.joints[lo][hi] == kInfinity) continue;
+      const double step = motion_bound(reach_, excursion.joints, lo, hi);
+      if (step > 0) factor = std::min(factor, budget.joints[lo][hi] / step);
     }
   }
   return factor;
-}
-
-void PathSimulator::spend(Budget& spent, double torch_step, const Joints& dq) const {
-  spent.torch += torch_step;
-  const auto moved = motion_by_joint(reach_, dq);
-  for (int lo = 0; lo <= kAxes; ++lo) {
-    for (int hi = lo + 1; hi <= kAxes; ++hi) spent.joints[lo][hi] += moved[hi] - moved[lo];
-  }
 }
 
 MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s) {
@@ -275,29 +276,29 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
   const double widest = dq.cwiseAbs().maxCoeff();
   const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
   double s = 0, ds = coarsest;
-  const Budget nothing(0);
-  Budget spent = nothing;
-  bool fresh = true;  // nothing moved since the last measure
+  Joints origin = q_;  // where the last measure was
+  bool fresh = true;   // nothing moved since the last measure
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
-    const Joints step = (next - s) * dq;
-    // Joint interpolation: the torch moves with all the joints, by their bound.
-    const double torch_step = motion_bound(reach_, step);
-    const double factor = room(budget, spent, torch_step, step);
+    const Joints q = from + next * dq;
+    // Joint interpolation: monotone, so the farthest is the latest; the torch moves with all
+    // the joints, by their bound.
+    Excursion excursion;
+    excursion.joints = (q - origin).cwiseAbs();
+    excursion.tip_mm = motion_bound(reach_, excursion.joints, 0, kAxes);
+    const double factor = room(budget, excursion);
     if (factor < 1) {
       if (!fresh) {  // measure here, where the samples so far are proven clear
         if (!measure(report, q_, s, false, &budget)) return report;
-        spent = nothing;
+        origin = q_;
         fresh = true;
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
       continue;
     }
-    const Joints q = from + next * dq;
     accept(q, robot_.tip(q), (next - s) * duration_s);
     ++report.samples;
-    spend(spent, torch_step, step);
     fresh = false;
     s = next;
     ds = std::min(coarsest, 2 * ds);
@@ -379,14 +380,26 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
   };
   const double finest = max_fraction_step * kFinestStep;
   double s = 0, ds = max_fraction_step;
-  const Budget nothing(0);
-  Budget spent = nothing;
-  bool fresh = true;  // nothing moved since the last measure
   Frame last_target = tip();
+  Joints origin = q_;               // where the last measure was
+  Vec3 origin_tip = last_target.p;  // and the tip then
+  Excursion excursion;              // since then
+  bool fresh = true;                // nothing moved since the last measure
+  // The last sample solved but not taken: after a measure the loop comes back to it.
+  struct Solved {
+    double fraction;
+    Frame target;
+    IkResult ik;
+  };
+  std::optional<Solved> pending;
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
-    const Frame target = pose_at(next, next * duration_s);
-    const IkResult r = solve_ik(robot_, target, q_, ik_);
+    if (!pending || pending->fraction != next) {
+      const Frame t = pose_at(next, next * duration_s);
+      pending = Solved{next, t, solve_ik(robot_, t, q_, ik_)};
+    }
+    const Frame& target = pending->target;
+    const IkResult& r = pending->ik;
     const Joints dq = r.joints - q_;
     Eigen::Index widest = 0;
     const double jump = dq.cwiseAbs().maxCoeff(&widest);
@@ -404,15 +417,20 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     // The arm moves with the joints; the torch as the controller moves the tool between the
     // samples: its tip along the chord (a weave's curve strays from it by less than its bend)
-    // while it turns, no point of it farther from the tip than torch_reach_.
+    // while it turns, each part's points moving by the turn times their distance from the tip.
     const double step_s = (next - s) * duration_s;
-    const double torch_step = (target.p - last_target.p).norm() + bend_mm_s2 * step_s * step_s +
-                              rotation_angle(last_target.R, target.R) * torch_reach_;
-    const double factor = room(budget, spent, torch_step, dq);
+    Excursion reached = excursion;
+    reached.joints = reached.joints.cwiseMax((r.joints - origin).cwiseAbs());
+    reached.tip_mm = std::max(reached.tip_mm, std::max((last_target.p - origin_tip).norm(), (target.p - origin_tip).norm()) +
+                                                  bend_mm_s2 * step_s * step_s);
+    reached.turn_rad += rotation_angle(last_target.R, target.R);
+    const double factor = room(budget, reached);
     if (factor < 1) {
       if (!fresh) {  // measure here, where the samples so far are proven clear
         if (!measure(report, q_, s, tip_may_touch, &budget)) return finish();
-        spent = nothing;
+        origin = q_;
+        origin_tip = last_target.p;
+        excursion = Excursion();
         fresh = true;
       } else {
         ds *= std::max(0.1, 0.9 * factor);
@@ -473,7 +491,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     last_tip = target.p;
     accept(r.joints, target, dt);
     ++report.samples;
-    spend(spent, torch_step, dq);
+    excursion = reached;
     fresh = false;
     last_target = target;
     s = next;

@@ -105,6 +105,17 @@ struct MoveReport {
   bool ok() const { return !fault; }
 };
 
+// How far from joint i's axis any point of link k's solids can be, mm, configuration-free:
+// [i][k] for k = i+1 .. 6 (6: link 6 and the torch).
+using SolidReach = std::array<std::array<double, kAxes + 1>, kAxes>;
+SolidReach solid_reach(const RobotModel& robot);
+
+// The bound of the motion conservative advancement steps by: how far any point of link
+// `link`'s solids (6: and the torch's) can move relative to link `from_link` (0: the base)
+// when the joints change by `dq`, mm: the sum over the joints between of the change times
+// the farthest such a point can be from that joint's axis.
+double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link);
+
 class PathSimulator {
  public:
   PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits = {});
@@ -141,29 +152,40 @@ class PathSimulator {
                     bool tip_may_touch);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
   // How far the parts may move before the next measure, by the groups of SplitClearance:
-  // the torch against the plates by the tip's motion, every other pair by its joints'. The
-  // same shape counts what a move has spent since the last measure.
+  // the torch against the plates by the tip's motion, every other pair by its joints'.
+  struct TorchBudget {
+    double reach_mm;  // the farthest its points are from the tip
+    double mm;
+  };
   struct Budget {
     explicit Budget(double each = std::numeric_limits<double>::infinity());
-    double torch;
+    // The torch's parts of SplitClearance, and after them its tip zone.
+    std::array<TorchBudget, SplitClearance::kTorchParts + 1> torch;
     std::array<std::array<double, kAxes + 1>, kAxes + 1> joints;
   };
-  // Whether a step that moves the torch by `torch_step` mm and the joints by `dq` keeps within
-  // what is left of `budget` after `spent`; if not, by what factor the step must shrink.
-  double room(const Budget& budget, const Budget& spent, double torch_step, const Joints& dq) const;
-  void spend(Budget& spent, double torch_step, const Joints& dq) const;
+  // How far the parts can have moved since the last measure: each joint's farthest from where
+  // it was then, the tip's farthest (with its path's bend between samples), and the torch's
+  // turning since. Farthest, not the sum of the steps: a weave swings the joints to and fro.
+  struct Excursion {
+    Joints joints = Joints::Zero();
+    double tip_mm = 0;
+    double turn_rad = 0;
+  };
+  // By what factor the parts stay within `budget` after `excursion` (below 1: the step is too
+  // long, and about that much shorter would fit).
+  double room(const Budget& budget, const Excursion& excursion) const;
   bool measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, Budget* budget);
   void accept(const Joints& q, const Frame& tip, double dt);
 
   Kinematics robot_;
   std::vector<Obstacle> plates_;
   SimulationLimits limits_;
-  std::array<double, kAxes> reach_{};  // how far from joint i's axis any solid it moves can be, mm
-  double torch_reach_ = 0;  // how far from the tip any point of the torch is, mm
+  SolidReach reach_{};
   bool has_solids_ = false;
   struct LastMeasure {
     Joints q;
     bool tip_may_touch;
+    ExactBelow exact;
     SplitClearance split;
   };
   std::optional<LastMeasure> last_measure_;
@@ -173,13 +195,5 @@ class PathSimulator {
   double time_s_ = 0;
   std::vector<PathSample>* trace_ = nullptr;
 };
-
-// The bound of the motion conservative advancement steps by: how far any point of the robot's
-// solids can move when the joints change by `dq`, mm (the sum over joints of the change times
-// the farthest a solid moved by that joint can be from its axis).
-double motion_bound(const std::array<double, kAxes>& reach, const Joints& dq);
-
-// The `reach` of motion_bound for a robot, from its links and volume (configuration-free).
-std::array<double, kAxes> solid_reach(const RobotModel& robot);
 
 }  // namespace weldc

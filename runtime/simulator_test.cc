@@ -181,14 +181,44 @@ TEST(Simulator, ATouchStopsAtThePlateOrFailsBeyondItsSearch) {
 }
 
 TEST(Simulator, TheMotionBoundCoversEveryPointOfTheSolids) {
-  const Kinematics robot(robot_with_solids());
-  const auto reach = solid_reach(robot.robot());
-  // Any point of the torch moves no farther than the bound for a small joint change.
+  RobotModel model = robot_with_solids();
+  model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
+  model.volume.links[2] = {{{0, 0, 0}, {0, 0, 80}, 40}};
+  model.volume.links[4] = {{{0, 0, -30}, {0, 0, 30}, 20}};
+  model.volume.links[5] = {{{0, 0, 0}, {0, 0, 40}, 15}};
+  const Kinematics robot(model);
+  const SolidReach reach = solid_reach(robot.robot());
+  // Any point of a link's solids or the torch moves no farther than the bound for a small
+  // joint change, from the base and from every link before it.
   const Joints dq = joints_deg(0.3, -0.2, 0.4, 0.5, -0.3, 0.6);
   const auto a = robot.frames(kStart), b = robot.frames(kStart + dq);
-  for (const Capsule& c : robot.robot().volume.torch) {
-    for (const Vec3& p : {c.a, c.b}) EXPECT_LE(((b[7] * p) - (a[7] * p)).norm(), motion_bound(reach, dq));
+  const ArmVolume& volume = robot.robot().volume;
+  int checked = 0;
+  for (int link = 1; link <= kAxes; ++link) {
+    const bool torch = link == kAxes;
+    for (const Capsule& c : volume.links[link - 1]) {
+      for (int from = 0; from < link; ++from) {
+        // Relative to link `from`: both placed by its frame, the joints before it taken as they were.
+        Joints q = kStart + dq;
+        for (int i = 0; i < from; ++i) q[i] = kStart[i];
+        const auto moved = robot.frames(q);
+        for (const Vec3& p : {c.a, c.b}) {
+          EXPECT_LE((moved[link] * p - a[link] * p).norm(), motion_bound(reach, dq, from, link)) << link << " " << from;
+          ++checked;
+        }
+      }
+    }
+    if (!torch) continue;
+    for (const Capsule& c : volume.torch) {
+      for (const Vec3& p : {c.a, c.b}) {
+        EXPECT_LE(((b[7] * p) - (a[7] * p)).norm(), motion_bound(reach, dq, 0, kAxes));
+        ++checked;
+      }
+    }
   }
+  EXPECT_EQ(checked, 2 * (1 + 2 + 3 + 4 + 5 + 6) + 2);
+  // Tighter than one bound for every solid: link 2 moves far less than the torch.
+  EXPECT_LT(motion_bound(reach, dq, 0, 2), 0.5 * motion_bound(reach, dq, 0, kAxes));
 }
 
 }  // namespace

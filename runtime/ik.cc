@@ -279,16 +279,22 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
   return distance;
 }
 
-// Whether the configuration where `at` ended is singular by the options' threshold t.
-// J^T J - t^2 I has a Cholesky factorisation exactly when every singular value of J exceeds
-// t: one small factorisation decides, and the exact smallest singular value is computed
-// only for the configurations that fail it.
-bool is_singular(const Problem& problem, const LocalResult& at, double* smallest) {
-  const double threshold = problem.options().singular_threshold;
+// Whether the configuration where `at` ended is singular by the options' threshold t, and
+// whether it is above the options' margin m. J^T J - x^2 I has a Cholesky factorisation
+// exactly when every singular value of J exceeds x: one small factorisation at the larger of
+// the two decides both, and the exact smallest singular value is computed only for the
+// configurations that fail it.
+bool is_singular(const Problem& problem, const LocalResult& at, double* smallest, bool* above_margin) {
+  const double threshold = problem.options().singular_threshold, margin = problem.options().margin;
+  const double bar = std::max(threshold, margin);
   const Mat6 J = problem.scaled_tip_jacobian(at.error);
-  const Mat6 shifted = J.transpose() * J - threshold * threshold * Mat6::Identity();
-  if (Eigen::LLT<Mat6>(shifted).info() == Eigen::Success) return false;
+  const Mat6 shifted = J.transpose() * J - bar * bar * Mat6::Identity();
+  if (Eigen::LLT<Mat6>(shifted).info() == Eigen::Success) {
+    *above_margin = margin > 0;
+    return false;
+  }
   *smallest = smallest_singular_value(problem.kinematics(), at.q);
+  *above_margin = margin > 0 && *smallest > margin;
   return *smallest < threshold;
 }
 
@@ -334,18 +340,18 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
         r.limit_excess_rad = excess;
       }
     }
-    double smallest = 0;
-    if (r.status == IkStatus::kConverged && is_singular(problem, *answer, &smallest)) {
+    if (r.status == IkStatus::kConverged &&
+        is_singular(problem, *answer, &r.smallest_singular_value, &r.above_margin)) {
       r.status = IkStatus::kSingular;
-      r.smallest_singular_value = smallest;
     }
   } else {
     r = result_from(free, IkStatus::kNotConverged);
     r.reach_shortfall_mm = reach_shortfall(kinematics, target, free.q, options, &evaluations);
     double smallest = 0;
+    bool above_margin = false;  // not an answer: not reported
     if (r.reach_shortfall_mm > options.position_tolerance_mm) {
       r.status = IkStatus::kUnreachable;
-    } else if (is_singular(problem, free, &smallest)) {
+    } else if (is_singular(problem, free, &smallest, &above_margin)) {
       r.status = IkStatus::kSingularStop;
       r.smallest_singular_value = smallest;
     } else if (free.stalled) {
@@ -465,12 +471,6 @@ double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
   // to ~1e-8 absolute, far below any threshold that matters here.
   const Eigen::SelfAdjointEigenSolver<Mat6> eigen(J.transpose() * J, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
-}
-
-bool singular_values_above(const Kinematics& kinematics, const Joints& q, double margin) {
-  const Jacobian J = scaled_tip_jacobian(kinematics, q);
-  const Eigen::LLT<Mat6> llt(J.transpose() * J - margin * margin * Mat6::Identity());
-  return llt.info() == Eigen::Success;
 }
 
 const char* to_string(IkStatus status) {

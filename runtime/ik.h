@@ -38,6 +38,10 @@ struct IkOptions {
   // Below this smallest singular value of the scaled Jacobian (positions divided by the
   // arm's length, so both halves are dimensionless) a configuration counts as singular.
   double singular_threshold = thresholds::kSingular;
+  // Also say whether the answer keeps every singular value above this margin
+  // (IkResult::above_margin), from the Jacobian the solve ends with: a caller's own margin
+  // check at no further cost. 0 asks nothing.
+  double margin = 0;
   // Further starting points tried, in a fixed order, when the seed does not lead to an
   // answer within limits. 0 keeps the answer on the seed's branch or refuses.
   int restarts = 0;
@@ -50,7 +54,10 @@ struct IkResult {
   int evaluations = 0;  // forward-kinematics evaluations, trial steps included
   double position_error_mm = 0;
   double orientation_error_rad = 0;
-  double smallest_singular_value = 0;  // kSingular, kSingularStop: of the scaled Jacobian at `joints`
+  // kSingular, kSingularStop, and a converged answer not above_margin: of the scaled
+  // Jacobian at `joints`
+  double smallest_singular_value = 0;
+  bool above_margin = false;      // converged, with IkOptions::margin: every singular value above it
   int joint = -1;                 // kJointLimit: the joint (0-based) beyond its range
   double limit_excess_rad = 0;    // kJointLimit: by how much
   double reach_shortfall_mm = 0;  // kUnreachable: closest tip position to the target
@@ -63,11 +70,6 @@ struct IkResult {
 // The smallest singular value of the Jacobian at q, positions scaled by the arm's length:
 // 0 at a singularity, of the order of 1 far from one.
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q);
-
-// Whether that smallest singular value is above `margin`: one Cholesky factorisation of
-// J^T J - margin^2 I (it exists exactly when every singular value is above the margin), a
-// fraction of the cost of the value itself.
-bool singular_values_above(const Kinematics& kinematics, const Joints& q, double margin);
 
 // The solution continuous with `seed`: the one the damped Newton path from the seed
 // reaches, among its 2*pi-equivalents within limits the one closest to the seed.

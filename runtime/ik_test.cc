@@ -171,6 +171,26 @@ TEST(IkStatusTest, SingularTargetIsReportedSingular) {
   EXPECT_LT(r.smallest_singular_value, IkOptions{}.singular_threshold);
 }
 
+// A caller's margin checked by the solve itself: above it, or the value given.
+TEST(IkStatusTest, TheAnswersMarginIsToldWhenAsked) {
+  const Kinematics cart01(paper_cart01());
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  const double sigma = smallest_singular_value(cart01, q);
+  ASSERT_GT(sigma, 0.05);
+  IkOptions options;
+  const Joints seed = q + Joints::Constant(0.02);
+  EXPECT_FALSE(solve_ik(cart01, cart01.tip(q), seed, options).above_margin) << "not asked";
+  options.margin = 0.9 * sigma;
+  const IkResult above = solve_ik(cart01, cart01.tip(q), seed, options);
+  ASSERT_TRUE(above.ok()) << above.describe();
+  EXPECT_TRUE(above.above_margin);
+  options.margin = 1.1 * sigma;
+  const IkResult below = solve_ik(cart01, cart01.tip(q), seed, options);
+  ASSERT_TRUE(below.ok()) << "near the margin is not singular: " << below.describe();
+  EXPECT_FALSE(below.above_margin);
+  EXPECT_NEAR(below.smallest_singular_value, sigma, 1e-6);
+}
+
 TEST(IkStatusTest, NotANumberIsRefused) {
   const Kinematics cart01(paper_cart01());
   Frame target = cart01.tip(Joints::Zero());

@@ -169,6 +169,7 @@ PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plat
   const ArmVolume& v = robot.robot().volume;
   has_solids_ = !v.torch.empty() || std::any_of(v.links.begin(), v.links.end(), [](const auto& l) { return !l.empty(); });
   ik_.restarts = 0;  // stay on the branch the path is on
+  ik_.margin = 3 * limits_.singularity_margin;  // where the value itself is worth computing
 }
 
 void PathSimulator::place(const Joints& q) {
@@ -353,9 +354,9 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
       return report;
     }
-    // The value itself only where the factorisation says it is near the margin.
-    if (!singular_values_above(robot_, r.joints, 3 * limits_.singularity_margin)) {
-      report.least_singular_value = smallest_singular_value(robot_, r.joints);
+    // The value itself only where the solve's factorisation says it is near the margin.
+    if (!r.above_margin) {
+      report.least_singular_value = r.smallest_singular_value;
       if (report.least_singular_value < limits_.singularity_margin) {
         report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
         return report;
@@ -447,11 +448,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
         too_fast->slower_mm_s = speed_mm_s / ratio;
       }
     }
-    // The margin at every sample, by a Cholesky factorisation; the value itself where it is
-    // within three margins, and at every eighth sample, for the report.
+    // The margin at every sample, by the solve's Cholesky factorisation; the value itself
+    // where it is within three margins, and at every eighth sample, for the report.
     const double margin = limits_.singularity_margin;
-    if (!singular_values_above(robot_, r.joints, 3 * margin) || report.samples % 8 == 0) {
-      const double sigma = smallest_singular_value(robot_, r.joints);
+    if (!r.above_margin || report.samples % 8 == 0) {
+      const double sigma = r.above_margin ? smallest_singular_value(robot_, r.joints) : r.smallest_singular_value;
       report.least_singular_value = std::min(report.least_singular_value, sigma);
       if (sigma < margin) {
         report.fault = make_fault(PathFaultKind::kSingular, next, target.p, -1, sigma, margin);

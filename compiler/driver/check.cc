@@ -1,4 +1,4 @@
-// weldc check FILE...
+// weldc check FILE...: the files and all they import.
 #include "compiler/driver/commands.h"
 
 #include "compiler/front/workspace.h"
@@ -10,11 +10,10 @@ int run_check(const std::vector<std::string>& files, const CommonOptions& option
               std::ostream& err) {
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
-  std::vector<int> loaded;
-  for (const std::string& f : files) loaded.push_back(ws.load(f));
-  for (int source : loaded) {
-    if (source >= 0) check_file(ws, source);
-  }
+  for (const std::string& f : files) ws.load(f);
+  // Everything loaded, imports and the standard library's files among them: what compile
+  // would check before it uses them.
+  for (int source = 0; source < ws.sources().size(); ++source) check_file(ws, source);
   return report(diags, ws.sources(), options, out, err);
 }
 

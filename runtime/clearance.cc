@@ -23,11 +23,6 @@ struct Placed {
   std::vector<Box> boxes;
 };
 
-double point_to_box(const Vec3& p, const Box& box) {
-  const Vec3 local = box.pose.R.transpose() * (p - box.pose.p);
-  return (local.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
-}
-
 // Two solids to measure, and a distance they cannot be nearer than.
 struct Pair {
   double lower_bound;
@@ -56,13 +51,13 @@ void add_pairs(Groups& groups, const Placed& a, const Placed& b, int group = -1)
       pairs.push_back({(s.centre - t.centre).norm() - s.radius - t.radius, &a.capsules[i], &b.capsules[j], nullptr, a.part, b.part});
     }
     for (const Box& x : b.boxes) {
-      pairs.push_back({point_to_box(s.centre, x) - s.radius, &a.capsules[i], nullptr, &x, a.part, b.part});
+      pairs.push_back({distance(s.centre, x) - s.radius, &a.capsules[i], nullptr, &x, a.part, b.part});
     }
   }
   for (const Box& x : a.boxes) {
     for (size_t j = 0; j < b.capsules.size(); ++j) {
       const Bound& t = b.spheres[j];
-      pairs.push_back({point_to_box(t.centre, x) - t.radius, &b.capsules[j], nullptr, &x, a.part, b.part});
+      pairs.push_back({distance(t.centre, x) - t.radius, &b.capsules[j], nullptr, &x, a.part, b.part});
     }
   }
 }

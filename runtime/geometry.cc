@@ -85,6 +85,11 @@ double distance(const Capsule& capsule, const Capsule& other) {
   return distance_between(c.geometry(), c.transform, e.geometry(), e.transform);
 }
 
+double distance(const Vec3& point, const Box& box) {
+  const Vec3 local = box.pose.R.transpose() * (point - box.pose.p);
+  return (local.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
+}
+
 double distance_lower_bound(const Capsule& capsule, const Box& box) {
   // In the box's frame the segment is a + t d, t in [0, 1]. Its squared distance from the box
   // is the sum over the axes of (|a_k + t d_k| - h_k)^2 where that is positive: a convex

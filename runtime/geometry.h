@@ -34,6 +34,8 @@ Box operator*(const Frame& frame, const Box& box);
 // less (as deep as they overlap) where they touch or overlap.
 double distance(const Capsule& capsule, const Box& box);
 double distance(const Capsule& capsule, const Capsule& other);
+// A point's distance from a box, mm: 0 inside it.
+double distance(const Vec3& point, const Box& box);
 
 // Where a ray from `origin` along the unit vector `direction` enters the box: its distance
 // (mm), 0 when the origin is strictly inside, none when the ray misses. A ray that only runs

@@ -144,10 +144,8 @@ int run_sketch(const std::vector<std::string>& files, const std::string& program
   }
   // The standard member as a section of its own, welded by the robot the program was taught on.
   const ast::BlockSection member{{"standard", p.name.span}, p.section, {}, *p.taught_on, p.name, p.name.span};
-  const auto values = parameter_values(diags, *section.decl, *p.proven_on, "the standard member");
   Scope plate_values;
-  const auto scope = values ? section_scope(diags, *section.decl, *values, p.proven_on->span, &plate_values) : std::nullopt;
-  const auto hpoints = scope ? rule_points(diags, *rules.decl, *scope) : std::nullopt;
+  const auto hpoints = standard_member_points(diags, *section.decl, *rules.decl, *p.proven_on, &plate_values);
   const std::optional<RobotModel> model = robot_model(ws, p.taught_on->text, p.taught_on->span);
   const std::optional<job::Program> lowered = hpoints && model ? lower_program(ws, p) : std::nullopt;
   if (!lowered || diags.has_errors()) return report(diags, ws.sources(), options, out, err);

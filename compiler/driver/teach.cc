@@ -71,9 +71,7 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
           .help = fmt::format("give the file with 'rules for {}' too", p.section.text);
       return report(diags, ws.sources(), options, out, err);
     }
-    const auto values = parameter_values(diags, *section.decl, *p.proven_on, "the standard member");
-    const auto scope = values ? section_scope(diags, *section.decl, *values, p.proven_on->span) : std::nullopt;
-    hpoints = scope ? rule_points(diags, *rules.decl, *scope) : std::nullopt;
+    hpoints = standard_member_points(diags, *section.decl, *rules.decl, *p.proven_on);
   }
   const std::optional<RobotModel> model =
       p.taught_on ? robot_model(ws, p.taught_on->text, p.taught_on->span) : std::nullopt;

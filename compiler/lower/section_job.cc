@@ -62,7 +62,7 @@ class SectionCompiler {
     Scope plates;
     const auto scope = section_scope(diags_, *in_.type, *values, given.span, &plates);
     if (!scope) return std::nullopt;
-    for (const auto& [name, v] : plates) plates_.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
+    plates_ = plates_of(plates);
     const auto hpoints = rule_points(diags_, *in_.rules, *scope);
     if (!hpoints) return std::nullopt;
     if (in_.scene != nullptr) {
@@ -314,6 +314,12 @@ class SectionCompiler {
 
 std::optional<job::Job> compile_section(const SectionInputs& in, Diagnostics& diags) {
   return SectionCompiler(in, diags).compile();
+}
+
+std::vector<Obstacle> plates_of(const Scope& plates) {
+  std::vector<Obstacle> out;
+  for (const auto& [name, v] : plates) out.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
+  return out;
 }
 
 }  // namespace weldc

@@ -12,6 +12,7 @@
 #include "compiler/front/diagnostics.h"
 #include "compiler/lower/job.h"
 #include "compiler/lower/simulate_job.h"
+#include "compiler/sema/scope.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 #include "runtime/thresholds.h"
@@ -52,6 +53,9 @@ struct SectionInputs {
   const SimulationOptions* simulation = nullptr;  // none: the job is not simulated
   SectionScene* scene = nullptr;                  // none: no picture is drawn
 };
+
+// A section's plates (its scope's boxes, by name) as the obstacles of its cell.
+std::vector<Obstacle> plates_of(const Scope& plates);
 
 // The job, or nothing after reporting why to `diags`, every message naming the section.
 std::optional<job::Job> compile_section(const SectionInputs& in, Diagnostics& diags);

@@ -6,15 +6,14 @@
 #include <fmt/format.h>
 
 #include "compiler/front/units.h"
+#include "compiler/sema/check_helpers.h"
 #include "compiler/sema/eval.h"
 
 namespace weldc {
 
 namespace {
 
-const Dimension kLength = Dimension::of(Dimension::kLength);
-const Dimension kAngle = Dimension::of(Dimension::kAngle);
-const Dimension kAngularSpeed = kAngle / Dimension::of(Dimension::kTime);
+const Dimension kAngularSpeed = kAngle / kTime;
 
 // Reads the fields of one block against the names it may have. Reports unknown fields
 // (with a suggestion) and fields given twice; `get` returns the field or null.
@@ -76,14 +75,18 @@ class RobotReader {
     if (!robot_.volumes.empty()) out.volume = ArmVolume{};
     for (const ast::Volume& v : robot_.volumes) read_volume(v, out.volume);
     read_homes(out);
-    FieldSet properties(robot_.properties, {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn"}, fmt::format("robot '{}'", out.name),
-                        diags_);
+    FieldSet properties(robot_.properties,
+                        {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
+                         "max_touch_speed"},
+                        fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
     read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
     read_tip_zone(properties.get("tip_zone"), out.volume.tip_zone_mm);
     read_at_least_zero(properties.get("placement_offset"), kLength, "placement_offset", system.placement.offset_mm);
     read_at_least_zero(properties.get("placement_turn"), kAngle, "placement_turn", system.placement.turn_rad);
+    read_speed_limit(properties.get("max_tip_speed"), "max_tip_speed", system.motion.max_tip_speed_mm_s);
+    read_speed_limit(properties.get("max_touch_speed"), "max_touch_speed", system.motion.max_touch_speed_mm_s);
     if (diags_.error_count() > errors) return std::nullopt;
     return system;
   }
@@ -288,6 +291,16 @@ class RobotReader {
     if (v && *v < 0) {
       diags_.error(DiagId::E0303, f->value->span,
                    fmt::format("'{}' must be 0 {} or more", name, dimension == kLength ? "mm" : "deg"));
+    } else if (v) {
+      into = *v;
+    }
+  }
+
+  void read_speed_limit(const ast::Field* f, const char* name, double& into) {
+    if (f == nullptr || !f->value) return;
+    const auto v = eval_.quantity(*f->value, kSpeed, fmt::format("'{}'", name));
+    if (v && *v <= 0) {
+      diags_.error(DiagId::E0303, f->value->span, fmt::format("'{}' must be above 0 mm/s", name));
     } else if (v) {
       into = *v;
     }

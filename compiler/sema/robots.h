@@ -21,9 +21,16 @@ struct ControllerSettings {
   double tip_tolerance_mm = 0.05;
 };
 
+// How fast its programs may move it: what `weldc lint` holds their speeds to.
+struct MotionLimits {
+  double max_tip_speed_mm_s = 1000;     // `max_tip_speed`: of any move of the tip
+  double max_touch_speed_mm_s = 50;     // `max_touch_speed`: of touch sensing's search
+};
+
 struct RobotSystem {
   RobotModel model;
   ControllerSettings controller;
+  MotionLimits motion;
   // How far its cart may stand from where the jobs assume it (`placement_offset`,
   // `placement_turn`): what `weldc compile` checks every job within.
   Placement placement;

@@ -96,5 +96,20 @@ TEST(RobotHome, ASystemKeepsItsModelsHomesAndMayChangeThem) {
   EXPECT_NEAR(robot->homes.at(2)[0], deg(90), 1e-12);
 }
 
+// How fast a system's programs may move: its own limits, else the defaults (docs/language.md).
+TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
+  Diagnostics diags;
+  Workspace ws(diags, default_stdlib_path());
+  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_motion_limits.weld");
+  const auto quick = robot_system(ws, *ws.robot("quick").decl);
+  ASSERT_TRUE(quick) << render_text(diags, ws.sources());
+  EXPECT_EQ(quick->motion.max_tip_speed_mm_s, 1500);
+  EXPECT_EQ(quick->motion.max_touch_speed_mm_s, 30);
+  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  ASSERT_TRUE(mini6);
+  EXPECT_EQ(mini6->motion.max_tip_speed_mm_s, 1000);
+  EXPECT_EQ(mini6->motion.max_touch_speed_mm_s, 50);
+}
+
 }  // namespace
 }  // namespace weldc

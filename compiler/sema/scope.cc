@@ -246,4 +246,11 @@ std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags,
   return values;
 }
 
+std::optional<Scope> standard_member_points(Diagnostics& diags, const ast::Section& section, const ast::Rules& rules,
+                                            const ast::Fields& proven_on, Scope* plates) {
+  const auto values = parameter_values(diags, section, proven_on, "the standard member");
+  const auto scope = values ? section_scope(diags, section, *values, proven_on.span, plates) : std::nullopt;
+  return scope ? rule_points(diags, rules, *scope) : std::nullopt;
+}
+
 }  // namespace weldc

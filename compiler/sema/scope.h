@@ -34,6 +34,11 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& secti
 // The H-points of the rules for a section type, evaluated in `scope`.
 std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& scope);
 
+// The H-points at a program's standard member: its `proven_on` values given to `section`'s
+// parameters, `rules` evaluated there. `plates`, if given, receives the member's plates.
+std::optional<Scope> standard_member_points(Diagnostics& diags, const ast::Section& section, const ast::Rules& rules,
+                                            const ast::Fields& proven_on, Scope* plates = nullptr);
+
 // The dimension named in a param declaration: length, angle, speed, ...
 std::optional<Dimension> dimension_named(const std::string& name);
 

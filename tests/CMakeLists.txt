@@ -26,6 +26,20 @@ add_test(NAME ViewInBrowser COMMAND bash ${PROJECT_SOURCE_DIR}/tests/view/run $<
          ${CMAKE_CURRENT_BINARY_DIR}/view)
 set_tests_properties(ViewInBrowser PROPERTIES TIMEOUT 300)
 
+# weldc lint's SARIF, validated by Microsoft's SARIF validator (scripts/install-deps puts it
+# in /usr/local/lib/weldc-test-tools); the stdlib lints clean.
+find_program(WELDC_SARIF_MULTITOOL sarif-multitool PATHS /usr/local/lib/weldc-test-tools/node_modules/.bin
+             NO_DEFAULT_PATH DOC "Microsoft's SARIF validator (npm @microsoft/sarif-multitool)")
+if(WELDC_SARIF_MULTITOOL)
+  add_test(NAME LintSarif COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/lint/sarif_check.py $<TARGET_FILE:weldc>
+           ${WELDC_SARIF_MULTITOOL})
+  set_tests_properties(LintSarif PROPERTIES TIMEOUT 600)
+else()
+  add_test(NAME LintSarif COMMAND ${CMAKE_COMMAND} -E echo
+           "no sarif-multitool in /usr/local/lib/weldc-test-tools: run scripts/install-deps")
+  set_tests_properties(LintSarif PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # The dependency rule of docs/architecture.md, over every include of the code.
 add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps)
 

@@ -6,16 +6,19 @@ add_library(weldc_driver
   compile.cc
   import.cc
   kinematics.cc
+  lint.cc
   options.cc
   output.cc
   readback.cc
+  sarif.cc
   table2.cc
   sketch.cc
   teach.cc
   view.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_backends PRIVATE CLI11::CLI11)
+target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_lint weldc_backends PRIVATE CLI11::CLI11)
+target_compile_definitions(weldc_driver PRIVATE WELDC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" WELDC_VERSION="${PROJECT_VERSION}")
 
 # weldc view's page is written for three.js r111, Debian 12's libjs-three: weldc copies it
 # beside every page it writes, so the page opens with no network.

@@ -49,6 +49,18 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   check->add_option("files", files, "the .weld files")->required();
   add_common(check, &format, &stdlib);
 
+  std::vector<std::string> linted;
+  LintCommandOptions lint_options;
+  std::string lint_format = "text", deny;
+  CLI::App* lint = app.add_subcommand("lint", "standard programs against the lint rules (docs/lint.md); exit 0 / 1 / 2");
+  lint->add_option("files", linted, "the .weld files: programs, rules, section types, or a block manifest")->required();
+  lint->add_option("--format", lint_format, "output: text (default), json or sarif (SARIF 2.1.0)")
+      ->check(CLI::IsMember({"text", "json", "sarif"}));
+  lint->add_option("--deny", deny, "'warnings': a warning fails the run too")->check(CLI::IsMember({"warnings"}));
+  lint->add_option("--rule", lint_options.rules, "only these rules' findings: ID,... (docs/lint.md)")->delimiter(',');
+  lint->add_option("--stdlib", stdlib, "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
+      ->allow_extra_args(false);
+
   std::string robot, joints, pose, seed;
   bool radians = false;
   CLI::App* fk = app.add_subcommand("fk", "forward kinematics: the torch tip's pose in [W] for given joints");
@@ -190,6 +202,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   options.format = format == "json" ? OutputFormat::kJson : OutputFormat::kText;
   options.stdlib = stdlib;
   if (*check) return run_check(files, options, out, err);
+  if (*lint) {
+    lint_options.common = options;
+    lint_options.common.format = lint_format == "json" ? OutputFormat::kJson : OutputFormat::kText;
+    lint_options.sarif = lint_format == "sarif";
+    lint_options.deny_warnings = !deny.empty();
+    return run_lint(linted, lint_options, out, err);
+  }
   if (*fk) return run_fk(robot, joints, radians, options, out, err);
   if (*ik) return run_ik(robot, pose, seed, radians, options, out, err);
   // --placement, if given: false after a usage error.

@@ -28,7 +28,7 @@ CliRun weldc(const std::vector<std::string>& args) {
 TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
   const CliRun help = weldc({"--help"});
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"check", "fk", "ik", "compile", "simulate", "view", "sketch", "teach", "calibrate", "import", "table2"}) {
+  for (const char* command : {"check", "lint", "fk", "ik", "compile", "simulate", "view", "sketch", "teach", "calibrate", "import", "table2"}) {
     EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << "\n" << help.out;
   }
   const CliRun compile = weldc({"compile", "--help"});
@@ -68,6 +68,33 @@ TEST(Cli, JsonGoesToStandardOutput) {
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err, "");
   EXPECT_TRUE(run.out.starts_with("{\n  \"diagnostics\": [")) << run.out;
+}
+
+// weldc lint: its exit codes, --deny warnings, --rule, and JSON as every command writes it.
+TEST(Lint, ExitsByTheFindingsAndFiltersByRule) {
+  const CliRun clean = weldc({"lint", "stdlib/programs/vertical_fillet.weld"});
+  EXPECT_EQ(clean.code, 0) << clean.err;
+  EXPECT_EQ(clean.err, "");
+  const CliRun warned = weldc({"lint", "tests/cases/lint/warn_unused.weld"});
+  EXPECT_EQ(warned.code, 0) << "warnings alone pass";
+  EXPECT_NE(warned.err.find("[unused-point]"), std::string::npos) << warned.err;
+  EXPECT_EQ(weldc({"lint", "--deny", "warnings", "tests/cases/lint/warn_unused.weld"}).code, 1);
+  const CliRun only = weldc({"lint", "--rule", "unused-condition", "tests/cases/lint/warn_unused.weld"});
+  EXPECT_EQ(only.err.find("[unused-point]"), std::string::npos) << only.err;
+  EXPECT_NE(only.err.find("[unused-condition]"), std::string::npos) << only.err;
+  EXPECT_EQ(weldc({"lint", "tests/cases/lint/fail_speed.weld"}).code, 1);
+  const CliRun unknown = weldc({"lint", "--rule", "unused-pointe", "tests/cases/lint/warn_unused.weld"});
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(unknown.err,
+            "weldc lint: error: --rule: 'unused-pointe' is no lint rule (docs/lint.md lists them)\n"
+            "Run with --help for more information.\n");
+  const CliRun json = weldc({"lint", "--format=json", "tests/cases/lint/warn_unused.weld"});
+  EXPECT_EQ(json.code, 0);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j["diagnostics"].size(), 2u) << json.out;
+  EXPECT_EQ(j["diagnostics"][0]["id"], "unused-point");
+  EXPECT_EQ(j["diagnostics"][0]["severity"], "warning");
+  EXPECT_EQ(j["warnings"], 2);
 }
 
 // weldc simulate: the report alone, every section's line, and no folder written.

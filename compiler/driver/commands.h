@@ -1,5 +1,6 @@
 // The commands of weldc that work on weld files and robots: check (check.cc), fk and ik
-// (kinematics.cc), teach (teach.cc). Each returns the exit code (options.h).
+// (kinematics.cc), teach (teach.cc), sketch (sketch.cc), lint (lint.cc).
+// Each returns the exit code (options.h).
 #pragma once
 
 #include <ostream>
@@ -34,5 +35,16 @@ int run_teach(const std::vector<std::string>& files, const std::string& program,
 // happens).
 int run_sketch(const std::vector<std::string>& files, const std::string& program, const std::string& output,
                const CommonOptions& options, std::ostream& out, std::ostream& err);
+
+// weldc lint FILE... [--format=text|json|sarif] [--deny warnings] [--rule ID,...]: the standard
+// programs the files hold and import, against the rules of docs/lint.md.
+struct LintCommandOptions {
+  CommonOptions common;
+  bool sarif = false;          // --format=sarif (common.format says text or json otherwise)
+  bool deny_warnings = false;  // --deny warnings: a warning fails the run
+  std::vector<std::string> rules;  // --rule: only these
+};
+int run_lint(const std::vector<std::string>& files, const LintCommandOptions& options, std::ostream& out,
+             std::ostream& err);
 
 }  // namespace weldc

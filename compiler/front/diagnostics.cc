@@ -12,6 +12,9 @@ const std::vector<DiagInfo> kDiagnostics = {
 #define DIAGNOSTIC(id, severity, summary) {#id, Severity::severity, summary},
 #include "compiler/front/diagnostic_ids.def"
 #undef DIAGNOSTIC
+#define LINT_RULE(enumerator, id, severity, summary) {id, Severity::severity, summary, true},
+#include "compiler/front/lint_rules.def"
+#undef LINT_RULE
 };
 
 const char* severity_name(Severity s) {

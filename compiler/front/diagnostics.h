@@ -21,12 +21,16 @@ enum class DiagId {
 #define DIAGNOSTIC(id, severity, summary) id,
 #include "compiler/front/diagnostic_ids.def"
 #undef DIAGNOSTIC
+#define LINT_RULE(enumerator, id, severity, summary) enumerator,
+#include "compiler/front/lint_rules.def"
+#undef LINT_RULE
 };
 
 struct DiagInfo {
   const char* id;
   Severity severity;
   const char* summary;
+  bool lint = false;  // a rule of `weldc lint` (compiler/front/lint_rules.def)
 };
 const DiagInfo& info(DiagId id);
 const std::vector<DiagInfo>& all_diagnostics();

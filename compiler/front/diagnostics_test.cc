@@ -142,8 +142,23 @@ TEST(Diagnostics, EveryIdIsDocumented) {
   std::stringstream text;
   text << in.rdbuf();
   for (const DiagInfo& i : all_diagnostics()) {
+    if (i.lint) continue;  // docs/lint.md's
     EXPECT_NE(text.str().find(std::string("| ") + i.id + " |"), std::string::npos) << i.id << " is not in docs/language.md";
   }
+}
+
+// docs/lint.md catalogues every lint rule: a heading of its own, which SARIF links to.
+TEST(Diagnostics, EveryLintRuleIsCatalogued) {
+  std::ifstream in(WELDC_SOURCE_DIR "/docs/lint.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  int rules = 0;
+  for (const DiagInfo& i : all_diagnostics()) {
+    if (!i.lint) continue;
+    ++rules;
+    EXPECT_NE(text.str().find(std::string("\n### `") + i.id + "`\n"), std::string::npos) << i.id << " is not in docs/lint.md";
+  }
+  EXPECT_GE(rules, 9);
 }
 
 }  // namespace

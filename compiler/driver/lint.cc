@@ -1,0 +1,35 @@
+// weldc lint: the files' standard programs against the lint rules, as text, JSON or SARIF.
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "compiler/driver/commands.h"
+#include "compiler/driver/sarif.h"
+#include "compiler/front/workspace.h"
+#include "compiler/lint/lint.h"
+
+namespace weldc {
+
+int run_lint(const std::vector<std::string>& files, const LintCommandOptions& options, std::ostream& out,
+             std::ostream& err) {
+  LintOptions lint;
+  for (const std::string& rule : options.rules) {
+    const auto& all = all_diagnostics();
+    const bool known = std::any_of(all.begin(), all.end(), [&](const DiagInfo& i) { return i.lint && rule == i.id; });
+    if (!known) return usage_error(err, "lint", fmt::format("--rule: '{}' is no lint rule (docs/lint.md lists them)", rule));
+    lint.rules.push_back(rule);
+  }
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_of(options.common));
+  for (const std::string& f : files) ws.load(f);
+  lint_programs(ws, lint);
+  const bool failed = diags.has_errors() || (options.deny_warnings && diags.warning_count() > 0);
+  if (options.sarif) {
+    out << render_sarif(diags, ws.sources(), artifact_uri(WELDC_DOCS_DIR));
+  } else {
+    report(diags, ws.sources(), options.common, out, err);
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace weldc

@@ -1,0 +1,31 @@
+// weldc lint: what a reviewer of standard programs looks for, found before a robot runs them.
+// Each rule has an id (compiler/front/lint_rules.def) and an entry in docs/lint.md; a finding
+// is a diagnostic named by its rule, and `// lint: allow RULE "why"` on the line before it
+// silences it (allow.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/front/workspace.h"
+#include "runtime/kinematics.h"
+
+namespace weldc {
+
+struct LintOptions {
+  // --rule: only the findings of these rules (ids); empty: every rule.
+  std::vector<std::string> rules;
+  // untaught: how far a bound point's taught joints may put the tip from its H-point.
+  double untaught_mm = 1;
+  // wrist-swing: how much more than the torch itself a wrist joint may turn on a linear move
+  // between two teaching points. Joints 4 and 6 turned against each other leave the torch
+  // as it was: beyond a quarter turn more than the torch needs, the wrist spins round.
+  double wrist_swing_rad = deg(90);
+};
+
+// Lints every standard program the workspace has loaded (the files given and all they
+// import) that checks clean; a program that does not check is reported by the checker's
+// diagnostics instead. Findings go to the workspace's diagnostics, the allows applied.
+void lint_programs(Workspace& workspace, const LintOptions& options);
+
+}  // namespace weldc

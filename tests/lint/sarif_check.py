@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""weldc lint's SARIF, read back and validated by Microsoft's own SARIF validator
+(@microsoft/sarif-multitool): usage  sarif_check.py WELDC SARIF_MULTITOOL.
+
+Lints the lint cases (findings of every rule, related locations) and the standard library
+(none), checks the log's shape as docs/lint.md promises it, then runs `sarif-multitool validate`
+on each log and fails on any error or warning it reports."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
+
+
+def lint(weldc, files, expect_code):
+    run = subprocess.run([weldc, "lint", "--format=sarif", "--stdlib", "stdlib", *files], cwd=ROOT,
+                         capture_output=True, text=True)
+    if run.returncode != expect_code:
+        sys.exit(f"weldc lint {' '.join(files)}: exit {run.returncode}, expected {expect_code}\n{run.stderr}")
+    return run.stdout
+
+
+def check_shape(log, want_rules):
+    assert log["version"] == "2.1.0", log["version"]
+    assert len(log["runs"]) == 1
+    driver = log["runs"][0]["tool"]["driver"]
+    assert driver["name"] == "weldc"
+    rules = {r["id"]: r for r in driver["rules"]}
+    for rule in want_rules:
+        assert rule in rules, f"rule {rule} not described"
+        assert rules[rule]["helpUri"].endswith(f"/lint.md#{rule}"), rules[rule]["helpUri"]
+        assert rules[rule]["shortDescription"]["text"]
+    for result in log["runs"][0]["results"]:
+        rule = driver["rules"][result["ruleIndex"]]
+        assert rule["id"] == result["ruleId"], (rule["id"], result["ruleId"])
+        assert result["level"] in ("error", "warning", "note")
+        region = result["locations"][0]["physicalLocation"]["region"]
+        assert region["startLine"] >= 1 and region["startColumn"] >= 1
+    return log["runs"][0]["results"]
+
+
+def validate(tool, log_text, name):
+    with tempfile.TemporaryDirectory() as tmp:
+        log_path = pathlib.Path(tmp) / f"{name}.sarif"
+        log_path.write_text(log_text)
+        out = pathlib.Path(tmp) / "validation.sarif"
+        env = dict(os.environ, DOTNET_SYSTEM_GLOBALIZATION_INVARIANT="1")
+        run = subprocess.run([tool, "validate", str(log_path), "-o", str(out), "--quiet"], capture_output=True,
+                             text=True, env=env, timeout=600)
+        if run.returncode != 0 or not out.exists():
+            sys.exit(f"sarif-multitool validate {name}: exit {run.returncode}\n{run.stdout}\n{run.stderr}")
+        found = json.loads(out.read_text())["runs"][0].get("results", [])
+        return [f"{name}: {r['ruleId']}: {json.dumps(r['message'])}" for r in found
+                if r.get("level", "warning") in ("error", "warning")]
+
+
+def valid(tool, log_text, name):
+    problems = validate(tool, log_text, name)
+    for p in problems:
+        print(p, file=sys.stderr)
+    if problems:
+        sys.exit(f"{name}: the SARIF validator found {len(problems)} problem(s)")
+
+
+def main():
+    weldc, tool = sys.argv[1], sys.argv[2]
+    cases = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "tests/cases/lint").glob("*.weld"))
+    every_rule = ["unused-point", "unused-condition", "untaught", "arc-on-air-move", "weld-without-touch",
+                  "degenerate-arc", "speed", "wrist-swing", "lint-allow"]
+    found = lint(weldc, cases, 1)
+    results = check_shape(json.loads(found), every_rule)
+    seen = {r["ruleId"] for r in results}
+    missing = set(every_rule) - seen
+    assert not missing, f"no finding of {missing} in the lint cases"
+    assert any("relatedLocations" in r for r in results), "no related location"
+    valid(tool, found, "cases")
+    # The validator validates: a result without its message (required) is caught.
+    broken = json.loads(found)
+    del broken["runs"][0]["results"][-1]["message"]
+    assert validate(tool, json.dumps(broken), "broken"), "the SARIF validator let a result without a message pass"
+    stdlib = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "stdlib/programs").glob("*.weld"))
+    clean = lint(weldc, stdlib, 0)
+    assert check_shape(json.loads(clean), every_rule) == [], "the standard library does not lint clean"
+    valid(tool, clean, "stdlib")
+    print(f"SARIF of {len(results)} findings and of the clean stdlib: valid")
+
+
+if __name__ == "__main__":
+    main()

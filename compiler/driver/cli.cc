@@ -58,6 +58,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   lint->add_option("--deny", deny, "'warnings': a warning fails the run too")->check(CLI::IsMember({"warnings"}));
   lint->add_option("--rule", lint_options.rules, "only these rules' findings: ID,... (docs/lint.md)")->delimiter(',');
+  lint->add_option("--robots", lint_options.robots,
+                   "the robot systems the range rules try: SYS,... (default: every system the files load)")
+      ->delimiter(',');
   lint->add_option("--stdlib", stdlib, "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
       ->allow_extra_args(false);
 

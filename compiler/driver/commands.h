@@ -36,13 +36,14 @@ int run_teach(const std::vector<std::string>& files, const std::string& program,
 int run_sketch(const std::vector<std::string>& files, const std::string& program, const std::string& output,
                const CommonOptions& options, std::ostream& out, std::ostream& err);
 
-// weldc lint FILE... [--format=text|json|sarif] [--deny warnings] [--rule ID,...]: the standard
-// programs the files hold and import, against the rules of docs/lint.md.
+// weldc lint FILE... [--robots SYS,...] [--format=text|json|sarif] [--deny warnings] [--rule ID,...]:
+// the standard programs the files hold and import, against the rules of docs/lint.md.
 struct LintCommandOptions {
   CommonOptions common;
   bool sarif = false;          // --format=sarif (common.format says text or json otherwise)
   bool deny_warnings = false;  // --deny warnings: a warning fails the run
-  std::vector<std::string> rules;  // --rule: only these
+  std::vector<std::string> rules;   // --rule: only these
+  std::vector<std::string> robots;  // --robots: the robot systems the range rules try
 };
 int run_lint(const std::vector<std::string>& files, const LintCommandOptions& options, std::ostream& out,
              std::ostream& err);

@@ -22,6 +22,13 @@ int run_lint(const std::vector<std::string>& files, const LintCommandOptions& op
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options.common));
   for (const std::string& f : files) ws.load(f);
+  for (const std::string& robot : options.robots) {
+    // A name the files do not declare: the standard library's, if it has one.
+    if (!ws.robot(robot) && ws.load_stdlib("robots/" + robot) < 0) {
+      return usage_error(err, "lint", fmt::format("--robots: no robot system '{}' in the files or the standard library", robot));
+    }
+    lint.robots.push_back(robot);
+  }
   lint_programs(ws, lint);
   const bool failed = diags.has_errors() || (options.deny_warnings && diags.warning_count() > 0);
   if (options.sarif) {

@@ -5,6 +5,7 @@
 
 #include "compiler/lint/allow.h"
 #include "compiler/lint/program_rules.h"
+#include "compiler/lint/range.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/check.h"
@@ -41,7 +42,7 @@ std::optional<Scope> standard_member(Workspace& ws, const ast::Program& p, std::
 
 }  // namespace
 
-void lint_programs(Workspace& ws, const LintOptions& options) {
+int lint_programs(Workspace& ws, const LintOptions& options) {
   // Everything loaded is checked first, as `weldc check` does; a program is linted only if
   // it checks clean.
   std::vector<Loaded> programs;
@@ -53,8 +54,16 @@ void lint_programs(Workspace& ws, const LintOptions& options) {
       if (const ast::Program* p = std::get_if<ast::Program>(&decl); p && clean) programs.push_back({p, source});
     }
   }
+  // The robot systems the range rules try: those asked for, else every one loaded.
+  std::vector<std::string> systems = options.robots;
+  if (systems.empty()) {
+    for (const std::string& name : ws.robot_names()) {
+      if (ws.robot(name).decl->system) systems.push_back(name);
+    }
+  }
   Diagnostics findings;
   std::vector<int> files;
+  int compiled = 0;
   for (const Loaded& loaded : programs) {
     const ast::Program& p = *loaded.program;
     const std::optional<job::Program> lowered = lower_program(ws, p);
@@ -71,6 +80,7 @@ void lint_programs(Workspace& ws, const LintOptions& options) {
     lint_degenerate_arcs(facts, findings);
     lint_speeds(facts, findings);
     lint_wrist_swings(facts, options.wrist_swing_rad, findings);
+    compiled += lint_ranges(ws, p, *lowered, systems, options.range, findings);
     if (std::find(files.begin(), files.end(), loaded.source) == files.end()) files.push_back(loaded.source);
   }
   std::sort(files.begin(), files.end());
@@ -85,6 +95,7 @@ void lint_programs(Workspace& ws, const LintOptions& options) {
     }
     ws.diagnostics().report(std::move(d));
   }
+  return compiled;
 }
 
 }  // namespace weldc

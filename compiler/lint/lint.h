@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compiler/front/workspace.h"
+#include "compiler/lint/range.h"
 #include "runtime/kinematics.h"
 
 namespace weldc {
@@ -21,11 +22,15 @@ struct LintOptions {
   // between two teaching points. Joints 4 and 6 turned against each other leave the torch
   // as it was: beyond a quarter turn more than the torch needs, the wrist spins round.
   double wrist_swing_rad = deg(90);
+  // The range rules: the robot systems they try (empty: every system loaded), their sampling.
+  std::vector<std::string> robots;
+  RangeOptions range;
 };
 
 // Lints every standard program the workspace has loaded (the files given and all they
 // import) that checks clean; a program that does not check is reported by the checker's
 // diagnostics instead. Findings go to the workspace's diagnostics, the allows applied.
-void lint_programs(Workspace& workspace, const LintOptions& options);
+// Returns how many sections the range rules compiled.
+int lint_programs(Workspace& workspace, const LintOptions& options);
 
 }  // namespace weldc

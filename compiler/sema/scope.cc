@@ -253,4 +253,21 @@ std::optional<Scope> standard_member_points(Diagnostics& diags, const ast::Secti
   return scope ? rule_points(diags, rules, *scope) : std::nullopt;
 }
 
+std::optional<std::vector<ParameterRange>> parameter_ranges(Diagnostics& diags, const ast::Section& section) {
+  std::vector<ParameterRange> out;
+  bool ok = true;
+  for (const ast::SectionItem& item : section.items) {
+    const ast::Param* p = std::get_if<ast::Param>(&item);
+    if (p == nullptr) continue;
+    const std::optional<ParamInfo> info = check_param(diags, *p);
+    if (!info) {
+      ok = false;
+      continue;
+    }
+    out.push_back({p->name.text, info->dimension, info->low, info->high, sample(*info).x[0]});
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 }  // namespace weldc

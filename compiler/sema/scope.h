@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
@@ -38,6 +39,16 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
 // parameters, `rules` evaluated there. `plates`, if given, receives the member's plates.
 std::optional<Scope> standard_member_points(Diagnostics& diags, const ast::Section& section, const ast::Rules& rules,
                                             const ast::Fields& proven_on, Scope* plates = nullptr);
+
+// A section type's parameter and the range its sections may give it, canonical units.
+struct ParameterRange {
+  std::string name;
+  Dimension dimension;
+  std::optional<double> low, high;  // none: the parameter has no range
+  double default_value = 0;         // its default, else the middle of its range, else 1
+};
+// Its parameters in the order declared; nothing after reporting why.
+std::optional<std::vector<ParameterRange>> parameter_ranges(Diagnostics& diags, const ast::Section& section);
 
 // The dimension named in a param declaration: length, angle, speed, ...
 std::optional<Dimension> dimension_named(const std::string& name);

@@ -1,9 +1,11 @@
 // Compile throughput: `weldc compile` of the example block B21P (192 sections, 1248
 // retargeted teaching points), with files kept in memory so that the disk is not what is
-// measured. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
+// measured; `weldc lint` of the standard library over its ranges on the six example systems. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
 // check), the front end alone. Reports sections/s and IK solves/s. The whole ship is
 // tests/bench/ship (a script: it writes to disk and measures peak memory).
+#include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 
@@ -12,6 +14,7 @@
 
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
+#include "compiler/lint/lint.h"
 
 namespace {
 
@@ -46,6 +49,30 @@ void BM_CheckBlock(benchmark::State& state) {
   state.counters["sections/s"] = benchmark::Counter(kSections, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `weldc lint` of the whole standard library on the six robot systems of the example: every
+// rule, the range rules compiling each program at its type's corners and inside points on each
+// system, and bisecting what fails. Reports the range samples (sections compiled) per second.
+void BM_LintStdlib(benchmark::State& state) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const char* dir : {"/stdlib/programs", "/examples/blocks/systems"}) {
+    for (const auto& e : fs::directory_iterator(WELDC_SOURCE_DIR + std::string(dir))) files.push_back(e.path().string());
+  }
+  files.push_back(WELDC_SOURCE_DIR "/stdlib/robots/cart01.weld");
+  std::sort(files.begin(), files.end());
+  int compiled = 0;
+  for (auto _ : state) {
+    weldc::Diagnostics diags;
+    weldc::Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
+    for (const std::string& f : files) ws.load(f);
+    compiled = weldc::lint_programs(ws, {});
+    if (diags.has_errors()) state.SkipWithError("the standard library does not lint clean");
+  }
+  state.counters["samples/s"] = benchmark::Counter(compiled, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples"] = compiled;
+}
+BENCHMARK(BM_LintStdlib)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CompileBlock(benchmark::State& state) {
   NullDisk disk;

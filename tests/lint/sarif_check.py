@@ -69,7 +69,8 @@ def main():
     weldc, tool = sys.argv[1], sys.argv[2]
     cases = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "tests/cases/lint").glob("*.weld"))
     every_rule = ["unused-point", "unused-condition", "untaught", "arc-on-air-move", "weld-without-touch",
-                  "degenerate-arc", "speed", "wrist-swing", "lint-allow"]
+                  "degenerate-arc", "speed", "wrist-swing", "lint-allow", "range-reach", "range-limit",
+                  "range-singular", "range-touch"]
     found = lint(weldc, cases, 1)
     results = check_shape(json.loads(found), every_rule)
     seen = {r["ruleId"] for r in results}

@@ -45,6 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static DiscardingDisk disk;
     weldc::CompileOptions compile;
     compile.threads = 1;
+    // Not the path simulation: under the fuzzer's sanitizers it takes seconds a section, past
+    // the fuzzer's timeout for a block of two. What it is given is the job the compile makes,
+    // which the tests simulate (under the sanitizers too).
+    compile.simulate = false;
     compile.targets = weldc::backend_names();
     compile.disk = &disk;
     const int compiled = weldc::run_compile({path}, compile, out, err);

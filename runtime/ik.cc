@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
+#include "runtime/halton.h"
+
 namespace weldc {
 namespace {
 
@@ -369,14 +371,7 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
 Joints halton_point(int n) {
   static constexpr int kBases[kAxes] = {2, 3, 5, 7, 11, 13};
   Joints u;
-  for (int axis = 0; axis < kAxes; ++axis) {
-    double f = 1, value = 0;
-    for (int i = n; i > 0; i /= kBases[axis]) {
-      f /= kBases[axis];
-      value += f * (i % kBases[axis]);
-    }
-    u[axis] = value;
-  }
+  for (int axis = 0; axis < kAxes; ++axis) u[axis] = radical_inverse(n, kBases[axis]);
   return u;
 }
 

@@ -11,15 +11,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* level_of(Severity s) {
-  switch (s) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
-  }
-  return "error";
-}
-
 std::string percent_encoded(const std::string& path) {
   std::string out;
   for (const unsigned char c : path) {
@@ -67,7 +58,7 @@ std::string render_sarif(const Diagnostics& diags, const SourceManager& sources,
     rules.push_back(Json{{"id", i.id},
                          {"shortDescription", {{"text", i.summary}}},
                          {"helpUri", docs_uri + "/" + page},
-                         {"defaultConfiguration", {{"level", level_of(i.severity)}}}});
+                         {"defaultConfiguration", {{"level", severity_name(i.severity)}}}});
   };
   const auto& all = all_diagnostics();
   for (size_t k = 0; k < all.size(); ++k) {
@@ -78,7 +69,7 @@ std::string render_sarif(const Diagnostics& diags, const SourceManager& sources,
   }
   Json results = Json::array();
   for (const Diagnostic& d : diags.all()) {
-    Json r{{"ruleId", info(d.id).id}, {"ruleIndex", index[d.id]}, {"level", level_of(d.severity())},
+    Json r{{"ruleId", info(d.id).id}, {"ruleIndex", index[d.id]}, {"level", severity_name(d.severity())},
            {"message", {{"text", text_of(d)}}}};
     if (d.span.valid()) {
       r["locations"] = Json::array({location_of(sources, d.span)});

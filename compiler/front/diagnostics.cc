@@ -17,15 +17,6 @@ const std::vector<DiagInfo> kDiagnostics = {
 #undef LINT_RULE
 };
 
-const char* severity_name(Severity s) {
-  switch (s) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
-  }
-  return "error";
-}
-
 // Columns a code point takes in a terminal: 2 for East Asian wide and fullwidth forms.
 int display_width(char32_t c) {
   const bool wide = (c >= 0x1100 && c <= 0x115F) || (c >= 0x2E80 && c <= 0xA4CF) ||
@@ -148,6 +139,15 @@ std::optional<std::string> closest(const std::string& word, const std::vector<st
     }
   }
   return best;
+}
+
+const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+  }
+  return "error";
 }
 
 const DiagInfo& info(DiagId id) { return kDiagnostics[static_cast<size_t>(id)]; }

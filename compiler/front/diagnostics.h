@@ -33,6 +33,8 @@ struct DiagInfo {
   bool lint = false;  // a rule of `weldc lint` (compiler/front/lint_rules.def)
 };
 const DiagInfo& info(DiagId id);
+// "error", "warning", "note".
+const char* severity_name(Severity s);
 const std::vector<DiagInfo>& all_diagnostics();
 
 struct Label {

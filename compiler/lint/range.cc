@@ -11,6 +11,7 @@
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
+#include "runtime/halton.h"
 
 namespace weldc {
 namespace {
@@ -117,14 +118,7 @@ class RangeRun {
 std::vector<double> halton(int index, size_t n) {
   static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
   std::vector<double> u(n, 0.5);
-  for (size_t k = 0; k < n && k < std::size(kPrimes); ++k) {
-    double f = 1, v = 0;
-    for (int i = index; i > 0; i /= kPrimes[k]) {
-      f /= kPrimes[k];
-      v += f * (i % kPrimes[k]);
-    }
-    u[k] = v;
-  }
+  for (size_t k = 0; k < n && k < std::size(kPrimes); ++k) u[k] = radical_inverse(index, kPrimes[k]);
   return u;
 }
 

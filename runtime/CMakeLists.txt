@@ -7,6 +7,7 @@ add_library(weldc_runtime
   geometry.cc
   ik.cc
   kinematics.cc
+  margins.cc
   placement.cc
   robot_model.cc
   simulator.cc
@@ -19,7 +20,7 @@ target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 # weldc::runtime, and includes "runtime/ik.h" as weldc does.
 set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h placement.h robot_model.h simulator.h thresholds.h
+install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h margins.h placement.h robot_model.h simulator.h thresholds.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
 install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
@@ -42,6 +43,7 @@ weldc_test(runtime_test
   geometry_test.cc
   ik_test.cc
   kinematics_test.cc
+  margins_test.cc
   simulator_test.cc
 )
 target_link_libraries(runtime_test PRIVATE weldc_runtime weldc_runtime_testdata)

@@ -1,13 +1,11 @@
 #include "compiler/driver/compile.h"
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -16,6 +14,7 @@
 #include "compiler/backends/backend.h"
 #include "compiler/driver/readback.h"
 #include "compiler/driver/view.h"
+#include "compiler/front/parallel.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"
@@ -222,26 +221,6 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets) {
                   fmt::format("section '{}': internal error in weldc: {}", w.section->id.text, e.what()))
         .help = "please report it with this section; the other sections are compiled";
   }
-}
-
-// Runs task(0 .. count-1) on `threads` threads. Each task writes only to its own slot, so the
-// result is the same for any thread count. While it runs, `progress` (if any) is called
-// every 100 ms on this thread.
-void parallel_for(size_t count, int threads, const std::function<void(size_t)>& task,
-                  const std::function<void()>& progress) {
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < count; i = next++) task(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  if (progress) {
-    while (next < count) {
-      progress();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-  }
-  for (std::thread& t : pool) t.join();
 }
 
 // To a tenth, as a person reads it: 122.1, not 122.10000000000001.
@@ -476,7 +455,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     }
     if (std::find(targets.begin(), targets.end(), b) == targets.end()) targets.push_back(b);
   }
-  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = threads_or_all(options.threads);
 
   Diagnostics diags;
   Workspace ws(diags, options.common.stdlib.empty()

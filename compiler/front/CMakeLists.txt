@@ -1,10 +1,12 @@
 # The front end: source files, diagnostics, the units of the language, the parse into the
-# typed AST (PEGTL stops here), CSV manifests, and the workspace that reads files and imports.
+# typed AST (PEGTL stops here), CSV manifests, the workspace that reads files and imports, and
+# the thread pool every phase shares.
 add_library(weldc_front
   csv.cc
   csv_manifest.cc
   diagnostics.cc
   file_reader.cc
+  parallel.cc
   parse.cc
   source.cc
   units.cc

@@ -48,14 +48,24 @@ std::optional<DiagId> range_rule(DiagId id) {
     case DiagId::E0701: return DiagId::LintRangeLimit;
     case DiagId::E0702: return DiagId::LintRangeSingular;
     case DiagId::E0705: return DiagId::LintRangeTouch;
+    case DiagId::E0720:
+    case DiagId::E0721:
+    case DiagId::E0722:
+    case DiagId::E0723:
+    case DiagId::E0724:
+    case DiagId::E0725:
+    case DiagId::E0726: return DiagId::LintRangePath;
     default: return std::nullopt;
   }
 }
 
-// "'T05' (at 'H5') is out of reach of 'cart03' by 12.3 mm" -> "'T05'": what the message is about.
-std::string subject_of(const std::string& message) {
+// What a failure is about, the same at every section it fails at: the place in the program
+// it names last (the teaching point retargeted, the touch, the move simulated), else the
+// start of its message ("fixed point 'T00'").
+std::string subject_of(const Diagnostic& d, const std::string& message) {
+  if (!d.secondary.empty()) return fmt::format("@{}:{}", d.secondary.back().span.file, d.secondary.back().span.begin);
   size_t end = message.size();
-  for (const char* cut : {" (at", " needs", " is ", " has ", " from", ":"}) end = std::min(end, message.find(cut));
+  for (const char* cut : {" has ", " is ", ":"}) end = std::min(end, message.find(cut));
   return message.substr(0, end);
 }
 
@@ -74,6 +84,9 @@ class RangeRun {
     in_.program = &program_;
     in_.robot = &robot;
     in_.controller.limits = model.limits;
+    // The path as the robot runs it, from where the cart stands: how far its placement may
+    // be off is the cell's tolerance, which compile checks for each section.
+    in_.simulation = &simulation_;
   }
 
   int compiled() const { return compiled_; }
@@ -100,7 +113,7 @@ class RangeRun {
       std::string message = d.message;
       const std::string prefix = "section 'range': ";
       if (message.starts_with(prefix)) message = message.substr(prefix.size());
-      out.emplace(std::string(info(*rule).id) + " " + subject_of(message), Failure{*rule, message});
+      out.emplace(fmt::format("{} {}", info(*rule).id, subject_of(d, message)), Failure{*rule, message});
     }
     return out;
   }
@@ -111,6 +124,7 @@ class RangeRun {
   std::string robot_name_;
   ast::BlockSection member_;
   SectionInputs in_;
+  SimulationOptions simulation_;
   int compiled_ = 0;
 };
 

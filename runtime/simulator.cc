@@ -117,10 +117,14 @@ std::string PathFault::describe() const {
     case PathFaultKind::kJointJump:
       return fmt::format("joint {} jumps by {:.1f} deg between two samples: the arm changes configuration", joint + 1,
                          to_deg(value));
-    case PathFaultKind::kCollision:
+    case PathFaultKind::kCollision: {
       if (value <= 0) return fmt::format("{} hits {}, {:.1f} mm deep", contact.part, contact.other, -value);
-      return fmt::format("{} comes {:.2f} mm from {}, nearer than the clearance {:g} mm", contact.part, value,
+      // To hundredths, or as many more places as it takes to show it nearer than the clearance.
+      int places = 2;
+      while (places < 4 && fmt::format("{:.{}f}", value, places) == fmt::format("{:.{}f}", limit, places)) ++places;
+      return fmt::format("{} comes {:.{}f} mm from {}, nearer than the clearance {:g} mm", contact.part, value, places,
                          contact.other, limit);
+    }
     case PathFaultKind::kTouchMissed:
       if (std::isinf(value)) return "the touch finds no plate in its direction";
       return fmt::format("the touch finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", limit,

@@ -53,7 +53,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   LintCommandOptions lint_options;
   std::string lint_format = "text", deny;
   CLI::App* lint = app.add_subcommand("lint", "standard programs against the lint rules (docs/lint.md); exit 0 / 1 / 2");
-  lint->add_option("files", linted, "the .weld files: programs, rules, section types, or a block manifest")->required();
+  lint->add_option("files", linted, "the .weld files (programs, rules, section types, or a block manifest) and .job files")->required();
   lint->add_option("--format", lint_format, "output: text (default), json or sarif (SARIF 2.1.0)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   lint->add_option("--deny", deny, "'warnings': a warning fails the run too")->check(CLI::IsMember({"warnings"}));
@@ -61,6 +61,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   lint->add_option("--robots", lint_options.robots,
                    "the robot systems the range rules try: SYS,... (default: every system the files load)")
       ->delimiter(',');
+  lint->add_flag("--margins", lint_options.margins,
+                 "a note for each program and robot system: the least margins it keeps over its range");
+  lint->add_option("-j,--jobs", lint_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
   lint->add_option("--stdlib", stdlib, "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
       ->allow_extra_args(false);
 

@@ -36,7 +36,8 @@ int run_teach(const std::vector<std::string>& files, const std::string& program,
 int run_sketch(const std::vector<std::string>& files, const std::string& program, const std::string& output,
                const CommonOptions& options, std::ostream& out, std::ostream& err);
 
-// weldc lint FILE... [--robots SYS,...] [--format=text|json|sarif] [--deny warnings] [--rule ID,...]:
+// weldc lint FILE... [--robots SYS,...] [--format=text|json|sarif] [--deny warnings] [--rule ID,...]
+//            [--margins] [-j N]:
 // the standard programs the files hold and import, against the rules of docs/lint.md.
 struct LintCommandOptions {
   CommonOptions common;
@@ -44,6 +45,8 @@ struct LintCommandOptions {
   bool deny_warnings = false;  // --deny warnings: a warning fails the run
   std::vector<std::string> rules;   // --rule: only these
   std::vector<std::string> robots;  // --robots: the robot systems the range rules try
+  bool margins = false;             // --margins: a range-margin note per program and system
+  int threads = 0;                  // -j; 0: every core
 };
 int run_lint(const std::vector<std::string>& files, const LintCommandOptions& options, std::ostream& out,
              std::ostream& err);

@@ -19,6 +19,8 @@ int run_lint(const std::vector<std::string>& files, const LintCommandOptions& op
     if (!known) return usage_error(err, "lint", fmt::format("--rule: '{}' is no lint rule (docs/lint.md lists them)", rule));
     lint.rules.push_back(rule);
   }
+  lint.range.margins = options.margins;
+  lint.range.threads = options.threads;
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options.common));
   for (const std::string& f : files) ws.load(f);

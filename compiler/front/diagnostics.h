@@ -65,6 +65,8 @@ class Diagnostics {
   Diagnostic& error(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
   // The same for a warning: shown and counted, but it fails nothing.
   Diagnostic& warning(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
+  // And for a note: what was found, asked for, that is no fault.
+  Diagnostic& note(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
 
   const std::vector<Diagnostic>& all() const { return list_; }
   int error_count() const { return errors_; }

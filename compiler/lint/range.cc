@@ -1,17 +1,22 @@
 #include "compiler/lint/range.h"
 
 #include <cmath>
+#include <array>
+#include <atomic>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "compiler/front/parallel.h"
 #include "compiler/front/units.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 #include "runtime/halton.h"
+#include "runtime/ik.h"
+#include "runtime/margins.h"
 
 namespace weldc {
 namespace {
@@ -69,12 +74,62 @@ std::string subject_of(const Diagnostic& d, const std::string& message) {
   return message.substr(0, end);
 }
 
+// The least margins of a job that compiled, over its teaching points (and its path, where
+// simulated), each with where it is least.
+struct Margins {
+  double reach_mm = INFINITY;
+  std::string reach_at;
+  double limit_rad = INFINITY;
+  std::string limit_at;
+  double sigma = INFINITY;
+  std::string sigma_at;
+  double clearance_mm = INFINITY;
+  std::string clearance_at;
+};
+
+Margins margins_of(const job::Job& job, const Kinematics& robot) {
+  Margins m;
+  for (const job::Point& p : job.points) {
+    const double reach = reach_margin_mm(robot, p.joints);
+    if (reach < m.reach_mm) m.reach_mm = reach, m.reach_at = fmt::format("'{}'", p.name);
+    const LimitMargin limit = limit_margin(robot.robot(), p.joints);
+    if (limit.rad < m.limit_rad) m.limit_rad = limit.rad, m.limit_at = fmt::format("joint {} at '{}'", limit.joint + 1, p.name);
+    const double sigma = smallest_singular_value(robot, p.joints);
+    if (sigma < m.sigma) m.sigma = sigma, m.sigma_at = fmt::format("at '{}'", p.name);
+  }
+  if (const auto& sim = job.simulation) {
+    if (sim->least_singular_value < m.sigma) m.sigma = sim->least_singular_value, m.sigma_at = "along the path";
+    if (sim->nearest.measured()) {
+      m.clearance_mm = sim->nearest.mm;
+      m.clearance_at = fmt::format("{} to {}, {}", sim->nearest.part, sim->nearest.other, sim->nearest_at);
+    }
+  }
+  return m;
+}
+
+// "48.2 mm of reach, 12.3 deg to a joint limit, a smallest singular value of 0.031 and
+// 6.1 mm of clearance".
+std::string margins_text(const Margins& m) {
+  std::string text = fmt::format("{:.1f} mm of reach, {:.1f} deg to a joint limit", m.reach_mm, m.limit_rad * 180 / M_PI);
+  if (std::isfinite(m.clearance_mm)) {
+    return text + fmt::format(", a smallest singular value of {:.3f} and {:.1f} mm of clearance", m.sigma, m.clearance_mm);
+  }
+  return text + fmt::format(" and a smallest singular value of {:.3f}", m.sigma);
+}
+
+// What one sample came to.
+struct Outcome {
+  bool feasible = false;  // a section its type allows: every requirement holds
+  Failures failures;
+  std::optional<Margins> margins;  // where the job compiled
+};
+
+// One robot system's sections of the range, each compiled on its own (so on any thread).
 class RangeRun {
  public:
   RangeRun(const ast::Program& ast, const job::Program& program, const ast::Section& section, const ast::Rules& rules,
-           std::vector<ParameterRange> params, const std::string& robot_name, const Kinematics& robot,
-           const RobotModel& model)
-      : program_(program), params_(std::move(params)), robot_name_(robot_name) {
+           const std::vector<ParameterRange>& params, const std::string& robot_name, const RobotModel& model)
+      : program_(program), params_(params), robot_(model) {
     member_ = ast::BlockSection{{"range", ast.name.span}, ast.section, {}, {robot_name, ast.name.span}, ast.name,
                                 ast.name.span};
     in_.block = "lint";
@@ -82,17 +137,15 @@ class RangeRun {
     in_.type = &section;
     in_.rules = &rules;
     in_.program = &program_;
-    in_.robot = &robot;
+    in_.robot = &robot_;
     in_.controller.limits = model.limits;
-    // The path as the robot runs it, from where the cart stands: how far its placement may
-    // be off is the cell's tolerance, which compile checks for each section.
-    in_.simulation = &simulation_;
   }
 
   int compiled() const { return compiled_; }
 
-  // Nothing where the sample is not a section its type allows (a requirement fails).
-  std::optional<Failures> failures_at(const Sample& s) {
+  // With `simulate`, the path too, as the robot runs it from where the cart stands: how far
+  // its placement may be off is the cell's tolerance, which compile checks for each section.
+  Outcome at(const Sample& s, bool simulate) const {
     ast::Fields fields;
     for (size_t i = 0; i < params_.size(); ++i) {
       auto value = std::make_unique<ast::Expr>();
@@ -100,32 +153,36 @@ class RangeRun {
       value->node = ast::Number{s[i], unit_of(params_[i].dimension), member_.span};
       fields.items.push_back({{params_[i].name, member_.span}, std::move(value), nullptr});
     }
-    in_.values = &fields;
+    SectionInputs in = in_;
+    in.values = &fields;
+    const SimulationOptions simulation;
+    if (simulate) in.simulation = &simulation;
     ++compiled_;
     Diagnostics diags;
-    compile_section(in_, diags);
+    const std::optional<job::Job> job = compile_section(in, diags);
 
-    Failures out;
+    Outcome out;
     for (const Diagnostic& d : diags.all()) {
-      if (d.id == DiagId::E0307) return std::nullopt;
+      if (d.id == DiagId::E0307) return out;
       const std::optional<DiagId> rule = range_rule(d.id);
       if (!rule) continue;
       std::string message = d.message;
       const std::string prefix = "section 'range': ";
       if (message.starts_with(prefix)) message = message.substr(prefix.size());
-      out.emplace(fmt::format("{} {}", info(*rule).id, subject_of(d, message)), Failure{*rule, message});
+      out.failures.emplace(fmt::format("{} {}", info(*rule).id, subject_of(d, message)), Failure{*rule, message});
     }
+    out.feasible = true;
+    if (job) out.margins = margins_of(*job, robot_);
     return out;
   }
 
  private:
   const job::Program& program_;
-  std::vector<ParameterRange> params_;
-  std::string robot_name_;
+  const std::vector<ParameterRange>& params_;
+  Kinematics robot_;
   ast::BlockSection member_;
   SectionInputs in_;
-  SimulationOptions simulation_;
-  int compiled_ = 0;
+  mutable std::atomic<int> compiled_ = 0;
 };
 
 // The i-th point (from 1) of the Halton sequence in [0, 1)^n.
@@ -173,75 +230,156 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
     }
     samples.push_back(s);
   }
-  int compiled = 0;
+  // Every sample on every system, its path simulated.
+  struct System {
+    std::string name;
+    std::unique_ptr<RangeRun> run;
+  };
+  std::vector<System> runs;
   for (const std::string& name : systems) {
     const Declared<ast::Robot> robot = ws.robot(name);
     if (!robot) continue;
     const std::optional<RobotSystem> system = robot_system(ws, *robot.decl);
     if (!system) continue;
-    const Kinematics kinematics(system->model);
-    RangeRun run(ast, program, *section.decl, *rules.decl, *params, name, kinematics, system->model);
-    // Each failure once: where it is first seen, and at how many of the sections tried.
-    std::map<std::string, std::pair<Failure, Sample>> first;
-    std::map<std::string, int> count;
-    int feasible = 0;
-    for (const Sample& s : samples) {
-      const std::optional<Failures> failed = run.failures_at(s);
-      if (!failed) continue;
-      ++feasible;
-      for (const auto& [key, f] : *failed) {
-        first.emplace(key, std::pair{f, s});
-        ++count[key];
-      }
-    }
-    for (const auto& [key, found] : first) {
-      const auto& [failure, at] = found;
-      if (count[key] == feasible) {
-        Diagnostic& d = findings.error(failure.rule, ast.name.span,
-                                       fmt::format("{} at every section of the range ({} tried)", failure.message, feasible));
-        d.primary_label = fmt::format("on '{}'", name);
-        d.help = "teach the program for this robot system, or weld this section type with another";
-        continue;
-      }
-      // Along each ranged parameter: does moving it to its other end cure the failure, and
-      // where between does it start?
-      std::vector<std::string> when, with;
-      for (const size_t i : ranged) {
-        const ParameterRange& p = (*params)[i];
-        Sample other = at;
-        const bool at_high = at[i] - *p.low > *p.high - at[i];
-        other[i] = at_high ? *p.low : *p.high;
-        std::optional<Failures> there = run.failures_at(other);
-        if (!there) {  // the other end is no section with the others as they are: try its default
-          other[i] = p.default_value;
-          there = run.failures_at(other);
-        }
-        if (!there || there->count(key)) {
-          with.push_back(fmt::format("{} = {}", p.name, shown(p, at[i])));
-          continue;
-        }
-        double fails = at[i], passes = other[i];
-        for (int k = 0; k < options.bisections; ++k) {
-          Sample mid = at;
-          mid[i] = 0.5 * (fails + passes);
-          const std::optional<Failures> m = run.failures_at(mid);
-          if (m && !m->count(key)) passes = mid[i];
-          else fails = mid[i];
-        }
-        when.push_back(fmt::format("{} {} {}", p.name, at_high ? ">" : "<", shown(p, passes)));
-      }
-      std::string message = fmt::format("{} when {}", failure.message,
-                                        when.empty() ? "the section is as below" : fmt::format("{}", fmt::join(when, " and ")));
-      if (!with.empty()) message += fmt::format(" (with {})", fmt::join(with, ", "));
-      Diagnostic& d = findings.error(failure.rule, ast.name.span, message);
-      d.primary_label = fmt::format("on '{}'", name);
-      std::vector<std::string> values;
-      for (size_t i = 0; i < params->size(); ++i) values.push_back(fmt::format("{} = {}", (*params)[i].name, shown((*params)[i], at[i])));
-      d.notes.push_back(fmt::format("it fails at {}", fmt::join(values, ", ")));
-      d.help = "narrow the section type's range, or teach the program so that it reaches the whole of it";
-    }
-    compiled += run.compiled();
+    runs.push_back({name, std::make_unique<RangeRun>(ast, program, *section.decl, *rules.decl, *params, name, system->model)});
   }
+  const int threads = threads_or_all(options.threads);
+  std::vector<Outcome> outcomes(runs.size() * samples.size());
+  parallel_for(outcomes.size(), threads, [&](size_t i) {
+    outcomes[i] = runs[i / samples.size()].run->at(samples[i % samples.size()], true);
+  });
+
+  // Each failure once: where it is first seen, and at how many of the sections tried.
+  struct Found {
+    size_t system;
+    std::string key;
+    Failure failure;
+    Sample at;
+    int count = 0;
+  };
+  std::vector<Found> found;
+  std::vector<int> feasible(runs.size(), 0);
+  // The least margins where it passes, and at which sample.
+  std::vector<std::optional<std::pair<Margins, std::array<Sample, 4>>>> least(runs.size());
+  for (size_t r = 0; r < runs.size(); ++r) {
+    std::map<std::string, size_t> index;
+    for (size_t k = 0; k < samples.size(); ++k) {
+      const Outcome& o = outcomes[r * samples.size() + k];
+      if (!o.feasible) continue;
+      ++feasible[r];
+      for (const auto& [key, f] : o.failures) {
+        const auto [it, inserted] = index.emplace(key, found.size());
+        if (inserted) found.push_back({r, key, f, samples[k]});
+        ++found[it->second].count;
+      }
+      if (!o.failures.empty() || !o.margins) continue;
+      if (!least[r]) least[r].emplace(*o.margins, std::array<Sample, 4>{samples[k], samples[k], samples[k], samples[k]});
+      auto& [m, where] = *least[r];
+      const Margins& n = *o.margins;
+      if (n.reach_mm < m.reach_mm) m.reach_mm = n.reach_mm, m.reach_at = n.reach_at, where[0] = samples[k];
+      if (n.limit_rad < m.limit_rad) m.limit_rad = n.limit_rad, m.limit_at = n.limit_at, where[1] = samples[k];
+      if (n.sigma < m.sigma) m.sigma = n.sigma, m.sigma_at = n.sigma_at, where[2] = samples[k];
+      if (n.clearance_mm < m.clearance_mm) m.clearance_mm = n.clearance_mm, m.clearance_at = n.clearance_at, where[3] = samples[k];
+    }
+  }
+
+  // Along each ranged parameter, for each failure that some section passes: does moving the
+  // parameter to its other end cure it, and where between does it start? A failure of the
+  // teaching points is bisected without the path, which only comes after them.
+  struct Step {
+    size_t found, parameter;
+    std::string when, with;  // one of the two
+  };
+  std::vector<Step> steps;
+  for (size_t f = 0; f < found.size(); ++f) {
+    if (found[f].count == feasible[found[f].system]) continue;
+    for (const size_t i : ranged) steps.push_back({f, i, {}, {}});
+  }
+  parallel_for(steps.size(), threads, [&](size_t k) {
+    Step& step = steps[k];
+    const Found& f = found[step.found];
+    const RangeRun& run = *runs[f.system].run;
+    const bool simulate = f.failure.rule == DiagId::LintRangePath;
+    const ParameterRange& p = (*params)[step.parameter];
+    const size_t i = step.parameter;
+    Sample other = f.at;
+    const bool at_high = f.at[i] - *p.low > *p.high - f.at[i];
+    other[i] = at_high ? *p.low : *p.high;
+    Outcome there = run.at(other, simulate);
+    if (!there.feasible) {  // the other end is no section with the others as they are: try its default
+      other[i] = p.default_value;
+      there = run.at(other, simulate);
+    }
+    if (!there.feasible || there.failures.count(f.key)) {
+      step.with = fmt::format("{} = {}", p.name, shown(p, f.at[i]));
+      return;
+    }
+    double fails = f.at[i], passes = other[i];
+    for (int b = 0; b < options.bisections; ++b) {
+      Sample mid = f.at;
+      mid[i] = 0.5 * (fails + passes);
+      const Outcome m = run.at(mid, simulate);
+      if (m.feasible && !m.failures.count(f.key)) passes = mid[i];
+      else fails = mid[i];
+    }
+    step.when = fmt::format("{} {} {}", p.name, at_high ? ">" : "<", shown(p, passes));
+  });
+
+  auto values_at = [&](const Sample& at) {
+    std::vector<std::string> values;
+    for (size_t i = 0; i < params->size(); ++i) values.push_back(fmt::format("{} = {}", (*params)[i].name, shown((*params)[i], at[i])));
+    return fmt::format("{}", fmt::join(values, ", "));
+  };
+  auto margins_note = [&](size_t r) {
+    if (!least[r]) {
+      return fmt::format("no section of the range compiles on '{}', for this rule or another: no margin is known", runs[r].name);
+    }
+    return fmt::format("where it passes, the least margins are {}", margins_text(least[r]->first));
+  };
+  for (size_t f = 0; f < found.size(); ++f) {
+    const Found& at = found[f];
+    const std::string& name = runs[at.system].name;
+    if (at.count == feasible[at.system]) {
+      Diagnostic& d = findings.error(at.failure.rule, ast.name.span,
+                                     fmt::format("{} at every section of the range ({} tried)", at.failure.message,
+                                                 feasible[at.system]));
+      d.primary_label = fmt::format("on '{}'", name);
+      d.help = "teach the program for this robot system, or weld this section type with another";
+      continue;
+    }
+    std::vector<std::string> when, with;
+    for (const Step& step : steps) {
+      if (step.found != f) continue;
+      if (!step.when.empty()) when.push_back(step.when);
+      if (!step.with.empty()) with.push_back(step.with);
+    }
+    std::string message = fmt::format("{} when {}", at.failure.message,
+                                      when.empty() ? "the section is as below" : fmt::format("{}", fmt::join(when, " and ")));
+    if (!with.empty()) message += fmt::format(" (with {})", fmt::join(with, ", "));
+    Diagnostic& d = findings.error(at.failure.rule, ast.name.span, message);
+    d.primary_label = fmt::format("on '{}'", name);
+    d.notes.push_back(fmt::format("it fails at {}", values_at(at.at)));
+    d.notes.push_back(margins_note(at.system));
+    d.help = "narrow the section type's range, or teach the program so that it reaches the whole of it";
+  }
+  if (options.margins) {
+    for (size_t r = 0; r < runs.size(); ++r) {
+      if (!least[r]) continue;
+      const auto& [m, where] = *least[r];
+      Diagnostic& d = findings.note(DiagId::LintRangeMargin, ast.name.span,
+                                    fmt::format("'{}' keeps {} on '{}' over its range ({} sections)", ast.name.text,
+                                                margins_text(m), runs[r].name, feasible[r]));
+      d.primary_label = fmt::format("on '{}'", runs[r].name);
+      d.notes.push_back(fmt::format("the least reach: at {}, when {}", m.reach_at, values_at(where[0])));
+      d.notes.push_back(fmt::format("the least room to a joint limit: {}, when {}", m.limit_at, values_at(where[1])));
+      d.notes.push_back(fmt::format("the smallest singular value: {}, when {}", m.sigma_at, values_at(where[2])));
+      if (std::isfinite(m.clearance_mm)) {
+        d.notes.push_back(fmt::format("the least clearance: {}, when {}", m.clearance_at, values_at(where[3])));
+      }
+    }
+  }
+  int compiled = 0;
+  for (const System& s : runs) compiled += s.run->compiled();
   return compiled;
 }
 

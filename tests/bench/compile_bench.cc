@@ -51,8 +51,9 @@ void BM_CheckBlock(benchmark::State& state) {
 BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // `weldc lint` of the whole standard library on the six robot systems of the example: every
-// rule, the range rules compiling each program at its type's corners and inside points on each
-// system, and bisecting what fails. Reports the range samples (sections compiled) per second.
+// rule, the range rules compiling each program (its path simulated) at its type's corners and
+// inside points on each system, and bisecting what fails; on 1 and 2 threads. Reports the range
+// samples (sections compiled) per second.
 void BM_LintStdlib(benchmark::State& state) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
@@ -66,13 +67,15 @@ void BM_LintStdlib(benchmark::State& state) {
     weldc::Diagnostics diags;
     weldc::Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
     for (const std::string& f : files) ws.load(f);
-    compiled = weldc::lint_programs(ws, {});
+    weldc::LintOptions options;
+    options.range.threads = static_cast<int>(state.range(0));
+    compiled = weldc::lint_programs(ws, options);
     if (diags.has_errors()) state.SkipWithError("the standard library does not lint clean");
   }
   state.counters["samples/s"] = benchmark::Counter(compiled, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["samples"] = compiled;
 }
-BENCHMARK(BM_LintStdlib)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LintStdlib)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CompileBlock(benchmark::State& state) {
   NullDisk disk;

@@ -97,6 +97,36 @@ TEST(Lint, ExitsByTheFindingsAndFiltersByRule) {
   EXPECT_EQ(j["warnings"], 2);
 }
 
+// --robots: the systems the range rules try, the files' or the standard library's.
+TEST(Lint, RangeRulesTryTheRobotSystemsNamed) {
+  const CliRun unknown = weldc({"lint", "stdlib/programs/vertical_fillet.weld", "--robots", "cart01,cart99"});
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(unknown.err,
+            "weldc lint: error: --robots: no robot system 'cart99' in the files or the standard library\n"
+            "Run with --help for more information.\n");
+  // A program file alone loads no robot system: no range rule runs, so no margin is told.
+  EXPECT_EQ(weldc({"lint", "stdlib/programs/vertical_fillet.weld", "--margins"}).err, "");
+  const CliRun named = weldc({"lint", "stdlib/programs/vertical_fillet.weld", "examples/blocks/systems/cart03.weld",
+                              "--margins", "--robots", "cart01", "--format=json"});
+  EXPECT_EQ(named.code, 0) << named.err;
+  const nlohmann::json j = nlohmann::json::parse(named.out);
+  ASSERT_EQ(j["diagnostics"].size(), 1u) << "cart03 is loaded, but not named: " << named.out;
+  EXPECT_EQ(j["diagnostics"][0]["id"], "range-margin");
+  EXPECT_EQ(j["diagnostics"][0]["severity"], "note");
+  EXPECT_NE(j["diagnostics"][0]["message"].get<std::string>().find("on 'cart01' over its range"), std::string::npos);
+}
+
+// The range rules spread their samples over threads; what they find does not depend on how many.
+TEST(Lint, FindsTheSameOnAnyThreadCount) {
+  const CliRun one = weldc({"lint", "tests/cases/lint/fail_range_path.weld", "--robots", "cart01", "--margins", "-j", "1"});
+  const CliRun two = weldc({"lint", "tests/cases/lint/fail_range_path.weld", "--robots", "cart01", "--margins", "-j", "2"});
+  EXPECT_EQ(one.code, 1);
+  EXPECT_EQ(two.code, 1);
+  EXPECT_NE(one.err.find("[range-path]"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("[range-margin]"), std::string::npos) << one.err;
+  EXPECT_EQ(one.err, two.err);
+}
+
 // weldc simulate: the report alone, every section's line, and no folder written.
 TEST(Simulate, ReportsEveryJobAndWritesNothing) {
   fs::remove_all(WELDC_SOURCE_DIR "/out/SIMULATED");

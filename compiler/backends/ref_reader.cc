@@ -138,9 +138,13 @@ class Reader {
     return job::Variable{number_of(t.text)};
   }
 
+  // The instruction of the line being read: its span from the operation to the last field.
   void push(job::Op op) {
+    const std::vector<Token>& t = *line_;
     job::Instruction in;
     in.op = std::move(op);
+    in.span = {source_, t[1].begin, t.back().begin + static_cast<uint32_t>(t.back().text.size())};
+    in.line = file_.line_column(t[0].begin).line;
     if (arc_ >= 0) in.arc = arc_;
     job_.program.body.push_back(std::move(in));
   }
@@ -152,6 +156,7 @@ class Reader {
   }
 
   void instruction(const std::vector<Token>& t) {
+    line_ = &t;
     const std::string_view op = t[1].text;
     if (op == "HOME" && count(t, 4)) {
       const auto s = speed(t[2]);
@@ -284,6 +289,7 @@ class Reader {
     job::TaughtPoint taught;
     taught.name = p.name;
     taught.joints = p.joints;
+    taught.span = {source_, t[0].begin, t[0].begin + static_cast<uint32_t>(t[0].text.size())};
     job_.program.teach.push_back(taught);
     job_.points.push_back(p);
   }
@@ -294,6 +300,7 @@ class Reader {
   Diagnostics found_;  // what this file has, reported to diags_ in the file's order
   RefJob job_;
   std::vector<std::vector<Token>> program_lines_;  // read after the teaching points
+  const std::vector<Token>* line_ = nullptr;       // the program line being read
   std::optional<std::pair<int, bool>> wset_;  // condition number and arc sensor of the last WSET
   int arc_ = -1;                              // the condition the arc is on with
 };

@@ -1,6 +1,7 @@
 // The reference job format read back: a job file as `weldc compile` writes
 // it, or as a pendant exports a program taught by hand in that layout, into the lowered
-// program and its teaching points. Writing what is read gives the same text again.
+// program and its teaching points (each instruction and point with its span in the file, for
+// weldc lint's findings). Writing what is read gives the same text again.
 #pragma once
 
 #include <optional>

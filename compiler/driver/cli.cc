@@ -57,10 +57,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   lint->add_option("--format", lint_format, "output: text (default), json or sarif (SARIF 2.1.0)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   lint->add_option("--deny", deny, "'warnings': a warning fails the run too")->check(CLI::IsMember({"warnings"}));
-  lint->add_option("--rule", lint_options.rules, "only these rules' findings: ID,... (docs/lint.md)")->delimiter(',');
+  lint->add_option("--rule", lint_options.rules, "only these rules' findings: ID,... (docs/lint.md)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   lint->add_option("--robots", lint_options.robots,
-                   "the robot systems the range rules try: SYS,... (default: every system the files load)")
-      ->delimiter(',');
+                   "the robot systems the range rules try: SYS,... (default: every system the files load); "
+                   "for .job files, the one that runs them")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   lint->add_flag("--margins", lint_options.margins,
                  "a note for each program and robot system: the least margins it keeps over its range");
   lint->add_option("-j,--jobs", lint_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));

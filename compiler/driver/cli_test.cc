@@ -116,6 +116,29 @@ TEST(Lint, RangeRulesTryTheRobotSystemsNamed) {
   EXPECT_NE(j["diagnostics"][0]["message"].get<std::string>().find("on 'cart01' over its range"), std::string::npos);
 }
 
+// The jobs weldc compile writes lint clean on the robot system they were written for, the
+// weaves among them (whose travel speed the format leaves to the weave file).
+TEST(Lint, TheExampleBlocksJobsLintClean) {
+  int linted = 0;
+  for (const auto& e : fs::recursive_directory_iterator(WELDC_SOURCE_DIR "/tests/golden/compile/B21P")) {
+    if (e.path().extension() != ".job") continue;
+    const std::string system = e.path().parent_path().filename().string();
+    std::vector<std::string> args = {"lint", e.path().string(), "--robots", system};
+    if (system != "cart01") args.push_back("examples/blocks/systems/" + system + ".weld");
+    const CliRun run = weldc(args);
+    EXPECT_EQ(run.code, 0) << e.path() << "\n" << run.err;
+    EXPECT_EQ(run.err, "") << e.path();
+    ++linted;
+  }
+  EXPECT_EQ(linted, 4) << "a job of each section type";
+  const CliRun two = weldc({"lint", "tests/cases/lint/lib/pendant.job", "--robots", "cart01,cart02"});
+  EXPECT_EQ(two.code, 2);
+  EXPECT_EQ(two.err,
+            "weldc lint: error: --robots: a reference job does not say which robot system runs it: name that one system "
+            "(--robots SYS), not 2\n"
+            "Run with --help for more information.\n");
+}
+
 // The range rules spread their samples over threads; what they find does not depend on how many.
 TEST(Lint, FindsTheSameOnAnyThreadCount) {
   const CliRun one = weldc({"lint", "tests/cases/lint/fail_range_path.weld", "--robots", "cart01", "--margins", "-j", "1"});

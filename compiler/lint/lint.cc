@@ -40,6 +40,21 @@ std::optional<Scope> standard_member(Workspace& ws, const ast::Program& p, std::
   return points;
 }
 
+// The findings of the rules asked for, in the order of their files and places, to the
+// workspace's diagnostics.
+void report(Workspace& ws, const LintOptions& options, std::vector<Diagnostic> findings) {
+  std::stable_sort(findings.begin(), findings.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.span.file != b.span.file ? a.span.file < b.span.file : a.span.begin < b.span.begin;
+  });
+  for (Diagnostic& d : findings) {
+    const std::string id = info(d.id).id;
+    if (!options.rules.empty() && std::find(options.rules.begin(), options.rules.end(), id) == options.rules.end()) {
+      continue;
+    }
+    ws.diagnostics().report(std::move(d));
+  }
+}
+
 }  // namespace
 
 int lint_programs(Workspace& ws, const LintOptions& options) {
@@ -71,7 +86,7 @@ int lint_programs(Workspace& ws, const LintOptions& options) {
     if (!lowered || !robot) continue;
     std::vector<Obstacle> plates;
     const std::optional<Scope> hpoints = standard_member(ws, p, &plates);
-    const ProgramFacts facts{p, *lowered, *robot, hpoints ? &*hpoints : nullptr, plates};
+    const ProgramFacts facts{&p, *lowered, *robot, hpoints ? &*hpoints : nullptr, plates};
     lint_unused_points(facts, findings);
     lint_unused_conditions(facts, findings);
     lint_untaught(facts, options.untaught_mm, findings);
@@ -84,18 +99,32 @@ int lint_programs(Workspace& ws, const LintOptions& options) {
     if (std::find(files.begin(), files.end(), loaded.source) == files.end()) files.push_back(loaded.source);
   }
   std::sort(files.begin(), files.end());
-  std::vector<Diagnostic> kept = apply_allows(ws.sources(), files, findings.all());
-  std::stable_sort(kept.begin(), kept.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return a.span.file != b.span.file ? a.span.file < b.span.file : a.span.begin < b.span.begin;
-  });
-  for (Diagnostic& d : kept) {
-    const std::string id = info(d.id).id;
-    if (!options.rules.empty() && std::find(options.rules.begin(), options.rules.end(), id) == options.rules.end()) {
-      continue;
-    }
-    ws.diagnostics().report(std::move(d));
-  }
+  report(ws, options, apply_allows(ws.sources(), files, findings.all()));
   return compiled;
+}
+
+void lint_job(Workspace& ws, job::Program job, const std::string& robot, const LintOptions& options) {
+  const Declared<ast::Robot> declared = ws.robot(robot);
+  if (!declared) return;
+  const std::optional<RobotSystem> system = robot_system(ws, *declared.decl);
+  if (!system) return;
+  // The teaching points as the robot running the job puts its tip: the torch poses the
+  // rules compare.
+  const Kinematics kinematics(system->model);
+  job.taught_on = robot;
+  for (job::TaughtPoint& t : job.teach) {
+    t.tip = kinematics.tip(t.joints);
+    t.wrist_angle = t.joints[4] + system->model.links[4].dtheta;
+  }
+  const ProgramFacts facts{nullptr, job, *system, nullptr, {}};
+  Diagnostics findings;
+  lint_unused_points(facts, findings);
+  lint_arc_on_air_moves(facts, findings);
+  lint_weld_without_touch(facts, findings);
+  lint_degenerate_arcs(facts, findings);
+  lint_speeds(facts, findings);
+  lint_wrist_swings(facts, options.wrist_swing_rad, findings);
+  report(ws, options, findings.all());
 }
 
 }  // namespace weldc

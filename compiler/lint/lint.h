@@ -9,6 +9,7 @@
 
 #include "compiler/front/workspace.h"
 #include "compiler/lint/range.h"
+#include "compiler/lower/job.h"
 #include "runtime/kinematics.h"
 
 namespace weldc {
@@ -32,5 +33,12 @@ struct LintOptions {
 // diagnostics instead. Findings go to the workspace's diagnostics, the allows applied.
 // Returns how many sections the range rules compiled.
 int lint_programs(Workspace& workspace, const LintOptions& options);
+
+// Lints a job read from the reference format (compiler/backends/ref_reader.h), as a pendant
+// exports one or `weldc compile` writes it, on `robot`, the robot system that runs it (a name
+// the workspace knows). The rules that need no section type apply: unused-point,
+// arc-on-air-move, weld-without-touch, degenerate-arc, speed (the robot's and touch sensing's;
+// a job holds no welding values), wrist-swing. Findings go to the workspace's diagnostics.
+void lint_job(Workspace& workspace, job::Program job, const std::string& robot, const LintOptions& options);
 
 }  // namespace weldc

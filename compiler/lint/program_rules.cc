@@ -75,9 +75,10 @@ void lint_unused_conditions(const ProgramFacts& facts, Diagnostics& findings) {
   for (const job::Instruction& in : facts.program.body) {
     if (const auto* on = std::get_if<job::ArcOn>(&in.op)) used.insert(on->condition);
   }
-  for (size_t i = 0; i < facts.ast.conditions.size(); ++i) {
+  if (facts.source == nullptr) return;  // a job's conditions are those it switches to
+  for (size_t i = 0; i < facts.source->conditions.size(); ++i) {
     if (used.count(static_cast<int>(i))) continue;
-    const ast::Condition& c = facts.ast.conditions[i];
+    const ast::Condition& c = facts.source->conditions[i];
     Diagnostic& d = findings.warning(DiagId::LintUnusedCondition, c.name.span,
                                      fmt::format("condition '{}' is never switched on", c.name.text));
     d.primary_label = "no 'arc on' names it";
@@ -123,6 +124,7 @@ void lint_arc_on_air_moves(const ProgramFacts& facts, Diagnostics& findings) {
       const job::TeachRef* r = std::get_if<job::TeachRef>(&t);
       if (r == nullptr) return {};  // a touch's or getp's position: where the section puts it
       const job::TaughtPoint& point = p.teach[r->index];
+      if (facts.source == nullptr) return {};  // a job: which of its points are on a seam it does not say
       if (point.hpoint.empty()) return fmt::format("'{}' is a fixed point, off the seam", point.name);
       if (facts.hpoints == nullptr || facts.plates.empty()) return {};
       const auto h = facts.hpoints->find(point.hpoint);
@@ -269,6 +271,8 @@ void lint_speeds(const ProgramFacts& facts, Diagnostics& findings) {
       continue;
     }
     const bool welding = in.arc && (std::holds_alternative<job::MoveL>(in.op) || std::holds_alternative<job::MoveC>(in.op));
+    // A reference job's weave: its travel speed is its weave file's, which the job does not hold.
+    if (welding && speed->value == 0 && facts.source == nullptr) continue;
     if (welding) {
       const job::MoveL* l = std::get_if<job::MoveL>(&in.op);
       const job::MoveC* c = std::get_if<job::MoveC>(&in.op);
@@ -291,10 +295,12 @@ void lint_speeds(const ProgramFacts& facts, Diagnostics& findings) {
     d.help = fmt::format("give it {:g} mm/s or less (or max_tip_speed in the robot's file, if it is faster)",
                          limits.max_tip_speed_mm_s);
   }
-  // The conditions against the welding data, by how they are used.
+  // The conditions against the welding data, by how they are used; a job's conditions are
+  // numbers only, their values in the controller's files.
+  if (facts.source == nullptr) return;
   for (const auto& [index, use] : uses) {
     const job::Condition& c = p.conditions[index];
-    const ast::Condition& written = facts.ast.conditions[index];
+    const ast::Condition& written = facts.source->conditions[index];
     auto outside = [&](const std::string& key, double value, const char* unit, const std::string& envelope,
                        const std::string& of) {
       Diagnostic& d = findings.error(DiagId::LintSpeed, span_of(written, key),
@@ -345,7 +351,7 @@ void lint_speeds(const ProgramFacts& facts, Diagnostics& findings) {
   // Weaving as the condition writes it.
   for (size_t i = 0; i < p.conditions.size(); ++i) {
     const job::Condition& c = p.conditions[i];
-    const ast::Condition& written = facts.ast.conditions[i];
+    const ast::Condition& written = facts.source->conditions[i];
     const std::pair<const char*, std::pair<std::optional<double>, std::pair<Band, const char*>>> weave[] = {
         {"weave_frequency", {c.weave_frequency_hz, {kWeaveFrequency_hz, "Hz"}}},
         {"weave_width", {c.weave_width_mm, {kWeaveWidth_mm, "mm"}}},

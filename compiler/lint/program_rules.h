@@ -12,9 +12,11 @@
 
 namespace weldc {
 
-// What the rules know of a program.
+// What the rules know of a program: a standard program, or a job read from the reference
+// format (weldc import reads the same), which says neither which points were bound to
+// H-points nor its conditions' welding values.
 struct ProgramFacts {
-  const ast::Program& ast;
+  const ast::Program* source;   // the program as written; none for a reference job
   const job::Program& program;  // lowered: targets resolved, speeds in mm/s, the arc tracked
   const RobotSystem& taught_on;
   const Scope* hpoints = nullptr;  // at the standard member; null: it binds no point

@@ -2,8 +2,8 @@
 """weldc lint's SARIF, read back and validated by Microsoft's own SARIF validator
 (@microsoft/sarif-multitool): usage  sarif_check.py WELDC SARIF_MULTITOOL.
 
-Lints the lint cases (findings of every rule, related locations) and the standard library
-(none), checks the log's shape as docs/lint.md promises it, then runs `sarif-multitool validate`
+Lints the lint cases (findings of every rule, related locations), a reference job with the
+margins' notes, and the standard library (none), checks the log's shape as docs/lint.md promises it, then runs `sarif-multitool validate`
 on each log and fails on any error or warning it reports."""
 import json
 import os
@@ -70,7 +70,7 @@ def main():
     cases = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "tests/cases/lint").glob("*.weld"))
     every_rule = ["unused-point", "unused-condition", "untaught", "arc-on-air-move", "weld-without-touch",
                   "degenerate-arc", "speed", "wrist-swing", "lint-allow", "range-reach", "range-limit",
-                  "range-singular", "range-touch"]
+                  "range-singular", "range-touch", "range-path"]
     found = lint(weldc, cases, 1)
     results = check_shape(json.loads(found), every_rule)
     seen = {r["ruleId"] for r in results}
@@ -82,11 +82,19 @@ def main():
     broken = json.loads(found)
     del broken["runs"][0]["results"][-1]["message"]
     assert validate(tool, json.dumps(broken), "broken"), "the SARIF validator let a result without a message pass"
+    # A reference job's findings, and the notes of --margins (level "note").
+    job = lint(weldc, ["stdlib/programs/vertical_fillet.weld", "tests/cases/lint/lib/pendant.job", "--robots", "cart01",
+                       "--margins"], 1)
+    job_results = check_shape(json.loads(job), ["range-margin", "speed"])
+    assert any(r["level"] == "note" and r["ruleId"] == "range-margin" for r in job_results), "no range-margin note"
+    assert any(r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"].endswith("pendant.job")
+               for r in job_results), "no finding in the job"
+    valid(tool, job, "job")
     stdlib = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "stdlib/programs").glob("*.weld"))
     clean = lint(weldc, stdlib, 0)
     assert check_shape(json.loads(clean), every_rule) == [], "the standard library does not lint clean"
     valid(tool, clean, "stdlib")
-    print(f"SARIF of {len(results)} findings and of the clean stdlib: valid")
+    print(f"SARIF of {len(results)} findings, of a job's {len(job_results)} and of the clean stdlib: valid")
 
 
 if __name__ == "__main__":

@@ -48,4 +48,5 @@ weldc_test(driver_test
   teach_test.cc
 )
 target_link_libraries(driver_test PRIVATE weldc_driver weldc_runtime_testdata)
-target_compile_definitions(driver_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WELDC_THREE_JS_DIR="${three_dir}")
+target_compile_definitions(driver_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WELDC_THREE_JS_DIR="${three_dir}"
+                                              WELDC_VERSION_FOR_TEST="${PROJECT_VERSION}")

@@ -351,8 +351,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   if (o.touches < 1 || o.touches > 100000) return usage("--touches must be 1 to 100000");
   if (!(o.noise_mm >= 0 && o.noise_mm < 100)) return usage("--noise must be 0 to 100 mm");
   Diagnostics diags;
-  Workspace ws(diags, o.common.stdlib.empty() ? default_stdlib_path()
-                                             : std::vector<fs::path>(o.common.stdlib.begin(), o.common.stdlib.end()));
+  Workspace ws(diags, stdlib_of(o.common));
   RealDisk disk;
   if (!o.simulate.empty()) return simulate(o, ws, disk, out, err);
   if (o.robot.empty() || o.measurements.empty()) return usage("--robot MODEL and --measurements FILE.csv are required");

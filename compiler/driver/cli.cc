@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "compiler/backends/backend.h"
 #include "compiler/driver/calibrate.h"
@@ -20,7 +22,8 @@ void add_common(CLI::App* command, std::string* format, std::vector<std::string>
   command->add_option("--format", *format, "output: text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
   command->add_option("--stdlib", *stdlib,
-                      "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
+                      "a folder searched for the standard library before $WELDC_STDLIB and the built-in one "
+                      "(repeatable, first found wins)")
       ->allow_extra_args(false);
 }
 
@@ -40,13 +43,20 @@ void add_simulation(CLI::App* command, CompileOptions* options, std::string* pla
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
   CLI::App app{"weldc: compiles arc-welding robot programs for ship blocks", "weldc"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::vector<std::string> dirs;
+    for (const auto& dir : stdlib_search_path()) dirs.push_back(dir.string());
+    return fmt::format("weldc {}\nthe standard library is searched in {}", WELDC_VERSION, fmt::join(dirs, ", "));
+  });
 
   std::string format = "text";
   std::vector<std::string> stdlib;
 
   std::vector<std::string> files;
+  bool verbose = false;
   CLI::App* check = app.add_subcommand("check", "parse and type-check weld files; exit 0 / 1 / 2");
   check->add_option("files", files, "the .weld files")->required();
+  check->add_flag("--verbose", verbose, "also say where the standard library is searched, and every file read");
   add_common(check, &format, &stdlib);
 
   std::vector<std::string> linted;
@@ -68,7 +78,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   lint->add_flag("--margins", lint_options.margins,
                  "a note for each program and robot system: the least margins it keeps over its range");
   lint->add_option("-j,--jobs", lint_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
-  lint->add_option("--stdlib", stdlib, "where the standard library is (default: $WELDC_STDLIB, else the one built with weldc)")
+  lint->add_option("--stdlib", stdlib,
+                   "a folder searched for the standard library before $WELDC_STDLIB and the built-in one "
+                   "(repeatable, first found wins)")
       ->allow_extra_args(false);
 
   std::string robot, joints, pose, seed;
@@ -197,7 +209,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
-  table2->add_option("--stdlib", stdlib, "where the standard library is")->allow_extra_args(false);
+  table2->add_option("--stdlib", stdlib, "a folder searched for the standard library first")->allow_extra_args(false);
 
   try {
     // CLI11 takes the arguments last first, without the program's name.
@@ -211,6 +223,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   CommonOptions options;
   options.format = format == "json" ? OutputFormat::kJson : OutputFormat::kText;
   options.stdlib = stdlib;
+  options.verbose = verbose;
   if (*check) return run_check(files, options, out, err);
   if (*lint) {
     lint_options.common = options;
@@ -267,9 +280,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   if (*teach) return run_teach(files, program, torches, options, out, err);
   if (*table2) {
-    return run_table2(stdlib.empty() ? default_stdlib_path()
-                                            : std::vector<std::filesystem::path>(stdlib.begin(), stdlib.end()),
-                             out, err);
+    return run_table2(stdlib_search_path(stdlib), out, err);
   }
   return 2;
 }

@@ -1,5 +1,6 @@
 #include "compiler/driver/cli.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
+
+#include "compiler/front/workspace.h"
 
 namespace weldc {
 namespace {
@@ -95,6 +98,44 @@ TEST(Lint, ExitsByTheFindingsAndFiltersByRule) {
   EXPECT_EQ(j["diagnostics"][0]["id"], "unused-point");
   EXPECT_EQ(j["diagnostics"][0]["severity"], "warning");
   EXPECT_EQ(j["warnings"], 2);
+}
+
+// The standard library's search path: --stdlib folders first (in order), then $WELDC_STDLIB's,
+// then the built-in one, each folder once; the first that has a file wins.
+TEST(SearchPath, StdlibFoldersComeBeforeTheBuiltInOneAndHideNothing) {
+  const fs::path mine = fs::temp_directory_path() / "weldc_search_path_test";
+  fs::remove_all(mine);
+  fs::create_directories(mine / "robots");
+  // A model of one's own beside the standard library's, and a mini6 that is not the built-in one.
+  std::ofstream(mine / "robots/mini7.weld") << "import robots/mini6\n";
+  std::ofstream(mine / "robots/mini6.weld") << "robot mini6 {\n";
+  setenv("WELDC_STDLIB", "/nowhere/a:/nowhere/b", 1);
+  fs::current_path(WELDC_SOURCE_DIR);
+  const std::vector<fs::path> path = stdlib_search_path({mine.string(), "stdlib"});
+  unsetenv("WELDC_STDLIB");
+  ASSERT_EQ(path.size(), 4u) << "'stdlib' from the source folder is the built-in one, searched once";
+  EXPECT_EQ(path[0], mine);
+  EXPECT_EQ(path[1], fs::path("stdlib"));
+  EXPECT_EQ(path[2], fs::path("/nowhere/a"));
+  EXPECT_EQ(path[3], fs::path("/nowhere/b"));
+
+  const fs::path file = mine / "uses.weld";
+  std::ofstream(file) << "import robots/mini7\nimport rules/boxing\n";
+  const CliRun first = weldc({"check", "--verbose", "--stdlib", mine.string(), file.string()});
+  EXPECT_EQ(first.code, 1) << "its own mini6 comes first, and is broken: " << first.err;
+  EXPECT_NE(first.err.find((mine / "robots/mini6.weld").string() + ":2:1: error:"), std::string::npos) << first.err;
+  EXPECT_NE(first.err.find("weldc check: the standard library is searched in " + mine.string() + ", " WELDC_SOURCE_DIR "/stdlib\n"),
+            std::string::npos) << first.err;
+  EXPECT_NE(first.err.find("weldc check: read " WELDC_SOURCE_DIR "/stdlib/rules/boxing.weld\n"), std::string::npos)
+      << "the built-in library is still there: " << first.err;
+  fs::remove(mine / "robots/mini6.weld");
+  const CliRun then = weldc({"check", "--stdlib", mine.string(), file.string()});
+  EXPECT_EQ(then.code, 0) << then.err;
+
+  const CliRun version = weldc({"--version"});
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out, "weldc " WELDC_VERSION_FOR_TEST "\nthe standard library is searched in " WELDC_SOURCE_DIR "/stdlib\n");
+  fs::remove_all(mine);
 }
 
 // --robots: the systems the range rules try, the files' or the standard library's.

@@ -458,9 +458,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   const int threads = threads_or_all(options.threads);
 
   Diagnostics diags;
-  Workspace ws(diags, options.common.stdlib.empty()
-                          ? default_stdlib_path()
-                          : std::vector<std::filesystem::path>(options.common.stdlib.begin(), options.common.stdlib.end()));
+  Workspace ws(diags, stdlib_of(options.common));
   std::vector<int> given;
   for (const std::string& path : paths) given.push_back(ws.load(path));
   auto report = [&] {

@@ -74,8 +74,7 @@ int run_import(const ImportOptions& o, std::ostream& out, std::ostream& err) {
     bound[b.substr(0, eq)] = b.substr(eq + 1);
   }
   Diagnostics diags;
-  Workspace ws(diags, o.common.stdlib.empty() ? default_stdlib_path()
-                                             : std::vector<fs::path>(o.common.stdlib.begin(), o.common.stdlib.end()));
+  Workspace ws(diags, stdlib_of(o.common));
   auto fail = [&] {
     err << render_text(diags, ws.sources());
     return 1;

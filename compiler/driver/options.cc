@@ -13,10 +13,7 @@
 
 namespace weldc {
 
-std::vector<std::filesystem::path> stdlib_of(const CommonOptions& options) {
-  if (options.stdlib.empty()) return default_stdlib_path();
-  return {options.stdlib.begin(), options.stdlib.end()};
-}
+std::vector<std::filesystem::path> stdlib_of(const CommonOptions& options) { return stdlib_search_path(options.stdlib); }
 
 // Writes the run's diagnostics; returns 1 if there were errors, else 0.
 int report(const Diagnostics& diags, const SourceManager& sources, const CommonOptions& options,

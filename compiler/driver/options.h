@@ -20,7 +20,8 @@ enum class OutputFormat { kText, kJson };
 
 struct CommonOptions {
   OutputFormat format = OutputFormat::kText;
-  std::vector<std::string> stdlib;  // --stdlib; empty: default_stdlib_path()
+  std::vector<std::string> stdlib;  // --stdlib: searched before $WELDC_STDLIB and the built-in one
+  bool verbose = false;             // --verbose (check): where the standard library is, every file read
 };
 
 // Where the standard library is for these options.

@@ -1,5 +1,6 @@
 #include "compiler/front/workspace.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -47,11 +48,26 @@ std::optional<size_t> first_bad_byte(const std::string& text) {
 
 }  // namespace
 
-std::vector<fs::path> default_stdlib_path() {
-  if (const char* env = std::getenv("WELDC_STDLIB"); env != nullptr && *env != '\0') {
-    return {fs::path(env)};
+std::vector<fs::path> stdlib_search_path(const std::vector<std::string>& given) {
+  std::vector<fs::path> path, seen;  // as given, and where each is (a folder given twice is searched once)
+  auto add = [&](const fs::path& dir) {
+    std::error_code ec;
+    const fs::path where = fs::weakly_canonical(dir, ec);
+    if (dir.empty() || std::find(seen.begin(), seen.end(), ec ? dir : where) != seen.end()) return;
+    path.push_back(dir);
+    seen.push_back(ec ? dir : where);
+  };
+  for (const std::string& dir : given) add(dir);
+  if (const char* env = std::getenv("WELDC_STDLIB"); env != nullptr) {
+    std::string_view list = env;
+    while (!list.empty()) {
+      const size_t colon = std::min(list.find(':'), list.size());
+      add(fs::path(list.substr(0, colon)));
+      list.remove_prefix(std::min(colon + 1, list.size()));
+    }
   }
-  return {fs::path(WELDC_STDLIB_DIR)};
+  add(fs::path(WELDC_STDLIB_DIR));
+  return path;
 }
 
 Workspace::Workspace(Diagnostics& diags, std::vector<fs::path> stdlib_path, FileReader* reader)

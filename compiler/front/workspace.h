@@ -22,8 +22,11 @@ namespace weldc {
 // Files larger than this are refused (E0003): no real weld file comes near it.
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 
-// Where the standard library is: $WELDC_STDLIB if set, else the one built with weldc.
-std::vector<std::filesystem::path> default_stdlib_path();
+// Where the standard library is searched, first found wins (as -I does): the folders given
+// (--stdlib, in order), then those of $WELDC_STDLIB (a ':'-separated list), then the one
+// built with weldc, so a folder of one's own adds to the standard library or overrides files
+// of it, and never hides the rest.
+std::vector<std::filesystem::path> stdlib_search_path(const std::vector<std::string>& given = {});
 
 // A declaration and the file it is in.
 template <typename T>

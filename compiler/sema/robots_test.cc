@@ -32,7 +32,7 @@ void expect_same(const RobotModel& a, const RobotModel& b) {
 // The stdlib files say, bit for bit, what the paper's Table 1 says (runtime/testdata/paper_robots.cc).
 TEST(StdlibRobots, Mini6IsTheNominalModel) {
   Diagnostics diags;
-  Workspace ws(diags, default_stdlib_path());
+  Workspace ws(diags, stdlib_search_path());
   const auto mini6 = robot_from_argument(ws, "mini6");
   ASSERT_TRUE(mini6) << render_text(diags, ws.sources());
   expect_same(*mini6, paper_mini6());
@@ -40,7 +40,7 @@ TEST(StdlibRobots, Mini6IsTheNominalModel) {
 
 TEST(StdlibRobots, Cart01IsTheCalibratedSystem) {
   Diagnostics diags;
-  Workspace ws(diags, default_stdlib_path());
+  Workspace ws(diags, stdlib_search_path());
   const auto cart01 = robot_from_argument(ws, "cart01");
   ASSERT_TRUE(cart01) << render_text(diags, ws.sources());
   expect_same(*cart01, paper_cart01());
@@ -59,7 +59,7 @@ TEST(StdlibRobots, UnknownNameIsAnImportError) {
 // its frame, the torch's, its tip zone, the cart's boxes; a system's replace its model's.
 TEST(RobotVolume, IsLoadedIntoTheModel) {
   Diagnostics diags;
-  Workspace ws(diags, default_stdlib_path());
+  Workspace ws(diags, stdlib_search_path());
   const auto robot = robot_from_argument(ws, WELDC_SOURCE_DIR "/tests/cases/robots/ok_volume.weld");
   ASSERT_TRUE(robot) << render_text(diags, ws.sources());
   const ArmVolume& v = robot->volume;
@@ -84,7 +84,7 @@ TEST(RobotVolume, IsLoadedIntoTheModel) {
 
 TEST(RobotHome, ASystemKeepsItsModelsHomesAndMayChangeThem) {
   Diagnostics diags;
-  Workspace ws(diags, default_stdlib_path());
+  Workspace ws(diags, stdlib_search_path());
   const auto cart01 = robot_from_argument(ws, "cart01");
   ASSERT_TRUE(cart01) << render_text(diags, ws.sources());
   ASSERT_EQ(cart01->homes.count(1), 1u) << "mini6's home 1";
@@ -99,7 +99,7 @@ TEST(RobotHome, ASystemKeepsItsModelsHomesAndMayChangeThem) {
 // How fast a system's programs may move: its own limits, else the defaults (docs/language.md).
 TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
   Diagnostics diags;
-  Workspace ws(diags, default_stdlib_path());
+  Workspace ws(diags, stdlib_search_path());
   ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_motion_limits.weld");
   const auto quick = robot_system(ws, *ws.robot("quick").decl);
   ASSERT_TRUE(quick) << render_text(diags, ws.sources());

@@ -423,15 +423,14 @@ std::string simulation_text(const Json& report) {
 // cannot be.
 std::vector<Work> resolve_block(const ast::Block& block, Resources& resources, const std::string& only) {
   std::vector<Work> work;
-  std::map<std::string, const ast::BlockSection*> ids;
+  std::map<std::string, const ast::Name*> ids;  // by section_id_key
   for (const ast::BlockSection& s : block.sections) {
     if (!only.empty() && s.id.text != only) continue;
     Work& w = work.emplace_back();
     w.section = &s;
     w.inputs.block = block.name.text;
-    if (const auto [it, inserted] = ids.emplace(s.id.text, &s); !inserted) {
-      Diagnostic& d = w.diags.error(DiagId::E0708, s.id.span, fmt::format("section '{}' is given twice", s.id.text));
-      d.secondary.push_back({it->second->id.span, "first given here"});
+    if (const auto [it, inserted] = ids.emplace(section_id_key(s.id.text), &s.id); !inserted) {
+      report_id_collision(w.diags, s.id, *it->second);
       continue;
     }
     resources.resolve(w);

@@ -3,6 +3,9 @@
 // the workspace's sink; checking never stops at the first error.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include "compiler/front/workspace.h"
 #include "compiler/sema/scope.h"
 
@@ -17,6 +20,14 @@ bool check_declaration(Workspace& workspace, const ast::Declaration& declaration
 // The checks of one kind of declaration each (check_program.cc, check_block.cc).
 void check_program(Workspace& workspace, const ast::Program& program);
 void check_block(Workspace& workspace, const ast::Block& block);
+
+// A section id as a controller tells job names apart: without case. Two ids of a block with
+// the same key would give two jobs of one name.
+std::string section_id_key(std::string_view id);
+
+// Reports `id` (of a section of a block) as colliding with `first`, the id given before it
+// with the same key: the same id twice, or the same but for case.
+void report_id_collision(Diagnostics& diags, const ast::Name& id, const ast::Name& first);
 
 // The section type a declaration names, or an error at the name.
 Declared<ast::Section> section_named(Workspace& workspace, const ast::Name& name);

@@ -1,5 +1,7 @@
 // The checks of a block manifest: its sections' types, values and requirements, robot
 // systems and programs.
+#include <cctype>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -10,12 +12,34 @@
 
 namespace weldc {
 
+std::string section_id_key(std::string_view id) {
+  std::string key(id);
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return key;
+}
+
+void report_id_collision(Diagnostics& diags, const ast::Name& id, const ast::Name& first) {
+  if (id.text == first.text) {
+    Diagnostic& d = diags.error(DiagId::E0708, id.span, fmt::format("section '{}' is given twice", id.text));
+    d.secondary.push_back({first.span, "first given here"});
+    return;
+  }
+  Diagnostic& d = diags.error(DiagId::E0708, id.span,
+                              fmt::format("section '{}' differs from '{}' only in case, which controllers ignore",
+                                          id.text, first.text));
+  d.primary_label = "its job would take the other's name";
+  d.secondary.push_back({first.span, fmt::format("'{}' given here", first.text)});
+  d.help = "give one of the two sections another id";
+}
+
 void check_block(Workspace& ws, const ast::Block& b) {
   Diagnostics& diags = ws.diagnostics();
-  NameSet ids(diags, "section");
+  std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   for (const ast::BlockSection& s : b.sections) {
-    ids.add(s.id);
+    if (const auto [it, inserted] = ids.emplace(section_id_key(s.id.text), &s.id); !inserted) {
+      report_id_collision(diags, s.id, *it->second);
+    }
     const Declared<ast::Section> type = section_named(ws, s.type);
     if (type) {
       const std::string who = fmt::format("section '{}'", s.id.text);

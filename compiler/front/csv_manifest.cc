@@ -117,6 +117,17 @@ class Reader {
       return nullptr;
     }
     const size_t number_end = static_cast<size_t>(ptr - cell.text.data());
+    // "320,5": a spreadsheet's decimal comma, which would read as 320 in the unit ",5".
+    if (number_end + 1 < cell.text.size() && cell.text[number_end] == ',' &&
+        std::isdigit(static_cast<unsigned char>(cell.text[number_end + 1]))) {
+      std::string point = cell.text;
+      point[number_end] = '.';
+      Diagnostic& d = diags_.error(DiagId::E0602, span(cell.begin, cell.end),
+                                   fmt::format("'{}' is not a number: weldc reads no decimal comma", cell.text));
+      const bool has_unit = point.find_first_not_of("0123456789.+-") != std::string::npos;
+      d.help = fmt::format("write '{}'", has_unit || header_unit.empty() ? point : point + " " + header_unit);
+      return nullptr;
+    }
     const size_t unit_start = std::min(cell.text.find_first_not_of(' ', number_end), cell.text.size());
     const std::string unit = cell.text.substr(unit_start);
     auto e = std::make_unique<ast::Expr>();

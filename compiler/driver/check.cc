@@ -14,6 +14,7 @@ int run_check(const std::vector<std::string>& files, const CommonOptions& option
               std::ostream& err) {
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
+  ws.set_strict_tables(options.strict);
   for (const std::string& f : files) ws.load(f);
   // Everything loaded, imports and the standard library's files among them: what compile
   // would check before it uses them.

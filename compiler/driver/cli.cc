@@ -57,6 +57,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   CLI::App* check = app.add_subcommand("check", "parse and type-check weld files; exit 0 / 1 / 2");
   check->add_option("files", files, "the .weld files")->required();
   check->add_flag("--verbose", verbose, "also say where the standard library is searched, and every file read");
+  bool strict = false;
+  check->add_flag("--strict", strict, "a CSV manifest without the column of a parameter is an error, not a warning");
   add_common(check, &format, &stdlib);
 
   std::vector<std::string> linted;
@@ -109,6 +111,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                       "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
       ->required();
   compile->add_option("-o,--output", compile_options.out_dir, "the output folder (default: out)");
+  compile->add_flag("--strict", strict, "a CSV manifest without the column of a parameter is an error: no output for it");
   std::string target_list;
   for (const std::string& name : backend_names()) target_list += (target_list.empty() ? "" : ", ") + name;
   compile->add_option("--target", targets, "controller formats, comma-separated (default ref): " + target_list);
@@ -224,6 +227,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   options.format = format == "json" ? OutputFormat::kJson : OutputFormat::kText;
   options.stdlib = stdlib;
   options.verbose = verbose;
+  options.strict = strict;
   if (*check) return run_check(files, options, out, err);
   if (*lint) {
     lint_options.common = options;

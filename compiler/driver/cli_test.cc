@@ -138,6 +138,23 @@ TEST(SearchPath, StdlibFoldersComeBeforeTheBuiltInOneAndHideNothing) {
   fs::remove_all(mine);
 }
 
+// A table without a parameter's column: its rows take the default with a warning, or, with
+// --strict, the block is refused and nothing of it is written.
+TEST(Compile, StrictRefusesATableWithoutAParametersColumn) {
+  const fs::path out = fs::temp_directory_path() / "weldc_strict_test";
+  fs::remove_all(out);
+  const CliRun lenient = weldc({"compile", "tests/cases/csv/warn_missing_columns.csv", "-o", out.string()});
+  EXPECT_EQ(lenient.code, 0) << lenient.err;
+  EXPECT_NE(lenient.err.find("[W0600]"), std::string::npos) << lenient.err;
+  EXPECT_TRUE(fs::exists(out / "warn_missing_columns/cart01/S1.job"));
+  fs::remove_all(out);
+  const CliRun strict = weldc({"compile", "tests/cases/csv/warn_missing_columns.csv", "--strict", "-o", out.string()});
+  EXPECT_EQ(strict.code, 1);
+  EXPECT_NE(strict.err.find("[E0603]"), std::string::npos) << strict.err;
+  EXPECT_FALSE(fs::exists(out / "warn_missing_columns")) << "nothing of the block is written";
+  fs::remove_all(out);
+}
+
 // --robots: the systems the range rules try, the files' or the standard library's.
 TEST(Lint, RangeRulesTryTheRobotSystemsNamed) {
   const CliRun unknown = weldc({"lint", "stdlib/programs/vertical_fillet.weld", "--robots", "cart01,cart99"});

@@ -22,6 +22,7 @@ struct CommonOptions {
   OutputFormat format = OutputFormat::kText;
   std::vector<std::string> stdlib;  // --stdlib: searched before $WELDC_STDLIB and the built-in one
   bool verbose = false;             // --verbose (check): where the standard library is, every file read
+  bool strict = false;              // --strict (check, compile): a table's missing parameter column is an error
 };
 
 // Where the standard library is for these options.

@@ -252,6 +252,10 @@ struct Block {
   Name name;
   std::string description;
   std::vector<BlockSection> sections;
+  // A block read from a table (a CSV manifest): its header line, and the parameters it has
+  // columns for. A parameter without one takes its default in every row.
+  std::optional<Span> header;
+  std::vector<std::string> columns;
 };
 
 // --- files

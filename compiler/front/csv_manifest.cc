@@ -36,6 +36,10 @@ class Reader {
     if (!read_header(rows.front())) return std::nullopt;
     ast::Block block;
     block.name = {std::filesystem::path(file_.path()).stem().string(), {source_, 0, 0}};
+    block.header = span(rows.front().begin, rows.front().end);
+    for (const Column& c : columns_) {
+      if (c.name != "section" && c.name != "type" && c.name != "robot" && c.name != "program") block.columns.push_back(c.name);
+    }
     for (size_t r = 1; r < rows.size(); ++r) {
       if (auto s = section(rows[r])) block.sections.push_back(std::move(*s));
     }

@@ -47,12 +47,12 @@ TEST(CsvManifest, GoodTableChecksClean) {
 
 TEST(CsvManifest, ValueOutOfRangePointsAtTheCell) {
   EXPECT_EQ(check_table("B21P.csv",
-                        "section,type,robot,height [mm]\n"
-                        "S001,corner_v,cart01,640\n"
-                        "S002,corner_v,cart01,1200\n",
+                        "section,type,robot,height [mm],floor_t [mm],girder_t [mm]\n"
+                        "S001,corner_v,cart01,640,12,12\n"
+                        "S002,corner_v,cart01,1200,12,12\n",
                         1),
             "B21P.csv:3:22: error: 'height' = 1200 mm is outside the range of section type 'corner_v': 400 mm .. 900 mm [E0303]\n"
-            "3 | S002,corner_v,cart01,1200\n"
+            "3 | S002,corner_v,cart01,1200,12,12\n"
             "  |                      ^^^^\n"
             "  --> " WELDC_SOURCE_DIR "/tests/cases/imports/lib/corner_v.weld:5:28\n"
             "5 |   param height : length in 400 mm .. 900 mm = 600 mm \"floor height at the section\"\n"
@@ -93,11 +93,17 @@ TEST(CsvManifest, NotANumberAndUnknownParameter) {
                         "section,type,robot,floor_thick\n"
                         "S001,corner_v,cart01,12 mm\n",
                         1),
+            "B.csv:1:1: warning: the table has no column for 'height', 'floor_t', 'girder_t' of section type 'corner_v': "
+            "its 1 row would take the defaults [W0600]\n"
+            "1 | section,type,robot,floor_thick\n"
+            "  | ^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^ this header\n"
+            "  = note: a CAD export that drops a column is a wrong block, not a default one\n"
+            "  = help: add the columns; --strict makes this an error\n"
             "B.csv:1:20: error: section type 'corner_v' has no parameter 'floor_thick' [E0400]\n"
             "1 | section,type,robot,floor_thick\n"
             "  |                    ^^^^^^^^^^^\n"
             "  = note: its parameters are 'floor_t', 'girder_t', 'height'\n"
-            "1 error\n");
+            "1 error, 1 warning\n");
 }
 
 TEST(CsvManifest, UnclosedQuote) {

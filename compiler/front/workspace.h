@@ -52,6 +52,10 @@ class Workspace {
 
   const SourceManager& sources() const { return sources_; }
   Diagnostics& diagnostics() { return diags_; }
+  // --strict: a table that lacks the column of a parameter with a default is an error, not a
+  // warning (a CAD export that drops a column is a wrong block, not a default one).
+  void set_strict_tables(bool strict) { strict_tables_ = strict; }
+  bool strict_tables() const { return strict_tables_; }
   // The parsed file of a source index; null for files that failed.
   const ast::File* file(int source) const { return files_.at(source).get(); }
 
@@ -74,6 +78,8 @@ class Workspace {
     const auto it = index.find(name);
     return it == index.end() ? Declared<T>{} : it->second;
   }
+
+  bool strict_tables_ = false;
 
   int load_file(const std::filesystem::path& path, Span from);
   void load_what_a_table_names(const ast::File& table);

@@ -21,6 +21,11 @@ bool check_declaration(Workspace& workspace, const ast::Declaration& declaration
 void check_program(Workspace& workspace, const ast::Program& program);
 void check_block(Workspace& workspace, const ast::Block& block);
 
+// A table's (a CSV manifest's) missing parameter columns: for each section type its rows use,
+// the parameters with a default that no column gives, at the header; a warning, or with
+// ws.strict_tables() an error. False when it reported an error.
+bool check_table_columns(Workspace& workspace, const ast::Block& block);
+
 // A section id as a controller tells job names apart: without case. Two ids of a block with
 // the same key would give two jobs of one name.
 std::string section_id_key(std::string_view id);

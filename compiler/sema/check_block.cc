@@ -1,10 +1,12 @@
 // The checks of a block manifest: its sections' types, values and requirements, robot
 // systems and programs.
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "compiler/sema/check.h"
 #include "compiler/sema/check_helpers.h"
@@ -32,8 +34,42 @@ void report_id_collision(Diagnostics& diags, const ast::Name& id, const ast::Nam
   d.help = "give one of the two sections another id";
 }
 
+bool check_table_columns(Workspace& ws, const ast::Block& b) {
+  if (!b.header) return true;
+  bool ok = true;
+  std::set<std::string> types_seen;
+  for (const ast::BlockSection& s : b.sections) {
+    if (!types_seen.insert(s.type.text).second) continue;
+    const Declared<ast::Section> type = ws.section(s.type.text);
+    if (!type) continue;  // reported with the section
+    std::vector<std::string> missing;
+    for (const ast::SectionItem& item : type.decl->items) {
+      const ast::Param* p = std::get_if<ast::Param>(&item);
+      if (p == nullptr || !p->default_value) continue;  // without a default, each row is refused
+      if (std::find(b.columns.begin(), b.columns.end(), p->name.text) == b.columns.end()) {
+        missing.push_back(fmt::format("'{}'", p->name.text));
+      }
+    }
+    if (missing.empty()) continue;
+    const int rows = static_cast<int>(std::count_if(b.sections.begin(), b.sections.end(),
+                                                    [&](const ast::BlockSection& other) { return other.type.text == s.type.text; }));
+    const bool strict = ws.strict_tables();
+    std::string message = fmt::format("the table has no column for {} of section type '{}': its {} {} would take the default{}",
+                                      fmt::join(missing, ", "), s.type.text, rows, rows == 1 ? "row" : "rows",
+                                      missing.size() == 1 ? "" : "s");
+    Diagnostic& d = strict ? ws.diagnostics().error(DiagId::E0603, *b.header, std::move(message))
+                           : ws.diagnostics().warning(DiagId::W0600, *b.header, std::move(message));
+    d.primary_label = "this header";
+    d.notes.push_back("a CAD export that drops a column is a wrong block, not a default one");
+    d.help = strict ? "add the columns, with every row's value" : "add the columns; --strict makes this an error";
+    ok = ok && !strict;
+  }
+  return ok;
+}
+
 void check_block(Workspace& ws, const ast::Block& b) {
   Diagnostics& diags = ws.diagnostics();
+  check_table_columns(ws, b);
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   for (const ast::BlockSection& s : b.sections) {

@@ -113,7 +113,8 @@ class Resources {
       const std::vector<const ast::Program*> candidates = ws_.programs_for(s.type.text);
       if (candidates.empty()) {
         cannot(fmt::format("there is no standard program for section type '{}'", s.type.text)).help =
-            "import one, or name it: ... robot cart01 program NAME";
+            fmt::format("import one, or name one on the section: section {} : {} {{ ... }} robot {} program NAME",
+                        s.id.text, s.type.text, s.robot.text);
         return;
       }
       if (candidates.size() > 1) {

@@ -104,7 +104,8 @@ void check_block(Workspace& ws, const ast::Block& b) {
       }
     } else if (type && ws.programs_for(s.type.text).empty()) {
       diags.error(DiagId::E0401, s.type.span, fmt::format("there is no standard program for section type '{}'", s.type.text))
-          .help = "import one, or name it: ... robot cart01 program NAME";
+          .help = fmt::format("import one, or name one on the section: section {} : {} {{ ... }} robot {} program NAME",
+                        s.id.text, s.type.text, s.robot.text);
     }
   }
 }

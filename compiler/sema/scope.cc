@@ -1,6 +1,9 @@
 #include "compiler/sema/scope.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "compiler/sema/check_helpers.h"
 
@@ -14,6 +17,28 @@ std::string format_value(const Value& v) {
   return fmt::format("{:g}{}{}", v.x[0], unit.empty() ? "" : " ", unit);
 }
 
+// The names an expression reads, each once, in the order it first reads them.
+void names_read(const ast::Expr& e, std::vector<std::string>* names) {
+  std::visit(
+      [&](const auto& node) {
+        using T = std::decay_t<decltype(node)>;
+        if constexpr (std::is_same_v<T, ast::Reference>) {
+          if (std::find(names->begin(), names->end(), node.name) == names->end()) names->push_back(node.name);
+        } else if constexpr (std::is_same_v<T, ast::List>) {
+          for (const ast::ExprPtr& item : node.items) names_read(*item, names);
+        } else if constexpr (std::is_same_v<T, ast::Call>) {
+          for (const ast::ExprPtr& arg : node.args) names_read(*arg, names);
+        } else if constexpr (std::is_same_v<T, ast::Member>) {
+          names_read(*node.object, names);
+        } else if constexpr (std::is_same_v<T, ast::Unary>) {
+          names_read(*node.operand, names);
+        } else if constexpr (std::is_same_v<T, ast::Binary>) {
+          names_read(*node.lhs, names);
+          names_read(*node.rhs, names);
+        }
+      },
+      e.node);
+}
 
 struct ParamInfo {
   const ast::Param* decl = nullptr;
@@ -148,6 +173,14 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
                                           fmt::format("requirement of '{}' not met{}{}", s.name.text,
                                                       i.message.empty() ? "" : ": ", i.message));
               d.secondary.push_back({i.condition->span, "this is false for these values"});
+              std::vector<std::string> read, values_read;
+              names_read(*i.condition, &read);
+              for (const std::string& name : read) {
+                if (const auto it = scope.find(name); it != scope.end()) {
+                  values_read.push_back(fmt::format("{} = {}", name, format_value(it->second)));
+                }
+              }
+              if (!values_read.empty()) d.notes.push_back(fmt::format("with {}", fmt::join(values_read, ", ")));
             }
           }
         },

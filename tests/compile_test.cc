@@ -98,10 +98,10 @@ TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(run.out, "block B21P: 192 of 192 sections compiled -> " + (out / "B21P").string() + "\n");
   const auto files = tree(out / "B21P");
-  // One job a section, a summary per robot, the index.
-  EXPECT_EQ(files.size(), 192u + 6u + 1u);
+  // One job a section, a summary per robot, the block's summary, the index.
+  EXPECT_EQ(files.size(), 192u + 6u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.job", "cart01/S45FL1.job", "cart02/S46AL1.job", "cart03/S48FL3H.job",
-                        "cart01/summary.txt"}) {
+                        "cart01/summary.txt", "summary.txt"}) {
     ASSERT_TRUE(files.count(f)) << f;
     expect_golden(files.at(f), fs::path("B21P") / f);
   }
@@ -258,7 +258,7 @@ TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j2", 2).code, 0);
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j7", 7).code, 0);
   const auto one = tree(out / "j1");
-  EXPECT_EQ(one.size(), 199u);
+  EXPECT_EQ(one.size(), 200u);
   EXPECT_EQ(one, tree(out / "j2"));
   EXPECT_EQ(one, tree(out / "j7"));
 }
@@ -273,7 +273,7 @@ TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
   std::vector<std::string> names;
   for (const auto& [name, _] : files) names.push_back(name);
   EXPECT_EQ(names, (std::vector<std::string>{"cart01/S45AL1.job", "cart01/S45FG.job", "cart01/summary.txt",
-                                             "cart07/summary.txt", "index.json"}));
+                                             "cart07/summary.txt", "index.json", "summary.txt"}));
   const Json index = Json::parse(files.at("index.json"));
   EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
 }
@@ -344,7 +344,8 @@ TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
   const auto files = tree(out);
   std::vector<std::string> names;
   for (const auto& [name, _] : files) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"B21P/cart01/S45FG.job", "B21P/cart01/summary.txt", "B21P/index.json"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"B21P/cart01/S45FG.job", "B21P/cart01/summary.txt", "B21P/index.json",
+                                             "B21P/summary.txt"}));
   fs::remove(manifest);
 }
 
@@ -354,7 +355,7 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
-  EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u);
+  EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.ls", "cart01/S45FL1.ls"}) expect_golden(files.at(f), fs::path("B21P") / f);
 
   const Json index = Json::parse(files.at("index.json"));

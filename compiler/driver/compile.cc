@@ -245,7 +245,8 @@ Json point_json(const job::Point& p) {
               {"joints_deg", joints}};
 }
 
-// The files of one block: the jobs, index.json and a summary per robot system.
+// The files of one block: the jobs, index.json, a summary per robot system, and the block's
+// summary: every robot system's total and the block's welding time.
 std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
   std::map<std::string, std::string> files;
   Json jobs = Json::array();
@@ -295,6 +296,13 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
   }
   files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
 
+  // The robot systems weld at once, each its jobs one after another: the block takes as long
+  // as the longest of them.
+  std::string block_text = fmt::format("block {}: {} robot {}, welding at once\n\n", block.name.text, robot_order.size(),
+                                       robot_order.size() == 1 ? "system" : "systems");
+  block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", "robot", "jobs", "refused", "cycle", "arc");
+  double longest = 0;
+  std::string longest_robot;
   for (const std::string& robot : robot_order) {
     std::string text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
     // Simulated jobs (compile --simulate) say their least clearance too.
@@ -329,7 +337,14 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
                         refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),
                         simulated ? "simulated" : "home moves not counted");
     files[file_stem(robot) + "/summary.txt"] = text;
+    block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", robot, compiled, refused, duration(cycle), duration(arc));
+    if (cycle > longest) longest = cycle, longest_robot = robot;
   }
+  if (!longest_robot.empty()) {
+    block_text += fmt::format("\nthe block's welding time: {}, of '{}' (the robot systems weld at once)\n", duration(longest),
+                              longest_robot);
+  }
+  files["summary.txt"] = block_text;
   return files;
 }
 

@@ -82,7 +82,8 @@ class Resources {
       return;
     }
     if (bad_.count("section:" + s.type.text)) {
-      cannot(fmt::format("its section type '{}' has errors", s.type.text));
+      cannot(fmt::format("its section type '{}' has errors", s.type.text))
+          .secondary.push_back({type.decl->name.span, "the section type: its errors are reported where they are"});
       return;
     }
     const Declared<ast::Rules> rules = ws_.rules_for(s.type.text);
@@ -92,7 +93,8 @@ class Resources {
       return;
     }
     if (bad_.count("rules:" + s.type.text)) {
-      cannot(fmt::format("the rules for '{}' have errors", s.type.text));
+      cannot(fmt::format("the rules for '{}' have errors", s.type.text))
+          .secondary.push_back({rules.decl->section.span, "the rules: their errors are reported where they are"});
       return;
     }
     const ast::Program* program = nullptr;
@@ -126,7 +128,10 @@ class Resources {
     }
     const job::Program* lowered = lowered_program(*program);
     if (lowered == nullptr) {
-      cannot(fmt::format("its standard program '{}' has errors", program->name.text));
+      Diagnostic& d = cannot(fmt::format("its standard program '{}' has errors", program->name.text));
+      d.secondary.push_back({program->name.span, "the program: its errors are reported where they are"});
+      d.notes.push_back("a program is checked on its standard member: an error there may lie in its section type's "
+                        "or its rules' file, where it is reported");
       return;
     }
     const LoadedSystem* robot = robot_system(s.robot, diags);

@@ -169,16 +169,17 @@ void shorten(std::string& message) {
 }  // namespace
 
 bool Diagnostics::keep(const Diagnostic& d) {
-  if (!list_.empty()) {
-    const Diagnostic& last = list_.back();
-    if (last.id == d.id && last.span.file == d.span.file && last.span.begin == d.span.begin &&
-        last.message == d.message) {
-      return false;
-    }
+  const bool error = d.severity() == Severity::Error, warning = d.severity() == Severity::Warning;
+  errors_ += error;
+  warnings_ += warning;
+  // One mistake met twice (a declaration checked, then checked again where it is used) is
+  // shown once; it is still counted, so that whatever met it again knows it failed.
+  if (!seen_.insert({static_cast<int>(d.id), d.span.file, d.span.begin, d.message}).second) {
+    repeated_errors_ += error;
+    repeated_warnings_ += warning;
+    return false;
   }
-  if (d.severity() == Severity::Warning) ++warnings_;
-  if (d.severity() != Severity::Error) return true;
-  ++errors_;
+  if (!error) return true;
   if (shown_errors_ >= kMaxShown) return false;
   ++shown_errors_;
   return true;
@@ -246,7 +247,7 @@ std::string render_text(const Diagnostics& diags, const SourceManager& sources) 
   std::string out;
   for (const Diagnostic& d : diags.all()) out += render_text(d, sources);
   if (diags.not_shown() > 0) out += fmt::format("weldc: note: {} more errors not shown\n", diags.not_shown());
-  const int errors = diags.error_count(), warnings = diags.warning_count();
+  const int errors = diags.distinct_error_count(), warnings = diags.distinct_warning_count();
   auto count = [](int n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); };
   if (errors > 0 && warnings > 0) out += fmt::format("{}, {}\n", count(errors, "error"), count(warnings, "warning"));
   else if (errors > 0) out += count(errors, "error") + "\n";
@@ -295,8 +296,8 @@ std::string render_json(const Diagnostics& diags, const SourceManager& sources) 
   }
   nlohmann::ordered_json out;
   out["diagnostics"] = list;
-  out["errors"] = diags.error_count();
-  out["warnings"] = diags.warning_count();
+  out["errors"] = diags.distinct_error_count();
+  out["warnings"] = diags.distinct_warning_count();
   // Invalid UTF-8 in a message (a name quoted from a bad file) must not throw.
   return out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }

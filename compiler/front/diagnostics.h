@@ -8,7 +8,9 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "compiler/front/source.h"
@@ -59,7 +61,8 @@ class Diagnostics {
   // As compilers do: past this many, errors are counted but not kept or shown.
   static constexpr int kMaxShown = 100;
 
-  // Adds a diagnostic; an exact repeat of the one before is dropped.
+  // Adds a diagnostic; an exact repeat of one before (the same id, place and message) is
+  // counted but not kept.
   void report(Diagnostic d);
   // Adds an error and returns it, to add labels, notes and help to.
   Diagnostic& error(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
@@ -69,11 +72,16 @@ class Diagnostics {
   Diagnostic& note(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
 
   const std::vector<Diagnostic>& all() const { return list_; }
+  // Every error and warning reported, repeats included: what a step compares before and
+  // after to know whether it failed.
   int error_count() const { return errors_; }
   int warning_count() const { return warnings_; }
   bool has_errors() const { return errors_ > 0; }
+  // Without the repeats: what a person is told there were.
+  int distinct_error_count() const { return errors_ - repeated_errors_; }
+  int distinct_warning_count() const { return warnings_ - repeated_warnings_; }
   // Errors counted beyond kMaxShown.
-  int not_shown() const { return errors_ - shown_errors_; }
+  int not_shown() const { return distinct_error_count() - shown_errors_; }
 
  private:
   bool keep(const Diagnostic& d);
@@ -83,6 +91,8 @@ class Diagnostics {
   int errors_ = 0;
   int warnings_ = 0;
   int shown_errors_ = 0;
+  int repeated_errors_ = 0, repeated_warnings_ = 0;
+  std::set<std::tuple<int, int, uint32_t, std::string>> seen_;  // id, file, begin, message
   Diagnostic discarded_;  // what error() returns for an error past the limit
 };
 

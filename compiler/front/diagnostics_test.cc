@@ -106,9 +106,17 @@ TEST(Diagnostics, RepeatsAreDroppedAndErrorsCounted) {
   d.span = {f, 0, 1};
   d.message = "unknown name 'x'";
   diags.report(d);
+  Diagnostic other = d;
+  other.message = "unknown name 'y'";
+  diags.report(other);
+  // Met again later (a declaration checked, then where it is used): shown once, still counted.
+  const int before = diags.error_count();
   diags.report(d);
-  EXPECT_EQ(diags.all().size(), 1u);
-  EXPECT_EQ(diags.error_count(), 1);
+  EXPECT_EQ(diags.error_count(), before + 1) << "a step that meets it again knows it failed";
+  EXPECT_EQ(diags.all().size(), 2u);
+  EXPECT_EQ(diags.distinct_error_count(), 2);
+  const std::string text = render_text(diags, sources);
+  EXPECT_TRUE(text.ends_with("\n2 errors\n")) << text;
 }
 
 TEST(Diagnostics, PastTheLimitErrorsAreCountedNotKept) {

@@ -57,6 +57,23 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   const ast::Program* program = checked_program(ws, files, program_name);
   if (program == nullptr) return report(diags, ws.sources(), options, out, err);
   const ast::Program& p = *program;
+  // Every --torch names a bound point: one that names none would be a torch silently unused.
+  for (const auto& [name, _] : torch) {
+    const auto point = std::find_if(p.teach.begin(), p.teach.end(), [&](const ast::TeachPoint& t) { return t.name.text == name; });
+    if (point == p.teach.end()) {
+      std::vector<std::string> names;
+      for (const ast::TeachPoint& t : p.teach) names.push_back(t.name.text);
+      const std::optional<std::string> near = closest(name, names);
+      return usage_error(err, "teach",
+                         fmt::format("--torch {}: program '{}' has no teaching point '{}'{}", name, p.name.text, name,
+                                     near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
+    }
+    if (!point->at) {
+      return usage_error(err, "teach",
+                         fmt::format("--torch {}: '{}' is a fixed point: its joints are kept as taught, it takes no torch",
+                                     name, name));
+    }
+  }
   // The standard member's H-points (none for a program of fixed points only), and the robot
   // the program is taught on. The checks above have reported whatever is missing.
   const Declared<ast::Section> section = ws.section(p.section.text);

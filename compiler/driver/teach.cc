@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
 
 #include "compiler/driver/commands.h"
 #include "compiler/front/workspace.h"
@@ -15,6 +16,8 @@
 #include "runtime/kinematics.h"
 
 namespace weldc {
+
+using Json = nlohmann::ordered_json;
 namespace {
 
 // The joints at `target` reached as a pendant's jog reaches them: from `from` (if any) in
@@ -97,6 +100,7 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
 
   std::string text = "  teach {\n";
+  Json points = Json::array();
   std::optional<Joints> previous;
   for (const ast::TeachPoint& t : p.teach) {
     const Value written = *eval.eval(*t.joints);
@@ -123,8 +127,20 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
     std::string joints;
     for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{:.2f}", i ? ", " : "", to_deg(q[i]) + 0.0);
     text += fmt::format("    {}{} joints({}) deg\n", t.name.text, t.at ? " at " + t.at->text : " fixed", joints);
+    Json point{{"name", t.name.text}, {"at", t.at ? Json(t.at->text) : Json(nullptr)}, {"joints_deg", Json::array()}};
+    for (int i = 0; i < kAxes; ++i) point["joints_deg"].push_back(std::round(to_deg(q[i]) * 100) / 100 + 0.0);
+    points.push_back(std::move(point));
   }
   text += "  }\n";
+  if (options.format == OutputFormat::kJson) {
+    // One document: the points, and the run's diagnostics as every command gives them.
+    const Json j{{"program", p.name.text},
+                 {"taught_on", model->name},
+                 {"points", points},
+                 {"diagnostics", Json::parse(render_json(diags, ws.sources()))["diagnostics"]}};
+    out << j.dump(2) << "\n";
+    return 0;
+  }
   out << text;
   return 0;
 }

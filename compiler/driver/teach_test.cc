@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "compiler/driver/commands.h"
@@ -18,11 +19,13 @@ struct TeachRun {
   std::string out, err;
 };
 
-TeachRun teach(const std::string& text, const std::string& program, const std::vector<std::string>& torches) {
+TeachRun teach(const std::string& text, const std::string& program, const std::vector<std::string>& torches,
+               OutputFormat format = OutputFormat::kText) {
   const fs::path file = fs::temp_directory_path() / fmt::format("weldc-teach-{}-{}.weld", getpid(), program);
   std::ofstream(file) << text;
   CommonOptions options;
   options.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.format = format;
   std::ostringstream out, err;
   const int code = run_teach({file.string()}, program, torches, options, out, err);
   fs::remove(file);
@@ -72,6 +75,31 @@ TEST(Teach, ABoundPointWithoutItsTorchIsAUsageError) {
   EXPECT_EQ(run.err,
             "weldc teach: error: 'T02' is bound to 'H2': give its torch, --torch T02=rz,ry,rx\n"
             "Run with --help for more information.\n");
+}
+
+// --format=json: the same points as the text, as a document.
+TEST(Teach, JsonGivesThePointsAsTheTextDoes) {
+  const std::string program =
+      "import rules/vertical_fillet\nimport robots/mini6\n"
+      "program two for vertical_fillet \"a fixed and a bound point\" {\n"
+      "  proven on { depth = 330 mm }\n  taught on mini6\n"
+      "  teach {\n    T00 fixed joints(0, -30, 60, 0, -90, 0) deg\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
+      "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
+  const TeachRun text = teach(program, "two", {"T02=-45,-45,180"});
+  ASSERT_EQ(text.code, 0) << text.err;
+  const TeachRun json = teach(program, "two", {"T02=-45,-45,180"}, OutputFormat::kJson);
+  ASSERT_EQ(json.code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["program"], "two");
+  EXPECT_EQ(j["taught_on"], "mini6");
+  ASSERT_EQ(j["points"].size(), 2u);
+  EXPECT_EQ(j["points"][0]["name"], "T00");
+  EXPECT_TRUE(j["points"][0]["at"].is_null());
+  EXPECT_EQ(j["points"][1]["at"], "H2");
+  std::string joints;
+  for (const auto& v : j["points"][1]["joints_deg"]) joints += fmt::format("{}{:.2f}", joints.empty() ? "" : ", ", v.get<double>());
+  EXPECT_NE(text.out.find("T02 at H2 joints(" + joints + ") deg"), std::string::npos) << text.out << "\n" << joints;
+  EXPECT_TRUE(j["diagnostics"].empty());
 }
 
 // A --torch that names no bound point is refused, not ignored: a typo would leave the point

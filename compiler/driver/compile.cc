@@ -75,7 +75,7 @@ class Resources {
     };
     const Declared<ast::Section> type = ws_.section(s.type.text);
     if (!type) {
-      Diagnostic& d = diags.error(DiagId::E0200, s.type.span, fmt::format("unknown section type '{}'", s.type.text));
+      Diagnostic& d = unknown_declaration(ws_, diags, s.type.span, fmt::format("unknown section type '{}'", s.type.text));
       std::vector<std::string> names;
       for (const ast::Rules* r : ws_.all_rules()) names.push_back(r->section.text);
       if (auto near = closest(s.type.text, names)) d.help = fmt::format("did you mean '{}'?", *near);
@@ -101,7 +101,7 @@ class Resources {
     if (s.program) {
       const Declared<ast::Program> named = ws_.program(s.program->text);
       if (!named) {
-        diags.error(DiagId::E0200, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
+        unknown_declaration(ws_, diags, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
         return;
       }
       if (named.decl->section.text != s.type.text) {
@@ -171,7 +171,7 @@ class Resources {
   const LoadedSystem* robot_system(const ast::Name& name, Diagnostics& diags) {
     const Declared<ast::Robot> robot = ws_.robot(name.text);
     if (!robot) {
-      Diagnostic& d = diags.error(DiagId::E0200, name.span, fmt::format("unknown robot system '{}'", name.text));
+      Diagnostic& d = unknown_declaration(ws_, diags, name.span, fmt::format("unknown robot system '{}'", name.text));
       if (auto near = closest(name.text, ws_.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
       return nullptr;
     }

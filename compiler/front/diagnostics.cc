@@ -185,6 +185,16 @@ bool Diagnostics::keep(const Diagnostic& d) {
   return true;
 }
 
+Diagnostic& Diagnostics::follow_on_error(DiagId id, Span span, std::string message) {
+  ++errors_;
+  ++follow_on_errors_;
+  discarded_ = Diagnostic();
+  discarded_.id = id;
+  discarded_.span = span;
+  discarded_.message = std::move(message);
+  return discarded_;
+}
+
 void Diagnostics::report(Diagnostic d) {
   shorten(d.message);
   if (keep(d)) list_.push_back(std::move(d));

@@ -68,6 +68,10 @@ class Diagnostics {
   Diagnostic& error(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
   // The same for a warning: shown and counted, but it fails nothing.
   Diagnostic& warning(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
+  // An error that follows from one already shown (a name unknown because the file that may
+  // declare it did not parse): counted, so that the step that met it fails, but not shown.
+  // What it returns is not kept.
+  Diagnostic& follow_on_error(DiagId id, Span span, std::string message);
   // And for a note: what was found, asked for, that is no fault.
   Diagnostic& note(DiagId id, Span span, std::string message) { return add(id, span, std::move(message)); }
 
@@ -78,7 +82,7 @@ class Diagnostics {
   int warning_count() const { return warnings_; }
   bool has_errors() const { return errors_ > 0; }
   // Without the repeats: what a person is told there were.
-  int distinct_error_count() const { return errors_ - repeated_errors_; }
+  int distinct_error_count() const { return errors_ - repeated_errors_ - follow_on_errors_; }
   int distinct_warning_count() const { return warnings_ - repeated_warnings_; }
   // Errors counted beyond kMaxShown.
   int not_shown() const { return distinct_error_count() - shown_errors_; }
@@ -91,7 +95,7 @@ class Diagnostics {
   int errors_ = 0;
   int warnings_ = 0;
   int shown_errors_ = 0;
-  int repeated_errors_ = 0, repeated_warnings_ = 0;
+  int repeated_errors_ = 0, repeated_warnings_ = 0, follow_on_errors_ = 0;
   std::set<std::tuple<int, int, uint32_t, std::string>> seen_;  // id, file, begin, message
   Diagnostic discarded_;  // what error() returns for an error past the limit
 };

@@ -168,6 +168,16 @@ void Workspace::load_what_a_table_names(const ast::File& table) {
   }
 }
 
+Diagnostic& unknown_declaration(const Workspace& ws, Diagnostics& diags, Span span, std::string message) {
+  if (!ws.unread().empty()) return diags.follow_on_error(DiagId::E0200, span, std::move(message));
+  return diags.error(DiagId::E0200, span, std::move(message));
+}
+
+int Workspace::unread(const fs::path& path) {
+  unread_.push_back(path.string());
+  return -1;
+}
+
 int Workspace::load_file(const fs::path& given, Span from) {
   // a/b/../c.weld prints as a/c.weld.
   const fs::path path = given.lexically_normal();
@@ -184,15 +194,15 @@ int Workspace::load_file(const fs::path& given, Span from) {
   if (const auto it = loaded_.find(key); it != loaded_.end()) return it->second;
 
   std::optional<std::string> text = read(path, from);
-  if (!text) return -1;
+  if (!text) return unread(path);
   int source = -1;
   const bool text_ok = add_text(path, std::move(*text), &source);
   loaded_[key] = source;
-  if (!text_ok) return -1;
+  if (!text_ok) return unread(path);
   const bool table = path.extension() == ".csv";
   std::optional<ast::File> parsed =
       table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_);
-  if (!parsed) return -1;
+  if (!parsed) return unread(path);
   files_[source] = std::make_unique<ast::File>(std::move(*parsed));
   if (table) load_what_a_table_names(*files_[source]);
 

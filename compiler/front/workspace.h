@@ -28,6 +28,12 @@ constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 // of it, and never hides the rest.
 std::vector<std::filesystem::path> stdlib_search_path(const std::vector<std::string>& given = {});
 
+class Workspace;
+// The error for a name no file declares (E0200, at `span`), or, when some file could not be
+// read or parsed (it may be the one that declares it), the same error as a follow-on: counted
+// but not shown, since it follows from that file's error.
+Diagnostic& unknown_declaration(const Workspace& ws, Diagnostics& diags, Span span, std::string message);
+
 // A declaration and the file it is in.
 template <typename T>
 struct Declared {
@@ -52,6 +58,9 @@ class Workspace {
 
   const SourceManager& sources() const { return sources_; }
   Diagnostics& diagnostics() { return diags_; }
+  // The files that could not be read or parsed: what they declare and import is unknown, so
+  // a name they might have declared is not reported missing (the file's own error is).
+  const std::vector<std::string>& unread() const { return unread_; }
   // --strict: a table that lacks the column of a parameter with a default is an error, not a
   // warning (a CAD export that drops a column is a wrong block, not a default one).
   void set_strict_tables(bool strict) { strict_tables_ = strict; }
@@ -80,6 +89,9 @@ class Workspace {
   }
 
   bool strict_tables_ = false;
+  std::vector<std::string> unread_;
+
+  int unread(const std::filesystem::path& path);  // notes it in unread_; returns -1
 
   int load_file(const std::filesystem::path& path, Span from);
   void load_what_a_table_names(const ast::File& table);

@@ -20,7 +20,7 @@ void check_rules(Workspace& ws, const ast::Rules& r) {
 // The section type a declaration names, or an error at the name.
 Declared<ast::Section> section_named(Workspace& ws, const ast::Name& name) {
   const Declared<ast::Section> s = ws.section(name.text);
-  if (!s) ws.diagnostics().error(DiagId::E0200, name.span, fmt::format("unknown section type '{}'", name.text));
+  if (!s) unknown_declaration(ws, ws.diagnostics(), name.span, fmt::format("unknown section type '{}'", name.text));
   return s;
 }
 

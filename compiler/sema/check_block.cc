@@ -86,7 +86,7 @@ void check_block(Workspace& ws, const ast::Block& b) {
     if (robots_checked.insert(s.robot.text).second) {
       const Declared<ast::Robot> robot = ws.robot(s.robot.text);
       if (!robot) {
-        Diagnostic& d = diags.error(DiagId::E0200, s.robot.span, fmt::format("unknown robot system '{}'", s.robot.text));
+        Diagnostic& d = unknown_declaration(ws, diags, s.robot.span, fmt::format("unknown robot system '{}'", s.robot.text));
         if (auto near = closest(s.robot.text, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
       } else {
         robot_model(ws, *robot.decl);
@@ -95,7 +95,7 @@ void check_block(Workspace& ws, const ast::Block& b) {
     if (s.program) {
       const Declared<ast::Program> program = ws.program(s.program->text);
       if (!program) {
-        diags.error(DiagId::E0200, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
+        unknown_declaration(ws, diags, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
       } else if (program.decl->section.text != s.type.text) {
         Diagnostic& d = diags.error(DiagId::E0204, s.program->span,
                                     fmt::format("program '{}' is for section type '{}', not '{}'", s.program->text,

@@ -352,7 +352,7 @@ std::optional<RobotSystem> robot_system(Workspace& ws, const ast::Robot& robot) 
   const Declared<ast::Robot> model = ws.robot(model_name.text);
   Diagnostics& diags = ws.diagnostics();
   if (!model) {
-    Diagnostic& d = diags.error(DiagId::E0200, model_name.span, fmt::format("unknown robot model '{}'", model_name.text));
+    Diagnostic& d = unknown_declaration(ws, diags, model_name.span, fmt::format("unknown robot model '{}'", model_name.text));
     if (auto near = closest(model_name.text, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
     else d.help = fmt::format("import the file that declares it, e.g. import robots/{}", model_name.text);
     return std::nullopt;
@@ -372,7 +372,7 @@ std::optional<RobotSystem> robot_system(Workspace& ws, const ast::Robot& robot) 
 std::optional<RobotModel> robot_model(Workspace& ws, const std::string& name, Span from) {
   const Declared<ast::Robot> robot = ws.robot(name);
   if (!robot) {
-    Diagnostic& d = ws.diagnostics().error(DiagId::E0200, from, fmt::format("unknown robot '{}'", name));
+    Diagnostic& d = unknown_declaration(ws, ws.diagnostics(), from, fmt::format("unknown robot '{}'", name));
     if (auto near = closest(name, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
     return std::nullopt;
   }

@@ -61,7 +61,8 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   if (program == nullptr) return report(diags, ws.sources(), options, out, err);
   const ast::Program& p = *program;
   // Every --torch names a bound point: one that names none would be a torch silently unused.
-  for (const auto& [name, _] : torch) {
+  for (const auto& given : torch) {
+    const std::string& name = given.first;  // clang 14 does not capture a structured binding in a lambda
     const auto point = std::find_if(p.teach.begin(), p.teach.end(), [&](const ast::TeachPoint& t) { return t.name.text == name; });
     if (point == p.teach.end()) {
       std::vector<std::string> names;

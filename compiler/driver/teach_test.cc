@@ -77,17 +77,19 @@ TEST(Teach, ABoundPointWithoutItsTorchIsAUsageError) {
             "Run with --help for more information.\n");
 }
 
+// A program with a fixed point, T00, and one bound to H2, T02.
+constexpr const char* kFixedAndBound =
+    "import rules/vertical_fillet\nimport robots/mini6\n"
+    "program two for vertical_fillet \"a fixed and a bound point\" {\n"
+    "  proven on { depth = 330 mm }\n  taught on mini6\n"
+    "  teach {\n    T00 fixed joints(0, -30, 60, 0, -90, 0) deg\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
+    "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
+
 // --format=json: the same points as the text, as a document.
 TEST(Teach, JsonGivesThePointsAsTheTextDoes) {
-  const std::string program =
-      "import rules/vertical_fillet\nimport robots/mini6\n"
-      "program two for vertical_fillet \"a fixed and a bound point\" {\n"
-      "  proven on { depth = 330 mm }\n  taught on mini6\n"
-      "  teach {\n    T00 fixed joints(0, -30, 60, 0, -90, 0) deg\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
-      "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
-  const TeachRun text = teach(program, "two", {"T02=-45,-45,180"});
+  const TeachRun text = teach(kFixedAndBound, "two", {"T02=-45,-45,180"});
   ASSERT_EQ(text.code, 0) << text.err;
-  const TeachRun json = teach(program, "two", {"T02=-45,-45,180"}, OutputFormat::kJson);
+  const TeachRun json = teach(kFixedAndBound, "two", {"T02=-45,-45,180"}, OutputFormat::kJson);
   ASSERT_EQ(json.code, 0) << json.err;
   const nlohmann::json j = nlohmann::json::parse(json.out);
   EXPECT_EQ(j["program"], "two");
@@ -105,18 +107,12 @@ TEST(Teach, JsonGivesThePointsAsTheTextDoes) {
 // A --torch that names no bound point is refused, not ignored: a typo would leave the point
 // taught with the torch of whoever taught it before.
 TEST(Teach, ATorchForNoBoundPointIsAUsageError) {
-  const std::string program =
-      "import rules/vertical_fillet\nimport robots/mini6\n"
-      "program two for vertical_fillet \"a fixed and a bound point\" {\n"
-      "  proven on { depth = 330 mm }\n  taught on mini6\n"
-      "  teach {\n    T00 fixed joints(0, -30, 60, 0, -90, 0) deg\n    T02 at H2 joints(0, 0, 0, 0, 0, 0) deg\n  }\n"
-      "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
-  const TeachRun unknown = teach(program, "two", {"T02=0,45,0", "T2=0,45,0"});
+  const TeachRun unknown = teach(kFixedAndBound, "two", {"T02=0,45,0", "T2=0,45,0"});
   EXPECT_EQ(unknown.code, 2);
   EXPECT_EQ(unknown.err,
             "weldc teach: error: --torch T2: program 'two' has no teaching point 'T2' (did you mean 'T02'?)\n"
             "Run with --help for more information.\n");
-  const TeachRun fixed = teach(program, "two", {"T02=0,45,0", "T00=0,45,0"});
+  const TeachRun fixed = teach(kFixedAndBound, "two", {"T02=0,45,0", "T00=0,45,0"});
   EXPECT_EQ(fixed.code, 2);
   EXPECT_EQ(fixed.err,
             "weldc teach: error: --torch T00: 'T00' is a fixed point: its joints are kept as taught, it takes no torch\n"

@@ -1,8 +1,7 @@
 #include "compiler/lint/range.h"
 
-#include <cmath>
-#include <array>
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -74,34 +73,46 @@ std::string subject_of(const Diagnostic& d, const std::string& message) {
   return message.substr(0, end);
 }
 
+// One margin, the least seen: how much, where in the job, and at which section.
+struct Least {
+  double value = INFINITY;
+  std::string at;  // "'T05'", "joint 5 at 'T03'", "along the path", ...
+  Sample section;
+
+  void offer(double v, const std::string& where) {
+    if (v < value) value = v, at = where;
+  }
+  void offer(const Least& other, const Sample& s) {
+    if (other.value < value) *this = other, section = s;
+  }
+};
+
 // The least margins of a job that compiled, over its teaching points (and its path, where
-// simulated), each with where it is least.
+// simulated), or of the sections of a range that passed.
 struct Margins {
-  double reach_mm = INFINITY;
-  std::string reach_at;
-  double limit_rad = INFINITY;
-  std::string limit_at;
-  double sigma = INFINITY;
-  std::string sigma_at;
-  double clearance_mm = INFINITY;
-  std::string clearance_at;
+  Least reach_mm, limit_rad, sigma, clearance_mm;
+
+  void offer(const Margins& other, const Sample& s) {
+    reach_mm.offer(other.reach_mm, s);
+    limit_rad.offer(other.limit_rad, s);
+    sigma.offer(other.sigma, s);
+    clearance_mm.offer(other.clearance_mm, s);
+  }
 };
 
 Margins margins_of(const job::Job& job, const Kinematics& robot) {
   Margins m;
   for (const job::Point& p : job.points) {
-    const double reach = reach_margin_mm(robot, p.joints);
-    if (reach < m.reach_mm) m.reach_mm = reach, m.reach_at = fmt::format("'{}'", p.name);
+    m.reach_mm.offer(reach_margin_mm(robot, p.joints), fmt::format("'{}'", p.name));
     const LimitMargin limit = limit_margin(robot.robot(), p.joints);
-    if (limit.rad < m.limit_rad) m.limit_rad = limit.rad, m.limit_at = fmt::format("joint {} at '{}'", limit.joint + 1, p.name);
-    const double sigma = smallest_singular_value(robot, p.joints);
-    if (sigma < m.sigma) m.sigma = sigma, m.sigma_at = fmt::format("at '{}'", p.name);
+    m.limit_rad.offer(limit.rad, fmt::format("joint {} at '{}'", limit.joint + 1, p.name));
+    m.sigma.offer(smallest_singular_value(robot, p.joints), fmt::format("at '{}'", p.name));
   }
   if (const auto& sim = job.simulation) {
-    if (sim->least_singular_value < m.sigma) m.sigma = sim->least_singular_value, m.sigma_at = "along the path";
+    m.sigma.offer(sim->least_singular_value, "along the path");
     if (sim->nearest.measured()) {
-      m.clearance_mm = sim->nearest.mm;
-      m.clearance_at = fmt::format("{} to {}, {}", sim->nearest.part, sim->nearest.other, sim->nearest_at);
+      m.clearance_mm.offer(sim->nearest.mm,
+                           fmt::format("{} to {}, {}", sim->nearest.part, sim->nearest.other, sim->nearest_at));
     }
   }
   return m;
@@ -110,19 +121,25 @@ Margins margins_of(const job::Job& job, const Kinematics& robot) {
 // "48.2 mm of reach, 12.3 deg to a joint limit, a smallest singular value of 0.031 and
 // 6.1 mm of clearance".
 std::string margins_text(const Margins& m) {
-  std::string text = fmt::format("{:.1f} mm of reach, {:.1f} deg to a joint limit", m.reach_mm, m.limit_rad * 180 / M_PI);
-  if (std::isfinite(m.clearance_mm)) {
-    return text + fmt::format(", a smallest singular value of {:.3f} and {:.1f} mm of clearance", m.sigma, m.clearance_mm);
+  std::string text = fmt::format("{:.1f} mm of reach, {:.1f} deg to a joint limit", m.reach_mm.value,
+                                 m.limit_rad.value * 180 / M_PI);
+  if (std::isfinite(m.clearance_mm.value)) {
+    return text + fmt::format(", a smallest singular value of {:.3f} and {:.1f} mm of clearance", m.sigma.value,
+                              m.clearance_mm.value);
   }
-  return text + fmt::format(" and a smallest singular value of {:.3f}", m.sigma);
+  return text + fmt::format(" and a smallest singular value of {:.3f}", m.sigma.value);
 }
 
 // What one sample came to.
 struct Outcome {
   bool feasible = false;  // a section its type allows: every requirement holds
   Failures failures;
-  std::optional<Margins> margins;  // where the job compiled
+  std::optional<Margins> margins;  // where the job compiled, if asked for
 };
+
+// How far a sample is taken: its teaching points and touches only; its path too; and the
+// margins of a job that passes.
+enum class Depth { kPoints, kPath, kPathAndMargins };
 
 // One robot system's sections of the range, each compiled on its own (so on any thread).
 class RangeRun {
@@ -143,9 +160,9 @@ class RangeRun {
 
   int compiled() const { return compiled_; }
 
-  // With `simulate`, the path too, as the robot runs it from where the cart stands: how far
-  // its placement may be off is the cell's tolerance, which compile checks for each section.
-  Outcome at(const Sample& s, bool simulate) const {
+  // The path is simulated as the robot runs it from where the cart stands: how far its
+  // placement may be off is the cell's tolerance, which compile checks for each section.
+  Outcome at(const Sample& s, Depth depth) const {
     ast::Fields fields;
     for (size_t i = 0; i < params_.size(); ++i) {
       auto value = std::make_unique<ast::Expr>();
@@ -156,7 +173,7 @@ class RangeRun {
     SectionInputs in = in_;
     in.values = &fields;
     const SimulationOptions simulation;
-    if (simulate) in.simulation = &simulation;
+    if (depth != Depth::kPoints) in.simulation = &simulation;
     ++compiled_;
     Diagnostics diags;
     const std::optional<job::Job> job = compile_section(in, diags);
@@ -172,7 +189,7 @@ class RangeRun {
       out.failures.emplace(fmt::format("{} {}", info(*rule).id, subject_of(d, message)), Failure{*rule, message});
     }
     out.feasible = true;
-    if (job) out.margins = margins_of(*job, robot_);
+    if (job && depth == Depth::kPathAndMargins) out.margins = margins_of(*job, robot_);
     return out;
   }
 
@@ -246,7 +263,7 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
   const int threads = threads_or_all(options.threads);
   std::vector<Outcome> outcomes(runs.size() * samples.size());
   parallel_for(outcomes.size(), threads, [&](size_t i) {
-    outcomes[i] = runs[i / samples.size()].run->at(samples[i % samples.size()], true);
+    outcomes[i] = runs[i / samples.size()].run->at(samples[i % samples.size()], Depth::kPathAndMargins);
   });
 
   // Each failure once: where it is first seen, and at how many of the sections tried.
@@ -260,7 +277,7 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
   std::vector<Found> found;
   std::vector<int> feasible(runs.size(), 0);
   // The least margins where it passes, and at which sample.
-  std::vector<std::optional<std::pair<Margins, std::array<Sample, 4>>>> least(runs.size());
+  std::vector<std::optional<Margins>> least(runs.size());
   for (size_t r = 0; r < runs.size(); ++r) {
     std::map<std::string, size_t> index;
     for (size_t k = 0; k < samples.size(); ++k) {
@@ -273,13 +290,8 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
         ++found[it->second].count;
       }
       if (!o.failures.empty() || !o.margins) continue;
-      if (!least[r]) least[r].emplace(*o.margins, std::array<Sample, 4>{samples[k], samples[k], samples[k], samples[k]});
-      auto& [m, where] = *least[r];
-      const Margins& n = *o.margins;
-      if (n.reach_mm < m.reach_mm) m.reach_mm = n.reach_mm, m.reach_at = n.reach_at, where[0] = samples[k];
-      if (n.limit_rad < m.limit_rad) m.limit_rad = n.limit_rad, m.limit_at = n.limit_at, where[1] = samples[k];
-      if (n.sigma < m.sigma) m.sigma = n.sigma, m.sigma_at = n.sigma_at, where[2] = samples[k];
-      if (n.clearance_mm < m.clearance_mm) m.clearance_mm = n.clearance_mm, m.clearance_at = n.clearance_at, where[3] = samples[k];
+      if (!least[r]) least[r].emplace();
+      least[r]->offer(*o.margins, samples[k]);
     }
   }
 
@@ -299,16 +311,16 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
     Step& step = steps[k];
     const Found& f = found[step.found];
     const RangeRun& run = *runs[f.system].run;
-    const bool simulate = f.failure.rule == DiagId::LintRangePath;
+    const Depth depth = f.failure.rule == DiagId::LintRangePath ? Depth::kPath : Depth::kPoints;
     const ParameterRange& p = (*params)[step.parameter];
     const size_t i = step.parameter;
     Sample other = f.at;
     const bool at_high = f.at[i] - *p.low > *p.high - f.at[i];
     other[i] = at_high ? *p.low : *p.high;
-    Outcome there = run.at(other, simulate);
+    Outcome there = run.at(other, depth);
     if (!there.feasible) {  // the other end is no section with the others as they are: try its default
       other[i] = p.default_value;
-      there = run.at(other, simulate);
+      there = run.at(other, depth);
     }
     if (!there.feasible || there.failures.count(f.key)) {
       step.with = fmt::format("{} = {}", p.name, shown(p, f.at[i]));
@@ -318,7 +330,7 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
     for (int b = 0; b < options.bisections; ++b) {
       Sample mid = f.at;
       mid[i] = 0.5 * (fails + passes);
-      const Outcome m = run.at(mid, simulate);
+      const Outcome m = run.at(mid, depth);
       if (m.feasible && !m.failures.count(f.key)) passes = mid[i];
       else fails = mid[i];
     }
@@ -334,7 +346,7 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
     if (!least[r]) {
       return fmt::format("no section of the range compiles on '{}', for this rule or another: no margin is known", runs[r].name);
     }
-    return fmt::format("where it passes, the least margins are {}", margins_text(least[r]->first));
+    return fmt::format("where it passes, the least margins are {}", margins_text(*least[r]));
   };
   for (size_t f = 0; f < found.size(); ++f) {
     const Found& at = found[f];
@@ -365,16 +377,18 @@ int lint_ranges(Workspace& ws, const ast::Program& ast, const job::Program& prog
   if (options.margins) {
     for (size_t r = 0; r < runs.size(); ++r) {
       if (!least[r]) continue;
-      const auto& [m, where] = *least[r];
+      const Margins& m = *least[r];
       Diagnostic& d = findings.note(DiagId::LintRangeMargin, ast.name.span,
                                     fmt::format("'{}' keeps {} on '{}' over its range ({} sections)", ast.name.text,
                                                 margins_text(m), runs[r].name, feasible[r]));
       d.primary_label = fmt::format("on '{}'", runs[r].name);
-      d.notes.push_back(fmt::format("the least reach: at {}, when {}", m.reach_at, values_at(where[0])));
-      d.notes.push_back(fmt::format("the least room to a joint limit: {}, when {}", m.limit_at, values_at(where[1])));
-      d.notes.push_back(fmt::format("the smallest singular value: {}, when {}", m.sigma_at, values_at(where[2])));
-      if (std::isfinite(m.clearance_mm)) {
-        d.notes.push_back(fmt::format("the least clearance: {}, when {}", m.clearance_at, values_at(where[3])));
+      d.notes.push_back(fmt::format("the least reach: at {}, when {}", m.reach_mm.at, values_at(m.reach_mm.section)));
+      d.notes.push_back(
+          fmt::format("the least room to a joint limit: {}, when {}", m.limit_rad.at, values_at(m.limit_rad.section)));
+      d.notes.push_back(fmt::format("the smallest singular value: {}, when {}", m.sigma.at, values_at(m.sigma.section)));
+      if (std::isfinite(m.clearance_mm.value)) {
+        d.notes.push_back(
+            fmt::format("the least clearance: {}, when {}", m.clearance_mm.at, values_at(m.clearance_mm.section)));
       }
     }
   }

@@ -50,6 +50,13 @@ std::string describe(const Value& v) {
   return "a value";
 }
 
+std::string format_value(const Value& v) {
+  if (v.kind != Value::Kind::kNumber) return describe(v);
+  if (v.dimension == kAngle) return fmt::format("{:g} deg", in_degrees(v.x[0]));
+  const std::string unit = canonical_unit(v.dimension);
+  return fmt::format("{:g}{}{}", v.x[0], unit.empty() ? "" : " ", unit);
+}
+
 std::optional<Unit> Evaluator::unit_of(const std::string& unit, Span span) {
   if (auto u = find_unit(unit)) return u;
   std::string known;
@@ -246,8 +253,51 @@ std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
     if (!arity(1, "abs(a)") || !expect(0, args[0].dimension, "the value")) return std::nullopt;
     return Value::number(std::abs(args[0].x[0]), args[0].dimension);
   }
+  if (f == "sin" || f == "cos" || f == "tan") {
+    // Of an angle, a number: a plain number would be radians or degrees by guess.
+    if (!arity(1, f + "(angle)") || !expect(0, kAngle, "the value")) return std::nullopt;
+    const double a = args[0].x[0];
+    if (f == "tan" && std::abs(std::cos(a)) < 1e-12) {
+      Diagnostic& d = diags_.error(DiagId::E0304, c.args[0]->span, "tan() of a right angle is infinite");
+      d.primary_label = fmt::format("this is {}", format_value(args[0]));
+      return std::nullopt;
+    }
+    return Value::number(f == "sin" ? std::sin(a) : f == "cos" ? std::cos(a) : std::tan(a), Dimension::none());
+  }
+  if (f == "atan2") {
+    // atan2(y, x): the heading of (x, y), two values of one dimension (lengths, most often).
+    if (!arity(2, "atan2(y, x), of one dimension: the angle of (x, y) from the x axis")) return std::nullopt;
+    if (!expect(0, args[0].dimension, "the first value") || !expect(1, args[0].dimension, "the second value")) {
+      return std::nullopt;
+    }
+    if (args[0].x[0] == 0 && args[1].x[0] == 0) {
+      diags_.error(DiagId::E0304, e.span, "atan2(0, 0) has no angle: both values are 0");
+      return std::nullopt;
+    }
+    return Value::number(std::atan2(args[0].x[0], args[1].x[0]), kAngle);
+  }
+  if (f == "sqrt") {
+    if (!arity(1, "sqrt(a)") || !expect(0, args[0].dimension, "the value")) return std::nullopt;
+    Dimension root;
+    for (int b = 0; b < Dimension::kBases; ++b) {
+      if (args[0].dimension.exponent[b] % 2 != 0) {
+        Diagnostic& d = diags_.error(DiagId::E0302, c.args[0]->span,
+                                     fmt::format("sqrt() of {} has no dimension: it needs even powers, as an area has",
+                                                 describe(args[0])));
+        d.primary_label = describe(args[0]);
+        return std::nullopt;
+      }
+      root.exponent[b] = static_cast<int8_t>(args[0].dimension.exponent[b] / 2);
+    }
+    if (args[0].x[0] < 0) {
+      Diagnostic& d = diags_.error(DiagId::E0304, c.args[0]->span, "sqrt() of a negative value");
+      d.primary_label = fmt::format("this is {}", format_value(args[0]));
+      return std::nullopt;
+    }
+    return Value::number(std::sqrt(args[0].x[0]), root);
+  }
   Diagnostic& d = diags_.error(DiagId::E0200, c.function.span, fmt::format("unknown function '{}'", f));
-  d.notes.push_back("the functions are pose, joints, box, min, max, abs");
+  d.notes.push_back("the functions are pose, joints, box, min, max, abs, sqrt, sin, cos, tan, atan2");
   return std::nullopt;
 }
 

@@ -44,6 +44,8 @@ struct Value {
 
 // "a length", "a point (mm)", "six joint angles", ... for messages.
 std::string describe(const Value& v);
+// A number as written back to the user: "320.5 mm", "45 deg", "0.2"; other values described.
+std::string format_value(const Value& v);
 
 // What a name means where an expression is evaluated: a value, or nothing (unknown).
 using Lookup = std::function<std::optional<Value>(const std::string&)>;

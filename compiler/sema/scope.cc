@@ -10,13 +10,6 @@
 namespace weldc {
 namespace {
 
-std::string format_value(const Value& v) {
-  if (v.kind != Value::Kind::kNumber) return describe(v);
-  if (v.dimension == kAngle) return fmt::format("{:g} deg", in_degrees(v.x[0]));
-  const std::string unit = canonical_unit(v.dimension);
-  return fmt::format("{:g}{}{}", v.x[0], unit.empty() ? "" : " ", unit);
-}
-
 // The names an expression reads, each once, in the order it first reads them.
 void names_read(const ast::Expr& e, std::vector<std::string>* names) {
   std::visit(

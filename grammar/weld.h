@@ -269,11 +269,17 @@ struct taught_item : if_must<kw_taught, sp, on_keyword, sp, robot_name> {};
 struct point_name : name {};
 struct fixed : kw_fixed {};
 struct bound_to : if_must<kw_at, sp, point_name> {};
-struct teach_kind : sor<fixed, bound_to> {};
+struct teach_end : one<'}'> {};
 // T00 fixed joints(-2.00, -25.90, 48.11, -2.29, -52.25, 2.48) deg
 struct teach_point_name : name {};
-struct teach_point : if_must<teach_point_name, sp, teach_kind, sp, value> {};
-struct teach_end : one<'}'> {};
+// The next teaching point or the block's end: what follows a bound point not taught yet.
+// (Not teach_end: a rule with an error message raises wherever it fails, even in a lookahead.)
+struct teach_point_ahead : sor<one<'}'>, seq<name, sp, sor<kw_fixed, kw_at>>> {};
+// A fixed point has its joints; a bound point has them once taught (`T01 at H1` before).
+struct fixed_joints : if_must<fixed, sp, value> {};
+struct bound_joints : seq<bound_to, opt<sp, not_at<teach_point_ahead>, must<value>>> {};
+struct teach_kind : sor<fixed_joints, bound_joints> {};
+struct teach_point : if_must<teach_point_name, sp, teach_kind> {};
 struct teach_item : if_must<kw_teach, sp, brace, sp, star<teach_point, sp>, teach_end> {};
 // condition vup { current = 190 A, voltage = 24 V, ... }
 struct condition_item : if_must<kw_condition, sp, decl_name, sp, fields> {};

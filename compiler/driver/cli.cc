@@ -163,13 +163,16 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_common(sketch, &format, &stdlib);
 
   std::string program;
-  std::vector<std::string> torches;
+  TeachOptions teach_options;
   CLI::App* teach = app.add_subcommand(
-      "teach", "print a standard program's teach block, its bound points' joints from IK on its standard member");
+      "teach", "a standard program's teach block, its bound points' joints from IK on its standard member");
   teach->add_option("files", files, "the .weld files with the program")->required();
   teach->add_option("--program", program, "the standard program")->required();
-  teach->add_option("--torch", torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees")
+  teach->add_option("--torch", teach_options.torches, "POINT=rz,ry,rx: a bound point's torch orientation in [W], degrees")
       ->allow_extra_args(false);
+  teach->add_flag("--in-place", teach_options.in_place,
+                  "write the joints into the program's file (comments and layout kept) instead of printing");
+  teach->add_flag("--check", teach_options.check, "exit 1, naming each point, if the file's joints differ from a fresh teach");
   add_common(teach, &format, &stdlib);
 
   CalibrateOptions calibrate_options;
@@ -282,7 +285,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     import_options.common = options;
     return run_import(import_options, out, err);
   }
-  if (*teach) return run_teach(files, program, torches, options, out, err);
+  if (*teach) return run_teach(files, program, teach_options, options, out, err);
   if (*table2) {
     return run_table2(stdlib_search_path(stdlib), out, err);
   }

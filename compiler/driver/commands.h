@@ -23,11 +23,18 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
 int run_ik(const std::string& robot, const std::string& pose, const std::string& seed, bool radians,
            const CommonOptions& options, std::ostream& out, std::ostream& err);
 
-// weldc teach FILE... --program P --torch T01=rz,ry,rx ...: the teach block of a standard
-// program as a pendant would record it on its standard member: each bound point's joints
-// from the taught-on robot's IK at its H-point, with the torch orientation given (pose
-// angles in [W], degrees), seeded by the point before it; fixed points as written.
-int run_teach(const std::vector<std::string>& files, const std::string& program, const std::vector<std::string>& torches,
+// weldc teach FILE... --program P --torch T01=rz,ry,rx ... [--in-place | --check]: the teach
+// block of a standard program as a pendant would record it on its standard member: each bound
+// point's joints from the taught-on robot's IK at its H-point, with the torch orientation given
+// (pose angles in [W], degrees), seeded by the point before it; fixed points as written.
+// Printed; or written into the program's file (--in-place: only the joints change, comments
+// and layout are kept); or compared with it (--check: exit 1 and each point that differs).
+struct TeachOptions {
+  std::vector<std::string> torches;
+  bool in_place = false;
+  bool check = false;
+};
+int run_teach(const std::vector<std::string>& files, const std::string& program, const TeachOptions& teach,
               const CommonOptions& options, std::ostream& out, std::ostream& err);
 
 // weldc sketch FILE... --program P [-o FILE.svg]: the program on its standard member as an SVG

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/driver/commands.h"
+#include "compiler/driver/output.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
@@ -42,13 +43,47 @@ std::optional<IkResult> jog(const Kinematics& kinematics, const std::optional<Jo
   return r;
 }
 
+// A teaching point and the joints teach gives it (a fixed point's as written).
+struct Taught {
+  const ast::TeachPoint* point;
+  Joints joints;
+};
+
+// "joints(-9.53, 14.94, ...) deg", as a pendant shows them: two decimals.
+std::string joints_text(const Joints& q) {
+  std::string joints;
+  for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{:.2f}", i ? ", " : "", to_deg(q[i]) + 0.0);
+  return fmt::format("joints({}) deg", joints);
+}
+
+std::string_view span_text(const std::string& text, Span s) {
+  return std::string_view(text).substr(s.begin, s.end - s.begin);
+}
+
+// The file's text with each bound point's joints replaced by those taught (inserted after
+// `at H1` where it had none); everything else, comments and layout, as it was.
+std::string with_joints(const std::string& text, const std::vector<Taught>& taught) {
+  std::string out;
+  size_t done = 0;
+  for (const Taught& t : taught) {
+    if (!t.point->at) continue;
+    const bool written = t.point->joints != nullptr;
+    const size_t from = written ? t.point->joints->span.begin : t.point->at->span.end;
+    const size_t to = written ? t.point->joints->span.end : from;
+    out += text.substr(done, from - done);
+    out += (written ? "" : " ") + joints_text(t.joints);
+    done = to;
+  }
+  return out + text.substr(done);
+}
+
 }  // namespace
 
-int run_teach(const std::vector<std::string>& files, const std::string& program_name,
-              const std::vector<std::string>& torches, const CommonOptions& options, std::ostream& out,
-              std::ostream& err) {
+int run_teach(const std::vector<std::string>& files, const std::string& program_name, const TeachOptions& teach,
+              const CommonOptions& options, std::ostream& out, std::ostream& err) {
+  if (teach.in_place && teach.check) return usage_error(err, "teach", "--in-place and --check: give one of them");
   std::map<std::string, Frame> torch;  // rotation only
-  for (const std::string& t : torches) {
+  for (const std::string& t : teach.torches) {
     const size_t eq = t.find('=');
     std::string why;
     const auto angles = eq == std::string::npos ? std::nullopt : numbers(t.substr(eq + 1), 3, &why);
@@ -57,6 +92,7 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   }
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
+  ws.set_teaching(true);
   const ast::Program* program = checked_program(ws, files, program_name);
   if (program == nullptr) return report(diags, ws.sources(), options, out, err);
   const ast::Program& p = *program;
@@ -100,13 +136,14 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   const Kinematics kinematics(*model);
   Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
 
-  std::string text = "  teach {\n";
-  Json points = Json::array();
+  std::vector<Taught> taught;
   std::optional<Joints> previous;
   for (const ast::TeachPoint& t : p.teach) {
-    const Value written = *eval.eval(*t.joints);
-    Joints q;
-    for (int i = 0; i < kAxes; ++i) q[i] = written.x[i];
+    Joints q = Joints::Zero();
+    if (t.joints) {
+      const Value written = *eval.eval(*t.joints);
+      for (int i = 0; i < kAxes; ++i) q[i] = written.x[i];
+    }
     if (t.at) {
       const auto it = torch.find(t.name.text);
       if (it == torch.end()) {
@@ -125,16 +162,44 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
       for (int i = 0; i < kAxes; ++i) q[i] = deg(std::round(to_deg(r->joints[i]) * 100) / 100);
     }
     previous = q;
-    std::string joints;
-    for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{:.2f}", i ? ", " : "", to_deg(q[i]) + 0.0);
-    text += fmt::format("    {}{} joints({}) deg\n", t.name.text, t.at ? " at " + t.at->text : " fixed", joints);
-    Json point{{"name", t.name.text}, {"at", t.at ? Json(t.at->text) : Json(nullptr)}, {"joints_deg", Json::array()}};
-    for (int i = 0; i < kAxes; ++i) point["joints_deg"].push_back(std::round(to_deg(q[i]) * 100) / 100 + 0.0);
-    points.push_back(std::move(point));
+    taught.push_back({&t, q});
   }
-  text += "  }\n";
+
+  if (teach.in_place || teach.check) {
+    const SourceFile& file = ws.sources().file(p.name.span.file);
+    const std::string rewritten = with_joints(file.text(), taught);
+    if (teach.check) {
+      if (rewritten == file.text()) return 0;
+      fmt::print(out, "{}: program '{}' is not what weldc teaches now:\n", file.path(), p.name.text);
+      for (const Taught& t : taught) {
+        if (!t.point->at) continue;
+        const std::string now = joints_text(t.joints);
+        const std::string written = t.point->joints ? std::string(span_text(file.text(), t.point->joints->span)) : "";
+        if (written == now) continue;
+        fmt::print(out, "  {} at {}: {}, taught now {}\n", t.point->name.text, t.point->at->text,
+                   written.empty() ? "not taught yet" : written, now);
+      }
+      return 1;
+    }
+    if (rewritten == file.text()) return 0;
+    RealDisk disk;
+    std::string error;
+    if (!write_file_atomically(disk, file.path(), rewritten, &error)) {
+      diags.error(DiagId::E0709, {}, error);
+      return report(diags, ws.sources(), options, out, err);
+    }
+    return 0;
+  }
   if (options.format == OutputFormat::kJson) {
     // One document: the points, and the run's diagnostics as every command gives them.
+    Json points = Json::array();
+    for (const Taught& t : taught) {
+      Json point{{"name", t.point->name.text},
+                 {"at", t.point->at ? Json(t.point->at->text) : Json(nullptr)},
+                 {"joints_deg", Json::array()}};
+      for (int i = 0; i < kAxes; ++i) point["joints_deg"].push_back(std::round(to_deg(t.joints[i]) * 100) / 100 + 0.0);
+      points.push_back(std::move(point));
+    }
     const Json j{{"program", p.name.text},
                  {"taught_on", model->name},
                  {"points", points},
@@ -142,7 +207,12 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
     out << j.dump(2) << "\n";
     return 0;
   }
-  out << text;
+  out << "  teach {\n";
+  for (const Taught& t : taught) {
+    out << fmt::format("    {}{} {}\n", t.point->name.text, t.point->at ? " at " + t.point->at->text : " fixed",
+                       joints_text(t.joints));
+  }
+  out << "  }\n";
   return 0;
 }
 

@@ -19,17 +19,32 @@ struct TeachRun {
   std::string out, err;
 };
 
-TeachRun teach(const std::string& text, const std::string& program, const std::vector<std::string>& torches,
-               OutputFormat format = OutputFormat::kText) {
-  const fs::path file = fs::temp_directory_path() / fmt::format("weldc-teach-{}-{}.weld", getpid(), program);
-  std::ofstream(file) << text;
+fs::path program_file(const std::string& program) {
+  return fs::temp_directory_path() / fmt::format("weldc-teach-{}-{}.weld", getpid(), program);
+}
+
+TeachRun teach_file(const fs::path& file, const std::string& program, const TeachOptions& teach,
+                    OutputFormat format = OutputFormat::kText) {
   CommonOptions options;
   options.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
   options.format = format;
   std::ostringstream out, err;
-  const int code = run_teach({file.string()}, program, torches, options, out, err);
-  fs::remove(file);
+  const int code = run_teach({file.string()}, program, teach, options, out, err);
   return {code, out.str(), err.str()};
+}
+
+TeachRun teach(const std::string& text, const std::string& program, const std::vector<std::string>& torches,
+               OutputFormat format = OutputFormat::kText) {
+  const fs::path file = program_file(program);
+  std::ofstream(file) << text;
+  const TeachRun run = teach_file(file, program, TeachOptions{torches}, format);
+  fs::remove(file);
+  return run;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // A program of fixed points only needs no rules: teach prints its points as written. (It once
@@ -117,6 +132,64 @@ TEST(Teach, ATorchForNoBoundPointIsAUsageError) {
   EXPECT_EQ(fixed.err,
             "weldc teach: error: --torch T00: 'T00' is a fixed point: its joints are kept as taught, it takes no torch\n"
             "Run with --help for more information.\n");
+}
+
+// A program started without placeholder joints, with comments and a layout of its own.
+constexpr const char* kUntaught =
+    "import rules/vertical_fillet\nimport robots/mini6\n"
+    "program fresh for vertical_fillet \"being written\" {\n"
+    "  proven on { depth = 330 mm }\n  taught on mini6\n"
+    "  teach {\n"
+    "    T00 fixed joints(0, -28.84, 62.09, 0, -96.25, 0) deg  // clear of the cart\n"
+    "    T02   at H2  // the top corner\n"
+    "  }\n"
+    "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
+
+// --in-place writes the joints into the file and changes nothing else: the untaught point gets
+// them after its H-point, the fixed point and every comment and space stay as they were.
+TEST(Teach, InPlaceWritesOnlyTheJoints) {
+  const fs::path file = program_file("fresh");
+  std::ofstream(file) << kUntaught;
+  const TeachRun run = teach_file(file, "fresh", {{"T02=-45,-45,180"}, true, false});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  std::string want = kUntaught;
+  const std::string bound = "T02   at H2";
+  want.insert(want.find(bound) + bound.size(), " joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg");
+  EXPECT_EQ(read(file), want);
+  // Taught again: the joints are replaced where they are, and the file is the same.
+  EXPECT_EQ(teach_file(file, "fresh", {{"T02=-45,-45,180"}, true, false}).code, 0);
+  EXPECT_EQ(read(file), want);
+  fs::remove(file);
+}
+
+// --check: exit 1 naming each point whose joints differ from a fresh teach (or are missing),
+// the file untouched; exit 0 and silent once it is taught.
+TEST(Teach, CheckNamesThePointsThatDiffer) {
+  const fs::path file = program_file("fresh");
+  std::ofstream(file) << kUntaught;
+  const TeachRun untaught = teach_file(file, "fresh", {{"T02=-45,-45,180"}, false, true});
+  EXPECT_EQ(untaught.code, 1);
+  EXPECT_EQ(untaught.out, fmt::format("{}: program 'fresh' is not what weldc teaches now:\n"
+                                      "  T02 at H2: not taught yet, taught now joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg\n",
+                                      file.string()));
+  EXPECT_EQ(read(file), kUntaught);
+  ASSERT_EQ(teach_file(file, "fresh", {{"T02=-45,-45,180"}, true, false}).code, 0);
+  const TeachRun other_torch = teach_file(file, "fresh", {{"T02=-60,-45,180"}, false, true});
+  EXPECT_EQ(other_torch.code, 1);
+  EXPECT_NE(other_torch.out.find("  T02 at H2: joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg, taught now joints("),
+            std::string::npos)
+      << other_torch.out;
+  const TeachRun same = teach_file(file, "fresh", {{"T02=-45,-45,180"}, false, true});
+  EXPECT_EQ(same.code, 0) << same.out;
+  EXPECT_EQ(same.out, "");
+  fs::remove(file);
+}
+
+TEST(Teach, InPlaceAndCheckTogetherIsAUsageError) {
+  const TeachRun run = teach_file(program_file("none"), "fresh", {{}, true, true});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(run.err, "weldc teach: error: --in-place and --check: give one of them\nRun with --help for more information.\n");
 }
 
 }  // namespace

@@ -178,7 +178,7 @@ struct Rules {
 struct TeachPoint {
   Name name;
   std::optional<Name> at;  // the H-point it is bound to; empty: fixed
-  ExprPtr joints;
+  ExprPtr joints;          // null for a bound point not taught yet (`T01 at H1`)
 };
 struct Condition {
   Name name;

@@ -396,7 +396,8 @@ class Converter {
         ast::TeachPoint t;
         t.name = name(*item.children[0]);
         if (const Node* at = child<g::bound_to>(item)) t.at = name(*at->children[0]);
-        t.joints = expr(*item.children.back());
+        const Node& last = *item.children.back();
+        if (!last.is_type<g::bound_to>()) t.joints = expr(last);  // a bound point not taught yet has none
         p.teach.push_back(std::move(t));
       } else if (item.is_type<g::condition_item>()) {
         p.conditions.push_back({name(*item.children[0]), fields(*item.children[1])});

@@ -65,6 +65,9 @@ class Workspace {
   // warning (a CAD export that drops a column is a wrong block, not a default one).
   void set_strict_tables(bool strict) { strict_tables_ = strict; }
   bool strict_tables() const { return strict_tables_; }
+  // weldc teach: a bound point not taught yet is what is being taught, not an error.
+  void set_teaching(bool teaching) { teaching_ = teaching; }
+  bool teaching() const { return teaching_; }
   // The parsed file of a source index; null for files that failed.
   const ast::File* file(int source) const { return files_.at(source).get(); }
 
@@ -89,6 +92,7 @@ class Workspace {
   }
 
   bool strict_tables_ = false;
+  bool teaching_ = false;
   std::vector<std::string> unread_;
 
   int unread(const std::filesystem::path& path);  // notes it in unread_; returns -1

@@ -167,6 +167,7 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
   out.taught_on = p.taught_on->text;
   Evaluator eval(ws.diagnostics(), [](const std::string&) { return std::optional<Value>(); });
   for (const ast::TeachPoint& t : p.teach) {
+    if (!t.joints) return std::nullopt;  // not taught yet: the check has said so
     const auto v = eval.eval(*t.joints);
     if (!v || v->kind != Value::Kind::kJoints) return std::nullopt;
     job::TaughtPoint point;

@@ -61,6 +61,7 @@ class ProgramChecker {
   void check_teach(const std::optional<Scope>& points, const std::optional<RobotModel>& robot) {
     NameSet names(diags_, "teaching point");
     Evaluator eval = constant_evaluator(diags_);
+    std::vector<const ast::TeachPoint*> untaught;
     for (const ast::TeachPoint& t : p_.teach) {
       if (!names.add(t.name)) continue;
       if (ast::variable_number(t.name.text)) {
@@ -70,6 +71,10 @@ class ProgramChecker {
       }
       teach_points_.insert(t.name.text);
       if (t.at && points && !points->count(t.at->text)) report_unknown_hpoint(*t.at, *points);
+      if (!t.joints) {
+        untaught.push_back(&t);
+        continue;
+      }
       const auto v = eval.eval(*t.joints);
       if (!v) continue;
       if (v->kind != Value::Kind::kJoints) {
@@ -88,6 +93,29 @@ class ProgramChecker {
         d.secondary.push_back({p_.taught_on->span, "the robot it was taught on"});
       }
     }
+    if (!untaught.empty() && !ws_.teaching()) report_untaught(untaught);
+  }
+
+  // One error for the program: its points are taught together, by one weldc teach.
+  void report_untaught(const std::vector<const ast::TeachPoint*>& untaught) {
+    std::string names, torches;
+    for (const ast::TeachPoint* t : untaught) {
+      names += fmt::format("{}'{}'", names.empty() ? "" : ", ", t->name.text);
+      torches += fmt::format(" --torch {}=rz,ry,rx", t->name.text);
+    }
+    const ast::TeachPoint& first = *untaught.front();
+    Diagnostic& d = diags_.error(
+        DiagId::E0505, first.name.span,
+        untaught.size() == 1
+            ? fmt::format("teaching point {} of program '{}' is not taught yet: it has no joints", names, p_.name.text)
+            : fmt::format("teaching points {} of program '{}' are not taught yet: they have no joints", names, p_.name.text));
+    d.primary_label = fmt::format("bound to '{}'", first.at->text);
+    for (size_t i = 1; i < untaught.size(); ++i) {
+      d.secondary.push_back({untaught[i]->name.span, fmt::format("bound to '{}'", untaught[i]->at->text)});
+    }
+    d.help = fmt::format("teach on the standard member: weldc teach {} --program {}{} --in-place",
+                         ws_.sources().file(first.name.span.file).path(), p_.name.text, torches);
+    d.notes.push_back("the torch orientation of each: docs/authoring.md");
   }
 
   void report_unknown_hpoint(const ast::Name& h, const Scope& points) {

@@ -496,7 +496,10 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   // A table that lacks a parameter's column: a warning, or (--strict) no output for it.
   ws.set_strict_tables(options.common.strict);
   const bool manifests = !resources.blocks.empty();
-  std::erase_if(resources.blocks, [&](const ast::Block* b) { return !check_table_columns(ws, *b); });
+  std::erase_if(resources.blocks, [&](const ast::Block* b) {
+    const bool columns = check_table_columns(ws, *b);
+    return !check_table_units(ws, *b) || !columns;
+  });
   if (!manifests) {
     diags.error(DiagId::E0401, {}, "no block manifest among the files given").help =
         "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";

@@ -255,7 +255,12 @@ struct Block {
   // A block read from a table (a CSV manifest): its header line, and the parameters it has
   // columns for. A parameter without one takes its default in every row.
   std::optional<Span> header;
-  std::vector<std::string> columns;
+  struct Column {
+    std::string name;
+    std::string unit;  // the header's [unit], if any: the unit of the column's plain numbers
+    Span unit_span;
+  };
+  std::vector<Column> columns;
 };
 
 // --- files

@@ -38,7 +38,9 @@ class Reader {
     block.name = {std::filesystem::path(file_.path()).stem().string(), {source_, 0, 0}};
     block.header = span(rows.front().begin, rows.front().end);
     for (const Column& c : columns_) {
-      if (c.name != "section" && c.name != "type" && c.name != "robot" && c.name != "program") block.columns.push_back(c.name);
+      if (c.name != "section" && c.name != "type" && c.name != "robot" && c.name != "program") {
+        block.columns.push_back({c.name, c.unit, c.unit_span});
+      }
     }
     for (size_t r = 1; r < rows.size(); ++r) {
       if (auto s = section(rows[r])) block.sections.push_back(std::move(*s));
@@ -61,6 +63,7 @@ class Reader {
       const CsvCell& cell = header.cells[c];
       std::string name = cell.text;
       std::string unit;
+      Span unit_span;
       uint32_t name_end = cell.end;
       if (const size_t open = name.find('['); open != std::string::npos) {
         const size_t close = name.find(']', open);
@@ -70,11 +73,12 @@ class Reader {
           continue;
         }
         unit = name.substr(open + 1, close - open - 1);
+        unit_span = span(cell.begin + open + 1, cell.begin + close);
         name = name.substr(0, open);
         while (!name.empty() && name.back() == ' ') name.pop_back();
         name_end = cell.begin + static_cast<uint32_t>(name.size());
         if (!find_unit(unit)) {
-          diags_.error(DiagId::E0300, span(cell.begin + open + 1, cell.begin + close), fmt::format("unknown unit '{}'", unit));
+          diags_.error(DiagId::E0300, unit_span, fmt::format("unknown unit '{}'", unit));
           ok = false;
         }
       }
@@ -90,7 +94,7 @@ class Reader {
         ok = false;
         continue;
       }
-      columns_.push_back({name, unit, where});
+      columns_.push_back({name, unit, where, unit_span});
     }
     for (const char* required : {"section", "type", "robot"}) {
       if (!seen.count(required)) {
@@ -181,7 +185,7 @@ class Reader {
 
   struct Column {
     std::string name, unit;
-    Span span;
+    Span span, unit_span;
   };
 
   const SourceFile& file_;

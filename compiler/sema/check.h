@@ -25,6 +25,9 @@ void check_block(Workspace& workspace, const ast::Block& block);
 // the parameters with a default that no column gives, at the header; a warning, or with
 // ws.strict_tables() an error. False when it reported an error.
 bool check_table_columns(Workspace& workspace, const ast::Block& block);
+// A table's columns whose header unit is of another dimension than their parameter's: one
+// error at the header for each (every row's value would be wrong). False when it reported one.
+bool check_table_units(Workspace& workspace, const ast::Block& block);
 
 // A section id as a controller tells job names apart: without case. Two ids of a block with
 // the same key would give two jobs of one name.

@@ -46,7 +46,7 @@ bool check_table_columns(Workspace& ws, const ast::Block& b) {
     for (const ast::SectionItem& item : type.decl->items) {
       const ast::Param* p = std::get_if<ast::Param>(&item);
       if (p == nullptr || !p->default_value) continue;  // without a default, each row is refused
-      if (std::find(b.columns.begin(), b.columns.end(), p->name.text) == b.columns.end()) {
+      if (std::none_of(b.columns.begin(), b.columns.end(), [&](const ast::Block::Column& c) { return c.name == p->name.text; })) {
         missing.push_back(fmt::format("'{}'", p->name.text));
       }
     }
@@ -67,9 +67,43 @@ bool check_table_columns(Workspace& ws, const ast::Block& b) {
   return ok;
 }
 
+bool check_table_units(Workspace& ws, const ast::Block& b) {
+  bool ok = true;
+  for (const ast::Block::Column& column : b.columns) {
+    const std::optional<Unit> unit = column.unit.empty() ? std::nullopt : find_unit(column.unit);
+    if (!unit) continue;  // none, or unknown: said when the header was read
+    std::set<std::string> types_seen;
+    for (const ast::BlockSection& s : b.sections) {
+      if (!types_seen.insert(s.type.text).second) continue;
+      const Declared<ast::Section> type = ws.section(s.type.text);
+      if (!type) continue;
+      const auto param = std::find_if(type.decl->items.begin(), type.decl->items.end(), [&](const ast::SectionItem& item) {
+        const ast::Param* p = std::get_if<ast::Param>(&item);
+        return p != nullptr && p->name.text == column.name;
+      });
+      if (param == type.decl->items.end()) continue;
+      const ast::Param& p = std::get<ast::Param>(*param);
+      const std::optional<Dimension> want = dimension_named(p.dimension.text);
+      if (!want || *want == unit->dimension) continue;
+      Diagnostic& d = ws.diagnostics().error(
+          DiagId::E0302, column.unit_span,
+          fmt::format("column '{}' is in {}, {}, but '{}' of section type '{}' is {}", column.name, column.unit,
+                      a_dimension(unit->dimension), p.name.text, s.type.text, a_dimension(*want)));
+      d.primary_label = "the unit of every row";
+      d.secondary.push_back({p.dimension.span, "the parameter's dimension"});
+      d.help = fmt::format("write the column's unit as [{}]", canonical_unit(*want).empty() ? "" : canonical_unit(*want));
+      ok = false;
+      break;  // one error for the column: every row has it
+    }
+  }
+  return ok;
+}
+
 void check_block(Workspace& ws, const ast::Block& b) {
   Diagnostics& diags = ws.diagnostics();
   check_table_columns(ws, b);
+  // A column in a unit of the wrong dimension makes every row's value wrong: said once, above.
+  const bool units_ok = check_table_units(ws, b);
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   for (const ast::BlockSection& s : b.sections) {
@@ -77,7 +111,7 @@ void check_block(Workspace& ws, const ast::Block& b) {
       report_id_collision(diags, s.id, *it->second);
     }
     const Declared<ast::Section> type = section_named(ws, s.type);
-    if (type) {
+    if (type && units_ok) {
       const std::string who = fmt::format("section '{}'", s.id.text);
       if (auto values = parameter_values(diags, *type.decl, s.values, who)) {
         section_scope(diags, *type.decl, *values, s.values.span);

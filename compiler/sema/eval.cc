@@ -10,12 +10,6 @@ namespace {
 const Dimension kLength = Dimension::of(Dimension::kLength);
 const Dimension kAngle = Dimension::of(Dimension::kAngle);
 
-// "a length", "an angle", "a number", ...
-std::string a_dimension(const Dimension& d) {
-  const std::string name = dimension_name(d);
-  const bool vowel = std::string_view("aeiou").find(name[0]) != std::string_view::npos;
-  return (vowel ? "an " : "a ") + name;
-}
 
 int size_of(Value::Kind k) {
   switch (k) {
@@ -35,6 +29,12 @@ bool finite(const Value& v) {
 }
 
 }  // namespace
+
+std::string a_dimension(const Dimension& d) {
+  const std::string name = dimension_name(d);
+  const bool vowel = std::string_view("aeiou").find(name[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + name;
+}
 
 std::string describe(const Value& v) {
   switch (v.kind) {

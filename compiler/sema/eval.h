@@ -42,6 +42,8 @@ struct Value {
   }
 };
 
+// "a length", "an angle", "a number", ... for messages.
+std::string a_dimension(const Dimension& d);
 // "a length", "a point (mm)", "six joint angles", ... for messages.
 std::string describe(const Value& v);
 // A number as written back to the user: "320.5 mm", "45 deg", "0.2"; other values described.

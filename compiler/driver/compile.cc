@@ -73,14 +73,8 @@ class Resources {
     auto cannot = [&](std::string why) -> Diagnostic& {
       return diags.error(DiagId::E0706, s.id.span, fmt::format("section '{}' cannot be compiled: {}", s.id.text, why));
     };
-    const Declared<ast::Section> type = ws_.section(s.type.text);
-    if (!type) {
-      Diagnostic& d = unknown_declaration(ws_, diags, s.type.span, fmt::format("unknown section type '{}'", s.type.text));
-      std::vector<std::string> names;
-      for (const ast::Rules* r : ws_.all_rules()) names.push_back(r->section.text);
-      if (auto near = closest(s.type.text, names)) d.help = fmt::format("did you mean '{}'?", *near);
-      return;
-    }
+    const Declared<ast::Section> type = section_named(ws_, diags, s.type);
+    if (!type) return;
     if (bad_.count("section:" + s.type.text)) {
       cannot(fmt::format("its section type '{}' has errors", s.type.text))
           .secondary.push_back({type.decl->name.span, "the section type: its errors are reported where they are"});

@@ -129,13 +129,23 @@ bool Workspace::add_text(const fs::path& path, std::string text, int* source) {
   return true;
 }
 
-int Workspace::load_stdlib(const std::string& name, Span from) {
+std::optional<fs::path> Workspace::find_in_stdlib(const std::string& name) const {
   for (const fs::path& dir : stdlib_path_) {
     const fs::path candidate = dir / (name + ".weld");
-    if (reader_->is_file(candidate)) return load_file(candidate, from);
+    if (reader_->is_file(candidate)) return candidate;
   }
+  return std::nullopt;
+}
+
+std::string Workspace::stdlib_searched() const {
   std::string searched;
   for (const fs::path& dir : stdlib_path_) searched += (searched.empty() ? "" : ", ") + dir.string();
+  return searched;
+}
+
+int Workspace::load_stdlib(const std::string& name, Span from) {
+  if (const std::optional<fs::path> found = find_in_stdlib(name)) return load_file(*found, from);
+  const std::string searched = stdlib_searched();
   if (from.valid()) {
     Diagnostic& d = diags_.error(DiagId::E0202, from, fmt::format("no '{}' in the standard library", name));
     d.notes.push_back("searched " + searched);
@@ -158,12 +168,7 @@ void Workspace::load_what_a_table_names(const ast::File& table) {
       wanted.insert("robots/" + s.robot.text);
     }
     for (const std::string& name : wanted) {
-      for (const fs::path& dir : stdlib_path_) {
-        if (reader_->is_file(dir / (name + ".weld"))) {
-          load_file(dir / (name + ".weld"), {});
-          break;
-        }
-      }
+      if (const std::optional<fs::path> found = find_in_stdlib(name)) load_file(*found, {});
     }
   }
 }
@@ -258,6 +263,12 @@ void Workspace::index(int source) {
 std::vector<std::string> Workspace::robot_names() const {
   std::vector<std::string> out;
   for (const auto& [name, _] : robots_) out.push_back(name);
+  return out;
+}
+
+std::vector<std::string> Workspace::section_names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, _] : sections_) out.push_back(name);
   return out;
 }
 

@@ -79,6 +79,11 @@ class Workspace {
 
   // Names of a kind, for "did you mean" help.
   std::vector<std::string> robot_names() const;
+  std::vector<std::string> section_names() const;
+  // Where the standard library has `name` ("sections/boxing"): the first folder of the
+  // search path that does; and the search path as a message says it ("a, b").
+  std::optional<std::filesystem::path> find_in_stdlib(const std::string& name) const;
+  std::string stdlib_searched() const;
   std::vector<const ast::Rules*> all_rules() const;
   std::vector<const ast::Program*> programs_for(const std::string& section) const;
 

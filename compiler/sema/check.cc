@@ -1,6 +1,9 @@
 #include "compiler/sema/check.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "compiler/sema/robots.h"
 
@@ -17,10 +20,37 @@ void check_rules(Workspace& ws, const ast::Rules& r) {
 
 }  // namespace
 
-// The section type a declaration names, or an error at the name.
 Declared<ast::Section> section_named(Workspace& ws, const ast::Name& name) {
+  return section_named(ws, ws.diagnostics(), name);
+}
+
+Declared<ast::Section> section_named(Workspace& ws, Diagnostics& diags, const ast::Name& name) {
   const Declared<ast::Section> s = ws.section(name.text);
-  if (!s) unknown_declaration(ws, ws.diagnostics(), name.span, fmt::format("unknown section type '{}'", name.text));
+  if (s) return s;
+  Diagnostic& d = unknown_declaration(ws, diags, name.span, fmt::format("unknown section type '{}'", name.text));
+  // Where it was looked for, so that a suggestion is never taken for a type that was not.
+  std::vector<std::string> read;
+  for (int f = 0; f < ws.sources().size(); ++f) {
+    if (ws.file(f) != nullptr && ws.sources().file(f).path() != ws.sources().file(name.span.file).path()) {
+      read.push_back(fmt::format("'{}'", ws.sources().file(f).path()));
+    }
+  }
+  const bool table = std::filesystem::path(ws.sources().file(name.span.file).path()).extension() == ".csv";
+  constexpr size_t kShown = 4;
+  std::string files = fmt::format("{}", fmt::join(read.begin(), read.begin() + std::min(read.size(), kShown), ", "));
+  if (read.size() > kShown) files += fmt::format(" and {} more", read.size() - kShown);
+  const std::string here = read.empty() ? "this file, which imports none"
+                                        : fmt::format("this file and the {} read with it: {}", read.size(), files);
+  d.notes.push_back(table ? fmt::format("looked for in sections/{}.weld of the standard library ({}) and in {}", name.text,
+                                        ws.stdlib_searched(), here)
+                          : fmt::format("looked for in {}", here));
+  if (const std::optional<std::filesystem::path> in_stdlib = ws.find_in_stdlib("sections/" + name.text)) {
+    const bool program = ws.find_in_stdlib("programs/" + name.text).has_value();
+    d.help = fmt::format("the standard library has it ({}): import {}/{}", in_stdlib->string(),
+                         program ? "programs" : "sections", name.text);
+  } else if (const std::optional<std::string> near = closest(name.text, ws.section_names())) {
+    d.help = fmt::format("did you mean '{}'?", *near);
+  }
   return s;
 }
 

@@ -37,7 +37,9 @@ std::string section_id_key(std::string_view id);
 // with the same key: the same id twice, or the same but for case.
 void report_id_collision(Diagnostics& diags, const ast::Name& id, const ast::Name& first);
 
-// The section type a declaration names, or an error at the name.
+// The section type a declaration names, or an error at the name (into `diags`, or the
+// workspace's) that says where it was looked for, and suggests only what was found there.
 Declared<ast::Section> section_named(Workspace& workspace, const ast::Name& name);
+Declared<ast::Section> section_named(Workspace& workspace, Diagnostics& diags, const ast::Name& name);
 
 }  // namespace weldc

@@ -309,16 +309,23 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     const bool simulated = std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->job; }) &&
                            std::all_of(jobs_of_robot.begin(), jobs_of_robot.end(),
                                        [](const Work* w) { return !w->job || w->job->simulation; });
-    text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10} {:>10}{}\n", "#", "section", "type", "program", "cycle s",
-                        "arc s", simulated ? "  clearance mm" : "");
+    // Columns as wide as their longest name, at least as wide as the usual ones.
+    size_t id_width = 12, type_width = 20, program_width = 24;
+    for (const Work* w : jobs_of_robot) {
+      id_width = std::max(id_width, w->section->id.text.size());
+      type_width = std::max(type_width, w->section->type.text.size());
+      if (w->job) program_width = std::max(program_width, w->job->program->name.size());
+    }
+    text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10} {:>10}{}\n", "#", "section", id_width, "type", type_width,
+                        "program", program_width, "cycle s", "arc s", simulated ? "  clearance mm" : "");
     double cycle = 0, arc = 0;
     int compiled = 0, refused = 0, n = 0;
     for (const Work* w : by_robot[robot]) {
       ++n;
       if (!w->job) {
         ++refused;
-        text += fmt::format("{:>4}  {:<12} {:<20} refused: see the compiler's messages\n", n, w->section->id.text,
-                            w->section->type.text);
+        text += fmt::format("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n", n, w->section->id.text, id_width,
+                            w->section->type.text, type_width);
         continue;
       }
       ++compiled;
@@ -329,8 +336,9 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
       arc += job_arc;
       std::string clearance;
       if (sim) clearance = fmt::format("  {:>12}", sim->nearest.measured() ? fmt::format("{:.1f}", sim->nearest.mm) : "-");
-      text += fmt::format("{:>4}  {:<12} {:<20} {:<24} {:>10.1f} {:>10.1f}{}\n", n, w->job->section,
-                          w->job->program->section_type, w->job->program->name, job_cycle, job_arc, clearance);
+      text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n", n, w->job->section, id_width,
+                          w->job->program->section_type, type_width, w->job->program->name, program_width, job_cycle, job_arc,
+                          clearance);
     }
     text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", compiled,
                         refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),

@@ -19,6 +19,10 @@ add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:we
 # ranges (where the requirements hold) on cart01.
 add_test(NAME StdlibRangesOnCart01 COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/stdlib/ranges_check.py $<TARGET_FILE:weldc>)
 
+# docs/authoring.md, run as written: its commands' output as the page shows it, and the
+# section type it writes the standard library's.
+add_test(NAME AuthoringWalkthrough COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs/walkthrough_check.py $<TARGET_FILE:weldc>)
+
 # The section types' drawings in docs/sections are what weldc sketch draws now.
 add_test(NAME SketchStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
          bash ${PROJECT_SOURCE_DIR}/scripts/sketch-stdlib --check)

@@ -19,10 +19,28 @@
 namespace weldc {
 namespace {
 
-struct Plate {
-  std::string name;
-  Vec3 lo, hi;
-};
+// The convex hull of points in the plane, counter-clockwise from the lowest-leftmost
+// (Andrew's monotone chain); points on an edge are left out.
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {  // the lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 1e-9) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // the upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 1e-9) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
 
 // One view: [W] projected on two of its axes, fitted into a panel of the page.
 class Panel {
@@ -41,11 +59,19 @@ class Panel {
                        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#999\"/>\n",
                        id, left_, top_, width_, height_, left_, top_, width_, height_);
   }
-  std::string plate(const Plate& p, const std::string& clip) const {
-    const double x0 = x(p.lo), x1 = x(p.hi), y0 = y(p.hi), y1 = y(p.lo);
-    return fmt::format("<rect clip-path=\"url(#{})\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
-                       "fill=\"#bbb\" fill-opacity=\"0.45\" stroke=\"#666\"/>\n",
-                       clip, std::min(x0, x1), std::min(y0, y1), std::abs(x1 - x0), std::abs(y1 - y0));
+  // A plate's outline in this view: its box's eight corners projected, and their convex hull
+  // (a rectangle for a plate along [W]'s axes).
+  std::string plate(const Box& box, const std::string& clip) const {
+    std::vector<Eigen::Vector2d> corners;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 local(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+      const Vec3 c = box.pose * Vec3(local.cwiseProduct(box.size));
+      corners.emplace_back(x(c), y(c));
+    }
+    std::string points;
+    for (const Eigen::Vector2d& c : convex_hull(corners)) points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", c.x(), c.y());
+    return fmt::format("<polygon clip-path=\"url(#{})\" points=\"{}\" fill=\"#bbb\" fill-opacity=\"0.45\" stroke=\"#666\"/>\n",
+                       clip, points);
   }
   double left() const { return left_; }
   double top() const { return top_; }
@@ -73,7 +99,7 @@ const char* colour_of(const job::Instruction& in) {
   return in.arc ? "#d22" : "#36c";
 }
 
-std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, const Scope& hpoints,
+std::string svg_of(const ast::Program& p, const std::vector<Obstacle>& plates, const Scope& hpoints,
                    const job::Program& program, const PathRecord& path) {
   const std::vector<PathSample>& trace = path.trace;
   const std::string refusal = escaped(path.refusal);
@@ -97,7 +123,7 @@ std::string svg_of(const ast::Program& p, const std::vector<Plate>& plates, cons
       p.name.text, p.section.text, "its standard member", p.taught_on ? p.taught_on->text : "?");
   for (const auto& [panel, id] : {std::pair{&plan, "plan"}, std::pair{&elevation, "elevation"}}) {
     svg += panel->frame(id);
-    for (const Plate& plate : plates) svg += panel->plate(plate, id);
+    for (const Obstacle& plate : plates) svg += panel->plate(plate.box, id);
     for (const TraceSegment& seg : path.segments) {
       std::string points;
       const size_t first = seg.first > 0 ? seg.first - 1 : seg.first;  // joined to the move before
@@ -163,18 +189,12 @@ int run_sketch(const std::vector<std::string>& files, const std::string& program
   const std::optional<job::Job> job = compile_section(in, diags);
   if (!job) return report(diags, ws.sources(), options, out, err);
 
-  std::vector<Plate> plates;
-  std::vector<Obstacle> obstacles;
-  for (const auto& [name, v] : plate_values) {
-    const Vec3 a(v.x[0], v.x[1], v.x[2]), b(v.x[3], v.x[4], v.x[5]);
-    plates.push_back({name, a.cwiseMin(b), a.cwiseMax(b)});
-    obstacles.push_back({name, box_between(a, b)});
-  }
+  const std::vector<Obstacle> plates = plates_of(plate_values);
   PathRecord path;
   SimulationOptions simulation;
   simulation.record = &path;
   Diagnostics refused;  // a refusal is drawn where it happens, not reported as this command's error
-  simulate_job(*job, robot, obstacles, simulation, member.id.span, refused);
+  simulate_job(*job, robot, plates, simulation, member.id.span, refused);
   const std::string svg = svg_of(p, plates, *hpoints, *lowered, path);
   if (output.empty()) {
     out << svg;

@@ -318,7 +318,7 @@ std::optional<job::Job> compile_section(const SectionInputs& in, Diagnostics& di
 
 std::vector<Obstacle> plates_of(const Scope& plates) {
   std::vector<Obstacle> out;
-  for (const auto& [name, v] : plates) out.push_back({name, box_between(Vec3(v.x[0], v.x[1], v.x[2]), Vec3(v.x[3], v.x[4], v.x[5]))});
+  for (const auto& [name, v] : plates) out.push_back({name, box_of(v)});
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+
 namespace weldc {
 namespace {
 
@@ -15,8 +16,8 @@ int size_of(Value::Kind k) {
   switch (k) {
     case Value::Kind::kVector: return 3;
     case Value::Kind::kJoints:
-    case Value::Kind::kPose:
-    case Value::Kind::kBox: return 6;
+    case Value::Kind::kPose: return 6;
+    case Value::Kind::kBox: return 9;
     default: return 1;
   }
 }
@@ -48,6 +49,13 @@ std::string describe(const Value& v) {
     case Value::Kind::kString: return "a string";
   }
   return "a value";
+}
+
+Box box_of(const Value& v) {
+  Box b;
+  b.pose = frame_from({v.x[0], v.x[1], v.x[2], v.x[3], v.x[4], v.x[5]});
+  b.size = Vec3(v.x[6], v.x[7], v.x[8]);
+  return b;
 }
 
 std::string format_value(const Value& v) {
@@ -228,16 +236,53 @@ std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
   }
   if (f == "box") {
     if (!arity(2, "box(corner, opposite corner), both points in mm")) return std::nullopt;
-    Value out;
-    out.kind = Value::Kind::kBox;
-    out.dimension = kLength;
     for (size_t i = 0; i < 2; ++i) {
       if (args[i].kind != Value::Kind::kVector || args[i].dimension != kLength) {
         diags_.error(DiagId::E0302, c.args[i]->span,
                      fmt::format("a corner of box() must be a point, not {}", describe(args[i])));
         return std::nullopt;
       }
-      for (int k = 0; k < 3; ++k) out.x[3 * i + k] = args[i].x[k];
+    }
+    Value out;
+    out.kind = Value::Kind::kBox;
+    out.dimension = kLength;
+    for (int k = 0; k < 3; ++k) {
+      out.x[k] = 0.5 * (args[0].x[k] + args[1].x[k]);
+      out.x[6 + k] = std::abs(args[1].x[k] - args[0].x[k]);
+    }
+    return out;
+  }
+  if (f == "box_at") {
+    // A plate of any orientation: from the pose's origin, along its x, y and z axes by the
+    // three lengths (an inclined plate is a box_at a turned pose).
+    if (!arity(2, "box_at(pose(x, y, z, rz, ry, rx), (length along x, along y, along z) mm)")) return std::nullopt;
+    if (args[0].kind != Value::Kind::kPose) {
+      diags_.error(DiagId::E0302, c.args[0]->span, fmt::format("the corner of box_at() must be a pose, not {}", describe(args[0])))
+          .help = "pose(x, y, z, rz, ry, rx): the corner, and the directions of the box's edges";
+      return std::nullopt;
+    }
+    if (args[1].kind != Value::Kind::kVector || args[1].dimension != kLength) {
+      diags_.error(DiagId::E0302, c.args[1]->span, fmt::format("the size of box_at() must be three lengths, not {}", describe(args[1])));
+      return std::nullopt;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (args[1].x[k] > 0) continue;
+      Diagnostic& d = diags_.error(DiagId::E0303, c.args[1]->span,
+                                   fmt::format("the size of box_at() must be above 0 along each axis: along {} it is {:g} mm",
+                                               "xyz"[k], args[1].x[k]));
+      d.help = "turn the pose instead: the box goes from its origin along its axes";
+      return std::nullopt;
+    }
+    const Frame corner = frame_from({args[0].x[0], args[0].x[1], args[0].x[2], args[0].x[3], args[0].x[4], args[0].x[5]});
+    const Vec3 size(args[1].x[0], args[1].x[1], args[1].x[2]);
+    const Vec3 centre = corner * Vec3(0.5 * size);
+    Value out;
+    out.kind = Value::Kind::kBox;
+    out.dimension = kLength;
+    for (int k = 0; k < 3; ++k) {
+      out.x[k] = centre[k];
+      out.x[3 + k] = args[0].x[3 + k];
+      out.x[6 + k] = size[k];
     }
     return out;
   }
@@ -297,7 +342,7 @@ std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
     return Value::number(std::sqrt(args[0].x[0]), root);
   }
   Diagnostic& d = diags_.error(DiagId::E0200, c.function.span, fmt::format("unknown function '{}'", f));
-  d.notes.push_back("the functions are pose, joints, box, min, max, abs, sqrt, sin, cos, tan, atan2");
+  d.notes.push_back("the functions are pose, joints, box, box_at, min, max, abs, sqrt, sin, cos, tan, atan2");
   return std::nullopt;
 }
 

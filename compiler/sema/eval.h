@@ -16,6 +16,7 @@
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/units.h"
+#include "runtime/geometry.h"
 
 namespace weldc {
 
@@ -23,9 +24,10 @@ struct Value {
   enum class Kind { kNumber, kVector, kJoints, kPose, kBox, kBool, kString };
   Kind kind = Kind::kNumber;
   // kNumber, kVector: the dimension of every component. kJoints: angle. kPose: x, y, z are
-  // lengths and rz, ry, rx angles. kBox: two corners, lengths.
+  // lengths and rz, ry, rx angles. kBox: its centre (x, y, z), its axes' angles (rz, ry, rx:
+  // a pose's) and its edge lengths along them, as runtime's Box: a plate of any orientation.
   Dimension dimension;
-  std::array<double, 6> x{};
+  std::array<double, 9> x{};
   std::string text;  // kString
 
   static Value number(double v, Dimension d) {
@@ -46,6 +48,8 @@ struct Value {
 std::string a_dimension(const Dimension& d);
 // "a length", "a point (mm)", "six joint angles", ... for messages.
 std::string describe(const Value& v);
+// A box value (a plate) as the runtime's solid.
+Box box_of(const Value& box);
 // A number as written back to the user: "320.5 mm", "45 deg", "0.2"; other values described.
 std::string format_value(const Value& v);
 

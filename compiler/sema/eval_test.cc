@@ -116,5 +116,49 @@ TEST(Eval, OutsideTheDomainIsAnError) {
             "1 error\n");
 }
 
+// box(a, b): along [W]'s axes, its centre between the corners.
+TEST(Eval, ABoxBetweenTwoCornersIsAlongTheAxes) {
+  const Evaluated e = evaluate("box((0, 0, 0) mm, (100 mm, -20 mm, 12 mm))");
+  ASSERT_TRUE(e.value) << e.errors;
+  ASSERT_EQ(e.value->kind, Value::Kind::kBox);
+  const Box b = box_of(*e.value);
+  EXPECT_TRUE(b.pose.R.isApprox(Eigen::Matrix3d::Identity()));
+  EXPECT_TRUE(b.pose.p.isApprox(Vec3(50, -10, 6)));
+  EXPECT_TRUE(b.size.isApprox(Vec3(100, 20, 12)));
+}
+
+// box_at(pose, size): from the pose's origin along its axes: turned 30 degrees about x, the
+// box's far top edge is where the turned y and z axes take it.
+TEST(Eval, ABoxAtAPoseIsAlongThePosesAxes) {
+  const Evaluated e = evaluate("box_at(pose(0 mm, 250 mm, -330 mm, 0 deg, 0 deg, 30 deg), (900 mm, 400 mm, 12 mm))");
+  ASSERT_TRUE(e.value) << e.errors;
+  const Box b = box_of(*e.value);
+  EXPECT_TRUE(b.size.isApprox(Vec3(900, 400, 12)));
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const Vec3 y_axis(0, c, s), z_axis(0, -s, c);
+  EXPECT_TRUE(b.pose.R.col(1).isApprox(y_axis));
+  EXPECT_TRUE(b.pose.R.col(2).isApprox(z_axis));
+  const Vec3 corner(0, 250, -330);
+  EXPECT_TRUE(b.pose.p.isApprox(corner + Vec3(450, 0, 0) + 200 * y_axis + 6 * z_axis));
+  // The corner itself lies on the box's surface, a point beyond it outside.
+  EXPECT_NEAR(distance(corner, b), 0, 1e-9);
+  EXPECT_NEAR(distance(corner - 5 * z_axis, b), 5, 1e-9);
+}
+
+TEST(Eval, ABoxAtNeedsAPoseAndASizeAboveZero) {
+  EXPECT_EQ(evaluate("box_at((0, 0, 0) mm, (1, 1, 1) mm)").errors,
+            "test.weld:2:18: error: the corner of box_at() must be a pose, not a point [E0302]\n"
+            "2 |   let x = box_at((0, 0, 0) mm, (1, 1, 1) mm)\n"
+            "  |                  ^^^^^^^^^^^^\n"
+            "  = help: pose(x, y, z, rz, ry, rx): the corner, and the directions of the box's edges\n"
+            "1 error\n");
+  EXPECT_EQ(evaluate("box_at(pose(0 mm, 0 mm, 0 mm, 0 deg, 0 deg, 0 deg), (10, 0, 5) mm)").errors,
+            "test.weld:2:63: error: the size of box_at() must be above 0 along each axis: along y it is 0 mm [E0303]\n"
+            "2 |   let x = box_at(pose(0 mm, 0 mm, 0 mm, 0 deg, 0 deg, 0 deg), (10, 0, 5) mm)\n"
+            "  |                                                               ^^^^^^^^^^^^^\n"
+            "  = help: turn the pose instead: the box goes from its origin along its axes\n"
+            "1 error\n");
+}
+
 }  // namespace
 }  // namespace weldc

@@ -91,23 +91,27 @@ void expect_golden(const std::string& actual, const fs::path& relative) {
   EXPECT_EQ(actual, read(expected)) << "differs from " << expected;
 }
 
+// The example block's sections (examples/blocks/generate.py), over its six robot systems.
+constexpr int kSections = 248;
+
 TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
   const fs::path out = scratch();
   const CompileRun run = compile({"examples/blocks/B21P.weld"}, out);
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(run.out, "block B21P: 192 of 192 sections compiled -> " + (out / "B21P").string() + "\n");
+  EXPECT_EQ(run.out, fmt::format("block B21P: {} of {} sections compiled -> ", kSections, kSections) + (out / "B21P").string() + "\n");
   const auto files = tree(out / "B21P");
   // One job a section, a summary per robot, the block's summary, the index.
-  EXPECT_EQ(files.size(), 192u + 6u + 1u + 1u);
+  EXPECT_EQ(files.size(), size_t{kSections} + 6u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.job", "cart01/S45FL1.job", "cart02/S46AL1.job", "cart03/S48FL3H.job",
+                        "cart01/S45FGM.job", "cart01/S45FGF.job", "cart01/S45FB.job", "cart01/S45FL1C.job",
                         "cart01/summary.txt", "summary.txt"}) {
     ASSERT_TRUE(files.count(f)) << f;
     expect_golden(files.at(f), fs::path("B21P") / f);
   }
   const Json index = Json::parse(files.at("index.json"));
   EXPECT_EQ(index["block"], "B21P");
-  ASSERT_EQ(index["jobs"].size(), 192u);
+  ASSERT_EQ(index["jobs"].size(), size_t{kSections});
   const Json& first = index["jobs"][0];
   EXPECT_EQ(first["section"], "S45FG");
   EXPECT_EQ(first["type"], "vertical_fillet");
@@ -258,7 +262,7 @@ TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j2", 2).code, 0);
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j7", 7).code, 0);
   const auto one = tree(out / "j1");
-  EXPECT_EQ(one.size(), 200u);
+  EXPECT_EQ(one.size(), size_t{kSections} + 8u);  // the jobs, six robot summaries, the block's, index.json
   EXPECT_EQ(one, tree(out / "j2"));
   EXPECT_EQ(one, tree(out / "j7"));
 }
@@ -355,11 +359,11 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
-  EXPECT_EQ(files.size(), 2 * 192u + 6u + 1u + 1u);
+  EXPECT_EQ(files.size(), 2 * size_t{kSections} + 6u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.ls", "cart01/S45FL1.ls"}) expect_golden(files.at(f), fs::path("B21P") / f);
 
   const Json index = Json::parse(files.at("index.json"));
-  ASSERT_EQ(index["jobs"].size(), 2 * 192u);
+  ASSERT_EQ(index["jobs"].size(), 2 * size_t{kSections});
   int checked = 0;
   for (const Json& job : index["jobs"]) {
     if (job["target"] != "tp") continue;
@@ -411,7 +415,7 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 192);
+  EXPECT_EQ(checked, kSections);
 }
 
 // Every INFORM job of the block: CRLF lines, the header in its order, NPOS that counts the
@@ -467,7 +471,7 @@ TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
     EXPECT_EQ(lines.back(), "END");
     ++checked;
   }
-  EXPECT_EQ(checked, 192);
+  EXPECT_EQ(checked, kSections);
 }
 
 // Every RAPID module of the block: MODULE/PROC framing, every arc started is ended, every
@@ -520,7 +524,7 @@ TEST(CompileTargets, RapidModulesAreWellFormedAndCarryTheIndexJoints) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 192);
+  EXPECT_EQ(checked, kSections);
 }
 
 // Every KRL program of the block: a .src and a .dat of one name, DEF/END and DEFDAT/ENDDAT,
@@ -563,7 +567,7 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 192);
+  EXPECT_EQ(checked, kSections);
 }
 
 // With every target at once: one joint solution for all of them, and the index lists each file.
@@ -573,7 +577,7 @@ TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
   const Json index = Json::parse(files.at("index.json"));
-  ASSERT_EQ(index["jobs"].size(), 5 * 192u);
+  ASSERT_EQ(index["jobs"].size(), 5 * size_t{kSections});
   std::set<std::string> listed = {"index.json"};
   for (size_t k = 0; k < index["jobs"].size(); k += 5) {
     const Json& first = index["jobs"][k];

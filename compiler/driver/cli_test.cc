@@ -188,7 +188,7 @@ TEST(Lint, TheExampleBlocksJobsLintClean) {
     EXPECT_EQ(run.err, "") << e.path();
     ++linted;
   }
-  EXPECT_EQ(linted, 4) << "a job of each section type";
+  EXPECT_EQ(linted, 8) << "a job of each section type";
   const CliRun two = weldc({"lint", "tests/cases/lint/lib/pendant.job", "--robots", "cart01,cart02"});
   EXPECT_EQ(two.code, 2);
   EXPECT_EQ(two.err,

@@ -6,14 +6,19 @@ come out the same (a fixed seed).
 B21P is a VLCC double-bottom block, frames 45 to 52: eight floors crossed by a centre
 girder and six bottom longitudinals. Every floor face is a row of cart placements: where a
 longitudinal passes, the combined section on the fore face and the boxing on the aft face;
-between longitudinals, the horizontal fillet; at the girder, the vertical fillet. The
-dimensions vary as they do in a block: the datum bars sit lower toward the bilge, the
-longitudinals shrink toward the sides, plate thicknesses follow the scantlings.
+between longitudinals, the horizontal fillet; at the girder, the vertical fillet on each of
+its sides and the fillet along its foot; between the girder and the first longitudinal, the
+toe of a bracket at the floor's foot; on the fore face, a collar closing the first
+longitudinal's slot. The dimensions vary as they do in a block: the datum bars sit lower toward
+the bilge, the longitudinals shrink toward the sides, plate thicknesses follow the scantlings.
 """
 import csv
 import random
 
 rng = random.Random(21)
+# The section types added later draw from a generator of their own, so that the sections
+# of the first four types keep their values.
+rng_added = random.Random(13)
 
 # cart02..cart06: plausible calibrations of other mini6 units (cart01 is the paper's).
 CART01 = {
@@ -70,9 +75,17 @@ for frame in FRAMES:
     for face in ('F', 'A'):  # the floor's fore and aft faces
         # Datum bars sit lower toward the bilge: depth grows outboard.
         base_depth = mm(300, 330)
-        rows.append(('%d%sG' % (frame, face), 'vertical_fillet',
-                     {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
-                      'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}))
+        girder = {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
+                  'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}
+        rows.append(('%d%sG' % (frame, face), 'vertical_fillet', girder))
+        rows.append(('%d%sGM' % (frame, face), 'vertical_fillet_mirrored', girder))  # the girder's other side
+        rows.append(('%d%sGF' % (frame, face), 'girder_foot',
+                     {'depth': base_depth, 'floor_t': floor_t, 'girder_t': girder['girder_t'], 'scallop': 35,
+                      'length': round(rng_added.uniform(140, 200) / 5) * 5, 'leg': 6}))
+        rows.append(('%d%sB' % (frame, face), 'bracket_toe',
+                     {'depth': base_depth, 'floor_t': floor_t, 'bracket_t': 10,
+                      'height': round(rng_added.uniform(140, 180) / 5) * 5,
+                      'incline': rng_added.choice([22, 25, 28]), 'width': round(rng_added.uniform(250, 350) / 10) * 10}))
         for i, lng in enumerate(LONGITUDINALS):
             depth = base_depth + 8 * i + mm(-4, 4)
             web_h = mm(150, 170) + 12 * (5 - i)  # bigger longitudinals inboard
@@ -81,6 +94,10 @@ for frame in FRAMES:
                 rows.append(('%d%s%s' % (frame, face, lng), 'combined',
                              {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35,
                               'fillet': mm(150, 250, 5)}))
+                if i == 0:
+                    rows.append(('%d%s%sC' % (frame, face, lng), 'collar_plate',
+                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'collar_t': 10,
+                                  'collar_w': round(rng_added.uniform(90, 130) / 5) * 5}))
             else:
                 rows.append(('%d%s%s' % (frame, face, lng), 'boxing',
                              {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35}))
@@ -89,6 +106,10 @@ for frame in FRAMES:
                              {'depth': depth + 4, 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
                               'length': mm(420, 560, 10), 'leg': 6}))
 
+TYPES = ('vertical_fillet', 'horizontal_fillet', 'boxing', 'combined', 'vertical_fillet_mirrored', 'girder_foot',
+         'bracket_toe', 'collar_plate')
+UNIT = {'incline': 'deg'}  # every other parameter is a length in mm
+
 # Six robots, each a run of consecutive placements (what one robot welds in one shift).
 per_robot = -(-len(rows) // 6)
 robot_of = lambda k: 'cart%02d' % (k // per_robot + 1)
@@ -96,21 +117,22 @@ robot_of = lambda k: 'cart%02d' % (k // per_robot + 1)
 with open('B21P.weld', 'w') as f:
     f.write('// B21P: a VLCC double-bottom block, frames 45-52, as a block manifest. EXAMPLE DATA,\n')
     f.write('// written by examples/blocks/generate.py (B21P.csv is the same block as a table).\n\n')
-    for t in ('vertical_fillet', 'horizontal_fillet', 'boxing', 'combined'):
+    for t in TYPES:
         f.write('import programs/%s\n' % t)
     f.write('import robots/cart01\n')
     for n in range(2, 7):
         f.write('import "systems/cart%02d.weld"\n' % n)
     f.write('\nblock B21P "VLCC double bottom, frames 45-52" {\n')
     for k, (sid, type_, values) in enumerate(rows):
-        fields = ', '.join('%s = %d mm' % (p, v) for p, v in values.items())
+        fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
         f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot_of(k)))
     f.write('}\n')
 
-params = ['depth', 'floor_t', 'girder_t', 'bottom_t', 'web_t', 'web_h', 'scallop', 'seam', 'length', 'leg', 'fillet']
+params = ['depth', 'floor_t', 'girder_t', 'bottom_t', 'web_t', 'web_h', 'scallop', 'seam', 'length', 'leg', 'fillet',
+          'bracket_t', 'height', 'incline', 'width', 'collar_t', 'collar_w']
 with open('B21P.csv', 'w', newline='') as f:
     w = csv.writer(f, lineterminator='\n')
-    w.writerow(['section', 'type', 'robot'] + ['%s [mm]' % p for p in params])
+    w.writerow(['section', 'type', 'robot'] + ['%s [%s]' % (p, UNIT.get(p, 'mm')) for p in params])
     for k, (sid, type_, values) in enumerate(rows):
         w.writerow(['S' + sid, type_, robot_of(k)] + [values.get(p, '') for p in params])
 print(len(rows), 'sections')

@@ -1,4 +1,4 @@
-// Compile throughput: `weldc compile` of the example block B21P (192 sections, 1248
+// Compile throughput: `weldc compile` of the example block B21P (248 sections, 1 488
 // retargeted teaching points), with files kept in memory so that the disk is not what is
 // measured; `weldc lint` of the standard library over its ranges on the six example systems. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
 // check), the front end alone. Reports sections/s and IK solves/s. The whole ship is
@@ -37,7 +37,7 @@ class NullDisk : public weldc::Disk {
 };
 
 const std::string kManifest = WELDC_SOURCE_DIR "/examples/blocks/B21P.weld";
-constexpr int kSections = 192;
+constexpr int kSections = 248;
 
 void BM_CheckBlock(benchmark::State& state) {
   weldc::CommonOptions options;
@@ -94,7 +94,7 @@ BENCHMARK(BM_CompileBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRe
 
 // `weldc simulate` of the block: every job along its whole path, with collision checks and the
 // placement tolerance. Sections the simulation refuses stop at their fault (the count is
-// reported: `simulated` of 192).
+// reported: `simulated` of 248).
 void BM_SimulateBlock(benchmark::State& state) {
   weldc::CompileOptions options;
   options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};

@@ -43,6 +43,7 @@ weldc_test(driver_test
   commands_test.cc
   import_test.cc
   cli_test.cc
+  output_test.cc
   readback_test.cc
   table2_test.cc
   teach_test.cc

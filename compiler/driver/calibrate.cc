@@ -396,10 +396,15 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
 
   std::string system = system_file(r.model, name, start->model, date, o.measurements);
   if (unfinished) system = fmt::format("// NOT A CALIBRATION: {}; written with --force.\n", *unfinished) + system;
+  // The report first: a system file is only written once its report is, and a report whose
+  // system file could not be written is taken back, so the two never disagree.
   std::string error;
-  if (!write_file_atomically(disk, o.output, system, &error) ||
-      (!o.report.empty() &&
-       !write_file_atomically(disk, o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error))) {
+  const bool reported =
+      o.report.empty() ||
+      write_file_atomically(disk, o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error);
+  if (!reported || !write_file_atomically(disk, o.output, system, &error)) {
+    std::string ignored;
+    if (reported && !o.report.empty()) disk.remove_all(o.report, &ignored);
     diags.error(DiagId::E0709, {}, error);
     return fail();
   }

@@ -95,6 +95,22 @@ TEST(Calibrate, WritesASystemThatMatchesTheRobotTouched) {
   EXPECT_EQ(report["outliers"].size(), 0u);
 }
 
+// The system file is written only with its report: when the report cannot be written there
+// is no .weld either, and no leftover of either.
+TEST(Calibrate, NoSystemFileWhenItsReportCannotBeWritten) {
+  const fs::path dir = scratch();
+  CalibrateOptions o;
+  o.robot = "mini6";
+  o.measurements = simulated(dir).string();
+  o.output = (dir / "cart09.weld").string();
+  o.report = (dir / "no-such-folder" / "cart09.json").string();
+  const CalibrateRun r = run(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("cannot write '" + (dir / "no-such-folder").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "touches.csv");
+}
+
 TEST(Calibrate, NamesTheCsvLinesOfMissedTouches) {
   const fs::path dir = scratch();
   const fs::path csv = simulated(dir);
@@ -140,8 +156,7 @@ TEST_P(CalibrateRefuses, WithALocatedErrorAndNoOutput) {
   const CalibrateRun r = run(o);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')), csv.string() + GetParam().message);
-  EXPECT_FALSE(fs::exists(o.output));
-  EXPECT_FALSE(fs::exists(o.output + ".tmp"));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path(), csv) << "nothing written but the table";
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,9 +1,12 @@
 #include "compiler/driver/output.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -28,13 +31,25 @@ bool RealDisk::make_dirs(const fs::path& dir, std::string* error) {
 }
 
 bool RealDisk::write_file(const fs::path& path, const std::string& contents, std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (out) out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-  if (out) out.close();
-  if (!out) {
-    *error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));
+  // POSIX calls, so that the reason is the errno of the call that failed (a stream's close may
+  // overwrite it, and "cannot write: Success" helps nobody).
+  auto fail = [&](int code) {
+    *error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(code));
     return false;
+  };
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return fail(errno);
+  for (size_t done = 0; done < contents.size();) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int code = errno;
+      ::close(fd);
+      return fail(code);
+    }
+    done += static_cast<size_t>(n);
   }
+  if (::close(fd) != 0) return fail(errno);
   return true;
 }
 
@@ -55,8 +70,25 @@ bool RealDisk::exists(const fs::path& path) {
   return fs::exists(fs::symlink_status(path, ec));
 }
 
+bool RealDisk::holds_other_than_a_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(path, ec);
+  return fs::exists(status) && !fs::is_regular_file(status);
+}
+
 bool write_file_atomically(Disk& disk, const fs::path& path, const std::string& contents, std::string* error) {
-  const fs::path temporary = path.string() + ".tmp";
+  if (disk.holds_other_than_a_file(path)) {
+    *error = fmt::format("cannot write '{}': it is not a regular file (a folder, a device, a pipe or a symlink), "
+                         "which weldc does not replace", path.string());
+    return false;
+  }
+  // Beside the target, so that the rename stays on one file system; named after this process
+  // so that two runs, or a user's own `X.tmp`, are never written over.
+  static std::atomic<unsigned> serial{0};
+  fs::path temporary;
+  do {
+    temporary = fmt::format("{}.weldc-{}-{}.tmp", path.string(), ::getpid(), serial++);
+  } while (disk.exists(temporary));
   if (disk.write_file(temporary, contents, error) && disk.rename(temporary, path, error)) return true;
   std::string ignored;
   disk.remove_all(temporary, &ignored);

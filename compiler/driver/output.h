@@ -21,6 +21,9 @@ class Disk {
   virtual bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
   virtual bool remove_all(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool exists(const std::filesystem::path& path) = 0;
+  // Something is at `path` that is not a regular file: a folder, a device, a pipe, a symlink
+  // (which replacing would turn into a file).
+  virtual bool holds_other_than_a_file(const std::filesystem::path& path) = 0;
 };
 
 class RealDisk : public Disk {
@@ -30,10 +33,12 @@ class RealDisk : public Disk {
   bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
   bool remove_all(const std::filesystem::path& path, std::string* error) override;
   bool exists(const std::filesystem::path& path) override;
+  bool holds_other_than_a_file(const std::filesystem::path& path) override;
 };
 
-// Writes `path` all at once: a temporary file beside it, then a rename, so that `path` is
-// the old file or the new one, never a part. On failure nothing is left behind.
+// Writes `path` all at once: a temporary file beside it (a name of weldc's own, never one a
+// user may have), then a rename, so that `path` is the old file or the new one, never a part.
+// Refuses a `path` that holds anything but a regular file. On failure nothing is left behind.
 bool write_file_atomically(Disk& disk, const std::filesystem::path& path, const std::string& contents,
                            std::string* error);
 

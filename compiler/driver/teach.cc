@@ -71,7 +71,8 @@ std::string with_joints(const std::string& text, const std::vector<Taught>& taug
     const size_t from = written ? t.point->joints->span.begin : t.point->at->span.end;
     const size_t to = written ? t.point->joints->span.end : from;
     out += text.substr(done, from - done);
-    out += (written ? "" : " ") + joints_text(t.joints);
+    if (!written) out += ' ';
+    out += joints_text(t.joints);
     done = to;
   }
   return out + text.substr(done);

@@ -1,7 +1,7 @@
 #include "compiler/front/file_reader.h"
 
+#include <algorithm>
 #include <fstream>
-#include <sstream>
 
 namespace weldc {
 
@@ -16,16 +16,30 @@ FileReader::Result RealFileReader::read(const fs::path& path, std::uintmax_t max
     r.status = Status::kDirectory;
     return r;
   }
-  r.size = fs::file_size(path, ec);
-  if (!ec && r.size > max_bytes) {
+  r.regular = fs::is_regular_file(status);
+  if (r.regular) {
+    r.size = fs::file_size(path, ec);
+    if (!ec && r.size > max_bytes) {
+      r.status = Status::kTooLarge;
+      return r;
+    }
+  }
+  // At most one byte past the limit, whatever the file is: a device (/dev/zero) or a pipe has
+  // no size to check first, and a regular file may grow while it is read.
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  char buffer[1 << 16];
+  while (in && text.size() <= max_bytes) {
+    in.read(buffer, static_cast<std::streamsize>(std::min<std::uintmax_t>(sizeof buffer, max_bytes + 1 - text.size())));
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+  }
+  if (text.size() > max_bytes) {
     r.status = Status::kTooLarge;
+    r.size = text.size();
     return r;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  r.status = (!in && !in.eof()) ? Status::kUnreadable : Status::kRead;
-  r.text = text.str();
+  r.status = (in.bad() || (!in && !in.eof())) ? Status::kUnreadable : Status::kRead;
+  r.text = std::move(text);
   return r;
 }
 

@@ -15,7 +15,8 @@ class FileReader {
   struct Result {
     Status status = Status::kMissing;
     std::string text;        // kRead
-    std::uintmax_t size = 0;  // kTooLarge: how large it is
+    std::uintmax_t size = 0;  // kTooLarge: how large it is (not regular: how much was read)
+    bool regular = true;      // false for a device or a pipe, which has no size of its own
   };
 
   virtual ~FileReader() = default;

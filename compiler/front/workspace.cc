@@ -91,12 +91,19 @@ std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
   FileReader::Result file = reader_->read(path, kMaxFileBytes);
   switch (file.status) {
     case FileReader::Status::kRead:
+      // A UTF-8 byte-order mark (spreadsheets write one before a CSV) is not part of the text.
+      if (file.text.starts_with("\xEF\xBB\xBF")) file.text.erase(0, 3);
       return std::move(file.text);
     case FileReader::Status::kMissing:
       return fail(DiagId::E0001, fmt::format("cannot read '{}': no such file", path.string()));
     case FileReader::Status::kDirectory:
       return fail(DiagId::E0001, fmt::format("cannot read '{}': it is a directory", path.string()));
     case FileReader::Status::kTooLarge:
+      if (!file.regular) {
+        return fail(DiagId::E0003, fmt::format("'{}' is not a regular file and gives more than the {} MB a weld file may "
+                                               "have: read no further",
+                                               path.string(), kMaxFileBytes >> 20));
+      }
       return fail(DiagId::E0003, fmt::format("'{}' is {:.1f} MB, more than the {} MB a weld file may have",
                                              path.string(), file.size / 1e6, kMaxFileBytes >> 20));
     case FileReader::Status::kUnreadable:

@@ -25,6 +25,7 @@ class DiscardingDisk : public weldc::Disk {
   bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
   bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
   bool exists(const std::filesystem::path&) override { return false; }
+  bool holds_other_than_a_file(const std::filesystem::path&) override { return false; }
 };
 
 }  // namespace

@@ -52,6 +52,23 @@ TEST(Cli, UsageErrorsExitTwo) {
             "Run with --help for more information.\n");
 }
 
+// A number no robot could have is refused before any kinematics: 1e308 degrees once gave a
+// pose of NaNs and exit 0.
+TEST(Cli, KinematicsRefuseNumbersNoRobotHas) {
+  const CliRun fk = weldc({"fk", "--robot", "cart01", "--joints", "1e308,0,0,0,0,0"});
+  EXPECT_EQ(fk.code, 2);
+  EXPECT_EQ(fk.out, "");
+  EXPECT_EQ(fk.err, "weldc fk: error: --joints: 1e+308 deg is no joint angle: beyond +-3600 deg\n"
+                    "Run with --help for more information.\n");
+  const CliRun ik = weldc({"ik", "--robot", "cart01", "--pose", "1e308,0,0,0,0,0"});
+  EXPECT_EQ(ik.code, 2);
+  EXPECT_EQ(ik.err, "weldc ik: error: --pose: 1e+308 mm is no position in [W]: beyond +-1e+06 mm\n"
+                    "Run with --help for more information.\n");
+  EXPECT_EQ(weldc({"ik", "--robot", "cart01", "--pose", "400,700,-100,0,0,1e9"}).code, 2);
+  EXPECT_EQ(weldc({"fk", "--robot", "cart01", "--joints", "100,0,0,0,0,0", "--rad"}).code, 2) << "100 rad: 16 turns";
+  EXPECT_EQ(weldc({"fk", "--robot", "cart01", "--joints", "10,-20,30,-40,50,-60"}).code, 0);
+}
+
 // An option that takes a list takes one value each time it is given: `--stdlib DIR` before
 // the manifest once swallowed the manifest.
 TEST(Cli, AListOptionTakesOneValueEachTime) {

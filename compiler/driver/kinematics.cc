@@ -1,4 +1,6 @@
 // weldc fk and weldc ik: a robot's forward and inverse kinematics at the command line.
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <fmt/format.h>
@@ -33,6 +35,29 @@ std::string list(const Joints& q, int decimals) {
   return out;
 }
 
+// The first of `values[first, first + count)` beyond `limit` (in the option's unit), said as
+// a usage error's message: such a number is a typo or an attack, and its sine and cosine are
+// noise (1e308 degrees gave a pose of NaNs).
+std::optional<std::string> beyond(const std::vector<double>& values, size_t first, size_t count, double limit,
+                                  const std::string& unit, const std::string& what) {
+  for (size_t i = first; i < first + count; ++i) {
+    if (std::abs(values[i]) > limit) {
+      return fmt::format("{:g} {} is no {}: beyond +-{:g} {}", values[i], unit, what, limit, unit);
+    }
+  }
+  return std::nullopt;
+}
+
+// Ten turns of a joint, a kilometre of [W]: beyond any robot on a cart.
+constexpr double kMaxTurnsDeg = 3600;
+constexpr double kMaxReachMm = 1e6;
+
+std::optional<std::string> beyond_angles(const std::vector<double>& values, size_t first, size_t count, bool radians,
+                                         const std::string& what) {
+  return radians ? beyond(values, first, count, deg(kMaxTurnsDeg), "rad", what)
+                 : beyond(values, first, count, kMaxTurnsDeg, "deg", what);
+}
+
 }  // namespace
 
 int run_fk(const std::string& robot, const std::string& joints, bool radians, const CommonOptions& options,
@@ -40,6 +65,7 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
   std::string why;
   const auto values = numbers(joints, kAxes, &why);
   if (!values) return usage_error(err, "fk", "--joints needs " + why);
+  if (const auto bad = beyond_angles(*values, 0, kAxes, radians, "joint angle")) return usage_error(err, "fk", "--joints: " + *bad);
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
   const std::optional<RobotModel> model = robot_from_argument(ws, robot);
@@ -81,10 +107,13 @@ int run_ik(const std::string& robot, const std::string& pose_text, const std::st
   std::string why;
   const auto pose = numbers(pose_text, 6, &why);
   if (!pose) return usage_error(err, "ik", "--pose needs " + why + ": x,y,z,rz,ry,rx");
+  if (const auto bad = beyond(*pose, 0, 3, kMaxReachMm, "mm", "position in [W]")) return usage_error(err, "ik", "--pose: " + *bad);
+  if (const auto bad = beyond_angles(*pose, 3, 3, radians, "angle of a pose")) return usage_error(err, "ik", "--pose: " + *bad);
   std::optional<std::vector<double>> seed;
   if (!seed_text.empty()) {
     seed = numbers(seed_text, kAxes, &why);
     if (!seed) return usage_error(err, "ik", "--seed needs " + why);
+    if (const auto bad = beyond_angles(*seed, 0, kAxes, radians, "joint angle")) return usage_error(err, "ik", "--seed: " + *bad);
   }
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));

@@ -58,11 +58,17 @@ Box box_of(const Value& v) {
   return b;
 }
 
-std::string format_value(const Value& v) {
+std::string format_value(const Value& v, int digits) {
   if (v.kind != Value::Kind::kNumber) return describe(v);
-  if (v.dimension == kAngle) return fmt::format("{:g} deg", in_degrees(v.x[0]));
+  if (v.dimension == kAngle) return fmt::format("{:.{}g} deg", in_degrees(v.x[0]), digits);
   const std::string unit = canonical_unit(v.dimension);
-  return fmt::format("{:g}{}{}", v.x[0], unit.empty() ? "" : " ", unit);
+  return fmt::format("{:.{}g}{}{}", v.x[0], digits, unit.empty() ? "" : " ", unit);
+}
+
+int digits_apart(const Value& a, const Value& b) {
+  int digits = 6;
+  while (digits < 17 && format_value(a, digits) == format_value(b, digits)) ++digits;
+  return digits;
 }
 
 std::optional<Unit> Evaluator::unit_of(const std::string& unit, Span span) {

@@ -50,8 +50,12 @@ std::string a_dimension(const Dimension& d);
 std::string describe(const Value& v);
 // A box value (a plate) as the runtime's solid.
 Box box_of(const Value& box);
-// A number as written back to the user: "320.5 mm", "45 deg", "0.2"; other values described.
-std::string format_value(const Value& v);
+// A number as written back to the user: "320.5 mm", "45 deg", "0.2" (`digits` significant
+// digits); other values described.
+std::string format_value(const Value& v, int digits = 6);
+// The significant digits (6 or more) that show `a` and `b` apart, where they differ: a value
+// a hair outside its range must not print as the bound it crossed.
+int digits_apart(const Value& a, const Value& b);
 
 // What a name means where an expression is evaluated: a value, or nothing (unknown).
 using Lookup = std::function<std::optional<Value>(const std::string&)>;

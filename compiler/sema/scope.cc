@@ -250,10 +250,12 @@ std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags,
     if (!v) continue;
     if (info.low && (*v < *info.low || *v > *info.high)) {
       const Value low = Value::number(*info.low, info.dimension), high = Value::number(*info.high, info.dimension);
+      const Value given_value = Value::number(*v, info.dimension);
+      const int digits = digits_apart(given_value, *v < *info.low ? low : high);
       Diagnostic& d = diags.error(DiagId::E0303, f.value->span,
                                   fmt::format("'{}' = {} is outside the range of section type '{}': {} .. {}", f.key.text,
-                                              format_value(Value::number(*v, info.dimension)), s.name.text,
-                                              format_value(low), format_value(high)));
+                                              format_value(given_value, digits), s.name.text, format_value(low, digits),
+                                              format_value(high, digits)));
       d.secondary.push_back({{info.decl->low->span.file, info.decl->low->span.begin, info.decl->high->span.end}, "the range"});
       continue;
     }

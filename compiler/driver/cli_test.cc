@@ -172,6 +172,25 @@ TEST(Compile, StrictRefusesATableWithoutAParametersColumn) {
   fs::remove_all(out);
 }
 
+// Blocks that would write one folder are neither written: with G1, g1 and G1 again, nothing
+// at all (the second of two once overwrote the first, exit 0). A block of its own beside them
+// still is.
+TEST(Compile, BlocksSharingAFolderAreNotWritten) {
+  const fs::path out = fs::temp_directory_path() / ("weldc-one-folder-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const CliRun run = weldc({"compile", "tests/cases/compile/fail_blocks_one_folder.weld", "-o", out.string()});
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find("[E0713]"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out / "G1"));
+  EXPECT_FALSE(fs::exists(out / "g1"));
+  const CliRun tables = weldc({"compile", "tests/cases/compile/lib/a+b.csv", "tests/cases/compile/lib/a_b.csv",
+                               "tests/cases/csv/warn_missing_columns.csv", "-o", out.string()});
+  EXPECT_EQ(tables.code, 1);
+  EXPECT_FALSE(fs::exists(out / "a_b"));
+  EXPECT_TRUE(fs::exists(out / "warn_missing_columns/cart01/S1.job")) << tables.err;
+  fs::remove_all(out);
+}
+
 // --robots: the systems the range rules try, the files' or the standard library's.
 TEST(Lint, RangeRulesTryTheRobotSystemsNamed) {
   const CliRun unknown = weldc({"lint", "stdlib/programs/vertical_fillet.weld", "--robots", "cart01,cart99"});

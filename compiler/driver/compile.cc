@@ -38,6 +38,31 @@ struct Work {
   SectionScene scene;  // --view: what its picture is drawn from
 };
 
+// Two blocks whose output folders would be one (`B21P` twice, `a b.csv` and `a_b.csv`, `G1`
+// and `g1` on a file system that ignores case): the second would overwrite the first, so
+// neither is written, each said at its name.
+void drop_blocks_sharing_a_folder(Diagnostics& diags, std::vector<const ast::Block*>& blocks) {
+  std::map<std::string, std::vector<const ast::Block*>> by_folder;
+  for (const ast::Block* b : blocks) by_folder[section_id_key(file_stem(b->name.text))].push_back(b);
+  std::set<const ast::Block*> dropped;
+  for (const auto& entry : by_folder) {
+    const std::vector<const ast::Block*>& same = entry.second;
+    if (same.size() < 2) continue;
+    for (size_t i = 1; i < same.size(); ++i) {
+      if (same[i]->name.text == same[0]->name.text) continue;  // declared twice: E0201 says so
+      Diagnostic& d = diags.error(DiagId::E0713, same[i]->name.span,
+                                  fmt::format("block '{}' would write the output folder '{}' that block '{}' writes",
+                                              same[i]->name.text, file_stem(same[i]->name.text), same[0]->name.text));
+      d.secondary.push_back({same[0]->name.span, "the other block"});
+      d.notes.push_back("neither is written: one would overwrite the other (folders are told apart without case, "
+                        "and characters a file name cannot hold become '_')");
+      d.help = "give the blocks names that differ in more than case or punctuation";
+    }
+    dropped.insert(same.begin(), same.end());
+  }
+  std::erase_if(blocks, [&](const ast::Block* b) { return dropped.count(b) > 0; });
+}
+
 // The declarations a block's sections share, checked and prepared once.
 class Resources {
  public:
@@ -502,6 +527,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     const bool columns = check_table_columns(ws, *b);
     return !check_table_units(ws, *b) || !columns;
   });
+  drop_blocks_sharing_a_folder(diags, resources.blocks);
   if (!manifests) {
     diags.error(DiagId::E0401, {}, "no block manifest among the files given").help =
         "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";

@@ -169,8 +169,8 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
   if (teach.in_place || teach.check) {
     const SourceFile& file = ws.sources().file(p.name.span.file);
     const std::string rewritten = with_joints(file.text(), taught);
+    if (rewritten == file.text()) return 0;
     if (teach.check) {
-      if (rewritten == file.text()) return 0;
       fmt::print(out, "{}: program '{}' is not what weldc teaches now:\n", file.path(), p.name.text);
       for (const Taught& t : taught) {
         if (!t.point->at) continue;
@@ -182,7 +182,6 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
       }
       return 1;
     }
-    if (rewritten == file.text()) return 0;
     RealDisk disk;
     std::string error;
     if (!write_file_atomically(disk, file.path(), rewritten, &error)) {

@@ -91,7 +91,7 @@ bool check_table_units(Workspace& ws, const ast::Block& b) {
                       a_dimension(unit->dimension), p.name.text, s.type.text, a_dimension(*want)));
       d.primary_label = "the unit of every row";
       d.secondary.push_back({p.dimension.span, "the parameter's dimension"});
-      d.help = fmt::format("write the column's unit as [{}]", canonical_unit(*want).empty() ? "" : canonical_unit(*want));
+      d.help = fmt::format("write the column's unit as [{}]", canonical_unit(*want));
       ok = false;
       break;  // one error for the column: every row has it
     }

@@ -4,13 +4,11 @@
 
 #include <fmt/format.h>
 
-
 namespace weldc {
 namespace {
 
 const Dimension kLength = Dimension::of(Dimension::kLength);
 const Dimension kAngle = Dimension::of(Dimension::kAngle);
-
 
 int size_of(Value::Kind k) {
   switch (k) {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
+#include "compiler/driver/test_files.h"
 #include "compiler/sema/robots.h"
 #include "runtime/testdata/paper_robots.h"
 
@@ -15,23 +15,9 @@ namespace weldc {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_files::read;
 
-// A folder of its own for each test: ctest runs them as parallel processes.
-fs::path scratch() {
-  const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / (std::string("weldc-calibrate-") + test->name() + "-" +
-                                                    std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch() { return testing_files::scratch("weldc-calibrate"); }
 
 struct CalibrateRun {
   int code;

@@ -8,18 +8,13 @@
 #include <unistd.h>
 
 #include "compiler/driver/commands.h"
+#include "compiler/driver/test_files.h"
 
 namespace weldc {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_files::read;
 
 // A job of the example block, imported as a pendant-taught vertical fillet program: the
 // golden file is what weldc writes; once its weaving condition has a speed, it checks clean.

@@ -2,33 +2,19 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
+
+#include "compiler/driver/test_files.h"
 
 namespace weldc {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_files::read;
 
-// A folder of its own for each test: ctest runs them as parallel processes.
-fs::path scratch() {
-  const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / (std::string("weldc-output-") + test->name() + "-" +
-                                                    std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch() { return testing_files::scratch("weldc-output"); }
 
 // The reason is the failing call's, not whatever errno a later call left ("Success").
 TEST(Output, AFailedWriteSaysWhyTheCallFailed) {

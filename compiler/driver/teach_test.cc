@@ -8,11 +8,13 @@
 #include <unistd.h>
 
 #include "compiler/driver/commands.h"
+#include "compiler/driver/test_files.h"
 
 namespace weldc {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_files::read;
 
 struct TeachRun {
   int code;
@@ -40,11 +42,6 @@ TeachRun teach(const std::string& text, const std::string& program, const std::v
   const TeachRun run = teach_file(file, program, TeachOptions{torches}, format);
   fs::remove(file);
   return run;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // A program of fixed points only needs no rules: teach prints its points as written. (It once

@@ -31,6 +31,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(CLI11 REQUIRED)
+# dtl (Debian's libdtl-dev) is header-only and has no CMake package: the unified diffs of
+# weldc fmt --diff.
+find_path(DTL_INCLUDE_DIR dtl/dtl.hpp REQUIRED DOC "dtl, the diff template library (libdtl-dev)")
 find_package(GTest 1.12 REQUIRED)
 
 enable_testing()

@@ -34,10 +34,14 @@ using pegtl::until;
 
 // --- Lexical -------------------------------------------------------------------------------
 
-// A comment runs from // to the end of the line.
-struct comment : seq<string<'/', '/'>, until<eolf>> {};
+// A comment runs from // to the end of the line (the line end is a blank of its own, so that
+// an empty line after a comment is seen as one).
+struct comment : seq<string<'/', '/'>, until<at<eolf>>> {};
+// An empty line: a line end followed by nothing but spaces up to the next. The parser keeps
+// these and the comments (compiler/front/ast.h, Trivia) for weldc fmt.
+struct empty_line : seq<one<'\n'>, star<one<' ', '\t', '\r'>>, at<one<'\n'>>> {};
 // Blanks: spaces, tabs, line ends and comments.
-struct blank : sor<one<' ', '\t', '\r', '\n'>, comment> {};
+struct blank : sor<empty_line, one<' ', '\t', '\r', '\n'>, comment> {};
 using sp = star<blank>;  // an alias, so that it is an optional part like any other
 
 // A character that may continue a name.
@@ -182,7 +186,7 @@ struct assign : one<'='> {};
 struct colon : one<':'> {};
 // The name of a field or property: any word, reserved ones too (speed = ..., end = ...).
 struct key_name : word {};
-struct field : seq<key_name, sp, opt<equals, sp, must<field_value>>> {};
+struct field : seq<key_name, opt<sp, equals, sp, must<field_value>>> {};
 struct close_brace : one<'}'> {};
 struct open_brace : one<'{'> {};
 // '{' where it must come.
@@ -236,8 +240,8 @@ struct range_to : string<'.', '.'> {};
 struct param_range : if_must<kw_in, sp, value, sp, range_to, sp, range_high> {};
 struct param_default : if_must<one<'='>, sp, value> {};
 // param height : length in 400 mm .. 900 mm = 600 mm "floor height"
-struct param_item : if_must<kw_param, sp, decl_name, sp, colon, sp, dimension_name, sp,
-                            opt<param_range, sp>, opt<param_default, sp>, opt<description>> {};
+struct param_item : if_must<kw_param, sp, decl_name, sp, colon, sp, dimension_name,
+                            opt<sp, param_range>, opt<sp, param_default>, opt<sp, description>> {};
 // let clear = 30 mm
 struct let_item : if_must<kw_let, sp, decl_name, sp, assign, sp, value> {};
 // require height >= 300 mm + 20 * floor_t "the torch needs room"

@@ -15,6 +15,10 @@ target_compile_definitions(compile_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOUR
 add_test(NAME TeachStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:weldc>
          bash ${PROJECT_SOURCE_DIR}/scripts/teach-stdlib --check)
 
+# The standard library and the examples are kept in weldc fmt's layout.
+add_test(NAME FmtStdlibAndExamples COMMAND $<TARGET_FILE:weldc> fmt --check stdlib examples
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every standard program compiles, path simulated, at every corner of its section type's
 # ranges (where the requirements hold) on cart01.
 add_test(NAME StdlibRangesOnCart01 COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/stdlib/ranges_check.py $<TARGET_FILE:weldc>)

@@ -19,6 +19,8 @@
 #include <unistd.h>
 
 #include "compiler/driver/compile.h"
+#include "compiler/driver/fmt.h"
+#include "compiler/front/format_testing.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/check.h"
@@ -268,6 +270,54 @@ TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {
   EXPECT_EQ(one.size(), size_t{kSections} + 8u);  // the jobs, six robot summaries, the block's, index.json
   EXPECT_EQ(one, tree(out / "j2"));
   EXPECT_EQ(one, tree(out / "j7"));
+}
+
+// weldc fmt changes the layout and nothing else: the example block and the standard library,
+// their layout scrambled, compile to the same files before and after they are formatted, and
+// to the same job files as the originals.
+TEST(CompileExample, AFormattedCopyCompilesToTheSameJobs) {
+  const fs::path out = scratch();
+  const fs::path copy = out / "copy";
+  for (const char* dir : {"stdlib", "examples/blocks"}) {
+    for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
+      if (!e.is_regular_file()) continue;
+      const fs::path to = copy / dir / fs::relative(e.path(), kRoot / dir);
+      fs::create_directories(to.parent_path());
+      const std::string text = read(e.path());
+      std::ofstream(to, std::ios::binary)
+          << (e.path().extension() == ".weld" ? format_testing::mangled(text, static_cast<uint32_t>(text.size())) : text);
+    }
+  }
+  auto compile_copy = [&](const fs::path& into) {
+    fs::current_path(copy);
+    CompileOptions options;
+    options.out_dir = into.string();
+    options.common.stdlib = {"stdlib"};
+    options.simulate = false;
+    std::ostringstream ignored;
+    const int code = run_compile({"examples/blocks/B21P.weld"}, options, ignored, ignored);
+    fs::current_path(kRoot);
+    return code;
+  };
+  ASSERT_EQ(compile_copy(out / "mangled"), 0);
+  RealDisk disk;
+  std::ostringstream fmt_out, fmt_err;
+  fs::current_path(copy);
+  ASSERT_EQ(run_fmt({"stdlib", "examples"}, {}, {}, disk, fmt_out, fmt_err), 0) << fmt_err.str();
+  ASSERT_EQ(run_fmt({"stdlib", "examples"}, {true, false}, {}, disk, fmt_out, fmt_err), 0) << fmt_out.str();
+  fs::current_path(kRoot);
+  ASSERT_EQ(compile_copy(out / "formatted"), 0);
+  const auto formatted = tree(out / "formatted");
+  EXPECT_EQ(formatted.size(), size_t{kSections} + 8u);
+  EXPECT_EQ(formatted, tree(out / "mangled"));
+  ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "original", 2, nullptr, {"ref"}, false).code, 0);
+  const auto original = tree(out / "original");
+  for (const auto& [name, text] : formatted) {
+    if (name.ends_with(".job")) EXPECT_EQ(text, original.at(name)) << name;
+  }
+  // And the formatted copy is the repository's text again, which is kept formatted.
+  EXPECT_EQ(read(copy / "stdlib/programs/boxing.weld"), read(kRoot / "stdlib/programs/boxing.weld"));
+  EXPECT_EQ(read(copy / "examples/blocks/B21P.weld"), read(kRoot / "examples/blocks/B21P.weld"));
 }
 
 TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {

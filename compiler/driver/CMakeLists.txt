@@ -4,6 +4,7 @@ add_library(weldc_driver
   check.cc
   cli.cc
   compile.cc
+  fmt.cc
   import.cc
   kinematics.cc
   lint.cc
@@ -20,6 +21,7 @@ add_library(weldc_driver
   ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
 target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_lint weldc_backends PRIVATE CLI11::CLI11)
+target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
 target_compile_definitions(weldc_driver PRIVATE WELDC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" WELDC_VERSION="${PROJECT_VERSION}")
 
 # weldc view's page is written for three.js r111, Debian 12's libjs-three: weldc copies it
@@ -45,6 +47,7 @@ weldc_test(driver_test
   commands_test.cc
   import_test.cc
   cli_test.cc
+  fmt_test.cc
   lsp_test.cc
   output_test.cc
   readback_test.cc

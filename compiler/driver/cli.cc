@@ -12,6 +12,7 @@
 #include "compiler/driver/calibrate.h"
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
+#include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
 #include "compiler/driver/lsp.h"
 #include "compiler/driver/table2.h"
@@ -220,6 +221,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "lsp", "a language server on stdin/stdout for editors: diagnostics as you type, hover, definition, completion (docs/editors.md)");
   lsp->add_option("--stdlib", stdlib, "a folder searched for the standard library first (repeatable)")
       ->allow_extra_args(false);
+  std::vector<std::string> formatted;
+  FmtOptions fmt_options;
+  CLI::App* fmt_command = app.add_subcommand(
+      "fmt", "weld files in their canonical layout (docs/fmt.md), in place; exit 0 / 1 / 2");
+  fmt_command->add_option("files", formatted, "the .weld files, or folders of them")->required();
+  fmt_command->add_flag("--check", fmt_options.check, "write nothing; list the files that would change, exit 1 if any");
+  fmt_command->add_flag("--diff", fmt_options.diff, "write nothing; print what would change as a unified diff");
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
   table2->add_option("--stdlib", stdlib, "a folder searched for the standard library first")->allow_extra_args(false);
@@ -297,6 +305,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return run_table2(stdlib_search_path(stdlib), out, err);
   }
   if (*lsp) return run_lsp(std::cin, out, stdlib_search_path(stdlib));
+  if (*fmt_command) {
+    RealDisk disk;
+    return run_fmt(formatted, fmt_options, options, disk, out, err);
+  }
   return 2;
 }
 

@@ -6,6 +6,7 @@ add_library(weldc_front
   csv_manifest.cc
   diagnostics.cc
   file_reader.cc
+  format.cc
   parallel.cc
   parse.cc
   source.cc
@@ -19,6 +20,7 @@ target_link_libraries(weldc_front PUBLIC weldc_grammar fmt::fmt nlohmann_json::n
 
 weldc_test(front_test
   diagnostics_test.cc
+  format_test.cc
   workspace_test.cc
   parse_test.cc
   units_test.cc

@@ -33,11 +33,13 @@ inline std::optional<int> variable_number(std::string_view name) {
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
-// 12.5 mm; `unit` is empty for a plain number.
+// 12.5 mm; `unit` is empty for a plain number. `text` is the number as written (0.50 stays
+// 0.50 when weldc fmt prints it).
 struct Number {
   double value = 0;
   std::string unit;
   Span unit_span;
+  std::string text;
 };
 // (a) groups; (a, b, c) lists; a unit after it applies to every element: (0, -10, 0) mm.
 struct List {
@@ -84,6 +86,7 @@ struct Field {
   Name key;
   ExprPtr value;
   ExprPtr high;
+  Span span;
 };
 struct Fields {
   std::vector<Field> items;
@@ -98,6 +101,7 @@ struct Numbered {
   Span number_span;
   bool assumed = false;
   Fields fields;
+  Span span;
 };
 struct SystemHeader {
   Name model;
@@ -114,6 +118,7 @@ struct Volume {
   Span part_span;
   bool assumed = false;
   Fields fields;
+  Span span;
 };
 
 // home 1 = joints(...) deg: a home position of the controller.
@@ -121,6 +126,7 @@ struct HomePosition {
   int number = 0;
   Span number_span;
   ExprPtr joints;
+  Span span;
 };
 
 struct Robot {
@@ -132,6 +138,7 @@ struct Robot {
   std::vector<Volume> volumes;
   std::vector<HomePosition> homes;
   std::vector<Field> properties;
+  Span span;
 };
 
 // --- section types and rules
@@ -142,10 +149,12 @@ struct Param {
   ExprPtr low, high;      // the allowed range, if given
   ExprPtr default_value;
   std::string description;
+  Span span;
 };
 struct Let {
   Name name;
   ExprPtr value;
+  Span span;
 };
 struct Require {
   ExprPtr condition;
@@ -155,16 +164,19 @@ struct Require {
 struct Plate {
   Name name;
   ExprPtr shape;
+  Span span;
 };
 struct Point {
   Name name;
   ExprPtr position;
+  Span span;
 };
 using SectionItem = std::variant<Param, Let, Require, Plate>;
 struct Section {
   Name name;
   std::string description;
   std::vector<SectionItem> items;
+  Span span;
 };
 using RulesItem = std::variant<Let, Point>;
 struct Rules {
@@ -179,10 +191,12 @@ struct TeachPoint {
   Name name;
   std::optional<Name> at;  // the H-point it is bound to; empty: fixed
   ExprPtr joints;          // null for a bound point not taught yet (`T01 at H1`)
+  Span span;
 };
 struct Condition {
   Name name;
   Fields fields;
+  Span span;
 };
 struct Home {
   int number = 0;
@@ -236,6 +250,9 @@ struct Program {
   std::vector<TeachPoint> teach;
   std::vector<Condition> conditions;
   std::vector<Instruction> body;
+  Span span;
+  // Where the `proven on`, `taught on`, `teach {` and `do {` items start (invalid if absent).
+  Span proven_span, taught_span, teach_span, do_span;
 };
 
 // --- block manifests
@@ -261,6 +278,7 @@ struct Block {
     Span unit_span;
   };
   std::vector<Column> columns;
+  Span span;
 };
 
 // --- files
@@ -273,10 +291,20 @@ struct Import {
 
 using Declaration = std::variant<Robot, Section, Rules, Program, Block>;
 
+// What the grammar skips between tokens and weldc fmt keeps: a comment (its text from // to
+// the end of its line) or an empty line (the span of its spaces, if any). In source order.
+struct Trivia {
+  enum class Kind { kComment, kEmptyLine };
+  Kind kind = Kind::kComment;
+  Span span;
+  std::string text;  // a comment's, without the line end
+};
+
 struct File {
   int source = -1;
   std::vector<Import> imports;
   std::vector<Declaration> declarations;
+  std::vector<Trivia> trivia;
 };
 
 }  // namespace weldc::ast

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 #include <tao/pegtl/contrib/limit_depth.hpp>
@@ -47,14 +48,47 @@ using selector = pt::selector<
         g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
         g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
         g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
-        g::block_decl, g::block_section, g::section_program, g::description, g::source_data>,
+        g::block_decl, g::block_section, g::section_program, g::description, g::source_data,
+        g::teach_item, g::do_item>,
     fold::on<g::expression, g::value, g::range_high, g::offset, g::field_value, g::comparison,
              g::compared, g::sum, g::term, g::product, g::operand, g::unary, g::postfix,
              g::with_unit>>;
 
+// The comments and empty lines the parse went over, by where they start: a comment passed
+// over by a branch that failed is passed over again by the one that succeeds, and kept once.
+struct TriviaSink {
+  int file = -1;
+  std::map<uint32_t, ast::Trivia> by_offset;
+
+  void add(ast::Trivia::Kind kind, uint32_t begin, uint32_t end, std::string text) {
+    by_offset.try_emplace(begin, ast::Trivia{kind, {file, begin, end}, std::move(text)});
+  }
+};
+
 // Every rule counts towards the depth limit, so that no input can exhaust the stack.
 template <typename>
 struct depth_action : pegtl::limit_depth<kMaxRuleDepth> {};
+
+template <>
+struct depth_action<g::comment> : pegtl::limit_depth<kMaxRuleDepth> {
+  template <typename ActionInput, typename... Rest>
+  static void apply(const ActionInput& in, TriviaSink& sink, Rest&&...) {
+    std::string_view text = in.string_view();
+    while (!text.empty() && (text.back() == '\r' || text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+    const auto begin = static_cast<uint32_t>(in.iterator().byte);
+    sink.add(ast::Trivia::Kind::kComment, begin, begin + static_cast<uint32_t>(text.size()), std::string(text));
+  }
+};
+
+template <>
+struct depth_action<g::empty_line> : pegtl::limit_depth<kMaxRuleDepth> {
+  template <typename ActionInput, typename... Rest>
+  static void apply(const ActionInput& in, TriviaSink& sink, Rest&&...) {
+    // The empty line starts after the line end that the rule begins with.
+    const auto begin = static_cast<uint32_t>(in.iterator().byte) + 1;
+    sink.add(ast::Trivia::Kind::kEmptyLine, begin, begin + static_cast<uint32_t>(in.size()) - 1, "");
+  }
+};
 
 // Walks the parse tree of one file into its AST.
 class Converter {
@@ -156,7 +190,7 @@ class Converter {
     auto e = std::make_unique<ast::Expr>();
     e->span = full_span(n);
     if (n.is_type<g::number>()) {
-      e->node = ast::Number{number(n), "", {}};
+      e->node = ast::Number{number(n), "", {}, n.string()};
     } else if (n.is_type<g::reference>()) {
       e->node = ast::Reference{n.string()};
     } else if (n.is_type<g::string_literal>()) {
@@ -213,6 +247,7 @@ class Converter {
 
   ast::Field field(const Node& n) {
     ast::Field f;
+    f.span = span(n);
     f.key = name(*n.children.front());
     if (n.children.size() >= 2) {
       // field_value folds to the value alone, or keeps [value, range_high].
@@ -244,6 +279,7 @@ class Converter {
 
   ast::Robot robot(const Node& n) {
     ast::Robot r;
+    r.span = span(n);
     r.name = name(*child<g::decl_name>(n));
     r.description = description_of(n);
     if (n.is_type<g::system_decl>()) {
@@ -258,6 +294,7 @@ class Converter {
     for (const auto& c : n.children) {
       if (c->is_type<g::link_item>() || c->is_type<g::joint_item>()) {
         ast::Numbered item;
+        item.span = span(*c);
         const Node& number = *child<g::link_number>(*c);
         item.number = integer(number);
         item.number_span = span(number);
@@ -266,6 +303,7 @@ class Converter {
         (c->is_type<g::link_item>() ? r.links : r.joints).push_back(std::move(item));
       } else if (c->is_type<g::volume_item>()) {
         ast::Volume v;
+        v.span = span(*c);
         const Node& part = *c->children.at(0);
         v.part_span = span(part);
         if (part.is_type<g::volume_link>()) {
@@ -281,7 +319,7 @@ class Converter {
         r.volumes.push_back(std::move(v));
       } else if (c->is_type<g::home_item>()) {
         const Node& number = *child<g::home_position>(*c);
-        r.homes.push_back({integer(number), span(number), expr(*c->children.at(1))});
+        r.homes.push_back({integer(number), span(number), expr(*c->children.at(1)), span(*c)});
       } else if (c->is_type<g::property>()) {
         r.properties.push_back(field(*c));
       }
@@ -289,16 +327,18 @@ class Converter {
     return r;
   }
 
-  ast::Let let(const Node& n) { return {name(*n.children[0]), expr(*n.children[1])}; }
+  ast::Let let(const Node& n) { return {name(*n.children[0]), expr(*n.children[1]), span(n)}; }
 
   ast::Section section(const Node& n) {
     ast::Section s;
+    s.span = span(n);
     s.name = name(*child<g::decl_name>(n));
     s.description = description_of(n);
     for (const auto& c : n.children) {
       const Node& item = *c;
       if (item.is_type<g::param_item>()) {
         ast::Param p;
+        p.span = span(item);
         p.name = name(*item.children[0]);
         p.dimension = name(*item.children[1]);
         if (const Node* range = child<g::param_range>(item)) {
@@ -313,7 +353,7 @@ class Converter {
       } else if (item.is_type<g::require_item>()) {
         s.items.emplace_back(ast::Require{expr(*item.children[0]), description_of(item), span(item)});
       } else if (item.is_type<g::plate_item>()) {
-        s.items.emplace_back(ast::Plate{name(*item.children[0]), expr(*item.children[1])});
+        s.items.emplace_back(ast::Plate{name(*item.children[0]), expr(*item.children[1]), span(item)});
       }
     }
     return s;
@@ -327,7 +367,7 @@ class Converter {
       if (c->is_type<g::let_item>()) {
         r.items.emplace_back(let(*c));
       } else if (c->is_type<g::point_item>()) {
-        r.items.emplace_back(ast::Point{name(*c->children[0]), expr(*c->children[1])});
+        r.items.emplace_back(ast::Point{name(*c->children[0]), expr(*c->children[1]), span(*c)});
       }
     }
     return r;
@@ -375,14 +415,9 @@ class Converter {
     return in;
   }
 
-  static bool is_instruction(const Node& n) {
-    return n.is_type<g::home>() || n.is_type<g::movej>() || n.is_type<g::movel>() ||
-           n.is_type<g::movec>() || n.is_type<g::imov>() || n.is_type<g::touch>() ||
-           n.is_type<g::getp>() || n.is_type<g::arc_on>() || n.is_type<g::arc_off>();
-  }
-
   ast::Program program(const Node& n) {
     ast::Program p;
+    p.span = span(n);
     p.name = name(*child<g::decl_name>(n));
     p.section = name(*child<g::section_type_name>(n));
     p.description = description_of(n);
@@ -390,26 +425,36 @@ class Converter {
       const Node& item = *c;
       if (item.is_type<g::proven_item>()) {
         p.proven_on = fields(*item.children[0]);
+        p.proven_span = span(item);
       } else if (item.is_type<g::taught_item>()) {
         p.taught_on = name(*item.children[0]);
-      } else if (item.is_type<g::teach_point>()) {
-        ast::TeachPoint t;
-        t.name = name(*item.children[0]);
-        if (const Node* at = child<g::bound_to>(item)) t.at = name(*at->children[0]);
-        const Node& last = *item.children.back();
-        if (!last.is_type<g::bound_to>()) t.joints = expr(last);  // a bound point not taught yet has none
-        p.teach.push_back(std::move(t));
+        p.taught_span = span(item);
+      } else if (item.is_type<g::teach_item>()) {
+        if (!p.teach_span.valid()) p.teach_span = span(item);
+        for (const auto& point : item.children) p.teach.push_back(teach_point(*point));
       } else if (item.is_type<g::condition_item>()) {
-        p.conditions.push_back({name(*item.children[0]), fields(*item.children[1])});
-      } else if (is_instruction(item)) {
-        p.body.push_back(instruction(item));
+        p.conditions.push_back({name(*item.children[0]), fields(*item.children[1]), span(item)});
+      } else if (item.is_type<g::do_item>()) {
+        if (!p.do_span.valid()) p.do_span = span(item);
+        for (const auto& op : item.children) p.body.push_back(instruction(*op));
       }
     }
     return p;
   }
 
+  ast::TeachPoint teach_point(const Node& n) {
+    ast::TeachPoint t;
+    t.span = span(n);
+    t.name = name(*n.children[0]);
+    if (const Node* at = child<g::bound_to>(n)) t.at = name(*at->children[0]);
+    const Node& last = *n.children.back();
+    if (!last.is_type<g::bound_to>()) t.joints = expr(last);  // a bound point not taught yet has none
+    return t;
+  }
+
   ast::Block block(const Node& n) {
     ast::Block b;
+    b.span = span(n);
     b.name = name(*child<g::decl_name>(n));
     b.description = description_of(n);
     for (const auto& c : n.children) {
@@ -436,7 +481,8 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
   const SourceFile& file = sources.file(source);
   pegtl::memory_input in(file.text().data(), file.text().size(), file.path());
   try {
-    const auto root = pt::parse<g::file, selector, depth_action, g::control>(in);
+    TriviaSink trivia{source, {}};
+    const auto root = pt::parse<g::file, selector, depth_action, g::control>(in, trivia);
     if (!root) {
       diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
       return std::nullopt;
@@ -444,6 +490,8 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
     const int errors_before = diags.error_count();
     ast::File out = Converter(source, diags).convert(*root);
     if (diags.error_count() > errors_before) return std::nullopt;
+    out.trivia.reserve(trivia.by_offset.size());
+    for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));
     return out;
   } catch (const pegtl::parse_error& e) {
     const pegtl::position& p = e.positions().front();

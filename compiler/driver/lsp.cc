@@ -10,6 +10,7 @@
 
 #include "compiler/driver/lsp_names.h"
 #include "compiler/front/file_reader.h"
+#include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 #include "compiler/sema/check.h"
@@ -26,6 +27,7 @@ constexpr int kInvalidRequest = -32600;
 constexpr int kMethodNotFound = -32601;
 constexpr int kInvalidParams = -32602;
 constexpr int kServerNotInitialized = -32002;
+constexpr int kRequestFailed = -32803;
 
 // The open documents, in front of the file system: what the editor shows is what is
 // checked, saved or not, and the files it imports are read from disk as usual.
@@ -322,6 +324,7 @@ class Server {
                        {"hoverProvider", true},
                        {"definitionProvider", true},
                        {"referencesProvider", true},
+                       {"documentFormattingProvider", true},
                        {"completionProvider", Json::object()}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
@@ -388,10 +391,31 @@ class Server {
         }
       }
       reply(id, items);
+    } else if (method == "textDocument/formatting") {
+      format(id, params.at("textDocument").at("uri"));
     } else if (request) {
       reply_error(id, kMethodNotFound, fmt::format("weldc lsp does not do '{}'", method));
     }
     // Other notifications ($/cancelRequest, initialized, didSave, ...) need nothing.
+  }
+
+  // The document in weldc fmt's layout: one edit that replaces it all, none if it is already.
+  // A document that does not parse is not formatted (its diagnostics say why).
+  void format(const Json& id, const std::string& uri) {
+    const auto open = documents_.text.find(documents_.identity(path_of(uri)));
+    if (open == documents_.text.end()) return reply_error(id, kRequestFailed, "the document is not open");
+    const std::string& text = open->second;
+    SourceManager sources;
+    Diagnostics diags;
+    const std::optional<std::string> formatted = format_source(sources, sources.add(path_of(uri), text), diags);
+    if (!formatted) {
+      const Diagnostic& error = diags.all().front();
+      const int line = sources.file(0).line_column(error.span.begin).line;
+      return reply_error(id, kRequestFailed, fmt::format("not formatted: line {}: {}", line, error.message));
+    }
+    if (*formatted == text) return reply(id, Json::array());
+    const Json whole = {{"start", position_of(text, 0)}, {"end", position_of(text, static_cast<uint32_t>(text.size()))}};
+    reply(id, Json::array({{{"range", whole}, {"newText", *formatted}}}));
   }
 
   void publish(const std::string& uri) {

@@ -1,6 +1,7 @@
 #include "compiler/driver/lsp.h"
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -79,7 +80,7 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
   EXPECT_EQ(s.replies[0]["result"]["capabilities"],
             Json::parse(R"({"textDocumentSync": {"openClose": true, "change": 2}, "documentSymbolProvider": true,
                             "hoverProvider": true, "definitionProvider": true, "referencesProvider": true,
-                            "completionProvider": {}})"));
+                            "documentFormattingProvider": true, "completionProvider": {}})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -296,6 +297,34 @@ TEST(Lsp, LintFindingsAreDiagnosedToo) {
   EXPECT_EQ(diagnostics[0]["code"], "unused-condition");
   EXPECT_EQ(diagnostics[0]["severity"], 2);
   EXPECT_EQ(diagnostics[0]["range"]["start"], Json::parse(R"({"line": 19, "character": 12})"));
+}
+
+// Formatting through weldc fmt: one edit replacing the document; none when it is formatted;
+// a refusal, with the line, when it does not parse.
+TEST(Lsp, FormattingGivesTheDocumentInWeldcFmtsLayout) {
+  const std::string uri = "file:///nowhere/rules.weld";
+  auto open = [](const std::string& u, const std::string& text) {
+    return framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", u}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}));
+  };
+  auto formatting = [](int id, const std::string& u) {
+    return framed(request(id, "textDocument/formatting",
+                          {{"textDocument", {{"uri", u}}}, {"options", {{"tabSize", 2}, {"insertSpaces", true}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + open(uri, "rules for s {\n let a=1 mm // one\n}") +
+                          formatting(2, uri) + open("file:///nowhere/tidy.weld", "rules for s {\n  let a = 1 mm\n}\n") +
+                          formatting(3, "file:///nowhere/tidy.weld") +
+                          open("file:///nowhere/broken.weld", "rules for s {\n  let = 1 mm\n}\n") +
+                          formatting(4, "file:///nowhere/broken.weld") + formatting(5, "file:///nowhere/closed.weld"));
+  std::map<int, Json> replies;
+  for (const Json& r : s.replies) {
+    if (r.contains("id")) replies[r["id"].get<int>()] = r;
+  }
+  EXPECT_EQ(replies[2]["result"], Json::parse(R"([{"range": {"start": {"line": 0, "character": 0},
+                                                              "end": {"line": 2, "character": 1}},
+                                                    "newText": "rules for s {\n  let a = 1 mm  // one\n}\n"}])"));
+  EXPECT_EQ(replies[3]["result"], Json::array());
+  EXPECT_EQ(replies[4]["error"], Json::parse(R"({"code": -32803, "message": "not formatted: line 2: expected a name"})"));
+  EXPECT_EQ(replies[5]["error"], Json::parse(R"({"code": -32803, "message": "the document is not open"})"));
 }
 
 // The end of the input ends the server, even inside a message.

@@ -1,6 +1,7 @@
 // Compile throughput: `weldc compile` of the example block B21P (248 sections, 1 488
 // retargeted teaching points), with files kept in memory so that the disk is not what is
-// measured; `weldc lint` of the standard library over its ranges on the six example systems. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
+// measured; `weldc lint` of the standard library over its ranges on the six example systems;
+// weldc lsp's round trip and weldc fmt's formatting. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
 // check), the front end alone. Reports sections/s and IK solves/s. The whole ship is
 // tests/bench/ship (a script: it writes to disk and measures peak memory).
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
 #include "compiler/driver/lsp.h"
+#include "compiler/front/format.h"
 #include "compiler/lint/lint.h"
 
 namespace {
@@ -94,6 +96,40 @@ void BM_LspDiagnosticsRoundTrip(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * (kEdits + 1));
 }
 BENCHMARK(BM_LspDiagnosticsRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// weldc fmt's work without the disk: files read once, then parsed and formatted each
+// iteration; the example block (248 sections) alone, and every file of the standard library.
+void format_files(benchmark::State& state, const std::vector<std::string>& files) {
+  std::vector<std::string> texts;
+  size_t bytes = 0;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    texts.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes += texts.back().size();
+  }
+  for (auto _ : state) {
+    weldc::SourceManager sources;
+    weldc::Diagnostics diags;
+    for (size_t i = 0; i < texts.size(); ++i) {
+      const std::optional<std::string> out = weldc::format_source(sources, sources.add(files[i], texts[i]), diags);
+      if (!out) state.SkipWithError("a file does not parse");
+      benchmark::DoNotOptimize(out);
+    }
+  }
+  state.counters["MB/s"] = benchmark::Counter(static_cast<double>(bytes) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["files"] = static_cast<double>(files.size());
+}
+void BM_FormatBlock(benchmark::State& state) { format_files(state, {kManifest}); }
+BENCHMARK(BM_FormatBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_FormatStdlib(benchmark::State& state) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(WELDC_SOURCE_DIR "/stdlib")) {
+    if (e.path().extension() == ".weld") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  format_files(state, files);
+}
+BENCHMARK(BM_FormatStdlib)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // `weldc lint` of the whole standard library on the six robot systems of the example: every
 // rule, the range rules compiling each program (its path simulated) at its type's corners and

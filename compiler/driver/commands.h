@@ -28,7 +28,8 @@ int run_ik(const std::string& robot, const std::string& pose, const std::string&
 // point's joints from the taught-on robot's IK at its H-point, with the torch orientation given
 // (pose angles in [W], degrees), seeded by the point before it; fixed points as written.
 // Printed; or written into the program's file (--in-place: only the joints change, comments
-// and layout are kept); or compared with it (--check: exit 1 and each point that differs).
+// and layout are kept, and a file in weldc fmt's layout stays in it); or compared with it
+// (--check: exit 1 and each point that differs).
 struct TeachOptions {
   std::vector<std::string> torches;
   bool in_place = false;

@@ -4,7 +4,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
+
+#include "compiler/driver/test_files.h"
 
 namespace weldc {
 namespace {
@@ -24,12 +25,8 @@ struct FmtRun {
 class FmtCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("weldc-fmt-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-            std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     previous_ = fs::current_path();
+    dir_ = testing_files::scratch("weldc-fmt");
     fs::current_path(dir_);
   }
   void TearDown() override {
@@ -41,10 +38,7 @@ class FmtCommand : public ::testing::Test {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << text;
   }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
+  static std::string read(const fs::path& path) { return testing_files::read(path); }
   static FmtRun fmt(std::vector<std::string> files, bool check = false, bool diff = false) {
     RealDisk disk;
     std::ostringstream out, err;

@@ -10,6 +10,7 @@
 
 #include "compiler/driver/commands.h"
 #include "compiler/driver/output.h"
+#include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
@@ -168,7 +169,16 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
 
   if (teach.in_place || teach.check) {
     const SourceFile& file = ws.sources().file(p.name.span.file);
-    const std::string rewritten = with_joints(file.text(), taught);
+    std::string rewritten = with_joints(file.text(), taught);
+    // A file kept in weldc fmt's layout stays in it: the joints written can widen the teach
+    // table's columns.
+    if (const ast::File* parsed = ws.file(p.name.span.file); parsed && format(*parsed, file) == file.text()) {
+      SourceManager sources;
+      Diagnostics ignored;
+      if (std::optional<std::string> formatted = format_source(sources, sources.add(file.path(), rewritten), ignored)) {
+        rewritten = std::move(*formatted);
+      }
+    }
     if (rewritten == file.text()) return 0;
     if (teach.check) {
       fmt::print(out, "{}: program '{}' is not what weldc teaches now:\n", file.path(), p.name.text);

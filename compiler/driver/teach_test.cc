@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "compiler/driver/commands.h"
+#include "compiler/driver/fmt.h"
 #include "compiler/driver/test_files.h"
 
 namespace weldc {
@@ -157,6 +158,37 @@ TEST(Teach, InPlaceWritesOnlyTheJoints) {
   // Taught again: the joints are replaced where they are, and the file is the same.
   EXPECT_EQ(teach_file(file, "fresh", {{"T02=-45,-45,180"}, true, false}).code, 0);
   EXPECT_EQ(read(file), want);
+  fs::remove(file);
+}
+
+// weldc fmt --check of `file`: 0 if it is in the canonical layout.
+int fmt_check(const fs::path& file) {
+  RealDisk disk;
+  std::ostringstream out, err;
+  return run_fmt({file.string()}, {true, false}, {}, disk, out, err);
+}
+
+// A file kept in weldc fmt's layout stays in it: the joints written widen the teach table's
+// third column, and its comments line up after them.
+TEST(Teach, InPlaceKeepsAFormattedFileFormatted) {
+  const fs::path file = program_file("formatted");
+  std::ofstream(file) << "import rules/vertical_fillet\nimport robots/mini6\n\n"
+                          "program formatted for vertical_fillet {\n"
+                          "  proven on { depth = 330 mm }\n"
+                          "  taught on mini6\n"
+                          "  teach {\n"
+                          "    T00 fixed joints(0, -28.84, 62.09, 0, -96.25, 0) deg  // clear of the cart\n"
+                          "    T02 at H2                                             // the top corner\n"
+                          "  }\n"
+                          "  do {\n    movej T00 speed 20 %\n    movel T02 speed 50 mm/s\n  }\n}\n";
+  ASSERT_EQ(fmt_check(file), 0) << "the test's program is formatted";
+  const TeachRun run = teach_file(file, "formatted", {{"T02=-45,-45,180"}, true, false});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(read(file).find("    T00 fixed joints(0, -28.84, 62.09, 0, -96.25, 0) deg              // clear of the cart\n"
+                            "    T02 at H2 joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg  // the top corner\n"),
+            std::string::npos)
+      << read(file);
+  EXPECT_EQ(fmt_check(file), 0);
   fs::remove(file);
 }
 

@@ -12,6 +12,8 @@ namespace weldc {
 namespace {
 
 constexpr int kIndent = 2;
+// The table of a program's teaching points (whose rows start with each point's own name).
+constexpr const char* kTeachTable = "teach";
 
 // One line of the output before alignment. A row of a table (consecutive lines with the
 // same non-empty `table`, indent and number of cells) has its cells padded to the widest of
@@ -274,7 +276,7 @@ class Printer {
       items.emplace_back(p.teach_span.begin, [&] {
         braced(p.teach_span, "teach", p.teach.empty(), [&] {
           for (const ast::TeachPoint& t : p.teach) {
-            code(t.span, {t.name.text, t.at ? "at " + t.at->text : "fixed", t.joints ? expr(*t.joints) : ""}, "teach");
+            code(t.span, {t.name.text, t.at ? "at " + t.at->text : "fixed", t.joints ? expr(*t.joints) : ""}, kTeachTable);
           }
         });
       });
@@ -367,8 +369,11 @@ class Printer {
       i = end;
     }
     // Trailing comments of consecutive lines of one kind (the same first word and indent:
-    // lets, points, volumes) line up two spaces after the longest.
-    auto kind = [&](size_t k) { return std::string_view(text[k]).substr(0, text[k].find(' ')); };
+    // lets, points, volumes; or rows of one teach table) line up two spaces after the longest.
+    auto kind = [&](size_t k) {
+      if (lines_[k].table == kTeachTable) return std::string_view(kTeachTable);
+      return std::string_view(text[k]).substr(0, text[k].find(' '));
+    };
     for (size_t i = 0; i < lines_.size();) {
       size_t end = i;
       size_t column = 0;

@@ -61,16 +61,17 @@ void BM_CheckBlock(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// weldc lsp with the example block open (248 sections): the round trip from an edit (one
-// digit of a section's depth, as an editor sends it: incremental) to its diagnostics, ten
-// edits and the opening per session. items/s is round trips per second.
-void BM_LspDiagnosticsRoundTrip(benchmark::State& state) {
-  std::ifstream in(kManifest);
+// weldc lsp with a document open: the round trip from an edit (the middle digit of a depth, as an
+// editor sends it: incremental) to its diagnostics, ten edits and the opening per session;
+// items/s is round trips per second. The example block (248 sections), and a standard
+// program of the stdlib (which is linted too, as the server lints a document holding one).
+void lsp_round_trip(benchmark::State& state, const std::string& path) {
+  std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const size_t at = text.find("depth = ");
   const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-  const int character = static_cast<int>(at - text.rfind('\n', at) - 1 + 8);
-  const std::string uri = "file://" + std::string(kManifest);
+  const int character = static_cast<int>(at - text.rfind('\n', at) - 1 + 9);  // the middle digit
+  const std::string uri = "file://" + path;
   auto framed = [](const nlohmann::json& m) {
     const std::string body = m.dump();
     return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
@@ -91,11 +92,16 @@ void BM_LspDiagnosticsRoundTrip(benchmark::State& state) {
     std::istringstream input(session);
     std::ostringstream output;
     if (weldc::run_lsp(input, output, {WELDC_SOURCE_DIR "/stdlib"}) != 0) state.SkipWithError("weldc lsp failed");
-    if (output.str().find("\"severity\":1") != std::string::npos) state.SkipWithError("the block has errors");
+    if (output.str().find("\"severity\":1") != std::string::npos) state.SkipWithError("the document has errors");
   }
   state.SetItemsProcessed(state.iterations() * (kEdits + 1));
 }
+void BM_LspDiagnosticsRoundTrip(benchmark::State& state) { lsp_round_trip(state, kManifest); }
 BENCHMARK(BM_LspDiagnosticsRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_LspDiagnosticsRoundTripProgram(benchmark::State& state) {
+  lsp_round_trip(state, WELDC_SOURCE_DIR "/stdlib/programs/combined.weld");
+}
+BENCHMARK(BM_LspDiagnosticsRoundTripProgram)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // weldc fmt's work without the disk: files read once, then parsed and formatted each
 // iteration; the example block (248 sections) alone, and every file of the standard library.

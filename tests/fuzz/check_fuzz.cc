@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes through the parser and the checker, as `weldc check` would
 // see them in a file; and whatever checks clean through `weldc compile` with every target,
-// since what check accepts must never crash compile. Built by tests/fuzz/run with clang's
+// since what check accepts must never crash compile; and whatever parses through `weldc fmt`,
+// whose text must parse again and format to itself. Built by tests/fuzz/run with clang's
 // -fsanitize=fuzzer,address,undefined.
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include "compiler/backends/backend.h"
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
+#include "compiler/front/format.h"
 
 namespace {
 
@@ -34,9 +36,20 @@ class DiscardingDisk : public weldc::Disk {
   }
 };
 
+// weldc fmt on the bytes, if they parse: its text parses and is its own format.
+void format_twice(const std::string& text) {
+  weldc::SourceManager sources;
+  weldc::Diagnostics diags;
+  const std::optional<std::string> once = weldc::format_source(sources, sources.add("fuzz.weld", text), diags);
+  if (!once) return;
+  const std::optional<std::string> twice = weldc::format_source(sources, sources.add("fuzz.weld", *once), diags);
+  if (!twice || *twice != *once) __builtin_trap();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  format_twice(std::string(reinterpret_cast<const char*>(data), size));
   // Through real files, so that reading, UTF-8 checks, imports and all are exercised; the
   // same bytes as a weld file and as a CSV manifest.
   static const std::string stem =

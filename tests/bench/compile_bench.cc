@@ -61,16 +61,17 @@ void BM_CheckBlock(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// weldc lsp with a document open: the round trip from an edit (the middle digit of a depth, as an
-// editor sends it: incremental) to its diagnostics, ten edits and the opening per session;
-// items/s is round trips per second. The example block (248 sections), and a standard
-// program of the stdlib (which is linted too, as the server lints a document holding one).
-void lsp_round_trip(benchmark::State& state, const std::string& path) {
+// weldc lsp with a document open: the round trip from an edit (one character, as an editor
+// sends it: incremental) to its diagnostics, ten edits and the opening per session; items/s is
+// round trips per second. The example block (248 sections; the middle digit of a depth), and
+// a standard program of the stdlib (a letter of its first comment: its values are its standard
+// member's), which is linted too, as the server lints a document holding one.
+void lsp_round_trip(benchmark::State& state, const std::string& path, const std::string& anchor, const char* edits[2]) {
   std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t at = text.find("depth = ");
+  const size_t at = text.find(anchor);
   const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-  const int character = static_cast<int>(at - text.rfind('\n', at) - 1 + 9);  // the middle digit
+  const int character = static_cast<int>(at - (at == 0 ? -1 : text.rfind('\n', at)) - 1 + anchor.size());
   const std::string uri = "file://" + path;
   auto framed = [](const nlohmann::json& m) {
     const std::string body = m.dump();
@@ -85,7 +86,7 @@ void lsp_round_trip(benchmark::State& state, const std::string& path) {
                                   {"end", {{"line", line}, {"character", character + 1}}}};
     session += framed({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
                        {"params", {{"textDocument", {{"uri", uri}, {"version", k + 2}}},
-                                   {"contentChanges", {{{"range", range}, {"text", k % 2 ? "3" : "4"}}}}}}});
+                                   {"contentChanges", {{{"range", range}, {"text", edits[k % 2]}}}}}}});
   }
   session += framed({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}}) + framed({{"jsonrpc", "2.0"}, {"method", "exit"}});
   for (auto _ : state) {
@@ -96,10 +97,14 @@ void lsp_round_trip(benchmark::State& state, const std::string& path) {
   }
   state.SetItemsProcessed(state.iterations() * (kEdits + 1));
 }
-void BM_LspDiagnosticsRoundTrip(benchmark::State& state) { lsp_round_trip(state, kManifest); }
+void BM_LspDiagnosticsRoundTrip(benchmark::State& state) {
+  const char* digits[2] = {"4", "3"};
+  lsp_round_trip(state, kManifest, "depth = 3", digits);
+}
 BENCHMARK(BM_LspDiagnosticsRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_LspDiagnosticsRoundTripProgram(benchmark::State& state) {
-  lsp_round_trip(state, WELDC_SOURCE_DIR "/stdlib/programs/combined.weld");
+  const char* letters[2] = {"X", "T"};
+  lsp_round_trip(state, WELDC_SOURCE_DIR "/stdlib/programs/combined.weld", "// ", letters);
 }
 BENCHMARK(BM_LspDiagnosticsRoundTripProgram)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -357,5 +357,9 @@ struct top_level : sor<import_decl, declaration> {};
 // Anything that is not a declaration where one should start.
 struct end_of_file : eof {};
 struct file : seq<sp, star<top_level, sp>, must<end_of_file>> {};
+// The file as the parser reads it, after its leading blanks: one import or declaration and the
+// blanks after it at a time, or the end, so that it holds one declaration's parse tree and
+// never a whole ship's.
+struct next_top_level : sor<seq<top_level, sp>, must<end_of_file>> {};
 
 }  // namespace weldc::grammar

@@ -161,11 +161,13 @@ class Printer {
   // `head {`, the items `body` prints, `}`; `head {}` when there are none and no comment
   // inside. `span` is the whole construct's, its last byte the closing brace.
   void braced(Span span, const std::string& head, bool empty, const std::function<void()>& body) {
-    const bool has_comment = std::any_of(file_.trivia.begin() + static_cast<long>(next_), file_.trivia.end(),
-                                         [&](const ast::Trivia& t) {
-                                           return t.kind == ast::Trivia::Kind::kComment && t.span.begin >= span.begin &&
-                                                  t.span.begin < span.end;
-                                         });
+    // The trivia are in source order: look only at those inside the span.
+    auto t = std::lower_bound(file_.trivia.begin(), file_.trivia.end(), span.begin,
+                              [](const ast::Trivia& x, uint32_t at) { return x.span.begin < at; });
+    bool has_comment = false;
+    for (; t != file_.trivia.end() && t->span.begin < span.end && !has_comment; ++t) {
+      has_comment = t->kind == ast::Trivia::Kind::kComment;
+    }
     if (empty && !has_comment) {
       code(span, {head + " {}"});
       return;

@@ -194,6 +194,18 @@ TEST(Format, ASyntaxErrorFormatsNothing) {
   EXPECT_EQ(formatted("section s { param }"), "syntax error: expected a name");
 }
 
+// Large files: a body's comments are found by a search in the sorted trivia, not a scan of all
+// of them per declaration (which made formatting quadratic in the file's size).
+TEST(Format, TwentyThousandDeclarationsWithTheirComments) {
+  std::string text, want;
+  for (int i = 0; i < 20000; ++i) {
+    text += "// section " + std::to_string(i) + "\nsection s" + std::to_string(i) + " { let a = 1 mm // a\n}\n";
+    want += (i ? "\n" : "") + std::string("// section ") + std::to_string(i) + "\nsection s" + std::to_string(i) +
+            " {\n  let a = 1 mm  // a\n}\n";
+  }
+  EXPECT_EQ(formatted(text), want);
+}
+
 // --- properties, over every weld file of the repository that parses
 
 // The tree as text, without spans: what must not change when a file is formatted.

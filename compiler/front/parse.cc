@@ -95,9 +95,8 @@ class Converter {
  public:
   Converter(int file, Diagnostics& diags) : file_(file), diags_(diags) {}
 
-  ast::File convert(const Node& root) {
-    ast::File out;
-    out.source = file_;
+  // Adds the imports and declarations under `root` to `out`.
+  void convert(const Node& root, ast::File& out) {
     for (const auto& child : root.children) {
       const Node& n = *child;
       if (n.is_type<g::import_decl>()) {
@@ -114,7 +113,6 @@ class Converter {
         out.declarations.emplace_back(block(n));
       }
     }
-    return out;
   }
 
  private:
@@ -482,13 +480,21 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
   pegtl::memory_input in(file.text().data(), file.text().size(), file.path());
   try {
     TriviaSink trivia{source, {}};
-    const auto root = pt::parse<g::file, selector, depth_action, g::control>(in, trivia);
-    if (!root) {
-      diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
-      return std::nullopt;
-    }
     const int errors_before = diags.error_count();
-    ast::File out = Converter(source, diags).convert(*root);
+    ast::File out;
+    out.source = source;
+    Converter converter(source, diags);
+    (void)pegtl::parse<g::sp, depth_action, g::control>(in, trivia);
+    // A declaration at a time, each parse tree converted and dropped before the next is read.
+    for (;;) {
+      const auto root = pt::parse<g::next_top_level, selector, depth_action, g::control>(in, trivia);
+      if (!root) {
+        diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
+        return std::nullopt;
+      }
+      if (root->children.empty()) break;  // the end of the file
+      converter.convert(*root, out);
+    }
     if (diags.error_count() > errors_before) return std::nullopt;
     out.trivia.reserve(trivia.by_offset.size());
     for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));

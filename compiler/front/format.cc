@@ -173,7 +173,6 @@ class Printer {
       return;
     }
     code({span.file, span.begin, span.begin}, {head + " {"});
-    last_code_line_ = line_of(span.begin);
     indent_ += kIndent;
     started_ = false;
     body();

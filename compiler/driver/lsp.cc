@@ -407,10 +407,11 @@ class Server {
     const std::string& text = open->second;
     SourceManager sources;
     Diagnostics diags;
-    const std::optional<std::string> formatted = format_source(sources, sources.add(path_of(uri), text), diags);
+    const int source = sources.add(path_of(uri), text);
+    const std::optional<std::string> formatted = format_source(sources, source, diags);
     if (!formatted) {
       const Diagnostic& error = diags.all().front();
-      const int line = sources.file(0).line_column(error.span.begin).line;
+      const int line = sources.file(source).line_column(error.span.begin).line;
       return reply_error(id, kRequestFailed, fmt::format("not formatted: line {}: {}", line, error.message));
     }
     if (*formatted == text) return reply(id, Json::array());

@@ -73,6 +73,93 @@ std::vector<std::string> fixed_by_model(const RobotModel& nominal) {
   return reason;
 }
 
+// The parameters left to estimate, by index.
+std::vector<int> estimated_columns(const std::vector<ParameterStatus>& status) {
+  std::vector<int> cols;
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (status[j] == ParameterStatus::kEstimated) cols.push_back(j);
+  }
+  return cols;
+}
+
+// The columns `cols` of E, each scaled to unit length; `scale` receives the factors.
+Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
+  Matrix A(E.rows(), static_cast<int>(cols.size()));
+  scale->resize(static_cast<int>(cols.size()));
+  for (size_t c = 0; c < cols.size(); ++c) {
+    const double norm = E.col(cols[c]).norm();
+    (*scale)[c] = norm > 0 ? 1 / norm : 0;
+    A.col(c) = E.col(cols[c]) * (*scale)[c];
+  }
+  return A;
+}
+
+// Identifiability from these data (E, one row a touch): fixes, in `status` and `reason`, the
+// parameters the touches do not move the tip with, then the one that dominates the weakest
+// direction of the column-scaled Jacobian until every direction is well determined. The
+// condition number of what is left.
+double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOptions& options,
+                          std::vector<ParameterStatus>& status, std::vector<std::string>& reason) {
+  const int m = static_cast<int>(E.rows());
+  for (int j : estimated_columns(status)) {
+    if (E.col(j).norm() < 1e-9 * (parameter_is_angle(j) ? lever : 1) * std::sqrt(std::max(m, 1))) {
+      status[j] = ParameterStatus::kFixedByData;
+      reason[j] = "the touches do not move the tip with it";
+    }
+  }
+  while (true) {
+    const std::vector<int> cols = estimated_columns(status);
+    if (cols.empty() || m == 0) return 0;
+    Vector scale;
+    const Matrix A = scaled(E, cols, &scale);
+    // The singular values and right singular vectors of A, from the eigen-decomposition
+    // of A^T A (ascending): squaring costs digits only far below the rank tolerance.
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(A.transpose() * A);
+    const Vector& lambda = eigen.eigenvalues();
+    const int n = static_cast<int>(cols.size());
+    const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
+    const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
+    if (smallest > options.rank_tolerance * largest) return largest / smallest;
+    // The weakest direction: its largest component is the parameter to fix; the next
+    // largest is the one it cannot be told apart from.
+    const Vector v = n <= m ? Vector(eigen.eigenvectors().col(0).cwiseAbs()) : Vector(Vector::Ones(n));
+    int worst = 0, partner = -1;
+    for (int c = 1; c < n; ++c) {
+      if (v[c] > v[worst]) worst = c;
+    }
+    for (int c = 0; c < n; ++c) {
+      if (c != worst && (partner < 0 || v[c] > v[partner])) partner = c;
+    }
+    status[cols[worst]] = ParameterStatus::kFixedByData;
+    reason[cols[worst]] = n > m ? "more parameters than touches"
+                                : fmt::format("these touches do not separate it from {}", parameter_name(cols[partner]));
+  }
+}
+
+// sigma^2 (A^T A)^-1 back in the parameters' units: the covariance of the estimates of
+// `cols` from the rows of E (zero rows: touches not used).
+Matrix covariance_of(const Matrix& E, const std::vector<int>& cols, double sigma) {
+  Vector scale;
+  const Matrix A = scaled(E, cols, &scale);
+  const Matrix inverse = (A.transpose() * A).inverse();
+  return sigma * sigma * scale.asDiagonal() * inverse * scale.asDiagonal();
+}
+
+// Each joint's range over the touches.
+std::array<JointRange, kAxes> touched_ranges(const std::vector<PlaneTouch>& touches, const std::vector<bool>& use) {
+  std::array<JointRange, kAxes> range;
+  bool first = true;
+  for (size_t k = 0; k < touches.size(); ++k) {
+    if (!use[k]) continue;
+    for (int i = 0; i < kAxes; ++i) {
+      const double q = touches[k].joints[i];
+      range[i] = first ? JointRange{q, q} : JointRange{std::min(range[i].min, q), std::max(range[i].max, q)};
+    }
+    first = false;
+  }
+  return range;
+}
+
 }  // namespace
 
 ParameterVector parameters_of(const RobotModel& robot) {
@@ -195,62 +282,8 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     return out;
   }
 
-  // Identifiability from these data: drop the parameter that dominates the weakest
-  // direction of the column-scaled Jacobian until every direction is well determined.
-  auto free_columns = [&] {
-    std::vector<int> cols;
-    for (int j = 0; j < kCalibrationParameters; ++j) {
-      if (status[j] == ParameterStatus::kEstimated) cols.push_back(j);
-    }
-    return cols;
-  };
-  auto scaled = [&](const Matrix& Efull, const std::vector<int>& cols, Vector* scale) {
-    Matrix A(Efull.rows(), static_cast<int>(cols.size()));
-    scale->resize(static_cast<int>(cols.size()));
-    for (size_t c = 0; c < cols.size(); ++c) {
-      const double norm = Efull.col(cols[c]).norm();
-      (*scale)[c] = norm > 0 ? 1 / norm : 0;
-      A.col(c) = Efull.col(cols[c]) * (*scale)[c];
-    }
-    return A;
-  };
-  for (int j : free_columns()) {
-    if (E.col(j).norm() < 1e-9 * (parameter_is_angle(j) ? lever : 1) * std::sqrt(std::max(m, 1))) {
-      status[j] = ParameterStatus::kFixedByData;
-      reason[j] = "the touches do not move the tip with it";
-    }
-  }
-  while (true) {
-    const std::vector<int> cols = free_columns();
-    if (cols.empty() || m == 0) break;
-    Vector scale;
-    const Matrix A = scaled(E, cols, &scale);
-    // The singular values and right singular vectors of A, from the eigen-decomposition
-    // of A^T A (ascending): squaring costs digits only far below the rank tolerance.
-    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(A.transpose() * A);
-    const Vector& lambda = eigen.eigenvalues();
-    const int n = static_cast<int>(cols.size());
-    const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
-    const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
-    if (smallest > options.rank_tolerance * largest) {
-      out.condition_number = largest / smallest;
-      break;
-    }
-    // The weakest direction: its largest component is the parameter to fix; the next
-    // largest is the one it cannot be told apart from.
-    const Vector v = n <= m ? Vector(eigen.eigenvectors().col(0).cwiseAbs()) : Vector(Vector::Ones(n));
-    int worst = 0, partner = -1;
-    for (int c = 1; c < n; ++c) {
-      if (v[c] > v[worst]) worst = c;
-    }
-    for (int c = 0; c < n; ++c) {
-      if (c != worst && (partner < 0 || v[c] > v[partner])) partner = c;
-    }
-    status[cols[worst]] = ParameterStatus::kFixedByData;
-    reason[cols[worst]] = n > m ? "more parameters than touches"
-                                : fmt::format("these touches do not separate it from {}", parameter_name(cols[partner]));
-  }
-  const std::vector<int> cols = free_columns();
+  out.condition_number = fix_unidentifiable(E, lever, options, status, reason);
+  const std::vector<int> cols = estimated_columns(status);
   const int n = static_cast<int>(cols.size());
   out.estimated = n;
 
@@ -323,15 +356,11 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   std::vector<double> standard_error(kCalibrationParameters, 0);
   if (n > 0 && kept > n) {
     out.residual_sigma_mm = std::sqrt(sum / (kept - n));
-    Vector scale;
-    Matrix A = scaled(E, cols, &scale);
     for (int k = 0; k < m; ++k) {
-      if (!inlier[k]) A.row(k).setZero();
+      if (!inlier[k]) E.row(k).setZero();
     }
-    const Matrix covariance = (A.transpose() * A).inverse();
-    for (int c = 0; c < n; ++c) {
-      standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(covariance(c, c)) * scale[c];
-    }
+    out.uncertainty = {cols, covariance_of(E, cols, out.residual_sigma_mm), touched_ranges(touches, inlier)};
+    for (int c = 0; c < n; ++c) standard_error[cols[c]] = std::sqrt(out.uncertainty.covariance(c, c));
   }
 
   out.model = with_parameters(nominal, p);
@@ -395,23 +424,33 @@ Vec3 tilted(const Vec3& direction, double max_tilt, Random& random) {
   return frame * Vec3(std::sin(tilt), 0, std::cos(tilt));
 }
 
+// A torch pose touching `face`: at a point drawn on it, the torch pointing into the face from
+// above it (down, and toward the face) tilted up to 25 degrees, turned any way about itself.
+Frame touch_target(const JigFace& face, Random& random) {
+  Vec3 point;
+  for (int k = 0; k < 3; ++k) point[k] = k == face.axis ? face.value_mm : random.uniform(face.lo[k], face.hi[k]);
+  Vec3 approach = Vec3::Zero();
+  approach[face.axis] = face.approach;
+  const Vec3 direction = tilted((approach + (face.axis == 2 ? Vec3::Zero() : Vec3(0, 0, -1))).normalized(), deg(25), random);
+  return {torch_along(direction, random.uniform(-kPi, kPi)), point};
+}
+
+IkOptions touch_ik_options() {
+  IkOptions options;
+  options.restarts = 32;
+  return options;
+}
+
 }  // namespace
 
 std::vector<PlaneTouch> simulate_touches(const Kinematics& truth, const std::vector<JigFace>& jig, int count,
                                          double noise_mm, uint64_t seed) {
   Random random(seed);
   std::vector<PlaneTouch> out;
-  IkOptions options;
-  options.restarts = 32;
+  const IkOptions options = touch_ik_options();
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 50 * count; ++attempt) {
     const JigFace& face = jig[out.size() % jig.size()];
-    Vec3 point;
-    for (int k = 0; k < 3; ++k) point[k] = k == face.axis ? face.value_mm : random.uniform(face.lo[k], face.hi[k]);
-    Vec3 approach = Vec3::Zero();
-    approach[face.axis] = face.approach;
-    // The torch points into the face from above it: down, and toward the face.
-    const Vec3 direction = tilted((approach + (face.axis == 2 ? Vec3::Zero() : Vec3(0, 0, -1))).normalized(), deg(25), random);
-    const Frame target{torch_along(direction, random.uniform(-kPi, kPi)), point};
+    const Frame target = touch_target(face, random);
     const double noise = noise_mm * random.normal();
     Frame touched = target;
     touched.p[face.axis] += noise;
@@ -438,6 +477,139 @@ TipError tip_error(const Kinematics& truth, const Kinematics& model, int samples
     ++n;
   }
   out.rms_mm = n ? std::sqrt(sum / n) : 0;
+  return out;
+}
+
+double predicted_tip_variance(const Kinematics& model, const ModelUncertainty& uncertainty, const Joints& q) {
+  const auto J = identification_jacobian(model, q);
+  const int n = static_cast<int>(uncertainty.parameters.size());
+  Eigen::Matrix<double, 3, Eigen::Dynamic> columns(3, n);
+  for (int c = 0; c < n; ++c) columns.col(c) = J.col(uncertainty.parameters[c]);
+  return std::max(0.0, (columns * uncertainty.covariance * columns.transpose()).trace());
+}
+
+double predicted_tip_error(const Kinematics& model, const ModelUncertainty& uncertainty,
+                           const std::vector<Joints>& postures) {
+  if (postures.empty()) return 0;
+  double sum = 0;
+  for (const Joints& q : postures) sum += predicted_tip_variance(model, uncertainty, q);
+  return std::sqrt(sum / static_cast<double>(postures.size()));
+}
+
+namespace {
+
+// The identification Jacobian's rows of `touches` at `model`.
+Matrix touch_rows(const Kinematics& model, const std::vector<PlaneTouch>& touches) {
+  Matrix E(static_cast<int>(touches.size()), kCalibrationParameters);
+  for (size_t k = 0; k < touches.size(); ++k) {
+    E.row(static_cast<int>(k)) = identification_jacobian(model, touches[k].joints).row(touches[k].axis);
+  }
+  return E;
+}
+
+}  // namespace
+
+ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector<PlaneTouch>& touches, double noise_mm,
+                                      const CalibrationOptions& options) {
+  std::vector<std::string> reason = fixed_by_model(model);
+  std::vector<ParameterStatus> status(kCalibrationParameters, ParameterStatus::kEstimated);
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (!reason[j].empty()) status[j] = ParameterStatus::kFixedByModel;
+  }
+  const Matrix E = touch_rows(Kinematics(model), touches);
+  ModelUncertainty out;
+  if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
+  fix_unidentifiable(E, arm_length(model), options, status, reason);
+  out.parameters = estimated_columns(status);
+  out.covariance = covariance_of(E, out.parameters, noise_mm);
+  out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
+  return out;
+}
+
+std::vector<PlaneTouch> candidate_touches(const Kinematics& model, const std::vector<JigFace>& jig,
+                                          const std::vector<Joints>& postures, int count, uint64_t seed) {
+  Random random(seed);
+  std::vector<PlaneTouch> out;
+  const IkOptions options = touch_ik_options();
+  for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 50 * count; ++attempt) {
+    const JigFace& face = jig[out.size() % jig.size()];
+    const Frame target = touch_target(face, random);
+    const size_t from = std::min(postures.size() - 1, static_cast<size_t>(random.uniform() * static_cast<double>(postures.size())));
+    const IkResult r = postures.empty() ? solve_ik_seedless(model, target, options) : solve_ik(model, target, postures[from], options);
+    if (!r.ok() || smallest_singular_value(model, r.joints) < thresholds::kTouchPostureMargin) continue;
+    out.push_back({face.axis, face.value_mm, r.joints});
+  }
+  return out;
+}
+
+std::vector<int> plan_touches(const RobotModel& model, const std::vector<PlaneTouch>& candidates,
+                              const std::vector<Joints>& postures, int count, double noise_mm, PlanCriterion criterion) {
+  const Kinematics kinematics(model);
+  const std::vector<std::string> reason = fixed_by_model(model);
+  std::vector<int> cols;
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (reason[j].empty()) cols.push_back(j);
+  }
+  const int n = static_cast<int>(cols.size());
+  // Angles in radians times the arm's length, so that every parameter moves the tip in mm.
+  const double lever = arm_length(model);
+  Vector unit(n);
+  for (int c = 0; c < n; ++c) unit[c] = parameter_is_angle(cols[c]) ? 1 / lever : 1;
+  auto columns = [&](const Eigen::Matrix<double, 3, kCalibrationParameters>& J) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> out(3, n);
+    for (int c = 0; c < n; ++c) out.col(c) = J.col(cols[c]) * unit[c];
+    return out;
+  };
+  // The candidates' rows, in units of the touch noise.
+  Matrix rows(static_cast<int>(candidates.size()), n);
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    rows.row(static_cast<int>(k)) = columns(identification_jacobian(kinematics, candidates[k].joints)).row(candidates[k].axis) / noise_mm;
+  }
+  // G = sum of J^T J over the postures: the mean square tip error is trace(G P), P the
+  // parameters' covariance.
+  Matrix G = Matrix::Zero(n, n);
+  for (const Joints& q : postures) {
+    const auto J = columns(identification_jacobian(kinematics, q));
+    G += J.transpose() * J;
+  }
+  // P starts from a weak prior (1 mm on every parameter) so the first choices are defined;
+  // each touch chosen updates it by Sherman-Morrison.
+  Matrix P = Matrix::Identity(n, n);
+  std::vector<int> chosen;
+  std::vector<bool> taken(candidates.size(), false);
+  for (int step = 0; step < count && step < static_cast<int>(candidates.size()); ++step) {
+    int best = -1;
+    double best_gain = -1;
+    Vector best_u;
+    for (int k = 0; k < rows.rows(); ++k) {
+      if (taken[k]) continue;
+      const Vector u = P * rows.row(k).transpose();
+      const double s = 1 + rows.row(k).dot(u);
+      const double gain = criterion == PlanCriterion::kTipError ? u.dot(G * u) / s : s;
+      if (gain > best_gain) {
+        best = k;
+        best_gain = gain;
+        best_u = u;
+      }
+    }
+    if (best < 0) break;
+    P -= best_u * best_u.transpose() / (1 + rows.row(best).dot(best_u));
+    taken[best] = true;
+    chosen.push_back(best);
+  }
+  return chosen;
+}
+
+std::vector<PlaneTouch> touch_as_planned(const Kinematics& truth, const std::vector<PlaneTouch>& plan, double noise_mm,
+                                         uint64_t seed) {
+  Random random(seed);
+  std::vector<PlaneTouch> out;
+  for (const PlaneTouch& planned : plan) {
+    Frame contact = truth.tip(planned.joints);
+    contact.p[planned.axis] = planned.value_mm + noise_mm * random.normal();
+    const IkResult r = solve_ik(truth, contact, planned.joints);
+    if (r.ok()) out.push_back({planned.axis, planned.value_mm, r.joints});
+  }
   return out;
 }
 

@@ -63,6 +63,22 @@ struct ParameterEstimate {
   std::string reason;  // why fixed
 };
 
+// What a calibration's touches tell of the model away from them: the covariance of the
+// estimated parameters and the joints' ranges over the touches. A robot system file keeps it,
+// so that weldc compile can predict every job's tip error (docs/calibration.md).
+struct ModelUncertainty {
+  std::vector<int> parameters;  // the estimated parameters, by index, ascending
+  Eigen::MatrixXd covariance;   // of their estimates: mm and rad
+  std::array<JointRange, kAxes> touched{};  // each joint's range over the touches
+};
+
+// The predicted mean square of the tip's position error at q, mm^2: trace(J C J^T), J the
+// identification Jacobian's columns of the estimated parameters and C their covariance.
+double predicted_tip_variance(const Kinematics& model, const ModelUncertainty& uncertainty, const Joints& q);
+// Its root mean square over `postures`, mm: the predicted RMS tip error there (1 sigma).
+double predicted_tip_error(const Kinematics& model, const ModelUncertainty& uncertainty,
+                           const std::vector<Joints>& postures);
+
 struct CalibrationOptions {
   int max_iterations = 100;
   // Stop when the largest parameter change is below this (mm, or rad times arm_length).
@@ -90,6 +106,9 @@ struct CalibrationResult {
   int iterations = 0;
   bool converged = false;
   std::vector<std::string> warnings;
+  // The estimates' covariance (from residual_sigma_mm) and the touches' joint ranges; no
+  // parameters when nothing was estimated.
+  ModelUncertainty uncertainty;
 };
 
 // Identifies `nominal`'s parameters from `touches`. Needs at least as many touches as the
@@ -126,5 +145,36 @@ struct TipError {
   double rms_mm = 0, max_mm = 0;
 };
 TipError tip_error(const Kinematics& truth, const Kinematics& model, int samples, uint64_t seed);
+
+// The uncertainty a calibration of `model` from `touches` would have, each touch off its face
+// by `noise_mm` (one sigma): the parameters it would estimate and sigma^2 (E^T E)^-1, E the
+// identification Jacobian at `model`. What a plan predicts before any touch is made.
+ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector<PlaneTouch>& touches, double noise_mm,
+                                      const CalibrationOptions& options = {});
+
+// `count` noise-free touches `model` could make on the jig's faces, for a plan to choose
+// from: points and torch tilts drawn as simulate_touches draws them (`seed`), each solved
+// from a posture of `postures` in turn (the robot's welding postures: a touch near them
+// teaches the model there), or from the middle of the ranges when none is given; within the
+// joint limits and clear of singularities.
+std::vector<PlaneTouch> candidate_touches(const Kinematics& model, const std::vector<JigFace>& jig,
+                                          const std::vector<Joints>& postures, int count, uint64_t seed);
+
+// What a plan minimises. kTipError: the predicted mean square tip error over the postures
+// (I-optimal). kObservability: the classic observability index O1 of the identification
+// Jacobian (the geometric mean of its singular values; D-optimal), blind to the postures.
+enum class PlanCriterion { kTipError, kObservability };
+
+// `count` of `candidates` chosen greedily, one at a time, for the criterion, a touch's noise
+// being `noise_mm`: their indices in the order chosen. Deterministic.
+std::vector<int> plan_touches(const RobotModel& model, const std::vector<PlaneTouch>& candidates,
+                              const std::vector<Joints>& postures, int count, double noise_mm,
+                              PlanCriterion criterion = PlanCriterion::kTipError);
+
+// The touches `truth` makes when sent to each planned touch's joints and searching along its
+// face's normal until contact: its joints where its tip is on the face, `noise_mm` (one sigma,
+// from `seed`) off it. A planned touch truth cannot make is left out.
+std::vector<PlaneTouch> touch_as_planned(const Kinematics& truth, const std::vector<PlaneTouch>& plan, double noise_mm,
+                                         uint64_t seed);
 
 }  // namespace weldc

@@ -1,8 +1,11 @@
 #include "runtime/calibration.h"
 
 #include <map>
+#include <random>
 
 #include <gtest/gtest.h>
+
+#include "runtime/ik.h"
 
 #include "runtime/testdata/paper_robots.h"
 
@@ -92,6 +95,108 @@ TEST(Calibration, TooFewTouchesKeepTheNominalModel) {
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_EQ(r.warnings[0], "12 touches cannot determine the model's 27 identifiable parameters: the nominal values are kept");
   EXPECT_EQ(parameters_of(r.model), parameters_of(paper_mini6()));
+}
+
+// Welding postures of cart01 in the working region, the torch down and the wrist below
+// (joint 5 negative, as the stdlib's programs weld): what a block's jobs look like.
+std::vector<Joints> welding_postures(const Kinematics& robot, int count) {
+  std::vector<Joints> out;
+  const Joints seed = joints_deg(60, -20, 40, 0, -70, 0);
+  for (int k = 0; static_cast<int>(out.size()) < count && k < 20 * count; ++k) {
+    const double x = 200 + 550 * ((k * 37) % 101) / 100.0, y = 300 + 800 * ((k * 53) % 97) / 96.0;
+    const double z = -350 + 250 * ((k * 71) % 89) / 88.0;
+    const Frame target{rot_x(deg(180)) * rot_y(deg(20 * std::sin(k))), Vec3(x, y, z)};
+    const IkResult r = solve_ik(robot, target, seed);
+    if (r.ok() && r.joints[4] < 0) out.push_back(r.joints);
+  }
+  return out;
+}
+
+// Root mean square of |truth - model| tip positions over the postures.
+double true_tip_error(const Kinematics& truth, const Kinematics& model, const std::vector<Joints>& postures) {
+  double sum = 0;
+  for (const Joints& q : postures) sum += (truth.tip(q).p - model.tip(q).p).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(postures.size()));
+}
+
+// Touches on the reference jig with the wrist on one side, joint 5 below zero (as the
+// welding postures) or above: `count` of a pool of candidates, drawn by `seed`, made by the
+// true robot with 0.05 mm noise.
+std::vector<PlaneTouch> touches_with_wrist(const Kinematics& truth, const std::vector<PlaneTouch>& pool, bool below,
+                                           int count, uint64_t seed) {
+  std::vector<PlaneTouch> side;
+  for (const PlaneTouch& t : pool) {
+    if ((t.joints[4] < 0) == below) side.push_back(t);
+  }
+  std::mt19937_64 random(seed);
+  std::vector<PlaneTouch> planned;
+  for (int k = 0; k < count; ++k) planned.push_back(side[random() % side.size()]);
+  return touch_as_planned(truth, planned, 0.05, seed);
+}
+
+// The covariance a calibration reports against the spread of its estimates over many sets
+// of touches at the same postures with fresh noise.
+TEST(Uncertainty, CovarianceMatchesMonteCarlo) {
+  const Kinematics truth(paper_cart01());
+  const std::vector<PlaneTouch> plan = candidate_touches(truth, reference_jig(), {}, 60, 3);
+  const std::vector<Joints> postures = welding_postures(truth, 40);
+  // At the nominal model, as a calibration decides what it can estimate.
+  const ModelUncertainty expected = expected_uncertainty(paper_mini6(), plan, 0.05);
+  const int trials = 200;
+  // Which of two parameters that trade almost exactly (link 5's dtheta and a) is fixed can
+  // differ between two sets of touches: a parameter's spread is taken over the calibrations
+  // that estimated it, when nearly all did.
+  std::map<int, std::vector<double>> estimates;
+  double tip_square = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const CalibrationResult r = calibrate(paper_mini6(), touch_as_planned(truth, plan, 0.05, 100 + trial));
+    for (int j : r.uncertainty.parameters) estimates[j].push_back(r.parameters[j].estimate);
+    const double e = true_tip_error(truth, Kinematics(r.model), postures);
+    tip_square += e * e;
+  }
+  int compared = 0;
+  for (size_t c = 0; c < expected.parameters.size(); ++c) {
+    const std::vector<double>& values = estimates[expected.parameters[c]];
+    if (values.size() < trials * 9 / 10) continue;
+    double mean = 0, variance = 0;
+    for (double v : values) mean += v / static_cast<double>(values.size());
+    for (double v : values) variance += (v - mean) * (v - mean) / static_cast<double>(values.size() - 1);
+    // 200 samples: a sample variance within about 20 % (two standard errors) of the truth.
+    EXPECT_NEAR(variance / expected.covariance(c, c), 1, 0.25) << parameter_name(expected.parameters[c]);
+    ++compared;
+  }
+  EXPECT_GE(compared, 23);
+  const double predicted = predicted_tip_error(truth, expected, postures), simulated = std::sqrt(tip_square / trials);
+  std::cout << "tip error at the welding postures: predicted " << predicted << " mm, Monte Carlo " << simulated << " mm\n";
+  EXPECT_NEAR(predicted / simulated, 1, 0.1);
+}
+
+// The predicted RMS tip error at welding postures against what the true robot shows there, over
+// 20 calibrations each from touches near the postures (the wrist below, as it welds) and far
+// from them (the wrist above).
+TEST(Uncertainty, PredictionAgreesWithTheTrueRobot) {
+  const Kinematics truth(paper_cart01());
+  const std::vector<Joints> postures = welding_postures(truth, 60);
+  const std::vector<PlaneTouch> pool = candidate_touches(truth, reference_jig(), {}, 600, 1);
+  double pooled[2] = {0, 0};
+  for (const bool near : {true, false}) {
+    double true_square = 0, predicted_square = 0;
+    for (int seed = 1; seed <= 20; ++seed) {
+      const CalibrationResult r = calibrate(paper_mini6(), touches_with_wrist(truth, pool, near, 90, seed));
+      const Kinematics model(r.model);
+      const double t = true_tip_error(truth, model, postures), p = predicted_tip_error(model, r.uncertainty, postures);
+      true_square += t * t;
+      predicted_square += p * p;
+    }
+    // One calibration's error is one draw of its parameters' errors, mostly along a few
+    // directions: it scatters by a factor of 2 or more about the prediction, the mean of 20 much
+    // less.
+    const double t = std::sqrt(true_square / 20), p = std::sqrt(predicted_square / 20);
+    std::cout << (near ? "near" : "far") << ": true " << t << " mm RMS, predicted " << p << " mm\n";
+    EXPECT_LT(std::max(t / p, p / t), 1.5) << (near ? "near" : "far") << ": true " << t << ", predicted " << p;
+    pooled[near] = p;
+  }
+  EXPECT_GT(pooled[false], 2 * pooled[true]) << "touches far from the welding postures predict a worse model there";
 }
 
 }  // namespace

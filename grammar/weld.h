@@ -88,6 +88,7 @@ struct kw_pl : key<'p', 'l'> {};
 struct kw_within : key<'w', 'i', 't', 'h', 'i', 'n'> {};
 struct kw_end : key<'e', 'n', 'd'> {};
 struct kw_home : key<'h', 'o', 'm', 'e'> {};
+struct kw_covariance : key<'c', 'o', 'v', 'a', 'r', 'i', 'a', 'n', 'c', 'e'> {};
 struct kw_movej : key<'m', 'o', 'v', 'e', 'j'> {};
 struct kw_movel : key<'m', 'o', 'v', 'e', 'l'> {};
 struct kw_movec : key<'m', 'o', 'v', 'e', 'c'> {};
@@ -102,7 +103,7 @@ struct reserved
     : sor<kw_import, kw_robot, kw_system, kw_section, kw_rules, kw_program, kw_block, kw_for,
           kw_calibrated, kw_from, kw_link, kw_joint, kw_assumed, kw_param, kw_in, kw_let,
           kw_require, kw_plate, kw_point, kw_proven, kw_taught, kw_on, kw_off, kw_teach,
-          kw_fixed, kw_at, kw_condition, kw_do, kw_speed, kw_pl, kw_within, kw_end, kw_home,
+          kw_fixed, kw_at, kw_condition, kw_do, kw_speed, kw_pl, kw_within, kw_end, kw_home, kw_covariance,
           kw_movej, kw_movel, kw_movec, kw_imov, kw_touch, kw_getp, kw_arc, kw_weave> {};
 
 // A word: a letter or _, then letters, digits, _.
@@ -220,7 +221,11 @@ struct home_position : integer {};
 struct home_item : if_must<kw_home, sp, home_position, sp, assign, sp, field_value> {};
 // base = pose(...), or any other named property
 struct property : seq<key_name, sp, equals, sp, must<field_value>> {};
-struct robot_item : sor<link_item, joint_item, volume_item, home_item, property> {};
+// covariance link2_a = (1.2e-4, -3.1e-5): a row of the covariance of a calibration's
+// estimates, what the touches tell of the model's accuracy
+struct covariance_parameter : word {};
+struct covariance_item : if_must<kw_covariance, sp, covariance_parameter, sp, assign, sp, value> {};
+struct robot_item : sor<link_item, joint_item, volume_item, home_item, covariance_item, property> {};
 struct robot_end : one<'}'> {};
 struct robot_body : if_must<open_brace, sp, star<robot_item, sp>, robot_end> {};
 struct robot_decl : if_must<kw_robot, sp, decl_name, sp, opt<description, sp>, robot_body> {};

@@ -19,7 +19,7 @@ inline constexpr const char* error_message<pegtl::star<Rules...>> = "(cannot fai
 // Padding and punctuation
 template <> inline constexpr auto error_message<close_paren> = "expected ',' or ')'";
 template <> inline constexpr auto error_message<fields_end> = "expected ',' or '}'";
-template <> inline constexpr auto error_message<robot_end> = "expected link, joint, volume, home, a property (name = value) or '}'";
+template <> inline constexpr auto error_message<robot_end> = "expected link, joint, volume, home, covariance, a property (name = value) or '}'";
 template <> inline constexpr auto error_message<volume_part> = "expected what the solid belongs to: link N, torch or cart";
 template <> inline constexpr auto error_message<section_end> = "expected param, let, require, plate or '}'";
 template <> inline constexpr auto error_message<rules_end> = "expected let, point or '}'";
@@ -51,6 +51,7 @@ template <> inline constexpr auto error_message<decl_name> = "expected a name";
 template <> inline constexpr auto error_message<link_number> = "expected the link or joint number, 1 to 6";
 template <> inline constexpr auto error_message<link_fields> = "expected '{' and the fields";
 template <> inline constexpr auto error_message<home_position> = "expected the home position's number";
+template <> inline constexpr auto error_message<covariance_parameter> = "expected the name of a calibrated parameter (link2_a, base_rz, tool_z)";
 template <> inline constexpr auto error_message<robot_body> = "expected '{' and the robot's links, joints and properties";
 template <> inline constexpr auto error_message<model_name> = "expected the name of the robot model";
 template <> inline constexpr auto error_message<calibrated_keyword> = "expected 'calibrated' and the date of the calibration";

@@ -195,6 +195,20 @@ std::string parameter_name(int index) {
   return fmt::format("tool {}", kBaseFields[index - kTool]);
 }
 
+std::string parameter_key(int index) {
+  std::string key = parameter_name(index);
+  if (index < kBase) key.erase(4, 1);  // "link 2 dtheta" -> "link2 dtheta"
+  std::replace(key.begin(), key.end(), ' ', '_');
+  return key;
+}
+
+std::optional<int> parameter_of_key(std::string_view key) {
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (parameter_key(j) == key) return j;
+  }
+  return std::nullopt;
+}
+
 bool parameter_is_angle(int index) {
   if (index < kBase) {
     const int f = index % kParametersPerLink;
@@ -530,7 +544,8 @@ std::vector<PlaneTouch> candidate_touches(const Kinematics& model, const std::ve
                                           const std::vector<Joints>& postures, int count, uint64_t seed) {
   Random random(seed);
   std::vector<PlaneTouch> out;
-  const IkOptions options = touch_ik_options();
+  // From a posture, on its branch or not at all.
+  const IkOptions options = postures.empty() ? touch_ik_options() : IkOptions{};
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 50 * count; ++attempt) {
     const JigFace& face = jig[out.size() % jig.size()];
     const Frame target = touch_target(face, random);

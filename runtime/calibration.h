@@ -13,7 +13,9 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +44,9 @@ RobotModel with_parameters(RobotModel robot, const ParameterVector& p);
 // "link 2 dtheta", "base rz", "tool z"
 std::string parameter_name(int index);
 bool parameter_is_angle(int index);
+// Its name in a robot system file: "link2_dtheta", "base_rz", "tool_z"; and back.
+std::string parameter_key(int index);
+std::optional<int> parameter_of_key(std::string_view key);
 
 // d(tip position)/d(parameters) at q: the identification Jacobian, analytic. `tip`, if
 // given, receives the tip's position, from the same pass over the chain.

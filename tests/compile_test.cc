@@ -313,7 +313,9 @@ TEST(CompileExample, AFormattedCopyCompilesToTheSameJobs) {
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "original", 2, nullptr, {"ref"}, false).code, 0);
   const auto original = tree(out / "original");
   for (const auto& [name, text] : formatted) {
-    if (name.ends_with(".job")) EXPECT_EQ(text, original.at(name)) << name;
+    if (name.ends_with(".job")) {
+      EXPECT_EQ(text, original.at(name)) << name;
+    }
   }
   // And the formatted copy is the repository's text again, which is kept formatted.
   EXPECT_EQ(read(copy / "stdlib/programs/boxing.weld"), read(kRoot / "stdlib/programs/boxing.weld"));

@@ -12,8 +12,10 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/driver/compile.h"
 #include "compiler/driver/output.h"
 #include "compiler/front/csv.h"
+#include "compiler/front/format.h"
 #include "compiler/sema/robots.h"
 
 namespace weldc {
@@ -108,35 +110,39 @@ Json report_json(const CalibrationResult& r, const std::vector<MeasuredTouch>& t
               {"warnings", r.warnings}};
 }
 
-int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
-  Diagnostics& diags = ws.diagnostics();
-  const auto truth = start_robot(ws, o.simulate);
-  if (!truth) {
-    err << render_text(diags, ws.sources());
-    return 1;
-  }
-  std::vector<JigFace> jig = reference_jig();
-  if (!o.jig.empty()) {
-    const int source = ws.read_data(o.jig);
-    const auto faces = source < 0 ? std::nullopt : read_jig(ws.sources(), source, diags);
-    if (!faces) {
-      err << render_text(diags, ws.sources());
-      return 1;
-    }
-    jig = *faces;
-  }
-  const Kinematics kinematics(truth->robot);
-  const std::vector<PlaneTouch> touches = simulate_touches(kinematics, jig, o.touches, o.noise_mm, o.seed);
-  if (touches.size() < static_cast<size_t>(o.touches)) {
-    diags.warning(DiagId::W0711, {}, fmt::format("only {} of {} touches could be made: the jig's faces are out of reach "
-                                                 "in many postures", touches.size(), o.touches));
-  }
+// The reference jig, or the one --jig gives.
+std::optional<std::vector<JigFace>> jig_of(const CalibrateOptions& o, Workspace& ws) {
+  if (o.jig.empty()) return reference_jig();
+  const int source = ws.read_data(o.jig);
+  return source < 0 ? std::nullopt : read_jig(ws.sources(), source, ws.diagnostics());
+}
+
+// Touches as the measurement table reads them.
+std::string measurement_table(const std::vector<PlaneTouch>& touches) {
   std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
   for (const PlaneTouch& t : touches) {
     csv += fmt::format("{},{:.4f}", "xyz"[t.axis], t.value_mm);
     for (int i = 0; i < kAxes; ++i) csv += fmt::format(",{:.5f}", to_deg(t.joints[i]));
     csv += "\n";
   }
+  return csv;
+}
+
+int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
+  Diagnostics& diags = ws.diagnostics();
+  const auto truth = start_robot(ws, o.simulate);
+  const auto jig = truth ? jig_of(o, ws) : std::nullopt;
+  if (!jig) {
+    err << render_text(diags, ws.sources());
+    return 1;
+  }
+  const Kinematics kinematics(truth->robot);
+  const std::vector<PlaneTouch> touches = simulate_touches(kinematics, *jig, o.touches, o.noise_mm, o.seed);
+  if (touches.size() < static_cast<size_t>(o.touches)) {
+    diags.warning(DiagId::W0711, {}, fmt::format("only {} of {} touches could be made: the jig's faces are out of reach "
+                                                 "in many postures", touches.size(), o.touches));
+  }
+  const std::string csv = measurement_table(touches);
   std::string error;
   if (!write_file_atomically(disk, o.output, csv, &error)) {
     diags.error(DiagId::E0709, {}, error);
@@ -340,8 +346,8 @@ std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int s
   return out;
 }
 
-std::string system_file(const RobotModel& r, const std::string& name, const std::string& model, const std::string& date,
-                        const std::string& data) {
+std::string system_file(const RobotModel& r, const ModelUncertainty& uncertainty, const std::string& name,
+                        const std::string& model, const std::string& date, const std::string& data) {
   std::string text = fmt::format(
       "// {}: a {} calibrated by weldc calibrate from the touches in \"{}\".\n\nimport robots/{}\n\n"
       "system {} : {} calibrated {} from \"{}\" {{\n",
@@ -356,8 +362,30 @@ std::string system_file(const RobotModel& r, const std::string& name, const std:
                        to_deg(p.rz), to_deg(p.ry), to_deg(p.rx));
   };
   text += "\n  base = " + pose(r.base) + "\n";
-  text += "  tool = " + pose(r.tool) + "\n}\n";
-  return text;
+  text += "  tool = " + pose(r.tool) + "\n";
+  if (!uncertainty.parameters.empty()) {
+    auto joints = [](const auto& end) {
+      std::string list;
+      for (int i = 0; i < kAxes; ++i) list += fmt::format("{}{:.3f}", i ? ", " : "", to_deg(end(i)));
+      return "joints(" + list + ") deg";
+    };
+    text += "\n  // What the touches tell of these values, for weldc compile to predict each job's tip error\n"
+            "  // (docs/calibration.md): the joints' ranges over the touches, and the covariance of the\n"
+            "  // estimates, a row each with its covariances with the rows before it, in mm and deg.\n";
+    text += "  touched = " + joints([&](int i) { return uncertainty.touched[i].min; }) + " .. " +
+            joints([&](int i) { return uncertainty.touched[i].max; }) + "\n";
+    const int n = static_cast<int>(uncertainty.parameters.size());
+    for (int row = 0; row < n; ++row) {
+      std::string values;
+      for (int c = 0; c <= row; ++c) {
+        const double in_degrees = (parameter_is_angle(uncertainty.parameters[row]) ? 180 / kPi : 1) *
+                                  (parameter_is_angle(uncertainty.parameters[c]) ? 180 / kPi : 1);
+        values += fmt::format("{}{:.6e}", c ? ", " : "", uncertainty.covariance(row, c) * in_degrees);
+      }
+      text += fmt::format("  covariance {} = ({})\n", parameter_key(uncertainty.parameters[row]), values);
+    }
+  }
+  return text + "}\n";
 }
 
 // Why `r` is not a calibration to write: it did not converge, or an estimate is not finite.
@@ -387,6 +415,113 @@ std::optional<NotACalibration> not_a_calibration(const CalibrationResult& r, dou
   return std::nullopt;
 }
 
+std::optional<TouchPlanReport> plan_calibration(Workspace& ws, const std::vector<int>& manifests, const RobotModel& robot,
+                                                const std::vector<JigFace>& jig, int count, double noise_mm,
+                                                uint64_t seed) {
+  // Candidates solved from the welding postures (near them: they teach the model there) and,
+  // fewer, from the middle of the ranges (as touches at random are).
+  constexpr int kNearCandidates = 2000, kOtherCandidates = 500;
+  const WeldingPostures postures = welding_postures(ws, manifests, robot);
+  TouchPlanReport report;
+  report.sections = postures.sections;
+  report.postures = static_cast<int>(postures.joints.size());
+  report.refused = postures.refused;
+  if (postures.joints.empty()) {
+    ws.diagnostics().error(DiagId::E0706, {}, fmt::format("no section of the manifest compiles for '{}': there is no "
+                                                          "welding posture to plan the touches for",
+                                                          robot.name));
+    return std::nullopt;
+  }
+  const Kinematics kinematics(robot);
+  std::vector<PlaneTouch> candidates = candidate_touches(kinematics, jig, postures.joints, kNearCandidates, seed);
+  const std::vector<PlaneTouch> others = candidate_touches(kinematics, jig, {}, kOtherCandidates, seed + 1);
+  candidates.insert(candidates.end(), others.begin(), others.end());
+  report.candidates = static_cast<int>(candidates.size());
+  auto predicted = [&](const std::vector<PlaneTouch>& touches) {
+    return predicted_tip_error(kinematics, expected_uncertainty(robot, touches, noise_mm), postures.joints);
+  };
+  auto chosen = [&](PlanCriterion criterion) {
+    std::vector<PlaneTouch> touches;
+    for (int k : plan_touches(robot, candidates, postures.joints, count, noise_mm, criterion)) touches.push_back(candidates[k]);
+    return touches;
+  };
+  report.touches = chosen(PlanCriterion::kTipError);
+  // Face by face, as a technician touches them.
+  std::stable_sort(report.touches.begin(), report.touches.end(), [](const PlaneTouch& a, const PlaneTouch& b) {
+    return std::pair(a.axis, a.value_mm) < std::pair(b.axis, b.value_mm);
+  });
+  report.predicted_mm = predicted(report.touches);
+  report.observability_mm = predicted(chosen(PlanCriterion::kObservability));
+  report.random_mm = predicted(std::vector<PlaneTouch>(others.begin(), others.begin() + std::min<size_t>(count, others.size())));
+  return report;
+}
+
+namespace {
+
+int plan(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
+  Diagnostics& diags = ws.diagnostics();
+  auto fail = [&] {
+    if (o.common.format == OutputFormat::kJson) out << render_json(diags, ws.sources());
+    else err << render_text(diags, ws.sources());
+    return 1;
+  };
+  const auto robot = start_robot(ws, o.system.empty() ? o.robot : o.system);
+  if (!robot) return fail();
+  if (!o.system.empty() && robot->model != o.robot) {
+    diags.error(DiagId::E0900, {}, fmt::format("--system '{}' is a calibration of '{}', not of '{}'", o.system, robot->model, o.robot));
+    return fail();
+  }
+  const auto jig = jig_of(o, ws);
+  const int manifest = jig ? ws.load(o.plan) : -1;
+  if (manifest < 0) return fail();
+  const auto report = plan_calibration(ws, {manifest}, robot->robot, *jig, o.touches, o.noise_mm, o.seed);
+  if (!report) return fail();
+  if (!report->refused.empty()) {
+    diags.warning(DiagId::W0711, {}, fmt::format("{} of the {} sections do not compile for '{}' (the first: '{}'): the "
+                                                 "plan leaves their postures out",
+                                                 report->refused.size(), report->sections, robot->robot.name,
+                                                 report->refused.front()));
+  }
+  if (static_cast<int>(report->touches.size()) < o.touches) {
+    diags.warning(DiagId::W0711, {}, fmt::format("only {} of {} touches could be planned: the jig's faces are out of "
+                                                 "reach in many postures", report->touches.size(), o.touches));
+  }
+  std::string error;
+  if (!write_file_atomically(disk, o.output, measurement_table(report->touches), &error)) {
+    diags.error(DiagId::E0709, {}, error);
+    return fail();
+  }
+  if (o.common.format == OutputFormat::kJson) {
+    out << render_json(diags, ws.sources());
+    return 0;
+  }
+  err << render_text(diags, ws.sources());
+  fmt::print(out, "planned {} touches of '{}' on {} for the {} sections of {} ({} points), from {} candidates\n",
+             report->touches.size(), robot->robot.name, o.jig.empty() ? "the reference jig" : "the jig of " + o.jig,
+             report->sections - report->refused.size(), o.plan, report->postures, report->candidates);
+  fmt::print(out, "  predicted tip error at those points: {:.3f} mm RMS (1 sigma, touch noise {:g} mm)\n",
+             report->predicted_mm, o.noise_mm);
+  fmt::print(out, "  as many touches at random on the jig: {:.3f} mm; chosen for the observability index O1: {:.3f} mm\n",
+             report->random_mm, report->observability_mm);
+  if (!o.simulate.empty()) {
+    // What the plan gives on a known system: its touches made by it, and a calibration from them.
+    const auto truth = start_robot(ws, o.simulate);
+    if (!truth) return fail();
+    const Kinematics true_robot(truth->robot);
+    const CalibrationResult r = calibrate(robot->robot, touch_as_planned(true_robot, report->touches, o.noise_mm, o.seed));
+    const WeldingPostures postures = welding_postures(ws, {manifest}, r.model);
+    double sum = 0;
+    for (const Joints& q : postures.joints) sum += (true_robot.tip(q).p - Kinematics(r.model).tip(q).p).squaredNorm();
+    fmt::print(out, "  made by '{}' (simulated, noise {:g} mm) and calibrated from: its true tip error at the points {:.3f} mm RMS\n",
+               truth->robot.name, o.noise_mm, std::sqrt(sum / static_cast<double>(std::max<size_t>(1, postures.joints.size()))));
+  }
+  fmt::print(out, "wrote the plan to {}: touch each row's face from its joints and send the table back with the joints "
+                  "measured at contact\n", o.output);
+  return 0;
+}
+
+}  // namespace
+
 int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& err) {
   auto usage = [&](const std::string& message) {
     fmt::print(err, "weldc calibrate: error: {}\nRun with --help for more information.\n", message);
@@ -401,6 +536,11 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(o.common));
   RealDisk disk;
+  if (!o.plan.empty()) {
+    if (o.robot.empty()) return usage("--plan needs --robot MODEL");
+    return plan(o, ws, disk, out, err);
+  }
+  if (!o.system.empty()) return usage("--system is for --plan: to start a calibration from a system, give it as --robot");
   if (!o.simulate.empty()) return simulate(o, ws, disk, out, err);
   if (o.robot.empty() || o.measurements.empty()) return usage("--robot MODEL and --measurements FILE.csv are required");
   const std::string name = o.name.empty() ? fs::path(o.output).stem().string() : o.name;
@@ -446,8 +586,16 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
     }
   }
 
-  std::string system = system_file(r.model, name, start->model, date, o.measurements);
+  std::string system = system_file(r.model, r.uncertainty, name, start->model, date, o.measurements);
   if (unfinished) system = fmt::format("// NOT A CALIBRATION: {}; written with --force.\n", unfinished->why) + system;
+  {
+    // In weldc fmt's layout, as a file a person keeps.
+    SourceManager sources;
+    Diagnostics ignored;
+    if (std::optional<std::string> formatted = format_source(sources, sources.add(o.output, system), ignored)) {
+      system = std::move(*formatted);
+    }
+  }
   // The report first: a system file is only written once its report is, and a report whose
   // system file could not be written is taken back, so the two never disagree.
   std::string error;

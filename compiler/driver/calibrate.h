@@ -25,6 +25,12 @@ struct CalibrateOptions {
   // --simulate SYSTEM: write `touches` simulated touches of SYSTEM to `output` (CSV).
   std::string simulate;
   std::string jig;  // the jig's faces (CSV); default: the reference jig
+  // --plan MANIFEST: choose `touches` touches for `robot` (or `system`, an earlier calibration
+  // of it) that predict the least tip error where it welds the manifest's blocks, written to
+  // `output` as a measurement table; with `simulate` as well, made by that system and
+  // calibrated from, to show what the plan gives.
+  std::string plan;
+  std::string system;
   int touches = 90;
   double noise_mm = 0.05;
   uint64_t seed = 1;
@@ -52,9 +58,28 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
 // to touch it (+ or -).
 std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags);
 
+// The plan of weldc calibrate --plan, and what it predicts.
+struct TouchPlanReport {
+  std::vector<PlaneTouch> touches;  // in the order of the jig's faces
+  int sections = 0, postures = 0;
+  std::vector<std::string> refused;  // sections that do not compile for the robot
+  int candidates = 0;
+  // The predicted RMS tip error (1 sigma, mm) at the postures: of the plan, of as many touches
+  // drawn at random on the jig, and of as many chosen for the observability index O1.
+  double predicted_mm = 0, random_mm = 0, observability_mm = 0;
+};
+
+// Plans `count` touches of `robot` on `jig` for the postures it welds the blocks of
+// `manifests` in (sources of `ws`). Nothing, after reporting why, when no section compiles for
+// it. Deterministic for a seed.
+std::optional<TouchPlanReport> plan_calibration(Workspace& ws, const std::vector<int>& manifests, const RobotModel& robot,
+                                                const std::vector<JigFace>& jig, int count, double noise_mm,
+                                                uint64_t seed);
+
 // The robot system file of a calibration: `system NAME : MODEL calibrated DATE from "DATA"`,
-// every link's five values, base and tool.
-std::string system_file(const RobotModel& calibrated, const std::string& name, const std::string& model,
-                        const std::string& date, const std::string& data);
+// every link's five values, base and tool, and what the touches tell of its accuracy (the
+// touched joint ranges and the estimates' covariance) when anything was estimated.
+std::string system_file(const RobotModel& calibrated, const ModelUncertainty& uncertainty, const std::string& name,
+                        const std::string& model, const std::string& date, const std::string& data);
 
 }  // namespace weldc

@@ -129,6 +129,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->check(CLI::NonNegativeNumber);
   compile->add_option("--placement", placement,
                       "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
+  compile->add_option("--accuracy-tolerance", compile_options.accuracy_tolerance_mm,
+                      "warn of a section whose predicted tip error is above MM, RMS (default: each robot system's, 0.1)")
+      ->check(CLI::PositiveNumber);
   compile->add_option("--view", compile_options.view_dir,
                       "also write a page per block into DIR that shows every section's simulated job");
   add_common(compile, &format, &stdlib);
@@ -191,7 +194,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   calibrate->add_option("--date", calibrate_options.date, "the calibration's date, YYYY-MM-DD (default: today)");
   calibrate->add_option("--simulate", calibrate_options.simulate,
                         "a robot system: write simulated touches of it on the reference jig, and what they would give");
-  calibrate->add_option("--touches", calibrate_options.touches, "with --simulate: how many (default 90)");
+  calibrate->add_option("--plan", calibrate_options.plan,
+                        "MANIFEST: plan --touches touches for --robot that predict the least tip error where it "
+                        "welds the manifest's blocks, written to -o as a measurement table");
+  calibrate->add_option("--system", calibrate_options.system, "with --plan: an earlier calibration of --robot to plan with");
+  calibrate->add_option("--touches", calibrate_options.touches, "with --simulate or --plan: how many (default 90)");
   calibrate->add_option("--jig", calibrate_options.jig,
                         "with --simulate: the jig's faces, CSV plane,value_mm,x_min,...,z_max,approach (default: the reference jig)");
   calibrate->add_option("--noise", calibrate_options.noise_mm, "the touches' noise, mm (one sigma, default 0.05): the noise --simulate adds, or the measurements' own, "

@@ -68,7 +68,13 @@ void drop_blocks_sharing_a_folder(Diagnostics& diags, std::vector<const ast::Blo
 // The declarations a block's sections share, checked and prepared once.
 class Resources {
  public:
-  Resources(Workspace& ws, const std::vector<int>& given, const CompileOptions& options) : ws_(ws), options_(options) {
+  // `robot_for_all`, if given, welds every section in place of its own robot system.
+  Resources(Workspace& ws, const std::vector<int>& given, const CompileOptions& options,
+            const RobotModel* robot_for_all = nullptr)
+      : ws_(ws), options_(options) {
+    if (robot_for_all != nullptr) {
+      robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1});
+    }
     for (int source = 0; source < ws.sources().size(); ++source) {
       const ast::File* file = ws.file(source);
       if (file == nullptr) continue;
@@ -164,6 +170,8 @@ class Resources {
     w.inputs.robot = &robot->kinematics;
     w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
                            robot->controller.tip_tolerance_mm};
+    if (robot->uncertainty) w.inputs.uncertainty = &*robot->uncertainty;
+    w.inputs.accuracy_tolerance_mm = options_.accuracy_tolerance_mm.value_or(robot->accuracy_tolerance_mm);
     if (options_.simulate) w.inputs.simulation = &robot->simulation;
     w.resolved = true;
   }
@@ -187,9 +195,12 @@ class Resources {
     Kinematics kinematics;
     ControllerSettings controller;
     SimulationOptions simulation;
+    std::optional<ModelUncertainty> uncertainty;
+    double accuracy_tolerance_mm = 0.1;
   };
 
   const LoadedSystem* robot_system(const ast::Name& name, Diagnostics& diags) {
+    if (robot_for_all_) return robot_for_all_.get();
     const Declared<ast::Robot> robot = ws_.robot(name.text);
     if (!robot) {
       Diagnostic& d = unknown_declaration(ws_, diags, name.span, fmt::format("unknown robot system '{}'", name.text));
@@ -203,7 +214,8 @@ class Resources {
         simulation.limits.clearance_mm = options_.clearance_mm;
         const Placement placement = options_.placement.value_or(system->placement);
         if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
-        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation});
+        it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation,
+                                                                 system->uncertainty, system->accuracy_tolerance_mm});
       }
     }
     if (!it->second) {
@@ -217,6 +229,7 @@ class Resources {
   std::set<std::string> bad_;  // "kind:name" of declarations with errors
   std::map<std::string, std::optional<job::Program>> programs_;
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
+  std::unique_ptr<LoadedSystem> robot_for_all_;
 };
 
 // The longest file name and path the file system holding the output folder takes (POSIX's
@@ -371,6 +384,8 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
         entry["estimated_cycle_s"] = tenths(j.estimated_cycle_s);
       }
       entry["written_tip_deviation_mm"] = std::round(w.written_deviation_mm[t] * 1e6) / 1e6;
+      entry["predicted_tip_error_mm"] =
+          j.predicted_tip_error_mm ? Json(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3) : Json(nullptr);
       entry["points"] = points;
       jobs.push_back(std::move(entry));
     }
@@ -545,6 +560,28 @@ std::vector<Work> resolve_block(const ast::Block& block, Resources& resources, c
 }
 
 }  // namespace
+
+WeldingPostures welding_postures(Workspace& ws, const std::vector<int>& manifests, const RobotModel& robot) {
+  CompileOptions options;
+  options.simulate = false;
+  Resources resources(ws, manifests, options, &robot);
+  WeldingPostures out;
+  for (const ast::Block* block : resources.blocks) {
+    for (Work& w : resolve_block(*block, resources, "")) {
+      ++out.sections;
+      std::optional<job::Job> job;
+      if (w.resolved) job = compile_section(w.inputs, w.diags);
+      if (!job) {
+        out.refused.push_back(w.section->id.text);
+        continue;
+      }
+      for (const job::Point& p : job->points) {
+        if (p.retargeted) out.joints.push_back(p.joints);
+      }
+    }
+  }
+  return out;
+}
 
 int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
                 std::ostream& err) {

@@ -10,7 +10,9 @@
 
 #include "compiler/driver/options.h"
 #include "compiler/driver/output.h"
+#include "compiler/front/workspace.h"
 #include "runtime/placement.h"
+#include "runtime/robot_model.h"
 
 namespace weldc {
 
@@ -26,6 +28,9 @@ struct CompileOptions {
   bool simulate = true;
   double clearance_mm = 5;
   std::optional<Placement> placement;
+  // The predicted tip error (mm RMS) above which a section is warned of (--accuracy-tolerance;
+  // none: each robot system's, 0.1 mm unless it says).
+  std::optional<double> accuracy_tolerance_mm;
   // weldc simulate: no job files, the simulation's report on `out` instead (of the one section
   // `section` names, if any).
   bool report_only = false;
@@ -40,6 +45,17 @@ struct CompileOptions {
 // errors in the input) or 2 (usage).
 int run_compile(const std::vector<std::string>& files, const CompileOptions& options, std::ostream& out,
                 std::ostream& err);
+
+// The joints at every retargeted teaching point of every section of the blocks in
+// `manifests` (sources of `ws`), compiled for `robot` in place of each section's own robot
+// system, unsimulated: the postures it will weld the blocks in (weldc calibrate --plan). The
+// sections that do not compile for it are named in `refused`; why is not reported.
+struct WeldingPostures {
+  std::vector<Joints> joints;
+  int sections = 0;
+  std::vector<std::string> refused;
+};
+WeldingPostures welding_postures(Workspace& ws, const std::vector<int>& manifests, const RobotModel& robot);
 
 // weldc simulate: every job of the manifest (or the --section one) simulated along its path,
 // the report alone (text or JSON), no file written. Exit codes as compile's.

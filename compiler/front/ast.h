@@ -129,6 +129,13 @@ struct HomePosition {
   Span span;
 };
 
+// covariance link2_a = (...): a row of the covariance of a calibration's estimates.
+struct CovarianceRow {
+  Name parameter;
+  ExprPtr row;
+  Span span;
+};
+
 struct Robot {
   Name name;
   std::string description;
@@ -137,6 +144,7 @@ struct Robot {
   std::vector<Numbered> joints;
   std::vector<Volume> volumes;
   std::vector<HomePosition> homes;
+  std::vector<CovarianceRow> covariance;
   std::vector<Field> properties;
   Span span;
 };

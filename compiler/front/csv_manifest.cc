@@ -140,7 +140,7 @@ class Reader {
     const std::string unit = cell.text.substr(unit_start);
     auto e = std::make_unique<ast::Expr>();
     e->span = span(cell.begin, cell.end);
-    ast::Number n{value, unit.empty() ? header_unit : unit, {}};
+    ast::Number n{value, unit.empty() ? header_unit : unit, {}, cell.text.substr(0, number_end)};
     n.unit_span = unit.empty() ? e->span : span(cell.begin + static_cast<uint32_t>(unit_start), cell.end);
     e->node = std::move(n);
     return e;
@@ -176,7 +176,7 @@ class Reader {
           ok = false;
           continue;
         }
-        s.values.items.push_back({ast::Name{column.name, column.span}, std::move(value), nullptr});
+        s.values.items.push_back({ast::Name{column.name, column.span}, std::move(value), nullptr, {}});
       }
     }
     if (!ok) return std::nullopt;

@@ -230,6 +230,9 @@ class Printer {
     for (const ast::HomePosition& h : r.homes) {
       items.emplace_back(h.span.begin, [&] { code(h.span, {fmt::format("home {} = {}", h.number, expr(*h.joints))}); });
     }
+    for (const ast::CovarianceRow& c : r.covariance) {
+      items.emplace_back(c.span.begin, [&] { code(c.span, {fmt::format("covariance {} = {}", c.parameter.text, expr(*c.row))}); });
+    }
     for (const ast::Field& p : r.properties) {
       items.emplace_back(p.span.begin, [&] { code(p.span, {field(p)}); });
     }

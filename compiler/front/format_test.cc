@@ -268,6 +268,7 @@ class Dump {
     for (const auto& j : r.joints) put("joint", j.number, j.assumed), fields(j.fields);
     for (const auto& v : r.volumes) put("volume", static_cast<int>(v.part), v.link, v.assumed), fields(v.fields);
     for (const auto& h : r.homes) put("home", h.number), expr(h.joints);
+    for (const auto& c : r.covariance) put("covariance", c.parameter.text), expr(c.row);
     for (const auto& p : r.properties) put("property", p.key.text), expr(p.value), expr(p.high);
   }
   void item(const ast::Param& p) {

@@ -44,6 +44,7 @@ using selector = pt::selector<
         // declarations and their items
         g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
         g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::home_item, g::home_position,
+        g::covariance_item, g::covariance_parameter,
         g::section_decl, g::param_item, g::param_range, g::param_default, g::let_item,
         g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
         g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
@@ -318,6 +319,8 @@ class Converter {
       } else if (c->is_type<g::home_item>()) {
         const Node& number = *child<g::home_position>(*c);
         r.homes.push_back({integer(number), span(number), expr(*c->children.at(1)), span(*c)});
+      } else if (c->is_type<g::covariance_item>()) {
+        r.covariance.push_back({name(*child<g::covariance_parameter>(*c)), expr(*c->children.at(1)), span(*c)});
       } else if (c->is_type<g::property>()) {
         r.properties.push_back(field(*c));
       }

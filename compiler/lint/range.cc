@@ -167,8 +167,8 @@ class RangeRun {
     for (size_t i = 0; i < params_.size(); ++i) {
       auto value = std::make_unique<ast::Expr>();
       value->span = member_.span;
-      value->node = ast::Number{s[i], unit_of(params_[i].dimension), member_.span};
-      fields.items.push_back({{params_[i].name, member_.span}, std::move(value), nullptr});
+      value->node = ast::Number{s[i], unit_of(params_[i].dimension), member_.span, {}};
+      fields.items.push_back({{params_[i].name, member_.span}, std::move(value), nullptr, member_.span});
     }
     SectionInputs in = in_;
     in.values = &fields;

@@ -173,6 +173,9 @@ struct Job {
   double estimated_cycle_s = 0;  // the walk's estimate, from the distances and speeds
   double arc_time_s = 0;
   std::optional<Simulation> simulation;  // none: not simulated (--no-simulate)
+  // The RMS tip error (1 sigma, mm) its robot system's calibration predicts at the retargeted
+  // points; none for a system without a calibration's covariance.
+  std::optional<double> predicted_tip_error_mm;
 };
 
 }  // namespace weldc::job

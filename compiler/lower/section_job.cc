@@ -83,6 +83,7 @@ class SectionCompiler {
     for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
     walk(job);
     if (diags_.error_count() > errors) return std::nullopt;
+    if (in_.uncertainty != nullptr) predict_accuracy(job);
     if (in_.scene != nullptr) {
       for (const job::Point& p : job.points) in_.scene->points.emplace_back(p.name, p.tip.p);
     }
@@ -102,6 +103,48 @@ class SectionCompiler {
     Diagnostic& d = diags_.error(id, s_.id.span, fmt::format("{}: {}", who(), message));
     d.primary_label = fmt::format("welded by '{}'", in_.robot->robot().name);
     return d;
+  }
+
+  // The tip error the robot system's calibration predicts at the retargeted points, and a
+  // warning when it is above the tolerance that names the joint whose range there lies
+  // farthest outside the range it was touched in.
+  void predict_accuracy(job::Job& job) {
+    std::vector<Joints> postures;
+    for (const job::Point& p : job.points) {
+      if (p.retargeted) postures.push_back(p.joints);
+    }
+    if (postures.empty()) return;
+    const double predicted = predicted_tip_error(*in_.robot, *in_.uncertainty, postures);
+    job.predicted_tip_error_mm = predicted;
+    if (predicted <= in_.accuracy_tolerance_mm) return;
+    Diagnostic& d = diags_.warning(DiagId::W0702, s_.id.span,
+                                   fmt::format("{}: its calibration predicts a tip error of {:.3f} mm RMS at its points, "
+                                               "above the tolerance of {:g} mm",
+                                               who(), predicted, in_.accuracy_tolerance_mm));
+    d.primary_label = fmt::format("welded by '{}'", in_.robot->robot().name);
+    int farthest = 0;
+    double outside = 0;
+    std::array<JointRange, kAxes> welds;
+    for (int i = 0; i < kAxes; ++i) {
+      welds[i] = {postures[0][i], postures[0][i]};
+      for (const Joints& q : postures) welds[i] = {std::min(welds[i].min, q[i]), std::max(welds[i].max, q[i])};
+      const JointRange& touched = in_.uncertainty->touched[i];
+      const double beyond = std::max(0.0, touched.min - welds[i].min) + std::max(0.0, welds[i].max - touched.max);
+      if (beyond > outside) {
+        farthest = i;
+        outside = beyond;
+      }
+    }
+    if (outside > 0) {
+      const JointRange& touched = in_.uncertainty->touched[farthest];
+      d.notes.push_back(fmt::format("joint {} welds at {:.0f}..{:.0f} deg and was touched at {:.0f}..{:.0f} deg",
+                                    farthest + 1, to_deg(welds[farthest].min), to_deg(welds[farthest].max),
+                                    to_deg(touched.min), to_deg(touched.max)));
+    } else {
+      d.notes.push_back("its joints are within the ranges touched: the touches are too few, too noisy or too seldom in "
+                        "these postures");
+    }
+    d.help = "calibrate from touches planned for the block: weldc calibrate --plan (docs/calibration.md)";
   }
 
   Span rule_span(const std::string& hpoint) const {

@@ -13,6 +13,7 @@
 #include "compiler/lower/job.h"
 #include "compiler/lower/simulate_job.h"
 #include "compiler/sema/scope.h"
+#include "runtime/calibration.h"
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 #include "runtime/thresholds.h"
@@ -50,6 +51,10 @@ struct SectionInputs {
   const Kinematics* robot = nullptr;  // the section's robot system
   job::Controller controller;         // and its controller
   RetargetLimits limits;
+  // What the robot system's calibration tells of its accuracy (none: nothing), and the
+  // predicted tip error above which the section is warned of.
+  const ModelUncertainty* uncertainty = nullptr;
+  double accuracy_tolerance_mm = 0.1;
   const SimulationOptions* simulation = nullptr;  // none: the job is not simulated
   SectionScene* scene = nullptr;                  // none: no picture is drawn
 };

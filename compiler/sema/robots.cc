@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include <Eigen/Cholesky>
 #include <fmt/format.h>
 
 #include "compiler/front/units.h"
@@ -77,7 +78,7 @@ class RobotReader {
     read_homes(out);
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
-                         "max_touch_speed"},
+                         "max_touch_speed", "touched", "accuracy_tolerance"},
                         fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
@@ -87,6 +88,12 @@ class RobotReader {
     read_at_least_zero(properties.get("placement_turn"), kAngle, "placement_turn", system.placement.turn_rad);
     read_speed_limit(properties.get("max_tip_speed"), "max_tip_speed", system.motion.max_tip_speed_mm_s);
     read_speed_limit(properties.get("max_touch_speed"), "max_touch_speed", system.motion.max_touch_speed_mm_s);
+    read_uncertainty(properties.get("touched"), model, system);
+    if (const ast::Field* f = properties.get("accuracy_tolerance"); f && f->value) {
+      const auto v = eval_.quantity(*f->value, kLength, "'accuracy_tolerance'");
+      if (v && *v <= 0) diags_.error(DiagId::E0303, f->value->span, "'accuracy_tolerance' must be above 0 mm");
+      else if (v) system.accuracy_tolerance_mm = *v;
+    }
     if (diags_.error_count() > errors) return std::nullopt;
     return system;
   }
@@ -231,6 +238,109 @@ class RobotReader {
       }
       out.homes[h.number] = q;
     }
+  }
+
+  // `covariance NAME = (...)`, one row a parameter the calibration estimated (its covariances
+  // with the parameters of the rows before it, then its variance; mm and deg), and `touched =
+  // joints(...) deg .. joints(...) deg`, the joints' ranges over the touches: what a
+  // calibration tells of its accuracy. A system's own; a model has none.
+  void read_uncertainty(const ast::Field* touched, bool model, RobotSystem& system) {
+    if (robot_.covariance.empty() && touched == nullptr) return;
+    if (model) {
+      const Span at = robot_.covariance.empty() ? touched->key.span : robot_.covariance.front().parameter.span;
+      diags_.error(DiagId::E0400, at, fmt::format("robot model '{}' cannot give a calibration's covariance or touches", robot_.name.text))
+          .notes.push_back("a robot model is nominal; `weldc calibrate` writes these into the robot system it calibrates");
+      return;
+    }
+    ModelUncertainty u;
+    std::vector<const ast::CovarianceRow*> rows;
+    bool ok = true;
+    std::vector<std::string> keys;
+    for (int j = 0; j < kCalibrationParameters; ++j) keys.push_back(parameter_key(j));
+    for (const ast::CovarianceRow& row : robot_.covariance) {
+      const std::optional<int> j = parameter_of_key(row.parameter.text);
+      if (!j) {
+        Diagnostic& d = diags_.error(DiagId::E0400, row.parameter.span,
+                                     fmt::format("there is no calibrated parameter '{}'", row.parameter.text));
+        if (auto near = closest(row.parameter.text, keys)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back("the parameters are link1_dtheta .. link6_beta (dtheta, a, d, alpha, beta), base_x .. base_rx "
+                          "(x, y, z, rz, ry, rx) and tool_x, tool_y, tool_z");
+        ok = false;
+        continue;
+      }
+      const auto first = std::find(u.parameters.begin(), u.parameters.end(), *j);
+      if (first != u.parameters.end()) {
+        Diagnostic& d = diags_.error(DiagId::E0402, row.parameter.span,
+                                     fmt::format("the covariance of '{}' is given twice", row.parameter.text));
+        d.secondary.push_back({rows[first - u.parameters.begin()]->parameter.span, "first given here"});
+        ok = false;
+        continue;
+      }
+      u.parameters.push_back(*j);
+      rows.push_back(&row);
+    }
+    const int n = static_cast<int>(rows.size());
+    u.covariance = Eigen::MatrixXd::Zero(n, n);
+    for (int r = 0; ok && r < n; ++r) {
+      const ast::Expr& e = *rows[r]->row;
+      const ast::List* list = std::get_if<ast::List>(&e.node);
+      if (list == nullptr || !list->unit.empty() || static_cast<int>(list->items.size()) != r + 1) {
+        Diagnostic& d = diags_.error(DiagId::E0305, e.span,
+                                     fmt::format("the covariance row of '{}' must be {} plain number{} in parentheses",
+                                                 rows[r]->parameter.text, r + 1, r == 0 ? "" : "s"));
+        d.notes.push_back(fmt::format("row {} gives the covariances of '{}' with the {} parameter{} of the rows before it, "
+                                      "then its variance, in mm and deg",
+                                      r + 1, rows[r]->parameter.text, r, r == 1 ? "" : "s"));
+        ok = false;
+        break;
+      }
+      for (int c = 0; c <= r; ++c) {
+        const auto v = eval_.quantity(*list->items[c], Dimension::none(), "a covariance");
+        if (!v) {
+          ok = false;
+          continue;
+        }
+        // In the file mm and deg; here mm and rad.
+        const double to_si = (parameter_is_angle(u.parameters[r]) ? kPi / 180 : 1) *
+                             (parameter_is_angle(u.parameters[c]) ? kPi / 180 : 1);
+        u.covariance(r, c) = u.covariance(c, r) = *v * to_si;
+      }
+    }
+    if (!ok) return;
+    if (n > 0) {
+      // Positive definite, tested on the correlations so that units do not matter.
+      const Eigen::VectorXd scale = u.covariance.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+      const Eigen::LLT<Eigen::MatrixXd> llt(scale.asDiagonal() * u.covariance * scale.asDiagonal());
+      if (u.covariance.diagonal().minCoeff() <= 0 || llt.info() != Eigen::Success) {
+        diags_.error(DiagId::E0303, robot_.covariance.front().span, "the covariance is not positive definite")
+            .notes.push_back("the variance of every combination of the parameters must be above 0; weldc calibrate writes one that is");
+        return;
+      }
+    }
+    if (touched == nullptr || !touched->value || !touched->high) {
+      const Span at = touched ? touched->key.span : robot_.name.span;
+      diags_.error(DiagId::E0401, at, fmt::format("system '{}' gives a covariance but not the range its touches spanned", robot_.name.text))
+          .help = "touched = joints(j1, ..., j6) deg .. joints(j1, ..., j6) deg: each joint's least and greatest over the touches";
+      return;
+    }
+    const std::optional<Value> low = eval_.eval(*touched->value), high = eval_.eval(*touched->high);
+    if (!low || !high) return;
+    for (const auto& [v, e] : {std::pair{&*low, touched->value.get()}, std::pair{&*high, touched->high.get()}}) {
+      if (v->kind != Value::Kind::kJoints) {
+        diags_.error(DiagId::E0302, e->span, fmt::format("'touched' is a range of six joint angles, not of {}", describe(*v)))
+            .help = "touched = joints(j1, ..., j6) deg .. joints(j1, ..., j6) deg";
+        return;
+      }
+    }
+    for (int i = 0; i < kAxes; ++i) {
+      if (low->x[i] > high->x[i]) {
+        Diagnostic& d = diags_.error(DiagId::E0404, touched->value->span, fmt::format("'touched' is empty for joint {}", i + 1));
+        d.secondary.push_back({touched->high->span, "is below the low end there"});
+        return;
+      }
+      u.touched[i] = {low->x[i], high->x[i]};
+    }
+    system.uncertainty = std::move(u);
   }
 
   // One solid: a capsule of a link or the torch, a box of the cart.

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "compiler/front/workspace.h"
+#include "runtime/calibration.h"
 #include "runtime/placement.h"
 #include "runtime/robot_model.h"
 
@@ -34,6 +35,12 @@ struct RobotSystem {
   // How far its cart may stand from where the jobs assume it (`placement_offset`,
   // `placement_turn`): what `weldc compile` checks every job within.
   Placement placement;
+  // What its calibration's touches tell of its accuracy (`covariance` rows and `touched`),
+  // for weldc compile to predict every job's tip error; none for a model or a hand-written
+  // system.
+  std::optional<ModelUncertainty> uncertainty;
+  // The predicted tip error (mm RMS) above which weldc compile warns (`accuracy_tolerance`).
+  double accuracy_tolerance_mm = 0.1;
 };
 
 // A robot model or system, checked: its kinematics and its controller settings (a system

@@ -136,13 +136,46 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
   }
 }
 
-// sigma^2 (A^T A)^-1 back in the parameters' units: the covariance of the estimates of
-// `cols` from the rows of E (zero rows: touches not used).
-Matrix covariance_of(const Matrix& E, const std::vector<int>& cols, double sigma) {
+// What the rows of E (zero rows: touches not used) leave unknown of the model: the errors of
+// the estimated parameters e, sigma^2 (E_e^T E_e)^-1 from the touches' noise, and of those the
+// data did not determine, f, held at their nominal values while they are off them by some d
+// (the prior: options.prior_*). The estimates take up A = (E_e^T E_e)^-1 E_e^T E_f of d, so the
+// errors are A d + noise for e and -d for f:
+//   cov = [[C + A P A^T, -A P], [-P A^T, P]],   P = diag(prior^2).
+// Where the held ones move the tip as the estimates can (link 5's offsets and the tool's) A
+// takes them up wholly and they add nothing at the tip; where the touches did not tell them
+// apart but the welding postures do, they add what they may be off by.
+ModelUncertainty uncertainty_of(const Matrix& E, const std::vector<ParameterStatus>& status, double sigma,
+                                const CalibrationOptions& options) {
+  const std::vector<int> cols = estimated_columns(status);
+  std::vector<int> held;
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (status[j] == ParameterStatus::kFixedByData) held.push_back(j);
+  }
+  const int n = static_cast<int>(cols.size()), h = static_cast<int>(held.size());
   Vector scale;
-  const Matrix A = scaled(E, cols, &scale);
-  const Matrix inverse = (A.transpose() * A).inverse();
-  return sigma * sigma * scale.asDiagonal() * inverse * scale.asDiagonal();
+  const Matrix Ae = scaled(E, cols, &scale);
+  const Matrix inverse = (Ae.transpose() * Ae).inverse();
+  Matrix Ef(E.rows(), h);
+  Vector prior(h);
+  for (int c = 0; c < h; ++c) {
+    Ef.col(c) = E.col(held[c]);
+    const bool link = held[c] < kBase, angle = parameter_is_angle(held[c]);
+    const double sd = link ? (angle ? options.prior_link_rad : options.prior_link_mm)
+                           : (angle ? options.prior_placement_rad : options.prior_placement_mm);
+    prior[c] = sd * sd;
+  }
+  const Matrix A = scale.asDiagonal() * inverse * Ae.transpose() * Ef;
+  ModelUncertainty out;
+  out.parameters = cols;
+  out.parameters.insert(out.parameters.end(), held.begin(), held.end());
+  out.covariance.resize(n + h, n + h);
+  out.covariance.topLeftCorner(n, n) =
+      sigma * sigma * scale.asDiagonal() * inverse * scale.asDiagonal() + A * prior.asDiagonal() * A.transpose();
+  out.covariance.topRightCorner(n, h) = -A * prior.asDiagonal();
+  out.covariance.bottomLeftCorner(h, n) = out.covariance.topRightCorner(n, h).transpose();
+  out.covariance.bottomRightCorner(h, h) = prior.asDiagonal();
+  return out;
 }
 
 // Each joint's range over the touches.
@@ -373,8 +406,12 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     for (int k = 0; k < m; ++k) {
       if (!inlier[k]) E.row(k).setZero();
     }
-    out.uncertainty = {cols, covariance_of(E, cols, out.residual_sigma_mm), touched_ranges(touches, inlier)};
-    for (int c = 0; c < n; ++c) standard_error[cols[c]] = std::sqrt(out.uncertainty.covariance(c, c));
+    Vector scale;
+    const Matrix A = scaled(E, cols, &scale);
+    const Matrix inverse = (A.transpose() * A).inverse();
+    for (int c = 0; c < n; ++c) standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(inverse(c, c)) * scale[c];
+    out.uncertainty = uncertainty_of(E, status, out.residual_sigma_mm, options);
+    out.uncertainty.touched = touched_ranges(touches, inlier);
   }
 
   out.model = with_parameters(nominal, p);
@@ -440,9 +477,11 @@ Vec3 tilted(const Vec3& direction, double max_tilt, Random& random) {
 
 // A torch pose touching `face`: at a point drawn on it, the torch pointing into the face from
 // above it (down, and toward the face) tilted up to 25 degrees, turned any way about itself.
-Frame touch_target(const JigFace& face, Random& random) {
+Frame touch_target(const JigFace& face, Random& random, double edge_margin_mm = 0) {
   Vec3 point;
-  for (int k = 0; k < 3; ++k) point[k] = k == face.axis ? face.value_mm : random.uniform(face.lo[k], face.hi[k]);
+  for (int k = 0; k < 3; ++k) {
+    point[k] = k == face.axis ? face.value_mm : random.uniform(face.lo[k] + edge_margin_mm, face.hi[k] - edge_margin_mm);
+  }
   Vec3 approach = Vec3::Zero();
   approach[face.axis] = face.approach;
   const Vec3 direction = tilted((approach + (face.axis == 2 ? Vec3::Zero() : Vec3(0, 0, -1))).normalized(), deg(25), random);
@@ -534,24 +573,57 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
   ModelUncertainty out;
   if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
   fix_unidentifiable(E, arm_length(model), options, status, reason);
-  out.parameters = estimated_columns(status);
-  out.covariance = covariance_of(E, out.parameters, noise_mm);
+  out = uncertainty_of(E, status, noise_mm, options);
   out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
   return out;
 }
+
+namespace {
+
+// Whether the touch at `q` (its tip at `target`) stays clear of singularities and inside the
+// joint ranges by their margins with its tip anywhere within the search length of the face
+// along its normal (axis), moving only a little: so the robot, off its model by some
+// millimetres, can make it.
+bool clear_to_search(const Kinematics& model, const Frame& target, int axis, const Joints& q) {
+  auto clear = [&](const Joints& at) {
+    if (smallest_singular_value(model, at) < thresholds::kTouchPostureMargin) return false;
+    for (int i = 0; i < kAxes; ++i) {
+      const JointRange& range = model.robot().limits[i];
+      if (at[i] < range.min + thresholds::kTouchLimitMargin_rad || at[i] > range.max - thresholds::kTouchLimitMargin_rad) return false;
+    }
+    return true;
+  };
+  if (!clear(q)) return false;
+  for (const double offset : {-thresholds::kTouchSearch_mm, thresholds::kTouchSearch_mm}) {
+    Frame moved = target;
+    moved.p[axis] += offset;
+    const IkResult r = solve_ik(model, moved, q);
+    if (!r.ok() || !clear(r.joints) || (r.joints - q).cwiseAbs().maxCoeff() > thresholds::kTouchSearchTurn_rad) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 std::vector<PlaneTouch> candidate_touches(const Kinematics& model, const std::vector<JigFace>& jig,
                                           const std::vector<Joints>& postures, int count, uint64_t seed) {
   Random random(seed);
   std::vector<PlaneTouch> out;
+  std::vector<JigFace> faces;
+  for (const JigFace& face : jig) {
+    bool wide = true;
+    for (int k = 0; k < 3; ++k) wide = wide && (k == face.axis || face.hi[k] - face.lo[k] >= 2 * thresholds::kTouchEdgeMargin_mm);
+    if (wide) faces.push_back(face);
+  }
+  if (faces.empty()) return out;
   // From a posture, on its branch or not at all.
   const IkOptions options = postures.empty() ? touch_ik_options() : IkOptions{};
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 50 * count; ++attempt) {
-    const JigFace& face = jig[out.size() % jig.size()];
-    const Frame target = touch_target(face, random);
+    const JigFace& face = faces[out.size() % faces.size()];
+    const Frame target = touch_target(face, random, thresholds::kTouchEdgeMargin_mm);
     const size_t from = std::min(postures.size() - 1, static_cast<size_t>(random.uniform() * static_cast<double>(postures.size())));
     const IkResult r = postures.empty() ? solve_ik_seedless(model, target, options) : solve_ik(model, target, postures[from], options);
-    if (!r.ok() || smallest_singular_value(model, r.joints) < thresholds::kTouchPostureMargin) continue;
+    if (!r.ok() || !clear_to_search(model, target, face.axis, r.joints)) continue;
     out.push_back({face.axis, face.value_mm, r.joints});
   }
   return out;

@@ -72,8 +72,10 @@ struct ParameterEstimate {
 // estimated parameters and the joints' ranges over the touches. A robot system file keeps it,
 // so that weldc compile can predict every job's tip error (docs/calibration.md).
 struct ModelUncertainty {
-  std::vector<int> parameters;  // the estimated parameters, by index, ascending
-  Eigen::MatrixXd covariance;   // of their estimates: mm and rad
+  // The estimated parameters, by index, ascending; then those the data did not determine,
+  // held at their nominal values, which may be off them by the prior (CalibrationOptions).
+  std::vector<int> parameters;
+  Eigen::MatrixXd covariance;   // of their errors: mm and rad
   std::array<JointRange, kAxes> touched{};  // each joint's range over the touches
 };
 
@@ -95,6 +97,15 @@ struct CalibrationOptions {
   double outlier_sigmas = 5;
   // ... and a residual below this (mm) never is: it is within what a touch sensor repeats.
   double outlier_floor_mm = 0.2;
+  // How far a unit may be off its model's nominal value in a parameter the touches do not
+  // determine (held at the nominal value), one sigma: what the predicted accuracy allows for
+  // it. The links of units of one model differ by tenths of a millimetre and of a degree
+  // (the paper's cart01 from its mini6: 0.02 to 0.5 mm, 0.08 to 0.74 deg); where a cart stands
+  // and how long its torch is, by centimetres and degrees.
+  double prior_link_mm = 0.5;
+  double prior_link_rad = 0.5 * kPi / 180;
+  double prior_placement_mm = 25;  // the base's position and the tool's
+  double prior_placement_rad = 2 * kPi / 180;  // the base's angles
 };
 
 struct CalibrationResult {
@@ -159,9 +170,10 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
 
 // `count` noise-free touches `model` could make on the jig's faces, for a plan to choose
 // from: points and torch tilts drawn as simulate_touches draws them (`seed`), each solved
-// from a posture of `postures` in turn (the robot's welding postures: a touch near them
-// teaches the model there), or from the middle of the ranges when none is given; within the
-// joint limits and clear of singularities.
+// from a posture of `postures` drawn at random (the robot's welding postures: a touch near
+// them teaches the model there), or from the middle of the ranges when none is given; with
+// the margins of runtime/thresholds.h (joint limits, singularities, the search, the faces'
+// edges), so that the robot itself, not quite the model, can make them.
 std::vector<PlaneTouch> candidate_touches(const Kinematics& model, const std::vector<JigFace>& jig,
                                           const std::vector<Joints>& postures, int count, uint64_t seed);
 

@@ -120,53 +120,68 @@ double true_tip_error(const Kinematics& truth, const Kinematics& model, const st
 }
 
 // Touches on the reference jig with the wrist on one side, joint 5 below zero (as the
-// welding postures) or above: `count` of a pool of candidates, drawn by `seed`, made by the
-// true robot with 0.05 mm noise.
+// welding postures) or above: `count` of a pool of candidates, drawn by `seed` from each face
+// in turn, made by the true robot with 0.05 mm noise.
 std::vector<PlaneTouch> touches_with_wrist(const Kinematics& truth, const std::vector<PlaneTouch>& pool, bool below,
                                            int count, uint64_t seed) {
-  std::vector<PlaneTouch> side;
+  std::map<std::pair<int, double>, std::vector<PlaneTouch>> by_face;
   for (const PlaneTouch& t : pool) {
-    if ((t.joints[4] < 0) == below) side.push_back(t);
+    if ((t.joints[4] < 0) == below) by_face[{t.axis, t.value_mm}].push_back(t);
   }
   std::mt19937_64 random(seed);
   std::vector<PlaneTouch> planned;
-  for (int k = 0; k < count; ++k) planned.push_back(side[random() % side.size()]);
+  while (static_cast<int>(planned.size()) < count) {
+    for (const auto& [face, touches] : by_face) {
+      if (static_cast<int>(planned.size()) < count) planned.push_back(touches[random() % touches.size()]);
+    }
+  }
   return touch_as_planned(truth, planned, 0.05, seed);
 }
 
-// The covariance a calibration reports against the spread of its estimates over many sets
-// of touches at the same postures with fresh noise.
+// The covariance a calibration reports against the spread of its estimates over many sets of
+// touches at the same postures with fresh noise. The robot is the same in every set, so what
+// the noise does is compared: the covariance without the priors of the parameters held at
+// their nominal values.
 TEST(Uncertainty, CovarianceMatchesMonteCarlo) {
   const Kinematics truth(paper_cart01());
   const std::vector<PlaneTouch> plan = candidate_touches(truth, reference_jig(), {}, 60, 3);
   const std::vector<Joints> postures = welding_postures(truth, 40);
-  // At the nominal model, as a calibration decides what it can estimate.
-  const ModelUncertainty expected = expected_uncertainty(paper_mini6(), plan, 0.05);
-  const int trials = 200;
+  CalibrationOptions noise_only;
+  noise_only.prior_link_mm = noise_only.prior_link_rad = noise_only.prior_placement_mm = noise_only.prior_placement_rad = 0;
+  const int trials = 400;
   // Which of two parameters that trade almost exactly (link 5's dtheta and a) is fixed can
-  // differ between two sets of touches: a parameter's spread is taken over the calibrations
-  // that estimated it, when nearly all did.
-  std::map<int, std::vector<double>> estimates;
-  double tip_square = 0;
+  // differ between two sets of touches, and the estimates of the others with it: the spread
+  // is taken over the calibrations that estimated the same parameters as most did.
+  std::map<std::vector<int>, std::vector<CalibrationResult>> by_estimated;
+  double tip_square = 0, predicted_square = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    const CalibrationResult r = calibrate(paper_mini6(), touch_as_planned(truth, plan, 0.05, 100 + trial));
-    for (int j : r.uncertainty.parameters) estimates[j].push_back(r.parameters[j].estimate);
-    const double e = true_tip_error(truth, Kinematics(r.model), postures);
-    tip_square += e * e;
+    CalibrationResult r = calibrate(paper_mini6(), touch_as_planned(truth, plan, 0.05, 100 + trial), noise_only);
+    const Kinematics model(r.model);
+    tip_square += std::pow(true_tip_error(truth, model, postures), 2) / trials;
+    predicted_square += std::pow(predicted_tip_error(model, r.uncertainty, postures), 2) / trials;
+    std::vector<int> estimated;
+    for (int j = 0; j < kCalibrationParameters; ++j) {
+      if (r.parameters[j].status == ParameterStatus::kEstimated) estimated.push_back(j);
+    }
+    by_estimated[estimated].push_back(std::move(r));
   }
-  int compared = 0;
-  for (size_t c = 0; c < expected.parameters.size(); ++c) {
-    const std::vector<double>& values = estimates[expected.parameters[c]];
-    if (values.size() < trials * 9 / 10) continue;
-    double mean = 0, variance = 0;
-    for (double v : values) mean += v / static_cast<double>(values.size());
-    for (double v : values) variance += (v - mean) * (v - mean) / static_cast<double>(values.size() - 1);
-    // 200 samples: a sample variance within about 20 % (two standard errors) of the truth.
-    EXPECT_NEAR(variance / expected.covariance(c, c), 1, 0.25) << parameter_name(expected.parameters[c]);
-    ++compared;
+  const auto most = std::max_element(by_estimated.begin(), by_estimated.end(),
+                                     [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+  const std::vector<CalibrationResult>& alike = most->second;
+  ASSERT_GE(alike.size(), 100u);
+  for (const int j : most->first) {
+    double mean = 0, spread = 0, reported = 0;
+    const double count = static_cast<double>(alike.size());
+    for (const CalibrationResult& r : alike) mean += r.parameters[j].estimate / count;
+    for (const CalibrationResult& r : alike) {
+      spread += std::pow(r.parameters[j].estimate - mean, 2) / (count - 1);
+      reported += std::pow(r.parameters[j].standard_error, 2) / count;
+    }
+    // 100 samples or more: a sample variance has a standard error of 14 % or less; 25 of them
+    // are compared, so within three and more of it.
+    EXPECT_NEAR(spread / reported, 1, 0.45) << parameter_name(j) << ", over " << alike.size() << " calibrations";
   }
-  EXPECT_GE(compared, 23);
-  const double predicted = predicted_tip_error(truth, expected, postures), simulated = std::sqrt(tip_square / trials);
+  const double predicted = std::sqrt(predicted_square), simulated = std::sqrt(tip_square);
   std::cout << "tip error at the welding postures: predicted " << predicted << " mm, Monte Carlo " << simulated << " mm\n";
   EXPECT_NEAR(predicted / simulated, 1, 0.1);
 }

@@ -23,6 +23,18 @@ inline constexpr double kRetargetMargin = 0.02;
 // Below this a simulated touch posture is not used for planning a calibration: a technician
 // would not touch the jig with the wrist that close to a singularity.
 inline constexpr double kTouchPostureMargin = 0.05;
+// A robot not yet calibrated puts its tip 20 to 30 mm from where its nominal model says (a
+// tool's length, a cart's placement). A planned touch allows for that much and more: its
+// posture stays clear of singularities and this far inside every joint's range with the tip
+// anywhere within kTouchSearch_mm of the face along its normal, and it aims
+// kTouchEdgeMargin_mm inside the face's edges (a face narrower than twice that is not planned
+// on), so that the robot itself, not quite the model, makes it on the face.
+inline constexpr double kTouchLimitMargin_rad = 3 * kPi / 180;
+inline constexpr double kTouchSearch_mm = 30;
+// ... turning no joint more than this over that search: nearer a singularity than the margin
+// says, the search would swing the wrist or the elbow.
+inline constexpr double kTouchSearchTurn_rad = 10 * kPi / 180;
+inline constexpr double kTouchEdgeMargin_mm = 40;
 
 // Largest change of one joint from its taught value in retargeting: beyond it the answer is
 // taken for another configuration of the arm, not the taught one moved along.

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/driver/compile.h"
 #include "compiler/driver/test_files.h"
 #include "compiler/sema/robots.h"
 #include "runtime/testdata/paper_robots.h"
@@ -206,6 +208,272 @@ TEST(Calibrate, SimulatesTouchesOnAJigDescribedInATable) {
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')), bad.string() + ":2:28: error: the approach must be + or -, not 'down' [E0602]");
   EXPECT_FALSE(fs::exists(o.output));
+}
+
+// The example block's first `count` sections, welded by `system` (a file beside it): a
+// manifest in `dir`.
+fs::path manifest_for(const fs::path& dir, const std::string& system, int count) {
+  const std::string import = system == "cart01" ? "import robots/cart01" : "import \"" + system + ".weld\"";
+  std::istringstream example(read(WELDC_SOURCE_DIR "/examples/blocks/B21P.weld"));
+  std::string text, line;
+  int sections = 0;
+  while (std::getline(example, line)) {
+    if (line.starts_with("import robots/") || line.starts_with("import \"systems/")) continue;
+    if (line.starts_with("block ")) text += import + "\n\n";
+    if (line.find("  section ") == 0) {
+      if (++sections > count) continue;
+      line = line.substr(0, line.rfind(" robot ")) + " robot " + system;
+    }
+    text += line + "\n";
+  }
+  const fs::path path = dir / "block.weld";
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Compiled {
+  int code;
+  nlohmann::json index;
+  std::string err;
+};
+
+Compiled compile(const fs::path& manifest, const fs::path& out) {
+  CompileOptions o;
+  o.out_dir = out.string();
+  o.simulate = false;
+  o.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  std::ostringstream stdout_text, stderr_text;
+  const int code = run_compile({manifest.string()}, o, stdout_text, stderr_text);
+  return {code, nlohmann::json::parse(read(out / "B21P" / "index.json")), stderr_text.str()};
+}
+
+// What a calibration tells of its accuracy goes into its system file and comes back the same,
+// and compile reports the tip error it predicts for every job.
+TEST(Calibrate, WritesWhatTheTouchesTellOfItsAccuracy) {
+  const fs::path dir = scratch();
+  CalibrateOptions o;
+  o.robot = "mini6";
+  o.measurements = simulated(dir).string();
+  o.output = (dir / "cart09.weld").string();
+  o.report = (dir / "cart09.json").string();
+  ASSERT_EQ(run(o).code, 0);
+  Diagnostics diags;
+  Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
+  const int source = ws.load(o.output);
+  ASSERT_GE(source, 0);
+  const auto system = robot_system(ws, *ws.robot("cart09").decl);
+  ASSERT_TRUE(system && system->uncertainty) << render_text(diags, ws.sources());
+  const ModelUncertainty& u = *system->uncertainty;
+  // As the calibration found it, to the file's seven digits.
+  Diagnostics table_diags;
+  SourceManager sources;
+  const auto measured = read_measurements(sources, sources.add(o.measurements, read(o.measurements)), paper_mini6(), table_diags);
+  ASSERT_TRUE(measured);
+  std::vector<PlaneTouch> touches;
+  for (const MeasuredTouch& t : *measured) touches.push_back(t.touch);
+  const CalibrationResult r = calibrate(paper_mini6(), touches);
+  EXPECT_EQ(u.parameters, r.uncertainty.parameters);
+  ASSERT_EQ(u.covariance.rows(), r.uncertainty.covariance.rows());
+  EXPECT_LT((u.covariance - r.uncertainty.covariance).cwiseAbs().maxCoeff(), 1e-6 * r.uncertainty.covariance.cwiseAbs().maxCoeff());
+  std::vector<Joints> postures;
+  for (const PlaneTouch& t : touches) postures.push_back(t.joints);
+  EXPECT_NEAR(predicted_tip_error(Kinematics(system->model), u, postures) /
+                  predicted_tip_error(Kinematics(r.model), r.uncertainty, postures), 1, 1e-4);
+  const auto report = nlohmann::json::parse(read(o.report));
+  EXPECT_EQ(report["estimated"].get<int>(), std::count_if(r.parameters.begin(), r.parameters.end(), [](const auto& p) {
+              return p.status == ParameterStatus::kEstimated;
+            }));
+  // The touched ranges are the table's.
+  std::istringstream table(read(o.measurements));
+  std::string row;
+  std::getline(table, row);
+  std::array<double, kAxes> low, high;
+  low.fill(1e9);
+  high.fill(-1e9);
+  while (std::getline(table, row)) {
+    std::istringstream cells(row);
+    std::string cell;
+    for (int column = 0; std::getline(cells, cell, ','); ++column) {
+      if (column < 2) continue;
+      low[column - 2] = std::min(low[column - 2], std::stod(cell));
+      high[column - 2] = std::max(high[column - 2], std::stod(cell));
+    }
+  }
+  for (int i = 0; i < kAxes; ++i) {
+    EXPECT_NEAR(to_deg(u.touched[i].min), low[i], 1e-3) << "joint " << i + 1;
+    EXPECT_NEAR(to_deg(u.touched[i].max), high[i], 1e-3) << "joint " << i + 1;
+  }
+
+  const Compiled calibrated = compile(manifest_for(dir, "cart09", 6), dir / "out");
+  ASSERT_EQ(calibrated.code, 0) << calibrated.err;
+  ASSERT_EQ(calibrated.index["jobs"].size(), 6u);
+  for (const auto& job : calibrated.index["jobs"]) {
+    const double predicted = job["predicted_tip_error_mm"].get<double>();
+    EXPECT_GT(predicted, 0.02) << job["section"];
+    EXPECT_LT(predicted, 0.3) << job["section"];
+  }
+  // A system without a calibration's covariance says so.
+  const Compiled example = compile(manifest_for(dir, "cart01", 2), dir / "example");
+  ASSERT_EQ(example.code, 0) << example.err;
+  EXPECT_TRUE(example.index["jobs"][0]["predicted_tip_error_mm"].is_null());
+}
+
+// A system file of `mini6` calibrated from `touches` of cart01 (0.05 mm noise), in `dir`.
+void write_system(const fs::path& dir, const std::string& name, const std::vector<PlaneTouch>& touches) {
+  const CalibrationResult r = calibrate(paper_mini6(), touches);
+  ASSERT_TRUE(r.converged);
+  std::ofstream(dir / (name + ".weld")) << system_file(r.model, r.uncertainty, name, "mini6", "2026-12-17", name + ".csv");
+}
+
+class CalibratePlan : public ::testing::Test {
+ protected:
+  // One plan for the tests, as `weldc calibrate --plan` makes it.
+  static void SetUpTestSuite() {
+    diags_ = new Diagnostics;
+    ws_ = new Workspace(*diags_, {WELDC_SOURCE_DIR "/stdlib"});
+    manifest_ = ws_->load(WELDC_SOURCE_DIR "/examples/blocks/B21P.weld");
+    plan_ = new TouchPlanReport(*plan_calibration(*ws_, {manifest_}, paper_mini6(), reference_jig(), 60, 0.05, 1));
+  }
+  static void TearDownTestSuite() {
+    delete plan_;
+    delete ws_;
+    delete diags_;
+  }
+  static std::vector<Joints> postures(const RobotModel& robot) { return welding_postures(*ws_, {manifest_}, robot).joints; }
+
+  static Diagnostics* diags_;
+  static Workspace* ws_;
+  static int manifest_;
+  static TouchPlanReport* plan_;
+};
+Diagnostics* CalibratePlan::diags_ = nullptr;
+Workspace* CalibratePlan::ws_ = nullptr;
+int CalibratePlan::manifest_ = -1;
+TouchPlanReport* CalibratePlan::plan_ = nullptr;
+
+TEST_F(CalibratePlan, EveryTouchCanBeMadeByTheNominalAndTheTrueRobot) {
+  ASSERT_EQ(plan_->touches.size(), 60u);
+  EXPECT_EQ(plan_->sections, 248);
+  EXPECT_TRUE(plan_->refused.empty());
+  const std::vector<JigFace> jig = reference_jig();
+  for (const RobotModel& robot : {paper_mini6(), paper_cart01()}) {
+    const std::vector<PlaneTouch> made = touch_as_planned(Kinematics(robot), plan_->touches, 0.05, 2);
+    ASSERT_EQ(made.size(), plan_->touches.size()) << robot.name;
+    for (size_t k = 0; k < made.size(); ++k) {
+      EXPECT_FALSE(joint_outside_limits(robot, made[k].joints)) << robot.name << ", touch " << k;
+      // It touches the face itself, not the plane beyond its edge.
+      const Vec3 tip = Kinematics(robot).tip(made[k].joints).p;
+      const auto face = std::find_if(jig.begin(), jig.end(), [&](const JigFace& f) {
+        return f.axis == made[k].axis && f.value_mm == made[k].value_mm;
+      });
+      ASSERT_NE(face, jig.end());
+      for (int a = 0; a < 3; ++a) {
+        if (a == face->axis) continue;
+        EXPECT_GE(tip[a], face->lo[a]) << robot.name << ", touch " << k << ", " << "xyz"[a];
+        EXPECT_LE(tip[a], face->hi[a]) << robot.name << ", touch " << k << ", " << "xyz"[a];
+      }
+    }
+  }
+}
+
+TEST_F(CalibratePlan, IsTheSameForTheSameSeed) {
+  const auto again = plan_calibration(*ws_, {manifest_}, paper_mini6(), reference_jig(), 60, 0.05, 1);
+  ASSERT_TRUE(again);
+  ASSERT_EQ(again->touches.size(), plan_->touches.size());
+  for (size_t k = 0; k < again->touches.size(); ++k) {
+    EXPECT_EQ(again->touches[k].joints, plan_->touches[k].joints) << k;
+    EXPECT_EQ(again->touches[k].axis, plan_->touches[k].axis) << k;
+  }
+  EXPECT_EQ(again->predicted_mm, plan_->predicted_mm);
+}
+
+// 60 planned touches against 90 at random on the reference jig, at the example block's points:
+// predicted, and simulated (the touches made by the true robot, calibrated from, its true tip
+// error there; over 20 noise draws each).
+TEST_F(CalibratePlan, SixtyPlannedTouchesBeatNinetyAtRandom) {
+  const Kinematics truth(paper_cart01()), nominal(paper_mini6());
+  const std::vector<Joints> points = postures(paper_mini6());
+  const double random_predicted =
+      predicted_tip_error(nominal, expected_uncertainty(paper_mini6(), simulate_touches(nominal, reference_jig(), 90, 0, 1), 0.05), points);
+  double planned_square = 0, random_square = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    auto true_error = [&](const std::vector<PlaneTouch>& touches) {
+      const Kinematics model(calibrate(paper_mini6(), touches).model);
+      double sum = 0;
+      for (const Joints& q : points) sum += (truth.tip(q).p - model.tip(q).p).squaredNorm();
+      return sum / static_cast<double>(points.size());
+    };
+    planned_square += true_error(touch_as_planned(truth, plan_->touches, 0.05, seed)) / 20;
+    random_square += true_error(simulate_touches(truth, reference_jig(), 90, 0.05, seed)) / 20;
+  }
+  std::cout << "at the " << points.size() << " points of B21P: 60 planned touches predict " << plan_->predicted_mm
+            << " mm, give " << std::sqrt(planned_square) << " mm; 90 at random predict " << random_predicted << " mm, give "
+            << std::sqrt(random_square) << " mm; 60 chosen for O1 predict " << plan_->observability_mm << " mm\n";
+  EXPECT_LT(plan_->predicted_mm, random_predicted);
+  EXPECT_LT(std::sqrt(planned_square), std::sqrt(random_square));
+  EXPECT_LT(plan_->predicted_mm, plan_->observability_mm) << "the plan minimises the error at the points, O1 does not";
+}
+
+// A system touched with the wrist the other way up from how it welds is warned of; one
+// calibrated from a plan for the block is not.
+TEST_F(CalibratePlan, CompileWarnsOfAFarTouchedSystemOnly) {
+  const fs::path dir = scratch();
+  const Kinematics truth(paper_cart01());
+  std::vector<PlaneTouch> far;
+  for (const PlaneTouch& t : candidate_touches(truth, reference_jig(), {}, 400, 5)) {
+    if (t.joints[4] > 0 && far.size() < 90) far.push_back(t);
+  }
+  ASSERT_EQ(far.size(), 90u);
+  write_system(dir, "far", touch_as_planned(truth, far, 0.05, 5));
+  const auto near90 = plan_calibration(*ws_, {manifest_}, paper_mini6(), reference_jig(), 90, 0.05, 1);
+  ASSERT_TRUE(near90);
+  write_system(dir, "near", touch_as_planned(truth, near90->touches, 0.05, 5));
+
+  const Compiled far_compiled = compile(manifest_for(dir, "far", 12), dir / "far_out");
+  EXPECT_EQ(far_compiled.code, 0);
+  EXPECT_NE(far_compiled.err.find("warning: section 'S45FG': its calibration predicts a tip error of "), std::string::npos)
+      << far_compiled.err;
+  EXPECT_NE(far_compiled.err.find("note: joint 5 welds at "), std::string::npos) << far_compiled.err;
+  EXPECT_NE(far_compiled.err.find("12 warnings"), std::string::npos) << far_compiled.err;
+
+  const Compiled near_compiled = compile(manifest_for(dir, "near", 12), dir / "near_out");
+  EXPECT_EQ(near_compiled.code, 0);
+  EXPECT_EQ(near_compiled.err.find("W0702"), std::string::npos) << near_compiled.err;
+  for (const auto& job : near_compiled.index["jobs"]) EXPECT_LT(job["predicted_tip_error_mm"].get<double>(), 0.1);
+}
+
+TEST(Calibrate, PlanWritesAMeasurementTableAndSaysWhatItPredicts) {
+  const fs::path dir = scratch();
+  CalibrateOptions o;
+  o.plan = WELDC_SOURCE_DIR "/examples/blocks/B21P.weld";
+  o.robot = "mini6";
+  o.touches = 30;
+  o.output = (dir / "plan.csv").string();
+  const CalibrateRun r = run(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            "planned 30 touches of 'mini6' on the reference jig for the 248 sections of " + o.plan +
+                " (1488 points), from 2500 candidates");
+  EXPECT_NE(r.out.find("  predicted tip error at those points: "), std::string::npos) << r.out;
+  // The plan is a measurement table a calibration reads.
+  Diagnostics diags;
+  SourceManager sources;
+  const auto touches = read_measurements(sources, sources.add(o.output, read(o.output)), paper_mini6(), diags);
+  ASSERT_TRUE(touches) << render_text(diags, sources);
+  EXPECT_EQ(touches->size(), 30u);
+
+  CalibrateOptions wrong = o;
+  wrong.system = "cart01";
+  wrong.robot = "cart01";
+  wrong.output = (dir / "other.csv").string();
+  const CalibrateRun refused = run(wrong);
+  EXPECT_EQ(refused.code, 1);
+  EXPECT_EQ(refused.err.substr(0, refused.err.find('\n')),
+            "weldc: error: --system 'cart01' is a calibration of 'mini6', not of 'cart01' [E0900]");
+  EXPECT_FALSE(fs::exists(wrong.output));
+  CalibrateOptions no_robot = o;
+  no_robot.robot.clear();
+  EXPECT_EQ(run(no_robot).code, 2);
 }
 
 }  // namespace

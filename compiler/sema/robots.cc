@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "compiler/front/units.h"
@@ -308,10 +308,13 @@ class RobotReader {
     }
     if (!ok) return;
     if (n > 0) {
-      // Positive definite, tested on the correlations so that units do not matter.
+      // Positive semi-definite, tested on the correlations so that units do not matter, to
+      // within the seven digits the file gives: parameters that trade almost exactly (link 5's
+      // offsets and the tool's) are correlated to many nines.
       const Eigen::VectorXd scale = u.covariance.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
-      const Eigen::LLT<Eigen::MatrixXd> llt(scale.asDiagonal() * u.covariance * scale.asDiagonal());
-      if (u.covariance.diagonal().minCoeff() <= 0 || llt.info() != Eigen::Success) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scale.asDiagonal() * u.covariance * scale.asDiagonal(),
+                                                                  Eigen::EigenvaluesOnly);
+      if (u.covariance.diagonal().minCoeff() <= 0 || eigen.eigenvalues().minCoeff() < -1e-6 * n) {
         diags_.error(DiagId::E0303, robot_.covariance.front().span, "the covariance is not positive definite")
             .notes.push_back("the variance of every combination of the parameters must be above 0; weldc calibrate writes one that is");
         return;

@@ -1,7 +1,7 @@
 // Compile throughput: `weldc compile` of the example block B21P (248 sections, 1 488
 // retargeted teaching points), with files kept in memory so that the disk is not what is
 // measured; `weldc lint` of the standard library over its ranges on the six example systems;
-// weldc lsp's round trip and weldc fmt's formatting. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
+// weldc lsp's round trip, weldc fmt's formatting and weldc calibrate --plan's planning. The anchor, in the same run: `weldc check` of the same manifest (read, parse,
 // check), the front end alone. Reports sections/s and IK solves/s. The whole ship is
 // tests/bench/ship (a script: it writes to disk and measures peak memory).
 #include <algorithm>
@@ -14,10 +14,12 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/driver/calibrate.h"
 #include "compiler/driver/commands.h"
 #include "compiler/driver/compile.h"
 #include "compiler/driver/lsp.h"
 #include "compiler/front/format.h"
+#include "compiler/sema/robots.h"
 #include "compiler/lint/lint.h"
 
 namespace {
@@ -130,6 +132,23 @@ void format_files(benchmark::State& state, const std::vector<std::string>& files
   state.counters["MB/s"] = benchmark::Counter(static_cast<double>(bytes) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["files"] = static_cast<double>(files.size());
 }
+// weldc calibrate --plan of 60 touches for B21P: the block compiled for mini6 (its 1 488
+// postures), 2 500 candidate touches solved, the greedy choice, and what the plan, as many at
+// random and a choice for O1 predict. One thread.
+void BM_PlanTouches(benchmark::State& state) {
+  for (auto _ : state) {
+    weldc::Diagnostics diags;
+    weldc::Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
+    const int manifest = ws.load(kManifest);
+    const auto robot = weldc::robot_model(ws, "mini6");
+    if (manifest < 0 || !robot) return state.SkipWithError("no manifest or robot");
+    const auto plan = weldc::plan_calibration(ws, {manifest}, *robot, weldc::reference_jig(), 60, 0.05, 1);
+    if (!plan || plan->touches.size() != 60) return state.SkipWithError("no plan");
+    benchmark::DoNotOptimize(plan->predicted_mm);
+  }
+}
+BENCHMARK(BM_PlanTouches)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_FormatBlock(benchmark::State& state) { format_files(state, {kManifest}); }
 BENCHMARK(BM_FormatBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_FormatStdlib(benchmark::State& state) {

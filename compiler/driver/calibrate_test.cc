@@ -409,6 +409,11 @@ TEST_F(CalibratePlan, SixtyPlannedTouchesBeatNinetyAtRandom) {
   std::cout << "at the " << points.size() << " points of B21P: 60 planned touches predict " << plan_->predicted_mm
             << " mm, give " << std::sqrt(planned_square) << " mm; 90 at random predict " << random_predicted << " mm, give "
             << std::sqrt(random_square) << " mm; 60 chosen for O1 predict " << plan_->observability_mm << " mm\n";
+  // What is predicted is what the true robot shows there, within the factor the issue asks.
+  for (const auto& [predicted, simulated] : {std::pair{plan_->predicted_mm, std::sqrt(planned_square)},
+                                             std::pair{random_predicted, std::sqrt(random_square)}}) {
+    EXPECT_LT(std::max(predicted / simulated, simulated / predicted), 1.5) << predicted << " against " << simulated;
+  }
   EXPECT_LT(plan_->predicted_mm, random_predicted);
   EXPECT_LT(std::sqrt(planned_square), std::sqrt(random_square));
   EXPECT_LT(plan_->predicted_mm, plan_->observability_mm) << "the plan minimises the error at the points, O1 does not";

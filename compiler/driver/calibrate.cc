@@ -510,8 +510,9 @@ int plan(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out
     const Kinematics true_robot(truth->robot);
     const CalibrationResult r = calibrate(robot->robot, touch_as_planned(true_robot, report->touches, o.noise_mm, o.seed));
     const WeldingPostures postures = welding_postures(ws, {manifest}, r.model);
+    const Kinematics calibrated(r.model);
     double sum = 0;
-    for (const Joints& q : postures.joints) sum += (true_robot.tip(q).p - Kinematics(r.model).tip(q).p).squaredNorm();
+    for (const Joints& q : postures.joints) sum += (true_robot.tip(q).p - calibrated.tip(q).p).squaredNorm();
     fmt::print(out, "  made by '{}' (simulated, noise {:g} mm) and calibrated from: its true tip error at the points {:.3f} mm RMS\n",
                truth->robot.name, o.noise_mm, std::sqrt(sum / static_cast<double>(std::max<size_t>(1, postures.joints.size()))));
   }

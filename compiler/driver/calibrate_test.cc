@@ -284,19 +284,13 @@ TEST(Calibrate, WritesWhatTheTouchesTellOfItsAccuracy) {
               return p.status == ParameterStatus::kEstimated;
             }));
   // The touched ranges are the table's.
-  std::istringstream table(read(o.measurements));
-  std::string row;
-  std::getline(table, row);
   std::array<double, kAxes> low, high;
   low.fill(1e9);
   high.fill(-1e9);
-  while (std::getline(table, row)) {
-    std::istringstream cells(row);
-    std::string cell;
-    for (int column = 0; std::getline(cells, cell, ','); ++column) {
-      if (column < 2) continue;
-      low[column - 2] = std::min(low[column - 2], std::stod(cell));
-      high[column - 2] = std::max(high[column - 2], std::stod(cell));
+  for (const PlaneTouch& t : touches) {
+    for (int i = 0; i < kAxes; ++i) {
+      low[i] = std::min(low[i], to_deg(t.joints[i]));
+      high[i] = std::max(high[i], to_deg(t.joints[i]));
     }
   }
   for (int i = 0; i < kAxes; ++i) {

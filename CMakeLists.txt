@@ -34,6 +34,13 @@ find_package(CLI11 REQUIRED)
 # dtl (Debian's libdtl-dev) is header-only and has no CMake package: the unified diffs of
 # weldc fmt --diff.
 find_path(DTL_INCLUDE_DIR dtl/dtl.hpp REQUIRED DOC "dtl, the diff template library (libdtl-dev)")
+# xxHash (Debian's libxxhash-dev) has a pkg-config file and no CMake package: the content
+# hashes that tell an incremental build what changed.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED DOC "xxHash (libxxhash-dev)")
+find_library(XXHASH_LIBRARY xxhash REQUIRED DOC "xxHash (libxxhash-dev)")
+add_library(weldc_xxhash INTERFACE)
+target_include_directories(weldc_xxhash SYSTEM INTERFACE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(weldc_xxhash INTERFACE ${XXHASH_LIBRARY})
 find_package(GTest 1.12 REQUIRED)
 
 enable_testing()

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "compiler/driver/build_cache.h"
 #include "compiler/driver/compile.h"
 #include "compiler/driver/fmt.h"
 #include "compiler/front/format_testing.h"
@@ -53,6 +54,14 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
   return out;
 }
 
+// The same less the incremental builds' cache file, whose keys tell apart what was compiled
+// from other files (a table and a .weld manifest, a file and its formatted copy).
+std::map<std::string, std::string> output_tree(const fs::path& dir) {
+  std::map<std::string, std::string> out = tree(dir);
+  std::erase_if(out, [](const auto& file) { return fs::path(file.first).filename() == kBuildCacheFile; });
+  return out;
+}
+
 // A folder of its own for each test: ctest runs them as parallel processes.
 fs::path scratch() {
   const auto* test = testing::UnitTest::GetInstance()->current_test_info();
@@ -70,7 +79,7 @@ struct CompileRun {
 // Tests of what the path simulation does not change (the job files, the writes) pass
 // `simulate` false: the simulation is the slow part of a compile, and has tests of its own.
 CompileRun compile(const std::vector<std::string>& files, const fs::path& out_dir, int threads = 2, Disk* disk = nullptr,
-                   std::vector<std::string> targets = {"ref"}, bool simulate = true) {
+                   std::vector<std::string> targets = {"ref"}, bool simulate = true, bool rebuild = false) {
   // Paths print as given: relative to the repository, the same on every machine.
   fs::current_path(kRoot);
   CompileOptions options;
@@ -80,6 +89,7 @@ CompileRun compile(const std::vector<std::string>& files, const fs::path& out_di
   options.disk = disk;
   options.targets = std::move(targets);
   options.simulate = simulate;
+  options.rebuild = rebuild;
   std::ostringstream out, err;
   const int code = run_compile(files, options, out, err);
   return {code, out.str(), err.str()};
@@ -106,8 +116,8 @@ TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(run.out, fmt::format("block B21P: {} of {} sections compiled -> ", kSections, kSections) + (out / "B21P").string() + "\n");
   const auto files = tree(out / "B21P");
-  // One job a section, a summary per robot, the block's summary, the index.
-  EXPECT_EQ(files.size(), size_t{kSections} + 6u + 1u + 1u);
+  // One job a section, a summary per robot, the block's summary, the index, the cache file.
+  EXPECT_EQ(files.size(), size_t{kSections} + 6u + 1u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.job", "cart01/S45FL1.job", "cart02/S46AL1.job", "cart03/S48FL3H.job",
                         "cart01/S45FGM.job", "cart01/S45FGF.job", "cart01/S45FB.job", "cart01/S45FL1C.job",
                         "cart01/summary.txt", "summary.txt"}) {
@@ -144,7 +154,7 @@ TEST(CompileExample, TheCsvTableGivesTheSameOutputAsTheWeldManifest) {
   for (int n = 2; n <= 6; ++n) files.push_back("examples/blocks/systems/cart0" + std::to_string(n) + ".weld");
   const CompileRun run = compile(files, out / "csv", 2, nullptr, {"ref"}, false);
   EXPECT_EQ(run.code, 0) << run.err;
-  EXPECT_EQ(tree(out / "weld"), tree(out / "csv"));
+  EXPECT_EQ(output_tree(out / "weld"), output_tree(out / "csv"));
 }
 
 // `values` (six numbers between `separator`s, degrees) are the index point's joints, each
@@ -267,7 +277,7 @@ TEST(CompileExample, OneThreadAndTwoGiveTheSameBytes) {
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j2", 2).code, 0);
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "j7", 7).code, 0);
   const auto one = tree(out / "j1");
-  EXPECT_EQ(one.size(), size_t{kSections} + 8u);  // the jobs, six robot summaries, the block's, index.json
+  EXPECT_EQ(one.size(), size_t{kSections} + 9u);  // the jobs, six robot summaries, the block's, index.json, the cache
   EXPECT_EQ(one, tree(out / "j2"));
   EXPECT_EQ(one, tree(out / "j7"));
 }
@@ -307,9 +317,9 @@ TEST(CompileExample, AFormattedCopyCompilesToTheSameJobs) {
   ASSERT_EQ(run_fmt({"stdlib", "examples"}, {true, false}, {}, disk, fmt_out, fmt_err), 0) << fmt_out.str();
   fs::current_path(kRoot);
   ASSERT_EQ(compile_copy(out / "formatted"), 0);
-  const auto formatted = tree(out / "formatted");
+  const auto formatted = output_tree(out / "formatted");
   EXPECT_EQ(formatted.size(), size_t{kSections} + 8u);
-  EXPECT_EQ(formatted, tree(out / "mangled"));
+  EXPECT_EQ(formatted, output_tree(out / "mangled"));
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out / "original", 2, nullptr, {"ref"}, false).code, 0);
   const auto original = tree(out / "original");
   for (const auto& [name, text] : formatted) {
@@ -331,8 +341,8 @@ TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
   const auto files = tree(out / "B21PX");
   std::vector<std::string> names;
   for (const auto& [name, _] : files) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"cart01/S45AL1.job", "cart01/S45FG.job", "cart01/summary.txt",
-                                             "cart07/summary.txt", "index.json", "summary.txt"}));
+  EXPECT_EQ(names, (std::vector<std::string>{".weldc-cache.json", "cart01/S45AL1.job", "cart01/S45FG.job",
+                                             "cart01/summary.txt", "cart07/summary.txt", "index.json", "summary.txt"}));
   const Json index = Json::parse(files.at("index.json"));
   EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
 }
@@ -384,7 +394,7 @@ TEST(CompileOutput, AFailingWriteLeavesNoPartialFileAndTheEarlierOutputAsItWas) 
   ASSERT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref"}, false).code, 0);
   const auto good = tree(out);
   FailingDisk second_run(120);
-  EXPECT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, &second_run, {"ref"}, false).code, 1);
+  EXPECT_EQ(compile({"examples/blocks/B21P.weld"}, out, 2, &second_run, {"ref"}, false, /*rebuild=*/true).code, 1);
   EXPECT_EQ(tree(out), good);
 }
 
@@ -403,8 +413,8 @@ TEST(CompileOutput, ARecompiledBlockKeepsNoFileOfAnEarlierRun) {
   const auto files = tree(out);
   std::vector<std::string> names;
   for (const auto& [name, _] : files) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"B21P/cart01/S45FG.job", "B21P/cart01/summary.txt", "B21P/index.json",
-                                             "B21P/summary.txt"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"B21P/.weldc-cache.json", "B21P/cart01/S45FG.job",
+                                             "B21P/cart01/summary.txt", "B21P/index.json", "B21P/summary.txt"}));
   fs::remove(manifest);
 }
 
@@ -422,7 +432,7 @@ fs::path small_manifest(const fs::path& out, int sections = 3) {
 
 // Whatever weldc leaves in `out`: the block's folder must list exactly its index's files.
 void expect_folder_is_its_index(const fs::path& block) {
-  std::set<std::string> listed = {"index.json", "summary.txt"};
+  std::set<std::string> listed = {"index.json", "summary.txt", kBuildCacheFile};
   const Json index = Json::parse(read(block / "index.json"));
   for (const Json& job : index["jobs"]) {
     for (const Json& f : job["files"]) listed.insert(f.get<std::string>());
@@ -593,7 +603,7 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
   const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"ref", "tp"}, false);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto files = tree(out / "B21P");
-  EXPECT_EQ(files.size(), 2 * size_t{kSections} + 6u + 1u + 1u);
+  EXPECT_EQ(files.size(), 2 * size_t{kSections} + 6u + 1u + 1u + 1u);
   for (const char* f : {"cart01/S45FG.ls", "cart01/S45FL1.ls"}) expect_golden(files.at(f), fs::path("B21P") / f);
 
   const Json index = Json::parse(files.at("index.json"));
@@ -840,7 +850,7 @@ TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
   const auto files = tree(out / "B21P");
   const Json index = Json::parse(files.at("index.json"));
   ASSERT_EQ(index["jobs"].size(), 5 * size_t{kSections});
-  std::set<std::string> listed = {"index.json"};
+  std::set<std::string> listed = {"index.json", kBuildCacheFile};
   for (size_t k = 0; k < index["jobs"].size(); k += 5) {
     const Json& first = index["jobs"][k];
     std::vector<std::string> targets;

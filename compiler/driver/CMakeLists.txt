@@ -1,5 +1,6 @@
 # The driver: the command line and one file per command; the only place that knows every phase.
 add_library(weldc_driver
+  build_cache.cc
   calibrate.cc
   check.cc
   cli.cc
@@ -20,7 +21,7 @@ add_library(weldc_driver
   view.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_lint weldc_backends PRIVATE CLI11::CLI11)
+target_link_libraries(weldc_driver PUBLIC weldc_lower weldc_lint weldc_backends PRIVATE CLI11::CLI11 weldc_xxhash)
 target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
 target_compile_definitions(weldc_driver PRIVATE WELDC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" WELDC_VERSION="${PROJECT_VERSION}")
 

@@ -132,6 +132,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   compile->add_option("--accuracy-tolerance", compile_options.accuracy_tolerance_mm,
                       "warn of a section whose predicted tip error is above MM, RMS (default: each robot system's, 0.1)")
       ->check(CLI::PositiveNumber);
+  compile->add_flag("--rebuild", compile_options.rebuild,
+                    "compile every section anew (by default a section whose inputs have not changed since the "
+                    "output folder's last build is reused)");
   compile->add_option("--view", compile_options.view_dir,
                       "also write a page per block into DIR that shows every section's simulated job");
   add_common(compile, &format, &stdlib);

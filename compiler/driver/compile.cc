@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/backends/backend.h"
+#include "compiler/driver/build_cache.h"
 #include "compiler/driver/readback.h"
 #include "compiler/driver/view.h"
 #include "compiler/front/parallel.h"
@@ -34,10 +35,15 @@ struct Work {
   SectionInputs inputs;
   bool resolved = false;     // its type, rules, program and robot are usable
   Diagnostics diags;         // its own, merged in manifest order at the end
-  std::optional<job::Job> job;
-  std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
-  std::vector<double> written_deviation_mm;  // per target: the worst tip error of the joints as written
+  std::optional<job::Job> job;     // until its block is written
+  std::optional<SectionOutput> output;  // what it puts in its block's folder
   SectionScene scene;  // --view: what its picture is drawn from
+  // Incremental builds: its key, what the old output's cache file said of it, and what the
+  // new one will (none: compiled every time).
+  std::string key;
+  std::optional<Json> old_record;
+  std::optional<Json> record;
+  bool reused = false;
 };
 
 // Two blocks whose output folders would be one (`B21P` twice, `a b.csv` and `a_b.csv`, `G1`
@@ -264,8 +270,8 @@ void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string&
     d.notes.push_back("the other sections of the block are written");
     d.help = "give the section (or its robot system) a shorter name";
     w.job.reset();
-    w.files.clear();
-    w.written_deviation_mm.clear();
+    w.output.reset();
+    w.record.reset();
   };
   const std::string folder = file_stem(w.section->robot.text);
   if (folder.size() > limits.name) {
@@ -273,48 +279,18 @@ void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string&
                               shortened(folder), folder.size(), limits.name));
   }
   const size_t base = out_dir.size() + 1 + staged_folder(block).size() + 1 + folder.size() + 1;
-  for (const auto& [target, outputs] : w.files) {
-    for (const OutputFile& f : outputs) {
+  if (!w.output) return;
+  for (const SectionOutput::Target& target : w.output->targets) {
+    for (const OutputFile& f : target.files) {
       if (f.name.size() > limits.name) {
         return refuse(fmt::format("the name of its {} file '{}' is {} bytes long, and a file name here can be {} at most",
-                                  target->name(), shortened(f.name), f.name.size(), limits.name));
+                                  target.target, shortened(f.name), f.name.size(), limits.name));
       }
       if (base + f.name.size() > limits.path) {
         return refuse(fmt::format("the path of its {} file is {} bytes long, and a path here can be {} at most",
-                                  target->name(), base + f.name.size(), limits.path));
+                                  target.target, base + f.name.size(), limits.path));
       }
     }
-  }
-}
-
-// Compiles one resolved section and emits it for every target; a target that refuses it
-// leaves the section with no files at all. Whatever goes wrong in here stays in this
-// section: an exception (a bug in weldc) becomes its error, and the other sections go on.
-void compile_one(Work& w, const std::vector<const Backend*>& targets) {
-  if (!w.resolved) return;
-  try {
-    w.job = compile_section(w.inputs, w.diags);
-    for (const Backend* target : targets) {
-      if (!w.job) break;
-      auto files = target->emit(*w.job, w.diags, w.section->id.span);
-      const std::optional<double> deviation =
-          files ? written_deviation(*w.job, *target, *files, *w.inputs.robot, w.diags, w.section->id.span) : std::nullopt;
-      if (!deviation) {
-        w.job.reset();
-        w.files.clear();
-        w.written_deviation_mm.clear();
-        break;
-      }
-      w.files.emplace_back(target, std::move(*files));
-      w.written_deviation_mm.push_back(*deviation);
-    }
-  } catch (const std::exception& e) {
-    w.job.reset();
-    w.files.clear();
-    w.written_deviation_mm.clear();
-    w.diags.error(DiagId::E0711, w.section->id.span,
-                  fmt::format("section '{}': internal error in weldc: {}", w.section->id.text, e.what()))
-        .help = "please report it with this section; the other sections are compiled";
   }
 }
 
@@ -339,6 +315,113 @@ Json point_json(const job::Point& p) {
               {"joints_deg", joints}};
 }
 
+// What a compiled section puts in its block's folder: its files per target, each with its
+// entry of index.json, and its line of the summaries.
+SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files,
+                             const std::vector<double>& written_deviation_mm) {
+  SectionOutput out;
+  out.program = j.program->name;
+  const auto& sim = j.simulation;
+  out.simulated = sim.has_value();
+  out.cycle_s = sim ? sim->cycle_s : j.estimated_cycle_s;
+  out.arc_s = sim ? sim->arc_time_s : j.arc_time_s;
+  if (sim && sim->nearest.measured()) out.clearance_mm = sim->nearest.mm;
+  const std::string folder = file_stem(j.robot);
+  for (size_t t = 0; t < files.size(); ++t) {
+    auto& [target, outputs] = files[t];
+    Json paths = Json::array();
+    for (const OutputFile& f : outputs) paths.push_back(folder + "/" + f.name);
+    Json points = Json::array();
+    for (const job::Point& p : j.points) points.push_back(point_json(p));
+    Json entry{{"section", j.section},
+               {"type", j.program->section_type},
+               {"program", j.program->name},
+               {"robot", j.robot},
+               {"target", target->name()},
+               {"files", paths}};
+    if (sim) {
+      entry["simulated_cycle_s"] = tenths(sim->cycle_s);
+      entry["min_clearance_mm"] = sim->nearest.measured() ? Json(tenths(sim->nearest.mm)) : Json(nullptr);
+      if (sim->nearest.measured()) {
+        entry["min_clearance_between"] = {sim->nearest.part, sim->nearest.other};
+        entry["min_clearance_at"] = sim->nearest_at;
+      }
+      entry["placement"] = sim->placement.empty() ? Json(nullptr) : Json(sim->placement);
+    } else {
+      entry["estimated_cycle_s"] = tenths(j.estimated_cycle_s);
+    }
+    entry["written_tip_deviation_mm"] = std::round(written_deviation_mm[t] * 1e6) / 1e6;
+    entry["predicted_tip_error_mm"] =
+        j.predicted_tip_error_mm ? Json(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3) : Json(nullptr);
+    entry["points"] = points;
+    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), std::move(entry)});
+  }
+  return out;
+}
+
+// What an incremental build needs to reuse sections and remember them: null (weldc simulate,
+// weldc view, or a weldc that cannot identify itself) compiles every section and keeps nothing.
+struct Incremental {
+  const Workspace& ws;
+  const std::vector<int>& manifests;
+  SectionKeys keys;
+  bool reuse = true;  // false: --rebuild, the sections compiled anew and remembered
+  Disk& disk;
+  std::string out_dir;
+};
+
+// Compiles one resolved section and emits it for every target, or reuses what the old output
+// kept of it; a target that refuses it leaves the section with no files at all. Whatever goes
+// wrong in here stays in this section: an exception (a bug in weldc) becomes its error, and
+// the other sections go on.
+void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incremental* incremental,
+                 const std::string& block_folder) {
+  if (!w.resolved) return;
+  const size_t resolved_messages = w.diags.all().size();
+  if (incremental != nullptr && incremental->reuse && w.old_record && w.old_record->value("key", "") == w.key) {
+    const std::filesystem::path folder = std::filesystem::path(incremental->out_dir) / block_folder;
+    const ReadOld read = [&](const std::string& relative) { return incremental->disk.read_file(folder / relative); };
+    if (std::optional<CachedSection> cached =
+            reuse_record(*w.old_record, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
+      for (Diagnostic& d : cached->diagnostics) w.diags.report(std::move(d));
+      w.output = std::move(cached->output);
+      w.record = std::move(w.old_record);
+      w.reused = true;
+      return;
+    }
+  }
+  try {
+    w.job = compile_section(w.inputs, w.diags);
+    std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files;  // per target
+    std::vector<double> written_deviation_mm;  // per target: the worst tip error of the joints as written
+    for (const Backend* target : targets) {
+      if (!w.job) break;
+      auto emitted = target->emit(*w.job, w.diags, w.section->id.span);
+      const std::optional<double> deviation =
+          emitted ? written_deviation(*w.job, *target, *emitted, *w.inputs.robot, w.diags, w.section->id.span)
+                  : std::nullopt;
+      if (!deviation) {
+        w.job.reset();
+        break;
+      }
+      files.emplace_back(target, std::move(*emitted));
+      written_deviation_mm.push_back(*deviation);
+    }
+    if (w.job) w.output = section_output(*w.job, std::move(files), written_deviation_mm);
+  } catch (const std::exception& e) {
+    w.job.reset();
+    w.output.reset();
+    w.diags.error(DiagId::E0711, w.section->id.span,
+                  fmt::format("section '{}': internal error in weldc: {}", w.section->id.text, e.what()))
+        .help = "please report it with this section; the other sections are compiled";
+    return;  // not remembered: the next run tries again
+  }
+  if (incremental == nullptr) return;
+  CachedSection cached{w.key, w.output, {}};
+  cached.diagnostics.assign(w.diags.all().begin() + static_cast<std::ptrdiff_t>(resolved_messages), w.diags.all().end());
+  w.record = section_record(cached, *w.section, incremental->ws, incremental->manifests);
+}
+
 // The files of one block: the jobs, index.json, a summary per robot system, and the block's
 // summary: every robot system's total and the block's welding time.
 std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
@@ -351,43 +434,14 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     const std::string& robot = w.section->robot.text;
     if (!by_robot.count(robot)) robot_order.push_back(robot);
     by_robot[robot].push_back(&w);
-    if (!w.job) {
+    if (!w.output) {
       failed.push_back(w.section->id.text);
       continue;
     }
-    const job::Job& j = *w.job;
-    const std::string folder = file_stem(j.robot);
-    for (size_t t = 0; t < w.files.size(); ++t) {
-      const auto& [target, outputs] = w.files[t];
-      Json paths = Json::array();
-      for (const OutputFile& f : outputs) {
-        paths.push_back(folder + "/" + f.name);
-        files[folder + "/" + f.name] = f.contents;
-      }
-      Json points = Json::array();
-      for (const job::Point& p : j.points) points.push_back(point_json(p));
-      Json entry{{"section", j.section},
-                 {"type", j.program->section_type},
-                 {"program", j.program->name},
-                 {"robot", j.robot},
-                 {"target", target->name()},
-                 {"files", paths}};
-      if (const auto& sim = j.simulation) {
-        entry["simulated_cycle_s"] = tenths(sim->cycle_s);
-        entry["min_clearance_mm"] = sim->nearest.measured() ? Json(tenths(sim->nearest.mm)) : Json(nullptr);
-        if (sim->nearest.measured()) {
-          entry["min_clearance_between"] = {sim->nearest.part, sim->nearest.other};
-          entry["min_clearance_at"] = sim->nearest_at;
-        }
-        entry["placement"] = sim->placement.empty() ? Json(nullptr) : Json(sim->placement);
-      } else {
-        entry["estimated_cycle_s"] = tenths(j.estimated_cycle_s);
-      }
-      entry["written_tip_deviation_mm"] = std::round(w.written_deviation_mm[t] * 1e6) / 1e6;
-      entry["predicted_tip_error_mm"] =
-          j.predicted_tip_error_mm ? Json(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3) : Json(nullptr);
-      entry["points"] = points;
-      jobs.push_back(std::move(entry));
+    const std::string folder = file_stem(robot);
+    for (const SectionOutput::Target& target : w.output->targets) {
+      for (const OutputFile& f : target.files) files[folder + "/" + f.name] = f.contents;
+      jobs.push_back(target.entry);
     }
   }
   files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
@@ -403,15 +457,15 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     std::string text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
     // Simulated jobs (compile --simulate) say their least clearance too.
     const std::vector<const Work*>& jobs_of_robot = by_robot[robot];
-    const bool simulated = std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->job; }) &&
-                           std::all_of(jobs_of_robot.begin(), jobs_of_robot.end(),
-                                       [](const Work* w) { return !w->job || w->job->simulation; });
+    const bool simulated =
+        std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->output.has_value(); }) &&
+        std::all_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return !w->output || w->output->simulated; });
     // Columns as wide as their longest name, at least as wide as the usual ones.
     size_t id_width = 12, type_width = 20, program_width = 24;
     for (const Work* w : jobs_of_robot) {
       id_width = std::max(id_width, w->section->id.text.size());
       type_width = std::max(type_width, w->section->type.text.size());
-      if (w->job) program_width = std::max(program_width, w->job->program->name.size());
+      if (w->output) program_width = std::max(program_width, w->output->program.size());
     }
     text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10} {:>10}{}\n", "#", "section", id_width, "type", type_width,
                         "program", program_width, "cycle s", "arc s", simulated ? "  clearance mm" : "");
@@ -419,23 +473,20 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     int compiled = 0, refused = 0, n = 0;
     for (const Work* w : by_robot[robot]) {
       ++n;
-      if (!w->job) {
+      if (!w->output) {
         ++refused;
         text += fmt::format("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n", n, w->section->id.text, id_width,
                             w->section->type.text, type_width);
         continue;
       }
       ++compiled;
-      const auto& sim = w->job->simulation;
-      const double job_cycle = sim ? sim->cycle_s : w->job->estimated_cycle_s;
-      const double job_arc = sim ? sim->arc_time_s : w->job->arc_time_s;
-      cycle += job_cycle;
-      arc += job_arc;
+      const SectionOutput& job = *w->output;
+      cycle += job.cycle_s;
+      arc += job.arc_s;
       std::string clearance;
-      if (sim) clearance = fmt::format("  {:>12}", sim->nearest.measured() ? fmt::format("{:.1f}", sim->nearest.mm) : "-");
-      text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n", n, w->job->section, id_width,
-                          w->job->program->section_type, type_width, w->job->program->name, program_width, job_cycle, job_arc,
-                          clearance);
+      if (job.simulated) clearance = fmt::format("  {:>12}", job.clearance_mm ? fmt::format("{:.1f}", *job.clearance_mm) : "-");
+      text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n", n, w->section->id.text, id_width,
+                          w->section->type.text, type_width, job.program, program_width, job.cycle_s, job.arc_s, clearance);
     }
     text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", compiled,
                         refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),
@@ -459,6 +510,9 @@ struct BlockWork {
   bool written = false;
   std::string error;  // why not written
   ReplaceNotes output_notes;
+  int reused = 0;          // sections taken from the old output
+  bool unchanged = false;  // every file as the old output has it: nothing written
+  std::optional<std::string> old_cache;  // the old output's cache file
   Json report;        // weldc simulate: the block's jobs as simulated
   std::string view_error;  // --view: why its page was not written
 };
@@ -538,6 +592,37 @@ std::string simulation_text(const Json& report) {
     text += "\n";
   }
   return text;
+}
+
+// Every option that changes what a section compiles to, spelt out for its key.
+std::string options_key(const CompileOptions& options, const std::vector<const Backend*>& targets) {
+  std::string key = "targets";
+  for (const Backend* t : targets) key += fmt::format(" {}", t->name());
+  key += fmt::format("; simulate {}; clearance {:.17g}; strict {}", options.simulate, options.clearance_mm,
+                     options.common.strict);
+  if (options.placement) key += fmt::format("; placement {:.17g} {:.17g}", options.placement->offset_mm, options.placement->turn_rad);
+  if (options.accuracy_tolerance_mm) key += fmt::format("; accuracy {:.17g}", *options.accuracy_tolerance_mm);
+  return key;
+}
+
+// Whether the block's folder already holds `files`: the job files of reused sections were
+// read and checked against their hashes when reused; the rest (index.json, the summaries, the
+// cache file) are read here.
+bool same_on_disk(Disk& disk, const std::filesystem::path& folder, const std::map<std::string, std::string>& files,
+                  const std::vector<Work>& work) {
+  std::set<std::string> checked;
+  for (const Work& w : work) {
+    if (!w.output) continue;
+    for (const SectionOutput::Target& t : w.output->targets) {
+      for (const OutputFile& f : t.files) checked.insert(file_stem(w.section->robot.text) + "/" + f.name);
+    }
+  }
+  for (const auto& [name, contents] : files) {
+    if (checked.count(name)) continue;
+    const std::optional<std::string> on_disk = disk.read_file(folder / name);
+    if (!on_disk || *on_disk != contents) return false;
+  }
+  return true;
 }
 
 // The sections of a block (all, or the one `only` names), each resolved or with the reason it
@@ -670,6 +755,16 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     }
   }
 
+  // weldc simulate writes nothing to remember; --view needs every job, so reuses none.
+  std::optional<Incremental> incremental;
+  if (!options.report_only) {
+    if (std::optional<SectionKeys> keys = SectionKeys::make(ws, given, options_key(options, targets))) {
+      incremental.emplace(Incremental{ws, given, std::move(*keys), !options.rebuild && options.view_dir.empty(), disk,
+                                      options.out_dir});
+    }
+  }
+  const bool keep_jobs = options.report_only || !options.view_dir.empty();
+
   // Resolving is serial (it fills the shared caches); what follows is not.
   std::vector<BlockWork> blocks(resources.blocks.size());
   size_t total = 0;
@@ -685,6 +780,25 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }
   std::atomic<size_t> done{0};
+  // The keys of a block's sections, and what its old output's cache file says of them.
+  auto prepare_block = [&](BlockWork& bw) {
+    if (!incremental) return;
+    for (Work& w : bw.work) {
+      if (w.resolved) w.key = incremental->keys.key(*bw.block, *w.section);
+    }
+    if (!incremental->reuse) return;
+    bw.old_cache = disk.read_file(std::filesystem::path(options.out_dir) / file_stem(bw.block->name.text) / kBuildCacheFile);
+    if (!bw.old_cache) return;
+    std::map<std::string, Json> old = read_cache_file(*bw.old_cache);
+    for (Work& w : bw.work) {
+      if (auto it = old.find(w.section->id.text); it != old.end() && w.resolved) w.old_record = std::move(it->second);
+    }
+  };
+  auto compile_block_section = [&](BlockWork& bw, Work& w) {
+    compile_one(w, targets, incremental ? &*incremental : nullptr, file_stem(bw.block->name.text));
+    if (!keep_jobs) w.job.reset();
+    ++done;
+  };
   auto finish_block = [&](BlockWork& bw) {
     if (!options.view_dir.empty()) {
       if (!write_view(disk, options.view_dir, file_stem(bw.block->name.text), block_view(*bw.block, bw.work),
@@ -699,12 +813,25 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
       return;
     }
     for (Work& w : bw.work) refuse_names_too_long(w, limits, options.out_dir, bw.block->name.text);
-    bw.written = replace_folder(disk, options.out_dir, file_stem(bw.block->name.text), block_files(*bw.block, bw.work),
-                                &bw.error, &bw.output_notes);
+    const std::string folder = file_stem(bw.block->name.text);
+    std::map<std::string, std::string> files = block_files(*bw.block, bw.work);
+    if (incremental) {
+      std::vector<Json> records;
+      bool all_reused = !bw.work.empty();
+      for (Work& w : bw.work) {
+        if (w.record) records.push_back(std::move(*w.record));
+        all_reused = all_reused && w.reused;
+        bw.reused += w.reused ? 1 : 0;
+      }
+      files[kBuildCacheFile] = cache_file(records);
+      bw.unchanged = all_reused && bw.old_cache == files[kBuildCacheFile] &&
+                     same_on_disk(disk, std::filesystem::path(options.out_dir) / folder, files, bw.work);
+    }
+    bw.written = bw.unchanged || replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes);
     for (Work& w : bw.work) {
-      if (w.job) ++bw.compiled;
+      if (w.output) ++bw.compiled;
       w.job.reset();  // the files are written: only the messages are kept
-      w.files.clear();
+      w.output.reset();
     }
   };
   std::function<void()> progress;
@@ -717,18 +844,14 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   if (blocks.size() >= static_cast<size_t>(threads)) {
     // A ship: a block per thread at a time, so that only that many are in memory.
     parallel_for(blocks.size(), threads, [&](size_t b) {
-      for (Work& w : blocks[b].work) {
-        compile_one(w, targets);
-        ++done;
-      }
+      prepare_block(blocks[b]);
+      for (Work& w : blocks[b].work) compile_block_section(blocks[b], w);
       finish_block(blocks[b]);
     }, progress);
   } else {
     for (BlockWork& bw : blocks) {
-      parallel_for(bw.work.size(), threads, [&](size_t i) {
-        compile_one(bw.work[i], targets);
-        ++done;
-      }, progress);
+      prepare_block(bw);
+      parallel_for(bw.work.size(), threads, [&](size_t i) { compile_block_section(bw, bw.work[i]); }, progress);
       finish_block(bw);
     }
   }
@@ -757,8 +880,10 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     }
     const size_t count = bw.work.size();
     if (bw.compiled < static_cast<int>(count)) refused = true;
-    summary += fmt::format("block {}: {} of {} sections compiled{} -> {}\n", name, bw.compiled, count,
+    summary += fmt::format("block {}: {} of {} sections compiled{}{}{} -> {}\n", name, bw.compiled, count,
                            bw.compiled < static_cast<int>(count) ? fmt::format(", {} refused", count - bw.compiled) : "",
+                           bw.reused > 0 ? fmt::format(", {} reused", bw.reused) : "",
+                           bw.unchanged ? ", its folder unchanged" : "",
                            (std::filesystem::path(options.out_dir) / file_stem(name)).string());
   }
   if (options.report_only && options.common.format == OutputFormat::kJson) {

@@ -31,6 +31,8 @@ struct CompileOptions {
   // The predicted tip error (mm RMS) above which a section is warned of (--accuracy-tolerance;
   // none: each robot system's, 0.1 mm unless it says).
   std::optional<double> accuracy_tolerance_mm;
+  // --rebuild: every section compiled anew, none reused from the output folder's last build.
+  bool rebuild = false;
   // weldc simulate: no job files, the simulation's report on `out` instead (of the one section
   // `section` names, if any).
   bool report_only = false;

@@ -55,6 +55,45 @@ bool RealDisk::write_file(const fs::path& path, const std::string& contents, std
   return true;
 }
 
+std::optional<std::string> RealDisk::read_file(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::string contents;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    contents.append(buffer, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return contents;
+}
+
+namespace {
+
+// fsync or syncfs of what `path` names, its errno the reason when it fails (a full disk may
+// only say so here, when the file system allocates what was written).
+bool synced(const fs::path& path, bool whole_file_system, std::string* error) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  int result = fd < 0 ? -1 : whole_file_system ? ::syncfs(fd) : ::fsync(fd);
+  const int code = errno;
+  if (fd >= 0) ::close(fd);
+  if (result == 0) return true;
+  *error = fmt::format("cannot make '{}' durable: {}", path.string(), std::strerror(code));
+  return false;
+}
+
+}  // namespace
+
+bool RealDisk::sync(const fs::path& path, std::string* error) { return synced(path, false, error); }
+
+bool RealDisk::sync_file_system(const fs::path& path, std::string* error) { return synced(path, true, error); }
+
 bool RealDisk::rename(const fs::path& from, const fs::path& to, std::string* error) {
   std::error_code ec;
   fs::rename(from, to, ec);
@@ -134,7 +173,10 @@ bool write_file_atomically(Disk& disk, const fs::path& path, const std::string& 
   do {
     temporary = fmt::format("{}.weldc-{}-{}.tmp", path.string(), ::getpid(), serial++);
   } while (disk.exists(temporary));
-  if (disk.write_file(temporary, contents, error) && disk.rename(temporary, path, error)) return true;
+  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (disk.write_file(temporary, contents, error) && disk.sync(temporary, error) && disk.rename(temporary, path, error)) {
+    return disk.sync(folder, error);
+  }
   std::string ignored;
   disk.remove_all(temporary, &ignored);
   return false;
@@ -186,7 +228,22 @@ bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folde
     const fs::path path = staged / name;
     if (!disk.make_dirs(path.parent_path(), error) || !disk.write_file(path, contents, error)) return abandon();
   }
-  if (!disk.exists(target)) return disk.rename(staged, target, error) || abandon();
+  // Everything written, durable before it is swapped in: one call for the whole block, where
+  // a sync per file would cost a disk flush per job.
+  if (!disk.sync_file_system(staged, error)) return abandon();
+  // The swap itself durable: after a power cut the folder holds the new output. Once swapped
+  // in, a failure here cannot be undone, only said.
+  auto sync_parent = [&] {
+    std::string why;
+    if (!disk.sync(parent, &why)) {
+      notes->warnings.push_back(fmt::format("the new output is in place, but may not survive a power cut: {}", why));
+    }
+  };
+  if (!disk.exists(target)) {
+    if (!disk.rename(staged, target, error)) return abandon();
+    sync_parent();
+    return true;
+  }
 
   // One step: the new folder takes the old one's name and the old one the hidden name.
   fs::path old_output = staged;
@@ -205,6 +262,7 @@ bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folde
       old_output = previous;
       break;
   }
+  sync_parent();
   std::string why;
   if (!disk.remove_all(old_output, &why)) {
     notes->warnings.push_back(fmt::format("the new output is in place, but its old one is left at '{}': {}; "

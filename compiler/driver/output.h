@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ class Disk {
   // Each returns false and sets *error (a sentence) on failure.
   virtual bool make_dirs(const std::filesystem::path& dir, std::string* error) = 0;
   virtual bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) = 0;
+  // A file's contents; none if it cannot be read (an incremental build then compiles anew).
+  virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
+  // Makes what was written durable, as far as the disk keeps its word: `sync` a file or a
+  // folder's entries (fsync), `sync_file_system` everything written to the file system that
+  // holds `path` (syncfs), one call for all of a block's files.
+  virtual bool sync(const std::filesystem::path& path, std::string* error) = 0;
+  virtual bool sync_file_system(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
   // Swaps two existing paths in one step. kUnsupported when the file system cannot (then
   // nothing happened and *error is not set).
@@ -46,6 +54,9 @@ class RealDisk : public Disk {
  public:
   bool make_dirs(const std::filesystem::path& dir, std::string* error) override;
   bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) override;
+  std::optional<std::string> read_file(const std::filesystem::path& path) override;
+  bool sync(const std::filesystem::path& path, std::string* error) override;
+  bool sync_file_system(const std::filesystem::path& path, std::string* error) override;
   bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
   Exchange exchange(const std::filesystem::path& a, const std::filesystem::path& b, std::string* error) override;
   bool remove_all(const std::filesystem::path& path, std::string* error) override;
@@ -55,8 +66,30 @@ class RealDisk : public Disk {
                                     std::string* error) override;
 };
 
+// Keeps nothing and fails nothing: for the fuzzer and the benchmarks, which are after the
+// compiler, not the files.
+class DiscardingDisk : public Disk {
+ public:
+  bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
+  bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
+  std::optional<std::string> read_file(const std::filesystem::path&) override { return std::nullopt; }
+  bool sync(const std::filesystem::path&, std::string*) override { return true; }
+  bool sync_file_system(const std::filesystem::path&, std::string*) override { return true; }
+  bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
+  Exchange exchange(const std::filesystem::path&, const std::filesystem::path&, std::string*) override {
+    return Exchange::kDone;
+  }
+  bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
+  bool exists(const std::filesystem::path&) override { return false; }
+  bool holds_other_than_a_file(const std::filesystem::path&) override { return false; }
+  std::unique_ptr<Hold> hold_folder(const std::filesystem::path&, const std::function<void()>&, std::string*) override {
+    return std::make_unique<Hold>();
+  }
+};
+
 // Writes `path` all at once: a temporary file beside it (a name of weldc's own, never one a
-// user may have), then a rename, so that `path` is the old file or the new one, never a part.
+// user may have), synced, then a rename, its folder synced, so that `path` is the old file or
+// the new one, never a part, and the new one once this returns true.
 // Refuses a `path` that holds anything but a regular file. On failure nothing is left behind.
 bool write_file_atomically(Disk& disk, const std::filesystem::path& path, const std::string& contents,
                            std::string* error);
@@ -72,8 +105,10 @@ struct ReplaceNotes {
   std::vector<std::string> warnings;
 };
 
-// Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated). On
-// failure the folder is as it was before, and *error says what failed. The caller holds
+// Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated), durably
+// once it returns true: the new folder is written and synced (one syncfs) before it is
+// swapped in, and `parent` synced after. On failure the folder is as it was before, and
+// *error says what failed. The caller holds
 // `parent` (hold_folder) so that no other run writes the same hidden names meanwhile.
 bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,
                     const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes);

@@ -25,9 +25,8 @@
 namespace {
 
 // Keeps nothing; counts the retargeted points in what index.json would say.
-class NullDisk : public weldc::Disk {
+class NullDisk : public weldc::DiscardingDisk {
  public:
-  bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
   bool write_file(const std::filesystem::path& path, const std::string& contents, std::string*) override {
     if (path.filename() == "index.json") {
       size_t n = 0;
@@ -35,16 +34,6 @@ class NullDisk : public weldc::Disk {
       retargeted = n;
     }
     return true;
-  }
-  bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
-  Exchange exchange(const std::filesystem::path&, const std::filesystem::path&, std::string*) override {
-    return Exchange::kDone;
-  }
-  bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
-  bool exists(const std::filesystem::path&) override { return false; }
-  bool holds_other_than_a_file(const std::filesystem::path&) override { return false; }
-  std::unique_ptr<Hold> hold_folder(const std::filesystem::path&, const std::function<void()>&, std::string*) override {
-    return std::make_unique<Hold>();
   }
   std::atomic<size_t> retargeted{0};
 };

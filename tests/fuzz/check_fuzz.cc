@@ -19,23 +19,6 @@
 
 namespace {
 
-// The compiler's output, thrown away: the fuzzer is after crashes, not files.
-class DiscardingDisk : public weldc::Disk {
- public:
-  bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
-  bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
-  bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
-  bool remove_all(const std::filesystem::path&, std::string*) override { return true; }
-  bool exists(const std::filesystem::path&) override { return false; }
-  bool holds_other_than_a_file(const std::filesystem::path&) override { return false; }
-  Exchange exchange(const std::filesystem::path&, const std::filesystem::path&, std::string*) override {
-    return Exchange::kDone;
-  }
-  std::unique_ptr<Hold> hold_folder(const std::filesystem::path&, const std::function<void()>&, std::string*) override {
-    return std::make_unique<Hold>();
-  }
-};
-
 // weldc fmt on the bytes, if they parse: its text parses and is its own format.
 void format_twice(const std::string& text) {
   weldc::SourceManager sources;
@@ -62,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const int code = weldc::run_check({path}, options, out, err);
     if (code != 0 && code != 1) __builtin_trap();  // a file is never a usage error
     if (code != 0) continue;
-    static DiscardingDisk disk;
+    static weldc::DiscardingDisk disk;
     weldc::CompileOptions compile;
     compile.threads = 1;
     // Not the path simulation: under the fuzzer's sanitizers it takes seconds a section, past

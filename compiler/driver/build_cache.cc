@@ -1,0 +1,260 @@
+#include "compiler/driver/build_cache.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <xxhash.h>
+
+namespace weldc {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+// Bumped whenever a record's layout changes: an older file is then not read at all.
+constexpr int kCacheFormat = 1;
+
+std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h.high64, h.low64); }
+
+std::string content_hash(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
+
+// Fed piece by piece, each piece ended so that ("ab","c") and ("a","bc") differ.
+class Hasher {
+ public:
+  Hasher() { XXH3_128bits_reset(state_); }
+  Hasher(const Hasher& other) { XXH3_copyState(state_, other.state_); }
+  Hasher& operator=(const Hasher&) = delete;
+  ~Hasher() { XXH3_freeState(state_); }
+  void add(std::string_view piece) {
+    const uint64_t size = piece.size();
+    XXH3_128bits_update(state_, &size, sizeof size);
+    XXH3_128bits_update(state_, piece.data(), piece.size());
+  }
+  std::string digest() const { return hex(XXH3_128bits_digest(state_)); }
+
+ private:
+  XXH3_state_t* state_ = XXH3_createState();
+};
+
+std::string_view text_of(const SourceFile& file, Span span) {
+  return std::string_view(file.text()).substr(span.begin, span.end - span.begin);
+}
+
+std::optional<std::string> own_executable() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in && !in.eof()) return std::nullopt;
+  return bytes.str();
+}
+
+bool is_manifest(const std::vector<int>& manifests, int source) {
+  return std::find(manifests.begin(), manifests.end(), source) != manifests.end();
+}
+
+// --- a message's places, as a later run finds them again
+
+// Inside the section: from its start, which moves with it. In a file other than a manifest:
+// where it is, the file's whole text being part of the key. Anywhere else: not kept.
+std::optional<Json> place(Span span, const ast::BlockSection& section, const Workspace& ws,
+                          const std::vector<int>& manifests) {
+  if (!span.valid()) return Json(nullptr);
+  if (span.file == section.span.file && span.begin >= section.span.begin && span.end <= section.span.end) {
+    return Json{{"in", "section"}, {"begin", span.begin - section.span.begin}, {"end", span.end - section.span.begin}};
+  }
+  if (is_manifest(manifests, span.file)) return std::nullopt;
+  return Json{{"in", ws.sources().file(span.file).path()}, {"begin", span.begin}, {"end", span.end}};
+}
+
+std::optional<Span> found_again(const Json& place, const ast::BlockSection& section, const Workspace& ws) {
+  if (place.is_null()) return Span{};
+  const std::string in = place.at("in").get<std::string>();
+  const uint32_t begin = place.at("begin").get<uint32_t>(), end = place.at("end").get<uint32_t>();
+  if (begin > end) return std::nullopt;
+  if (in == "section") {
+    if (end > section.span.end - section.span.begin) return std::nullopt;
+    return Span{section.span.file, section.span.begin + begin, section.span.begin + end};
+  }
+  for (int s = 0; s < ws.sources().size(); ++s) {
+    const SourceFile& file = ws.sources().file(s);
+    if (file.path() == in && end <= file.text().size()) return Span{s, begin, end};
+  }
+  return std::nullopt;
+}
+
+std::optional<DiagId> diag_id(const std::string& id) {
+  const std::vector<DiagInfo>& all = all_diagnostics();
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (id == all[i].id) return static_cast<DiagId>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<Json> diagnostic_record(const Diagnostic& d, const ast::BlockSection& section, const Workspace& ws,
+                                      const std::vector<int>& manifests) {
+  const std::optional<Json> at = place(d.span, section, ws, manifests);
+  if (!at) return std::nullopt;
+  Json secondary = Json::array();
+  for (const Label& label : d.secondary) {
+    const std::optional<Json> label_at = place(label.span, section, ws, manifests);
+    if (!label_at) return std::nullopt;
+    secondary.push_back(Json{{"span", *label_at}, {"message", label.message}});
+  }
+  return Json{{"id", info(d.id).id},          {"span", *at},        {"message", d.message},
+              {"label", d.primary_label},     {"secondary", secondary}, {"notes", d.notes},
+              {"help", d.help}};
+}
+
+std::optional<Diagnostic> diagnostic_of(const Json& record, const ast::BlockSection& section, const Workspace& ws) {
+  const std::optional<DiagId> id = diag_id(record.at("id").get<std::string>());
+  const std::optional<Span> span = found_again(record.at("span"), section, ws);
+  if (!id || !span) return std::nullopt;
+  Diagnostic d{*id, *span, record.at("message").get<std::string>(), record.at("label").get<std::string>(), {},
+               record.at("notes").get<std::vector<std::string>>(), record.at("help").get<std::string>()};
+  for (const Json& label : record.at("secondary")) {
+    const std::optional<Span> label_span = found_again(label.at("span"), section, ws);
+    if (!label_span) return std::nullopt;
+    d.secondary.push_back({*label_span, label.at("message").get<std::string>()});
+  }
+  return d;
+}
+
+}  // namespace
+
+std::optional<SectionKeys> SectionKeys::make(const Workspace& ws, const std::vector<int>& manifests,
+                                             const std::string& options) {
+  const std::optional<std::string> weldc = own_executable();
+  if (!weldc) return std::nullopt;
+  Hasher h;
+  h.add(fmt::format("weldc cache {}", kCacheFormat));
+  h.add(content_hash(*weldc));
+  h.add(options);
+  for (int s = 0; s < ws.sources().size(); ++s) {
+    const SourceFile& file = ws.sources().file(s);
+    h.add(file.path());
+    const ast::File* parsed = ws.file(s);
+    if (!is_manifest(manifests, s) || parsed == nullptr) {
+      h.add(file.text());
+      continue;
+    }
+    // A manifest: what it imports and declares besides its blocks. Its blocks' sections go
+    // into their own keys, so that an edit of one leaves the others' as they were.
+    for (const ast::Import& import : parsed->imports) h.add(text_of(file, import.span));
+    for (const ast::Declaration& decl : parsed->declarations) {
+      std::visit(
+          [&](const auto& d) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(d)>, ast::Block>) h.add(text_of(file, d.span));
+          },
+          decl);
+    }
+  }
+  SectionKeys keys;
+  keys.ws_ = &ws;
+  keys.prefix_ = h.digest();
+  return keys;
+}
+
+std::string SectionKeys::key(const ast::Block& block, const ast::BlockSection& section) const {
+  const SourceFile& file = ws_->sources().file(section.span.file);
+  Hasher h;
+  h.add(prefix_);
+  h.add(block.name.text);
+  h.add(block.header ? text_of(file, *block.header) : "");
+  h.add(text_of(file, section.span));
+  return h.digest();
+}
+
+std::optional<Json> section_record(const CachedSection& cached, const ast::BlockSection& section, const Workspace& ws,
+                                   const std::vector<int>& manifests) {
+  Json diagnostics = Json::array();
+  for (const Diagnostic& d : cached.diagnostics) {
+    std::optional<Json> record = diagnostic_record(d, section, ws, manifests);
+    if (!record) return std::nullopt;
+    diagnostics.push_back(std::move(*record));
+  }
+  Json record{{"section", section.id.text}, {"key", cached.key}};
+  if (const std::optional<SectionOutput>& out = cached.output) {
+    Json targets = Json::array();
+    for (const SectionOutput::Target& t : out->targets) {
+      Json files = Json::array();
+      for (const OutputFile& f : t.files) {
+        files.push_back(Json{{"name", f.name}, {"bytes", f.contents.size()}, {"xxh3", content_hash(f.contents)}});
+      }
+      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry", t.entry}});
+    }
+    record["output"] = Json{{"program", out->program},
+                            {"simulated", out->simulated},
+                            {"cycle_s", out->cycle_s},
+                            {"arc_s", out->arc_s},
+                            {"clearance_mm", out->clearance_mm ? Json(*out->clearance_mm) : Json(nullptr)},
+                            {"targets", targets}};
+  } else {
+    record["output"] = nullptr;
+  }
+  record["diagnostics"] = diagnostics;
+  return record;
+}
+
+std::string cache_file(const std::vector<Json>& records) {
+  return Json{{"format", kCacheFormat}, {"sections", records}}.dump(1) + "\n";
+}
+
+std::map<std::string, Json> read_cache_file(const std::string& text) {
+  std::map<std::string, Json> records;
+  const Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!file.is_object() || file.value("format", 0) != kCacheFormat || !file.contains("sections") ||
+      !file["sections"].is_array()) {
+    return records;
+  }
+  for (const Json& record : file["sections"]) {
+    if (record.is_object() && record.contains("section") && record["section"].is_string()) {
+      records.emplace(record["section"].get<std::string>(), record);
+    }
+  }
+  return records;
+}
+
+std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSection& section, const Workspace& ws,
+                                          const std::string& robot_folder, const ReadOld& read) {
+  // A damaged record is no record: anything unexpected in it means compiling the section.
+  try {
+    CachedSection cached;
+    cached.key = record.at("key").get<std::string>();
+    for (const Json& d : record.at("diagnostics")) {
+      std::optional<Diagnostic> diagnostic = diagnostic_of(d, section, ws);
+      if (!diagnostic) return std::nullopt;
+      cached.diagnostics.push_back(std::move(*diagnostic));
+    }
+    const Json& out = record.at("output");
+    if (out.is_null()) return cached;
+    SectionOutput& output = cached.output.emplace();
+    output.program = out.at("program").get<std::string>();
+    output.simulated = out.at("simulated").get<bool>();
+    output.cycle_s = out.at("cycle_s").get<double>();
+    output.arc_s = out.at("arc_s").get<double>();
+    if (!out.at("clearance_mm").is_null()) output.clearance_mm = out.at("clearance_mm").get<double>();
+    for (const Json& t : out.at("targets")) {
+      SectionOutput::Target& target = output.targets.emplace_back();
+      target.target = t.at("target").get<std::string>();
+      target.entry = t.at("entry");
+      for (const Json& f : t.at("files")) {
+        OutputFile& file = target.files.emplace_back();
+        file.name = f.at("name").get<std::string>();
+        std::optional<std::string> contents = read(robot_folder + "/" + file.name);
+        if (!contents || contents->size() != f.at("bytes").get<size_t>() ||
+            content_hash(*contents) != f.at("xxh3").get<std::string>()) {
+          return std::nullopt;  // gone, or not as weldc wrote it
+        }
+        file.contents = std::move(*contents);
+      }
+    }
+    return cached;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace weldc

@@ -1,0 +1,87 @@
+// Incremental builds: a block's output folder remembers, in a hidden file beside its jobs,
+// what each section was compiled from (a content hash of its inputs) and what it gave (its
+// files, its entries of index.json, its line of the summaries, its messages), so that the
+// next compile reuses every section whose inputs have not changed, and writes nothing for a
+// block none of whose sections did (docs/compile.md, "Incremental builds").
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compiler/backends/backend.h"
+#include "compiler/front/ast.h"
+#include "compiler/front/diagnostics.h"
+#include "compiler/front/workspace.h"
+
+namespace weldc {
+
+// The hidden file, in the block's folder.
+inline constexpr const char* kBuildCacheFile = ".weldc-cache.json";
+
+// What one compiled section puts in its block's folder: its job files per target, their
+// entries of index.json, and its line of its robot system's summary.
+struct SectionOutput {
+  std::string program;  // its standard program
+  bool simulated = false;
+  double cycle_s = 0;
+  double arc_s = 0;
+  std::optional<double> clearance_mm;  // simulated, and some clearance measured
+  struct Target {
+    std::string target;              // the back-end's name
+    std::vector<OutputFile> files;   // in its robot system's folder
+    nlohmann::ordered_json entry;    // its entry of index.json
+  };
+  std::vector<Target> targets;
+};
+
+// The content hash of a section's inputs: the section as written (and, for a table, its
+// header line), its block's name, every file of the run but the blocks of the manifests
+// (so its section type, rules, program and robot system, after imports), the options that
+// change a job, the back-ends, and weldc itself (the running executable's bytes: a weldc
+// built from other code never reuses another's output).
+class SectionKeys {
+ public:
+  // None when weldc cannot read its own executable: then nothing is reused.
+  // `options` spells every option that changes what a section compiles to.
+  static std::optional<SectionKeys> make(const Workspace& ws, const std::vector<int>& manifests,
+                                         const std::string& options);
+  std::string key(const ast::Block& block, const ast::BlockSection& section) const;
+
+ private:
+  const Workspace* ws_ = nullptr;
+  std::string prefix_;  // the run's digest, which every key starts from
+};
+
+// A section as the cache file remembers it: its key, its output (none: it was refused) and
+// the messages its compile gave, in a form that survives the manifest's lines moving.
+struct CachedSection {
+  std::string key;
+  std::optional<SectionOutput> output;
+  std::vector<Diagnostic> diagnostics;
+};
+
+// The cache file's record of `section`, or none when a message of its compile points where a
+// later run could not find it again (outside the section in a manifest): such a section is
+// compiled every time.
+std::optional<nlohmann::ordered_json> section_record(const CachedSection& cached, const ast::BlockSection& section,
+                                                     const Workspace& ws, const std::vector<int>& manifests);
+
+// The cache file of a block: a record per section, in manifest order.
+std::string cache_file(const std::vector<nlohmann::ordered_json>& records);
+
+// The records of a cache file by section name; empty for a file that is not one (an older
+// weldc's, damaged, edited): nothing is reused then.
+std::map<std::string, nlohmann::ordered_json> read_cache_file(const std::string& text);
+
+// A record back as a section of this run: the messages' places found again, the files' names
+// and hashes. `read` gives the contents of a file of the old output (a path relative to the
+// block's folder), none if it cannot; a file missing or not as written fails the reuse.
+using ReadOld = std::function<std::optional<std::string>(const std::string& relative)>;
+std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, const ast::BlockSection& section,
+                                          const Workspace& ws, const std::string& robot_folder, const ReadOld& read);
+
+}  // namespace weldc

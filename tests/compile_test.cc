@@ -873,6 +873,179 @@ TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
   }
 }
 
+// --- incremental builds
+
+// A copy of the standard library and the example's robot systems in a scratch folder, and a
+// block of 14 of the example's sections on two robot systems (cart01 and cart02), edited by
+// the tests: what a compile reuses is checked against a clean build of the same files.
+struct Project {
+  fs::path root;
+
+  explicit Project(const fs::path& dir) : root(dir / "project") {
+    for (const char* sub : {"stdlib", "examples/blocks/systems"}) {
+      fs::create_directories(root / sub);
+      fs::copy(kRoot / sub, root / sub, fs::copy_options::recursive);
+    }
+    std::istringstream example(read(kRoot / "examples/blocks/B21P.weld"));
+    std::string manifest, line;
+    int sections = 0;
+    while (std::getline(example, line)) {
+      if (line.starts_with("block ")) {
+        manifest += "block SMALL \"14 of B21P's sections\" {\n";
+      } else if (line.starts_with("  section ")) {
+        if (sections < 8 || (sections >= 42 && sections < 48)) manifest += line + "\n";
+        ++sections;
+      } else if (line == "}") {
+        manifest += "}\n";
+      } else {
+        manifest += line + "\n";
+      }
+    }
+    write("examples/blocks/SMALL.weld", manifest);
+  }
+
+  void write(const std::string& relative, const std::string& text) const {
+    std::ofstream(root / relative, std::ios::binary) << text;
+  }
+  // Replaces the first `from` in a file with `to`; the test fails if there is none.
+  void edit(const std::string& relative, const std::string& from, const std::string& to) const {
+    std::string text = read(root / relative);
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << "no '" << from << "' in " << relative;
+    write(relative, text.replace(at, from.size(), to));
+  }
+
+  CompileRun compile(const fs::path& out, bool simulate = false, bool rebuild = false,
+                     std::vector<std::string> targets = {"ref"}) const {
+    fs::current_path(root);
+    CompileOptions options;
+    options.out_dir = out.string();
+    options.common.stdlib = {"stdlib"};
+    options.simulate = simulate;
+    options.rebuild = rebuild;
+    options.targets = std::move(targets);
+    std::ostringstream o, e;
+    const int code = run_compile({"examples/blocks/SMALL.weld"}, options, o, e);
+    fs::current_path(kRoot);
+    return {code, o.str(), e.str()};
+  }
+};
+
+// What a run says of the block, for `reused` sections reused (all of them: the folder is left
+// as it was).
+std::string said(const fs::path& out, int reused) {
+  const bool unchanged = reused == 14;
+  return fmt::format("block SMALL: 14 of 14 sections compiled{}{} -> {}\n",
+                     reused > 0 ? fmt::format(", {} reused", reused) : "", unchanged ? ", its folder unchanged" : "",
+                     (out / "SMALL").string());
+}
+
+// Counts the files written.
+class CountingDisk : public RealDisk {
+ public:
+  bool write_file(const fs::path& path, const std::string& contents, std::string* error) override {
+    ++writes;
+    return RealDisk::write_file(path, contents, error);
+  }
+  int writes = 0;
+};
+
+TEST(CompileIncremental, ASecondRunReusesEverySectionAndWritesNothing) {
+  const fs::path out = scratch();
+  const Project project(out);
+  const CompileRun first = project.compile(out / "inc");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(first.out, said(out / "inc", 0));
+  const auto built = tree(out / "inc");
+  EXPECT_EQ(built.size(), 14u + 2u + 1u + 1u + 1u);  // the jobs, two robot summaries, the block's, index, cache
+
+  fs::current_path(project.root);
+  CountingDisk disk;
+  CompileOptions options;
+  options.out_dir = (out / "inc").string();
+  options.common.stdlib = {"stdlib"};
+  options.simulate = false;
+  options.disk = &disk;
+  std::ostringstream o, e;
+  EXPECT_EQ(run_compile({"examples/blocks/SMALL.weld"}, options, o, e), 0) << e.str();
+  fs::current_path(kRoot);
+  EXPECT_EQ(o.str(), said(out / "inc", 14));
+  EXPECT_EQ(e.str(), "");
+  EXPECT_EQ(disk.writes, 0);
+  EXPECT_EQ(tree(out / "inc"), built);
+
+  // --rebuild compiles every section, to the same bytes.
+  const CompileRun rebuilt = project.compile(out / "inc", false, true);
+  EXPECT_EQ(rebuilt.out, said(out / "inc", 0));
+  EXPECT_EQ(tree(out / "inc"), built);
+}
+
+// After an edit of each kind of input, the incremental build's folder is byte for byte a clean
+// build's (the cache file included), and reuses what the edit left alone.
+TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
+  const fs::path out = scratch();
+  const Project project(out);
+  ASSERT_EQ(project.compile(out / "inc").code, 0);
+  int step = 0;
+  auto expect_as_clean = [&](int reused, const std::string& what, std::vector<std::string> targets = {"ref"}) {
+    const CompileRun incremental = project.compile(out / "inc", false, false, targets);
+    const fs::path clean = out / fmt::format("clean{}", ++step);
+    const CompileRun fresh = project.compile(clean, false, false, targets);
+    EXPECT_EQ(incremental.code, fresh.code) << what;
+    EXPECT_EQ(incremental.err, fresh.err) << what;
+    EXPECT_EQ(incremental.out, said(out / "inc", reused)) << what;
+    EXPECT_EQ(fresh.out, said(clean, 0)) << what;
+    EXPECT_TRUE(tree(out / "inc" / "SMALL") == tree(clean / "SMALL")) << what << ": not a clean build's bytes";
+  };
+
+  project.edit("examples/blocks/SMALL.weld", "depth = 309 mm", "depth = 311 mm");
+  expect_as_clean(13, "a section's value");
+  project.edit("examples/blocks/SMALL.weld", "  section S45FG ", "  // the girder's foot next\n  section S45FG ");
+  expect_as_clean(14, "a comment, the lines below it moved");
+  project.edit("examples/blocks/SMALL.weld", "robot cart01\n  section S45FGM", "robot cart02\n  section S45FGM");
+  expect_as_clean(13, "a section's robot system");
+  project.edit("stdlib/programs/boxing.weld", "speed = 20 cm/min", "speed = 21 cm/min");
+  expect_as_clean(0, "a standard program");
+  project.edit("stdlib/rules/horizontal_fillet.weld", "//", "// edited\n//");
+  expect_as_clean(0, "a rules file");
+  project.edit("examples/blocks/systems/cart02.weld", "dtheta = -0.268 deg", "dtheta = -0.270 deg");
+  expect_as_clean(0, "a robot system");
+  expect_as_clean(0, "the targets", {"ref", "tp"});
+  expect_as_clean(14, "the targets again", {"ref", "tp"});
+
+  // Output edited by hand, or its cache: what is not as weldc wrote it is compiled again.
+  project.write("../inc/SMALL/cart01/S45FGF.job", "edited\n");
+  expect_as_clean(13, "a job file edited by hand", {"ref", "tp"});
+  project.write("../inc/SMALL/.weldc-cache.json", "{\"format\": 1, \"sections\": [{\"section\": \"S45FG\"}]}");
+  expect_as_clean(0, "a damaged cache file", {"ref", "tp"});
+}
+
+// A reused section says again what its compile said, where it now is; the summary of a
+// simulated one (its cycle, its clearance) is a clean build's.
+TEST(CompileIncremental, AReusedSectionSaysItsWarningsAgainWhereTheSectionNowIs) {
+  const fs::path out = scratch();
+  const fs::path manifest = out.string() + "-manifest.weld";
+  std::string text = read(kRoot / "tests/cases/compile/warn_predicted_accuracy.weld");
+  text.replace(text.find("\n}\n", text.find("block LOOSE")), 3,
+               "\n  section S2 : vertical_fillet { depth = 340 mm } robot cart01\n}\n");
+  std::ofstream(manifest) << text;
+  const CompileRun first = compile({manifest.string()}, out / "inc");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.err.find("warning: section 'S1': its calibration predicts"), std::string::npos) << first.err;
+
+  std::ofstream(manifest) << "// moved down a line\n" << text;
+  const CompileRun again = compile({manifest.string()}, out / "inc");
+  const CompileRun clean = compile({manifest.string()}, out / "clean");
+  EXPECT_EQ(again.out,
+            "block LOOSE: 2 of 2 sections compiled, 2 reused, its folder unchanged -> " + (out / "inc/LOOSE").string() + "\n")
+      << "no file says where a section is written: its cache record keeps the places from its start";
+  EXPECT_EQ(again.err, clean.err);
+  EXPECT_NE(again.err.find(manifest.string() + ":19:11: warning: section 'S1'"), std::string::npos) << again.err;
+  EXPECT_EQ(tree(out / "inc/LOOSE"), tree(out / "clean/LOOSE"));
+  EXPECT_NE(read(out / "inc/LOOSE/cart01/summary.txt").find("clearance mm"), std::string::npos) << "simulated";
+  fs::remove(manifest);
+}
+
 TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   CompileOptions options;
   options.targets = {"ref", "kuka"};

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -63,6 +64,63 @@ TEST(Output, AUsersTmpFileIsLeftAlone) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 2);
+}
+
+// Logs the calls that change the disk, as "what path" relative to `root`.
+class LoggingDisk : public RealDisk {
+ public:
+  explicit LoggingDisk(fs::path root) : root_(std::move(root)) {}
+  bool write_file(const fs::path& path, const std::string& contents, std::string* error) override {
+    note("write", path);
+    return RealDisk::write_file(path, contents, error);
+  }
+  bool sync(const fs::path& path, std::string* error) override {
+    note("sync", path);
+    return fail_sync_ ? fail(path, error) : RealDisk::sync(path, error);
+  }
+  bool sync_file_system(const fs::path& path, std::string* error) override {
+    note("syncfs", path);
+    return fail_sync_ ? fail(path, error) : RealDisk::sync_file_system(path, error);
+  }
+  Exchange exchange(const fs::path& a, const fs::path& b, std::string* error) override {
+    note("exchange", a);
+    return RealDisk::exchange(a, b, error);
+  }
+  std::vector<std::string> log;
+  bool fail_sync_ = false;
+
+ private:
+  void note(const char* what, const fs::path& path) { log.push_back(fmt::format("{} {}", what, fs::relative(path, root_).string())); }
+  static bool fail(const fs::path& path, std::string* error) {
+    *error = "cannot make '" + path.string() + "': Input/output error";
+    return false;
+  }
+  fs::path root_;
+};
+
+// Durable once it says so: every file written, one sync of the file system before the new
+// folder is swapped in, and the parent's entries synced after; not a sync a file.
+TEST(Output, AReplacedFolderIsSyncedOnceBeforeTheSwapAndItsParentAfter) {
+  const fs::path dir = scratch();
+  LoggingDisk disk(dir);
+  std::string error;
+  ReplaceNotes notes;
+  const std::map<std::string, std::string> files = {{"a/1.job", "1"}, {"a/2.job", "2"}, {"index.json", "{}"}};
+  ASSERT_TRUE(replace_folder(disk, dir, "B", files, &error, &notes)) << error;
+  EXPECT_EQ(disk.log, (std::vector<std::string>{"write .B.new/a/1.job", "write .B.new/a/2.job", "write .B.new/index.json",
+                                                "syncfs .B.new", "sync ."}));
+  disk.log.clear();
+  ASSERT_TRUE(replace_folder(disk, dir, "B", files, &error, &notes)) << error;
+  EXPECT_EQ(disk.log, (std::vector<std::string>{"write .B.new/a/1.job", "write .B.new/a/2.job", "write .B.new/index.json",
+                                                "syncfs .B.new", "exchange .B.new", "sync ."}));
+  EXPECT_TRUE(notes.warnings.empty());
+
+  // A sync that fails (a full disk may say so only then) leaves the old output, and says why.
+  disk.fail_sync_ = true;
+  EXPECT_FALSE(replace_folder(disk, dir, "B", {{"index.json", "new"}}, &error, &notes));
+  EXPECT_EQ(error, "cannot make '" + (dir / ".B.new").string() + "': Input/output error");
+  EXPECT_EQ(read(dir / "B/index.json"), "{}");
+  EXPECT_FALSE(fs::exists(dir / ".B.new"));
 }
 
 }  // namespace

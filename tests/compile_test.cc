@@ -9,6 +9,7 @@
 #include <fstream>
 #include <future>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -931,10 +932,10 @@ struct Project {
   }
 };
 
-// What a run says of the block, for `reused` sections reused (all of them: the folder is left
-// as it was).
-std::string said(const fs::path& out, int reused) {
-  const bool unchanged = reused == 14;
+// What a run says of the block, for `reused` sections reused (by default, when all of them are,
+// the folder is left as it was).
+std::string said(const fs::path& out, int reused, std::optional<bool> left_as_it_was = std::nullopt) {
+  const bool unchanged = left_as_it_was.value_or(reused == 14);
   return fmt::format("block SMALL: 14 of 14 sections compiled{}{} -> {}\n",
                      reused > 0 ? fmt::format(", {} reused", reused) : "", unchanged ? ", its folder unchanged" : "",
                      (out / "SMALL").string());
@@ -987,13 +988,14 @@ TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
   const Project project(out);
   ASSERT_EQ(project.compile(out / "inc").code, 0);
   int step = 0;
-  auto expect_as_clean = [&](int reused, const std::string& what, std::vector<std::string> targets = {"ref"}) {
+  auto expect_as_clean = [&](int reused, const std::string& what, std::vector<std::string> targets = {"ref"},
+                             std::optional<bool> unchanged = std::nullopt) {
     const CompileRun incremental = project.compile(out / "inc", false, false, targets);
     const fs::path clean = out / fmt::format("clean{}", ++step);
     const CompileRun fresh = project.compile(clean, false, false, targets);
     EXPECT_EQ(incremental.code, fresh.code) << what;
     EXPECT_EQ(incremental.err, fresh.err) << what;
-    EXPECT_EQ(incremental.out, said(out / "inc", reused)) << what;
+    EXPECT_EQ(incremental.out, said(out / "inc", reused, unchanged)) << what;
     EXPECT_EQ(fresh.out, said(clean, 0)) << what;
     EXPECT_TRUE(tree(out / "inc" / "SMALL") == tree(clean / "SMALL")) << what << ": not a clean build's bytes";
   };
@@ -1016,6 +1018,10 @@ TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
   // Output edited by hand, or its cache: what is not as weldc wrote it is compiled again.
   project.write("../inc/SMALL/cart01/S45FGF.job", "edited\n");
   expect_as_clean(13, "a job file edited by hand", {"ref", "tp"});
+  project.write("../inc/SMALL/cart02/summary.txt", "edited\n");
+  expect_as_clean(14, "a summary edited by hand", {"ref", "tp"}, false);
+  project.write("../inc/SMALL/index.json", "{}");
+  expect_as_clean(0, "index.json edited by hand", {"ref", "tp"});
   project.write("../inc/SMALL/.weldc-cache.json", "{\"format\": 1, \"sections\": [{\"section\": \"S45FG\"}]}");
   expect_as_clean(0, "a damaged cache file", {"ref", "tp"});
 }

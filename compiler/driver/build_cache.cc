@@ -183,7 +183,7 @@ std::optional<Json> section_record(const CachedSection& cached, const ast::Block
       for (const OutputFile& f : t.files) {
         files.push_back(Json{{"name", f.name}, {"bytes", f.contents.size()}, {"xxh3", content_hash(f.contents)}});
       }
-      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry", t.entry}});
+      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry_xxh3", content_hash(t.entry.dump())}});
     }
     record["output"] = Json{{"program", out->program},
                             {"simulated", out->simulated},
@@ -198,23 +198,72 @@ std::optional<Json> section_record(const CachedSection& cached, const ast::Block
   return record;
 }
 
-std::string cache_file(const std::vector<Json>& records) {
-  return Json{{"format", kCacheFormat}, {"sections", records}}.dump(1) + "\n";
+namespace {
+
+Json file_hash(const std::string& contents) {
+  return Json{{"bytes", contents.size()}, {"xxh3", content_hash(contents)}};
 }
 
-std::map<std::string, Json> read_cache_file(const std::string& text) {
-  std::map<std::string, Json> records;
+}  // namespace
+
+std::string cache_file(const std::vector<Json>& records, const std::map<std::string, std::string>& block_files) {
+  Json hashes = Json::object();
+  for (const auto& [name, contents] : block_files) hashes[name] = file_hash(contents);
+  return Json{{"format", kCacheFormat}, {"sections", records}, {"block_files", hashes}}.dump(1) + "\n";
+}
+
+std::optional<OldBuild> read_cache_file(const std::string& text) {
   const Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (!file.is_object() || file.value("format", 0) != kCacheFormat || !file.contains("sections") ||
-      !file["sections"].is_array()) {
-    return records;
+  if (!file.is_object() || !file.contains("format") || file["format"] != kCacheFormat || !file.contains("sections") ||
+      !file["sections"].is_array() || !file.contains("block_files") || !file["block_files"].is_object()) {
+    return std::nullopt;
   }
+  OldBuild old;
   for (const Json& record : file["sections"]) {
-    if (record.is_object() && record.contains("section") && record["section"].is_string()) {
-      records.emplace(record["section"].get<std::string>(), record);
+    if (!record.is_object() || !record.contains("section") || !record["section"].is_string()) return std::nullopt;
+    const std::string section = record["section"].get<std::string>();
+    old.order.push_back(section);
+    old.records.emplace(section, record);
+  }
+  old.block_files = file["block_files"];
+  return old;
+}
+
+bool block_files_intact(const OldBuild& old, const ReadOld& read) {
+  for (const auto& [name, hash] : old.block_files.items()) {
+    const std::optional<std::string> contents = read(name);
+    if (!contents || file_hash(*contents) != hash) return false;
+  }
+  return true;
+}
+
+IndexEntries index_entries(const std::string& index_json) {
+  IndexEntries entries;
+  const Json index = Json::parse(index_json, nullptr, /*allow_exceptions=*/false);
+  if (!index.is_object() || !index.contains("jobs") || !index["jobs"].is_array()) return entries;
+  for (const Json& job : index["jobs"]) {
+    if (job.is_object() && job.value("section", Json()).is_string() && job.value("target", Json()).is_string()) {
+      entries.emplace(std::pair{job["section"].get<std::string>(), job["target"].get<std::string>()}, job);
     }
   }
-  return records;
+  return entries;
+}
+
+bool reuse_entries(SectionOutput& output, const std::string& section, const Json& record, const IndexEntries& old_index) {
+  try {
+    const Json& targets = record.at("output").at("targets");
+    if (targets.size() != output.targets.size()) return false;
+    for (size_t t = 0; t < targets.size(); ++t) {
+      const auto it = old_index.find({section, output.targets[t].target});
+      if (it == old_index.end() || content_hash(it->second.dump()) != targets[t].at("entry_xxh3").get<std::string>()) {
+        return false;
+      }
+      output.targets[t].entry = it->second;
+    }
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSection& section, const Workspace& ws,
@@ -239,7 +288,6 @@ std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSe
     for (const Json& t : out.at("targets")) {
       SectionOutput::Target& target = output.targets.emplace_back();
       target.target = t.at("target").get<std::string>();
-      target.entry = t.at("entry");
       for (const Json& f : t.at("files")) {
         OutputFile& file = target.files.emplace_back();
         file.name = f.at("name").get<std::string>();

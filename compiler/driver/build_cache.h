@@ -70,18 +70,42 @@ struct CachedSection {
 std::optional<nlohmann::ordered_json> section_record(const CachedSection& cached, const ast::BlockSection& section,
                                                      const Workspace& ws, const std::vector<int>& manifests);
 
-// The cache file of a block: a record per section, in manifest order.
-std::string cache_file(const std::vector<nlohmann::ordered_json>& records);
+// What a block's old output folder says of its last build: a record per section, in the
+// file's order, and the hashes of the block's own files (index.json, the summaries).
+struct OldBuild {
+  std::map<std::string, nlohmann::ordered_json> records;  // by section
+  std::vector<std::string> order;
+  nlohmann::ordered_json block_files;  // name -> {bytes, xxh3}
+};
 
-// The records of a cache file by section name; empty for a file that is not one (an older
-// weldc's, damaged, edited): nothing is reused then.
-std::map<std::string, nlohmann::ordered_json> read_cache_file(const std::string& text);
+// The cache file of a block: a record per section, in manifest order, and the hashes of
+// `block_files` (the folder's files that are no section's).
+std::string cache_file(const std::vector<nlohmann::ordered_json>& records,
+                       const std::map<std::string, std::string>& block_files);
 
-// A record back as a section of this run: the messages' places found again, the files' names
-// and hashes. `read` gives the contents of a file of the old output (a path relative to the
-// block's folder), none if it cannot; a file missing or not as written fails the reuse.
+// A block's cache file read back; none for a file that is not one (an older weldc's, damaged,
+// edited): nothing is reused then.
+std::optional<OldBuild> read_cache_file(const std::string& text);
+
+// A file of the old output (a path relative to the block's folder), none if it cannot be read.
 using ReadOld = std::function<std::optional<std::string>(const std::string& relative)>;
+
+// Whether the block's own files are on disk as the old build wrote them.
+bool block_files_intact(const OldBuild& old, const ReadOld& read);
+
+// A record back as a section of this run: the messages' places found again, the job files
+// read and checked against their hashes (a file missing or not as written fails the reuse).
+// Its index.json entries are left null: `reuse_entries` fills them when the block is written.
 std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, const ast::BlockSection& section,
                                           const Workspace& ws, const std::string& robot_folder, const ReadOld& read);
+
+// The entries of an old index.json by section and target.
+using IndexEntries = std::map<std::pair<std::string, std::string>, nlohmann::ordered_json>;
+IndexEntries index_entries(const std::string& index_json);
+
+// Fills a reused section's entries from the old index.json; false if one is missing or not
+// as its record says (the section is then compiled again).
+bool reuse_entries(SectionOutput& output, const std::string& section, const nlohmann::ordered_json& record,
+                   const IndexEntries& old_index);
 
 }  // namespace weldc

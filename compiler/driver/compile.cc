@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <utility>
 
 #include <unistd.h>
 
@@ -44,6 +45,7 @@ struct Work {
   std::optional<Json> old_record;
   std::optional<Json> record;
   bool reused = false;
+  std::vector<Diagnostic> replayed;  // a reused section's messages, as its compile gave them
 };
 
 // Two blocks whose output folders would be one (`B21P` twice, `a b.csv` and `a_b.csv`, `G1`
@@ -378,14 +380,15 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
                  const std::string& block_folder) {
   if (!w.resolved) return;
   const size_t resolved_messages = w.diags.all().size();
-  if (incremental != nullptr && incremental->reuse && w.old_record && w.old_record->value("key", "") == w.key) {
+  if (incremental != nullptr && incremental->reuse && w.old_record && w.old_record->is_object() &&
+      w.old_record->value("key", "") == w.key) {
     const std::filesystem::path folder = std::filesystem::path(incremental->out_dir) / block_folder;
     const ReadOld read = [&](const std::string& relative) { return incremental->disk.read_file(folder / relative); };
     if (std::optional<CachedSection> cached =
             reuse_record(*w.old_record, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
-      for (Diagnostic& d : cached->diagnostics) w.diags.report(std::move(d));
+      w.replayed = std::move(cached->diagnostics);
       w.output = std::move(cached->output);
-      w.record = std::move(w.old_record);
+      w.record = std::exchange(w.old_record, std::nullopt);
       w.reused = true;
       return;
     }
@@ -512,7 +515,7 @@ struct BlockWork {
   ReplaceNotes output_notes;
   int reused = 0;          // sections taken from the old output
   bool unchanged = false;  // every file as the old output has it: nothing written
-  std::optional<std::string> old_cache;  // the old output's cache file
+  std::optional<OldBuild> old;  // what the old output's cache file says
   Json report;        // weldc simulate: the block's jobs as simulated
   std::string view_error;  // --view: why its page was not written
 };
@@ -603,26 +606,6 @@ std::string options_key(const CompileOptions& options, const std::vector<const B
   if (options.placement) key += fmt::format("; placement {:.17g} {:.17g}", options.placement->offset_mm, options.placement->turn_rad);
   if (options.accuracy_tolerance_mm) key += fmt::format("; accuracy {:.17g}", *options.accuracy_tolerance_mm);
   return key;
-}
-
-// Whether the block's folder already holds `files`: the job files of reused sections were
-// read and checked against their hashes when reused; the rest (index.json, the summaries, the
-// cache file) are read here.
-bool same_on_disk(Disk& disk, const std::filesystem::path& folder, const std::map<std::string, std::string>& files,
-                  const std::vector<Work>& work) {
-  std::set<std::string> checked;
-  for (const Work& w : work) {
-    if (!w.output) continue;
-    for (const SectionOutput::Target& t : w.output->targets) {
-      for (const OutputFile& f : t.files) checked.insert(file_stem(w.section->robot.text) + "/" + f.name);
-    }
-  }
-  for (const auto& [name, contents] : files) {
-    if (checked.count(name)) continue;
-    const std::optional<std::string> on_disk = disk.read_file(folder / name);
-    if (!on_disk || *on_disk != contents) return false;
-  }
-  return true;
 }
 
 // The sections of a block (all, or the one `only` names), each resolved or with the reason it
@@ -787,11 +770,13 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
       if (w.resolved) w.key = incremental->keys.key(*bw.block, *w.section);
     }
     if (!incremental->reuse) return;
-    bw.old_cache = disk.read_file(std::filesystem::path(options.out_dir) / file_stem(bw.block->name.text) / kBuildCacheFile);
-    if (!bw.old_cache) return;
-    std::map<std::string, Json> old = read_cache_file(*bw.old_cache);
+    const std::optional<std::string> text =
+        disk.read_file(std::filesystem::path(options.out_dir) / file_stem(bw.block->name.text) / kBuildCacheFile);
+    if (text) bw.old = read_cache_file(*text);
+    if (!bw.old) return;
     for (Work& w : bw.work) {
-      if (auto it = old.find(w.section->id.text); it != old.end() && w.resolved) w.old_record = std::move(it->second);
+      const auto it = bw.old->records.find(w.section->id.text);
+      if (it != bw.old->records.end() && w.resolved) w.old_record = std::move(it->second);
     }
   };
   auto compile_block_section = [&](BlockWork& bw, Work& w) {
@@ -812,26 +797,61 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
       for (Work& w : bw.work) bw.compiled += w.job ? 1 : 0;
       return;
     }
-    for (Work& w : bw.work) refuse_names_too_long(w, limits, options.out_dir, bw.block->name.text);
     const std::string folder = file_stem(bw.block->name.text);
-    std::map<std::string, std::string> files = block_files(*bw.block, bw.work);
+    const std::filesystem::path block_dir = std::filesystem::path(options.out_dir) / folder;
+    const ReadOld read = [&](const std::string& relative) { return disk.read_file(block_dir / relative); };
     if (incremental) {
-      std::vector<Json> records;
-      bool all_reused = !bw.work.empty();
-      for (Work& w : bw.work) {
-        if (w.record) records.push_back(std::move(*w.record));
+      // Every section reused, in the same order, and the block's own files as the old build
+      // wrote them: the folder is already what this run would write.
+      std::vector<std::string> order;
+      bool all_reused = bw.old.has_value();
+      for (const Work& w : bw.work) {
+        order.push_back(w.section->id.text);
         all_reused = all_reused && w.reused;
         bw.reused += w.reused ? 1 : 0;
       }
-      files[kBuildCacheFile] = cache_file(records);
-      bw.unchanged = all_reused && bw.old_cache == files[kBuildCacheFile] &&
-                     same_on_disk(disk, std::filesystem::path(options.out_dir) / folder, files, bw.work);
+      bw.unchanged = all_reused && order == bw.old->order && block_files_intact(*bw.old, read);
     }
-    bw.written = bw.unchanged || replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes);
+    if (!bw.unchanged) {
+      if (bw.reused > 0) {
+        // The reused sections' entries of index.json, from the old one; a section whose
+        // entries are not as its record says is compiled after all.
+        const IndexEntries old_index = index_entries(read("index.json").value_or(""));
+        for (Work& w : bw.work) {
+          if (!w.reused || reuse_entries(*w.output, w.section->id.text, *w.record, old_index)) continue;
+          w.output.reset();
+          w.record.reset();
+          w.replayed.clear();
+          w.reused = false;
+          --bw.reused;
+          compile_one(w, targets, &*incremental, folder);
+          if (!keep_jobs) w.job.reset();
+        }
+      }
+      for (Work& w : bw.work) refuse_names_too_long(w, limits, options.out_dir, bw.block->name.text);
+      std::map<std::string, std::string> files = block_files(*bw.block, bw.work);
+      if (incremental) {
+        std::map<std::string, std::string> own = files;  // the block's own files: no section's
+        std::vector<Json> records;
+        for (Work& w : bw.work) {
+          if (w.record) records.push_back(std::move(*w.record));
+          if (!w.output) continue;
+          for (const SectionOutput::Target& t : w.output->targets) {
+            for (const OutputFile& f : t.files) own.erase(file_stem(w.section->robot.text) + "/" + f.name);
+          }
+        }
+        files[kBuildCacheFile] = cache_file(records, own);
+      }
+      bw.written = replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes);
+    }
+    bw.old.reset();
+    bw.written = bw.written || bw.unchanged;
     for (Work& w : bw.work) {
       if (w.output) ++bw.compiled;
       w.job.reset();  // the files are written: only the messages are kept
       w.output.reset();
+      w.record.reset();
+      w.old_record.reset();
     }
   };
   std::function<void()> progress;
@@ -863,6 +883,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   for (const BlockWork& bw : blocks) {
     for (const Work& w : bw.work) {
       for (const Diagnostic& d : w.diags.all()) diags.report(d);
+      for (const Diagnostic& d : w.replayed) diags.report(d);
     }
     const std::string& name = bw.block->name.text;
     if (!bw.view_error.empty()) diags.error(DiagId::E0709, bw.block->name.span, bw.view_error);

@@ -42,13 +42,18 @@ std::string_view text_of(const SourceFile& file, Span span) {
   return std::string_view(file.text()).substr(span.begin, span.end - span.begin);
 }
 
-std::optional<std::string> own_executable() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) return std::nullopt;
-  return bytes.str();
+// The hash of the running executable's bytes, read once a process (a test or the fuzzer runs
+// many compiles).
+const std::optional<std::string>& own_executable_hash() {
+  static const std::optional<std::string> hash = []() -> std::optional<std::string> {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in && !in.eof()) return std::nullopt;
+    return content_hash(bytes.str());
+  }();
+  return hash;
 }
 
 bool is_manifest(const std::vector<int>& manifests, int source) {
@@ -126,11 +131,11 @@ std::optional<Diagnostic> diagnostic_of(const Json& record, const ast::BlockSect
 
 std::optional<SectionKeys> SectionKeys::make(const Workspace& ws, const std::vector<int>& manifests,
                                              const std::string& options) {
-  const std::optional<std::string> weldc = own_executable();
+  const std::optional<std::string>& weldc = own_executable_hash();
   if (!weldc) return std::nullopt;
   Hasher h;
   h.add(fmt::format("weldc cache {}", kCacheFormat));
-  h.add(content_hash(*weldc));
+  h.add(*weldc);
   h.add(options);
   for (int s = 0; s < ws.sources().size(); ++s) {
     const SourceFile& file = ws.sources().file(s);

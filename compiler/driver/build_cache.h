@@ -1,8 +1,8 @@
 // Incremental builds: a block's output folder remembers, in a hidden file beside its jobs,
 // what each section was compiled from (a content hash of its inputs) and what it gave (its
-// files, its entries of index.json, its line of the summaries, its messages), so that the
-// next compile reuses every section whose inputs have not changed, and writes nothing for a
-// block none of whose sections did (docs/compile.md, "Incremental builds").
+// files' and its index.json entries' hashes, its line of the summaries, its messages), so that
+// the next compile reuses every section whose inputs have not changed, and writes nothing for
+// a block none of whose sections did (docs/compile.md, "Incremental builds").
 #pragma once
 
 #include <map>

@@ -296,6 +296,11 @@ std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSe
       for (const Json& f : t.at("files")) {
         OutputFile& file = target.files.emplace_back();
         file.name = f.at("name").get<std::string>();
+        // A job file's name as a back-end makes it: never a path, which a damaged or crafted
+        // cache file could otherwise point outside the output folder.
+        if (file.name.empty() || file.name.front() == '.' || file.name.find_first_of("/\\") != std::string::npos) {
+          return std::nullopt;
+        }
         std::optional<std::string> contents = read(robot_folder + "/" + file.name);
         if (!contents || contents->size() != f.at("bytes").get<size_t>() ||
             content_hash(*contents) != f.at("xxh3").get<std::string>()) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <utility>
 
@@ -508,7 +509,9 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
 
 struct BlockWork {
   const ast::Block* block = nullptr;
-  std::vector<Work> work;  // a section each, in manifest order
+  size_t sections = 0;
+  std::vector<Work> work;  // a section each, in manifest order, while the block is compiled
+  std::vector<Diagnostic> messages;  // then what its sections said, in manifest order
   int compiled = 0;
   bool written = false;
   std::string error;  // why not written
@@ -518,6 +521,15 @@ struct BlockWork {
   std::optional<OldBuild> old;  // what the old output's cache file says
   Json report;        // weldc simulate: the block's jobs as simulated
   std::string view_error;  // --view: why its page was not written
+
+  // Once the block is written: its sections' messages kept, the rest let go.
+  void keep_messages_only() {
+    for (Work& w : work) {
+      messages.insert(messages.end(), w.diags.all().begin(), w.diags.all().end());
+      messages.insert(messages.end(), w.replayed.begin(), w.replayed.end());
+    }
+    std::vector<Work>().swap(work);
+  }
 };
 
 // The page of a block's sections as far as each got (--view).
@@ -748,23 +760,34 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   }
   const bool keep_jobs = options.report_only || !options.view_dir.empty();
 
-  // Resolving is serial (it fills the shared caches); what follows is not.
+  // Resolving fills the shared caches (each program lowered, each robot system loaded, their
+  // messages said once), so it is done first, serially and in manifest order, for the same
+  // messages in the same order on any thread count. Its sections are dropped and resolved again,
+  // from the caches, when their block is compiled: a ship's sections are never all in memory.
   std::vector<BlockWork> blocks(resources.blocks.size());
   size_t total = 0;
   for (size_t b = 0; b < blocks.size(); ++b) {
     blocks[b].block = resources.blocks[b];
-    blocks[b].work = resolve_block(*blocks[b].block, resources, options.section);
-    if (!options.view_dir.empty()) {
-      for (Work& w : blocks[b].work) w.inputs.scene = &w.scene;  // the vector is final: the addresses hold
-    }
-    total += blocks[b].work.size();
+    blocks[b].sections = resolve_block(*blocks[b].block, resources, options.section).size();
+    total += blocks[b].sections;
   }
+  std::mutex resolving;
+  auto resolve = [&](BlockWork& bw) {
+    {
+      const std::lock_guard<std::mutex> lock(resolving);
+      bw.work = resolve_block(*bw.block, resources, options.section);
+    }
+    if (!options.view_dir.empty()) {
+      for (Work& w : bw.work) w.inputs.scene = &w.scene;  // the vector is final: the addresses hold
+    }
+  };
   if (!options.section.empty() && total == 0 && !resources.blocks.empty()) {
     diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }
   std::atomic<size_t> done{0};
   // The keys of a block's sections, and what its old output's cache file says of them.
   auto prepare_block = [&](BlockWork& bw) {
+    resolve(bw);
     if (!incremental) return;
     for (Work& w : bw.work) {
       if (w.resolved) w.key = incremental->keys.key(*bw.block, *w.section);
@@ -795,6 +818,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     if (options.report_only) {
       bw.report = simulation_report(*bw.block, bw.work);
       for (Work& w : bw.work) bw.compiled += w.job ? 1 : 0;
+      bw.keep_messages_only();
       return;
     }
     const std::string folder = file_stem(bw.block->name.text);
@@ -848,11 +872,8 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     bw.written = bw.written || bw.unchanged;
     for (Work& w : bw.work) {
       if (w.output) ++bw.compiled;
-      w.job.reset();  // the files are written: only the messages are kept
-      w.output.reset();
-      w.record.reset();
-      w.old_record.reset();
     }
+    bw.keep_messages_only();  // the files are written
   };
   std::function<void()> progress;
   if (options.progress) {
@@ -881,14 +902,11 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   bool refused = false;
   Json reports = Json::array();
   for (const BlockWork& bw : blocks) {
-    for (const Work& w : bw.work) {
-      for (const Diagnostic& d : w.diags.all()) diags.report(d);
-      for (const Diagnostic& d : w.replayed) diags.report(d);
-    }
+    for (const Diagnostic& d : bw.messages) diags.report(d);
     const std::string& name = bw.block->name.text;
     if (!bw.view_error.empty()) diags.error(DiagId::E0709, bw.block->name.span, bw.view_error);
     if (options.report_only) {
-      if (bw.compiled < static_cast<int>(bw.work.size())) refused = true;
+      if (bw.compiled < static_cast<int>(bw.sections)) refused = true;
       reports.push_back(bw.report);
       summary += simulation_text(bw.report);
       continue;
@@ -899,7 +917,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
           .notes.push_back("its output folder is as it was before this run");
       continue;
     }
-    const size_t count = bw.work.size();
+    const size_t count = bw.sections;
     if (bw.compiled < static_cast<int>(count)) refused = true;
     summary += fmt::format("block {}: {} of {} sections compiled{}{}{} -> {}\n", name, bw.compiled, count,
                            bw.compiled < static_cast<int>(count) ? fmt::format(", {} refused", count - bw.compiled) : "",

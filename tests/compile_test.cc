@@ -346,6 +346,13 @@ TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
                                              "cart01/summary.txt", "cart07/summary.txt", "index.json", "summary.txt"}));
   const Json index = Json::parse(files.at("index.json"));
   EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
+
+  // Again: the refused sections are remembered too, and refused with the same messages.
+  const CompileRun again = compile({"examples/blocks/errors/B21P-errors.weld"}, out);
+  EXPECT_EQ(again.code, 1);
+  EXPECT_EQ(again.err, run.err);
+  EXPECT_EQ(again.out, "block B21PX: 2 of 5 sections compiled, 3 refused, 5 reused, its folder unchanged -> " +
+                           (out / "B21PX").string() + "\n");
 }
 
 TEST(CompileErrors, ATouchThatWouldFindNoPlateRefusesTheSection) {

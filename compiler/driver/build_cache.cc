@@ -20,6 +20,13 @@ std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h
 
 std::string content_hash(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
 
+// What the cache file says of a file it remembers, and whether a file read back is that one.
+Json file_hash(const std::string& contents) { return Json{{"bytes", contents.size()}, {"xxh3", content_hash(contents)}}; }
+
+bool as_written(const Json& recorded, const std::string& contents) {
+  return recorded.at("bytes") == contents.size() && recorded.at("xxh3") == content_hash(contents);
+}
+
 // Fed piece by piece, each piece ended so that ("ab","c") and ("a","bc") differ.
 class Hasher {
  public:
@@ -186,7 +193,9 @@ std::optional<Json> section_record(const CachedSection& cached, const ast::Block
     for (const SectionOutput::Target& t : out->targets) {
       Json files = Json::array();
       for (const OutputFile& f : t.files) {
-        files.push_back(Json{{"name", f.name}, {"bytes", f.contents.size()}, {"xxh3", content_hash(f.contents)}});
+        Json file{{"name", f.name}};
+        file.update(file_hash(f.contents));
+        files.push_back(std::move(file));
       }
       targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry_xxh3", content_hash(t.entry.dump())}});
     }
@@ -202,14 +211,6 @@ std::optional<Json> section_record(const CachedSection& cached, const ast::Block
   record["diagnostics"] = diagnostics;
   return record;
 }
-
-namespace {
-
-Json file_hash(const std::string& contents) {
-  return Json{{"bytes", contents.size()}, {"xxh3", content_hash(contents)}};
-}
-
-}  // namespace
 
 std::string cache_file(const std::vector<Json>& records, const std::map<std::string, std::string>& block_files) {
   Json hashes = Json::object();
@@ -237,7 +238,7 @@ std::optional<OldBuild> read_cache_file(const std::string& text) {
 bool block_files_intact(const OldBuild& old, const ReadOld& read) {
   for (const auto& [name, hash] : old.block_files.items()) {
     const std::optional<std::string> contents = read(name);
-    if (!contents || file_hash(*contents) != hash) return false;
+    if (!contents || !as_written(hash, *contents)) return false;
   }
   return true;
 }
@@ -271,12 +272,13 @@ bool reuse_entries(SectionOutput& output, const std::string& section, const Json
   }
 }
 
-std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSection& section, const Workspace& ws,
-                                          const std::string& robot_folder, const ReadOld& read) {
+std::optional<CachedSection> reuse_record(const Json& record, const std::string& key, const ast::BlockSection& section,
+                                          const Workspace& ws, const std::string& robot_folder, const ReadOld& read) {
   // A damaged record is no record: anything unexpected in it means compiling the section.
   try {
+    if (record.at("key") != key) return std::nullopt;
     CachedSection cached;
-    cached.key = record.at("key").get<std::string>();
+    cached.key = key;
     for (const Json& d : record.at("diagnostics")) {
       std::optional<Diagnostic> diagnostic = diagnostic_of(d, section, ws);
       if (!diagnostic) return std::nullopt;
@@ -302,10 +304,7 @@ std::optional<CachedSection> reuse_record(const Json& record, const ast::BlockSe
           return std::nullopt;
         }
         std::optional<std::string> contents = read(robot_folder + "/" + file.name);
-        if (!contents || contents->size() != f.at("bytes").get<size_t>() ||
-            content_hash(*contents) != f.at("xxh3").get<std::string>()) {
-          return std::nullopt;  // gone, or not as weldc wrote it
-        }
+        if (!contents || !as_written(f, *contents)) return std::nullopt;  // gone, or not as weldc wrote it
         file.contents = std::move(*contents);
       }
     }

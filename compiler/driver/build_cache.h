@@ -93,11 +93,13 @@ using ReadOld = std::function<std::optional<std::string>(const std::string& rela
 // Whether the block's own files are on disk as the old build wrote them.
 bool block_files_intact(const OldBuild& old, const ReadOld& read);
 
-// A record back as a section of this run: the messages' places found again, the job files
-// read and checked against their hashes (a file missing or not as written fails the reuse).
-// Its index.json entries are left null: `reuse_entries` fills them when the block is written.
-std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, const ast::BlockSection& section,
-                                          const Workspace& ws, const std::string& robot_folder, const ReadOld& read);
+// A record back as a section of this run, if it is of the section's `key`: the messages'
+// places found again, the job files read and checked against their hashes (a file missing or
+// not as written fails the reuse). Its index.json entries are left null: `reuse_entries` fills
+// them when the block is written.
+std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, const std::string& key,
+                                          const ast::BlockSection& section, const Workspace& ws,
+                                          const std::string& robot_folder, const ReadOld& read);
 
 // The entries of an old index.json by section and target.
 using IndexEntries = std::map<std::pair<std::string, std::string>, nlohmann::ordered_json>;

@@ -381,12 +381,11 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
                  const std::string& block_folder) {
   if (!w.resolved) return;
   const size_t resolved_messages = w.diags.all().size();
-  if (incremental != nullptr && incremental->reuse && w.old_record && w.old_record->is_object() &&
-      w.old_record->value("key", "") == w.key) {
+  if (incremental != nullptr && incremental->reuse && w.old_record) {
     const std::filesystem::path folder = std::filesystem::path(incremental->out_dir) / block_folder;
     const ReadOld read = [&](const std::string& relative) { return incremental->disk.read_file(folder / relative); };
     if (std::optional<CachedSection> cached =
-            reuse_record(*w.old_record, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
+            reuse_record(*w.old_record, w.key, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
       w.replayed = std::move(cached->diagnostics);
       w.output = std::move(cached->output);
       w.record = std::exchange(w.old_record, std::nullopt);
@@ -785,7 +784,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }
   std::atomic<size_t> done{0};
-  // The keys of a block's sections, and what its old output's cache file says of them.
+  // A block's sections resolved, their keys, and what its old output's cache file says of them.
   auto prepare_block = [&](BlockWork& bw) {
     resolve(bw);
     if (!incremental) return;

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
@@ -111,6 +110,47 @@ class Problem {
   double scale_;
 };
 
+// Gaussian elimination with partial pivoting of one 6x6 Jacobian, for the Newton step and
+// the chord steps that reuse it. Written out for the fixed size: Eigen's PartialPivLU keeps
+// a general loop and a permutation object, and cost twice as much here. A zero pivot gives
+// infinite or NaN steps, which every caller checks for.
+class Lu6 {
+ public:
+  explicit Lu6(const Mat6& J) : lu_(J) {
+    for (int k = 0; k < 6; ++k) {
+      int pivot = k;
+      for (int i = k + 1; i < 6; ++i) {
+        if (std::abs(lu_(i, k)) > std::abs(lu_(pivot, k))) pivot = i;
+      }
+      row_[k] = pivot;
+      if (pivot != k) lu_.row(k).swap(lu_.row(pivot));
+      const double inverse = 1.0 / lu_(k, k);
+      for (int i = k + 1; i < 6; ++i) {
+        const double factor = lu_(i, k) * inverse;
+        lu_(i, k) = factor;
+        for (int j = k + 1; j < 6; ++j) lu_(i, j) -= factor * lu_(k, j);
+      }
+    }
+  }
+
+  Vec6 solve(Vec6 b) const {
+    // The rows were swapped whole, multipliers included: all swaps first, then L.
+    for (int k = 0; k < 6; ++k) std::swap(b[k], b[row_[k]]);
+    for (int k = 0; k < 6; ++k) {
+      for (int i = k + 1; i < 6; ++i) b[i] -= lu_(i, k) * b[k];
+    }
+    for (int k = 5; k >= 0; --k) {
+      for (int j = k + 1; j < 6; ++j) b[k] -= lu_(k, j) * b[j];
+      b[k] /= lu_(k, k);
+    }
+    return b;
+  }
+
+ private:
+  Mat6 lu_;
+  std::array<int, 6> row_{};  // row_[k]: the row swapped with row k at step k
+};
+
 Joints clamp_to(const std::array<JointRange, kAxes>* box, Joints q) {
   if (box == nullptr) return q;
   for (int i = 0; i < kAxes; ++i) q[i] = std::clamp(q[i], (*box)[i].min, (*box)[i].max);
@@ -152,7 +192,7 @@ LocalResult local_solve(const Problem& problem, Joints q,
     ++out.iterations;
     const Mat6 J = problem.scaled_jacobian(current);
     if (damping == 0) {
-      const Eigen::PartialPivLU<Mat6> lu(J);
+      const Lu6 lu(J);
       const Vec6 newton = lu.solve(current.scaled);
       if (newton.allFinite() && newton.cwiseAbs().maxCoeff() <= options.max_step_rad &&
           try_step(newton)) {

@@ -51,10 +51,18 @@ LinkAngles Kinematics::link_angles(const Joints& q, const LinkAngles& near) cons
   out.q = q;
   for (int i = 0; i < kAxes; ++i) {
     const double step = q[i] - near.q[i];
-    if (std::abs(step) < 1e-3) {
+    if (std::abs(step) <= kAdvanceLimit_rad) {
+      // Taylor series of sin and cos to the x^15 and x^16 terms: below 2e-20 at half a
+      // radian, the largest step an IK update takes. Horner's scheme, the coefficients
+      // 1/n! folded at compile time (a division per term would cost more than sincos).
       const double h = step * step;
-      const double sin_step = step * (1 - h / 6 * (1 - h / 20 * (1 - h / 42)));
-      const double cos_step = 1 - h / 2 * (1 - h / 12 * (1 - h / 30));
+      const double sin_step =
+          step * (1 + h * (-1.0 / 6 + h * (1.0 / 120 + h * (-1.0 / 5040 + h * (1.0 / 362880 +
+                  h * (-1.0 / 39916800 + h * (1.0 / 6227020800 + h * (-1.0 / 1307674368000))))))));
+      const double cos_step =
+          1 + h * (-1.0 / 2 + h * (1.0 / 24 + h * (-1.0 / 720 + h * (1.0 / 40320 +
+              h * (-1.0 / 3628800 + h * (1.0 / 479001600 + h * (-1.0 / 87178291200 +
+              h * (1.0 / 20922789888000))))))));
       out.cos[i] = near.cos[i] * cos_step - near.sin[i] * sin_step;
       out.sin[i] = near.sin[i] * cos_step + near.cos[i] * sin_step;
     } else {

@@ -62,10 +62,13 @@ class Kinematics {
   Frame flange(const LinkAngles& angles, JointAxes* axes) const;
 
   LinkAngles link_angles(const Joints& q) const;
-  // The same, reusing the angles of a nearby configuration: a joint that moved less than
-  // 1e-3 rad is advanced by the angle-addition formulas, with its step's sine and cosine
-  // from their series (exact to 1e-28), which costs less than a fresh sine and cosine.
+  // The same, reusing the angles of a nearby configuration: a joint that moved at most
+  // kAdvanceLimit_rad is advanced by the angle-addition formulas, with its step's sine and
+  // cosine from their series (exact to 2e-20), which costs less than a fresh sine and
+  // cosine. Each advance rounds once more (about 1e-16): a chain of a few hundred steps
+  // stays far below what a micrometre or a nanoradian needs.
   LinkAngles link_angles(const Joints& q, const LinkAngles& near) const;
+  static constexpr double kAdvanceLimit_rad = 0.5;
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
   const Frame& tool() const { return tool_; }

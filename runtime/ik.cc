@@ -428,6 +428,18 @@ Joints restart_seed(const RobotModel& robot, int index) {
   return q;
 }
 
+// The arm's other wrist configuration for the same hand pose: joint 4 half a turn on (toward
+// the middle of its range), joint 5 mirrored, joint 6 half a turn on. Exact for a spherical
+// wrist, and a start one or two Newton steps from the answer for a wrist with offsets.
+Joints wrist_flipped(const RobotModel& robot, Joints q) {
+  for (int i : {3, 5}) {
+    const double mid = 0.5 * (robot.limits[i].min + robot.limits[i].max);
+    q[i] += q[i] > mid ? -kPi : kPi;
+  }
+  q[4] = -q[4];
+  return q;
+}
+
 // Near a singular surface the seed's own branch can fold away before it reaches the
 // target, while the solution the user means lies just across the surface. Seeds spread
 // around the given one find it; the answer closest to the seed wins.
@@ -469,7 +481,7 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
   int iterations = best.iterations, evaluations = best.evaluations;
   // A long step near a singularity can land on another branch: walk from the seed again
   // with shorter steps, then, if need be, from seeds around it.
-  if (!best.ok() && best.status != IkStatus::kUnreachable) {
+  if (!best.ok() && best.status != IkStatus::kUnreachable && options.restarts == 0) {
     IkOptions careful = options;
     careful.max_step_rad = options.max_step_rad / 4;
     careful.max_iterations = std::min(options.max_iterations, kFallbackIterations);
@@ -478,7 +490,7 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
     evaluations += shorter.evaluations;
     if (shorter.ok()) best = shorter;
   }
-  if (!best.ok() && best.status != IkStatus::kUnreachable) {
+  if (!best.ok() && best.status != IkStatus::kUnreachable && options.restarts == 0) {
     IkOptions brief = options;
     brief.max_iterations = std::min(options.max_iterations, kFallbackIterations);
     const IkResult around = solve_around_seed(Problem(kinematics, target, brief), target, seed);
@@ -486,9 +498,13 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
     evaluations += around.evaluations;
     if (around.ok()) best = around;
   }
+  // A seed whose branch ends beyond a limit or at the wrist singularity is most often met
+  // within limits by the other wrist configuration: the first restart, before the spread ones.
+  const Joints flipped = wrist_flipped(kinematics.robot(), best.joints);
   for (int i = 0; i < options.restarts && !best.ok(); ++i) {
-    const IkResult again =
-        solve_from(problem, target, restart_seed(kinematics.robot(), first_restart + i));
+    const IkResult again = solve_from(
+        problem, target,
+        i == 0 ? flipped : restart_seed(kinematics.robot(), first_restart + i - 1));
     iterations += again.iterations;
     evaluations += again.evaluations;
     if (again.ok()) best = again;
@@ -564,7 +580,7 @@ IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joint
 IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,
                            const IkOptions& options) {
   IkOptions with_restarts = options;
-  with_restarts.restarts = std::max(options.restarts, 32);
+  with_restarts.restarts = std::max(options.restarts, 64);
   return solve_with_restarts(kinematics, target, restart_seed(kinematics.robot(), 0), 1,
                              with_restarts);
 }

@@ -43,7 +43,11 @@ struct IkOptions {
   // check at no further cost. 0 asks nothing.
   double margin = 0;
   // Further starting points tried, in a fixed order, when the seed does not lead to an
-  // answer within limits. 0 keeps the answer on the seed's branch or refuses.
+  // answer within limits: first the other wrist configuration of where the seed led, then
+  // points spread over the joint ranges. 0 keeps the answer on the seed's branch or
+  // refuses, and then a failed seed is tried again with shorter steps and from points
+  // around it, to stay on its branch near a singularity; with restarts, where any branch
+  // will do, the restarts come at once instead.
   int restarts = 0;
 };
 
@@ -77,7 +81,7 @@ IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joint
                   const IkOptions& options = {});
 
 // For a target without a taught configuration: tries the middle of the joint ranges and
-// then a fixed quasi-random sequence of seeds (options.restarts of them, at least 32), and
+// then a fixed quasi-random sequence of seeds (options.restarts of them, at least 64), and
 // returns the first answer within limits. Deterministic.
 IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,
                            const IkOptions& options = {});

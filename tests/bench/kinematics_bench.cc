@@ -24,6 +24,8 @@ namespace weldc {
 namespace {
 
 constexpr int kTargets = 1000;
+// Enough distinct targets to tell 99.99 % apart from 99.9 %: the restarts' figure.
+constexpr int kManyTargets = 20000;
 constexpr int kPasses = 5;  // over the targets, per IK benchmark run
 constexpr double kMetre = 1000.0;  // mm
 
@@ -62,7 +64,7 @@ struct Workload {
   std::vector<Joints> configurations, near_seeds, random_seeds;
   std::vector<Frame> targets;
 
-  Workload() {
+  explicit Workload(int count) {
     std::mt19937_64 random(2026);
     std::uniform_real_distribution<double> unit(0, 1), offset(-0.1, 0.1);
     auto anywhere = [&] {
@@ -73,7 +75,7 @@ struct Workload {
       }
       return q;
     };
-    while (static_cast<int>(configurations.size()) < kTargets) {
+    while (static_cast<int>(configurations.size()) < count) {
       const Joints q = anywhere();
       if (smallest_singular_value(kinematics, q) < 1e-3) continue;
       Joints seed = q;
@@ -99,7 +101,12 @@ struct Workload {
 };
 
 const Workload& workload() {
-  static const Workload w;
+  static const Workload w(kTargets);
+  return w;
+}
+
+const Workload& many_targets() {
+  static const Workload w(kManyTargets);
   return w;
 }
 
@@ -114,8 +121,9 @@ Joints from_kdl(const KDL::JntArray& q) {
 void report(benchmark::State& state, const Workload& w, const std::vector<Joints>& answers,
             const std::vector<bool>& claimed, long iterations) {
   int solved = 0;
-  for (int n = 0; n < kTargets; ++n) solved += claimed[n] && w.meets(n, answers[n]);
-  state.counters["solved_%"] = 100.0 * solved / kTargets;
+  const int targets = static_cast<int>(w.targets.size());
+  for (int n = 0; n < targets; ++n) solved += claimed[n] && w.meets(n, answers[n]);
+  state.counters["solved_%"] = 100.0 * solved / targets;
   if (iterations > 0) {
     state.counters["iter/solve"] =
         benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
@@ -174,12 +182,12 @@ const std::vector<Joints>& seeds_of(const Workload& w, Seeds seeds) {
   return seeds == Seeds::kNear ? w.near_seeds : w.random_seeds;
 }
 
-void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts) {
-  const Workload& w = workload();
+void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts, const Workload& w) {
   IkOptions options;
   options.restarts = restarts;
-  std::vector<Joints> answers(kTargets);
-  std::vector<bool> claimed(kTargets);
+  const int targets = static_cast<int>(w.targets.size());
+  std::vector<Joints> answers(targets);
+  std::vector<bool> claimed(targets);
   int n = 0;
   long iterations = 0;
   for (auto _ : state) {
@@ -187,9 +195,13 @@ void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts) {
     answers[n] = r.joints;
     claimed[n] = r.ok();
     iterations += r.iterations;
-    n = (n + 1) % kTargets;
+    n = (n + 1) % targets;
   }
   report(state, w, answers, claimed, iterations);
+}
+
+void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts) {
+  BM_IK_weldc(state, seeds, restarts, workload());
 }
 
 enum class KdlSolver { kNrPinv, kNrWdls, kNrJl, kLma };
@@ -254,6 +266,8 @@ WELDC_IK_BENCH(BM_IK_KDL, NR_JL_seeded_0.1rad, Seeds::kNear, KdlSolver::kNrJl);
 WELDC_IK_BENCH(BM_IK_KDL, LMA_seeded_0.1rad, Seeds::kNear, KdlSolver::kLma);
 WELDC_IK_BENCH(BM_IK_weldc, random_seed, Seeds::kRandom, 0);
 WELDC_IK_BENCH(BM_IK_weldc, random_seed_32_restarts, Seeds::kRandom, 32);
+BENCHMARK_CAPTURE(BM_IK_weldc, random_seed_64_restarts_20000_targets, Seeds::kRandom, 64, many_targets())
+    ->Iterations(kManyTargets);
 WELDC_IK_BENCH(BM_IK_KDL, NR_pinv_random_seed, Seeds::kRandom, KdlSolver::kNrPinv);
 WELDC_IK_BENCH(BM_IK_KDL, NR_wdls_random_seed, Seeds::kRandom, KdlSolver::kNrWdls);
 WELDC_IK_BENCH(BM_IK_KDL, NR_JL_random_seed, Seeds::kRandom, KdlSolver::kNrJl);

@@ -107,28 +107,50 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
       reason[j] = "the touches do not move the tip with it";
     }
   }
+  // E^T E of every column once: the scaled normal matrix of any set of columns is a part of
+  // it, scaled by the columns' norms (scaled() divides each column by its own norm).
+  Matrix gram = Matrix::Zero(E.cols(), E.cols());
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(E.transpose());
+  gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
   while (true) {
     const std::vector<int> cols = estimated_columns(status);
     if (cols.empty() || m == 0) return 0;
-    Vector scale;
-    const Matrix A = scaled(E, cols, &scale);
-    // The singular values and right singular vectors of A, from the eigen-decomposition
-    // of A^T A (ascending): squaring costs digits only far below the rank tolerance.
-    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(A.transpose() * A);
-    const Vector& lambda = eigen.eigenvalues();
     const int n = static_cast<int>(cols.size());
+    // The singular values and right singular vectors of the scaled columns, from the
+    // eigen-decomposition of their normal matrix (ascending): squaring costs digits only far
+    // below the rank tolerance.
+    Matrix normal(n, n);
+    for (int c = 0; c < n; ++c) {
+      for (int d = 0; d < n; ++d) {
+        const double norms = std::sqrt(gram(cols[c], cols[c]) * gram(cols[d], cols[d]));
+        normal(c, d) = norms > 0 ? gram(cols[c], cols[d]) / norms : 0;
+      }
+    }
+    // The eigenvalues alone first: the last pass, where nothing is fixed, needs no vectors.
+    Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal, Eigen::EigenvaluesOnly);
+    const Vector& lambda = eigen.eigenvalues();
     const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
     const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
     if (smallest > options.rank_tolerance * largest) return largest / smallest;
     // The weakest direction: its largest component is the parameter to fix; the next
     // largest is the one it cannot be told apart from.
+    if (n <= m) eigen.compute(normal);
     const Vector v = n <= m ? Vector(eigen.eigenvectors().col(0).cwiseAbs()) : Vector(Vector::Ones(n));
+    // Two parameters the touches cannot separate at all weigh the same to the last digits,
+    // and rounding must not pick between them: a tie (to 1e-9) fixes the length and keeps
+    // the angle, whose error grows with the distance from its axis and so matters more away
+    // from the touches.
+    auto weighs_more = [&](int c, int than) {
+      if (v[c] > v[than] * (1 + 1e-9)) return true;
+      if (v[c] < v[than] * (1 - 1e-9)) return false;
+      return !parameter_is_angle(cols[c]) && parameter_is_angle(cols[than]);
+    };
     int worst = 0, partner = -1;
     for (int c = 1; c < n; ++c) {
-      if (v[c] > v[worst]) worst = c;
+      if (weighs_more(c, worst)) worst = c;
     }
     for (int c = 0; c < n; ++c) {
-      if (c != worst && (partner < 0 || v[c] > v[partner])) partner = c;
+      if (c != worst && (partner < 0 || weighs_more(c, partner))) partner = c;
     }
     status[cols[worst]] = ParameterStatus::kFixedByData;
     reason[cols[worst]] = n > m ? "more parameters than touches"
@@ -252,31 +274,63 @@ bool parameter_is_angle(int index) {
 
 Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
                                                                           Vec3* tip) {
+  return identification_jacobian(robot, joint_sines(q), tip);
+}
+
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot,
+                                                                          const JointSines& joints, Vec3* tip) {
   Eigen::Matrix<double, 3, kCalibrationParameters> J;
-  const auto frames = robot.frames(q);
+  // One pass over the chain for the frames, its sines and cosines kept: every column below
+  // is built from them (a fresh rot_z, rot_x per link cost three times the chain itself).
+  const LinkAngles angles = robot.link_angles(joints);
+  const auto frames = robot.frames(angles);
   const Vec3 p = frames[kAxes + 1].p;
   if (tip != nullptr) *tip = p;
   for (int i = 0; i < kAxes; ++i) {
     const HayatiLink& l = robot.robot().links[i];
     const Frame& before = frames[i];
-    const Frame G = before * Frame{rot_z(q[i] + l.dtheta), Vec3::Zero()};
-    const Frame H = G * Frame{Mat3::Identity(), Vec3(l.a, 0, l.d)};
-    const Mat3 K = H.R * rot_x(l.alpha);
-    J.col(link_index(i, 0)) = before.R.col(2).cross(p - before.p);
-    J.col(link_index(i, 1)) = G.R.col(0);
-    J.col(link_index(i, 2)) = G.R.col(2);
-    J.col(link_index(i, 3)) = H.R.col(0).cross(p - H.p);
-    J.col(link_index(i, 4)) = K.col(1).cross(p - H.p);
+    const Vec3& z = before.R.col(2);
+    // G = before * Rotz(theta), H = G * Trans(a, 0, d), K = H.R * Rotx(alpha): the frames
+    // the parameters of link i act in.
+    const Vec3 gx = angles.cos[i] * before.R.col(0) + angles.sin[i] * before.R.col(1);
+    const Vec3 gy = angles.cos[i] * before.R.col(1) - angles.sin[i] * before.R.col(0);
+    const Vec3 h = before.p + l.a * gx + l.d * z;
+    // K's y axis: Rotx(alpha) * Roty(beta) keeps the y axis where Rotx(alpha) puts it.
+    const Vec3& ky_in_g = robot.link_constant(i).R.col(1);
+    const Vec3 ky = ky_in_g.x() * gx + ky_in_g.y() * gy + ky_in_g.z() * z;
+    J.col(link_index(i, 0)) = z.cross(p - before.p);
+    J.col(link_index(i, 1)) = gx;
+    J.col(link_index(i, 2)) = z;
+    J.col(link_index(i, 3)) = gx.cross(p - h);
+    J.col(link_index(i, 4)) = ky.cross(p - h);
   }
   const XyzZyx& b = robot.robot().base;
   const Vec3 to_tip = p - Vec3(b.x, b.y, b.z);
   J.block<3, 3>(0, kBase).setIdentity();
   J.col(kBase + 3) = Vec3::UnitZ().cross(to_tip);
-  J.col(kBase + 4) = (rot_z(b.rz) * Vec3::UnitY()).cross(to_tip);
-  J.col(kBase + 5) = (rot_z(b.rz) * rot_y(b.ry) * Vec3::UnitX()).cross(to_tip);
+  J.col(kBase + 4) = Vec3(-std::sin(b.rz), std::cos(b.rz), 0).cross(to_tip);
+  // Rotz(rz) * Roty(ry) * x = W_R_R * x, as Rotx(rx) leaves x where it is.
+  J.col(kBase + 5) = frames[0].R.col(0).cross(to_tip);
   J.block<3, 3>(0, kTool) = frames[kAxes].R;
   return J;
 }
+
+namespace {
+
+// The Gauss-Newton step: min |A x - b| through the normal equations, A^T A x = A^T b, by
+// Cholesky: a quarter of a QR's work for a 300 x 25 problem. Squaring the condition number is
+// safe here: the columns are scaled and fix_unidentifiable has removed those the data do not
+// separate, so A^T A is far from singular, and the step only needs to be accurate enough for
+// the next iteration to finish what it leaves. Where the factorisation fails all the same, QR.
+Vector least_squares_step(const Matrix& A, const Vector& b) {
+  Matrix normal = Matrix::Zero(A.cols(), A.cols());
+  normal.selfadjointView<Eigen::Lower>().rankUpdate(A.transpose());
+  const Eigen::LLT<Matrix, Eigen::Lower> cholesky(normal);
+  if (cholesky.info() == Eigen::Success) return cholesky.solve(A.transpose() * b);
+  return A.colPivHouseholderQr().solve(b);
+}
+
+}  // namespace
 
 CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTouch>& touches,
                             const CalibrationOptions& options) {
@@ -289,7 +343,10 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   const ParameterVector start = parameters_of(nominal);
   ParameterVector p = start;
 
-  // Residuals (measured - predicted) and the identification Jacobian's rows.
+  // Residuals (measured - predicted) and the identification Jacobian's rows. The joints'
+  // sines and cosines are the same under every model: computed once.
+  std::vector<JointSines> sines;
+  for (const PlaneTouch& t : touches) sines.push_back(joint_sines(t.joints));
   auto evaluate = [&](const ParameterVector& at, Vector* r, Matrix* E) {
     const Kinematics robot(with_parameters(nominal, at));
     r->resize(m);
@@ -298,9 +355,9 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
       const PlaneTouch& t = touches[k];
       Vec3 tip;
       if (E) {
-        E->row(k) = identification_jacobian(robot, t.joints, &tip).row(t.axis);
+        E->row(k) = identification_jacobian(robot, sines[k], &tip).row(t.axis);
       } else {
-        tip = robot.tip(t.joints).p;
+        tip = robot.frames(robot.link_angles(sines[k]))[kAxes + 1].p;
       }
       (*r)[k] = t.value_mm - tip[t.axis];
     }
@@ -335,12 +392,22 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   out.estimated = n;
 
   std::vector<bool> inlier(m, true);
+  // Whether r and E are those at p: an evaluation is the costly part of an iteration, and
+  // the one after each stage is the next stage's first.
+  bool evaluated = true;
+  auto evaluate_here = [&] {
+    if (!evaluated) evaluate(p, &r, &E);
+    evaluated = true;
+  };
   // Gauss-Newton steps until the largest change is below `tolerance`: with Huber weights
   // (robust: a touch far off pulls less), or plain least squares on the touches kept (the
-  // efficient estimate once the outliers are out). True if converged.
+  // efficient estimate once the outliers are out). Near the solution the steps shrink by a
+  // steady ratio, so a step that ratio times smaller than the tolerance ends the fit without
+  // the iteration that would only confirm it. True if converged.
   auto fit = [&](bool robust, double tolerance) {
+    double previous = INFINITY;
     for (int it = 0; it < options.max_iterations; ++it) {
-      evaluate(p, &r, &E);
+      evaluate_here();
       const double sigma = std::max(1.4826 * median_abs(r, inlier), 1e-6);
       Vector scale;
       Matrix A = scaled(E, cols, &scale);
@@ -351,26 +418,32 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
         A.row(k) *= std::sqrt(w);
         b[k] *= std::sqrt(w);
       }
-      const Vector step = A.colPivHouseholderQr().solve(b);
+      const Vector step = least_squares_step(A, b);
       double largest = 0;
       for (int c = 0; c < n; ++c) {
         const double d = step[c] * scale[c];
         p[cols[c]] += d;
         largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? lever : 1));
       }
+      evaluated = false;
       ++out.iterations;
       if (largest < tolerance) return true;
+      const double ratio = largest / previous;  // 0 on the first step: no ratio yet
+      if (ratio > 0 && ratio < 0.1 && largest * ratio < tolerance) return true;
+      previous = largest;
     }
     return false;
   };
   if (n > 0) {
-    // Robust to a loose tolerance, outliers out, then least squares to the end; again while
-    // the final fit shows further outliers.
+    // Robust until the fit is known to a tenth of the outlier floor (it only has to tell the
+    // outliers), outliers out, then least squares to the end; again while the final fit
+    // shows further outliers.
+    const double robust_tolerance = std::max(options.step_tolerance_mm, 0.1 * options.outlier_floor_mm);
     for (int round = 0; round < 5; ++round) {
-      fit(true, 1e-3);
+      fit(true, robust_tolerance);
       bool more = false;
       for (int pass = 0; pass < 2; ++pass) {
-        evaluate(p, &r, nullptr);
+        evaluate_here();
         const double sigma = 1.4826 * median_abs(r, inlier);
         for (int k = 0; k < m; ++k) {
           if (inlier[k] && std::abs(r[k]) > std::max(options.outlier_sigmas * sigma, options.outlier_floor_mm)) {
@@ -386,7 +459,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     std::sort(out.outliers.begin(), out.outliers.end());
   }
 
-  evaluate(p, &r, &E);
+  evaluate_here();
   out.residuals_after.assign(r.data(), r.data() + m);
   int kept = 0;
   double sum = 0, worst = 0;

@@ -52,6 +52,11 @@ std::optional<int> parameter_of_key(std::string_view key);
 // given, receives the tip's position, from the same pass over the chain.
 Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
                                                                           Eigen::Vector3d* tip = nullptr);
+// The same from the joints' sines and cosines, computed once for a touch that is evaluated
+// under many models.
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot,
+                                                                          const JointSines& joints,
+                                                                          Eigen::Vector3d* tip = nullptr);
 
 enum class ParameterStatus {
   kEstimated,

@@ -87,6 +87,20 @@ TEST(Calibration, SetsAsideTwoMissedTouches) {
   EXPECT_LT(r.rms_after_mm, 0.1);
 }
 
+// A value no sensor gives (a typing error in a table) is set aside like any outlier, and
+// the fit is what the other touches make it: nothing non-finite reaches the model.
+TEST(Calibration, SetsAsideAnAbsurdValue) {
+  const Kinematics truth(paper_cart01());
+  std::vector<PlaneTouch> touches = simulate_touches(truth, reference_jig(), 90, 0.05, 7);
+  touches[5].value_mm = 1e308;
+  const CalibrationResult r = calibrate(paper_mini6(), touches);
+  EXPECT_EQ(r.outliers, (std::vector<int>{5}));
+  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(parameters_of(r.model).allFinite());
+  EXPECT_LT(tip_error(truth, Kinematics(r.model), 200, 11).rms_mm, 0.1);
+  EXPECT_LT(r.rms_after_mm, 0.1);
+}
+
 TEST(Calibration, TooFewTouchesKeepTheNominalModel) {
   const Kinematics truth(paper_cart01());
   const CalibrationResult r = calibrate(paper_mini6(), simulate_touches(truth, reference_jig(), 12, 0.05, 7));

@@ -16,7 +16,29 @@ Kinematics::Kinematics(RobotModel robot)
   for (int i = 0; i < kAxes; ++i) {
     const HayatiLink& l = robot_.links[i];
     link_constant_[i] = Frame{rot_x(l.alpha) * rot_y(l.beta), Vec3(l.a, 0, l.d)};
+    cos_offset_[i] = std::cos(l.dtheta);
+    sin_offset_[i] = std::sin(l.dtheta);
   }
+}
+
+JointSines joint_sines(const Joints& q) {
+  JointSines out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    out.cos[i] = std::cos(q[i]);
+    out.sin[i] = std::sin(q[i]);
+  }
+  return out;
+}
+
+LinkAngles Kinematics::link_angles(const JointSines& joints) const {
+  LinkAngles out;
+  out.q = joints.q;
+  for (int i = 0; i < kAxes; ++i) {
+    out.cos[i] = joints.cos[i] * cos_offset_[i] - joints.sin[i] * sin_offset_[i];
+    out.sin[i] = joints.sin[i] * cos_offset_[i] + joints.cos[i] * sin_offset_[i];
+  }
+  return out;
 }
 
 Frame Kinematics::link(int i, double c, double s) const {
@@ -94,9 +116,13 @@ Frame Kinematics::flange(const Joints& q) const {
 Frame Kinematics::tip(const Joints& q) const { return flange(q) * tool_; }
 
 std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
+  return frames(link_angles(q));
+}
+
+std::array<Frame, kAxes + 2> Kinematics::frames(const LinkAngles& angles) const {
   std::array<Frame, kAxes + 2> out;
   out[0] = base_;
-  for (int i = 0; i < kAxes; ++i) out[i + 1] = out[i] * link(i, q[i]);
+  for (int i = 0; i < kAxes; ++i) out[i + 1] = out[i] * link(i, angles.cos[i], angles.sin[i]);
   out[kAxes + 1] = out[kAxes] * tool_;
   return out;
 }

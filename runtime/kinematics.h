@@ -31,6 +31,14 @@ struct LinkAngles {
   std::array<double, kAxes> cos{}, sin{};
 };
 
+// The cosines and sines of a configuration's joint values alone, without a robot's zero
+// offsets: what stays the same for a touch while a calibration changes the offsets.
+struct JointSines {
+  Joints q = Joints::Zero();
+  std::array<double, kAxes> cos{}, sin{};
+};
+JointSines joint_sines(const Joints& q);
+
 // The arm's own length scale (the sum of its links' offsets, mm): what turns an angle into
 // a length where the two are weighed together, in the IK's error and the calibration's.
 double arm_length(const RobotModel& robot);
@@ -47,6 +55,7 @@ class Kinematics {
   // [W]-frames of the base (index 0) and of links 1..6 (index i = after A_i), then the
   // tip (index 7).
   std::array<Frame, kAxes + 2> frames(const Joints& q) const;
+  std::array<Frame, kAxes + 2> frames(const LinkAngles& angles) const;
 
   // The analytic geometric Jacobian at the torch tip, in [W].
   Jacobian jacobian(const Joints& q) const;
@@ -69,6 +78,9 @@ class Kinematics {
   // stays far below what a micrometre or a nanoradian needs.
   LinkAngles link_angles(const Joints& q, const LinkAngles& near) const;
   static constexpr double kAdvanceLimit_rad = 0.5;
+  // The same from the joints' own sines and cosines, turned by this robot's zero offsets
+  // (angle addition: no sine or cosine computed).
+  LinkAngles link_angles(const JointSines& joints) const;
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
   const Frame& tool() const { return tool_; }
@@ -84,6 +96,7 @@ class Kinematics {
   Frame base_;
   Frame tool_;
   std::array<Frame, kAxes> link_constant_;  // Trans(a, 0, d) * Rotx(alpha) * Roty(beta)
+  std::array<double, kAxes> cos_offset_{}, sin_offset_{};  // of each link's dtheta
 };
 
 }  // namespace weldc

@@ -21,6 +21,13 @@
 namespace weldc {
 namespace {
 
+// A length in a summary line: to the micrometre, or, for a value no touch could have (a
+// typing error of 1e308 in a table), in three digits with an exponent rather than three
+// hundred digits.
+std::string millimetres(double mm) {
+  return std::abs(mm) < 1e9 ? fmt::format("{:.3f}", mm) : fmt::format("{:.3g}", mm);
+}
+
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
@@ -618,17 +625,19 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
 
   fmt::print(out, "calibrated '{}' from {} touches of {} ({} iterations{})\n", name, touches->size(), o.measurements,
              r.iterations, unfinished ? ", NOT A CALIBRATION" : "");
-  fmt::print(out, "  residuals before: {:.3f} mm RMS, {:.3f} mm max (nominal '{}')\n", r.rms_before_mm, r.max_before_mm,
-             start->robot.name);
-  fmt::print(out, "  residuals after:  {:.3f} mm RMS, {:.3f} mm max\n", r.rms_after_mm, r.max_after_mm);
+  fmt::print(out, "  residuals before: {} mm RMS, {} mm max (nominal '{}')\n", millimetres(r.rms_before_mm),
+             millimetres(r.max_before_mm), start->robot.name);
+  fmt::print(out, "  residuals after:  {} mm RMS, {} mm max\n", millimetres(r.rms_after_mm), millimetres(r.max_after_mm));
   fmt::print(out, "  {} of {} identifiable parameters estimated, condition number {:.1f}\n", r.estimated, r.identifiable,
              r.condition_number);
   for (const ParameterEstimate& p : r.parameters) {
     if (p.status != ParameterStatus::kEstimated) fmt::print(out, "  fixed {}: {}\n", p.name, p.reason);
   }
   for (int k : r.outliers) {
-    fmt::print(out, "  outlier: {}:{}: a touch on {} = {:g} mm is {:+.3f} mm off the model: set aside\n", o.measurements,
-               (*touches)[k].line, "xyz"[(*touches)[k].touch.axis], (*touches)[k].touch.value_mm, r.residuals_after[k]);
+    const double off = r.residuals_after[k];
+    fmt::print(out, "  outlier: {}:{}: a touch on {} = {:g} mm is {}{} mm off the model: set aside\n", o.measurements,
+               (*touches)[k].line, "xyz"[(*touches)[k].touch.axis], (*touches)[k].touch.value_mm, off >= 0 ? "+" : "",
+               millimetres(off));
   }
   fmt::print(out, "wrote {}{}\n", o.output, o.report.empty() ? "" : " and " + o.report);
   return 0;

@@ -38,10 +38,12 @@ double validation_rms(const RobotModel& model) {
   return tip_error(Kinematics(paper_cart01()), Kinematics(model), 300, 99).rms_mm;
 }
 
-// All the touches' residuals as one block, as weldc evaluates them: one model per evaluation.
+// All the touches' residuals as one block, as weldc evaluates them: one model per evaluation,
+// the tip and the Jacobian from one pass, the joints' sines and cosines computed once.
 class TouchResiduals : public ceres::CostFunction {
  public:
   TouchResiduals(const Problem& p, const ParameterVector& start) : p_(p), start_(start) {
+    for (const PlaneTouch& t : p.touches) sines_.push_back(joint_sines(t.joints));
     set_num_residuals(static_cast<int>(p.touches.size()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(p.estimated.size()));
   }
@@ -50,11 +52,14 @@ class TouchResiduals : public ceres::CostFunction {
     const int n = static_cast<int>(p_.estimated.size());
     for (size_t k = 0; k < p_.touches.size(); ++k) {
       const PlaneTouch& t = p_.touches[k];
-      residuals[k] = robot.tip(t.joints).p[t.axis] - t.value_mm;
+      Eigen::Vector3d tip;
       if (jacobians && jacobians[0]) {
-        const auto J = identification_jacobian(robot, t.joints);
+        const auto J = identification_jacobian(robot, sines_[k], &tip);
         for (int c = 0; c < n; ++c) jacobians[0][k * n + c] = J(t.axis, p_.estimated[c]);
+      } else {
+        tip = robot.frames(robot.link_angles(sines_[k]))[kAxes + 1].p;
       }
+      residuals[k] = tip[t.axis] - t.value_mm;
     }
     return true;
   }
@@ -67,6 +72,7 @@ class TouchResiduals : public ceres::CostFunction {
  private:
   const Problem& p_;
   ParameterVector start_;
+  std::vector<JointSines> sines_;  // of each touch's joints, as weldc's calibrate keeps them
 };
 
 void BM_WeldcCalibrate(benchmark::State& state) {

@@ -98,6 +98,26 @@ Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
 // parameters the touches do not move the tip with, then the one that dominates the weakest
 // direction of the column-scaled Jacobian until every direction is well determined. The
 // condition number of what is left.
+// The eigenvector of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending).
+// Where that eigenvalue stands well apart below the next, inverse iteration finds it in a few
+// triangular solves (each shrinks the other directions by the ratio of the eigenvalues, 1e-4
+// or less, so five leave them below 1e-20, far inside the 1e-9 a tie is judged by); otherwise,
+// as where two pairs of parameters are inseparable at once, the full eigen-decomposition.
+Vector weakest_direction(const Matrix& normal, const Vector& lambda) {
+  const int n = static_cast<int>(normal.rows());
+  const double shift = 1e-14 * std::max(lambda[n - 1], 0.0);  // keeps the shifted matrix definite
+  if (n >= 2 && lambda[1] + shift > 1e4 * (std::max(lambda[0], 0.0) + shift)) {
+    const Eigen::LLT<Matrix> cholesky(normal + shift * Matrix::Identity(n, n));
+    if (cholesky.info() == Eigen::Success) {
+      Vector x = Vector::Ones(n).normalized();
+      for (int iteration = 0; iteration < 5; ++iteration) x = cholesky.solve(x).normalized();
+      if (x.allFinite()) return x;
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal);
+  return eigen.eigenvectors().col(0);
+}
+
 double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOptions& options,
                           std::vector<ParameterStatus>& status, std::vector<std::string>& reason) {
   const int m = static_cast<int>(E.rows());
@@ -127,15 +147,14 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
       }
     }
     // The eigenvalues alone first: the last pass, where nothing is fixed, needs no vectors.
-    Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal, Eigen::EigenvaluesOnly);
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal, Eigen::EigenvaluesOnly);
     const Vector& lambda = eigen.eigenvalues();
     const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
     const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
     if (smallest > options.rank_tolerance * largest) return largest / smallest;
     // The weakest direction: its largest component is the parameter to fix; the next
     // largest is the one it cannot be told apart from.
-    if (n <= m) eigen.compute(normal);
-    const Vector v = n <= m ? Vector(eigen.eigenvectors().col(0).cwiseAbs()) : Vector(Vector::Ones(n));
+    const Vector v = n <= m ? Vector(weakest_direction(normal, lambda).cwiseAbs()) : Vector(Vector::Ones(n));
     // Two parameters the touches cannot separate at all weigh the same to the last digits,
     // and rounding must not pick between them: a tie (to 1e-9) fixes the length and keeps
     // the angle, whose error grows with the distance from its axis and so matters more away
@@ -167,17 +186,32 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
 // Where the held ones move the tip as the estimates can (link 5's offsets and the tool's) A
 // takes them up wholly and they add nothing at the tip; where the touches did not tell them
 // apart but the welding postures do, they add what they may be off by.
+// (A^T A)^-1 of the estimated columns scaled to unit length, and the scales: what both the
+// standard errors and the covariance are made of.
+struct ScaledNormalInverse {
+  Matrix columns;  // A
+  Vector scale;
+  Matrix inverse;
+};
+
+ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<int>& cols) {
+  ScaledNormalInverse out;
+  out.columns = scaled(E, cols, &out.scale);
+  out.inverse = (out.columns.transpose() * out.columns).inverse();
+  return out;
+}
+
 ModelUncertainty uncertainty_of(const Matrix& E, const std::vector<ParameterStatus>& status, double sigma,
-                                const CalibrationOptions& options) {
+                                const CalibrationOptions& options, const ScaledNormalInverse& normal) {
   const std::vector<int> cols = estimated_columns(status);
   std::vector<int> held;
   for (int j = 0; j < kCalibrationParameters; ++j) {
     if (status[j] == ParameterStatus::kFixedByData) held.push_back(j);
   }
   const int n = static_cast<int>(cols.size()), h = static_cast<int>(held.size());
-  Vector scale;
-  const Matrix Ae = scaled(E, cols, &scale);
-  const Matrix inverse = (Ae.transpose() * Ae).inverse();
+  const Vector& scale = normal.scale;
+  const Matrix& Ae = normal.columns;
+  const Matrix& inverse = normal.inverse;
   Matrix Ef(E.rows(), h);
   Vector prior(h);
   for (int c = 0; c < h; ++c) {
@@ -479,11 +513,11 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     for (int k = 0; k < m; ++k) {
       if (!inlier[k]) E.row(k).setZero();
     }
-    Vector scale;
-    const Matrix A = scaled(E, cols, &scale);
-    const Matrix inverse = (A.transpose() * A).inverse();
-    for (int c = 0; c < n; ++c) standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(inverse(c, c)) * scale[c];
-    out.uncertainty = uncertainty_of(E, status, out.residual_sigma_mm, options);
+    const ScaledNormalInverse normal = scaled_normal_inverse(E, cols);
+    for (int c = 0; c < n; ++c) {
+      standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(normal.inverse(c, c)) * normal.scale[c];
+    }
+    out.uncertainty = uncertainty_of(E, status, out.residual_sigma_mm, options, normal);
     out.uncertainty.touched = touched_ranges(touches, inlier);
   }
 
@@ -646,7 +680,7 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
   ModelUncertainty out;
   if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
   fix_unidentifiable(E, arm_length(model), options, status, reason);
-  out = uncertainty_of(E, status, noise_mm, options);
+  out = uncertainty_of(E, status, noise_mm, options, scaled_normal_inverse(E, estimated_columns(status)));
   out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
   return out;
 }

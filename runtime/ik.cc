@@ -519,9 +519,12 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
   const Jacobian J = scaled_tip_jacobian(kinematics, q);
   // sqrt of the smallest eigenvalue of J^T J: a third of the cost of an SVD, and accurate
-  // to ~1e-8 absolute, far below any threshold that matters here.
+  // to ~1e-8 absolute, far below any threshold that matters here. An eigenvalue within
+  // rounding of zero (1e-15 of the largest) is zero: what is below that is the last bits of
+  // the arithmetic, which would print as a different tiny value for every build.
   const Eigen::SelfAdjointEigenSolver<Mat6> eigen(J.transpose() * J, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
+  const double smallest = eigen.eigenvalues()[0], largest = eigen.eigenvalues()[kAxes - 1];
+  return smallest <= 1e-15 * largest ? 0 : std::sqrt(smallest);
 }
 
 const char* to_string(IkStatus status) {

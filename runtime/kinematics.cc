@@ -41,20 +41,26 @@ LinkAngles Kinematics::link_angles(const JointSines& joints) const {
   return out;
 }
 
-Frame Kinematics::link(int i, double c, double s) const {
-  // Rotz(theta) * C touches only the first two rows of C: cheaper than a full product.
-  const Frame& C = link_constant_[i];
-  Frame A;
-  A.R.row(0) = c * C.R.row(0) - s * C.R.row(1);
-  A.R.row(1) = s * C.R.row(0) + c * C.R.row(1);
-  A.R.row(2) = C.R.row(2);
-  A.p << c * C.p.x() - s * C.p.y(), s * C.p.x() + c * C.p.y(), C.p.z();
-  return A;
-}
-
-Frame Kinematics::link(int i, double q) const {
-  const double theta = q + robot_.links[i].dtheta;
-  return link(i, std::cos(theta), std::sin(theta));
+Frame Kinematics::then_link(const Frame& T, int i, double c, double s) const {
+  // T * Rotz(theta) turns T's x and y axes and keeps its z; C = Trans(a, 0, d) * Rotx(alpha)
+  // * Roty(beta) then moves along the turned x and the z, and twists. Written out, with
+  // beta = 0 (every link but one of a pair of parallel axes) Rotx's zeros skipped: 30
+  // multiplications instead of the 52 of building A_i and multiplying.
+  const Vec3 x = c * T.R.col(0) + s * T.R.col(1);
+  const Vec3 y = c * T.R.col(1) - s * T.R.col(0);
+  const Vec3& z = T.R.col(2);
+  const HayatiLink& l = robot_.links[i];
+  const Mat3& C = link_constant_[i].R;
+  Frame out;
+  out.p = T.p + l.a * x + l.d * z;
+  if (l.beta == 0) {
+    out.R.col(0) = x;
+    out.R.col(1) = C(1, 1) * y + C(2, 1) * z;
+    out.R.col(2) = C(1, 2) * y + C(2, 2) * z;
+  } else {
+    for (int j = 0; j < 3; ++j) out.R.col(j) = C(0, j) * x + C(1, j) * y + C(2, j) * z;
+  }
+  return out;
 }
 
 LinkAngles Kinematics::link_angles(const Joints& q) const {
@@ -102,14 +108,17 @@ Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
   for (int i = 0; i < kAxes; ++i) {
     axes->axis[i] = T.R.col(2);
     axes->origin[i] = T.p;
-    T = T * link(i, angles.cos[i], angles.sin[i]);
+    T = then_link(T, i, angles.cos[i], angles.sin[i]);
   }
   return T;
 }
 
 Frame Kinematics::flange(const Joints& q) const {
   Frame T = base_;
-  for (int i = 0; i < kAxes; ++i) T = T * link(i, q[i]);
+  for (int i = 0; i < kAxes; ++i) {
+    const double theta = q[i] + robot_.links[i].dtheta;
+    T = then_link(T, i, std::cos(theta), std::sin(theta));
+  }
   return T;
 }
 
@@ -122,7 +131,7 @@ std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
 std::array<Frame, kAxes + 2> Kinematics::frames(const LinkAngles& angles) const {
   std::array<Frame, kAxes + 2> out;
   out[0] = base_;
-  for (int i = 0; i < kAxes; ++i) out[i + 1] = out[i] * link(i, angles.cos[i], angles.sin[i]);
+  for (int i = 0; i < kAxes; ++i) out[i + 1] = then_link(out[i], i, angles.cos[i], angles.sin[i]);
   out[kAxes + 1] = out[kAxes] * tool_;
   return out;
 }

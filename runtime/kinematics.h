@@ -88,9 +88,9 @@ class Kinematics {
   const Frame& link_constant(int i) const { return link_constant_[i]; }
 
  private:
-  // A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of theta_i = q_i + dtheta_i
-  Frame link(int i, double cos_theta, double sin_theta) const;
-  Frame link(int i, double q) const;
+  // T * A_i, with A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of
+  // theta_i = q_i + dtheta_i
+  Frame then_link(const Frame& T, int i, double cos_theta, double sin_theta) const;
 
   RobotModel robot_;
   Frame base_;

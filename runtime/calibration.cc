@@ -94,10 +94,6 @@ Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
   return A;
 }
 
-// Identifiability from these data (E, one row a touch): fixes, in `status` and `reason`, the
-// parameters the touches do not move the tip with, then the one that dominates the weakest
-// direction of the column-scaled Jacobian until every direction is well determined. The
-// condition number of what is left.
 // The eigenvector of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending).
 // Where that eigenvalue stands well apart below the next, inverse iteration finds it in a few
 // triangular solves (each shrinks the other directions by the ratio of the eigenvalues, 1e-4
@@ -118,6 +114,10 @@ Vector weakest_direction(const Matrix& normal, const Vector& lambda) {
   return eigen.eigenvectors().col(0);
 }
 
+// Identifiability from these data (E, one row a touch): fixes, in `status` and `reason`, the
+// parameters the touches do not move the tip with, then the one that dominates the weakest
+// direction of the column-scaled Jacobian until every direction is well determined. The
+// condition number of what is left.
 double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOptions& options,
                           std::vector<ParameterStatus>& status, std::vector<std::string>& reason) {
   const int m = static_cast<int>(E.rows());
@@ -177,15 +177,6 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
   }
 }
 
-// What the rows of E (zero rows: touches not used) leave unknown of the model: the errors of
-// the estimated parameters e, sigma^2 (E_e^T E_e)^-1 from the touches' noise, and of those the
-// data did not determine, f, held at their nominal values while they are off them by some d
-// (the prior: options.prior_*). The estimates take up A = (E_e^T E_e)^-1 E_e^T E_f of d, so the
-// errors are A d + noise for e and -d for f:
-//   cov = [[C + A P A^T, -A P], [-P A^T, P]],   P = diag(prior^2).
-// Where the held ones move the tip as the estimates can (link 5's offsets and the tool's) A
-// takes them up wholly and they add nothing at the tip; where the touches did not tell them
-// apart but the welding postures do, they add what they may be off by.
 // (A^T A)^-1 of the estimated columns scaled to unit length, and the scales: what both the
 // standard errors and the covariance are made of.
 struct ScaledNormalInverse {
@@ -201,6 +192,15 @@ ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<int
   return out;
 }
 
+// What the rows of E (zero rows: touches not used) leave unknown of the model: the errors of
+// the estimated parameters e, sigma^2 (E_e^T E_e)^-1 from the touches' noise, and of those the
+// data did not determine, f, held at their nominal values while they are off them by some d
+// (the prior: options.prior_*). The estimates take up A = (E_e^T E_e)^-1 E_e^T E_f of d, so the
+// errors are A d + noise for e and -d for f:
+//   cov = [[C + A P A^T, -A P], [-P A^T, P]],   P = diag(prior^2).
+// Where the held ones move the tip as the estimates can (link 5's offsets and the tool's) A
+// takes them up wholly and they add nothing at the tip; where the touches did not tell them
+// apart but the welding postures do, they add what they may be off by.
 ModelUncertainty uncertainty_of(const Matrix& E, const std::vector<ParameterStatus>& status, double sigma,
                                 const CalibrationOptions& options, const ScaledNormalInverse& normal) {
   const std::vector<int> cols = estimated_columns(status);

@@ -111,9 +111,9 @@ class Problem {
 };
 
 // Gaussian elimination with partial pivoting of one 6x6 Jacobian, for the Newton step and
-// the chord steps that reuse it. Written out for the fixed size: Eigen's PartialPivLU keeps
-// a general loop and a permutation object, and cost twice as much here. A zero pivot gives
-// infinite or NaN steps, which every caller checks for.
+// the chord steps that reuse it. Written out for the fixed size, where Eigen's PartialPivLU
+// keeps a general loop and a permutation object. A zero pivot gives infinite or NaN steps,
+// which every caller checks for.
 class Lu6 {
  public:
   explicit Lu6(const Mat6& J) : lu_(J) {

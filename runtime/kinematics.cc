@@ -114,11 +114,9 @@ Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
 }
 
 Frame Kinematics::flange(const Joints& q) const {
+  const LinkAngles angles = link_angles(q);
   Frame T = base_;
-  for (int i = 0; i < kAxes; ++i) {
-    const double theta = q[i] + robot_.links[i].dtheta;
-    T = then_link(T, i, std::cos(theta), std::sin(theta));
-  }
+  for (int i = 0; i < kAxes; ++i) T = then_link(T, i, angles.cos[i], angles.sin[i]);
   return T;
 }
 

@@ -31,6 +31,26 @@ std::string error_of(std::string_view text) {
   return "";
 }
 
+// Whether `text`, all of it, is a name.
+bool is_name(std::string_view text) {
+  pegtl::memory_input in(text.data(), text.size(), "test");
+  return pegtl::parse<seq<name, eof>>(in);
+}
+
+TEST(Grammar, KeywordsAreNotNamesButMayStartThem) {
+  EXPECT_FALSE(is_name("import"));
+  EXPECT_FALSE(is_name("calibrated"));
+  EXPECT_FALSE(is_name("covariance"));
+  EXPECT_FALSE(is_name("in"));
+  EXPECT_TRUE(is_name("imports"));
+  EXPECT_TRUE(is_name("in_2"));
+  EXPECT_TRUE(is_name("calibratedX"));
+  EXPECT_TRUE(is_name("covariance_of_the_whole_robot"));
+  EXPECT_TRUE(is_name("Import"));  // keywords are lowercase
+  EXPECT_TRUE(is_name("mm"));
+  EXPECT_TRUE(is_name("i"));
+}
+
 TEST(Grammar, EmptyFileAndComments) {
   EXPECT_TRUE(parses(""));
   EXPECT_TRUE(parses("// only a comment"));

@@ -3,10 +3,15 @@
 // One struct per rule. A rule handles the padding inside it, not around it. Once a leading
 // keyword commits to a construct, the rest is under must<>/if_must<>, and every rule that can
 // fail under a must has an error message (weld_errors.h), so that no syntax error reads
-// like a grammar dump. The parse tree this produces is turned into compiler/front/ast.h at once.
+// like a grammar dump. compiler/front/parse.cc records what some of the rules matched and turns
+// that into compiler/front/ast.h, a declaration at a time.
 #pragma once
 
+#include <algorithm>
+#include <string_view>
+
 #include <tao/pegtl.hpp>
+#include <tao/pegtl/contrib/analyze_traits.hpp>
 
 namespace weldc::grammar {
 
@@ -49,7 +54,35 @@ struct name_char : sor<alnum, one<'_'>> {};
 
 // A keyword: the word, not followed by a name character.
 template <char... Cs>
-struct key : seq<string<Cs...>, not_at<name_char>> {};
+struct key : seq<string<Cs...>, not_at<name_char>> {
+  static constexpr char chars[] = {Cs...};
+  static constexpr std::string_view text{chars, sizeof...(Cs)};
+};
+
+// Any of these keywords: the name characters ahead, if they spell one of them. (One look at
+// the word, where a sor<> of the keywords would try each in turn: every name and unit in a
+// file is checked against all of them.)
+template <typename... Keywords>
+struct any_key {
+  using rule_t = any_key;
+  using subs_t = pegtl::empty_list;
+
+  static constexpr bool is_name_char(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  }
+  template <typename ParseInput>
+  static bool match(ParseInput& in) {
+    // A word longer than every keyword is none of them: one character past the longest tells.
+    constexpr std::size_t enough = std::max({Keywords::text.size()...}) + 1;
+    const std::size_t available = std::min(in.size(enough), enough);
+    std::size_t length = 0;
+    while (length < available && is_name_char(in.peek_char(length))) ++length;
+    const std::string_view ahead(in.current(), length);
+    if (!((ahead == Keywords::text) || ...)) return false;
+    in.bump(length);
+    return true;
+  }
+};
 
 struct kw_import : key<'i', 'm', 'p', 'o', 'r', 't'> {};
 struct kw_robot : key<'r', 'o', 'b', 'o', 't'> {};
@@ -100,7 +133,7 @@ struct kw_weave : key<'w', 'e', 'a', 'v', 'e'> {};
 
 // Words that start a statement or a clause: never a name.
 struct reserved
-    : sor<kw_import, kw_robot, kw_system, kw_section, kw_rules, kw_program, kw_block, kw_for,
+    : any_key<kw_import, kw_robot, kw_system, kw_section, kw_rules, kw_program, kw_block, kw_for,
           kw_calibrated, kw_from, kw_link, kw_joint, kw_assumed, kw_param, kw_in, kw_let,
           kw_require, kw_plate, kw_point, kw_proven, kw_taught, kw_on, kw_off, kw_teach,
           kw_fixed, kw_at, kw_condition, kw_do, kw_speed, kw_pl, kw_within, kw_end, kw_home, kw_covariance,
@@ -363,8 +396,12 @@ struct top_level : sor<import_decl, declaration> {};
 struct end_of_file : eof {};
 struct file : seq<sp, star<top_level, sp>, must<end_of_file>> {};
 // The file as the parser reads it, after its leading blanks: one import or declaration and the
-// blanks after it at a time, or the end, so that it holds one declaration's parse tree and
+// blanks after it at a time, or the end, so that it holds one declaration's record and
 // never a whole ship's.
 struct next_top_level : sor<seq<top_level, sp>, must<end_of_file>> {};
 
 }  // namespace weldc::grammar
+
+// For pegtl::analyze: any_key consumes input when it matches, like a string<>.
+template <typename Name, typename... Keywords>
+struct tao::pegtl::analyze_traits<Name, weldc::grammar::any_key<Keywords...>> : analyze_any_traits<> {};

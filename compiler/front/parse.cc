@@ -3,10 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <tao/pegtl/contrib/limit_depth.hpp>
-#include <tao/pegtl/contrib/parse_tree.hpp>
 
 #include "grammar/weld.h"
 #include "grammar/weld_errors.h"
@@ -15,45 +16,150 @@ namespace weldc {
 namespace {
 
 namespace pegtl = tao::pegtl;
-namespace pt = tao::pegtl::parse_tree;
 namespace g = grammar;
-using Node = pt::node;
 
-// A node with one child is replaced by it; others keep their text and position.
-struct fold : pt::apply<fold> {
-  template <typename N, typename... States>
-  static void transform(std::unique_ptr<N>& n, States&&...) {
-    if (n->children.size() == 1) n = std::move(n->children.front());
+template <typename Rule, typename... Rules>
+inline constexpr bool one_of = (std::is_same_v<Rule, Rules> || ...);
+
+// The rules whose matches the conversion reads: words and literals, expressions and fields,
+// declarations and their items.
+template <typename Rule>
+inline constexpr bool kept = one_of<
+    Rule, g::decl_name, g::key_name, g::model_name, g::dimension_name, g::section_type_name,
+    g::robot_name, g::point_name, g::teach_point_name, g::target, g::result_var, g::condition_name,
+    g::system_name, g::program_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
+    g::number, g::unit, g::string_literal, g::date, g::direction, g::link_number, g::home_number,
+    g::pl_number, g::end_number, g::sign, g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed,
+    g::weave_flag,
+    g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
+    g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
+    g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::home_item, g::home_position,
+    g::covariance_item, g::covariance_parameter, g::section_decl, g::param_item, g::param_range,
+    g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
+    g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
+    g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
+    g::block_decl, g::block_section, g::section_program, g::description, g::source_data,
+    g::teach_item, g::do_item>;
+
+// The rules of the expression grammar's layers: a match of one of them that holds a single
+// kept match (a sum that is one product, which is one unary, ...) stands for that match alone.
+template <typename Rule>
+inline constexpr bool folded =
+    one_of<Rule, g::expression, g::value, g::range_high, g::offset, g::field_value, g::comparison,
+           g::compared, g::sum, g::term, g::product, g::operand, g::unary, g::postfix, g::with_unit>;
+
+// A rule's identity in the record: the address of a variable of its own.
+template <typename Rule>
+inline constexpr char rule_tag = 0;
+
+// What one declaration's parse matched of the kept and folded rules, flat and in the order the
+// matches began (a match's nested matches follow it), so that a ship's thousands of sections
+// cost no allocation each: the record is cleared and refilled for every declaration.
+class Record {
+ public:
+  struct Match {
+    const char* rule;
+    uint32_t begin;
+    uint32_t end;
+    uint32_t after;     // the index past this match's nested ones
+    bool stands_for_one;  // a folded match with a single nested one, which it stands for
+  };
+
+  explicit Record(const char* text) : text_(text) {}
+
+  uint32_t offset(const char* at) const { return static_cast<uint32_t>(at - text_); }
+  const char* text() const { return text_; }
+
+  size_t open(const char* rule, const char* at) {
+    matches_.push_back({rule, offset(at), 0, 0, false});
+    return matches_.size() - 1;
   }
+  void close(size_t index, const char* at, bool fold) {
+    Match& m = matches_[index];
+    m.end = offset(at);
+    m.after = static_cast<uint32_t>(matches_.size());
+    m.stands_for_one = fold && index + 1 < matches_.size() && matches_[index + 1].after == m.after;
+  }
+  // A failed match takes back what it and its nested matches recorded.
+  void drop(size_t index) { matches_.resize(index); }
+  void clear() { matches_.clear(); }
+
+  size_t size() const { return matches_.size(); }
+  const Match& operator[](size_t i) const { return matches_[i]; }
+
+ private:
+  const char* text_;
+  std::vector<Match> matches_;
 };
 
-// The rules whose nodes the conversion reads.
-template <typename Rule>
-using selector = pt::selector<
-    Rule,
-    pt::store_content::on<
-        // words and literals
-        g::decl_name, g::key_name, g::model_name, g::dimension_name, g::section_type_name,
-        g::robot_name, g::point_name, g::teach_point_name, g::target, g::result_var,
-        g::condition_name, g::system_name, g::program_name, g::field_name, g::reference,
-        g::function_name, g::stdlib_path, g::number, g::unit, g::string_literal, g::date,
-        g::direction, g::link_number, g::home_number, g::pl_number, g::end_number, g::sign,
-        g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed, g::weave_flag,
-        // expressions and fields
-        g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
-        // declarations and their items
-        g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
-        g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::home_item, g::home_position,
-        g::covariance_item, g::covariance_parameter,
-        g::section_decl, g::param_item, g::param_range, g::param_default, g::let_item,
-        g::require_item, g::plate_item, g::rules_decl, g::point_item, g::program_decl,
-        g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
-        g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
-        g::block_decl, g::block_section, g::section_program, g::description, g::source_data,
-        g::teach_item, g::do_item>,
-    fold::on<g::expression, g::value, g::range_high, g::offset, g::field_value, g::comparison,
-             g::compared, g::sum, g::term, g::product, g::operand, g::unary, g::postfix,
-             g::with_unit>>;
+// A kept match, or a folded one with more than one nested match, and the ones nested in it.
+class Node {
+ public:
+  Node(const Record& record, size_t index) : record_(&record), index_(index) {
+    while ((*record_)[index_].stands_for_one) ++index_;
+  }
+
+  template <typename Rule>
+  bool is_type() const {
+    return match().rule == &rule_tag<Rule>;
+  }
+  uint32_t begin() const { return match().begin; }
+  uint32_t end() const { return match().end; }
+  std::string_view string_view() const { return {record_->text() + begin(), end() - begin()}; }
+  std::string string() const { return std::string(string_view()); }
+
+  // The matches directly nested in this one.
+  class Children {
+   public:
+    class iterator {
+     public:
+      iterator(const Record& record, size_t index) : record_(&record), index_(index) {}
+      Node operator*() const { return Node(*record_, index_); }
+      iterator& operator++() {
+        index_ = (*record_)[index_].after;
+        return *this;
+      }
+      bool operator!=(const iterator& other) const { return index_ != other.index_; }
+
+     private:
+      const Record* record_;
+      size_t index_;
+    };
+
+    Children(const Record& record, size_t first, size_t after) : record_(&record), first_(first), after_(after) {}
+    iterator begin() const { return {*record_, first_}; }
+    iterator end() const { return {*record_, after_}; }
+    bool empty() const { return first_ == after_; }
+    size_t size() const {
+      size_t n = 0;
+      for (iterator i = begin(); i != end(); ++i) ++n;
+      return n;
+    }
+    Node operator[](size_t n) const {
+      iterator i = begin();
+      while (n-- > 0) ++i;
+      return *i;
+    }
+    Node front() const { return *begin(); }
+    Node back() const {
+      size_t last = first_;
+      for (size_t i = first_; i != after_; i = (*record_)[i].after) last = i;
+      return Node(*record_, last);
+    }
+
+   private:
+    const Record* record_;
+    size_t first_;
+    size_t after_;
+  };
+  Children children() const { return {*record_, index_ + 1, match().after}; }
+
+ private:
+  const Record::Match& match() const { return (*record_)[index_]; }
+
+  const Record* record_;
+  size_t index_;
+};
 
 // The comments and empty lines the parse went over, by where they start: a comment passed
 // over by a branch that failed is passed over again by the one that succeeds, and kept once.
@@ -66,40 +172,70 @@ struct TriviaSink {
   }
 };
 
+// What the parse of one file carries along.
+struct ParseState {
+  Record record;
+  TriviaSink trivia;
+};
+
+// The grammar's control (its error messages), recording the kept and folded rules' matches.
+// Only where actions apply: what a lookahead (at<>, not_at<>) matches is not part of the text.
+// Every rule, PEGTL's own sequences and repetitions too, counts towards the depth limit, as
+// it always has (the limit says where a too deeply nested file is refused).
+template <typename Rule>
+struct record_control : g::control<Rule> {
+  static constexpr bool enable = true;
+
+  template <pegtl::apply_mode A, pegtl::rewind_mode M, template <typename...> class Action,
+            template <typename...> class Control, typename ParseInput>
+  [[nodiscard]] static bool match(ParseInput& in, ParseState& state) {
+    if constexpr (A == pegtl::apply_mode::action && (kept<Rule> || folded<Rule>)) {
+      const size_t index = state.record.open(&rule_tag<Rule>, in.current());
+      if (!g::control<Rule>::template match<A, M, Action, Control>(in, state)) {
+        state.record.drop(index);
+        return false;
+      }
+      state.record.close(index, in.current(), folded<Rule>);
+      return true;
+    } else {
+      return g::control<Rule>::template match<A, M, Action, Control>(in, state);
+    }
+  }
+};
+
 // Every rule counts towards the depth limit, so that no input can exhaust the stack.
 template <typename>
 struct depth_action : pegtl::limit_depth<kMaxRuleDepth> {};
 
 template <>
 struct depth_action<g::comment> : pegtl::limit_depth<kMaxRuleDepth> {
-  template <typename ActionInput, typename... Rest>
-  static void apply(const ActionInput& in, TriviaSink& sink, Rest&&...) {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ParseState& state) {
     std::string_view text = in.string_view();
     while (!text.empty() && (text.back() == '\r' || text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-    const auto begin = static_cast<uint32_t>(in.iterator().byte);
-    sink.add(ast::Trivia::Kind::kComment, begin, begin + static_cast<uint32_t>(text.size()), std::string(text));
+    const uint32_t begin = state.record.offset(in.begin());
+    state.trivia.add(ast::Trivia::Kind::kComment, begin, begin + static_cast<uint32_t>(text.size()), std::string(text));
   }
 };
 
 template <>
 struct depth_action<g::empty_line> : pegtl::limit_depth<kMaxRuleDepth> {
-  template <typename ActionInput, typename... Rest>
-  static void apply(const ActionInput& in, TriviaSink& sink, Rest&&...) {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ParseState& state) {
     // The empty line starts after the line end that the rule begins with.
-    const auto begin = static_cast<uint32_t>(in.iterator().byte) + 1;
-    sink.add(ast::Trivia::Kind::kEmptyLine, begin, begin + static_cast<uint32_t>(in.size()) - 1, "");
+    const uint32_t begin = state.record.offset(in.begin()) + 1;
+    state.trivia.add(ast::Trivia::Kind::kEmptyLine, begin, begin + static_cast<uint32_t>(in.size()) - 1, "");
   }
 };
 
-// Walks the parse tree of one file into its AST.
+// Turns the record of one declaration (or import) at a time into the file's AST.
 class Converter {
  public:
   Converter(int file, Diagnostics& diags) : file_(file), diags_(diags) {}
 
-  // Adds the imports and declarations under `root` to `out`.
-  void convert(const Node& root, ast::File& out) {
-    for (const auto& child : root.children) {
-      const Node& n = *child;
+  // Adds the imports and declarations `record` holds to `out`.
+  void convert(const Record& record, ast::File& out) {
+    for (Node n : Node::Children(record, 0, record.size())) {
       if (n.is_type<g::import_decl>()) {
         out.imports.push_back(import(n));
       } else if (n.is_type<g::robot_decl>() || n.is_type<g::system_decl>()) {
@@ -117,22 +253,10 @@ class Converter {
   }
 
  private:
-  Span span(const Node& n) const {
-    const uint32_t begin = static_cast<uint32_t>(n.begin().byte);
-    const uint32_t end = n.has_content() ? static_cast<uint32_t>(n.end().byte) : begin;
-    return {file_, begin, end};
-  }
-  // A node's span reaching to the end of its last descendant.
-  Span full_span(const Node& n) const {
-    Span s = span(n);
-    const Node* last = &n;
-    while (!last->has_content() && !last->children.empty()) last = last->children.back().get();
-    if (last->has_content()) s.end = static_cast<uint32_t>(last->end().byte);
-    return s;
-  }
-  ast::Name name(const Node& n) const { return {n.string(), span(n)}; }
+  Span span(Node n) const { return {file_, n.begin(), n.end()}; }
+  ast::Name name(Node n) const { return {n.string(), span(n)}; }
 
-  std::string string_value(const Node& n) const {
+  std::string string_value(Node n) const {
     const std::string_view raw = n.string_view();
     std::string out;
     for (size_t i = 1; i + 1 < raw.size(); ++i) {
@@ -142,7 +266,7 @@ class Converter {
     return out;
   }
 
-  int integer(const Node& n) {
+  int integer(Node n) {
     int value = 0;
     const std::string_view text = n.string_view();
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -152,7 +276,7 @@ class Converter {
     return value;
   }
 
-  double number(const Node& n) {
+  double number(Node n) {
     double value = 0;
     const std::string_view text = n.string_view();
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -163,31 +287,31 @@ class Converter {
     return value;
   }
 
-  const Node* find(const Node& n, auto is) const {
-    for (const auto& c : n.children) {
-      if (is(*c)) return c.get();
+  std::optional<Node> find(Node n, auto is) const {
+    for (Node c : n.children()) {
+      if (is(c)) return c;
     }
-    return nullptr;
+    return std::nullopt;
   }
   template <typename Rule>
-  const Node* child(const Node& n) const {
-    return find(n, [](const Node& c) { return c.is_type<Rule>(); });
+  std::optional<Node> child(Node n) const {
+    return find(n, [](Node c) { return c.is_type<Rule>(); });
   }
 
-  std::string description_of(const Node& n) const {
-    const Node* d = child<g::description>(n);
+  std::string description_of(Node n) const {
+    std::optional<Node> d = child<g::description>(n);
     return d ? string_value(*d) : std::string();
   }
 
   // --- expressions
 
-  static bool is_operator(const Node& n) {
+  static bool is_operator(Node n) {
     return n.is_type<g::mul_op>() || n.is_type<g::add_op>() || n.is_type<g::compare_op>();
   }
 
-  ast::ExprPtr expr(const Node& n) {
+  ast::ExprPtr expr(Node n) {
     auto e = std::make_unique<ast::Expr>();
-    e->span = full_span(n);
+    e->span = span(n);
     if (n.is_type<g::number>()) {
       e->node = ast::Number{number(n), "", {}, n.string()};
     } else if (n.is_type<g::reference>()) {
@@ -196,17 +320,17 @@ class Converter {
       e->node = ast::String{string_value(n)};
     } else if (n.is_type<g::paren_list>()) {
       ast::List list;
-      for (const auto& c : n.children) list.items.push_back(expr(*c));
+      for (Node c : n.children()) list.items.push_back(expr(c));
       e->node = std::move(list);
     } else if (n.is_type<g::call>()) {
       ast::Call call;
-      call.function = name(*n.children.front());
-      for (size_t i = 1; i < n.children.size(); ++i) call.args.push_back(expr(*n.children[i]));
+      call.function = name(n.children().front());
+      for (size_t i = 1; i < n.children().size(); ++i) call.args.push_back(expr(n.children()[i]));
       e->node = std::move(call);
-    } else if (n.children.size() == 2 && n.children.back()->is_type<g::unit>()) {
+    } else if (n.children().size() == 2 && n.children().back().is_type<g::unit>()) {
       // with_unit: the unit goes on the number, list or call before it.
-      ast::ExprPtr inner = expr(*n.children.front());
-      const Node& unit = *n.children.back();
+      ast::ExprPtr inner = expr(n.children().front());
+      Node unit = n.children().back();
       std::visit(
           [&](auto& v) {
             if constexpr (requires { v.unit; }) {
@@ -217,26 +341,26 @@ class Converter {
           inner->node);
       inner->span = e->span;
       return inner;
-    } else if (!n.children.empty() && n.children.front()->is_type<g::sign>()) {
-      e->node = ast::Unary{n.children.front()->string_view()[0], expr(*n.children.back())};
-    } else if (n.children.size() >= 2 && n.children[1]->is_type<g::member>()) {
+    } else if (!n.children().empty() && n.children().front().is_type<g::sign>()) {
+      e->node = ast::Unary{n.children().front().string_view()[0], expr(n.children().back())};
+    } else if (n.children().size() >= 2 && n.children()[1].is_type<g::member>()) {
       // postfix: a.x.y
-      ast::ExprPtr object = expr(*n.children.front());
-      for (size_t i = 1; i < n.children.size(); ++i) {
+      ast::ExprPtr object = expr(n.children().front());
+      for (size_t i = 1; i < n.children().size(); ++i) {
         auto m = std::make_unique<ast::Expr>();
-        m->span = {file_, object->span.begin, span(*n.children[i]).end};
-        m->node = ast::Member{std::move(object), name(*n.children[i]->children.front())};
+        m->span = {file_, object->span.begin, span(n.children()[i]).end};
+        m->node = ast::Member{std::move(object), name(n.children()[i].children().front())};
         object = std::move(m);
       }
       return object;
-    } else if (n.children.size() >= 3 && is_operator(*n.children[1])) {
+    } else if (n.children().size() >= 3 && is_operator(n.children()[1])) {
       // a op b op c ...: left to right.
-      ast::ExprPtr lhs = expr(*n.children.front());
-      for (size_t i = 1; i + 1 < n.children.size(); i += 2) {
+      ast::ExprPtr lhs = expr(n.children().front());
+      for (size_t i = 1; i + 1 < n.children().size(); i += 2) {
         auto b = std::make_unique<ast::Expr>();
-        ast::ExprPtr rhs = expr(*n.children[i + 1]);
+        ast::ExprPtr rhs = expr(n.children()[i + 1]);
         b->span = {file_, lhs->span.begin, rhs->span.end};
-        b->node = ast::Binary{n.children[i]->string(), span(*n.children[i]), std::move(lhs), std::move(rhs)};
+        b->node = ast::Binary{n.children()[i].string(), span(n.children()[i]), std::move(lhs), std::move(rhs)};
         lhs = std::move(b);
       }
       return lhs;
@@ -244,16 +368,16 @@ class Converter {
     return e;
   }
 
-  ast::Field field(const Node& n) {
+  ast::Field field(Node n) {
     ast::Field f;
     f.span = span(n);
-    f.key = name(*n.children.front());
-    if (n.children.size() >= 2) {
+    f.key = name(n.children().front());
+    if (n.children().size() >= 2) {
       // field_value folds to the value alone, or keeps [value, range_high].
-      const Node& v = *n.children[1];
+      Node v = n.children()[1];
       if (v.is_type<g::field_value>()) {
-        f.value = expr(*v.children.front());
-        f.high = expr(*v.children.back());
+        f.value = expr(v.children().front());
+        f.high = expr(v.children().back());
       } else {
         f.value = expr(v);
       }
@@ -261,22 +385,22 @@ class Converter {
     return f;
   }
 
-  ast::Fields fields(const Node& n) {
+  ast::Fields fields(Node n) {
     ast::Fields out;
     out.span = span(n);
-    for (const auto& c : n.children) out.items.push_back(field(*c));
+    for (Node c : n.children()) out.items.push_back(field(c));
     return out;
   }
 
   // --- declarations
 
-  ast::Import import(const Node& n) {
-    const Node& target = *n.children.front();
+  ast::Import import(Node n) {
+    Node target = n.children().front();
     return {target.is_type<g::string_literal>() ? string_value(target) : target.string(),
             target.is_type<g::stdlib_path>(), span(n)};
   }
 
-  ast::Robot robot(const Node& n) {
+  ast::Robot robot(Node n) {
     ast::Robot r;
     r.span = span(n);
     r.name = name(*child<g::decl_name>(n));
@@ -284,189 +408,189 @@ class Converter {
     if (n.is_type<g::system_decl>()) {
       ast::SystemHeader h;
       h.model = name(*child<g::model_name>(n));
-      const Node& date = *child<g::date>(n);
+      Node date = *child<g::date>(n);
       h.date = date.string();
       h.date_span = span(date);
       h.source = string_value(*child<g::source_data>(n));
       r.system = std::move(h);
     }
-    for (const auto& c : n.children) {
-      if (c->is_type<g::link_item>() || c->is_type<g::joint_item>()) {
+    for (Node c : n.children()) {
+      if (c.is_type<g::link_item>() || c.is_type<g::joint_item>()) {
         ast::Numbered item;
-        item.span = span(*c);
-        const Node& number = *child<g::link_number>(*c);
+        item.span = span(c);
+        Node number = *child<g::link_number>(c);
         item.number = integer(number);
         item.number_span = span(number);
-        item.assumed = child<g::assumed>(*c) != nullptr;
-        item.fields = fields(*child<g::link_fields>(*c));
-        (c->is_type<g::link_item>() ? r.links : r.joints).push_back(std::move(item));
-      } else if (c->is_type<g::volume_item>()) {
+        item.assumed = child<g::assumed>(c).has_value();
+        item.fields = fields(*child<g::link_fields>(c));
+        (c.is_type<g::link_item>() ? r.links : r.joints).push_back(std::move(item));
+      } else if (c.is_type<g::volume_item>()) {
         ast::Volume v;
-        v.span = span(*c);
-        const Node& part = *c->children.at(0);
+        v.span = span(c);
+        Node part = c.children()[0];
         v.part_span = span(part);
         if (part.is_type<g::volume_link>()) {
           v.part = ast::Volume::Part::kLink;
-          const Node& number = *child<g::link_number>(part);
+          Node number = *child<g::link_number>(part);
           v.link = integer(number);
           v.part_span = span(number);
         } else {
           v.part = part.is_type<g::volume_torch>() ? ast::Volume::Part::kTorch : ast::Volume::Part::kCart;
         }
-        v.assumed = child<g::assumed>(*c) != nullptr;
-        v.fields = fields(*child<g::link_fields>(*c));
+        v.assumed = child<g::assumed>(c).has_value();
+        v.fields = fields(*child<g::link_fields>(c));
         r.volumes.push_back(std::move(v));
-      } else if (c->is_type<g::home_item>()) {
-        const Node& number = *child<g::home_position>(*c);
-        r.homes.push_back({integer(number), span(number), expr(*c->children.at(1)), span(*c)});
-      } else if (c->is_type<g::covariance_item>()) {
-        r.covariance.push_back({name(*child<g::covariance_parameter>(*c)), expr(*c->children.at(1)), span(*c)});
-      } else if (c->is_type<g::property>()) {
-        r.properties.push_back(field(*c));
+      } else if (c.is_type<g::home_item>()) {
+        Node number = *child<g::home_position>(c);
+        r.homes.push_back({integer(number), span(number), expr(c.children()[1]), span(c)});
+      } else if (c.is_type<g::covariance_item>()) {
+        r.covariance.push_back({name(*child<g::covariance_parameter>(c)), expr(c.children()[1]), span(c)});
+      } else if (c.is_type<g::property>()) {
+        r.properties.push_back(field(c));
       }
     }
     return r;
   }
 
-  ast::Let let(const Node& n) { return {name(*n.children[0]), expr(*n.children[1]), span(n)}; }
+  ast::Let let(Node n) { return {name(n.children()[0]), expr(n.children()[1]), span(n)}; }
 
-  ast::Section section(const Node& n) {
+  ast::Section section(Node n) {
     ast::Section s;
     s.span = span(n);
     s.name = name(*child<g::decl_name>(n));
     s.description = description_of(n);
-    for (const auto& c : n.children) {
-      const Node& item = *c;
+    for (Node c : n.children()) {
+      Node item = c;
       if (item.is_type<g::param_item>()) {
         ast::Param p;
         p.span = span(item);
-        p.name = name(*item.children[0]);
-        p.dimension = name(*item.children[1]);
-        if (const Node* range = child<g::param_range>(item)) {
-          p.low = expr(*range->children[0]);
-          p.high = expr(*range->children[1]);
+        p.name = name(item.children()[0]);
+        p.dimension = name(item.children()[1]);
+        if (std::optional<Node> range = child<g::param_range>(item)) {
+          p.low = expr(range->children()[0]);
+          p.high = expr(range->children()[1]);
         }
-        if (const Node* d = child<g::param_default>(item)) p.default_value = expr(*d->children[0]);
+        if (std::optional<Node> d = child<g::param_default>(item)) p.default_value = expr(d->children()[0]);
         p.description = description_of(item);
         s.items.emplace_back(std::move(p));
       } else if (item.is_type<g::let_item>()) {
         s.items.emplace_back(let(item));
       } else if (item.is_type<g::require_item>()) {
-        s.items.emplace_back(ast::Require{expr(*item.children[0]), description_of(item), span(item)});
+        s.items.emplace_back(ast::Require{expr(item.children()[0]), description_of(item), span(item)});
       } else if (item.is_type<g::plate_item>()) {
-        s.items.emplace_back(ast::Plate{name(*item.children[0]), expr(*item.children[1]), span(item)});
+        s.items.emplace_back(ast::Plate{name(item.children()[0]), expr(item.children()[1]), span(item)});
       }
     }
     return s;
   }
 
-  ast::Rules rules(const Node& n) {
+  ast::Rules rules(Node n) {
     ast::Rules r;
     r.section = name(*child<g::section_type_name>(n));
     r.span = span(n);
-    for (const auto& c : n.children) {
-      if (c->is_type<g::let_item>()) {
-        r.items.emplace_back(let(*c));
-      } else if (c->is_type<g::point_item>()) {
-        r.items.emplace_back(ast::Point{name(*c->children[0]), expr(*c->children[1]), span(*c)});
+    for (Node c : n.children()) {
+      if (c.is_type<g::let_item>()) {
+        r.items.emplace_back(let(c));
+      } else if (c.is_type<g::point_item>()) {
+        r.items.emplace_back(ast::Point{name(c.children()[0]), expr(c.children()[1]), span(c)});
       }
     }
     return r;
   }
 
-  std::optional<int> pl_of(const Node& n) {
-    if (const Node* pl = child<g::pl_number>(n)) return integer(*pl);
+  std::optional<int> pl_of(Node n) {
+    if (std::optional<Node> pl = child<g::pl_number>(n)) return integer(*pl);
     return std::nullopt;
   }
 
-  ast::Instruction instruction(const Node& n) {
+  ast::Instruction instruction(Node n) {
     ast::Instruction in;
     in.span = span(n);
-    const bool weaving = child<g::weave_flag>(n) != nullptr;
+    const bool weaving = child<g::weave_flag>(n).has_value();
     if (n.is_type<g::home>()) {
-      in.op = ast::Home{integer(*n.children[0]), expr(*n.children[1])};
+      in.op = ast::Home{integer(n.children()[0]), expr(n.children()[1])};
     } else if (n.is_type<g::movej>()) {
-      in.op = ast::MoveJ{name(*n.children[0]), expr(*n.children[1]), pl_of(n)};
+      in.op = ast::MoveJ{name(n.children()[0]), expr(n.children()[1]), pl_of(n)};
     } else if (n.is_type<g::movel>()) {
-      in.op = ast::MoveL{name(*n.children[0]), weaving ? nullptr : expr(*n.children[1]), pl_of(n)};
+      in.op = ast::MoveL{name(n.children()[0]), weaving ? nullptr : expr(n.children()[1]), pl_of(n)};
     } else if (n.is_type<g::movec>()) {
-      in.op = ast::MoveC{name(*n.children[0]), name(*n.children[1]),
-                         weaving ? nullptr : expr(*n.children[2])};
+      in.op = ast::MoveC{name(n.children()[0]), name(n.children()[1]),
+                         weaving ? nullptr : expr(n.children()[2])};
     } else if (n.is_type<g::imov>()) {
-      in.op = ast::IMov{expr(*n.children[0]), expr(*n.children[1])};
+      in.op = ast::IMov{expr(n.children()[0]), expr(n.children()[1])};
     } else if (n.is_type<g::touch>()) {
       ast::Touch t;
-      const Node& direction = *n.children[0];
+      Node direction = n.children()[0];
       t.sign = direction.string_view()[0];
       t.axis = direction.string_view()[1];
       t.direction_span = span(direction);
-      t.speed = expr(*n.children[1]);
-      t.within = expr(*n.children[2]);
-      t.result = name(*n.children[3]);
+      t.speed = expr(n.children()[1]);
+      t.within = expr(n.children()[2]);
+      t.result = name(n.children()[3]);
       in.op = std::move(t);
     } else if (n.is_type<g::getp>()) {
-      in.op = ast::GetP{name(*n.children[0])};
+      in.op = ast::GetP{name(n.children()[0])};
     } else if (n.is_type<g::arc_on>()) {
-      in.op = ast::ArcOn{name(*n.children[0])};
+      in.op = ast::ArcOn{name(n.children()[0])};
     } else if (n.is_type<g::arc_off>()) {
       ast::ArcOff off;
-      if (const Node* end = child<g::end_number>(n)) off.end = integer(*end);
+      if (std::optional<Node> end = child<g::end_number>(n)) off.end = integer(*end);
       in.op = off;
     }
     return in;
   }
 
-  ast::Program program(const Node& n) {
+  ast::Program program(Node n) {
     ast::Program p;
     p.span = span(n);
     p.name = name(*child<g::decl_name>(n));
     p.section = name(*child<g::section_type_name>(n));
     p.description = description_of(n);
-    for (const auto& c : n.children) {
-      const Node& item = *c;
+    for (Node c : n.children()) {
+      Node item = c;
       if (item.is_type<g::proven_item>()) {
-        p.proven_on = fields(*item.children[0]);
+        p.proven_on = fields(item.children()[0]);
         p.proven_span = span(item);
       } else if (item.is_type<g::taught_item>()) {
-        p.taught_on = name(*item.children[0]);
+        p.taught_on = name(item.children()[0]);
         p.taught_span = span(item);
       } else if (item.is_type<g::teach_item>()) {
         if (!p.teach_span.valid()) p.teach_span = span(item);
-        for (const auto& point : item.children) p.teach.push_back(teach_point(*point));
+        for (Node point : item.children()) p.teach.push_back(teach_point(point));
       } else if (item.is_type<g::condition_item>()) {
-        p.conditions.push_back({name(*item.children[0]), fields(*item.children[1]), span(item)});
+        p.conditions.push_back({name(item.children()[0]), fields(item.children()[1]), span(item)});
       } else if (item.is_type<g::do_item>()) {
         if (!p.do_span.valid()) p.do_span = span(item);
-        for (const auto& op : item.children) p.body.push_back(instruction(*op));
+        for (Node op : item.children()) p.body.push_back(instruction(op));
       }
     }
     return p;
   }
 
-  ast::TeachPoint teach_point(const Node& n) {
+  ast::TeachPoint teach_point(Node n) {
     ast::TeachPoint t;
     t.span = span(n);
-    t.name = name(*n.children[0]);
-    if (const Node* at = child<g::bound_to>(n)) t.at = name(*at->children[0]);
-    const Node& last = *n.children.back();
+    t.name = name(n.children()[0]);
+    if (std::optional<Node> at = child<g::bound_to>(n)) t.at = name(at->children()[0]);
+    Node last = n.children().back();
     if (!last.is_type<g::bound_to>()) t.joints = expr(last);  // a bound point not taught yet has none
     return t;
   }
 
-  ast::Block block(const Node& n) {
+  ast::Block block(Node n) {
     ast::Block b;
     b.span = span(n);
     b.name = name(*child<g::decl_name>(n));
     b.description = description_of(n);
-    for (const auto& c : n.children) {
-      if (!c->is_type<g::block_section>()) continue;
+    for (Node c : n.children()) {
+      if (!c.is_type<g::block_section>()) continue;
       ast::BlockSection s;
-      s.id = name(*c->children[0]);
-      s.type = name(*c->children[1]);
-      s.values = fields(*c->children[2]);
-      s.robot = name(*c->children[3]);
-      if (const Node* p = child<g::section_program>(*c)) s.program = name(*p->children[0]);
-      s.span = span(*c);
+      s.id = name(c.children()[0]);
+      s.type = name(c.children()[1]);
+      s.values = fields(c.children()[2]);
+      s.robot = name(c.children()[3]);
+      if (std::optional<Node> p = child<g::section_program>(c)) s.program = name(p->children()[0]);
+      s.span = span(c);
       b.sections.push_back(std::move(s));
     }
     return b;
@@ -480,27 +604,27 @@ class Converter {
 
 std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags) {
   const SourceFile& file = sources.file(source);
-  pegtl::memory_input in(file.text().data(), file.text().size(), file.path());
+  // Lazy: line and column are worked out only for an error's position, not kept up per byte.
+  pegtl::memory_input<pegtl::tracking_mode::lazy> in(file.text().data(), file.text().size(), "");
   try {
-    TriviaSink trivia{source, {}};
+    ParseState state{Record(file.text().data()), TriviaSink{source, {}}};
     const int errors_before = diags.error_count();
     ast::File out;
     out.source = source;
     Converter converter(source, diags);
-    (void)pegtl::parse<g::sp, depth_action, g::control>(in, trivia);
-    // A declaration at a time, each parse tree converted and dropped before the next is read.
-    for (;;) {
-      const auto root = pt::parse<g::next_top_level, selector, depth_action, g::control>(in, trivia);
-      if (!root) {
+    (void)pegtl::parse<g::sp, depth_action, g::control>(in, state);
+    // A declaration at a time, each one's record converted and cleared before the next is read.
+    while (!in.empty()) {
+      state.record.clear();
+      if (!pegtl::parse<g::next_top_level, depth_action, record_control>(in, state)) {
         diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
         return std::nullopt;
       }
-      if (root->children.empty()) break;  // the end of the file
-      converter.convert(*root, out);
+      converter.convert(state.record, out);
     }
     if (diags.error_count() > errors_before) return std::nullopt;
-    out.trivia.reserve(trivia.by_offset.size());
-    for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));
+    out.trivia.reserve(state.trivia.by_offset.size());
+    for (auto& kept : state.trivia.by_offset) out.trivia.push_back(std::move(kept.second));
     return out;
   } catch (const pegtl::parse_error& e) {
     const pegtl::position& p = e.positions().front();

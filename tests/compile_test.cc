@@ -126,6 +126,8 @@ TEST(CompileExample, CompilesEveryOneOfItsSectionsAsTheGoldenFilesSay) {
     expect_golden(files.at(f), fs::path("B21P") / f);
   }
   const Json index = Json::parse(files.at("index.json"));
+  EXPECT_EQ(files.at("index.json"), nlohmann::ordered_json::parse(files.at("index.json")).dump(2) + "\n")
+      << "a JSON dump with two-space indents";
   EXPECT_EQ(index["block"], "B21P");
   ASSERT_EQ(index["jobs"].size(), size_t{kSections});
   const Json& first = index["jobs"][0];
@@ -333,6 +335,18 @@ TEST(CompileExample, AFormattedCopyCompilesToTheSameJobs) {
   EXPECT_EQ(read(copy / "examples/blocks/B21P.weld"), read(kRoot / "examples/blocks/B21P.weld"));
 }
 
+TEST(CompileErrors, ABlockWithEverySectionRefusedHasAnIndexWithNoJobs) {
+  const fs::path out = scratch();
+  fs::create_directories(out);
+  const fs::path manifest = out / "refused.weld";
+  std::ofstream(manifest) << "import programs/horizontal_fillet\nimport robots/cart01\n\nblock BX {\n"
+                             "  section S45FL1H : horizontal_fillet { depth = 480 mm, floor_t = 12 mm, length = 550 mm } robot cart01\n}\n";
+  const CompileRun run = compile({manifest.string()}, out / "out", 2, nullptr, {"ref"}, false);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_EQ(run.out, "block BX: 0 of 1 sections compiled, 1 refused -> " + (out / "out/BX").string() + "\n");
+  EXPECT_EQ(read(out / "out/BX/index.json"), "{\n  \"block\": \"BX\",\n  \"jobs\": [],\n  \"failed\": [\n    \"S45FL1H\"\n  ]\n}\n");
+}
+
 TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
   const fs::path out = scratch();
   const CompileRun run = compile({"examples/blocks/errors/B21P-errors.weld"}, out);
@@ -346,6 +360,8 @@ TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
                                              "cart01/summary.txt", "cart07/summary.txt", "index.json", "summary.txt"}));
   const Json index = Json::parse(files.at("index.json"));
   EXPECT_EQ(index["failed"], Json::array({"S45FL1H", "S46AL6", "S46FG"}));
+  EXPECT_EQ(files.at("index.json"), nlohmann::ordered_json::parse(files.at("index.json")).dump(2) + "\n")
+      << "a JSON dump with two-space indents";
 
   // Again: the refused sections are remembered too, and refused with the same messages.
   const CompileRun again = compile({"examples/blocks/errors/B21P-errors.weld"}, out);

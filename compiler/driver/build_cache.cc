@@ -14,7 +14,7 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 // Bumped whenever a record's layout changes: an older file is then not read at all.
-constexpr int kCacheFormat = 1;
+constexpr int kCacheFormat = 2;
 
 std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h.high64, h.low64); }
 
@@ -169,6 +169,21 @@ std::optional<SectionKeys> SectionKeys::make(const Workspace& ws, const std::vec
   return keys;
 }
 
+std::string dump_nested(const Json& json, int depth) {
+  // A line end inside a string is escaped: each one dump() writes ends a line.
+  const std::string dumped = json.dump(2);
+  const std::string indent(static_cast<size_t>(depth), ' ');
+  std::string text;
+  text.reserve(dumped.size() + dumped.size() / 8);
+  for (const char c : dumped) {
+    text += c;
+    if (c == '\n') text += indent;
+  }
+  return text;
+}
+
+std::string index_entry(const Json& entry) { return "    " + dump_nested(entry, 4); }
+
 std::string SectionKeys::key(const ast::Block& block, const ast::BlockSection& section) const {
   const SourceFile& file = ws_->sources().file(section.span.file);
   Hasher h;
@@ -197,7 +212,7 @@ std::optional<Json> section_record(const CachedSection& cached, const ast::Block
         file.update(file_hash(f.contents));
         files.push_back(std::move(file));
       }
-      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry_xxh3", content_hash(t.entry.dump())}});
+      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry_xxh3", content_hash(t.entry)}});
     }
     record["output"] = Json{{"program", out->program},
                             {"simulated", out->simulated},
@@ -249,7 +264,7 @@ IndexEntries index_entries(const std::string& index_json) {
   if (!index.is_object() || !index.contains("jobs") || !index["jobs"].is_array()) return entries;
   for (const Json& job : index["jobs"]) {
     if (job.is_object() && job.value("section", Json()).is_string() && job.value("target", Json()).is_string()) {
-      entries.emplace(std::pair{job["section"].get<std::string>(), job["target"].get<std::string>()}, job);
+      entries.emplace(std::pair{job["section"].get<std::string>(), job["target"].get<std::string>()}, index_entry(job));
     }
   }
   return entries;
@@ -261,7 +276,7 @@ bool reuse_entries(SectionOutput& output, const std::string& section, const Json
     if (targets.size() != output.targets.size()) return false;
     for (size_t t = 0; t < targets.size(); ++t) {
       const auto it = old_index.find({section, output.targets[t].target});
-      if (it == old_index.end() || content_hash(it->second.dump()) != targets[t].at("entry_xxh3").get<std::string>()) {
+      if (it == old_index.end() || content_hash(it->second) != targets[t].at("entry_xxh3").get<std::string>()) {
         return false;
       }
       output.targets[t].entry = it->second;

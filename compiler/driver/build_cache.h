@@ -33,10 +33,19 @@ struct SectionOutput {
   struct Target {
     std::string target;              // the back-end's name
     std::vector<OutputFile> files;   // in its robot system's folder
-    nlohmann::ordered_json entry;    // its entry of index.json
+    std::string entry;               // its entry of index.json, as `index_entry` writes it
   };
   std::vector<Target> targets;
 };
+
+// `json` as dump(2) writes it, its lines after the first moved in by `depth` spaces: the text
+// of a value that deep in a file dump(2) writes.
+std::string dump_nested(const nlohmann::ordered_json& json, int depth);
+
+// An entry of index.json as the file has it: two spaces an indent, at the depth of the
+// entries in the file's "jobs". The block's index.json is put together from these texts
+// rather than dumped from one tree of a block's hundreds of entries.
+std::string index_entry(const nlohmann::ordered_json& entry);
 
 // The content hash of a section's inputs: the section as written (and, for a table, its
 // header line), its block's name, every file of the run but the blocks of the manifests
@@ -95,14 +104,14 @@ bool block_files_intact(const OldBuild& old, const ReadOld& read);
 
 // A record back as a section of this run, if it is of the section's `key`: the messages'
 // places found again, the job files read and checked against their hashes (a file missing or
-// not as written fails the reuse). Its index.json entries are left null: `reuse_entries` fills
+// not as written fails the reuse). Its index.json entries are left empty: `reuse_entries` fills
 // them when the block is written.
 std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, const std::string& key,
                                           const ast::BlockSection& section, const Workspace& ws,
                                           const std::string& robot_folder, const ReadOld& read);
 
-// The entries of an old index.json by section and target.
-using IndexEntries = std::map<std::pair<std::string, std::string>, nlohmann::ordered_json>;
+// The entries of an old index.json by section and target, each as `index_entry` writes it.
+using IndexEntries = std::map<std::pair<std::string, std::string>, std::string>;
 IndexEntries index_entries(const std::string& index_json);
 
 // Fills a reused section's entries from the old index.json; false if one is missing or not

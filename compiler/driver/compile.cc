@@ -357,7 +357,7 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
     entry["predicted_tip_error_mm"] =
         j.predicted_tip_error_mm ? Json(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3) : Json(nullptr);
     entry["points"] = points;
-    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), std::move(entry)});
+    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), index_entry(entry)});
   }
   return out;
 }
@@ -429,7 +429,7 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
 // summary: every robot system's total and the block's welding time.
 std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
   std::map<std::string, std::string> files;
-  Json jobs = Json::array();
+  std::string jobs;  // index.json's entries, one after another
   Json failed = Json::array();
   std::vector<std::string> robot_order;
   std::map<std::string, std::vector<const Work*>> by_robot;
@@ -444,10 +444,14 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     const std::string folder = file_stem(robot);
     for (const SectionOutput::Target& target : w.output->targets) {
       for (const OutputFile& f : target.files) files[folder + "/" + f.name] = f.contents;
-      jobs.push_back(target.entry);
+      jobs += jobs.empty() ? "[\n" : ",\n";
+      jobs += target.entry;
     }
   }
-  files["index.json"] = Json{{"block", block.name.text}, {"jobs", jobs}, {"failed", failed}}.dump(2) + "\n";
+  jobs += jobs.empty() ? "[]" : "\n  ]";
+  // As nlohmann's dump(2) of {"block", "jobs", "failed"} writes it, the entries as they are.
+  files["index.json"] = fmt::format("{{\n  \"block\": {},\n  \"jobs\": {},\n  \"failed\": {}\n}}\n",
+                                    Json(block.name.text).dump(), jobs, dump_nested(failed, 2));
 
   // The robot systems weld at once, each its jobs one after another: the block takes as long
   // as the longest of them.

@@ -175,10 +175,12 @@ std::string dump_nested(const Json& json, int depth) {
   const std::string indent(static_cast<size_t>(depth), ' ');
   std::string text;
   text.reserve(dumped.size() + dumped.size() / 8);
-  for (const char c : dumped) {
-    text += c;
-    if (c == '\n') text += indent;
+  size_t line = 0;
+  for (size_t end; (end = dumped.find('\n', line)) != std::string::npos; line = end + 1) {
+    text.append(dumped, line, end + 1 - line);
+    text += indent;
   }
+  text.append(dumped, line);
   return text;
 }
 

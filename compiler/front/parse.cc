@@ -388,6 +388,8 @@ class Converter {
   ast::Fields fields(Node n) {
     ast::Fields out;
     out.span = span(n);
+    // As many as there are: a ship has hundreds of thousands of these lists.
+    out.items.reserve(n.children().size());
     for (Node c : n.children()) out.items.push_back(field(c));
     return out;
   }

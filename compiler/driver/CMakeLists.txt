@@ -7,6 +7,7 @@ add_library(weldc_driver
   compile.cc
   fmt.cc
   import.cc
+  json_text.cc
   kinematics.cc
   lint.cc
   lsp.cc
@@ -47,6 +48,7 @@ weldc_test(driver_test
   calibrate_test.cc
   commands_test.cc
   import_test.cc
+  json_text_test.cc
   cli_test.cc
   fmt_test.cc
   lsp_test.cc

@@ -17,6 +17,7 @@
 
 #include "compiler/backends/backend.h"
 #include "compiler/driver/build_cache.h"
+#include "compiler/driver/json_text.h"
 #include "compiler/driver/readback.h"
 #include "compiler/driver/view.h"
 #include "compiler/front/parallel.h"
@@ -308,14 +309,30 @@ std::string duration(double seconds) {
   return fmt::format("{} h {:02} min {:02} s", s / 3600, (s % 3600) / 60, s % 60);
 }
 
-Json point_json(const job::Point& p) {
+// A teaching point's entry in index.json: its name, whether it was retargeted, the tip's pose
+// and the joints in degrees.
+void write_point(JsonText& json, const job::Point& p) {
   const XyzZyx pose = xyz_zyx_of(p.tip);
-  Json joints = Json::array();
-  for (int i = 0; i < kAxes; ++i) joints.push_back(to_deg(p.joints[i]));
-  return Json{{"name", p.name},
-              {"kind", p.retargeted ? "retargeted" : "fixed"},
-              {"pose", {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)}},
-              {"joints_deg", joints}};
+  json.begin_object();
+  json.key("name");
+  json.value(p.name);
+  json.key("kind");
+  json.value(p.retargeted ? "retargeted" : "fixed");
+  json.key("pose");
+  json.begin_array();
+  for (const double v : {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)}) json.value(v);
+  json.end_array();
+  json.key("joints_deg");
+  json.begin_array();
+  for (int i = 0; i < kAxes; ++i) json.value(to_deg(p.joints[i]));
+  json.end_array();
+  json.end_object();
+}
+
+// A number, or null where there is none.
+void value_or_null(JsonText& json, const std::optional<double>& v) {
+  if (v) json.value(*v);
+  else json.null();
 }
 
 // What a compiled section puts in its block's folder: its files per target, each with its
@@ -332,32 +349,53 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
   const std::string folder = file_stem(j.robot);
   for (size_t t = 0; t < files.size(); ++t) {
     auto& [target, outputs] = files[t];
-    Json paths = Json::array();
-    for (const OutputFile& f : outputs) paths.push_back(folder + "/" + f.name);
-    Json points = Json::array();
-    for (const job::Point& p : j.points) points.push_back(point_json(p));
-    Json entry{{"section", j.section},
-               {"type", j.program->section_type},
-               {"program", j.program->name},
-               {"robot", j.robot},
-               {"target", target->name()},
-               {"files", paths}};
-    if (sim) {
-      entry["simulated_cycle_s"] = tenths(sim->cycle_s);
-      entry["min_clearance_mm"] = sim->nearest.measured() ? Json(tenths(sim->nearest.mm)) : Json(nullptr);
-      if (sim->nearest.measured()) {
-        entry["min_clearance_between"] = {sim->nearest.part, sim->nearest.other};
-        entry["min_clearance_at"] = sim->nearest_at;
-      }
-      entry["placement"] = sim->placement.empty() ? Json(nullptr) : Json(sim->placement);
-    } else {
-      entry["estimated_cycle_s"] = tenths(j.estimated_cycle_s);
+    // At the depth of index.json's entries (docs/compile.md lists the fields).
+    JsonText entry(2);
+    entry.begin_object();
+    for (const auto& [key, text] : {std::pair<const char*, std::string_view>{"section", j.section},
+                                    {"type", j.program->section_type},
+                                    {"program", j.program->name},
+                                    {"robot", j.robot},
+                                    {"target", target->name()}}) {
+      entry.key(key);
+      entry.value(text);
     }
-    entry["written_tip_deviation_mm"] = std::round(written_deviation_mm[t] * 1e6) / 1e6;
-    entry["predicted_tip_error_mm"] =
-        j.predicted_tip_error_mm ? Json(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3) : Json(nullptr);
-    entry["points"] = points;
-    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), index_entry(entry)});
+    entry.key("files");
+    entry.begin_array();
+    for (const OutputFile& f : outputs) entry.value(folder + "/" + f.name);
+    entry.end_array();
+    if (sim) {
+      entry.key("simulated_cycle_s");
+      entry.value(tenths(sim->cycle_s));
+      entry.key("min_clearance_mm");
+      value_or_null(entry, sim->nearest.measured() ? std::optional(tenths(sim->nearest.mm)) : std::nullopt);
+      if (sim->nearest.measured()) {
+        entry.key("min_clearance_between");
+        entry.begin_array();
+        entry.value(sim->nearest.part);
+        entry.value(sim->nearest.other);
+        entry.end_array();
+        entry.key("min_clearance_at");
+        entry.value(sim->nearest_at);
+      }
+      entry.key("placement");
+      if (sim->placement.empty()) entry.null();
+      else entry.value(sim->placement);
+    } else {
+      entry.key("estimated_cycle_s");
+      entry.value(tenths(j.estimated_cycle_s));
+    }
+    entry.key("written_tip_deviation_mm");
+    entry.value(std::round(written_deviation_mm[t] * 1e6) / 1e6);
+    entry.key("predicted_tip_error_mm");
+    value_or_null(entry, j.predicted_tip_error_mm ? std::optional(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3)
+                                                  : std::nullopt);
+    entry.key("points");
+    entry.begin_array();
+    for (const job::Point& p : j.points) write_point(entry, p);
+    entry.end_array();
+    entry.end_object();
+    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), "    " + entry.text()});
   }
   return out;
 }

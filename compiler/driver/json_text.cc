@@ -1,0 +1,102 @@
+#include "compiler/driver/json_text.h"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+namespace weldc {
+namespace {
+
+// A string as dump() writes it: quoted as it is where nothing in it needs escaping (printable
+// ASCII but '"' and '\\'), nlohmann's own escaping otherwise.
+void append_quoted(std::string& out, std::string_view text) {
+  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u < 0x7f && c != '"' && c != '\\';
+  });
+  if (plain) {
+    out += '"';
+    out += text;
+    out += '"';
+  } else {
+    out += nlohmann::json(text).dump();
+  }
+}
+
+}  // namespace
+
+void JsonText::indent() { text_.append(2 * static_cast<size_t>(depth_), ' '); }
+
+void JsonText::before_value() {
+  if (after_key_) {
+    after_key_ = false;
+    return;
+  }
+  if (empty_.empty()) return;  // the document's own value
+  text_ += empty_.back() ? "\n" : ",\n";
+  empty_.back() = false;
+  indent();
+}
+
+void JsonText::begin_object() {
+  before_value();
+  text_ += '{';
+  empty_.push_back(true);
+  ++depth_;
+}
+
+void JsonText::end_object() {
+  --depth_;
+  if (!empty_.back()) {
+    text_ += '\n';
+    indent();
+  }
+  text_ += '}';
+  empty_.pop_back();
+}
+
+void JsonText::begin_array() {
+  before_value();
+  text_ += '[';
+  empty_.push_back(true);
+  ++depth_;
+}
+
+void JsonText::end_array() {
+  --depth_;
+  if (!empty_.back()) {
+    text_ += '\n';
+    indent();
+  }
+  text_ += ']';
+  empty_.pop_back();
+}
+
+void JsonText::key(std::string_view name) {
+  before_value();
+  append_quoted(text_, name);
+  text_ += ": ";
+  after_key_ = true;
+}
+
+void JsonText::value(std::string_view text) {
+  before_value();
+  append_quoted(text_, text);
+}
+
+void JsonText::value(double number) {
+  before_value();
+  text_ += nlohmann::json(number).dump();
+}
+
+void JsonText::value(bool flag) {
+  before_value();
+  text_ += flag ? "true" : "false";
+}
+
+void JsonText::null() {
+  before_value();
+  text_ += "null";
+}
+
+}  // namespace weldc

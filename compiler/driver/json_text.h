@@ -1,0 +1,45 @@
+// JSON written as text as it is produced, laid out exactly as nlohmann's dump(2) lays out the
+// same document, for the large and regular ones (index.json's entries: a ship has a hundred
+// thousand), where building the tree, dumping and destroying it cost more than the compile.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace weldc {
+
+class JsonText {
+ public:
+  // Starts a document nested `depth` levels deep in one that dump(2) writes: its lines after
+  // the first are indented for that depth.
+  explicit JsonText(int depth = 0) : depth_(depth) {}
+
+  void begin_object();
+  void end_object();
+  void begin_array();
+  void end_array();
+  // The next member's name, inside an object.
+  void key(std::string_view name);
+
+  void value(std::string_view text);
+  void value(const char* text) { value(std::string_view(text)); }
+  void value(double number);  // as dump() writes a double: 125.0, 0.017169, null for NaN
+  void value(bool flag);
+  void null();
+
+  // The text so far: the whole document once every container is closed.
+  const std::string& text() const { return text_; }
+
+ private:
+  // Before a value: a comma and a new line in an array, nothing after a key.
+  void before_value();
+  void indent();
+
+  std::string text_;
+  int depth_;
+  std::vector<bool> empty_;  // per open container: nothing in it yet
+  bool after_key_ = false;
+};
+
+}  // namespace weldc

@@ -1,0 +1,73 @@
+#include "compiler/driver/json_text.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/driver/build_cache.h"
+
+namespace weldc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Writes `doc` through JsonText, member by member, as a caller would.
+void write(JsonText& out, const Json& doc) {
+  if (doc.is_object()) {
+    out.begin_object();
+    for (const auto& [key, value] : doc.items()) {
+      out.key(key);
+      write(out, value);
+    }
+    out.end_object();
+  } else if (doc.is_array()) {
+    out.begin_array();
+    for (const Json& value : doc) write(out, value);
+    out.end_array();
+  } else if (doc.is_string()) {
+    out.value(doc.get<std::string>());
+  } else if (doc.is_boolean()) {
+    out.value(doc.get<bool>());
+  } else if (doc.is_null()) {
+    out.null();
+  } else {
+    out.value(doc.get<double>());
+  }
+}
+
+const Json kDocument = {
+    {"section", "S45FG"},
+    {"quoted \"name\"", "a\\b\ttab\nline \x01 ünïcode"},
+    {"files", Json::array({"cart01/S45FG.job"})},
+    {"none", Json::array()},
+    {"nothing", Json::object()},
+    {"flags", {true, false, nullptr}},
+    {"numbers", {125.8, 100.0, 0.1, -0.0, 1e-7, 1e21, 433.09199003534394, -28.840000000000003, 0.017169,
+                 std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}},
+    {"points", {{{"name", "T00"}, {"pose", {1.5, 2.0}}}, {{"name", "T01"}, {"pose", Json::array()}}}},
+};
+
+TEST(JsonText, LaysOutADocumentAsDumpTwoDoes) {
+  JsonText out;
+  write(out, kDocument);
+  EXPECT_EQ(out.text(), kDocument.dump(2));
+}
+
+TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {
+  JsonText out(2);
+  write(out, kDocument);
+  EXPECT_EQ("    " + out.text(), index_entry(kDocument));
+}
+
+TEST(JsonText, EmptyContainersAndLoneValues) {
+  for (const Json& doc : {Json::array(), Json::object(), Json("text"), Json(2.5), Json(nullptr)}) {
+    JsonText out;
+    write(out, doc);
+    EXPECT_EQ(out.text(), doc.dump(2)) << doc.dump();
+  }
+}
+
+}  // namespace
+}  // namespace weldc

@@ -1,6 +1,8 @@
 #include "compiler/driver/json_text.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -86,7 +88,16 @@ void JsonText::value(std::string_view text) {
 
 void JsonText::value(double number) {
   before_value();
-  text_ += nlohmann::json(number).dump();
+  if (!std::isfinite(number)) {
+    text_ += "null";
+    return;
+  }
+  // What dump() writes a double with (its serializer's dump_float): the shortest digits that
+  // read back as the same double, by Grisu2. Called directly, it spares a json value and a
+  // serializer per number; the tests hold the two texts equal.
+  std::array<char, 64> digits;
+  char* end = nlohmann::detail::to_chars(digits.data(), digits.data() + digits.size(), number);
+  text_.append(digits.data(), static_cast<size_t>(end - digits.data()));
 }
 
 void JsonText::value(bool flag) {

@@ -244,19 +244,19 @@ std::string cache_file(const std::vector<Json>& records, const std::map<std::str
 }
 
 std::optional<OldBuild> read_cache_file(const std::string& text) {
-  const Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!file.is_object() || !file.contains("format") || file["format"] != kCacheFormat || !file.contains("sections") ||
       !file["sections"].is_array() || !file.contains("block_files") || !file["block_files"].is_object()) {
     return std::nullopt;
   }
   OldBuild old;
-  for (const Json& record : file["sections"]) {
+  for (Json& record : file["sections"]) {
     if (!record.is_object() || !record.contains("section") || !record["section"].is_string()) return std::nullopt;
     const std::string section = record["section"].get<std::string>();
     old.order.push_back(section);
-    old.records.emplace(section, record);
+    old.records.emplace(section, std::move(record));
   }
-  old.block_files = file["block_files"];
+  old.block_files = std::move(file["block_files"]);
   return old;
 }
 

@@ -731,6 +731,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
 
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options.common));
+  ws.set_parse_threads(threads);
   std::vector<int> given;
   for (const std::string& path : paths) given.push_back(ws.load(path));
   auto report = [&] {

@@ -1,7 +1,10 @@
 #include "compiler/front/parse.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <type_traits>
 #include <vector>
@@ -9,6 +12,7 @@
 #include <fmt/format.h>
 #include <tao/pegtl/contrib/limit_depth.hpp>
 
+#include "compiler/front/parallel.h"
 #include "grammar/weld.h"
 #include "grammar/weld_errors.h"
 
@@ -604,15 +608,17 @@ class Converter {
 
 }  // namespace
 
-std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags) {
-  const SourceFile& file = sources.file(source);
+namespace {
+
+// Parses the stretch [begin, end) of file `source`, a whole number of its imports and
+// declarations, into `out` and `trivia`: false at a syntax error, which goes to `diags` (as
+// do the conversion's messages).
+bool parse_stretch(const SourceFile& file, int source, uint32_t begin, uint32_t end, ast::File& out,
+                   TriviaSink& trivia, Diagnostics& diags) {
   // Lazy: line and column are worked out only for an error's position, not kept up per byte.
-  pegtl::memory_input<pegtl::tracking_mode::lazy> in(file.text().data(), file.text().size(), "");
+  pegtl::memory_input<pegtl::tracking_mode::lazy> in(file.text().data() + begin, end - begin, "");
   try {
-    ParseState state{Record(file.text().data()), TriviaSink{source, {}}};
-    const int errors_before = diags.error_count();
-    ast::File out;
-    out.source = source;
+    ParseState state{Record(file.text().data()), std::move(trivia)};
     Converter converter(source, diags);
     (void)pegtl::parse<g::sp, depth_action, g::control>(in, state);
     // A declaration at a time, each one's record converted and cleared before the next is read.
@@ -620,17 +626,14 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
       state.record.clear();
       if (!pegtl::parse<g::next_top_level, depth_action, record_control>(in, state)) {
         diags.error(DiagId::E0100, {source, 0, 0}, "this is not a weld file");
-        return std::nullopt;
+        return false;
       }
       converter.convert(state.record, out);
     }
-    if (diags.error_count() > errors_before) return std::nullopt;
-    out.trivia.reserve(state.trivia.by_offset.size());
-    for (auto& kept : state.trivia.by_offset) out.trivia.push_back(std::move(kept.second));
-    return out;
+    trivia = std::move(state.trivia);
+    return true;
   } catch (const pegtl::parse_error& e) {
-    const pegtl::position& p = e.positions().front();
-    const uint32_t at = static_cast<uint32_t>(p.byte);
+    const uint32_t at = begin + static_cast<uint32_t>(e.positions().front().byte);
     const bool too_deep = e.message() == "maximum parser rule nesting depth exceeded";
     if (too_deep) {
       diags.error(DiagId::E0101, {source, at, at + 1},
@@ -639,8 +642,77 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
     } else {
       diags.error(DiagId::E0100, {source, at, at + 1}, std::string(e.message()));
     }
-    return std::nullopt;
+    return false;
   }
+}
+
+// Below this, a file is parsed on one thread: a thread costs more than it saves.
+constexpr size_t kStretchBytes = size_t{1} << 20;
+
+// Where a large file can be cut for its stretches to be parsed at once: before a line that
+// starts a block ("block" as a word at the start of a line can start nothing else). About four
+// stretches a thread, so that the threads finish together; none for a small file.
+std::vector<uint32_t> cuts_of(std::string_view text, int threads) {
+  std::vector<uint32_t> cuts = {0};
+  if (threads < 2 || text.size() < 2 * kStretchBytes) return cuts;
+  const size_t stretches = std::min<size_t>(4 * static_cast<size_t>(threads), text.size() / kStretchBytes);
+  for (size_t k = 1; k < stretches; ++k) {
+    for (size_t at = text.find("\nblock", std::max<size_t>(k * text.size() / stretches, cuts.back())); at != text.npos;
+         at = text.find("\nblock", at + 1)) {
+      const size_t after = at + 6;
+      if (after < text.size() && (std::isalnum(static_cast<unsigned char>(text[after])) || text[after] == '_')) continue;
+      if (at + 1 > cuts.back()) cuts.push_back(static_cast<uint32_t>(at + 1));
+      break;
+    }
+  }
+  return cuts;
+}
+
+}  // namespace
+
+std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags, int threads) {
+  const SourceFile& file = sources.file(source);
+  const auto size = static_cast<uint32_t>(file.text().size());
+  ast::File out;
+  out.source = source;
+  TriviaSink trivia{source, {}};
+  const std::vector<uint32_t> cuts = cuts_of(file.text(), threads);
+  bool parsed = false;
+  if (cuts.size() > 1) {
+    // The stretches at once, each on its own. Put together when every one parsed without a
+    // message; otherwise the file is parsed again from the start, so that its messages are
+    // exactly a parse on one thread's (the first syntax error, at its place).
+    struct Stretch {
+      ast::File file;
+      TriviaSink trivia;
+      Diagnostics diags;
+      bool parsed = false;
+    };
+    std::vector<Stretch> stretches(cuts.size());
+    parallel_for(stretches.size(), threads, [&](size_t i) {
+      Stretch& s = stretches[i];
+      s.trivia.file = source;
+      s.parsed = parse_stretch(file, source, cuts[i], i + 1 < cuts.size() ? cuts[i + 1] : size, s.file, s.trivia, s.diags);
+    });
+    parsed = std::all_of(stretches.begin(), stretches.end(),
+                         [](const Stretch& s) { return s.parsed && s.diags.all().empty() && s.diags.error_count() == 0; });
+    if (parsed) {
+      for (Stretch& s : stretches) {
+        std::move(s.file.imports.begin(), s.file.imports.end(), std::back_inserter(out.imports));
+        std::move(s.file.declarations.begin(), s.file.declarations.end(), std::back_inserter(out.declarations));
+        trivia.by_offset.merge(s.trivia.by_offset);
+      }
+    }
+  }
+  if (!parsed) {
+    const int errors_before = diags.error_count();
+    if (!parse_stretch(file, source, 0, size, out, trivia, diags) || diags.error_count() > errors_before) {
+      return std::nullopt;
+    }
+  }
+  out.trivia.reserve(trivia.by_offset.size());
+  for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));
+  return out;
 }
 
 }  // namespace weldc

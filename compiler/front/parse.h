@@ -10,8 +10,10 @@
 
 namespace weldc {
 
-// Parses file `source` of `sources`. On a syntax error: one diagnostic, and no tree.
-std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags);
+// Parses file `source` of `sources`. On a syntax error: one diagnostic, and no tree. A large
+// file is cut before its blocks and the stretches parsed on up to `threads` threads: the tree
+// and the messages are the same whatever the count.
+std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags, int threads = 1);
 
 // How deep the grammar may nest (parentheses inside parentheses...): far beyond any real
 // file, far below what would overflow the stack.

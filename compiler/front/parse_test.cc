@@ -1,6 +1,9 @@
 #include "compiler/front/parse.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include "compiler/front/format.h"
 
 namespace weldc {
 namespace {
@@ -12,10 +15,10 @@ struct Parsed {
   std::string errors() const { return render_text(diags, sources); }
 };
 
-std::unique_ptr<Parsed> parse_text(std::string text) {
+std::unique_ptr<Parsed> parse_text(std::string text, int threads = 1) {
   auto p = std::make_unique<Parsed>();
   const int f = p->sources.add("test.weld", std::move(text));
-  p->file = parse(p->sources, f, p->diags);
+  p->file = parse(p->sources, f, p->diags, threads);
   return p;
 }
 
@@ -98,6 +101,69 @@ TEST(Parse, DeepNestingIsRefusedNotOverflowed) {
   EXPECT_FALSE(p->file);
   ASSERT_EQ(p->diags.all().size(), 1u);
   EXPECT_EQ(p->diags.all()[0].id, DiagId::E0101);
+}
+
+// A manifest of some 3 MB, large enough to be parsed in stretches: 200 blocks of 150
+// sections, comments and empty lines between and inside them.
+std::string large_manifest() {
+  std::string text = "// a ship\nimport robots/cart01\n\n";
+  for (int b = 0; b < 200; ++b) {
+    text += fmt::format("// block {}\nblock B{:03} \"frames {}\" {{\n", b, b, b);
+    for (int s = 0; s < 150; ++s) {
+      if (s % 40 == 0) text += "\n  // a row of floors\n";
+      text += fmt::format("  section S{:03} : corner_v {{ height = {} mm, floor_t = {}.5 mm, girder_t = (1 + {}) mm }} robot cart01\n",
+                          s, 560 + s, 9 + s % 4, s % 7);
+    }
+    text += "}\n\n";
+  }
+  return text;
+}
+
+// What the tree says of where everything is: every block's, section's, field's and value's
+// span, and the trivia.
+std::string places(const ast::File& file) {
+  std::string out;
+  for (const ast::Declaration& d : file.declarations) {
+    const auto& block = std::get<ast::Block>(d);
+    out += fmt::format("block {} {}-{}\n", block.name.text, block.span.begin, block.span.end);
+    for (const ast::BlockSection& s : block.sections) {
+      out += fmt::format("{} {}-{} {}-{}", s.id.text, s.span.begin, s.span.end, s.robot.span.begin, s.robot.span.end);
+      for (const ast::Field& f : s.values.items) {
+        out += fmt::format(" {}@{}={}-{}", f.key.text, f.key.span.begin, f.value->span.begin, f.value->span.end);
+      }
+      out += "\n";
+    }
+  }
+  for (const ast::Trivia& t : file.trivia) out += fmt::format("trivia {}-{} {}\n", t.span.begin, t.span.end, t.text);
+  return out;
+}
+
+TEST(Parse, ALargeFileIsTheSameTreeOnAnyThreadCount) {
+  const std::string text = large_manifest();
+  ASSERT_GT(text.size(), size_t{2} << 20) << "large enough to be cut";
+  const auto one = parse_text(text, 1);
+  const auto four = parse_text(text, 4);
+  ASSERT_TRUE(one->file) << one->errors();
+  ASSERT_TRUE(four->file) << four->errors();
+  EXPECT_EQ(four->file->imports.size(), 1u);
+  EXPECT_EQ(four->file->declarations.size(), 200u);
+  EXPECT_EQ(places(*four->file), places(*one->file));
+  EXPECT_EQ(format(*four->file, four->sources.file(0)), format(*one->file, one->sources.file(0)));
+}
+
+TEST(Parse, ALargeFileHasTheSameMessagesOnAnyThreadCount) {
+  std::string syntax = large_manifest();
+  syntax.insert(syntax.find("section S010", syntax.size() / 2), "sectoin S999 ");
+  std::string number = large_manifest();
+  number.replace(number.find("height = ", number.size() / 3), 9, "height = 1e999");
+  for (const std::string& text : {syntax, number}) {
+    const auto one = parse_text(text, 1);
+    const auto four = parse_text(text, 4);
+    EXPECT_FALSE(one->file);
+    EXPECT_FALSE(four->file);
+    EXPECT_EQ(four->errors(), one->errors());
+    EXPECT_EQ(one->diags.error_count(), 1);
+  }
 }
 
 }  // namespace

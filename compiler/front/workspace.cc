@@ -213,7 +213,7 @@ int Workspace::load_file(const fs::path& given, Span from) {
   if (!text_ok) return unread(path);
   const bool table = path.extension() == ".csv";
   std::optional<ast::File> parsed =
-      table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_);
+      table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_, parse_threads_);
   if (!parsed) return unread(path);
   files_[source] = std::make_unique<ast::File>(std::move(*parsed));
   if (table) load_what_a_table_names(*files_[source]);

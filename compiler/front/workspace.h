@@ -15,6 +15,7 @@
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/file_reader.h"
+#include "compiler/front/parallel.h"
 #include "compiler/front/source.h"
 
 namespace weldc {
@@ -65,6 +66,9 @@ class Workspace {
   // warning (a CAD export that drops a column is a wrong block, not a default one).
   void set_strict_tables(bool strict) { strict_tables_ = strict; }
   bool strict_tables() const { return strict_tables_; }
+  // How many threads may parse one large file (a ship's manifest): every core unless set (by
+  // compile's -j); files load one after another whatever it is.
+  void set_parse_threads(int threads) { parse_threads_ = threads; }
   // weldc teach: a bound point not taught yet is what is being taught, not an error.
   void set_teaching(bool teaching) { teaching_ = teaching; }
   bool teaching() const { return teaching_; }
@@ -98,6 +102,7 @@ class Workspace {
 
   bool strict_tables_ = false;
   bool teaching_ = false;
+  int parse_threads_ = threads_or_all(0);
   std::vector<std::string> unread_;
 
   int unread(const std::filesystem::path& path);  // notes it in unread_; returns -1

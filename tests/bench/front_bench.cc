@@ -77,19 +77,21 @@ void count_ship(benchmark::State& state) {
                                               benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// weldc's parse: the grammar's matches recorded and turned into the syntax tree.
+// weldc's parse: the grammar's matches recorded and turned into the syntax tree, on one
+// thread or in stretches on two.
 void BM_ParseShip(benchmark::State& state) {
   weldc::SourceManager sources;
   const int source = sources.add("ship.weld", ship_manifest());
+  const int threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
     weldc::Diagnostics diags;
-    std::optional<weldc::ast::File> file = weldc::parse(sources, source, diags);
+    std::optional<weldc::ast::File> file = weldc::parse(sources, source, diags, threads);
     if (!file || file->declarations.size() != 380) state.SkipWithError("the ship did not parse");
     benchmark::DoNotOptimize(file);
   }
   count_ship(state);
 }
-BENCHMARK(BM_ParseShip)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseShip)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The anchor: PEGTL matching the same text against the grammar, nothing recorded or built.
 void BM_ParseShip_anchor_grammar_match_only(benchmark::State& state) {
@@ -103,7 +105,7 @@ void BM_ParseShip_anchor_grammar_match_only(benchmark::State& state) {
   }
   count_ship(state);
 }
-BENCHMARK(BM_ParseShip_anchor_grammar_match_only)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseShip_anchor_grammar_match_only)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

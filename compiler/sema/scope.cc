@@ -125,9 +125,16 @@ std::optional<Dimension> dimension_named(const std::string& name) {
 std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, const std::map<std::string, Value>& values,
                                    Span values_span, Scope* plates) {
   const int errors = diags.error_count();
+  // The parameters' ranges and defaults are needed only for a parameter without a value: a
+  // section's values (from parameter_values, which checked them) leave none without.
+  const bool every_value = std::all_of(s.items.begin(), s.items.end(), [&](const ast::SectionItem& item) {
+    const ast::Param* p = std::get_if<ast::Param>(&item);
+    return p == nullptr || values.count(p->name.text) > 0;
+  });
   bool ok = true;
-  const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
+  const std::map<std::string, ParamInfo> params = every_value ? std::map<std::string, ParamInfo>() : params_of(diags, s, &ok);
   if (!ok) return std::nullopt;
+  const std::string where = fmt::format("section type '{}'", s.name.text);
   Scope scope;
   NameSet names(diags, "name");
   for (const ast::SectionItem& item : s.items) {
@@ -140,11 +147,11 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
             scope[i.name.text] = given != values.end() ? given->second : sample(params.at(i.name.text));
           } else if constexpr (std::is_same_v<T, ast::Let>) {
             if (!names.add(i.name)) return;
-            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            Evaluator eval = scoped_evaluator(diags, scope, where);
             if (auto v = eval.eval(*i.value)) scope[i.name.text] = *v;
           } else if constexpr (std::is_same_v<T, ast::Plate>) {
             if (!names.add(i.name)) return;
-            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            Evaluator eval = scoped_evaluator(diags, scope, where);
             const auto v = eval.eval(*i.shape);
             if (v && v->kind != Value::Kind::kBox) {
               diags.error(DiagId::E0302, i.shape->span, fmt::format("plate '{}' must be a box, not {}", i.name.text, describe(*v)))
@@ -154,7 +161,7 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
             }
           } else {
             static_assert(std::is_same_v<T, ast::Require>);
-            Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+            Evaluator eval = scoped_evaluator(diags, scope, where);
             const auto v = eval.eval(*i.condition);
             if (v && v->kind != Value::Kind::kBool) {
               diags.error(DiagId::E0302, i.condition->span,

@@ -40,37 +40,20 @@ void JsonText::before_value() {
   indent();
 }
 
-void JsonText::begin_object() {
+void JsonText::open(char bracket) {
   before_value();
-  text_ += '{';
+  text_ += bracket;
   empty_.push_back(true);
   ++depth_;
 }
 
-void JsonText::end_object() {
+void JsonText::close(char bracket) {
   --depth_;
   if (!empty_.back()) {
     text_ += '\n';
     indent();
   }
-  text_ += '}';
-  empty_.pop_back();
-}
-
-void JsonText::begin_array() {
-  before_value();
-  text_ += '[';
-  empty_.push_back(true);
-  ++depth_;
-}
-
-void JsonText::end_array() {
-  --depth_;
-  if (!empty_.back()) {
-    text_ += '\n';
-    indent();
-  }
-  text_ += ']';
+  text_ += bracket;
   empty_.pop_back();
 }
 
@@ -98,11 +81,6 @@ void JsonText::value(double number) {
   std::array<char, 64> digits;
   char* end = nlohmann::detail::to_chars(digits.data(), digits.data() + digits.size(), number);
   text_.append(digits.data(), static_cast<size_t>(end - digits.data()));
-}
-
-void JsonText::value(bool flag) {
-  before_value();
-  text_ += flag ? "true" : "false";
 }
 
 void JsonText::null() {

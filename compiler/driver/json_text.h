@@ -15,17 +15,17 @@ class JsonText {
   // the first are indented for that depth.
   explicit JsonText(int depth = 0) : depth_(depth) {}
 
-  void begin_object();
-  void end_object();
-  void begin_array();
-  void end_array();
+  void begin_object() { open('{'); }
+  void end_object() { close('}'); }
+  void begin_array() { open('['); }
+  void end_array() { close(']'); }
   // The next member's name, inside an object.
   void key(std::string_view name);
 
   void value(std::string_view text);
   void value(const char* text) { value(std::string_view(text)); }
   void value(double number);  // as dump() writes a double: 125.0, 0.017169, null for NaN
-  void value(bool flag);
+  void value(bool) = delete;   // index.json has none; not a number written as 1.0
   void null();
 
   // The text so far: the whole document once every container is closed.
@@ -35,6 +35,8 @@ class JsonText {
   // Before a value: a comma and a new line in an array, nothing after a key.
   void before_value();
   void indent();
+  void open(char bracket);
+  void close(char bracket);
 
   std::string text_;
   int depth_;

@@ -28,8 +28,6 @@ void write(JsonText& out, const Json& doc) {
     out.end_array();
   } else if (doc.is_string()) {
     out.value(doc.get<std::string>());
-  } else if (doc.is_boolean()) {
-    out.value(doc.get<bool>());
   } else if (doc.is_null()) {
     out.null();
   } else {
@@ -43,7 +41,7 @@ const Json kDocument = {
     {"files", Json::array({"cart01/S45FG.job"})},
     {"none", Json::array()},
     {"nothing", Json::object()},
-    {"flags", {true, false, nullptr}},
+    {"nulls", {nullptr, nullptr}},
     {"numbers", {125.8, 100.0, 0.1, -0.0, 1e-7, 1e21, 433.09199003534394, -28.840000000000003, 0.017169,
                  std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}},
     {"points", {{{"name", "T00"}, {"pose", {1.5, 2.0}}}, {{"name", "T01"}, {"pose", Json::array()}}}},

@@ -94,15 +94,22 @@ Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
   return A;
 }
 
-// The eigenvector of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending).
-// Where that eigenvalue stands well apart below the next, inverse iteration finds it in a few
-// triangular solves (each shrinks the other directions by the ratio of the eigenvalues, 1e-4
-// or less, so five leave them below 1e-20, far inside the 1e-9 a tie is judged by); otherwise,
-// as where two pairs of parameters are inseparable at once, the full eigen-decomposition.
-Vector weakest_direction(const Matrix& normal, const Vector& lambda) {
+// A direction of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending) and
+// the eigenvalue below which a direction counts as undetermined. Inverse iteration finds it in
+// a few triangular solves wherever the smallest eigenvalues it would mix stand well apart below
+// the rest: each solve shrinks the other directions by the ratio of the eigenvalues, 1e-4 or
+// less, so five leave them below 1e-20, far inside the 1e-9 a tie is judged by. That is so
+// where the smallest stands alone, and where several are all undetermined (two pairs of
+// parameters inseparable at once): then any direction among them is as weak as the weakest,
+// and a full eigen-decomposition would only pick one by rounding. Otherwise, the full
+// eigen-decomposition.
+Vector weakest_direction(const Matrix& normal, const Vector& lambda, double undetermined) {
   const int n = static_cast<int>(normal.rows());
   const double shift = 1e-14 * std::max(lambda[n - 1], 0.0);  // keeps the shifted matrix definite
-  if (n >= 2 && lambda[1] + shift > 1e4 * (std::max(lambda[0], 0.0) + shift)) {
+  auto shifted = [&](int k) { return std::max(lambda[k], 0.0) + shift; };
+  int cluster = 1;  // the eigenvalues inverse iteration mixes: the smallest, and all undetermined
+  while (cluster < n && lambda[cluster - 1] < undetermined && lambda[cluster] < undetermined) ++cluster;
+  if (cluster < n && shifted(cluster) > 1e4 * shifted(cluster - 1)) {
     const Eigen::LLT<Matrix> cholesky(normal + shift * Matrix::Identity(n, n));
     if (cholesky.info() == Eigen::Success) {
       Vector x = Vector::Ones(n).normalized();
@@ -132,6 +139,8 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
   Matrix gram = Matrix::Zero(E.cols(), E.cols());
   gram.selfadjointView<Eigen::Lower>().rankUpdate(E.transpose());
   gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
+  Vector inverse_norm(E.cols());
+  for (int j = 0; j < E.cols(); ++j) inverse_norm[j] = gram(j, j) > 0 ? 1 / std::sqrt(gram(j, j)) : 0;
   while (true) {
     const std::vector<int> cols = estimated_columns(status);
     if (cols.empty() || m == 0) return 0;
@@ -141,10 +150,7 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
     // below the rank tolerance.
     Matrix normal(n, n);
     for (int c = 0; c < n; ++c) {
-      for (int d = 0; d < n; ++d) {
-        const double norms = std::sqrt(gram(cols[c], cols[c]) * gram(cols[d], cols[d]));
-        normal(c, d) = norms > 0 ? gram(cols[c], cols[d]) / norms : 0;
-      }
+      for (int d = 0; d < n; ++d) normal(c, d) = gram(cols[c], cols[d]) * inverse_norm[cols[c]] * inverse_norm[cols[d]];
     }
     // The eigenvalues alone first: the last pass, where nothing is fixed, needs no vectors.
     const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal, Eigen::EigenvaluesOnly);
@@ -152,9 +158,10 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
     const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
     const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
     if (smallest > options.rank_tolerance * largest) return largest / smallest;
+    const double undetermined = std::pow(options.rank_tolerance * largest, 2);  // as an eigenvalue
     // The weakest direction: its largest component is the parameter to fix; the next
     // largest is the one it cannot be told apart from.
-    const Vector v = n <= m ? Vector(weakest_direction(normal, lambda).cwiseAbs()) : Vector(Vector::Ones(n));
+    const Vector v = n <= m ? Vector(weakest_direction(normal, lambda, undetermined).cwiseAbs()) : Vector(Vector::Ones(n));
     // Two parameters the touches cannot separate at all weigh the same to the last digits,
     // and rounding must not pick between them: a tie (to 1e-9) fixes the length and keeps
     // the angle, whose error grows with the distance from its axis and so matters more away

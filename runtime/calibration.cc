@@ -94,6 +94,15 @@ Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
   return A;
 }
 
+// E^T E, every column with every other: the normal matrix of any set of columns, and of any
+// scaling of them, is a part of it.
+Matrix gram_of(const Matrix& E) {
+  Matrix gram = Matrix::Zero(E.cols(), E.cols());
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(E.transpose());
+  gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
+  return gram;
+}
+
 // A direction of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending) and
 // the eigenvalue below which a direction counts as undetermined. Inverse iteration finds it in
 // a few triangular solves wherever the smallest eigenvalues it would mix stand well apart below
@@ -134,11 +143,9 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
       reason[j] = "the touches do not move the tip with it";
     }
   }
-  // E^T E of every column once: the scaled normal matrix of any set of columns is a part of
-  // it, scaled by the columns' norms (scaled() divides each column by its own norm).
-  Matrix gram = Matrix::Zero(E.cols(), E.cols());
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(E.transpose());
-  gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
+  // The scaled normal matrix of any set of columns is a part of E's Gram matrix, scaled by
+  // the columns' norms (scaled() divides each column by its own norm).
+  const Matrix gram = gram_of(E);
   Vector inverse_norm(E.cols());
   for (int j = 0; j < E.cols(); ++j) inverse_norm[j] = gram(j, j) > 0 ? 1 / std::sqrt(gram(j, j)) : 0;
   while (true) {
@@ -185,17 +192,27 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
 }
 
 // (A^T A)^-1 of the estimated columns scaled to unit length, and the scales: what both the
-// standard errors and the covariance are made of.
+// standard errors and the covariance are made of; and E's Gram matrix they come from.
 struct ScaledNormalInverse {
-  Matrix columns;  // A
+  Matrix gram;  // E^T E
   Vector scale;
   Matrix inverse;
 };
 
 ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<int>& cols) {
   ScaledNormalInverse out;
-  out.columns = scaled(E, cols, &out.scale);
-  out.inverse = (out.columns.transpose() * out.columns).inverse();
+  out.gram = gram_of(E);
+  const int n = static_cast<int>(cols.size());
+  out.scale.resize(n);
+  for (int c = 0; c < n; ++c) {
+    const double norm = std::sqrt(out.gram(cols[c], cols[c]));
+    out.scale[c] = norm > 0 ? 1 / norm : 0;
+  }
+  const Matrix normal = out.scale.asDiagonal() * out.gram(cols, cols) * out.scale.asDiagonal();
+  // Definite, as fix_unidentifiable left only columns the data determine; LU where rounding
+  // says otherwise all the same.
+  const Eigen::LLT<Matrix> cholesky(normal);
+  out.inverse = cholesky.info() == Eigen::Success ? Matrix(cholesky.solve(Matrix::Identity(n, n))) : Matrix(normal.inverse());
   return out;
 }
 
@@ -208,7 +225,7 @@ ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<int
 // Where the held ones move the tip as the estimates can (link 5's offsets and the tool's) A
 // takes them up wholly and they add nothing at the tip; where the touches did not tell them
 // apart but the welding postures do, they add what they may be off by.
-ModelUncertainty uncertainty_of(const Matrix& E, const std::vector<ParameterStatus>& status, double sigma,
+ModelUncertainty uncertainty_of(const std::vector<ParameterStatus>& status, double sigma,
                                 const CalibrationOptions& options, const ScaledNormalInverse& normal) {
   const std::vector<int> cols = estimated_columns(status);
   std::vector<int> held;
@@ -217,18 +234,16 @@ ModelUncertainty uncertainty_of(const Matrix& E, const std::vector<ParameterStat
   }
   const int n = static_cast<int>(cols.size()), h = static_cast<int>(held.size());
   const Vector& scale = normal.scale;
-  const Matrix& Ae = normal.columns;
   const Matrix& inverse = normal.inverse;
-  Matrix Ef(E.rows(), h);
   Vector prior(h);
   for (int c = 0; c < h; ++c) {
-    Ef.col(c) = E.col(held[c]);
     const bool link = held[c] < kBase, angle = parameter_is_angle(held[c]);
     const double sd = link ? (angle ? options.prior_link_rad : options.prior_link_mm)
                            : (angle ? options.prior_placement_rad : options.prior_placement_mm);
     prior[c] = sd * sd;
   }
-  const Matrix A = scale.asDiagonal() * inverse * Ae.transpose() * Ef;
+  // (E_e^T E_e)^-1 = S inverse S, with S = diag(scale).
+  const Matrix A = scale.asDiagonal() * inverse * scale.asDiagonal() * normal.gram(cols, held);
   ModelUncertainty out;
   out.parameters = cols;
   out.parameters.insert(out.parameters.end(), held.begin(), held.end());
@@ -313,14 +328,29 @@ bool parameter_is_angle(int index) {
   return index >= kBase + 3 && index < kTool;
 }
 
-Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
-                                                                          Vec3* tip) {
-  return identification_jacobian(robot, joint_sines(q), tip);
-}
+namespace {
 
-Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot,
-                                                                          const JointSines& joints, Vec3* tip) {
-  Eigen::Matrix<double, 3, kCalibrationParameters> J;
+// The identification Jacobian's rows: all three, or (Rows = 1) the one of coordinate `axis`,
+// which is all a touch measures: a cross product's one component costs a third of it.
+template <int Rows>
+Eigen::Matrix<double, Rows, kCalibrationParameters> jacobian_rows(const Kinematics& robot, const JointSines& joints,
+                                                                  int axis, Vec3* tip) {
+  Eigen::Matrix<double, Rows, kCalibrationParameters> J;
+  auto put = [&](int col, const Vec3& v) {
+    if constexpr (Rows == 3) {
+      J.col(col) = v;
+    } else {
+      J(0, col) = v[axis];
+    }
+  };
+  auto put_cross = [&](int col, const Vec3& a, const Vec3& b) {
+    if constexpr (Rows == 3) {
+      J.col(col) = a.cross(b);
+    } else {
+      const int i = (axis + 1) % 3, k = (axis + 2) % 3;
+      J(0, col) = a[i] * b[k] - a[k] * b[i];
+    }
+  };
   // One pass over the chain for the frames, its sines and cosines kept: every column below
   // is built from them (a fresh rot_z, rot_x per link cost three times the chain itself).
   const LinkAngles angles = robot.link_angles(joints);
@@ -339,21 +369,38 @@ Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const K
     // K's y axis: Rotx(alpha) * Roty(beta) keeps the y axis where Rotx(alpha) puts it.
     const Vec3& ky_in_g = robot.link_constant(i).R.col(1);
     const Vec3 ky = ky_in_g.x() * gx + ky_in_g.y() * gy + ky_in_g.z() * z;
-    J.col(link_index(i, 0)) = z.cross(p - before.p);
-    J.col(link_index(i, 1)) = gx;
-    J.col(link_index(i, 2)) = z;
-    J.col(link_index(i, 3)) = gx.cross(p - h);
-    J.col(link_index(i, 4)) = ky.cross(p - h);
+    put_cross(link_index(i, 0), z, p - before.p);
+    put(link_index(i, 1), gx);
+    put(link_index(i, 2), z);
+    put_cross(link_index(i, 3), gx, p - h);
+    put_cross(link_index(i, 4), ky, p - h);
   }
   const XyzZyx& b = robot.robot().base;
   const Vec3 to_tip = p - Vec3(b.x, b.y, b.z);
-  J.block<3, 3>(0, kBase).setIdentity();
-  J.col(kBase + 3) = Vec3::UnitZ().cross(to_tip);
-  J.col(kBase + 4) = Vec3(-std::sin(b.rz), std::cos(b.rz), 0).cross(to_tip);
+  for (int c = 0; c < 3; ++c) put(kBase + c, Vec3::Unit(c));
+  put_cross(kBase + 3, Vec3::UnitZ(), to_tip);
+  put_cross(kBase + 4, Vec3(-std::sin(b.rz), std::cos(b.rz), 0), to_tip);
   // Rotz(rz) * Roty(ry) * x = W_R_R * x, as Rotx(rx) leaves x where it is.
-  J.col(kBase + 5) = frames[0].R.col(0).cross(to_tip);
-  J.block<3, 3>(0, kTool) = frames[kAxes].R;
+  put_cross(kBase + 5, frames[0].R.col(0), to_tip);
+  for (int c = 0; c < 3; ++c) put(kTool + c, frames[kAxes].R.col(c));
   return J;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot, const Joints& q,
+                                                                          Vec3* tip) {
+  return jacobian_rows<3>(robot, joint_sines(q), 0, tip);
+}
+
+Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot,
+                                                                          const JointSines& joints, Vec3* tip) {
+  return jacobian_rows<3>(robot, joints, 0, tip);
+}
+
+Eigen::Matrix<double, 1, kCalibrationParameters> identification_row(const Kinematics& robot, const JointSines& joints,
+                                                                     int axis, Vec3* tip) {
+  return jacobian_rows<1>(robot, joints, axis, tip);
 }
 
 namespace {
@@ -396,7 +443,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
       const PlaneTouch& t = touches[k];
       Vec3 tip;
       if (E) {
-        E->row(k) = identification_jacobian(robot, sines[k], &tip).row(t.axis);
+        E->row(k) = identification_row(robot, sines[k], t.axis, &tip);
       } else {
         tip = robot.frames(robot.link_angles(sines[k]))[kAxes + 1].p;
       }
@@ -524,7 +571,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     for (int c = 0; c < n; ++c) {
       standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(normal.inverse(c, c)) * normal.scale[c];
     }
-    out.uncertainty = uncertainty_of(E, status, out.residual_sigma_mm, options, normal);
+    out.uncertainty = uncertainty_of(status, out.residual_sigma_mm, options, normal);
     out.uncertainty.touched = touched_ranges(touches, inlier);
   }
 
@@ -669,7 +716,7 @@ namespace {
 Matrix touch_rows(const Kinematics& model, const std::vector<PlaneTouch>& touches) {
   Matrix E(static_cast<int>(touches.size()), kCalibrationParameters);
   for (size_t k = 0; k < touches.size(); ++k) {
-    E.row(static_cast<int>(k)) = identification_jacobian(model, touches[k].joints).row(touches[k].axis);
+    E.row(static_cast<int>(k)) = identification_row(model, joint_sines(touches[k].joints), touches[k].axis);
   }
   return E;
 }
@@ -687,7 +734,7 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
   ModelUncertainty out;
   if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
   fix_unidentifiable(E, arm_length(model), options, status, reason);
-  out = uncertainty_of(E, status, noise_mm, options, scaled_normal_inverse(E, estimated_columns(status)));
+  out = uncertainty_of(status, noise_mm, options, scaled_normal_inverse(E, estimated_columns(status)));
   out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
   return out;
 }

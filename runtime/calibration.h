@@ -57,6 +57,9 @@ Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const K
 Eigen::Matrix<double, 3, kCalibrationParameters> identification_jacobian(const Kinematics& robot,
                                                                           const JointSines& joints,
                                                                           Eigen::Vector3d* tip = nullptr);
+// Its row of coordinate `axis` (0 x, 1 y, 2 z) alone: what a touch on a face measures.
+Eigen::Matrix<double, 1, kCalibrationParameters> identification_row(const Kinematics& robot, const JointSines& joints,
+                                                                     int axis, Eigen::Vector3d* tip = nullptr);
 
 enum class ParameterStatus {
   kEstimated,

@@ -28,6 +28,21 @@ TEST(IdentificationJacobian, MatchesFiniteDifferences) {
   }
 }
 
+// A touch's row, computed alone, is the full Jacobian's row of its axis, and so is its tip.
+TEST(IdentificationJacobian, OneRowIsTheFullJacobiansRow) {
+  const Kinematics robot(paper_cart01());
+  const JointSines q = joint_sines(joints_deg(10, -20, 30, -40, 50, -60));
+  Vec3 tip, row_tip;
+  const auto J = identification_jacobian(robot, q, &tip);
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto row = identification_row(robot, q, axis, &row_tip);
+    EXPECT_EQ(row_tip, tip);
+    for (int j = 0; j < kCalibrationParameters; ++j) {
+      EXPECT_NEAR(row[j], J(axis, j), 1e-12 * std::max(1.0, std::abs(J(axis, j)))) << "xyz"[axis] << " " << parameter_name(j);
+    }
+  }
+}
+
 TEST(Calibration, RecoversCart01FromSimulatedTouches) {
   const Kinematics truth(paper_cart01());
   const std::vector<PlaneTouch> touches = simulate_touches(truth, reference_jig(), 90, 0.05, 7);

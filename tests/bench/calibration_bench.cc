@@ -54,8 +54,8 @@ class TouchResiduals : public ceres::CostFunction {
       const PlaneTouch& t = p_.touches[k];
       Eigen::Vector3d tip;
       if (jacobians && jacobians[0]) {
-        const auto J = identification_jacobian(robot, sines_[k], &tip);
-        for (int c = 0; c < n; ++c) jacobians[0][k * n + c] = J(t.axis, p_.estimated[c]);
+        const auto J = identification_row(robot, sines_[k], t.axis, &tip);
+        for (int c = 0; c < n; ++c) jacobians[0][k * n + c] = J[p_.estimated[c]];
       } else {
         tip = robot.frames(robot.link_angles(sines_[k]))[kAxes + 1].p;
       }

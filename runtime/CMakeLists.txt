@@ -3,6 +3,7 @@
 add_library(weldc_runtime
   calibration.cc
   clearance.cc
+  eigenvalues.cc
   frame.cc
   geometry.cc
   ik.cc
@@ -39,6 +40,7 @@ target_link_libraries(weldc_runtime_testdata PUBLIC weldc_runtime)
 weldc_test(runtime_test
   calibration_test.cc
   clearance_test.cc
+  eigenvalues_test.cc
   frame_test.cc
   geometry_test.cc
   ik_test.cc

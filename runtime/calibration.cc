@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "runtime/eigenvalues.h"
 #include "runtime/ik.h"
 
 namespace weldc {
@@ -94,16 +95,24 @@ Matrix scaled(const Matrix& E, const std::vector<int>& cols, Vector* scale) {
   return A;
 }
 
-// E^T E, every column with every other: the normal matrix of any set of columns, and of any
-// scaling of them, is a part of it.
-Matrix gram_of(const Matrix& E) {
+// E^T E of the columns the model leaves free (status other than fixed by the model), zero
+// elsewhere: the normal matrix of any set of them, and of any scaling of them, is a part of it.
+Matrix gram_of(const Matrix& E, const std::vector<ParameterStatus>& status) {
+  std::vector<int> free;
+  for (int j = 0; j < kCalibrationParameters; ++j) {
+    if (status[j] != ParameterStatus::kFixedByModel) free.push_back(j);
+  }
+  const Matrix columns = E(Eigen::all, free);
+  Matrix part = Matrix::Zero(columns.cols(), columns.cols());
+  part.selfadjointView<Eigen::Lower>().rankUpdate(columns.transpose());
+  part.triangularView<Eigen::StrictlyUpper>() = part.transpose();
   Matrix gram = Matrix::Zero(E.cols(), E.cols());
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(E.transpose());
-  gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
+  gram(free, free) = part;
   return gram;
 }
 
-// A direction of a normal matrix's smallest eigenvalue, given its eigenvalues (ascending) and
+// A direction of a normal matrix's smallest eigenvalue, given the smallest of its eigenvalues
+// (ascending, at least one; more are taken from `eigenvalues` as needed), its largest, and
 // the eigenvalue below which a direction counts as undetermined. Inverse iteration finds it in
 // a few triangular solves wherever the smallest eigenvalues it would mix stand well apart below
 // the rest: each solve shrinks the other directions by the ratio of the eigenvalues, 1e-4 or
@@ -112,13 +121,18 @@ Matrix gram_of(const Matrix& E) {
 // parameters inseparable at once): then any direction among them is as weak as the weakest,
 // and a full eigen-decomposition would only pick one by rounding. Otherwise, the full
 // eigen-decomposition.
-Vector weakest_direction(const Matrix& normal, const Vector& lambda, double undetermined) {
+Vector weakest_direction(const Matrix& normal, const SelectedEigenvalues& eigenvalues, std::vector<double> lambda,
+                         double largest, double undetermined) {
   const int n = static_cast<int>(normal.rows());
-  const double shift = 1e-14 * std::max(lambda[n - 1], 0.0);  // keeps the shifted matrix definite
+  // The undetermined ones, and the first determined one after them.
+  while (static_cast<int>(lambda.size()) < n && lambda.back() < undetermined) {
+    lambda.push_back(eigenvalues.at(static_cast<int>(lambda.size())));
+  }
+  const double shift = 1e-14 * std::max(largest, 0.0);  // keeps the shifted matrix definite
   auto shifted = [&](int k) { return std::max(lambda[k], 0.0) + shift; };
   int cluster = 1;  // the eigenvalues inverse iteration mixes: the smallest, and all undetermined
-  while (cluster < n && lambda[cluster - 1] < undetermined && lambda[cluster] < undetermined) ++cluster;
-  if (cluster < n && shifted(cluster) > 1e4 * shifted(cluster - 1)) {
+  while (cluster < static_cast<int>(lambda.size()) && lambda[cluster] < undetermined) ++cluster;
+  if (cluster < static_cast<int>(lambda.size()) && shifted(cluster) > 1e4 * shifted(cluster - 1)) {
     const Eigen::LLT<Matrix> cholesky(normal + shift * Matrix::Identity(n, n));
     if (cholesky.info() == Eigen::Success) {
       Vector x = Vector::Ones(n).normalized();
@@ -145,7 +159,7 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
   }
   // The scaled normal matrix of any set of columns is a part of E's Gram matrix, scaled by
   // the columns' norms (scaled() divides each column by its own norm).
-  const Matrix gram = gram_of(E);
+  const Matrix gram = gram_of(E, status);
   Vector inverse_norm(E.cols());
   for (int j = 0; j < E.cols(); ++j) inverse_norm[j] = gram(j, j) > 0 ? 1 / std::sqrt(gram(j, j)) : 0;
   while (true) {
@@ -159,16 +173,20 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
     for (int c = 0; c < n; ++c) {
       for (int d = 0; d < n; ++d) normal(c, d) = gram(cols[c], cols[d]) * inverse_norm[cols[c]] * inverse_norm[cols[d]];
     }
-    // The eigenvalues alone first: the last pass, where nothing is fixed, needs no vectors.
-    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal, Eigen::EigenvaluesOnly);
-    const Vector& lambda = eigen.eigenvalues();
-    const double largest = std::sqrt(std::max(lambda[n - 1], 0.0));
+    // The eigenvalues first, and of those only the smallest two and the largest: all the last
+    // pass, where nothing is fixed, needs, and most of what a fix needs.
+    const SelectedEigenvalues eigenvalues(normal);
+    std::vector<double> lambda = eigenvalues.at({0, std::min(1, n - 1), n - 1});
+    const double largest_lambda = lambda.back();
+    lambda.resize(std::min(n, 2));  // the smallest, ascending
+    const double largest = std::sqrt(std::max(largest_lambda, 0.0));
     const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
     if (smallest > options.rank_tolerance * largest) return largest / smallest;
     const double undetermined = std::pow(options.rank_tolerance * largest, 2);  // as an eigenvalue
     // The weakest direction: its largest component is the parameter to fix; the next
     // largest is the one it cannot be told apart from.
-    const Vector v = n <= m ? Vector(weakest_direction(normal, lambda, undetermined).cwiseAbs()) : Vector(Vector::Ones(n));
+    const Vector v = n <= m ? Vector(weakest_direction(normal, eigenvalues, lambda, largest_lambda, undetermined).cwiseAbs())
+                            : Vector(Vector::Ones(n));
     // Two parameters the touches cannot separate at all weigh the same to the last digits,
     // and rounding must not pick between them: a tie (to 1e-9) fixes the length and keeps
     // the angle, whose error grows with the distance from its axis and so matters more away
@@ -199,9 +217,10 @@ struct ScaledNormalInverse {
   Matrix inverse;
 };
 
-ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<int>& cols) {
+ScaledNormalInverse scaled_normal_inverse(const Matrix& E, const std::vector<ParameterStatus>& status) {
+  const std::vector<int> cols = estimated_columns(status);
   ScaledNormalInverse out;
-  out.gram = gram_of(E);
+  out.gram = gram_of(E, status);
   const int n = static_cast<int>(cols.size());
   out.scale.resize(n);
   for (int c = 0; c < n; ++c) {
@@ -567,7 +586,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     for (int k = 0; k < m; ++k) {
       if (!inlier[k]) E.row(k).setZero();
     }
-    const ScaledNormalInverse normal = scaled_normal_inverse(E, cols);
+    const ScaledNormalInverse normal = scaled_normal_inverse(E, status);
     for (int c = 0; c < n; ++c) {
       standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(normal.inverse(c, c)) * normal.scale[c];
     }
@@ -734,7 +753,7 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
   ModelUncertainty out;
   if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
   fix_unidentifiable(E, arm_length(model), options, status, reason);
-  out = uncertainty_of(status, noise_mm, options, scaled_normal_inverse(E, estimated_columns(status)));
+  out = uncertainty_of(status, noise_mm, options, scaled_normal_inverse(E, status));
   out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
   return out;
 }

@@ -173,12 +173,13 @@ double fix_unidentifiable(const Matrix& E, double lever, const CalibrationOption
     for (int c = 0; c < n; ++c) {
       for (int d = 0; d < n; ++d) normal(c, d) = gram(cols[c], cols[d]) * inverse_norm[cols[c]] * inverse_norm[cols[d]];
     }
-    // The eigenvalues first, and of those only the smallest two and the largest: all the last
-    // pass, where nothing is fixed, needs, and most of what a fix needs.
+    // The eigenvalues first, and of those only the smallest three and the largest, found
+    // together for the time of one: all the last pass, where nothing is fixed, needs, and
+    // what a fix needs unless three or more directions are undetermined.
     const SelectedEigenvalues eigenvalues(normal);
-    std::vector<double> lambda = eigenvalues.at({0, std::min(1, n - 1), n - 1});
+    std::vector<double> lambda = eigenvalues.at({0, std::min(1, n - 1), std::min(2, n - 1), n - 1});
     const double largest_lambda = lambda.back();
-    lambda.resize(std::min(n, 2));  // the smallest, ascending
+    lambda.resize(std::min(n, 3));  // the smallest, ascending
     const double largest = std::sqrt(std::max(largest_lambda, 0.0));
     const double smallest = n <= m ? std::sqrt(std::max(lambda[0], 0.0)) : 0;
     if (smallest > options.rank_tolerance * largest) return largest / smallest;
@@ -499,22 +500,32 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   out.estimated = n;
 
   std::vector<bool> inlier(m, true);
-  // Whether r and E are those at p: an evaluation is the costly part of an iteration, and
-  // the one after each stage is the next stage's first.
-  bool evaluated = true;
-  auto evaluate_here = [&] {
-    if (!evaluated) evaluate(p, &r, &E);
-    evaluated = true;
+  // Whether r, and E, are those at p: an evaluation is the costly part of an iteration, and
+  // the one after each stage is the next stage's first. The outlier checks need r alone.
+  bool residuals_here = true, jacobian_here = true;
+  double last_step_mm = INFINITY;  // the largest change of the last step taken
+  auto evaluate_here = [&](bool jacobian) {
+    if (residuals_here && (jacobian_here || !jacobian)) return;
+    evaluate(p, &r, jacobian ? &E : nullptr);
+    residuals_here = true;
+    jacobian_here = jacobian;
   };
   // Gauss-Newton steps until the largest change is below `tolerance`: with Huber weights
   // (robust: a touch far off pulls less), or plain least squares on the touches kept (the
   // efficient estimate once the outliers are out). Near the solution the steps shrink by a
   // steady ratio, so a step that ratio times smaller than the tolerance ends the fit without
   // the iteration that would only confirm it. True if converged.
-  auto fit = [&](bool robust, double tolerance) {
+  //
+  // With `from_last_jacobian` the first step takes E from where the last step before it
+  // started (that of a robust fit that converged, so a step of a few hundredths of a
+  // millimetre: E's entries differ by parts in 1e5) and only the residuals fresh. The steps
+  // after it, each from its own E, correct what that leaves and alone may end the fit, so it
+  // ends where the fit from a fresh E would, one Jacobian evaluation sooner.
+  auto fit = [&](bool robust, double tolerance, bool from_last_jacobian) {
     double previous = INFINITY;
     for (int it = 0; it < options.max_iterations; ++it) {
-      evaluate_here();
+      const bool chord = from_last_jacobian && it == 0;
+      evaluate_here(!chord);
       const double sigma = std::max(1.4826 * median_abs(r, inlier), 1e-6);
       Vector scale;
       Matrix A = scaled(E, cols, &scale);
@@ -532,11 +543,12 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
         p[cols[c]] += d;
         largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? lever : 1));
       }
-      evaluated = false;
+      residuals_here = jacobian_here = false;
+      last_step_mm = largest;
       ++out.iterations;
-      if (largest < tolerance) return true;
+      if (!chord && largest < tolerance) return true;
       const double ratio = largest / previous;  // 0 on the first step: no ratio yet
-      if (ratio > 0 && ratio < 0.1 && largest * ratio < tolerance) return true;
+      if (!chord && ratio > 0 && ratio < 0.1 && largest * ratio < tolerance) return true;
       previous = largest;
     }
     return false;
@@ -547,10 +559,10 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
     // shows further outliers.
     const double robust_tolerance = std::max(options.step_tolerance_mm, 0.1 * options.outlier_floor_mm);
     for (int round = 0; round < 5; ++round) {
-      fit(true, robust_tolerance);
+      const bool robust_converged = fit(true, robust_tolerance, false);
       bool more = false;
       for (int pass = 0; pass < 2; ++pass) {
-        evaluate_here();
+        evaluate_here(false);
         const double sigma = 1.4826 * median_abs(r, inlier);
         for (int k = 0; k < m; ++k) {
           if (inlier[k] && std::abs(r[k]) > std::max(options.outlier_sigmas * sigma, options.outlier_floor_mm)) {
@@ -559,14 +571,14 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
             more = true;
           }
         }
-        if (pass == 0) out.converged = fit(false, options.step_tolerance_mm);
+        if (pass == 0) out.converged = fit(false, options.step_tolerance_mm, robust_converged);
       }
       if (!more) break;
     }
     std::sort(out.outliers.begin(), out.outliers.end());
   }
 
-  evaluate_here();
+  evaluate_here(false);
   out.residuals_after.assign(r.data(), r.data() + m);
   int kept = 0;
   double sum = 0, worst = 0;
@@ -583,6 +595,9 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   std::vector<double> standard_error(kCalibrationParameters, 0);
   if (n > 0 && kept > n) {
     out.residual_sigma_mm = std::sqrt(sum / (kept - n));
+    // E from where the last step started serves if that step moved the tip by a nanometre
+    // or less: E's entries change by about the step over the arm's length, parts in 1e9.
+    if (last_step_mm > 1e-6) evaluate_here(true);
     for (int k = 0; k < m; ++k) {
       if (!inlier[k]) E.row(k).setZero();
     }

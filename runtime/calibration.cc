@@ -503,12 +503,13 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   // Whether r, and E, are those at p: an evaluation is the costly part of an iteration, and
   // the one after each stage is the next stage's first. The outlier checks need r alone.
   bool residuals_here = true, jacobian_here = true;
-  double last_step_mm = INFINITY;  // the largest change of the last step taken
+  double jacobian_behind_mm = 0;  // how far p has moved since E was evaluated, step by step
   auto evaluate_here = [&](bool jacobian) {
     if (residuals_here && (jacobian_here || !jacobian)) return;
     evaluate(p, &r, jacobian ? &E : nullptr);
     residuals_here = true;
     jacobian_here = jacobian;
+    if (jacobian) jacobian_behind_mm = 0;
   };
   // Gauss-Newton steps until the largest change is below `tolerance`: with Huber weights
   // (robust: a touch far off pulls less), or plain least squares on the touches kept (the
@@ -544,7 +545,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
         largest = std::max(largest, std::abs(d) * (parameter_is_angle(cols[c]) ? lever : 1));
       }
       residuals_here = jacobian_here = false;
-      last_step_mm = largest;
+      jacobian_behind_mm += largest;
       ++out.iterations;
       if (!chord && largest < tolerance) return true;
       const double ratio = largest / previous;  // 0 on the first step: no ratio yet
@@ -595,9 +596,9 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   std::vector<double> standard_error(kCalibrationParameters, 0);
   if (n > 0 && kept > n) {
     out.residual_sigma_mm = std::sqrt(sum / (kept - n));
-    // E from where the last step started serves if that step moved the tip by a nanometre
-    // or less: E's entries change by about the step over the arm's length, parts in 1e9.
-    if (last_step_mm > 1e-6) evaluate_here(true);
+    // The last E serves if the steps since moved the tip by a nanometre or less: E's entries
+    // change by about that over the arm's length, parts in 1e9.
+    if (jacobian_behind_mm > 1e-6) evaluate_here(true);
     for (int k = 0; k < m; ++k) {
       if (!inlier[k]) E.row(k).setZero();
     }

@@ -175,6 +175,7 @@ class Resources {
     if (robot == nullptr) return;
     w.inputs.section = &s;
     w.inputs.type = type.decl;
+    w.inputs.parameters = checked_parameters_of(*type.decl);
     w.inputs.rules = rules.decl;
     w.inputs.program = lowered;
     w.inputs.robot = &robot->kinematics;
@@ -192,6 +193,17 @@ class Resources {
     if constexpr (std::is_same_v<T, ast::Robot>) return "robot:";
     else if constexpr (std::is_same_v<T, ast::Section>) return "section:";
     else return "program:";
+  }
+
+  // A section type's parameters checked once for all its sections; none where they have
+  // errors (each section then checks them in its own sink and says so).
+  const SectionParameters* checked_parameters_of(const ast::Section& type) {
+    const auto [it, inserted] = parameters_.try_emplace(&type);
+    if (inserted) {
+      Diagnostics scratch;
+      it->second = checked_parameters(scratch, type);
+    }
+    return it->second ? &*it->second : nullptr;
   }
 
   const job::Program* lowered_program(const ast::Program& p) {
@@ -238,6 +250,7 @@ class Resources {
   const CompileOptions& options_;
   std::set<std::string> bad_;  // "kind:name" of declarations with errors
   std::map<std::string, std::optional<job::Program>> programs_;
+  std::map<const ast::Section*, std::optional<SectionParameters>> parameters_;
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
   std::unique_ptr<LoadedSystem> robot_for_all_;
 };

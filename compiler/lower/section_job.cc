@@ -57,7 +57,8 @@ class SectionCompiler {
   std::optional<job::Job> compile() {
     const int errors = diags_.error_count();
     const ast::Fields& given = in_.values != nullptr ? *in_.values : s_.values;
-    const auto values = parameter_values(diags_, *in_.type, given, who());
+    const auto values = in_.parameters != nullptr ? parameter_values(diags_, *in_.type, *in_.parameters, given, who())
+                                                  : parameter_values(diags_, *in_.type, given, who());
     if (!values) return std::nullopt;
     Scope plates;
     const auto scope = section_scope(diags_, *in_.type, *values, given.span, &plates);

@@ -46,6 +46,7 @@ struct SectionInputs {
   const ast::BlockSection* section = nullptr;
   const ast::Fields* values = nullptr;  // the section's values if not its own (a standard member's)
   const ast::Section* type = nullptr;
+  const SectionParameters* parameters = nullptr;  // the type's, checked once (none: checked here)
   const ast::Rules* rules = nullptr;
   const job::Program* program = nullptr;
   const Kinematics* robot = nullptr;  // the section's robot system

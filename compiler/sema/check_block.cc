@@ -106,15 +106,22 @@ void check_block(Workspace& ws, const ast::Block& b) {
   const bool units_ok = check_table_units(ws, b);
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
+  // Each section type's parameters, checked once for the block's sections of the type (what
+  // is wrong with them would be said once all the same: the sink drops repeated messages).
+  std::map<const ast::Section*, std::optional<SectionParameters>> parameters;
   for (const ast::BlockSection& s : b.sections) {
     if (const auto [it, inserted] = ids.emplace(section_id_key(s.id.text), &s.id); !inserted) {
       report_id_collision(diags, s.id, *it->second);
     }
     const Declared<ast::Section> type = section_named(ws, s.type);
     if (type && units_ok) {
-      const std::string who = fmt::format("section '{}'", s.id.text);
-      if (auto values = parameter_values(diags, *type.decl, s.values, who)) {
-        section_scope(diags, *type.decl, *values, s.values.span);
+      auto [checked, first] = parameters.try_emplace(type.decl);
+      if (first) checked->second = checked_parameters(diags, *type.decl);
+      if (checked->second) {
+        const std::string who = fmt::format("section '{}'", s.id.text);
+        if (auto values = parameter_values(diags, *type.decl, *checked->second, s.values, who)) {
+          section_scope(diags, *type.decl, *values, s.values.span);
+        }
       }
     }
     if (robots_checked.insert(s.robot.text).second) {

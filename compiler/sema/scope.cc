@@ -33,14 +33,8 @@ void names_read(const ast::Expr& e, std::vector<std::string>* names) {
       e.node);
 }
 
-struct ParamInfo {
-  const ast::Param* decl = nullptr;
-  Dimension dimension;
-  std::optional<double> low, high, default_value;
-};
-
-std::optional<ParamInfo> check_param(Diagnostics& diags, const ast::Param& p) {
-  ParamInfo info;
+std::optional<ParameterInfo> check_param(Diagnostics& diags, const ast::Param& p) {
+  ParameterInfo info;
   info.decl = &p;
   const std::optional<Dimension> d = dimension_named(p.dimension.text);
   if (!d) {
@@ -76,7 +70,7 @@ std::optional<ParamInfo> check_param(Diagnostics& diags, const ast::Param& p) {
 }
 
 // The value a parameter takes when no section gives one: for checking the expressions.
-Value sample(const ParamInfo& p) {
+Value sample(const ParameterInfo& p) {
   if (p.default_value) return Value::number(*p.default_value, p.dimension);
   if (p.low) return Value::number(0.5 * (*p.low + *p.high), p.dimension);
   return Value::number(1, p.dimension);
@@ -97,17 +91,19 @@ Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string w
       });
 }
 
-std::map<std::string, ParamInfo> params_of(Diagnostics& diags, const ast::Section& s, bool* ok) {
-  std::map<std::string, ParamInfo> out;
+}  // namespace
+
+std::optional<SectionParameters> checked_parameters(Diagnostics& diags, const ast::Section& s) {
+  SectionParameters out;
+  bool ok = true;
   for (const ast::SectionItem& item : s.items) {
     const ast::Param* p = std::get_if<ast::Param>(&item);
     if (p == nullptr) continue;
-    if (auto info = check_param(diags, *p)) out.emplace(p->name.text, *info); else *ok = false;
+    if (auto info = check_param(diags, *p)) out.emplace(p->name.text, *info); else ok = false;
   }
+  if (!ok) return std::nullopt;
   return out;
 }
-
-}  // namespace
 
 std::optional<Dimension> dimension_named(const std::string& name) {
   if (name == "length") return kLength;
@@ -131,9 +127,8 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
     const ast::Param* p = std::get_if<ast::Param>(&item);
     return p == nullptr || values.count(p->name.text) > 0;
   });
-  bool ok = true;
-  const std::map<std::string, ParamInfo> params = every_value ? std::map<std::string, ParamInfo>() : params_of(diags, s, &ok);
-  if (!ok) return std::nullopt;
+  const std::optional<SectionParameters> params = every_value ? SectionParameters() : checked_parameters(diags, s);
+  if (!params) return std::nullopt;
   const std::string where = fmt::format("section type '{}'", s.name.text);
   Scope scope;
   NameSet names(diags, "name");
@@ -144,7 +139,7 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
           if constexpr (std::is_same_v<T, ast::Param>) {
             if (!names.add(i.name)) return;
             const auto given = values.find(i.name.text);
-            scope[i.name.text] = given != values.end() ? given->second : sample(params.at(i.name.text));
+            scope[i.name.text] = given != values.end() ? given->second : sample(params->at(i.name.text));
           } else if constexpr (std::is_same_v<T, ast::Let>) {
             if (!names.add(i.name)) return;
             Evaluator eval = scoped_evaluator(diags, scope, where);
@@ -225,10 +220,15 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
 
 std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
                                                              const ast::Fields& fields, std::string_view who) {
+  const std::optional<SectionParameters> params = checked_parameters(diags, s);
+  if (!params) return std::nullopt;
+  return parameter_values(diags, s, *params, fields, who);
+}
+
+std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
+                                                             const SectionParameters& params, const ast::Fields& fields,
+                                                             std::string_view who) {
   const int errors = diags.error_count();
-  bool ok = true;
-  const std::map<std::string, ParamInfo> params = params_of(diags, s, &ok);
-  if (!ok) return std::nullopt;
   std::map<std::string, Value> values;
   Evaluator eval = constant_evaluator(diags);
   std::map<std::string, Span> given;
@@ -252,7 +252,7 @@ std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags,
       diags.error(DiagId::E0302, f.key.span, fmt::format("'{}' needs one value", f.key.text));
       continue;
     }
-    const ParamInfo& info = p->second;
+    const ParameterInfo& info = p->second;
     const auto v = eval.quantity(*f.value, info.dimension, fmt::format("'{}'", f.key.text));
     if (!v) continue;
     if (info.low && (*v < *info.low || *v > *info.high)) {
@@ -294,7 +294,7 @@ std::optional<std::vector<ParameterRange>> parameter_ranges(Diagnostics& diags, 
   for (const ast::SectionItem& item : section.items) {
     const ast::Param* p = std::get_if<ast::Param>(&item);
     if (p == nullptr) continue;
-    const std::optional<ParamInfo> info = check_param(diags, *p);
+    const std::optional<ParameterInfo> info = check_param(diags, *p);
     if (!info) {
       ok = false;
       continue;

@@ -17,9 +17,27 @@
 
 namespace weldc {
 
+// A section type's parameter as checked: its dimension, and its range and default in
+// canonical units.
+struct ParameterInfo {
+  const ast::Param* decl = nullptr;
+  Dimension dimension;
+  std::optional<double> low, high, default_value;
+};
+using SectionParameters = std::map<std::string, ParameterInfo>;
+
+// A section type's parameters, each with a known dimension, a range that is not empty and a
+// default within it; nothing after reporting what is wrong. The same for every section of
+// the type: checked once, it serves them all.
+std::optional<SectionParameters> checked_parameters(Diagnostics& diags, const ast::Section& section);
+
 // A section's parameter values from `name = value` fields: known, of their dimension,
 // within range, and complete (defaults fill in). `who` names the giver in messages.
 std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& section,
+                                                             const ast::Fields& fields, std::string_view who);
+// The same against the type's parameters checked already.
+std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& section,
+                                                             const SectionParameters& parameters,
                                                              const ast::Fields& fields, std::string_view who);
 
 // The names a section type's expressions see, with values: its parameters (bound to

@@ -22,6 +22,7 @@
 #include "compiler/driver/build_cache.h"
 #include "compiler/driver/compile.h"
 #include "compiler/driver/fmt.h"
+#include "compiler/driver/test_files.h"
 #include "compiler/front/format_testing.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/section_job.h"
@@ -63,12 +64,10 @@ std::map<std::string, std::string> output_tree(const fs::path& dir) {
   return out;
 }
 
-// A folder of its own for each test: ctest runs them as parallel processes.
+// A folder of its own for each test, not made yet: the compile makes it.
 fs::path scratch() {
-  const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("weldc-compile-") + test->name() + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = testing_files::scratch("weldc-compile");
+  fs::remove(dir);
   return dir;
 }
 

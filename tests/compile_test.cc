@@ -47,20 +47,34 @@ std::string read(const fs::path& path) {
 }
 
 // Every file under `dir`, by its path relative to it.
+// Every file in `dir`, but the output folder's block list: it describes the folders as the
+// file system holds them (inodes and times), which no two builds share.
 std::map<std::string, std::string> tree(const fs::path& dir) {
   std::map<std::string, std::string> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read(e.path());
+    if (e.is_regular_file() && e.path() != dir / kBlockListFile) out[fs::relative(e.path(), dir).string()] = read(e.path());
   }
   return out;
+}
+
+// The names in `dir`, but the block list.
+std::vector<std::string> folders_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename() != kBlockListFile) names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 // The same less the incremental builds' cache file, whose keys tell apart what was compiled
 // from other files (a table and a .weld manifest, a file and its formatted copy).
 std::map<std::string, std::string> output_tree(const fs::path& dir) {
   std::map<std::string, std::string> out = tree(dir);
-  std::erase_if(out, [](const auto& file) { return fs::path(file.first).filename() == kBuildCacheFile; });
+  std::erase_if(out, [](const auto& file) {
+    return fs::path(file.first).filename() == kBuildCacheFile;
+  });
   return out;
 }
 
@@ -494,7 +508,7 @@ TEST(CompileOutput, AHalfDoneSwapOfAnEarlierRunIsUndoneNotDeleted) {
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(tree(out / "SWAP"), good);
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1) << "no hidden folder left";
+  EXPECT_EQ(folders_in(out), std::vector<std::string>{"SWAP"}) << "no hidden folder left";
   fs::remove(manifest);
 }
 
@@ -566,7 +580,7 @@ TEST(CompileOutput, WithoutTheExchangeTwoRenamesStillLeaveTheOldOutputOrTheNew) 
   NoExchangeDisk working(false);
   EXPECT_EQ(compile({small_manifest(out, 2).string()}, out, 2, &working, {"ref"}, false).code, 0);
   expect_folder_is_its_index(out / "SWAP");
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1) << "no hidden folder left";
+  EXPECT_EQ(folders_in(out), std::vector<std::string>{"SWAP"}) << "no hidden folder left";
   fs::remove(manifest);
 }
 

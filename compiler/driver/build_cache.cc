@@ -18,8 +18,6 @@ constexpr int kCacheFormat = 3;
 
 std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h.high64, h.low64); }
 
-std::string content_hash(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
-
 // What the cache file says of a file it remembers, and whether a file read back is that one.
 Json file_hash(const std::string& contents) { return Json{{"bytes", contents.size()}, {"xxh3", content_hash(contents)}}; }
 
@@ -337,6 +335,40 @@ std::optional<CachedSection> reuse_record(const Json& record, const std::string&
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+}
+
+std::string content_hash(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
+
+std::string block_list_file(const BlockList& list) {
+  // A block a line: a ship's 380 are read back in a few milliseconds.
+  std::string text = fmt::format("{{\"format\": {},\n\"run\": \"{}\",\n\"blocks\": [", kCacheFormat, list.run);
+  bool first = true;
+  for (const auto& [name, block] : list.blocks) {
+    text += first ? "\n" : ",\n";
+    first = false;
+    text += Json{{"block", name}, {"text", block.text}, {"sections", block.sections}, {"folder", block.folder}}.dump();
+  }
+  text += "\n]}\n";
+  return text;
+}
+
+std::optional<BlockList> read_block_list(const std::string& text) {
+  const Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!file.is_object() || file.value("format", Json()) != kCacheFormat || !file.value("run", Json()).is_string() ||
+      !file.value("blocks", Json()).is_array()) {
+    return std::nullopt;
+  }
+  BlockList list;
+  list.run = file["run"].get<std::string>();
+  for (const Json& b : file["blocks"]) {
+    if (!b.is_object() || !b.value("block", Json()).is_string() || !b.value("text", Json()).is_string() ||
+        !b.value("sections", Json()).is_number_unsigned() || !b.value("folder", Json()).is_string()) {
+      return std::nullopt;
+    }
+    list.blocks[b["block"].get<std::string>()] = {b["text"].get<std::string>(), b["sections"].get<size_t>(),
+                                                  b["folder"].get<std::string>()};
+  }
+  return list;
 }
 
 }  // namespace weldc

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,8 @@ class SectionKeys {
   static std::optional<SectionKeys> make(const Workspace& ws, const std::vector<int>& manifests,
                                          const std::string& options);
   std::string key(const ast::Block& block, const ast::BlockSection& section) const;
+  // The digest every key starts from: weldc, the options and every input but the blocks.
+  const std::string& run() const { return prefix_; }
 
  private:
   const Workspace* ws_ = nullptr;
@@ -118,5 +121,29 @@ IndexEntries index_entries(const std::string& index_json);
 // as its record says (the section is then compiled again).
 bool reuse_entries(SectionOutput& output, const std::string& section, const nlohmann::ordered_json& record,
                    const IndexEntries& old_index);
+
+// The output folder's list of the blocks that can be passed over unread: a block whose text
+// is the same, in a run whose every other input is (`run`), and whose folder is as the file
+// system described it when it was written, is not parsed, resolved or looked into again.
+// Only blocks that compiled every section without a message are listed, in a run that gave
+// none outside its blocks: nothing is then lost by not compiling them.
+inline constexpr const char* kBlockListFile = ".weldc-blocks.json";
+
+struct ListedBlock {
+  std::string text;     // the hash of the block's declaration as written
+  size_t sections = 0;  // all compiled
+  std::string folder;   // the hash of describe_folder() of its output folder
+};
+struct BlockList {
+  std::string run;
+  std::map<std::string, ListedBlock> blocks;  // by name
+};
+
+// The hash a block's text is listed by, and a folder's description by.
+std::string content_hash(std::string_view bytes);
+
+std::string block_list_file(const BlockList& list);
+// None for a file that is not one (an older weldc's, damaged, edited): nothing is passed over.
+std::optional<BlockList> read_block_list(const std::string& text);
 
 }  // namespace weldc

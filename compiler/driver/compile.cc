@@ -562,7 +562,9 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
 }
 
 struct BlockWork {
-  const ast::Block* block = nullptr;
+  const ast::Block* block = nullptr;  // none for a block passed over unread
+  const Workspace::SkippedBlock* skipped = nullptr;  // that block
+  std::string folder_hash;  // its folder's description's hash, as checked
   size_t sections = 0;
   std::vector<Work> work;  // a section each, in manifest order, while the block is compiled
   std::vector<Diagnostic> messages;  // then what its sections said, in manifest order
@@ -575,6 +577,10 @@ struct BlockWork {
   std::optional<OldBuild> old;  // what the old output's cache file says
   Json report;        // weldc simulate: the block's jobs as simulated
   std::string view_error;  // --view: why its page was not written
+
+  const std::string& name() const { return block ? block->name.text : skipped->name; }
+  // Where it is in its manifest (a table's block has no span of its own; its name has one).
+  Span place() const { return block ? block->name.span : skipped->span; }
 
   // Once the block is written: its sections' messages kept, the rest let go.
   void keep_messages_only() {
@@ -717,8 +723,87 @@ WeldingPostures welding_postures(Workspace& ws, const std::vector<int>& manifest
   return out;
 }
 
-int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
-                std::ostream& err) {
+namespace {
+
+// The list of blocks an incremental compile may pass over unread, as the output folder has it.
+struct OldBlockList {
+  std::string text;  // the file, to write it again only when it changes
+  BlockList list;
+};
+
+// The blocks of the files given, in the order the files have them: those parsed and those
+// passed over.
+std::vector<BlockWork> blocks_in_order(const Workspace& ws, const std::vector<int>& given,
+                                       const std::vector<const ast::Block*>& parsed) {
+  std::vector<BlockWork> blocks;
+  for (const ast::Block* b : parsed) blocks.emplace_back().block = b;
+  for (const int source : given) {
+    for (const Workspace::SkippedBlock& b : ws.skipped_blocks(source)) blocks.emplace_back().skipped = &b;
+  }
+  auto order = [&](const BlockWork& bw) {
+    const Span s = bw.place();
+    return std::pair(std::find(given.begin(), given.end(), s.file) - given.begin(), s.begin);
+  };
+  std::stable_sort(blocks.begin(), blocks.end(), [&](const BlockWork& a, const BlockWork& b) { return order(a) < order(b); });
+  return blocks;
+}
+
+// Whether the blocks passed over unread can be, now that the rest is parsed: the run's other
+// inputs as when they were listed, no two blocks of the files sharing a folder, and every
+// passed-over block's folder as it was written. Each one's folder hash is noted.
+bool passed_over_rightly(const Workspace& ws, const std::vector<int>& given, const BlockList& listed,
+                         const std::string& run, std::vector<BlockWork>& blocks, Disk& disk, const std::string& out_dir,
+                         int threads) {
+  if (run != listed.run) return false;
+  std::set<std::string> folders;
+  for (const int source : given) {
+    for (const ast::Declaration& decl : ws.file(source)->declarations) {
+      const ast::Block* b = std::get_if<ast::Block>(&decl);
+      if (b != nullptr && !folders.insert(section_id_key(file_stem(b->name.text))).second) return false;
+    }
+    for (const Workspace::SkippedBlock& b : ws.skipped_blocks(source)) {
+      if (!folders.insert(section_id_key(file_stem(b.name))).second) return false;
+    }
+  }
+  std::atomic<bool> intact{true};
+  parallel_for(blocks.size(), threads, [&](size_t i) {
+    BlockWork& bw = blocks[i];
+    if (!bw.skipped || !intact) return;
+    const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
+    bw.folder_hash = described ? content_hash(*described) : "";
+    if (!described || bw.folder_hash != listed.blocks.at(bw.name()).folder) intact = false;
+  });
+  return intact;
+}
+
+// What the output folder's block list is to say after this run: the blocks passed over as
+// they were, and each block written or left as it was whose sections all compiled without a
+// message (none for a run with messages of its own: see BlockList).
+BlockList block_list_after(const Workspace& ws, const std::string& run, const std::vector<BlockWork>& blocks,
+                           const BlockList* listed, Disk& disk, const std::string& out_dir) {
+  BlockList list{run, {}};
+  for (const BlockWork& bw : blocks) {
+    if (bw.skipped) {
+      list.blocks[bw.name()] = {listed->blocks.at(bw.name()).text, bw.sections, bw.folder_hash};
+      continue;
+    }
+    const SourceFile& file = ws.sources().file(bw.place().file);
+    const bool clean = bw.written && bw.messages.empty() && bw.output_notes.warnings.empty() &&
+                       bw.compiled == static_cast<int>(bw.sections);
+    if (!clean || std::filesystem::path(file.path()).extension() == ".csv") continue;
+    const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
+    if (!described) continue;
+    const std::string_view text = std::string_view(file.text()).substr(bw.block->span.begin, bw.block->span.end - bw.block->span.begin);
+    list.blocks[bw.name()] = {content_hash(text), bw.sections, content_hash(*described)};
+  }
+  return list;
+}
+
+// One compile. With `pass_over`, the blocks the old block list names are passed over unread
+// where their text is as listed; none (nothing written, nothing said) when that turns out not
+// to hold, for the caller to compile again reading every block.
+std::optional<int> compile_blocks(const std::vector<std::string>& paths, const CompileOptions& options, Disk& disk,
+                                  const OldBlockList* old_list, bool pass_over, std::ostream& out, std::ostream& err) {
   std::vector<const Backend*> targets;
   for (const std::string& name : options.targets) {
     const Backend* b = backend_named(name);
@@ -745,6 +830,12 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options.common));
   ws.set_parse_threads(threads);
+  if (pass_over) {
+    ws.set_block_filter([&](std::string_view name, std::string_view text) {
+      const auto it = old_list->list.blocks.find(std::string(name));
+      return it != old_list->list.blocks.end() && it->second.text == content_hash(text);
+    });
+  }
   std::vector<int> given;
   for (const std::string& path : paths) given.push_back(ws.load(path));
   auto report = [&] {
@@ -761,7 +852,9 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   Resources resources(ws, given, options);
   // A table that lacks a parameter's column: a warning, or (--strict) no output for it.
   ws.set_strict_tables(options.common.strict);
-  const bool manifests = !resources.blocks.empty();
+  bool passed_over = false;  // some blocks were not parsed: the old block list names them
+  for (const int source : given) passed_over = passed_over || !ws.skipped_blocks(source).empty();
+  const bool manifests = !resources.blocks.empty() || passed_over;
   std::erase_if(resources.blocks, [&](const ast::Block* b) {
     const bool columns = check_table_columns(ws, *b);
     return !check_table_units(ws, *b) || !columns;
@@ -772,10 +865,9 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
         "weldc compile MANIFEST: a .weld file with a 'block', or a .csv table";
   }
 
-  RealDisk real_disk;
-  Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
   std::string error;
-  if (!resources.blocks.empty() && !options.report_only && !disk.make_dirs(options.out_dir, &error)) {
+  const bool any_blocks = !resources.blocks.empty() || passed_over;
+  if (any_blocks && !options.report_only && !disk.make_dirs(options.out_dir, &error)) {
     diags.error(DiagId::E0709, {}, error);
     report();
     return 1;
@@ -793,7 +885,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   });
   // Two runs writing into one folder would write the same hidden folders: the second waits.
   std::unique_ptr<Disk::Hold> hold;
-  if (!resources.blocks.empty() && !options.report_only) {
+  if (any_blocks && !options.report_only) {
     hold = disk.hold_folder(options.out_dir, [&] {
       fmt::print(err, "weldc: waiting for another weldc that is writing into '{}'\n", options.out_dir);
       err.flush();
@@ -815,16 +907,29 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   }
   const bool keep_jobs = options.report_only || !options.view_dir.empty();
 
+  std::vector<BlockWork> blocks = blocks_in_order(ws, given, resources.blocks);
+  if (passed_over &&
+      (!incremental || !incremental->reuse ||
+       !passed_over_rightly(ws, given, old_list->list, incremental->keys.run(), blocks, disk, options.out_dir, threads))) {
+    return std::nullopt;
+  }
+
   // Resolving fills the shared caches (each program lowered, each robot system loaded, their
   // messages said once), so it is done first, serially and in manifest order, for the same
   // messages in the same order on any thread count. Its sections are dropped and resolved again,
   // from the caches, when their block is compiled: a ship's sections are never all in memory.
-  std::vector<BlockWork> blocks(resources.blocks.size());
-  size_t total = 0;
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    blocks[b].block = resources.blocks[b];
-    blocks[b].sections = resolve_block(*blocks[b].block, resources, options.section).size();
-    total += blocks[b].sections;
+  size_t total = 0, sections_passed_over = 0;
+  for (BlockWork& bw : blocks) {
+    if (bw.skipped) {
+      // Its sections all compiled, as they were: the folder is what this run would write.
+      bw.sections = old_list->list.blocks.at(bw.name()).sections;
+      bw.compiled = bw.reused = static_cast<int>(bw.sections);
+      bw.written = bw.unchanged = true;
+      sections_passed_over += bw.sections;
+    } else {
+      bw.sections = resolve_block(*bw.block, resources, options.section).size();
+    }
+    total += bw.sections;
   }
   std::mutex resolving;
   auto resolve = [&](BlockWork& bw) {
@@ -839,7 +944,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   if (!options.section.empty() && total == 0 && !resources.blocks.empty()) {
     diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }
-  std::atomic<size_t> done{0};
+  std::atomic<size_t> done{sections_passed_over};
   // A block's sections resolved, their keys, and what its old output's cache file says of them.
   auto prepare_block = [&](BlockWork& bw) {
     resolve(bw);
@@ -940,12 +1045,14 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   if (blocks.size() >= static_cast<size_t>(threads)) {
     // A ship: a block per thread at a time, so that only that many are in memory.
     parallel_for(blocks.size(), threads, [&](size_t b) {
+      if (blocks[b].skipped) return;
       prepare_block(blocks[b]);
       for (Work& w : blocks[b].work) compile_block_section(blocks[b], w);
       finish_block(blocks[b]);
     }, progress);
   } else {
     for (BlockWork& bw : blocks) {
+      if (bw.skipped) continue;
       prepare_block(bw);
       parallel_for(bw.work.size(), threads, [&](size_t i) { compile_block_section(bw, bw.work[i]); }, progress);
       finish_block(bw);
@@ -953,12 +1060,28 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   }
   if (options.progress) fmt::print(err, "\r\x1b[K");
 
+  // The block list as this run leaves the folder. Messages of the run's own (not its blocks')
+  // would not be said again by a run that passes blocks over: then none is listed.
+  if (incremental && any_blocks && options.view_dir.empty() && options.section.empty()) {
+    const std::filesystem::path path = std::filesystem::path(options.out_dir) / kBlockListFile;
+    const BlockList list = diags.all().empty() ? block_list_after(ws, incremental->keys.run(), blocks,
+                                                                  old_list ? &old_list->list : nullptr, disk, options.out_dir)
+                                               : BlockList{};
+    const std::string text = block_list_file(list);
+    std::string ignored;  // a list not written costs the next run its time, nothing else
+    if (list.blocks.empty()) {
+      if (old_list != nullptr) disk.remove_all(path, &ignored);
+    } else if (old_list == nullptr || text != old_list->text) {
+      write_file_atomically(disk, path, text, &ignored);
+    }
+  }
+
   std::string summary;
   bool refused = false;
   Json reports = Json::array();
   for (const BlockWork& bw : blocks) {
     for (const Diagnostic& d : bw.messages) diags.report(d);
-    const std::string& name = bw.block->name.text;
+    const std::string& name = bw.name();
     if (!bw.view_error.empty()) diags.error(DiagId::E0709, bw.block->name.span, bw.view_error);
     if (options.report_only) {
       if (bw.compiled < static_cast<int>(bw.sections)) refused = true;
@@ -987,6 +1110,26 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
     if (options.common.format == OutputFormat::kText) out << summary;
   }
   return diags.has_errors() || refused ? 1 : 0;
+}
+
+}  // namespace
+
+int run_compile(const std::vector<std::string>& paths, const CompileOptions& options, std::ostream& out,
+                std::ostream& err) {
+  RealDisk real_disk;
+  Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
+  std::optional<OldBlockList> old_list;
+  if (!options.report_only) {
+    if (std::optional<std::string> text = disk.read_file(std::filesystem::path(options.out_dir) / kBlockListFile)) {
+      old_list.emplace(OldBlockList{std::move(*text), read_block_list(*text).value_or(BlockList{})});
+    }
+  }
+  // Blocks are passed over unread only where every one of them would be reused in any case.
+  if (old_list && !old_list->list.blocks.empty() && !options.rebuild && options.view_dir.empty() &&
+      options.section.empty()) {
+    if (const std::optional<int> code = compile_blocks(paths, options, disk, &*old_list, true, out, err)) return *code;
+  }
+  return *compile_blocks(paths, options, disk, old_list ? &*old_list : nullptr, false, out, err);
 }
 
 int run_simulate(const std::vector<std::string>& files, CompileOptions options, std::ostream& out, std::ostream& err) {

@@ -1,11 +1,14 @@
 #include "compiler/driver/output.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <stdio.h>  // renameat2
 #include <sys/file.h>
 #include <unistd.h>
@@ -72,6 +75,52 @@ std::optional<std::string> RealDisk::read_file(const fs::path& path) {
   }
   ::close(fd);
   return contents;
+}
+
+namespace {
+
+// Adds to `entries` a line for each thing in the open folder `fd` (closed here) and, within
+// each folder in it, for each of its own: a stat a thing, by name relative to its folder.
+bool describe_entries(int fd, const std::string& prefix, std::vector<std::string>& entries) {
+  DIR* dir = ::fdopendir(fd);
+  if (dir == nullptr) {
+    ::close(fd);
+    return false;
+  }
+  bool ok = true;
+  while (const dirent* e = ::readdir(dir)) {
+    const std::string_view name = e->d_name;
+    if (name == "." || name == "..") continue;
+    struct stat st {};
+    if (::fstatat(::dirfd(dir), e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0) {
+      ok = false;
+      break;
+    }
+    const std::string path = prefix + e->d_name;
+    entries.push_back(fmt::format("{}\t{:o} {} {} {}.{:09} {}.{:09}", path, st.st_mode, st.st_size, st.st_ino,
+                                  st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec, st.st_ctim.tv_nsec));
+    if (S_ISDIR(st.st_mode)) {
+      const int sub = ::openat(::dirfd(dir), e->d_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+      if (sub < 0 || !describe_entries(sub, path + "/", entries)) {
+        ok = false;
+        break;
+      }
+    }
+  }
+  ::closedir(dir);
+  return ok;
+}
+
+}  // namespace
+
+std::optional<std::string> RealDisk::describe_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  std::vector<std::string> entries;
+  if (fd < 0 || !describe_entries(fd, "", entries)) return std::nullopt;
+  std::sort(entries.begin(), entries.end());  // the order readdir gives may change
+  std::string description;
+  for (const std::string& e : entries) description += e + "\n";
+  return description;
 }
 
 namespace {

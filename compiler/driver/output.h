@@ -25,6 +25,12 @@ class Disk {
   virtual bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) = 0;
   // A file's contents; none if it cannot be read (an incremental build then compiles anew).
   virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
+  // What the folder `dir` holds as the file system describes it, every file and folder in it
+  // (names, kinds, sizes, inodes, modification and change times, to the nanosecond), as one
+  // text; none if it cannot be listed. Two equal descriptions, one taken after weldc wrote the
+  // folder, mean that nothing in it was written, added, removed or renamed meanwhile: the
+  // change time is the kernel's, which no tool sets back.
+  virtual std::optional<std::string> describe_folder(const std::filesystem::path& dir) = 0;
   // Makes what was written durable, as far as the disk keeps its word: `sync` a file or a
   // folder's entries (fsync), `sync_file_system` everything written to the file system that
   // holds `path` (syncfs), one call for all of a block's files.
@@ -55,6 +61,7 @@ class RealDisk : public Disk {
   bool make_dirs(const std::filesystem::path& dir, std::string* error) override;
   bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) override;
   std::optional<std::string> read_file(const std::filesystem::path& path) override;
+  std::optional<std::string> describe_folder(const std::filesystem::path& dir) override;
   bool sync(const std::filesystem::path& path, std::string* error) override;
   bool sync_file_system(const std::filesystem::path& path, std::string* error) override;
   bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
@@ -73,6 +80,7 @@ class DiscardingDisk : public Disk {
   bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
   bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
   std::optional<std::string> read_file(const std::filesystem::path&) override { return std::nullopt; }
+  std::optional<std::string> describe_folder(const std::filesystem::path&) override { return std::nullopt; }
   bool sync(const std::filesystem::path&, std::string*) override { return true; }
   bool sync_file_system(const std::filesystem::path&, std::string*) override { return true; }
   bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }

@@ -668,7 +668,104 @@ std::vector<uint32_t> cuts_of(std::string_view text, int threads) {
   return cuts;
 }
 
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The parsed stretches put together, in order, their trivia too.
+void join(std::vector<ast::File>& files, std::vector<TriviaSink>& trivia, ast::File& out, TriviaSink& out_trivia) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::move(files[i].imports.begin(), files[i].imports.end(), std::back_inserter(out.imports));
+    std::move(files[i].declarations.begin(), files[i].declarations.end(), std::back_inserter(out.declarations));
+    out_trivia.by_offset.merge(trivia[i].by_offset);
+  }
+}
+
+// Parses the stretches [first, second) at once; true, with the tree and trivia of them all in
+// `out` and `trivia`, when every one parsed without a message (untouched otherwise).
+bool parse_stretches(const SourceFile& file, int source, const std::vector<std::pair<uint32_t, uint32_t>>& stretches,
+                     int threads, ast::File& out, TriviaSink& trivia) {
+  std::vector<ast::File> files(stretches.size());
+  std::vector<TriviaSink> trivias(stretches.size(), TriviaSink{source, {}});
+  std::vector<char> clean(stretches.size(), 0);
+  parallel_for(stretches.size(), threads, [&](size_t i) {
+    Diagnostics diags;
+    clean[i] = parse_stretch(file, source, stretches[i].first, stretches[i].second, files[i], trivias[i], diags) &&
+               diags.all().empty() && diags.error_count() == 0;
+  });
+  if (std::find(clean.begin(), clean.end(), 0) != clean.end()) return false;
+  join(files, trivias, out, trivia);
+  return true;
+}
+
+std::optional<ast::File> finish(ast::File out, TriviaSink& trivia) {
+  out.trivia.reserve(trivia.by_offset.size());
+  for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));
+  return out;
+}
+
 }  // namespace
+
+std::vector<BlockExtent> block_extents(std::string_view text) {
+  std::vector<BlockExtent> found;
+  constexpr std::string_view kKeyword = "block";
+  for (size_t at = 0; at < text.size(); ++at) {
+    at = text.find(kKeyword, at);
+    if (at == text.npos) break;
+    const size_t after = at + kKeyword.size();
+    if ((at > 0 && text[at - 1] != '\n') || (after < text.size() && is_name_char(text[after]))) continue;
+    size_t name = after;
+    while (name < text.size() && (text[name] == ' ' || text[name] == '\t')) ++name;
+    size_t name_end = name;
+    while (name_end < text.size() && is_name_char(text[name_end])) ++name_end;
+    if (name_end == name) continue;
+    // To the brace that closes the block's first; a string or a comment ends with its line.
+    int depth = 0;
+    bool opened = false, in_string = false, in_comment = false;
+    size_t end = name_end;
+    for (; end < text.size(); ++end) {
+      const char c = text[end];
+      if (c == '\n') {
+        if (in_string) break;  // not a string the grammar takes: leave the block in
+        in_comment = false;
+        if (text.compare(end + 1, kKeyword.size(), kKeyword) == 0) break;  // the next block: this one is open
+        continue;
+      }
+      if (in_comment) continue;
+      if (in_string) {
+        if (c == '\\') ++end;
+        else if (c == '"') in_string = false;
+        continue;
+      }
+      if (c == '"') in_string = true;
+      else if (c == '/' && end + 1 < text.size() && text[end + 1] == '/') in_comment = true;
+      else if (c == '{') ++depth, opened = true;
+      else if (c == '}' && --depth == 0 && opened) break;
+    }
+    if (end >= text.size() || text[end] != '}' || depth != 0) continue;
+    found.push_back({text.substr(name, name_end - name), static_cast<uint32_t>(at), static_cast<uint32_t>(end + 1)});
+    at = end;
+  }
+  return found;
+}
+
+std::optional<ast::File> parse_leaving_out(const SourceManager& sources, int source, Diagnostics& diags, int threads,
+                                           const std::vector<BlockExtent>& leave_out, bool* left_out) {
+  *left_out = false;
+  if (leave_out.empty()) return parse(sources, source, diags, threads);
+  const SourceFile& file = sources.file(source);
+  std::vector<std::pair<uint32_t, uint32_t>> stretches;
+  uint32_t from = 0;
+  for (const BlockExtent& block : leave_out) {
+    stretches.emplace_back(from, block.begin);
+    from = block.end;
+  }
+  stretches.emplace_back(from, static_cast<uint32_t>(file.text().size()));
+  ast::File out;
+  out.source = source;
+  TriviaSink trivia{source, {}};
+  if (!parse_stretches(file, source, stretches, threads, out, trivia)) return parse(sources, source, diags, threads);
+  *left_out = true;
+  return finish(std::move(out), trivia);
+}
 
 std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnostics& diags, int threads) {
   const SourceFile& file = sources.file(source);
@@ -677,42 +774,18 @@ std::optional<ast::File> parse(const SourceManager& sources, int source, Diagnos
   out.source = source;
   TriviaSink trivia{source, {}};
   const std::vector<uint32_t> cuts = cuts_of(file.text(), threads);
-  bool parsed = false;
-  if (cuts.size() > 1) {
-    // The stretches at once, each on its own. Put together when every one parsed without a
-    // message; otherwise the file is parsed again from the start, so that its messages are
-    // exactly a parse on one thread's (the first syntax error, at its place).
-    struct Stretch {
-      ast::File file;
-      TriviaSink trivia;
-      Diagnostics diags;
-      bool parsed = false;
-    };
-    std::vector<Stretch> stretches(cuts.size());
-    parallel_for(stretches.size(), threads, [&](size_t i) {
-      Stretch& s = stretches[i];
-      s.trivia.file = source;
-      s.parsed = parse_stretch(file, source, cuts[i], i + 1 < cuts.size() ? cuts[i + 1] : size, s.file, s.trivia, s.diags);
-    });
-    parsed = std::all_of(stretches.begin(), stretches.end(),
-                         [](const Stretch& s) { return s.parsed && s.diags.all().empty() && s.diags.error_count() == 0; });
-    if (parsed) {
-      for (Stretch& s : stretches) {
-        std::move(s.file.imports.begin(), s.file.imports.end(), std::back_inserter(out.imports));
-        std::move(s.file.declarations.begin(), s.file.declarations.end(), std::back_inserter(out.declarations));
-        trivia.by_offset.merge(s.trivia.by_offset);
-      }
-    }
-  }
-  if (!parsed) {
+  // The stretches at once, each on its own, put together when every one parsed without a
+  // message; otherwise the file is parsed again from the start, so that its messages are
+  // exactly a parse on one thread's (the first syntax error, at its place).
+  std::vector<std::pair<uint32_t, uint32_t>> stretches;
+  for (size_t i = 0; i < cuts.size(); ++i) stretches.emplace_back(cuts[i], i + 1 < cuts.size() ? cuts[i + 1] : size);
+  if (cuts.size() < 2 || !parse_stretches(file, source, stretches, threads, out, trivia)) {
     const int errors_before = diags.error_count();
     if (!parse_stretch(file, source, 0, size, out, trivia, diags) || diags.error_count() > errors_before) {
       return std::nullopt;
     }
   }
-  out.trivia.reserve(trivia.by_offset.size());
-  for (auto& kept : trivia.by_offset) out.trivia.push_back(std::move(kept.second));
-  return out;
+  return finish(std::move(out), trivia);
 }
 
 }  // namespace weldc

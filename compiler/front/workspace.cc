@@ -83,6 +83,7 @@ std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
     if (!where.valid()) {
       const int source = sources_.add(path.string(), "");
       files_.emplace_back();
+      skipped_.emplace_back();
       where = {source, at, at};
     }
     diags_.error(id, where, std::move(message));
@@ -125,6 +126,7 @@ int Workspace::read_data(const fs::path& given) {
 bool Workspace::add_text(const fs::path& path, std::string text, int* source) {
   *source = sources_.add(path.string(), std::move(text));
   files_.emplace_back();
+  skipped_.emplace_back();
   if (const auto bad = first_bad_byte(sources_.file(*source).text())) {
     const uint32_t at = static_cast<uint32_t>(*bad);
     const unsigned char b = sources_.file(*source).text()[at];
@@ -212,8 +214,22 @@ int Workspace::load_file(const fs::path& given, Span from) {
   loaded_[key] = source;
   if (!text_ok) return unread(path);
   const bool table = path.extension() == ".csv";
-  std::optional<ast::File> parsed =
-      table ? parse_csv_manifest(sources_, source, diags_) : parse(sources_, source, diags_, parse_threads_);
+  std::optional<ast::File> parsed;
+  if (table) {
+    parsed = parse_csv_manifest(sources_, source, diags_);
+  } else if (block_filter_ && !from.valid()) {
+    std::vector<BlockExtent> skip = block_extents(sources_.file(source).text());
+    std::erase_if(skip, [&](const BlockExtent& b) {
+      return !block_filter_(b.name, sources_.file(source).text().substr(b.begin, b.end - b.begin));
+    });
+    bool left_out = false;
+    parsed = parse_leaving_out(sources_, source, diags_, parse_threads_, skip, &left_out);
+    if (left_out) {
+      for (const BlockExtent& b : skip) skipped_[source].push_back({std::string(b.name), {source, b.begin, b.end}});
+    }
+  } else {
+    parsed = parse(sources_, source, diags_, parse_threads_);
+  }
   if (!parsed) return unread(path);
   files_[source] = std::make_unique<ast::File>(std::move(*parsed));
   if (table) load_what_a_table_names(*files_[source]);

@@ -6,10 +6,12 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compiler/front/ast.h"
@@ -69,6 +71,16 @@ class Workspace {
   // How many threads may parse one large file (a ship's manifest): every core unless set (by
   // compile's -j); files load one after another whatever it is.
   void set_parse_threads(int threads) { parse_threads_ = threads; }
+  // Blocks that need no parsing (an incremental compile's unchanged ones): a .weld file given
+  // to load() is parsed without each block that `skip` accepts by its name and its text, when
+  // the rest of the file parses without them; skipped_blocks() says which were left out.
+  using BlockFilter = std::function<bool(std::string_view name, std::string_view text)>;
+  void set_block_filter(BlockFilter skip) { block_filter_ = std::move(skip); }
+  struct SkippedBlock {
+    std::string name;
+    Span span;  // the whole declaration
+  };
+  const std::vector<SkippedBlock>& skipped_blocks(int source) const { return skipped_.at(source); }
   // weldc teach: a bound point not taught yet is what is being taught, not an error.
   void set_teaching(bool teaching) { teaching_ = teaching; }
   bool teaching() const { return teaching_; }
@@ -122,6 +134,8 @@ class Workspace {
   FileReader* reader_;
   SourceManager sources_;
   std::vector<std::unique_ptr<ast::File>> files_;  // by source index; they never move
+  BlockFilter block_filter_;
+  std::vector<std::vector<SkippedBlock>> skipped_;  // by source index
   std::map<std::filesystem::path, int> loaded_;  // canonical path -> source index
   std::vector<std::filesystem::path> loading_;   // the import chain being loaded
   Index<ast::Robot> robots_;

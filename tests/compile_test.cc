@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "compiler/driver/build_cache.h"
@@ -1110,6 +1112,82 @@ TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   EXPECT_EQ(err2.str(),
             "weldc compile: error: targets 'tp' and 'tp:r30ib' write the same files: give one of them\n"
             "Run with --help for more information.\n");
+}
+
+// Notes the files read.
+class ReadingDisk : public RealDisk {
+ public:
+  std::optional<std::string> read_file(const fs::path& path) override {
+    read.insert(path.lexically_relative(root).string());
+    return RealDisk::read_file(path);
+  }
+  fs::path root;
+  std::set<std::string> read;
+};
+
+// Two blocks of two sections, the first section's depth given.
+std::string two_blocks(int depth) {
+  return fmt::format("import programs/vertical_fillet\nimport robots/cart01\n"
+                     "block A \"first\" {{\n"
+                     "  section S0 : vertical_fillet {{ depth = {} mm }} robot cart01 // {{ in a comment\n"
+                     "  section S1 : vertical_fillet {{ depth = 305 mm }} robot cart01\n"
+                     "}}\n\n"
+                     "block B \"second, with a brace in its text: }}\" {{\n"
+                     "  section S0 : vertical_fillet {{ depth = 310 mm }} robot cart01\n"
+                     "  section S1 : vertical_fillet {{ depth = 315 mm }} robot cart01\n"
+                     "}}\n",
+                     depth);
+}
+
+// A block of unchanged text, inputs and folder is passed over: its folder is not read, and the
+// output is a clean build's all the same; a change the file system sees in its folder, even one
+// that keeps a file's size and modification time, has it compiled again.
+TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
+  const fs::path out = scratch();
+  const fs::path manifest = out.string() + "-manifest.weld";
+  std::ofstream(manifest) << two_blocks(300);
+  ASSERT_EQ(compile({manifest.string()}, out / "inc", 2, nullptr, {"ref"}, false).code, 0);
+  auto said = [&](const std::string& block, int reused) {
+    return fmt::format("block {}: 2 of 2 sections compiled, {} reused{} -> {}\n", block, reused,
+                       reused == 2 ? ", its folder unchanged" : "", (out / "inc" / block).string());
+  };
+  auto expect_as_clean = [&](const std::string& what) {
+    const CompileRun clean = compile({manifest.string()}, out / "clean", 2, nullptr, {"ref"}, false, true);
+    EXPECT_EQ(tree(out / "inc"), tree(out / "clean")) << what;
+  };
+
+  std::ofstream(manifest) << two_blocks(301);
+  ReadingDisk disk;
+  disk.root = out / "inc";
+  const CompileRun edited = compile({manifest.string()}, out / "inc", 2, &disk, {"ref"}, false);
+  EXPECT_EQ(edited.code, 0) << edited.err;
+  EXPECT_EQ(edited.out, said("A", 1) + said("B", 2));
+  EXPECT_TRUE(disk.read.count("A/.weldc-cache.json"));
+  EXPECT_FALSE(disk.read.count("B/.weldc-cache.json")) << "B is passed over";
+  EXPECT_EQ(disk.read, (std::set<std::string>{kBlockListFile, "A/.weldc-cache.json", "A/cart01/S1.job", "A/index.json"}));
+  expect_as_clean("one section of A changed");
+
+  // A job file of B rewritten in place to the same size, its modification time set back.
+  const fs::path job = out / "inc/B/cart01/S1.job";
+  struct stat before {};
+  ASSERT_EQ(::stat(job.c_str(), &before), 0);
+  std::string text = read(job);
+  text[0] = text[0] == '0' ? '1' : '0';
+  std::fstream(job, std::ios::in | std::ios::out | std::ios::binary) << text;
+  const struct timespec times[2] = {before.st_atim, before.st_mtim};
+  ASSERT_EQ(::utimensat(AT_FDCWD, job.c_str(), times, 0), 0);
+  const CompileRun touched = compile({manifest.string()}, out / "inc", 2, nullptr, {"ref"}, false);
+  EXPECT_EQ(touched.out, said("A", 2) + said("B", 1));
+  expect_as_clean("a job file of B edited by hand");
+
+  // A block added under B's name: the checker says so, as in a clean build.
+  std::ofstream(manifest) << two_blocks(301) << "block B \"again\" {\n}\n";
+  const CompileRun twice = compile({manifest.string()}, out / "inc", 2, nullptr, {"ref"}, false);
+  const CompileRun twice_clean = compile({manifest.string()}, out / "clean2", 2, nullptr, {"ref"}, false);
+  EXPECT_EQ(twice.code, twice_clean.code);
+  EXPECT_EQ(twice.err, twice_clean.err);
+  EXPECT_NE(twice.err.find("block 'B' is declared twice"), std::string::npos) << twice.err;
+  fs::remove(manifest);
 }
 
 }  // namespace

@@ -1121,7 +1121,8 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   std::optional<OldBlockList> old_list;
   if (!options.report_only) {
     if (std::optional<std::string> text = disk.read_file(std::filesystem::path(options.out_dir) / kBlockListFile)) {
-      old_list.emplace(OldBlockList{std::move(*text), read_block_list(*text).value_or(BlockList{})});
+      BlockList list = read_block_list(*text).value_or(BlockList{});
+      old_list.emplace(OldBlockList{std::move(*text), std::move(list)});
     }
   }
   // Blocks are passed over unread only where every one of them would be reused in any case.

@@ -97,8 +97,13 @@ bool describe_entries(int fd, const std::string& prefix, std::vector<std::string
       break;
     }
     const std::string path = prefix + e->d_name;
-    entries.push_back(fmt::format("{}\t{:o} {} {} {}.{:09} {}.{:09}", path, st.st_mode, st.st_size, st.st_ino,
-                                  st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec, st.st_ctim.tv_nsec));
+    // The name, a NUL (no name holds one), then the numbers as they are: compared, not read.
+    const int64_t numbers[] = {st.st_mode,        st.st_size,         static_cast<int64_t>(st.st_ino),
+                               st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec,
+                               st.st_ctim.tv_nsec};
+    std::string& entry = entries.emplace_back(path);
+    entry += '\0';
+    entry.append(reinterpret_cast<const char*>(numbers), sizeof numbers);
     if (S_ISDIR(st.st_mode)) {
       const int sub = ::openat(::dirfd(dir), e->d_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
       if (sub < 0 || !describe_entries(sub, path + "/", entries)) {
@@ -119,7 +124,7 @@ std::optional<std::string> RealDisk::describe_folder(const fs::path& dir) {
   if (fd < 0 || !describe_entries(fd, "", entries)) return std::nullopt;
   std::sort(entries.begin(), entries.end());  // the order readdir gives may change
   std::string description;
-  for (const std::string& e : entries) description += e + "\n";
+  for (const std::string& e : entries) description += e;  // each of a known length after its NUL
   return description;
 }
 

@@ -27,7 +27,7 @@ class Disk {
   virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
   // What the folder `dir` holds as the file system describes it, every file and folder in it
   // (names, kinds, sizes, inodes, modification and change times, to the nanosecond), as one
-  // text; none if it cannot be listed. Two equal descriptions, one taken after weldc wrote the
+  // string of bytes to compare, not to read; none if it cannot be listed. Two equal descriptions, one taken after weldc wrote the
   // folder, mean that nothing in it was written, added, removed or renamed meanwhile: the
   // change time is the kernel's, which no tool sets back.
   virtual std::optional<std::string> describe_folder(const std::filesystem::path& dir) = 0;

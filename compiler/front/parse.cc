@@ -1,6 +1,7 @@
 #include "compiler/front/parse.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -704,6 +705,17 @@ std::optional<ast::File> finish(ast::File out, TriviaSink& trivia) {
 
 }  // namespace
 
+namespace {
+
+// The bytes block_extents looks at: the rest it passes over in a tight loop.
+constexpr std::array<bool, 256> kMatters = [] {
+  std::array<bool, 256> matters{};
+  for (const unsigned char c : {'\n', '"', '\\', '/', '{', '}'}) matters[c] = true;
+  return matters;
+}();
+
+}  // namespace
+
 std::vector<BlockExtent> block_extents(std::string_view text) {
   std::vector<BlockExtent> found;
   constexpr std::string_view kKeyword = "block";
@@ -722,6 +734,8 @@ std::vector<BlockExtent> block_extents(std::string_view text) {
     bool opened = false, in_string = false, in_comment = false;
     size_t end = name_end;
     for (; end < text.size(); ++end) {
+      while (end < text.size() && !kMatters[static_cast<unsigned char>(text[end])]) ++end;
+      if (end == text.size()) break;
       const char c = text[end];
       if (c == '\n') {
         if (in_string) break;  // not a string the grammar takes: leave the block in

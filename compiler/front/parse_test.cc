@@ -166,5 +166,68 @@ TEST(Parse, ALargeFileHasTheSameMessagesOnAnyThreadCount) {
   }
 }
 
+// Blocks as the text alone shows them are the parser's blocks, to the byte, whatever their
+// strings and comments hold; a block the text does not close is not one.
+TEST(Parse, BlockExtentsAreTheParsersBlocks) {
+  const std::string text =
+      "import programs/vertical_fillet\n"
+      "block A \"first\" {\n"
+      "  section S0 : vertical_fillet { depth = 300 mm } robot cart01 // { in a comment\n"
+      "}\n"
+      "robot r \"between two blocks\" {\n}\n"
+      "block B \"a brace } and a \\\" in its text\" {\n"
+      "  section S0 : vertical_fillet { depth = 310 mm } robot cart01\n"
+      "}   // after it\n"
+      "block C {\n}\n";
+  const auto p = parse_text(text);
+  ASSERT_TRUE(p->file) << p->errors();
+  std::vector<std::string> parsed, found;
+  for (const ast::Declaration& d : p->file->declarations) {
+    if (const auto* b = std::get_if<ast::Block>(&d)) parsed.push_back(fmt::format("{} {}-{}", b->name.text, b->span.begin, b->span.end));
+  }
+  for (const BlockExtent& b : block_extents(text)) found.push_back(fmt::format("{} {}-{}", b.name, b.begin, b.end));
+  EXPECT_EQ(found, parsed);
+  EXPECT_EQ(found.size(), 3u);
+  EXPECT_TRUE(block_extents("block A {\n  section S0 : t { } robot r\nblock B {\n}\n").size() == 1u)
+      << "A is not closed before B begins: only B is a block";
+}
+
+// The file parsed around blocks left out is the whole file's tree less those blocks; a file
+// whose other stretches do not parse is parsed whole, with its messages.
+TEST(Parse, LeavingOutBlocksParsesTheRest) {
+  const std::string text = large_manifest();
+  std::vector<BlockExtent> extents = block_extents(text);
+  ASSERT_EQ(extents.size(), 200u);
+  std::vector<BlockExtent> leave_out;
+  for (size_t i = 0; i < extents.size(); ++i) {
+    if (i != 7 && i != 150) leave_out.push_back(extents[i]);
+  }
+  SourceManager sources;
+  Diagnostics diags;
+  const int f = sources.add("test.weld", text);
+  bool left_out = false;
+  const std::optional<ast::File> some = parse_leaving_out(sources, f, diags, 2, leave_out, &left_out);
+  ASSERT_TRUE(some);
+  EXPECT_TRUE(left_out);
+  ASSERT_EQ(some->declarations.size(), 2u);
+  const auto whole = parse_text(text);
+  ASSERT_TRUE(whole->file);
+  ast::File expected;
+  for (const size_t i : {size_t{7}, size_t{150}}) expected.declarations.push_back(std::move(whole->file->declarations[i]));
+  const auto lines = [](const std::string& places) { return places.substr(0, places.find("trivia")); };
+  EXPECT_EQ(lines(places(*some)), lines(places(expected)));
+
+  std::string broken = text;
+  broken.insert(extents[7].begin, "sectoin S999\n");
+  const int g = sources.add("broken.weld", broken);
+  const std::vector<BlockExtent> shifted = block_extents(broken);
+  const std::optional<ast::File> none =
+      parse_leaving_out(sources, g, diags, 2, std::vector<BlockExtent>(shifted.begin() + 8, shifted.end()), &left_out);
+  EXPECT_FALSE(none);
+  EXPECT_FALSE(left_out);
+  EXPECT_EQ(diags.error_count(), 1);
+  EXPECT_NE(render_text(diags, sources).find("broken.weld:"), std::string::npos) << render_text(diags, sources);
+}
+
 }  // namespace
 }  // namespace weldc

@@ -1,7 +1,9 @@
 #include "compiler/front/workspace.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -25,6 +27,16 @@ namespace {
 std::optional<size_t> first_bad_byte(const std::string& text) {
   size_t i = 0;
   while (i < text.size()) {
+    // Eight bytes of plain ASCII at a time: none with its top bit set, none zero.
+    if (i + 8 <= text.size()) {
+      constexpr uint64_t kOnes = 0x0101010101010101, kTops = 0x8080808080808080;
+      uint64_t v = 0;
+      std::memcpy(&v, text.data() + i, sizeof v);
+      if (((v | ((v - kOnes) & ~v)) & kTops) == 0) {
+        i += 8;
+        continue;
+      }
+    }
     const unsigned char b = text[i];
     size_t length = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
     if (b == 0 || length == 0 || i + length > text.size()) return i;

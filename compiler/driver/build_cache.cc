@@ -267,13 +267,29 @@ bool block_files_intact(const OldBuild& old, const ReadOld& read) {
 }
 
 IndexEntries index_entries(const std::string& index_json) {
+  // Read as the text block_files writes, not parsed (a block's index.json is a megabyte): each
+  // entry from a line "    {" to the next line "    }", its section and target on lines of
+  // their own. An entry read wrongly fails its hash in reuse_entries: its section is compiled.
   IndexEntries entries;
-  const Json index = Json::parse(index_json, nullptr, /*allow_exceptions=*/false);
-  if (!index.is_object() || !index.contains("jobs") || !index["jobs"].is_array()) return entries;
-  for (const Json& job : index["jobs"]) {
-    if (job.is_object() && job.value("section", Json()).is_string() && job.value("target", Json()).is_string()) {
-      entries.emplace(std::pair{job["section"].get<std::string>(), job["target"].get<std::string>()}, index_entry(job));
-    }
+  constexpr std::string_view kOpen = "\n    {\n", kClose = "\n    }";
+  for (size_t at = index_json.find(kOpen); at != std::string::npos;) {
+    const size_t begin = at + 1, close = index_json.find(kClose, begin);
+    if (close == std::string::npos) break;
+    const size_t end = close + kClose.size();
+    const std::string_view entry = std::string_view(index_json).substr(begin, end - begin);
+    auto field = [&](std::string_view name) -> std::optional<std::string> {
+      const std::string key = fmt::format("\n      \"{}\": \"", name);
+      const size_t found = entry.find(key);
+      if (found == std::string::npos) return std::nullopt;
+      const size_t value = found + key.size(), quote = entry.find('"', value);
+      if (quote == std::string::npos || entry.substr(value, quote - value).find('\\') != std::string::npos) {
+        return std::nullopt;  // an escape: not a name weldc writes
+      }
+      return std::string(entry.substr(value, quote - value));
+    };
+    const std::optional<std::string> section = field("section"), target = field("target");
+    if (section && target) entries.emplace(std::pair{*section, *target}, std::string(entry));
+    at = index_json.find(kOpen, end);
   }
   return entries;
 }

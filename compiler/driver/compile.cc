@@ -1042,7 +1042,8 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
       err.flush();
     };
   }
-  if (blocks.size() >= static_cast<size_t>(threads)) {
+  const auto to_compile = static_cast<size_t>(std::count_if(blocks.begin(), blocks.end(), [](const BlockWork& bw) { return !bw.skipped; }));
+  if (to_compile >= static_cast<size_t>(threads)) {
     // A ship: a block per thread at a time, so that only that many are in memory.
     parallel_for(blocks.size(), threads, [&](size_t b) {
       if (blocks[b].skipped) return;

@@ -780,21 +780,27 @@ bool passed_over_rightly(const Workspace& ws, const std::vector<int>& given, con
 // they were, and each block written or left as it was whose sections all compiled without a
 // message (none for a run with messages of its own: see BlockList).
 BlockList block_list_after(const Workspace& ws, const std::string& run, const std::vector<BlockWork>& blocks,
-                           const BlockList* listed, Disk& disk, const std::string& out_dir) {
-  BlockList list{run, {}};
-  for (const BlockWork& bw : blocks) {
+                           const BlockList* listed, Disk& disk, const std::string& out_dir, int threads) {
+  std::vector<std::optional<ListedBlock>> listing(blocks.size());
+  parallel_for(blocks.size(), threads, [&](size_t i) {
+    const BlockWork& bw = blocks[i];
     if (bw.skipped) {
-      list.blocks[bw.name()] = {listed->blocks.at(bw.name()).text, bw.sections, bw.folder_hash};
-      continue;
+      listing[i] = {listed->blocks.at(bw.name()).text, bw.sections, bw.folder_hash};
+      return;
     }
     const SourceFile& file = ws.sources().file(bw.place().file);
     const bool clean = bw.written && bw.messages.empty() && bw.output_notes.warnings.empty() &&
                        bw.compiled == static_cast<int>(bw.sections);
-    if (!clean || std::filesystem::path(file.path()).extension() == ".csv") continue;
+    if (!clean || std::filesystem::path(file.path()).extension() == ".csv") return;
     const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
-    if (!described) continue;
-    const std::string_view text = std::string_view(file.text()).substr(bw.block->span.begin, bw.block->span.end - bw.block->span.begin);
-    list.blocks[bw.name()] = {content_hash(text), bw.sections, content_hash(*described)};
+    if (!described) return;
+    const Span span = bw.block->span;
+    listing[i] = {content_hash(std::string_view(file.text()).substr(span.begin, span.end - span.begin)), bw.sections,
+                  content_hash(*described)};
+  });
+  BlockList list{run, {}};
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    if (listing[i]) list.blocks[blocks[i].name()] = std::move(*listing[i]);
   }
   return list;
 }
@@ -1066,7 +1072,8 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
   if (incremental && any_blocks && options.view_dir.empty() && options.section.empty()) {
     const std::filesystem::path path = std::filesystem::path(options.out_dir) / kBlockListFile;
     const BlockList list = diags.all().empty() ? block_list_after(ws, incremental->keys.run(), blocks,
-                                                                  old_list ? &old_list->list : nullptr, disk, options.out_dir)
+                                                                  old_list ? &old_list->list : nullptr, disk,
+                                                                  options.out_dir, threads)
                                                : BlockList{};
     const std::string text = block_list_file(list);
     std::string ignored;  // a list not written costs the next run its time, nothing else

@@ -79,8 +79,8 @@ std::optional<std::string> RealDisk::read_file(const fs::path& path) {
 
 namespace {
 
-// Adds to `entries` a line for each thing in the open folder `fd` (closed here) and, within
-// each folder in it, for each of its own: a stat a thing, by name relative to its folder.
+// Adds to `entries` one for each thing in the open folder `fd` (closed here) and, within each
+// folder in it, for each of its own: one stat a thing, by its name in its folder.
 bool describe_entries(int fd, const std::string& prefix, std::vector<std::string>& entries) {
   DIR* dir = ::fdopendir(fd);
   if (dir == nullptr) {

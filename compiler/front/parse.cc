@@ -703,10 +703,6 @@ std::optional<ast::File> finish(ast::File out, TriviaSink& trivia) {
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // The bytes block_extents looks at: the rest it passes over in a tight loop.
 constexpr std::array<bool, 256> kMatters = [] {
   std::array<bool, 256> matters{};

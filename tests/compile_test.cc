@@ -1156,6 +1156,11 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
     EXPECT_EQ(tree(out / "inc"), tree(out / "clean")) << what;
   };
 
+  auto inode = [](const fs::path& file) {
+    struct stat st {};
+    return ::stat(file.c_str(), &st) == 0 ? st.st_ino : 0;
+  };
+  const ino_t reused_job = inode(out / "inc/A/cart01/S1.job");
   std::ofstream(manifest) << two_blocks(301);
   ReadingDisk disk;
   disk.root = out / "inc";
@@ -1166,6 +1171,7 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
   EXPECT_FALSE(disk.read.count("B/.weldc-cache.json")) << "B is passed over";
   EXPECT_EQ(disk.read, (std::set<std::string>{kBlockListFile, "A/.weldc-cache.json", "A/cart01/S1.job", "A/index.json"}));
   expect_as_clean("one section of A changed");
+  EXPECT_EQ(inode(out / "inc/A/cart01/S1.job"), reused_job) << "a reused job is linked into A's new folder, not rewritten";
 
   // A job file of B rewritten in place to the same size, its modification time set back.
   const fs::path job = out / "inc/B/cart01/S1.job";

@@ -326,6 +326,7 @@ std::optional<CachedSection> reuse_record(const Json& record, const std::string&
     const Json& out = record.at("output");
     if (out.is_null()) return cached;
     SectionOutput& output = cached.output.emplace();
+    output.read_back = true;
     output.program = out.at("program").get<std::string>();
     output.simulated = out.at("simulated").get<bool>();
     output.cycle_s = out.at("cycle_s").get<double>();

@@ -37,6 +37,7 @@ struct SectionOutput {
     std::string entry;               // its entry of index.json, as `index_entry` writes it
   };
   std::vector<Target> targets;
+  bool read_back = false;  // its job files were read from the old folder, each as weldc wrote it
 };
 
 // `json` as dump(2) writes it, its lines after the first moved in by `depth` spaces: the text

@@ -1032,7 +1032,14 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
         }
         files[kBuildCacheFile] = cache_file(records, own);
       }
-      bw.written = replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes);
+      std::set<std::string> unchanged;  // the reused sections' job files, as read back
+      for (const Work& w : bw.work) {
+        if (!w.output || !w.output->read_back) continue;
+        for (const SectionOutput::Target& t : w.output->targets) {
+          for (const OutputFile& f : t.files) unchanged.insert(file_stem(w.section->robot.text) + "/" + f.name);
+        }
+      }
+      bw.written = replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes, unchanged);
     }
     bw.old.reset();
     bw.written = bw.written || bw.unchanged;

@@ -154,6 +154,12 @@ bool RealDisk::rename(const fs::path& from, const fs::path& to, std::string* err
   return !failed(ec, "rename", from, error);
 }
 
+bool RealDisk::link(const fs::path& from, const fs::path& to, std::string* error) {
+  std::error_code ec;
+  fs::create_hard_link(from, to, ec);
+  return !failed(ec, "link", to, error);
+}
+
 Disk::Exchange RealDisk::exchange(const fs::path& a, const fs::path& b, std::string* error) {
   if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) return Exchange::kDone;
   // A file system without the exchange (some network and older ones) says so with one of these.
@@ -241,7 +247,8 @@ std::string staged_folder_name(const std::string& folder, int n) {
 }
 
 bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folder,
-                    const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes) {
+                    const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes,
+                    const std::set<std::string>& unchanged) {
   const fs::path target = parent / folder;
   const fs::path previous = parent / ("." + folder + ".old");
   std::string ignored;
@@ -278,9 +285,13 @@ bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folde
     return false;
   };
   if (!disk.make_dirs(staged, error)) return abandon();
+  std::set<fs::path> made = {staged};
   for (const auto& [name, contents] : files) {
     const fs::path path = staged / name;
-    if (!disk.make_dirs(path.parent_path(), error) || !disk.write_file(path, contents, error)) return abandon();
+    if (made.insert(path.parent_path()).second && !disk.make_dirs(path.parent_path(), error)) return abandon();
+    std::string not_linked;
+    if (unchanged.count(name) && disk.link(target / name, path, &not_linked)) continue;
+    if (!disk.write_file(path, contents, error)) return abandon();
   }
   // Everything written, durable before it is swapped in: one call for the whole block, where
   // a sync per file would cost a disk flush per job.

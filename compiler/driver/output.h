@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ class Disk {
   virtual bool sync(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool sync_file_system(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
+  // A second name `to` for the file `from` (a hard link).
+  virtual bool link(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
   // Swaps two existing paths in one step. kUnsupported when the file system cannot (then
   // nothing happened and *error is not set).
   enum class Exchange { kDone, kUnsupported, kFailed };
@@ -65,6 +68,7 @@ class RealDisk : public Disk {
   bool sync(const std::filesystem::path& path, std::string* error) override;
   bool sync_file_system(const std::filesystem::path& path, std::string* error) override;
   bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
+  bool link(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
   Exchange exchange(const std::filesystem::path& a, const std::filesystem::path& b, std::string* error) override;
   bool remove_all(const std::filesystem::path& path, std::string* error) override;
   bool exists(const std::filesystem::path& path) override;
@@ -84,6 +88,7 @@ class DiscardingDisk : public Disk {
   bool sync(const std::filesystem::path&, std::string*) override { return true; }
   bool sync_file_system(const std::filesystem::path&, std::string*) override { return true; }
   bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
+  bool link(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }
   Exchange exchange(const std::filesystem::path&, const std::filesystem::path&, std::string*) override {
     return Exchange::kDone;
   }
@@ -114,11 +119,15 @@ struct ReplaceNotes {
 };
 
 // Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated), durably
-// once it returns true: the new folder is written and synced (one syncfs) before it is
+// once it returns true. Those named in `unchanged` are known to be in the folder already as
+// they are in `files`: they are linked into the new folder rather than written again (written
+// where the file system will not link), which spares writing them and, for the old folder's
+// removal, freeing them. Otherwise: the new folder is written and synced (one syncfs) before it is
 // swapped in, and `parent` synced after. On failure the folder is as it was before, and
 // *error says what failed. The caller holds
 // `parent` (hold_folder) so that no other run writes the same hidden names meanwhile.
 bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,
-                    const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes);
+                    const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes,
+                    const std::set<std::string>& unchanged = {});
 
 }  // namespace weldc

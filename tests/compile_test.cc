@@ -1186,8 +1186,18 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
   EXPECT_EQ(touched.out, said("A", 2) + said("B", 1));
   expect_as_clean("a job file of B edited by hand");
 
+  // A reused job replaced by a link to a copy elsewhere: the rebuilt folder holds a file of its own.
+  const fs::path copy = out / "copy.job";
+  fs::copy_file(out / "inc/A/cart01/S1.job", copy);
+  fs::remove(out / "inc/A/cart01/S1.job");
+  fs::create_symlink(copy, out / "inc/A/cart01/S1.job");
+  std::ofstream(manifest) << two_blocks(302);
+  ASSERT_EQ(compile({manifest.string()}, out / "inc", 2, nullptr, {"ref"}, false).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / "inc/A/cart01/S1.job"))) << "not a link to a file elsewhere";
+  expect_as_clean("a reused job that was a symlink");
+
   // A block added under B's name: the checker says so, as in a clean build.
-  std::ofstream(manifest) << two_blocks(301) << "block B \"again\" {\n}\n";
+  std::ofstream(manifest) << two_blocks(302) << "block B \"again\" {\n}\n";
   const CompileRun twice = compile({manifest.string()}, out / "inc", 2, nullptr, {"ref"}, false);
   const CompileRun twice_clean = compile({manifest.string()}, out / "clean2", 2, nullptr, {"ref"}, false);
   EXPECT_EQ(twice.code, twice_clean.code);

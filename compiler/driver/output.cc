@@ -155,6 +155,11 @@ bool RealDisk::rename(const fs::path& from, const fs::path& to, std::string* err
 }
 
 bool RealDisk::link(const fs::path& from, const fs::path& to, std::string* error) {
+  struct stat st {};
+  if (::lstat(from.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1) {
+    *error = fmt::format("'{}' is not a file of its own", from.string());
+    return false;
+  }
   std::error_code ec;
   fs::create_hard_link(from, to, ec);
   return !failed(ec, "link", to, error);

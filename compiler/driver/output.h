@@ -38,7 +38,8 @@ class Disk {
   virtual bool sync(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool sync_file_system(const std::filesystem::path& path, std::string* error) = 0;
   virtual bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
-  // A second name `to` for the file `from` (a hard link).
+  // A second name `to` for the file `from` (a hard link), only if `from` is a regular file with
+  // no other name: a symlink, or a file linked from elsewhere, could change behind weldc's back.
   virtual bool link(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) = 0;
   // Swaps two existing paths in one step. kUnsupported when the file system cannot (then
   // nothing happened and *error is not set).

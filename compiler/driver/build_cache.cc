@@ -182,7 +182,6 @@ std::string dump_nested(const Json& json, int depth) {
   return text;
 }
 
-std::string index_entry(const Json& entry) { return "    " + dump_nested(entry, 4); }
 
 std::string SectionKeys::key(const ast::Block& block, const ast::BlockSection& section) const {
   const SourceFile& file = ws_->sources().file(section.span.file);
@@ -326,7 +325,6 @@ std::optional<CachedSection> reuse_record(const Json& record, const std::string&
     const Json& out = record.at("output");
     if (out.is_null()) return cached;
     SectionOutput& output = cached.output.emplace();
-    output.read_back = true;
     output.program = out.at("program").get<std::string>();
     output.simulated = out.at("simulated").get<bool>();
     output.cycle_s = out.at("cycle_s").get<double>();

@@ -34,20 +34,14 @@ struct SectionOutput {
   struct Target {
     std::string target;              // the back-end's name
     std::vector<OutputFile> files;   // in its robot system's folder
-    std::string entry;               // its entry of index.json, as `index_entry` writes it
+    std::string entry;               // its entry of index.json, as the file has it (JsonText at depth 2)
   };
   std::vector<Target> targets;
-  bool read_back = false;  // its job files were read from the old folder, each as weldc wrote it
 };
 
 // `json` as dump(2) writes it, its lines after the first moved in by `depth` spaces: the text
 // of a value that deep in a file dump(2) writes.
 std::string dump_nested(const nlohmann::ordered_json& json, int depth);
-
-// An entry of index.json as the file has it: two spaces an indent, at the depth of the
-// entries in the file's "jobs". The block's index.json is put together from these texts
-// rather than dumped from one tree of a block's hundreds of entries.
-std::string index_entry(const nlohmann::ordered_json& entry);
 
 // The content hash of a section's inputs: the section as written (and, for a table, its
 // header line), its block's name, every file of the run but the blocks of the manifests
@@ -114,7 +108,7 @@ std::optional<CachedSection> reuse_record(const nlohmann::ordered_json& record, 
                                           const ast::BlockSection& section, const Workspace& ws,
                                           const std::string& robot_folder, const ReadOld& read);
 
-// The entries of an old index.json by section and target, each as `index_entry` writes it.
+// The entries of an old index.json by section and target, each as the file has it.
 using IndexEntries = std::map<std::pair<std::string, std::string>, std::string>;
 IndexEntries index_entries(const std::string& index_json);
 

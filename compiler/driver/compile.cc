@@ -1034,7 +1034,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
       }
       std::set<std::string> unchanged;  // the reused sections' job files, as read back
       for (const Work& w : bw.work) {
-        if (!w.output || !w.output->read_back) continue;
+        if (!w.reused) continue;
         for (const SectionOutput::Target& t : w.output->targets) {
           for (const OutputFile& f : t.files) unchanged.insert(file_stem(w.section->robot.text) + "/" + f.name);
         }

@@ -56,7 +56,7 @@ TEST(JsonText, LaysOutADocumentAsDumpTwoDoes) {
 TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {
   JsonText out(2);
   write(out, kDocument);
-  EXPECT_EQ("    " + out.text(), index_entry(kDocument));
+  EXPECT_EQ(out.text(), dump_nested(kDocument, 4)) << "an entry of index.json, four spaces in";
 }
 
 TEST(JsonText, EmptyContainersAndLoneValues) {

@@ -28,9 +28,9 @@ class Disk {
   virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
   // What the folder `dir` holds as the file system describes it, every file and folder in it
   // (names, kinds, sizes, inodes, modification and change times, to the nanosecond), as one
-  // string of bytes to compare, not to read; none if it cannot be listed. Two equal descriptions, one taken after weldc wrote the
-  // folder, mean that nothing in it was written, added, removed or renamed meanwhile: the
-  // change time is the kernel's, which no tool sets back.
+  // string of bytes to compare, not to read; none if it cannot be listed. Two equal
+  // descriptions, one taken after weldc wrote the folder, mean that nothing in it was written,
+  // added, removed or renamed meanwhile: the change time is the kernel's, which no tool sets back.
   virtual std::optional<std::string> describe_folder(const std::filesystem::path& dir) = 0;
   // Makes what was written durable, as far as the disk keeps its word: `sync` a file or a
   // folder's entries (fsync), `sync_file_system` everything written to the file system that
@@ -120,11 +120,11 @@ struct ReplaceNotes {
 };
 
 // Makes `parent/folder` hold exactly `files` (paths relative to it, '/'-separated), durably
-// once it returns true. Those named in `unchanged` are known to be in the folder already as
-// they are in `files`: they are linked into the new folder rather than written again (written
-// where the file system will not link), which spares writing them and, for the old folder's
-// removal, freeing them. Otherwise: the new folder is written and synced (one syncfs) before it is
-// swapped in, and `parent` synced after. On failure the folder is as it was before, and
+// once it returns true: the new folder is written and synced (one syncfs) before it is
+// swapped in, and `parent` synced after. Those of `files` named in `unchanged` are known to be
+// in the folder already as they are: they are linked into the new folder rather than written
+// again (written where Disk::link will not), which spares writing them and, for the old
+// folder's removal, freeing them. On failure the folder is as it was before, and
 // *error says what failed. The caller holds
 // `parent` (hold_folder) so that no other run writes the same hidden names meanwhile.
 bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,

@@ -73,9 +73,30 @@ std::string controller_name(std::string_view section, bool upper) {
 }
 
 std::string fixed(double v, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  const double rounded = std::round(v * scale) / scale;
-  return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
+  static constexpr double kScales[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+  const bool tabled = decimals >= 0 && decimals < static_cast<int>(std::size(kScales));
+  const double scale = tabled ? kScales[decimals] : std::pow(10.0, decimals);
+  const double units = std::round(v * scale);  // v in units of the last decimal
+  // Below 2^53 units every one is a double exactly, and the decimals printed of units / scale
+  // are the digits of units: written from the integer, as printf would, a job's thousand
+  // numbers cost no format string each.
+  if (!tabled || !(std::abs(units) < 0x1p53)) {
+    const double rounded = units / scale;
+    return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
+  }
+  char buffer[24];
+  const auto magnitude = static_cast<unsigned long long>(std::abs(units));
+  const std::string_view digits(buffer, static_cast<size_t>(std::to_chars(buffer, buffer + sizeof buffer, magnitude).ptr - buffer));
+  const auto whole = static_cast<ptrdiff_t>(digits.size()) - decimals;  // digits before the point
+  std::string out;
+  if (units < 0) out += '-';  // -0.4 units rounds to -0: no sign
+  if (whole <= 0) {
+    out.append("0.").append(static_cast<size_t>(-whole), '0').append(digits);
+  } else {
+    out.append(digits.substr(0, static_cast<size_t>(whole)));
+    if (decimals > 0) out.append(1, '.').append(digits.substr(static_cast<size_t>(whole)));
+  }
+  return out;
 }
 
 Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,
@@ -86,19 +107,34 @@ Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& s
     high[i] = std::ceil(point.joints[i] / step[i]) * step[i];  // = low on the grid: a value written is kept
     nearest[i] = std::round(point.joints[i] / step[i]) * step[i];
   }
-  auto tip_error = [&](const Joints& q) { return (point.tip_jacobian * (q - point.joints)).squaredNorm(); };
-  Joints best = nearest;
-  double best_error = tip_error(nearest);
-  for (int up = 0; up < (1 << kAxes); ++up) {
-    Joints q;
-    bool inside = true;
-    for (int i = 0; i < kAxes; ++i) {
-      q[i] = (up >> i) & 1 ? high[i] : low[i];
-      inside = inside && (limits[i].max <= limits[i].min || limits[i].contains(q[i]));
+  // The tip moves by the sum of each joint's column times its change: the first three
+  // joints' 8 ways to round and the last three's summed once each, then 64 sums of two.
+  struct Half {
+    std::array<Eigen::Vector3d, 8> moved;
+    std::array<bool, 8> inside;
+  };
+  auto half = [&](int first) {
+    Half h;
+    for (int ups = 0; ups < 8; ++ups) {
+      h.moved[ups] = Eigen::Vector3d::Zero();
+      h.inside[ups] = true;
+      for (int i = first; i < first + 3; ++i) {
+        const double q = (ups >> (i - first)) & 1 ? high[i] : low[i];
+        h.moved[ups] += point.tip_jacobian.col(i) * (q - point.joints[i]);
+        h.inside[ups] = h.inside[ups] && (limits[i].max <= limits[i].min || limits[i].contains(q));
+      }
     }
-    const double error = tip_error(q);
-    if (inside && error < best_error) {
-      best = q;
+    return h;
+  };
+  const Half wrist_side = half(3), base_side = half(0);
+  Joints best = nearest;
+  double best_error = (point.tip_jacobian * (nearest - point.joints)).squaredNorm();
+  for (int ups = 0; ups < (1 << kAxes); ++ups) {
+    const int base = ups & 7, wrist = ups >> 3;
+    if (!base_side.inside[base] || !wrist_side.inside[wrist]) continue;
+    const double error = (base_side.moved[base] + wrist_side.moved[wrist]).squaredNorm();
+    if (error < best_error) {
+      for (int i = 0; i < kAxes; ++i) best[i] = (ups >> i) & 1 ? high[i] : low[i];
       best_error = error;
     }
   }

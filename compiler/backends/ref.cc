@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cctype>
+#include <optional>
+#include <string>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace weldc {
@@ -21,15 +24,27 @@ class RefBackend : public Backend {
 // The format numbers its lines with three digits.
 constexpr int kMaxLines = 999;
 
+// A whole number below a million as itself: what {:g} and {:.1f} print of it before the
+// point, spared a float's formatting, the most of a job's numbers being such.
+std::optional<std::string> whole(double v) {
+  if (!(std::abs(v) < 1e6) || v != std::trunc(v)) return std::nullopt;
+  return std::to_string(static_cast<long>(v));
+}
+
 // 20 % as 20.0%, 50 mm/s as 50.0.
 std::string speed(const job::Speed& s) {
-  return s.percent ? fmt::format("V={:.1f}%", s.value * 100) : fmt::format("V={:.1f}", s.value);
+  const double v = s.percent ? s.value * 100 : s.value;
+  const std::optional<std::string> w = v == 0 ? std::nullopt : whole(v);  // 0 may be -0: {:.1f} says "-0.0"
+  const std::string digits = w ? *w + ".0" : fmt::format(FMT_COMPILE("{:.1f}"), v);
+  return "V=" + digits + (s.percent ? "%" : "");
 }
 
 // A coordinate or offset the way Table 3 writes them: 0, -10, 7.5.
 std::string number(double v) {
   const double rounded = std::round(v * 1000) / 1000;
-  return fmt::format("{:g}", rounded == 0 ? 0.0 : rounded);
+  if (rounded == 0) return "0";
+  if (std::optional<std::string> w = whole(rounded)) return *w;
+  return fmt::format(FMT_COMPILE("{:g}"), rounded);
 }
 
 // The joints' grid: four decimals of a radian.
@@ -49,19 +64,19 @@ class Writer : public JobWriter {
 
   std::optional<std::string> write() {
     write_instructions(*this);
-    if (lines_.size() > kMaxLines) {
-      refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_.size(), kMaxLines));
+    if (lines_ > kMaxLines) {
+      refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_, kMaxLines));
     }
-    std::string out;
-    for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:03} {}\n", i + 1, lines_[i]);
+    std::string out = fmt::to_string(text_);
     out += ";\n";
     for (const job::Point& t : job_.points) {
       if (!valid_name(t.name, 'T')) {
         refuse(fmt::format("teaching point '{}' is not named T00 .. T99, as the reference format needs", t.name));
       }
-      out += fmt::format("{} =", t.name);
+      out += t.name;
+      out += " =";
       const Joints q = round_for_tip(t, kStep, job_.controller.limits);
-      for (int i = 0; i < kAxes; ++i) out += fmt::format(" {}", radians(q[i]));
+      for (int i = 0; i < kAxes; ++i) out.append(1, ' ').append(radians(q[i]));
       out += '\n';
     }
     out += ";\n";
@@ -85,41 +100,49 @@ class Writer : public JobWriter {
     return job::variable_name(v);
   }
 
-  void emit(const job::Home& h) { lines_.push_back(fmt::format("HOME {} HF={}", speed(h.speed), h.number)); }
-  void emit(const job::MoveJ& m) { lines_.push_back(fmt::format("MOVJ {} {} PL={}", name(m.target), speed(m.speed), m.pl)); }
+  void emit(const job::Home& h) { line(FMT_COMPILE("HOME {} HF={}"), speed(h.speed), h.number); }
+  void emit(const job::MoveJ& m) { line(FMT_COMPILE("MOVJ {} {} PL={}"), name(m.target), speed(m.speed), m.pl); }
   void emit(const job::MoveL& m) {
     if (m.weave) {
-      lines_.push_back(fmt::format("WEAVE {} POS WD0 AD0 WVF{}", name(m.target), condition().number));
+      line(FMT_COMPILE("WEAVE {} POS WD0 AD0 WVF{}"), name(m.target), condition().number);
     } else {
-      lines_.push_back(fmt::format("MOVL {} {} PL={} D0", name(m.target), speed(m.speed), m.pl));
+      line(FMT_COMPILE("MOVL {} {} PL={} D0"), name(m.target), speed(m.speed), m.pl);
     }
   }
   void emit(const job::MoveC& m) {
-    lines_.push_back(fmt::format("MOVC {} {} {}", name(m.via), name(m.target), speed(m.speed)));
+    line(FMT_COMPILE("MOVC {} {} {}"), name(m.via), name(m.target), speed(m.speed));
   }
   void emit(const job::IMov& m) {
-    lines_.push_back(fmt::format("IMOV {} x={} y={} z={}", speed(m.speed), number(m.offset_mm.x()), number(m.offset_mm.y()),
-                                 number(m.offset_mm.z())));
+    line(FMT_COMPILE("IMOV {} x={} y={} z={}"), speed(m.speed), number(m.offset_mm.x()),
+         number(m.offset_mm.y()), number(m.offset_mm.z()));
   }
   void emit(const job::Touch& t) {
     int d[3] = {0, 0, 0};
     d[t.axis] = t.sign;
-    lines_.push_back(
-        fmt::format("TOUCH {} X{} Y{} Z{} L{} {}", speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result)));
+    line(FMT_COMPILE("TOUCH {} X{} Y{} Z{} L{} {}"), speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result));
   }
-  void emit(const job::GetP& g) { lines_.push_back(fmt::format("GETP {}", variable(g.result))); }
+  void emit(const job::GetP& g) { line(FMT_COMPILE("GETP {}"), variable(g.result)); }
   void emit(const job::ArcOn&) {
     const job::Condition& c = condition();
     // The arc sensor tracks the seam while weaving.
-    lines_.push_back(fmt::format("WSET MAIN={} SENSOR={}", c.number, c.weave_width_mm ? 1 : 0));
-    lines_.push_back("ARCON");
+    line(FMT_COMPILE("WSET MAIN={} SENSOR={}"), c.number, c.weave_width_mm ? 1 : 0);
+    line(FMT_COMPILE("ARCON"));
   }
-  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("ARCOF END={}", a.end)); }
+  void emit(const job::ArcOff& a) { line(FMT_COMPILE("ARCOF END={}"), a.end); }
 
   // The condition the arc is on with, for the instruction being written.
   const job::Condition& condition() const { return arc_condition(); }
 
-  std::vector<std::string> lines_;
+  // The next numbered line of the program: its number, then `format` of `args`.
+  template <typename Format, typename... Args>
+  void line(const Format& format, const Args&... args) {
+    fmt::format_to(fmt::appender(text_), FMT_COMPILE("{:03} "), ++lines_);
+    fmt::format_to(fmt::appender(text_), format, args...);
+    text_.push_back('\n');
+  }
+
+  fmt::memory_buffer text_;
+  int lines_ = 0;
 };
 
 }  // namespace

@@ -174,7 +174,9 @@ class SectionCompiler {
     out.retargeted = true;
     out.tip.R = t.tip.R;
     out.tip.p = Vec3(h.x[0], h.x[1], h.x[2]);
-    const IkResult r = solve_ik(robot, out.tip, t.joints, in_.limits.ik);
+    IkOptions ik = in_.limits.ik;
+    ik.margin = in_.limits.singularity_margin;  // decided with the solve's own last Jacobian
+    const IkResult r = solve_ik(robot, out.tip, t.joints, ik);
     const std::string point = fmt::format("'{}' (at '{}')", t.name, t.hpoint);
     auto explain = [&](Diagnostic& d) {
       d.secondary.push_back({rule_span(t.hpoint), fmt::format("the rule for '{}'", t.hpoint)});
@@ -214,8 +216,9 @@ class SectionCompiler {
         return std::nullopt;
     }
     out.joints = r.joints;
-    const double sigma = smallest_singular_value(robot, r.joints);
-    if (sigma < in_.limits.singularity_margin) {
+    // Below the margin (the solve computed the value exactly then) or just above it.
+    const double sigma = r.smallest_singular_value;
+    if (!r.above_margin && sigma < in_.limits.singularity_margin) {
       Diagnostic& d = refuse(DiagId::E0702, fmt::format("{} is too near a singularity of '{}': smallest singular value {:.4f}, below the margin {}",
                                                         point, robot.robot().name, sigma, in_.limits.singularity_margin));
       explain(d);

@@ -1,5 +1,9 @@
 #include "compiler/backends/backend.h"
 
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace weldc {
@@ -81,6 +85,42 @@ TEST(RefBackend, WritesTheTable3Layout) {
             "T00 = 0.0000 0.0000 0.0000 0.0000 0.0000 0.0000\n"
             "T01 = 0.0000 0.1235 -1.5000 3.1416 0.5000 -0.2500\n"
             ";\n");
+}
+
+// Speeds and offsets that are not whole numbers keep the format's rounding: 6.25 mm/s is
+// "6.2" (the double is 6.25 exactly, and printf rounds it to even), an offset of 1234.5678 mm
+// six significant digits, and -0.0001 mm rounds to 0 with no sign.
+TEST(RefBackend, WritesFractionsAsPrintfDoes) {
+  job::Program p = program();
+  p.body = instructions({job::Home{1, job::Speed{0.0025, true}}, job::MoveL{kT01, job::Speed{6.25, false}, false, 0},
+                         job::IMov{Eigen::Vector3d(1234.5678, -0.0001, -7), job::Speed{30, false}}});
+  Diagnostics diags;
+  const auto files = backend("ref").emit(one_job(p), diags, {});
+  ASSERT_TRUE(files) << diags.all().size();
+  EXPECT_EQ((*files)[0].contents.substr(0, (*files)[0].contents.find(';')),
+            "001 HOME V=0.2% HF=1\n"
+            "002 MOVL T01 V=6.2 PL=0 D0\n"
+            "003 IMOV V=30.0 x=1234.57 y=0 z=-7\n");
+}
+
+// fixed() writes the digits of the rounded value from an integer: the same text as printf
+// of it, for every size a job's numbers come in, and never "-0.0000".
+TEST(Fixed, IsPrintfOfTheRoundedValue) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> exponent(-8, 16), unit(-1, 1);
+  for (int n = 0; n < 20000; ++n) {
+    const double v = unit(random) * std::pow(10.0, exponent(random));
+    for (const int decimals : {0, 1, 3, 4, 5}) {
+      const double scale = std::pow(10.0, decimals);
+      const double rounded = std::round(v * scale) / scale;
+      ASSERT_EQ(fixed(v, decimals), fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals)) << v << " " << decimals;
+    }
+  }
+  EXPECT_EQ(fixed(-0.00004, 4), "0.0000");
+  EXPECT_EQ(fixed(-0.00005, 4), "-0.0001");
+  EXPECT_EQ(fixed(0.5, 0), "1");
+  EXPECT_EQ(fixed(-2.5, 0), "-3");
+  EXPECT_EQ(fixed(1e300, 4), fmt::format("{:.4f}", 1e300));
 }
 
 TEST(RefBackend, RefusesANameTheFormatCannotWrite) {

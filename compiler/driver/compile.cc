@@ -973,6 +973,10 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
     if (!keep_jobs) w.job.reset();
     ++done;
   };
+  // The blocks' folders are put in place from a thread of its own, several to a sync, while
+  // the next blocks compile; the summary below waits for all of them.
+  std::optional<FolderCommitter> committer;
+  if (!options.report_only) committer.emplace(disk);
   auto finish_block = [&](BlockWork& bw) {
     if (!options.view_dir.empty()) {
       if (!write_view(disk, options.view_dir, file_stem(bw.block->name.text), block_view(*bw.block, bw.work),
@@ -1039,10 +1043,18 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
           for (const OutputFile& f : t.files) unchanged.insert(file_stem(w.section->robot.text) + "/" + f.name);
         }
       }
-      bw.written = replace_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes, unchanged);
+      std::optional<StagedFolder> staged =
+          stage_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes, unchanged);
+      if (staged) {
+        committer->commit(std::move(*staged), [&bw](PlacedFolder placed) {
+          bw.written = placed.written;
+          bw.error = std::move(placed.error);
+          for (std::string& w : placed.warnings) bw.output_notes.warnings.push_back(std::move(w));
+        });
+      }
     }
     bw.old.reset();
-    bw.written = bw.written || bw.unchanged;
+    if (bw.unchanged) bw.written = true;
     for (Work& w : bw.work) {
       if (w.output) ++bw.compiled;
     }
@@ -1072,6 +1084,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
       finish_block(bw);
     }
   }
+  if (committer) committer->wait();
   if (options.progress) fmt::print(err, "\r\x1b[K");
 
   // The block list as this run leaves the folder. Messages of the run's own (not its blocks')

@@ -7,13 +7,16 @@
 // make a write fail halfway.
 #pragma once
 
+#include <condition_variable>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace weldc {
@@ -127,8 +130,65 @@ struct ReplaceNotes {
 // folder's removal, freeing them. On failure the folder is as it was before, and
 // *error says what failed. The caller holds
 // `parent` (hold_folder) so that no other run writes the same hidden names meanwhile.
+// It is stage_folder then put_in_place, for one folder.
 bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,
                     const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes,
                     const std::set<std::string>& unchanged = {});
+
+// A block's new folder written under its hidden name: not yet durable, not yet in place.
+struct StagedFolder {
+  std::filesystem::path parent;
+  std::string folder;
+  std::filesystem::path staged;
+  std::filesystem::path old_output;  // once swapped in: where the old folder went
+};
+
+// replace_folder's first half: left-overs of earlier runs cleared, the files written under
+// the hidden name. None, with *error, if that fails; then nothing is left of it.
+std::optional<StagedFolder> stage_folder(Disk& disk, const std::filesystem::path& parent, const std::string& folder,
+                                        const std::map<std::string, std::string>& files, std::string* error,
+                                        ReplaceNotes* notes, const std::set<std::string>& unchanged = {});
+
+// What became of a staged folder: in place (`written`, durable) or not, and why.
+struct PlacedFolder {
+  bool written = false;
+  std::string error;                  // not written: why; its old folder is as it was
+  std::vector<std::string> warnings;  // written, but: a folder left, durability in doubt
+};
+
+// replace_folder's second half, for any number of staged folders on one file system at once:
+// one sync of the file system makes all of them durable, then each is swapped in, each parent
+// synced once, and the old folders removed. A failed sync fails every one (each removed).
+std::vector<PlacedFolder> put_in_place(Disk& disk, std::vector<StagedFolder> staged);
+
+// Puts staged folders in place from a thread of its own, all those waiting at once
+// (put_in_place), so that a compile goes on with its next blocks while the disk syncs, and a
+// ship's blocks share their syncs. Each folder's `placed` is called on that thread once it
+// is in place or refused; wait() returns when every folder given has been.
+class FolderCommitter {
+ public:
+  using Placed = std::function<void(PlacedFolder)>;
+  explicit FolderCommitter(Disk& disk);
+  ~FolderCommitter();  // after what is waiting is done
+  FolderCommitter(const FolderCommitter&) = delete;
+  FolderCommitter& operator=(const FolderCommitter&) = delete;
+  void commit(StagedFolder staged, Placed placed);
+  void wait();
+
+ private:
+  struct Waiting {
+    StagedFolder staged;
+    Placed placed;
+  };
+  void run();
+
+  Disk& disk_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Waiting> waiting_;
+  size_t given_ = 0, done_ = 0;
+  bool stopping_ = false;
+  std::thread thread_;  // last: started once the rest is ready
+};
 
 }  // namespace weldc

@@ -1,5 +1,6 @@
 #include "compiler/driver/output.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -121,6 +122,73 @@ TEST(Output, AReplacedFolderIsSyncedOnceBeforeTheSwapAndItsParentAfter) {
   EXPECT_EQ(error, "cannot make '" + (dir / ".B.new").string() + "': Input/output error");
   EXPECT_EQ(read(dir / "B/index.json"), "{}");
   EXPECT_FALSE(fs::exists(dir / ".B.new"));
+}
+
+// Folders staged together are made durable together: one sync of the file system for all,
+// then each swapped in, and their parent synced once. A sync that fails fails every one of
+// them, each old output left as it was and no hidden folder left behind.
+TEST(Output, StagedFoldersShareOneSync) {
+  const fs::path dir = scratch();
+  LoggingDisk disk(dir);
+  std::string error;
+  ReplaceNotes notes;
+  ASSERT_TRUE(replace_folder(disk, dir, "B", {{"index.json", "old B"}}, &error, &notes)) << error;
+  std::vector<StagedFolder> staged;
+  for (const char* block : {"A", "B", "C"}) {
+    std::optional<StagedFolder> s = stage_folder(disk, dir, block, {{"index.json", std::string("new ") + block}}, &error, &notes);
+    ASSERT_TRUE(s) << error;
+    staged.push_back(*s);
+  }
+  disk.log.clear();
+  const std::vector<PlacedFolder> placed = put_in_place(disk, staged);
+  EXPECT_EQ(disk.log, (std::vector<std::string>{"syncfs .A.new", "exchange .B.new", "sync ."}));
+  ASSERT_EQ(placed.size(), 3u);
+  for (const PlacedFolder& p : placed) {
+    EXPECT_TRUE(p.written) << p.error;
+    EXPECT_TRUE(p.warnings.empty());
+  }
+  for (const char* block : {"A", "B", "C"}) EXPECT_EQ(read(dir / block / "index.json"), std::string("new ") + block);
+
+  staged.clear();
+  for (const char* block : {"A", "B"}) staged.push_back(*stage_folder(disk, dir, block, {{"index.json", "newer"}}, &error, &notes));
+  disk.fail_sync_ = true;
+  for (const PlacedFolder& p : put_in_place(disk, staged)) {
+    EXPECT_FALSE(p.written);
+    EXPECT_EQ(p.error, "cannot make '" + (dir / ".A.new").string() + "': Input/output error");
+  }
+  EXPECT_EQ(read(dir / "A" / "index.json"), "new A");
+  EXPECT_EQ(read(dir / "B" / "index.json"), "new B");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"A", "B", "C"}));
+}
+
+// The committer puts in place every folder it is given, on its own thread, and says each
+// one's outcome before wait() returns.
+TEST(Output, TheCommitterPlacesEveryFolderBeforeWaitReturns) {
+  const fs::path dir = scratch();
+  RealDisk disk;
+  std::vector<PlacedFolder> placed(20);
+  {
+    FolderCommitter committer(disk);
+    for (size_t i = 0; i < placed.size(); ++i) {
+      std::string error;
+      ReplaceNotes notes;
+      const std::string block = fmt::format("B{}", i);
+      std::optional<StagedFolder> s = stage_folder(disk, dir, block, {{"cart01/S.job", block}}, &error, &notes);
+      ASSERT_TRUE(s) << error;
+      committer.commit(std::move(*s), [&placed, i](PlacedFolder p) { placed[i] = std::move(p); });
+    }
+    committer.wait();
+    for (size_t i = 0; i < placed.size(); ++i) {
+      EXPECT_TRUE(placed[i].written) << placed[i].error;
+      EXPECT_EQ(read(dir / fmt::format("B{}", i) / "cart01" / "S.job"), fmt::format("B{}", i));
+    }
+  }
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 20) << "no hidden folder left";
 }
 
 }  // namespace

@@ -129,8 +129,9 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
   });
   const std::optional<SectionParameters> params = every_value ? SectionParameters() : checked_parameters(diags, s);
   if (!params) return std::nullopt;
-  const std::string where = fmt::format("section type '{}'", s.name.text);
   Scope scope;
+  // One evaluator for every item: it looks names up in `scope` as the items fill it.
+  Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
   NameSet names(diags, "name");
   for (const ast::SectionItem& item : s.items) {
     std::visit(
@@ -142,11 +143,9 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
             scope[i.name.text] = given != values.end() ? given->second : sample(params->at(i.name.text));
           } else if constexpr (std::is_same_v<T, ast::Let>) {
             if (!names.add(i.name)) return;
-            Evaluator eval = scoped_evaluator(diags, scope, where);
             if (auto v = eval.eval(*i.value)) scope[i.name.text] = *v;
           } else if constexpr (std::is_same_v<T, ast::Plate>) {
             if (!names.add(i.name)) return;
-            Evaluator eval = scoped_evaluator(diags, scope, where);
             const auto v = eval.eval(*i.shape);
             if (v && v->kind != Value::Kind::kBox) {
               diags.error(DiagId::E0302, i.shape->span, fmt::format("plate '{}' must be a box, not {}", i.name.text, describe(*v)))
@@ -156,7 +155,6 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
             }
           } else {
             static_assert(std::is_same_v<T, ast::Require>);
-            Evaluator eval = scoped_evaluator(diags, scope, where);
             const auto v = eval.eval(*i.condition);
             if (v && v->kind != Value::Kind::kBool) {
               diags.error(DiagId::E0302, i.condition->span,
@@ -191,6 +189,8 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
   Scope points;
   NameSet names(diags, "name");
   for (const auto& [name, _] : section) names.add({name, {}});
+  // One evaluator for every rule: it looks names up in `scope` as the rules fill it.
+  Evaluator eval = scoped_evaluator(diags, scope, fmt::format("the rules for '{}'", rules.section.text));
   for (const ast::RulesItem& item : rules.items) {
     const ast::Name& name = std::visit([](const auto& i) -> const ast::Name& { return i.name; }, item);
     const ast::Expr& expr = std::visit(
@@ -199,7 +199,6 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
           else return *i.position;
         },
         item);
-    Evaluator eval = scoped_evaluator(diags, scope, fmt::format("the rules for '{}'", rules.section.text));
     const std::optional<Value> v = eval.eval(expr);
     if (!names.add(name) || !v) continue;
     if (std::holds_alternative<ast::Point>(item)) {

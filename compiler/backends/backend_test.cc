@@ -303,6 +303,30 @@ TEST(VendorBackends, WrittenJointsReadBack) {
   }
 }
 
+// The reference format is read back as it lays its points out: one line each, in the job's
+// order, between the ';' lines. A file that holds them otherwise does not read back.
+TEST(RefBackend, ReadsBackOnlyItsOwnLayout) {
+  const job::Program p = program();
+  const job::Job j = one_job(p);
+  Diagnostics diags;
+  const std::vector<OutputFile> files = *backend("ref").emit(j, diags, {});
+  const std::string& text = files[0].contents;
+  const auto written = backend("ref").written_joints(j, files);
+  ASSERT_TRUE(written);
+  EXPECT_EQ((*written)[1], Joints(0.0, 0.1235, -1.5, 3.1416, 0.5, -0.25));
+  const size_t t00 = text.find("T00 ="), t01 = text.find("T01 =");
+  const std::string t00_line = text.substr(t00, t01 - t00), t01_line = text.substr(t01, text.rfind(';') - t01);
+  const std::string head = text.substr(0, t00);
+  for (const std::string& changed : {head + t01_line + t00_line + ";\n",             // out of order
+                                     head + t00_line + ";\n",                        // one missing
+                                     head + t00_line + t01_line + t01_line + ";\n",  // one twice
+                                     head + t00_line + t01_line + ";\nT02 = 0 0 0 0 0 0\n",
+                                     head + t00_line + t01_line.substr(0, t01_line.size() - 8) + "\n;\n",  // five joints
+                                     head + t00_line + "T01 = 0 0 0 0 0 0 0\n;\n"}) {
+    EXPECT_FALSE(backend("ref").written_joints(j, {{files[0].name, changed}})) << changed;
+  }
+}
+
 TEST(FileStem, KeepsNamesInsideTheirFolder) {
   EXPECT_EQ(file_stem("S45FL1H"), "S45FL1H");
   EXPECT_EQ(file_stem("../../etc/passwd"), "_.._.._etc_passwd");

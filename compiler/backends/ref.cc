@@ -3,6 +3,7 @@
 // decimals, and ';'. docs/backends.md describes every line.
 #include "compiler/backends/backend.h"
 
+#include <charconv>
 #include <cmath>
 #include <cctype>
 #include <optional>
@@ -154,9 +155,36 @@ std::optional<std::vector<OutputFile>> RefBackend::emit(const job::Job& job, Dia
 }
 
 std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {
-  // "T01 = j1 ... j6" in radians, after the program's ';'.
-  constexpr std::array<double, kAxes> kRadians = {1, 1, 1, 1, 1, 1};
-  return joints_from_text(job, files.at(0).contents, [](size_t, const std::string& name) { return "\n" + name + " ="; }, kRadians);
+  // After the program's ';' line, a line "T01 = j1 ... j6" (radians) per point in the job's
+  // order, then ';' and nothing more: read as the format lays it out, a line at a time.
+  std::string_view text = files.at(0).contents;
+  auto take_line = [&text]() -> std::optional<std::string_view> {
+    const size_t end = text.find('\n');
+    if (end == std::string_view::npos) return std::nullopt;
+    const std::string_view line = text.substr(0, end);
+    text.remove_prefix(end + 1);
+    return line;
+  };
+  std::optional<std::string_view> line;
+  while ((line = take_line()) && *line != ";") {
+  }
+  std::vector<Joints> out;
+  for (const job::Point& p : job.points) {
+    line = take_line();
+    if (!line || !line->starts_with(p.name) || !line->substr(p.name.size()).starts_with(" =")) return std::nullopt;
+    std::string_view rest = line->substr(p.name.size() + 2);
+    Joints q;
+    for (int i = 0; i < kAxes; ++i) {
+      if (!rest.starts_with(' ')) return std::nullopt;
+      const auto [next, error] = std::from_chars(rest.data() + 1, rest.data() + rest.size(), q[i]);
+      if (error != std::errc()) return std::nullopt;
+      rest.remove_prefix(static_cast<size_t>(next - rest.data()));
+    }
+    if (!rest.empty()) return std::nullopt;
+    out.push_back(q);
+  }
+  if (take_line() != ";" || !text.empty()) return std::nullopt;
+  return out;
 }
 
 const Backend& ref_backend() {

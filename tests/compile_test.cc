@@ -997,6 +997,17 @@ TEST(CompileIncremental, ASecondRunReusesEverySectionAndWritesNothing) {
   EXPECT_EQ(first.out, said(out / "inc", 0));
   const auto built = tree(out / "inc");
   EXPECT_EQ(built.size(), 14u + 2u + 1u + 1u + 1u);  // the jobs, two robot summaries, the block's, index, cache
+  // Each record is a line as dump() writes it: read back and dumped again, as a reused
+  // section's is, it is the same text, so a rebuild's cache file is a clean build's.
+  std::istringstream records(built.at("SMALL/.weldc-cache.json"));
+  int lines = 0;
+  for (std::string line; std::getline(records, line);) {
+    if (!line.starts_with("{\"section\"")) continue;
+    if (line.ends_with(',')) line.pop_back();
+    EXPECT_EQ(nlohmann::ordered_json::parse(line).dump(), line);
+    ++lines;
+  }
+  EXPECT_EQ(lines, 14);
 
   fs::current_path(project.root);
   CountingDisk disk;

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <xxhash.h>
 
+#include "compiler/driver/json_text.h"
+
 namespace weldc {
 
 using Json = nlohmann::ordered_json;
@@ -193,40 +195,71 @@ std::string SectionKeys::key(const ast::Block& block, const ast::BlockSection& s
   return h.digest();
 }
 
-std::optional<Json> section_record(const CachedSection& cached, const ast::BlockSection& section, const Workspace& ws,
-                                   const std::vector<int>& manifests) {
-  Json diagnostics = Json::array();
+std::optional<std::string> section_record(const CachedSection& cached, const ast::BlockSection& section,
+                                          const Workspace& ws, const std::vector<int>& manifests) {
+  std::vector<std::string> diagnostics;  // rare, and of any shape: each a tree, dumped
   for (const Diagnostic& d : cached.diagnostics) {
     std::optional<Json> record = diagnostic_record(d, section, ws, manifests);
     if (!record) return std::nullopt;
-    diagnostics.push_back(std::move(*record));
+    diagnostics.push_back(record->dump());
   }
-  Json record{{"section", section.id.text}, {"key", cached.key}};
+  JsonText record = JsonText::compact();
+  record.begin_object();
+  record.key("section");
+  record.value(section.id.text);
+  record.key("key");
+  record.value(cached.key);
+  record.key("output");
   if (const std::optional<SectionOutput>& out = cached.output) {
-    Json targets = Json::array();
+    record.begin_object();
+    record.key("program");
+    record.value(out->program);
+    record.key("simulated");
+    record.boolean(out->simulated);
+    record.key("cycle_s");
+    record.value(out->cycle_s);
+    record.key("arc_s");
+    record.value(out->arc_s);
+    record.key("clearance_mm");
+    if (out->clearance_mm) record.value(*out->clearance_mm);
+    else record.null();
+    record.key("targets");
+    record.begin_array();
     for (const SectionOutput::Target& t : out->targets) {
-      Json files = Json::array();
-      for (const OutputFile& f : t.files) {
-        Json file{{"name", f.name}};
-        file.update(file_hash(f.contents));
-        files.push_back(std::move(file));
+      record.begin_object();
+      record.key("target");
+      record.value(t.target);
+      record.key("files");
+      record.begin_array();
+      for (const OutputFile& f : t.files) {  // as file_hash, after the name
+        record.begin_object();
+        record.key("name");
+        record.value(f.name);
+        record.key("bytes");
+        record.count(f.contents.size());
+        record.key("xxh3");
+        record.value(content_hash(f.contents));
+        record.end_object();
       }
-      targets.push_back(Json{{"target", t.target}, {"files", files}, {"entry_xxh3", content_hash(t.entry)}});
+      record.end_array();
+      record.key("entry_xxh3");
+      record.value(content_hash(t.entry));
+      record.end_object();
     }
-    record["output"] = Json{{"program", out->program},
-                            {"simulated", out->simulated},
-                            {"cycle_s", out->cycle_s},
-                            {"arc_s", out->arc_s},
-                            {"clearance_mm", out->clearance_mm ? Json(*out->clearance_mm) : Json(nullptr)},
-                            {"targets", targets}};
+    record.end_array();
+    record.end_object();
   } else {
-    record["output"] = nullptr;
+    record.null();
   }
-  record["diagnostics"] = diagnostics;
-  return record;
+  record.key("diagnostics");
+  record.begin_array();
+  for (const std::string& d : diagnostics) record.dumped(d);
+  record.end_array();
+  record.end_object();
+  return record.text();
 }
 
-std::string cache_file(const std::vector<Json>& records, const std::map<std::string, std::string>& block_files) {
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string>& block_files) {
   Json hashes = Json::object();
   for (const auto& [name, contents] : block_files) hashes[name] = file_hash(contents);
   // A section a line, each compact: 94 KB for a block of 248 sections where an indented tree
@@ -234,7 +267,7 @@ std::string cache_file(const std::vector<Json>& records, const std::map<std::str
   std::string text = fmt::format("{{\"format\": {},\n\"sections\": [", kCacheFormat);
   for (size_t i = 0; i < records.size(); ++i) {
     text += i == 0 ? "\n" : ",\n";
-    text += records[i].dump();
+    text += records[i];
   }
   text += fmt::format("\n],\n\"block_files\": {}}}\n", hashes.dump());
   return text;

@@ -71,11 +71,12 @@ struct CachedSection {
   std::vector<Diagnostic> diagnostics;
 };
 
-// The cache file's record of `section`, or none when a message of its compile points where a
-// later run could not find it again (outside the section in a manifest): such a section is
-// compiled every time.
-std::optional<nlohmann::ordered_json> section_record(const CachedSection& cached, const ast::BlockSection& section,
-                                                     const Workspace& ws, const std::vector<int>& manifests);
+// The cache file's record of `section`, as the line the file holds (JSON as dump() writes it,
+// so that a record read back and dumped again is the same text), or none when a message of its
+// compile points where a later run could not find it again (outside the section in a
+// manifest): such a section is compiled every time.
+std::optional<std::string> section_record(const CachedSection& cached, const ast::BlockSection& section,
+                                          const Workspace& ws, const std::vector<int>& manifests);
 
 // What a block's old output folder says of its last build: a record per section, in the
 // file's order, and the hashes of the block's own files (index.json, the summaries).
@@ -85,10 +86,9 @@ struct OldBuild {
   nlohmann::ordered_json block_files;  // name -> {bytes, xxh3}
 };
 
-// The cache file of a block: a record per section, in manifest order, and the hashes of
-// `block_files` (the folder's files that are no section's).
-std::string cache_file(const std::vector<nlohmann::ordered_json>& records,
-                       const std::map<std::string, std::string>& block_files);
+// The cache file of a block: a record per section (section_record's lines), in manifest
+// order, and the hashes of `block_files` (the folder's files that are no section's).
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string>& block_files);
 
 // A block's cache file read back; none for a file that is not one (an older weldc's, damaged,
 // edited): nothing is reused then.

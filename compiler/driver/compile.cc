@@ -45,7 +45,7 @@ struct Work {
   // new one will (none: compiled every time).
   std::string key;
   std::optional<Json> old_record;
-  std::optional<Json> record;
+  std::optional<std::string> record;  // its line of the new cache file
   bool reused = false;
   std::vector<Diagnostic> replayed;  // a reused section's messages, as its compile gave them
 };
@@ -439,7 +439,7 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
             reuse_record(*w.old_record, w.key, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
       w.replayed = std::move(cached->diagnostics);
       w.output = std::move(cached->output);
-      w.record = std::exchange(w.old_record, std::nullopt);
+      w.record = w.old_record->dump();  // the old record kept: reuse_entries reads it
       w.reused = true;
       return;
     }
@@ -1012,9 +1012,10 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
         // entries are not as its record says is compiled after all.
         const IndexEntries old_index = index_entries(read("index.json").value_or(""));
         for (Work& w : bw.work) {
-          if (!w.reused || reuse_entries(*w.output, w.section->id.text, *w.record, old_index)) continue;
+          if (!w.reused || reuse_entries(*w.output, w.section->id.text, *w.old_record, old_index)) continue;
           w.output.reset();
           w.record.reset();
+          w.old_record.reset();  // compiled, not reused again
           w.replayed.clear();
           w.reused = false;
           --bw.reused;
@@ -1026,7 +1027,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
       std::map<std::string, std::string> files = block_files(*bw.block, bw.work);
       if (incremental) {
         std::map<std::string, std::string> own = files;  // the block's own files: no section's
-        std::vector<Json> records;
+        std::vector<std::string> records;
         for (Work& w : bw.work) {
           if (w.record) records.push_back(std::move(*w.record));
           if (!w.output) continue;

@@ -27,7 +27,11 @@ void append_quoted(std::string& out, std::string_view text) {
 
 }  // namespace
 
-void JsonText::indent() { text_.append(2 * static_cast<size_t>(depth_), ' '); }
+void JsonText::indent() {
+  if (compact_) return;
+  text_ += '\n';
+  text_.append(2 * static_cast<size_t>(depth_), ' ');
+}
 
 void JsonText::before_value() {
   if (after_key_) {
@@ -35,7 +39,7 @@ void JsonText::before_value() {
     return;
   }
   if (empty_.empty()) return;  // the document's own value
-  text_ += empty_.back() ? "\n" : ",\n";
+  if (!empty_.back()) text_ += ',';
   empty_.back() = false;
   indent();
 }
@@ -49,10 +53,7 @@ void JsonText::open(char bracket) {
 
 void JsonText::close(char bracket) {
   --depth_;
-  if (!empty_.back()) {
-    text_ += '\n';
-    indent();
-  }
+  if (!empty_.back()) indent();
   text_ += bracket;
   empty_.pop_back();
 }
@@ -60,7 +61,7 @@ void JsonText::close(char bracket) {
 void JsonText::key(std::string_view name) {
   before_value();
   append_quoted(text_, name);
-  text_ += ": ";
+  text_ += compact_ ? ":" : ": ";
   after_key_ = true;
 }
 
@@ -86,6 +87,21 @@ void JsonText::value(double number) {
 void JsonText::null() {
   before_value();
   text_ += "null";
+}
+
+void JsonText::boolean(bool b) {
+  before_value();
+  text_ += b ? "true" : "false";
+}
+
+void JsonText::count(std::uint64_t n) {
+  before_value();
+  text_ += std::to_string(n);
+}
+
+void JsonText::dumped(std::string_view json) {
+  before_value();
+  text_ += json;
 }
 
 }  // namespace weldc

@@ -1,8 +1,10 @@
-// JSON written as text as it is produced, laid out exactly as nlohmann's dump(2) lays out the
-// same document, for the large and regular ones (index.json's entries: a ship has a hundred
-// thousand), where building the tree, dumping and destroying it cost more than the compile.
+// JSON written as text as it is produced, laid out exactly as nlohmann's dump(2) (or, compact,
+// dump()) lays out the same document, for the large and regular ones (index.json's entries
+// and the cache file's records: a ship has a hundred thousand of each), where building the
+// tree, dumping and destroying it cost more than the compile.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +16,12 @@ class JsonText {
   // Starts a document nested `depth` levels deep in one that dump(2) writes: its lines after
   // the first are indented for that depth.
   explicit JsonText(int depth = 0) : depth_(depth) {}
+  // A document on one line, as dump() writes it: no spaces, no new lines.
+  static JsonText compact() {
+    JsonText out;
+    out.compact_ = true;
+    return out;
+  }
 
   void begin_object() { open('{'); }
   void end_object() { close('}'); }
@@ -25,8 +33,12 @@ class JsonText {
   void value(std::string_view text);
   void value(const char* text) { value(std::string_view(text)); }
   void value(double number);  // as dump() writes a double: 125.0, 0.017169, null for NaN
-  void value(bool) = delete;   // index.json has none; not a number written as 1.0
+  void value(bool) = delete;   // not a number written as 1.0: boolean() says it is one
+  void boolean(bool b);
+  void count(std::uint64_t n);  // an unsigned integer, as dump() writes one: 712
   void null();
+  // A value already written as dump() writes it, such as a tree's own dump().
+  void dumped(std::string_view json);
 
   // The text so far: the whole document once every container is closed.
   const std::string& text() const { return text_; }
@@ -42,6 +54,7 @@ class JsonText {
   int depth_;
   std::vector<bool> empty_;  // per open container: nothing in it yet
   bool after_key_ = false;
+  bool compact_ = false;
 };
 
 }  // namespace weldc

@@ -53,6 +53,20 @@ TEST(JsonText, LaysOutADocumentAsDumpTwoDoes) {
   EXPECT_EQ(out.text(), kDocument.dump(2));
 }
 
+TEST(JsonText, CompactAsDumpDoes) {
+  JsonText out = JsonText::compact();
+  write(out, kDocument);
+  EXPECT_EQ(out.text(), kDocument.dump());
+  JsonText flags = JsonText::compact();
+  flags.begin_array();
+  flags.boolean(true);
+  flags.boolean(false);
+  flags.count(712);
+  flags.dumped(R"({"a":[1,2]})");
+  flags.end_array();
+  EXPECT_EQ(flags.text(), R"([true,false,712,{"a":[1,2]}])");
+}
+
 TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {
   JsonText out(2);
   write(out, kDocument);

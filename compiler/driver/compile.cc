@@ -480,7 +480,10 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
 // summary: every robot system's total and the block's welding time.
 std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
   std::map<std::string, std::string> files;
-  std::string jobs;  // index.json's entries, one after another
+  // As nlohmann's dump(2) of {"block", "jobs", "failed"} writes it, the entries as they are,
+  // into the file's text as they come (a block's index.json is a megabyte: not copied again).
+  std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n  \"jobs\": ";
+  bool no_jobs = true;
   Json failed = Json::array();
   std::vector<std::string> robot_order;
   std::map<std::string, std::vector<const Work*>> by_robot;
@@ -495,14 +498,14 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
     const std::string folder = file_stem(robot);
     for (const SectionOutput::Target& target : w.output->targets) {
       for (const OutputFile& f : target.files) files[folder + "/" + f.name] = f.contents;
-      jobs += jobs.empty() ? "[\n" : ",\n";
-      jobs += target.entry;
+      index += no_jobs ? "[\n" : ",\n";
+      index += target.entry;
+      no_jobs = false;
     }
   }
-  jobs += jobs.empty() ? "[]" : "\n  ]";
-  // As nlohmann's dump(2) of {"block", "jobs", "failed"} writes it, the entries as they are.
-  files["index.json"] = fmt::format("{{\n  \"block\": {},\n  \"jobs\": {},\n  \"failed\": {}\n}}\n",
-                                    Json(block.name.text).dump(), jobs, dump_nested(failed, 2));
+  index += no_jobs ? "[]" : "\n  ]";
+  index += ",\n  \"failed\": " + dump_nested(failed, 2) + "\n}\n";
+  files["index.json"] = std::move(index);
 
   // The robot systems weld at once, each its jobs one after another: the block takes as long
   // as the longest of them.

@@ -26,7 +26,7 @@ class RefBackend : public Backend {
 constexpr int kMaxLines = 999;
 
 // A whole number below a million as itself: what {:g} and {:.1f} print of it before the
-// point, spared a float's formatting, the most of a job's numbers being such.
+// point. Most of a job's speeds and offsets are such, and are spared a float's formatting.
 std::optional<std::string> whole(double v) {
   if (!(std::abs(v) < 1e6) || v != std::trunc(v)) return std::nullopt;
   return std::to_string(static_cast<long>(v));

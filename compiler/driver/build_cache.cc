@@ -20,8 +20,14 @@ constexpr int kCacheFormat = 3;
 
 std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h.high64, h.low64); }
 
-// What the cache file says of a file it remembers, and whether a file read back is that one.
-Json file_hash(const std::string& contents) { return Json{{"bytes", contents.size()}, {"xxh3", content_hash(contents)}}; }
+// What the cache file says of a file it remembers, the members of that file's object, and
+// whether a file read back is that one.
+void write_file_hash(JsonText& out, std::string_view contents) {
+  out.key("bytes");
+  out.count(contents.size());
+  out.key("xxh3");
+  out.value(content_hash(contents));
+}
 
 bool as_written(const Json& recorded, const std::string& contents) {
   return recorded.at("bytes") == contents.size() && recorded.at("xxh3") == content_hash(contents);
@@ -231,14 +237,11 @@ std::optional<std::string> section_record(const CachedSection& cached, const ast
       record.value(t.target);
       record.key("files");
       record.begin_array();
-      for (const OutputFile& f : t.files) {  // as file_hash, after the name
+      for (const OutputFile& f : t.files) {
         record.begin_object();
         record.key("name");
         record.value(f.name);
-        record.key("bytes");
-        record.count(f.contents.size());
-        record.key("xxh3");
-        record.value(content_hash(f.contents));
+        write_file_hash(record, f.contents);
         record.end_object();
       }
       record.end_array();
@@ -259,9 +262,16 @@ std::optional<std::string> section_record(const CachedSection& cached, const ast
   return record.text();
 }
 
-std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string>& block_files) {
-  Json hashes = Json::object();
-  for (const auto& [name, contents] : block_files) hashes[name] = file_hash(contents);
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files) {
+  JsonText hashes = JsonText::compact();
+  hashes.begin_object();
+  for (const auto& [name, contents] : block_files) {
+    hashes.key(name);
+    hashes.begin_object();
+    write_file_hash(hashes, contents);
+    hashes.end_object();
+  }
+  hashes.end_object();
   // A section a line, each compact: 94 KB for a block of 248 sections where an indented tree
   // took 133 KB, and still a file a person can look through.
   std::string text = fmt::format("{{\"format\": {},\n\"sections\": [", kCacheFormat);
@@ -269,7 +279,7 @@ std::string cache_file(const std::vector<std::string>& records, const std::map<s
     text += i == 0 ? "\n" : ",\n";
     text += records[i];
   }
-  text += fmt::format("\n],\n\"block_files\": {}}}\n", hashes.dump());
+  text += fmt::format("\n],\n\"block_files\": {}}}\n", hashes.text());
   return text;
 }
 

@@ -88,7 +88,7 @@ struct OldBuild {
 
 // The cache file of a block: a record per section (section_record's lines), in manifest
 // order, and the hashes of `block_files` (the folder's files that are no section's).
-std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string>& block_files);
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files);
 
 // A block's cache file read back; none for a file that is not one (an older weldc's, damaged,
 // edited): nothing is reused then.

@@ -44,8 +44,8 @@ struct Work {
   // Incremental builds: its key, what the old output's cache file said of it, and what the
   // new one will (none: compiled every time).
   std::string key;
-  std::optional<Json> old_record;
-  std::optional<std::string> record;  // its line of the new cache file
+  std::optional<Json> old_record;  // a reused section's: its line of the new cache file too
+  std::optional<std::string> record;  // a compiled section's line of the new cache file
   bool reused = false;
   std::vector<Diagnostic> replayed;  // a reused section's messages, as its compile gave them
 };
@@ -289,6 +289,7 @@ void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string&
     w.job.reset();
     w.output.reset();
     w.record.reset();
+    w.old_record.reset();
   };
   const std::string folder = file_stem(w.section->robot.text);
   if (folder.size() > limits.name) {
@@ -439,7 +440,6 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
             reuse_record(*w.old_record, w.key, *w.section, incremental->ws, file_stem(w.section->robot.text), read)) {
       w.replayed = std::move(cached->diagnostics);
       w.output = std::move(cached->output);
-      w.record = w.old_record->dump();  // the old record kept: reuse_entries reads it
       w.reused = true;
       return;
     }
@@ -476,10 +476,19 @@ void compile_one(Work& w, const std::vector<const Backend*>& targets, const Incr
   w.record = section_record(cached, *w.section, incremental->ws, incremental->manifests);
 }
 
-// The files of one block: the jobs, index.json, a summary per robot system, and the block's
-// summary: every robot system's total and the block's welding time.
-std::map<std::string, std::string> block_files(const ast::Block& block, const std::vector<Work>& work) {
+// The files of one block's folder, by name, and which of them are the block's own rather than
+// a section's.
+struct BlockFolder {
   std::map<std::string, std::string> files;
+  std::vector<std::string> own;  // index.json, a summary per robot system, the block's summary
+};
+
+// The files of one block: the jobs, index.json, a summary per robot system, and the block's
+// summary: every robot system's total and the block's welding time. The sections' job files
+// are moved out of their outputs, which nothing reads after: a block's jobs are megabytes.
+BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
+  BlockFolder folder;
+  std::map<std::string, std::string>& files = folder.files;
   // As nlohmann's dump(2) of {"block", "jobs", "failed"} writes it, the entries as they are,
   // into the file's text as they come (a block's index.json is a megabyte: not copied again).
   std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n  \"jobs\": ";
@@ -487,7 +496,7 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
   Json failed = Json::array();
   std::vector<std::string> robot_order;
   std::map<std::string, std::vector<const Work*>> by_robot;
-  for (const Work& w : work) {
+  for (Work& w : work) {
     const std::string& robot = w.section->robot.text;
     if (!by_robot.count(robot)) robot_order.push_back(robot);
     by_robot[robot].push_back(&w);
@@ -495,9 +504,9 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
       failed.push_back(w.section->id.text);
       continue;
     }
-    const std::string folder = file_stem(robot);
-    for (const SectionOutput::Target& target : w.output->targets) {
-      for (const OutputFile& f : target.files) files[folder + "/" + f.name] = f.contents;
+    const std::string robot_folder = file_stem(robot);
+    for (SectionOutput::Target& target : w.output->targets) {
+      for (OutputFile& f : target.files) files[robot_folder + "/" + f.name] = std::move(f.contents);
       index += no_jobs ? "[\n" : ",\n";
       index += target.entry;
       no_jobs = false;
@@ -506,6 +515,7 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
   index += no_jobs ? "[]" : "\n  ]";
   index += ",\n  \"failed\": " + dump_nested(failed, 2) + "\n}\n";
   files["index.json"] = std::move(index);
+  folder.own.push_back("index.json");
 
   // The robot systems weld at once, each its jobs one after another: the block takes as long
   // as the longest of them.
@@ -553,6 +563,7 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
                         refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),
                         simulated ? "simulated" : "home moves not counted");
     files[file_stem(robot) + "/summary.txt"] = text;
+    folder.own.push_back(file_stem(robot) + "/summary.txt");
     block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", robot, compiled, refused, duration(cycle), duration(arc));
     if (cycle > longest) longest = cycle, longest_robot = robot;
   }
@@ -561,7 +572,8 @@ std::map<std::string, std::string> block_files(const ast::Block& block, const st
                               longest_robot);
   }
   files["summary.txt"] = block_text;
-  return files;
+  folder.own.push_back("summary.txt");
+  return folder;
 }
 
 struct BlockWork {
@@ -1027,17 +1039,16 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
         }
       }
       for (Work& w : bw.work) refuse_names_too_long(w, limits, options.out_dir, bw.block->name.text);
-      std::map<std::string, std::string> files = block_files(*bw.block, bw.work);
+      BlockFolder block_folder = block_files(*bw.block, bw.work);
+      std::map<std::string, std::string>& files = block_folder.files;
       if (incremental) {
-        std::map<std::string, std::string> own = files;  // the block's own files: no section's
         std::vector<std::string> records;
         for (Work& w : bw.work) {
           if (w.record) records.push_back(std::move(*w.record));
-          if (!w.output) continue;
-          for (const SectionOutput::Target& t : w.output->targets) {
-            for (const OutputFile& f : t.files) own.erase(file_stem(w.section->robot.text) + "/" + f.name);
-          }
+          else if (w.reused && w.old_record) records.push_back(w.old_record->dump());
         }
+        std::map<std::string, std::string_view> own;
+        for (const std::string& name : block_folder.own) own[name] = files.at(name);
         files[kBuildCacheFile] = cache_file(records, own);
       }
       std::set<std::string> unchanged;  // the reused sections' job files, as read back

@@ -35,6 +35,15 @@ class NameSet {
     d.secondary.push_back({it->second, "first defined here"});
     return false;
   }
+  // As add, where the names `outer` binds are taken too: the scope of `kind` `owner` (a
+  // section type) that these names add to, named in a note.
+  template <typename Map>
+  bool add(const ast::Name& n, const Map& outer, std::string_view kind, std::string_view owner) {
+    if (outer.count(n.text) == 0) return add(n);
+    diags_.error(DiagId::E0201, n.span, fmt::format("{} '{}' is defined twice", what_, n.text))
+        .notes.push_back(fmt::format("{} '{}' defines '{}'", kind, owner, n.text));
+    return false;
+  }
 
  private:
   Diagnostics& diags_;

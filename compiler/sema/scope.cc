@@ -187,8 +187,7 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
   const int errors = diags.error_count();
   Scope scope = section;
   Scope points;
-  NameSet names(diags, "name");
-  for (const auto& [name, _] : section) names.add({name, {}});
+  NameSet names(diags, "name");  // the rules' own: each new, and none of the section's
   // One evaluator for every rule: it looks names up in `scope` as the rules fill it.
   Evaluator eval = scoped_evaluator(diags, scope, fmt::format("the rules for '{}'", rules.section.text));
   for (const ast::RulesItem& item : rules.items) {
@@ -200,7 +199,7 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
         },
         item);
     const std::optional<Value> v = eval.eval(expr);
-    if (!names.add(name) || !v) continue;
+    if (!names.add(name, section, "section type", rules.section.text) || !v) continue;
     if (std::holds_alternative<ast::Point>(item)) {
       if (v->kind != Value::Kind::kVector || v->dimension != kLength) {
         Diagnostic& d = diags.error(DiagId::E0302, expr.span,

@@ -29,8 +29,16 @@ void append_quoted(std::string& out, std::string_view text) {
 
 void JsonText::indent() {
   if (compact_) return;
-  text_ += '\n';
-  text_.append(2 * static_cast<size_t>(depth_), ' ');
+  // A new line and the depth's indentation, most often in one copy: a ship's index.json
+  // entries put a hundred numbers a section on lines of their own.
+  static const std::string kLineAndIndent = "\n" + std::string(64, ' ');
+  const size_t spaces = 2 * static_cast<size_t>(depth_);
+  if (spaces < kLineAndIndent.size()) {
+    text_.append(kLineAndIndent, 0, 1 + spaces);
+  } else {
+    text_ += '\n';
+    text_.append(spaces, ' ');
+  }
 }
 
 void JsonText::before_value() {

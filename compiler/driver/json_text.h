@@ -52,7 +52,7 @@ class JsonText {
 
   std::string text_;
   int depth_;
-  std::vector<bool> empty_;  // per open container: nothing in it yet
+  std::vector<char> empty_;  // per open container: nothing in it yet
   bool after_key_ = false;
   bool compact_ = false;
 };

@@ -96,7 +96,6 @@ std::optional<Value> Evaluator::eval(const ast::Expr& e) {
         } else if constexpr (std::is_same_v<T, ast::String>) {
           Value s;
           s.kind = Value::Kind::kString;
-          s.text = node.value;
           return s;
         } else if constexpr (std::is_same_v<T, ast::Member>) {
           return member(node);
@@ -155,6 +154,7 @@ std::optional<Value> Evaluator::apply_unit(const ast::Expr& e, Value v, const st
 std::optional<std::vector<Value>> Evaluator::eval_all(const std::vector<ast::ExprPtr>& exprs,
                                                        const std::string& unit, Span unit_span) {
   std::vector<Value> out;
+  out.reserve(exprs.size());
   for (const ast::ExprPtr& e : exprs) {
     std::optional<Value> v = eval(*e);
     // One unit for them all: one error for it, at the first value it does not fit.

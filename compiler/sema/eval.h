@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "compiler/front/ast.h"
@@ -26,9 +27,10 @@ struct Value {
   // kNumber, kVector: the dimension of every component. kJoints: angle. kPose: x, y, z are
   // lengths and rz, ry, rx angles. kBox: its centre (x, y, z), its axes' angles (rz, ry, rx:
   // a pose's) and its edge lengths along them, as runtime's Box: a plate of any orientation.
+  // A string says nothing more than that it is one: no expression computes with its text (a
+  // message is taken from the syntax tree), so a value copies as the numbers it is.
   Dimension dimension;
   std::array<double, 9> x{};
-  std::string text;  // kString
 
   static Value number(double v, Dimension d) {
     Value out;
@@ -43,6 +45,7 @@ struct Value {
     return out;
   }
 };
+static_assert(std::is_trivially_copyable_v<Value>, "a scope's values are copied as they are looked up");
 
 // "a length", "an angle", "a number", ... for messages.
 std::string a_dimension(const Dimension& d);

@@ -102,40 +102,60 @@ std::string fixed(double v, int decimals) {
 Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,
                      const std::array<JointRange, kAxes>& limits) {
   Joints low, high, nearest;
+  // Each joint rounded down and up ([0], [1]): how the tip moves with it, and whether it stays
+  // within its limits (a joint whose range is not known always does).
+  std::array<std::array<Eigen::Vector3d, 2>, kAxes> moves;
+  std::array<std::array<bool, 2>, kAxes> allowed;
   for (int i = 0; i < kAxes; ++i) {
-    low[i] = std::floor(point.joints[i] / step[i]) * step[i];
-    high[i] = std::ceil(point.joints[i] / step[i]) * step[i];  // = low on the grid: a value written is kept
-    nearest[i] = std::round(point.joints[i] / step[i]) * step[i];
+    const double in_steps = point.joints[i] / step[i];
+    low[i] = std::floor(in_steps) * step[i];
+    high[i] = std::ceil(in_steps) * step[i];  // = low on the grid: a value written is kept
+    nearest[i] = std::round(in_steps) * step[i];
+    for (int up = 0; up < 2; ++up) {
+      const double q = up ? high[i] : low[i];
+      moves[i][up] = point.tip_jacobian.col(i) * (q - point.joints[i]);
+      allowed[i][up] = limits[i].max <= limits[i].min || limits[i].contains(q);
+    }
   }
-  // The tip moves by the sum of each joint's column times its change: the first three
-  // joints' 8 ways to round and the last three's summed once each, then 64 sums of two.
+  // The tip moves by the sum of each joint's move: the first three joints' 8 ways to round
+  // and the last three's summed once each, then 64 sums of two, laid out by coordinate so
+  // that the 64 are a loop the compiler vectorises.
   struct Half {
-    std::array<Eigen::Vector3d, 8> moved;
+    std::array<double, 8> x, y, z;
     std::array<bool, 8> inside;
   };
   auto half = [&](int first) {
     Half h;
     for (int ups = 0; ups < 8; ++ups) {
-      h.moved[ups] = Eigen::Vector3d::Zero();
-      h.inside[ups] = true;
-      for (int i = first; i < first + 3; ++i) {
-        const double q = (ups >> (i - first)) & 1 ? high[i] : low[i];
-        h.moved[ups] += point.tip_jacobian.col(i) * (q - point.joints[i]);
-        h.inside[ups] = h.inside[ups] && (limits[i].max <= limits[i].min || limits[i].contains(q));
-      }
+      const int a = ups & 1, b = (ups >> 1) & 1, c = ups >> 2;
+      const Eigen::Vector3d moved = moves[first][a] + moves[first + 1][b] + moves[first + 2][c];
+      h.inside[ups] = allowed[first][a] && allowed[first + 1][b] && allowed[first + 2][c];
+      h.x[ups] = moved.x();
+      h.y[ups] = moved.y();
+      h.z[ups] = moved.z();
     }
     return h;
   };
   const Half wrist_side = half(3), base_side = half(0);
+  std::array<double, 1 << kAxes> errors;  // by ups: bit i set where joint i rounds up
+  for (int wrist = 0; wrist < 8; ++wrist) {
+    for (int base = 0; base < 8; ++base) {
+      const double dx = base_side.x[base] + wrist_side.x[wrist], dy = base_side.y[base] + wrist_side.y[wrist],
+                   dz = base_side.z[base] + wrist_side.z[wrist];
+      errors[wrist * 8 + base] = dx * dx + dy * dy + dz * dz;
+    }
+  }
+  // The nearest grid point unless one moves the tip less, or it is beyond a limit that
+  // another is within (a limit less than a step from the joint: rounding to the nearest
+  // would cross it). A grid cell with no corner within the limits keeps the nearest.
   Joints best = nearest;
-  double best_error = (point.tip_jacobian * (nearest - point.joints)).squaredNorm();
+  bool nearest_inside = true;
+  for (int i = 0; i < kAxes; ++i) nearest_inside = nearest_inside && allowed[i][nearest[i] == high[i] ? 1 : 0];
+  double best_error = nearest_inside ? (point.tip_jacobian * (nearest - point.joints)).squaredNorm() : INFINITY;
   for (int ups = 0; ups < (1 << kAxes); ++ups) {
-    const int base = ups & 7, wrist = ups >> 3;
-    if (!base_side.inside[base] || !wrist_side.inside[wrist]) continue;
-    const double error = (base_side.moved[base] + wrist_side.moved[wrist]).squaredNorm();
-    if (error < best_error) {
+    if (errors[ups] < best_error && base_side.inside[ups & 7] && wrist_side.inside[ups >> 3]) {
       for (int i = 0; i < kAxes; ++i) best[i] = (ups >> i) & 1 ? high[i] : low[i];
-      best_error = error;
+      best_error = errors[ups];
     }
   }
   return best;

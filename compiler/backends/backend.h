@@ -92,8 +92,8 @@ std::string fixed(double v, int decimals);
 // The joints of `point` on the grid of `step` (radians per joint: what a file's last digit
 // or an encoder pulse is worth) that put the tip nearest where the point's joints put it:
 // of the 64 ways to round each joint down or up, the one within the joint limits whose tip
-// moves least by the point's Jacobian (the nearest grid point when no other is better; a
-// joint already on the grid stays). Rounding each joint to its nearest lets the errors
+// moves least by the point's Jacobian (the nearest grid point when no other is better and it
+// is within them; a joint already on the grid stays). Rounding each joint to its nearest lets the errors
 // add up along the arm (0.09 mm at the reference format's 1e-4 rad); this keeps the tip
 // where the calibrated IK put it, within what the grid allows.
 Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,

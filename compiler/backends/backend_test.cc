@@ -123,6 +123,58 @@ TEST(Fixed, IsPrintfOfTheRoundedValue) {
   EXPECT_EQ(fixed(1e300, 4), fmt::format("{:.4f}", 1e300));
 }
 
+// round_for_tip picks, of the 64 ways to round each joint down or up onto the grid, one
+// within the limits whose tip moves least: checked against all 64 tried one by one, for
+// random points, Jacobians, grids and limits that cut through the grid cell.
+TEST(RoundForTip, MovesTheTipLeastOfTheRoundingsWithinLimits) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> angle(-3, 3), column(-800, 800), coin(0, 1);
+  const std::array<double, kAxes> steps = {1e-4, 1e-4, 1e-4, 2e-4, 2e-4, 5e-4};
+  for (int n = 0; n < 2000; ++n) {
+    job::Point p;
+    for (int i = 0; i < kAxes; ++i) p.joints[i] = angle(random);
+    for (int i = 0; i < 3 * kAxes; ++i) p.tip_jacobian(i % 3, i / 3) = column(random);
+    std::array<JointRange, kAxes> limits{};  // unknown: every rounding allowed
+    for (int i = 0; i < kAxes; ++i) {
+      // Now and then a limit between the two grid values, on one side or the other.
+      if (coin(random) < 0.2) limits[i] = {p.joints[i] - 1e-6 * steps[i], 3.5};
+      else if (coin(random) < 0.2) limits[i] = {-3.5, p.joints[i] + 1e-6 * steps[i]};
+    }
+    const Joints q = round_for_tip(p, steps, limits);
+    auto moved = [&](const Joints& r) { return (p.tip_jacobian * (r - p.joints)).norm(); };
+    double least = INFINITY;
+    for (int ups = 0; ups < 1 << kAxes; ++ups) {
+      Joints r;
+      bool inside = true;
+      for (int i = 0; i < kAxes; ++i) {
+        const double t = p.joints[i] / steps[i];
+        r[i] = ((ups >> i) & 1 ? std::ceil(t) : std::floor(t)) * steps[i];
+        inside = inside && (limits[i].max <= limits[i].min || limits[i].contains(r[i]));
+      }
+      if (inside) least = std::min(least, moved(r));
+    }
+    for (int i = 0; i < kAxes; ++i) {
+      const double t = p.joints[i] / steps[i];
+      ASSERT_TRUE(q[i] == std::floor(t) * steps[i] || q[i] == std::ceil(t) * steps[i]) << n << " joint " << i;
+    }
+    if (std::isfinite(least)) {
+      for (int i = 0; i < kAxes; ++i) {
+        ASSERT_TRUE(limits[i].max <= limits[i].min || limits[i].contains(q[i])) << n << " joint " << i;
+      }
+      ASSERT_LE(moved(q), least * (1 + 1e-12) + 1e-12) << n;
+    }
+  }
+  // Joints already rounded stay as they are: a job's joints read back and written again
+  // do not move.
+  job::Point p;
+  p.joints << 0.12344, -1.49996, 0.00003, 2.00021, 0.5, -0.25004;
+  p.tip_jacobian.setConstant(300);
+  job::Point rounded = p;
+  rounded.joints = round_for_tip(p, steps, {});
+  EXPECT_NE(rounded.joints, p.joints);
+  EXPECT_EQ(round_for_tip(rounded, steps, {}), rounded.joints);
+}
+
 TEST(RefBackend, RefusesANameTheFormatCannotWrite) {
   const job::Program p = program();
   job::Job j = one_job(p);

@@ -77,8 +77,9 @@ class SectionCompiler {
     job.robot = in_.robot->robot().name;
     job.controller = in_.controller;
     job.program = &p_;
+    job.points.reserve(p_.teach.size());
     for (const job::TaughtPoint& t : p_.teach) {
-      if (auto point = retarget(t, *hpoints)) job.points.push_back(*point);
+      if (auto point = retarget(t, *hpoints)) job.points.push_back(std::move(*point));
     }
     if (diags_.error_count() > errors) return std::nullopt;
     for (job::Point& p : job.points) p.tip_jacobian = in_.robot->jacobian(p.joints).topRows<3>();
@@ -177,7 +178,7 @@ class SectionCompiler {
     IkOptions ik = in_.limits.ik;
     ik.margin = in_.limits.singularity_margin;  // decided with the solve's own last Jacobian
     const IkResult r = solve_ik(robot, out.tip, t.joints, ik);
-    const std::string point = fmt::format("'{}' (at '{}')", t.name, t.hpoint);
+    auto point = [&] { return fmt::format("'{}' (at '{}')", t.name, t.hpoint); };  // for a refusal
     auto explain = [&](Diagnostic& d) {
       d.secondary.push_back({rule_span(t.hpoint), fmt::format("the rule for '{}'", t.hpoint)});
       d.secondary.push_back({t.span, fmt::format("taught in '{}'", p_.name)});
@@ -188,14 +189,14 @@ class SectionCompiler {
       case IkStatus::kConverged:
         break;
       case IkStatus::kUnreachable:
-        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' by {:.1f} mm", point, robot.robot().name,
+        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' by {:.1f} mm", point(), robot.robot().name,
                                                   r.reach_shortfall_mm)));
         return std::nullopt;
       case IkStatus::kJointLimit: {
         const JointRange& range = robot.robot().limits[r.joint];
         const double value = r.joints[r.joint];
         explain(refuse(DiagId::E0701, fmt::format("{} needs joint {} at {:.1f} deg, beyond the limit {:.1f} deg of '{}' by {:.1f} deg",
-                                                  point, r.joint + 1, to_deg(value),
+                                                  point(), r.joint + 1, to_deg(value),
                                                   to_deg(value > range.max ? range.max : range.min), robot.robot().name,
                                                   to_deg(r.limit_excess_rad))));
         return std::nullopt;
@@ -204,15 +205,15 @@ class SectionCompiler {
         // The edge of what the arm reaches with this torch orientation.
         explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
                                                   "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
-                                                  point, robot.robot().name, r.position_error_mm,
+                                                  point(), robot.robot().name, r.position_error_mm,
                                                   to_deg(r.orientation_error_rad))));
         return std::nullopt;
       case IkStatus::kSingular:
-        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point, robot.robot().name)));
+        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point(), robot.robot().name)));
         return std::nullopt;
       case IkStatus::kNotConverged:
       case IkStatus::kInvalidInput:
-        explain(refuse(DiagId::E0704, fmt::format("{}: {}", point, r.describe())));
+        explain(refuse(DiagId::E0704, fmt::format("{}: {}", point(), r.describe())));
         return std::nullopt;
     }
     out.joints = r.joints;
@@ -220,7 +221,7 @@ class SectionCompiler {
     const double sigma = r.smallest_singular_value;
     if (!r.above_margin && sigma < in_.limits.singularity_margin) {
       Diagnostic& d = refuse(DiagId::E0702, fmt::format("{} is too near a singularity of '{}': smallest singular value {:.4f}, below the margin {}",
-                                                        point, robot.robot().name, sigma, in_.limits.singularity_margin));
+                                                        point(), robot.robot().name, sigma, in_.limits.singularity_margin));
       explain(d);
       return std::nullopt;
     }
@@ -231,10 +232,10 @@ class SectionCompiler {
       const bool wrist_flip = i == 4 && std::signbit(wrist_angle) != std::signbit(t.wrist_angle);
       if (change <= in_.limits.max_joint_change_rad && !wrist_flip) continue;
       Diagnostic& d = refuse(DiagId::E0703,
-                             wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point,
+                             wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point(),
                                                       to_deg(r.joints[i]), to_deg(t.joints[i]))
                                         : fmt::format("{} would move joint {} by {:.1f} deg from its taught value: another arm configuration",
-                                                      point, i + 1, to_deg(change)));
+                                                      point(), i + 1, to_deg(change)));
       explain(d);
       return std::nullopt;
     }
@@ -319,16 +320,16 @@ class SectionCompiler {
   // Checks that the touch meets a plate within its search length, and moves `at` there.
   bool touch(const job::Touch& op, const job::Instruction& in, std::optional<Vec3>& at) {
     touch_travel_ = 0;
-    const std::string what = fmt::format("touch {}{}", op.sign > 0 ? '+' : '-', axis_name(op.axis));
+    auto what = [&] { return fmt::format("touch {}{}", op.sign > 0 ? '+' : '-', axis_name(op.axis)); };  // for a refusal
     if (!at) {
-      Diagnostic& d = refuse(DiagId::E0504, fmt::format("{} starts where weldc cannot know the torch is", what));
+      Diagnostic& d = refuse(DiagId::E0504, fmt::format("{} starts where weldc cannot know the torch is", what()));
       d.secondary.push_back({in.span, "this touch"});
       d.notes.push_back("a touch must follow a move to a teaching point, not a home move");
       return false;
     }
     const TouchHit hit = cast(plates_, *at, op.direction());
     if (hit.plate != nullptr && hit.starts_inside) {
-      Diagnostic& d = refuse(DiagId::E0705, fmt::format("{} starts inside plate '{}', at {}", what, hit.plate->name, format_point(*at)));
+      Diagnostic& d = refuse(DiagId::E0705, fmt::format("{} starts inside plate '{}', at {}", what(), hit.plate->name, format_point(*at)));
       d.secondary.push_back({in.span, "this touch"});
       return false;
     }
@@ -336,8 +337,8 @@ class SectionCompiler {
       Diagnostic& d = refuse(
           DiagId::E0705,
           hit.plate == nullptr
-              ? fmt::format("{} from {} finds no plate in its direction", what, format_point(*at))
-              : fmt::format("{} from {} finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", what,
+              ? fmt::format("{} from {} finds no plate in its direction", what(), format_point(*at))
+              : fmt::format("{} from {} finds no plate within {:g} mm: the nearest, '{}', is {:.1f} mm away", what(),
                             format_point(*at), op.within_mm, hit.plate->name, hit.distance));
       d.secondary.push_back({in.span, "this touch"});
       d.notes.push_back("the touch would fail on the controller: move its start, or lengthen its search");

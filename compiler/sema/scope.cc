@@ -76,18 +76,27 @@ Value sample(const ParameterInfo& p) {
   return Value::number(1, p.dimension);
 }
 
-Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string where) {
+// An evaluator that reads names from `scope`, and from `outer` (the section's, for its rules:
+// looked up where they are rather than copied in for every section). An unknown name's note
+// says where the names were looked up: in `what` 'name'.
+Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string_view what, const std::string& name,
+                           const Scope* outer = nullptr) {
   return Evaluator(
       diags,
-      [&scope](const std::string& name) -> std::optional<Value> {
-        const auto it = scope.find(name);
-        if (it == scope.end()) return std::nullopt;
-        return it->second;
+      [&scope, outer](const std::string& name) -> std::optional<Value> {
+        if (const auto it = scope.find(name); it != scope.end()) return it->second;
+        if (outer == nullptr) return std::nullopt;
+        if (const auto it = outer->find(name); it != outer->end()) return it->second;
+        return std::nullopt;
       },
-      [&scope, where](Diagnostic& d, const std::string& name) {
-        const std::vector<std::string> known = names_of(scope);
-        if (auto near = closest(name, known)) d.help = fmt::format("did you mean '{}'?", *near);
-        d.notes.push_back(fmt::format("the names in {} are {}", where, joined(known)));
+      [&scope, outer, what, &name](Diagnostic& d, const std::string& unknown) {
+        std::vector<std::string> known = names_of(scope);
+        if (outer != nullptr) {
+          for (const auto& [n, _] : *outer) known.push_back(n);
+          std::sort(known.begin(), known.end());
+        }
+        if (auto near = closest(unknown, known)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back(fmt::format("the names in {} '{}' are {}", what, name, joined(known)));
       });
 }
 
@@ -131,7 +140,7 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
   if (!params) return std::nullopt;
   Scope scope;
   // One evaluator for every item: it looks names up in `scope` as the items fill it.
-  Evaluator eval = scoped_evaluator(diags, scope, fmt::format("section type '{}'", s.name.text));
+  Evaluator eval = scoped_evaluator(diags, scope, "section type", s.name.text);
   NameSet names(diags, "name");
   for (const ast::SectionItem& item : s.items) {
     std::visit(
@@ -185,11 +194,12 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
 
 std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& section) {
   const int errors = diags.error_count();
-  Scope scope = section;
+  Scope scope;  // the rules' own names: each new, and none of the section's
   Scope points;
-  NameSet names(diags, "name");  // the rules' own: each new, and none of the section's
-  // One evaluator for every rule: it looks names up in `scope` as the rules fill it.
-  Evaluator eval = scoped_evaluator(diags, scope, fmt::format("the rules for '{}'", rules.section.text));
+  NameSet names(diags, "name");
+  // One evaluator for every rule: it looks names up in `scope` as the rules fill it, and in
+  // the section's.
+  Evaluator eval = scoped_evaluator(diags, scope, "the rules for", rules.section.text, &section);
   for (const ast::RulesItem& item : rules.items) {
     const ast::Name& name = std::visit([](const auto& i) -> const ast::Name& { return i.name; }, item);
     const ast::Expr& expr = std::visit(

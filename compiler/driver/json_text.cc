@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -84,10 +85,20 @@ void JsonText::value(double number) {
     text_ += "null";
     return;
   }
+  std::array<char, 64> digits;
+  // A whole number below 10^15 is its own digits and ".0", as dump() writes it: no shorter
+  // digits read back as it, and these are where Grisu2 ends. Rule-placed coordinates in mm
+  // are often whole: they are spared the float's conversion.
+  if (std::abs(number) < 1e15 && number == std::trunc(number)) {
+    if (std::signbit(number)) text_ += '-';
+    const auto whole = static_cast<long long>(std::abs(number));
+    char* end = std::to_chars(digits.data(), digits.data() + digits.size(), whole).ptr;
+    text_.append(digits.data(), static_cast<size_t>(end - digits.data())).append(".0");
+    return;
+  }
   // What dump() writes a double with (its serializer's dump_float): the shortest digits that
   // read back as the same double, by Grisu2. Called directly, it spares a json value and a
   // serializer per number; the tests hold the two texts equal.
-  std::array<char, 64> digits;
   char* end = nlohmann::detail::to_chars(digits.data(), digits.data() + digits.size(), number);
   text_.append(digits.data(), static_cast<size_t>(end - digits.data()));
 }

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -65,6 +68,26 @@ TEST(JsonText, CompactAsDumpDoes) {
   flags.dumped(R"({"a":[1,2]})");
   flags.end_array();
   EXPECT_EQ(flags.text(), R"([true,false,712,{"a":[1,2]}])");
+}
+
+// Every double as dump() writes it: whole numbers (written from their integer) of every size
+// up to and past 10^15 where dump() turns to an exponent, and fractions of every magnitude.
+TEST(JsonText, NumbersAsDumpWritesThem) {
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> exponent(-12, 22), unit(-1, 1);
+  std::vector<double> numbers = {0.0, -0.0, 1.0, -1.0, 550.0, -214.0, 1e15 - 1, 1e15, -1e15, 1e15 + 2, 123456789012345.0,
+                                 9007199254740992.0, 0.5, -28.840000000000003};
+  for (int n = 0; n < 200000; ++n) {
+    const double v = unit(random) * std::pow(10.0, exponent(random));
+    numbers.push_back(v);
+    numbers.push_back(std::trunc(v));
+    numbers.push_back(std::round(v * 1000) / 1000);
+  }
+  for (const double v : numbers) {
+    JsonText out = JsonText::compact();
+    out.value(v);
+    ASSERT_EQ(out.text(), Json(v).dump()) << fmt::format("{:.17g}", v);
+  }
 }
 
 TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {

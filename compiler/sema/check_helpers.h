@@ -2,7 +2,9 @@
 // for messages, duplicate-name reports, an evaluator of constants. Internal to sema/.
 #pragma once
 
-#include <map>
+#include <algorithm>
+#include <string_view>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -28,9 +30,14 @@ inline std::string joined(const std::vector<std::string>& names) {
 class NameSet {
  public:
   NameSet(Diagnostics& diags, const char* what) : diags_(diags), what_(what) {}
+  // `n` must outlive the set: its text is kept as a view (the names are the syntax tree's).
   bool add(const ast::Name& n) {
-    const auto [it, inserted] = seen_.emplace(n.text, n.span);
-    if (inserted) return true;
+    const auto it = std::lower_bound(seen_.begin(), seen_.end(), std::string_view(n.text),
+                                     [](const Seen& a, std::string_view b) { return a.first < b; });
+    if (it == seen_.end() || it->first != n.text) {
+      seen_.insert(it, {n.text, n.span});
+      return true;
+    }
     Diagnostic& d = diags_.error(DiagId::E0201, n.span, fmt::format("{} '{}' is defined twice", what_, n.text));
     d.secondary.push_back({it->second, "first defined here"});
     return false;
@@ -48,7 +55,9 @@ class NameSet {
  private:
   Diagnostics& diags_;
   const char* what_;
-  std::map<std::string, Span> seen_;
+  // Sorted by name: a declaration's few dozen names, found without a node each.
+  using Seen = std::pair<std::string_view, Span>;
+  std::vector<Seen> seen_;
 };
 
 // An evaluator of expressions that name nothing.

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
@@ -492,6 +494,12 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
   // As nlohmann's dump(2) of {"block", "jobs", "failed"} writes it, the entries as they are,
   // into the file's text as they come (a block's index.json is a megabyte: not copied again).
   std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n  \"jobs\": ";
+  size_t entries_size = 0;
+  for (const Work& w : work) {
+    if (!w.output) continue;
+    for (const SectionOutput::Target& target : w.output->targets) entries_size += target.entry.size() + 2;
+  }
+  index.reserve(index.size() + entries_size + 64);  // grown once, not copied a dozen times
   bool no_jobs = true;
   Json failed = Json::array();
   std::vector<std::string> robot_order;
@@ -546,8 +554,8 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
       ++n;
       if (!w->output) {
         ++refused;
-        text += fmt::format("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n", n, w->section->id.text, id_width,
-                            w->section->type.text, type_width);
+        fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n"), n,
+                       w->section->id.text, id_width, w->section->type.text, type_width);
         continue;
       }
       ++compiled;
@@ -556,8 +564,10 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
       arc += job.arc_s;
       std::string clearance;
       if (job.simulated) clearance = fmt::format("  {:>12}", job.clearance_mm ? fmt::format("{:.1f}", *job.clearance_mm) : "-");
-      text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n", n, w->section->id.text, id_width,
-                          w->section->type.text, type_width, job.program, program_width, job.cycle_s, job.arc_s, clearance);
+      // A line a section: its format compiled, not parsed again for each of a ship's sections.
+      fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n"), n,
+                     w->section->id.text, id_width, w->section->type.text, type_width, job.program, program_width, job.cycle_s,
+                     job.arc_s, clearance);
     }
     text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", compiled,
                         refused ? fmt::format(", {} refused", refused) : "", duration(cycle), duration(arc),

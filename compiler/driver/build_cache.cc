@@ -210,6 +210,7 @@ std::optional<std::string> section_record(const CachedSection& cached, const ast
     diagnostics.push_back(record->dump());
   }
   JsonText record = JsonText::compact();
+  record.reserve(512);  // a section's record takes some 400 bytes
   record.begin_object();
   record.key("section");
   record.value(section.id.text);

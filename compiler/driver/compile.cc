@@ -367,6 +367,7 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
     auto& [target, outputs] = files[t];
     // At the depth of index.json's entries (docs/compile.md lists the fields).
     JsonText entry(2);
+    entry.reserve(512 + 600 * j.points.size());  // an entry takes some 540 bytes a point
     entry.begin_object();
     for (const auto& [key, text] : {std::pair<const char*, std::string_view>{"section", j.section},
                                     {"type", j.program->section_type},

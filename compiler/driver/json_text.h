@@ -40,6 +40,9 @@ class JsonText {
   // A value already written as dump() writes it, such as a tree's own dump().
   void dumped(std::string_view json);
 
+  // Room for `bytes` of text, for a document whose size is about known: grown once.
+  void reserve(size_t bytes) { text_.reserve(bytes); }
+
   // The text so far: the whole document once every container is closed.
   const std::string& text() const { return text_; }
 

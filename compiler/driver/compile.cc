@@ -591,6 +591,9 @@ struct BlockWork {
   const ast::Block* block = nullptr;  // none for a block passed over unread
   const Workspace::SkippedBlock* skipped = nullptr;  // that block
   std::string folder_hash;  // its folder's description's hash, as checked
+  // Written, in an incremental build: the hash of its folder's description once put in place,
+  // for the block list (taken by the thread that placed it, not at the end of the run).
+  std::optional<std::string> placed_folder_hash;
   size_t sections = 0;
   std::vector<Work> work;  // a section each, in manifest order, while the block is compiled
   std::vector<Diagnostic> messages;  // then what its sections said, in manifest order
@@ -818,11 +821,15 @@ BlockList block_list_after(const Workspace& ws, const std::string& run, const st
     const bool clean = bw.written && bw.messages.empty() && bw.output_notes.warnings.empty() &&
                        bw.compiled == static_cast<int>(bw.sections);
     if (!clean || std::filesystem::path(file.path()).extension() == ".csv") return;
-    const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
-    if (!described) return;
+    std::optional<std::string> folder = bw.placed_folder_hash;
+    if (!folder) {  // left as it was: described now
+      const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
+      if (!described) return;
+      folder = content_hash(*described);
+    }
     const Span span = bw.block->span;
     listing[i] = {content_hash(std::string_view(file.text()).substr(span.begin, span.end - span.begin)), bw.sections,
-                  content_hash(*described)};
+                  std::move(*folder)};
   });
   BlockList list{run, {}};
   for (size_t i = 0; i < blocks.size(); ++i) {
@@ -1072,10 +1079,15 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
       std::optional<StagedFolder> staged =
           stage_folder(disk, options.out_dir, folder, files, &bw.error, &bw.output_notes, unchanged);
       if (staged) {
-        committer->commit(std::move(*staged), [&bw](PlacedFolder placed) {
+        const bool describe = incremental.has_value();
+        committer->commit(std::move(*staged), [&bw, &disk, describe, block_dir](PlacedFolder placed) {
           bw.written = placed.written;
           bw.error = std::move(placed.error);
           for (std::string& w : placed.warnings) bw.output_notes.warnings.push_back(std::move(w));
+          if (!bw.written || !describe) return;
+          if (const std::optional<std::string> described = disk.describe_folder(block_dir)) {
+            bw.placed_folder_hash = content_hash(*described);
+          }
         });
       }
     }

@@ -10,6 +10,6 @@ add_library(weldc_sema
 )
 target_link_libraries(weldc_sema PUBLIC weldc_front weldc_runtime)
 
-weldc_test(sema_test eval_test.cc robots_test.cc)
+weldc_test(sema_test check_helpers_test.cc eval_test.cc robots_test.cc)
 target_link_libraries(sema_test PRIVATE weldc_sema weldc_runtime_testdata)
 target_compile_definitions(sema_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

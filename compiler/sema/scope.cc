@@ -78,8 +78,8 @@ Value sample(const ParameterInfo& p) {
 
 // An evaluator that reads names from `scope`, and from `outer` (the section's, for its rules:
 // looked up where they are rather than copied in for every section). An unknown name's note
-// says where the names were looked up: in `what` 'name'.
-Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string_view what, const std::string& name,
+// says where the names were looked up: in `what` 'owner'.
+Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string_view what, const std::string& owner,
                            const Scope* outer = nullptr) {
   return Evaluator(
       diags,
@@ -89,14 +89,14 @@ Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string_v
         if (const auto it = outer->find(name); it != outer->end()) return it->second;
         return std::nullopt;
       },
-      [&scope, outer, what, &name](Diagnostic& d, const std::string& unknown) {
+      [&scope, outer, what, &owner](Diagnostic& d, const std::string& unknown) {
         std::vector<std::string> known = names_of(scope);
         if (outer != nullptr) {
           for (const auto& [n, _] : *outer) known.push_back(n);
           std::sort(known.begin(), known.end());
         }
         if (auto near = closest(unknown, known)) d.help = fmt::format("did you mean '{}'?", *near);
-        d.notes.push_back(fmt::format("the names in {} '{}' are {}", what, name, joined(known)));
+        d.notes.push_back(fmt::format("the names in {} '{}' are {}", what, owner, joined(known)));
       });
 }
 

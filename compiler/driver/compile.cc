@@ -587,6 +587,14 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
   return folder;
 }
 
+// The hash of a block folder's description, as the block list keeps it: none for a folder
+// that cannot be described.
+std::optional<std::string> folder_description_hash(Disk& disk, const std::filesystem::path& dir) {
+  const std::optional<std::string> described = disk.describe_folder(dir);
+  if (!described) return std::nullopt;
+  return content_hash(*described);
+}
+
 struct BlockWork {
   const ast::Block* block = nullptr;  // none for a block passed over unread
   const Workspace::SkippedBlock* skipped = nullptr;  // that block
@@ -798,9 +806,9 @@ bool passed_over_rightly(const Workspace& ws, const std::vector<int>& given, con
   parallel_for(blocks.size(), threads, [&](size_t i) {
     BlockWork& bw = blocks[i];
     if (!bw.skipped || !intact) return;
-    const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
-    bw.folder_hash = described ? content_hash(*described) : "";
-    if (!described || bw.folder_hash != listed.blocks.at(bw.name()).folder) intact = false;
+    const std::optional<std::string> hash = folder_description_hash(disk, std::filesystem::path(out_dir) / file_stem(bw.name()));
+    bw.folder_hash = hash.value_or("");
+    if (!hash || bw.folder_hash != listed.blocks.at(bw.name()).folder) intact = false;
   });
   return intact;
 }
@@ -821,12 +829,10 @@ BlockList block_list_after(const Workspace& ws, const std::string& run, const st
     const bool clean = bw.written && bw.messages.empty() && bw.output_notes.warnings.empty() &&
                        bw.compiled == static_cast<int>(bw.sections);
     if (!clean || std::filesystem::path(file.path()).extension() == ".csv") return;
+    // Left as it was (not placed by this run): described now.
     std::optional<std::string> folder = bw.placed_folder_hash;
-    if (!folder) {  // left as it was: described now
-      const std::optional<std::string> described = disk.describe_folder(std::filesystem::path(out_dir) / file_stem(bw.name()));
-      if (!described) return;
-      folder = content_hash(*described);
-    }
+    if (!folder) folder = folder_description_hash(disk, std::filesystem::path(out_dir) / file_stem(bw.name()));
+    if (!folder) return;
     const Span span = bw.block->span;
     listing[i] = {content_hash(std::string_view(file.text()).substr(span.begin, span.end - span.begin)), bw.sections,
                   std::move(*folder)};
@@ -1084,10 +1090,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
           bw.written = placed.written;
           bw.error = std::move(placed.error);
           for (std::string& w : placed.warnings) bw.output_notes.warnings.push_back(std::move(w));
-          if (!bw.written || !describe) return;
-          if (const std::optional<std::string> described = disk.describe_folder(block_dir)) {
-            bw.placed_folder_hash = content_hash(*described);
-          }
+          if (bw.written && describe) bw.placed_folder_hash = folder_description_hash(disk, block_dir);
         });
       }
     }

@@ -2,12 +2,9 @@
 // for messages, duplicate-name reports, an evaluator of constants. Internal to sema/.
 #pragma once
 
-#include <algorithm>
 #include <map>
-#include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -34,10 +31,10 @@ class NameSet {
   NameSet(Diagnostics& diags, const char* what) : diags_(diags), what_(what) {}
   // `n` must outlive the set: its text is kept as a view (the names are the syntax tree's).
   bool add(const ast::Name& n) {
-    const std::optional<Span> first = first_definition(n);
-    if (!first) return true;
+    const auto [it, inserted] = seen_.emplace(n.text, n.span);
+    if (inserted) return true;
     Diagnostic& d = diags_.error(DiagId::E0201, n.span, fmt::format("{} '{}' is defined twice", what_, n.text));
-    d.secondary.push_back({*first, "first defined here"});
+    d.secondary.push_back({it->second, "first defined here"});
     return false;
   }
   // As add, where the names `outer` binds are taken too: the scope of `kind` `owner` (a
@@ -51,29 +48,9 @@ class NameSet {
   }
 
  private:
-  // Where `n`'s name was defined first, or none after noting `n` as its first definition.
-  std::optional<Span> first_definition(const ast::Name& n) {
-    if (few_.size() < kFew) {
-      const auto it = std::lower_bound(few_.begin(), few_.end(), std::string_view(n.text),
-                                       [](const Seen& a, std::string_view b) { return a.first < b; });
-      if (it != few_.end() && it->first == n.text) return it->second;
-      few_.insert(it, {n.text, n.span});
-      if (few_.size() == kFew) many_.insert(few_.begin(), few_.end());  // from now on, in many_
-      return std::nullopt;
-    }
-    const auto [it, inserted] = many_.emplace(n.text, n.span);
-    if (inserted) return std::nullopt;
-    return it->second;
-  }
-
   Diagnostics& diags_;
   const char* what_;
-  // A declaration's few dozen names, sorted, found without a node each; past kFew (a
-  // generated file's thousands, where inserting into a vector would cost their square) a map.
-  using Seen = std::pair<std::string_view, Span>;
-  static constexpr size_t kFew = 64;
-  std::vector<Seen> few_;
-  std::map<std::string_view, Span> many_;
+  std::map<std::string_view, Span> seen_;  // views of the syntax tree's names, not copies
 };
 
 // An evaluator of expressions that name nothing.

@@ -10,7 +10,7 @@ namespace weldc {
 namespace {
 
 // A name is new once: the second definition is E0201 at it, pointing at the first, for a
-// declaration of a few names and for one of hundreds (kept another way past the first few).
+// declaration of a few names and for one of hundreds.
 TEST(NameSet, EachNameOnceWhateverHowMany) {
   for (const int count : {5, 63, 64, 65, 400}) {
     std::vector<ast::Name> names;

@@ -73,17 +73,21 @@ std::string subject_of(const Diagnostic& d, const std::string& message) {
   return message.substr(0, end);
 }
 
-// One margin, the least seen: how much, where in the job, and at which section.
+// One margin, the least seen: how much, where in the job, and at which section. Margins
+// equal to a millionth of their unit (mm, rad, singular value) are equal: the first seen
+// stays, so that where several sections or points share the least margin, as a touch's
+// standoff does, which is named does not hang on the last bits of their joints.
 struct Least {
+  static constexpr double kSame = 1e-6;
   double value = INFINITY;
   std::string at;  // "'T05'", "joint 5 at 'T03'", "along the path", ...
   Sample section;
 
   void offer(double v, const std::string& where) {
-    if (v < value) value = v, at = where;
+    if (v < value - kSame) value = v, at = where;
   }
   void offer(const Least& other, const Sample& s) {
-    if (other.value < value) *this = other, section = s;
+    if (other.value < value - kSame) *this = other, section = s;
   }
 };
 

@@ -49,25 +49,16 @@ class Problem {
   const Kinematics& kinematics() const { return kinematics_; }
   const IkOptions& options() const { return options_; }
 
-  Error error(const Joints& q, int* evaluations) const {
-    return error(kinematics_.link_angles(q), evaluations);
+  // The error at q, into *e.
+  void measure(const Joints& q, Error* e, int* evaluations) const {
+    e->angles = kinematics_.link_angles(q);
+    measure_angles(e, evaluations);
   }
 
-  // The error at a configuration near one already measured, reusing its link angles.
-  Error error(const Joints& q, const Error& near, int* evaluations) const {
-    return error(kinematics_.link_angles(q, near.angles), evaluations);
-  }
-
-  Error error(const LinkAngles& angles, int* evaluations) const {
-    ++*evaluations;
-    JointAxes axes;
-    const Frame flange = kinematics_.flange(angles, &axes);
-    Error e = error_of(flange);
-    e.angles = angles;
-    e.axes = axes;
-    e.flange_p = flange.p;
-    e.tip_p = flange * kinematics_.tool().p;
-    return e;
+  // The error at a configuration q near one already measured, reusing its link angles.
+  void measure(const Joints& q, const Error& near, Error* e, int* evaluations) const {
+    e->angles = kinematics_.link_angles(q, near.angles);
+    measure_angles(e, evaluations);
   }
 
   // The Jacobian of the flange where `e` was measured, position rows scaled like
@@ -85,23 +76,32 @@ class Problem {
     return J;
   }
 
+  // Whether e, shrunk by `factor`, would be converged.
+  bool converged_within(const Error& e, double factor) const {
+    return e.tip_position_mm * factor <= options_.position_tolerance_mm &&
+           e.orientation_rad * factor <= options_.orientation_tolerance_rad;
+  }
+
   bool converged(const Error& e) const {
     return e.tip_position_mm <= options_.position_tolerance_mm &&
            e.orientation_rad <= options_.orientation_tolerance_rad;
   }
 
  private:
-  Error error_of(const Frame& flange) const {
-    Error e;
+  // The rest of *e from its angles.
+  void measure_angles(Error* e, int* evaluations) const {
+    ++*evaluations;
+    const Frame flange = kinematics_.flange(e->angles, &e->axes);
     const Vec3 dp = target_flange_.p - flange.p;
     const Vec3 dw = rotation_vector(target_flange_.R * flange.R.transpose());
-    e.scaled << dp * scale_, dw;
-    e.merit = e.scaled.squaredNorm();
+    e->scaled << dp * scale_, dw;
+    e->merit = e->scaled.squaredNorm();
     // The tip is the flange carried by the tool: its error adds the rotation's lever arm.
     const Vec3& tool_p = kinematics_.tool().p;
-    e.tip_position_mm = (dp + (target_flange_.R - flange.R) * tool_p).norm();
-    e.orientation_rad = dw.norm();
-    return e;
+    e->tip_position_mm = (dp + (target_flange_.R - flange.R) * tool_p).norm();
+    e->orientation_rad = dw.norm();
+    e->flange_p = flange.p;
+    e->tip_p = flange * tool_p;
   }
 
   const Kinematics& kinematics_;
@@ -116,18 +116,24 @@ class Problem {
 // which every caller checks for.
 class Lu6 {
  public:
+  // The loops fully unrolled: their bounds are known, and as loops the short inner ones
+  // cost more in counting than in arithmetic.
   explicit Lu6(const Mat6& J) : lu_(J) {
+#pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) {
       int pivot = k;
+#pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) {
         if (std::abs(lu_(i, k)) > std::abs(lu_(pivot, k))) pivot = i;
       }
       row_[k] = pivot;
       if (pivot != k) lu_.row(k).swap(lu_.row(pivot));
       const double inverse = 1.0 / lu_(k, k);
+#pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) {
         const double factor = lu_(i, k) * inverse;
         lu_(i, k) = factor;
+#pragma GCC unroll 6
         for (int j = k + 1; j < 6; ++j) lu_(i, j) -= factor * lu_(k, j);
       }
     }
@@ -135,11 +141,16 @@ class Lu6 {
 
   Vec6 solve(Vec6 b) const {
     // The rows were swapped whole, multipliers included: all swaps first, then L.
+#pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) std::swap(b[k], b[row_[k]]);
+#pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) {
+#pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) b[i] -= lu_(i, k) * b[k];
     }
+#pragma GCC unroll 6
     for (int k = 5; k >= 0; --k) {
+#pragma GCC unroll 6
       for (int j = k + 1; j < 6; ++j) b[k] -= lu_(k, j) * b[j];
       b[k] /= lu_(k, k);
     }
@@ -172,39 +183,44 @@ struct LocalResult {
 
 // Damped Newton from `q`: Newton and chord steps while they reduce the error, damped
 // least squares where they do not. With `box`, every trial point is clamped into it.
-LocalResult local_solve(const Problem& problem, Joints q,
+LocalResult local_solve(const Problem& problem, const Joints& q,
                         const std::array<JointRange, kAxes>* box, int* evaluations) {
   const IkOptions& options = problem.options();
   LocalResult out;
-  Error current = problem.error(q, evaluations);
+  // The error where the iteration stands and a trial's: an accepted trial becomes current
+  // by swapping the two.
+  Error measured[2];
+  Error* current = &measured[0];
+  Error* trial = &measured[1];
+  problem.measure(q, current, evaluations);
   double damping = 0;  // 0: Newton; otherwise the Levenberg-Marquardt parameter
 
   auto try_step = [&](const Vec6& step) {
-    const Joints trial = clamp_to(box, q + step);
-    const Error e = problem.error(trial, current, evaluations);
-    if (!(e.merit < current.merit)) return false;
-    q = trial;
-    current = e;
+    problem.measure(clamp_to(box, current->angles.q + step), *current, trial, evaluations);
+    if (!(trial->merit < current->merit)) return false;
+    std::swap(current, trial);
     return true;
   };
 
-  while (!problem.converged(current) && out.iterations < options.max_iterations) {
+  while (!problem.converged(*current) && out.iterations < options.max_iterations) {
     ++out.iterations;
-    const Mat6 J = problem.scaled_jacobian(current);
+    const Mat6 J = problem.scaled_jacobian(*current);
     if (damping == 0) {
       const Lu6 lu(J);
-      const Vec6 newton = lu.solve(current.scaled);
+      const double before = current->merit;
+      const Vec6 newton = lu.solve(current->scaled);
       if (newton.allFinite() && newton.cwiseAbs().maxCoeff() <= options.max_step_rad &&
           try_step(newton)) {
-        // Chord steps: the same factorisation against the new error. The first makes the
-        // iteration third order; more follow while each shrinks the error a hundredfold,
-        // which is cheaper than a new Jacobian and factorisation.
-        for (int chords = 0; chords < 3 && !problem.converged(current); ++chords) {
-          const double before = current.merit;
-          const Vec6 chord = lu.solve(current.scaled);
-          if (!chord.allFinite() || chord.cwiseAbs().maxCoeff() > options.max_step_rad ||
-              !try_step(chord) || current.merit > 1e-4 * before) {
-            break;
+        // A chord step, the same factorisation against the new error, shrinks the error
+        // about by the ratio r the Newton step did, where a new Newton step would shrink it
+        // by r^2. Each costs one measurement; the chord saves a Jacobian and a
+        // factorisation, and is worth it where it is expected to finish the solve.
+        constexpr double kChordMargin = 3;  // on its estimate: the fewest instructions
+        const double ratio = kChordMargin * std::sqrt(current->merit / before);
+        if (!problem.converged(*current) && problem.converged_within(*current, ratio)) {
+          const Vec6 chord = lu.solve(current->scaled);
+          if (chord.allFinite() && chord.cwiseAbs().maxCoeff() <= options.max_step_rad) {
+            try_step(chord);
           }
         }
         continue;
@@ -213,7 +229,7 @@ LocalResult local_solve(const Problem& problem, Joints q,
       damping = 1e-6 * (J.transpose() * J).trace() / kAxes;
     }
     const Mat6 normal = J.transpose() * J;
-    const Vec6 gradient = J.transpose() * current.scaled;
+    const Vec6 gradient = J.transpose() * current->scaled;
     bool accepted = false;
     // Ten times more damping each time: 12 tries span the useful range.
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
@@ -230,8 +246,8 @@ LocalResult local_solve(const Problem& problem, Joints q,
     // Damping this small no longer changes the step: back to Newton.
     if (damping < 1e-12) damping = 0;
   }
-  out.q = q;
-  out.error = current;
+  out.q = current->angles.q;
+  out.error = *current;
   return out;
 }
 
@@ -321,17 +337,36 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
   return distance;
 }
 
-// Whether the configuration where `at` ended is singular by the options' threshold t, and
-// whether it is above the options' margin m. J^T J - x^2 I has a Cholesky factorisation
-// exactly when every singular value of J exceeds x: one small factorisation at the larger of
-// the two decides both, and the exact smallest singular value is computed only for the
+// Whether every singular value of J exceeds x: exactly when J^T J - x^2 I has a Cholesky
+// factorisation, which this one, written out for the fixed size on the lower triangle, tries
+// and abandons at the first pivot that is not positive. Eigen's LLT cost four times as much.
+bool singular_values_exceed(const Mat6& J, double x) {
+  double L[6][6];
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j <= i; ++j) L[i][j] = J.col(i).dot(J.col(j));
+    L[i][i] -= x * x;
+  }
+  for (int j = 0; j < 6; ++j) {
+    double pivot = L[j][j];
+    for (int k = 0; k < j; ++k) pivot -= L[j][k] * L[j][k];
+    if (!(pivot > 0)) return false;
+    const double diagonal = std::sqrt(pivot);
+    for (int i = j + 1; i < 6; ++i) {
+      double sum = L[i][j];
+      for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
+      L[i][j] = sum / diagonal;
+    }
+  }
+  return true;
+}
+
+// Whether the configuration where `at` ended is singular by the options' threshold, and
+// whether it is above the options' margin: one factorisation at the larger of the two
+// decides both, and the exact smallest singular value is computed only for the
 // configurations that fail it.
 bool is_singular(const Problem& problem, const LocalResult& at, double* smallest, bool* above_margin) {
   const double threshold = problem.options().singular_threshold, margin = problem.options().margin;
-  const double bar = std::max(threshold, margin);
-  const Mat6 J = problem.scaled_tip_jacobian(at.error);
-  const Mat6 shifted = J.transpose() * J - bar * bar * Mat6::Identity();
-  if (Eigen::LLT<Mat6>(shifted).info() == Eigen::Success) {
+  if (singular_values_exceed(problem.scaled_tip_jacobian(at.error), std::max(threshold, margin))) {
     *above_margin = margin > 0;
     return false;
   }

@@ -2,10 +2,10 @@
 // in [W], for a robot whose calibrated model has no closed-form inverse.
 //
 // The solver iterates on the flange pose, as the paper does (eq. 20). Each iteration takes
-// one Newton step from the Jacobian and one chord step that reuses its factorisation
-// (Traub's third-order scheme), inside a trust region on the joint change, and falls back
-// to damped least squares (Levenberg-Marquardt) where the Jacobian is near singular or a
-// step would not reduce the error. docs/kinematics.md explains it and what it guarantees.
+// one Newton step from the Jacobian, and a chord step that reuses its factorisation where
+// that is expected to finish the solve, inside a trust region on the joint change, and falls
+// back to damped least squares (Levenberg-Marquardt) where the Jacobian is near singular or
+// a step would not reduce the error. docs/kinematics.md explains it and what it guarantees.
 #pragma once
 
 #include <string>

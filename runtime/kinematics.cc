@@ -41,26 +41,26 @@ LinkAngles Kinematics::link_angles(const JointSines& joints) const {
   return out;
 }
 
-Frame Kinematics::then_link(const Frame& T, int i, double c, double s) const {
+// Inlined into each loop over the chain: as a call it cost a third more, in its arguments,
+// its frame built as the identity and then overwritten, and the copy back.
+[[gnu::always_inline]] inline void Kinematics::then_link(int i, double c, double s, Frame* T) const {
   // T * Rotz(theta) turns T's x and y axes and keeps its z; C = Trans(a, 0, d) * Rotx(alpha)
   // * Roty(beta) then moves along the turned x and the z, and twists. Written out, with
   // beta = 0 (every link but one of a pair of parallel axes) Rotx's zeros skipped: 30
   // multiplications instead of the 52 of building A_i and multiplying.
-  const Vec3 x = c * T.R.col(0) + s * T.R.col(1);
-  const Vec3 y = c * T.R.col(1) - s * T.R.col(0);
-  const Vec3& z = T.R.col(2);
+  const Vec3 x = c * T->R.col(0) + s * T->R.col(1);
+  const Vec3 y = c * T->R.col(1) - s * T->R.col(0);
+  const Vec3 z = T->R.col(2);
   const HayatiLink& l = robot_.links[i];
   const Mat3& C = link_constant_[i].R;
-  Frame out;
-  out.p = T.p + l.a * x + l.d * z;
+  T->p = T->p + l.a * x + l.d * z;
   if (l.beta == 0) {
-    out.R.col(0) = x;
-    out.R.col(1) = C(1, 1) * y + C(2, 1) * z;
-    out.R.col(2) = C(1, 2) * y + C(2, 2) * z;
+    T->R.col(0) = x;
+    T->R.col(1) = C(1, 1) * y + C(2, 1) * z;
+    T->R.col(2) = C(1, 2) * y + C(2, 2) * z;
   } else {
-    for (int j = 0; j < 3; ++j) out.R.col(j) = C(0, j) * x + C(1, j) * y + C(2, j) * z;
+    for (int j = 0; j < 3; ++j) T->R.col(j) = C(0, j) * x + C(1, j) * y + C(2, j) * z;
   }
-  return out;
 }
 
 LinkAngles Kinematics::link_angles(const Joints& q) const {
@@ -74,30 +74,50 @@ LinkAngles Kinematics::link_angles(const Joints& q) const {
   return out;
 }
 
+namespace {
+
+// The Taylor coefficients 1/n! of sin (odd n) and cos (even n), folded at compile time (a
+// division per term would cost more than sincos).
+constexpr std::array<double, 8> kSinSeries = {1,          -1.0 / 6,         1.0 / 120,
+                                              -1.0 / 5040, 1.0 / 362880,    -1.0 / 39916800,
+                                              1.0 / 6227020800, -1.0 / 1307674368000};
+constexpr std::array<double, 9> kCosSeries = {
+    1,           -1.0 / 2,          1.0 / 24,           -1.0 / 720,         1.0 / 40320,
+    -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000};
+
+// Every joint's angles advanced by its step, sin and cos of the steps from their series to
+// the x^(2 terms - 1) and x^(2 terms) terms by Horner's scheme.
+template <int kTerms>
+void advance_by_series(const Joints& q, const LinkAngles& near, LinkAngles* out) {
+  for (int i = 0; i < kAxes; ++i) {
+    const double step = q[i] - near.q[i];
+    const double h = step * step;
+    double sin_sum = kSinSeries[kTerms - 1], cos_sum = kCosSeries[kTerms];
+    for (int k = kTerms - 2; k >= 0; --k) sin_sum = kSinSeries[k] + h * sin_sum;
+    for (int k = kTerms - 1; k >= 0; --k) cos_sum = kCosSeries[k] + h * cos_sum;
+    const double sin_step = step * sin_sum;
+    out->cos[i] = near.cos[i] * cos_sum - near.sin[i] * sin_step;
+    out->sin[i] = near.sin[i] * cos_sum + near.cos[i] * sin_step;
+  }
+}
+
+}  // namespace
+
 LinkAngles Kinematics::link_angles(const Joints& q, const LinkAngles& near) const {
   LinkAngles out;
   out.q = q;
-  for (int i = 0; i < kAxes; ++i) {
-    const double step = q[i] - near.q[i];
-    if (std::abs(step) <= kAdvanceLimit_rad) {
-      // Taylor series of sin and cos to the x^15 and x^16 terms: below 2e-20 at half a
-      // radian, the largest step an IK update takes. Horner's scheme, the coefficients
-      // 1/n! folded at compile time (a division per term would cost more than sincos).
-      const double h = step * step;
-      const double sin_step =
-          step * (1 + h * (-1.0 / 6 + h * (1.0 / 120 + h * (-1.0 / 5040 + h * (1.0 / 362880 +
-                  h * (-1.0 / 39916800 + h * (1.0 / 6227020800 + h * (-1.0 / 1307674368000))))))));
-      const double cos_step =
-          1 + h * (-1.0 / 2 + h * (1.0 / 24 + h * (-1.0 / 720 + h * (1.0 / 40320 +
-              h * (-1.0 / 3628800 + h * (1.0 / 479001600 + h * (-1.0 / 87178291200 +
-              h * (1.0 / 20922789888000))))))));
-      out.cos[i] = near.cos[i] * cos_step - near.sin[i] * sin_step;
-      out.sin[i] = near.sin[i] * cos_step + near.cos[i] * sin_step;
-    } else {
-      const double theta = q[i] + robot_.links[i].dtheta;
-      out.cos[i] = std::cos(theta);
-      out.sin[i] = std::sin(theta);
-    }
+  // The series as far as the largest step needs for an error below 2e-20: to the x^15 and
+  // x^16 terms at half a radian, the largest step an IK update takes; to x^7 and x^8 up to
+  // 1/64 rad, and to x^3 and x^4 up to 1/4096 rad, the converging steps.
+  const double largest = (q - near.q).cwiseAbs().maxCoeff();
+  if (largest <= 0x1p-12) {
+    advance_by_series<2>(q, near, &out);
+  } else if (largest <= 0x1p-6) {
+    advance_by_series<4>(q, near, &out);
+  } else if (largest <= kAdvanceLimit_rad) {
+    advance_by_series<8>(q, near, &out);
+  } else {
+    return link_angles(q);
   }
   return out;
 }
@@ -108,7 +128,7 @@ Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
   for (int i = 0; i < kAxes; ++i) {
     axes->axis[i] = T.R.col(2);
     axes->origin[i] = T.p;
-    T = then_link(T, i, angles.cos[i], angles.sin[i]);
+    then_link(i, angles.cos[i], angles.sin[i], &T);
   }
   return T;
 }
@@ -116,7 +136,7 @@ Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
 Frame Kinematics::flange(const Joints& q) const {
   const LinkAngles angles = link_angles(q);
   Frame T = base_;
-  for (int i = 0; i < kAxes; ++i) T = then_link(T, i, angles.cos[i], angles.sin[i]);
+  for (int i = 0; i < kAxes; ++i) then_link(i, angles.cos[i], angles.sin[i], &T);
   return T;
 }
 
@@ -129,7 +149,10 @@ std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
 std::array<Frame, kAxes + 2> Kinematics::frames(const LinkAngles& angles) const {
   std::array<Frame, kAxes + 2> out;
   out[0] = base_;
-  for (int i = 0; i < kAxes; ++i) out[i + 1] = then_link(out[i], i, angles.cos[i], angles.sin[i]);
+  for (int i = 0; i < kAxes; ++i) {
+    out[i + 1] = out[i];
+    then_link(i, angles.cos[i], angles.sin[i], &out[i + 1]);
+  }
   out[kAxes + 1] = out[kAxes] * tool_;
   return out;
 }

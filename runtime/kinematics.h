@@ -71,11 +71,12 @@ class Kinematics {
   Frame flange(const LinkAngles& angles, JointAxes* axes) const;
 
   LinkAngles link_angles(const Joints& q) const;
-  // The same, reusing the angles of a nearby configuration: a joint that moved at most
-  // kAdvanceLimit_rad is advanced by the angle-addition formulas, with its step's sine and
-  // cosine from their series (exact to 2e-20), which costs less than a fresh sine and
-  // cosine. Each advance rounds once more (about 1e-16): a chain of a few hundred steps
-  // stays far below what a micrometre or a nanoradian needs.
+  // The same, reusing the angles of a nearby configuration: where no joint moved more than
+  // kAdvanceLimit_rad, each is advanced by the angle-addition formulas, with its step's sine
+  // and cosine from their series (to as many terms as the largest step needs for 2e-20),
+  // which costs less than a fresh sine and cosine. Each advance rounds once more (about
+  // 1e-16): a chain of a few hundred steps stays far below what a micrometre or a nanoradian
+  // needs.
   LinkAngles link_angles(const Joints& q, const LinkAngles& near) const;
   static constexpr double kAdvanceLimit_rad = 0.5;
   // The same from the joints' own sines and cosines, turned by this robot's zero offsets
@@ -88,9 +89,9 @@ class Kinematics {
   const Frame& link_constant(int i) const { return link_constant_[i]; }
 
  private:
-  // T * A_i, with A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of
+  // T becomes T * A_i, with A_i = Rotz(theta_i) * link_constant_[i], from cos and sin of
   // theta_i = q_i + dtheta_i
-  Frame then_link(const Frame& T, int i, double cos_theta, double sin_theta) const;
+  void then_link(int i, double cos_theta, double sin_theta, Frame* T) const;
 
   RobotModel robot_;
   Frame base_;

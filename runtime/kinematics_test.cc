@@ -98,5 +98,44 @@ TEST(Kinematics, FlangeJacobianIsTheTipJacobianMovedToTheFlange) {
   }
 }
 
+// Advancing a configuration's sines and cosines by a step, with as many terms of the step's
+// series as its largest joint step needs, meets the fresh sines and cosines to rounding: at
+// both sides of each bound where fewer terms are taken, and for random steps of every size.
+TEST(Kinematics, LinkAnglesAdvancedByASeriesMeetTheFreshOnes) {
+  const Kinematics cart01(paper_cart01());
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> angle(-3, 3), unit(-1, 1);
+  std::vector<double> largest = {0x1p-12, 0x1p-6, Kinematics::kAdvanceLimit_rad};
+  for (double bound : std::vector<double>(largest)) largest.push_back(std::nextafter(bound, 1.0));
+  for (double exponent = -20; exponent <= -1; exponent += 0.25) largest.push_back(std::exp2(exponent));
+  for (const double step : largest) {
+    for (int trial = 0; trial < 200; ++trial) {
+      Joints from, q;
+      for (int i = 0; i < kAxes; ++i) from[i] = angle(random);
+      for (int i = 0; i < kAxes; ++i) q[i] = from[i] + step * unit(random);
+      q[trial % kAxes] = from[trial % kAxes] + step;  // the largest step is `step`
+      const LinkAngles advanced = cart01.link_angles(q, cart01.link_angles(from));
+      const LinkAngles fresh = cart01.link_angles(q);
+      for (int i = 0; i < kAxes; ++i) {
+        ASSERT_NEAR(advanced.cos[i], fresh.cos[i], 1e-15) << "step " << step << ", joint " << i;
+        ASSERT_NEAR(advanced.sin[i], fresh.sin[i], 1e-15) << "step " << step << ", joint " << i;
+      }
+    }
+  }
+}
+
+// A step beyond what the series is made for takes fresh sines and cosines for every joint.
+TEST(Kinematics, LinkAnglesBeyondTheAdvanceLimitAreFresh) {
+  const Kinematics cart01(paper_cart01());
+  const Joints from = joints_deg(10, -20, 30, -40, 50, -60);
+  Joints q = from;
+  q[0] += std::nextafter(Kinematics::kAdvanceLimit_rad, 1.0);
+  q[3] += 1e-3;
+  const LinkAngles advanced = cart01.link_angles(q, cart01.link_angles(from));
+  const LinkAngles fresh = cart01.link_angles(q);
+  EXPECT_EQ(advanced.cos, fresh.cos);
+  EXPECT_EQ(advanced.sin, fresh.sin);
+}
+
 }  // namespace
 }  // namespace weldc

@@ -18,7 +18,7 @@ TEST(Table2Command, BothExamplesReachTheExactSolution) {
                       "  solved           10.0000  -20.0000   30.0000  -40.0000   50.0000  -60.0000\n"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("  updates        3 (paper: 4)"), std::string::npos) << text;
+  EXPECT_NE(text.find("  updates        4 (paper: 4)"), std::string::npos) << text;
   EXPECT_NE(text.find("  updates        6 (paper: 6)"), std::string::npos) << text;
   EXPECT_EQ(text.find("FAILED"), std::string::npos) << text;
 }

@@ -64,16 +64,12 @@ class Problem {
   // The Jacobian of the flange where `e` was measured, position rows scaled like
   // Error::scaled.
   Mat6 scaled_jacobian(const Error& e) const {
-    Jacobian J = jacobian_of(e.axes, e.flange_p);
-    J.topRows<3>() *= scale_;
-    return J;
+    return jacobian_of(e.axes, e.flange_p, scale_);
   }
 
   // The same for the torch tip: the Jacobian whose singular values say how singular q is.
   Mat6 scaled_tip_jacobian(const Error& e) const {
-    Jacobian J = jacobian_of(e.axes, e.tip_p);
-    J.topRows<3>() *= scale_;
-    return J;
+    return jacobian_of(e.axes, e.tip_p, scale_);
   }
 
   // Whether e, shrunk by `factor`, would be converged.
@@ -342,17 +338,23 @@ double reach_shortfall(const Kinematics& kinematics, const Frame& target, Joints
 // and abandons at the first pivot that is not positive. Eigen's LLT cost four times as much.
 bool singular_values_exceed(const Mat6& J, double x) {
   double L[6][6];
+#pragma GCC unroll 6
   for (int i = 0; i < 6; ++i) {
+#pragma GCC unroll 6
     for (int j = 0; j <= i; ++j) L[i][j] = J.col(i).dot(J.col(j));
     L[i][i] -= x * x;
   }
+#pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) {
     double pivot = L[j][j];
+#pragma GCC unroll 6
     for (int k = 0; k < j; ++k) pivot -= L[j][k] * L[j][k];
     if (!(pivot > 0)) return false;
     const double diagonal = std::sqrt(pivot);
+#pragma GCC unroll 6
     for (int i = j + 1; i < 6; ++i) {
       double sum = L[i][j];
+#pragma GCC unroll 6
       for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
       L[i][j] = sum / diagonal;
     }

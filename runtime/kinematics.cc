@@ -125,6 +125,7 @@ LinkAngles Kinematics::link_angles(const Joints& q, const LinkAngles& near) cons
 Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
   // Joint i turns about the z axis of the frame before A_i, through that frame's origin.
   Frame T = base_;
+#pragma GCC unroll 6
   for (int i = 0; i < kAxes; ++i) {
     axes->axis[i] = T.R.col(2);
     axes->origin[i] = T.p;
@@ -161,10 +162,10 @@ Frame Kinematics::flange(const Joints& q, JointAxes* axes) const {
   return flange(link_angles(q), axes);
 }
 
-Jacobian jacobian_of(const JointAxes& axes, const Vec3& point) {
+Jacobian jacobian_of(const JointAxes& axes, const Vec3& point, double position_scale) {
   Jacobian J;
   for (int i = 0; i < kAxes; ++i) {
-    J.col(i).head<3>() = axes.axis[i].cross(point - axes.origin[i]);
+    J.col(i).head<3>() = axes.axis[i].cross(point - axes.origin[i]) * position_scale;
     J.col(i).tail<3>() = axes.axis[i];
   }
   return J;

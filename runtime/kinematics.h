@@ -21,8 +21,9 @@ struct JointAxes {
   std::array<Vec3, kAxes> origin;  // a point on it
 };
 
-// The geometric Jacobian of `point` (in [W]) from the axes.
-Jacobian jacobian_of(const JointAxes& axes, const Vec3& point);
+// The geometric Jacobian of `point` (in [W]) from the axes, its position rows multiplied by
+// `position_scale`.
+Jacobian jacobian_of(const JointAxes& axes, const Vec3& point, double position_scale = 1);
 
 // The cosines and sines of the six link angles theta_i = q_i + dtheta_i of a configuration:
 // the only transcendental part of forward kinematics.

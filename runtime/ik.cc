@@ -177,8 +177,8 @@ struct LocalResult {
   bool stalled = false;  // no step reduces the error any more: a local minimum
 };
 
-// Damped Newton from `q`: Newton and chord steps while they reduce the error, damped
-// least squares where they do not. With `box`, every trial point is clamped into it.
+// Damped Newton from `q`: Newton steps, and a chord step where one is expected to finish,
+// while they reduce the error; damped least squares where they do not. With `box`, every trial point is clamped into it.
 LocalResult local_solve(const Problem& problem, const Joints& q,
                         const std::array<JointRange, kAxes>* box, int* evaluations) {
   const IkOptions& options = problem.options();

@@ -41,7 +41,7 @@ LinkAngles Kinematics::link_angles(const JointSines& joints) const {
   return out;
 }
 
-// Inlined into each loop over the chain: as a call it cost a third more, in its arguments,
+// Inlined into each loop over the chain: as a call it cost over a quarter more, in its arguments,
 // its frame built as the identity and then overwritten, and the copy back.
 [[gnu::always_inline]] inline void Kinematics::then_link(int i, double c, double s, Frame* T) const {
   // T * Rotz(theta) turns T's x and y axes and keeps its z; C = Trans(a, 0, d) * Rotx(alpha)

@@ -74,7 +74,7 @@ std::string subject_of(const Diagnostic& d, const std::string& message) {
 }
 
 // One margin, the least seen: how much, where in the job, and at which section. Margins
-// equal to a millionth of their unit (mm, rad, singular value) are equal: the first seen
+// within a millionth of their unit (mm, rad, singular value) of each other tie: the first
 // stays, so that where several sections or points share the least margin, as a touch's
 // standoff does, which is named does not hang on the last bits of their joints.
 struct Least {

@@ -125,6 +125,7 @@ class Lu6 {
       row_[k] = pivot;
       if (pivot != k) lu_.row(k).swap(lu_.row(pivot));
       const double inverse = 1.0 / lu_(k, k);
+      inverse_pivot_[k] = inverse;
 #pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) {
         const double factor = lu_(i, k) * inverse;
@@ -148,7 +149,7 @@ class Lu6 {
     for (int k = 5; k >= 0; --k) {
 #pragma GCC unroll 6
       for (int j = k + 1; j < 6; ++j) b[k] -= lu_(k, j) * b[j];
-      b[k] /= lu_(k, k);
+      b[k] *= inverse_pivot_[k];
     }
     return b;
   }
@@ -156,6 +157,9 @@ class Lu6 {
  private:
   Mat6 lu_;
   std::array<int, 6> row_{};  // row_[k]: the row swapped with row k at step k
+  // 1 / U(k, k), which the factorisation forms anyway: the back substitution multiplies by it,
+  // a division on its chain of dependent steps cost ~3 % of a solve.
+  std::array<double, 6> inverse_pivot_{};
 };
 
 Joints clamp_to(const std::array<JointRange, kAxes>* box, Joints q) {

@@ -49,9 +49,9 @@ class Problem {
   const Kinematics& kinematics() const { return kinematics_; }
   const IkOptions& options() const { return options_; }
 
-  // The error at q, into *e.
+  // The error at q, a seed: its angles advanced from the tabled grid, into *e.
   void measure(const Joints& q, Error* e, int* evaluations) const {
-    e->angles = kinematics_.link_angles(q);
+    e->angles = kinematics_.link_angles_from_grid(q);
     measure_angles(e, evaluations);
   }
 

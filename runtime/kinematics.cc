@@ -63,16 +63,6 @@ LinkAngles Kinematics::link_angles(const JointSines& joints) const {
   }
 }
 
-LinkAngles Kinematics::link_angles(const Joints& q) const {
-  LinkAngles out;
-  out.q = q;
-  for (int i = 0; i < kAxes; ++i) {
-    const double theta = q[i] + robot_.links[i].dtheta;
-    out.cos[i] = std::cos(theta);
-    out.sin[i] = std::sin(theta);
-  }
-  return out;
-}
 
 namespace {
 
@@ -85,23 +75,79 @@ constexpr std::array<double, 9> kCosSeries = {
     1,           -1.0 / 2,          1.0 / 24,           -1.0 / 720,         1.0 / 40320,
     -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000};
 
-// Every joint's angles advanced by its step, sin and cos of the steps from their series to
-// the x^(2 terms - 1) and x^(2 terms) terms by Horner's scheme.
+// sin and cos of a + step from those of a, the step's own from their series to the
+// x^(2 terms - 1) and x^(2 terms) terms by Horner's scheme.
+template <int kTerms>
+void advance_by_series(double step, double sin_a, double cos_a, double* sin, double* cos) {
+  const double h = step * step;
+  double sin_sum = kSinSeries[kTerms - 1], cos_sum = kCosSeries[kTerms];
+  for (int k = kTerms - 2; k >= 0; --k) sin_sum = kSinSeries[k] + h * sin_sum;
+  for (int k = kTerms - 1; k >= 0; --k) cos_sum = kCosSeries[k] + h * cos_sum;
+  const double sin_step = step * sin_sum;
+  *cos = cos_a * cos_sum - sin_a * sin_step;
+  *sin = sin_a * cos_sum + cos_a * sin_step;
+}
+
+// Every joint's angles advanced by its step.
 template <int kTerms>
 void advance_by_series(const Joints& q, const LinkAngles& near, LinkAngles* out) {
   for (int i = 0; i < kAxes; ++i) {
-    const double step = q[i] - near.q[i];
-    const double h = step * step;
-    double sin_sum = kSinSeries[kTerms - 1], cos_sum = kCosSeries[kTerms];
-    for (int k = kTerms - 2; k >= 0; --k) sin_sum = kSinSeries[k] + h * sin_sum;
-    for (int k = kTerms - 1; k >= 0; --k) cos_sum = kCosSeries[k] + h * cos_sum;
-    const double sin_step = step * sin_sum;
-    out->cos[i] = near.cos[i] * cos_sum - near.sin[i] * sin_step;
-    out->sin[i] = near.sin[i] * cos_sum + near.cos[i] * sin_step;
+    advance_by_series<kTerms>(q[i] - near.q[i], near.sin[i], near.cos[i], &out->sin[i],
+                              &out->cos[i]);
   }
 }
 
+// sin and cos of k * pi / 128 for k = 0 .. 255, computed once in extended precision so that
+// each is the double nearest the true value: the points an angle is advanced from where no
+// configuration near it is known.
+struct SineGrid {
+  static constexpr int kSize = 256;
+  std::array<double, kSize> sin, cos;
+  SineGrid() {
+    const long double pi = 3.141592653589793238462643383279502884L;
+    for (int k = 0; k < kSize; ++k) {
+      sin[k] = static_cast<double>(std::sin(k * pi / 128));
+      cos[k] = static_cast<double>(std::cos(k * pi / 128));
+    }
+  }
+};
+
 }  // namespace
+
+LinkAngles Kinematics::link_angles(const Joints& q) const {
+  LinkAngles out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const double theta = q[i] + robot_.links[i].dtheta;
+    out.cos[i] = std::cos(theta);
+    out.sin[i] = std::sin(theta);
+  }
+  return out;
+}
+
+LinkAngles Kinematics::link_angles_from_grid(const Joints& q) const {
+  static const SineGrid grid;
+  // Adding and taking away 1.5 * 2^52 rounds a double below 2^51 to the nearest integer
+  // (std::nearbyint is a library call without SSE4.1).
+  constexpr double kRound = 0x1.8p52;
+  // pi / 128 in two parts (Cody and Waite's reduction): the first has its low 26 bits zero,
+  // so that k times it is exact for |k| < 2^26; the second is the rest of pi / 128 to 53 bits.
+  constexpr double kStepHigh = 0x1.921fb54p-6;
+  constexpr double kStepLow = 0x1.10b4611a62633p-36;
+  LinkAngles out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const double theta = q[i] + robot_.links[i].dtheta;
+    // Beyond a thousand turns, or not a number: the library's sine and cosine.
+    if (!(std::abs(theta) < 2000 * kPi)) return link_angles(q);
+    const double k = (theta * (128 / kPi) + kRound) - kRound;
+    // |step| <= pi / 256 < 1/64, where four terms of the series are within 2e-20.
+    const double step = (theta - k * kStepHigh) - k * kStepLow;
+    const int index = static_cast<int>(k) & (SineGrid::kSize - 1);
+    advance_by_series<4>(step, grid.sin[index], grid.cos[index], &out.sin[i], &out.cos[i]);
+  }
+  return out;
+}
 
 LinkAngles Kinematics::link_angles(const Joints& q, const LinkAngles& near) const {
   LinkAngles out;

@@ -124,6 +124,39 @@ TEST(Kinematics, LinkAnglesAdvancedByASeriesMeetTheFreshOnes) {
   }
 }
 
+// The seed's angles from the table of multiples of pi / 128 meet the library's within a unit
+// in the last place of 1 (2.2e-16), at the grid's points, half-way between them and anywhere
+// within a few turns; beyond a thousand turns, or not a number, they are the library's.
+TEST(Kinematics, LinkAnglesFromTheGridMeetTheFreshOnes) {
+  const Kinematics cart01(paper_cart01());
+  std::vector<double> angles;
+  for (int k = -1100; k <= 1100; ++k) {
+    angles.push_back(k * kPi / 128);
+    angles.push_back((k + 0.5) * kPi / 128);
+  }
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> anywhere(-30, 30);
+  for (int n = 0; n < 60000; ++n) angles.push_back(anywhere(random));
+  for (const double far : {1999 * kPi, 2000 * kPi, -2001 * kPi, 1e9}) angles.push_back(far);
+  double worst = 0;
+  for (size_t n = 0; n + kAxes <= angles.size(); n += kAxes) {
+    Joints q;
+    for (int i = 0; i < kAxes; ++i) q[i] = angles[n + i] - cart01.robot().links[i].dtheta;
+    const LinkAngles grid = cart01.link_angles_from_grid(q);
+    const LinkAngles fresh = cart01.link_angles(q);
+    ASSERT_EQ(grid.q, q);
+    for (int i = 0; i < kAxes; ++i) {
+      worst = std::max({worst, std::abs(grid.cos[i] - fresh.cos[i]),
+                        std::abs(grid.sin[i] - fresh.sin[i])});
+    }
+  }
+  EXPECT_LE(worst, 0x1p-52);
+  Joints not_a_number = Joints::Zero();
+  not_a_number[2] = NAN;
+  const LinkAngles grid = cart01.link_angles_from_grid(not_a_number);
+  EXPECT_TRUE(std::isnan(grid.cos[2]) && std::isnan(grid.sin[2]));
+}
+
 // A step beyond what the series is made for takes fresh sines and cosines for every joint.
 TEST(Kinematics, LinkAnglesBeyondTheAdvanceLimitAreFresh) {
   const Kinematics cart01(paper_cart01());

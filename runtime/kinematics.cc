@@ -63,6 +63,16 @@ LinkAngles Kinematics::link_angles(const JointSines& joints) const {
   }
 }
 
+LinkAngles Kinematics::link_angles(const Joints& q) const {
+  LinkAngles out;
+  out.q = q;
+  for (int i = 0; i < kAxes; ++i) {
+    const double theta = q[i] + robot_.links[i].dtheta;
+    out.cos[i] = std::cos(theta);
+    out.sin[i] = std::sin(theta);
+  }
+  return out;
+}
 
 namespace {
 
@@ -113,17 +123,6 @@ struct SineGrid {
 };
 
 }  // namespace
-
-LinkAngles Kinematics::link_angles(const Joints& q) const {
-  LinkAngles out;
-  out.q = q;
-  for (int i = 0; i < kAxes; ++i) {
-    const double theta = q[i] + robot_.links[i].dtheta;
-    out.cos[i] = std::cos(theta);
-    out.sin[i] = std::sin(theta);
-  }
-  return out;
-}
 
 LinkAngles Kinematics::link_angles_from_grid(const Joints& q) const {
   static const SineGrid grid;

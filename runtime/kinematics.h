@@ -72,9 +72,10 @@ class Kinematics {
   Frame flange(const LinkAngles& angles, JointAxes* axes) const;
 
   LinkAngles link_angles(const Joints& q) const;
-  // The same to within a few units in the last place, for less than the library's sine
-  // and cosine cost: each angle advanced by the series from the nearest multiple of pi / 128,
-  // whose sines are tabled. For a configuration nothing near is known of, as an IK's seed.
+  // The same within a unit in the last place, for half the instructions of the library's
+  // sines and cosines: each angle advanced by the series from the nearest multiple of
+  // pi / 128, whose sines are tabled. For a configuration nothing near is known of, as an
+  // IK's seed.
   LinkAngles link_angles_from_grid(const Joints& q) const;
   // The same, reusing the angles of a nearby configuration: where no joint moved more than
   // kAdvanceLimit_rad, each is advanced by the angle-addition formulas, with its step's sine

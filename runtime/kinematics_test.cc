@@ -137,7 +137,8 @@ TEST(Kinematics, LinkAnglesFromTheGridMeetTheFreshOnes) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> anywhere(-30, 30);
   for (int n = 0; n < 60000; ++n) angles.push_back(anywhere(random));
-  for (const double far : {1999 * kPi, 2000 * kPi, -2001 * kPi, 1e9}) angles.push_back(far);
+  angles.push_back(1999 * kPi);
+  while (angles.size() % kAxes != 0) angles.push_back(anywhere(random));
   double worst = 0;
   for (size_t n = 0; n + kAxes <= angles.size(); n += kAxes) {
     Joints q;
@@ -151,10 +152,20 @@ TEST(Kinematics, LinkAnglesFromTheGridMeetTheFreshOnes) {
     }
   }
   EXPECT_LE(worst, 0x1p-52);
-  Joints not_a_number = Joints::Zero();
-  not_a_number[2] = NAN;
-  const LinkAngles grid = cart01.link_angles_from_grid(not_a_number);
-  EXPECT_TRUE(std::isnan(grid.cos[2]) && std::isnan(grid.sin[2]));
+  for (const double beyond : {2000 * kPi + 1, -2000 * kPi - 1, 1e9, double(NAN)}) {
+    Joints q = Joints::Constant(0.25);
+    q[2] = beyond;
+    const LinkAngles grid = cart01.link_angles_from_grid(q);
+    const LinkAngles fresh = cart01.link_angles(q);
+    for (int i = 0; i < kAxes; ++i) {
+      if (std::isnan(beyond) && i == 2) {
+        EXPECT_TRUE(std::isnan(grid.cos[i]) && std::isnan(grid.sin[i]));
+      } else {
+        EXPECT_EQ(grid.cos[i], fresh.cos[i]) << beyond << ", joint " << i;
+        EXPECT_EQ(grid.sin[i], fresh.sin[i]) << beyond << ", joint " << i;
+      }
+    }
+  }
 }
 
 // A step beyond what the series is made for takes fresh sines and cosines for every joint.

@@ -158,7 +158,7 @@ class Lu6 {
   Mat6 lu_;
   std::array<int, 6> row_{};  // row_[k]: the row swapped with row k at step k
   // 1 / U(k, k), which the factorisation forms anyway: the back substitution multiplies by it,
-  // a division on its chain of dependent steps cost ~3 % of a solve.
+  // a division on its chain of dependent steps cost ~4 % of a solve.
   std::array<double, 6> inverse_pivot_{};
 };
 

@@ -107,8 +107,8 @@ void advance_by_series(const Joints& q, const LinkAngles& near, LinkAngles* out)
   }
 }
 
-// sin and cos of k * pi / 128 for k = 0 .. 255, computed once in extended precision so that
-// each is the double nearest the true value: the points an angle is advanced from where no
+// sin and cos of k * pi / 128 for k = 0 .. 255, computed once in long double (extended
+// precision on x86-64) and rounded to double: the points an angle is advanced from where no
 // configuration near it is known.
 struct SineGrid {
   static constexpr int kSize = 256;

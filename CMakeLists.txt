@@ -41,6 +41,16 @@ find_library(XXHASH_LIBRARY xxhash REQUIRED DOC "xxHash (libxxhash-dev)")
 add_library(weldc_xxhash INTERFACE)
 target_include_directories(weldc_xxhash SYSTEM INTERFACE ${XXHASH_INCLUDE_DIR})
 target_link_libraries(weldc_xxhash INTERFACE ${XXHASH_LIBRARY})
+# tcmalloc (gperftools' minimal one, Debian's libgoogle-perftools-dev; a pkg-config file, no CMake
+# package) is the weldc executable's allocator: a compile allocates small objects on every thread
+# for every section, and glibc's malloc and free took a tenth of a ship's CPU. Not under the
+# sanitizers, which bring allocators of their own.
+set(WELDC_TCMALLOC OFF)
+if(NOT WELDC_SANITIZE AND NOT WELDC_FUZZ)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
+  set(WELDC_TCMALLOC ON)
+endif()
 find_package(GTest 1.12 REQUIRED)
 
 enable_testing()

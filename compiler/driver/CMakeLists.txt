@@ -42,6 +42,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view/page.html)
 
 add_executable(weldc main.cc)
 target_link_libraries(weldc PRIVATE weldc_driver)
+if(WELDC_TCMALLOC)
+  target_link_libraries(weldc PRIVATE PkgConfig::TCMALLOC)
+endif()
 set_target_properties(weldc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 weldc_test(driver_test

@@ -50,7 +50,7 @@ class NameSet {
  private:
   Diagnostics& diags_;
   const char* what_;
-  std::map<std::string_view, Span> seen_;  // views of the syntax tree's names, not copies
+  std::map<std::string_view, Span, NameOrder> seen_;  // views of the syntax tree's names, not copies
 };
 
 // An evaluator of expressions that name nothing.

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -59,6 +60,21 @@ std::string format_value(const Value& v, int digits = 6);
 // The significant digits (6 or more) that show `a` and `b` apart, where they differ: a value
 // a hair outside its range must not print as the bound it crossed.
 int digits_apart(const Value& a, const Value& b);
+
+// The order of std::string's own comparison (bytes as unsigned char, a prefix first),
+// compared in place: the maps of a section's names are searched for every name every section
+// reads, the names are short, and std::less called memcmp through the PLT for each step.
+// Transparent: a view is looked up without a string made of it.
+struct NameOrder {
+  using is_transparent = void;
+  bool operator()(std::string_view a, std::string_view b) const {
+    const size_t common = a.size() < b.size() ? a.size() : b.size();
+    for (size_t i = 0; i < common; ++i) {
+      if (a[i] != b[i]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[i]);
+    }
+    return a.size() < b.size();
+  }
+};
 
 // What a name means where an expression is evaluated: a value, or nothing (unknown).
 using Lookup = std::function<std::optional<Value>(const std::string&)>;

@@ -127,7 +127,7 @@ std::optional<Dimension> dimension_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, const std::map<std::string, Value>& values,
+std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, const Scope& values,
                                    Span values_span, Scope* plates) {
   const int errors = diags.error_count();
   // The parameters' ranges and defaults are needed only for a parameter without a value: a
@@ -226,18 +226,18 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
   return points;
 }
 
-std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
+std::optional<Scope> parameter_values(Diagnostics& diags, const ast::Section& s,
                                                              const ast::Fields& fields, std::string_view who) {
   const std::optional<SectionParameters> params = checked_parameters(diags, s);
   if (!params) return std::nullopt;
   return parameter_values(diags, s, *params, fields, who);
 }
 
-std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& s,
+std::optional<Scope> parameter_values(Diagnostics& diags, const ast::Section& s,
                                                              const SectionParameters& params, const ast::Fields& fields,
                                                              std::string_view who) {
   const int errors = diags.error_count();
-  std::map<std::string, Value> values;
+  Scope values;
   Evaluator eval = constant_evaluator(diags);
   std::map<std::string, Span> given;
   for (const ast::Field& f : fields.items) {

@@ -26,6 +26,10 @@ struct ParameterInfo {
 };
 using SectionParameters = std::map<std::string, ParameterInfo>;
 
+// Names and their values, in the names' order: a section's parameter values, the names its
+// expressions see, the H-points of its rules.
+using Scope = std::map<std::string, Value, NameOrder>;
+
 // A section type's parameters, each with a known dimension, a range that is not empty and a
 // default within it; nothing after reporting what is wrong. The same for every section of
 // the type: checked once, it serves them all.
@@ -33,10 +37,10 @@ std::optional<SectionParameters> checked_parameters(Diagnostics& diags, const as
 
 // A section's parameter values from `name = value` fields: known, of their dimension,
 // within range, and complete (defaults fill in). `who` names the giver in messages.
-std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& section,
+std::optional<Scope> parameter_values(Diagnostics& diags, const ast::Section& section,
                                                              const ast::Fields& fields, std::string_view who);
 // The same against the type's parameters checked already.
-std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags, const ast::Section& section,
+std::optional<Scope> parameter_values(Diagnostics& diags, const ast::Section& section,
                                                              const SectionParameters& parameters,
                                                              const ast::Fields& fields, std::string_view who);
 
@@ -45,9 +49,8 @@ std::optional<std::map<std::string, Value>> parameter_values(Diagnostics& diags,
 // lets. Empty if the section type has errors. With `values`, its requirements must hold,
 // and a requirement that does not is reported at `values_span`. `plates`, if given,
 // receives the plates' boxes.
-using Scope = std::map<std::string, Value>;
 std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& section,
-                                   const std::map<std::string, Value>& values = {}, Span values_span = {},
+                                   const Scope& values = {}, Span values_span = {},
                                    Scope* plates = nullptr);
 
 // The H-points of the rules for a section type, evaluated in `scope`.

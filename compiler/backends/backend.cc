@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <fmt/format.h>
@@ -73,6 +74,12 @@ std::string controller_name(std::string_view section, bool upper) {
 }
 
 std::string fixed(double v, int decimals) {
+  std::string out;
+  append_fixed(out, v, decimals);
+  return out;
+}
+
+void append_fixed(std::string& out, double v, int decimals) {
   static constexpr double kScales[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
   const bool tabled = decimals >= 0 && decimals < static_cast<int>(std::size(kScales));
   const double scale = tabled ? kScales[decimals] : std::pow(10.0, decimals);
@@ -82,13 +89,13 @@ std::string fixed(double v, int decimals) {
   // numbers cost no format string each.
   if (!tabled || !(std::abs(units) < 0x1p53)) {
     const double rounded = units / scale;
-    return fmt::format("{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
+    fmt::format_to(std::back_inserter(out), "{:.{}f}", rounded == 0 ? 0.0 : rounded, decimals);
+    return;
   }
   char buffer[24];
   const auto magnitude = static_cast<unsigned long long>(std::abs(units));
   const std::string_view digits(buffer, static_cast<size_t>(std::to_chars(buffer, buffer + sizeof buffer, magnitude).ptr - buffer));
   const auto whole = static_cast<ptrdiff_t>(digits.size()) - decimals;  // digits before the point
-  std::string out;
   if (units < 0) out += '-';  // -0.4 units rounds to -0: no sign
   if (whole <= 0) {
     out.append("0.").append(static_cast<size_t>(-whole), '0').append(digits);
@@ -96,7 +103,6 @@ std::string fixed(double v, int decimals) {
     out.append(digits.substr(0, static_cast<size_t>(whole)));
     if (decimals > 0) out.append(1, '.').append(digits.substr(static_cast<size_t>(whole)));
   }
-  return out;
 }
 
 Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,

@@ -88,6 +88,8 @@ std::string controller_name(std::string_view section, bool upper);
 
 // `v` with `decimals` decimals, never "-0.000".
 std::string fixed(double v, int decimals);
+// The same, appended to `out`: a ship's jobs write millions of them, without a string each.
+void append_fixed(std::string& out, double v, int decimals);
 
 // The joints of `point` on the grid of `step` (radians per joint: what a file's last digit
 // or an encoder pulse is worth) that put the tip nearest where the point's joints put it:

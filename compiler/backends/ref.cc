@@ -3,11 +3,14 @@
 // decimals, and ';'. docs/backends.md describes every line.
 #include "compiler/backends/backend.h"
 
+#include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cctype>
+#include <iterator>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -25,34 +28,36 @@ class RefBackend : public Backend {
 // The format numbers its lines with three digits.
 constexpr int kMaxLines = 999;
 
-// A whole number below a million as itself: what {:g} and {:.1f} print of it before the
-// point. Most of a job's speeds and offsets are such, and are spared a float's formatting.
-std::optional<std::string> whole(double v) {
-  if (!(std::abs(v) < 1e6) || v != std::trunc(v)) return std::nullopt;
-  return std::to_string(static_cast<long>(v));
+// A line is written a piece at a time into the job's text, each piece appended as it is: a
+// ship writes a hundred thousand jobs, and a string formatted for every field cost more than
+// the field. What each piece looks like is said where it is written (Writer::put).
+struct SpeedOf {
+  const job::Speed& speed;
+};
+struct Coordinate {
+  double mm;
+};
+struct TargetOf {
+  const job::Target& target;
+};
+
+// Appends the digits of `n`.
+void append_int(std::string& out, long n) {
+  char digits[24];
+  out.append(digits, static_cast<size_t>(std::to_chars(digits, digits + sizeof digits, n).ptr - digits));
 }
 
-// 20 % as 20.0%, 50 mm/s as 50.0.
-std::string speed(const job::Speed& s) {
-  const double v = s.percent ? s.value * 100 : s.value;
-  const std::optional<std::string> w = v == 0 ? std::nullopt : whole(v);  // 0 may be -0: {:.1f} says "-0.0"
-  const std::string digits = w ? *w + ".0" : fmt::format(FMT_COMPILE("{:.1f}"), v);
-  return "V=" + digits + (s.percent ? "%" : "");
-}
-
-// A coordinate or offset the way Table 3 writes them: 0, -10, 7.5.
-std::string number(double v) {
-  const double rounded = std::round(v * 1000) / 1000;
-  if (rounded == 0) return "0";
-  if (std::optional<std::string> w = whole(rounded)) return *w;
-  return fmt::format(FMT_COMPILE("{:g}"), rounded);
+// Appends a whole number below a million as itself, and says so: what {:g} and {:.1f} print
+// of it before the point. Most of a job's speeds and offsets are such, and are spared a
+// float's formatting.
+bool append_whole(std::string& out, double v) {
+  if (!(std::abs(v) < 1e6) || v != std::trunc(v)) return false;
+  append_int(out, static_cast<long>(v));
+  return true;
 }
 
 // The joints' grid: four decimals of a radian.
 constexpr std::array<double, kAxes> kStep = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
-
-// Radians with four decimals, never "-0.0000".
-std::string radians(double v) { return fixed(v, 4); }
 
 bool valid_name(const std::string& name, char letter) {
   return name.size() == 3 && name[0] == letter && std::isdigit(static_cast<unsigned char>(name[1])) &&
@@ -64,85 +69,123 @@ class Writer : public JobWriter {
   Writer(const job::Job& job, Diagnostics& diags, Span where) : JobWriter("ref", job, diags, where) {}
 
   std::optional<std::string> write() {
+    text_.reserve(1024);  // about a job's size: grown once, if at all
     write_instructions(*this);
     if (lines_ > kMaxLines) {
       refuse(fmt::format("the job has {} lines; the reference format numbers at most {}", lines_, kMaxLines));
     }
-    std::string out = fmt::to_string(text_);
-    out += ";\n";
+    text_ += ";\n";
     for (const job::Point& t : job_.points) {
       if (!valid_name(t.name, 'T')) {
         refuse(fmt::format("teaching point '{}' is not named T00 .. T99, as the reference format needs", t.name));
       }
-      out += t.name;
-      out += " =";
+      text_ += t.name;
+      text_ += " =";
       const Joints q = round_for_tip(t, kStep, job_.controller.limits);
-      for (int i = 0; i < kAxes; ++i) out.append(1, ' ').append(radians(q[i]));
-      out += '\n';
+      // Radians with four decimals, never "-0.0000".
+      for (int i = 0; i < kAxes; ++i) {
+        text_ += ' ';
+        append_fixed(text_, q[i], 4);
+      }
+      text_ += '\n';
     }
-    out += ";\n";
+    text_ += ";\n";
     if (failed()) return std::nullopt;
-    return out;
+    return std::move(text_);
   }
 
  private:
   friend class JobWriter;  // write_instructions calls emit
 
-  // A target as the format names it: a teaching point Tnn (checked where the points are
-  // written), a position variable P00 .. P99.
-  std::string name(const job::Target& t) {
-    if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
-    return job::target_name(*job_.program, t);
-  }
-  std::string variable(job::Variable v) {
-    if (v.number > 99) {
-      refuse(fmt::format("'{}' is beyond P99, the last position variable of the reference format", job::variable_name(v)));
-    }
-    return job::variable_name(v);
-  }
-
-  void emit(const job::Home& h) { line(FMT_COMPILE("HOME {} HF={}"), speed(h.speed), h.number); }
-  void emit(const job::MoveJ& m) { line(FMT_COMPILE("MOVJ {} {} PL={}"), name(m.target), speed(m.speed), m.pl); }
+  void emit(const job::Home& h) { line("HOME ", SpeedOf{h.speed}, " HF=", h.number); }
+  void emit(const job::MoveJ& m) { line("MOVJ ", TargetOf{m.target}, ' ', SpeedOf{m.speed}, " PL=", m.pl); }
   void emit(const job::MoveL& m) {
     if (m.weave) {
-      line(FMT_COMPILE("WEAVE {} POS WD0 AD0 WVF{}"), name(m.target), condition().number);
+      line("WEAVE ", TargetOf{m.target}, " POS WD0 AD0 WVF", condition().number);
     } else {
-      line(FMT_COMPILE("MOVL {} {} PL={} D0"), name(m.target), speed(m.speed), m.pl);
+      line("MOVL ", TargetOf{m.target}, ' ', SpeedOf{m.speed}, " PL=", m.pl, " D0");
     }
   }
-  void emit(const job::MoveC& m) {
-    line(FMT_COMPILE("MOVC {} {} {}"), name(m.via), name(m.target), speed(m.speed));
-  }
+  void emit(const job::MoveC& m) { line("MOVC ", TargetOf{m.via}, ' ', TargetOf{m.target}, ' ', SpeedOf{m.speed}); }
   void emit(const job::IMov& m) {
-    line(FMT_COMPILE("IMOV {} x={} y={} z={}"), speed(m.speed), number(m.offset_mm.x()),
-         number(m.offset_mm.y()), number(m.offset_mm.z()));
+    line("IMOV ", SpeedOf{m.speed}, " x=", Coordinate{m.offset_mm.x()}, " y=", Coordinate{m.offset_mm.y()}, " z=",
+         Coordinate{m.offset_mm.z()});
   }
   void emit(const job::Touch& t) {
     int d[3] = {0, 0, 0};
     d[t.axis] = t.sign;
-    line(FMT_COMPILE("TOUCH {} X{} Y{} Z{} L{} {}"), speed(t.speed), d[0], d[1], d[2], number(t.within_mm), variable(t.result));
+    line("TOUCH ", SpeedOf{t.speed}, " X", d[0], " Y", d[1], " Z", d[2], " L", Coordinate{t.within_mm}, ' ', t.result);
   }
-  void emit(const job::GetP& g) { line(FMT_COMPILE("GETP {}"), variable(g.result)); }
+  void emit(const job::GetP& g) { line("GETP ", g.result); }
   void emit(const job::ArcOn&) {
     const job::Condition& c = condition();
     // The arc sensor tracks the seam while weaving.
-    line(FMT_COMPILE("WSET MAIN={} SENSOR={}"), c.number, c.weave_width_mm ? 1 : 0);
-    line(FMT_COMPILE("ARCON"));
+    line("WSET MAIN=", c.number, " SENSOR=", c.weave_width_mm ? 1 : 0);
+    line("ARCON");
   }
-  void emit(const job::ArcOff& a) { line(FMT_COMPILE("ARCOF END={}"), a.end); }
+  void emit(const job::ArcOff& a) { line("ARCOF END=", a.end); }
 
   // The condition the arc is on with, for the instruction being written.
   const job::Condition& condition() const { return arc_condition(); }
 
-  // The next numbered line of the program: its number, then `format` of `args`.
-  template <typename Format, typename... Args>
-  void line(const Format& format, const Args&... args) {
-    fmt::format_to(fmt::appender(text_), FMT_COMPILE("{:03} "), ++lines_);
-    fmt::format_to(fmt::appender(text_), format, args...);
-    text_.push_back('\n');
+  // The next numbered line of the program: its number in three digits (or more), a space,
+  // then the pieces.
+  template <typename... Pieces>
+  void line(const Pieces&... pieces) {
+    ++lines_;
+    if (lines_ < 1000) {
+      const char digits[4] = {static_cast<char>('0' + lines_ / 100), static_cast<char>('0' + lines_ / 10 % 10),
+                              static_cast<char>('0' + lines_ % 10), ' '};
+      text_.append(digits, 4);
+    } else {
+      append_int(text_, lines_);
+      text_ += ' ';
+    }
+    (put(pieces), ...);
+    text_ += '\n';
   }
 
-  fmt::memory_buffer text_;
+  void put(std::string_view text) { text_ += text; }
+  void put(char c) { text_ += c; }
+  void put(int n) { append_int(text_, n); }
+  // 20 % as V=20.0%, 50 mm/s as V=50.0.
+  void put(SpeedOf s) {
+    const double v = s.speed.percent ? s.speed.value * 100 : s.speed.value;
+    text_ += "V=";
+    // 0 may be -0: {:.1f} says "-0.0".
+    if (v != 0 && append_whole(text_, v)) {
+      text_ += ".0";
+    } else {
+      fmt::format_to(std::back_inserter(text_), FMT_COMPILE("{:.1f}"), v);
+    }
+    if (s.speed.percent) text_ += '%';
+  }
+  // A coordinate or offset the way Table 3 writes them: 0, -10, 7.5.
+  void put(Coordinate c) {
+    const double rounded = std::round(c.mm * 1000) / 1000;
+    if (rounded == 0) {
+      text_ += '0';
+    } else if (!append_whole(text_, rounded)) {
+      fmt::format_to(std::back_inserter(text_), FMT_COMPILE("{:g}"), rounded);
+    }
+  }
+  // A target as the format names it: a teaching point Tnn (checked where the points are
+  // written), a position variable P00 .. P99.
+  void put(TargetOf t) {
+    if (const job::Variable* v = std::get_if<job::Variable>(&t.target)) {
+      put(*v);
+    } else {
+      text_ += job::target_name(*job_.program, t.target);
+    }
+  }
+  void put(job::Variable v) {
+    if (v.number > 99) {
+      refuse(fmt::format("'{}' is beyond P99, the last position variable of the reference format", job::variable_name(v)));
+    }
+    text_ += job::variable_name(v);
+  }
+
+  std::string text_;
   int lines_ = 0;
 };
 

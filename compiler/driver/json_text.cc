@@ -11,32 +11,41 @@ namespace weldc {
 namespace {
 
 // A string as dump() writes it: quoted as it is where nothing in it needs escaping (printable
-// ASCII but '"' and '\\'), nlohmann's own escaping otherwise.
+// ASCII but '"' and '\\'), in one copy; nlohmann's own escaping otherwise.
 void append_quoted(std::string& out, std::string_view text) {
   const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
     const auto u = static_cast<unsigned char>(c);
     return u >= 0x20 && u < 0x7f && c != '"' && c != '\\';
   });
-  if (plain) {
-    out += '"';
-    out += text;
-    out += '"';
-  } else {
+  if (!plain) {
     out += nlohmann::json(text).dump();
+    return;
   }
+  const size_t at = out.size();
+  out.resize(at + text.size() + 2);
+  char* quoted = out.data() + at;
+  quoted[0] = '"';
+  std::copy(text.begin(), text.end(), quoted + 1);
+  quoted[text.size() + 1] = '"';
 }
 
 }  // namespace
 
-void JsonText::indent() {
-  if (compact_) return;
-  // A new line and the depth's indentation, most often in one copy: a ship's index.json
-  // entries put a hundred numbers a section on lines of their own.
-  static const std::string kLineAndIndent = "\n" + std::string(64, ' ');
+void JsonText::separate(bool comma) {
+  if (compact_) {
+    if (comma) text_ += ',';
+    return;
+  }
+  // Most often in one copy: a ship's index.json entries put a hundred numbers a section on
+  // lines of their own, and appending the comma, the line end and the spaces one by one cost
+  // more than the numbers' digits.
+  static constexpr std::string_view kCommaLineAndIndent =
+      ",\n                                                                ";  // 64 spaces
   const size_t spaces = 2 * static_cast<size_t>(depth_);
-  if (spaces < kLineAndIndent.size()) {
-    text_.append(kLineAndIndent, 0, 1 + spaces);
+  if (spaces + 2 <= kCommaLineAndIndent.size()) {
+    text_ += kCommaLineAndIndent.substr(comma ? 0 : 1, (comma ? 2 : 1) + spaces);
   } else {
+    if (comma) text_ += ',';
     text_ += '\n';
     text_.append(spaces, ' ');
   }
@@ -48,9 +57,8 @@ void JsonText::before_value() {
     return;
   }
   if (empty_.empty()) return;  // the document's own value
-  if (!empty_.back()) text_ += ',';
+  separate(!empty_.back());
   empty_.back() = false;
-  indent();
 }
 
 void JsonText::open(char bracket) {
@@ -62,7 +70,7 @@ void JsonText::open(char bracket) {
 
 void JsonText::close(char bracket) {
   --depth_;
-  if (!empty_.back()) indent();
+  if (!empty_.back()) separate(false);
   text_ += bracket;
   empty_.pop_back();
 }
@@ -70,7 +78,7 @@ void JsonText::close(char bracket) {
 void JsonText::key(std::string_view name) {
   before_value();
   append_quoted(text_, name);
-  text_ += compact_ ? ":" : ": ";
+  text_ += compact_ ? std::string_view(":") : std::string_view(": ");
   after_key_ = true;
 }
 

@@ -49,7 +49,8 @@ class JsonText {
  private:
   // Before a value: a comma and a new line in an array, nothing after a key.
   void before_value();
-  void indent();
+  // A comma if `comma`, then (unless compact) a new line and the depth's indentation.
+  void separate(bool comma);
   void open(char bracket);
   void close(char bracket);
 

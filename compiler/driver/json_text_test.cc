@@ -96,6 +96,15 @@ TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {
   EXPECT_EQ(out.text(), dump_nested(kDocument, 4)) << "an entry of index.json, four spaces in";
 }
 
+// Nested deeper than the indentation written in one copy (32 levels), and out again.
+TEST(JsonText, DeeperThanOneCopyOfIndentation) {
+  Json doc = Json::array({1.5, "deepest"});
+  for (int depth = 0; depth < 40; ++depth) doc = Json::array({doc, depth + 0.5});
+  JsonText out;
+  write(out, doc);
+  EXPECT_EQ(out.text(), doc.dump(2));
+}
+
 TEST(JsonText, EmptyContainersAndLoneValues) {
   for (const Json& doc : {Json::array(), Json::object(), Json("text"), Json(2.5), Json(nullptr)}) {
     JsonText out;

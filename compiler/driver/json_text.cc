@@ -36,9 +36,8 @@ void JsonText::separate(bool comma) {
     if (comma) text_ += ',';
     return;
   }
-  // Most often in one copy: a ship's index.json entries put a hundred numbers a section on
-  // lines of their own, and appending the comma, the line end and the spaces one by one cost
-  // more than the numbers' digits.
+  // The comma, the line end and the indentation in one copy, most often: a ship's index.json
+  // entries put a hundred numbers a section on lines of their own.
   static constexpr std::string_view kCommaLineAndIndent =
       ",\n                                                                ";  // 64 spaces
   const size_t spaces = 2 * static_cast<size_t>(depth_);

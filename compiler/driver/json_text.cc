@@ -37,12 +37,13 @@ void JsonText::separate(bool comma) {
     return;
   }
   // The comma, the line end and the indentation in one copy, most often: a ship's index.json
-  // entries put a hundred numbers a section on lines of their own.
-  static constexpr std::string_view kCommaLineAndIndent =
-      ",\n                                                                ";  // 64 spaces
+  // entries put a hundred numbers a section on lines of their own. A string built at run time,
+  // not a constant: of a copy whose length it can bound GCC makes an inline `rep movsq`, slow
+  // to start for a few bytes (it was 5 % of a ship's compile); of this one, a call to memcpy.
+  static const std::string kCommaLineAndIndent = ",\n" + std::string(64, ' ');
   const size_t spaces = 2 * static_cast<size_t>(depth_);
   if (spaces + 2 <= kCommaLineAndIndent.size()) {
-    text_ += kCommaLineAndIndent.substr(comma ? 0 : 1, (comma ? 2 : 1) + spaces);
+    text_.append(kCommaLineAndIndent.data() + (comma ? 0 : 1), (comma ? 2 : 1) + spaces);
   } else {
     if (comma) text_ += ',';
     text_ += '\n';

@@ -18,7 +18,17 @@ namespace {
 // Bumped whenever a record's layout changes: an older file is then not read at all.
 constexpr int kCacheFormat = 3;
 
-std::string hex(const XXH128_hash_t& h) { return fmt::format("{:016x}{:016x}", h.high64, h.low64); }
+// 32 hexadecimal digits, high half first: a hash of each file written, so by hand rather than
+// through a format string parsed each time.
+std::string hex(const XXH128_hash_t& h) {
+  static constexpr std::string_view kDigits = "0123456789abcdef";
+  std::string out(32, '0');
+  for (int i = 0; i < 16; ++i) {
+    out[15 - i] = kDigits[(h.high64 >> (4 * i)) & 0xf];
+    out[31 - i] = kDigits[(h.low64 >> (4 * i)) & 0xf];
+  }
+  return out;
+}
 
 // What the cache file says of a file it remembers, the members of that file's object, and
 // whether a file read back is that one.

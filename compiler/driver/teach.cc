@@ -12,6 +12,7 @@
 #include "compiler/driver/output.h"
 #include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
+#include "compiler/sema/check_helpers.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 #include "runtime/ik.h"
@@ -136,7 +137,7 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
       p.taught_on ? robot_model(ws, p.taught_on->text, p.taught_on->span) : std::nullopt;
   if (!hpoints || !model || diags.has_errors()) return report(diags, ws.sources(), options, out, err);
   const Kinematics kinematics(*model);
-  Evaluator eval(diags, [](const std::string&) { return std::optional<Value>(); });
+  Evaluator eval = constant_evaluator(diags);
 
   std::vector<Taught> taught;
   std::optional<Joints> previous;

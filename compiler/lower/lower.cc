@@ -1,5 +1,6 @@
 #include "compiler/lower/lower.h"
 
+#include "compiler/sema/check_helpers.h"
 #include "compiler/sema/eval.h"
 #include "compiler/sema/robots.h"
 #include "runtime/kinematics.h"
@@ -10,7 +11,7 @@ namespace {
 class Lowering {
  public:
   Lowering(Workspace& ws, const ast::Program& p)
-      : sources_(ws.sources()), eval_(ws.diagnostics(), [](const std::string&) { return std::optional<Value>(); }), p_(p) {}
+      : sources_(ws.sources()), eval_(constant_evaluator(ws.diagnostics())), p_(p) {}
 
   // False if something did not evaluate (the checker has said why).
   bool ok() const { return ok_; }
@@ -165,7 +166,7 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
   out.name = p.name.text;
   out.section_type = p.section.text;
   out.taught_on = p.taught_on->text;
-  Evaluator eval(ws.diagnostics(), [](const std::string&) { return std::optional<Value>(); });
+  Evaluator eval = constant_evaluator(ws.diagnostics());
   for (const ast::TeachPoint& t : p.teach) {
     if (!t.joints) return std::nullopt;  // not taught yet: the check has said so
     const auto v = eval.eval(*t.joints);

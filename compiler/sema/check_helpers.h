@@ -55,7 +55,7 @@ class NameSet {
 
 // An evaluator of expressions that name nothing.
 inline Evaluator constant_evaluator(Diagnostics& diags) {
-  return Evaluator(diags, [](const std::string&) { return std::optional<Value>(); });
+  return Evaluator(diags, [](const std::string&) -> const Value* { return nullptr; });
 }
 
 // The names a scope binds, in order.

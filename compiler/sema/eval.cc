@@ -89,7 +89,7 @@ std::optional<Value> Evaluator::eval(const ast::Expr& e) {
         } else if constexpr (std::is_same_v<T, ast::Call>) {
           return call(e, node);
         } else if constexpr (std::is_same_v<T, ast::Reference>) {
-          if (auto found = lookup_(node.name)) return found;
+          if (const Value* found = lookup_(node.name)) return *found;
           Diagnostic& d = diags_.error(DiagId::E0200, e.span, fmt::format("unknown name '{}'", node.name));
           if (help_) help_(d, node.name);
           return std::nullopt;
@@ -151,24 +151,36 @@ std::optional<Value> Evaluator::apply_unit(const ast::Expr& e, Value v, const st
   return v;
 }
 
-std::optional<std::vector<Value>> Evaluator::eval_all(const std::vector<ast::ExprPtr>& exprs,
-                                                       const std::string& unit, Span unit_span) {
-  std::vector<Value> out;
-  out.reserve(exprs.size());
+// The values a list or a call pushed onto the evaluator's arguments, popped when it is done
+// with them. Read only once they are all pushed: a push may move them.
+class Evaluator::ArgumentsOf {
+ public:
+  explicit ArgumentsOf(std::vector<Value>& arguments) : arguments_(arguments), base_(arguments.size()) {}
+  ArgumentsOf(const ArgumentsOf&) = delete;
+  ArgumentsOf& operator=(const ArgumentsOf&) = delete;
+  ~ArgumentsOf() { arguments_.resize(base_); }
+  std::span<const Value> values() const { return std::span<const Value>(arguments_).subspan(base_); }
+
+ private:
+  std::vector<Value>& arguments_;
+  size_t base_;
+};
+
+bool Evaluator::eval_all(const std::vector<ast::ExprPtr>& exprs, const std::string& unit, Span unit_span) {
   for (const ast::ExprPtr& e : exprs) {
     std::optional<Value> v = eval(*e);
     // One unit for them all: one error for it, at the first value it does not fit.
     if (v && !unit.empty()) v = apply_unit(*e, *v, unit, unit_span);
-    if (!v) return std::nullopt;
-    out.push_back(*v);
+    if (!v) return false;
+    arguments_.push_back(*v);
   }
-  return out;
+  return true;
 }
 
 std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
-  const std::optional<std::vector<Value>> values = eval_all(l.items, l.unit, l.unit_span);
-  if (!values) return std::nullopt;
-  const std::vector<Value>& items = *values;
+  const ArgumentsOf pushed(arguments_);
+  if (!eval_all(l.items, l.unit, l.unit_span)) return std::nullopt;
+  const std::span<const Value> items = pushed.values();
   if (items.size() == 1) return items[0];  // (a): a group
   if (items.size() != 3) {
     diags_.error(DiagId::E0305, e.span,
@@ -195,9 +207,9 @@ std::optional<Value> Evaluator::list(const ast::Expr& e, const ast::List& l) {
 }
 
 std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
-  const std::optional<std::vector<Value>> values = eval_all(c.args, c.unit, c.unit_span);
-  if (!values) return std::nullopt;
-  const std::vector<Value>& args = *values;
+  const ArgumentsOf pushed(arguments_);
+  if (!eval_all(c.args, c.unit, c.unit_span)) return std::nullopt;
+  const std::span<const Value> args = pushed.values();
   const std::string& f = c.function.text;
 
   // Checks that argument i is a number of dimension `want`.
@@ -391,37 +403,39 @@ std::optional<Value> Evaluator::binary(const ast::Binary& b) {
     return std::nullopt;
   };
 
-  const std::string& op = b.op;
-  if (op == "+" || op == "-") {
+  // The operator by its characters: the grammar writes it as one of + - * / < <= > >= == !=.
+  const char sign = b.op[0];
+  const bool or_equal = b.op.size() == 2;
+  if (sign == '+' || sign == '-') {
     if ((l_num && r_num) || (l_vec && r_vec)) {
       if (l->dimension != r->dimension) {
-        return mismatch(op == "+" ? fmt::format("cannot add {} and {}", describe(*l), describe(*r))
-                                  : fmt::format("cannot subtract {} from {}", describe(*r), describe(*l)));
+        return mismatch(sign == '+' ? fmt::format("cannot add {} and {}", describe(*l), describe(*r))
+                                    : fmt::format("cannot subtract {} from {}", describe(*r), describe(*l)));
       }
       Value out = *l;
-      for (int i = 0; i < size_of(out.kind); ++i) out.x[i] = op == "+" ? l->x[i] + r->x[i] : l->x[i] - r->x[i];
+      for (int i = 0; i < size_of(out.kind); ++i) out.x[i] = sign == '+' ? l->x[i] + r->x[i] : l->x[i] - r->x[i];
       return out;
     }
-    return mismatch(fmt::format("cannot {} {} and {}", op == "+" ? "add" : "subtract", describe(*l), describe(*r)));
+    return mismatch(fmt::format("cannot {} {} and {}", sign == '+' ? "add" : "subtract", describe(*l), describe(*r)));
   }
-  if (op == "*" || op == "/") {
-    if (!(l_num || l_vec) || !r_num || (l_vec && r_vec) || (op == "/" && !r_num)) {
-      if (op == "*" && l_num && r_vec) {
+  if (sign == '*' || sign == '/') {
+    if (!(l_num || l_vec) || !r_num || (l_vec && r_vec) || (sign == '/' && !r_num)) {
+      if (sign == '*' && l_num && r_vec) {
         Value out = *r;
         out.dimension = l->dimension * r->dimension;
         for (int i = 0; i < 3; ++i) out.x[i] = l->x[0] * r->x[i];
         return out;
       }
-      return mismatch(fmt::format("cannot {} {} by {}", op == "*" ? "multiply" : "divide", describe(*l), describe(*r)));
+      return mismatch(fmt::format("cannot {} {} by {}", sign == '*' ? "multiply" : "divide", describe(*l), describe(*r)));
     }
-    if (op == "/" && r->x[0] == 0) {
+    if (sign == '/' && r->x[0] == 0) {
       Diagnostic& d = diags_.error(DiagId::E0304, b.rhs->span, "division by zero");
       d.primary_label = "this is 0";
       return std::nullopt;
     }
     Value out = *l;
-    out.dimension = op == "*" ? l->dimension * r->dimension : l->dimension / r->dimension;
-    for (int i = 0; i < size_of(out.kind); ++i) out.x[i] = op == "*" ? l->x[i] * r->x[0] : l->x[i] / r->x[0];
+    out.dimension = sign == '*' ? l->dimension * r->dimension : l->dimension / r->dimension;
+    for (int i = 0; i < size_of(out.kind); ++i) out.x[i] = sign == '*' ? l->x[i] * r->x[0] : l->x[i] / r->x[0];
     return out;
   }
   // Comparisons
@@ -429,8 +443,10 @@ std::optional<Value> Evaluator::binary(const ast::Binary& b) {
     return mismatch(fmt::format("cannot compare {} with {}", describe(*l), describe(*r)));
   }
   const double a = l->x[0], c = r->x[0];
-  const bool result = op == "<" ? a < c : op == "<=" ? a <= c : op == ">" ? a > c : op == ">=" ? a >= c
-                    : op == "==" ? a == c : a != c;
+  const bool result = sign == '<'   ? (or_equal ? a <= c : a < c)
+                      : sign == '>' ? (or_equal ? a >= c : a > c)
+                      : sign == '=' ? a == c
+                                    : a != c;
   return Value::boolean(result);
 }
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -76,8 +77,9 @@ struct NameOrder {
   }
 };
 
-// What a name means where an expression is evaluated: a value, or nothing (unknown).
-using Lookup = std::function<std::optional<Value>(const std::string&)>;
+// What a name means where an expression is evaluated: its value, kept where the scope keeps
+// it, or null (unknown).
+using Lookup = std::function<const Value*(const std::string&)>;
 
 // Adds what the scope knows to an "unknown name" error (a note, a suggestion).
 using UnknownNameHelp = std::function<void(Diagnostic&, const std::string&)>;
@@ -100,9 +102,10 @@ class Evaluator {
   std::optional<Value> member(const ast::Member& m);
   std::optional<Value> unary(const ast::Expr& e, const ast::Unary& u);
   std::optional<Value> binary(const ast::Binary& b);
-  // Every expression's value, the unit (if any) applied to each; nothing if one fails.
-  std::optional<std::vector<Value>> eval_all(const std::vector<ast::ExprPtr>& exprs, const std::string& unit,
-                                             Span unit_span);
+  // Every expression's value, the unit (if any) applied to each, pushed onto arguments_;
+  // false if one fails. The caller pops them (ArgumentsOf).
+  bool eval_all(const std::vector<ast::ExprPtr>& exprs, const std::string& unit, Span unit_span);
+  class ArgumentsOf;
   // A unit written after a list or call: scales plain numbers into it.
   std::optional<Value> apply_unit(const ast::Expr& e, Value v, const std::string& unit, Span unit_span);
   std::optional<Unit> unit_of(const std::string& unit, Span span);
@@ -110,6 +113,10 @@ class Evaluator {
   Diagnostics& diags_;
   Lookup lookup_;
   UnknownNameHelp help_;
+  // The values of the lists' items and the calls' arguments being evaluated, innermost last:
+  // one buffer for them all, where a vector each was an allocation for every point of every
+  // section.
+  std::vector<Value> arguments_;
 };
 
 }  // namespace weldc

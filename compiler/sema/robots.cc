@@ -55,9 +55,7 @@ class FieldSet {
 class RobotReader {
  public:
   RobotReader(Workspace& ws, const ast::Robot& robot)
-      : diags_(ws.diagnostics()), robot_(robot), eval_(diags_, [](const std::string&) {
-          return std::optional<Value>();
-        }) {}
+      : diags_(ws.diagnostics()), robot_(robot), eval_(constant_evaluator(diags_)) {}
 
   std::optional<RobotSystem> read(std::optional<RobotSystem> base) {
     const int errors = diags_.error_count();

@@ -83,11 +83,11 @@ Evaluator scoped_evaluator(Diagnostics& diags, const Scope& scope, std::string_v
                            const Scope* outer = nullptr) {
   return Evaluator(
       diags,
-      [&scope, outer](const std::string& name) -> std::optional<Value> {
-        if (const auto it = scope.find(name); it != scope.end()) return it->second;
-        if (outer == nullptr) return std::nullopt;
-        if (const auto it = outer->find(name); it != outer->end()) return it->second;
-        return std::nullopt;
+      [&scope, outer](const std::string& name) -> const Value* {
+        if (const auto it = scope.find(name); it != scope.end()) return &it->second;
+        if (outer == nullptr) return nullptr;
+        if (const auto it = outer->find(name); it != outer->end()) return &it->second;
+        return nullptr;
       },
       [&scope, outer, what, &owner](Diagnostic& d, const std::string& unknown) {
         std::vector<std::string> known = names_of(scope);

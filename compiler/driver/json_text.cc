@@ -1,6 +1,5 @@
 #include "compiler/driver/json_text.h"
 
-#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -10,23 +9,26 @@
 namespace weldc {
 namespace {
 
-// A string as dump() writes it: quoted as it is where nothing in it needs escaping (printable
-// ASCII but '"' and '\\'), in one copy; nlohmann's own escaping otherwise.
+// Whether dump() writes the byte as it is inside a string: printable ASCII but '"' and '\\'.
+constexpr std::array<bool, 256> kPlainBytes = [] {
+  std::array<bool, 256> plain{};
+  for (int c = 0x20; c < 0x7f; ++c) plain[c] = c != '"' && c != '\\';
+  return plain;
+}();
+
+// A string as dump() writes it: quoted as it is where nothing in it needs escaping, in one
+// copy; nlohmann's own escaping otherwise. A ship's index.json and cache files quote a
+// hundred names and keys a section: the test is a table, not four comparisons a byte.
 void append_quoted(std::string& out, std::string_view text) {
-  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return u >= 0x20 && u < 0x7f && c != '"' && c != '\\';
-  });
-  if (!plain) {
-    out += nlohmann::json(text).dump();
-    return;
+  for (const char c : text) {
+    if (!kPlainBytes[static_cast<unsigned char>(c)]) {
+      out += nlohmann::json(text).dump();
+      return;
+    }
   }
-  const size_t at = out.size();
-  out.resize(at + text.size() + 2);
-  char* quoted = out.data() + at;
-  quoted[0] = '"';
-  std::copy(text.begin(), text.end(), quoted + 1);
-  quoted[text.size() + 1] = '"';
+  out += '"';
+  out += text;
+  out += '"';
 }
 
 }  // namespace

@@ -77,8 +77,13 @@ std::string dimension_name(const Dimension& d) {
 }
 
 std::optional<Unit> find_unit(std::string_view name) {
+  // Compared a byte at a time in place: every number of every section's rules names its
+  // unit, the names are a few bytes, and == called memcmp for each of the same length.
   for (const Unit& u : kUnits) {
-    if (u.name == name) return u;
+    if (u.name.size() != name.size()) continue;
+    size_t i = 0;
+    while (i < name.size() && u.name[i] == name[i]) ++i;
+    if (i == name.size()) return u;
   }
   return std::nullopt;
 }

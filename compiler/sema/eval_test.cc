@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "compiler/front/parse.h"
+#include "compiler/sema/check_helpers.h"
 
 namespace weldc {
 namespace {
@@ -157,6 +158,41 @@ TEST(Eval, ABoxAtNeedsAPoseAndASizeAboveZero) {
             "2 |   let x = box_at(pose(0 mm, 0 mm, 0 mm, 0 deg, 0 deg, 0 deg), (10, 0, 5) mm)\n"
             "  |                                                               ^^^^^^^^^^^^^\n"
             "  = help: turn the pose instead: the box goes from its origin along its axes\n"
+            "1 error\n");
+}
+
+// The items of lists and the arguments of calls share one buffer: calls and lists inside
+// others must each read their own values, the outer ones theirs after the inner ones are done.
+TEST(Eval, NestedCallsAndListsEachReadTheirOwnValues) {
+  const Evaluated e = evaluate("box_at(pose(1 mm, 2 mm, 3 mm, 0 deg, 0 deg, 0 deg), (max(10 mm, 20 mm), 30 mm, abs(-40 mm)))");
+  ASSERT_TRUE(e.value) << e.errors;
+  const Box b = box_of(*e.value);
+  EXPECT_TRUE(b.size.isApprox(Vec3(20, 30, 40)));
+  EXPECT_TRUE(b.pose.p.isApprox(Vec3(11, 17, 23)));
+}
+
+// An evaluator goes on after an error inside a list (one error, at the inner list), and the
+// next list reads its own items.
+TEST(Eval, AfterAFailedListTheNextReadsItsOwnItems) {
+  SourceManager sources;
+  Diagnostics diags;
+  const int f = sources.add("test.weld", "section s {\n  let a = (1 mm, (2, 3) mm, 4 mm)\n  let b = (5 mm, 6 mm, 7 mm)\n}\n");
+  const std::optional<ast::File> file = parse(sources, f, diags);
+  ASSERT_TRUE(file) << render_text(diags, sources);
+  const auto& section = std::get<ast::Section>(file->declarations.at(0));
+  Evaluator eval = constant_evaluator(diags);
+  EXPECT_FALSE(eval.eval(*std::get<ast::Let>(section.items.at(0)).value));
+  const std::optional<Value> b = eval.eval(*std::get<ast::Let>(section.items.at(1)).value);
+  ASSERT_TRUE(b) << render_text(diags, sources);
+  EXPECT_EQ(b->kind, Value::Kind::kVector);
+  EXPECT_EQ(b->x[0], 5);
+  EXPECT_EQ(b->x[1], 6);
+  EXPECT_EQ(b->x[2], 7);
+  EXPECT_EQ(render_text(diags, sources),
+            "test.weld:2:18: error: a list of 2 values: a point or an offset has three [E0305]\n"
+            "2 |   let a = (1 mm, (2, 3) mm, 4 mm)\n"
+            "  |                  ^^^^^^^^^\n"
+            "  = help: six joint angles are joints(j1, ..., j6), a pose is pose(x, y, z, rz, ry, rx)\n"
             "1 error\n");
 }
 

@@ -109,12 +109,13 @@ class Problem {
 // Gaussian elimination with partial pivoting of one 6x6 Jacobian, for the Newton step and
 // the chord steps that reuse it. Written out for the fixed size, where Eigen's PartialPivLU
 // keeps a general loop and a permutation object. A zero pivot gives infinite or NaN steps,
-// which every caller checks for.
+// which every caller checks for. The factors are written over the matrix given, as LAPACK's
+// getrf does: a copy of it (288 bytes, by `rep movsq`) was 1 % of a seeded solve.
 class Lu6 {
  public:
   // The loops fully unrolled: their bounds are known, and as loops the short inner ones
   // cost more in counting than in arithmetic.
-  explicit Lu6(const Mat6& J) : lu_(J) {
+  explicit Lu6(Mat6& J) : lu_(J) {
 #pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) {
       int pivot = k;
@@ -155,7 +156,7 @@ class Lu6 {
   }
 
  private:
-  Mat6 lu_;
+  Mat6& lu_;  // J, factorised
   std::array<int, 6> row_{};  // row_[k]: the row swapped with row k at step k
   // 1 / U(k, k), which the factorisation forms anyway: the back substitution multiplies by it,
   // a division on its chain of dependent steps cost ~4 % of a solve.
@@ -204,7 +205,7 @@ LocalResult local_solve(const Problem& problem, const Joints& q,
 
   while (!problem.converged(*current) && out.iterations < options.max_iterations) {
     ++out.iterations;
-    const Mat6 J = problem.scaled_jacobian(*current);
+    Mat6 J = problem.scaled_jacobian(*current);
     if (damping == 0) {
       const Lu6 lu(J);
       const double before = current->merit;
@@ -225,7 +226,9 @@ LocalResult local_solve(const Problem& problem, const Joints& q,
         }
         continue;
       }
-      // Near singular, or the full step overshoots: damp, starting small relative to J.
+      // Near singular, or the full step overshoots: damp, starting small relative to J,
+      // made again where its factors took its place (at the same point: no step was taken).
+      J = problem.scaled_jacobian(*current);
       damping = 1e-6 * (J.transpose() * J).trace() / kAxes;
     }
     const Mat6 normal = J.transpose() * J;

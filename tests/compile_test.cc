@@ -254,7 +254,7 @@ TEST(CompileExample, RetargetedJointsMeetTheRulesPositionAndTheTaughtOrientation
     const ast::Program& program = *ws.programs_for(s.type.text).at(0);
     const Kinematics system(*robot_model(ws, s.robot.text));
     const Kinematics taught_on(*robot_model(ws, program.taught_on->text));
-    Evaluator eval(diags, [](const std::string&) -> const Value* { return nullptr; });
+    Evaluator eval = constant_evaluator(diags);
     ASSERT_EQ(job["points"].size(), program.teach.size());
     for (size_t k = 0; k < program.teach.size(); ++k) {
       const ast::TeachPoint& t = program.teach[k];

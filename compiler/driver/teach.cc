@@ -12,7 +12,6 @@
 #include "compiler/driver/output.h"
 #include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
-#include "compiler/sema/check_helpers.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 #include "runtime/ik.h"

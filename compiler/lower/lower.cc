@@ -1,6 +1,5 @@
 #include "compiler/lower/lower.h"
 
-#include "compiler/sema/check_helpers.h"
 #include "compiler/sema/eval.h"
 #include "compiler/sema/robots.h"
 #include "runtime/kinematics.h"

@@ -1,5 +1,5 @@
 // What the checks of every kind of declaration share: dimensions by name, lists of names
-// for messages, duplicate-name reports, an evaluator of constants. Internal to sema/.
+// for messages, duplicate-name reports. Internal to sema/.
 #pragma once
 
 #include <map>
@@ -52,11 +52,6 @@ class NameSet {
   const char* what_;
   std::map<std::string_view, Span, NameOrder> seen_;  // views of the syntax tree's names, not copies
 };
-
-// An evaluator of expressions that name nothing.
-inline Evaluator constant_evaluator(Diagnostics& diags) {
-  return Evaluator(diags, [](const std::string&) -> const Value* { return nullptr; });
-}
 
 // The names a scope binds, in order.
 template <typename Map>

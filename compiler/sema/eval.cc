@@ -69,6 +69,10 @@ int digits_apart(const Value& a, const Value& b) {
   return digits;
 }
 
+Evaluator constant_evaluator(Diagnostics& diags) {
+  return Evaluator(diags, [](const std::string&) -> const Value* { return nullptr; });
+}
+
 std::optional<Unit> Evaluator::unit_of(const std::string& unit, Span span) {
   if (auto u = find_unit(unit)) return u;
   std::string known;

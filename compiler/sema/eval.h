@@ -119,4 +119,7 @@ class Evaluator {
   std::vector<Value> arguments_;
 };
 
+// An evaluator of expressions that name nothing: a robot's, a program's, a range's constants.
+Evaluator constant_evaluator(Diagnostics& diags);
+
 }  // namespace weldc

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "compiler/front/parse.h"
-#include "compiler/sema/check_helpers.h"
 
 namespace weldc {
 namespace {
@@ -24,7 +23,7 @@ Evaluated evaluate(const std::string& expression) {
   if (!file) return {std::nullopt, render_text(diags, sources)};
   const auto& section = std::get<ast::Section>(file->declarations.at(0));
   const auto& let = std::get<ast::Let>(section.items.at(0));
-  Evaluator eval(diags, [](const std::string&) -> const Value* { return nullptr; });
+  Evaluator eval = constant_evaluator(diags);
   Evaluated out{eval.eval(*let.value), {}};
   out.errors = render_text(diags, sources);
   return out;

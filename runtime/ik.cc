@@ -110,7 +110,8 @@ class Problem {
 // the chord steps that reuse it. Written out for the fixed size, where Eigen's PartialPivLU
 // keeps a general loop and a permutation object. A zero pivot gives infinite or NaN steps,
 // which every caller checks for. The factors are written over the matrix given, as LAPACK's
-// getrf does: a copy of it (288 bytes, by `rep movsq`) was 1 % of a seeded solve.
+// getrf does: with a copy of it (288 bytes, by `rep movsq`) a seeded solve took 1.58 us, without
+// 1.44 us.
 class Lu6 {
  public:
   // The loops fully unrolled: their bounds are known, and as loops the short inner ones

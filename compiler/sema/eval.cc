@@ -1,6 +1,7 @@
 #include "compiler/sema/eval.h"
 
 #include <cmath>
+#include <span>
 
 #include <fmt/format.h>
 

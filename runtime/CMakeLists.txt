@@ -6,6 +6,7 @@ add_library(weldc_runtime
   eigenvalues.cc
   frame.cc
   geometry.cc
+  ideal_arm.cc
   ik.cc
   kinematics.cc
   margins.cc
@@ -21,7 +22,7 @@ target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 # weldc::runtime, and includes "runtime/ik.h" as weldc does.
 set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES calibration.h clearance.h frame.h geometry.h ik.h kinematics.h margins.h placement.h robot_model.h simulator.h thresholds.h
+install(FILES calibration.h clearance.h frame.h geometry.h ideal_arm.h ik.h kinematics.h margins.h placement.h robot_model.h simulator.h thresholds.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
 install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
@@ -43,6 +44,7 @@ weldc_test(runtime_test
   eigenvalues_test.cc
   frame_test.cc
   geometry_test.cc
+  ideal_arm_test.cc
   ik_test.cc
   kinematics_test.cc
   margins_test.cc

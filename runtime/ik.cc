@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "runtime/halton.h"
+#include "runtime/ideal_arm.h"
 
 namespace weldc {
 namespace {
@@ -513,20 +514,55 @@ IkResult solve_around_seed(const Problem& problem, const Frame& target, const Jo
 // A fallback that has not converged in this many iterations is on the wrong track.
 constexpr int kFallbackIterations = 16;
 
-// The seed first; then restart seeds from `first_restart` on, until one gives an answer.
+// How far the ideal arm's tip may miss a target out of its reach for its configuration there
+// to be a start: the calibrated and ideal arms of cart01 differ by up to 20 mm at the tip.
+constexpr double kIdealReachSlack_mm = 8;
+
+// The ideal arm's solutions for the target (ideal_arm.h), each on its turns nearest the seed,
+// those within limits first, then by their distance from the seed: where to start a solve
+// whose branch is free. None for an arm outside the family.
+std::vector<Joints> ideal_starts(const Kinematics& kinematics, const Frame& target,
+                                 const Joints& seed) {
+  const RobotModel& robot = kinematics.robot();
+  const std::optional<IdealArm> arm = ideal_arm_of(robot);
+  if (!arm) return {};
+  std::vector<std::pair<double, Joints>> ranked;
+  for (const Joints& q : ideal_solutions(*arm, target, kIdealReachSlack_mm)) {
+    const Joints start = nearest_equivalent(robot, q, seed);
+    const double outside = worst_limit_violation(robot, start).second;
+    ranked.emplace_back((outside > 0 ? 1e6 : 0) + (start - seed).norm(), start);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Joints> out;
+  for (const auto& [rank, q] : ranked) out.push_back(q);
+  return out;
+}
+
+// The seed first (or, with `ideal_first`, the ideal arm's solutions nearest it); then restart
+// seeds from `first_restart` on, until one gives an answer.
 IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
-                             const Joints& seed, int first_restart, const IkOptions& options) {
+                             const Joints& seed, int first_restart, const IkOptions& options,
+                             bool ideal_first = false) {
   if (!all_finite(target) || !all_finite(seed)) {
     IkResult r;
     r.status = IkStatus::kInvalidInput;
     return r;
   }
   const Problem problem(kinematics, target, options);
-  IkResult best = solve_from(problem, target, seed);
+  // Starting points in order, each walked from until one gives an answer: the ideal arm's
+  // solutions (the first alone, without restarts), or the seed; then the other wrist
+  // configuration of where the first walk led, and the spread seeds.
+  std::vector<Joints> starts;
+  if (ideal_first) starts = ideal_starts(kinematics, target, seed);
+  const bool from_ideal = !starts.empty();
+  if (!from_ideal) starts = {seed};
+  IkResult best = solve_from(problem, target, starts[0]);
   int iterations = best.iterations, evaluations = best.evaluations;
   // A long step near a singularity can land on another branch: walk from the seed again
   // with shorter steps, then, if need be, from seeds around it.
-  if (!best.ok() && best.status != IkStatus::kUnreachable && options.restarts == 0) {
+  const bool keep_branch = options.restarts == 0 && !from_ideal;
+  if (!best.ok() && best.status != IkStatus::kUnreachable && keep_branch) {
     IkOptions careful = options;
     careful.max_step_rad = options.max_step_rad / 4;
     careful.max_iterations = std::min(options.max_iterations, kFallbackIterations);
@@ -535,7 +571,7 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
     evaluations += shorter.evaluations;
     if (shorter.ok()) best = shorter;
   }
-  if (!best.ok() && best.status != IkStatus::kUnreachable && options.restarts == 0) {
+  if (!best.ok() && best.status != IkStatus::kUnreachable && keep_branch) {
     IkOptions brief = options;
     brief.max_iterations = std::min(options.max_iterations, kFallbackIterations);
     const IkResult around = solve_around_seed(Problem(kinematics, target, brief), target, seed);
@@ -544,16 +580,22 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
     if (around.ok()) best = around;
   }
   // A seed whose branch ends beyond a limit or at the wrist singularity is most often met
-  // within limits by the other wrist configuration: the first restart, before the spread ones.
-  const Joints flipped = wrist_flipped(kinematics.robot(), best.joints);
+  // within limits by the other wrist configuration: the first restart, before the spread ones
+  // (the ideal arm's other solutions include it).
+  if (!from_ideal) starts.push_back(wrist_flipped(kinematics.robot(), best.joints));
   for (int i = 0; i < options.restarts && !best.ok(); ++i) {
+    const int next = i + 1;
     const IkResult again = solve_from(
         problem, target,
-        i == 0 ? flipped : restart_seed(kinematics.robot(), first_restart + i - 1));
+        next < static_cast<int>(starts.size())
+            ? starts[next]
+            : restart_seed(kinematics.robot(), first_restart + next - static_cast<int>(starts.size())));
     iterations += again.iterations;
     evaluations += again.evaluations;
     if (again.ok()) best = again;
   }
+  // Each walk keeps the turns nearest its own start: the answer, those nearest the seed.
+  if (from_ideal && best.ok()) best.joints = nearest_equivalent(kinematics.robot(), best.joints, seed);
   best.iterations = iterations;
   best.evaluations = evaluations;
   return best;
@@ -623,6 +665,11 @@ std::string IkResult::describe() const {
 IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joints& seed,
                   const IkOptions& options) {
   return solve_with_restarts(kinematics, target, seed, 0, options);
+}
+
+IkResult solve_ik_nearest(const Kinematics& kinematics, const Frame& target, const Joints& seed,
+                          const IkOptions& options) {
+  return solve_with_restarts(kinematics, target, seed, 1, options, /*ideal_first=*/true);
 }
 
 IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,

@@ -80,9 +80,18 @@ double smallest_singular_value(const Kinematics& kinematics, const Joints& q);
 IkResult solve_ik(const Kinematics& kinematics, const Frame& target, const Joints& seed,
                   const IkOptions& options = {});
 
-// For a target without a taught configuration: tries the middle of the joint ranges and
-// then a fixed quasi-random sequence of seeds (options.restarts of them, at least 64), and
-// returns the first answer within limits. Deterministic.
+// For a target whose configuration is free (the seed a rough guess, or drawn at random): the
+// solve starts from the ideal arm's solution nearest the seed (ideal_arm.h: the robot's links
+// with the calibration's small twists taken out, whose solutions are found in closed form up
+// to one angle), within limits, and finishes on the calibrated model. With restarts, the
+// ideal arm's other solutions follow, nearest first, then the spread seeds. For an arm the
+// ideal arm does not cover, as solve_ik. Deterministic.
+IkResult solve_ik_nearest(const Kinematics& kinematics, const Frame& target, const Joints& seed,
+                          const IkOptions& options = {});
+
+// For a target without a taught configuration: solve_ik_nearest from the middle of the joint
+// ranges, with options.restarts (at least 64) further starts. Returns the first answer within
+// limits. Deterministic.
 IkResult solve_ik_seedless(const Kinematics& kinematics, const Frame& target,
                            const IkOptions& options = {});
 

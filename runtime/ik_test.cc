@@ -110,6 +110,84 @@ TEST(IkRoundTrip, Deterministic) {
   EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
+// Seeds drawn anywhere within the limits, as a caller with no taught configuration has.
+std::vector<Joints> random_seeds(const Kinematics& k, int count, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Joints> out(count);
+  for (Joints& q : out) {
+    for (int i = 0; i < kAxes; ++i) {
+      const JointRange& r = k.robot().limits[i];
+      q[i] = r.min + unit(random) * (r.max - r.min);
+    }
+  }
+  return out;
+}
+
+// From a random seed, one walk from the ideal arm's solution nearest it: most targets are
+// met (docs/kinematics.md gives the share over 20 000), every answer within limits.
+TEST(IkNearest, FromARandomSeedInOneWalk) {
+  const Kinematics cart01(paper_cart01());
+  const auto configurations = random_configurations(cart01, 2000, 17);
+  const auto seeds = random_seeds(cart01, 2000, 18);
+  int solved = 0;
+  for (size_t n = 0; n < configurations.size(); ++n) {
+    const Frame target = cart01.tip(configurations[n]);
+    const IkResult r = solve_ik_nearest(cart01, target, seeds[n]);
+    if (!r.ok()) continue;
+    ++solved;
+    expect_meets(cart01, target, r.joints);
+    EXPECT_FALSE(joint_outside_limits(cart01.robot(), r.joints));
+  }
+  EXPECT_GE(solved, 0.97 * configurations.size());
+}
+
+TEST(IkNearest, WithRestartsEveryTarget) {
+  const Kinematics cart01(paper_cart01());
+  const auto configurations = random_configurations(cart01, 2000, 19);
+  const auto seeds = random_seeds(cart01, 2000, 20);
+  IkOptions options;
+  options.restarts = 32;
+  for (size_t n = 0; n < configurations.size(); ++n) {
+    const Frame target = cart01.tip(configurations[n]);
+    const IkResult r = solve_ik_nearest(cart01, target, seeds[n], options);
+    ASSERT_TRUE(r.ok()) << r.describe() << "\nfor " << configurations[n].transpose();
+    expect_meets(cart01, target, r.joints);
+  }
+}
+
+// Seeded near the configuration a target came from, the answer is that configuration but for
+// a few near a singular surface, where branches lie within degrees of one another and the
+// calibration's differences from the ideal arm can put the nearest start on the neighbour.
+TEST(IkNearest, NearTheConfigurationIsTheConfiguration) {
+  const Kinematics cart01(paper_cart01());
+  std::mt19937_64 random(21);
+  std::uniform_real_distribution<double> offset(-0.1, 0.1);
+  const auto configurations = random_configurations(cart01, 2000, 22);
+  int same = 0;
+  for (const Joints& q : configurations) {
+    Joints seed = q;
+    for (int i = 0; i < kAxes; ++i) seed[i] += offset(random);
+    const IkResult r = solve_ik_nearest(cart01, cart01.tip(q), seed);
+    same += r.ok() && (r.joints - q).cwiseAbs().maxCoeff() < 1e-6;
+  }
+  EXPECT_GE(same, 0.96 * configurations.size());
+}
+
+// An arm the ideal arm does not cover is solved from the seed, as solve_ik does.
+TEST(IkNearest, AnArmOutsideTheFamilyStartsFromTheSeed) {
+  RobotModel robot = paper_cart01();
+  robot.links[1].alpha = deg(20);
+  const Kinematics k(robot);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  const Joints seed = joints_deg(12, -22, 31, -41, 52, -55);
+  const IkResult nearest = solve_ik_nearest(k, k.tip(q), seed);
+  const IkResult seeded = solve_ik(k, k.tip(q), seed);
+  ASSERT_TRUE(nearest.ok()) << nearest.describe();
+  EXPECT_EQ(nearest.joints, seeded.joints);
+  EXPECT_EQ(nearest.evaluations, seeded.evaluations);
+}
+
 TEST(IkStatusTest, FarTargetIsOutOfReachByItsDistance) {
   const Kinematics cart01(paper_cart01());
   // The base is at (428, 814, 343) in [W]; the arm and torch together are under 1.3 m.

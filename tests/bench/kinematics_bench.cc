@@ -182,16 +182,22 @@ const std::vector<Joints>& seeds_of(const Workload& w, Seeds seeds) {
   return seeds == Seeds::kNear ? w.near_seeds : w.random_seeds;
 }
 
-void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts, const Workload& w) {
+// How a solve treats its seed: as the taught configuration, whose branch it keeps
+// (solve_ik), or as a guess, any branch will do (solve_ik_nearest).
+enum class Branch { kSeeds, kNearest };
+
+void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts, const Workload& w,
+                 Branch branch = Branch::kSeeds) {
   IkOptions options;
   options.restarts = restarts;
+  const auto solve = branch == Branch::kSeeds ? solve_ik : solve_ik_nearest;
   const int targets = static_cast<int>(w.targets.size());
   std::vector<Joints> answers(targets);
   std::vector<bool> claimed(targets);
   int n = 0;
   long iterations = 0;
   for (auto _ : state) {
-    const IkResult r = solve_ik(w.kinematics, w.targets[n], seeds_of(w, seeds)[n], options);
+    const IkResult r = solve(w.kinematics, w.targets[n], seeds_of(w, seeds)[n], options);
     answers[n] = r.joints;
     claimed[n] = r.ok();
     iterations += r.iterations;
@@ -202,6 +208,10 @@ void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts, const Workl
 
 void BM_IK_weldc(benchmark::State& state, Seeds seeds, int restarts) {
   BM_IK_weldc(state, seeds, restarts, workload());
+}
+
+void BM_IK_weldc_nearest(benchmark::State& state, Seeds seeds, int restarts) {
+  BM_IK_weldc(state, seeds, restarts, workload(), Branch::kNearest);
 }
 
 enum class KdlSolver { kNrPinv, kNrWdls, kNrJl, kLma };
@@ -267,6 +277,12 @@ WELDC_IK_BENCH(BM_IK_KDL, LMA_seeded_0.1rad, Seeds::kNear, KdlSolver::kLma);
 WELDC_IK_BENCH(BM_IK_weldc, random_seed, Seeds::kRandom, 0);
 WELDC_IK_BENCH(BM_IK_weldc, random_seed_32_restarts, Seeds::kRandom, 32);
 BENCHMARK_CAPTURE(BM_IK_weldc, random_seed_64_restarts_20000_targets, Seeds::kRandom, 64, many_targets())
+    ->Iterations(kManyTargets);
+// One walk from the ideal arm's solution nearest the seed: the single shot.
+WELDC_IK_BENCH(BM_IK_weldc_nearest, random_seed, Seeds::kRandom, 0);
+WELDC_IK_BENCH(BM_IK_weldc_nearest, random_seed_32_restarts, Seeds::kRandom, 32);
+BENCHMARK_CAPTURE(BM_IK_weldc, nearest_random_seed_32_restarts_20000_targets, Seeds::kRandom, 32,
+                  many_targets(), Branch::kNearest)
     ->Iterations(kManyTargets);
 WELDC_IK_BENCH(BM_IK_KDL, NR_pinv_random_seed, Seeds::kRandom, KdlSolver::kNrPinv);
 WELDC_IK_BENCH(BM_IK_KDL, NR_wdls_random_seed, Seeds::kRandom, KdlSolver::kNrWdls);

@@ -88,7 +88,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                    "(repeatable, first found wins)")
       ->allow_extra_args(false);
 
-  std::string robot, joints, pose, seed;
+  std::string robot, joints, pose, seed, near;
   bool radians = false;
   CLI::App* fk = app.add_subcommand("fk", "forward kinematics: the torch tip's pose in [W] for given joints");
   fk->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
@@ -101,7 +101,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   ik->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
       ->required();
   ik->add_option("--pose", pose, "x,y,z,rz,ry,rx: mm, and degrees (radians with --rad)")->required();
-  ik->add_option("--seed", seed, "j1,...,j6 to start from (degrees, or radians with --rad); none: search");
+  ik->add_option("--seed", seed, "j1,...,j6 to start from, keeping its configuration (degrees, or radians with --rad); none: search");
+  ik->add_option("--near", near, "j1,...,j6 a rough posture: the solution nearest it, in any configuration");
   ik->add_flag("--rad", radians, "the angles are in radians");
   add_common(ik, &format, &stdlib);
 
@@ -265,7 +266,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return run_lint(linted, lint_options, out, err);
   }
   if (*fk) return run_fk(robot, joints, radians, options, out, err);
-  if (*ik) return run_ik(robot, pose, seed, radians, options, out, err);
+  if (*ik) return run_ik(robot, pose, {seed, near}, radians, options, out, err);
   // --placement, if given: false after a usage error.
   auto parse_placement = [&](const std::string& text, const char* command, std::optional<Placement>* into) {
     if (text.empty()) return true;

@@ -19,8 +19,15 @@ int run_check(const std::vector<std::string>& files, const CommonOptions& option
 int run_fk(const std::string& robot, const std::string& joints, bool radians, const CommonOptions& options,
            std::ostream& out, std::ostream& err);
 
-// weldc ik --robot R --pose x,y,z,rz,ry,rx [--seed j1,...,j6] [--rad]
-int run_ik(const std::string& robot, const std::string& pose, const std::string& seed, bool radians,
+// Where `weldc ik` starts: the joints text of --seed (its configuration kept) or of --near (the
+// solution nearest it, in any configuration); neither: a search from the middle of the ranges.
+struct IkStartText {
+  std::string seed;
+  std::string near;
+};
+
+// weldc ik --robot R --pose x,y,z,rz,ry,rx [--seed j1,...,j6 | --near j1,...,j6] [--rad]
+int run_ik(const std::string& robot, const std::string& pose, const IkStartText& start, bool radians,
            const CommonOptions& options, std::ostream& out, std::ostream& err);
 
 // weldc teach FILE... --program P --torch T01=rz,ry,rx ... [--in-place | --check]: the teach

@@ -27,9 +27,10 @@ Output fk(const std::string& robot, const std::string& joints, CommonOptions opt
   return {code, out.str(), err.str()};
 }
 
-Output ik(const std::string& robot, const std::string& pose, const std::string& seed) {
+Output ik(const std::string& robot, const std::string& pose, const std::string& seed,
+          const std::string& near = "") {
   std::ostringstream out, err;
-  const int code = run_ik(robot, pose, seed, false, json(), out, err);
+  const int code = run_ik(robot, pose, {seed, near}, false, json(), out, err);
   return {code, out.str(), err.str()};
 }
 
@@ -54,6 +55,43 @@ TEST(Commands, Table2ThroughFkAndIk) {
   EXPECT_LE(r["iterations"].get<int>(), 4);
   EXPECT_LE(r["position_error_mm"].get<double>(), 1e-6);
   EXPECT_LE(r["orientation_error_rad"].get<double>(), 1e-9);
+}
+
+// --near answers in the configuration nearest the guess, whichever that is: near Table 2's
+// example 1, example 1; near its other wrist configuration, that one.
+TEST(Commands, IkNearAnswersInTheConfigurationNearestTheGuess) {
+  const Output f = fk("cart01", "10,-20,30,-40,50,-60");
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto j = nlohmann::json::parse(f.out);
+  std::string pose;
+  for (int i = 0; i < 6; ++i) pose += fmt::format("{}{:.17g}", i ? "," : "", j["pose"][i].get<double>());
+
+  const Output near = ik("cart01", pose, "", "15,-15,25,-45,45,-55");
+  ASSERT_EQ(near.code, 0) << near.err;
+  const auto r = nlohmann::json::parse(near.out);
+  const double exact[6] = {10, -20, 30, -40, 50, -60};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(r["joints_deg"][k].get<double>(), exact[k], 1e-7) << k;
+
+  // The other wrist configuration, (-9.5, -19.6, 15.2, 127.0, -60.9, 109.1) deg with this
+  // offset wrist: what a solve seeded on that branch finds.
+  const std::string other_wrist = "10,-20,30,140,-50,120";
+  const Output flipped = ik("cart01", pose, "", other_wrist);
+  ASSERT_EQ(flipped.code, 0) << flipped.err;
+  const Output seeded = ik("cart01", pose, other_wrist);
+  ASSERT_EQ(seeded.code, 0) << seeded.err;
+  const auto a = nlohmann::json::parse(flipped.out)["joints_deg"];
+  const auto b = nlohmann::json::parse(seeded.out)["joints_deg"];
+  EXPECT_NEAR(a[3].get<double>(), 127.0229, 1e-4);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(a[k].get<double>(), b[k].get<double>(), 1e-6) << k;
+}
+
+TEST(Commands, IkNearAndSeedExcludeEachOther) {
+  const Output both = ik("cart01", "500,800,0,0,180,0", "0,0,0,0,0,0", "0,0,0,0,0,0");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_EQ(both.err, "weldc ik: error: --seed and --near exclude each other: give one\nRun with --help for more information.\n");
+  const Output bad = ik("cart01", "500,800,0,0,180,0", "", "1,2,3");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err.rfind("weldc ik: error: --near needs ", 0), 0u) << bad.err;
 }
 
 TEST(Commands, IkOutOfReachExitsOneWithTheReason) {

@@ -102,18 +102,26 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
   return report(diags, ws.sources(), options, out, err);
 }
 
-int run_ik(const std::string& robot, const std::string& pose_text, const std::string& seed_text, bool radians,
+int run_ik(const std::string& robot, const std::string& pose_text, const IkStartText& start, bool radians,
            const CommonOptions& options, std::ostream& out, std::ostream& err) {
   std::string why;
   const auto pose = numbers(pose_text, 6, &why);
   if (!pose) return usage_error(err, "ik", "--pose needs " + why + ": x,y,z,rz,ry,rx");
   if (const auto bad = beyond(*pose, 0, 3, kMaxReachMm, "mm", "position in [W]")) return usage_error(err, "ik", "--pose: " + *bad);
   if (const auto bad = beyond_angles(*pose, 3, 3, radians, "angle of a pose")) return usage_error(err, "ik", "--pose: " + *bad);
+  if (!start.seed.empty() && !start.near.empty()) {
+    return usage_error(err, "ik", "--seed and --near exclude each other: give one");
+  }
+  const bool near = !start.near.empty();
+  const std::string& seed_text = near ? start.near : start.seed;
+  const char* seed_option = near ? "--near" : "--seed";
   std::optional<std::vector<double>> seed;
   if (!seed_text.empty()) {
     seed = numbers(seed_text, kAxes, &why);
-    if (!seed) return usage_error(err, "ik", "--seed needs " + why);
-    if (const auto bad = beyond_angles(*seed, 0, kAxes, radians, "joint angle")) return usage_error(err, "ik", "--seed: " + *bad);
+    if (!seed) return usage_error(err, "ik", fmt::format("{} needs {}", seed_option, why));
+    if (const auto bad = beyond_angles(*seed, 0, kAxes, radians, "joint angle")) {
+      return usage_error(err, "ik", fmt::format("{}: {}", seed_option, *bad));
+    }
   }
   Diagnostics diags;
   Workspace ws(diags, stdlib_of(options));
@@ -123,8 +131,12 @@ int run_ik(const std::string& robot, const std::string& pose_text, const std::st
   const Frame target = frame_from({(*pose)[0], (*pose)[1], (*pose)[2], angle((*pose)[3]), angle((*pose)[4]),
                                    angle((*pose)[5])});
   const Kinematics kinematics(*model);
-  const IkResult r = seed ? solve_ik(kinematics, target, joints_from(*seed, radians))
-                          : solve_ik_seedless(kinematics, target);
+  // Near a rough posture, any configuration will do: the nearest first, then the others.
+  IkOptions any_configuration;
+  any_configuration.restarts = 64;
+  const IkResult r = !seed ? solve_ik_seedless(kinematics, target)
+                     : near ? solve_ik_nearest(kinematics, target, joints_from(*seed, radians), any_configuration)
+                            : solve_ik(kinematics, target, joints_from(*seed, radians));
   if (options.format == OutputFormat::kJson) {
     Json j;
     if (r.ok()) {

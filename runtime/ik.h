@@ -43,11 +43,12 @@ struct IkOptions {
   // check at no further cost. 0 asks nothing.
   double margin = 0;
   // Further starting points tried, in a fixed order, when the seed does not lead to an
-  // answer within limits: first the other wrist configuration of where the seed led, then
-  // points spread over the joint ranges. 0 keeps the answer on the seed's branch or
-  // refuses, and then a failed seed is tried again with shorter steps and from points
-  // around it, to stay on its branch near a singularity; with restarts, where any branch
-  // will do, the restarts come at once instead.
+  // answer within limits: first the other wrist configuration of where the seed led (for
+  // solve_ik_nearest, the ideal arm's other solutions, nearest the seed first), then points
+  // spread over the joint ranges. 0 keeps the answer on the seed's branch or refuses, and
+  // then a failed seed is tried again with shorter steps and from points around it, to stay
+  // on its branch near a singularity; with restarts, where any branch will do, the restarts
+  // come at once instead.
   int restarts = 0;
 };
 

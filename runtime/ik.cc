@@ -515,7 +515,9 @@ IkResult solve_around_seed(const Problem& problem, const Frame& target, const Jo
 constexpr int kFallbackIterations = 16;
 
 // How far the ideal arm's tip may miss a target out of its reach for its configuration there
-// to be a start: the calibrated and ideal arms of cart01 differ by up to 20 mm at the tip.
+// to be a start. The calibrated and ideal arms of cart01 differ by up to 20 mm at the tip; of
+// 0, 8, 20 and 50 mm, 8 kept the single shot's share and found the most seeds' own branches
+// (docs/benchmarks.md).
 constexpr double kIdealReachSlack_mm = 8;
 
 // The ideal arm's solutions for the target (ideal_arm.h), each on its turns nearest the seed,
@@ -550,9 +552,10 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
     return r;
   }
   const Problem problem(kinematics, target, options);
-  // Starting points in order, each walked from until one gives an answer: the ideal arm's
-  // solutions (the first alone, without restarts), or the seed; then the other wrist
-  // configuration of where the first walk led, and the spread seeds.
+  // Starting points, each walked from in turn until one gives an answer: the ideal arm's
+  // solutions, nearest the seed first, or else the seed and then the other wrist
+  // configuration of where its walk led; after them the spread seeds. Without restarts only
+  // the first is walked from.
   std::vector<Joints> starts;
   if (ideal_first) starts = ideal_starts(kinematics, target, seed);
   const bool from_ideal = !starts.empty();

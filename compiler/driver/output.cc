@@ -385,7 +385,8 @@ bool replace_folder(Disk& disk, const fs::path& parent, const std::string& folde
   return placed.written;
 }
 
-FolderCommitter::FolderCommitter(Disk& disk) : disk_(disk), thread_([this] { run(); }) {}
+FolderCommitter::FolderCommitter(Disk& disk, std::chrono::milliseconds gather)
+    : disk_(disk), gather_(gather), thread_([this] { run(); }) {}
 
 FolderCommitter::~FolderCommitter() {
   {
@@ -407,6 +408,8 @@ void FolderCommitter::commit(StagedFolder staged, Placed placed) {
 
 void FolderCommitter::wait() {
   std::unique_lock<std::mutex> lock(mutex_);
+  finishing_ = true;
+  changed_.notify_all();
   changed_.wait(lock, [&] { return done_ == given_; });
 }
 
@@ -415,6 +418,8 @@ void FolderCommitter::run() {
   for (;;) {
     changed_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
     if (waiting_.empty()) return;  // stopping, and nothing left to do
+    changed_.wait_for(lock, gather_,
+                      [&] { return stopping_ || finishing_ || waiting_.size() >= kGatherFolders; });
     std::vector<Waiting> batch;
     batch.swap(waiting_);
     lock.unlock();

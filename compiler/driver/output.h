@@ -7,6 +7,7 @@
 // make a write fail halfway.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
@@ -165,10 +166,18 @@ std::vector<PlacedFolder> put_in_place(Disk& disk, std::vector<StagedFolder> sta
 // (put_in_place), so that a compile goes on with its next blocks while the disk syncs, and a
 // ship's blocks share their syncs. Each folder's `placed` is called on that thread once it
 // is in place or refused; wait() returns when every folder given has been.
+//
+// A sync of the file system commits its journal, and every file being created meanwhile
+// waits for it: given a folder, the committer gathers for up to `gather` (or until
+// kGatherFolders wait) before it syncs. wait() ends the gathering at once.
 class FolderCommitter {
  public:
   using Placed = std::function<void(PlacedFolder)>;
-  explicit FolderCommitter(Disk& disk);
+  // Measured on the ship (380 blocks to disk, two threads): a sync per block (337 syncs)
+  // against 200 ms (about 70) took 8-12 % more time; 50 ms and 500 ms were in between.
+  static constexpr std::chrono::milliseconds kGather{200};
+  static constexpr size_t kGatherFolders = 64;
+  explicit FolderCommitter(Disk& disk, std::chrono::milliseconds gather = kGather);
   ~FolderCommitter();  // after what is waiting is done
   FolderCommitter(const FolderCommitter&) = delete;
   FolderCommitter& operator=(const FolderCommitter&) = delete;
@@ -187,7 +196,9 @@ class FolderCommitter {
   std::condition_variable changed_;
   std::vector<Waiting> waiting_;
   size_t given_ = 0, done_ = 0;
+  const std::chrono::milliseconds gather_;
   bool stopping_ = false;
+  bool finishing_ = false;  // wait() was called: nothing more is coming
   std::thread thread_;  // last: started once the rest is ready
 };
 

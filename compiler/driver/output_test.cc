@@ -191,5 +191,26 @@ TEST(Output, TheCommitterPlacesEveryFolderBeforeWaitReturns) {
   EXPECT_EQ(entries, 20) << "no hidden folder left";
 }
 
+// Folders given while the committer gathers share one sync of the file system; wait() ends
+// the gathering (here an hour long) rather than waiting it out.
+TEST(Output, TheCommitterGathersFoldersForOneSync) {
+  const fs::path dir = scratch();
+  LoggingDisk disk(dir);
+  {
+    FolderCommitter committer(disk, std::chrono::hours(1));
+    for (int i = 0; i < 5; ++i) {
+      std::string error;
+      ReplaceNotes notes;
+      std::optional<StagedFolder> s = stage_folder(disk, dir, fmt::format("B{}", i), {{"S.job", "job"}}, &error, &notes);
+      ASSERT_TRUE(s) << error;
+      committer.commit(std::move(*s), [](PlacedFolder p) { EXPECT_TRUE(p.written) << p.error; });
+    }
+    committer.wait();
+  }
+  EXPECT_EQ(std::count_if(disk.log.begin(), disk.log.end(), [](const std::string& e) { return e.starts_with("syncfs"); }), 1)
+      << fmt::format("{}", fmt::join(disk.log, "\n"));
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(read(dir / fmt::format("B{}", i) / "S.job"), "job");
+}
+
 }  // namespace
 }  // namespace weldc

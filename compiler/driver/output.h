@@ -173,8 +173,8 @@ std::vector<PlacedFolder> put_in_place(Disk& disk, std::vector<StagedFolder> sta
 class FolderCommitter {
  public:
   using Placed = std::function<void(PlacedFolder)>;
-  // Measured on the ship (380 blocks to disk, two threads): a sync per block (337 syncs)
-  // against 200 ms (about 70) took 8-12 % more time; 50 ms and 500 ms were in between.
+  // Measured on the ship (380 blocks to disk, two threads): with no gathering (337 syncs)
+  // it took 8-12 % longer than with 200 ms (25 syncs); 50 ms (71) and 500 ms were between.
   static constexpr std::chrono::milliseconds kGather{200};
   static constexpr size_t kGatherFolders = 64;
   explicit FolderCommitter(Disk& disk, std::chrono::milliseconds gather = kGather);

@@ -556,11 +556,10 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
   // solutions, nearest the seed first, or else the seed and then the other wrist
   // configuration of where its walk led; after them the spread seeds. Without restarts only
   // the first is walked from.
-  std::vector<Joints> starts;
-  if (ideal_first) starts = ideal_starts(kinematics, target, seed);
-  const bool from_ideal = !starts.empty();
-  if (!from_ideal) starts = {seed};
-  IkResult best = solve_from(problem, target, starts[0]);
+  const std::vector<Joints> ideal =
+      ideal_first ? ideal_starts(kinematics, target, seed) : std::vector<Joints>{};
+  const bool from_ideal = !ideal.empty();
+  IkResult best = solve_from(problem, target, from_ideal ? ideal[0] : seed);
   int iterations = best.iterations, evaluations = best.evaluations;
   // A long step near a singularity can land on another branch: walk from the seed again
   // with shorter steps, then, if need be, from seeds around it.
@@ -585,14 +584,13 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
   // A seed whose branch ends beyond a limit or at the wrist singularity is most often met
   // within limits by the other wrist configuration: the first restart, before the spread ones
   // (the ideal arm's other solutions include it).
-  if (!from_ideal) starts.push_back(wrist_flipped(kinematics.robot(), best.joints));
+  const Joints flipped = wrist_flipped(kinematics.robot(), best.joints);
+  const int before_spread = from_ideal ? static_cast<int>(ideal.size()) - 1 : 1;
   for (int i = 0; i < options.restarts && !best.ok(); ++i) {
-    const int next = i + 1;
-    const IkResult again = solve_from(
-        problem, target,
-        next < static_cast<int>(starts.size())
-            ? starts[next]
-            : restart_seed(kinematics.robot(), first_restart + next - static_cast<int>(starts.size())));
+    const Joints start = i >= before_spread ? restart_seed(kinematics.robot(), first_restart + i - before_spread)
+                         : from_ideal       ? ideal[i + 1]
+                                            : flipped;
+    const IkResult again = solve_from(problem, target, start);
     iterations += again.iterations;
     evaluations += again.evaluations;
     if (again.ok()) best = again;

@@ -1,11 +1,12 @@
 // The arm as it was designed: a calibrated robot's links with their small calibration
 // errors taken out where they spoil the geometry a closed-form inverse needs, and every
-// configuration of that ideal arm that puts the flange at a pose.
+// configuration of that ideal arm that puts the torch tip at a pose.
 //
 // A calibrated model has no closed-form inverse (its axes are a fraction of a degree off
-// parallel and perpendicular); its ideal arm has one up to a single angle, and each of its
-// solutions is within a degree or so, and a few millimetres, of the calibrated robot's on the
-// same branch: a start the calibrated IK finishes in a few Newton steps, whatever the seed.
+// parallel and perpendicular); its ideal arm has one up to a single angle. For cart01 its
+// tip is within 20 mm and 1.2 degrees of the calibrated robot's at the same joints, and its
+// solution on a branch most often within a few degrees of the calibrated one (the median
+// under 2): a start the calibrated IK finishes in a few Newton steps, whatever the seed.
 // docs/kinematics.md describes the family of arms this covers.
 #pragma once
 

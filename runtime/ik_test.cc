@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/testdata/paper_robots.h"
+#include "runtime/testdata/random_joints.h"
 
 namespace weldc {
 namespace {
@@ -48,15 +49,9 @@ TEST(Table2, Example2NearTheWristSingularityInSixUpdates) {
 // targets have their own tests).
 std::vector<Joints> random_configurations(const Kinematics& k, int count, unsigned seed) {
   std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Joints> out;
   while (static_cast<int>(out.size()) < count) {
-    Joints q;
-    for (int i = 0; i < kAxes; ++i) {
-      const JointRange& r = k.robot().limits[i];
-      const double margin = 0.2;
-      q[i] = r.min + margin + unit(random) * (r.max - r.min - 2 * margin);
-    }
+    const Joints q = random_joints(k.robot(), random, 0.2);
     if (smallest_singular_value(k, q) >= 10 * IkOptions{}.singular_threshold) out.push_back(q);
   }
   return out;
@@ -113,14 +108,8 @@ TEST(IkRoundTrip, Deterministic) {
 // Seeds drawn anywhere within the limits, as a caller with no taught configuration has.
 std::vector<Joints> random_seeds(const Kinematics& k, int count, unsigned seed) {
   std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Joints> out(count);
-  for (Joints& q : out) {
-    for (int i = 0; i < kAxes; ++i) {
-      const JointRange& r = k.robot().limits[i];
-      q[i] = r.min + unit(random) * (r.max - r.min);
-    }
-  }
+  for (Joints& q : out) q = random_joints(k.robot(), random);
   return out;
 }
 

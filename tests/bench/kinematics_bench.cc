@@ -19,6 +19,7 @@
 
 #include "runtime/ik.h"
 #include "runtime/testdata/paper_robots.h"
+#include "runtime/testdata/random_joints.h"
 
 namespace weldc {
 namespace {
@@ -66,15 +67,8 @@ struct Workload {
 
   explicit Workload(int count) {
     std::mt19937_64 random(2026);
-    std::uniform_real_distribution<double> unit(0, 1), offset(-0.1, 0.1);
-    auto anywhere = [&] {
-      Joints q;
-      for (int i = 0; i < kAxes; ++i) {
-        const JointRange& r = kinematics.robot().limits[i];
-        q[i] = r.min + unit(random) * (r.max - r.min);
-      }
-      return q;
-    };
+    std::uniform_real_distribution<double> offset(-0.1, 0.1);
+    auto anywhere = [&] { return random_joints(kinematics.robot(), random); };
     while (static_cast<int>(configurations.size()) < count) {
       const Joints q = anywhere();
       if (smallest_singular_value(kinematics, q) < 1e-3) continue;

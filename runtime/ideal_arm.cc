@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace weldc {
 namespace {
@@ -22,7 +23,7 @@ std::optional<double> quarter_turn(double angle) {
 }
 
 Frame link_frame(const IdealArm& arm, int i, double theta) {
-  return Frame{rot_z(theta), Vec3::Zero()} * arm.constant[i];
+  return Frame{rot_z(theta), Vec3::Zero()} * arm.kinematics.link_constant(i);
 }
 
 // An angle as its cosine and sine: the arm's angles composed without a sine or an arc
@@ -54,7 +55,7 @@ struct ArmNumbers {
 };
 
 ArmNumbers arm_numbers(const IdealArm& arm) {
-  const auto& l = arm.links;
+  const auto& l = arm.kinematics.robot().links;
   ArmNumbers n;
   n.a1 = l[0].a;
   n.d1 = l[0].d;
@@ -129,7 +130,8 @@ Joints solution(const IdealArm& arm, const ArmNumbers& n, const Frame& w, double
   for (int i = 0; i < 3; ++i) T = T * link_frame(arm, i, theta[i]);
   // Joint 5's axis in joint 3's frame is Rotz(theta_4) Rotx(alpha_4) e_z.
   const Vec3 axis5 = T.R.transpose() * w.R.col(2);
-  const double s4 = std::sin(arm.links[3].alpha);
+  const auto& links = arm.kinematics.robot().links;
+  const double s4 = std::sin(links[3].alpha);
   const double theta4 = std::atan2(s4 * axis5.x(), -s4 * axis5.y());
   T = T * link_frame(arm, 3, theta4);
   const Mat3 turn5 = T.R.transpose() * w.R;  // Rotz(theta_5)
@@ -137,7 +139,7 @@ Joints solution(const IdealArm& arm, const ArmNumbers& n, const Frame& w, double
   const std::array<double, kAxes> link_angles = {theta[0], theta[1], theta[2],
                                                  theta4,   theta5,   theta6};
   Joints q;
-  for (int i = 0; i < kAxes; ++i) q[i] = wrapped(link_angles[i] - arm.links[i].dtheta);
+  for (int i = 0; i < kAxes; ++i) q[i] = wrapped(link_angles[i] - links[i].dtheta);
   return q;
 }
 
@@ -198,47 +200,37 @@ double maximum_between(const F& f, double lo, double hi) {
 }  // namespace
 
 std::optional<IdealArm> ideal_arm_of(const RobotModel& robot) {
-  IdealArm arm;
-  arm.links = robot.links;
-  for (HayatiLink& l : arm.links) {
+  RobotModel ideal = robot;
+  auto& links = ideal.links;
+  for (HayatiLink& l : links) {
     if (std::abs(l.beta) > kTwistTolerance_rad) return std::nullopt;
     l.beta = 0;
   }
-  const std::optional<double> alpha1 = quarter_turn(arm.links[0].alpha);
+  const std::optional<double> alpha1 = quarter_turn(links[0].alpha);
   if (!alpha1 || std::abs(std::sin(*alpha1)) < 0.5) return std::nullopt;  // not 0 or a half turn
-  arm.links[0].alpha = *alpha1;
+  links[0].alpha = *alpha1;
   // Joint 4's axis may lean out of the arm's plane (the wrist centre then lies a constant
   // distance along the parallel axes): only the closed form's divisions need it to lean across.
-  if (std::abs(std::sin(arm.links[2].alpha)) < 0.5) return std::nullopt;
-  if (std::abs(arm.links[1].alpha) > kTwistTolerance_rad) return std::nullopt;
-  arm.links[1].alpha = 0;
-  if (std::abs(arm.links[3].a) > kAxisOffsetTolerance_mm) return std::nullopt;
-  arm.links[3].a = 0;
+  if (std::abs(std::sin(links[2].alpha)) < 0.5) return std::nullopt;
+  if (std::abs(links[1].alpha) > kTwistTolerance_rad) return std::nullopt;
+  links[1].alpha = 0;
+  if (std::abs(links[3].a) > kAxisOffsetTolerance_mm) return std::nullopt;
+  links[3].a = 0;
   // Joint 4's angle is read from joint 5's axis as it leans from joint 4's: it must lean.
-  if (std::abs(std::sin(arm.links[3].alpha)) < 0.5) return std::nullopt;
-  if (arm.links[1].a <= 0 || std::hypot(arm.links[2].a, arm.links[3].d) <= 0) return std::nullopt;  // no elbow
-  for (int i = 0; i < kAxes; ++i) {
-    const HayatiLink& l = arm.links[i];
-    arm.constant[i] = Frame{rot_x(l.alpha), Vec3(l.a, 0, l.d)};
-  }
-  arm.base = frame_from(robot.base);
-  arm.tool = frame_from(robot.tool);
-  return arm;
-}
-
-Frame ideal_tip(const IdealArm& arm, const Joints& q) {
-  Frame T = arm.base;
-  for (int i = 0; i < kAxes; ++i) T = T * link_frame(arm, i, q[i] + arm.links[i].dtheta);
-  return T * arm.tool;
+  if (std::abs(std::sin(links[3].alpha)) < 0.5) return std::nullopt;
+  if (links[1].a <= 0 || std::hypot(links[2].a, links[3].d) <= 0) return std::nullopt;  // no elbow
+  const Frame base = frame_from(ideal.base);
+  return IdealArm{Kinematics(std::move(ideal)), base};
 }
 
 std::vector<Joints> ideal_solutions(const IdealArm& arm, const Frame& target, double reach_slack_mm) {
   const ArmNumbers n = arm_numbers(arm);
   // The flange in [R], and joint 6's frame before its turn: T_06 * C_6^-1 = T_05 * Rotz(theta_6).
-  const Frame flange = arm.base.inverse() * target * arm.tool.inverse();
-  const Frame before6 = flange * arm.constant[5].inverse();
-  const Frame undo5 = arm.constant[4].inverse();
-  const double cos_alpha4 = std::cos(arm.links[3].alpha);
+  const Kinematics& k = arm.kinematics;
+  const Frame flange = arm.base.inverse() * target * k.tool().inverse();
+  const Frame before6 = flange * k.link_constant(5).inverse();
+  const Frame undo5 = k.link_constant(4).inverse();
+  const double cos_alpha4 = std::cos(k.robot().links[3].alpha);
 
   // For joint 6 at theta_6: T_05 * C_5^-1 = T_04 * Rotz(theta_5), whose origin is the wrist
   // centre and whose z is joint 5's axis. Joint 5's axis must make the angle alpha_4 with
@@ -299,7 +291,7 @@ std::vector<Joints> ideal_solutions(const IdealArm& arm, const Frame& target, do
         if ((f_a < 0) == (f_b < 0)) return;
         const double theta6 = root_between(value, a.theta6, b.theta6, f_a, f_b);
         const Joints q = solution(arm, n, wrist(theta6).w, theta6, shoulder, elbow);
-        const Frame tip = ideal_tip(arm, q);
+        const Frame tip = k.tip(q);
         if ((tip.p - target.p).norm() > std::max(1e-6, reach_slack_mm) ||
             rotation_vector(tip.R * target.R.transpose()).norm() > 1e-9) {
           return;

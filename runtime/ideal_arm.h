@@ -4,7 +4,8 @@
 //
 // A calibrated model has no closed-form inverse (its axes are a fraction of a degree off
 // parallel and perpendicular); its ideal arm has one up to a single angle. For cart01 its
-// tip is within 20 mm and 1.2 degrees of the calibrated robot's at the same joints, and its
+// tip was within 20 mm and 1.2 degrees of the calibrated robot's at the same joints, over 2000
+// random configurations, and its
 // solution on a branch most often within a few degrees of the calibrated one (the median
 // under 2): a start the calibrated IK finishes in a few Newton steps, whatever the seed.
 // docs/kinematics.md describes the family of arms this covers.
@@ -14,18 +15,17 @@
 #include <vector>
 
 #include "runtime/frame.h"
+#include "runtime/kinematics.h"
 #include "runtime/robot_model.h"
 
 namespace weldc {
 
 struct IdealArm {
-  // The links with joint 2's axis square to joint 1's (alpha_1 a quarter turn), joints 2 and 3
+  // The robot with joint 2's axis square to joint 1's (alpha_1 a quarter turn), joints 2 and 3
   // parallel (alpha_2 = 0, no Hayati twist beta), and joint 4's axis meeting joint 5's
-  // (a_4 = 0); the rest as calibrated.
-  std::array<HayatiLink, kAxes> links;
-  std::array<Frame, kAxes> constant;  // Trans(a, 0, d) * Rotx(alpha) of each link
+  // (a_4 = 0); the rest as calibrated. Its tip() is what ideal_solutions inverts.
+  Kinematics kinematics;
   Frame base;  // W_T_R
-  Frame tool;  // 6_T_E
 };
 
 // The ideal arm of `robot`, or nothing when its geometry is not of the family: alpha_1 more
@@ -46,8 +46,5 @@ std::optional<IdealArm> ideal_arm_of(const RobotModel& robot);
 // ideal arm's by a few millimetres, they are where its solutions at the edge of reach lie.
 std::vector<Joints> ideal_solutions(const IdealArm& arm, const Frame& target,
                                     double reach_slack_mm = 0);
-
-// The ideal arm's torch tip at q, in [W]: what ideal_solutions inverts.
-Frame ideal_tip(const IdealArm& arm, const Joints& q);
 
 }  // namespace weldc

@@ -8,6 +8,7 @@
 #include "runtime/ik.h"
 #include "runtime/kinematics.h"
 #include "runtime/testdata/paper_robots.h"
+#include "runtime/testdata/random_joints.h"
 
 namespace weldc {
 namespace {
@@ -16,14 +17,9 @@ namespace {
 // two solutions meet and either may stand for both).
 std::vector<Joints> configurations(const Kinematics& k, int count) {
   std::mt19937_64 random(14);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Joints> out;
   while (static_cast<int>(out.size()) < count) {
-    Joints q;
-    for (int i = 0; i < kAxes; ++i) {
-      const JointRange& r = k.robot().limits[i];
-      q[i] = r.min + unit(random) * (r.max - r.min);
-    }
+    const Joints q = random_joints(k.robot(), random);
     if (smallest_singular_value(k, q) >= 1e-2) out.push_back(q);
   }
   return out;
@@ -47,7 +43,7 @@ TEST(IdealArm, OfTheNominalRobotIsTheRobot) {
   const std::optional<IdealArm> arm = ideal_arm_of(mini6.robot());
   ASSERT_TRUE(arm);
   for (const Joints& q : configurations(mini6, 50)) {
-    const Frame a = ideal_tip(*arm, q), b = mini6.tip(q);
+    const Frame a = arm->kinematics.tip(q), b = mini6.tip(q);
     EXPECT_LT((a.p - b.p).norm(), 1e-9);
     EXPECT_LT(rotation_vector(a.R * b.R.transpose()).norm(), 1e-12);
   }

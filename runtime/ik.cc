@@ -516,8 +516,8 @@ constexpr int kFallbackIterations = 16;
 
 // How far the ideal arm's tip may miss a target out of its reach for its configuration there
 // to be a start. The calibrated and ideal arms of cart01 differ by up to 20 mm at the tip; of
-// 0, 8, 20 and 50 mm, 8 kept the single shot's share and found the most seeds' own branches
-// (docs/benchmarks.md).
+// 0, 8, 20 and 50 mm, 8 kept the single shot's share (20 and 50 cost it 1.4 and 2.5 points)
+// and found nearly as many seeds' own branches as the larger ones (docs/benchmarks.md).
 constexpr double kIdealReachSlack_mm = 8;
 
 // The ideal arm's solutions for the target (ideal_arm.h), each on its turns nearest the seed,

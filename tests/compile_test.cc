@@ -21,10 +21,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "compiler/driver/build_cache.h"
-#include "compiler/driver/compile.h"
+#include "compiler/build/build_cache.h"
+#include "compiler/build/build.h"
 #include "compiler/driver/fmt.h"
-#include "compiler/driver/test_files.h"
+#include "tests/test_files.h"
 #include "compiler/front/format_testing.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/section_job.h"

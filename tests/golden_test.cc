@@ -144,7 +144,7 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0003", "tests/hostile_test.cc"},         // a file over 16 MB
       {"E0709", "tests/compile_test.cc"},  // a disk that fails
       {"W0709", "tests/compile_test.cc"},  // a folder a disk will not remove, a swap stopped halfway
-      {"E0711", "compiler/driver/readback_test.cc"},  // a bug in weldc
+      {"E0711", "compiler/build/readback_test.cc"},  // a bug in weldc
       {"E0800", "compiler/backends/ref_reader_test.cc"},  // a job file, read by weldc import
       {"E0704", "compiler/lower/section_job_test.cc"},    // an IK held to one iteration
       {"E0720", "compiler/lower/section_job_test.cc"},    // joint ranges narrowed to the job's points

@@ -51,18 +51,6 @@ void JobWriter::warn(const std::string& what) {
       fmt::format("target '{}'", target_);
 }
 
-std::string file_stem(std::string_view name) {
-  std::string out;
-  for (const char c : name) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                      c == '_' || c == '.';
-    out += keep ? c : '_';
-  }
-  // No hidden files, no "." or "..".
-  if (out.empty() || out[0] == '.') out = "_" + out;
-  return out;
-}
-
 std::string controller_name(std::string_view section, bool upper) {
   std::string name;
   for (const char c : section) {

@@ -77,11 +77,6 @@ class JobWriter {
   bool failed_ = false;
 };
 
-// A file name made of a user's name (a section or block id): letters, digits, '-', '_'
-// and '.' kept, anything else '_', never starting with '.', so a name cannot leave its
-// folder or hide in it.
-std::string file_stem(std::string_view name);
-
 // A controller-language name made of a section id: letters and digits kept (in capitals
 // with `upper`), anything else '_', and "S_" before a name that does not start with a letter.
 std::string controller_name(std::string_view section, bool upper);

@@ -54,6 +54,7 @@ job::Program program() {
 job::Job one_job(const job::Program& p) {
   job::Job j;
   j.section = "S/01";
+  j.file_stem = "S_01";
   j.robot = "cart01";
   j.controller.pulses_per_degree = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};
   j.program = &p;
@@ -377,15 +378,6 @@ TEST(RefBackend, ReadsBackOnlyItsOwnLayout) {
                                      head + t00_line + "T01 = 0 0 0 0 0 0 0\n;\n"}) {
     EXPECT_FALSE(backend("ref").written_joints(j, {{files[0].name, changed}})) << changed;
   }
-}
-
-TEST(FileStem, KeepsNamesInsideTheirFolder) {
-  EXPECT_EQ(file_stem("S45FL1H"), "S45FL1H");
-  EXPECT_EQ(file_stem("../../etc/passwd"), "_.._.._etc_passwd");
-  EXPECT_EQ(file_stem(".."), "_..");
-  EXPECT_EQ(file_stem(".hidden"), "_.hidden");
-  EXPECT_EQ(file_stem(""), "_");
-  EXPECT_EQ(file_stem("B 21/P"), "B_21_P");
 }
 
 }  // namespace

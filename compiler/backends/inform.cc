@@ -198,7 +198,7 @@ class Writer : public JobWriter {
 std::optional<std::vector<OutputFile>> InformBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
   auto text = Writer(job, diags, where, name(), unit_).write();
   if (!text) return std::nullopt;
-  return std::vector<OutputFile>{{file_stem(job.section) + ".JBI", std::move(*text)}};
+  return std::vector<OutputFile>{{job.file_stem + ".JBI", std::move(*text)}};
 }
 
 std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {

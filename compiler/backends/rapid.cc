@@ -171,7 +171,7 @@ class Writer : public JobWriter {
 std::optional<std::vector<OutputFile>> RapidBackend::emit(const job::Job& job, Diagnostics& diags, Span where) const {
   auto text = Writer(job, diags, where).write();
   if (!text) return std::nullopt;
-  return std::vector<OutputFile>{{file_stem(job.section) + ".mod", std::move(*text)}};
+  return std::vector<OutputFile>{{job.file_stem + ".mod", std::move(*text)}};
 }
 
 std::optional<std::vector<Joints>> RapidBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {

@@ -30,6 +30,7 @@ std::string round_trip(const std::string& text, std::string* errors) {
   if (!job) return "";
   job::Job j;
   j.section = "S";
+  j.file_stem = "S";
   j.program = &job->program;
   j.points = job->points;
   const auto files = backend_named("ref")->emit(j, diags, {});

@@ -201,7 +201,7 @@ std::optional<std::vector<OutputFile>> TpBackend::emit(const job::Job& job, Diag
   std::string program;
   auto text = Writer(job, diags, where, name(), generation_).write(&program);
   if (!text) return std::nullopt;
-  return std::vector<OutputFile>{{file_stem(job.section) + ".ls", std::move(*text)}};
+  return std::vector<OutputFile>{{job.file_stem + ".ls", std::move(*text)}};
 }
 
 std::optional<std::vector<Joints>> TpBackend::written_joints(const job::Job& job, const std::vector<OutputFile>& files) const {

@@ -12,36 +12,23 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
-#include "compiler/driver/compile.h"
-#include "compiler/driver/output.h"
-#include "compiler/front/csv.h"
+#include "compiler/build/build.h"
+#include "compiler/build/disk.h"
+#include "compiler/calibrate/acceptance.h"
+#include "compiler/calibrate/measurements.h"
+#include "compiler/calibrate/report.h"
+#include "compiler/calibrate/system_file.h"
+#include "compiler/calibrate/touch_plan.h"
 #include "compiler/front/format.h"
 #include "compiler/sema/robots.h"
 
 namespace weldc {
 namespace {
 
-// A length in a summary line: to the micrometre, or, for a value no touch could have (a
-// typing error of 1e308 in a table), in three digits with an exponent rather than three
-// hundred digits.
-std::string millimetres(double mm) {
-  return std::abs(mm) < 1e9 ? fmt::format("{:.3f}", mm) : fmt::format("{:.3g}", mm);
-}
-
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-const std::vector<std::string> kColumns = {"plane", "value_mm", "j1", "j2", "j3", "j4", "j5", "j6"};
-const std::vector<std::string> kJigColumns = {"plane", "value_mm", "x_min", "y_min", "z_min",
-                                              "x_max", "y_max", "z_max", "approach"};
 
-std::optional<double> finite_number(const std::string& text) {
-  double v = 0;
-  const char* first = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
-  const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::string today() {
   const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
@@ -70,53 +57,6 @@ std::optional<Start> start_robot(Workspace& ws, const std::string& argument) {
   return Start{*robot, decl && decl.decl->system ? decl.decl->system->model.text : robot->name};
 }
 
-double shown(const ParameterEstimate& p, double v) { return p.angle ? to_deg(v) : v; }
-
-Json report_json(const CalibrationResult& r, const std::vector<MeasuredTouch>& touches, const std::string& robot,
-                 const std::string& measurements) {
-  Json parameters = Json::array();
-  for (const ParameterEstimate& p : r.parameters) {
-    Json j{{"name", p.name},
-           {"unit", p.angle ? "deg" : "mm"},
-           {"nominal", shown(p, p.nominal)},
-           {"estimate", shown(p, p.estimate)},
-           {"status", p.status == ParameterStatus::kEstimated      ? "estimated"
-                      : p.status == ParameterStatus::kFixedByModel ? "fixed: model"
-                                                                   : "fixed: data"}};
-    if (p.status == ParameterStatus::kEstimated) {
-      j["standard_error"] = shown(p, p.standard_error);
-    } else {
-      j["reason"] = p.reason;
-    }
-    parameters.push_back(j);
-  }
-  Json outliers = Json::array();
-  for (int k : r.outliers) {
-    outliers.push_back({{"line", touches[k].line},
-                        {"plane", std::string(1, "xyz"[touches[k].touch.axis])},
-                        {"value_mm", touches[k].touch.value_mm},
-                        {"residual_mm", r.residuals_after[k]}});
-  }
-  int coverage[3] = {0, 0, 0};
-  for (const MeasuredTouch& t : touches) ++coverage[t.touch.axis];
-  return Json{{"robot", robot},
-              {"measurements", measurements},
-              {"touches", touches.size()},
-              {"coverage", {{"x", coverage[0]}, {"y", coverage[1]}, {"z", coverage[2]}}},
-              {"residual_mm",
-               {{"before", {{"rms", r.rms_before_mm}, {"max", r.max_before_mm}}},
-                {"after", {{"rms", r.rms_after_mm}, {"max", r.max_after_mm}}}}},
-              {"residual_sigma_mm", r.residual_sigma_mm},
-              {"condition_number", r.condition_number},
-              {"identifiable", r.identifiable},
-              {"estimated", r.estimated},
-              {"iterations", r.iterations},
-              {"converged", r.converged},
-              {"parameters", parameters},
-              {"outliers", outliers},
-              {"warnings", r.warnings}};
-}
-
 // The reference jig, or the one --jig gives.
 std::optional<std::vector<JigFace>> jig_of(const CalibrateOptions& o, Workspace& ws) {
   if (o.jig.empty()) return reference_jig();
@@ -124,16 +64,6 @@ std::optional<std::vector<JigFace>> jig_of(const CalibrateOptions& o, Workspace&
   return source < 0 ? std::nullopt : read_jig(ws.sources(), source, ws.diagnostics());
 }
 
-// Touches as the measurement table reads them.
-std::string measurement_table(const std::vector<PlaneTouch>& touches) {
-  std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
-  for (const PlaneTouch& t : touches) {
-    csv += fmt::format("{},{:.4f}", "xyz"[t.axis], t.value_mm);
-    for (int i = 0; i < kAxes; ++i) csv += fmt::format(",{:.5f}", to_deg(t.joints[i]));
-    csv += "\n";
-  }
-  return csv;
-}
 
 int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err) {
   Diagnostics& diags = ws.diagnostics();
@@ -174,294 +104,6 @@ int simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream&
 }
 
 }  // namespace
-
-namespace {
-
-// A table of named columns, each once and no others, in any order; rows with the wrong
-// number of fields are reported and left out. Cells are read with errors at their place.
-class Table {
- public:
-  Table(const SourceManager& sources, int source, Diagnostics& diags, std::vector<std::string> columns)
-      : source_(source), diags_(diags), columns_(std::move(columns)) {
-    const int errors = diags.error_count();
-    std::string list;
-    for (const std::string& c : columns_) list += (list.empty() ? "" : ",") + c;
-    const std::vector<CsvRow> rows = split_csv(sources.file(source), source, diags);
-    if (diags.error_count() > errors) return;
-    if (rows.empty()) {
-      diags.error(DiagId::E0601, {source, 0, 0}, fmt::format("the table is empty: it needs the header {}", list));
-      return;
-    }
-    const CsvRow& header = rows.front();
-    for (size_t c = 0; c < header.cells.size(); ++c) {
-      const CsvCell& cell = header.cells[c];
-      if (std::find(columns_.begin(), columns_.end(), cell.text) == columns_.end()) {
-        Diagnostic& d = diags.error(DiagId::E0600, span(cell), fmt::format("'{}' is not a column of this table", cell.text));
-        if (auto near = closest(cell.text, columns_)) d.help = fmt::format("did you mean '{}'?", *near);
-        d.notes.push_back("the columns are " + list);
-      } else if (!column_.emplace(cell.text, c).second) {
-        diags.error(DiagId::E0600, span(cell), fmt::format("column '{}' is given twice", cell.text));
-      }
-    }
-    for (const std::string& name : columns_) {
-      if (!column_.count(name)) {
-        diags.error(DiagId::E0601, {source, header.begin, header.end}, fmt::format("the header has no '{}' column", name))
-            .notes.push_back("the columns are " + list);
-      }
-    }
-    if (diags.error_count() > errors) return;
-    ok_ = true;
-    for (size_t r = 1; r < rows.size(); ++r) {
-      if (rows[r].cells.size() == header.cells.size()) {
-        rows_.push_back(rows[r]);
-      } else {
-        diags.error(DiagId::E0600, {source, rows[r].begin, rows[r].end},
-                    fmt::format("this row has {} fields; the header has {}", rows[r].cells.size(), header.cells.size()));
-      }
-    }
-  }
-
-  bool ok() const { return ok_; }
-  const std::vector<CsvRow>& rows() const { return rows_; }
-  const CsvCell& cell(const CsvRow& row, const std::string& name) const { return row.cells[column_.at(name)]; }
-  Span span(const CsvCell& c) const { return {source_, c.begin, std::max(c.end, c.begin + 1)}; }
-
-  std::optional<double> number(const CsvRow& row, const std::string& name) {
-    const CsvCell& c = cell(row, name);
-    const auto v = finite_number(c.text);
-    if (!v) diags_.error(DiagId::E0602, span(c), fmt::format("'{}' is not a number ({})", c.text, name));
-    return v;
-  }
-  // x, y or z, as 0, 1, 2.
-  std::optional<int> plane(const CsvRow& row) {
-    const CsvCell& c = cell(row, "plane");
-    if (c.text.size() == 1 && std::string_view("xyz").find(c.text[0]) != std::string_view::npos) return c.text[0] - 'x';
-    diags_.error(DiagId::E0602, span(c), fmt::format("the plane must be x, y or z, not '{}'", c.text))
-        .notes.push_back("the axis normal to the face: x for a face where the tip's x is known");
-    return std::nullopt;
-  }
-
- private:
-  int source_;
-  Diagnostics& diags_;
-  std::vector<std::string> columns_;
-  std::map<std::string, size_t> column_;
-  std::vector<CsvRow> rows_;
-  bool ok_ = false;
-};
-
-}  // namespace
-
-std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
-                                                            const RobotModel& robot, Diagnostics& diags) {
-  const int errors = diags.error_count();
-  Table table(sources, source, diags, kColumns);
-  if (!table.ok()) return std::nullopt;
-  std::vector<MeasuredTouch> out;
-  std::map<std::array<double, kAxes + 2>, const CsvRow*> first_row;
-  std::map<const CsvRow*, std::vector<const CsvRow*>> repeats;  // a touch's first row: its repeats
-  std::vector<const CsvRow*> repeated;                          // first rows with repeats, in order
-  for (const CsvRow& row : table.rows()) {
-    MeasuredTouch t;
-    t.line = row.line;
-    const auto plane = table.plane(row);
-    const auto value = table.number(row, "value_mm");
-    bool ok = plane && value;
-    for (int i = 0; i < kAxes && ok; ++i) {
-      const std::string name = fmt::format("j{}", i + 1);
-      const auto degrees = table.number(row, name);
-      if (!degrees) {
-        ok = false;
-        break;
-      }
-      t.touch.joints[i] = deg(*degrees);
-      if (!robot.limits[i].contains(t.touch.joints[i])) {
-        diags.error(DiagId::E0303, table.span(table.cell(row, name)),
-                    fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, *degrees,
-                                robot.name, to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
-        ok = false;
-      }
-    }
-    if (!ok) continue;
-    t.touch.axis = *plane;
-    t.touch.value_mm = *value;
-    // A row copied twice would pass for two measurements and make the fit look surer than it is.
-    std::array<double, kAxes + 2> key{static_cast<double>(t.touch.axis), t.touch.value_mm};
-    for (int i = 0; i < kAxes; ++i) key[i + 2] = t.touch.joints[i];
-    const auto [first, inserted] = first_row.try_emplace(key, &row);
-    if (!inserted) {
-      auto& again = repeats[first->second];
-      if (again.empty()) repeated.push_back(first->second);
-      again.push_back(&row);
-      continue;
-    }
-    out.push_back(t);
-  }
-  // One error a repeated touch, however many times it is pasted.
-  for (const CsvRow* row : repeated) {
-    const std::vector<const CsvRow*>& again = repeats[row];
-    Diagnostic& d = diags.error(DiagId::E0604, table.span(table.cell(*again[0], "plane")),
-                                fmt::format("this touch is line {}'s again: the same face, value and joints", row->line));
-    d.secondary.push_back({table.span(table.cell(*row, "plane")), "the first"});
-    if (again.size() > 1) {
-      std::string lines;
-      for (size_t i = 0; i < again.size() && i < 5; ++i) lines += fmt::format("{}{}", i ? ", " : "", again[i]->line);
-      if (again.size() > 5) lines += fmt::format(" ... {}", again.back()->line);
-      d.notes.push_back(fmt::format("it is given {} times in all: on lines {} again", again.size() + 1, lines));
-    }
-    d.notes.push_back("a repeated row would count as another, independent measurement: remove it, or measure again");
-  }
-  if (diags.error_count() > errors) return std::nullopt;
-  return out;
-}
-
-std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags) {
-  const int errors = diags.error_count();
-  Table table(sources, source, diags, kJigColumns);
-  if (!table.ok()) return std::nullopt;
-  std::vector<JigFace> out;
-  for (const CsvRow& row : table.rows()) {
-    JigFace face;
-    const auto plane = table.plane(row);
-    const auto value = table.number(row, "value_mm");
-    bool ok = plane && value;
-    for (int k = 0; k < 3 && ok; ++k) {
-      const auto lo = table.number(row, fmt::format("{}_min", "xyz"[k]));
-      const auto hi = table.number(row, fmt::format("{}_max", "xyz"[k]));
-      ok = lo && hi;
-      if (ok) {
-        face.lo[k] = *lo;
-        face.hi[k] = *hi;
-      }
-    }
-    const CsvCell& approach = table.cell(row, "approach");
-    if (approach.text != "+" && approach.text != "-") {
-      diags.error(DiagId::E0602, table.span(approach), fmt::format("the approach must be + or -, not '{}'", approach.text))
-          .notes.push_back("+: the torch moves toward +plane to touch the face");
-      ok = false;
-    }
-    if (!ok) continue;
-    face.axis = *plane;
-    face.value_mm = *value;
-    face.approach = approach.text == "+" ? 1 : -1;
-    out.push_back(face);
-  }
-  if (out.empty() && diags.error_count() == errors) {
-    diags.error(DiagId::E0601, {source, 0, 0}, "the jig has no faces: a row a face");
-  }
-  if (diags.error_count() > errors) return std::nullopt;
-  return out;
-}
-
-std::string system_file(const RobotModel& r, const ModelUncertainty& uncertainty, const std::string& name,
-                        const std::string& model, const std::string& date, const std::string& data) {
-  std::string text = fmt::format(
-      "// {}: a {} calibrated by weldc calibrate from the touches in \"{}\".\n\nimport robots/{}\n\n"
-      "system {} : {} calibrated {} from \"{}\" {{\n",
-      name, model, data, model, name, model, date, data);
-  for (int i = 0; i < kAxes; ++i) {
-    const HayatiLink& l = r.links[i];
-    text += fmt::format("  link {} {{ dtheta = {:.6f} deg, a = {:.6f} mm, d = {:.6f} mm, alpha = {:.6f} deg, beta = {:.6f} deg }}\n",
-                        i + 1, to_deg(l.dtheta), l.a, l.d, to_deg(l.alpha), to_deg(l.beta));
-  }
-  auto pose = [](const XyzZyx& p) {
-    return fmt::format("pose({:.6f} mm, {:.6f} mm, {:.6f} mm, {:.6f} deg, {:.6f} deg, {:.6f} deg)", p.x, p.y, p.z,
-                       to_deg(p.rz), to_deg(p.ry), to_deg(p.rx));
-  };
-  text += "\n  base = " + pose(r.base) + "\n";
-  text += "  tool = " + pose(r.tool) + "\n";
-  if (!uncertainty.parameters.empty()) {
-    auto joints = [](const auto& end) {
-      std::string list;
-      for (int i = 0; i < kAxes; ++i) list += fmt::format("{}{:.3f}", i ? ", " : "", to_deg(end(i)));
-      return "joints(" + list + ") deg";
-    };
-    text += "\n  // What the touches tell of these values, for weldc compile to predict each job's tip error\n"
-            "  // (docs/calibration.md): the joints' ranges over the touches, and the covariance of the\n"
-            "  // estimates, a row each with its covariances with the rows before it, in mm and deg.\n";
-    text += "  touched = " + joints([&](int i) { return uncertainty.touched[i].min; }) + " .. " +
-            joints([&](int i) { return uncertainty.touched[i].max; }) + "\n";
-    const int n = static_cast<int>(uncertainty.parameters.size());
-    for (int row = 0; row < n; ++row) {
-      std::string values;
-      for (int c = 0; c <= row; ++c) {
-        const double in_degrees = (parameter_is_angle(uncertainty.parameters[row]) ? 180 / kPi : 1) *
-                                  (parameter_is_angle(uncertainty.parameters[c]) ? 180 / kPi : 1);
-        values += fmt::format("{}{:.6e}", c ? ", " : "", uncertainty.covariance(row, c) * in_degrees);
-      }
-      text += fmt::format("  covariance {} = ({})\n", parameter_key(uncertainty.parameters[row]), values);
-    }
-  }
-  return text + "}\n";
-}
-
-// Why `r` is not a calibration to write: it did not converge, or an estimate is not finite.
-// How far above the touches' stated noise the fitted residuals may be and the model still be
-// said to fit: with the tens of degrees of freedom a calibration has, the residuals' standard
-// deviation comes within a few tens of percent of the noise when the model fits.
-constexpr double kResidualsOverNoise = 3;
-
-// Why an identification is no calibration, and whether it is that the model does not fit.
-struct NotACalibration {
-  std::string why;
-  bool misfit = false;
-};
-
-std::optional<NotACalibration> not_a_calibration(const CalibrationResult& r, double noise_mm) {
-  for (const ParameterEstimate& p : r.parameters) {
-    if (!std::isfinite(p.estimate)) return NotACalibration{fmt::format("the estimate of {} is not a finite number", p.name)};
-  }
-  if (!std::isfinite(r.rms_after_mm)) return NotACalibration{"the residuals are not finite numbers"};
-  if (!r.converged) return NotACalibration{fmt::format("the identification did not converge in {} iterations", r.iterations)};
-  if (r.residual_sigma_mm > kResidualsOverNoise * noise_mm) {
-    return NotACalibration{fmt::format("the residuals' standard deviation, {:.3f} mm, is more than {:g} times the "
-                                       "touches' noise of {:g} mm (the model does not fit these touches)",
-                                       r.residual_sigma_mm, kResidualsOverNoise, noise_mm),
-                           true};
-  }
-  return std::nullopt;
-}
-
-std::optional<TouchPlanReport> plan_calibration(Workspace& ws, const std::vector<int>& manifests, const RobotModel& robot,
-                                                const std::vector<JigFace>& jig, int count, double noise_mm,
-                                                uint64_t seed) {
-  // Candidates solved from the welding postures (near them: they teach the model there) and,
-  // fewer, from the middle of the ranges (as touches at random are).
-  constexpr int kNearCandidates = 2000, kOtherCandidates = 500;
-  const WeldingPostures postures = welding_postures(ws, manifests, robot);
-  TouchPlanReport report;
-  report.sections = postures.sections;
-  report.postures = static_cast<int>(postures.joints.size());
-  report.refused = postures.refused;
-  if (postures.joints.empty()) {
-    ws.diagnostics().error(DiagId::E0706, {}, fmt::format("no section of the manifest compiles for '{}': there is no "
-                                                          "welding posture to plan the touches for",
-                                                          robot.name));
-    return std::nullopt;
-  }
-  const Kinematics kinematics(robot);
-  std::vector<PlaneTouch> candidates = candidate_touches(kinematics, jig, postures.joints, kNearCandidates, seed);
-  const std::vector<PlaneTouch> others = candidate_touches(kinematics, jig, {}, kOtherCandidates, seed + 1);
-  candidates.insert(candidates.end(), others.begin(), others.end());
-  report.candidates = static_cast<int>(candidates.size());
-  auto predicted = [&](const std::vector<PlaneTouch>& touches) {
-    return predicted_tip_error(kinematics, expected_uncertainty(robot, touches, noise_mm), postures.joints);
-  };
-  auto chosen = [&](PlanCriterion criterion) {
-    std::vector<PlaneTouch> touches;
-    for (int k : plan_touches(robot, candidates, postures.joints, count, noise_mm, criterion)) touches.push_back(candidates[k]);
-    return touches;
-  };
-  report.touches = chosen(PlanCriterion::kTipError);
-  // Face by face, as a technician touches them.
-  std::stable_sort(report.touches.begin(), report.touches.end(), [](const PlaneTouch& a, const PlaneTouch& b) {
-    return std::pair(a.axis, a.value_mm) < std::pair(b.axis, b.value_mm);
-  });
-  report.predicted_mm = predicted(report.touches);
-  report.observability_mm = predicted(chosen(PlanCriterion::kObservability));
-  report.random_mm = predicted(std::vector<PlaneTouch>(others.begin(), others.begin() + std::min<size_t>(count, others.size())));
-  return report;
-}
 
 namespace {
 
@@ -609,7 +251,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   std::string error;
   const bool reported =
       o.report.empty() ||
-      write_file_atomically(disk, o.report, report_json(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error);
+      write_file_atomically(disk, o.report, calibration_report(r, *touches, start->robot.name, o.measurements).dump(2) + "\n", &error);
   if (!reported || !write_file_atomically(disk, o.output, system, &error)) {
     std::string ignored;
     if (reported && !o.report.empty()) disk.remove_all(o.report, &ignored);
@@ -623,22 +265,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& out, std::ostream& er
   }
   err << render_text(diags, ws.sources());
 
-  fmt::print(out, "calibrated '{}' from {} touches of {} ({} iterations{})\n", name, touches->size(), o.measurements,
-             r.iterations, unfinished ? ", NOT A CALIBRATION" : "");
-  fmt::print(out, "  residuals before: {} mm RMS, {} mm max (nominal '{}')\n", millimetres(r.rms_before_mm),
-             millimetres(r.max_before_mm), start->robot.name);
-  fmt::print(out, "  residuals after:  {} mm RMS, {} mm max\n", millimetres(r.rms_after_mm), millimetres(r.max_after_mm));
-  fmt::print(out, "  {} of {} identifiable parameters estimated, condition number {:.1f}\n", r.estimated, r.identifiable,
-             r.condition_number);
-  for (const ParameterEstimate& p : r.parameters) {
-    if (p.status != ParameterStatus::kEstimated) fmt::print(out, "  fixed {}: {}\n", p.name, p.reason);
-  }
-  for (int k : r.outliers) {
-    const double off = r.residuals_after[k];
-    fmt::print(out, "  outlier: {}:{}: a touch on {} = {:g} mm is {}{} mm off the model: set aside\n", o.measurements,
-               (*touches)[k].line, "xyz"[(*touches)[k].touch.axis], (*touches)[k].touch.value_mm, off >= 0 ? "+" : "",
-               millimetres(off));
-  }
+  out << calibration_summary(r, *touches, name, o.measurements, start->robot.name, unfinished.has_value());
   fmt::print(out, "wrote {}{}\n", o.output, o.report.empty() ? "" : " and " + o.report);
   return 0;
 }

@@ -1,4 +1,7 @@
 #include "compiler/driver/calibrate.h"
+#include "compiler/calibrate/measurements.h"
+#include "compiler/calibrate/system_file.h"
+#include "compiler/calibrate/touch_plan.h"
 
 #include <filesystem>
 #include <fstream>
@@ -8,8 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "compiler/driver/compile.h"
-#include "compiler/driver/test_files.h"
+#include "compiler/build/build.h"
+#include "tests/test_files.h"
 #include "compiler/sema/robots.h"
 #include "runtime/testdata/paper_robots.h"
 

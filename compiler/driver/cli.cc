@@ -11,10 +11,10 @@
 #include "compiler/backends/backend.h"
 #include "compiler/driver/calibrate.h"
 #include "compiler/driver/commands.h"
-#include "compiler/driver/compile.h"
+#include "compiler/build/build.h"
 #include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
-#include "compiler/driver/lsp.h"
+#include "compiler/lsp/lsp.h"
 #include "compiler/driver/table2.h"
 
 namespace weldc {

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "compiler/driver/output.h"
+#include "compiler/build/disk.h"
 #include "compiler/front/format.h"
 
 namespace weldc {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "compiler/driver/options.h"
-#include "compiler/driver/output.h"
+#include "compiler/build/disk.h"
 
 namespace weldc {
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compiler/driver/test_files.h"
+#include "tests/test_files.h"
 
 namespace weldc {
 namespace {

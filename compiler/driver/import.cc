@@ -8,7 +8,7 @@
 #include <fmt/ostream.h>
 
 #include "compiler/backends/ref_reader.h"
-#include "compiler/driver/output.h"
+#include "compiler/build/disk.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/check.h"
 #include "compiler/sema/robots.h"

@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "compiler/driver/commands.h"
-#include "compiler/driver/test_files.h"
+#include "tests/test_files.h"
 
 namespace weldc {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "compiler/backends/ref_reader.h"
 #include "compiler/driver/commands.h"
-#include "compiler/driver/sarif.h"
+#include "compiler/front/sarif.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 
@@ -56,7 +56,7 @@ int run_lint(const std::vector<std::string>& files, const LintCommandOptions& op
   }
   const bool failed = diags.has_errors() || (options.deny_warnings && diags.warning_count() > 0);
   if (options.sarif) {
-    out << render_sarif(diags, ws.sources(), artifact_uri(WELDC_DOCS_DIR));
+    out << render_sarif(diags, ws.sources(), artifact_uri(WELDC_DOCS_DIR), WELDC_VERSION);
   } else {
     report(diags, ws.sources(), options.common, out, err);
   }

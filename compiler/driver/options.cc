@@ -13,8 +13,6 @@
 
 namespace weldc {
 
-std::vector<std::filesystem::path> stdlib_of(const CommonOptions& options) { return stdlib_search_path(options.stdlib); }
-
 // Writes the run's diagnostics; returns 1 if there were errors, else 0.
 int report(const Diagnostics& diags, const SourceManager& sources, const CommonOptions& options,
            std::ostream& out, std::ostream& err) {

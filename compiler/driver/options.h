@@ -1,5 +1,5 @@
-// What every command of weldc shares: the common options, and how a command reports.
-// Each command returns the exit code: 0 success, 1 errors in the input, 2 usage error.
+// What the commands of weldc share on the command line: how a command reports, argument
+// parsing. Each command returns the exit code: 0 success, 1 errors in the input, 2 usage error.
 // Output goes to `out`, diagnostics to `err` (or to `out` as JSON with --format=json).
 #pragma once
 
@@ -10,23 +10,12 @@
 #include <vector>
 
 #include "compiler/front/diagnostics.h"
+#include "compiler/front/options.h"
 #include "compiler/front/workspace.h"
 #include "runtime/placement.h"
 #include "runtime/robot_model.h"
 
 namespace weldc {
-
-enum class OutputFormat { kText, kJson };
-
-struct CommonOptions {
-  OutputFormat format = OutputFormat::kText;
-  std::vector<std::string> stdlib;  // --stdlib: searched before $WELDC_STDLIB and the built-in one
-  bool verbose = false;             // --verbose (check): where the standard library is, every file read
-  bool strict = false;              // --strict (check, compile): a table's missing parameter column is an error
-};
-
-// Where the standard library is for these options.
-std::vector<std::filesystem::path> stdlib_of(const CommonOptions& options);
 
 // Writes the run's diagnostics, errors and warnings alike, as the options ask; returns 1 if
 // there were errors, else 0.

@@ -9,7 +9,7 @@
 #include <fmt/ostream.h>
 
 #include "compiler/driver/commands.h"
-#include "compiler/driver/output.h"
+#include "compiler/build/disk.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/driver/commands.h"
-#include "compiler/driver/output.h"
+#include "compiler/build/disk.h"
 #include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"

@@ -9,7 +9,7 @@
 
 #include "compiler/driver/commands.h"
 #include "compiler/driver/fmt.h"
-#include "compiler/driver/test_files.h"
+#include "tests/test_files.h"
 
 namespace weldc {
 namespace {

@@ -9,6 +9,7 @@ add_library(weldc_front
   format.cc
   parallel.cc
   parse.cc
+  sarif.cc
   source.cc
   units.cc
   workspace.cc

@@ -166,6 +166,9 @@ struct Simulation {
 struct Job {
   std::string block;
   std::string section;
+  // The name its files take in its robot system's folder, less each format's extension: the
+  // build chooses it (compiler/build/names.h), a back-end appends its extension.
+  std::string file_stem;
   std::string robot;  // the robot system
   Controller controller;
   const Program* program = nullptr;

@@ -15,9 +15,12 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/driver/calibrate.h"
+#include "compiler/calibrate/measurements.h"
+#include "compiler/calibrate/system_file.h"
+#include "compiler/calibrate/touch_plan.h"
 #include "compiler/driver/commands.h"
-#include "compiler/driver/compile.h"
-#include "compiler/driver/lsp.h"
+#include "compiler/build/build.h"
+#include "compiler/lsp/lsp.h"
 #include "compiler/front/format.h"
 #include "compiler/sema/robots.h"
 #include "compiler/lint/lint.h"

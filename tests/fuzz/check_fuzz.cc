@@ -14,7 +14,7 @@
 
 #include "compiler/backends/backend.h"
 #include "compiler/driver/commands.h"
-#include "compiler/driver/compile.h"
+#include "compiler/build/build.h"
 #include "compiler/front/format.h"
 
 namespace {

@@ -1,0 +1,317 @@
+#include "compiler/build/emit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <optional>
+
+#include <fmt/compile.h>
+#include <fmt/format.h>
+
+#include "compiler/build/json_text.h"
+#include "compiler/build/names.h"
+#include "compiler/build/view.h"
+
+namespace weldc {
+namespace {
+
+// To a tenth, as a person reads it: 122.1, not 122.10000000000001.
+double tenths(double v) { return std::round(v * 10) / 10; }
+
+// 5123.4 s as "1 h 25 min 23 s"; under a minute as "42.1 s".
+std::string duration(double seconds) {
+  if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+  const long s = std::lround(seconds);
+  if (s < 3600) return fmt::format("{} min {:02} s", s / 60, s % 60);
+  return fmt::format("{} h {:02} min {:02} s", s / 3600, (s % 3600) / 60, s % 60);
+}
+
+// A teaching point's entry in index.json: its name, whether it was retargeted, the tip's pose
+// and the joints in degrees.
+void write_point(JsonText& json, const job::Point& p) {
+  const XyzZyx pose = xyz_zyx_of(p.tip);
+  json.begin_object();
+  json.key("name");
+  json.value(p.name);
+  json.key("kind");
+  json.value(p.retargeted ? "retargeted" : "fixed");
+  json.key("pose");
+  json.begin_array();
+  for (const double v : {pose.x, pose.y, pose.z, to_deg(pose.rz), to_deg(pose.ry), to_deg(pose.rx)}) json.value(v);
+  json.end_array();
+  json.key("joints_deg");
+  json.begin_array();
+  for (int i = 0; i < kAxes; ++i) json.value(to_deg(p.joints[i]));
+  json.end_array();
+  json.end_object();
+}
+
+// A number, or null where there is none.
+void value_or_null(JsonText& json, const std::optional<double>& v) {
+  if (v) json.value(*v);
+  else json.null();
+}
+
+// index.json: every compiled section's entries, as nlohmann's dump(2) of {"block", "jobs",
+// "failed"} writes them, into the file's text as they come (a block's index.json is a
+// megabyte: not copied again); the sections' job files moved into `files` by robot system.
+std::string index_json(const ast::Block& block, std::vector<Work>& work, std::map<std::string, std::string>& files) {
+  std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n  \"jobs\": ";
+  size_t entries_size = 0;
+  for (const Work& w : work) {
+    if (!w.output) continue;
+    for (const SectionOutput::Target& target : w.output->targets) entries_size += target.entry.size() + 2;
+  }
+  index.reserve(index.size() + entries_size + 64);  // grown once, not copied a dozen times
+  bool no_jobs = true;
+  Json failed = Json::array();
+  for (Work& w : work) {
+    if (!w.output) {
+      failed.push_back(w.section->id.text);
+      continue;
+    }
+    const std::string robot_folder = file_stem(w.section->robot.text);
+    for (SectionOutput::Target& target : w.output->targets) {
+      for (OutputFile& f : target.files) files[robot_folder + "/" + f.name] = std::move(f.contents);
+      index += no_jobs ? "[\n" : ",\n";
+      index += target.entry;
+      no_jobs = false;
+    }
+  }
+  index += no_jobs ? "[]" : "\n  ]";
+  index += ",\n  \"failed\": " + dump_nested(failed, 2) + "\n}\n";
+  return index;
+}
+
+// One robot system's summary: its jobs in welding order, and its totals.
+struct RobotSummary {
+  std::string text;
+  int compiled = 0, refused = 0;
+  double cycle = 0, arc = 0;
+};
+
+RobotSummary robot_summary(const std::string& robot, const ast::Block& block, const std::vector<const Work*>& jobs_of_robot) {
+  RobotSummary summary;
+  std::string& text = summary.text;
+  text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
+  // Simulated jobs (compile --simulate) say their least clearance too.
+  const bool simulated =
+      std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->output.has_value(); }) &&
+      std::all_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return !w->output || w->output->simulated; });
+  // Columns as wide as their longest name, at least as wide as the usual ones.
+  size_t id_width = 12, type_width = 20, program_width = 24;
+  for (const Work* w : jobs_of_robot) {
+    id_width = std::max(id_width, w->section->id.text.size());
+    type_width = std::max(type_width, w->section->type.text.size());
+    if (w->output) program_width = std::max(program_width, w->output->program.size());
+  }
+  text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10} {:>10}{}\n", "#", "section", id_width, "type", type_width,
+                      "program", program_width, "cycle s", "arc s", simulated ? "  clearance mm" : "");
+  int n = 0;
+  for (const Work* w : jobs_of_robot) {
+    ++n;
+    if (!w->output) {
+      ++summary.refused;
+      fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n"), n,
+                     w->section->id.text, id_width, w->section->type.text, type_width);
+      continue;
+    }
+    ++summary.compiled;
+    const SectionOutput& job = *w->output;
+    summary.cycle += job.cycle_s;
+    summary.arc += job.arc_s;
+    std::string clearance;
+    if (job.simulated) clearance = fmt::format("  {:>12}", job.clearance_mm ? fmt::format("{:.1f}", *job.clearance_mm) : "-");
+    // A line a section: its format compiled, not parsed again for each of a ship's sections.
+    fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n"), n,
+                   w->section->id.text, id_width, w->section->type.text, type_width, job.program, program_width, job.cycle_s,
+                   job.arc_s, clearance);
+  }
+  text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", summary.compiled,
+                      summary.refused ? fmt::format(", {} refused", summary.refused) : "", duration(summary.cycle),
+                      duration(summary.arc), simulated ? "simulated" : "home moves not counted");
+  return summary;
+}
+
+}  // namespace
+
+SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Backend*, std::vector<OutputFile>>> files,
+                             const std::vector<double>& written_deviation_mm) {
+  SectionOutput out;
+  out.program = j.program->name;
+  const auto& sim = j.simulation;
+  out.simulated = sim.has_value();
+  out.cycle_s = sim ? sim->cycle_s : j.estimated_cycle_s;
+  out.arc_s = sim ? sim->arc_time_s : j.arc_time_s;
+  if (sim && sim->nearest.measured()) out.clearance_mm = sim->nearest.mm;
+  const std::string folder = file_stem(j.robot);
+  for (size_t t = 0; t < files.size(); ++t) {
+    auto& [target, outputs] = files[t];
+    // At the depth of index.json's entries (docs/compile.md lists the fields).
+    JsonText entry(2);
+    entry.reserve(512 + 600 * j.points.size());  // an entry takes some 540 bytes a point
+    entry.begin_object();
+    for (const auto& [key, text] : {std::pair<const char*, std::string_view>{"section", j.section},
+                                    {"type", j.program->section_type},
+                                    {"program", j.program->name},
+                                    {"robot", j.robot},
+                                    {"target", target->name()}}) {
+      entry.key(key);
+      entry.value(text);
+    }
+    entry.key("files");
+    entry.begin_array();
+    for (const OutputFile& f : outputs) entry.value(folder + "/" + f.name);
+    entry.end_array();
+    if (sim) {
+      entry.key("simulated_cycle_s");
+      entry.value(tenths(sim->cycle_s));
+      entry.key("min_clearance_mm");
+      value_or_null(entry, sim->nearest.measured() ? std::optional(tenths(sim->nearest.mm)) : std::nullopt);
+      if (sim->nearest.measured()) {
+        entry.key("min_clearance_between");
+        entry.begin_array();
+        entry.value(sim->nearest.part);
+        entry.value(sim->nearest.other);
+        entry.end_array();
+        entry.key("min_clearance_at");
+        entry.value(sim->nearest_at);
+      }
+      entry.key("placement");
+      if (sim->placement.empty()) entry.null();
+      else entry.value(sim->placement);
+    } else {
+      entry.key("estimated_cycle_s");
+      entry.value(tenths(j.estimated_cycle_s));
+    }
+    entry.key("written_tip_deviation_mm");
+    entry.value(std::round(written_deviation_mm[t] * 1e6) / 1e6);
+    entry.key("predicted_tip_error_mm");
+    value_or_null(entry, j.predicted_tip_error_mm ? std::optional(std::round(*j.predicted_tip_error_mm * 1e3) / 1e3)
+                                                  : std::nullopt);
+    entry.key("points");
+    entry.begin_array();
+    for (const job::Point& p : j.points) write_point(entry, p);
+    entry.end_array();
+    entry.end_object();
+    out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), "    " + entry.text()});
+  }
+  return out;
+}
+
+
+BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
+  BlockFolder folder;
+  std::map<std::string, std::string>& files = folder.files;
+  std::vector<std::string> robot_order;
+  std::map<std::string, std::vector<const Work*>> by_robot;
+  for (const Work& w : work) {
+    const std::string& robot = w.section->robot.text;
+    if (!by_robot.count(robot)) robot_order.push_back(robot);
+    by_robot[robot].push_back(&w);
+  }
+  files["index.json"] = index_json(block, work, files);
+  folder.own.push_back("index.json");
+
+  // The robot systems weld at once, each its jobs one after another: the block takes as long
+  // as the longest of them.
+  std::string block_text = fmt::format("block {}: {} robot {}, welding at once\n\n", block.name.text, robot_order.size(),
+                                       robot_order.size() == 1 ? "system" : "systems");
+  block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", "robot", "jobs", "refused", "cycle", "arc");
+  double longest = 0;
+  std::string longest_robot;
+  for (const std::string& robot : robot_order) {
+    const RobotSummary summary = robot_summary(robot, block, by_robot[robot]);
+    files[file_stem(robot) + "/summary.txt"] = summary.text;
+    folder.own.push_back(file_stem(robot) + "/summary.txt");
+    block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", robot, summary.compiled, summary.refused,
+                              duration(summary.cycle), duration(summary.arc));
+    if (summary.cycle > longest) longest = summary.cycle, longest_robot = robot;
+  }
+  if (!longest_robot.empty()) {
+    block_text += fmt::format("\nthe block's welding time: {}, of '{}' (the robot systems weld at once)\n", duration(longest),
+                              longest_robot);
+  }
+  files["summary.txt"] = block_text;
+  folder.own.push_back("summary.txt");
+  return folder;
+}
+
+// The page of a block's sections as far as each got (--view).
+std::string block_view(const ast::Block& block, const std::vector<Work>& work) {
+  std::vector<ViewSection> sections;
+  for (const Work& w : work) {
+    ViewSection& v = sections.emplace_back();
+    v.id = w.section->id.text;
+    v.type = w.section->type.text;
+    v.robot = w.section->robot.text;
+    if (w.resolved) {
+      v.program = w.inputs.program;
+      v.robot_system = w.inputs.robot;
+      v.scene = &w.scene;
+    }
+    if (w.job && w.job->simulation) v.simulation = &*w.job->simulation;
+    for (const Diagnostic& d : w.diags.all()) {
+      if (d.severity() == Severity::Error) {
+        v.refusal = d.message;
+        break;
+      }
+    }
+  }
+  return view_page(block.name.text, sections);
+}
+
+// weldc simulate's report of a block: per section, what its simulation found, or that it was
+// refused (the diagnostics say why).
+Json simulation_report(const ast::Block& block, const std::vector<Work>& work) {
+  Json jobs = Json::array();
+  for (const Work& w : work) {
+    Json entry{{"section", w.section->id.text}, {"type", w.section->type.text}, {"robot", w.section->robot.text}};
+    if (!w.job || !w.job->simulation) {
+      entry["refused"] = true;
+      jobs.push_back(std::move(entry));
+      continue;
+    }
+    const job::Simulation& sim = *w.job->simulation;
+    entry["program"] = w.job->program->name;
+    entry["simulated_cycle_s"] = tenths(sim.cycle_s);
+    entry["arc_s"] = tenths(sim.arc_time_s);
+    entry["samples"] = sim.samples;
+    entry["min_clearance_mm"] = sim.nearest.measured() ? Json(tenths(sim.nearest.mm)) : Json(nullptr);
+    if (sim.nearest.measured()) {
+      entry["min_clearance_between"] = {sim.nearest.part, sim.nearest.other};
+      entry["min_clearance_at"] = sim.nearest_at;
+    }
+    entry["least_singular_value"] = std::round(sim.least_singular_value * 1e4) / 1e4;
+    entry["placement"] = sim.placement.empty() ? Json(nullptr) : Json(sim.placement);
+    jobs.push_back(std::move(entry));
+  }
+  return Json{{"block", block.name.text}, {"jobs", jobs}};
+}
+
+std::string simulation_text(const Json& report) {
+  std::string text = fmt::format("block {}\n", report["block"].get<std::string>());
+  for (const Json& j : report["jobs"]) {
+    text += fmt::format("  {:<12} {:<18} {:<8} ", j["section"].get<std::string>(), j["type"].get<std::string>(),
+                        j["robot"].get<std::string>());
+    if (j.contains("refused")) {
+      text += "refused: see the messages\n";
+      continue;
+    }
+    text += fmt::format("cycle {:.1f} s (arc {:.1f} s), margin {:.3f}", j["simulated_cycle_s"].get<double>(),
+                        j["arc_s"].get<double>(), j["least_singular_value"].get<double>());
+    if (!j["min_clearance_mm"].is_null()) {
+      text += fmt::format(", clearance {:.1f} mm ({} to {}, {})", j["min_clearance_mm"].get<double>(),
+                          j["min_clearance_between"][0].get<std::string>(), j["min_clearance_between"][1].get<std::string>(),
+                          j["min_clearance_at"].get<std::string>());
+    }
+    if (!j["placement"].is_null()) {
+      const std::string placement = j["placement"].get<std::string>();
+      text += placement == "robust" ? ", placement robust" : ", placement fails (see the warning)";
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace weldc

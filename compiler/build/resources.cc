@@ -1,0 +1,176 @@
+#include "compiler/build/resources.h"
+
+#include <type_traits>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "compiler/lower/lower.h"
+#include "compiler/sema/check.h"
+
+namespace weldc {
+namespace {
+
+template <typename T>
+std::string kind() {
+  if constexpr (std::is_same_v<T, ast::Robot>) return "robot:";
+  else if constexpr (std::is_same_v<T, ast::Section>) return "section:";
+  else return "program:";
+}
+
+}  // namespace
+
+Resources::Resources(Workspace& ws, const std::vector<int>& given, const CompileOptions& options,
+                     const RobotModel* robot_for_all)
+    : ws_(ws), options_(options) {
+  if (robot_for_all != nullptr) {
+    robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1});
+  }
+  for (int source = 0; source < ws.sources().size(); ++source) {
+    const ast::File* file = ws.file(source);
+    if (file == nullptr) continue;
+    for (const ast::Declaration& decl : file->declarations) {
+      if (std::holds_alternative<ast::Block>(decl)) continue;
+      if (check_declaration(ws, decl)) continue;
+      std::visit(
+          [&](const auto& d) {
+            using T = std::decay_t<decltype(d)>;
+            if constexpr (std::is_same_v<T, ast::Rules>) bad_.insert("rules:" + d.section.text);
+            else if constexpr (!std::is_same_v<T, ast::Block>) bad_.insert(kind<T>() + d.name.text);
+          },
+          decl);
+    }
+  }
+  for (const int source : given) {
+    for (const ast::Declaration& decl : ws.file(source)->declarations) {
+      if (const ast::Block* b = std::get_if<ast::Block>(&decl)) blocks.push_back(b);
+    }
+  }
+}
+
+void Resources::resolve(Work& w) {
+  const ast::BlockSection& s = *w.section;
+  Diagnostics& diags = w.diags;
+  auto cannot = [&](std::string why) -> Diagnostic& {
+    return diags.error(DiagId::E0706, s.id.span, fmt::format("section '{}' cannot be compiled: {}", s.id.text, why));
+  };
+  const Declared<ast::Section> type = section_named(ws_, diags, s.type);
+  if (!type) return;
+  if (bad_.count("section:" + s.type.text)) {
+    cannot(fmt::format("its section type '{}' has errors", s.type.text))
+        .secondary.push_back({type.decl->name.span, "the section type: its errors are reported where they are"});
+    return;
+  }
+  const Declared<ast::Rules> rules = ws_.rules_for(s.type.text);
+  if (!rules) {
+    cannot(fmt::format("there are no rules for section type '{}'", s.type.text)).help =
+        fmt::format("import the file with 'rules for {}'", s.type.text);
+    return;
+  }
+  if (bad_.count("rules:" + s.type.text)) {
+    cannot(fmt::format("the rules for '{}' have errors", s.type.text))
+        .secondary.push_back({rules.decl->section.span, "the rules: their errors are reported where they are"});
+    return;
+  }
+  const ast::Program* program = program_of(s, diags);
+  if (program == nullptr) return;
+  const job::Program* lowered = lowered_program(*program);
+  if (lowered == nullptr) {
+    Diagnostic& d = cannot(fmt::format("its standard program '{}' has errors", program->name.text));
+    d.secondary.push_back({program->name.span, "the program: its errors are reported where they are"});
+    d.notes.push_back("a program is checked on its standard member: an error there may lie in its section type's "
+                      "or its rules' file, where it is reported");
+    return;
+  }
+  const LoadedSystem* robot = robot_system(s.robot, diags);
+  if (robot == nullptr) return;
+  w.inputs.section = &s;
+  w.inputs.type = type.decl;
+  w.inputs.parameters = checked_parameters_of(*type.decl);
+  w.inputs.rules = rules.decl;
+  w.inputs.program = lowered;
+  w.inputs.robot = &robot->kinematics;
+  w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
+                         robot->controller.tip_tolerance_mm};
+  if (robot->uncertainty) w.inputs.uncertainty = &*robot->uncertainty;
+  w.inputs.accuracy_tolerance_mm = options_.accuracy_tolerance_mm.value_or(robot->accuracy_tolerance_mm);
+  if (options_.simulate) w.inputs.simulation = &robot->simulation;
+  w.resolved = true;
+}
+
+const ast::Program* Resources::program_of(const ast::BlockSection& s, Diagnostics& diags) {
+  if (s.program) {
+    const Declared<ast::Program> named = ws_.program(s.program->text);
+    if (!named) {
+      unknown_declaration(ws_, diags, s.program->span, fmt::format("unknown standard program '{}'", s.program->text));
+      return nullptr;
+    }
+    if (named.decl->section.text != s.type.text) {
+      diags.error(DiagId::E0204, s.program->span,
+                  fmt::format("program '{}' is for section type '{}', not '{}'", s.program->text,
+                              named.decl->section.text, s.type.text));
+      return nullptr;
+    }
+    return named.decl;
+  }
+  auto cannot = [&](std::string why) -> Diagnostic& {
+    return diags.error(DiagId::E0706, s.id.span, fmt::format("section '{}' cannot be compiled: {}", s.id.text, why));
+  };
+  const std::vector<const ast::Program*> candidates = ws_.programs_for(s.type.text);
+  if (candidates.empty()) {
+    cannot(fmt::format("there is no standard program for section type '{}'", s.type.text)).help =
+        fmt::format("import one, or name one on the section: section {} : {} {{ ... }} robot {} program NAME",
+                    s.id.text, s.type.text, s.robot.text);
+    return nullptr;
+  }
+  if (candidates.size() > 1) {
+    cannot(fmt::format("section type '{}' has {} standard programs", s.type.text, candidates.size())).help =
+        fmt::format("name one: ... program {}", candidates[0]->name.text);
+    return nullptr;
+  }
+  return candidates[0];
+}
+
+// A section type's parameters checked once for all its sections; none where they have
+// errors (each section then checks them in its own sink and says so).
+const SectionParameters* Resources::checked_parameters_of(const ast::Section& type) {
+  const auto [it, inserted] = parameters_.try_emplace(&type);
+  if (inserted) {
+    Diagnostics scratch;
+    it->second = checked_parameters(scratch, type);
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
+const job::Program* Resources::lowered_program(const ast::Program& p) {
+  const auto [it, inserted] = programs_.try_emplace(p.name.text);
+  if (inserted && !bad_.count("program:" + p.name.text)) it->second = lower_program(ws_, p);
+  return it->second ? &*it->second : nullptr;
+}
+
+const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Diagnostics& diags) {
+  if (robot_for_all_) return robot_for_all_.get();
+  const Declared<ast::Robot> robot = ws_.robot(name.text);
+  if (!robot) {
+    Diagnostic& d = unknown_declaration(ws_, diags, name.span, fmt::format("unknown robot system '{}'", name.text));
+    if (auto near = closest(name.text, ws_.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+    return nullptr;
+  }
+  const auto [it, inserted] = robots_.try_emplace(name.text);
+  if (inserted && !bad_.count("robot:" + name.text)) {
+    if (auto system = weldc::robot_system(ws_, *robot.decl)) {
+      SimulationOptions simulation;
+      simulation.limits.clearance_mm = options_.clearance_mm;
+      const Placement placement = options_.placement.value_or(system->placement);
+      if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
+      it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation,
+                                                               system->uncertainty, system->accuracy_tolerance_mm});
+    }
+  }
+  if (!it->second) {
+    diags.error(DiagId::E0706, name.span, fmt::format("robot system '{}' has errors", name.text));
+  }
+  return it->second.get();
+}
+
+}  // namespace weldc

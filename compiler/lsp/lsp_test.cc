@@ -1,0 +1,338 @@
+#include "compiler/lsp/lsp.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_files.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// A scripted client: the messages it sends, framed as the protocol frames them.
+std::string framed(const Json& message) {
+  const std::string body = message.dump();
+  return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
+Json request(int id, const std::string& method, Json params = Json::object()) {
+  return Json{{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", std::move(params)}};
+}
+Json notification(const std::string& method, Json params = Json::object()) {
+  return Json{{"jsonrpc", "2.0"}, {"method", method}, {"params", std::move(params)}};
+}
+
+struct Session {
+  int code;
+  std::vector<Json> replies;
+};
+
+// Runs the server on `input` and splits what it wrote into messages.
+Session serve(const std::string& input) {
+  std::istringstream in(input);
+  std::ostringstream out;
+  Session s;
+  s.code = run_lsp(in, out, {WELDC_SOURCE_DIR "/stdlib"});
+  const std::string text = out.str();
+  for (size_t at = 0; at < text.size();) {
+    const size_t header_end = text.find("\r\n\r\n", at);
+    EXPECT_NE(header_end, std::string::npos) << text.substr(at);
+    if (header_end == std::string::npos) break;
+    EXPECT_EQ(text.compare(at, 16, "Content-Length: "), 0);
+    const size_t length = std::stoul(text.substr(at + 16, header_end - at - 16));
+    s.replies.push_back(Json::parse(text.substr(header_end + 4, length)));
+    at = header_end + 4 + length;
+  }
+  return s;
+}
+
+// A section type with an error on line 3: a parameter's default of the wrong dimension.
+const std::string kSection =
+    "section plate_demo \"a demo\" {\n"
+    "  param depth : length in 250 mm .. 420 mm = 330 mm \"how deep\"\n"
+    "  param width : length in 100 mm .. 200 mm = 150 deg \"how wide\"\n"
+    "}\n";
+
+TEST(Lsp, InitializeOpenChangeAndShutDown) {
+  const fs::path dir = testing_files::scratch("weldc-lsp");
+  const std::string uri = "file://" + (dir / "plate%20demo.weld").string();
+  const Json open = notification("textDocument/didOpen",
+                                 {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", kSection}}}});
+  // The error fixed by an incremental change: "150 deg" becomes "150 mm" (line 3, 0-based 2).
+  const Json change = notification(
+      "textDocument/didChange",
+      {{"textDocument", {{"uri", uri}, {"version", 2}}},
+       {"contentChanges", {{{"range", {{"start", {{"line", 2}, {"character", 49}}}, {"end", {{"line", 2}, {"character", 52}}}}},
+                            {"text", "mm"}}}}});
+  const Session s = serve(framed(request(1, "initialize", {{"capabilities", Json::object()}})) +
+                          framed(notification("initialized")) + framed(open) +
+                          framed(request(2, "textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})) +
+                          framed(change) + framed(request(3, "shutdown")) + framed(notification("exit")));
+  EXPECT_EQ(s.code, 0);
+  ASSERT_EQ(s.replies.size(), 5u);
+
+  EXPECT_EQ(s.replies[0]["id"], 1);
+  EXPECT_EQ(s.replies[0]["result"]["capabilities"],
+            Json::parse(R"({"textDocumentSync": {"openClose": true, "change": 2}, "documentSymbolProvider": true,
+                            "hoverProvider": true, "definitionProvider": true, "referencesProvider": true,
+                            "documentFormattingProvider": true, "completionProvider": {}})"));
+  EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
+
+  // On open: check's error, at the unit, with its id.
+  EXPECT_EQ(s.replies[1]["method"], "textDocument/publishDiagnostics");
+  EXPECT_EQ(s.replies[1]["params"]["uri"], uri);
+  const Json& diagnostics = s.replies[1]["params"]["diagnostics"];
+  ASSERT_EQ(diagnostics.size(), 1u) << diagnostics.dump(2);
+  EXPECT_EQ(diagnostics[0]["severity"], 1);
+  EXPECT_EQ(diagnostics[0]["source"], "weldc");
+  EXPECT_EQ(diagnostics[0]["range"], Json::parse(R"({"start": {"line": 2, "character": 45}, "end": {"line": 2, "character": 52}})"));
+  EXPECT_EQ(diagnostics[0]["code"], "E0302");
+  EXPECT_EQ(diagnostics[0]["message"], "the default of 'width' must be a length, not an angle");
+
+  // The outline: the section type and its parameters.
+  EXPECT_EQ(s.replies[2]["id"], 2);
+  const Json& symbols = s.replies[2]["result"];
+  ASSERT_EQ(symbols.size(), 1u);
+  EXPECT_EQ(symbols[0]["name"], "plate_demo");
+  EXPECT_EQ(symbols[0]["kind"], 23);
+  EXPECT_EQ(symbols[0]["range"], Json::parse(R"({"start": {"line": 0, "character": 8}, "end": {"line": 0, "character": 18}})"));
+  ASSERT_EQ(symbols[0]["children"].size(), 2u);
+  EXPECT_EQ(symbols[0]["children"][1]["name"], "width");
+  EXPECT_EQ(symbols[0]["children"][1]["detail"], "param");
+
+  // After the change: clean.
+  EXPECT_EQ(s.replies[3]["method"], "textDocument/publishDiagnostics");
+  EXPECT_EQ(s.replies[3]["params"]["diagnostics"], Json::array());
+  EXPECT_EQ(s.replies[4]["id"], 3);
+  EXPECT_EQ(s.replies[4]["result"], nullptr);
+}
+
+// A change that breaks the syntax is said at once, where it is; imports are read from the
+// standard library as check reads them.
+TEST(Lsp, ADidChangeWithASyntaxErrorIsDiagnosed) {
+  const std::string uri = "file:///nonexistent/weldc-lsp/demo.weld";
+  const Json open = notification("textDocument/didOpen",
+                                 {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1},
+                                                    {"text", "import robots/mini6\n"}}}});
+  const Json change = notification("textDocument/didChange",
+                                   {{"textDocument", {{"uri", uri}, {"version", 2}}},
+                                    {"contentChanges", {{{"text", "import robots/mini6\nsection {\n"}}}}});
+  const Session s = serve(framed(request(1, "initialize")) + framed(open) + framed(change) +
+                          framed(request(2, "shutdown")) + framed(notification("exit")));
+  ASSERT_EQ(s.replies.size(), 4u);
+  EXPECT_EQ(s.replies[1]["params"]["diagnostics"], Json::array()) << s.replies[1].dump(2);
+  const Json& broken = s.replies[2]["params"]["diagnostics"];
+  ASSERT_EQ(broken.size(), 1u) << broken.dump(2);
+  EXPECT_EQ(broken[0]["range"], Json::parse(R"({"start": {"line": 1, "character": 8}, "end": {"line": 1, "character": 9}})"));
+  EXPECT_EQ(broken[0]["code"], "E0100");
+  EXPECT_EQ(broken[0]["message"], "expected a name");
+}
+
+// Bad input is answered, never a crash or a hang: a request before initialize, malformed
+// JSON, a header without a length, a message over the limit, an unknown method, parameters
+// that are not the protocol's, and exit without shutdown (exit code 1).
+TEST(Lsp, BadInputIsAnsweredAndTheServerGoesOn) {
+  const std::string huge_header = "Content-Length: " + std::to_string(kMaxLspMessage + 1) + "\r\n\r\n";
+  const Session s = serve(framed(request(1, "textDocument/documentSymbol")) + "Content-Length: 7\r\n\r\n{\"id\":1" +
+                          "Content-Type: x\r\n\r\n" + huge_header + std::string(kMaxLspMessage + 1, ' ') +
+                          framed(request(2, "initialize")) + framed(request(3, "textDocument/rename")) +
+                          framed(request(4, "textDocument/didOpen")) + framed(notification("exit")));
+  EXPECT_EQ(s.code, 1) << "exit without shutdown";
+  ASSERT_EQ(s.replies.size(), 7u);
+  EXPECT_EQ(s.replies[0]["error"]["code"], -32002);
+  EXPECT_EQ(s.replies[0]["id"], 1);
+  EXPECT_EQ(s.replies[1]["error"], Json::parse(R"({"code": -32700, "message": "the message is not JSON"})"));
+  EXPECT_EQ(s.replies[2]["error"],
+            Json::parse(R"({"code": -32700, "message": "a message without a valid Content-Length header"})"));
+  EXPECT_EQ(s.replies[3]["error"]["code"], -32600);
+  EXPECT_EQ(s.replies[3]["error"]["message"], "a message of 67108865 bytes: weldc lsp reads at most 64 MiB");
+  EXPECT_EQ(s.replies[4]["id"], 2);
+  EXPECT_EQ(s.replies[5]["error"], Json::parse(R"({"code": -32601, "message": "weldc lsp does not do 'textDocument/rename'"})"));
+  EXPECT_EQ(s.replies[6]["id"], 4);
+  EXPECT_EQ(s.replies[6]["error"]["code"], -32602) << "a didOpen without its document";
+}
+
+// Hover and go to definition on the standard program of the vertical fillet, opened as an
+// editor opens it: a teaching point in the body, an H-point in another file, a condition.
+TEST(Lsp, HoverAndDefinitionNameTheDeclaration) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  std::ifstream in(program);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string uri = "file://" + program.string();
+  auto at = [&](int id, const std::string& method, int line, int character) {
+    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
+  };
+  const Session s = serve(
+      framed(request(1, "initialize")) +
+      framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}})) +
+      at(2, "textDocument/hover", 22, 11) +       // movel T01 ...: on the T of T01
+      at(3, "textDocument/definition", 13, 11) +  // T01 at H1: on H1
+      at(4, "textDocument/hover", 36, 13) +       // arc on vup
+      at(5, "textDocument/definition", 8, 32) +   // program ... for vertical_fillet
+      at(6, "textDocument/hover", 21, 2) +        // no name there
+      at(7, "textDocument/references", 13, 5) +   // T01, where it is taught
+      at(8, "textDocument/hover", 13, 11) +       // T01 at H1: on H1
+      framed(request(9, "shutdown")) + framed(notification("exit")));
+  ASSERT_EQ(s.replies.size(), 10u);
+  // Its uses in the body (movel T01 ...), not its declaration.
+  std::vector<int> lines;
+  for (const Json& location : s.replies[7]["result"]) {
+    EXPECT_EQ(location["uri"], uri);
+    lines.push_back(location["range"]["start"]["line"].get<int>() + 1);
+  }
+  std::vector<int> expected;
+  std::istringstream program_lines(text);
+  int n = 0;
+  for (std::string line; std::getline(program_lines, line);) {
+    ++n;
+    if (line.find(" T01 ") != std::string::npos && line.find(" at ") == std::string::npos) expected.push_back(n);
+  }
+  EXPECT_EQ(lines, expected);
+  EXPECT_FALSE(lines.empty());
+  EXPECT_EQ(s.replies[1]["params"]["diagnostics"], Json::array());
+  EXPECT_EQ(s.replies[2]["result"]["contents"]["value"],
+            "teaching point `T01`\n```weld\nT01 at H1 joints(-63.74, 10.55, 27.51, -86.30, -57.73, -43.67) deg\n```\n" +
+                program.string() + ":14");
+  EXPECT_EQ(s.replies[2]["result"]["range"], Json::parse(R"({"start": {"line": 22, "character": 10}, "end": {"line": 22, "character": 13}})"));
+  const fs::path rules = fs::path(WELDC_SOURCE_DIR) / "stdlib/rules/vertical_fillet.weld";
+  EXPECT_EQ(s.replies[3]["result"],
+            (Json{{"uri", "file://" + rules.lexically_normal().string()},
+                  {"range", Json::parse(R"({"start": {"line": 6, "character": 8}, "end": {"line": 6, "character": 10}})")}}));
+  EXPECT_EQ(s.replies[4]["result"]["contents"]["value"].get<std::string>().substr(0, 32), "welding condition `vup`\n```weld\n");
+  // An H-point's hover says where it is at the program's standard member.
+  EXPECT_NE(s.replies[8]["result"]["contents"]["value"].get<std::string>().find(
+                "// at vertical_fillet_std's standard member: (550, 400, -235) mm"),
+            std::string::npos)
+      << s.replies[8].dump(2);
+  EXPECT_EQ(s.replies[5]["result"]["uri"],
+            "file://" + (fs::path(WELDC_SOURCE_DIR) / "stdlib/sections/vertical_fillet.weld").lexically_normal().string());
+  EXPECT_EQ(s.replies[5]["result"]["range"]["start"], Json::parse(R"({"line": 5, "character": 8})"));
+  EXPECT_EQ(s.replies[6]["result"], nullptr);
+}
+
+// Completion where the text before the cursor says what comes: a block section's parameters
+// not given yet, H-points after `at`, conditions after `arc on`, units after a number.
+TEST(Lsp, CompletionOffersWhatMayComeThere) {
+  const std::string uri = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-demo.weld";
+  const std::string parsed =
+      "import programs/vertical_fillet\n"
+      "import robots/cart01\n"
+      "block B \"demo\" {\n"
+      "  section S1 : vertical_fillet { depth = 330 mm } robot cart01\n"
+      "}\n"
+      "program demo_std for vertical_fillet \"demo\" {\n"
+      "  teach {\n"
+      "    T01 at H1\n"
+      "  }\n"
+      "  condition vup { speed = 12 cm/min }\n"
+      "  do {\n"
+      "    arc on vup\n"
+      "    movel T01 speed 10 mm/s\n"
+      "  }\n"
+      "}\n";
+  // Being typed, it does not parse: what is offered comes from the version before.
+  const std::string text =
+      "import programs/vertical_fillet\n"
+      "import robots/cart01\n"
+      "block B \"demo\" {\n"
+      "  section S1 : vertical_fillet { depth = 330 mm, \n"
+      "}\n"
+      "program demo_std for vertical_fillet \"demo\" {\n"
+      "  teach {\n"
+      "    T01 at \n"
+      "  }\n"
+      "  condition vup { speed = 12 cm/min }\n"
+      "  do {\n"
+      "    arc on v\n"
+      "    movel T01 speed 10 m\n"
+      "  }\n"
+      "}\n";
+  auto at = [&](int id, int line, int character) {
+    return framed(request(id, "textDocument/completion",
+                          {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
+  };
+  const Session s = serve(
+      framed(request(1, "initialize")) +
+      framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", parsed}}}})) +
+      framed(notification("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", 2}}}, {"contentChanges", {{{"text", text}}}}})) +
+      at(2, 3, 49) + at(3, 7, 11) + at(4, 11, 12) + at(5, 12, 24) + at(6, 12, 13) + framed(notification("exit")));
+  ASSERT_EQ(s.replies.size(), 8u);
+  EXPECT_NE(s.replies[2]["params"]["diagnostics"], Json::array()) << "the text being typed does not parse";
+  auto labels = [](const Json& items) {
+    std::vector<std::string> out;
+    for (const Json& item : items) out.push_back(item["label"]);
+    return out;
+  };
+  EXPECT_EQ(labels(s.replies[3]["result"]), (std::vector<std::string>{"floor_t", "girder_t", "scallop", "seam"}));
+  EXPECT_EQ(s.replies[3]["result"][0]["kind"], 5);
+  EXPECT_EQ(labels(s.replies[4]["result"]), (std::vector<std::string>{"H1", "H2", "H3", "H4"}));
+  EXPECT_EQ(labels(s.replies[5]["result"]), std::vector<std::string>{"vup"});
+  const std::vector<std::string> units = labels(s.replies[6]["result"]);
+  ASSERT_EQ(units.size(), 18u);
+  EXPECT_EQ(units[0], "mm");
+  EXPECT_EQ(s.replies[6]["result"][0]["detail"], "length");
+  EXPECT_EQ(s.replies[7]["result"], Json::array()) << "after a teaching point's name, nothing";
+}
+
+// Lint's rules are among the diagnostics (but for the range rules): a condition no arc uses.
+TEST(Lsp, LintFindingsAreDiagnosedToo) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  std::ifstream in(program);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("  do {");
+  text.insert(at, "  condition spare { current = 150 A, voltage = 20 V, speed = 12 cm/min, file = 13 }\n");
+  const std::string uri = "file://" + program.string();
+  const Session s = serve(
+      framed(request(1, "initialize")) +
+      framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}})) +
+      framed(notification("exit")));
+  ASSERT_EQ(s.replies.size(), 2u);
+  const Json& diagnostics = s.replies[1]["params"]["diagnostics"];
+  ASSERT_EQ(diagnostics.size(), 1u) << diagnostics.dump(2);
+  EXPECT_EQ(diagnostics[0]["code"], "unused-condition");
+  EXPECT_EQ(diagnostics[0]["severity"], 2);
+  EXPECT_EQ(diagnostics[0]["range"]["start"], Json::parse(R"({"line": 19, "character": 12})"));
+}
+
+// Formatting through weldc fmt: one edit replacing the document; none when it is formatted;
+// a refusal, with the line, when it does not parse.
+TEST(Lsp, FormattingGivesTheDocumentInWeldcFmtsLayout) {
+  const std::string uri = "file:///nowhere/rules.weld";
+  auto open = [](const std::string& u, const std::string& text) {
+    return framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", u}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}));
+  };
+  auto formatting = [](int id, const std::string& u) {
+    return framed(request(id, "textDocument/formatting",
+                          {{"textDocument", {{"uri", u}}}, {"options", {{"tabSize", 2}, {"insertSpaces", true}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + open(uri, "rules for s {\n let a=1 mm // one\n}") +
+                          formatting(2, uri) + open("file:///nowhere/tidy.weld", "rules for s {\n  let a = 1 mm\n}\n") +
+                          formatting(3, "file:///nowhere/tidy.weld") +
+                          open("file:///nowhere/broken.weld", "rules for s {\n  let = 1 mm\n}\n") +
+                          formatting(4, "file:///nowhere/broken.weld") + formatting(5, "file:///nowhere/closed.weld"));
+  std::map<int, Json> replies;
+  for (const Json& r : s.replies) {
+    if (r.contains("id")) replies[r["id"].get<int>()] = r;
+  }
+  EXPECT_EQ(replies[2]["result"], Json::parse(R"([{"range": {"start": {"line": 0, "character": 0},
+                                                              "end": {"line": 2, "character": 1}},
+                                                    "newText": "rules for s {\n  let a = 1 mm  // one\n}\n"}])"));
+  EXPECT_EQ(replies[3]["result"], Json::array());
+  EXPECT_EQ(replies[4]["error"], Json::parse(R"({"code": -32803, "message": "not formatted: line 2: expected a name"})"));
+  EXPECT_EQ(replies[5]["error"], Json::parse(R"({"code": -32803, "message": "the document is not open"})"));
+}
+
+// The end of the input ends the server, even inside a message.
+TEST(Lsp, TheEndOfTheInputEndsTheServer) {
+  EXPECT_EQ(serve("").code, 1);
+  EXPECT_EQ(serve("Content-Length: 100\r\n\r\n{\"jsonrpc\"").code, 1);
+  EXPECT_EQ(serve("Content-Len").code, 1);
+}
+
+}  // namespace
+}  // namespace weldc

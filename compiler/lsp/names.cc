@@ -1,0 +1,287 @@
+#include "compiler/lsp/names.h"
+
+#include <algorithm>
+#include <map>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "compiler/front/units.h"
+#include "compiler/sema/scope.h"
+
+namespace weldc {
+namespace {
+
+// The line a span starts on, without its indentation.
+std::string line_of(const Workspace& ws, Span span) {
+  const SourceFile& file = ws.sources().file(span.file);
+  const std::string_view line = file.line(file.line_column(span.begin).line);
+  const size_t start = line.find_first_not_of(" \t");
+  return std::string(start == std::string_view::npos ? line : line.substr(start));
+}
+
+// A value as hover shows it: a point's three coordinates, else as messages write values.
+std::string value_text(const Value& v) {
+  if (v.kind != Value::Kind::kVector) return format_value(v);
+  return fmt::format("({:g}, {:g}, {:g}) {}", v.x[0], v.x[1], v.x[2], canonical_unit(v.dimension));
+}
+
+class Namer {
+ public:
+  Namer(const Workspace& ws, int source) : ws_(ws), source_(source) {}
+
+  std::vector<NameUse> run() {
+    const ast::File* file = ws_.file(source_);
+    if (file == nullptr) return {};
+    for (const ast::Declaration& decl : file->declarations) {
+      std::visit([&](const auto& d) { visit(d); }, decl);
+    }
+    std::sort(uses_.begin(), uses_.end(), [](const NameUse& a, const NameUse& b) { return a.span.begin < b.span.begin; });
+    return std::move(uses_);
+  }
+
+ private:
+  NamedDeclaration declared(const ast::Name& name, std::string kind, std::vector<std::string> extra = {}) const {
+    std::vector<std::string> lines = {line_of(ws_, name.span)};
+    lines.insert(lines.end(), extra.begin(), extra.end());
+    return {name.span, std::move(kind), std::move(lines)};
+  }
+  void use(Span span, const NamedDeclaration& declaration) {
+    if (span.file == source_) uses_.push_back({span, declaration});
+  }
+
+  void robot_use(const ast::Name& name) {
+    if (const auto robot = ws_.robot(name.text)) use(name.span, robot_declaration(*robot.decl));
+  }
+  NamedDeclaration robot_declaration(const ast::Robot& r) const {
+    std::vector<std::string> links;
+    for (const ast::Numbered& link : r.links) links.push_back(line_of(ws_, link.number_span));
+    return declared(r.name, r.system ? "robot system" : "robot model", links);
+  }
+  void section_type_use(const ast::Name& name) {
+    if (const auto type = ws_.section(name.text)) use(name.span, declared(type.decl->name, "section type"));
+  }
+
+  // The names an expression can refer to where it is: parameters and lets, by name.
+  using Visible = std::map<std::string, NamedDeclaration>;
+  void expression(const ast::ExprPtr& e, const Visible& scope) {
+    if (!e) return;
+    std::visit(
+        [&](const auto& n) {
+          using T = std::decay_t<decltype(n)>;
+          if constexpr (std::is_same_v<T, ast::Reference>) {
+            if (const auto it = scope.find(n.name); it != scope.end()) use(e->span, it->second);
+          } else if constexpr (std::is_same_v<T, ast::List>) {
+            for (const ast::ExprPtr& item : n.items) expression(item, scope);
+          } else if constexpr (std::is_same_v<T, ast::Call>) {
+            for (const ast::ExprPtr& arg : n.args) expression(arg, scope);
+          } else if constexpr (std::is_same_v<T, ast::Member>) {
+            expression(n.object, scope);
+          } else if constexpr (std::is_same_v<T, ast::Unary>) {
+            expression(n.operand, scope);
+          } else if constexpr (std::is_same_v<T, ast::Binary>) {
+            expression(n.lhs, scope);
+            expression(n.rhs, scope);
+          }
+        },
+        e->node);
+  }
+  // A section type's parameters and lets, as its own expressions and its rules' see them.
+  Visible section_scope(const ast::Section& s) const {
+    Visible scope;
+    for (const ast::SectionItem& item : s.items) {
+      if (const auto* p = std::get_if<ast::Param>(&item)) scope.emplace(p->name.text, declared(p->name, "param"));
+      if (const auto* l = std::get_if<ast::Let>(&item)) scope.emplace(l->name.text, declared(l->name, "let"));
+      if (const auto* p = std::get_if<ast::Plate>(&item)) scope.emplace(p->name.text, declared(p->name, "plate"));
+    }
+    return scope;
+  }
+
+  void visit(const ast::Robot& r) {
+    use(r.name.span, robot_declaration(r));
+    if (r.system) {
+      if (const auto model = ws_.robot(r.system->model.text)) use(r.system->model.span, robot_declaration(*model.decl));
+    }
+  }
+  void visit(const ast::Section& s) {
+    use(s.name.span, declared(s.name, "section type"));
+    Visible scope;
+    for (const ast::SectionItem& item : s.items) {
+      // In order: an item sees what is declared before it, and itself is its declaration.
+      std::visit(
+          [&](const auto& i) {
+            using T = std::decay_t<decltype(i)>;
+            if constexpr (std::is_same_v<T, ast::Param>) {
+              expression(i.low, scope);
+              expression(i.high, scope);
+              expression(i.default_value, scope);
+              scope.emplace(i.name.text, declared(i.name, "param"));
+              use(i.name.span, scope.at(i.name.text));
+            } else if constexpr (std::is_same_v<T, ast::Let>) {
+              expression(i.value, scope);
+              scope.emplace(i.name.text, declared(i.name, "let"));
+              use(i.name.span, scope.at(i.name.text));
+            } else if constexpr (std::is_same_v<T, ast::Plate>) {
+              expression(i.shape, scope);
+              scope.emplace(i.name.text, declared(i.name, "plate"));
+              use(i.name.span, scope.at(i.name.text));
+            } else {
+              expression(i.condition, scope);
+            }
+          },
+          item);
+    }
+  }
+  void visit(const ast::Rules& r) {
+    section_type_use(r.section);
+    Visible scope;
+    if (const auto type = ws_.section(r.section.text)) scope = section_scope(*type.decl);
+    for (const ast::RulesItem& item : r.items) {
+      if (const auto* l = std::get_if<ast::Let>(&item)) {
+        expression(l->value, scope);
+        scope.insert_or_assign(l->name.text, declared(l->name, "let"));
+        use(l->name.span, scope.at(l->name.text));
+      }
+      if (const auto* p = std::get_if<ast::Point>(&item)) {
+        expression(p->position, scope);
+        use(p->name.span, declared(p->name, "H-point"));
+      }
+    }
+  }
+  void visit(const ast::Program& p) {
+    use(p.name.span, declared(p.name, "standard program"));
+    section_type_use(p.section);
+    if (p.taught_on) robot_use(*p.taught_on);
+    std::map<std::string, NamedDeclaration> points, conditions;
+    const auto rules = ws_.rules_for(p.section.text);
+    // The H-points where the program was proven: what its bound points were taught at.
+    std::optional<weldc::Scope> member;
+    if (const auto type = ws_.section(p.section.text); type && rules && p.proven_on) {
+      Diagnostics ignored;  // the checker reports what is wrong with them
+      member = standard_member_points(ignored, *type.decl, *rules.decl, *p.proven_on);
+    }
+    for (const ast::TeachPoint& t : p.teach) {
+      points.emplace(t.name.text, declared(t.name, "teaching point"));
+      use(t.name.span, points.at(t.name.text));
+      if (!t.at || !rules) continue;
+      for (const ast::RulesItem& item : rules.decl->items) {
+        const auto* h = std::get_if<ast::Point>(&item);
+        if (h == nullptr || h->name.text != t.at->text) continue;
+        std::vector<std::string> at_member;
+        if (member && member->count(h->name.text)) {
+          at_member.push_back(fmt::format("// at {}'s standard member: {}", p.name.text, value_text(member->at(h->name.text))));
+        }
+        use(t.at->span, declared(h->name, "H-point", at_member));
+      }
+    }
+    for (const ast::Condition& c : p.conditions) {
+      conditions.emplace(c.name.text, declared(c.name, "welding condition"));
+      use(c.name.span, conditions.at(c.name.text));
+    }
+    auto point = [&](const ast::Name& n) {
+      if (const auto it = points.find(n.text); it != points.end()) use(n.span, it->second);
+    };
+    for (const ast::Instruction& in : p.body) {
+      std::visit(
+          [&](const auto& op) {
+            using T = std::decay_t<decltype(op)>;
+            if constexpr (std::is_same_v<T, ast::MoveJ> || std::is_same_v<T, ast::MoveL>) {
+              point(op.target);
+            } else if constexpr (std::is_same_v<T, ast::MoveC>) {
+              point(op.via);
+              point(op.target);
+            } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
+              if (const auto it = conditions.find(op.condition.text); it != conditions.end()) use(op.condition.span, it->second);
+            }
+          },
+          in.op);
+    }
+  }
+  void visit(const ast::Block& b) {
+    use(b.name.span, declared(b.name, "block"));
+    for (const ast::BlockSection& s : b.sections) {
+      use(s.id.span, declared(s.id, "section of block " + b.name.text));
+      section_type_use(s.type);
+      robot_use(s.robot);
+      if (s.program) {
+        if (const auto program = ws_.program(s.program->text)) use(s.program->span, declared(program.decl->name, "standard program"));
+      }
+      if (const auto type = ws_.section(s.type.text)) {
+        const Visible params = section_scope(*type.decl);
+        for (const ast::Field& f : s.values.items) {
+          if (const auto it = params.find(f.key.text); it != params.end()) use(f.key.span, it->second);
+        }
+      }
+    }
+  }
+
+  const Workspace& ws_;
+  int source_;
+  std::vector<NameUse> uses_;
+};
+
+}  // namespace
+
+std::vector<NameUse> names_of(const Workspace& ws, int source) { return Namer(ws, source).run(); }
+
+std::optional<NameUse> name_at(const std::vector<NameUse>& uses, uint32_t offset) {
+  for (const NameUse& u : uses) {
+    if (u.span.begin <= offset && offset <= u.span.end) return u;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The protocol's CompletionItemKind numbers.
+enum CompletionKind { kField = 5, kUnit = 11, kValue = 12, kConstant = 21 };
+
+// The program `offset` is in: the last one declared before it.
+const ast::Program* program_at(const ast::File& file, uint32_t offset) {
+  const ast::Program* found = nullptr;
+  for (const ast::Declaration& decl : file.declarations) {
+    const auto* p = std::get_if<ast::Program>(&decl);
+    if (p != nullptr && p->name.span.begin <= offset) found = p;
+  }
+  return found;
+}
+
+}  // namespace
+
+std::vector<Completion> completions_at(const Workspace& ws, int source, std::string before, uint32_t offset) {
+  const ast::File* file = ws.file(source);
+  // The word being typed is not context.
+  before.erase(before.find_last_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/%") + 1);
+  std::vector<Completion> out;
+  std::smatch m;
+  static const std::regex after_number(R"((?:^|[^\w.])\d+(?:\.\d*)?(?:[eE][+-]?\d+)?[ \t]*$|\)[ \t]*$)");
+  static const std::regex after_at(R"(\bat[ \t]+$)");
+  static const std::regex after_arc_on(R"(\barc[ \t]+on[ \t]+$)");
+  static const std::regex in_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{([^}]*)[{,][ \t]*$)");
+  if (std::regex_search(before, m, in_section_values)) {
+    const auto type = ws.section(m[1].str());
+    if (!type) return out;
+    const std::string given = m[2].str();
+    for (const ast::SectionItem& item : type.decl->items) {
+      const auto* p = std::get_if<ast::Param>(&item);
+      if (p == nullptr || std::regex_search(given, std::regex("\\b" + p->name.text + "[ \t]*="))) continue;
+      out.push_back({p->name.text, kField, line_of(ws, p->name.span)});
+    }
+  } else if (std::regex_search(before, after_number)) {
+    for (const Unit& u : all_units()) out.push_back({std::string(u.name), kUnit, dimension_name(u.dimension)});
+  } else if (file != nullptr && std::regex_search(before, after_at)) {
+    const ast::Program* program = program_at(*file, offset);
+    const auto rules = program ? ws.rules_for(program->section.text) : Declared<ast::Rules>{};
+    if (!rules) return out;
+    for (const ast::RulesItem& item : rules.decl->items) {
+      if (const auto* h = std::get_if<ast::Point>(&item)) out.push_back({h->name.text, kConstant, line_of(ws, h->name.span)});
+    }
+  } else if (file != nullptr && std::regex_search(before, after_arc_on)) {
+    const ast::Program* program = program_at(*file, offset);
+    if (program == nullptr) return out;
+    for (const ast::Condition& c : program->conditions) out.push_back({c.name.text, kValue, line_of(ws, c.name.span)});
+  }
+  return out;
+}
+
+}  // namespace weldc

@@ -14,16 +14,18 @@ add_library(weldc_runtime
   robot_model.cc
   simulator.cc
 )
-target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/weldc>)
+# Its headers are in include/weldc/runtime/ and included as "weldc/runtime/ik.h" (the installed
+# package's form, as fmt's and Eigen's are); its private ones stay here, beside its sources.
+target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                 $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 
 # Installed as a CMake package: an outside project does find_package(weldc) and links
-# weldc::runtime, and includes "runtime/ik.h" as weldc does.
+# weldc::runtime, and includes <weldc/runtime/ik.h>.
 set_target_properties(weldc_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS weldc_runtime EXPORT weldcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES calibration.h clearance.h frame.h geometry.h ideal_arm.h ik.h kinematics.h margins.h placement.h robot_model.h simulator.h thresholds.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weldc/runtime)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/weldc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT weldcTargets NAMESPACE weldc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/weldc)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/weldcConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/weldcConfig.cmake

@@ -1,4 +1,4 @@
-#include "runtime/calibration.h"
+#include "weldc/runtime/calibration.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "runtime/eigenvalues.h"
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 namespace weldc {
 namespace {

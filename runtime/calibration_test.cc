@@ -1,11 +1,11 @@
-#include "runtime/calibration.h"
+#include "weldc/runtime/calibration.h"
 
 #include <map>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 #include "runtime/testdata/paper_robots.h"
 

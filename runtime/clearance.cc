@@ -1,4 +1,4 @@
-#include "runtime/clearance.h"
+#include "weldc/runtime/clearance.h"
 
 #include <algorithm>
 #include <array>

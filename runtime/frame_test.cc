@@ -1,4 +1,4 @@
-#include "runtime/frame.h"
+#include "weldc/runtime/frame.h"
 
 #include <gtest/gtest.h>
 

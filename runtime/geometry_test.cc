@@ -1,4 +1,4 @@
-#include "runtime/geometry.h"
+#include "weldc/runtime/geometry.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "runtime/ideal_arm.h"
+#include "weldc/runtime/ideal_arm.h"
 
 #include <algorithm>
 #include <cmath>

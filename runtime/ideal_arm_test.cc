@@ -1,12 +1,12 @@
-#include "runtime/ideal_arm.h"
+#include "weldc/runtime/ideal_arm.h"
 
 #include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
 #include "runtime/testdata/paper_robots.h"
 #include "runtime/testdata/random_joints.h"
 

@@ -1,4 +1,4 @@
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "runtime/halton.h"
-#include "runtime/ideal_arm.h"
+#include "weldc/runtime/ideal_arm.h"
 
 namespace weldc {
 namespace {

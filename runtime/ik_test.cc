@@ -1,4 +1,4 @@
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 #include <random>
 

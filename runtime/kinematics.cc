@@ -1,4 +1,4 @@
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 #include <cmath>
 #include <utility>

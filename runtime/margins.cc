@@ -1,4 +1,4 @@
-#include "runtime/margins.h"
+#include "weldc/runtime/margins.h"
 
 #include <algorithm>
 #include <cmath>

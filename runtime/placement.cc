@@ -1,4 +1,4 @@
-#include "runtime/placement.h"
+#include "weldc/runtime/placement.h"
 
 namespace weldc {
 

@@ -1,4 +1,4 @@
-#include "runtime/robot_model.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -1,4 +1,4 @@
-#include "runtime/simulator.h"
+#include "weldc/runtime/simulator.h"
 
 #include <gtest/gtest.h>
 

@@ -30,8 +30,8 @@
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/check.h"
 #include "compiler/sema/robots.h"
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "compiler/build/options.h"
 #include "compiler/front/workspace.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -7,7 +7,7 @@
 
 #include "compiler/build/disk.h"
 #include "compiler/front/options.h"
-#include "runtime/placement.h"
+#include "weldc/runtime/placement.h"
 
 namespace weldc {
 

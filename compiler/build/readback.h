@@ -9,7 +9,7 @@
 #include "compiler/backends/backend.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/lower/job.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

@@ -15,7 +15,7 @@
 #include "compiler/lower/job.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/robots.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/calibration.h"
+#include "weldc/runtime/calibration.h"
 
 namespace weldc {
 

@@ -8,8 +8,8 @@
 
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/source.h"
-#include "runtime/calibration.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/calibration.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

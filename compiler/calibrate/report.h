@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/calibrate/measurements.h"
-#include "runtime/calibration.h"
+#include "weldc/runtime/calibration.h"
 
 namespace weldc {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "runtime/calibration.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/calibration.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "compiler/front/workspace.h"
-#include "runtime/calibration.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/calibration.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -9,8 +9,8 @@
 #include "compiler/driver/commands.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 namespace {

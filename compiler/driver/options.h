@@ -12,8 +12,8 @@
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/options.h"
 #include "compiler/front/workspace.h"
-#include "runtime/placement.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/placement.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -5,7 +5,7 @@
 
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 namespace weldc {
 namespace {

@@ -14,8 +14,8 @@
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

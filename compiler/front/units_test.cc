@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/frame.h"
+#include "weldc/runtime/frame.h"
 
 namespace weldc {
 namespace {

@@ -10,7 +10,7 @@
 #include "compiler/front/workspace.h"
 #include "compiler/lint/range.h"
 #include "compiler/lower/job.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

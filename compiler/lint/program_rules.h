@@ -6,7 +6,7 @@
 #include "compiler/front/diagnostics.h"
 #include "compiler/lint/lint.h"
 #include "compiler/lower/job.h"
-#include "runtime/clearance.h"
+#include "weldc/runtime/clearance.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 

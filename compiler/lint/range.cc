@@ -14,8 +14,8 @@
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 #include "runtime/halton.h"
-#include "runtime/ik.h"
-#include "runtime/margins.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/margins.h"
 
 namespace weldc {
 namespace {

@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 
 #include "compiler/front/source.h"
-#include "runtime/clearance.h"
-#include "runtime/frame.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/clearance.h"
+#include "weldc/runtime/frame.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc::job {
 

@@ -2,7 +2,7 @@
 
 #include "compiler/sema/eval.h"
 #include "compiler/sema/robots.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 namespace {

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "compiler/sema/scope.h"
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 
 namespace weldc {
 namespace {

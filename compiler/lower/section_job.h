@@ -13,10 +13,10 @@
 #include "compiler/lower/job.h"
 #include "compiler/lower/simulate_job.h"
 #include "compiler/sema/scope.h"
-#include "runtime/calibration.h"
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
-#include "runtime/thresholds.h"
+#include "weldc/runtime/calibration.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
+#include "weldc/runtime/thresholds.h"
 
 namespace weldc {
 

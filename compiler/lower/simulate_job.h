@@ -12,8 +12,8 @@
 
 #include "compiler/front/diagnostics.h"
 #include "compiler/lower/job.h"
-#include "runtime/placement.h"
-#include "runtime/simulator.h"
+#include "weldc/runtime/placement.h"
+#include "weldc/runtime/simulator.h"
 
 namespace weldc {
 

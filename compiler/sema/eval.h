@@ -18,7 +18,7 @@
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/units.h"
-#include "runtime/geometry.h"
+#include "weldc/runtime/geometry.h"
 
 namespace weldc {
 

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "compiler/front/workspace.h"
-#include "runtime/calibration.h"
-#include "runtime/placement.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/calibration.h"
+#include "weldc/runtime/placement.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -3,7 +3,7 @@
 // example until the language loads robots from stdlib/robots/.
 #pragma once
 
-#include "runtime/robot_model.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

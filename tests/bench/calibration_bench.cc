@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <ceres/ceres.h>
 
-#include "runtime/calibration.h"
+#include "weldc/runtime/calibration.h"
 #include "runtime/testdata/paper_robots.h"
 
 namespace {

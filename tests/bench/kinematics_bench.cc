@@ -17,7 +17,7 @@
 #include <kdl/chainiksolvervel_wdls.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "runtime/ik.h"
+#include "weldc/runtime/ik.h"
 #include "runtime/testdata/paper_robots.h"
 #include "runtime/testdata/random_joints.h"
 

@@ -2,8 +2,8 @@
 // the calibrated IK from the paper's start back to the exact solution.
 #include <cstdio>
 
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
+#include <weldc/runtime/ik.h>
+#include <weldc/runtime/kinematics.h>
 
 int main() {
   using namespace weldc;

@@ -3,7 +3,7 @@
 // docs/compile.md explain them.
 #pragma once
 
-#include "runtime/frame.h"
+#include "weldc/runtime/frame.h"
 
 namespace weldc::thresholds {
 

@@ -4,7 +4,7 @@
 // singular value (runtime/ik.h).
 #pragma once
 
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "runtime/frame.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/frame.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

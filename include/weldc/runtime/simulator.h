@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/clearance.h"
-#include "runtime/ik.h"
-#include "runtime/kinematics.h"
-#include "runtime/thresholds.h"
+#include "weldc/runtime/clearance.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/kinematics.h"
+#include "weldc/runtime/thresholds.h"
 
 namespace weldc {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/geometry.h"
-#include "runtime/kinematics.h"
+#include "weldc/runtime/geometry.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

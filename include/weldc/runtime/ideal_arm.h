@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "runtime/frame.h"
-#include "runtime/kinematics.h"
-#include "runtime/robot_model.h"
+#include "weldc/runtime/frame.h"
+#include "weldc/runtime/kinematics.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

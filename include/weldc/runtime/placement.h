@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "runtime/robot_model.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 

@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "runtime/kinematics.h"
+#include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 

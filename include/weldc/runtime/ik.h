@@ -10,9 +10,9 @@
 
 #include <string>
 
-#include "runtime/frame.h"
-#include "runtime/kinematics.h"
-#include "runtime/thresholds.h"
+#include "weldc/runtime/frame.h"
+#include "weldc/runtime/kinematics.h"
+#include "weldc/runtime/thresholds.h"
 
 namespace weldc {
 

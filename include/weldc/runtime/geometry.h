@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/frame.h"
+#include "weldc/runtime/frame.h"
 
 namespace weldc {
 

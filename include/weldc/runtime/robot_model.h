@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "runtime/frame.h"
-#include "runtime/geometry.h"
+#include "weldc/runtime/frame.h"
+#include "weldc/runtime/geometry.h"
 
 namespace weldc {
 

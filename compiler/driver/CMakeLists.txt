@@ -3,6 +3,7 @@ add_library(weldc_driver
   calibrate.cc
   check.cc
   cli.cc
+  compile.cc
   fmt.cc
   import.cc
   kinematics.cc

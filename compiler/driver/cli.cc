@@ -8,40 +8,15 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "compiler/backends/backend.h"
 #include "compiler/driver/calibrate.h"
 #include "compiler/driver/commands.h"
-#include "compiler/build/build.h"
+#include "compiler/driver/compile.h"
 #include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
 #include "compiler/lsp/lsp.h"
 #include "compiler/driver/table2.h"
 
 namespace weldc {
-namespace {
-
-// --format=text|json and --stdlib DIR, shared by the subcommands that read weld files.
-void add_common(CLI::App* command, std::string* format, std::vector<std::string>* stdlib) {
-  command->add_option("--format", *format, "output: text (default) or json")
-      ->check(CLI::IsMember({"text", "json"}));
-  command->add_option("--stdlib", *stdlib,
-                      "a folder searched for the standard library before $WELDC_STDLIB and the built-in one "
-                      "(repeatable, first found wins)")
-      ->allow_extra_args(false);
-}
-
-// What weldc simulate and weldc view share: the section, the clearance, the placement
-// tolerance (parsed later, into `placement`), the threads.
-void add_simulation(CLI::App* command, CompileOptions* options, std::string* placement) {
-  command->add_option("--section", options->section, "only this section");
-  command->add_option("--clearance", options->clearance_mm, "the clearance every solid keeps, mm (default 5)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--placement", *placement,
-                      "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
-  command->add_option("-j,--jobs", options->threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
-}
-
-}  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
   CLI::App app{"weldc: compiles arc-welding robot programs for ship blocks", "weldc"};
@@ -106,62 +81,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   ik->add_flag("--rad", radians, "the angles are in radians");
   add_common(ik, &format, &stdlib);
 
-  std::vector<std::string> manifests;
-  CompileOptions compile_options;
-  std::string targets = "ref";
-  CLI::App* compile = app.add_subcommand(
-      "compile", "compile a block manifest into job files, with each robot system's calibrated IK");
-  compile->add_option("manifest", manifests,
-                      "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
-  compile->add_option("-o,--output", compile_options.out_dir, "the output folder (default: out)");
-  compile->add_flag("--strict", strict, "a CSV manifest without the column of a parameter is an error: no output for it");
-  std::string target_list;
-  for (const std::string& name : backend_names()) target_list += (target_list.empty() ? "" : ", ") + name;
-  compile->add_option("--target", targets, "controller formats, comma-separated (default ref): " + target_list);
-  compile->add_option("-j,--jobs", compile_options.threads, "threads (default: one per core)")
-      ->check(CLI::Range(1, 256));
-  std::string placement;
-  bool no_simulate = false;
-  compile->add_flag("--no-simulate", no_simulate,
-                    "do not simulate the jobs' paths (limits, joint speeds, singularities, collisions, placement): "
-                    "only the teaching points are checked");
-  compile->add_option("--clearance", compile_options.clearance_mm, "the clearance every solid keeps, mm (default 5)")
-      ->check(CLI::NonNegativeNumber);
-  compile->add_option("--placement", placement,
-                      "OFFSET,TURN: the cart's placement tolerance, e.g. 8mm,1deg (default: each robot system's)");
-  compile->add_option("--accuracy-tolerance", compile_options.accuracy_tolerance_mm,
-                      "warn of a section whose predicted tip error is above MM, RMS (default: each robot system's, 0.1)")
-      ->check(CLI::PositiveNumber);
-  compile->add_flag("--rebuild", compile_options.rebuild,
-                    "compile every section anew (by default a section whose inputs have not changed since the "
-                    "output folder's last build is reused)");
-  compile->add_option("--view", compile_options.view_dir,
-                      "also write a page per block into DIR that shows every section's simulated job");
-  add_common(compile, &format, &stdlib);
-
-  std::vector<std::string> simulated;
-  CompileOptions simulate_options;
-  std::string simulate_placement;
-  CLI::App* simulate = app.add_subcommand(
-      "simulate", "simulate every job of a block manifest along its whole path and report it, writing no job");
-  simulate->add_option("manifest", simulated,
-                       "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
-  add_simulation(simulate, &simulate_options, &simulate_placement);
-  simulate->add_option("--view", simulate_options.view_dir, "also write a page per block into DIR that shows every section's simulated job");
-  add_common(simulate, &format, &stdlib);
-
-  std::vector<std::string> viewed;
-  CompileOptions view_options;
-  std::string view_placement;
-  CLI::App* view = app.add_subcommand(
-      "view", "simulate a block manifest and write a page per block that shows every section's job (opens with no network)");
-  view->add_option("manifest", viewed, "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
-  view->add_option("-o,--output", view_options.view_dir, "the folder for the pages (default: view)");
-  add_simulation(view, &view_options, &view_placement);
-  add_common(view, &format, &stdlib);
+  const std::vector<Subcommand> build_commands = add_build_commands(app, &format, &stdlib, &strict, terminal);
 
   std::vector<std::string> sketched;
   std::string sketch_program, sketch_output;
@@ -267,42 +187,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   if (*fk) return run_fk(robot, joints, radians, options, out, err);
   if (*ik) return run_ik(robot, pose, {seed, near}, radians, options, out, err);
-  // --placement, if given: false after a usage error.
-  auto parse_placement = [&](const std::string& text, const char* command, std::optional<Placement>* into) {
-    if (text.empty()) return true;
-    std::string why;
-    *into = placement_from(text, &why);
-    if (!*into) usage_error(err, command, "--placement: " + why);
-    return into->has_value();
-  };
-  if (*compile) {
-    compile_options.common = options;
-    compile_options.targets.clear();
-    for (size_t begin = 0; begin <= targets.size();) {
-      const size_t end = std::min(targets.find(',', begin), targets.size());
-      compile_options.targets.push_back(targets.substr(begin, end - begin));
-      begin = end + 1;
-    }
-    compile_options.progress = terminal;
-    if (!parse_placement(placement, "compile", &compile_options.placement)) return 2;
-    compile_options.simulate = !no_simulate;
-    if (!compile_options.view_dir.empty() && no_simulate) {
-      usage_error(err, "compile", "--view shows the simulated jobs: it cannot go with --no-simulate");
-      return 2;
-    }
-    return run_compile(manifests, compile_options, out, err);
+  for (const Subcommand& command : build_commands) {
+    if (*command.app) return command.run(options, out, err);
   }
   if (*sketch) return run_sketch(sketched, sketch_program, sketch_output, options, out, err);
-  if (*simulate) {
-    simulate_options.common = options;
-    if (!parse_placement(simulate_placement, "simulate", &simulate_options.placement)) return 2;
-    return run_simulate(simulated, simulate_options, out, err);
-  }
-  if (*view) {
-    view_options.common = options;
-    if (!parse_placement(view_placement, "view", &view_options.placement)) return 2;
-    return run_view(viewed, view_options, out, err);
-  }
   if (*calibrate) {
     calibrate_options.common = options;
     return run_calibrate(calibrate_options, out, err);

@@ -20,6 +20,17 @@ target_include_directories(weldc_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
                                                  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
+if(WELDC_SANITIZE OR WELDC_FUZZ)
+  # Eigen's numerics lean on inlining: instrumented at -O1 (the rest of that build's level), the
+  # calibration tests ran 17 times slower than released (197 s against 11.7 s for one). The
+  # runtime alone is built at -O2 there; the sanitizers check it all the same.
+  target_compile_options(weldc_runtime PRIVATE -O2)
+endif()
+if(WELDC_FUZZ)
+  # The fuzzer is after the language, not the kinematics: the runtime gets no coverage
+  # instrumentation, which cost the Eigen loops of the calibration tests most of their time.
+  target_compile_options(weldc_runtime PRIVATE -fno-sanitize=fuzzer-no-link)
+endif()
 
 # Installed as a CMake package: an outside project does find_package(weldc) and links
 # weldc::runtime, and includes <weldc/runtime/ik.h>.

@@ -1,6 +1,7 @@
 # The driver: the command line and one file per command; the only place that knows every phase.
 add_library(weldc_driver
   calibrate.cc
+  calibrate_plan.cc
   check.cc
   cli.cc
   compile.cc

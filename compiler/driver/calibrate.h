@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "compiler/build/disk.h"
 #include "compiler/driver/options.h"
+#include "compiler/front/workspace.h"
+#include "weldc/runtime/robot_model.h"
 
 namespace weldc {
 
@@ -37,5 +40,17 @@ struct CalibrateOptions {
 };
 
 int run_calibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& err);
+
+// The command's modes but the identification, in calibrate_plan.cc: --simulate SYSTEM alone
+// (simulated touches written as a measurement table), and --plan MANIFEST.
+int run_calibrate_simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err);
+int run_calibrate_plan(const CalibrateOptions& o, Workspace& ws, Disk& disk, std::ostream& out, std::ostream& err);
+
+// The robot the command line names, and the model a system of it is declared on.
+struct CalibrationStart {
+  RobotModel robot;
+  std::string model;
+};
+std::optional<CalibrationStart> start_robot(Workspace& ws, const std::string& argument);
 
 }  // namespace weldc

@@ -36,6 +36,25 @@ struct BuildCommand {
   std::string placement;
 };
 
+// The subcommand `name` of the block build, with the manifest and the files it needs, into `c`.
+CLI::App* add_build_subcommand(CLI::App& app, const char* name, const char* description, BuildCommand& c) {
+  CLI::App* command = app.add_subcommand(name, description);
+  command->add_option("manifest", c.manifests,
+                      "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  return command;
+}
+
+// What runs weldc simulate or view (`run`) once parsed: the shared options and the placement.
+RunCommand simulating(std::shared_ptr<BuildCommand> c, const char* name,
+                      int (*run)(const std::vector<std::string>&, CompileOptions, std::ostream&, std::ostream&)) {
+  return [c, name, run](const CommonOptions& common, std::ostream& out, std::ostream& err) {
+    c->options.common = common;
+    if (!parse_placement(c->placement, name, &c->options.placement, err)) return 2;
+    return run(c->manifests, c->options, out, err);
+  };
+}
+
 Subcommand add_compile(CLI::App& app, std::string* format, std::vector<std::string>* stdlib, bool* strict,
                        bool terminal) {
   struct Compile : BuildCommand {
@@ -43,11 +62,8 @@ Subcommand add_compile(CLI::App& app, std::string* format, std::vector<std::stri
     bool no_simulate = false;
   };
   auto c = std::make_shared<Compile>();
-  CLI::App* compile = app.add_subcommand(
-      "compile", "compile a block manifest into job files, with each robot system's calibrated IK");
-  compile->add_option("manifest", c->manifests,
-                      "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
+  CLI::App* compile = add_build_subcommand(
+      app, "compile", "compile a block manifest into job files, with each robot system's calibrated IK", *c);
   compile->add_option("-o,--output", c->options.out_dir, "the output folder (default: out)");
   compile->add_flag("--strict", *strict, "a CSV manifest without the column of a parameter is an error: no output for it");
   std::string target_list;
@@ -91,35 +107,23 @@ Subcommand add_compile(CLI::App& app, std::string* format, std::vector<std::stri
 
 Subcommand add_simulate(CLI::App& app, std::string* format, std::vector<std::string>* stdlib) {
   auto c = std::make_shared<BuildCommand>();
-  CLI::App* simulate = app.add_subcommand(
-      "simulate", "simulate every job of a block manifest along its whole path and report it, writing no job");
-  simulate->add_option("manifest", c->manifests,
-                       "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
+  CLI::App* simulate = add_build_subcommand(
+      app, "simulate", "simulate every job of a block manifest along its whole path and report it, writing no job", *c);
   add_simulation(simulate, &c->options, &c->placement);
   simulate->add_option("--view", c->options.view_dir, "also write a page per block into DIR that shows every section's simulated job");
   add_common(simulate, format, stdlib);
-  return {simulate, [c](const CommonOptions& common, std::ostream& out, std::ostream& err) {
-            c->options.common = common;
-            if (!parse_placement(c->placement, "simulate", &c->options.placement, err)) return 2;
-            return run_simulate(c->manifests, c->options, out, err);
-          }};
+  return {simulate, simulating(c, "simulate", run_simulate)};
 }
 
 Subcommand add_view(CLI::App& app, std::string* format, std::vector<std::string>* stdlib) {
   auto c = std::make_shared<BuildCommand>();
-  CLI::App* view = app.add_subcommand(
-      "view", "simulate a block manifest and write a page per block that shows every section's job (opens with no network)");
-  view->add_option("manifest", c->manifests, "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
-      ->required();
+  CLI::App* view = add_build_subcommand(
+      app, "view", "simulate a block manifest and write a page per block that shows every section's job (opens with no network)",
+      *c);
   view->add_option("-o,--output", c->options.view_dir, "the folder for the pages (default: view)");
   add_simulation(view, &c->options, &c->placement);
   add_common(view, format, stdlib);
-  return {view, [c](const CommonOptions& common, std::ostream& out, std::ostream& err) {
-            c->options.common = common;
-            if (!parse_placement(c->placement, "view", &c->options.placement, err)) return 2;
-            return run_view(c->manifests, c->options, out, err);
-          }};
+  return {view, simulating(c, "view", run_view)};
 }
 
 }  // namespace

@@ -73,3 +73,9 @@ add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/chec
 if(NOT WELDC_SANITIZE AND NOT WELDC_FUZZ)
   add_test(NAME InstalledPackage COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/run ${PROJECT_BINARY_DIR})
 endif()
+
+# Every touch and incremental move of the example block runs along its program's direction in
+# the section's frame, on every controller back-end, read back as each controller reads it.
+weldc_test(frames_test frames_test.cc)
+target_link_libraries(frames_test PRIVATE weldc_driver)
+target_compile_definitions(frames_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -254,6 +254,19 @@ TEST(VendorBackends, RefuseNamesLongerThanTheirLanguagesTake) {
             "is longer than the 36 characters a FANUC controller takes");
 }
 
+// The lines of `text` that contain `what`, trimmed.
+std::vector<std::string> lines_with(const std::string& text, std::string_view what) {
+  std::vector<std::string> out;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(begin, end - begin);
+    if (line.find(what) != std::string::npos) out.push_back(line.substr(line.find_first_not_of(" 0123456789:")));
+    begin = end + 1;
+  }
+  return out;
+}
+
 // The refusal of `target` for a job of `ops` on one_job's points: its whole message.
 std::string refusal(const char* target, const std::vector<job::Op>& ops) {
   job::Program p = program();
@@ -282,19 +295,74 @@ TEST(VendorBackends, EachRefusesWhatItsFormatCannotHold) {
             "section 'S1': 'home 2' at 50 mm/s: the controller's HOME program takes a percentage of the robot's speed");
   EXPECT_EQ(refusal("tp", {job::GetP{job::Variable{101}}}),
             "section 'S1': 'P101' needs position register PR[101]; a FANUC controller has PR[1] .. PR[100]");
+  EXPECT_EQ(refusal("tp", {job::GetP{job::Variable{100}}}),
+            "section 'S1': 'P100' is PR[100], which the TP back-end sets to define the user frame");
+  EXPECT_EQ(refusal("inform", {job::GetP{job::Variable{92}}}),
+            "section 'S1': 'P92' is P092, which the INFORM back-end sets to define the user frame");
 }
 
-// The lines of `text` that contain `what`, trimmed.
-std::vector<std::string> lines_with(const std::string& text, std::string_view what) {
-  std::vector<std::string> out;
-  for (size_t begin = 0; begin < text.size();) {
-    size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(begin, end - begin);
-    if (line.find(what) != std::string::npos) out.push_back(line.substr(line.find_first_not_of(" 0123456789:")));
-    begin = end + 1;
-  }
-  return out;
+// The refusal of `target` for one_job with the robot system's frame numbers set so.
+std::string frame_refusal(const char* target, int tool_frame, int user_frame) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.section = "S1";
+  j.controller.tool_frame = tool_frame;
+  j.controller.user_frame = user_frame;
+  Diagnostics diags;
+  EXPECT_FALSE(backend(target).emit(j, diags, {})) << target;
+  EXPECT_EQ(diags.error_count(), 1) << target;
+  return diags.all().empty() ? "" : diags.all()[0].message;
+}
+
+// A tool or user frame number the controller does not have is refused, never written.
+TEST(VendorBackends, RefuseFrameNumbersTheirControllersDoNotHave) {
+  EXPECT_EQ(frame_refusal("tp", 1, 10), "section 'S1': 'cart01' has user_frame = 10; a FANUC controller has UFRAME[1] .. UFRAME[9]");
+  EXPECT_EQ(frame_refusal("tp", 0, 1), "section 'S1': 'cart01' has tool_frame = 0; a FANUC controller has UTOOL[1] .. UTOOL[10]");
+  EXPECT_EQ(frame_refusal("krl", 1, 33),
+            "section 'S1': 'cart01' has user_frame = 33; a KUKA controller has BASE_DATA[1] .. BASE_DATA[32]");
+  EXPECT_EQ(frame_refusal("krl", 17, 1),
+            "section 'S1': 'cart01' has tool_frame = 17; a KUKA controller has TOOL_DATA[1] .. TOOL_DATA[16]");
+  EXPECT_EQ(frame_refusal("inform", 1, 24),
+            "section 'S1': 'cart01' has user_frame = 24; older Yaskawa controllers have UF#(1) .. UF#(23)");
+  EXPECT_EQ(frame_refusal("inform", 24, 1),
+            "section 'S1': 'cart01' has tool_frame = 24; older Yaskawa controllers have tools 0 .. 23");
+}
+
+// The frame numbers of the robot system are the ones each job selects.
+TEST(VendorBackends, SelectTheSystemsToolAndUserFrame) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.controller.tool_frame = 3;
+  j.controller.user_frame = 7;
+  Diagnostics diags;
+  const auto tp = backend("tp").emit(j, diags, {});
+  const auto krl = backend("krl").emit(j, diags, {});
+  const auto inform = backend("inform").emit(j, diags, {});
+  ASSERT_TRUE(tp && krl && inform);
+  EXPECT_EQ(lines_with(tp->at(0).contents, "UFRAME"),
+            (std::vector<std::string>{"UFRAME[7]=PR[100] ;", "UFRAME_NUM=7 ;"}));
+  EXPECT_EQ(lines_with(tp->at(0).contents, "UTOOL_NUM"), std::vector<std::string>{"UTOOL_NUM=3 ;"});
+  EXPECT_EQ(lines_with(tp->at(0).contents, "UF : 7, UT : 3").size(), 2u + 1u) << "the points and the offset";
+  EXPECT_EQ(lines_with(krl->at(0).contents, "BAS(#"),
+            (std::vector<std::string>{"BAS(#INITMOV,0)", "BAS(#TOOL,3)", "BAS(#BASE,7)", "BAS(#VEL_PTP,20)"}));
+  EXPECT_EQ(lines_with(inform->at(0).contents, "///TOOL"), std::vector<std::string>{"///TOOL 3\r"});
+  EXPECT_EQ(lines_with(inform->at(0).contents, "UF#"),
+            (std::vector<std::string>{"MFRAME UF#(7) PX091 PX092 PX093\r", "IMOV P090 V=30.0 UF#(7)\r"}));
+}
+
+// TP writes what the pendant writes: a negative constant argument in parentheses, and the
+// four spaces before the ';' of a motion, an assignment of a register and nothing else.
+TEST(TpBackend, WritesConstantsAndLineEndsAsThePendantDoes) {
+  const job::Program p = program();
+  Diagnostics diags;
+  const auto files = backend("tp").emit(one_job(p), diags, {});
+  ASSERT_TRUE(files);
+  const std::string& text = files->at(0).contents;
+  EXPECT_EQ(lines_with(text, "CALL "), (std::vector<std::string>{"CALL HOME(1,20) ;", "CALL TOUCH(2,(-1),50.000,10.000,30) ;"}));
+  EXPECT_EQ(lines_with(text, "    ;"),
+            (std::vector<std::string>{"PR[100]=P[4]    ;", "J P[1] 20% FINE    ;", "L P[2] 50mm/sec FINE    ;",
+                                      "L P[3] 30mm/sec FINE INC    ;", "PR[1]=LPOS    ;", "L PR[30] WELD_SPEED FINE    ;",
+                                      "P[2] WELD_SPEED FINE    ;"}));
 }
 
 // The controller generation decides how the arc is switched: R-30iA `Arc Start[schedule]`,
@@ -328,11 +396,11 @@ TEST(InformBackend, WritesPathSpeedsInTheControllersUnit) {
   ASSERT_TRUE(mm_s && cm_min);
   EXPECT_EQ(lines_with(mm_s->at(0).contents, "V="),
             (std::vector<std::string>{"'V= IN MM/S\r", "MOVL C00001 V=50.0 PL=0\r",
-                                      "IMOV P090 V=30.0 BF\r", "MOVL P030 V=2.0 PL=0\r", "MOVC P030 V=2.0\r",
+                                      "IMOV P090 V=30.0 UF#(1)\r", "MOVL P030 V=2.0 PL=0\r", "MOVC P030 V=2.0\r",
                                       "MOVC P001 V=2.0\r", "MOVC C00001 V=2.0\r"}));
   EXPECT_EQ(lines_with(cm_min->at(0).contents, "V="),
             (std::vector<std::string>{"'V= IN CM/MIN\r", "MOVL C00001 V=300.0 PL=0\r",
-                                      "IMOV P090 V=180.0 BF\r", "MOVL P030 V=12.0 PL=0\r", "MOVC P030 V=12.0\r",
+                                      "IMOV P090 V=180.0 UF#(1)\r", "MOVL P030 V=12.0 PL=0\r", "MOVC P030 V=12.0\r",
                                       "MOVC P001 V=12.0\r", "MOVC C00001 V=12.0\r"}));
   EXPECT_EQ(lines_with(cm_min->at(0).contents, "VJ="), std::vector<std::string>{"MOVJ C00000 VJ=20.00 PL=0\r"});
   EXPECT_EQ(lines_with(mm_s->at(0).contents, "VJ="), lines_with(cm_min->at(0).contents, "VJ="));

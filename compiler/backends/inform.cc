@@ -4,6 +4,7 @@
 // controller must have.
 #include "compiler/backends/backend.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -32,9 +33,19 @@ class InformBackend : public Backend {
 constexpr size_t kMaxNameLength = 8;
 // Position variables P000..P127 on a standard controller.
 constexpr int kPositionVariables = 128;
-// The position variable weldc sets for incremental moves, and the integer and double
-// variables it passes to the touch-sensing job (docs/backends.md).
+// The position variables weldc sets: the offset of incremental moves, and the three points
+// that define the user frame (its origin, a point on its x axis, one on its xy plane's +y
+// side). The integer and double variables it passes to the touch-sensing job are in
+// docs/backends.md.
 constexpr int kOffsetVariable = 90;
+constexpr int kFrameVariables[] = {91, 92, 93};
+// How far from the origin the frame's x and xy points are: the farther, the less the µm of a
+// position variable turn the axes (1 µm in 1 m: 0.00006 deg).
+constexpr double kFrameLegMm = 1000;
+// User frames UF#(1..23) and tools 0..23 on older controllers (NX100's job format; DX100 and
+// later have 63 of each): the limits //NAME's 8 characters are held to as well.
+constexpr int kUserFrames = 23;
+constexpr int kTools = 23;
 
 std::string variable(job::Variable v) { return fmt::format("P{:03}", v.number); }
 
@@ -45,13 +56,16 @@ class Writer : public JobWriter {
 
   std::optional<std::string> write() {
     const std::string name = job_name();
+    check_frame_numbers();
+    define_user_frame();
     std::vector<std::string> positions;
     for (size_t i = 0; i < job_.points.size(); ++i) positions.push_back(pulses(static_cast<int>(i)));
     write_instructions(*this);
     if (failed()) return std::nullopt;
 
     std::vector<std::string> out = {"/JOB", fmt::format("//NAME {}", name), "//POS",
-                                    fmt::format("///NPOS {},0,0,0,0,0", job_.points.size()), "///TOOL 0",
+                                    fmt::format("///NPOS {},0,0,0,0,0", job_.points.size()),
+                                    fmt::format("///TOOL {}", job_.controller.tool_frame),
                                     "///POSTYPE PULSE", "///PULSE"};
     out.insert(out.end(), positions.begin(), positions.end());
     out.push_back("//INST");
@@ -85,6 +99,39 @@ class Writer : public JobWriter {
                          kMaxNameLength));
     }
     return name;
+  }
+
+  void check_frame_numbers() {
+    if (user_frame() > kUserFrames) {
+      refuse(fmt::format("'{}' has user_frame = {}; older Yaskawa controllers have UF#(1) .. UF#({})", job_.robot,
+                         user_frame(), kUserFrames));
+    }
+    const int tool = job_.controller.tool_frame;
+    if (tool > kTools) {
+      refuse(fmt::format("'{}' has tool_frame = {}; older Yaskawa controllers have tools 0 .. {}", job_.robot, tool, kTools));
+    }
+  }
+  int user_frame() const { return job_.controller.user_frame; }
+
+  // The user frame n is the section's frame [W], defined by MFRAME from three base-frame
+  // points, so that touches, incremental moves and the found positions mean [W]'s axes.
+  void define_user_frame() {
+    const Frame& w = job_.controller.section_in_base;
+    const Vec3 points[] = {w.p, w * Vec3(kFrameLegMm, 0, 0), w * Vec3(0, kFrameLegMm, 0)};
+    for (int k = 0; k < 3; ++k) set_position(kFrameVariables[k], points[k]);
+    lines_.push_back(fmt::format("MFRAME UF#({}) PX{:03} PX{:03} PX{:03}", user_frame(), kFrameVariables[0], kFrameVariables[1],
+                                 kFrameVariables[2]));
+  }
+  // Position variables are global, and the type one holds (pulses, base frame, robot frame)
+  // is whatever was last put in it, by this job or another: so P`number` is set whole, its
+  // type by GETS (the current position, in the base frame), then its x, y, z (µm) and its
+  // three rotations (0) by SETE.
+  void set_position(int number, const Vec3& mm) {
+    lines_.push_back(fmt::format("GETS PX{:03} $PX001", number));
+    for (int k = 0; k < 6; ++k) {
+      const long value = k < 3 ? std::lround(mm[k] * 1000) : 0;
+      lines_.push_back(fmt::format("SETE P{:03} ({}) {}", number, k + 1, value));
+    }
   }
 
   // The program's name and robot, in the characters a comment may hold (32 of them).
@@ -123,6 +170,9 @@ class Writer : public JobWriter {
     } else if (v.number == kOffsetVariable) {
       refuse(fmt::format("'{}' is P{:03}, which the INFORM back-end sets for incremental moves", job::variable_name(v),
                          kOffsetVariable));
+    } else if (std::find(std::begin(kFrameVariables), std::end(kFrameVariables), v.number) != std::end(kFrameVariables)) {
+      refuse(fmt::format("'{}' is P{:03}, which the INFORM back-end sets to define the user frame", job::variable_name(v),
+                         v.number));
     }
     return variable(v);
   }
@@ -159,15 +209,9 @@ class Writer : public JobWriter {
     last_ = m.target;
   }
   void emit(const job::IMov& m) {
-    // P090 is a global variable: whatever type it holds (a pulse position, another frame) is
-    // the controller's, not this job's. GETS makes it a base-frame position first; then its
-    // x, y, z are the offset (µm) and its rotations nothing.
-    lines_.push_back(fmt::format("GETS PX{:03} $PX001", kOffsetVariable));
-    for (int k = 0; k < 6; ++k) {
-      const long value = k < 3 ? std::lround(m.offset_mm[k] * 1000) : 0;
-      lines_.push_back(fmt::format("SETE P{:03} ({}) {}", kOffsetVariable, k + 1, value));
-    }
-    lines_.push_back(fmt::format("IMOV P{:03} {} BF", kOffsetVariable, speed(m.speed)));
+    // The offset, in the user frame [W].
+    set_position(kOffsetVariable, m.offset_mm);
+    lines_.push_back(fmt::format("IMOV P{:03} {} UF#({})", kOffsetVariable, speed(m.speed), user_frame()));
     last_.reset();
   }
   void emit(const job::Touch& t) {
@@ -178,6 +222,7 @@ class Writer : public JobWriter {
     lines_.push_back(fmt::format("SET D090 {}", std::lround(t.within_mm * 1000)));
     lines_.push_back(fmt::format("SET D091 {}", std::lround(t.speed.value * 10)));
     lines_.push_back(fmt::format("SET I092 {}", t.result.number));
+    lines_.push_back(fmt::format("SET I093 {}", user_frame()));
     lines_.push_back("CALL JOB:WTOUCH");
     last_.reset();
   }

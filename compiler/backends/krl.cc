@@ -21,6 +21,20 @@ class KrlBackend : public Backend {
 
 // KRL names: a letter first, then letters, digits and '_', at most 24.
 constexpr size_t kMaxName = 24;
+// BASE_DATA[1..32] and TOOL_DATA[1..16] on a standard controller.
+constexpr int kBases = 32;
+constexpr int kTools = 16;
+
+// The routines the controller must have (docs/backends.md), as the job declares them: a
+// program calls a routine of another module only through an EXT declaration, unless the
+// routine is GLOBAL, which weldc cannot know.
+struct Routine {
+  const char* name;
+  const char* parameters;
+};
+constexpr Routine kWHome{"WHOME", "INT:IN"}, kWTouch{"WTOUCH", "INT:IN,INT:IN,REAL:IN,REAL:IN,E6POS:OUT"},
+    kWArcOn{"WARC_ON", "INT:IN"}, kWArcOff{"WARC_OFF", "INT:IN"}, kWWeaveOn{"WWEAVE_ON", "INT:IN"}, kWWeaveOff{"WWEAVE_OFF", ""};
+constexpr const Routine* kRoutines[] = {&kWHome, &kWTouch, &kWArcOn, &kWArcOff, &kWWeaveOn, &kWWeaveOff};
 
 class Writer : public JobWriter {
  public:
@@ -28,13 +42,23 @@ class Writer : public JobWriter {
 
   bool write(std::string* src, std::string* dat, std::string* name) {
     *name = program_name();
+    check_frame_numbers();
     write_instructions(*this);
     if (failed()) return false;
 
     *src = fmt::format("&ACCESS RVP\n&REL 1\nDEF {}( )\n", *name);
     *src += fmt::format("  ; {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name,
                         job_.robot, job_.section, job_.block);
+    for (const Routine* r : kRoutines) {
+      if (called_.contains(r)) *src += fmt::format("  EXT {}({})\n", r->name, r->parameters);
+    }
     *src += "  BAS(#INITMOV,0)\n";
+    // The base n is the section's frame [W] (A, B, C: rotations about z, y, x, as XyzZyx's rz,
+    // ry, rx), so that touches, LIN_REL #BASE and $POS_ACT mean [W]'s axes; the tool is the torch.
+    const XyzZyx w = xyz_zyx_of(job_.controller.section_in_base);
+    *src += fmt::format("  BASE_DATA[{}]={{X {},Y {},Z {},A {},B {},C {}}}\n", base(), fixed(w.x, 3), fixed(w.y, 3),
+                        fixed(w.z, 3), fixed(to_deg(w.rz), 4), fixed(to_deg(w.ry), 4), fixed(to_deg(w.rx), 4));
+    *src += fmt::format("  BAS(#TOOL,{})\n  BAS(#BASE,{})\n", job_.controller.tool_frame, base());
     for (const std::string& l : lines_) *src += fmt::format("  {}\n", l);
     *src += "END\n";
 
@@ -52,6 +76,24 @@ class Writer : public JobWriter {
 
  private:
   friend class JobWriter;  // write_instructions calls emit
+
+  int base() const { return job_.controller.user_frame; }
+  void check_frame_numbers() {
+    if (base() > kBases) {
+      refuse(fmt::format("'{}' has user_frame = {}; a KUKA controller has BASE_DATA[1] .. BASE_DATA[{}]", job_.robot, base(),
+                         kBases));
+    }
+    const int tool = job_.controller.tool_frame;
+    if (tool < 1 || tool > kTools) {
+      refuse(fmt::format("'{}' has tool_frame = {}; a KUKA controller has TOOL_DATA[1] .. TOOL_DATA[{}]", job_.robot, tool,
+                         kTools));
+    }
+  }
+  // A call of one of the routines the controller must have.
+  void call(const Routine& routine, const std::string& arguments) {
+    called_.insert(&routine);
+    lines_.push_back(fmt::format("{}({})", routine.name, arguments));
+  }
 
   std::string program_name() {
     const std::string name = controller_name(job_.section, false);
@@ -89,7 +131,7 @@ class Writer : public JobWriter {
     return " C_DIS";
   }
 
-  void emit(const job::Home& h) { lines_.push_back(fmt::format("WHOME({})", h.number)); }
+  void emit(const job::Home& h) { call(kWHome, std::to_string(h.number)); }
   void emit(const job::MoveJ& m) {
     if (m.speed.percent) {
       lines_.push_back(fmt::format("BAS(#VEL_PTP,{})", fixed(m.speed.value * 100, 0)));
@@ -101,17 +143,17 @@ class Writer : public JobWriter {
     lines_.push_back(fmt::format("PTP {}{}", target(m.target), zone));
   }
   void emit(const job::MoveL& m) {
-    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    if (m.weave) call(kWWeaveOn, std::to_string(condition_number()));
     path_speed(m.speed.value);
     const std::string zone = approximation(m.pl);
     lines_.push_back(fmt::format("LIN {}{}", target(m.target), zone));
-    if (m.weave) lines_.push_back("WWEAVE_OFF()");
+    if (m.weave) call(kWWeaveOff, "");
   }
   void emit(const job::MoveC& m) {
-    if (m.weave) lines_.push_back(fmt::format("WWEAVE_ON({})", condition_number()));
+    if (m.weave) call(kWWeaveOn, std::to_string(condition_number()));
     path_speed(m.speed.value);
     lines_.push_back(fmt::format("CIRC {},{}", target(m.via), target(m.target)));
-    if (m.weave) lines_.push_back("WWEAVE_OFF()");
+    if (m.weave) call(kWWeaveOff, "");
   }
   void emit(const job::IMov& m) {
     path_speed(m.speed.value);
@@ -119,13 +161,15 @@ class Writer : public JobWriter {
                                  fixed(m.offset_mm.z(), 3)));
   }
   void emit(const job::Touch& t) {
-    lines_.push_back(fmt::format("WTOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed(t.within_mm, 1),
-                                 fixed(t.speed.value, 1), variable(t.result)));
+    // It searches along the axis of the active base, [W].
+    call(kWTouch, fmt::format("{},{},{},{},{}", t.axis + 1, t.sign, fixed(t.within_mm, 1), fixed(t.speed.value, 1),
+                              variable(t.result)));
   }
   void emit(const job::GetP& g) { lines_.push_back(fmt::format("{}=$POS_ACT", variable(g.result))); }
-  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("WARC_ON({})", condition_number())); }
-  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("WARC_OFF({})", a.end)); }
+  void emit(const job::ArcOn&) { call(kWArcOn, std::to_string(condition_number())); }
+  void emit(const job::ArcOff& a) { call(kWArcOff, std::to_string(a.end)); }
 
+  std::set<const Routine*> called_;
   std::set<int> positions_;  // P variables, declared as E6POS
   std::vector<std::string> lines_;
   double cp_speed_ = -1, apo_ = -1;

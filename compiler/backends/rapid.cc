@@ -26,6 +26,11 @@ constexpr size_t kMaxIdentifier = 32;
 // PL n as the predefined zone data nearest to it (PL 0 is fine).
 constexpr const char* kZones[] = {"fine", "z5", "z10", "z15", "z20", "z30", "z40", "z50", "z60"};
 constexpr const char* kTool = "tWeld";
+// The work object every Cartesian datum of the module is in: the section's frame [W]
+// (LOCAL, so that each section's module in a task has its own).
+constexpr const char* kWObj = "wSection";
+// A robtarget's or a Cartesian move's tool and work object: kTool and kWObj.
+constexpr const char* kToolAndWObj = "tWeld\\WObj:=wSection";
 
 class Writer : public JobWriter {
  public:
@@ -47,6 +52,7 @@ class Writer : public JobWriter {
       out += fmt::format("  LOCAL CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);
     }
     for (const int p : robtargets_) out += fmt::format("  LOCAL VAR robtarget p{};\n", job::variable_name({p}));
+    out += work_object();
     for (const auto& [mm_s, name] : speeds_) {
       out += fmt::format("  LOCAL CONST speeddata {} := [{},500,5000,1000];\n", name, fixed(mm_s, 1));
     }
@@ -58,6 +64,17 @@ class Writer : public JobWriter {
 
  private:
   friend class JobWriter;  // write_instructions calls emit
+
+  // [W] in the robot's base frame, as the user frame of the work object (the world frame is
+  // the base frame, the controller's default); the object frame is the user frame itself.
+  std::string work_object() const {
+    const Frame& w = job_.controller.section_in_base;
+    Eigen::Quaterniond q(w.R);
+    if (q.w() < 0) q.coeffs() = -q.coeffs();  // the same rotation; RAPID writes q1 >= 0
+    return fmt::format("  LOCAL PERS wobjdata {} := [FALSE,TRUE,\"\",[[{},{},{}],[{},{},{},{}]],[[0,0,0],[1,0,0,0]]];\n", kWObj,
+                       fixed(w.p.x(), 3), fixed(w.p.y(), 3), fixed(w.p.z(), 3), fixed(q.w(), 9), fixed(q.x(), 9),
+                       fixed(q.y(), 9), fixed(q.z(), 9));
+  }
 
   std::string module_name() {
     const std::string name = controller_name(job_.section, false);
@@ -82,7 +99,7 @@ class Writer : public JobWriter {
   // A teaching point as the robtarget its joints give on the controller; a P variable as is.
   std::string target(const job::Target& t) {
     if (const job::Variable* v = std::get_if<job::Variable>(&t)) return variable(*v);
-    return fmt::format("CalcRobT(j{},{})", job::target_name(*job_.program, t), kTool);
+    return fmt::format("CalcRobT(j{},{})", job::target_name(*job_.program, t), kToolAndWObj);
   }
   std::string variable(job::Variable v) {
     robtargets_.insert(v.number);
@@ -113,40 +130,44 @@ class Writer : public JobWriter {
     if (current().arc) {
       const int n = condition_number();
       weld_move(fmt::format("ArcL {},v10,seam{},weld{}{},fine,{};", target(m.target), n, n,
-                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kToolAndWObj));
       return;
     }
-    lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(m.speed), zone(m.pl), kTool));
+    lines_.push_back(fmt::format("MoveL {},{},{},{};", target(m.target), speed(m.speed), zone(m.pl), kToolAndWObj));
   }
   void emit(const job::MoveC& m) {
     if (current().arc) {
       const int n = condition_number();
       weld_move(fmt::format("ArcC {},{},v10,seam{},weld{}{},fine,{};", target(m.via), target(m.target), n, n,
-                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kTool));
+                            m.weave ? fmt::format("\\Weave:=weave{}", n) : "", kToolAndWObj));
       return;
     }
-    lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(m.speed), kTool));
+    lines_.push_back(fmt::format("MoveC {},{},{},fine,{};", target(m.via), target(m.target), speed(m.speed), kToolAndWObj));
   }
   void emit(const job::IMov& m) {
-    lines_.push_back(fmt::format("MoveL Offs(CRobT(\\Tool:={}),{},{},{}),{},fine,{};", kTool, fixed(m.offset_mm.x(), 3),
-                                 fixed(m.offset_mm.y(), 3), fixed(m.offset_mm.z(), 3), speed(m.speed), kTool));
+    // Offs adds the offset in the robtarget's frame: the work object's, [W].
+    lines_.push_back(fmt::format("MoveL Offs({},{},{},{}),{},fine,{};", current_position(), fixed(m.offset_mm.x(), 3),
+                                 fixed(m.offset_mm.y(), 3), fixed(m.offset_mm.z(), 3), speed(m.speed), kToolAndWObj));
   }
   void emit(const job::Touch& t) {
-    lines_.push_back(fmt::format("WTouch {},{},{},{},{};", t.axis + 1, t.sign, fixed(t.within_mm, 1),
-                                 fixed(t.speed.value, 1), variable(t.result)));
+    // The routine searches along the axis of the work object it is given.
+    lines_.push_back(fmt::format("WTouch {},{},{},{},{},{};", t.axis + 1, t.sign, fixed(t.within_mm, 1),
+                                 fixed(t.speed.value, 1), variable(t.result), kWObj));
   }
-  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := CRobT(\\Tool:={});", variable(g.result), kTool)); }
+  void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} := {};", variable(g.result), current_position())); }
+  // Where the torch is, in the work object.
+  static std::string current_position() { return fmt::format("CRobT(\\Tool:={}\\WObj:={})", kTool, kWObj); }
   void emit(const job::ArcOn&) {
     const int n = condition_number();
     // The arc starts where the torch is.
-    lines_.push_back(fmt::format("ArcLStart CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
+    lines_.push_back(fmt::format("ArcLStart {},v10,seam{},weld{},fine,{};", current_position(), n, n, kToolAndWObj));
     last_weld_ = -1;
   }
   void emit(const job::ArcOff&) {
     // The last weld move ends the arc: ArcL becomes ArcLEnd, ArcC ArcCEnd.
     if (last_weld_ < 0) {
       const int n = condition_number();
-      lines_.push_back(fmt::format("ArcLEnd CRobT(\\Tool:={}),v10,seam{},weld{},fine,{};", kTool, n, n, kTool));
+      lines_.push_back(fmt::format("ArcLEnd {},v10,seam{},weld{},fine,{};", current_position(), n, n, kToolAndWObj));
     } else {
       std::string& l = lines_[last_weld_];
       l.insert(l.find(' '), "End");

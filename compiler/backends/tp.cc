@@ -4,6 +4,7 @@
 // what the controller must have.
 #include "compiler/backends/backend.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -34,8 +35,13 @@ constexpr size_t kCommentLength = 16;
 
 // R-30iB program names: a letter first, then letters, digits and '_', at most 36.
 constexpr size_t kMaxNameLength = 36;
-// Position registers PR[1..100] on a standard controller hold the touched positions.
+// Position registers PR[1..100] on a standard controller hold the touched positions; the last
+// carries the user frame's values into UFRAME[n], which only a register can set.
 constexpr int kPositionRegisters = 100;
+constexpr int kFrameRegister = kPositionRegisters;
+// UFRAME[1..9] and UTOOL[1..10] on a controller without the extended frames option.
+constexpr int kUserFrames = 9;
+constexpr int kTools = 10;
 
 std::string fixed3(double v) { return fixed(v, 3); }
 
@@ -50,8 +56,13 @@ class Writer : public JobWriter {
 
   std::optional<std::string> write(std::string* program) {
     *program = program_name();
-    line("UFRAME_NUM=0");
-    line("UTOOL_NUM=1");
+    check_frame_numbers();
+    // The user frame n is the section's frame [W]: set from the frame's position (the last of
+    // /POS) through PR[100], then selected, so that touches, offsets and LPOS mean [W]'s axes.
+    assign(fmt::format("PR[{}]=P[{}]", kFrameRegister, frame_position()));
+    line(fmt::format("UFRAME[{}]=PR[{}]", user_frame(), kFrameRegister));
+    line(fmt::format("UFRAME_NUM={}", user_frame()));
+    line(fmt::format("UTOOL_NUM={}", job_.controller.tool_frame));
     write_instructions(*this);
     if (failed()) return std::nullopt;
 
@@ -71,18 +82,18 @@ class Writer : public JobWriter {
     out += "/POS\n";
     for (size_t i = 0; i < job_.points.size(); ++i) {
       const Joints q = round_for_tip(job_.points[i], kThousandthDegrees, job_.controller.limits);
-      out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\tUF : 0, UT : 1,\n", i + 1, job_.points[i].name);
+      out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\t{},\n", i + 1, job_.points[i].name, frames());
       out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", fixed3(to_deg(q[0])), fixed3(to_deg(q[1])),
                          fixed3(to_deg(q[2])));
       out += fmt::format("\tJ4= {:>10} deg,\tJ5= {:>10} deg,\tJ6= {:>10} deg\n}};\n", fixed3(to_deg(q[3])), fixed3(to_deg(q[4])),
                          fixed3(to_deg(q[5])));
     }
     for (size_t k = 0; k < offsets_.size(); ++k) {
-      const Eigen::Vector3d& d = offsets_[k];
-      out += fmt::format("P[{}]{{\n   GP1:\n\tUF : 0, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n", job_.points.size() + k + 1);
-      out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", fixed3(d.x()), fixed3(d.y()), fixed3(d.z()));
-      out += "\tW =      0.000 deg,\tP =      0.000 deg,\tR =      0.000 deg\n};\n";
+      out += cartesian(job_.points.size() + k + 1, frames(), {offsets_[k].x(), offsets_[k].y(), offsets_[k].z(), 0, 0, 0});
     }
+    // The user frame's values, in the world frame (UF 0): [W] in the robot's base frame.
+    out += cartesian(frame_position(), fmt::format("UF : 0, UT : {}", job_.controller.tool_frame),
+                     xyz_zyx_of(job_.controller.section_in_base));
     out += "/END\n";
     return out;
   }
@@ -107,8 +118,46 @@ class Writer : public JobWriter {
     return job_.program->name.substr(0, kCommentLength - robot.size() - 1) + " " + robot;
   }
 
+  // Every frame number the job names within the controller's.
+  void check_frame_numbers() {
+    if (user_frame() > kUserFrames) {
+      refuse(fmt::format("'{}' has user_frame = {}; a FANUC controller has UFRAME[1] .. UFRAME[{}]", job_.robot, user_frame(),
+                         kUserFrames));
+    }
+    const int tool = job_.controller.tool_frame;
+    if (tool < 1 || tool > kTools) {
+      refuse(fmt::format("'{}' has tool_frame = {}; a FANUC controller has UTOOL[1] .. UTOOL[{}]", job_.robot, tool, kTools));
+    }
+  }
+  int user_frame() const { return job_.controller.user_frame; }
+  std::string frames() const { return fmt::format("UF : {}, UT : {}", user_frame(), job_.controller.tool_frame); }
+  // The position after the teaching points and the incremental moves' offsets (one each):
+  // the user frame's values.
+  size_t frame_position() const {
+    const auto offsets = std::count_if(job_.program->body.begin(), job_.program->body.end(),
+                                       [](const job::Instruction& in) { return std::holds_alternative<job::IMov>(in.op); });
+    return job_.points.size() + static_cast<size_t>(offsets) + 1;
+  }
+
+  // A Cartesian position of /POS: x, y, z in mm, w, p, r (fixed-axis rotations about x, y, z,
+  // as XyzZyx's rx, ry, rz) in degrees.
+  static std::string cartesian(size_t number, const std::string& frames, const XyzZyx& pose) {
+    std::string out = fmt::format("P[{}]{{\n   GP1:\n\t{},\t\tCONFIG : 'N U T, 0, 0, 0',\n", number, frames);
+    out += fmt::format("\tX = {:>10}  mm,\tY = {:>10}  mm,\tZ = {:>10}  mm,\n", fixed3(pose.x), fixed3(pose.y), fixed3(pose.z));
+    out += fmt::format("\tW = {:>10} deg,\tP = {:>10} deg,\tR = {:>10} deg\n}};\n", fixed3(to_deg(pose.rx)),
+                       fixed3(to_deg(pose.ry)), fixed3(to_deg(pose.rz)));
+    return out;
+  }
+
+  // The pendant writes an instruction's end one of two ways: a motion, a register assignment
+  // and a call without arguments end in four spaces before the ';' (where options would go),
+  // every other instruction in one. Exported programs show both; a controller loads either.
   void line(const std::string& text) { lines_.push_back(fmt::format("  {} ;", text)); }
-  void move(char kind, const std::string& text) { lines_.push_back(fmt::format("{} {} ;", kind, text)); }
+  void assign(const std::string& text) { lines_.push_back(fmt::format("  {}    ;", text)); }
+  void move(char kind, const std::string& text) { lines_.push_back(fmt::format("{} {}    ;", kind, text)); }
+  // A call's argument as the pendant writes a constant: a negative one in parentheses.
+  static std::string argument(const std::string& value) { return value.starts_with('-') ? "(" + value + ")" : value; }
+  static std::string argument(int value) { return argument(std::to_string(value)); }
 
   // P[n] for a teaching point, PR[n] for a P variable.
   std::string position(const job::Target& t) {
@@ -119,6 +168,9 @@ class Writer : public JobWriter {
     if (v.number < 1 || v.number > kPositionRegisters) {
       refuse(fmt::format("'{}' needs position register PR[{}]; a FANUC controller has PR[1] .. PR[{}]", job::variable_name(v),
                          v.number, kPositionRegisters));
+    } else if (v.number == kFrameRegister) {
+      refuse(fmt::format("'{}' is PR[{}], which the TP back-end sets to define the user frame", job::variable_name(v),
+                         kFrameRegister));
     }
     return fmt::format("PR[{}]", v.number);
   }
@@ -150,7 +202,7 @@ class Writer : public JobWriter {
                          h.number, h.speed.value));
       return;
     }
-    line(fmt::format("CALL HOME({},{})", h.number, whole(h.speed.value * 100, "", h.speed)));
+    line(fmt::format("CALL HOME({},{})", argument(h.number), argument(whole(h.speed.value * 100, "", h.speed))));
   }
   void emit(const job::MoveJ& m) { move('J', fmt::format("{} {} {}", position(m.target), speed(m.speed), termination(m.pl))); }
   void emit(const job::MoveL& m) {
@@ -161,7 +213,7 @@ class Writer : public JobWriter {
   void emit(const job::MoveC& m) {
     if (m.weave) line(fmt::format("Weave Sine[{}]", schedule()));
     // One numbered line, continued on the next: C via, then the end point and speed.
-    lines_.push_back(fmt::format("C {}\n    :  {} {} FINE ;", position(m.via), position(m.target),
+    lines_.push_back(fmt::format("C {}    \n    :  {} {} FINE    ;", position(m.via), position(m.target),
                                  m.weave ? "WELD_SPEED" : speed(m.speed)));
     if (m.weave) line("Weave End");
   }
@@ -171,12 +223,12 @@ class Writer : public JobWriter {
   }
   void emit(const job::Touch& t) {
     // The touch-sensing program the controller must have (docs/backends.md): it searches
-    // along the axis and leaves the found position in the register.
+    // along the axis of the active user frame and leaves the found position in the register.
     register_of(t.result);
-    line(fmt::format("CALL TOUCH({},{},{},{},{})", t.axis + 1, t.sign, fixed3(t.within_mm), fixed3(t.speed.value),
-                     t.result.number));
+    line(fmt::format("CALL TOUCH({},{},{},{},{})", argument(t.axis + 1), argument(t.sign), argument(fixed3(t.within_mm)),
+                     argument(fixed3(t.speed.value)), argument(t.result.number)));
   }
-  void emit(const job::GetP& g) { line(fmt::format("{}=LPOS", register_of(g.result))); }
+  void emit(const job::GetP& g) { assign(fmt::format("{}=LPOS", register_of(g.result))); }
   // R-30iB: the condition is the weld procedure, its schedule 1 the weld, `end` the crater's.
   void emit(const job::ArcOn&) {
     welds_ = true;

@@ -149,6 +149,13 @@ struct Controller {
   std::array<JointRange, kAxes> limits{};         // joint ranges, rad
   std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
   double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
+  int tool_frame = 1;  // the controller's tool that holds the torch
+  // The user frame a job defines as the section's frame [W] and runs its touches, incremental
+  // moves and stored positions in: its number, and [W] in the robot's base frame [R] (the
+  // inverse of the calibrated base W_T_R). A back-end writes it as its controller defines a
+  // frame, so that a direction along [W]'s axes is one along the frame's (docs/backends.md).
+  int user_frame = 1;
+  Frame section_in_base;
 };
 
 // What the path simulation of a job found (compiler/lower/simulate_job.h).

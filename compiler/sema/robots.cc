@@ -1,6 +1,7 @@
 #include "compiler/sema/robots.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <Eigen/Eigenvalues>
@@ -76,7 +77,7 @@ class RobotReader {
     read_homes(out);
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
-                         "max_touch_speed", "touched", "accuracy_tolerance"},
+                         "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame"},
                         fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
@@ -87,6 +88,8 @@ class RobotReader {
     read_speed_limit(properties.get("max_tip_speed"), "max_tip_speed", system.motion.max_tip_speed_mm_s);
     read_speed_limit(properties.get("max_touch_speed"), "max_touch_speed", system.motion.max_touch_speed_mm_s);
     read_uncertainty(properties.get("touched"), model, system);
+    read_frame_number(properties.get("tool_frame"), "tool_frame", 0, system.controller.tool_frame);
+    read_frame_number(properties.get("user_frame"), "user_frame", 1, system.controller.user_frame);
     if (const ast::Field* f = properties.get("accuracy_tolerance"); f && f->value) {
       const auto v = eval_.quantity(*f->value, kLength, "'accuracy_tolerance'");
       if (v && *v <= 0) diags_.error(DiagId::E0303, f->value->span, "'accuracy_tolerance' must be above 0 mm");
@@ -405,6 +408,19 @@ class RobotReader {
     } else if (v) {
       into = *v;
     }
+  }
+
+  // A tool or user frame number: a whole number, `least` or more (user frame 0 is the
+  // controller's world, which no job may redefine). Each back-end checks its controller's range.
+  void read_frame_number(const ast::Field* f, const char* name, int least, int& into) {
+    if (f == nullptr || !f->value) return;
+    const auto v = eval_.quantity(*f->value, Dimension::none(), fmt::format("'{}'", name));
+    if (!v) return;
+    if (*v != std::floor(*v) || *v < least || *v > 999) {
+      diags_.error(DiagId::E0303, f->value->span, fmt::format("'{}' must be a whole number from {} to 999", name, least));
+      return;
+    }
+    into = static_cast<int>(*v);
   }
 
   void read_speed_limit(const ast::Field* f, const char* name, double& into) {

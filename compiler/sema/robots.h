@@ -20,6 +20,10 @@ struct ControllerSettings {
   // How far the joints as a back-end writes them (rounded to its format) may put the tip
   // from the target before weldc warns.
   double tip_tolerance_mm = 0.05;
+  // The controller's tool that holds the torch (`tool_frame`), and the user frame a job sets
+  // to the section's frame [W] and runs its touches and offsets in (`user_frame`).
+  int tool_frame = 1;
+  int user_frame = 1;
 };
 
 // How fast its programs may move it: what `weldc lint` holds their speeds to.

@@ -111,5 +111,20 @@ TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
   EXPECT_EQ(mini6->motion.max_touch_speed_mm_s, 50);
 }
 
+// The controller's frame numbers a system's jobs use: its own, else tool 1 and user frame 1.
+TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_search_path());
+  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_frames.weld");
+  const auto framed = robot_system(ws, *ws.robot("framed").decl);
+  ASSERT_TRUE(framed) << render_text(diags, ws.sources());
+  EXPECT_EQ(framed->controller.tool_frame, 3);
+  EXPECT_EQ(framed->controller.user_frame, 5);
+  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  ASSERT_TRUE(mini6);
+  EXPECT_EQ(mini6->controller.tool_frame, 1);
+  EXPECT_EQ(mini6->controller.user_frame, 1);
+}
+
 }  // namespace
 }  // namespace weldc

@@ -7,7 +7,7 @@ CREATE		= DATE 00-01-01  TIME 00:00:00;
 MODIFIED	= DATE 00-01-01  TIME 00:00:00;
 FILE_NAME	= ;
 VERSION		= 0;
-LINE_COUNT	= 26;
+LINE_COUNT	= 28;
 MEMORY_SIZE	= 0;
 PROTECT		= READ_WRITE;
 TCD:  STACK_SIZE	= 0,
@@ -22,85 +22,93 @@ CONTROL_CODE	= 00000000 00000000;
   ARC : TRUE ;
   ARC Welding Equipment : 1,*,*,*,*;
 /MN
-   1:  UFRAME_NUM=0 ;
-   2:  UTOOL_NUM=1 ;
-   3:  CALL HOME(1,20) ;
-   4:J P[1] 20% FINE ;
-   5:L P[2] 100mm/sec FINE ;
-   6:L P[3] 50mm/sec FINE ;
-   7:  CALL TOUCH(2,-1,50.000,10.000,30) ;
-   8:L P[6] 30mm/sec FINE INC ;
-   9:  CALL TOUCH(1,1,50.000,10.000,31) ;
-  10:L P[7] 30mm/sec FINE INC ;
-  11:  PR[1]=LPOS ;
-  12:L P[4] 50mm/sec FINE ;
-  13:  CALL TOUCH(2,-1,50.000,10.000,32) ;
-  14:L P[8] 30mm/sec FINE INC ;
-  15:  CALL TOUCH(1,1,50.000,10.000,33) ;
-  16:L P[9] 30mm/sec FINE INC ;
-  17:  PR[2]=LPOS ;
-  18:L PR[1] 50mm/sec FINE ;
-  19:  Arc Start[12] ;
-  20:  Weave Sine[12] ;
-  21:L PR[2] WELD_SPEED FINE ;
-  22:  Weave End ;
-  23:  Arc End[2] ;
-  24:L P[5] 50mm/sec FINE ;
-  25:J P[1] 20% FINE ;
-  26:  CALL HOME(1,20) ;
+   1:  PR[100]=P[10]    ;
+   2:  UFRAME[1]=PR[100] ;
+   3:  UFRAME_NUM=1 ;
+   4:  UTOOL_NUM=1 ;
+   5:  CALL HOME(1,20) ;
+   6:J P[1] 20% FINE    ;
+   7:L P[2] 100mm/sec FINE    ;
+   8:L P[3] 50mm/sec FINE    ;
+   9:  CALL TOUCH(2,(-1),50.000,10.000,30) ;
+  10:L P[6] 30mm/sec FINE INC    ;
+  11:  CALL TOUCH(1,1,50.000,10.000,31) ;
+  12:L P[7] 30mm/sec FINE INC    ;
+  13:  PR[1]=LPOS    ;
+  14:L P[4] 50mm/sec FINE    ;
+  15:  CALL TOUCH(2,(-1),50.000,10.000,32) ;
+  16:L P[8] 30mm/sec FINE INC    ;
+  17:  CALL TOUCH(1,1,50.000,10.000,33) ;
+  18:L P[9] 30mm/sec FINE INC    ;
+  19:  PR[2]=LPOS    ;
+  20:L PR[1] 50mm/sec FINE    ;
+  21:  Arc Start[12] ;
+  22:  Weave Sine[12] ;
+  23:L PR[2] WELD_SPEED FINE    ;
+  24:  Weave End ;
+  25:  Arc End[2] ;
+  26:L P[5] 50mm/sec FINE    ;
+  27:J P[1] 20% FINE    ;
+  28:  CALL HOME(1,20) ;
 /POS
 P[1:"T00"]{
    GP1:
-	UF : 0, UT : 1,
+	UF : 1, UT : 1,
 	J1=      0.000 deg,	J2=    -28.840 deg,	J3=     62.090 deg,
 	J4=      0.000 deg,	J5=    -96.250 deg,	J6=      0.000 deg
 };
 P[2:"T01"]{
    GP1:
-	UF : 0, UT : 1,
+	UF : 1, UT : 1,
 	J1=    -76.353 deg,	J2=      7.643 deg,	J3=     33.657 deg,
 	J4=    -94.087 deg,	J5=    -46.982 deg,	J6=    -47.023 deg
 };
 P[3:"T02"]{
    GP1:
-	UF : 0, UT : 1,
+	UF : 1, UT : 1,
 	J1=    -15.119 deg,	J2=     11.435 deg,	J3=     13.708 deg,
 	J4=    -53.043 deg,	J5=    -75.110 deg,	J6=    -22.123 deg
 };
 P[4:"T03"]{
    GP1:
-	UF : 0, UT : 1,
+	UF : 1, UT : 1,
 	J1=    -15.755 deg,	J2=    -19.917 deg,	J3=     42.589 deg,
 	J4=    -53.863 deg,	J5=    -73.157 deg,	J6=    -20.431 deg
 };
 P[5:"T04"]{
    GP1:
-	UF : 0, UT : 1,
+	UF : 1, UT : 1,
 	J1=    -77.918 deg,	J2=    -21.069 deg,	J3=     59.386 deg,
 	J4=    -97.920 deg,	J5=    -46.039 deg,	J6=    -42.722 deg
 };
 P[6]{
    GP1:
-	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[7]{
    GP1:
-	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =    -10.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[8]{
    GP1:
-	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      0.000  mm,	Y =     10.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
 };
 P[9]{
    GP1:
-	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =    -10.000  mm,	Y =      0.000  mm,	Z =      0.000  mm,
 	W =      0.000 deg,	P =      0.000 deg,	R =      0.000 deg
+};
+P[10]{
+   GP1:
+	UF : 0, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =    809.445  mm,	Y =   -424.673  mm,	Z =   -358.882  mm,
+	W =      1.258 deg,	P =      0.271 deg,	R =     90.369 deg
 };
 /END

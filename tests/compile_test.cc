@@ -680,6 +680,13 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
       }
       if (section == "/MN") {
         for (size_t at = line.find(" P["); at != std::string::npos; at = line.find(" P[", at + 1)) used.insert(std::stoi(line.substr(at + 3)));
+        // As the pendant writes them: no bare negative constant in a call, four spaces before
+        // a motion's ';'.
+        if (line.find("CALL ") != std::string::npos) {
+          for (size_t at = line.find('-'); at != std::string::npos; at = line.find('-', at + 1)) EXPECT_EQ(line[at - 1], '(') << line;
+        }
+        const char instruction = line.size() > line.find(':') + 1 ? line[line.find(':') + 1] : ' ';
+        if (instruction == 'J' || instruction == 'L') EXPECT_TRUE(line.ends_with("    ;")) << line;
       }
       if (section == "/POS" && line.starts_with("P[")) {
         current = std::stoi(line.substr(2));
@@ -760,6 +767,8 @@ TEST(CompileTargets, InformJobsAreWellFormedAndCarryTheIndexJointsAsPulses) {
     EXPECT_EQ(lines[7 + n], "//INST");
     EXPECT_TRUE(lines[8 + n].starts_with("///DATE "));
     EXPECT_TRUE(lines[9 + n].starts_with("///COMM "));
+    EXPECT_LE(lines[9 + n].size(), std::string("///COMM ").size() + 32) << "a job comment holds 32 characters";
+    EXPECT_EQ(lines[4], "///TOOL 1") << "the systems' tool_frame";
     EXPECT_EQ(lines[10 + n], "///ATTR SC,RW");
     EXPECT_EQ(lines[11 + n], "///GROUP1 RB1");
     EXPECT_EQ(lines[12 + n], "NOP");
@@ -858,7 +867,19 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
     EXPECT_TRUE(dat.starts_with("&ACCESS RVP\n&REL 1\nDEFDAT " + name + "\n"));
     EXPECT_TRUE(dat.ends_with("\nENDDAT\n"));
     std::istringstream in(src);
+    std::set<std::string> declared_routines;
+    bool tool = false, base = false;
     for (std::string line; std::getline(in, line);) {
+      line = line.substr(line.find_first_not_of(' '));
+      if (line.starts_with("EXT ")) declared_routines.insert(line.substr(4, line.find('(') - 4));
+      if (line == "BAS(#TOOL,1)") tool = true;
+      if (line == "BAS(#BASE,1)") base = true;
+      // Every motion runs with the torch's tool and the base [W] selected; every routine it
+      // calls is declared.
+      if (line.starts_with("PTP ") || line.starts_with("LIN") || line.starts_with("CIRC ")) EXPECT_TRUE(tool && base) << line;
+      if (line.starts_with("W") && line.find('(') != std::string::npos) {
+        EXPECT_TRUE(declared_routines.count(line.substr(0, line.find('(')))) << "no EXT for " << line;
+      }
       for (size_t at = line.find('X'); at != std::string::npos; at = line.find('X', at + 1)) {
         if (at + 1 >= line.size() || (line[at + 1] != 'T' && line[at + 1] != 'P')) continue;
         if (at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_')) continue;

@@ -23,8 +23,13 @@ target_link_libraries(weldc_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE fcl)
 if(WELDC_SANITIZE OR WELDC_FUZZ)
   # Eigen's numerics lean on inlining: instrumented at -O1 (the rest of that build's level), the
   # calibration tests ran 17 times slower than released (197 s against 11.7 s for one). The
-  # runtime alone is built at -O2 there; the sanitizers check it all the same.
-  target_compile_options(weldc_runtime PRIVATE -O2)
+  # runtime alone is built at -O2 there. And UndefinedBehaviorSanitizer's checks of every
+  # pointer's alignment, nullness and object size kept Eigen's expression templates from being
+  # inlined at all: with them a calibration test ran 35 times slower than released, without them
+  # about 7 (11.2 s, 1.8 s and 0.25 s at -O1). AddressSanitizer checks those same accesses
+  # against their objects, and every other check of UndefinedBehaviorSanitizer (overflow,
+  # shifts, conversions, bounds, enums) stays on.
+  target_compile_options(weldc_runtime PRIVATE -O2 -fno-sanitize=alignment,null,object-size)
 endif()
 if(WELDC_FUZZ)
   # The fuzzer is after the language, not the kinematics: the runtime gets no coverage

@@ -7,6 +7,7 @@
 #include <fmt/ostream.h>
 
 #include "compiler/build/build.h"
+#include "compiler/calibrate/acceptance.h"
 #include "compiler/calibrate/measurements.h"
 #include "compiler/calibrate/touch_plan.h"
 #include "compiler/driver/calibrate.h"
@@ -14,6 +15,9 @@
 
 namespace weldc {
 namespace {
+
+// The noise a simulation's calibration is judged against when the touches have none.
+constexpr double kLeastStatedNoiseMm = 0.01;
 
 // The reference jig, or the one --jig gives.
 std::optional<std::vector<JigFace>> jig_of(const CalibrateOptions& o, Workspace& ws) {
@@ -38,6 +42,33 @@ int run_calibrate_simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk,
     diags.warning(DiagId::W0711, {}, fmt::format("only {} of {} touches could be made: the jig's faces are out of reach "
                                                  "in many postures", touches.size(), o.touches));
   }
+  // What a calibration from them would give: the plan a technician wants. Worked out before the
+  // table is written, since one that makes the tip worse than the nominal model, or that is no
+  // calibration at all, says the simulation went wrong: nothing is written then.
+  const auto nominal = robot_model(ws, truth->model);
+  if (!nominal) {
+    err << render_text(diags, ws.sources());
+    return 1;
+  }
+  const CalibrationResult r = calibrate(*nominal, touches);
+  const TipError before = tip_error(kinematics, Kinematics(*nominal), 300, o.seed + 1);
+  const TipError after = tip_error(kinematics, Kinematics(r.model), 300, o.seed + 1);
+  // Noise-free touches still leave residuals of the solver's tolerance.
+  const auto refused = not_a_calibration(r, std::max(o.noise_mm, kLeastStatedNoiseMm));
+  if (refused || !(after.rms_mm <= before.rms_mm)) {
+    Diagnostic& d = diags.error(
+        DiagId::E0712, {},
+        fmt::format("a calibration of '{}' from {} simulated touches of '{}' would not be one: {}", truth->model, touches.size(),
+                    truth->robot.name,
+                    refused ? refused->why
+                            : fmt::format("its tip error over the working region, {:.3f} mm RMS, is above the nominal "
+                                          "model's {:.3f} mm",
+                                          after.rms_mm, before.rms_mm)));
+    d.notes.push_back(fmt::format("no measurement table was written to {}", o.output));
+    d.help = "check that the system is a calibration of the model, and that the jig's faces are where the robot reaches";
+    err << render_text(diags, ws.sources());
+    return 1;
+  }
   const std::string csv = measurement_table(touches);
   std::string error;
   if (!write_file_atomically(disk, o.output, csv, &error)) {
@@ -47,12 +78,6 @@ int run_calibrate_simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk,
   }
   fmt::print(out, "wrote {} simulated touches of '{}' on {} (noise {} mm) to {}\n", touches.size(),
              truth->robot.name, o.jig.empty() ? "the reference jig" : "the jig of " + o.jig, o.noise_mm, o.output);
-  // What a calibration from them would give: the plan a technician wants.
-  const auto nominal = robot_model(ws, truth->model);
-  if (!nominal) return 0;
-  const CalibrationResult r = calibrate(*nominal, touches);
-  const TipError before = tip_error(kinematics, Kinematics(*nominal), 300, o.seed + 1);
-  const TipError after = tip_error(kinematics, Kinematics(r.model), 300, o.seed + 1);
   fmt::print(out,
              "calibrating '{}' from them: tip error over the working region {:.3f} mm RMS, {:.3f} mm max "
              "(nominal: {:.3f} mm RMS); {} parameters estimated, condition number {:.0f}\n",

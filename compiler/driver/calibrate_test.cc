@@ -190,6 +190,31 @@ TEST(Calibrate, SimulationSaysWhatTheTouchesWouldGive) {
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 61);
 }
 
+// A simulation whose calibration would be none is refused, and no table is written: its
+// figures would be nonsense printed as a plan. Here the system is no calibration of its model:
+// its base is turned 90 deg from mini6's, more than an identification from the nominal finds.
+TEST(Calibrate, SimulationRefusesWhatWouldBeNoCalibration) {
+  const fs::path dir = scratch();
+  const fs::path odd = dir / "odd.weld";
+  std::ofstream(odd) << "import robots/mini6\n\nsystem odd : mini6 calibrated 2026-11-02 from \"not a mini6\" {\n"
+                        "  base = pose(430 mm, 810 mm, 340 mm, 0 deg, 0 deg, 0 deg)\n}\n";
+  CalibrateOptions o;
+  o.simulate = odd.string();
+  o.touches = 30;
+  o.output = (dir / "odd.csv").string();
+  const CalibrateRun r = run(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err,
+            "weldc: error: a calibration of 'mini6' from 30 simulated touches of 'odd' would not be one: the identification "
+            "did not converge in 200 iterations [E0712]\n"
+            "  = note: no measurement table was written to " + o.output + "\n"
+            "  = help: check that the system is a calibration of the model, and that the jig's faces are where the robot "
+            "reaches\n"
+            "1 error\n");
+  EXPECT_FALSE(fs::exists(o.output));
+}
+
 TEST(Calibrate, SimulatesTouchesOnAJigDescribedInATable) {
   const fs::path dir = scratch();
   CalibrateOptions o;

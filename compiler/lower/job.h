@@ -120,6 +120,7 @@ struct Program {
   std::string name;
   std::string section_type;
   std::string taught_on;
+  std::string taught_on_model;  // the robot model taught_on is (itself, or the model it calibrates)
   std::vector<TaughtPoint> teach;
   std::vector<Condition> conditions;
   std::vector<Instruction> body;

@@ -165,6 +165,7 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
   out.name = p.name.text;
   out.section_type = p.section.text;
   out.taught_on = p.taught_on->text;
+  out.taught_on_model = taught_on->model;
   Evaluator eval = constant_evaluator(ws.diagnostics());
   for (const ast::TeachPoint& t : p.teach) {
     if (!t.joints) return std::nullopt;  // not taught yet: the check has said so

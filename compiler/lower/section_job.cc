@@ -1,6 +1,7 @@
 #include "compiler/lower/section_job.h"
 
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include <fmt/format.h>
@@ -12,6 +13,10 @@ namespace weldc {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
+
+// The starts a point carried to an arm of another model is solved from, beyond its home: any
+// configuration will do there, the nearest the home is kept.
+constexpr int kCarryRestarts = 32;
 
 std::string format_point(const Vec3& p) { return fmt::format("({:.1f}, {:.1f}, {:.1f}) mm", p.x(), p.y(), p.z()); }
 
@@ -157,14 +162,86 @@ class SectionCompiler {
     return {};
   }
 
+  // A taught point as this arm holds it: its joints, and joint 5's link angle there (the
+  // wrist's side).
+  struct Carried {
+    Joints joints;
+    double wrist_angle = 0;
+  };
+
+  // Where a taught point starts on this arm. On any system of the model it was taught on, its
+  // taught joints. On an arm of another model those joints mean another pose, so the point is
+  // carried by its torch pose in [W]: the joints that put this arm's tip there, nearest its
+  // home 1 (the configuration chosen by the pose, never by the other arm's joint values).
+  std::optional<Carried> carried(const job::TaughtPoint& t) {
+    const Kinematics& robot = *in_.robot;
+    const RobotModel& arm = robot.robot();
+    if (arm.model == p_.taught_on_model) return Carried{t.joints, t.wrist_angle};
+    Joints seed;
+    if (const auto home = arm.homes.find(1); home != arm.homes.end()) {
+      seed = home->second;
+    } else {
+      for (int i = 0; i < kAxes; ++i) seed[i] = 0.5 * (arm.limits[i].min + arm.limits[i].max);
+    }
+    IkOptions ik = in_.limits.ik;
+    ik.restarts = kCarryRestarts;
+    ik.keep_nearest = true;
+    const IkResult r = solve_ik_nearest(robot, t.tip, seed, ik);
+    const std::string what = fmt::format("'{}' (taught on '{}', another model than '{}')", t.name, p_.taught_on, arm.model);
+    const bool failed = refused(r, what, [&](Diagnostic& d) {
+      d.secondary.push_back({t.span, fmt::format("taught in '{}'", p_.name)});
+      d.notes.push_back(fmt::format("it is carried to '{}' by its torch pose: the tip at {} in [W]", arm.name,
+                                    format_point(t.tip.p)));
+      d.help = fmt::format("teach the program on '{}' where this arm needs its own point", arm.model);
+    });
+    if (failed) return std::nullopt;
+    return Carried{r.joints, r.joints[4] + arm.links[4].dtheta};
+  }
+
+  // Refuses the section when `r` is no answer within limits, saying why of `what`; true then.
+  bool refused(const IkResult& r, const std::string& what, const std::function<void(Diagnostic&)>& explain) {
+    const RobotModel& arm = in_.robot->robot();
+    switch (r.status) {
+      case IkStatus::kConverged:
+        return false;
+      case IkStatus::kUnreachable:
+        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' by {:.1f} mm", what, arm.name, r.reach_shortfall_mm)));
+        return true;
+      case IkStatus::kJointLimit: {
+        const JointRange& range = arm.limits[r.joint];
+        const double value = r.joints[r.joint];
+        explain(refuse(DiagId::E0701, fmt::format("{} needs joint {} at {:.1f} deg, beyond the limit {:.1f} deg of '{}' by {:.1f} deg",
+                                                  what, r.joint + 1, to_deg(value), to_deg(value > range.max ? range.max : range.min),
+                                                  arm.name, to_deg(r.limit_excess_rad))));
+        return true;
+      }
+      case IkStatus::kSingularStop:
+        // The edge of what the arm reaches with this torch orientation.
+        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
+                                                  "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
+                                                  what, arm.name, r.position_error_mm, to_deg(r.orientation_error_rad))));
+        return true;
+      case IkStatus::kSingular:
+        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", what, arm.name)));
+        return true;
+      case IkStatus::kNotConverged:
+      case IkStatus::kInvalidInput:
+        explain(refuse(DiagId::E0704, fmt::format("{}: {}", what, r.describe())));
+        return true;
+    }
+    return true;
+  }
+
   std::optional<job::Point> retarget(const job::TaughtPoint& t, const Scope& hpoints) {
     const Kinematics& robot = *in_.robot;
     job::Point out;
     out.name = t.name;
-    if (t.hpoint.empty()) {  // fixed: the joints as taught; where they put this robot's tip
-      out.joints = t.joints;
-      out.tip = robot.tip(t.joints);
-      if (const auto j = joint_outside_limits(robot.robot(), t.joints)) {
+    const std::optional<Carried> start = carried(t);
+    if (!start) return std::nullopt;
+    if (t.hpoint.empty()) {  // fixed: the joints as carried; where they put this robot's tip
+      out.joints = start->joints;
+      out.tip = robot.tip(start->joints);
+      if (const auto j = joint_outside_limits(robot.robot(), start->joints)) {
         refuse(DiagId::E0701, fmt::format("fixed point '{}' has joint {} beyond the limits of '{}'", t.name, *j + 1,
                                           robot.robot().name));
         return std::nullopt;
@@ -177,65 +254,35 @@ class SectionCompiler {
     out.tip.p = Vec3(h.x[0], h.x[1], h.x[2]);
     IkOptions ik = in_.limits.ik;
     ik.margin = in_.limits.singularity_margin;  // decided with the solve's own last Jacobian
-    const IkResult r = solve_ik(robot, out.tip, t.joints, ik);
-    auto point = [&] { return fmt::format("'{}' (at '{}')", t.name, t.hpoint); };  // for a refusal
+    const IkResult r = solve_ik(robot, out.tip, start->joints, ik);
+    const std::string point = fmt::format("'{}' (at '{}')", t.name, t.hpoint);  // for a refusal
     auto explain = [&](Diagnostic& d) {
       d.secondary.push_back({rule_span(t.hpoint), fmt::format("the rule for '{}'", t.hpoint)});
       d.secondary.push_back({t.span, fmt::format("taught in '{}'", p_.name)});
       d.notes.push_back(fmt::format("the target is {} in [W], with the torch as taught on '{}'", format_point(out.tip.p),
                                     p_.taught_on));
     };
-    switch (r.status) {
-      case IkStatus::kConverged:
-        break;
-      case IkStatus::kUnreachable:
-        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' by {:.1f} mm", point(), robot.robot().name,
-                                                  r.reach_shortfall_mm)));
-        return std::nullopt;
-      case IkStatus::kJointLimit: {
-        const JointRange& range = robot.robot().limits[r.joint];
-        const double value = r.joints[r.joint];
-        explain(refuse(DiagId::E0701, fmt::format("{} needs joint {} at {:.1f} deg, beyond the limit {:.1f} deg of '{}' by {:.1f} deg",
-                                                  point(), r.joint + 1, to_deg(value),
-                                                  to_deg(value > range.max ? range.max : range.min), robot.robot().name,
-                                                  to_deg(r.limit_excess_rad))));
-        return std::nullopt;
-      }
-      case IkStatus::kSingularStop:
-        // The edge of what the arm reaches with this torch orientation.
-        explain(refuse(DiagId::E0700, fmt::format("{} is out of reach of '{}' with the taught torch orientation: the "
-                                                  "closest configuration, {:.1f} mm and {:.1f} deg away, is singular",
-                                                  point(), robot.robot().name, r.position_error_mm,
-                                                  to_deg(r.orientation_error_rad))));
-        return std::nullopt;
-      case IkStatus::kSingular:
-        explain(refuse(DiagId::E0702, fmt::format("{} is reached only at a singularity of '{}'", point(), robot.robot().name)));
-        return std::nullopt;
-      case IkStatus::kNotConverged:
-      case IkStatus::kInvalidInput:
-        explain(refuse(DiagId::E0704, fmt::format("{}: {}", point(), r.describe())));
-        return std::nullopt;
-    }
+    if (refused(r, point, explain)) return std::nullopt;
     out.joints = r.joints;
     // Below the margin (the solve computed the value exactly then) or just above it.
     const double sigma = r.smallest_singular_value;
     if (!r.above_margin && sigma < in_.limits.singularity_margin) {
       Diagnostic& d = refuse(DiagId::E0702, fmt::format("{} is too near a singularity of '{}': smallest singular value {:.4f}, below the margin {}",
-                                                        point(), robot.robot().name, sigma, in_.limits.singularity_margin));
+                                                        point, robot.robot().name, sigma, in_.limits.singularity_margin));
       explain(d);
       return std::nullopt;
     }
     // The wrist flips when joint 5's link angle (its joint plus its dtheta) changes sign.
     const double wrist_angle = r.joints[4] + robot.robot().links[4].dtheta;
     for (int i = 0; i < kAxes; ++i) {
-      const double change = std::abs(r.joints[i] - t.joints[i]);
-      const bool wrist_flip = i == 4 && std::signbit(wrist_angle) != std::signbit(t.wrist_angle);
+      const double change = std::abs(r.joints[i] - start->joints[i]);
+      const bool wrist_flip = i == 4 && std::signbit(wrist_angle) != std::signbit(start->wrist_angle);
       if (change <= in_.limits.max_joint_change_rad && !wrist_flip) continue;
       Diagnostic& d = refuse(DiagId::E0703,
-                             wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point(),
-                                                      to_deg(r.joints[i]), to_deg(t.joints[i]))
+                             wrist_flip ? fmt::format("{} would flip the wrist: joint 5 at {:.1f} deg, taught at {:.1f} deg", point,
+                                                      to_deg(r.joints[i]), to_deg(start->joints[i]))
                                         : fmt::format("{} would move joint {} by {:.1f} deg from its taught value: another arm configuration",
-                                                      point(), i + 1, to_deg(change)));
+                                                      point, i + 1, to_deg(change)));
       explain(d);
       return std::nullopt;
     }

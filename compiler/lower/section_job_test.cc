@@ -121,5 +121,62 @@ TEST_F(OneSection, AJointLeavingItsRangeBetweenThePointsIsRefused) {
   EXPECT_NE(diags.all()[0].message.find("beyond its limit"), std::string::npos) << diags.all()[0].message;
 }
 
+// An arm of another model than the program was taught on (here cart01 with longer links and
+// joint 2 counted from another zero): the taught joints would put its tip elsewhere, so every
+// point is carried by the torch pose it was taught with. The fixed point lands where it was
+// taught in [W], the bound points where their rules say, each with joints of its own.
+TEST_F(OneSection, AProgramTaughtOnOneModelIsCarriedToAnotherByItsPoses) {
+  Diagnostics same_diags;
+  const auto same = compile_section(in_, same_diags);
+  ASSERT_TRUE(same);
+  RobotModel other = robot_->robot();
+  other.name = "long6_01";
+  other.model = "long6";
+  other.links[1].a = 380;
+  other.links[3].d = 380;
+  other.links[1].dtheta = deg(-90);
+  const Kinematics long6(other);
+  in_.robot = &long6;
+  Diagnostics diags;
+  const auto job = compile_section(in_, diags);
+  ASSERT_TRUE(job) << diags.all().at(0).message;
+  ASSERT_EQ(job->points.size(), 5u);
+  const job::TaughtPoint& t00 = lowered_->teach[0];
+  ASSERT_TRUE(t00.hpoint.empty()) << "T00 is the program's fixed point";
+  EXPECT_GT((long6.tip(t00.joints).p - t00.tip.p).norm(), 50) << "the taught joints mean another pose on this arm";
+  EXPECT_LT((job->points[0].tip.p - t00.tip.p).norm(), 0.01);
+  EXPECT_LT(rotation_vector(job->points[0].tip.R.transpose() * t00.tip.R).norm(), 1e-4);
+  for (size_t k = 0; k < job->points.size(); ++k) {
+    EXPECT_LT((long6.tip(job->points[k].joints).p - job->points[k].tip.p).norm(), 0.01) << k;
+    if (job->points[k].retargeted) {
+      EXPECT_LT((job->points[k].tip.p - same->points[k].tip.p).norm(), 0.01) << k << ": where the rules say, on both arms";
+    }
+    EXPECT_GT((job->points[k].joints - same->points[k].joints).cwiseAbs().maxCoeff(), deg(5)) << k << ": other joints";
+  }
+}
+
+// Carried to an arm too short for the taught poses, the program is refused at its first
+// point, saying it was carried and from where.
+TEST_F(OneSection, ACarriedPointOutOfReachIsRefusedWithWhereItWasTaught) {
+  RobotModel other = robot_->robot();
+  other.name = "short6_01";
+  other.model = "short6";
+  other.links[1].a = 50;
+  other.links[3].d = 50;
+  const Kinematics short6(other);
+  in_.robot = &short6;
+  Diagnostics diags;
+  EXPECT_FALSE(compile_section(in_, diags));
+  ASSERT_GE(diags.all().size(), 1u);
+  const Diagnostic& d = diags.all()[0];
+  EXPECT_EQ(info(d.id).id, std::string("E0700"));
+  EXPECT_TRUE(d.message.starts_with("section 'S1': 'T00' (taught on 'mini6', another model than 'short6') is out of reach of "
+                                    "'short6_01' by "))
+      << d.message;
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_TRUE(d.notes[0].starts_with("it is carried to 'short6_01' by its torch pose: the tip at (")) << d.notes[0];
+  EXPECT_EQ(d.help, "teach the program on 'short6' where this arm needs its own point");
+}
+
 }  // namespace
 }  // namespace weldc

@@ -64,6 +64,7 @@ class RobotReader {
     RobotSystem system = base ? *base : RobotSystem{};
     RobotModel& out = system.model;
     out.name = robot_.name.text;
+    out.model = model ? robot_.name.text : robot_.system->model.text;
     read_numbered(robot_.links, "link", model, [&](const ast::Numbered& item) {
       read_link(item, out.links[item.number - 1], model);
     });

@@ -16,6 +16,7 @@ XyzZyx pose_deg(double x, double y, double z, double rz, double ry, double rx) {
 RobotModel paper_mini6() {
   RobotModel r;
   r.name = "mini6";
+  r.model = "mini6";
   r.links = {link_deg(0, 0, 0, -90, 0),   link_deg(0, 350, 0, 0, 0),
              link_deg(0, 0, 80, -90, 0),  link_deg(0, 0, 350, 90, 0),
              link_deg(0, 0, -80, -90, 0), link_deg(0, 0, 0, 0, 0)};
@@ -31,6 +32,7 @@ RobotModel paper_mini6() {
 RobotModel paper_cart01() {
   RobotModel r = paper_mini6();
   r.name = "cart01";
+  r.model = "mini6";
   r.links = {link_deg(0, 0, 0, -90.494, 0),          link_deg(0.482, 349.515, 0, 0, 0.737),
              link_deg(-0.248, 0, 80, -88.474, 0),    link_deg(-0.341, 2.549, 350.911, 89.474, 0),
              link_deg(0.075, 0, -80, -89.951, 0),    link_deg(0, 0, 0, 0, 0)};

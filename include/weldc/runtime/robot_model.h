@@ -49,6 +49,9 @@ struct ArmVolume {
 
 struct RobotModel {
   std::string name;
+  // The robot model it is: its own name for a model, the model it calibrates for a system. A
+  // program taught on one model is carried to an arm of another by the torch's poses.
+  std::string model;
   std::array<HayatiLink, kAxes> links;
   std::array<JointRange, kAxes> limits;
   std::array<double, kAxes> max_speed{};  // rad/s

@@ -402,6 +402,27 @@ TEST(CompileErrors, ATouchThatWouldFindNoPlateRefusesTheSection) {
   EXPECT_EQ(tree(out / "SHORT").count("cart01/S1.job"), 0u);
 }
 
+// A robot system that gives its links no volume compiles, but every simulating run says that
+// its arm is checked against nothing, once, where the manifest first names it.
+TEST(CompileWarnings, ARobotWithoutLinkVolumesIsWarnedOfOnEveryRun) {
+  const fs::path out = scratch();
+  const std::string warning =
+      "tests/cases/compile/ok_bare_robot.weld:34:57: warning: robot system 'bare6' gives no volume for its links: the path "
+      "simulation checks only its torch and its cart against the plates [W0703]\n"
+      "34 |   section S1 : vertical_fillet { depth = 330 mm } robot bare6\n"
+      "   |                                                         ^^^^^\n"
+      "   = help: describe the arm's links as capsules, `volume link N { from = ..., to = ..., radius = ... }` "
+      "(docs/language.md)\n"
+      "1 warning\n";
+  for (int run_number = 0; run_number < 2; ++run_number) {
+    const CompileRun run = compile({"tests/cases/compile/ok_bare_robot.weld"}, out);
+    EXPECT_EQ(run.code, 0) << run.err;
+    EXPECT_EQ(run.err, warning) << "run " << run_number;
+  }
+  const CompileRun unsimulated = compile({"tests/cases/compile/ok_bare_robot.weld"}, out, 2, nullptr, {"ref"}, false);
+  EXPECT_EQ(unsimulated.err, "") << "nothing is simulated, so nothing is left unchecked";
+}
+
 // A disk that fails the n-th file write, as a full disk or a killed run would.
 class FailingDisk : public RealDisk {
  public:

@@ -149,6 +149,7 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0704", "compiler/lower/section_job_test.cc"},    // an IK held to one iteration
       {"E0720", "compiler/lower/section_job_test.cc"},    // joint ranges narrowed to the job's points
       {"E0723", "compiler/lower/section_job_test.cc"},    // a configuration-change limit made tight
+      {"W0703", "tests/compile_test.cc"},  // a compile simulating a robot without link volumes
   };
   std::string shown;
   for (const char* folder : {"tests/cases", "tests/golden"}) {

@@ -1,5 +1,6 @@
 #include "compiler/build/resources.h"
 
+#include <algorithm>
 #include <type_traits>
 #include <variant>
 
@@ -149,6 +150,24 @@ const job::Program* Resources::lowered_program(const ast::Program& p) {
   return it->second ? &*it->second : nullptr;
 }
 
+void Resources::warn_of_systems_without_link_volumes(Diagnostics& diags) const {
+  for (const auto& [name, system] : robots_) {
+    if (!system) continue;
+    const ArmVolume& volume = system->kinematics.robot().volume;
+    if (std::any_of(volume.links.begin(), volume.links.end(), [](const auto& capsules) { return !capsules.empty(); })) continue;
+    const bool torch_or_cart = !volume.torch.empty() || !volume.cart.empty();
+    Diagnostic& d = diags.warning(
+        DiagId::W0703, system->first_named,
+        torch_or_cart ? fmt::format("robot system '{}' gives no volume for its links: the path simulation checks only its "
+                                    "torch and its cart against the plates",
+                                    name)
+                      : fmt::format("robot system '{}' gives no volumes: the path simulation checks nothing of it against "
+                                    "the plates",
+                                    name));
+    d.help = "describe the arm's links as capsules, `volume link N { from = ..., to = ..., radius = ... }` (docs/language.md)";
+  }
+}
+
 const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Diagnostics& diags) {
   if (robot_for_all_) return robot_for_all_.get();
   const Declared<ast::Robot> robot = ws_.robot(name.text);
@@ -165,7 +184,7 @@ const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Di
       const Placement placement = options_.placement.value_or(system->placement);
       if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
       it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation,
-                                                               system->uncertainty, system->accuracy_tolerance_mm});
+                                                               system->uncertainty, system->accuracy_tolerance_mm, name.span});
     }
   }
   if (!it->second) {

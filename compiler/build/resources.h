@@ -30,6 +30,9 @@ class Resources {
 
   // Resolves what a section needs, or reports to `w.diags` why it cannot be compiled.
   void resolve(Work& w);
+  // W0703 for each robot system the sections named whose links have no volume, at the first
+  // manifest line naming it: its path simulation measures no clearance of the arm itself.
+  void warn_of_systems_without_link_volumes(Diagnostics& diags) const;
 
  private:
   // A robot system ready for the sections: its kinematics and its controller.
@@ -39,6 +42,7 @@ class Resources {
     SimulationOptions simulation;
     std::optional<ModelUncertainty> uncertainty;
     double accuracy_tolerance_mm = 0.1;
+    Span first_named;  // the first manifest line naming it
   };
 
   // The standard program a section is welded by: the one it names, or its type's only one.

@@ -93,7 +93,9 @@ void Resources::resolve(Work& w) {
   w.inputs.robot = &robot->kinematics;
   w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
                          robot->controller.tip_tolerance_mm,   robot->controller.tool_frame,
-                         robot->controller.user_frame,         frame_from(robot->kinematics.robot().base).inverse()};
+                         robot->controller.user_frame,         frame_from(robot->kinematics.robot().base).inverse(),
+                         robot->kinematics.robot().max_speed,  frame_from(robot->kinematics.robot().tool),
+                         robot->controller.calls};
   if (robot->uncertainty) w.inputs.uncertainty = &*robot->uncertainty;
   w.inputs.accuracy_tolerance_mm = options_.accuracy_tolerance_mm.value_or(robot->accuracy_tolerance_mm);
   if (options_.simulate) w.inputs.simulation = &robot->simulation;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -157,6 +158,12 @@ struct Controller {
   // frame, so that a direction along [W]'s axes is one along the frame's (docs/backends.md).
   int user_frame = 1;
   Frame section_in_base;
+  // What a format that moves by speeds and accelerations of its own needs (URScript): each
+  // joint's top speed (rad/s), the torch's tip in the flange frame (6_T_E, calibrated), and the
+  // names of the cell's functions by purpose (arc_on, arc_off, touch, weave, home).
+  std::array<double, kAxes> max_speed{};
+  Frame tool;
+  std::map<std::string, std::string> calls;
 };
 
 // What the path simulation of a job found (compiler/lower/simulate_job.h).

@@ -1,6 +1,7 @@
 #include "compiler/sema/robots.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -78,7 +79,8 @@ class RobotReader {
     read_homes(out);
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
-                         "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame"},
+                         "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame", "arc_on_call",
+                         "arc_off_call", "touch_call", "weave_call", "home_call"},
                         fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
@@ -91,6 +93,9 @@ class RobotReader {
     read_uncertainty(properties.get("touched"), model, system);
     read_frame_number(properties.get("tool_frame"), "tool_frame", 0, system.controller.tool_frame);
     read_frame_number(properties.get("user_frame"), "user_frame", 1, system.controller.user_frame);
+    for (const char* purpose : {"arc_on", "arc_off", "touch", "weave", "home"}) {
+      read_call(properties.get(fmt::format("{}_call", purpose)), purpose, system.controller.calls);
+    }
     if (const ast::Field* f = properties.get("accuracy_tolerance"); f && f->value) {
       const auto v = eval_.quantity(*f->value, kLength, "'accuracy_tolerance'");
       if (v && *v <= 0) diags_.error(DiagId::E0303, f->value->span, "'accuracy_tolerance' must be above 0 mm");
@@ -422,6 +427,23 @@ class RobotReader {
       return;
     }
     into = static_cast<int>(*v);
+  }
+
+  // A function's name: a letter or '_' first, then letters, digits and '_' (what every
+  // controller language a call is written in takes as a name).
+  void read_call(const ast::Field* f, const std::string& purpose, std::map<std::string, std::string>& into) {
+    if (f == nullptr || !f->value) return;
+    const ast::String* name = std::get_if<ast::String>(&f->value->node);
+    const auto is_name = [](const std::string& s) {
+      return !s.empty() && !std::isdigit(static_cast<unsigned char>(s[0])) &&
+             std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    };
+    if (name == nullptr || !is_name(name->value)) {
+      diags_.error(DiagId::E0302, f->value->span, fmt::format("'{}_call' must be a function's name in quotes", purpose)).help =
+          fmt::format("{}_call = \"weld_{}\": letters, digits and '_', not starting with a digit", purpose, purpose);
+      return;
+    }
+    into[purpose] = name->value;
   }
 
   void read_speed_limit(const ast::Field* f, const char* name, double& into) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,11 @@ struct ControllerSettings {
   // to the section's frame [W] and runs its touches and offsets in (`user_frame`).
   int tool_frame = 1;
   int user_frame = 1;
+  // The names of the cell's own functions a job calls where its format has no instruction of
+  // its own (URScript): by purpose, "arc_on", "arc_off", "touch", "weave", "home"
+  // (`arc_on_call = "weld_on"`); what a system does not name keeps its default
+  // (docs/backends.md).
+  std::map<std::string, std::string> calls;
 };
 
 // How fast its programs may move it: what `weldc lint` holds their speeds to.

@@ -111,7 +111,8 @@ TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
   EXPECT_EQ(mini6->motion.max_touch_speed_mm_s, 50);
 }
 
-// The controller's frame numbers a system's jobs use: its own, else tool 1 and user frame 1.
+// The controller's frame numbers a system's jobs use (its own, else tool 1 and user frame 1),
+// and the names of the cell's functions it gives.
 TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
   Diagnostics diags;
   Workspace ws(diags, stdlib_search_path());
@@ -124,6 +125,10 @@ TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
   ASSERT_TRUE(mini6);
   EXPECT_EQ(mini6->controller.tool_frame, 1);
   EXPECT_EQ(mini6->controller.user_frame, 1);
+  EXPECT_TRUE(mini6->controller.calls.empty()) << "the back-ends' defaults";
+  const auto called = robot_system(ws, *ws.robot("called").decl);
+  ASSERT_TRUE(called);
+  EXPECT_EQ(called->controller.calls, (std::map<std::string, std::string>{{"arc_on", "arc_start"}, {"touch", "smart_touch"}}));
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "compiler/backends/backend.h"
 #include "compiler/build/build_cache.h"
 #include "compiler/build/build.h"
 #include "compiler/driver/fmt.h"
@@ -923,6 +924,69 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
   EXPECT_EQ(checked, kSections);
 }
 
+// Every URScript file of the block: one def, every name a move or a call uses assigned before,
+// the joint positions the index's, and every section compiled or refused for its weaving (the
+// example's systems name no weave function).
+TEST(CompileTargets, UrscriptFilesAreWellFormedAndCarryTheIndexJoints) {
+  const fs::path out = scratch();
+  const CompileRun run = compile({"examples/blocks/B21P.weld"}, out, 2, nullptr, {"urscript"}, false);
+  EXPECT_EQ(run.code, 1);
+  std::istringstream said(run.err);
+  for (std::string line; std::getline(said, line);) {  // the first hundred shown
+    if (line.find(": error: ") == std::string::npos) continue;
+    EXPECT_NE(line.find("a weaving move: URScript has no weaving of its own, and 'cart0"), std::string::npos) << line;
+  }
+  const size_t summary = run.out.find("block B21P: ");  // "block B21P: 112 of 248 sections compiled, 136 refused"
+  ASSERT_NE(summary, std::string::npos) << run.out;
+  const std::vector<double> counts = numbers_in(std::string_view(run.out).substr(summary + 12, 60));
+  ASSERT_GE(counts.size(), 3u);
+  const int refused = static_cast<int>(counts[2]);
+  const auto files = tree(out / "B21P");
+  const Json index = Json::parse(files.at("index.json"));
+  int checked = 0;
+  for (const Json& job : index["jobs"]) {
+    const std::string& text = files.at(job["files"][0].get<std::string>());
+    const std::string name = job["section"].get<std::string>();
+    EXPECT_TRUE(text.starts_with("def " + name + "():\n")) << name;
+    EXPECT_TRUE(text.ends_with("\nend\n")) << name;
+    std::set<std::string> assigned = {"section"};
+    std::istringstream in(text);
+    std::string def;
+    std::getline(in, def);  // checked above
+    for (std::string line; std::getline(in, line);) {
+      if (line == "end" || line.starts_with("  #")) continue;
+      line = line.substr(2);
+      if (const size_t eq = line.find(" = "); eq != std::string::npos && line.find('(') > eq) {
+        assigned.insert(line.substr(0, eq));
+        line = line.substr(eq + 3);
+      }
+      // Every T.. and P.. a move or a call names is assigned above it.
+      for (size_t at = line.find_first_of("TP"); at != std::string::npos; at = line.find_first_of("TP", at + 1)) {
+        if (at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_')) continue;
+        if (at + 1 >= line.size() || !std::isdigit(static_cast<unsigned char>(line[at + 1]))) continue;
+        const std::string id = line.substr(at, line.find_first_of(",) ", at) - at);
+        EXPECT_TRUE(assigned.count(id)) << id << " before it is assigned, in " << name << ": " << line;
+      }
+    }
+    for (const Json& point : job["points"]) {
+      const std::string prefix = fmt::format("\n  {} = [", point["name"].get<std::string>());
+      const size_t at = text.find(prefix);
+      ASSERT_NE(at, std::string::npos) << point["name"];
+      std::istringstream values(text.substr(at + prefix.size(), text.find(']', at) - at - prefix.size()));
+      for (int i = 0; i < 6; ++i) {
+        double radians = 0;
+        char comma = 0;
+        ASSERT_TRUE(values >> radians);
+        if (i < 5) values >> comma;
+        EXPECT_NEAR(to_deg(radians), point["joints_deg"][i].get<double>(), to_deg(1e-6) + 1e-9) << name;
+      }
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked + refused, kSections);
+  EXPECT_GT(checked, 100);
+}
+
 // With every target at once: one joint solution for all of them, and the index lists each file.
 TEST(CompileTargets, AllTargetsShareOneSolutionAndTheIndexListsEveryFile) {
   const fs::path out = scratch();
@@ -1156,7 +1220,7 @@ TEST(CompileUsage, AnUnknownTargetIsAUsageError) {
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, out, err), 2);
   EXPECT_EQ(err.str(),
-            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib)\n"
+            "weldc compile: error: unknown target 'kuka' (this weldc has: ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib, urscript)\n"
             "Run with --help for more information.\n");
   // Two variants of one format would write the same files.
   options.targets = {"tp", "ref", "tp:r30ib"};

@@ -30,17 +30,16 @@ using Json = nlohmann::json;
 
 const fs::path kRoot = WELDC_SOURCE_DIR;
 
-// A touch (its search direction, a unit vector) or an incremental move (its offset, mm), in
-// the coordinates of the frame the job runs it in.
+// A touch (its search direction, a unit vector) or an incremental move (its offset, mm): in
+// the robot's base frame [R] as the controller runs it, or, read from the reference format, in
+// [W] as the program means it.
 struct Motion {
   bool touch = false;
   Vec3 v = Vec3::Zero();
 };
 
-// What one job file says: the frame its motions run in, as the robot's base frame [R] sees
-// it, and the motions in order.
+// What one job file says: its motions in order.
 struct ReadBack {
-  Frame frame;
   std::vector<Motion> motions;
 };
 
@@ -97,24 +96,25 @@ ReadBack read_tp(const std::string& text) {
     positions[std::stoi(lines[i].substr(2))] = {v.at(0), v.at(1), v.at(5), v.at(6), v.at(7), v.at(8), v.at(9), v.at(10)};
   }
   ReadBack r;
+  Frame user_frame;
   int copied = -1, frame = -1, active = -1;
   for (const std::string& line : lines) {
     if (line.find("PR[100]=P[") != std::string::npos) copied = static_cast<int>(numbers_after(line, "P[").at(0));
     if (line.find("UFRAME[") != std::string::npos && line.find("=PR[100]") != std::string::npos) {
       frame = static_cast<int>(numbers_after(line, "UFRAME[").at(0));
       const std::vector<double>& p = positions.at(copied);
-      r.frame = frame_from({p[2], p[3], p[4], deg(p[7]), deg(p[6]), deg(p[5])});
+      user_frame = frame_from({p[2], p[3], p[4], deg(p[7]), deg(p[6]), deg(p[5])});
     }
     if (line.find("UFRAME_NUM=") != std::string::npos) active = static_cast<int>(numbers_after(line, "UFRAME_NUM=").at(0));
     if (line.find("CALL TOUCH(") != std::string::npos) {
       EXPECT_EQ(active, frame) << "a touch outside the frame the job set";
       const std::vector<double> v = numbers_after(line, "TOUCH(");
-      r.motions.push_back({true, axis(v.at(0), v.at(1))});
+      r.motions.push_back({true, user_frame.R * axis(v.at(0), v.at(1))});
     }
     if (line.find(" INC") != std::string::npos) {
       const std::vector<double>& p = positions.at(static_cast<int>(numbers_after(line, "P[").at(0)));
       EXPECT_EQ(p[0], active) << "an offset in another user frame: " << line;
-      r.motions.push_back({false, Vec3(p[2], p[3], p[4])});
+      r.motions.push_back({false, user_frame.R * Vec3(p[2], p[3], p[4])});
     }
   }
   return r;
@@ -125,6 +125,7 @@ ReadBack read_tp(const std::string& text) {
 ReadBack read_krl(const std::string& src) {
   ReadBack r;
   std::map<int, Frame> bases;
+  Frame base;
   int active = -1;
   for (const std::string& line : lines_of(src)) {
     if (line.find("BASE_DATA[") != std::string::npos) {
@@ -133,17 +134,17 @@ ReadBack read_krl(const std::string& src) {
     }
     if (line.find("BAS(#BASE,") != std::string::npos) {
       active = static_cast<int>(numbers_after(line, "#BASE,").at(0));
-      r.frame = bases.at(active);
+      base = bases.at(active);
     }
     if (line.find("WTOUCH(") != std::string::npos && line.find("EXT ") == std::string::npos) {
       EXPECT_NE(active, -1) << "a touch before any base is selected";
       const std::vector<double> v = numbers_after(line, "WTOUCH(");
-      r.motions.push_back({true, axis(v.at(0), v.at(1))});
+      r.motions.push_back({true, base.R * axis(v.at(0), v.at(1))});
     }
     if (line.find("LIN_REL") != std::string::npos) {
       EXPECT_TRUE(line.ends_with(" #BASE")) << line;
       const std::vector<double> v = numbers_after(line, "{");
-      r.motions.push_back({false, Vec3(v.at(0), v.at(1), v.at(2))});
+      r.motions.push_back({false, base.R * Vec3(v.at(0), v.at(1), v.at(2))});
     }
   }
   return r;
@@ -154,21 +155,22 @@ ReadBack read_krl(const std::string& src) {
 // Offs(CRobT(\WObj:=w),x,y,z) adds the offset in that work object.
 ReadBack read_rapid(const std::string& text) {
   ReadBack r;
+  Frame work_object;
   for (const std::string& line : lines_of(text)) {
     if (line.find("wobjdata wSection :=") != std::string::npos) {
       const std::vector<double> v = numbers_after(line, ":=");
-      r.frame.p = Vec3(v.at(0), v.at(1), v.at(2));
-      r.frame.R = Eigen::Quaterniond(v.at(3), v.at(4), v.at(5), v.at(6)).normalized().toRotationMatrix();
+      work_object.p = Vec3(v.at(0), v.at(1), v.at(2));
+      work_object.R = Eigen::Quaterniond(v.at(3), v.at(4), v.at(5), v.at(6)).normalized().toRotationMatrix();
     }
     if (line.find("WTouch ") != std::string::npos) {
       EXPECT_TRUE(line.ends_with(",wSection;")) << line;
       const std::vector<double> v = numbers_after(line, "WTouch ");
-      r.motions.push_back({true, axis(v.at(0), v.at(1))});
+      r.motions.push_back({true, work_object.R * axis(v.at(0), v.at(1))});
     }
     if (line.find("Offs(") != std::string::npos) {
       EXPECT_NE(line.find("Offs(CRobT(\\Tool:=tWeld\\WObj:=wSection),"), std::string::npos) << line;
       const std::vector<double> v = numbers_after(line, "wSection),");
-      r.motions.push_back({false, Vec3(v.at(0), v.at(1), v.at(2))});
+      r.motions.push_back({false, work_object.R * Vec3(v.at(0), v.at(1), v.at(2))});
     }
   }
   return r;
@@ -182,6 +184,7 @@ ReadBack read_inform(const std::string& text) {
   ReadBack r;
   std::map<int, Vec3> variables;
   std::map<std::string, int> integers;
+  Frame user_frame;
   int frame = -1;
   for (const std::string& line : lines_of(text)) {
     if (line.starts_with("SETE P")) {
@@ -202,19 +205,43 @@ ReadBack read_inform(const std::string& text) {
       const Vec3 x = (points[1] - origin).normalized();
       Vec3 y = points[2] - origin;
       y = (y - x * x.dot(y)).normalized();
-      r.frame.R.col(0) = x;
-      r.frame.R.col(1) = y;
-      r.frame.R.col(2) = x.cross(y);
-      r.frame.p = origin;
+      user_frame.R.col(0) = x;
+      user_frame.R.col(1) = y;
+      user_frame.R.col(2) = x.cross(y);
+      user_frame.p = origin;
     }
     if (line == "CALL JOB:WTOUCH") {
       EXPECT_EQ(integers.at("I093"), frame) << "a touch in another user frame";
-      r.motions.push_back({true, axis(integers.at("I090"), integers.at("I091"))});
+      r.motions.push_back({true, user_frame.R * axis(integers.at("I090"), integers.at("I091"))});
     }
     if (line.starts_with("IMOV ")) {
       EXPECT_TRUE(line.starts_with("IMOV P090 ")) << line;
       EXPECT_TRUE(line.ends_with(fmt::format(" UF#({})", frame))) << line;
-      r.motions.push_back({false, variables.at(90)});
+      r.motions.push_back({false, user_frame.R * variables.at(90)});
+    }
+  }
+  return r;
+}
+
+// URScript: `section = p[x,y,z,rx,ry,rz]` (metres, a rotation vector) is [W] in the base;
+// the touch function searches along the axis of the frame it is given; an incremental move
+// adds `p[dx,dy,dz,0,0,0]` to the tool's pose, a translation in the base frame.
+ReadBack read_urscript(const std::string& text) {
+  ReadBack r;
+  Frame section;
+  for (const std::string& line : lines_of(text)) {
+    if (line.find("section = p[") != std::string::npos) {
+      const std::vector<double> v = numbers_after(line, "p[");
+      const Vec3 w(v.at(3), v.at(4), v.at(5));
+      section.R = Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Vec3(w.normalized()) : Vec3::UnitZ()).toRotationMatrix();
+    }
+    if (line.find("weld_touch(section, ") != std::string::npos) {
+      const std::vector<double> v = numbers_after(line, "weld_touch(section, ");
+      r.motions.push_back({true, section.R * axis(v.at(0), v.at(1))});
+    }
+    if (line.find("pose_add(get_actual_tcp_pose(), p[") != std::string::npos) {
+      const std::vector<double> v = numbers_after(line, "pose_add(get_actual_tcp_pose(), p[");
+      r.motions.push_back({false, 1000 * Vec3(v.at(0), v.at(1), v.at(2))});
     }
   }
   return r;
@@ -223,58 +250,72 @@ ReadBack read_inform(const std::string& text) {
 double degrees_between(const Vec3& a, const Vec3& b) { return to_deg(std::atan2(a.cross(b).norm(), a.dot(b))); }
 
 TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController) {
-  const fs::path out = testing_files::scratch("weldc-frames");
-  fs::remove(out);  // the compile makes it
   fs::current_path(kRoot);
-  CompileOptions options;
-  options.out_dir = out.string();
-  options.common.stdlib = {"stdlib"};
-  options.targets = {"ref", "inform", "krl", "rapid", "tp"};
-  options.simulate = false;
-  std::ostringstream o, e;
-  ASSERT_EQ(run_compile({"examples/blocks/B21P.weld"}, options, o, e), 0) << e.str();
-
-  const Json index = Json::parse(testing_files::read(out / "B21P/index.json"));
+  const fs::path root = testing_files::scratch("weldc-frames");
+  // The jobs of the example block for `targets`, in a folder of their own.
+  auto compiled = [&root](const std::vector<std::string>& targets, const std::string& folder) {
+    const fs::path out = root / folder;
+    CompileOptions options;
+    options.out_dir = out.string();
+    options.common.stdlib = {"stdlib"};
+    options.targets = targets;
+    options.simulate = false;
+    std::ostringstream o, e;
+    run_compile({"examples/blocks/B21P.weld"}, options, o, e);
+    return out / "B21P";
+  };
+  // URScript refuses the weaving sections (the example's systems name no weave function), and
+  // a section refused by one target is written for none: it is compiled on its own.
+  std::vector<std::pair<fs::path, Json>> runs;
+  for (const auto& [targets, folder] : {std::pair{std::vector<std::string>{"ref", "inform", "krl", "rapid", "tp"}, "vendors"},
+                                        std::pair{std::vector<std::string>{"ref", "urscript"}, "urscript"}}) {
+    const fs::path block = compiled(targets, folder);
+    runs.emplace_back(block, Json::parse(testing_files::read(block / "index.json")));
+  }
   std::map<std::string, Frame> base_of;  // W_T_R of each robot system, from its file
   std::map<std::string, int> checked;
   double worst_degrees = 0, worst_mm = 0;
-  std::map<std::string, ReadBack> ref;  // by section
-  for (const Json& job : index["jobs"]) {
-    const std::string section = job["section"], robot = job["robot"], target = job["target"];
-    const std::string text = testing_files::read(out / "B21P" / job["files"][0].get<std::string>());
-    if (target == "ref") {
-      ref[section] = read_ref(text);
-      continue;
+  for (const auto& [block, index] : runs) {
+    std::map<std::string, ReadBack> ref;  // by section
+    for (const Json& job : index["jobs"]) {
+      const std::string section = job["section"], robot = job["robot"], target = job["target"];
+      const std::string text = testing_files::read(block / job["files"][0].get<std::string>());
+      if (target == "ref") {
+        ref[section] = read_ref(text);
+        continue;
+      }
+      if (!base_of.contains(robot)) {
+        Diagnostics diags;
+        Workspace ws(diags, {kRoot / "stdlib"});
+        // The example's own systems, and cart01 of the standard library.
+        const fs::path file = kRoot / "examples/blocks/systems" / (robot + ".weld");
+        const auto model = robot_from_argument(ws, fs::exists(file) ? file.string() : robot);
+        ASSERT_TRUE(model) << robot;
+        base_of[robot] = frame_from(model->base);
+      }
+      const ReadBack written = target == "inform"  ? read_inform(text)
+                               : target == "krl"   ? read_krl(text)
+                               : target == "rapid" ? read_rapid(text)
+                               : target == "tp"    ? read_tp(text)
+                                                   : read_urscript(text);
+      const ReadBack& program = ref.at(section);
+      ASSERT_EQ(written.motions.size(), program.motions.size()) << target << " " << section;
+      ASSERT_FALSE(program.motions.empty()) << section;
+      const Mat3 base_from_section = base_of[robot].R.transpose();
+      for (size_t k = 0; k < program.motions.size(); ++k) {
+        ASSERT_EQ(written.motions[k].touch, program.motions[k].touch) << target << " " << section << " " << k;
+        const Vec3 meant = base_from_section * program.motions[k].v;  // in [R], as weldc means it
+        const Vec3& runs = written.motions[k].v;                     // in [R], as the controller runs it
+        const double degrees = degrees_between(runs, meant);
+        EXPECT_LT(degrees, 0.01) << target << " " << section << " motion " << k;
+        worst_degrees = std::max(worst_degrees, degrees);
+        if (!program.motions[k].touch) worst_mm = std::max(worst_mm, std::abs(runs.norm() - meant.norm()));
+      }
+      ++checked[target];
     }
-    if (!base_of.contains(robot)) {
-      Diagnostics diags;
-      Workspace ws(diags, {kRoot / "stdlib"});
-      // The example's own systems, and cart01 of the standard library.
-      const fs::path file = kRoot / "examples/blocks/systems" / (robot + ".weld");
-      const auto model = robot_from_argument(ws, fs::exists(file) ? file.string() : robot);
-      ASSERT_TRUE(model) << robot;
-      base_of[robot] = frame_from(model->base);
-    }
-    const ReadBack written = target == "inform" ? read_inform(text)
-                             : target == "krl"  ? read_krl(text)
-                             : target == "rapid" ? read_rapid(text)
-                                                 : read_tp(text);
-    const ReadBack& program = ref.at(section);
-    ASSERT_EQ(written.motions.size(), program.motions.size()) << target << " " << section;
-    ASSERT_FALSE(program.motions.empty()) << section;
-    const Mat3 base_from_section = base_of[robot].R.transpose();
-    for (size_t k = 0; k < program.motions.size(); ++k) {
-      ASSERT_EQ(written.motions[k].touch, program.motions[k].touch) << target << " " << section << " " << k;
-      const Vec3 meant = base_from_section * program.motions[k].v;  // in [R], as weldc means it
-      const Vec3 runs = written.frame.R * written.motions[k].v;     // in [R], as the controller runs it
-      const double degrees = degrees_between(runs, meant);
-      EXPECT_LT(degrees, 0.01) << target << " " << section << " motion " << k;
-      worst_degrees = std::max(worst_degrees, degrees);
-      if (!program.motions[k].touch) worst_mm = std::max(worst_mm, std::abs(runs.norm() - meant.norm()));
-    }
-    ++checked[target];
   }
   for (const char* target : {"inform", "krl", "rapid", "tp"}) EXPECT_EQ(checked[target], 248) << target;
+  EXPECT_GT(checked["urscript"], 100) << "the sections that do not weave";
   EXPECT_LT(worst_mm, 0.001);
   std::cout << fmt::format("worst angle between a written touch or offset and the program's: {:.6f} deg; "
                            "worst offset length difference {:.6f} mm\n",

@@ -57,6 +57,8 @@ job::Job one_job(const job::Program& p) {
   j.file_stem = "S_01";
   j.robot = "cart01";
   j.controller.pulses_per_degree = {1365.33, 1365.33, 1137.78, 682.67, 682.67, 455.11};
+  j.controller.max_speed = {deg(180), deg(180), deg(180), deg(360), deg(360), deg(360)};
+  j.controller.calls = {{"weave", "weld_weave"}};
   j.program = &p;
   j.points = {{"T00", false, {}, Joints::Zero()},
               {"T01", true, {}, (Joints() << -0.00001, 0.12345, -1.5, 3.14159, 0.5, -0.25).finished()}};
@@ -383,6 +385,68 @@ TEST(TpBackend, SwitchesTheArcAsItsControllerGenerationDoes) {
               (std::vector<std::string>{"ARC : TRUE ;", "ARC Welding Equipment : 1,*,*,*,*;"}));
     EXPECT_EQ(lines_with(files->at(0).contents, "COMMENT"), std::vector<std::string>{"COMMENT\t\t= \"demo_std cart01\";"});
   }
+}
+
+// URScript: the teaching points as joint positions in radians, every move to them by name, the
+// section's frame and the calibrated tool as poses (metres and rotation vectors), and the
+// arc, touch, weaving and home as the cell's functions, by the names the robot system gives
+// or the defaults.
+TEST(UrscriptBackend, WritesJointTargetsAndCallsTheCellsFunctions) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.controller.section_in_base = {rot_z(deg(90)), Vec3(800, -400, -350)};
+  j.controller.tool = {rot_y(deg(-18)), Vec3(0, 0, 410)};
+  j.controller.calls["arc_on"] = "arc_start";
+  Diagnostics diags;
+  const auto files = backend("urscript").emit(j, diags, {});
+  ASSERT_TRUE(files) << diags.all().at(0).message;
+  ASSERT_EQ(files->size(), 1u);
+  EXPECT_EQ((*files)[0].name, "S_01.script");
+  EXPECT_EQ((*files)[0].contents,
+            "def S_01():\n"
+            "  # demo_std on cart01, section S/01 of block : written by weldc compile\n"
+            "  # the teaching points: joint positions, rad\n"
+            "  T00 = [0.000000, 0.000000, 0.000000, 0.000000, 0.000000, 0.000000]\n"
+            "  T01 = [-0.000010, 0.123450, -1.500000, 3.141590, 0.500000, -0.250000]\n"
+            "  # the section's frame [W] in the base frame: touches search along its axes\n"
+            "  section = p[0.800000, -0.400000, -0.350000, 0.000000, 0.000000, 1.570796]\n"
+            "  set_tcp(p[0.000000, 0.000000, 0.410000, 0.000000, -0.314159, 0.000000])\n"
+            "  weld_home(1)\n"
+            "  movej(T00, a=1.4, v=0.62832)\n"
+            "  movel(T01, a=1.2, v=0.05000)\n"
+            "  P30 = weld_touch(section, 2, -1, 0.050000, 0.01000)\n"
+            "  movel(pose_add(get_actual_tcp_pose(), p[-0.0100000, 0.0000000, -0.0025000, 0, 0, 0]), a=1.2, v=0.03000)\n"
+            "  P01 = get_actual_tcp_pose()\n"
+            "  arc_start(12)\n"
+            "  weld_weave(12)\n"
+            "  movel(P30, a=1.2, v=0.00200)\n"
+            "  weld_weave(0)\n"
+            "  weld_weave(12)\n"
+            "  movec(P01, T01, a=1.2, v=0.00200, r=0, mode=0)\n"
+            "  weld_weave(0)\n"
+            "  weld_arc_off(2)\n"
+            "end\n");
+  // The offset (0, 10, -2.5) mm in [W], turned 90 deg about z into the base: (-10, 0, -2.5).
+}
+
+// What URScript cannot say the way weldc means it is refused: a joint move to a pose (the
+// controller's IK would choose the joints), a joint move at a path speed, weaving where the
+// robot system names no function for it.
+TEST(UrscriptBackend, RefusesWhatItWouldHaveToGuess) {
+  EXPECT_EQ(refusal("urscript", {job::MoveJ{job::Variable{30}, {0.2, true}, 0}}),
+            "section 'S1': a joint move to 'P30', which is not a teaching point: movej to a pose would let the "
+            "controller's inverse kinematics choose the joints");
+  EXPECT_EQ(refusal("urscript", {job::MoveJ{kT01, {100, false}, 0}}),
+            "section 'S1': a joint move to 'T01' at a path speed: movej takes a joint speed");
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.controller.calls.clear();
+  Diagnostics diags;
+  EXPECT_FALSE(backend("urscript").emit(j, diags, {}));
+  ASSERT_EQ(diags.all().size(), 1u) << "once, for the program's two weaving moves";
+  EXPECT_EQ(diags.all()[0].message,
+            "section 'S/01': a weaving move: URScript has no weaving of its own, and 'cart01' names no function for it "
+            "(weave_call in the robot system)");
 }
 
 // V= is in the unit the controller is set to: mm/s by default, cm/min with inform:cm_min;

@@ -36,7 +36,7 @@ TEST(Cli, HelpListsEveryCommandAndEveryTarget) {
   }
   const CliRun compile = weldc({"compile", "--help"});
   EXPECT_EQ(compile.code, 0);
-  EXPECT_NE(compile.out.find("(default ref): ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib"), std::string::npos) << compile.out;
+  EXPECT_NE(compile.out.find("(default ref): ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib, urscript"), std::string::npos) << compile.out;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
@@ -48,7 +48,7 @@ TEST(Cli, UsageErrorsExitTwo) {
   const CliRun bad_target = weldc({"compile", "examples/blocks/B21P.weld", "--target", "ref,vax"});
   EXPECT_EQ(bad_target.code, 2);
   EXPECT_EQ(bad_target.err,
-            "weldc compile: error: unknown target 'vax' (this weldc has: ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib)\n"
+            "weldc compile: error: unknown target 'vax' (this weldc has: ref, inform, inform:cm_min, krl, rapid, tp, tp:r30ib, urscript)\n"
             "Run with --help for more information.\n");
 }
 

@@ -708,7 +708,9 @@ TEST(CompileTargets, TpFilesAreWellFormedAndCarryTheIndexJoints) {
           for (size_t at = line.find('-'); at != std::string::npos; at = line.find('-', at + 1)) EXPECT_EQ(line[at - 1], '(') << line;
         }
         const char instruction = line.size() > line.find(':') + 1 ? line[line.find(':') + 1] : ' ';
-        if (instruction == 'J' || instruction == 'L') EXPECT_TRUE(line.ends_with("    ;")) << line;
+        if (instruction == 'J' || instruction == 'L') {
+          EXPECT_TRUE(line.ends_with("    ;")) << line;
+        }
       }
       if (section == "/POS" && line.starts_with("P[")) {
         current = std::stoi(line.substr(2));
@@ -898,7 +900,9 @@ TEST(CompileTargets, KrlProgramsAreWellFormedAndCarryTheIndexJoints) {
       if (line == "BAS(#BASE,1)") base = true;
       // Every motion runs with the torch's tool and the base [W] selected; every routine it
       // calls is declared.
-      if (line.starts_with("PTP ") || line.starts_with("LIN") || line.starts_with("CIRC ")) EXPECT_TRUE(tool && base) << line;
+      if (line.starts_with("PTP ") || line.starts_with("LIN") || line.starts_with("CIRC ")) {
+        EXPECT_TRUE(tool && base) << line;
+      }
       if (line.starts_with("W") && line.find('(') != std::string::npos) {
         EXPECT_TRUE(declared_routines.count(line.substr(0, line.find('(')))) << "no EXT for " << line;
       }

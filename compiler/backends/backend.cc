@@ -46,6 +46,10 @@ void JobWriter::refuse(const std::string& why) {
       fmt::format("target '{}'", target_);
 }
 
+void JobWriter::check_frame_number(const char* setting, int value, int least, int most, const std::string& controller_has) {
+  if (value < least || value > most) refuse(fmt::format("'{}' has {} = {}; {}", job_.robot, setting, value, controller_has));
+}
+
 void JobWriter::warn(const std::string& what) {
   diags_.warning(DiagId::W0700, where_, fmt::format("section '{}': {}", job_.section, what)).primary_label =
       fmt::format("target '{}'", target_);

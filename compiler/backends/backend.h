@@ -54,6 +54,9 @@ class JobWriter {
   void refuse(const std::string& why);
   // W0700: written, but as the format holds it (rounded), and says how.
   void warn(const std::string& what);
+  // E0707 unless the robot system's `setting` (tool_frame, user_frame), `value`, is from
+  // `least` to `most`: the numbers the controller has, as `controller_has` says them.
+  void check_frame_number(const char* setting, int value, int least, int most, const std::string& controller_has);
   // Calls `writer.emit(op)` for every instruction of the program in order; while it runs,
   // current() is the instruction being written.
   template <typename Writer>

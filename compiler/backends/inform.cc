@@ -102,14 +102,10 @@ class Writer : public JobWriter {
   }
 
   void check_frame_numbers() {
-    if (user_frame() > kUserFrames) {
-      refuse(fmt::format("'{}' has user_frame = {}; older Yaskawa controllers have UF#(1) .. UF#({})", job_.robot,
-                         user_frame(), kUserFrames));
-    }
-    const int tool = job_.controller.tool_frame;
-    if (tool > kTools) {
-      refuse(fmt::format("'{}' has tool_frame = {}; older Yaskawa controllers have tools 0 .. {}", job_.robot, tool, kTools));
-    }
+    check_frame_number("user_frame", user_frame(), 1, kUserFrames,
+                       fmt::format("older Yaskawa controllers have UF#(1) .. UF#({})", kUserFrames));
+    check_frame_number("tool_frame", job_.controller.tool_frame, 0, kTools,
+                       fmt::format("older Yaskawa controllers have tools 0 .. {}", kTools));
   }
   int user_frame() const { return job_.controller.user_frame; }
 

@@ -79,15 +79,10 @@ class Writer : public JobWriter {
 
   int base() const { return job_.controller.user_frame; }
   void check_frame_numbers() {
-    if (base() > kBases) {
-      refuse(fmt::format("'{}' has user_frame = {}; a KUKA controller has BASE_DATA[1] .. BASE_DATA[{}]", job_.robot, base(),
-                         kBases));
-    }
-    const int tool = job_.controller.tool_frame;
-    if (tool < 1 || tool > kTools) {
-      refuse(fmt::format("'{}' has tool_frame = {}; a KUKA controller has TOOL_DATA[1] .. TOOL_DATA[{}]", job_.robot, tool,
-                         kTools));
-    }
+    check_frame_number("user_frame", base(), 1, kBases,
+                       fmt::format("a KUKA controller has BASE_DATA[1] .. BASE_DATA[{}]", kBases));
+    check_frame_number("tool_frame", job_.controller.tool_frame, 1, kTools,
+                       fmt::format("a KUKA controller has TOOL_DATA[1] .. TOOL_DATA[{}]", kTools));
   }
   // A call of one of the routines the controller must have.
   void call(const Routine& routine, const std::string& arguments) {

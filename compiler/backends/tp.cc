@@ -120,14 +120,10 @@ class Writer : public JobWriter {
 
   // Every frame number the job names within the controller's.
   void check_frame_numbers() {
-    if (user_frame() > kUserFrames) {
-      refuse(fmt::format("'{}' has user_frame = {}; a FANUC controller has UFRAME[1] .. UFRAME[{}]", job_.robot, user_frame(),
-                         kUserFrames));
-    }
-    const int tool = job_.controller.tool_frame;
-    if (tool < 1 || tool > kTools) {
-      refuse(fmt::format("'{}' has tool_frame = {}; a FANUC controller has UTOOL[1] .. UTOOL[{}]", job_.robot, tool, kTools));
-    }
+    check_frame_number("user_frame", user_frame(), 1, kUserFrames,
+                       fmt::format("a FANUC controller has UFRAME[1] .. UFRAME[{}]", kUserFrames));
+    check_frame_number("tool_frame", job_.controller.tool_frame, 1, kTools,
+                       fmt::format("a FANUC controller has UTOOL[1] .. UTOOL[{}]", kTools));
   }
   int user_frame() const { return job_.controller.user_frame; }
   std::string frames() const { return fmt::format("UF : {}, UT : {}", user_frame(), job_.controller.tool_frame); }

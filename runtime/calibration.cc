@@ -276,14 +276,16 @@ ModelUncertainty uncertainty_of(const std::vector<ParameterStatus>& status, doub
   return out;
 }
 
-// Each joint's range over the touches.
-std::array<JointRange, kAxes> touched_ranges(const std::vector<PlaneTouch>& touches, const std::vector<bool>& use) {
+// Each joint's range over the touches, of the controller's values (as its limits are).
+std::array<JointRange, kAxes> touched_ranges(const JointConvention& counted, const std::vector<PlaneTouch>& touches,
+                                             const std::vector<bool>& use) {
   std::array<JointRange, kAxes> range;
   bool first = true;
   for (size_t k = 0; k < touches.size(); ++k) {
     if (!use[k]) continue;
+    const Joints c = counted.to_controller(touches[k].joints);
     for (int i = 0; i < kAxes; ++i) {
-      const double q = touches[k].joints[i];
+      const double q = c[i];
       range[i] = first ? JointRange{q, q} : JointRange{std::min(range[i].min, q), std::max(range[i].max, q)};
     }
     first = false;
@@ -607,7 +609,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
       standard_error[cols[c]] = out.residual_sigma_mm * std::sqrt(normal.inverse(c, c)) * normal.scale[c];
     }
     out.uncertainty = uncertainty_of(status, out.residual_sigma_mm, options, normal);
-    out.uncertainty.touched = touched_ranges(touches, inlier);
+    out.uncertainty.touched = touched_ranges(nominal.controller, touches, inlier);
   }
 
   out.model = with_parameters(nominal, p);
@@ -770,7 +772,7 @@ ModelUncertainty expected_uncertainty(const RobotModel& model, const std::vector
   if (E.rows() < static_cast<int>(estimated_columns(status).size())) return out;
   fix_unidentifiable(E, arm_length(model), options, status, reason);
   out = uncertainty_of(status, noise_mm, options, scaled_normal_inverse(E, status));
-  out.touched = touched_ranges(touches, std::vector<bool>(touches.size(), true));
+  out.touched = touched_ranges(model.controller, touches, std::vector<bool>(touches.size(), true));
   return out;
 }
 
@@ -783,9 +785,10 @@ namespace {
 bool clear_to_search(const Kinematics& model, const Frame& target, int axis, const Joints& q) {
   auto clear = [&](const Joints& at) {
     if (smallest_singular_value(model, at) < thresholds::kTouchPostureMargin) return false;
+    const Joints c = model.robot().controller.to_controller(at);
     for (int i = 0; i < kAxes; ++i) {
       const JointRange& range = model.robot().limits[i];
-      if (at[i] < range.min + thresholds::kTouchLimitMargin_rad || at[i] > range.max - thresholds::kTouchLimitMargin_rad) return false;
+      if (c[i] < range.min + thresholds::kTouchLimitMargin_rad || c[i] > range.max - thresholds::kTouchLimitMargin_rad) return false;
     }
     return true;
   };

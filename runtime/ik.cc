@@ -165,10 +165,12 @@ class Lu6 {
   std::array<double, 6> inverse_pivot_{};
 };
 
-Joints clamp_to(const std::array<JointRange, kAxes>* box, Joints q) {
-  if (box == nullptr) return q;
-  for (int i = 0; i < kAxes; ++i) q[i] = std::clamp(q[i], (*box)[i].min, (*box)[i].max);
-  return q;
+// `q` with every controller value clamped into its range (`limits` null: as it is).
+Joints clamp_to(const RobotModel* limits, Joints q) {
+  if (limits == nullptr) return q;
+  Joints c = limits->controller.to_controller(q);
+  for (int i = 0; i < kAxes; ++i) c[i] = std::clamp(c[i], limits->limits[i].min, limits->limits[i].max);
+  return limits->controller.to_model(c);
 }
 
 // Scales a step down so that no joint moves more than the trust region allows.
@@ -185,9 +187,9 @@ struct LocalResult {
 };
 
 // Damped Newton from `q`: Newton steps, and a chord step where one is expected to finish,
-// while they reduce the error; damped least squares where they do not. With `box`, every trial point is clamped into it.
-LocalResult local_solve(const Problem& problem, const Joints& q,
-                        const std::array<JointRange, kAxes>* box, int* evaluations) {
+// while they reduce the error; damped least squares where they do not. With `box`, every
+// trial point is clamped into its joint ranges.
+LocalResult local_solve(const Problem& problem, const Joints& q, const RobotModel* box, int* evaluations) {
   const IkOptions& options = problem.options();
   LocalResult out;
   // The error where the iteration stands and a trial's: an accepted trial becomes current
@@ -257,8 +259,10 @@ LocalResult local_solve(const Problem& problem, const Joints& q,
 }
 
 
-// Among q_i + 2*pi*k, the value within the joint's range closest to the seed; a joint
-// with no such value keeps the equivalent closest to its range.
+// Among q_i + 2*pi*k, the value whose controller value is within the joint's range closest to
+// the seed; a joint with no such value keeps the equivalent closest to its range. Joint by
+// joint in order, each with the ones before it chosen: exact where a controller value depends
+// on its own joint and the ones before it (a coupling as FANUC's J3 on J2).
 Joints nearest_equivalent(const RobotModel& robot, const Joints& q, const Joints& seed) {
   // The common case: within limits and within half a turn of the seed, where no other
   // turn can be nearer.
@@ -269,13 +273,14 @@ Joints nearest_equivalent(const RobotModel& robot, const Joints& q, const Joints
     double best = q[i];
     double best_cost = INFINITY;
     for (int k = -3; k <= 3; ++k) {
-      const double candidate = q[i] + 2 * kPi * k;
-      const double outside = std::max({0.0, range.min - candidate, candidate - range.max});
+      out[i] = q[i] + 2 * kPi * k;
+      const double c = robot.controller.controller_value(out, i);
+      const double outside = std::max({0.0, range.min - c, c - range.max});
       // Being within range comes first, then nearness to the seed.
-      const double cost = outside * 1e6 + std::abs(candidate - seed[i]);
+      const double cost = outside * 1e6 + std::abs(out[i] - seed[i]);
       if (cost < best_cost) {
         best_cost = cost;
-        best = candidate;
+        best = out[i];
       }
     }
     out[i] = best;
@@ -283,13 +288,15 @@ Joints nearest_equivalent(const RobotModel& robot, const Joints& q, const Joints
   return out;
 }
 
-// The joint furthest beyond its range, and by how much (0 when all are within).
+// The joint furthest beyond its range, and by how much (0 when all are within): of the
+// controller's values.
 std::pair<int, double> worst_limit_violation(const RobotModel& robot, const Joints& q) {
+  const Joints c = robot.controller.to_controller(q);
   int joint = -1;
   double excess = 0;
   for (int i = 0; i < kAxes; ++i) {
     const JointRange& range = robot.limits[i];
-    const double beyond = std::max(range.min - q[i], q[i] - range.max);
+    const double beyond = std::max(range.min - c[i], c[i] - range.max);
     if (beyond > excess) {
       excess = beyond;
       joint = i;
@@ -416,7 +423,7 @@ IkResult solve_from(const Problem& problem, const Frame& target, const Joints& s
     if (joint < 0) {
       r = result_from(free, IkStatus::kConverged);
     } else {
-      boxed = local_solve(problem, seed, &robot.limits, &evaluations);
+      boxed = local_solve(problem, seed, &robot, &evaluations);
       iterations += boxed.iterations;
       if (problem.converged(boxed.error)) {
         boxed.q = nearest_equivalent(robot, boxed.q, seed);
@@ -461,27 +468,26 @@ Joints halton_point(int n) {
   return u;
 }
 
+// Spread over the controller's ranges, then in the model's angles.
 Joints restart_seed(const RobotModel& robot, int index) {
   const Joints u = index == 0 ? Joints::Constant(0.5) : halton_point(index);
-  Joints q;
+  Joints c;
   for (int i = 0; i < kAxes; ++i) {
     const JointRange& range = robot.limits[i];
     // A joint that turns further than a full circle gains nothing from the extra range.
     const double span = std::min(range.max - range.min, 2 * kPi);
     const double mid = 0.5 * (range.min + range.max);
-    q[i] = mid + (u[i] - 0.5) * span;
+    c[i] = mid + (u[i] - 0.5) * span;
   }
-  return q;
+  return robot.controller.to_model(c);
 }
 
 // The arm's other wrist configuration for the same hand pose: joint 4 half a turn on (toward
 // the middle of its range), joint 5 mirrored, joint 6 half a turn on. Exact for a spherical
 // wrist, and a start one or two Newton steps from the answer for a wrist with offsets.
 Joints wrist_flipped(const RobotModel& robot, Joints q) {
-  for (int i : {3, 5}) {
-    const double mid = 0.5 * (robot.limits[i].min + robot.limits[i].max);
-    q[i] += q[i] > mid ? -kPi : kPi;
-  }
+  const Joints middle = middle_of_ranges(robot);
+  for (int i : {3, 5}) q[i] += q[i] > middle[i] ? -kPi : kPi;
   q[4] = -q[4];
   return q;
 }

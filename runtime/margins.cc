@@ -19,9 +19,10 @@ double reach_margin_mm(const Kinematics& kinematics, const Joints& q) {
     const Vec3 d = centre + std::cos(q3 - q[2]) * u + std::sin(q3 - q[2]) * v - shoulder;
     return std::sqrt(std::max(0.0, d.squaredNorm() - std::pow(d.dot(shoulder_axis), 2)));
   };
-  // Its extremes over joint 3's range: a sweep, each extreme then narrowed to 1e-9 rad
-  // between its neighbours (the distance has one peak and one dip per turn).
-  const JointRange& range = kinematics.robot().limits[2];
+  // Its extremes over joint 3's range (the others held: its controller value may depend on
+  // them): a sweep, each extreme then narrowed to 1e-9 rad between its neighbours (the
+  // distance has one peak and one dip per turn).
+  const JointRange range = model_range(kinematics.robot(), q, 2);
   const int steps = std::max(2, static_cast<int>(std::ceil((range.max - range.min) / deg(0.5))));
   const double step = (range.max - range.min) / steps;
   auto narrowed = [&](int k, double sign) {
@@ -45,8 +46,9 @@ double reach_margin_mm(const Kinematics& kinematics, const Joints& q) {
 
 LimitMargin limit_margin(const RobotModel& robot, const Joints& q) {
   LimitMargin least{0, std::numeric_limits<double>::infinity()};
+  const Joints c = robot.controller.to_controller(q);
   for (int i = 0; i < kAxes; ++i) {
-    const double room = std::min(q[i] - robot.limits[i].min, robot.limits[i].max - q[i]);
+    const double room = std::min(c[i] - robot.limits[i].min, robot.limits[i].max - c[i]);
     if (room < least.rad) least = {i, room};
   }
   return least;

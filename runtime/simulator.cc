@@ -68,7 +68,7 @@ PathFault fault_of(const IkResult& r, const RobotModel& robot, double fraction, 
     case IkStatus::kJointLimit: {
       f.kind = PathFaultKind::kJointLimit;
       f.joint = r.joint;
-      f.value = r.joints[r.joint];
+      f.value = robot.controller.controller_value(r.joints, r.joint);
       const JointRange& range = robot.limits[r.joint];
       f.limit = f.value > range.max ? range.max : range.min;
       break;
@@ -314,15 +314,15 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
 
 MoveReport PathSimulator::joint_move(const Joints& to, double fraction) {
   double duration = 0;
-  for (int i = 0; i < kAxes; ++i) {
-    duration = std::max(duration, std::abs(to[i] - q_[i]) / (fraction * robot_.robot().max_speed[i]));
-  }
+  const Joints turn = robot_.robot().controller.to_controller_change(to - q_);
+  for (int i = 0; i < kAxes; ++i) duration = std::max(duration, std::abs(turn[i]) / (fraction * robot_.robot().max_speed[i]));
   return interpolate_joints(to, duration);
 }
 
 MoveReport PathSimulator::joint_move_at(const Joints& to, double speed_mm_s) {
   double duration = (robot_.tip(to).p - tip().p).norm() / speed_mm_s;
-  for (int i = 0; i < kAxes; ++i) duration = std::max(duration, std::abs(to[i] - q_[i]) / robot_.robot().max_speed[i]);
+  const Joints turn = robot_.robot().controller.to_controller_change(to - q_);
+  for (int i = 0; i < kAxes; ++i) duration = std::max(duration, std::abs(turn[i]) / robot_.robot().max_speed[i]);
   return interpolate_joints(to, duration);
 }
 
@@ -443,11 +443,13 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       continue;
     }
     const double dt = (next - s) * duration_s;
-    // A joint too fast: the move goes on, to say how slow all of it must run.
+    // A joint too fast (its controller value's rate: what its motor turns at): the move goes
+    // on, to say how slow all of it must run.
+    const Joints turn = robot.controller.to_controller_change(dq);
     for (int i = 0; i < kAxes && dt > 0; ++i) {
-      const double ratio = std::abs(dq[i]) / dt / robot.max_speed[i];
+      const double ratio = std::abs(turn[i]) / dt / robot.max_speed[i];
       if (ratio > 1 + 1e-9 && (!too_fast || ratio > too_fast_ratio)) {
-        too_fast = make_fault(PathFaultKind::kJointSpeed, next, target.p, i, std::abs(dq[i]) / dt, robot.max_speed[i]);
+        too_fast = make_fault(PathFaultKind::kJointSpeed, next, target.p, i, std::abs(turn[i]) / dt, robot.max_speed[i]);
         too_fast_ratio = ratio;
         too_fast->slower_mm_s = speed_mm_s / ratio;
       }

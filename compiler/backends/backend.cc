@@ -97,21 +97,26 @@ void append_fixed(std::string& out, double v, int decimals) {
   }
 }
 
-Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,
-                     const std::array<JointRange, kAxes>& limits) {
+Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step, const job::Controller& controller) {
+  // Rounded as the controller counts them: the values, how the tip moves with each, their ranges.
+  const JointConvention& convention = controller.convention;
+  const Joints value = convention.to_controller(point.joints);
+  const Eigen::Matrix<double, 3, kAxes> jacobian =
+      convention.identity() ? point.tip_jacobian : Eigen::Matrix<double, 3, kAxes>(point.tip_jacobian * convention.inverse());
+  const std::array<JointRange, kAxes>& limits = controller.limits;
   Joints low, high, nearest;
   // Each joint rounded down and up ([0], [1]): how the tip moves with it, and whether it stays
   // within its limits (a joint whose range is not known always does).
   std::array<std::array<Eigen::Vector3d, 2>, kAxes> moves;
   std::array<std::array<bool, 2>, kAxes> allowed;
   for (int i = 0; i < kAxes; ++i) {
-    const double in_steps = point.joints[i] / step[i];
+    const double in_steps = value[i] / step[i];
     low[i] = std::floor(in_steps) * step[i];
     high[i] = std::ceil(in_steps) * step[i];  // = low on the grid: a value written is kept
     nearest[i] = std::round(in_steps) * step[i];
     for (int up = 0; up < 2; ++up) {
       const double q = up ? high[i] : low[i];
-      moves[i][up] = point.tip_jacobian.col(i) * (q - point.joints[i]);
+      moves[i][up] = jacobian.col(i) * (q - value[i]);
       allowed[i][up] = limits[i].max <= limits[i].min || limits[i].contains(q);
     }
   }
@@ -149,7 +154,7 @@ Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& s
   Joints best = nearest;
   bool nearest_inside = true;
   for (int i = 0; i < kAxes; ++i) nearest_inside = nearest_inside && allowed[i][nearest[i] == high[i] ? 1 : 0];
-  double best_error = nearest_inside ? (point.tip_jacobian * (nearest - point.joints)).squaredNorm() : INFINITY;
+  double best_error = nearest_inside ? (jacobian * (nearest - value)).squaredNorm() : INFINITY;
   for (int ups = 0; ups < (1 << kAxes); ++ups) {
     if (errors[ups] < best_error && base_side.inside[ups & 7] && wrist_side.inside[ups >> 3]) {
       for (int i = 0; i < kAxes; ++i) best[i] = (ups >> i) & 1 ? high[i] : low[i];
@@ -188,7 +193,7 @@ std::vector<double> numbers_in(std::string_view text) {
 std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::string_view text,
                                                     const std::function<std::string(size_t, const std::string&)>& start_of,
                                                     const std::array<double, kAxes>& radians_per_unit,
-                                                    std::string_view end, size_t skip) {
+                                                    std::string_view end, size_t skip, const std::array<double, kAxes>& zero) {
   std::vector<Joints> out;
   for (size_t i = 0; i < job.points.size(); ++i) {
     const std::string prefix = start_of(i, job.points[i].name);
@@ -198,9 +203,9 @@ std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::st
     const size_t stop = text.find(end, begin);
     const std::vector<double> v = numbers_in(text.substr(begin, stop == std::string_view::npos ? std::string_view::npos : stop - begin));
     if (v.size() < skip + kAxes) return std::nullopt;
-    Joints q;
-    for (int k = 0; k < kAxes; ++k) q[k] = v[skip + k] * radians_per_unit[k];
-    out.push_back(q);
+    Joints c;
+    for (int k = 0; k < kAxes; ++k) c[k] = (v[skip + k] - zero[k]) * radians_per_unit[k];
+    out.push_back(job.controller.convention.to_model(c));
   }
   return out;
 }

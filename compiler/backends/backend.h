@@ -89,27 +89,30 @@ std::string fixed(double v, int decimals);
 // The same, appended to `out`: a ship's jobs write millions of them, without a string each.
 void append_fixed(std::string& out, double v, int decimals);
 
-// The joints of `point` on the grid of `step` (radians per joint: what a file's last digit
-// or an encoder pulse is worth) that put the tip nearest where the point's joints put it:
+// The joints of `point` as the controller counts them (Controller::convention), on the grid
+// of `step` (radians per joint: what a file's last digit or an encoder pulse is worth), that
+// put the tip nearest where the point's joints put it:
 // of the 64 ways to round each joint down or up, the one within the joint limits whose tip
 // moves least by the point's Jacobian (the nearest grid point when no other is better and it
 // is within them; a joint already on the grid stays). Rounding each joint to its nearest lets the errors
 // add up along the arm (0.09 mm at the reference format's 1e-4 rad); this keeps the tip
 // where the calibrated IK put it, within what the grid allows.
-Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step,
-                     const std::array<JointRange, kAxes>& limits);
+Joints round_for_tip(const job::Point& point, const std::array<double, kAxes>& step, const job::Controller& controller);
 
 // The numbers in `text`, in order: what read-back finds in a line such as
 // "J1=   10.000 deg,  J2= -20.5 deg". Letters and other characters separate them.
 std::vector<double> numbers_in(std::string_view text);
 
 // Joints read back from the text of each point: `start_of(index, name)` is what starts the
-// text of the job's point `index`, called `name` (once in the file), `end` what ends it; its numbers from `skip` on
-// are the six joints, each times `radians_per_unit` (what one unit of the file is).
+// text of the job's point `index`, called `name` (once in the file), `end` what ends it; its
+// numbers from `skip` on are the six controller values, less `zero` (encoder pulses at the
+// controller's zero) and times `radians_per_unit` (what one unit of the file is): the model's
+// joints they mean.
 std::optional<std::vector<Joints>> joints_from_text(const job::Job& job, std::string_view text,
                                                     const std::function<std::string(size_t, const std::string&)>& start_of,
                                                     const std::array<double, kAxes>& radians_per_unit,
-                                                    std::string_view end = "\n", size_t skip = 0);
+                                                    std::string_view end = "\n", size_t skip = 0,
+                                                    const std::array<double, kAxes>& zero = {});
 
 // One unit of the file in radians: degrees for every joint.
 constexpr std::array<double, kAxes> kDegrees = {kPi / 180, kPi / 180, kPi / 180, kPi / 180, kPi / 180, kPi / 180};

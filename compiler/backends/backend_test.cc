@@ -137,13 +137,14 @@ TEST(RoundForTip, MovesTheTipLeastOfTheRoundingsWithinLimits) {
     job::Point p;
     for (int i = 0; i < kAxes; ++i) p.joints[i] = angle(random);
     for (int i = 0; i < 3 * kAxes; ++i) p.tip_jacobian(i % 3, i / 3) = column(random);
-    std::array<JointRange, kAxes> limits{};  // unknown: every rounding allowed
+    job::Controller controller;
+    std::array<JointRange, kAxes>& limits = controller.limits;  // unknown: every rounding allowed
     for (int i = 0; i < kAxes; ++i) {
       // Now and then a limit between the two grid values, on one side or the other.
       if (coin(random) < 0.2) limits[i] = {p.joints[i] - 1e-6 * steps[i], 3.5};
       else if (coin(random) < 0.2) limits[i] = {-3.5, p.joints[i] + 1e-6 * steps[i]};
     }
-    const Joints q = round_for_tip(p, steps, limits);
+    const Joints q = round_for_tip(p, steps, controller);
     auto moved = [&](const Joints& r) { return (p.tip_jacobian * (r - p.joints)).norm(); };
     double least = INFINITY;
     for (int ups = 0; ups < 1 << kAxes; ++ups) {

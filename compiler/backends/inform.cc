@@ -137,20 +137,25 @@ class Writer : public JobWriter {
     return c.substr(0, 32);
   }
 
+  // Pulses = zero pulse + pulses per degree * the controller's value in degrees.
   std::string pulses(int i) {
-    std::array<double, kAxes> pulse{};  // in radians
+    std::array<double, kAxes> pulse{};  // in radians of the controller's value, either sign
     for (int k = 0; k < kAxes; ++k) {
       const double per_degree = job_.controller.pulses_per_degree[k];
-      if (per_degree <= 0) {
+      if (per_degree == 0) {
         refuse(fmt::format("'{}' gives no pulses_per_degree for joint {}: INFORM writes joint targets in encoder pulses",
                            job_.robot, k + 1));
         return "";
       }
       pulse[k] = kDegrees[k] / per_degree;
     }
-    const Joints q = round_for_tip(job_.points[i], pulse, job_.controller.limits);
+    std::array<double, kAxes> grid{};
+    for (int k = 0; k < kAxes; ++k) grid[k] = std::abs(pulse[k]);
+    const Joints c = round_for_tip(job_.points[i], grid, job_.controller);
     std::string values;
-    for (int k = 0; k < kAxes; ++k) values += fmt::format("{}{}", k ? "," : "", std::lround(q[k] / pulse[k]));
+    for (int k = 0; k < kAxes; ++k) {
+      values += fmt::format("{}{}", k ? "," : "", std::lround(job_.controller.zero_pulse[k] + c[k] / pulse[k]));
+    }
     return fmt::format("C{:05}={}", i, values);
   }
 
@@ -247,7 +252,8 @@ std::optional<std::vector<Joints>> InformBackend::written_joints(const job::Job&
   std::array<double, kAxes> per_pulse{};
   for (int k = 0; k < kAxes; ++k) per_pulse[k] = kDegrees[k] / job.controller.pulses_per_degree[k];
   return joints_from_text(
-      job, files.at(0).contents, [](size_t index, const std::string&) { return fmt::format("\nC{:05}=", index); }, per_pulse);
+      job, files.at(0).contents, [](size_t index, const std::string&) { return fmt::format("\nC{:05}=", index); }, per_pulse,
+      "\n", 0, job.controller.zero_pulse);
 }
 
 const Backend& inform_backend() {

@@ -64,7 +64,7 @@ class Writer : public JobWriter {
 
     *dat = fmt::format("&ACCESS RVP\n&REL 1\nDEFDAT {}\n", *name);
     for (const job::Point& p : job_.points) {
-      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller);
       std::string axes;
       for (int i = 0; i < kAxes; ++i) axes += fmt::format("{}A{} {}", i ? "," : "", i + 1, fixed(to_deg(q[i]), 4));
       *dat += fmt::format("  DECL E6AXIS X{}={{{},E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}}\n", p.name, axes);

@@ -46,7 +46,7 @@ class Writer : public JobWriter {
     out += fmt::format("  ! {} on {}, section {} of block {}: written by weldc compile\n", job_.program->name, job_.robot,
                        job_.section, job_.block);
     for (const job::Point& p : job_.points) {
-      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller.limits);
+      const Joints q = round_for_tip(p, kFourDecimalDegrees, job_.controller);
       std::string joints;
       for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{}", i ? "," : "", fixed(to_deg(q[i]), 4));
       out += fmt::format("  LOCAL CONST jointtarget j{} := [[{}],[9E9,9E9,9E9,9E9,9E9,9E9]];\n", p.name, joints);

@@ -82,7 +82,7 @@ class Writer : public JobWriter {
       }
       text_ += t.name;
       text_ += " =";
-      const Joints q = round_for_tip(t, kStep, job_.controller.limits);
+      const Joints q = round_for_tip(t, kStep, job_.controller);
       // Radians with four decimals, never "-0.0000".
       for (int i = 0; i < kAxes; ++i) {
         text_ += ' ';

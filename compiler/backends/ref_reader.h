@@ -15,7 +15,9 @@ namespace weldc {
 
 struct RefJob {
   job::Program program;             // conditions named c<number>; what the format does not say is unset
-  std::vector<job::Point> points;   // all fixed: the format does not say which were retargeted
+  // All fixed (the format does not say which were retargeted), their joints as the file holds
+  // them: the controller's values.
+  std::vector<job::Point> points;
 };
 
 // The job in `source`, or nothing after reporting every line it cannot read (file:line:col).

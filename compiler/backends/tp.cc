@@ -81,7 +81,7 @@ class Writer : public JobWriter {
     for (size_t i = 0; i < lines_.size(); ++i) out += fmt::format("{:>4}:{}\n", i + 1, lines_[i]);
     out += "/POS\n";
     for (size_t i = 0; i < job_.points.size(); ++i) {
-      const Joints q = round_for_tip(job_.points[i], kThousandthDegrees, job_.controller.limits);
+      const Joints q = round_for_tip(job_.points[i], kThousandthDegrees, job_.controller);
       out += fmt::format("P[{}:\"{}\"]{{\n   GP1:\n\t{},\n", i + 1, job_.points[i].name, frames());
       out += fmt::format("\tJ1= {:>10} deg,\tJ2= {:>10} deg,\tJ3= {:>10} deg,\n", fixed3(to_deg(q[0])), fixed3(to_deg(q[1])),
                          fixed3(to_deg(q[2])));

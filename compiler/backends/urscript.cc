@@ -55,7 +55,7 @@ class Writer : public JobWriter {
                        job_.section, job_.block);
     out += "  # the teaching points: joint positions, rad\n";
     for (const job::Point& p : job_.points) {
-      const Joints q = round_for_tip(p, kMicroradians, job_.controller.limits);
+      const Joints q = round_for_tip(p, kMicroradians, job_.controller);
       std::string values;
       for (int i = 0; i < kAxes; ++i) values += fmt::format("{}{}", i ? ", " : "", fixed(q[i], 6));
       out += fmt::format("  {} = [{}]\n", p.name, values);

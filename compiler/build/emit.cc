@@ -27,8 +27,9 @@ std::string duration(double seconds) {
 }
 
 // A teaching point's entry in index.json: its name, whether it was retargeted, the tip's pose
-// and the joints in degrees.
-void write_point(JsonText& json, const job::Point& p) {
+// and the joints in degrees, as the model counts them and as the controller does (what its
+// pendant shows at the point: the job files' values before their rounding).
+void write_point(JsonText& json, const job::Point& p, const JointConvention& counted) {
   const XyzZyx pose = xyz_zyx_of(p.tip);
   json.begin_object();
   json.key("name");
@@ -42,6 +43,11 @@ void write_point(JsonText& json, const job::Point& p) {
   json.key("joints_deg");
   json.begin_array();
   for (int i = 0; i < kAxes; ++i) json.value(to_deg(p.joints[i]));
+  json.end_array();
+  json.key("controller_joints_deg");
+  json.begin_array();
+  const Joints c = counted.to_controller(p.joints);
+  for (int i = 0; i < kAxes; ++i) json.value(to_deg(c[i]));
   json.end_array();
   json.end_object();
 }
@@ -191,7 +197,7 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
                                                   : std::nullopt);
     entry.key("points");
     entry.begin_array();
-    for (const job::Point& p : j.points) write_point(entry, p);
+    for (const job::Point& p : j.points) write_point(entry, p, j.controller.convention);
     entry.end_array();
     entry.end_object();
     out.targets.push_back(SectionOutput::Target{std::string(target->name()), std::move(outputs), "    " + entry.text()});

@@ -91,7 +91,8 @@ void Resources::resolve(Work& w) {
   w.inputs.rules = rules.decl;
   w.inputs.program = lowered;
   w.inputs.robot = &robot->kinematics;
-  w.inputs.controller = {robot->kinematics.robot().limits, robot->controller.pulses_per_degree,
+  w.inputs.controller = {robot->kinematics.robot().controller, robot->kinematics.robot().limits,
+                         robot->controller.pulses_per_degree,  robot->controller.zero_pulse,
                          robot->controller.tip_tolerance_mm,   robot->controller.tool_frame,
                          robot->controller.user_frame,         frame_from(robot->kinematics.robot().base).inverse(),
                          robot->kinematics.robot().max_speed,  frame_from(robot->kinematics.robot().tool),

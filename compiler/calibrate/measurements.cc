@@ -113,6 +113,8 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
     const auto plane = table.plane(row);
     const auto value = table.number(row, "value_mm");
     bool ok = plane && value;
+    // As the pendant recorded them: the controller's values.
+    Joints recorded;
     for (int i = 0; i < kAxes && ok; ++i) {
       const std::string name = fmt::format("j{}", i + 1);
       const auto degrees = table.number(row, name);
@@ -120,8 +122,8 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
         ok = false;
         break;
       }
-      t.touch.joints[i] = deg(*degrees);
-      if (!robot.limits[i].contains(t.touch.joints[i])) {
+      recorded[i] = deg(*degrees);
+      if (!robot.limits[i].contains(recorded[i])) {
         diags.error(DiagId::E0303, table.span(table.cell(row, name)),
                     fmt::format("joint {} at {:g} deg is outside the range of '{}', {:g} .. {:g} deg", i + 1, *degrees,
                                 robot.name, to_deg(robot.limits[i].min), to_deg(robot.limits[i].max)));
@@ -129,6 +131,7 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
       }
     }
     if (!ok) continue;
+    t.touch.joints = robot.controller.to_model(recorded);
     t.touch.axis = *plane;
     t.touch.value_mm = *value;
     // A row copied twice would pass for two measurements and make the fit look surer than it is.
@@ -199,11 +202,12 @@ std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int s
   return out;
 }
 
-std::string measurement_table(const std::vector<PlaneTouch>& touches) {
+std::string measurement_table(const std::vector<PlaneTouch>& touches, const JointConvention& counted) {
   std::string csv = "plane,value_mm,j1,j2,j3,j4,j5,j6\n";
   for (const PlaneTouch& t : touches) {
     csv += fmt::format("{},{:.4f}", "xyz"[t.axis], t.value_mm);
-    for (int i = 0; i < kAxes; ++i) csv += fmt::format(",{:.5f}", to_deg(t.joints[i]));
+    const Joints recorded = counted.to_controller(t.joints);
+    for (int i = 0; i < kAxes; ++i) csv += fmt::format(",{:.5f}", to_deg(recorded[i]));
     csv += "\n";
   }
   return csv;

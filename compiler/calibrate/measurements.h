@@ -19,9 +19,10 @@ struct MeasuredTouch {
   int line = 0;
 };
 
-// The table `plane,value_mm,j1,j2,j3,j4,j5,j6` (joints in degrees; columns in any order,
-// each once, no others), every row checked: a plane x, y or z, finite numbers, joints within
-// `robot`'s limits. Empty after reporting, at file:line:column, every row that is not.
+// The table `plane,value_mm,j1,j2,j3,j4,j5,j6` (joints in degrees as `robot`'s controller
+// counts them, as its pendant recorded them; columns in any order, each once, no others),
+// every row checked: a plane x, y or z, finite numbers, joints within `robot`'s limits. The
+// touches hold the model's joints. Empty after reporting, at file:line:column, every row that is not.
 std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager& sources, int source,
                                                             const RobotModel& robot, Diagnostics& diags);
 
@@ -30,7 +31,8 @@ std::optional<std::vector<MeasuredTouch>> read_measurements(const SourceManager&
 // to touch it (+ or -).
 std::optional<std::vector<JigFace>> read_jig(const SourceManager& sources, int source, Diagnostics& diags);
 
-// Touches as the measurement table reads them: `plane,value_mm,j1,...,j6`, joints in degrees.
-std::string measurement_table(const std::vector<PlaneTouch>& touches);
+// Touches as the measurement table reads them: `plane,value_mm,j1,...,j6`, joints in degrees
+// as `counted` (the robot's controller) counts them.
+std::string measurement_table(const std::vector<PlaneTouch>& touches, const JointConvention& counted);
 
 }  // namespace weldc

@@ -69,7 +69,7 @@ int run_calibrate_simulate(const CalibrateOptions& o, Workspace& ws, Disk& disk,
     err << render_text(diags, ws.sources());
     return 1;
   }
-  const std::string csv = measurement_table(touches);
+  const std::string csv = measurement_table(touches, truth->robot.controller);
   std::string error;
   if (!write_file_atomically(disk, o.output, csv, &error)) {
     diags.error(DiagId::E0709, {}, error);
@@ -116,7 +116,7 @@ int run_calibrate_plan(const CalibrateOptions& o, Workspace& ws, Disk& disk, std
                                                  "reach in many postures", report->touches.size(), o.touches));
   }
   std::string error;
-  if (!write_file_atomically(disk, o.output, measurement_table(report->touches), &error)) {
+  if (!write_file_atomically(disk, o.output, measurement_table(report->touches, robot->robot.controller), &error)) {
     diags.error(DiagId::E0709, {}, error);
     return fail();
   }

@@ -65,11 +65,16 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   std::string robot, joints, pose, seed, near;
   bool radians = false;
+  JointsAs joints_as = JointsAs::kController;
+  const std::map<std::string, JointsAs> joints_as_names = {{"controller", JointsAs::kController}, {"model", JointsAs::kModel}};
+  const char* joints_as_help =
+      "how the joints are counted: as the robot's controller counts them (its pendant, its jobs; the default) or as its model";
   CLI::App* fk = app.add_subcommand("fk", "forward kinematics: the torch tip's pose in [W] for given joints");
   fk->add_option("--robot", robot, "a robot model or system: a standard-library name (mini6, cart01) or a .weld file")
       ->required();
   fk->add_option("--joints", joints, "j1,j2,j3,j4,j5,j6 (degrees, or radians with --rad)")->required();
   fk->add_flag("--rad", radians, "the joints are in radians");
+  fk->add_option("--joints-as", joints_as, joints_as_help)->transform(CLI::CheckedTransformer(joints_as_names, CLI::ignore_case));
   add_common(fk, &format, &stdlib);
 
   CLI::App* ik = app.add_subcommand("ik", "calibrated inverse kinematics: the joints for a torch-tip pose in [W]");
@@ -79,6 +84,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   ik->add_option("--seed", seed, "j1,...,j6 to start from, keeping its configuration (degrees, or radians with --rad); none: search");
   ik->add_option("--near", near, "j1,...,j6 a rough posture: the solution nearest it, in any configuration");
   ik->add_flag("--rad", radians, "the angles are in radians");
+  ik->add_option("--joints-as", joints_as, joints_as_help)->transform(CLI::CheckedTransformer(joints_as_names, CLI::ignore_case));
   add_common(ik, &format, &stdlib);
 
   const std::vector<Subcommand> build_commands = add_build_commands(app, &format, &stdlib, &strict, terminal);
@@ -185,8 +191,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     lint_options.deny_warnings = !deny.empty();
     return run_lint(linted, lint_options, out, err);
   }
-  if (*fk) return run_fk(robot, joints, radians, options, out, err);
-  if (*ik) return run_ik(robot, pose, {seed, near}, radians, options, out, err);
+  if (*fk) return run_fk(robot, joints, radians, joints_as, options, out, err);
+  if (*ik) return run_ik(robot, pose, {seed, near}, radians, joints_as, options, out, err);
   for (const Subcommand& command : build_commands) {
     if (*command.app) return command.run(options, out, err);
   }

@@ -15,8 +15,12 @@ namespace weldc {
 int run_check(const std::vector<std::string>& files, const CommonOptions& options, std::ostream& out,
               std::ostream& err);
 
-// weldc fk --robot R --joints j1,...,j6 [--rad]
-int run_fk(const std::string& robot, const std::string& joints, bool radians, const CommonOptions& options,
+// How the joints given and printed are counted (--joints-as): as the robot's controller
+// counts them (its pendant, its job files; the default), or as its model does.
+enum class JointsAs { kController, kModel };
+
+// weldc fk --robot R --joints j1,...,j6 [--rad] [--joints-as model|controller]
+int run_fk(const std::string& robot, const std::string& joints, bool radians, JointsAs as, const CommonOptions& options,
            std::ostream& out, std::ostream& err);
 
 // Where `weldc ik` starts: the joints text of --seed (its configuration kept) or of --near (the
@@ -27,7 +31,8 @@ struct IkStartText {
 };
 
 // weldc ik --robot R --pose x,y,z,rz,ry,rx [--seed j1,...,j6 | --near j1,...,j6] [--rad]
-int run_ik(const std::string& robot, const std::string& pose, const IkStartText& start, bool radians,
+//   [--joints-as model|controller]
+int run_ik(const std::string& robot, const std::string& pose, const IkStartText& start, bool radians, JointsAs as,
            const CommonOptions& options, std::ostream& out, std::ostream& err);
 
 // weldc teach FILE... --program P --torch T01=rz,ry,rx ... [--in-place | --check]: the teach

@@ -21,16 +21,17 @@ CommonOptions json() {
   return o;
 }
 
-Output fk(const std::string& robot, const std::string& joints, CommonOptions options = json()) {
+Output fk(const std::string& robot, const std::string& joints, CommonOptions options = json(),
+          JointsAs as = JointsAs::kController) {
   std::ostringstream out, err;
-  const int code = run_fk(robot, joints, false, options, out, err);
+  const int code = run_fk(robot, joints, false, as, options, out, err);
   return {code, out.str(), err.str()};
 }
 
 Output ik(const std::string& robot, const std::string& pose, const std::string& seed,
-          const std::string& near = "") {
+          const std::string& near = "", JointsAs as = JointsAs::kController) {
   std::ostringstream out, err;
-  const int code = run_ik(robot, pose, {seed, near}, false, json(), out, err);
+  const int code = run_ik(robot, pose, {seed, near}, false, as, json(), out, err);
   return {code, out.str(), err.str()};
 }
 

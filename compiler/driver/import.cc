@@ -112,7 +112,8 @@ int run_import(const ImportOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   for (const job::Point& p : job->points) {
-    if (const auto j = joint_outside_limits(*robot, p.joints)) {
+    // The file holds the controller's values, as the program's teach block does.
+    if (const auto j = joint_outside_limits(*robot, robot->controller.to_model(p.joints))) {
       diags.error(DiagId::E0303, {}, fmt::format("teaching point '{}' has joint {} beyond the limits of '{}'", p.name, *j + 1, robot->name));
     }
   }

@@ -58,9 +58,24 @@ std::optional<std::string> beyond_angles(const std::vector<double>& values, size
                  : beyond(values, first, count, kMaxTurnsDeg, "deg", what);
 }
 
+// The model's joints of joints given as `as` counts them, and back.
+Joints model_joints(const RobotModel& robot, const Joints& given, JointsAs as) {
+  return as == JointsAs::kController ? robot.controller.to_model(given) : given;
+}
+Joints counted_joints(const RobotModel& robot, const Joints& q, JointsAs as) {
+  return as == JointsAs::kController ? robot.controller.to_controller(q) : q;
+}
+
+// What the joints printed are, where the robot's controller counts them otherwise than its
+// model: said, so that neither is taken for the other.
+std::optional<std::string> counted_as(const RobotModel& robot, JointsAs as) {
+  if (robot.controller.identity()) return std::nullopt;
+  return as == JointsAs::kController ? "controller" : "model";
+}
+
 }  // namespace
 
-int run_fk(const std::string& robot, const std::string& joints, bool radians, const CommonOptions& options,
+int run_fk(const std::string& robot, const std::string& joints, bool radians, JointsAs as, const CommonOptions& options,
            std::ostream& out, std::ostream& err) {
   std::string why;
   const auto values = numbers(joints, kAxes, &why);
@@ -70,14 +85,17 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
   Workspace ws(diags, stdlib_of(options));
   const std::optional<RobotModel> model = robot_from_argument(ws, robot);
   if (!model) return report(diags, ws.sources(), options, out, err);
-  const Joints q = joints_from(*values, radians);
+  const Joints q = model_joints(*model, joints_from(*values, radians), as);
   const Frame tip = Kinematics(*model).tip(q);
   const XyzZyx pose = xyz_zyx_of(tip);
   if (const auto outside = joint_outside_limits(*model, q)) {
+    // The ranges are the controller's: said in its values, whichever way the joints were given.
     const JointRange& range = model->limits[*outside];
-    diags.warning(DiagId::W0900, {}, fmt::format("joint {} at {:g} deg is outside the range {:g} .. {:g} deg of '{}'",
-                                                 *outside + 1, to_deg(q[*outside]), to_deg(range.min), to_deg(range.max),
-                                                 model->name));
+    const bool model_counted = as == JointsAs::kModel && !model->controller.identity();
+    diags.warning(DiagId::W0900, {}, fmt::format("joint {} at {:g} deg{} is outside the range {:g} .. {:g} deg of '{}'",
+                                                 *outside + 1, to_deg(model->controller.controller_value(q, *outside)),
+                                                 model_counted ? " (as its controller counts it)" : "", to_deg(range.min),
+                                                 to_deg(range.max), model->name));
   }
   if (options.format == OutputFormat::kJson) {
     // One document: the pose, and the run's diagnostics as every command gives them.
@@ -102,7 +120,7 @@ int run_fk(const std::string& robot, const std::string& joints, bool radians, co
   return report(diags, ws.sources(), options, out, err);
 }
 
-int run_ik(const std::string& robot, const std::string& pose_text, const IkStartText& start, bool radians,
+int run_ik(const std::string& robot, const std::string& pose_text, const IkStartText& start, bool radians, JointsAs as,
            const CommonOptions& options, std::ostream& out, std::ostream& err) {
   std::string why;
   const auto pose = numbers(pose_text, 6, &why);
@@ -136,13 +154,17 @@ int run_ik(const std::string& robot, const std::string& pose_text, const IkStart
   IkOptions any_configuration;
   any_configuration.restarts = 64;
   any_configuration.keep_nearest = true;
+  const Joints start_at = seed ? model_joints(*model, joints_from(*seed, radians), as) : Joints::Zero();
   const IkResult r = !seed ? solve_ik_seedless(kinematics, target)
-                     : near ? solve_ik_nearest(kinematics, target, joints_from(*seed, radians), any_configuration)
-                            : solve_ik(kinematics, target, joints_from(*seed, radians));
+                     : near ? solve_ik_nearest(kinematics, target, start_at, any_configuration)
+                            : solve_ik(kinematics, target, start_at);
+  const Joints answer = counted_joints(*model, r.joints, as);
+  const std::optional<std::string> counted = counted_as(*model, as);
   if (options.format == OutputFormat::kJson) {
     Json j;
     if (r.ok()) {
-      j["joints_deg"] = array_of(degrees_of(r.joints));
+      j["joints_deg"] = array_of(degrees_of(answer));
+      if (counted) j["joints_as"] = *counted;
       j["iterations"] = r.iterations;
       j["position_error_mm"] = r.position_error_mm;
       j["orientation_error_rad"] = r.orientation_error_rad;
@@ -161,7 +183,7 @@ int run_ik(const std::string& robot, const std::string& pose_text, const IkStart
     }
     out << j.dump(2) << "\n";
   } else if (r.ok()) {
-    fmt::print(out, "joints       {} deg\n", list(degrees_of(r.joints), 4));
+    fmt::print(out, "joints       {} deg{}\n", list(degrees_of(answer), 4), counted ? fmt::format(" ({})", *counted) : "");
     fmt::print(out, "iterations   {}\n", r.iterations);
     fmt::print(out, "errors       {:.3g} mm, {:.3g} rad\n", r.position_error_mm, r.orientation_error_rad);
   }

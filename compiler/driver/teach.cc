@@ -44,7 +44,8 @@ std::optional<IkResult> jog(const Kinematics& kinematics, const std::optional<Jo
   return r;
 }
 
-// A teaching point and the joints teach gives it (a fixed point's as written).
+// A teaching point and the joints teach gives it (a fixed point's as written), as the
+// controller counts them.
 struct Taught {
   const ast::TeachPoint* point;
   Joints joints;
@@ -140,11 +141,14 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
 
   std::vector<Taught> taught;
   std::optional<Joints> previous;
+  // A program's joints are the controller's values, as its pendant records them; the jog
+  // runs in the model's.
+  const JointConvention& counted = model->controller;
   for (const ast::TeachPoint& t : p.teach) {
-    Joints q = Joints::Zero();
+    Joints shown = Joints::Zero();
     if (t.joints) {
       const Value written = *eval.eval(*t.joints);
-      for (int i = 0; i < kAxes; ++i) q[i] = written.x[i];
+      for (int i = 0; i < kAxes; ++i) shown[i] = written.x[i];
     }
     if (t.at) {
       const auto it = torch.find(t.name.text);
@@ -161,10 +165,11 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
         return 1;
       }
       // Rounded as a pendant shows them; the torch pose kept is that of the rounded joints.
-      for (int i = 0; i < kAxes; ++i) q[i] = deg(std::round(to_deg(r->joints[i]) * 100) / 100);
+      const Joints c = counted.to_controller(r->joints);
+      for (int i = 0; i < kAxes; ++i) shown[i] = deg(std::round(to_deg(c[i]) * 100) / 100);
     }
-    previous = q;
-    taught.push_back({&t, q});
+    previous = counted.to_model(shown);
+    taught.push_back({&t, shown});
   }
 
   if (teach.in_place || teach.check) {

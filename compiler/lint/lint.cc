@@ -113,6 +113,7 @@ void lint_job(Workspace& ws, job::Program job, const std::string& robot, const L
   const Kinematics kinematics(system->model);
   job.taught_on = robot;
   for (job::TaughtPoint& t : job.teach) {
+    t.joints = system->model.controller.to_model(t.joints);  // the file's are the controller's
     t.tip = kinematics.tip(t.joints);
     t.wrist_angle = t.joints[4] + system->model.links[4].dtheta;
   }

@@ -111,7 +111,7 @@ struct Instruction {
 struct TaughtPoint {
   std::string name;
   std::string hpoint;  // empty: fixed
-  Joints joints;       // rad, as taught on the taught-on robot
+  Joints joints;       // rad, the taught-on robot's model joints (the program writes its controller's)
   Frame tip;           // their forward kinematics there: the torch pose to keep
   double wrist_angle = 0;  // joint 5's link angle there (its joint plus dtheta): the wrist's side
   Span span;           // of its name in the program, for messages
@@ -140,7 +140,7 @@ struct Point {
   std::string name;
   bool retargeted = false;
   Frame tip;     // the torch tip in [W] on the section's robot system
-  Joints joints;  // rad
+  Joints joints;  // rad, the model's: a back-end writes the controller's (Controller::convention)
   // How the tip moves with each joint there (mm/rad): what a back-end that rounds the
   // joints needs to round them where the tip moves least (round_for_tip in backend.h).
   Eigen::Matrix<double, 3, kAxes> tip_jacobian = Eigen::Matrix<double, 3, kAxes>::Zero();
@@ -148,8 +148,12 @@ struct Point {
 
 // What the job's robot system says of its controller.
 struct Controller {
-  std::array<JointRange, kAxes> limits{};         // joint ranges, rad
-  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  // How the controller counts the joints, and their ranges in its values (rad).
+  JointConvention convention;
+  std::array<JointRange, kAxes> limits{};
+  // Encoder pulses per degree of each controller value (signed; 0: not known) and at its zero.
+  std::array<double, kAxes> pulses_per_degree{};
+  std::array<double, kAxes> zero_pulse{};
   double tip_tolerance_mm = 0.05;  // how far the written joints may put the tip from the target
   int tool_frame = 1;  // the controller's tool that holds the torch
   // The user frame a job defines as the section's frame [W] and runs its touches, incremental

@@ -174,7 +174,10 @@ std::optional<job::Program> lower_program(Workspace& ws, const ast::Program& p) 
     job::TaughtPoint point;
     point.name = t.name.text;
     point.hpoint = t.at ? t.at->text : "";
-    for (int i = 0; i < kAxes; ++i) point.joints[i] = v->x[i];
+    // Taught as the controller counts them (its pendant's values).
+    Joints taught;
+    for (int i = 0; i < kAxes; ++i) taught[i] = v->x[i];
+    point.joints = taught_on->controller.to_model(taught);
     point.tip = kinematics.tip(point.joints);
     point.wrist_angle = point.joints[4] + taught_on->links[4].dtheta;
     point.span = t.name.span;

@@ -131,10 +131,15 @@ class SectionCompiler {
     d.primary_label = fmt::format("welded by '{}'", in_.robot->robot().name);
     int farthest = 0;
     double outside = 0;
+    // Compared as the touches' ranges are kept: of the controller's values.
+    const JointConvention& counted = in_.robot->robot().controller;
     std::array<JointRange, kAxes> welds;
     for (int i = 0; i < kAxes; ++i) {
-      welds[i] = {postures[0][i], postures[0][i]};
-      for (const Joints& q : postures) welds[i] = {std::min(welds[i].min, q[i]), std::max(welds[i].max, q[i])};
+      welds[i] = {counted.controller_value(postures[0], i), counted.controller_value(postures[0], i)};
+      for (const Joints& q : postures) {
+        const double c = counted.controller_value(q, i);
+        welds[i] = {std::min(welds[i].min, c), std::max(welds[i].max, c)};
+      }
       const JointRange& touched = in_.uncertainty->touched[i];
       const double beyond = std::max(0.0, touched.min - welds[i].min) + std::max(0.0, welds[i].max - touched.max);
       if (beyond > outside) {
@@ -181,7 +186,7 @@ class SectionCompiler {
     if (const auto home = arm.homes.find(1); home != arm.homes.end()) {
       seed = home->second;
     } else {
-      for (int i = 0; i < kAxes; ++i) seed[i] = 0.5 * (arm.limits[i].min + arm.limits[i].max);
+      seed = middle_of_ranges(arm);
     }
     IkOptions ik = in_.limits.ik;
     ik.restarts = kCarryRestarts;
@@ -209,7 +214,7 @@ class SectionCompiler {
         return true;
       case IkStatus::kJointLimit: {
         const JointRange& range = arm.limits[r.joint];
-        const double value = r.joints[r.joint];
+        const double value = arm.controller.controller_value(r.joints, r.joint);
         explain(refuse(DiagId::E0701, fmt::format("{} needs joint {} at {:.1f} deg, beyond the limit {:.1f} deg of '{}' by {:.1f} deg",
                                                   what, r.joint + 1, to_deg(value), to_deg(value > range.max ? range.max : range.min),
                                                   arm.name, to_deg(r.limit_excess_rad))));
@@ -323,9 +328,8 @@ class SectionCompiler {
               const std::optional<Joints> to_joints = taught_joints(op.target);
               if (joints && to_joints && op.speed.percent) {
                 double t = 0;
-                for (int i = 0; i < kAxes; ++i) {
-                  t = std::max(t, std::abs((*to_joints)[i] - (*joints)[i]) / (op.speed.value * robot.max_speed[i]));
-                }
+                const Joints turn = robot.controller.to_controller_change(*to_joints - *joints);
+                for (int i = 0; i < kAxes; ++i) t = std::max(t, std::abs(turn[i]) / (op.speed.value * robot.max_speed[i]));
                 add(t);
               } else if (at && to && !op.speed.percent) {
                 add((*to - *at).norm() / op.speed.value);

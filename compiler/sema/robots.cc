@@ -69,10 +69,25 @@ class RobotReader {
     read_numbered(robot_.links, "link", model, [&](const ast::Numbered& item) {
       read_link(item, out.links[item.number - 1], model);
     });
+    JointConvention::Gain gain = out.controller.gain();
+    Joints offset = out.controller.offset();
+    const ast::Field* first_convention = nullptr;
     read_numbered(robot_.joints, "joint", model, [&](const ast::Numbered& item) {
-      read_joint(item, out.limits[item.number - 1], out.max_speed[item.number - 1], model);
-      read_pulses(item, system.controller.pulses_per_degree[item.number - 1]);
+      const int i = item.number - 1;
+      read_joint(item, out.limits[i], out.max_speed[i], model);
+      read_pulses(item, system.controller.pulses_per_degree[i], system.controller.zero_pulse[i]);
+      if (const ast::Field* f = read_convention(item, gain, offset); f && !first_convention) first_convention = f;
     });
+    if (first_convention) {
+      if (const auto convention = JointConvention::make(gain, offset)) {
+        out.controller = *convention;
+      } else {
+        Diagnostic& d = diags_.error(DiagId::E0406, first_convention->key.span,
+                                     fmt::format("the controller values of '{}' do not determine its joints", out.name));
+        d.notes.push_back("one joint's controller value is a combination of the others' (the map's determinant is 0)");
+        d.help = "each joint's `controller` is its own angle with a sign, an offset and couplings: controller = -q3 - q2";
+      }
+    }
     // A system that gives solids gives its whole volume; else it keeps its model's.
     if (!robot_.volumes.empty()) out.volume = ArmVolume{};
     for (const ast::Volume& v : robot_.volumes) read_volume(v, out.volume);
@@ -167,7 +182,8 @@ class RobotReader {
   }
 
   void read_joint(const ast::Numbered& item, JointRange& range, double& speed, bool model) {
-    const FieldSet fields(item.fields.items, {"range", "speed", "pulses_per_degree"}, fmt::format("joint {}", item.number), diags_);
+    const FieldSet fields(item.fields.items, {"range", "speed", "pulses_per_degree", "zero_pulse", "controller"},
+                          fmt::format("joint {}", item.number), diags_);
     if (const ast::Field* f = fields.get("range")) {
       if (!f->value || !f->high) {
         diags_.error(DiagId::E0302, f->key.span, "'range' is a range: low .. high")
@@ -201,17 +217,75 @@ class RobotReader {
     speed = value;
   }
 
-  // Encoder pulses per degree (optional: the back-ends that write pulses need it).
-  void read_pulses(const ast::Numbered& item, double& into) {
+  // Encoder pulses per degree of the controller value and the pulses at its zero (optional:
+  // the back-ends that write pulses need them). Negative where the encoder counts down.
+  void read_pulses(const ast::Numbered& item, double& per_degree, double& zero) {
     for (const ast::Field& f : item.fields.items) {
-      if (f.key.text != "pulses_per_degree" || !f.value) continue;
-      const auto v = eval_.quantity(*f.value, Dimension::none(), "'pulses_per_degree'");
-      if (v && *v <= 0) {
-        diags_.error(DiagId::E0303, f.value->span, fmt::format("joint {}'s pulses_per_degree must be above 0", item.number));
-      } else if (v) {
-        into = *v;
+      if (!f.value) continue;
+      if (f.key.text == "pulses_per_degree") {
+        const auto v = eval_.quantity(*f.value, Dimension::none(), "'pulses_per_degree'");
+        if (v && *v == 0) {
+          diags_.error(DiagId::E0303, f.value->span, fmt::format("joint {}'s pulses_per_degree cannot be 0", item.number))
+              .help = "a negative ratio is an encoder that counts down as the joint turns positive";
+        } else if (v) {
+          per_degree = *v;
+        }
+      } else if (f.key.text == "zero_pulse") {
+        if (const auto v = eval_.quantity(*f.value, Dimension::none(), "'zero_pulse'")) zero = *v;
       }
     }
+  }
+
+  // `controller = -q3 - q2`: how the controller counts this joint, an affine function of the
+  // model's joint angles q1 .. q6; row `item.number` of the map, into `gain` and `offset`.
+  // The field, if given.
+  const ast::Field* read_convention(const ast::Numbered& item, JointConvention::Gain& gain, Joints& offset) {
+    const ast::Field* f = nullptr;
+    for (const ast::Field& field : item.fields.items) {
+      if (field.key.text == "controller") f = &field;
+    }
+    if (f == nullptr || !f->value) return f;
+    // Evaluated with the model's joints bound: at a point where no joint is 0 (where a
+    // division by one would be found), then at 0 and one radian along each.
+    std::array<Value, kAxes> bound;
+    auto bind = [&bound](const Joints& q) {
+      for (int k = 0; k < kAxes; ++k) bound[k] = Value::number(q[k], kAngle);
+    };
+    auto lookup = [&bound](const std::string& name) -> const Value* {
+      if (name.size() != 2 || name[0] != 'q' || name[1] < '1' || name[1] > '6') return nullptr;
+      return &bound[name[1] - '1'];
+    };
+    auto help = [](Diagnostic& d, const std::string&) {
+      d.notes.push_back("a joint's `controller` is written in the model's joint angles, q1 .. q6");
+    };
+    Evaluator joints(diags_, lookup, help);
+    const Joints probe = (Joints() << 0.3, -0.7, 1.1, -1.3, 0.5, 0.9).finished();
+    bind(probe);
+    const std::optional<double> at_probe = joints.quantity(*f->value, kAngle, "a joint's 'controller' value");
+    if (!at_probe) return f;
+    Diagnostics quiet;
+    Evaluator again(quiet, lookup);
+    bind(Joints::Zero());
+    const std::optional<double> at_zero = again.quantity(*f->value, kAngle, "");
+    Eigen::Matrix<double, 1, kAxes> row = Eigen::Matrix<double, 1, kAxes>::Zero();
+    for (int k = 0; k < kAxes && at_zero; ++k) {
+      bind(Joints::Unit(k));
+      const std::optional<double> v = again.quantity(*f->value, kAngle, "");
+      if (!v) break;
+      row[k] = *v - *at_zero;
+    }
+    if (quiet.has_errors() || std::abs(row.dot(probe) + *at_zero - *at_probe) > 1e-9 * (1 + std::abs(*at_probe))) {
+      Diagnostic& d = diags_.error(DiagId::E0405, f->value->span,
+                                   fmt::format("joint {}'s controller value is not an affine function of the model's joints",
+                                               item.number));
+      d.notes.push_back("a controller counts a joint with a sign, an offset and couplings to other joints: a sum of q1 .. q6, "
+                        "each times a number, and an angle");
+      d.help = "for example: controller = -q3 - q2 (FANUC's J3), controller = q1 + 90 deg";
+      return f;
+    }
+    gain.row(item.number - 1) = row;
+    offset[item.number - 1] = *at_zero;
+    return f;
   }
 
   // home N = joints(...) deg: six joint angles within the limits (a system's limits, which
@@ -235,12 +309,14 @@ class RobotReader {
             .help = "home 1 = joints(j1, j2, j3, j4, j5, j6) deg";
         continue;
       }
-      Joints q;
-      for (int i = 0; i < kAxes; ++i) q[i] = v->x[i];
+      // As the controller counts them, as its pendant shows them.
+      Joints c;
+      for (int i = 0; i < kAxes; ++i) c[i] = v->x[i];
+      const Joints q = out.controller.to_model(c);
       if (const auto j = joint_outside_limits(out, q)) {
         diags_.error(DiagId::E0303, h.joints->span,
                      fmt::format("home {} has joint {} at {:g} deg, outside the range {:g} .. {:g} deg", h.number, *j + 1,
-                                 in_degrees(q[*j]), in_degrees(out.limits[*j].min), in_degrees(out.limits[*j].max)));
+                                 in_degrees(c[*j]), in_degrees(out.limits[*j].min), in_degrees(out.limits[*j].max)));
         continue;
       }
       out.homes[h.number] = q;

@@ -17,7 +17,10 @@ namespace weldc {
 
 // What the controller back-ends need of a robot system beyond its kinematics.
 struct ControllerSettings {
-  std::array<double, kAxes> pulses_per_degree{};  // encoder pulses; 0: not known
+  // Encoder pulses per degree of each controller value (signed: an encoder that counts down
+  // as the joint turns positive; 0: not known), and the pulses at its zero.
+  std::array<double, kAxes> pulses_per_degree{};
+  std::array<double, kAxes> zero_pulse{};
   // How far the joints as a back-end writes them (rounded to its format) may put the tip
   // from the target before weldc warns.
   double tip_tolerance_mm = 0.05;

@@ -84,7 +84,7 @@ struct ModelUncertainty {
   // held at their nominal values, which may be off them by the prior (CalibrationOptions).
   std::vector<int> parameters;
   Eigen::MatrixXd covariance;   // of their errors: mm and rad
-  std::array<JointRange, kAxes> touched{};  // each joint's range over the touches
+  std::array<JointRange, kAxes> touched{};  // each joint's range over the touches, of the controller's values
 };
 
 // The predicted mean square of the tip's position error at q, mm^2: trace(J C J^T), J the

@@ -14,7 +14,8 @@ namespace weldc {
 // much, so this is the reach left to the target in the arm's own plane (mm).
 double reach_margin_mm(const Kinematics& kinematics, const Joints& q);
 
-// The joint nearest to a limit of its range, and how near (rad; negative beyond it).
+// The joint nearest to a limit of its range, and how near (rad of its controller value;
+// negative beyond it).
 struct LimitMargin {
   int joint = 0;  // 0-based
   double rad = 0;

@@ -197,7 +197,9 @@ LocalResult local_solve(const Problem& problem, const Joints& q, const RobotMode
   Error measured[2];
   Error* current = &measured[0];
   Error* trial = &measured[1];
-  problem.measure(q, current, evaluations);
+  // The start too: a seed beyond a limit that is already on the target would otherwise be
+  // the answer as it is.
+  problem.measure(clamp_to(box, q), current, evaluations);
   double damping = 0;  // 0: Newton; otherwise the Levenberg-Marquardt parameter
 
   auto try_step = [&](const Vec6& step) {

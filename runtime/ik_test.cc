@@ -256,6 +256,18 @@ TEST(IkStatusTest, PoseBeyondAJointLimitNamesTheJoint) {
   EXPECT_EQ(r.describe(), "the pose needs joint 1 at 175.000 deg, 5.000 deg beyond its limit");
 }
 
+// A seed beyond a limit that already puts the tip on the target is no answer: the solve kept
+// inside the limits starts from it clamped into them. (It returned such a seed as converged:
+// a carried point on the FANUC M-10iA, joint 2 at -125.7 deg, 35.7 deg beyond its range.)
+TEST(IkStatusTest, ASeedBeyondALimitOnTheTargetIsNoAnswer) {
+  const Kinematics cart01(paper_cart01());
+  const Joints beyond = joints_deg(175, -20, 30, -40, 50, -60);
+  const IkResult r = solve_ik(cart01, cart01.tip(beyond), beyond);
+  ASSERT_EQ(r.status, IkStatus::kJointLimit) << r.describe();
+  EXPECT_EQ(r.joint, 0);
+  EXPECT_NEAR(to_deg(r.limit_excess_rad), 5, 1e-6);
+}
+
 TEST(IkStatusTest, SixthJointWrapsToTheTurnNearestTheSeed) {
   const Kinematics cart01(paper_cart01());
   const Joints q = joints_deg(10, -20, 30, -40, 50, 300);

@@ -1,0 +1,157 @@
+// The standard library's vendor arms against their makers' published geometry and their
+// controllers' conventions, tested by what physically moves rather than by the formulas.
+//
+// Each arm's URDF is written below from its ROS-Industrial support package (the numbers only:
+// joint origins, axes), read by kdl_parser and moved by Orocos KDL: an implementation outside
+// weldc. Joint values are the pendant's; the URDF's are what ROS-Industrial's driver for that
+// controller turns them into (its own, published conversion).
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include "compiler/front/workspace.h"
+#include "compiler/sema/robots.h"
+#include "weldc/runtime/kinematics.h"
+
+namespace weldc {
+namespace {
+
+// ros-industrial/fanuc, fanuc_m10ia_support/urdf/m10ia_macro.xacro: the kinematic chain.
+constexpr const char* kM10iaUrdf = R"(<?xml version="1.0"?>
+<robot name="fanuc_m10ia">
+  <link name="base_link"/> <link name="link_1"/> <link name="link_2"/> <link name="link_3"/>
+  <link name="link_4"/> <link name="link_5"/> <link name="link_6"/> <link name="tool0"/>
+  <joint name="joint_1" type="revolute"><origin xyz="0 0 0" rpy="0 0 0"/><parent link="base_link"/>
+    <child link="link_1"/><axis xyz="0 0 1"/><limit lower="-3.14" upper="3.14" effort="0" velocity="3.67"/></joint>
+  <joint name="joint_2" type="revolute"><origin xyz="0.15 -0.04 0.45" rpy="0 0 0"/><parent link="link_1"/>
+    <child link="link_2"/><axis xyz="0 1 0"/><limit lower="-1.57" upper="2.79" effort="0" velocity="3.32"/></joint>
+  <joint name="joint_3" type="revolute"><origin xyz="0 -0.0225 0.6" rpy="0 0 0"/><parent link="link_2"/>
+    <child link="link_3"/><axis xyz="0 -1 0"/><limit lower="-3.14" upper="4.61" effort="0" velocity="3.67"/></joint>
+  <joint name="joint_4" type="revolute"><origin xyz="0.1805 0.0625 0.2" rpy="0 0 0"/><parent link="link_3"/>
+    <child link="link_4"/><axis xyz="-1 0 0"/><limit lower="-3.31" upper="3.31" effort="0" velocity="6.98"/></joint>
+  <joint name="joint_5" type="revolute"><origin xyz="0.4595 -0.0565 0" rpy="0 0 0"/><parent link="link_4"/>
+    <child link="link_5"/><axis xyz="0 -1 0"/><limit lower="-3.31" upper="3.31" effort="0" velocity="6.98"/></joint>
+  <joint name="joint_6" type="revolute"><origin xyz="0.1 0.0565 0" rpy="0 0 0"/><parent link="link_5"/>
+    <child link="link_6"/><axis xyz="-1 0 0"/><limit lower="-6.28" upper="6.28" effort="0" velocity="10.47"/></joint>
+  <joint name="joint_6-tool0" type="fixed"><parent link="link_6"/><child link="tool0"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/></joint>
+</robot>)";
+
+// ROS-Industrial's fanuc_driver: the URDF's J3 is the pendant's J3 plus J2 (the J2/J3
+// interaction; fanuc_experimental#17: pendant J3 -33.342 deg read as URDF J3 - J2).
+KDL::JntArray fanuc_urdf_joints(const Joints& pendant) {
+  KDL::JntArray q(kAxes);
+  for (int i = 0; i < kAxes; ++i) q(i) = pendant[i];
+  q(2) = pendant[2] + pendant[1];
+  return q;
+}
+
+RobotModel stdlib_robot(const std::string& name) {
+  Diagnostics diags;
+  Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
+  const std::optional<RobotModel> robot = robot_from_argument(ws, name);
+  EXPECT_TRUE(robot) << name;
+  return robot.value_or(RobotModel{});
+}
+
+// The arm alone: its flange frame in its base frame, neither placed nor holding a torch.
+RobotModel bare(RobotModel robot) {
+  robot.base = {};
+  robot.tool = {};
+  return robot;
+}
+
+KDL::Chain chain_of(const char* urdf, const std::string& tip) {
+  KDL::Tree tree;
+  EXPECT_TRUE(kdl_parser::treeFromString(urdf, tree));
+  KDL::Chain chain;
+  EXPECT_TRUE(tree.getChain("base_link", tip, chain));
+  return chain;
+}
+
+// Pendant joint values spread over the arm's ranges.
+Joints random_pendant_joints(const RobotModel& robot, std::mt19937_64& random) {
+  Joints c;
+  for (int i = 0; i < kAxes; ++i) {
+    c[i] = std::uniform_real_distribution<double>(robot.limits[i].min, robot.limits[i].max)(random);
+  }
+  return c;
+}
+
+// The model's flange frame is FANUC's faceplate frame and its joints are the pendant's: KDL
+// moving the URDF by the driver's joints puts tool0 where weldc puts frame 6, over 10 000
+// pendant positions. tool0's x axis points out of the flange, the faceplate's z does; the
+// faceplate's x points up with every joint at 0 (W, P, R = 180, -90, 0 deg on the pendant), so
+// the faceplate is tool0 turned by a fixed rotation.
+TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
+  const RobotModel robot = bare(stdlib_robot("fanuc_m10ia"));
+  const Kinematics weldc(robot);
+  const KDL::Chain chain = chain_of(kM10iaUrdf, "tool0");
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  Eigen::Matrix3d faceplate_in_tool0;
+  faceplate_in_tool0 << 0, 0, 1,  //
+      0, -1, 0,                   //
+      1, 0, 0;
+  std::mt19937_64 random(186);
+  double worst_mm = 0, worst_rotation = 0;
+  for (int n = 0; n < 10000; ++n) {
+    const Joints pendant = random_pendant_joints(robot, random);
+    KDL::Frame tool0;
+    ASSERT_GE(kdl.JntToCart(fanuc_urdf_joints(pendant), tool0), 0);
+    const Frame flange = weldc.tip(robot.controller.to_model(pendant));
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R(r, c) = tool0.M(r, c);
+    }
+    const Vec3 p(tool0.p.x() * 1000, tool0.p.y() * 1000, tool0.p.z() * 1000);
+    worst_mm = std::max(worst_mm, (flange.p - p).norm());
+    worst_rotation = std::max(worst_rotation, (flange.R - R * faceplate_in_tool0).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_mm, 1e-6);  // 1e-9 m
+  EXPECT_LT(worst_rotation, 1e-12);
+}
+
+// The forearm's elevation: the angle to the floor of the line from joint 3 to the wrist centre.
+double forearm_elevation(const Kinematics& arm, const Joints& q) {
+  const auto frames = arm.frames(q);
+  const Vec3 forearm = frames[4].p - frames[3].p;  // along joint 4's axis, to the wrist centre
+  return std::atan2(forearm.z(), std::hypot(forearm.x(), forearm.y()));
+}
+
+// FANUC's J2/J3 interaction, as a person at the pendant sees it: jogging J2 with J3 held leaves
+// the forearm's angle to the floor as it was (the upper arm leans, the forearm stays level);
+// jogging J3 raises the forearm by as much as J3 turns, J2 moves the wrist forward.
+TEST(FanucM10ia, J2JoggedWithJ3HeldLeavesTheForearmsAngleToTheFloor) {
+  const RobotModel robot = bare(stdlib_robot("fanuc_m10ia"));
+  const Kinematics arm(robot);
+  std::mt19937_64 random(290);
+  for (int n = 0; n < 1000; ++n) {
+    Joints pendant = random_pendant_joints(robot, random);
+    pendant[1] = std::clamp(pendant[1], deg(-80), deg(150));
+    pendant[2] = std::clamp(pendant[2], deg(-80), deg(80));
+    const double before = forearm_elevation(arm, robot.controller.to_model(pendant));
+    Joints j2 = pendant;
+    j2[1] += deg(10);
+    EXPECT_NEAR(forearm_elevation(arm, robot.controller.to_model(j2)), before, 1e-12) << n;
+    Joints j3 = pendant;
+    j3[2] += deg(5);
+    EXPECT_NEAR(forearm_elevation(arm, robot.controller.to_model(j3)), before + deg(5), 1e-12) << n;
+  }
+  // With all joints at 0 the upper arm stands upright and the forearm points forward, level;
+  // J2 positive leans the arm forward: the wrist centre moves away from the robot.
+  const auto zero = arm.frames(robot.controller.to_model(Joints::Zero()));
+  EXPECT_NEAR(zero[1].p.x(), 150, 1e-9);
+  EXPECT_NEAR(zero[2].p.z(), 1050, 1e-9);
+  EXPECT_NEAR(zero[4].p.x(), 790, 1e-9);
+  EXPECT_NEAR(zero[4].p.z(), 1250, 1e-9);
+  Joints forward = Joints::Zero();
+  forward[1] = deg(10);
+  EXPECT_GT(arm.frames(robot.controller.to_model(forward))[4].p.x(), zero[4].p.x() + 100);
+}
+
+}  // namespace
+}  // namespace weldc

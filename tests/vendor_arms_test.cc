@@ -153,5 +153,53 @@ TEST(FanucM10ia, J2JoggedWithJ3HeldLeavesTheForearmsAngleToTheFloor) {
   EXPECT_GT(arm.frames(robot.controller.to_model(forward))[4].p.x(), zero[4].p.x() + 100);
 }
 
+// Universal Robots' DH table for the UR10e (m, rad), as its maker publishes it, built into a
+// chain by KDL's own DH frames (Rotz(theta) Transz(d) Transx(a) Rotx(alpha)).
+KDL::Chain ur10e_dh_chain() {
+  const double a[kAxes] = {0, -0.6127, -0.57155, 0, 0, 0};
+  const double d[kAxes] = {0.1807, 0, 0, 0.17415, 0.11985, 0.11655};
+  const double alpha[kAxes] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  KDL::Chain chain;
+  for (int i = 0; i < kAxes; ++i) {
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0)));
+  }
+  return chain;
+}
+
+// The UR10e's joints are its controller's as the DH table counts them: KDL moving the maker's
+// DH chain puts the flange where weldc does, over 10 000 joint vectors, orientation included.
+TEST(Ur10e, JointsPutTheFlangeWhereUniversalRobotsDhTableDoes) {
+  const RobotModel robot = bare(stdlib_robot("ur10e"));
+  ASSERT_TRUE(robot.controller.identity());
+  const Kinematics weldc(robot);
+  const KDL::Chain chain = ur10e_dh_chain();
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  std::mt19937_64 random(265);
+  double worst_mm = 0, worst_rotation = 0;
+  for (int n = 0; n < 10000; ++n) {
+    const Joints q = random_pendant_joints(robot, random);
+    KDL::JntArray joints(kAxes);
+    for (int i = 0; i < kAxes; ++i) joints(i) = q[i];
+    KDL::Frame flange;
+    ASSERT_GE(kdl.JntToCart(joints, flange), 0);
+    const Frame mine = weldc.tip(q);
+    for (int r = 0; r < 3; ++r) {
+      worst_mm = std::max(worst_mm, std::abs(mine.p[r] - flange.p(r) * 1000));
+      for (int c = 0; c < 3; ++c) worst_rotation = std::max(worst_rotation, std::abs(mine.R(r, c) - flange.M(r, c)));
+    }
+  }
+  EXPECT_LT(worst_mm, 1e-6);
+  EXPECT_LT(worst_rotation, 1e-12);
+}
+
+// The arm upright, as Universal Robots' manual shows it (shoulder and wrist 1 at -90 deg): the
+// upper arm and the forearm stand in line above the shoulder, wrist 1's axis at d1 + |a2| + |a3|.
+TEST(Ur10e, UprightPostureStandsTheArmAboveTheShoulder) {
+  const RobotModel robot = bare(stdlib_robot("ur10e"));
+  const auto frames = Kinematics(robot).frames(joints_deg(0, -90, 0, -90, 0, 0));
+  EXPECT_NEAR(frames[3].p.z(), 180.7 + 612.7 + 571.55, 1e-9);
+  EXPECT_NEAR(std::hypot(frames[3].p.x(), frames[3].p.y()), 0, 1e-9);
+}
+
 }  // namespace
 }  // namespace weldc

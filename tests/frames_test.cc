@@ -1,7 +1,8 @@
 // The frames a controller runs a job's touches and incremental moves in, read back from the
-// example block's files the way each controller reads them: every touch search and every
-// incremental move of every section, on every back-end and every robot system of the example,
-// must run along the direction its program gives in the section's frame [W].
+// example blocks' files the way each controller reads them: every touch search and every
+// incremental move of every section, on every back-end and every robot system of the examples
+// (B22P's FANUC M-10iA and UR10e with their own tool and user frame numbers), must run along the
+// direction its program gives in the section's frame [W].
 //
 // The program's directions are the reference format's (weldc's own, in [W]); the base W_T_R is
 // each system's, read from its file. Each controller's part knows only that controller's rule:
@@ -252,8 +253,8 @@ double degrees_between(const Vec3& a, const Vec3& b) { return to_deg(std::atan2(
 TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController) {
   fs::current_path(kRoot);
   const fs::path root = testing_files::scratch("weldc-frames");
-  // The jobs of the example block for `targets`, in a folder of their own.
-  auto compiled = [&root](const std::vector<std::string>& targets, const std::string& folder) {
+  // The jobs of an example block for `targets`, in a folder of their own.
+  auto compiled = [&root](const std::string& block, const std::vector<std::string>& targets, const std::string& folder) {
     const fs::path out = root / folder;
     CompileOptions options;
     options.out_dir = out.string();
@@ -261,15 +262,22 @@ TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController
     options.targets = targets;
     options.simulate = false;
     std::ostringstream o, e;
-    run_compile({"examples/blocks/B21P.weld"}, options, o, e);
-    return out / "B21P";
+    run_compile({"examples/blocks/" + block + ".weld"}, options, o, e);
+    return out / block;
   };
-  // URScript refuses the weaving sections (the example's systems name no weave function), and
-  // a section refused by one target is written for none: it is compiled on its own.
+  // URScript refuses the weaving sections of B21P (its systems name no weave function), and a
+  // section refused by one target is written for none: it is compiled on its own. B22P's arms,
+  // a FANUC and a UR10e, give no encoder pulses for INFORM.
+  struct Run {
+    std::string block;
+    std::vector<std::string> targets;
+    std::string folder;
+  };
   std::vector<std::pair<fs::path, Json>> runs;
-  for (const auto& [targets, folder] : {std::pair{std::vector<std::string>{"ref", "inform", "krl", "rapid", "tp"}, "vendors"},
-                                        std::pair{std::vector<std::string>{"ref", "urscript"}, "urscript"}}) {
-    const fs::path block = compiled(targets, folder);
+  for (const Run& run : {Run{"B21P", {"ref", "inform", "krl", "rapid", "tp"}, "vendors"},
+                         Run{"B21P", {"ref", "urscript"}, "urscript"},
+                         Run{"B22P", {"ref", "krl", "rapid", "tp", "urscript"}, "vendor-arms"}}) {
+    const fs::path block = compiled(run.block, run.targets, run.folder);
     runs.emplace_back(block, Json::parse(testing_files::read(block / "index.json")));
   }
   std::map<std::string, Frame> base_of;  // W_T_R of each robot system, from its file
@@ -311,11 +319,12 @@ TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController
         worst_degrees = std::max(worst_degrees, degrees);
         if (!program.motions[k].touch) worst_mm = std::max(worst_mm, std::abs(runs.norm() - meant.norm()));
       }
-      ++checked[target];
+      ++checked[index["block"].get<std::string>() + " " + target];
     }
   }
-  for (const char* target : {"inform", "krl", "rapid", "tp"}) EXPECT_EQ(checked[target], 248) << target;
-  EXPECT_GT(checked["urscript"], 100) << "the sections that do not weave";
+  for (const char* target : {"inform", "krl", "rapid", "tp"}) EXPECT_EQ(checked[fmt::format("B21P {}", target)], 248) << target;
+  EXPECT_GT(checked["B21P urscript"], 100) << "the sections that do not weave";
+  for (const char* target : {"krl", "rapid", "tp", "urscript"}) EXPECT_GT(checked[fmt::format("B22P {}", target)], 80) << target;
   EXPECT_LT(worst_mm, 0.001);
   std::cout << fmt::format("worst angle between a written touch or offset and the program's: {:.6f} deg; "
                            "worst offset length difference {:.6f} mm\n",

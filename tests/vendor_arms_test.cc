@@ -6,15 +6,23 @@
 // weldc. Joint values are the pendant's; the URDF's are what ROS-Industrial's driver for that
 // controller turns them into (its own, published conversion).
 #include <cmath>
+#include <filesystem>
 #include <random>
+#include <regex>
+#include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include "compiler/build/build.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
+#include "tests/test_files.h"
 #include "weldc/runtime/kinematics.h"
 
 namespace weldc {
@@ -82,6 +90,15 @@ Joints random_pendant_joints(const RobotModel& robot, std::mt19937_64& random) {
   return c;
 }
 
+// The faceplate frame in tool0's: z out of the flange (tool0's x), x up with every joint at 0.
+Eigen::Matrix3d faceplate_in_tool0() {
+  Eigen::Matrix3d R;
+  R << 0, 0, 1,  //
+      0, -1, 0,  //
+      1, 0, 0;
+  return R;
+}
+
 // The model's flange frame is FANUC's faceplate frame and its joints are the pendant's: KDL
 // moving the URDF by the driver's joints puts tool0 where weldc puts frame 6, over 10 000
 // pendant positions. tool0's x axis points out of the flange, the faceplate's z does; the
@@ -92,10 +109,6 @@ TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
   const Kinematics weldc(robot);
   const KDL::Chain chain = chain_of(kM10iaUrdf, "tool0");
   KDL::ChainFkSolverPos_recursive kdl(chain);
-  Eigen::Matrix3d faceplate_in_tool0;
-  faceplate_in_tool0 << 0, 0, 1,  //
-      0, -1, 0,                   //
-      1, 0, 0;
   std::mt19937_64 random(186);
   double worst_mm = 0, worst_rotation = 0;
   for (int n = 0; n < 10000; ++n) {
@@ -109,10 +122,77 @@ TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
     }
     const Vec3 p(tool0.p.x() * 1000, tool0.p.y() * 1000, tool0.p.z() * 1000);
     worst_mm = std::max(worst_mm, (flange.p - p).norm());
-    worst_rotation = std::max(worst_rotation, (flange.R - R * faceplate_in_tool0).cwiseAbs().maxCoeff());
+    worst_rotation = std::max(worst_rotation, (flange.R - R * faceplate_in_tool0()).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_mm, 1e-6);  // 1e-9 m
   EXPECT_LT(worst_rotation, 1e-12);
+}
+
+// The TP jobs of the second example block, read as the controller reads them: each position's
+// J1..J6 are the pendant's; ROS-Industrial's driver turns them into the URDF's joints, KDL moves
+// the URDF, and the faceplate, the robot's base in [W] and its tool put the torch tip there. It
+// must be where weldc meant it (index.json's pose), within the tip tolerance: written in the
+// model's J3 (as before this convention), the tip landed 0.65 to 1.16 m off. The arm is the
+// nominal model, whose geometry is the URDF's.
+TEST(FanucM10ia, TpJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
+  namespace fs = std::filesystem;
+  const fs::path root = testing_files::scratch("weldc-vendor-arms");
+  std::string block = testing_files::read(WELDC_SOURCE_DIR "/examples/blocks/B22P.weld");
+  block = std::regex_replace(block, std::regex(R"(import "systems/m10ia01.weld")"), "import robots/fanuc_m10ia");
+  block = std::regex_replace(block, std::regex(R"(import "systems/ur10e01.weld"\n)"), "");
+  block = std::regex_replace(block, std::regex(R"(  section [^\n]* robot ur10e01\n)"), "");
+  block = std::regex_replace(block, std::regex("robot m10ia01"), "robot fanuc_m10ia");
+  {
+    std::ofstream file(root / "B22P.weld");
+    file << block;
+  }
+  CompileOptions options;
+  options.out_dir = (root / "out").string();
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.targets = {"tp"};
+  options.simulate = false;
+  std::ostringstream out, err;
+  run_compile({(root / "B22P.weld").string()}, options, out, err);
+  const nlohmann::json index = nlohmann::json::parse(testing_files::read(root / "out/B22P/index.json"));
+
+  const RobotModel robot = stdlib_robot("fanuc_m10ia");
+  const Frame base = frame_from(robot.base), tool = frame_from(robot.tool);
+  const KDL::Chain chain = chain_of(kM10iaUrdf, "tool0");
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  const std::regex position(R"re(P\[\d+:"(T\d+)"\]\{[^}]*?J1=\s*(\S+) deg,\s*J2=\s*(\S+) deg,\s*J3=\s*(\S+) deg,\s*J4=\s*(\S+) deg,\s*J5=\s*(\S+) deg,\s*J6=\s*(\S+) deg)re");
+  int points = 0;
+  double worst_mm = 0, worst_rad = 0;
+  for (const nlohmann::json& job : index["jobs"]) {
+    std::map<std::string, XyzZyx> meant;
+    for (const nlohmann::json& p : job["points"]) {
+      const auto& v = p["pose"];
+      meant[p["name"]] = {v[0], v[1], v[2], deg(v[3].get<double>()), deg(v[4].get<double>()), deg(v[5].get<double>())};
+    }
+    const std::string text = testing_files::read(root / "out/B22P" / job["files"][0].get<std::string>());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), position); it != std::sregex_iterator(); ++it) {
+      Joints pendant;
+      for (int i = 0; i < kAxes; ++i) pendant[i] = deg(std::stod((*it)[i + 2]));
+      KDL::Frame tool0;
+      ASSERT_GE(kdl.JntToCart(fanuc_urdf_joints(pendant), tool0), 0);
+      Frame flange;
+      for (int r = 0; r < 3; ++r) {
+        flange.p[r] = tool0.p(r) * 1000;
+        for (int c = 0; c < 3; ++c) flange.R(r, c) = tool0.M(r, c);
+      }
+      flange.R = flange.R * faceplate_in_tool0();
+      const Frame tip = base * flange * tool;
+      const Frame target = frame_from(meant.at((*it)[1]));
+      worst_mm = std::max(worst_mm, (tip.p - target.p).norm());
+      worst_rad = std::max(worst_rad, Eigen::AngleAxisd(tip.R * target.R.transpose()).angle());
+      ++points;
+    }
+  }
+  EXPECT_EQ(index["jobs"].size(), 62u) << "every section of frames 53 and 54";
+  EXPECT_GT(points, 400);
+  EXPECT_LT(worst_mm, 0.05);
+  EXPECT_LT(worst_rad, 1e-4);
+  std::cout << fmt::format("{} positions of {} TP jobs: the tip within {:.4f} mm and {:.6f} deg of weldc's target\n", points,
+                           index["jobs"].size(), worst_mm, to_deg(worst_rad));
 }
 
 // The forearm's elevation: the angle to the floor of the line from joint 3 to the wrist centre.

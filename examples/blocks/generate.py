@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Writes the example block B21P (examples/blocks/B21P.weld and B21P.csv) and the robot
-systems cart02..cart06 it uses. Example data, not measurements: run it again and the files
-come out the same (a fixed seed).
+systems cart02..cart06 it uses, and the second example block B22P (frames 53-56 of the same
+double bottom) welded by a cell of vendor arms, with their systems m10ia01 (a FANUC M-10iA) and
+ur10e01 (a Universal Robots UR10e). Example data, not measurements: run it again and the files
+come out the same (fixed seeds).
 
 B21P is a VLCC double-bottom block, frames 45 to 52: eight floors crossed by a centre
 girder and six bottom longitudinals. Every floor face is a row of cart placements: where a
@@ -61,50 +63,55 @@ def system(n):
 for n in range(2, 7):
     system(n)
 
-FRAMES = range(45, 53)
 LONGITUDINALS = ['L1', 'L2', 'L3', 'L4', 'L5', 'L6']  # from the centre girder outboard
-rows = []  # (id, type, robot, {param: mm})
 
 
-def mm(lo, hi, step=1):
-    return round(rng.uniform(lo, hi) / step) * step
+def block_rows(frames, rng, rng_added):
+    """The sections of the floors of `frames`: (id, type, {param: value})."""
+    rows = []
+
+    def mm(lo, hi, step=1):
+        return round(rng.uniform(lo, hi) / step) * step
+
+    for frame in frames:
+        floor_t = rng.choice([11, 12, 12, 13])
+        for face in ('F', 'A'):  # the floor's fore and aft faces
+            # Datum bars sit lower toward the bilge: depth grows outboard.
+            base_depth = mm(300, 330)
+            girder = {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
+                      'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}
+            rows.append(('%d%sG' % (frame, face), 'vertical_fillet', girder))
+            rows.append(('%d%sGM' % (frame, face), 'vertical_fillet_mirrored', girder))  # the girder's other side
+            rows.append(('%d%sGF' % (frame, face), 'girder_foot',
+                         {'depth': base_depth, 'floor_t': floor_t, 'girder_t': girder['girder_t'], 'scallop': 35,
+                          'length': round(rng_added.uniform(140, 200) / 5) * 5, 'leg': 6}))
+            rows.append(('%d%sB' % (frame, face), 'bracket_toe',
+                         {'depth': base_depth, 'floor_t': floor_t, 'bracket_t': 10,
+                          'height': round(rng_added.uniform(140, 180) / 5) * 5,
+                          'incline': rng_added.choice([22, 25, 28]), 'width': round(rng_added.uniform(250, 350) / 10) * 10}))
+            for i, lng in enumerate(LONGITUDINALS):
+                depth = base_depth + 8 * i + mm(-4, 4)
+                web_h = mm(150, 170) + 12 * (5 - i)  # bigger longitudinals inboard
+                web_t = 12 if i < 3 else 11
+                if face == 'F':
+                    rows.append(('%d%s%s' % (frame, face, lng), 'combined',
+                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35,
+                                  'fillet': mm(150, 250, 5)}))
+                    if i == 0:
+                        rows.append(('%d%s%sC' % (frame, face, lng), 'collar_plate',
+                                     {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'collar_t': 10,
+                                      'collar_w': round(rng_added.uniform(90, 130) / 5) * 5}))
+                else:
+                    rows.append(('%d%s%s' % (frame, face, lng), 'boxing',
+                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35}))
+                if i < len(LONGITUDINALS) - 1:
+                    rows.append(('%d%s%sH' % (frame, face, lng), 'horizontal_fillet',
+                                 {'depth': depth + 4, 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
+                                  'length': mm(420, 560, 10), 'leg': 6}))
+    return rows
 
 
-for frame in FRAMES:
-    floor_t = rng.choice([11, 12, 12, 13])
-    for face in ('F', 'A'):  # the floor's fore and aft faces
-        # Datum bars sit lower toward the bilge: depth grows outboard.
-        base_depth = mm(300, 330)
-        girder = {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
-                  'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}
-        rows.append(('%d%sG' % (frame, face), 'vertical_fillet', girder))
-        rows.append(('%d%sGM' % (frame, face), 'vertical_fillet_mirrored', girder))  # the girder's other side
-        rows.append(('%d%sGF' % (frame, face), 'girder_foot',
-                     {'depth': base_depth, 'floor_t': floor_t, 'girder_t': girder['girder_t'], 'scallop': 35,
-                      'length': round(rng_added.uniform(140, 200) / 5) * 5, 'leg': 6}))
-        rows.append(('%d%sB' % (frame, face), 'bracket_toe',
-                     {'depth': base_depth, 'floor_t': floor_t, 'bracket_t': 10,
-                      'height': round(rng_added.uniform(140, 180) / 5) * 5,
-                      'incline': rng_added.choice([22, 25, 28]), 'width': round(rng_added.uniform(250, 350) / 10) * 10}))
-        for i, lng in enumerate(LONGITUDINALS):
-            depth = base_depth + 8 * i + mm(-4, 4)
-            web_h = mm(150, 170) + 12 * (5 - i)  # bigger longitudinals inboard
-            web_t = 12 if i < 3 else 11
-            if face == 'F':
-                rows.append(('%d%s%s' % (frame, face, lng), 'combined',
-                             {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35,
-                              'fillet': mm(150, 250, 5)}))
-                if i == 0:
-                    rows.append(('%d%s%sC' % (frame, face, lng), 'collar_plate',
-                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'collar_t': 10,
-                                  'collar_w': round(rng_added.uniform(90, 130) / 5) * 5}))
-            else:
-                rows.append(('%d%s%s' % (frame, face, lng), 'boxing',
-                             {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35}))
-            if i < len(LONGITUDINALS) - 1:
-                rows.append(('%d%s%sH' % (frame, face, lng), 'horizontal_fillet',
-                             {'depth': depth + 4, 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
-                              'length': mm(420, 560, 10), 'leg': 6}))
+rows = block_rows(range(45, 53), rng, rng_added)
 
 TYPES = ('vertical_fillet', 'horizontal_fillet', 'boxing', 'combined', 'vertical_fillet_mirrored', 'girder_foot',
          'bracket_toe', 'collar_plate')
@@ -136,3 +143,83 @@ with open('B21P.csv', 'w', newline='') as f:
     for k, (sid, type_, values) in enumerate(rows):
         w.writerow(['S' + sid, type_, robot_of(k)] + [values.get(p, '') for p in params])
 print(len(rows), 'sections')
+
+# B22P: the next four floors, welded by a cell of vendor arms: a FANUC ARC Mate 100iC / M-10iA
+# on frames 53 and 54, a UR10e on frames 55 and 56. Generators of their own: B21P stays as it is.
+rng_vendor = random.Random(22)
+VENDOR = {
+    # name: (model, calibrated on, nominal links {link: {field: value}}, base, tool, settings)
+    'm10ia01': ('fanuc_m10ia', '2026-12-01',
+                {1: {'a': 150.0, 'd': 450.0, 'alpha': -90.0}, 2: {'dtheta': -90.0, 'a': 600.0, 'beta': 0.0},
+                 3: {'a': 200.0, 'alpha': -90.0}, 4: {'d': 640.0, 'alpha': -90.0}, 5: {'alpha': 90.0}},
+                (430, 1300, 200, -90, 0, 0), (0, 0, 410, 0, -18, 0),
+                ['tool_frame = 2', 'user_frame = 3']),
+    'ur10e01': ('ur10e', '2026-12-02',
+                {1: {'d': 180.7, 'alpha': 90.0}, 2: {'a': -612.7, 'beta': 0.0}, 3: {'a': -571.55, 'beta': 0.0},
+                 4: {'d': 174.15, 'alpha': 90.0}, 5: {'d': 119.85, 'alpha': -90.0}},
+                (430, 1550, 160, 90, 0, 0), (0, 0, 410, 0, -18, 0),
+                ['weave_call = "weld_weave"']),
+}
+SPREAD = {'dtheta': 0.2, 'a': 0.8, 'd': 0.6, 'alpha': 0.2, 'beta': 0.2}
+
+
+def vendor_system(name):
+    model, date, links, base, tool, settings = VENDOR[name]
+    lines = ['// %s: a calibrated %s on its cart. EXAMPLE DATA for examples/blocks, made up by' % (name, model),
+             '// examples/blocks/generate.py as a plausible calibration of one unit: not a measurement.', '',
+             'import robots/%s' % model, '',
+             'system %s : %s calibrated %s from "example data (generate.py)" {' % (name, model, date)]
+    rows_of_links = []
+    for link, fields in sorted(links.items()):
+        values = [('dtheta', 'dtheta = %.3f deg' % (fields.get('dtheta', 0.0) + rng_vendor.uniform(-SPREAD['dtheta'], SPREAD['dtheta'])))]
+        for key in ('a', 'd', 'alpha', 'beta'):
+            if key in fields:
+                values.append((key, '%s = %.3f %s' % (key, fields[key] + rng_vendor.uniform(-SPREAD[key], SPREAD[key]), UNITS[key])))
+        rows_of_links.append((link, values))
+    # As weldc fmt lays them out: consecutive links with the same fields in columns.
+    for k, (link, values) in enumerate(rows_of_links):
+        keys = [key for key, _ in values]
+        near = []
+        for j in range(k, -1, -1):
+            if [key for key, _ in rows_of_links[j][1]] != keys:
+                break
+            near.append(rows_of_links[j][1])
+        for j in range(k + 1, len(rows_of_links)):
+            if [key for key, _ in rows_of_links[j][1]] != keys:
+                break
+            near.append(rows_of_links[j][1])
+        cells = []
+        for c, (_, text) in enumerate(values):
+            last = c == len(values) - 1
+            width = max(len(v[c][1]) for v in near)
+            cells.append(text if last else (text + ',').ljust(width + 1))
+        lines.append('  link %d { %s }' % (link, ' '.join(cells)))
+    b = [v + rng_vendor.uniform(-3, 3) for v in base[:3]] + [base[3] + rng_vendor.uniform(-0.5, 0.5),
+                                                            rng_vendor.uniform(-0.8, 0.8), rng_vendor.uniform(-0.5, 0.5)]
+    t = (rng_vendor.uniform(-0.5, 0.5), rng_vendor.uniform(-2, 2), tool[2] + rng_vendor.uniform(-3, 3), 0, -18, 0)
+    lines += ['', '  base = pose(%.3f mm, %.3f mm, %.3f mm, %.3f deg, %.3f deg, %.3f deg)' % tuple(b),
+              '  tool = pose(%.3f mm, %.3f mm, %.3f mm, %g deg, %g deg, %g deg)' % tuple(t)]
+    lines += ['  ' + setting for setting in settings] + ['}']
+    with open('systems/%s.weld' % name, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+for name in VENDOR:
+    vendor_system(name)
+
+rows22 = block_rows(range(53, 57), random.Random(53), random.Random(54))
+half = len(rows22) // 2  # two frames a robot
+with open('B22P.weld', 'w') as f:
+    f.write('// B22P: the same VLCC double bottom, frames 53-56, welded by a cell of vendor arms: a FANUC\n')
+    f.write('// M-10iA (m10ia01) on frames 53-54 and a UR10e (ur10e01) on 55-56. EXAMPLE DATA, written by\n')
+    f.write('// examples/blocks/generate.py. The standard programs, taught on mini6, are carried to each arm.\n\n')
+    for t in TYPES:
+        f.write('import programs/%s\n' % t)
+    for name in VENDOR:
+        f.write('import "systems/%s.weld"\n' % name)
+    f.write('\nblock B22P "VLCC double bottom, frames 53-56, a cell of vendor arms" {\n')
+    for k, (sid, type_, values) in enumerate(rows22):
+        fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
+        f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, 'm10ia01' if k < half else 'ur10e01'))
+    f.write('}\n')
+print(len(rows22), 'sections in B22P')

@@ -489,6 +489,44 @@ TEST(VendorBackends, WrittenJointsReadBack) {
   }
 }
 
+// Every format writes the joints as the controller counts them: FANUC's J3 against the floor,
+// an axis counted the other way from an offset zero, encoder pulses that count down from their
+// zero pulse. Each reads back to the model's joints.
+TEST(VendorBackends, WriteTheControllersValues) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  JointConvention::Gain gain = JointConvention::Gain::Identity();
+  gain(0, 0) = -1;             // J1 = -q1 + 10 deg
+  gain(2, 2) = gain(2, 1) = -1;  // J3 = -q3 - q2
+  Joints offset = Joints::Zero();
+  offset[0] = deg(10);
+  j.controller.convention = *JointConvention::make(gain, offset);
+  j.controller.pulses_per_degree[0] = -1365.33;
+  j.controller.zero_pulse[0] = 4096;
+  const Joints& q = j.points[1].joints;  // -0.00001, 0.12345, -1.5, 3.14159, 0.5, -0.25 rad
+  Diagnostics diags;
+  const auto tp = backend("tp").emit(j, diags, {});
+  const auto inform = backend("inform").emit(j, diags, {});
+  ASSERT_TRUE(tp && inform) << render_text(diags, SourceManager());
+  EXPECT_NE(tp->at(0).contents.find(fmt::format("J1={:>11.3f} deg", 10 - to_deg(q[0]))), std::string::npos);
+  EXPECT_NE(tp->at(0).contents.find(fmt::format("J3={:>11.3f} deg", to_deg(-q[2] - q[1]))), std::string::npos)
+      << tp->at(0).contents;
+  // Pulses: 4096 - 1365.33 * (10 deg + 0.00057 deg), then each joint's own ratio.
+  const std::vector<std::string> c1 = lines_with(inform->at(0).contents, "C00001=");
+  ASSERT_EQ(c1.size(), 1u);
+  EXPECT_EQ(c1[0].substr(0, c1[0].find(',') + 1), fmt::format("C00001={},", std::lround(4096 - 1365.33 * (10 - to_deg(q[0])))));
+  for (const std::string& name : backend_names()) {
+    Diagnostics read;
+    const auto files = backend(name).emit(j, read, {});
+    ASSERT_TRUE(files) << name;
+    const auto written = backend(name).written_joints(j, *files);
+    ASSERT_TRUE(written) << name;
+    for (size_t k = 0; k < j.points.size(); ++k) {
+      EXPECT_LT(((*written)[k] - j.points[k].joints).cwiseAbs().maxCoeff(), 2e-4) << name << " " << k;
+    }
+  }
+}
+
 // The reference format is read back as it lays its points out: one line each, in the job's
 // order, between the ';' lines. A file that holds them otherwise does not read back.
 TEST(RefBackend, ReadsBackOnlyItsOwnLayout) {

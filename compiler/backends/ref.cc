@@ -225,7 +225,7 @@ std::optional<std::vector<Joints>> RefBackend::written_joints(const job::Job& jo
       rest.remove_prefix(static_cast<size_t>(next - rest.data()));
     }
     if (!rest.empty()) return std::nullopt;
-    out.push_back(q);
+    out.push_back(job.controller.convention.to_model(q));  // the file's are the controller's
   }
   if (take_line() != ";" || !text.empty()) return std::nullopt;
   return out;

@@ -86,6 +86,58 @@ TEST(Calibrate, WritesASystemThatMatchesTheRobotTouched) {
   EXPECT_EQ(report["outliers"].size(), 0u);
 }
 
+// An arm whose controller counts its joints otherwise than its model (FANUC's J3 against the
+// floor): the simulated table holds the pendant's values, within the controller's ranges, where
+// the robot's tip touches each face; calibrating the model from it finds the system again.
+TEST(Calibrate, TouchesAreTheControllersJointsAndCalibrateFromThem) {
+  const fs::path dir = scratch();
+  const std::string truth_file = WELDC_SOURCE_DIR "/examples/blocks/systems/m10ia01.weld";
+  CalibrateOptions simulate;
+  simulate.simulate = truth_file;
+  simulate.touches = 90;
+  simulate.seed = 3;
+  simulate.output = (dir / "touches.csv").string();
+  const CalibrateRun made = run(simulate);
+  ASSERT_EQ(made.code, 0) << made.err;
+
+  Diagnostics diags;
+  Workspace ws(diags, {WELDC_SOURCE_DIR "/stdlib"});
+  const auto truth = robot_from_argument(ws, truth_file);
+  ASSERT_TRUE(truth) << render_text(diags, ws.sources());
+  ASSERT_FALSE(truth->controller.identity());
+  const Kinematics arm(*truth);
+  std::istringstream table(read(simulate.output));
+  std::string line;
+  std::getline(table, line);
+  ASSERT_EQ(line, "plane,value_mm,j1,j2,j3,j4,j5,j6");
+  int rows = 0;
+  while (std::getline(table, line)) {
+    std::vector<double> v;
+    std::istringstream cells(line.substr(2));
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 7u) << line;
+    Joints pendant;
+    for (int i = 0; i < kAxes; ++i) pendant[i] = deg(v[i + 1]);
+    EXPECT_FALSE(joint_outside_limits(*truth, truth->controller.to_model(pendant))) << line;
+    for (int i = 0; i < kAxes; ++i) EXPECT_TRUE(truth->limits[i].contains(pendant[i])) << line;
+    const int axis = line[0] - 'x';
+    EXPECT_NEAR(arm.tip(truth->controller.to_model(pendant)).p[axis], v[0], 0.3) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 90);
+
+  CalibrateOptions o;
+  o.robot = "fanuc_m10ia";
+  o.measurements = simulate.output;
+  o.output = (dir / "m10ia09.weld").string();
+  const CalibrateRun r = run(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto system = robot_from_argument(ws, o.output);
+  ASSERT_TRUE(system) << render_text(diags, ws.sources());
+  const TipError e = tip_error(arm, Kinematics(*system), 300, 5);
+  EXPECT_LT(e.rms_mm, 0.2) << "max " << e.max_mm;
+}
+
 // The system file is written only with its report: when the report cannot be written there
 // is no .weld either, and no leftover of either.
 TEST(Calibrate, NoSystemFileWhenItsReportCannotBeWritten) {

@@ -14,6 +14,12 @@ struct Output {
   std::string out, err;
 };
 
+CommonOptions text() {
+  CommonOptions o;
+  o.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  return o;
+}
+
 CommonOptions json() {
   CommonOptions o;
   o.format = OutputFormat::kJson;
@@ -56,6 +62,37 @@ TEST(Commands, Table2ThroughFkAndIk) {
   EXPECT_LE(r["iterations"].get<int>(), 4);
   EXPECT_LE(r["position_error_mm"].get<double>(), 1e-6);
   EXPECT_LE(r["orientation_error_rad"].get<double>(), 1e-9);
+}
+
+// fk and ik take and give the joints as the controller counts them (the pendant's), or as the
+// model does with --joints-as model: the same pose either way, FANUC's J3 the model's minus
+// the negated J2 (controller = -q3 - q2).
+TEST(Commands, JointsAsTheControllerOrTheModelCountsThem) {
+  const Output pendant = fk("fanuc_m10ia", "10,30,-20,40,-50,60");
+  const Output model = fk("fanuc_m10ia", "10,30,-10,-40,-50,-60", json(), JointsAs::kModel);
+  ASSERT_EQ(pendant.code, 0) << pendant.err;
+  ASSERT_EQ(model.code, 0) << model.err;
+  const auto a = nlohmann::json::parse(pendant.out), b = nlohmann::json::parse(model.out);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a["position_mm"][k].get<double>(), b["position_mm"][k].get<double>(), 1e-9);
+  std::string pose;
+  for (int i = 0; i < 6; ++i) pose += fmt::format("{}{:.17g}", i ? "," : "", a["pose"][i].get<double>());
+  const Output answer = ik("fanuc_m10ia", pose, "12,28,-22,38,-48,62");
+  ASSERT_EQ(answer.code, 0) << answer.err;
+  const auto r = nlohmann::json::parse(answer.out);
+  EXPECT_EQ(r["joints_as"], "controller");
+  const double given[6] = {10, 30, -20, 40, -50, 60};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(r["joints_deg"][k].get<double>(), given[k], 1e-7) << k;
+  const Output as_model = ik("fanuc_m10ia", pose, "12,28,-6,-38,-48,-62", "", JointsAs::kModel);
+  ASSERT_EQ(as_model.code, 0) << as_model.err;
+  const auto m = nlohmann::json::parse(as_model.out);
+  EXPECT_EQ(m["joints_as"], "model");
+  const double model_joints[6] = {10, 30, -10, -40, -50, -60};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(m["joints_deg"][k].get<double>(), model_joints[k], 1e-7) << k;
+  // A range is the controller's: J3 at -190 deg on the pendant is beyond its -180 deg.
+  const Output beyond = fk("fanuc_m10ia", "0,0,-190,0,0,0", text());
+  EXPECT_NE(beyond.err.find("joint 3 at -190 deg is outside the range -180 .. 265 deg of 'fanuc_m10ia' [W0900]"),
+            std::string::npos)
+      << beyond.err;
 }
 
 // --near answers in the configuration nearest the guess, whichever that is: near Table 2's

@@ -231,7 +231,12 @@ class RobotReader {
           per_degree = *v;
         }
       } else if (f.key.text == "zero_pulse") {
-        if (const auto v = eval_.quantity(*f.value, Dimension::none(), "'zero_pulse'")) zero = *v;
+        const auto v = eval_.quantity(*f.value, Dimension::none(), "'zero_pulse'");
+        if (v && *v != std::round(*v)) {
+          diags_.error(DiagId::E0303, f.value->span, fmt::format("joint {}'s zero_pulse must be a whole number of pulses", item.number));
+        } else if (v) {
+          zero = *v;
+        }
       }
     }
   }

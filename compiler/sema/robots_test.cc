@@ -131,5 +131,34 @@ TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
   EXPECT_EQ(called->controller.calls, (std::map<std::string, std::string>{{"arc_on", "arc_start"}, {"touch", "smart_touch"}}));
 }
 
+// How the controller counts the joints: each `controller` an affine function of the model's
+// joints, the ranges and the home given in the controller's values, pulses that count down from
+// a zero pulse; the other joints counted as the model counts them.
+TEST(RobotConvention, IsLoadedAsTheControllerCountsTheJoints) {
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_search_path());
+  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_convention.weld");
+  const auto system = robot_system(ws, *ws.robot("cart09").decl);
+  ASSERT_TRUE(system) << render_text(diags, ws.sources());
+  const RobotModel& robot = system->model;
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  const Joints c = robot.controller.to_controller(q);
+  const Joints expected = joints_deg(-10, 70, 10, -40, 50, -60);
+  for (int i = 0; i < kAxes; ++i) EXPECT_NEAR(c[i], expected[i], 1e-15) << "joint " << i + 1;
+  EXPECT_LT((robot.controller.to_model(c) - q).norm(), 1e-15);
+  EXPECT_EQ(robot.limits[1].min, deg(-30));
+  EXPECT_EQ(robot.limits[1].max, deg(190));
+  // home 2 = joints(10, 60, 30, 0, -90, 0) deg on the pendant: the model's -10, -30, 60.
+  const Joints home = robot.homes.at(2);
+  const Joints home_expected = joints_deg(-10, -30, 60, 0, -90, 0);
+  for (int i = 0; i < kAxes; ++i) EXPECT_NEAR(home[i], home_expected[i], 1e-15) << "joint " << i + 1;
+  EXPECT_EQ(system->controller.pulses_per_degree[4], -682.67);
+  EXPECT_EQ(system->controller.zero_pulse[4], 8192);
+  // The model it calibrates counts as its model does.
+  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  ASSERT_TRUE(mini6);
+  EXPECT_TRUE(mini6->model.controller.identity());
+}
+
 }  // namespace
 }  // namespace weldc

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -1325,6 +1326,39 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
   EXPECT_EQ(twice.err, twice_clean.err);
   EXPECT_NE(twice.err.find("block 'B' is declared twice"), std::string::npos) << twice.err;
   fs::remove(manifest);
+}
+
+// The second example block, welded by a FANUC M-10iA and a UR10e, compiled to every target:
+// each section compiled, or refused with its reason at its manifest line; the FANUC's every
+// section on every format that holds joint angles (INFORM needs encoder pulses, URScript a
+// weave function the FANUC names none of).
+TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
+  const fs::path out = scratch();
+  for (const std::string& target : backend_names()) {
+    const CompileRun r = compile({"examples/blocks/B22P.weld"}, out / target, 2, nullptr, {target});
+    const auto index = nlohmann::json::parse(read(out / target / "B22P/index.json"));
+    std::map<std::string, int> compiled;
+    for (const auto& job : index["jobs"]) ++compiled[job["robot"].get<std::string>()];
+    EXPECT_EQ(index["jobs"].size() + index["failed"].size(), 124u) << target;
+    // Each refusal at its manifest line, as many as are shown (a compile shows the first 100).
+    size_t refusals = 0;
+    for (const auto& section : index["failed"]) {
+      const std::regex refusal(fmt::format(R"(examples/blocks/B22P\.weld:\d+:\d+: error: section '{}': )", section.get<std::string>()));
+      refusals += std::regex_search(r.err, refusal) ? 1 : 0;
+    }
+    EXPECT_EQ(refusals, std::min<size_t>(index["failed"].size(), Diagnostics::kMaxShown)) << target;
+    if (target.starts_with("inform")) {
+      EXPECT_EQ(index["jobs"].size(), 0u) << target;
+      EXPECT_NE(r.err.find("'m10ia01' gives no pulses_per_degree for joint 1: INFORM writes joint targets in encoder pulses"),
+                std::string::npos);
+    } else if (target != "urscript") {
+      EXPECT_EQ(compiled["m10ia01"], 62) << target;
+      EXPECT_GE(compiled["ur10e01"], 40) << target;
+    } else {
+      EXPECT_GE(compiled["ur10e01"], 40) << "the UR10e names its weave function";
+      EXPECT_LT(compiled["m10ia01"], 62) << "the FANUC's weaving sections";
+    }
+  }
 }
 
 }  // namespace

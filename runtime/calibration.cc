@@ -402,9 +402,12 @@ Eigen::Matrix<double, Rows, kCalibrationParameters> jacobian_rows(const Kinemati
   for (int c = 0; c < 3; ++c) put(kBase + c, Vec3::Unit(c));
   put_cross(kBase + 3, Vec3::UnitZ(), to_tip);
   put_cross(kBase + 4, Vec3(-std::sin(b.rz), std::cos(b.rz), 0), to_tip);
-  // Rotz(rz) * Roty(ry) * x = W_R_R * x, as Rotx(rx) leaves x where it is.
-  put_cross(kBase + 5, frames[0].R.col(0), to_tip);
-  for (int c = 0; c < 3; ++c) put(kTool + c, frames[kAxes].R.col(c));
+  // Rotz(rz) * Roty(ry) * x = W_R_R * x, as Rotx(rx) leaves x where it is (frames[0] is W_T_0:
+  // the mount's turn is after it).
+  put_cross(kBase + 5, robot.placement().R.col(0), to_tip);
+  // The tool's position is in the flange frame [F].
+  const Mat3 flange_axes = frames[kAxes].R * robot.flange_frame().R;
+  for (int c = 0; c < 3; ++c) put(kTool + c, flange_axes.col(c));
   return J;
 }
 

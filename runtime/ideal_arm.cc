@@ -219,8 +219,9 @@ std::optional<IdealArm> ideal_arm_of(const RobotModel& robot) {
   // Joint 4's angle is read from joint 5's axis as it leans from joint 4's: it must lean.
   if (std::abs(std::sin(links[3].alpha)) < 0.5) return std::nullopt;
   if (links[1].a <= 0 || std::hypot(links[2].a, links[3].d) <= 0) return std::nullopt;  // no elbow
-  const Frame base = frame_from(ideal.base);
-  return IdealArm{Kinematics(std::move(ideal)), base};
+  Kinematics kinematics(std::move(ideal));
+  const Frame base = kinematics.base();
+  return IdealArm{std::move(kinematics), base};
 }
 
 std::vector<Joints> ideal_solutions(const IdealArm& arm, const Frame& target, double reach_slack_mm) {

@@ -12,7 +12,11 @@ double arm_length(const RobotModel& robot) {
 }
 
 Kinematics::Kinematics(RobotModel robot)
-    : robot_(std::move(robot)), base_(frame_from(robot_.base)), tool_(frame_from(robot_.tool)) {
+    : robot_(std::move(robot)),
+      placement_(frame_from(robot_.base)),
+      flange_(frame_from(robot_.flange)),
+      base_(placement_ * frame_from(robot_.mount)),
+      tool_(flange_ * frame_from(robot_.tool)) {
   for (int i = 0; i < kAxes; ++i) {
     const HayatiLink& l = robot_.links[i];
     link_constant_[i] = Frame{rot_x(l.alpha) * rot_y(l.beta), Vec3(l.a, 0, l.d)};

@@ -145,7 +145,7 @@ SolidReach solid_reach(const RobotModel& robot) {
   for (int k = 0; k < kAxes; ++k) {
     for (const Capsule& c : robot.volume.links[k]) solid[k] = std::max(solid[k], std::max(c.a.norm(), c.b.norm()) + c.radius);
   }
-  const Frame tool = frame_from(robot.tool);
+  const Frame tool = frame_from(robot.flange) * frame_from(robot.tool);  // 6_T_E
   for (const Capsule& c : robot.volume.torch) {
     solid[kAxes] = std::max(solid[kAxes], std::max((tool * c.a).norm(), (tool * c.b).norm()) + c.radius);
   }

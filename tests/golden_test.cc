@@ -150,6 +150,11 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0720", "compiler/lower/section_job_test.cc"},    // joint ranges narrowed to the job's points
       {"E0723", "compiler/lower/section_job_test.cc"},    // a configuration-change limit made tight
       {"W0703", "tests/compile_test.cc"},  // a compile simulating a robot without link volumes
+      {"E0810", "compiler/urdf/urdf_test.cc"},  // URDF files, read by weldc import-urdf
+      {"E0811", "compiler/urdf/urdf_test.cc"},
+      {"E0812", "compiler/urdf/urdf_test.cc"},
+      {"E0813", "compiler/urdf/urdf_test.cc"},
+      {"W0810", "compiler/urdf/urdf_test.cc"},
   };
   std::string shown;
   for (const char* folder : {"tests/cases", "tests/golden"}) {

@@ -23,31 +23,12 @@
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
 #include "tests/test_files.h"
+#include "tests/vendor_urdfs.h"
 #include "weldc/runtime/kinematics.h"
 
 namespace weldc {
 namespace {
 
-// ros-industrial/fanuc, fanuc_m10ia_support/urdf/m10ia_macro.xacro: the kinematic chain.
-constexpr const char* kM10iaUrdf = R"(<?xml version="1.0"?>
-<robot name="fanuc_m10ia">
-  <link name="base_link"/> <link name="link_1"/> <link name="link_2"/> <link name="link_3"/>
-  <link name="link_4"/> <link name="link_5"/> <link name="link_6"/> <link name="tool0"/>
-  <joint name="joint_1" type="revolute"><origin xyz="0 0 0" rpy="0 0 0"/><parent link="base_link"/>
-    <child link="link_1"/><axis xyz="0 0 1"/><limit lower="-3.14" upper="3.14" effort="0" velocity="3.67"/></joint>
-  <joint name="joint_2" type="revolute"><origin xyz="0.15 -0.04 0.45" rpy="0 0 0"/><parent link="link_1"/>
-    <child link="link_2"/><axis xyz="0 1 0"/><limit lower="-1.57" upper="2.79" effort="0" velocity="3.32"/></joint>
-  <joint name="joint_3" type="revolute"><origin xyz="0 -0.0225 0.6" rpy="0 0 0"/><parent link="link_2"/>
-    <child link="link_3"/><axis xyz="0 -1 0"/><limit lower="-3.14" upper="4.61" effort="0" velocity="3.67"/></joint>
-  <joint name="joint_4" type="revolute"><origin xyz="0.1805 0.0625 0.2" rpy="0 0 0"/><parent link="link_3"/>
-    <child link="link_4"/><axis xyz="-1 0 0"/><limit lower="-3.31" upper="3.31" effort="0" velocity="6.98"/></joint>
-  <joint name="joint_5" type="revolute"><origin xyz="0.4595 -0.0565 0" rpy="0 0 0"/><parent link="link_4"/>
-    <child link="link_5"/><axis xyz="0 -1 0"/><limit lower="-3.31" upper="3.31" effort="0" velocity="6.98"/></joint>
-  <joint name="joint_6" type="revolute"><origin xyz="0.1 0.0565 0" rpy="0 0 0"/><parent link="link_5"/>
-    <child link="link_6"/><axis xyz="-1 0 0"/><limit lower="-6.28" upper="6.28" effort="0" velocity="10.47"/></joint>
-  <joint name="joint_6-tool0" type="fixed"><parent link="link_6"/><child link="tool0"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/></joint>
-</robot>)";
 
 // ROS-Industrial's fanuc_driver: the URDF's J3 is the pendant's J3 plus J2 (the J2/J3
 // interaction; fanuc_experimental#17: pendant J3 -33.342 deg read as URDF J3 - J2).
@@ -107,7 +88,7 @@ Eigen::Matrix3d faceplate_in_tool0() {
 TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
   const RobotModel robot = bare(stdlib_robot("fanuc_m10ia"));
   const Kinematics weldc(robot);
-  const KDL::Chain chain = chain_of(kM10iaUrdf, "tool0");
+  const KDL::Chain chain = chain_of(vendor_urdfs::kM10iaUrdf, "tool0");
   KDL::ChainFkSolverPos_recursive kdl(chain);
   std::mt19937_64 random(186);
   double worst_mm = 0, worst_rotation = 0;
@@ -157,7 +138,7 @@ TEST(FanucM10ia, TpJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
 
   const RobotModel robot = stdlib_robot("fanuc_m10ia");
   const Frame base = frame_from(robot.base), tool = frame_from(robot.tool);
-  const KDL::Chain chain = chain_of(kM10iaUrdf, "tool0");
+  const KDL::Chain chain = chain_of(vendor_urdfs::kM10iaUrdf, "tool0");
   KDL::ChainFkSolverPos_recursive kdl(chain);
   const std::regex position(R"re(P\[\d+:"(T\d+)"\]\{[^}]*?J1=\s*(\S+) deg,\s*J2=\s*(\S+) deg,\s*J3=\s*(\S+) deg,\s*J4=\s*(\S+) deg,\s*J5=\s*(\S+) deg,\s*J6=\s*(\S+) deg)re");
   int points = 0;

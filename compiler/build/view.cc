@@ -49,7 +49,7 @@ Json robot_json(const Kinematics& kinematics) {
   }
   Json cart = Json::array();
   for (const Box& b : robot.volume.cart) cart.push_back(box_json(b));
-  return {{"base", frame_json(frame_from(robot.base))}, {"tool", frame_json(kinematics.tool())}, {"links", links},
+  return {{"base", frame_json(kinematics.base())}, {"tool", frame_json(kinematics.tool())}, {"links", links},
           {"torch", capsules_json(robot.volume.torch)}, {"tip_zone_mm", robot.volume.tip_zone_mm}, {"cart", cart}};
 }
 

@@ -13,8 +13,9 @@ add_library(weldc_driver
   table2.cc
   sketch.cc
   teach.cc
+  urdf.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_lsp weldc_lower weldc_lint weldc_backends
+target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
 target_compile_definitions(weldc_driver PRIVATE WELDC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" WELDC_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@
 #include "compiler/driver/compile.h"
 #include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
+#include "compiler/driver/urdf.h"
 #include "compiler/lsp/lsp.h"
 #include "compiler/driver/table2.h"
 
@@ -141,6 +142,21 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                       "write the system file even if the identification did not converge (marked as such)");
   add_common(calibrate, &format, &stdlib);
 
+  ImportUrdfOptions urdf_options;
+  CLI::App* import_urdf = app.add_subcommand("import-urdf", "a robot model from a URDF file: its chain of six revolute joints, exactly");
+  import_urdf->add_option("urdf", urdf_options.urdf, "the .urdf file")->required();
+  import_urdf->add_option("--base", urdf_options.chain.base, "the chain's first link (default: the URDF's root)");
+  import_urdf->add_option("--tip", urdf_options.chain.tip, "its last link (default: the leaf of the only chain)");
+  import_urdf->add_option("--name", urdf_options.chain.name, "the robot's name (default: the URDF's)");
+  import_urdf->add_option("-o,--output", urdf_options.output, "the .weld file to write")->required();
+  add_common(import_urdf, &format, &stdlib);
+
+  std::string export_robot, export_output;
+  CLI::App* export_urdf = app.add_subcommand("export-urdf", "a robot model or system as URDF, for RViz and MoveIt");
+  export_urdf->add_option("robot", export_robot, "a robot model or system: a standard-library name or a .weld file")->required();
+  export_urdf->add_option("-o,--output", export_output, "the .urdf file to write")->required();
+  add_common(export_urdf, &format, &stdlib);
+
   ImportOptions import_options;
   CLI::App* import = app.add_subcommand(
       "import", "make a standard program of a job in the reference format, as a pendant exports it");
@@ -201,6 +217,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     calibrate_options.common = options;
     return run_calibrate(calibrate_options, out, err);
   }
+  if (*import_urdf) {
+    urdf_options.common = options;
+    return run_import_urdf(urdf_options, out, err);
+  }
+  if (*export_urdf) return run_export_urdf(export_robot, export_output, options, out, err);
   if (*import) {
     import_options.common = options;
     return run_import(import_options, out, err);

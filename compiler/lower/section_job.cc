@@ -303,12 +303,12 @@ class SectionCompiler {
       if (it == variables.end()) return std::nullopt;  // set where weldc could not follow the torch
       return it->second;
     };
-    auto taught_joints = [&](const job::Target& t) -> std::optional<Joints> {
-      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return job.points[r->index].joints;
-      return std::nullopt;  // a variable's joints are the controller's
+    auto taught_joints = [&](const job::Target& t) -> const Joints* {
+      if (const job::TeachRef* r = std::get_if<job::TeachRef>(&t)) return &job.points[r->index].joints;
+      return nullptr;  // a variable's joints are the controller's
     };
-    std::optional<Vec3> at;         // the tip; unknown after a home move
-    std::optional<Joints> joints;  // of the last teaching point moved to
+    std::optional<Vec3> at;          // the tip; unknown after a home move
+    const Joints* joints = nullptr;  // of the last teaching point moved to
     const RobotModel& robot = in_.robot->robot();
     double total = 0, arc_time = 0;
     for (size_t k = 0; k < p_.body.size() && !touch_failed_; ++k) {
@@ -322,10 +322,10 @@ class SectionCompiler {
             using T = std::decay_t<decltype(op)>;
             if constexpr (std::is_same_v<T, job::Home>) {
               at.reset();  // home positions are the controller's: not timed
-              joints.reset();
+              joints = nullptr;
             } else if constexpr (std::is_same_v<T, job::MoveJ>) {
               const std::optional<Vec3> to = position(op.target);
-              const std::optional<Joints> to_joints = taught_joints(op.target);
+              const Joints* to_joints = taught_joints(op.target);
               if (joints && to_joints && op.speed.percent) {
                 double t = 0;
                 const Joints turn = robot.controller.to_controller_change(*to_joints - *joints);

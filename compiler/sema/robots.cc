@@ -95,10 +95,13 @@ class RobotReader {
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
                          "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame", "arc_on_call",
-                         "arc_off_call", "touch_call", "weave_call", "home_call"},
+                         "arc_off_call", "touch_call", "weave_call", "home_call", "mount", "flange"},
                         fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
+    // Optional: where frame 0 sits on the base and the flange frame on frame 6 (docs/robots.md).
+    read_pose(properties.get("mount"), "mount", false, out.mount);
+    read_pose(properties.get("flange"), "flange", false, out.flange);
     read_tolerance(properties.get("tip_tolerance"), system.controller.tip_tolerance_mm);
     read_tip_zone(properties.get("tip_zone"), out.volume.tip_zone_mm);
     read_at_least_zero(properties.get("placement_offset"), kLength, "placement_offset", system.placement.offset_mm);

@@ -90,6 +90,12 @@ class Kinematics {
   LinkAngles link_angles(const JointSines& joints) const;
   void flange_and_jacobian(const Joints& q, Frame* flange, Jacobian* J) const;
 
+  // W_T_0: the base and the mount (where frame 0 sits on the base).
+  const Frame& base() const { return base_; }
+  // W_T_R and 6_T_F alone: the base without the mount, the flange frame without the tool.
+  const Frame& placement() const { return placement_; }
+  const Frame& flange_frame() const { return flange_; }
+  // 6_T_E: the flange frame and the tool in it.
   const Frame& tool() const { return tool_; }
   // Trans(a, 0, d) * Rotx(alpha) * Roty(beta) of link i (0-based): A_i without its joint's turn.
   const Frame& link_constant(int i) const { return link_constant_[i]; }
@@ -100,6 +106,8 @@ class Kinematics {
   void then_link(int i, double cos_theta, double sin_theta, Frame* T) const;
 
   RobotModel robot_;
+  Frame placement_;
+  Frame flange_;
   Frame base_;
   Frame tool_;
   std::array<Frame, kAxes> link_constant_;  // Trans(a, 0, d) * Rotx(alpha) * Roty(beta)

@@ -93,7 +93,13 @@ struct RobotModel {
   std::array<JointRange, kAxes> limits;
   std::array<double, kAxes> max_speed{};  // rad/s
   XyzZyx base;  // W_T_R   (eq. 1)
-  XyzZyx tool;  // 6_T_E   (eq. 2)
+  XyzZyx tool;  // F_T_E   (eq. 2): in the flange frame [F], frame 6 unless `flange` says otherwise
+  // For an arm described by its joints' origins and axes (an imported URDF), where the links'
+  // own frames sit: frame 0 in the base frame [R] (R_T_0, `mount`: joint 1's axis is frame 0's
+  // z) and the flange frame [F] in frame 6 (6_T_F, `flange`). Both the identity for an arm
+  // written in links: W_T_E = W_T_R * R_T_0 * A_1 ... A_6 * 6_T_F * F_T_E.
+  XyzZyx mount;
+  XyzZyx flange;
   ArmVolume volume;
   // The controller's home positions by number (`home 1` in a program): the joints.
   std::map<int, Joints> homes;

@@ -1328,10 +1328,11 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
   fs::remove(manifest);
 }
 
-// The second example block, welded by a FANUC M-10iA and a UR10e, compiled to every target:
-// each section compiled, or refused with its reason at its manifest line; the FANUC's every
-// section on every format that holds joint angles (INFORM needs encoder pulses, URScript a
-// weave function the FANUC names none of).
+// The second example block, welded by a FANUC M-10iA, a UR10e and a Yaskawa MA1440, compiled to
+// every target: each section compiled, or refused with its reason at its manifest line; the
+// FANUC's and the Yaskawa's every section on every format that holds what they give (INFORM
+// needs encoder pulses, which only the Yaskawa's system gives; URScript a weave function, which
+// only the UR10e's names).
 TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
   const fs::path out = scratch();
   for (const std::string& target : backend_names()) {
@@ -1339,7 +1340,7 @@ TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
     const auto index = nlohmann::json::parse(read(out / target / "B22P/index.json"));
     std::map<std::string, int> compiled;
     for (const auto& job : index["jobs"]) ++compiled[job["robot"].get<std::string>()];
-    EXPECT_EQ(index["jobs"].size() + index["failed"].size(), 124u) << target;
+    EXPECT_EQ(index["jobs"].size() + index["failed"].size(), 186u) << target;
     // Each refusal at its manifest line, as many as are shown (a compile shows the first 100).
     size_t refusals = 0;
     for (const auto& section : index["failed"]) {
@@ -1348,11 +1349,13 @@ TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
     }
     EXPECT_EQ(refusals, std::min<size_t>(index["failed"].size(), Diagnostics::kMaxShown)) << target;
     if (target.starts_with("inform")) {
-      EXPECT_EQ(index["jobs"].size(), 0u) << target;
+      EXPECT_EQ(compiled["ma1440_01"], 62) << target;
+      EXPECT_EQ(index["jobs"].size(), 62u) << target;
       EXPECT_NE(r.err.find("'m10ia01' gives no pulses_per_degree for joint 1: INFORM writes joint targets in encoder pulses"),
                 std::string::npos);
     } else if (target != "urscript") {
       EXPECT_EQ(compiled["m10ia01"], 62) << target;
+      EXPECT_EQ(compiled["ma1440_01"], 62) << target;
       EXPECT_GE(compiled["ur10e01"], 40) << target;
     } else {
       EXPECT_GE(compiled["ur10e01"], 40) << "the UR10e names its weave function";

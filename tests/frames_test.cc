@@ -1,8 +1,9 @@
 // The frames a controller runs a job's touches and incremental moves in, read back from the
 // example blocks' files the way each controller reads them: every touch search and every
 // incremental move of every section, on every back-end and every robot system of the examples
-// (B22P's FANUC M-10iA and UR10e with their own tool and user frame numbers), must run along the
-// direction its program gives in the section's frame [W].
+// (B22P's FANUC M-10iA, UR10e and Yaskawa MA1440, the FANUC with its own tool and user frame
+// numbers, the Yaskawa in INFORM too), must run along the direction its program gives in the
+// section's frame [W].
 //
 // The program's directions are the reference format's (weldc's own, in [W]); the base W_T_R is
 // each system's, read from its file. Each controller's part knows only that controller's rule:
@@ -276,7 +277,8 @@ TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController
   std::vector<std::pair<fs::path, Json>> runs;
   for (const Run& run : {Run{"B21P", {"ref", "inform", "krl", "rapid", "tp"}, "vendors"},
                          Run{"B21P", {"ref", "urscript"}, "urscript"},
-                         Run{"B22P", {"ref", "krl", "rapid", "tp", "urscript"}, "vendor-arms"}}) {
+                         Run{"B22P", {"ref", "krl", "rapid", "tp", "urscript"}, "vendor-arms"},
+                         Run{"B22P", {"ref", "inform"}, "vendor-arms-inform"}}) {
     const fs::path block = compiled(run.block, run.targets, run.folder);
     runs.emplace_back(block, Json::parse(testing_files::read(block / "index.json")));
   }
@@ -325,6 +327,7 @@ TEST(ControllerFrames, TouchesAndOffsetsRunAlongTheSectionFrameOnEveryController
   for (const char* target : {"inform", "krl", "rapid", "tp"}) EXPECT_EQ(checked[fmt::format("B21P {}", target)], 248) << target;
   EXPECT_GT(checked["B21P urscript"], 100) << "the sections that do not weave";
   for (const char* target : {"krl", "rapid", "tp", "urscript"}) EXPECT_GT(checked[fmt::format("B22P {}", target)], 80) << target;
+  EXPECT_EQ(checked["B22P inform"], 62) << "the Yaskawa's sections, whose system gives its encoders";
   EXPECT_LT(worst_mm, 0.001);
   std::cout << fmt::format("worst angle between a written touch or offset and the program's: {:.6f} deg; "
                            "worst offset length difference {:.6f} mm\n",

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -120,8 +121,8 @@ TEST(FanucM10ia, TpJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
   const fs::path root = testing_files::scratch("weldc-vendor-arms");
   std::string block = testing_files::read(WELDC_SOURCE_DIR "/examples/blocks/B22P.weld");
   block = std::regex_replace(block, std::regex(R"(import "systems/m10ia01.weld")"), "import robots/fanuc_m10ia");
-  block = std::regex_replace(block, std::regex(R"(import "systems/ur10e01.weld"\n)"), "");
-  block = std::regex_replace(block, std::regex(R"(  section [^\n]* robot ur10e01\n)"), "");
+  block = std::regex_replace(block, std::regex(R"(import "systems/(ur10e01|ma1440_01).weld"\n)"), "");
+  block = std::regex_replace(block, std::regex(R"(  section [^\n]* robot (ur10e01|ma1440_01)\n)"), "");
   block = std::regex_replace(block, std::regex("robot m10ia01"), "robot fanuc_m10ia");
   {
     std::ofstream file(root / "B22P.weld");
@@ -260,6 +261,112 @@ TEST(Ur10e, UprightPostureStandsTheArmAboveTheShoulder) {
   const auto frames = Kinematics(robot).frames(joints_deg(0, -90, 0, -90, 0, 0));
   EXPECT_NEAR(frames[3].p.z(), 180.7 + 612.7 + 571.55, 1e-9);
   EXPECT_NEAR(std::hypot(frames[3].p.x(), frames[3].p.y()), 0, 1e-9);
+}
+
+// The MA1440's frame 6 is its tool flange frame (z out of the flange, x up with every axis at 0):
+// the URDF's link_t (z into the flange) turned half a turn about its x.
+Eigen::Matrix3d flange_in_link_t() { return rot_x(kPi); }
+
+// The model's joints are the URDF's (the controller's) and its flange frame link_t's turned: KDL
+// moving the ROS-Industrial URDF puts link_t where weldc puts frame 6, over 10 000 positions.
+TEST(YaskawaMa1440, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
+  const RobotModel robot = bare(stdlib_robot("yaskawa_ma1440"));
+  const Kinematics weldc(robot);
+  const KDL::Chain chain = chain_of(vendor_urdfs::kMa1440Urdf, "link_t");
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  std::mt19937_64 random(1440);
+  double worst_mm = 0, worst_rotation = 0;
+  for (int n = 0; n < 10000; ++n) {
+    const Joints pendant = random_pendant_joints(robot, random);
+    KDL::JntArray q(kAxes);
+    for (int i = 0; i < kAxes; ++i) q(i) = pendant[i];
+    KDL::Frame link_t;
+    ASSERT_GE(kdl.JntToCart(q, link_t), 0);
+    const Frame flange = weldc.tip(robot.controller.to_model(pendant));
+    for (int r = 0; r < 3; ++r) {
+      worst_mm = std::max(worst_mm, std::abs(flange.p[r] - link_t.p(r) * 1000));
+      Eigen::Matrix3d R;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) R(a, b) = link_t.M(a, b);
+      }
+      worst_rotation = std::max(worst_rotation, (flange.R - R * flange_in_link_t()).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst_mm, 1e-6);
+  EXPECT_LT(worst_rotation, 1e-12);
+  // With every axis at 0 the flange's z points forward, its x up.
+  const Frame at_zero = weldc.tip(Joints::Zero());
+  EXPECT_LT((at_zero.R.col(2) - Vec3::UnitX()).norm(), 1e-12);
+  EXPECT_LT((at_zero.R.col(0) - Vec3::UnitZ()).norm(), 1e-12);
+  // L positive leans the arm forward, U positive raises the upper arm, B positive lifts the wrist.
+  const Kinematics arm(robot);
+  const Vec3 zero = arm.frames(Joints::Zero())[4].p;
+  EXPECT_GT(arm.frames(robot.controller.to_model(joints_deg(0, 20, 0, 0, 0, 0)))[4].p.x(), zero.x() + 100);
+  EXPECT_GT(arm.frames(robot.controller.to_model(joints_deg(0, 0, 20, 0, 0, 0)))[4].p.z(), zero.z() + 100);
+  EXPECT_GT(arm.tip(robot.controller.to_model(joints_deg(0, 0, 0, 0, 20, 0))).p.z(), arm.tip(Joints::Zero()).p.z() + 10);
+}
+
+// The INFORM jobs of the MA1440's sections, read as its controller reads them: each position's
+// pulses, less the axis's zero and over its pulses per degree (signed), are the pendant's
+// degrees; KDL moves the URDF by them, and the flange, the base and the tool put the torch tip
+// where weldc meant it. The unit is the nominal arm with ma1440_01's encoders.
+TEST(YaskawaMa1440, InformJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
+  namespace fs = std::filesystem;
+  const fs::path root = testing_files::scratch("weldc-vendor-arms");
+  std::string block = testing_files::read(WELDC_SOURCE_DIR "/examples/blocks/B22P.weld");
+  block = std::regex_replace(block, std::regex(R"(import "systems/(m10ia01|ur10e01).weld"\n)"), "");
+  block = std::regex_replace(block, std::regex(R"(  section [^\n]* robot (m10ia01|ur10e01)\n)"), "");
+  block = std::regex_replace(block, std::regex(R"(import "systems/ma1440_01.weld")"), R"(import "nominal.weld")");
+  block = std::regex_replace(block, std::regex("robot ma1440_01"), "robot ma1440_nominal");
+  const double per_degree[kAxes] = {1341.54, 1341.54, -1341.54, 728.18, 728.18, 365.79};
+  const double zero[kAxes] = {0, 1024, -2048, 0, 512, 0};
+  std::string nominal = "import robots/yaskawa_ma1440\n\nsystem ma1440_nominal : yaskawa_ma1440 calibrated 2026-12-03 from \"test\" {\n";
+  for (int i = 0; i < kAxes; ++i) {
+    nominal += fmt::format("  joint {} {{ pulses_per_degree = {}, zero_pulse = {} }}\n", i + 1, per_degree[i], zero[i]);
+  }
+  nominal += "}\n";
+  std::ofstream(root / "B22P.weld") << block;
+  std::ofstream(root / "nominal.weld") << nominal;
+  CompileOptions options;
+  options.out_dir = (root / "out").string();
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.targets = {"inform"};
+  options.simulate = false;
+  std::ostringstream out, err;
+  run_compile({(root / "B22P.weld").string()}, options, out, err);
+  const nlohmann::json index = nlohmann::json::parse(testing_files::read(root / "out/B22P/index.json"));
+  EXPECT_EQ(index["jobs"].size(), 62u) << err.str();
+
+  const RobotModel robot = stdlib_robot("yaskawa_ma1440");
+  const Frame base = frame_from(robot.base), tool = frame_from(robot.tool);
+  const KDL::Chain chain = chain_of(vendor_urdfs::kMa1440Urdf, "link_t");
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  const std::regex position(R"(\nC(\d{5})=(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+))");
+  int points = 0;
+  double worst_mm = 0;
+  for (const nlohmann::json& job : index["jobs"]) {
+    const std::string text = testing_files::read(root / "out/B22P" / job["files"][0].get<std::string>());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), position); it != std::sregex_iterator(); ++it) {
+      const auto& p = job["points"][std::stoi((*it)[1])]["pose"];
+      KDL::JntArray q(kAxes);
+      for (int i = 0; i < kAxes; ++i) q(i) = deg((std::stod((*it)[i + 2]) - zero[i]) / per_degree[i]);
+      KDL::Frame link_t;
+      ASSERT_GE(kdl.JntToCart(q, link_t), 0);
+      Frame flange;
+      for (int r = 0; r < 3; ++r) {
+        flange.p[r] = link_t.p(r) * 1000;
+        for (int c = 0; c < 3; ++c) flange.R(r, c) = link_t.M(r, c);
+      }
+      flange.R = flange.R * flange_in_link_t();
+      const Vec3 tip = (base * flange * tool).p;
+      worst_mm = std::max(worst_mm, (tip - Vec3(p[0], p[1], p[2])).norm());
+      ++points;
+    }
+  }
+  EXPECT_GT(points, 400);
+  EXPECT_LT(worst_mm, 0.05);
+  std::cout << fmt::format("{} positions of {} INFORM jobs: the tip within {:.4f} mm of weldc's target\n", points,
+                           index["jobs"].size(), worst_mm);
 }
 
 }  // namespace

@@ -25,4 +25,24 @@ inline constexpr const char* kM10iaUrdf = R"(<?xml version="1.0"?>
     <origin xyz="0 0 0" rpy="0 0 0"/></joint>
 </robot>)";
 
+// ros-industrial/motoman, motoman_ma1440_support/urdf/ma1440/ma1440_macro.xacro with its
+// calibration offsets at 0: the kinematic chain to link_t, the tool flange.
+inline constexpr const char* kMa1440Urdf = R"(<?xml version="1.0"?>
+<robot name="motoman_ma1440">
+  <link name="base_link"/> <link name="link_s"/> <link name="link_l"/> <link name="link_u"/>
+  <link name="link_r"/> <link name="link_b"/> <link name="link_t"/>
+  <joint name="joint_s" type="revolute"><parent link="base_link"/><child link="link_s"/>
+    <origin xyz="0 0 0.45" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.96706" upper="2.96706" effort="100" velocity="4.01425727959"/></joint>
+  <joint name="joint_l" type="revolute"><parent link="link_s"/><child link="link_l"/>
+    <origin xyz="0.155 0 0" rpy="-0.7853981633974483 -1.5707963267948966 -0.7853981633974483"/><axis xyz="0 0 1"/><limit lower="-1.5708" upper="2.70526" effort="100" velocity="3.49066"/></joint>
+  <joint name="joint_u" type="revolute"><parent link="link_l"/><child link="link_u"/>
+    <origin xyz="0.614 0 0" rpy="3.141592653589793 0 0"/><axis xyz="0 0 1"/><limit lower="-3.05433" upper="4.18879" effort="100" velocity="4.01425727959"/></joint>
+  <joint name="joint_r" type="revolute"><parent link="link_u"/><child link="link_r"/>
+    <origin xyz="0.2 -0.64 0" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-2.61799" upper="2.61799" effort="100" velocity="7.50492"/></joint>
+  <joint name="joint_b" type="revolute"><parent link="link_r"/><child link="link_b"/>
+    <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-2.35619" upper="1.5078" effort="100" velocity="7.50492"/></joint>
+  <joint name="joint_t" type="revolute"><parent link="link_b"/><child link="link_t"/>
+    <origin xyz="0 -0.1 0" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.66519" upper="3.66519" effort="100" velocity="10.9956"/></joint>
+</robot>)";
+
 }  // namespace weldc::vendor_urdfs

@@ -144,8 +144,9 @@ with open('B21P.csv', 'w', newline='') as f:
         w.writerow(['S' + sid, type_, robot_of(k)] + [values.get(p, '') for p in params])
 print(len(rows), 'sections')
 
-# B22P: the next four floors, welded by a cell of vendor arms: a FANUC ARC Mate 100iC / M-10iA
-# on frames 53 and 54, a UR10e on frames 55 and 56. Generators of their own: B21P stays as it is.
+# B22P: the next six floors, welded by a cell of vendor arms: a FANUC ARC Mate 100iC / M-10iA on
+# frames 53 and 54, a UR10e on 55 and 56, a Yaskawa MA1440 on 57 and 58. Generators of their own:
+# B21P stays as it is.
 rng_vendor = random.Random(22)
 VENDOR = {
     # name: (model, calibrated on, nominal links {link: {field: value}}, base, tool, settings)
@@ -159,6 +160,18 @@ VENDOR = {
                  4: {'d': 174.15, 'alpha': 90.0}, 5: {'d': 119.85, 'alpha': -90.0}},
                 (430, 1550, 160, 90, 0, 0), (0, 0, 410, 0, -18, 0),
                 ['weave_call = "weld_weave"']),
+    'ma1440_01': ('yaskawa_ma1440', '2026-12-03',
+                  {1: {'a': 155.0, 'd': 450.0, 'alpha': -90.0}, 2: {'dtheta': -90.0, 'a': 614.0, 'beta': 0.0},
+                   3: {'a': 200.0, 'alpha': -90.0}, 4: {'d': 640.0, 'alpha': 90.0}, 5: {'dtheta': 180.0, 'alpha': 90.0}},
+                  (430, 1300, 200, -90, 0, 0), (0, 0, 410, 180, 18, 0),
+                  # The unit's encoders, as its controller's parameters give them: U's counts down,
+                  # every axis from its own zero.
+                  ['joint 1 { pulses_per_degree = 1341.54,  zero_pulse = 0 }',
+                   'joint 2 { pulses_per_degree = 1341.54,  zero_pulse = 1024 }',
+                   'joint 3 { pulses_per_degree = -1341.54, zero_pulse = -2048 }',
+                   'joint 4 { pulses_per_degree = 728.18,   zero_pulse = 0 }',
+                   'joint 5 { pulses_per_degree = 728.18,   zero_pulse = 512 }',
+                   'joint 6 { pulses_per_degree = 365.79,   zero_pulse = 0 }']),
 }
 SPREAD = {'dtheta': 0.2, 'a': 0.8, 'd': 0.6, 'alpha': 0.2, 'beta': 0.2}
 
@@ -196,7 +209,7 @@ def vendor_system(name):
         lines.append('  link %d { %s }' % (link, ' '.join(cells)))
     b = [v + rng_vendor.uniform(-3, 3) for v in base[:3]] + [base[3] + rng_vendor.uniform(-0.5, 0.5),
                                                             rng_vendor.uniform(-0.8, 0.8), rng_vendor.uniform(-0.5, 0.5)]
-    t = (rng_vendor.uniform(-0.5, 0.5), rng_vendor.uniform(-2, 2), tool[2] + rng_vendor.uniform(-3, 3), 0, -18, 0)
+    t = (rng_vendor.uniform(-0.5, 0.5), rng_vendor.uniform(-2, 2), tool[2] + rng_vendor.uniform(-3, 3)) + tuple(tool[3:])
     lines += ['', '  base = pose(%.3f mm, %.3f mm, %.3f mm, %.3f deg, %.3f deg, %.3f deg)' % tuple(b),
               '  tool = pose(%.3f mm, %.3f mm, %.3f mm, %g deg, %g deg, %g deg)' % tuple(t)]
     lines += ['  ' + setting for setting in settings] + ['}']
@@ -207,19 +220,22 @@ def vendor_system(name):
 for name in VENDOR:
     vendor_system(name)
 
-rows22 = block_rows(range(53, 57), random.Random(53), random.Random(54))
-half = len(rows22) // 2  # two frames a robot
+rows22 = block_rows(range(53, 57), random.Random(53), random.Random(54)) + block_rows(range(57, 59), random.Random(57),
+                                                                                   random.Random(58))
+third = len(rows22) // 3  # two frames a robot
+robot22 = lambda k: 'm10ia01' if k < third else 'ur10e01' if k < 2 * third else 'ma1440_01'
 with open('B22P.weld', 'w') as f:
-    f.write('// B22P: the same VLCC double bottom, frames 53-56, welded by a cell of vendor arms: a FANUC\n')
-    f.write('// M-10iA (m10ia01) on frames 53-54 and a UR10e (ur10e01) on 55-56. EXAMPLE DATA, written by\n')
-    f.write('// examples/blocks/generate.py. The standard programs, taught on mini6, are carried to each arm.\n\n')
+    f.write('// B22P: the same VLCC double bottom, frames 53-58, welded by a cell of vendor arms: a FANUC\n')
+    f.write('// M-10iA (m10ia01) on frames 53-54, a UR10e (ur10e01) on 55-56, a Yaskawa MA1440 (ma1440_01) on\n')
+    f.write('// 57-58. EXAMPLE DATA, written by examples/blocks/generate.py. The standard programs, taught on\n')
+    f.write('// mini6, are carried to each arm.\n\n')
     for t in TYPES:
         f.write('import programs/%s\n' % t)
     for name in VENDOR:
         f.write('import "systems/%s.weld"\n' % name)
-    f.write('\nblock B22P "VLCC double bottom, frames 53-56, a cell of vendor arms" {\n')
+    f.write('\nblock B22P "VLCC double bottom, frames 53-58, a cell of vendor arms" {\n')
     for k, (sid, type_, values) in enumerate(rows22):
         fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
-        f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, 'm10ia01' if k < half else 'ur10e01'))
+        f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot22(k)))
     f.write('}\n')
 print(len(rows22), 'sections in B22P')

@@ -96,3 +96,9 @@ else()
   add_test(NAME VendorArms COMMAND ${CMAKE_COMMAND} -E echo "no Orocos KDL or kdl_parser: run scripts/install-deps")
   set_tests_properties(VendorArms PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# Every standard program, taught on mini6, lints clean over its section type's ranges on the
+# FANUC M-10iA it is carried to (docs/robots.md gives the Yaskawa's and the UR10e's findings).
+file(GLOB WELDC_STDLIB_PROGRAMS ${PROJECT_SOURCE_DIR}/stdlib/programs/*.weld)
+add_test(NAME LintStdlibOnFanucM10ia COMMAND $<TARGET_FILE:weldc> lint ${WELDC_STDLIB_PROGRAMS} --robots fanuc_m10ia
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

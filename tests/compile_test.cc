@@ -1333,10 +1333,14 @@ TEST(CompileIncremental, AnUnchangedBlockIsPassedOverUnread) {
 // FANUC's and the Yaskawa's every section on every format that holds what they give (INFORM
 // needs encoder pulses, which only the Yaskawa's system gives; URScript a weave function, which
 // only the UR10e's names).
+//
+// The path simulation is the same for every target: the reference format's compile runs it
+// (the UR10e's refusals for a clearance are its), the others check what their formats hold.
 TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
   const fs::path out = scratch();
   for (const std::string& target : backend_names()) {
-    const CompileRun r = compile({"examples/blocks/B22P.weld"}, out / target, 2, nullptr, {target});
+    const bool simulated = target == "ref";
+    const CompileRun r = compile({"examples/blocks/B22P.weld"}, out / target, 2, nullptr, {target}, simulated);
     const auto index = nlohmann::json::parse(read(out / target / "B22P/index.json"));
     std::map<std::string, int> compiled;
     for (const auto& job : index["jobs"]) ++compiled[job["robot"].get<std::string>()];
@@ -1356,7 +1360,7 @@ TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
     } else if (target != "urscript") {
       EXPECT_EQ(compiled["m10ia01"], 62) << target;
       EXPECT_EQ(compiled["ma1440_01"], 62) << target;
-      EXPECT_GE(compiled["ur10e01"], 40) << target;
+      EXPECT_EQ(compiled["ur10e01"], simulated ? 41 : 62) << target;
     } else {
       EXPECT_GE(compiled["ur10e01"], 40) << "the UR10e names its weave function";
       EXPECT_LT(compiled["m10ia01"], 62) << "the FANUC's weaving sections";

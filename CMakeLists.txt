@@ -63,6 +63,23 @@ function(weldc_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A test against Orocos KDL through kdl_parser (test-only; scripts/install-deps installs them).
+# kdl_parser's CMake package needs ROS 2's build tools: its library and header are found directly.
+find_package(orocos_kdl QUIET)
+find_library(WELDC_KDL_PARSER kdl_parser)
+find_path(WELDC_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp)
+function(weldc_kdl_test name)
+  if(orocos_kdl_FOUND AND WELDC_KDL_PARSER AND WELDC_KDL_PARSER_INCLUDE)
+    weldc_test(${name} ${ARGN})
+    target_include_directories(${name} SYSTEM PRIVATE ${WELDC_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(${name} PRIVATE weldc_driver ${WELDC_KDL_PARSER} ${orocos_kdl_LIBRARIES})
+    target_compile_definitions(${name} PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "no Orocos KDL or kdl_parser: run scripts/install-deps")
+    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()
+
 add_subdirectory(runtime)
 add_subdirectory(grammar)
 add_subdirectory(compiler)

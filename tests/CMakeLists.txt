@@ -80,22 +80,9 @@ weldc_test(frames_test frames_test.cc)
 target_link_libraries(frames_test PRIVATE weldc_driver)
 target_compile_definitions(frames_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The standard library's vendor arms against their ROS-Industrial URDFs, moved by Orocos KDL
-# through kdl_parser (test-only; scripts/install-deps installs libkdl-parser-dev), and their
-# controllers' joint conventions by what physically moves. kdl_parser's own CMake package
-# needs ROS 2's build tools; its library and header are found directly.
-find_package(orocos_kdl QUIET)
-find_library(WELDC_KDL_PARSER kdl_parser)
-find_path(WELDC_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp)
-if(orocos_kdl_FOUND AND WELDC_KDL_PARSER AND WELDC_KDL_PARSER_INCLUDE)
-  weldc_test(vendor_arms_test vendor_arms_test.cc)
-  target_include_directories(vendor_arms_test SYSTEM PRIVATE ${WELDC_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(vendor_arms_test PRIVATE weldc_driver ${WELDC_KDL_PARSER} ${orocos_kdl_LIBRARIES})
-  target_compile_definitions(vendor_arms_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-else()
-  add_test(NAME VendorArms COMMAND ${CMAKE_COMMAND} -E echo "no Orocos KDL or kdl_parser: run scripts/install-deps")
-  set_tests_properties(VendorArms PROPERTIES WILL_FAIL TRUE)
-endif()
+# The standard library's vendor arms against their ROS-Industrial URDFs and published DH tables,
+# moved by Orocos KDL, and their controllers' joint conventions by what physically moves.
+weldc_kdl_test(vendor_arms_test vendor_arms_test.cc)
 
 # Every standard program, taught on mini6, lints clean over its section type's ranges on the
 # FANUC M-10iA it is carried to (docs/robots.md gives the Yaskawa's and the UR10e's findings).

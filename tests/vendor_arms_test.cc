@@ -23,6 +23,7 @@
 #include "compiler/build/build.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
+#include "tests/kdl_frames.h"
 #include "tests/test_files.h"
 #include "tests/vendor_urdfs.h"
 #include "weldc/runtime/kinematics.h"
@@ -98,13 +99,9 @@ TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
     KDL::Frame tool0;
     ASSERT_GE(kdl.JntToCart(fanuc_urdf_joints(pendant), tool0), 0);
     const Frame flange = weldc.tip(robot.controller.to_model(pendant));
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) R(r, c) = tool0.M(r, c);
-    }
-    const Vec3 p(tool0.p.x() * 1000, tool0.p.y() * 1000, tool0.p.z() * 1000);
-    worst_mm = std::max(worst_mm, (flange.p - p).norm());
-    worst_rotation = std::max(worst_rotation, (flange.R - R * faceplate_in_tool0()).cwiseAbs().maxCoeff());
+    const Frame urdf = frame_of(tool0);
+    worst_mm = std::max(worst_mm, (flange.p - urdf.p).norm());
+    worst_rotation = std::max(worst_rotation, (flange.R - urdf.R * faceplate_in_tool0()).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_mm, 1e-6);  // 1e-9 m
   EXPECT_LT(worst_rotation, 1e-12);
@@ -156,11 +153,7 @@ TEST(FanucM10ia, TpJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
       for (int i = 0; i < kAxes; ++i) pendant[i] = deg(std::stod((*it)[i + 2]));
       KDL::Frame tool0;
       ASSERT_GE(kdl.JntToCart(fanuc_urdf_joints(pendant), tool0), 0);
-      Frame flange;
-      for (int r = 0; r < 3; ++r) {
-        flange.p[r] = tool0.p(r) * 1000;
-        for (int c = 0; c < 3; ++c) flange.R(r, c) = tool0.M(r, c);
-      }
+      Frame flange = frame_of(tool0);
       flange.R = flange.R * faceplate_in_tool0();
       const Frame tip = base * flange * tool;
       const Frame target = frame_from(meant.at((*it)[1]));
@@ -283,14 +276,9 @@ TEST(YaskawaMa1440, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
     KDL::Frame link_t;
     ASSERT_GE(kdl.JntToCart(q, link_t), 0);
     const Frame flange = weldc.tip(robot.controller.to_model(pendant));
-    for (int r = 0; r < 3; ++r) {
-      worst_mm = std::max(worst_mm, std::abs(flange.p[r] - link_t.p(r) * 1000));
-      Eigen::Matrix3d R;
-      for (int a = 0; a < 3; ++a) {
-        for (int b = 0; b < 3; ++b) R(a, b) = link_t.M(a, b);
-      }
-      worst_rotation = std::max(worst_rotation, (flange.R - R * flange_in_link_t()).cwiseAbs().maxCoeff());
-    }
+    const Frame urdf = frame_of(link_t);
+    worst_mm = std::max(worst_mm, (flange.p - urdf.p).norm());
+    worst_rotation = std::max(worst_rotation, (flange.R - urdf.R * flange_in_link_t()).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_mm, 1e-6);
   EXPECT_LT(worst_rotation, 1e-12);
@@ -352,11 +340,7 @@ TEST(YaskawaMa1440, InformJobsReadByTheControllerPutTheTipWhereWeldcMeantIt) {
       for (int i = 0; i < kAxes; ++i) q(i) = deg((std::stod((*it)[i + 2]) - zero[i]) / per_degree[i]);
       KDL::Frame link_t;
       ASSERT_GE(kdl.JntToCart(q, link_t), 0);
-      Frame flange;
-      for (int r = 0; r < 3; ++r) {
-        flange.p[r] = link_t.p(r) * 1000;
-        for (int c = 0; c < 3; ++c) flange.R(r, c) = link_t.M(r, c);
-      }
+      Frame flange = frame_of(link_t);
       flange.R = flange.R * flange_in_link_t();
       const Vec3 tip = (base * flange * tool).p;
       worst_mm = std::max(worst_mm, (tip - Vec3(p[0], p[1], p[2])).norm());

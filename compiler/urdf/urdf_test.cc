@@ -20,6 +20,7 @@
 #include "compiler/front/file_reader.h"
 #include "compiler/front/workspace.h"
 #include "compiler/sema/robots.h"
+#include "tests/kdl_frames.h"
 #include "tests/test_files.h"
 #include "tests/vendor_urdfs.h"
 #include "weldc/runtime/kinematics.h"
@@ -51,15 +52,6 @@ KDL::Chain chain_of(const std::string& urdf, const std::string& base, const std:
   KDL::Chain chain;
   EXPECT_TRUE(tree.getChain(base, tip, chain));
   return chain;
-}
-
-Frame frame_of(const KDL::Frame& f) {
-  Frame out;
-  for (int r = 0; r < 3; ++r) {
-    out.p[r] = f.p(r) * 1000;
-    for (int c = 0; c < 3; ++c) out.R(r, c) = f.M(r, c);
-  }
-  return out;
 }
 
 struct Worst {

@@ -121,19 +121,27 @@ UNIT = {'incline': 'deg'}  # every other parameter is a length in mm
 per_robot = -(-len(rows) // 6)
 robot_of = lambda k: 'cart%02d' % (k // per_robot + 1)
 
-with open('B21P.weld', 'w') as f:
-    f.write('// B21P: a VLCC double-bottom block, frames 45-52, as a block manifest. EXAMPLE DATA,\n')
-    f.write('// written by examples/blocks/generate.py (B21P.csv is the same block as a table).\n\n')
-    for t in TYPES:
-        f.write('import programs/%s\n' % t)
-    f.write('import robots/cart01\n')
-    for n in range(2, 7):
-        f.write('import "systems/cart%02d.weld"\n' % n)
-    f.write('\nblock B21P "VLCC double bottom, frames 45-52" {\n')
-    for k, (sid, type_, values) in enumerate(rows):
-        fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
-        f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot_of(k)))
-    f.write('}\n')
+
+
+def write_block(name, title, comment, robot_imports, rows, robot_of):
+    """A block manifest: its comment, the programs' and robots' imports, a line a section."""
+    with open(name + '.weld', 'w') as f:
+        f.write(comment)
+        for t in TYPES:
+            f.write('import programs/%s\n' % t)
+        for line in robot_imports:
+            f.write(line + '\n')
+        f.write('\nblock %s "%s" {\n' % (name, title))
+        for k, (sid, type_, values) in enumerate(rows):
+            fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
+            f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot_of(k)))
+        f.write('}\n')
+
+
+write_block('B21P', 'VLCC double bottom, frames 45-52',
+            '// B21P: a VLCC double-bottom block, frames 45-52, as a block manifest. EXAMPLE DATA,\n'
+            '// written by examples/blocks/generate.py (B21P.csv is the same block as a table).\n\n',
+            ['import robots/cart01'] + ['import "systems/cart%02d.weld"' % n for n in range(2, 7)], rows, robot_of)
 
 params = ['depth', 'floor_t', 'girder_t', 'bottom_t', 'web_t', 'web_h', 'scallop', 'seam', 'length', 'leg', 'fillet',
           'bracket_t', 'height', 'incline', 'width', 'collar_t', 'collar_w']
@@ -224,18 +232,10 @@ rows22 = block_rows(range(53, 57), random.Random(53), random.Random(54)) + block
                                                                                    random.Random(58))
 third = len(rows22) // 3  # two frames a robot
 robot22 = lambda k: 'm10ia01' if k < third else 'ur10e01' if k < 2 * third else 'ma1440_01'
-with open('B22P.weld', 'w') as f:
-    f.write('// B22P: the same VLCC double bottom, frames 53-58, welded by a cell of vendor arms: a FANUC\n')
-    f.write('// M-10iA (m10ia01) on frames 53-54, a UR10e (ur10e01) on 55-56, a Yaskawa MA1440 (ma1440_01) on\n')
-    f.write('// 57-58. EXAMPLE DATA, written by examples/blocks/generate.py. The standard programs, taught on\n')
-    f.write('// mini6, are carried to each arm.\n\n')
-    for t in TYPES:
-        f.write('import programs/%s\n' % t)
-    for name in VENDOR:
-        f.write('import "systems/%s.weld"\n' % name)
-    f.write('\nblock B22P "VLCC double bottom, frames 53-58, a cell of vendor arms" {\n')
-    for k, (sid, type_, values) in enumerate(rows22):
-        fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
-        f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot22(k)))
-    f.write('}\n')
+write_block('B22P', 'VLCC double bottom, frames 53-58, a cell of vendor arms',
+            '// B22P: the same VLCC double bottom, frames 53-58, welded by a cell of vendor arms: a FANUC\n'
+            '// M-10iA (m10ia01) on frames 53-54, a UR10e (ur10e01) on 55-56, a Yaskawa MA1440 (ma1440_01) on\n'
+            '// 57-58. EXAMPLE DATA, written by examples/blocks/generate.py. The standard programs, taught on\n'
+            '// mini6, are carried to each arm.\n\n',
+            ['import "systems/%s.weld"' % name for name in VENDOR], rows22, robot22)
 print(len(rows22), 'sections in B22P')

@@ -7,6 +7,7 @@
 // controller turns them into (its own, published conversion).
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <fstream>
 #include <regex>
@@ -82,29 +83,38 @@ Eigen::Matrix3d faceplate_in_tool0() {
   return R;
 }
 
+// Over 10 000 pendant positions within the arm's ranges: KDL moving `urdf` (to link `tip`) by
+// the URDF's joints for them (`urdf_joints`) puts the tip link, turned by `flange_in_tip`, where
+// weldc puts frame 6: to 1e-9 m and 1e-12 in rotation.
+void expect_flange_where_the_urdf_puts_it(const RobotModel& robot, const char* urdf, const std::string& tip,
+                                          const std::function<KDL::JntArray(const Joints&)>& urdf_joints,
+                                          const Eigen::Matrix3d& flange_in_tip, unsigned seed) {
+  const Kinematics weldc(robot);
+  const KDL::Chain chain = chain_of(urdf, tip);
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  std::mt19937_64 random(seed);
+  double worst_mm = 0, worst_rotation = 0;
+  for (int n = 0; n < 10000; ++n) {
+    const Joints pendant = random_pendant_joints(robot, random);
+    KDL::Frame at;
+    ASSERT_GE(kdl.JntToCart(urdf_joints(pendant), at), 0);
+    const Frame flange = weldc.tip(robot.controller.to_model(pendant));
+    const Frame link = frame_of(at);
+    worst_mm = std::max(worst_mm, (flange.p - link.p).norm());
+    worst_rotation = std::max(worst_rotation, (flange.R - link.R * flange_in_tip).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_mm, 1e-6);  // 1e-9 m
+  EXPECT_LT(worst_rotation, 1e-12);
+}
+
 // The model's flange frame is FANUC's faceplate frame and its joints are the pendant's: KDL
 // moving the URDF by the driver's joints puts tool0 where weldc puts frame 6, over 10 000
 // pendant positions. tool0's x axis points out of the flange, the faceplate's z does; the
 // faceplate's x points up with every joint at 0 (W, P, R = 180, -90, 0 deg on the pendant), so
 // the faceplate is tool0 turned by a fixed rotation.
 TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
-  const RobotModel robot = bare(stdlib_robot("fanuc_m10ia"));
-  const Kinematics weldc(robot);
-  const KDL::Chain chain = chain_of(vendor_urdfs::kM10iaUrdf, "tool0");
-  KDL::ChainFkSolverPos_recursive kdl(chain);
-  std::mt19937_64 random(186);
-  double worst_mm = 0, worst_rotation = 0;
-  for (int n = 0; n < 10000; ++n) {
-    const Joints pendant = random_pendant_joints(robot, random);
-    KDL::Frame tool0;
-    ASSERT_GE(kdl.JntToCart(fanuc_urdf_joints(pendant), tool0), 0);
-    const Frame flange = weldc.tip(robot.controller.to_model(pendant));
-    const Frame urdf = frame_of(tool0);
-    worst_mm = std::max(worst_mm, (flange.p - urdf.p).norm());
-    worst_rotation = std::max(worst_rotation, (flange.R - urdf.R * faceplate_in_tool0()).cwiseAbs().maxCoeff());
-  }
-  EXPECT_LT(worst_mm, 1e-6);  // 1e-9 m
-  EXPECT_LT(worst_rotation, 1e-12);
+  expect_flange_where_the_urdf_puts_it(bare(stdlib_robot("fanuc_m10ia")), vendor_urdfs::kM10iaUrdf, "tool0",
+                                       fanuc_urdf_joints, faceplate_in_tool0(), 186);
 }
 
 // The TP jobs of the second example block, read as the controller reads them: each position's
@@ -265,23 +275,13 @@ Eigen::Matrix3d flange_in_link_t() { return rot_x(kPi); }
 TEST(YaskawaMa1440, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
   const RobotModel robot = bare(stdlib_robot("yaskawa_ma1440"));
   const Kinematics weldc(robot);
-  const KDL::Chain chain = chain_of(vendor_urdfs::kMa1440Urdf, "link_t");
-  KDL::ChainFkSolverPos_recursive kdl(chain);
-  std::mt19937_64 random(1440);
-  double worst_mm = 0, worst_rotation = 0;
-  for (int n = 0; n < 10000; ++n) {
-    const Joints pendant = random_pendant_joints(robot, random);
+  // Its controller's values are the URDF's joints.
+  auto as_urdf = [](const Joints& pendant) {
     KDL::JntArray q(kAxes);
     for (int i = 0; i < kAxes; ++i) q(i) = pendant[i];
-    KDL::Frame link_t;
-    ASSERT_GE(kdl.JntToCart(q, link_t), 0);
-    const Frame flange = weldc.tip(robot.controller.to_model(pendant));
-    const Frame urdf = frame_of(link_t);
-    worst_mm = std::max(worst_mm, (flange.p - urdf.p).norm());
-    worst_rotation = std::max(worst_rotation, (flange.R - urdf.R * flange_in_link_t()).cwiseAbs().maxCoeff());
-  }
-  EXPECT_LT(worst_mm, 1e-6);
-  EXPECT_LT(worst_rotation, 1e-12);
+    return q;
+  };
+  expect_flange_where_the_urdf_puts_it(robot, vendor_urdfs::kMa1440Urdf, "link_t", as_urdf, flange_in_link_t(), 1440);
   // With every axis at 0 the flange's z points forward, its x up.
   const Frame at_zero = weldc.tip(Joints::Zero());
   EXPECT_LT((at_zero.R.col(2) - Vec3::UnitX()).norm(), 1e-12);

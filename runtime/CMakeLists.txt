@@ -26,10 +26,12 @@ if(WELDC_SANITIZE OR WELDC_FUZZ)
   # runtime alone is built at -O2 there. And UndefinedBehaviorSanitizer's checks of every
   # pointer's alignment, nullness and object size kept Eigen's expression templates from being
   # inlined at all: with them a calibration test ran 35 times slower than released, without them
-  # about 7 (11.2 s, 1.8 s and 0.25 s at -O1). AddressSanitizer checks those same accesses
-  # against their objects, and every other check of UndefinedBehaviorSanitizer (overflow,
-  # shifts, conversions, bounds, enums) stays on.
-  target_compile_options(weldc_runtime PRIVATE -O2 -fno-sanitize=alignment,null,object-size)
+  # about 7 (11.2 s, 1.8 s and 0.25 s at -O1). Without those three, `pointer-overflow` (every
+  # address computed, checked for wrapping around the address space) was the next: 42.7 s with it
+  # and 13.7 s without for the longest calibration test. AddressSanitizer checks those same
+  # accesses against their objects, and every other check of UndefinedBehaviorSanitizer
+  # (overflow of integers, shifts, conversions, bounds, enums) stays on.
+  target_compile_options(weldc_runtime PRIVATE -O2 -fno-sanitize=alignment,null,object-size,pointer-overflow)
 endif()
 if(WELDC_FUZZ)
   # The fuzzer is after the language, not the kinematics: the runtime gets no coverage

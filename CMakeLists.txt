@@ -57,8 +57,14 @@ enable_testing()
 include(GoogleTest)
 
 # One test binary per library, its tests beside the code (foo.cc / foo_test.cc).
+# A test's own code is compiled at -O1 (the instrumented build's level), not the release's -O3:
+# the time a test runs is mostly in the libraries it calls, which keep their level, while the
+# TESTs' expanded macros cost a third of the release build (one heavy file: 22.6 s at -O3, 15.6 s
+# at -O1; the tests ran 46.7 s either way). -O0 saved little more and ran the instrumented tests
+# 155 s against 112 s. The benchmarks are not built with this function.
 function(weldc_test name)
   add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE -O1)
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

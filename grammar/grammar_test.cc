@@ -70,7 +70,7 @@ TEST(Grammar, UnclosedStringSaysSo) {
 
 TEST(Grammar, MissingBraceSaysSo) {
   EXPECT_EQ(error_of("robot r {\n  link 1 { a = 1 mm }\n"),
-            "3:1: expected link, joint, volume, home, covariance, a property (name = value) or '}'");
+            "3:1: expected link, joint, volume, mesh, home, covariance, a property (name = value) or '}'");
 }
 
 }  // namespace

@@ -100,6 +100,8 @@ struct kw_joint : key<'j', 'o', 'i', 'n', 't'> {};
 struct kw_volume : key<'v', 'o', 'l', 'u', 'm', 'e'> {};
 struct kw_torch : key<'t', 'o', 'r', 'c', 'h'> {};
 struct kw_cart : key<'c', 'a', 'r', 't'> {};
+struct kw_mesh : key<'m', 'e', 's', 'h'> {};
+struct kw_base : key<'b', 'a', 's', 'e'> {};
 struct kw_assumed : key<'a', 's', 's', 'u', 'm', 'e', 'd'> {};
 struct kw_param : key<'p', 'a', 'r', 'a', 'm'> {};
 struct kw_in : key<'i', 'n'> {};
@@ -249,6 +251,12 @@ struct volume_cart : kw_cart {};
 struct volume_part : sor<volume_link, volume_torch, volume_cart> {};
 // volume link 2 assumed { from = (0, 0, 0) mm, to = (-350, 0, 0) mm, radius = 60 mm }
 struct volume_item : if_must<kw_volume, sp, volume_part, sp, opt<assumed, sp>, link_fields> {};
+// What a mesh drawn for the arm moves with: a link (in its frame) or the base (in [R]).
+struct mesh_link : seq<kw_link, sp, must<link_number>> {};
+struct mesh_base : kw_base {};
+struct mesh_part : sor<mesh_link, mesh_base> {};
+// mesh link 2 { file = "package://kr5_support/meshes/link_2.stl", pose = pose(...), scale = (1000, 1000, 1000) }
+struct mesh_item : if_must<kw_mesh, sp, mesh_part, sp, link_fields> {};
 // home 1 = joints(0, -30, 60, 0, -90, 0) deg: where the controller's home position 1 is
 struct home_position : integer {};
 struct home_item : if_must<kw_home, sp, home_position, sp, assign, sp, value> {};
@@ -258,7 +266,7 @@ struct property : seq<key_name, sp, equals, sp, must<field_value>> {};
 // estimates, what the touches tell of the model's accuracy
 struct covariance_parameter : word {};
 struct covariance_item : if_must<kw_covariance, sp, covariance_parameter, sp, assign, sp, value> {};
-struct robot_item : sor<link_item, joint_item, volume_item, home_item, covariance_item, property> {};
+struct robot_item : sor<link_item, joint_item, volume_item, mesh_item, home_item, covariance_item, property> {};
 struct robot_end : one<'}'> {};
 struct robot_body : if_must<open_brace, sp, star<robot_item, sp>, robot_end> {};
 struct robot_decl : if_must<kw_robot, sp, decl_name, sp, opt<description, sp>, robot_body> {};

@@ -19,8 +19,9 @@ inline constexpr const char* error_message<pegtl::star<Rules...>> = "(cannot fai
 // Padding and punctuation
 template <> inline constexpr auto error_message<close_paren> = "expected ',' or ')'";
 template <> inline constexpr auto error_message<fields_end> = "expected ',' or '}'";
-template <> inline constexpr auto error_message<robot_end> = "expected link, joint, volume, home, covariance, a property (name = value) or '}'";
+template <> inline constexpr auto error_message<robot_end> = "expected link, joint, volume, mesh, home, covariance, a property (name = value) or '}'";
 template <> inline constexpr auto error_message<volume_part> = "expected what the solid belongs to: link N, torch or cart";
+template <> inline constexpr auto error_message<mesh_part> = "expected what the mesh moves with: link N or base";
 template <> inline constexpr auto error_message<section_end> = "expected param, let, require, plate or '}'";
 template <> inline constexpr auto error_message<rules_end> = "expected let, point or '}'";
 template <> inline constexpr auto error_message<teach_end> = "expected a teaching point (T00 fixed joints(...) deg) or '}'";

@@ -33,7 +33,8 @@ add_test(NAME SketchStdlib COMMAND ${CMAKE_COMMAND} -E env WELDC=$<TARGET_FILE:w
 
 # The page of weldc view in a real browser (headless Chromium): the example block's page
 # loads with no error, its robot's forward kinematics agree with the simulated path, and it
-# draws something; once on the first section, once on a refused one.
+# draws something; once on the first section, once on a refused one, once on a robot drawn by
+# its meshes.
 add_test(NAME ViewInBrowser COMMAND bash ${PROJECT_SOURCE_DIR}/tests/view/run $<TARGET_FILE:weldc>
          ${CMAKE_CURRENT_BINARY_DIR}/view)
 set_tests_properties(ViewInBrowser PROPERTIES TIMEOUT 300)

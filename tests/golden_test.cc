@@ -150,6 +150,7 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0720", "compiler/lower/section_job_test.cc"},    // joint ranges narrowed to the job's points
       {"E0723", "compiler/lower/section_job_test.cc"},    // a configuration-change limit made tight
       {"W0703", "tests/compile_test.cc"},  // a compile simulating a robot without link volumes
+      {"W0704", "compiler/driver/cli_test.cc"},  // weldc view of a robot whose mesh is not found
       {"E0810", "compiler/urdf/urdf_test.cc"},  // URDF files, read by weldc import-urdf
       {"E0811", "compiler/urdf/urdf_test.cc"},
       {"E0812", "compiler/urdf/urdf_test.cc"},

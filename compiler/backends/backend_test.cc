@@ -37,7 +37,7 @@ job::Program program() {
   c.speed_mm_s = 2;
   c.weave_width_mm = 5;
   p.conditions = {c};
-  p.teach = {{"T00", "", Joints::Zero(), {}, 0, {}}, {"T01", "H1", Joints::Zero(), {}, 0, {}}};
+  p.teach = {{"T00", "", Joints::Zero(), {}, 0, {}, {}}, {"T01", "H1", Joints::Zero(), {}, 0, {}, {}}};
   p.body = instructions({job::Home{1, {0.2, true}},
                          job::MoveJ{kT00, {0.2, true}, 0},
                          job::MoveL{kT01, job::Speed{50, false}, false, 0},
@@ -428,6 +428,26 @@ TEST(UrscriptBackend, WritesJointTargetsAndCallsTheCellsFunctions) {
             "  weld_arc_off(2)\n"
             "end\n");
   // The offset (0, 10, -2.5) mm in [W], turned 90 deg about z into the base: (-10, 0, -2.5).
+}
+
+// The I/O a robot system names for the cell's functions is given to them as their last
+// argument: the arc's output to arc on and off, the touch's input to the search. A number the
+// control box does not have is refused.
+TEST(UrscriptBackend, GivesTheCellsFunctionsTheSystemsIo) {
+  const job::Program p = program();
+  job::Job j = one_job(p);
+  j.controller.io = {{"arc_output", 3}, {"touch_input", 5}};
+  Diagnostics diags;
+  const auto files = backend("urscript").emit(j, diags, {});
+  ASSERT_TRUE(files) << diags.all().at(0).message;
+  EXPECT_EQ(lines_with((*files)[0].contents, "weld_"),
+            (std::vector<std::string>{"weld_home(1)", "P30 = weld_touch(section, 2, -1, 0.050000, 0.01000, 5)",
+                                      "weld_arc_on(12, 3)", "weld_weave(12)", "weld_weave(0)", "weld_weave(12)",
+                                      "weld_weave(0)", "weld_arc_off(2, 3)"}));
+  j.controller.io["touch_input"] = 8;
+  EXPECT_FALSE(backend("urscript").emit(j, diags, {}));
+  EXPECT_EQ(diags.all().back().message,
+            "section 'S/01': 'cart01' has touch_input = 8; an e-Series controller's standard digital I/O are 0 to 7");
 }
 
 // What URScript cannot say the way weldc means it is refused: a joint move to a pose (the

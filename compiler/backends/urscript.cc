@@ -27,6 +27,8 @@ constexpr std::array<double, kAxes> kMicroradians = {1e-6, 1e-6, 1e-6, 1e-6, 1e-
 // and movel/movec (m/s²).
 constexpr double kJointAcceleration = 1.4;
 constexpr double kToolAcceleration = 1.2;
+// The standard digital inputs and outputs of an e-Series control box: 0 to 7 of each.
+constexpr int kDigitalIo = 8;
 // The cell's functions a job calls, by purpose, where the robot system names none. Weaving has
 // no default: a job that weaves is refused unless the system names its function.
 const std::map<std::string, std::string> kDefaultCalls = {
@@ -47,6 +49,10 @@ class Writer : public JobWriter {
 
   std::optional<std::string> write() {
     const std::string name = controller_name(job_.section, false);
+    for (const auto& [setting, number] : job_.controller.io) {
+      check_frame_number(setting.c_str(), number, 0, kDigitalIo - 1,
+                         fmt::format("an e-Series controller's standard digital I/O are 0 to {}", kDigitalIo - 1));
+    }
     write_instructions(*this);
     if (failed()) return std::nullopt;
 
@@ -82,6 +88,12 @@ class Writer : public JobWriter {
       weave_refused_ = true;
     }
     return "";
+  }
+
+  // The I/O the system gives the function of `setting`'s purpose, as its last argument.
+  std::string io(const std::string& setting) const {
+    const auto it = job_.controller.io.find(setting);
+    return it == job_.controller.io.end() ? "" : fmt::format(", {}", it->second);
   }
 
   // A teaching point by its name (its joints; movel and movec move to their forward
@@ -136,12 +148,14 @@ class Writer : public JobWriter {
   void emit(const job::Touch& t) {
     // The cell's function searches along the axis of the frame it is given and returns the
     // tool's pose where it touched, in the base frame.
-    lines_.push_back(fmt::format("{} = {}(section, {}, {}, {}, {})", job::variable_name(t.result), call("touch"), t.axis + 1,
-                                 t.sign, metres(t.within_mm), linear(t.speed)));
+    lines_.push_back(fmt::format("{} = {}(section, {}, {}, {}, {}{})", job::variable_name(t.result), call("touch"),
+                                 t.axis + 1, t.sign, metres(t.within_mm), linear(t.speed), io("touch_input")));
   }
   void emit(const job::GetP& g) { lines_.push_back(fmt::format("{} = get_actual_tcp_pose()", job::variable_name(g.result))); }
-  void emit(const job::ArcOn&) { lines_.push_back(fmt::format("{}({})", call("arc_on"), arc_condition().number)); }
-  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("{}({})", call("arc_off"), a.end)); }
+  void emit(const job::ArcOn&) {
+    lines_.push_back(fmt::format("{}({}{})", call("arc_on"), arc_condition().number, io("arc_output")));
+  }
+  void emit(const job::ArcOff& a) { lines_.push_back(fmt::format("{}({}{})", call("arc_off"), a.end, io("arc_output"))); }
 
   std::vector<std::string> lines_;
   bool weave_refused_ = false;

@@ -18,7 +18,7 @@ add_library(weldc_build
   view.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
-target_link_libraries(weldc_build PUBLIC weldc_lower weldc_backends PRIVATE weldc_sema nlohmann_json::nlohmann_json weldc_xxhash)
+target_link_libraries(weldc_build PUBLIC weldc_lower weldc_backends PRIVATE weldc_sema weldc_urdf nlohmann_json::nlohmann_json weldc_xxhash)
 
 # weldc view's page is written for three.js r111, Debian 12's libjs-three: weldc copies it
 # beside every page it writes, so the page opens with no network.

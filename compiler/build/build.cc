@@ -231,6 +231,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
   size_t passed_over = 0;
   const size_t total = count_sections(blocks, resources, old_list ? &old_list->list : nullptr, options.section, &passed_over);
   if (options.simulate) resources.warn_of_systems_without_link_volumes(diags);
+  if (!options.view_dir.empty()) resources.find_meshes(diags);
   if (!options.section.empty() && total == 0 && !resources.blocks.empty()) {
     diags.error(DiagId::E0200, {}, fmt::format("no section '{}' in the manifest", options.section));
   }

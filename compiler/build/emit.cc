@@ -254,6 +254,7 @@ std::string block_view(const ast::Block& block, const std::vector<Work>& work) {
     if (w.resolved) {
       v.program = w.inputs.program;
       v.robot_system = w.inputs.robot;
+      v.meshes = w.meshes;
       v.scene = &w.scene;
     }
     if (w.job && w.job->simulation) v.simulation = &*w.job->simulation;

@@ -35,6 +35,9 @@ struct CompileOptions {
   // --view DIR: a page per block there that shows every section and its simulated job
   // (compiler/build/view.h); empty: none.
   std::string view_dir;
+  // Where a robot's `package://` meshes are looked for, in order (--package-path, then
+  // $ROS_PACKAGE_PATH): the view draws the links with them.
+  std::vector<std::string> package_paths;
 };
 
 }  // namespace weldc

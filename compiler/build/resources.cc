@@ -1,6 +1,9 @@
 #include "compiler/build/resources.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <type_traits>
 #include <variant>
 
@@ -8,9 +11,14 @@
 
 #include "compiler/lower/lower.h"
 #include "compiler/sema/check.h"
+#include "compiler/urdf/mesh.h"
 
 namespace weldc {
 namespace {
+
+// The largest mesh file a page carries (base64 in the page, a third larger): a robot's
+// collision meshes are some hundred kilobytes, its finest visual ones a few megabytes.
+constexpr size_t kMostMeshBytes = size_t{32} << 20;
 
 template <typename T>
 std::string kind() {
@@ -25,7 +33,7 @@ Resources::Resources(Workspace& ws, const std::vector<int>& given, const Compile
                      const RobotModel* robot_for_all)
     : ws_(ws), options_(options) {
   if (robot_for_all != nullptr) {
-    robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1, {}});
+    robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1, {}, {}, {}});
   }
   for (int source = 0; source < ws.sources().size(); ++source) {
     const ast::File* file = ws.file(source);
@@ -97,10 +105,11 @@ void Resources::resolve(Work& w) {
                          robot->controller.tip_tolerance_mm,   robot->controller.tool_frame,
                          robot->controller.user_frame,         frame_from(robot->kinematics.robot().base).inverse(),
                          robot->kinematics.robot().max_speed,  frame_from(robot->kinematics.robot().tool),
-                         robot->controller.calls};
+                         robot->controller.calls,              robot->controller.io};
   if (robot->uncertainty) w.inputs.uncertainty = &*robot->uncertainty;
   w.inputs.accuracy_tolerance_mm = options_.accuracy_tolerance_mm.value_or(robot->accuracy_tolerance_mm);
   if (options_.simulate) w.inputs.simulation = &robot->simulation;
+  w.meshes = &robot->drawn;
   w.resolved = true;
 }
 
@@ -172,6 +181,49 @@ void Resources::warn_of_systems_without_link_volumes(Diagnostics& diags) const {
   }
 }
 
+void Resources::find_meshes(Diagnostics& diags) {
+  for (const auto& [name, system] : robots_) {
+    if (!system) continue;
+    std::vector<std::string> missing, tried;
+    Span first_missing;
+    for (const RobotMesh& m : system->meshes) {
+      const std::string file = std::filesystem::path(m.file).filename().string();
+      std::vector<std::string> looked;
+      const std::string path = find_mesh(m.file, options_.package_paths, m.written_in, looked);
+      std::string bytes, why;
+      if (path.empty()) {
+        why = "not found";
+        tried.insert(tried.end(), looked.begin(), looked.end());
+      } else if (std::ifstream in(path, std::ios::binary); !in) {
+        why = "cannot be read";
+      } else {
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        if (bytes.size() > kMostMeshBytes) why = fmt::format("{} MB, more than a page carries", bytes.size() >> 20);
+        else if (!read_stl(path, &why)) why = "not STL: " + why;
+      }
+      if (why.empty()) {
+        system->drawn.push_back({m.link, frame_from(m.pose), m.scale, std::move(bytes)});
+        continue;
+      }
+      if (missing.empty()) first_missing = m.span;
+      missing.push_back(fmt::format("'{}' ({})", file, why));
+    }
+    if (missing.empty()) continue;
+    std::string list;
+    for (const std::string& m : missing) list += fmt::format("{}{}", list.empty() ? "" : ", ", m);
+    Diagnostic& d = diags.warning(DiagId::W0704, first_missing,
+                                  fmt::format("robot system '{}': its links are drawn by their capsules where its meshes "
+                                              "are not: {}",
+                                              name, list));
+    if (!tried.empty()) {
+      std::string where;
+      for (const std::string& t : tried) where += fmt::format("{}{}", where.empty() ? "" : ", ", t);
+      d.notes.push_back("looked for at " + where);
+    }
+    d.help = "give --package-path DIR (or $ROS_PACKAGE_PATH) for package:// meshes";
+  }
+}
+
 const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Diagnostics& diags) {
   if (robot_for_all_) return robot_for_all_.get();
   const Declared<ast::Robot> robot = ws_.robot(name.text);
@@ -188,7 +240,8 @@ const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Di
       const Placement placement = options_.placement.value_or(system->placement);
       if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
       it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation,
-                                                               system->uncertainty, system->accuracy_tolerance_mm, name.span});
+                                                               system->uncertainty, system->accuracy_tolerance_mm, name.span,
+                                                               system->meshes, {}});
     }
   }
   if (!it->second) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/build/options.h"
+#include "compiler/build/view.h"
 #include "compiler/build/work.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/job.h"
@@ -33,6 +34,10 @@ class Resources {
   // W0703 for each robot system the sections named whose links have no volume, at the first
   // manifest line naming it: its path simulation measures no clearance of the arm itself.
   void warn_of_systems_without_link_volumes(Diagnostics& diags) const;
+  // The meshes of the robot systems the sections named, found and read for weldc view (from
+  // options.package_paths, then beside each robot's file); W0704 for each system with meshes
+  // that cannot be drawn, which the page draws by their links' capsules.
+  void find_meshes(Diagnostics& diags);
 
  private:
   // A robot system ready for the sections: its kinematics and its controller.
@@ -45,6 +50,8 @@ class Resources {
     std::optional<ModelUncertainty> uncertainty;
     double accuracy_tolerance_mm = 0.1;
     Span first_named;  // the first manifest line naming it
+    std::vector<RobotMesh> meshes;
+    std::vector<DrawnMesh> drawn;  // its meshes found and read (find_meshes)
   };
 
   // The standard program a section is welded by: the one it names, or its type's only one.

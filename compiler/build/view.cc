@@ -1,6 +1,7 @@
 #include "compiler/build/view.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -37,9 +38,37 @@ Json capsules_json(const std::vector<Capsule>& capsules) {
 
 Json box_json(const Box& box) { return {{"pose", frame_json(box.pose)}, {"size", mm(box.size)}}; }
 
+// Bytes as base64 (RFC 4648, padded): how a mesh file travels inside the page, which opens
+// from the file system, where a script may not read other files.
+std::string base64(const std::string& bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t n = static_cast<uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) n |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 2]);
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
+  }
+  return out;
+}
+
+Json meshes_json(const std::vector<DrawnMesh>* meshes) {
+  Json out = Json::array();
+  if (meshes == nullptr) return out;
+  for (const DrawnMesh& m : *meshes) {
+    out.push_back({{"link", m.link}, {"pose", frame_json(m.pose)}, {"scale", {m.scale.x(), m.scale.y(), m.scale.z()}},
+                   {"stl", base64(m.stl)}});
+  }
+  return out;
+}
+
 // The robot as the page's forward kinematics needs it, exactly as runtime/kinematics does it:
 // W_T_E = base * A_1(q_1) ... A_6(q_6) * tool, A_i = Rotz(q_i + dtheta_i) * constant_i.
-Json robot_json(const Kinematics& kinematics) {
+Json robot_json(const Kinematics& kinematics, const std::vector<DrawnMesh>* meshes) {
   const RobotModel& robot = kinematics.robot();
   Json links = Json::array();
   for (int i = 0; i < kAxes; ++i) {
@@ -50,7 +79,8 @@ Json robot_json(const Kinematics& kinematics) {
   Json cart = Json::array();
   for (const Box& b : robot.volume.cart) cart.push_back(box_json(b));
   return {{"base", frame_json(kinematics.base())}, {"tool", frame_json(kinematics.tool())}, {"links", links},
-          {"torch", capsules_json(robot.volume.torch)}, {"tip_zone_mm", robot.volume.tip_zone_mm}, {"cart", cart}};
+          {"torch", capsules_json(robot.volume.torch)}, {"tip_zone_mm", robot.volume.tip_zone_mm}, {"cart", cart},
+          {"meshes", meshes_json(meshes)}};
 }
 
 const char* kind_of(const job::Instruction& in) {
@@ -164,7 +194,7 @@ std::optional<std::string> read_whole(const std::filesystem::path& path) {
 std::string view_page(const std::string& block, const std::vector<ViewSection>& sections) {
   Json robots = Json::object(), list = Json::array();
   for (const ViewSection& s : sections) {
-    if (s.robot_system != nullptr && !robots.contains(s.robot)) robots[s.robot] = robot_json(*s.robot_system);
+    if (s.robot_system != nullptr && !robots.contains(s.robot)) robots[s.robot] = robot_json(*s.robot_system, s.meshes);
     list.push_back(section_json(s));
   }
   const Json data{{"block", block}, {"robots", robots}, {"sections", list}};
@@ -181,6 +211,7 @@ bool write_view(Disk& disk, const std::filesystem::path& dir, const std::string&
       {"three.min.js", "three.min.js"},
       {"examples/js/controls/OrbitControls.js", "OrbitControls.js"},
       {"examples/js/renderers/CSS2DRenderer.js", "CSS2DRenderer.js"},
+      {"examples/js/loaders/STLLoader.js", "STLLoader.js"},
   };
   if (!disk.make_dirs(dir / "three", error)) return false;
   for (const auto& [from, to] : scripts) {

@@ -14,11 +14,22 @@
 
 namespace weldc {
 
+// A mesh the page draws a robot's link with (else the link's capsules): its STL file's bytes,
+// which three.js's STL loader reads on the page, and where its vertices are in the link's
+// frame: p = pose * (scale .* v).
+struct DrawnMesh {
+  int link = 0;  // 1 to 6; 0: the base, in [R]
+  Frame pose;
+  Vec3 scale = Vec3::Ones();
+  std::string stl;
+};
+
 // What the page shows of one section.
 struct ViewSection {
   std::string id, type, robot;
   const job::Program* program = nullptr;     // none: the section never got that far
   const Kinematics* robot_system = nullptr;  // none: not loaded
+  const std::vector<DrawnMesh>* meshes = nullptr;  // its robot's, found (none: capsules)
   const SectionScene* scene = nullptr;       // none: nothing to draw
   const job::Simulation* simulation = nullptr;  // none: refused (or not simulated)
   std::string refusal;                       // the first error's message, if refused

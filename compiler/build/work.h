@@ -11,6 +11,7 @@
 #include "compiler/build/build_cache.h"
 #include "compiler/build/disk.h"
 #include "compiler/build/folder_swap.h"
+#include "compiler/build/view.h"
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/workspace.h"
@@ -30,6 +31,7 @@ struct Work {
   std::optional<job::Job> job;     // until its block is written
   std::optional<SectionOutput> output;  // what it puts in its block's folder
   SectionScene scene;  // --view: what its picture is drawn from
+  const std::vector<DrawnMesh>* meshes = nullptr;  // --view: its robot's meshes, found
   // Incremental builds: its key, what the old output's cache file said of it, and what the
   // new one will (none: compiled every time).
   std::string key;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "compiler/front/workspace.h"
+#include "tests/stl_files.h"
 
 namespace weldc {
 namespace {
@@ -361,6 +362,59 @@ TEST(View, WritesAPagePerBlockWithThreeJsBeside) {
   EXPECT_NE(no_simulation.err.find("--view shows the simulated jobs: it cannot go with --no-simulate"), std::string::npos)
       << no_simulation.err;
   fs::remove_all(out);
+}
+
+// weldc view draws a robot's links by the meshes its file names, where it finds them: a ROS
+// package's (--package-path), one beside the robot's file (ASCII STL); the page carries each
+// file's bytes for three.js's STL loader. Those it cannot draw are said in one warning, and
+// their links drawn by capsules.
+TEST(View, DrawsALinkByTheMeshTheRobotNames) {
+  const fs::path dir = fs::temp_directory_path() / ("weldc-view-meshes-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "packages/demo_support/meshes");
+  const std::string arm = stl_files::binary_stl(stl_files::box(Vec3(0.35, 0.08, 0.08)));
+  const std::string base = stl_files::ascii_stl(stl_files::cube(300));
+  std::ofstream(dir / "packages/demo_support/meshes/upper_arm.stl", std::ios::binary) << arm;
+  std::ofstream(dir / "base.stl") << base;
+  std::ofstream(dir / "meshed.weld") << R"(import robots/mini6
+
+system meshed : mini6 calibrated 2026-12-24 from "a robot drawn by its meshes" {
+  mesh link 2 { file = "package://demo_support/meshes/upper_arm.stl", pose = pose(-350 mm, 0 mm, 0 mm, 0 deg, 0 deg, 0 deg), scale = (1000, 1000, 1000) }
+  mesh link 3 { file = "forearm.stl" }
+  mesh base { file = "base.stl" }
+}
+)";
+  std::ofstream(dir / "block.weld") << R"(import programs/vertical_fillet
+import "meshed.weld"
+
+block MESHED {
+  section S1 : vertical_fillet { depth = 309 mm, floor_t = 13 mm, girder_t = 16 mm, scallop = 35 mm, seam = 240 mm } robot meshed
+}
+)";
+  const CliRun run = weldc({"view", (dir / "block.weld").string(), "--stdlib", "stdlib", "--package-path",
+                            (dir / "packages").string(), "-o", (dir / "view").string()});
+  EXPECT_LE(run.code, 1) << run.err;
+  EXPECT_NE(run.err.find("meshed.weld:5:24: warning: robot system 'meshed': its links are drawn by their capsules where "
+                         "its meshes are not: 'forearm.stl' (not found) [W0704]"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("= note: looked for at " + (dir / "forearm.stl").string()), std::string::npos) << run.err;
+  EXPECT_TRUE(fs::exists(dir / "view/three/STLLoader.js"));
+  const nlohmann::json meshes = page_data(read_file(dir / "view/MESHED.html"))["robots"]["meshed"]["meshes"];
+  ASSERT_EQ(meshes.size(), 2u) << "link 2's and the base's";
+  EXPECT_EQ(meshes[0]["link"], 2);
+  EXPECT_EQ(meshes[0]["scale"], nlohmann::json::parse("[1000.0, 1000.0, 1000.0]"));
+  EXPECT_EQ(meshes[0]["pose"][9], -350) << "the mesh's origin in link 2's frame";
+  EXPECT_EQ(meshes[1]["link"], 0);
+  EXPECT_EQ(meshes[0]["stl"].get<std::string>().size(), (arm.size() + 2) / 3 * 4) << "the file's bytes in base64";
+  EXPECT_EQ(meshes[0]["stl"].get<std::string>().substr(0, 8), "ICAgICAg") << "its header's spaces";
+  EXPECT_EQ(meshes[1]["stl"].get<std::string>().substr(0, 8), "c29saWQg") << "'solid '";
+
+  const CliRun unfound = weldc({"view", (dir / "block.weld").string(), "--stdlib", "stdlib", "-o", (dir / "bare").string()});
+  EXPECT_NE(unfound.err.find("'upper_arm.stl' (not found), 'forearm.stl' (not found) [W0704]"), std::string::npos)
+      << "without the package's folder: " << unfound.err;
+  EXPECT_EQ(page_data(read_file(dir / "bare/MESHED.html"))["robots"]["meshed"]["meshes"].size(), 1u);
+  fs::remove_all(dir);
 }
 
 }  // namespace

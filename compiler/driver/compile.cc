@@ -20,6 +20,13 @@ void add_simulation(CLI::App* command, CompileOptions* options, std::string* pla
   command->add_option("-j,--jobs", options->threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
 }
 
+// --package-path, for the meshes a page draws robots with.
+void add_package_path(CLI::App* command, CompileOptions* options) {
+  command->add_option("--package-path", options->package_paths,
+                      "with --view: a folder a robot's package:// meshes are looked for in, before $ROS_PACKAGE_PATH's "
+                      "(repeatable)");
+}
+
 // --placement, if given, into `into`: false after a usage error.
 bool parse_placement(const std::string& text, const char* command, std::optional<Placement>* into, std::ostream& err) {
   if (text.empty()) return true;
@@ -50,6 +57,7 @@ RunCommand simulating(std::shared_ptr<BuildCommand> c, const char* name,
                       int (*run)(const std::vector<std::string>&, CompileOptions, std::ostream&, std::ostream&)) {
   return [c, name, run](const CommonOptions& common, std::ostream& out, std::ostream& err) {
     c->options.common = common;
+    for (const std::string& folder : ros_package_path()) c->options.package_paths.push_back(folder);
     if (!parse_placement(c->placement, name, &c->options.placement, err)) return 2;
     return run(c->manifests, c->options, out, err);
   };
@@ -85,6 +93,7 @@ Subcommand add_compile(CLI::App& app, std::string* format, std::vector<std::stri
                     "output folder's last build is reused)");
   compile->add_option("--view", c->options.view_dir,
                       "also write a page per block into DIR that shows every section's simulated job");
+  add_package_path(compile, &c->options);
   add_common(compile, format, stdlib);
   return {compile, [c, terminal](const CommonOptions& common, std::ostream& out, std::ostream& err) {
             CompileOptions& options = c->options;
@@ -96,6 +105,7 @@ Subcommand add_compile(CLI::App& app, std::string* format, std::vector<std::stri
               begin = end + 1;
             }
             options.progress = terminal;
+            for (const std::string& folder : ros_package_path()) options.package_paths.push_back(folder);
             if (!parse_placement(c->placement, "compile", &options.placement, err)) return 2;
             options.simulate = !c->no_simulate;
             if (!options.view_dir.empty() && c->no_simulate) {
@@ -111,6 +121,7 @@ Subcommand add_simulate(CLI::App& app, std::string* format, std::vector<std::str
       app, "simulate", "simulate every job of a block manifest along its whole path and report it, writing no job", *c);
   add_simulation(simulate, &c->options, &c->placement);
   simulate->add_option("--view", c->options.view_dir, "also write a page per block into DIR that shows every section's simulated job");
+  add_package_path(simulate, &c->options);
   add_common(simulate, format, stdlib);
   return {simulate, simulating(c, "simulate", run_simulate)};
 }
@@ -122,6 +133,7 @@ Subcommand add_view(CLI::App& app, std::string* format, std::vector<std::string>
       *c);
   view->add_option("-o,--output", c->options.view_dir, "the folder for the pages (default: view)");
   add_simulation(view, &c->options, &c->placement);
+  add_package_path(view, &c->options);
   add_common(view, format, stdlib);
   return {view, simulating(c, "view", run_view)};
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -98,6 +100,17 @@ Joints joints_from(const std::vector<double>& v, bool radians) {
   Joints q;
   for (int i = 0; i < kAxes; ++i) q[i] = radians ? v[i] : deg(v[i]);
   return q;
+}
+
+std::vector<std::string> ros_package_path() {
+  std::vector<std::string> folders;
+  const char* path = std::getenv("ROS_PACKAGE_PATH");
+  for (std::string_view rest = path ? path : ""; !rest.empty();) {
+    const size_t colon = rest.find(':');
+    if (colon != 0) folders.emplace_back(rest.substr(0, colon));
+    rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+  }
+  return folders;
 }
 
 }  // namespace weldc

@@ -35,6 +35,10 @@ const ast::Program* checked_program(Workspace& ws, const std::vector<std::string
 // "8mm,1deg": a placement tolerance, an offset and a turn each with its unit, or why not.
 std::optional<Placement> placement_from(const std::string& text, std::string* why);
 
+// The folders of $ROS_PACKAGE_PATH, in its order (ROS's separator, ':'): where `package://`
+// meshes are looked for after --package-path's.
+std::vector<std::string> ros_package_path();
+
 // Six joints given in degrees (or radians with `radians`), in radians.
 Joints joints_from(const std::vector<double>& values, bool radians);
 

@@ -1,7 +1,5 @@
 #include "compiler/driver/urdf.h"
 
-#include <cstdlib>
-#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -13,22 +11,6 @@
 #include "compiler/sema/robots.h"
 
 namespace weldc {
-
-namespace {
-
-// The folders of $ROS_PACKAGE_PATH, in its order (ROS's separator, ':').
-std::vector<std::string> ros_package_path() {
-  std::vector<std::string> folders;
-  const char* path = std::getenv("ROS_PACKAGE_PATH");
-  for (std::string_view rest = path ? path : ""; !rest.empty();) {
-    const size_t colon = rest.find(':');
-    if (colon != 0) folders.emplace_back(rest.substr(0, colon));
-    rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
-  }
-  return folders;
-}
-
-}  // namespace
 
 int run_import_urdf(const ImportUrdfOptions& o, std::ostream& out, std::ostream& err) {
   Diagnostics diags;

@@ -121,6 +121,15 @@ struct Volume {
   Span span;
 };
 
+// mesh link 2 { file = "...", pose = pose(...), scale = (...) }: a mesh that draws a link (or
+// the base) in weldc view.
+struct Mesh {
+  int link = 0;  // 1 to 6; 0: the base
+  Span part_span;
+  Fields fields;
+  Span span;
+};
+
 // home 1 = joints(...) deg: a home position of the controller.
 struct HomePosition {
   int number = 0;
@@ -143,6 +152,7 @@ struct Robot {
   std::vector<Numbered> links;
   std::vector<Numbered> joints;
   std::vector<Volume> volumes;
+  std::vector<Mesh> meshes;
   std::vector<HomePosition> homes;
   std::vector<CovarianceRow> covariance;
   std::vector<Field> properties;

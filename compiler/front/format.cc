@@ -9,6 +9,16 @@
 #include "compiler/front/parse.h"
 
 namespace weldc {
+
+std::string quoted(std::string_view value) {
+  std::string out = "\"";
+  for (const char c : value) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + '"';
+}
+
 namespace {
 
 constexpr int kIndent = 2;
@@ -30,15 +40,6 @@ struct Line {
 // Columns are counted in characters, as an editor shows them, not in bytes.
 size_t width(std::string_view text) {
   return static_cast<size_t>(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
-
-std::string quoted(std::string_view value) {
-  std::string out = "\"";
-  for (const char c : value) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + '"';
 }
 
 std::string with_unit(std::string text, const std::string& unit) {
@@ -235,6 +236,11 @@ class Printer {
                                  : v.part == ast::Volume::Part::kTorch ? "torch"
                                                                        : "cart";
         fields_row(v.span, fmt::format("volume {}{}", part, v.assumed ? " assumed" : ""), v.fields);
+      });
+    }
+    for (const ast::Mesh& m : r.meshes) {
+      items.emplace_back(m.span.begin, [&] {
+        fields_row(m.span, m.link == 0 ? std::string("mesh base") : fmt::format("mesh link {}", m.link), m.fields);
       });
     }
     for (const ast::HomePosition& h : r.homes) {

@@ -38,7 +38,7 @@ inline constexpr bool kept = one_of<
     g::weave_flag,
     g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
     g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
-    g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::home_item, g::home_position,
+    g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::mesh_item, g::mesh_link, g::mesh_base, g::home_item, g::home_position,
     g::covariance_item, g::covariance_parameter, g::section_decl, g::param_item, g::param_range,
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
@@ -447,6 +447,18 @@ class Converter {
         v.assumed = child<g::assumed>(c).has_value();
         v.fields = fields(*child<g::link_fields>(c));
         r.volumes.push_back(std::move(v));
+      } else if (c.is_type<g::mesh_item>()) {
+        ast::Mesh m;
+        m.span = span(c);
+        Node part = c.children()[0];
+        m.part_span = span(part);
+        if (part.is_type<g::mesh_link>()) {
+          Node number = *child<g::link_number>(part);
+          m.link = integer(number);
+          m.part_span = span(number);
+        }
+        m.fields = fields(*child<g::link_fields>(c));
+        r.meshes.push_back(std::move(m));
       } else if (c.is_type<g::home_item>()) {
         Node number = *child<g::home_position>(c);
         r.homes.push_back({integer(number), span(number), expr(c.children()[1]), span(c)});

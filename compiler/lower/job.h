@@ -167,10 +167,12 @@ struct Controller {
   Frame section_in_base;
   // What a format that moves by speeds and accelerations of its own needs (URScript): each
   // joint's top speed (rad/s), the torch's tip in the flange frame (6_T_E, calibrated), and the
-  // names of the cell's functions by purpose (arc_on, arc_off, touch, weave, home).
+  // names of the cell's functions by purpose (arc_on, arc_off, touch, weave, home) and the
+  // I/O given to them (arc_output, touch_input).
   std::array<double, kAxes> max_speed{};
   Frame tool;
   std::map<std::string, std::string> calls;
+  std::map<std::string, int> io;
 };
 
 // What the path simulation of a job found (compiler/lower/simulate_job.h).

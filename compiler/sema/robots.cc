@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <Eigen/Eigenvalues>
@@ -57,7 +58,7 @@ class FieldSet {
 class RobotReader {
  public:
   RobotReader(Workspace& ws, const ast::Robot& robot)
-      : diags_(ws.diagnostics()), robot_(robot), eval_(constant_evaluator(diags_)) {}
+      : diags_(ws.diagnostics()), sources_(ws.sources()), robot_(robot), eval_(constant_evaluator(diags_)) {}
 
   std::optional<RobotSystem> read(std::optional<RobotSystem> base) {
     const int errors = diags_.error_count();
@@ -91,11 +92,14 @@ class RobotReader {
     // A system that gives solids gives its whole volume; else it keeps its model's.
     if (!robot_.volumes.empty()) out.volume = ArmVolume{};
     for (const ast::Volume& v : robot_.volumes) read_volume(v, out.volume);
+    // The same for its meshes.
+    if (!robot_.meshes.empty()) system.meshes.clear();
+    for (const ast::Mesh& m : robot_.meshes) read_mesh(m, system.meshes);
     read_homes(out);
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
                          "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame", "arc_on_call",
-                         "arc_off_call", "touch_call", "weave_call", "home_call", "mount", "flange"},
+                         "arc_off_call", "touch_call", "weave_call", "home_call", "arc_output", "touch_input", "mount", "flange"},
                         fmt::format("robot '{}'", out.name), diags_);
     read_pose(properties.get("base"), "base", model, out.base);
     read_pose(properties.get("tool"), "tool", model, out.tool);
@@ -109,10 +113,15 @@ class RobotReader {
     read_speed_limit(properties.get("max_tip_speed"), "max_tip_speed", system.motion.max_tip_speed_mm_s);
     read_speed_limit(properties.get("max_touch_speed"), "max_touch_speed", system.motion.max_touch_speed_mm_s);
     read_uncertainty(properties.get("touched"), model, system);
-    read_frame_number(properties.get("tool_frame"), "tool_frame", 0, system.controller.tool_frame);
-    read_frame_number(properties.get("user_frame"), "user_frame", 1, system.controller.user_frame);
+    read_whole_number(properties.get("tool_frame"), "tool_frame", 0, system.controller.tool_frame);
+    read_whole_number(properties.get("user_frame"), "user_frame", 1, system.controller.user_frame);
     for (const char* purpose : {"arc_on", "arc_off", "touch", "weave", "home"}) {
       read_call(properties.get(fmt::format("{}_call", purpose)), purpose, system.controller.calls);
+    }
+    for (const char* io : {"arc_output", "touch_input"}) {
+      int number = -1;
+      read_whole_number(properties.get(io), io, 0, number);
+      if (number >= 0) system.controller.io[io] = number;
     }
     if (const ast::Field* f = properties.get("accuracy_tolerance"); f && f->value) {
       const auto v = eval_.quantity(*f->value, kLength, "'accuracy_tolerance'");
@@ -469,6 +478,50 @@ class RobotReader {
     else into.links[v.link - 1].push_back(c);
   }
 
+  void read_mesh(const ast::Mesh& m, std::vector<RobotMesh>& into) {
+    if (m.link < 0 || m.link > kAxes) {
+      diags_.error(DiagId::E0403, m.part_span, fmt::format("there is no link {}: a six-axis arm has links 1 to 6", m.link));
+      return;
+    }
+    const std::string where = m.link == 0 ? std::string("the base's mesh") : fmt::format("the mesh of link {}", m.link);
+    const FieldSet fields(m.fields.items, {"file", "pose", "scale"}, where, diags_);
+    RobotMesh mesh;
+    mesh.link = m.link;
+    const ast::Field* file = fields.get("file");
+    const ast::String* name = file && file->value ? std::get_if<ast::String>(&file->value->node) : nullptr;
+    if (file == nullptr) {
+      diags_.error(DiagId::E0401, m.fields.span, fmt::format("{} has no 'file'", where)).help =
+          "file = \"package://PACKAGE/meshes/link_1.stl\", or a path from the robot's file";
+      return;
+    }
+    if (!file->value) return;
+    if (name == nullptr || name->value.empty()) {
+      diags_.error(DiagId::E0302, file->value->span, "'file' must be a mesh file's name in quotes").help =
+          "file = \"package://PACKAGE/meshes/link_1.stl\", or a path from the robot's file";
+      return;
+    }
+    mesh.file = name->value;
+    mesh.span = file->value->span;
+    mesh.written_in = std::filesystem::path(sources_.file(m.span.file).path()).parent_path().string();
+    read_pose(fields.get("pose"), "pose", false, mesh.pose);
+    if (const ast::Field* f = fields.get("scale"); f && f->value) {
+      const std::optional<Value> v = eval_.eval(*f->value);
+      if (!v) return;
+      const char* help = "scale = (1000, 1000, 1000): millimetres per unit of the file, along its x, y and z";
+      if (v->kind != Value::Kind::kVector || v->dimension != Dimension::none()) {
+        diags_.error(DiagId::E0302, f->value->span, fmt::format("'scale' must be three plain numbers, not {}", describe(*v)))
+            .help = help;
+        return;
+      }
+      if (!(v->x[0] > 0 && v->x[1] > 0 && v->x[2] > 0)) {
+        diags_.error(DiagId::E0303, f->value->span, "'scale' must be above 0 along each axis").help = help;
+        return;
+      }
+      mesh.scale = Vec3(v->x[0], v->x[1], v->x[2]);
+    }
+    into.push_back(std::move(mesh));
+  }
+
   std::optional<Vec3> read_point(const FieldSet& fields, const ast::Volume& v, const char* name, const std::string& where) {
     const ast::Field* f = fields.get(name);
     if (f == nullptr || !f->value) {
@@ -500,9 +553,10 @@ class RobotReader {
     }
   }
 
-  // A tool or user frame number: a whole number, `least` or more (user frame 0 is the
-  // controller's world, which no job may redefine). Each back-end checks its controller's range.
-  void read_frame_number(const ast::Field* f, const char* name, int least, int& into) {
+  // A number of the controller's (a tool or user frame, an I/O): a whole number, `least` or more
+  // (user frame 0 is the controller's world, which no job may redefine). Each back-end checks
+  // its controller's range.
+  void read_whole_number(const ast::Field* f, const char* name, int least, int& into) {
     if (f == nullptr || !f->value) return;
     const auto v = eval_.quantity(*f->value, Dimension::none(), fmt::format("'{}'", name));
     if (!v) return;
@@ -568,6 +622,7 @@ class RobotReader {
   }
 
   Diagnostics& diags_;
+  const SourceManager& sources_;
   const ast::Robot& robot_;
   Evaluator eval_;
 };

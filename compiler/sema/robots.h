@@ -33,12 +33,28 @@ struct ControllerSettings {
   // (`arc_on_call = "weld_on"`); what a system does not name keeps its default
   // (docs/backends.md).
   std::map<std::string, std::string> calls;
+  // The I/O those functions switch and watch, where the system names it: the digital output
+  // that strikes the arc (`arc_output = 0`) and the digital input a touch is sensed on
+  // (`touch_input = 1`), given to the calls as their last argument.
+  std::map<std::string, int> io;
 };
 
 // How fast its programs may move it: what `weldc lint` holds their speeds to.
 struct MotionLimits {
   double max_tip_speed_mm_s = 1000;     // `max_tip_speed`: of any move of the tip
   double max_touch_speed_mm_s = 50;     // `max_touch_speed`: of touch sensing's search
+};
+
+// A mesh that draws a link or the base in weldc view (`mesh link 2 { file = ..., pose = ...,
+// scale = ... }`): where its file is, as written (`package://PKG/PATH`, or a path, relative
+// to the robot's file), and its vertices' place in the link's frame: p = pose * (scale .* v).
+struct RobotMesh {
+  int link = 0;  // 1 to 6; 0: the base, in [R]
+  std::string file;
+  std::string written_in;  // the folder of the robot's file, which a relative path starts from
+  XyzZyx pose;
+  Vec3 scale = Vec3::Ones();  // mm per unit of the file, along its x, y, z
+  Span span;                  // of the file's name, for messages
 };
 
 struct RobotSystem {
@@ -54,6 +70,8 @@ struct RobotSystem {
   std::optional<ModelUncertainty> uncertainty;
   // The predicted tip error (mm RMS) above which weldc compile warns (`accuracy_tolerance`).
   double accuracy_tolerance_mm = 0.1;
+  // What weldc view draws the arm with where it finds them (else the capsules of its volume).
+  std::vector<RobotMesh> meshes;
 };
 
 // A robot model or system, checked: its kinematics and its controller settings (a system

@@ -112,7 +112,7 @@ TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
 }
 
 // The controller's frame numbers a system's jobs use (its own, else tool 1 and user frame 1),
-// and the names of the cell's functions it gives.
+// and the names of the cell's functions it gives and their I/O.
 TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
   Diagnostics diags;
   Workspace ws(diags, stdlib_search_path());
@@ -129,6 +129,36 @@ TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
   const auto called = robot_system(ws, *ws.robot("called").decl);
   ASSERT_TRUE(called);
   EXPECT_EQ(called->controller.calls, (std::map<std::string, std::string>{{"arc_on", "arc_start"}, {"touch", "smart_touch"}}));
+  EXPECT_TRUE(called->controller.io.empty()) << "the functions know their I/O";
+  const auto wired = robot_system(ws, *ws.robot("wired").decl);
+  ASSERT_TRUE(wired);
+  EXPECT_EQ(wired->controller.io, (std::map<std::string, int>{{"arc_output", 2}, {"touch_input", 6}}));
+}
+
+// The meshes weldc view draws a system with: where each file is as written, the folder a
+// relative one starts from, and where its vertices go in the link's frame. A model gives none.
+TEST(RobotMeshes, ASystemNamesTheMeshesItIsDrawnWith) {
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_search_path());
+  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_meshes.weld");
+  const auto meshed = robot_system(ws, *ws.robot("meshed").decl);
+  ASSERT_TRUE(meshed) << render_text(diags, ws.sources());
+  ASSERT_EQ(meshed->meshes.size(), 2u);
+  const RobotMesh& link2 = meshed->meshes[0];
+  EXPECT_EQ(link2.link, 2);
+  EXPECT_EQ(link2.file, "package://mini6_support/meshes/link_2.stl");
+  EXPECT_EQ(link2.written_in, WELDC_SOURCE_DIR "/tests/cases/robots");
+  EXPECT_EQ(link2.pose.z, 10);
+  EXPECT_NEAR(link2.pose.rz, deg(90), 1e-15);
+  EXPECT_EQ(link2.scale, Vec3(1000, 1000, 1000));
+  const RobotMesh& base = meshed->meshes[1];
+  EXPECT_EQ(base.link, 0) << "the base";
+  EXPECT_EQ(base.file, "meshes/base.stl");
+  EXPECT_EQ(base.scale, Vec3::Ones()) << "the file in millimetres";
+  EXPECT_EQ(frame_from(base.pose).p, Vec3::Zero());
+  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  ASSERT_TRUE(mini6);
+  EXPECT_TRUE(mini6->meshes.empty());
 }
 
 // How the controller counts the joints: each `controller` an affine function of the model's

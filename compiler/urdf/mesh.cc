@@ -175,6 +175,29 @@ Capsule capsule_along(const std::vector<Vec3>& points, const Vec3& axis) {
 
 }  // namespace
 
+std::string find_mesh(const std::string& filename, const std::vector<std::string>& package_paths,
+                      const std::filesystem::path& relative_to, std::vector<std::string>& tried) {
+  namespace fs = std::filesystem;
+  const std::string package = "package://", file = "file://";
+  if (filename.starts_with(package)) {
+    const std::string rest = filename.substr(package.size());
+    const size_t slash = rest.find('/');
+    const std::string name = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    for (const std::string& folder : package_paths) {
+      for (const fs::path& candidate : {fs::path(folder) / name / inside, fs::path(folder) / inside}) {
+        if (candidate == fs::path(folder) / inside && fs::path(folder).filename() != name) continue;
+        tried.push_back(candidate.string());
+        if (fs::is_regular_file(candidate)) return candidate.string();
+      }
+    }
+    return "";
+  }
+  fs::path path = filename.starts_with(file) ? fs::path(filename.substr(file.size())) : fs::path(filename);
+  if (path.is_relative()) path = relative_to / path;
+  tried.push_back(path.string());
+  return fs::is_regular_file(path) ? path.string() : "";
+}
+
 std::optional<StlMesh> read_stl(const std::string& path, std::string* error) {
   std::ifstream file(path, std::ios::binary);
   if (!file) {
@@ -224,29 +247,29 @@ struct Part {
   Capsule capsule;
 };
 
-// A part and its capsule: the least of its three principal directions', or, to weigh a trial
-// cut, a quick one: along the direction it spreads along most, of every k-th of its corners
-// (at most kTrialPoints of them).
-enum class Fit { kLeast, kTrial };
-constexpr size_t kTrialPoints = 500;
-Part part_of(std::vector<std::vector<Vec3>> pieces, Fit fit = Fit::kLeast) {
+// A part and its capsule: the least of its three principal directions'.
+Part part_of(std::vector<std::vector<Vec3>> pieces) {
   Part part{std::move(pieces), {}, {}};
   for (const auto& piece : part.pieces) part.points.insert(part.points.end(), piece.begin(), piece.end());
-  if (fit == Fit::kLeast) {
-    part.capsule = bounding_capsule(part.points);
-  } else {
-    const size_t stride = (part.points.size() + kTrialPoints - 1) / kTrialPoints;
-    std::vector<Vec3> some;
-    for (size_t i = 0; i < part.points.size(); i += stride) some.push_back(part.points[i]);
-    part.capsule = capsule_along(some, principal_directions(some).col(0));
-  }
+  part.capsule = bounding_capsule(part.points);
   return part;
 }
 
+// The capsule that weighs a trial cut: a quick one, along the direction the points spread along
+// most, of every k-th of them (at most kTrialPoints).
+constexpr size_t kTrialPoints = 500;
+Capsule quick_capsule(const std::vector<Vec3>& points) {
+  const size_t stride = (points.size() + kTrialPoints - 1) / kTrialPoints;
+  std::vector<Vec3> some;
+  some.reserve(kTrialPoints);
+  for (size_t i = 0; i < points.size(); i += stride) some.push_back(points[i]);
+  return capsule_along(some, principal_directions(some).col(0));
+}
+
 // A convex polygon clipped to the side of the plane n.x = c where the sign of (n.x - c) is
-// `side` (Sutherland-Hodgman, one plane); the corners on the plane go to both sides.
-std::vector<Vec3> clipped(const std::vector<Vec3>& polygon, const Vec3& n, double c, double side) {
-  std::vector<Vec3> out;
+// `side` (Sutherland-Hodgman, one plane), its corners added to `out`; the corners on the plane
+// go to both sides.
+void clip_into(const std::vector<Vec3>& polygon, const Vec3& n, double c, double side, std::vector<Vec3>& out) {
   for (size_t i = 0; i < polygon.size(); ++i) {
     const Vec3& a = polygon[i];
     const Vec3& b = polygon[(i + 1) % polygon.size()];
@@ -254,32 +277,65 @@ std::vector<Vec3> clipped(const std::vector<Vec3>& polygon, const Vec3& n, doubl
     if (da >= 0) out.push_back(a);
     if ((da > 0 && db < 0) || (da < 0 && db > 0)) out.push_back(a + (b - a) * (da / (da - db)));
   }
-  return out;
 }
 
-// The two parts of `part` on either side of the plane n.x = c, fitted as `fit` says, or nothing
-// where one is empty.
-// A piece that only touches the plane stays whole on its side (what is left on the other is a
-// point or an edge its own side holds); one that lies in the plane goes above.
-std::optional<std::pair<Part, Part>> cut(const Part& part, const Vec3& n, double c, Fit fit) {
+// Which side of the plane n.x = c a piece goes to: a piece that only touches the plane stays
+// whole on its side (what is left on the other is a point or an edge its own side holds); one
+// that lies in the plane goes above; one the plane crosses is clipped to both.
+enum class Side { kBelow, kAbove, kBoth };
+Side side_of(const std::vector<Vec3>& piece, const Vec3& n, double c) {
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+  for (const Vec3& v : piece) {
+    lowest = std::min(lowest, n.dot(v) - c);
+    highest = std::max(highest, n.dot(v) - c);
+  }
+  if (highest <= 0 && lowest < 0) return Side::kBelow;
+  if (lowest >= 0) return Side::kAbove;
+  return Side::kBoth;
+}
+
+// The two parts of `part` on either side of the plane n.x = c, or nothing where one is empty.
+std::optional<std::pair<Part, Part>> cut(const Part& part, const Vec3& n, double c) {
   std::vector<std::vector<Vec3>> below, above;
   for (const auto& piece : part.pieces) {
-    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-    for (const Vec3& v : piece) {
-      lowest = std::min(lowest, n.dot(v) - c);
-      highest = std::max(highest, n.dot(v) - c);
-    }
-    if (highest <= 0 && lowest < 0) {
+    const Side side = side_of(piece, n, c);
+    if (side == Side::kBelow) {
       below.push_back(piece);
-    } else if (lowest >= 0) {
+    } else if (side == Side::kAbove) {
       above.push_back(piece);
     } else {
-      below.push_back(clipped(piece, n, c, -1));
-      above.push_back(clipped(piece, n, c, 1));
+      clip_into(piece, n, c, -1, below.emplace_back());
+      clip_into(piece, n, c, 1, above.emplace_back());
     }
   }
   if (below.empty() || above.empty()) return std::nullopt;
-  return std::pair{part_of(std::move(below), fit), part_of(std::move(above), fit)};
+  return std::pair{part_of(std::move(below)), part_of(std::move(above))};
+}
+
+// What a cut of `part` at the plane n.x = c would leave, weighed by the quick capsules of its
+// two parts' corners (in the order cut() gives them), without making the parts: their volume,
+// or nothing where one is empty. `below` and `above` are the corners' room, reused.
+std::optional<double> trial_cut(const Part& part, const Vec3& n, double c, std::vector<Vec3>& below,
+                                std::vector<Vec3>& above) {
+  below.clear();
+  above.clear();
+  bool any_below = false, any_above = false;
+  for (const auto& piece : part.pieces) {
+    const Side side = side_of(piece, n, c);
+    if (side == Side::kBelow) {
+      below.insert(below.end(), piece.begin(), piece.end());
+      any_below = true;
+    } else if (side == Side::kAbove) {
+      above.insert(above.end(), piece.begin(), piece.end());
+      any_above = true;
+    } else {
+      clip_into(piece, n, c, -1, below);
+      clip_into(piece, n, c, 1, above);
+      any_below = any_above = true;
+    }
+  }
+  if (!any_below || !any_above) return std::nullopt;
+  return capsule_volume(quick_capsule(below)) + capsule_volume(quick_capsule(above));
 }
 
 // Where `part` is best cut in two: across one of its principal directions, its capsule's axis
@@ -294,23 +350,23 @@ std::optional<std::pair<Part, Part>> best_cut(const Part& part) {
   if (const Vec3 axis = part.capsule.b - part.capsule.a; axis.norm() > 0) directions.push_back(axis.normalized());
   double least = capsule_volume(part.capsule);
   std::optional<std::pair<Vec3, double>> plane;
+  std::vector<Vec3> below, above;
+  std::vector<double> along;
   for (const Vec3& n : directions) {
-    std::vector<double> along;
+    along.clear();
     for (const Vec3& p : part.points) along.push_back(n.dot(p));
     std::sort(along.begin(), along.end());
     for (int q = 1; q < 16; ++q) {
       const double c = along[along.size() * q / 16];
-      const auto halves = cut(part, n, c, Fit::kTrial);
-      if (!halves) continue;
-      const double volume = capsule_volume(halves->first.capsule) + capsule_volume(halves->second.capsule);
-      if (volume < least) {
-        least = volume;
+      const std::optional<double> volume = trial_cut(part, n, c, below, above);
+      if (volume && *volume < least) {
+        least = *volume;
         plane.emplace(n, c);
       }
     }
   }
   if (!plane) return std::nullopt;
-  return cut(part, plane->first, plane->second, Fit::kLeast);
+  return cut(part, plane->first, plane->second);
 }
 
 }  // namespace

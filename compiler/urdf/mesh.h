@@ -1,8 +1,10 @@
-// A URDF's collision meshes as weldc checks them: STL files read (binary or ASCII), and the
-// capsule that contains every vertex of one, said against the mesh's convex hull (Qhull).
+// A URDF's meshes as weldc reads them: found (`package://` against the package folders), STL
+// files read (binary or ASCII), and the capsules that contain every vertex of one, said against
+// the mesh's convex hull (Qhull).
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +12,12 @@
 #include "weldc/runtime/geometry.h"
 
 namespace weldc {
+
+// Where a mesh's file name points: `package://PACKAGE/PATH` in the first of `package_paths` that
+// holds PACKAGE/PATH (or that is PACKAGE itself), `file://PATH` and a plain path as they stand,
+// a relative one in `relative_to`. Empty where none is; `tried` gets where it looked.
+std::string find_mesh(const std::string& filename, const std::vector<std::string>& package_paths,
+                      const std::filesystem::path& relative_to, std::vector<std::string>& tried);
 
 // The triangles of an STL file, in its own units; or nothing, with why in `error` ("line 12:
 // 'vertex' needs three finite numbers", "a binary STL of 1200 triangles is 60084 bytes, the file

@@ -10,6 +10,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "compiler/front/format.h"
 #include "compiler/urdf/mesh.h"
 #include "compiler/urdf/urdf.h"
 
@@ -180,6 +181,14 @@ std::string point_text(const Vec3& v) {
   return fmt::format("({}, {}, {}) mm", micrometres(v.x()), micrometres(v.y()), micrometres(v.z()));
 }
 
+// A drawn mesh's place: to the micrometre and the billionth of a degree, what a picture needs.
+std::string drawn_pose_text(const Frame& f) {
+  const XyzZyx p = xyz_zyx_of(f);
+  const auto degrees = [](double rad) { return exact(std::round(to_deg(rad) * 1e9) / 1e9); };
+  return fmt::format("pose({} mm, {} mm, {} mm, {} deg, {} deg, {} deg)", micrometres(p.x), micrometres(p.y),
+                     micrometres(p.z), degrees(p.rz), degrees(p.ry), degrees(p.rx));
+}
+
 bool is_identity(const Frame& f) { return f.p.norm() < kZeroMm && (f.R - Mat3::Identity()).cwiseAbs().maxCoeff() < kParallel; }
 
 // The language's name for `urdf_name`: letters, digits and '_', not starting with a digit.
@@ -245,29 +254,10 @@ class Importer {
     return write();
   }
 
-  // Where a mesh's `filename` is: `package://PACKAGE/PATH` in the first of the package folders
-  // that holds PACKAGE/PATH (or that is PACKAGE itself), `file://PATH` and a plain path as they
-  // stand, a relative one beside the URDF. Empty where none is; `tried` says where it looked.
+  // Where a mesh's `filename` is: a relative one beside the URDF.
   std::string mesh_path(const std::string& filename, std::vector<std::string>& tried) const {
-    namespace fs = std::filesystem;
-    const std::string package = "package://", file = "file://";
-    if (filename.starts_with(package)) {
-      const std::string rest = filename.substr(package.size());
-      const size_t slash = rest.find('/');
-      const std::string name = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-      for (const std::string& folder : options_.package_paths) {
-        for (const fs::path& candidate : {fs::path(folder) / name / inside, fs::path(folder) / inside}) {
-          if (candidate == fs::path(folder) / inside && fs::path(folder).filename() != name) continue;
-          tried.push_back(candidate.string());
-          if (fs::is_regular_file(candidate)) return candidate.string();
-        }
-      }
-      return "";
-    }
-    fs::path path = filename.starts_with(file) ? fs::path(filename.substr(file.size())) : fs::path(filename);
-    if (path.is_relative()) path = fs::path(sources_.file(source_).path()).parent_path() / path;
-    tried.push_back(path.string());
-    return fs::is_regular_file(path) ? path.string() : "";
+    return find_mesh(filename, options_.package_paths, std::filesystem::path(sources_.file(source_).path()).parent_path(),
+                     tried);
   }
 
  private:
@@ -409,7 +399,8 @@ class Importer {
   }
 
   // Each moving link's collision cylinders, spheres, boxes and STL meshes as capsules in its
-  // Hayati frame; false after reporting a mesh that does not read.
+  // Hayati frame, then the meshes weldc view draws the arm with; false after reporting a mesh
+  // that does not read.
   bool volumes(const HayatiChain& hayati, std::string& out) {
     // Hayati frame i at zero, in the base link's: the mount, then each link at q = 0.
     std::array<Frame, kAxes> frames;
@@ -489,7 +480,48 @@ class Importer {
       d.help = "give --package-path DIR (or $ROS_PACKAGE_PATH) for package:// meshes, or each link's capsules: "
                "volume link N { from = (x, y, z) mm, to = (x, y, z) mm, radius = R }";
     }
+    drawn_meshes(frames, moving, out);
     return true;
+  }
+
+  // The meshes that draw each link (and the base link) in weldc view: its visual STL meshes
+  // where they are found, else its collision ones; each in its link's Hayati frame (the base's
+  // in [R]), millimetres per unit of the file as its scale. A link with neither is drawn by its
+  // capsules.
+  void drawn_meshes(const std::array<Frame, kAxes>& frames, const std::map<std::string, std::pair<int, Frame>>& moving,
+                    std::string& out) {
+    std::string lines;
+    for (const auto& [link_name, where] : moving) {
+      const auto& [joint, at] = where;
+      const Frame link_frame = joint < 0 ? Frame{} : frames[joint];
+      const urdf::LinkConstSharedPtr link = model_->getLink(link_name);
+      auto found = [&](const urdf::GeometrySharedPtr& g) {
+        if (!g || g->type != urdf::Geometry::MESH) return false;
+        const auto& mesh = static_cast<const urdf::Mesh&>(*g);
+        std::vector<std::string> tried;
+        return mesh.filename.size() > 4 && std::equal(mesh.filename.end() - 4, mesh.filename.end(), ".stl",
+                                                      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; }) &&
+               !mesh_path(mesh.filename, tried).empty();
+      };
+      std::vector<std::pair<urdf::GeometrySharedPtr, urdf::Pose>> chosen;
+      for (const urdf::VisualSharedPtr& v : link->visual_array) {
+        if (v && found(v->geometry)) chosen.emplace_back(v->geometry, v->origin);
+      }
+      if (chosen.empty()) {
+        for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+          if (c && found(c->geometry)) chosen.emplace_back(c->geometry, c->origin);
+        }
+      }
+      for (const auto& [geometry, origin] : chosen) {
+        const auto& mesh = static_cast<const urdf::Mesh&>(*geometry);
+        const Frame pose = link_frame.inverse() * at * frame_of(origin);
+        lines += fmt::format("  mesh {} {{ file = {}, pose = {}, scale = ({}, {}, {}) }}  // '{}'\n",
+                             joint < 0 ? std::string("base") : fmt::format("link {}", joint + 1), weldc::quoted(mesh.filename),
+                             drawn_pose_text(pose), exact(mesh.scale.x * kMmPerM), exact(mesh.scale.y * kMmPerM),
+                             exact(mesh.scale.z * kMmPerM), link_name);
+      }
+    }
+    if (!lines.empty()) out += lines + "\n";
   }
 
   static void write_volume(std::string& out, int joint, const Capsule& c, const std::string& comment) {

@@ -374,6 +374,34 @@ TEST(ImportUrdf, AnStlMeshIsTheCapsuleThatHoldsEveryVertex) {
   }
   EXPECT_GE(least_margin, 0) << "every vertex inside";
   EXPECT_LT(least_margin, 0.01) << "and the capsule touching the farthest";
+
+  // The same mesh draws link 3 in weldc view: its `mesh` item puts every vertex where KDL does.
+  EXPECT_NE(text->find("  mesh link 3 { file = \"package://arm_support/meshes/link_3.stl\", pose = pose("), std::string::npos)
+      << *text;
+  MemoryFileReader reader;
+  reader.files["arm.weld"] = *text;
+  Diagnostics read;
+  Workspace ws(read, {WELDC_SOURCE_DIR "/stdlib"}, &reader);
+  ws.load("arm.weld");
+  const std::optional<RobotSystem> system = robot_system(ws, *ws.robot("fanuc_m10ia").decl);
+  ASSERT_TRUE(system) << render_text(read, ws.sources());
+  ASSERT_EQ(system->meshes.size(), 1u);
+  const RobotMesh& mesh = system->meshes[0];
+  EXPECT_EQ(mesh.link, 3);
+  EXPECT_EQ(mesh.scale, Vec3(1, 1, 1)) << "the URDF's 0.001 of a metre: the file is in millimetres";
+  double farthest = 0;
+  for (int n = 0; n < 20; ++n) {
+    Joints q = Joints::Zero();
+    KDL::JntArray k(3);
+    for (int i = 0; i < 3; ++i) k(i) = q[i] = angle(random);
+    KDL::Frame link_3;
+    ASSERT_GE(kdl.JntToCart(k, link_3), 0);
+    const Frame drawn = weldc.frames(robot.controller.to_model(q))[3] * frame_from(mesh.pose);
+    for (const stl_files::Triangle& t : forearm) {
+      for (const Vec3& v : t) farthest = std::max(farthest, (drawn * v.cwiseProduct(mesh.scale) - frame_of(link_3) * (collision * v)).norm());
+    }
+  }
+  EXPECT_LT(farthest, 1e-6) << "mm";
 }
 
 // A mesh in another format is left out (weldc reads STL); an STL file that does not read is an

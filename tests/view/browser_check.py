@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Opens a page of weldc view in headless Chromium and checks it as a person would see it.
 
-  browser_check.py PAGE.html[#fragment] SCREENSHOT.png
+  browser_check.py PAGE.html[#fragment] SCREENSHOT.png [MESHES]
 
 Waits for the ready flag the page sets (body data-ready="1"), takes a screenshot, and fails
 (exit 1, the reason on stderr) if the page logged an error or threw, never got ready, or the
-screenshot is blank. Chromium is driven over the DevTools protocol on a pipe
+screenshot is blank, or (given MESHES) the robot is not drawn by that many meshes. Chromium is driven over the DevTools protocol on a pipe
 (--remote-debugging-pipe), so nothing but Python's standard library is needed.
 """
 import base64
@@ -135,6 +135,7 @@ def blank_reason(png):
 
 def main():
     page, screenshot = sys.argv[1], sys.argv[2]
+    meshes = sys.argv[3] if len(sys.argv) > 3 else None
     path, _, fragment = page.partition("#")
     url = "file://" + os.path.abspath(path) + ("#" + fragment if fragment else "")
     browser = Browser(1280, 800)
@@ -166,8 +167,12 @@ def main():
             sys.exit(f"{page}: {reason}")
         checked = browser.send("Runtime.evaluate", {"expression": "document.body.dataset.samplesChecked",
                                                     "returnByValue": True}, session=session)["result"].get("value")
-        print(f"{page}: ready, no error, {checked} path samples agree with the page's forward kinematics; "
-              f"screenshot {screenshot}")
+        drawn = browser.send("Runtime.evaluate", {"expression": "document.body.dataset.meshesDrawn",
+                                                  "returnByValue": True}, session=session)["result"].get("value")
+        if meshes is not None and drawn != meshes:
+            sys.exit(f"{page}: the robot is drawn by {drawn} meshes, not {meshes}")
+        print(f"{page}: ready, no error, {checked} path samples agree with the page's forward kinematics, "
+              f"{drawn} meshes drawn; screenshot {screenshot}")
     finally:
         browser.close()
 

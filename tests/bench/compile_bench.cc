@@ -160,8 +160,11 @@ BENCHMARK(BM_FormatStdlib)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_LintStdlib(benchmark::State& state) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
-  for (const char* dir : {"/stdlib/programs", "/examples/blocks/systems"}) {
-    for (const auto& e : fs::directory_iterator(WELDC_SOURCE_DIR + std::string(dir))) files.push_back(e.path().string());
+  for (const auto& e : fs::directory_iterator(WELDC_SOURCE_DIR "/stdlib/programs")) files.push_back(e.path().string());
+  // B21P's carts (cart02 to cart06 beside the stdlib's cart01), not B22P's vendor arms: some
+  // standard programs do not lint clean on those (docs/robots.md).
+  for (const auto& e : fs::directory_iterator(WELDC_SOURCE_DIR "/examples/blocks/systems")) {
+    if (e.path().filename().string().starts_with("cart")) files.push_back(e.path().string());
   }
   files.push_back(WELDC_SOURCE_DIR "/stdlib/robots/cart01.weld");
   std::sort(files.begin(), files.end());

@@ -1361,11 +1361,11 @@ TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
     } else if (target != "urscript") {
       EXPECT_EQ(compiled["m10ia01"], 62) << target;
       EXPECT_EQ(compiled["ma1440_01"], 62) << target;
-      EXPECT_EQ(compiled["ur10e01"], simulated ? 41 : 62) << target;
+      EXPECT_EQ(compiled["ur10e01"], simulated ? 55 : 62) << target;
       EXPECT_EQ(compiled["kr5arc01"], 62) << target;
       EXPECT_EQ(compiled["irb1600_01"], 62) << target;
     } else {
-      EXPECT_GE(compiled["ur10e01"], 40) << "the UR10e names its weave function";
+      EXPECT_EQ(compiled["ur10e01"], 62) << "the UR10e names its weave function";
       EXPECT_LT(compiled["m10ia01"], 62) << "the FANUC's weaving sections";
     }
   }

@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "compiler/front/format.h"
+#include "compiler/front/parallel.h"
 #include "compiler/urdf/mesh.h"
 #include "compiler/urdf/urdf.h"
 
@@ -417,53 +418,83 @@ class Importer {
     std::vector<std::string> tried;     // where the meshes not found were looked for
     Span left_out_at;
     int capsules = 0;
+    // The moving links' collision solids in their Hayati frames, in the order they are written;
+    // the meshes among them fitted first, each on a thread of its own (each is independent of
+    // the others, and its capsules the same on any thread).
+    struct Solid {
+      std::string link;
+      int joint;
+      Frame in_link;
+      const urdf::Geometry* geometry;
+    };
+    std::vector<Solid> solids;
     for (const auto& [link_name, where] : moving) {
       const auto& [joint, at] = where;
       if (joint < 0) continue;  // the base link's solids: the cart's, not the arm's
-      const urdf::LinkConstSharedPtr link = model_->getLink(link_name);
-      for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      for (const urdf::CollisionSharedPtr& c : model_->getLink(link_name)->collision_array) {
         if (!c || !c->geometry) continue;
-        const Frame in_link = frames[joint].inverse() * at * frame_of(c->origin);
-        const urdf::Geometry& g = *c->geometry;
-        Capsule capsule;
-        std::string comment = fmt::format("'{}'", link_name);
-        if (g.type == urdf::Geometry::CYLINDER) {
-          const auto& cyl = static_cast<const urdf::Cylinder&>(g);
-          capsule = {in_link * Vec3(0, 0, -cyl.length / 2 * kMmPerM), in_link * Vec3(0, 0, cyl.length / 2 * kMmPerM),
-                     cyl.radius * kMmPerM};
-        } else if (g.type == urdf::Geometry::SPHERE) {
-          capsule = {in_link.p, in_link.p, static_cast<const urdf::Sphere&>(g).radius * kMmPerM};
-        } else if (g.type == urdf::Geometry::BOX) {
-          // Along its longest edge, wide enough for the other two.
-          const auto& box = static_cast<const urdf::Box&>(g);
-          Vec3 size(box.dim.x, box.dim.y, box.dim.z);
-          size *= kMmPerM;
-          int longest = 0;
-          size.maxCoeff(&longest);
-          Vec3 half = Vec3::Zero();
-          half[longest] = size[longest] / 2;
-          Vec3 rest = size / 2;
-          rest[longest] = 0;
-          capsule = {in_link * Vec3(-half), in_link * half, rest.norm()};
-        } else {
-          const MeshVolume m = mesh_volume(static_cast<const urdf::Mesh&>(g), in_link);
-          if (m.kind == MeshVolume::kUnreadable) return false;
-          if (m.kind == MeshVolume::kLeftOut) {
-            if (left_out.empty()) left_out_at = link_span(link_name);
-            left_out.push_back(fmt::format("'{}' ({})", link_name, m.note));
-            tried.insert(tried.end(), m.tried.begin(), m.tried.end());
-            continue;
-          }
-          for (size_t k = 0; k + 1 < m.capsules.size(); ++k) {
-            write_volume(out, joint, m.capsules[k], fmt::format("{}: {}", comment, k == 0 ? m.note : m.more));
-            ++capsules;
-          }
-          capsule = m.capsules.back();
-          comment += ": " + (m.capsules.size() == 1 ? m.note : m.more);
-        }
-        write_volume(out, joint, capsule, comment);
-        ++capsules;
+        solids.push_back({link_name, joint, frames[joint].inverse() * at * frame_of(c->origin), c->geometry.get()});
       }
+    }
+    std::vector<const Solid*> meshes;
+    for (const Solid& solid : solids) {
+      if (solid.geometry->type == urdf::Geometry::MESH) meshes.push_back(&solid);
+    }
+    std::vector<MeshVolume> fitted(meshes.size());
+    parallel_for(meshes.size(), threads_or_all(0), [&](size_t i) {
+      fitted[i] = mesh_volume(static_cast<const urdf::Mesh&>(*meshes[i]->geometry), meshes[i]->in_link);
+    });
+    size_t next_mesh = 0;
+    for (const Solid& solid : solids) {
+      const std::string& link_name = solid.link;
+      const int joint = solid.joint;
+      const Frame& in_link = solid.in_link;
+      const urdf::Geometry& g = *solid.geometry;
+      Capsule capsule;
+      std::string comment = fmt::format("'{}'", link_name);
+      if (g.type == urdf::Geometry::CYLINDER) {
+        const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+        capsule = {in_link * Vec3(0, 0, -cyl.length / 2 * kMmPerM), in_link * Vec3(0, 0, cyl.length / 2 * kMmPerM),
+                   cyl.radius * kMmPerM};
+      } else if (g.type == urdf::Geometry::SPHERE) {
+        capsule = {in_link.p, in_link.p, static_cast<const urdf::Sphere&>(g).radius * kMmPerM};
+      } else if (g.type == urdf::Geometry::BOX) {
+        // Along its longest edge, wide enough for the other two.
+        const auto& box = static_cast<const urdf::Box&>(g);
+        Vec3 size(box.dim.x, box.dim.y, box.dim.z);
+        size *= kMmPerM;
+        int longest = 0;
+        size.maxCoeff(&longest);
+        Vec3 half = Vec3::Zero();
+        half[longest] = size[longest] / 2;
+        Vec3 rest = size / 2;
+        rest[longest] = 0;
+        capsule = {in_link * Vec3(-half), in_link * half, rest.norm()};
+      } else {
+        const MeshVolume& m = fitted[next_mesh++];
+        if (m.kind == MeshVolume::kUnreadable) {
+          const auto& mesh = static_cast<const urdf::Mesh&>(g);
+          Diagnostic& d = diags_.error(DiagId::E0814, span_of(sources_, source_, "mesh", mesh.filename),
+                                       fmt::format("the collision mesh '{}' does not read as STL",
+                                                   std::filesystem::path(mesh.filename).filename().string()));
+          d.notes.push_back(m.note);
+          return false;
+        }
+        if (m.kind == MeshVolume::kLeftOut) {
+          if (left_out.empty()) left_out_at = link_span(link_name);
+          left_out.push_back(fmt::format("'{}' ({})", link_name, m.note));
+          tried.insert(tried.end(), m.tried.begin(), m.tried.end());
+          continue;
+        }
+        for (size_t k = 0; k + 1 < m.capsules.size(); ++k) {
+          write_volume(out, joint, m.capsules[k], fmt::format("{}: {}", comment, k == 0 ? m.note : m.more));
+          ++capsules;
+        }
+        capsule = m.capsules.back();
+        comment += ": " + (m.capsules.size() == 1 ? m.note : m.more);
+      }
+      write_volume(out, joint, capsule, comment);
+      ++capsules;
     }
     if (capsules > 0) out += "\n";
     if (!left_out.empty()) {
@@ -531,7 +562,8 @@ class Importer {
 
   // A collision mesh as capsules holding every vertex, in its link's Hayati frame, `note` its
   // file and their volume against the mesh's convex hull (`more` for the others); or left out
-  // (not STL, not found: the note says which); or unreadable, reported.
+  // (not STL, not found: the note says which); or unreadable (the note says where and why).
+  // Any thread may run it: it reads the mesh's file and says nothing to the diagnostics.
   struct MeshVolume {
     enum Kind { kCapsules, kLeftOut, kUnreadable } kind = kCapsules;
     std::vector<Capsule> capsules;
@@ -557,10 +589,8 @@ class Importer {
     std::string why;
     const std::optional<StlMesh> stl = read_stl(path, &why);
     if (!stl) {
-      Diagnostic& d = diags_.error(DiagId::E0814, span_of(sources_, source_, "mesh", mesh.filename),
-                                   fmt::format("the collision mesh '{}' does not read as STL", name));
-      d.notes.push_back(fmt::format("{}: {}", path, why));
       out.kind = MeshVolume::kUnreadable;
+      out.note = fmt::format("{}: {}", path, why);
       return out;
     }
     const Vec3 scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);

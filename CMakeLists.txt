@@ -62,9 +62,14 @@ include(GoogleTest)
 # TESTs' expanded macros cost a third of the release build (one heavy file: 22.6 s at -O3, 15.6 s
 # at -O1; the tests ran 46.7 s either way). -O0 saved little more and ran the instrumented tests
 # 155 s against 112 s. The benchmarks are not built with this function.
+# In the instrumented tree, a test's own code has no libFuzzer coverage: only the fuzzer reads it,
+# and it calls no test.
 function(weldc_test name)
   add_executable(${name} ${ARGN})
   target_compile_options(${name} PRIVATE -O1)
+  if(WELDC_FUZZ)
+    target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)
+  endif()
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -96,7 +96,10 @@ std::optional<StlMesh> read_ascii(const std::string& text, std::string* error) {
 struct Circle {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double radius = -1;
-  bool holds(const Eigen::Vector2d& p) const { return (p - centre).norm() <= radius * (1 + 1e-12) + 1e-12; }
+  bool holds(const Eigen::Vector2d& p) const {
+    const double reach = radius * (1 + 1e-12) + 1e-12;
+    return radius >= 0 && (p - centre).squaredNorm() <= reach * reach;
+  }
 };
 
 Circle through(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return {(a + b) / 2, (a - b).norm() / 2}; }

@@ -318,7 +318,8 @@ TEST(ImportUrdf, CollisionCylindersAreCapsulesMeshesNotFoundAreLeftOut) {
 // An STL collision mesh found through the package path becomes the capsule that holds every
 // vertex, in its link's frame: moved by KDL along the URDF (the collision origin and the mesh's
 // scale applied), every vertex is inside the capsule weldc moves to the same joints. The file
-// says how much larger than the mesh's convex hull the capsule is.
+// says how much larger than the mesh's convex hull the capsule is, and names the mesh to draw
+// the link with, placed where KDL puts it.
 TEST(ImportUrdf, AnStlMeshIsTheCapsuleThatHoldsEveryVertex) {
   namespace fs = std::filesystem;
   const fs::path packages = testing_files::scratch("weldc-urdf-mesh");
@@ -339,43 +340,7 @@ TEST(ImportUrdf, AnStlMeshIsTheCapsuleThatHoldsEveryVertex) {
   EXPECT_NE(text->find(" times its convex hull ("), std::string::npos) << *text;
   EXPECT_NE(text->find(" of 3.6 l)"), std::string::npos) << "the box's 3.6 litres\n" << *text;
 
-  const RobotModel robot = imported(urdf, options);
-  const std::vector<Capsule>& capsules = robot.volume.links[2];
-  ASSERT_FALSE(capsules.empty());
-  const Kinematics weldc(robot);
-  KDL::Tree tree;
-  ASSERT_TRUE(kdl_parser::treeFromString(urdf, tree));
-  KDL::Chain to_link_3;
-  ASSERT_TRUE(tree.getChain("base_link", "link_3", to_link_3));
-  KDL::ChainFkSolverPos_recursive kdl(to_link_3);
-  const Frame collision = frame_from({50, -60, 150, 0.7, -0.2, 0.3});
-  std::mt19937_64 random(3);
-  std::uniform_real_distribution<double> angle(-1.5, 1.5);
-  double least_margin = 1e9;
-  for (int n = 0; n < 200; ++n) {
-    Joints q = Joints::Zero();
-    KDL::JntArray k(3);
-    for (int i = 0; i < 3; ++i) k(i) = q[i] = angle(random);
-    KDL::Frame link_3;
-    ASSERT_GE(kdl.JntToCart(k, link_3), 0);
-    const Frame frame_3 = weldc.frames(robot.controller.to_model(q))[3];
-    for (const stl_files::Triangle& t : forearm) {
-      for (const Vec3& v : t) {
-        const Vec3 at = frame_of(link_3) * (collision * v);
-        double margin = -1e9;  // inside the capsule it is deepest in
-        for (const Capsule& c : capsules) {
-          const Vec3 a = frame_3 * c.a, d = frame_3 * c.b - a;
-          const double s = d.squaredNorm() > 0 ? std::clamp((at - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-          margin = std::max(margin, c.radius - (at - (a + s * d)).norm());
-        }
-        least_margin = std::min(least_margin, margin);
-      }
-    }
-  }
-  EXPECT_GE(least_margin, 0) << "every vertex inside";
-  EXPECT_LT(least_margin, 0.01) << "and the capsule touching the farthest";
-
-  // The same mesh draws link 3 in weldc view: its `mesh` item puts every vertex where KDL does.
+  // The same mesh draws link 3 in weldc view: its `mesh` item.
   EXPECT_NE(text->find("  mesh link 3 { file = \"package://arm_support/meshes/link_3.stl\", pose = pose("), std::string::npos)
       << *text;
   MemoryFileReader reader;
@@ -389,19 +354,45 @@ TEST(ImportUrdf, AnStlMeshIsTheCapsuleThatHoldsEveryVertex) {
   const RobotMesh& mesh = system->meshes[0];
   EXPECT_EQ(mesh.link, 3);
   EXPECT_EQ(mesh.scale, Vec3(1, 1, 1)) << "the URDF's 0.001 of a metre: the file is in millimetres";
-  double farthest = 0;
-  for (int n = 0; n < 20; ++n) {
+
+  const RobotModel& robot = system->model;
+  const std::vector<Capsule>& capsules = robot.volume.links[2];
+  ASSERT_FALSE(capsules.empty());
+  const Kinematics weldc(robot);
+  KDL::Tree tree;
+  ASSERT_TRUE(kdl_parser::treeFromString(urdf, tree));
+  KDL::Chain to_link_3;
+  ASSERT_TRUE(tree.getChain("base_link", "link_3", to_link_3));
+  KDL::ChainFkSolverPos_recursive kdl(to_link_3);
+  const Frame collision = frame_from({50, -60, 150, 0.7, -0.2, 0.3});
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  double least_margin = 1e9, farthest_drawn = 0;
+  for (int n = 0; n < 200; ++n) {
     Joints q = Joints::Zero();
     KDL::JntArray k(3);
     for (int i = 0; i < 3; ++i) k(i) = q[i] = angle(random);
     KDL::Frame link_3;
     ASSERT_GE(kdl.JntToCart(k, link_3), 0);
-    const Frame drawn = weldc.frames(robot.controller.to_model(q))[3] * frame_from(mesh.pose);
+    const Frame frame_3 = weldc.frames(robot.controller.to_model(q))[3];
+    const Frame drawn = frame_3 * frame_from(mesh.pose);
     for (const stl_files::Triangle& t : forearm) {
-      for (const Vec3& v : t) farthest = std::max(farthest, (drawn * v.cwiseProduct(mesh.scale) - frame_of(link_3) * (collision * v)).norm());
+      for (const Vec3& v : t) {
+        const Vec3 at = frame_of(link_3) * (collision * v);
+        double margin = -1e9;  // inside the capsule it is deepest in
+        for (const Capsule& c : capsules) {
+          const Vec3 a = frame_3 * c.a, d = frame_3 * c.b - a;
+          const double s = d.squaredNorm() > 0 ? std::clamp((at - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+          margin = std::max(margin, c.radius - (at - (a + s * d)).norm());
+        }
+        least_margin = std::min(least_margin, margin);
+        farthest_drawn = std::max(farthest_drawn, (drawn * v.cwiseProduct(mesh.scale) - at).norm());
+      }
     }
   }
-  EXPECT_LT(farthest, 1e-6) << "mm";
+  EXPECT_GE(least_margin, 0) << "every vertex inside";
+  EXPECT_LT(least_margin, 0.01) << "and the capsule touching the farthest";
+  EXPECT_LT(farthest_drawn, 1e-6) << "mm: the drawn mesh where KDL puts the URDF's";
 }
 
 // A mesh in another format is left out (weldc reads STL); an STL file that does not read is an

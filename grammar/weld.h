@@ -245,16 +245,16 @@ struct assumed : kw_assumed {};
 struct joint_item : if_must<kw_joint, sp, link_number, sp, opt<assumed, sp>, link_fields> {};
 // What a solid of the robot's volume belongs to: a link (in its frame), the torch (in the tool
 // frame) or the cart (in the base frame).
-struct volume_link : seq<kw_link, sp, must<link_number>> {};
+// `link N`: what a volume's solid or a drawn mesh belongs to, when it is a link.
+struct part_link : seq<kw_link, sp, must<link_number>> {};
 struct volume_torch : kw_torch {};
 struct volume_cart : kw_cart {};
-struct volume_part : sor<volume_link, volume_torch, volume_cart> {};
+struct volume_part : sor<part_link, volume_torch, volume_cart> {};
 // volume link 2 assumed { from = (0, 0, 0) mm, to = (-350, 0, 0) mm, radius = 60 mm }
 struct volume_item : if_must<kw_volume, sp, volume_part, sp, opt<assumed, sp>, link_fields> {};
 // What a mesh drawn for the arm moves with: a link (in its frame) or the base (in [R]).
-struct mesh_link : seq<kw_link, sp, must<link_number>> {};
 struct mesh_base : kw_base {};
-struct mesh_part : sor<mesh_link, mesh_base> {};
+struct mesh_part : sor<part_link, mesh_base> {};
 // mesh link 2 { file = "package://kr5_support/meshes/link_2.stl", pose = pose(...), scale = (1000, 1000, 1000) }
 struct mesh_item : if_must<kw_mesh, sp, mesh_part, sp, link_fields> {};
 // home 1 = joints(0, -30, 60, 0, -90, 0) deg: where the controller's home position 1 is

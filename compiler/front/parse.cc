@@ -7,7 +7,9 @@
 #include <cmath>
 #include <iterator>
 #include <map>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -38,7 +40,7 @@ inline constexpr bool kept = one_of<
     g::weave_flag,
     g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
     g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
-    g::volume_item, g::volume_link, g::volume_torch, g::volume_cart, g::mesh_item, g::mesh_link, g::mesh_base, g::home_item, g::home_position,
+    g::volume_item, g::part_link, g::volume_torch, g::volume_cart, g::mesh_item, g::mesh_base, g::home_item, g::home_position,
     g::covariance_item, g::covariance_parameter, g::section_decl, g::param_item, g::param_range,
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
@@ -407,6 +409,14 @@ class Converter {
             target.is_type<g::stdlib_path>(), span(n)};
   }
 
+  // What a volume's or a mesh's part says: the link `link N` names and its number's span, or 0
+  // and the part's span.
+  std::pair<int, Span> link_of(Node part) {
+    if (!part.is_type<g::part_link>()) return {0, span(part)};
+    Node number = *child<g::link_number>(part);
+    return {integer(number), span(number)};
+  }
+
   ast::Robot robot(Node n) {
     ast::Robot r;
     r.span = span(n);
@@ -435,28 +445,16 @@ class Converter {
         ast::Volume v;
         v.span = span(c);
         Node part = c.children()[0];
-        v.part_span = span(part);
-        if (part.is_type<g::volume_link>()) {
-          v.part = ast::Volume::Part::kLink;
-          Node number = *child<g::link_number>(part);
-          v.link = integer(number);
-          v.part_span = span(number);
-        } else {
-          v.part = part.is_type<g::volume_torch>() ? ast::Volume::Part::kTorch : ast::Volume::Part::kCart;
-        }
+        std::tie(v.link, v.part_span) = link_of(part);
+        if (part.is_type<g::part_link>()) v.part = ast::Volume::Part::kLink;
+        else v.part = part.is_type<g::volume_torch>() ? ast::Volume::Part::kTorch : ast::Volume::Part::kCart;
         v.assumed = child<g::assumed>(c).has_value();
         v.fields = fields(*child<g::link_fields>(c));
         r.volumes.push_back(std::move(v));
       } else if (c.is_type<g::mesh_item>()) {
         ast::Mesh m;
         m.span = span(c);
-        Node part = c.children()[0];
-        m.part_span = span(part);
-        if (part.is_type<g::mesh_link>()) {
-          Node number = *child<g::link_number>(part);
-          m.link = integer(number);
-          m.part_span = span(number);
-        }
+        std::tie(m.link, m.part_span) = link_of(c.children()[0]);
         m.fields = fields(*child<g::link_fields>(c));
         r.meshes.push_back(std::move(m));
       } else if (c.is_type<g::home_item>()) {

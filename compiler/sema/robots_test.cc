@@ -29,6 +29,19 @@ void expect_same(const RobotModel& a, const RobotModel& b) {
   }
 }
 
+// A case file of tests/cases/robots loaded with the standard library, its robots checked one by
+// one; what the checks said, as printed.
+struct RobotCase {
+  explicit RobotCase(const std::string& file) : ws(diags, stdlib_search_path()) {
+    ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/" + file);
+  }
+  std::optional<RobotSystem> system(const std::string& name) { return robot_system(ws, *ws.robot(name).decl); }
+  std::string shown() const { return render_text(diags, ws.sources()); }
+
+  Diagnostics diags;
+  Workspace ws;
+};
+
 // The stdlib files say, bit for bit, what the paper's Table 1 says (runtime/testdata/paper_robots.cc).
 TEST(StdlibRobots, Mini6IsTheNominalModel) {
   Diagnostics diags;
@@ -98,14 +111,12 @@ TEST(RobotHome, ASystemKeepsItsModelsHomesAndMayChangeThem) {
 
 // How fast a system's programs may move: its own limits, else the defaults (docs/language.md).
 TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
-  Diagnostics diags;
-  Workspace ws(diags, stdlib_search_path());
-  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_motion_limits.weld");
-  const auto quick = robot_system(ws, *ws.robot("quick").decl);
-  ASSERT_TRUE(quick) << render_text(diags, ws.sources());
+  RobotCase robots("ok_motion_limits.weld");
+  const auto quick = robots.system("quick");
+  ASSERT_TRUE(quick) << robots.shown();
   EXPECT_EQ(quick->motion.max_tip_speed_mm_s, 1500);
   EXPECT_EQ(quick->motion.max_touch_speed_mm_s, 30);
-  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  const auto mini6 = robots.system("mini6");
   ASSERT_TRUE(mini6);
   EXPECT_EQ(mini6->motion.max_tip_speed_mm_s, 1000);
   EXPECT_EQ(mini6->motion.max_touch_speed_mm_s, 50);
@@ -114,23 +125,21 @@ TEST(RobotMotion, ASystemGivesItsSpeedLimits) {
 // The controller's frame numbers a system's jobs use (its own, else tool 1 and user frame 1),
 // and the names of the cell's functions it gives and their I/O.
 TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
-  Diagnostics diags;
-  Workspace ws(diags, stdlib_search_path());
-  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_frames.weld");
-  const auto framed = robot_system(ws, *ws.robot("framed").decl);
-  ASSERT_TRUE(framed) << render_text(diags, ws.sources());
+  RobotCase robots("ok_frames.weld");
+  const auto framed = robots.system("framed");
+  ASSERT_TRUE(framed) << robots.shown();
   EXPECT_EQ(framed->controller.tool_frame, 3);
   EXPECT_EQ(framed->controller.user_frame, 5);
-  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  const auto mini6 = robots.system("mini6");
   ASSERT_TRUE(mini6);
   EXPECT_EQ(mini6->controller.tool_frame, 1);
   EXPECT_EQ(mini6->controller.user_frame, 1);
   EXPECT_TRUE(mini6->controller.calls.empty()) << "the back-ends' defaults";
-  const auto called = robot_system(ws, *ws.robot("called").decl);
+  const auto called = robots.system("called");
   ASSERT_TRUE(called);
   EXPECT_EQ(called->controller.calls, (std::map<std::string, std::string>{{"arc_on", "arc_start"}, {"touch", "smart_touch"}}));
   EXPECT_TRUE(called->controller.io.empty()) << "the functions know their I/O";
-  const auto wired = robot_system(ws, *ws.robot("wired").decl);
+  const auto wired = robots.system("wired");
   ASSERT_TRUE(wired);
   EXPECT_EQ(wired->controller.io, (std::map<std::string, int>{{"arc_output", 2}, {"touch_input", 6}}));
 }
@@ -138,11 +147,9 @@ TEST(RobotFrames, ASystemGivesItsToolAndUserFrame) {
 // The meshes weldc view draws a system with: where each file is as written, the folder a
 // relative one starts from, and where its vertices go in the link's frame. A model gives none.
 TEST(RobotMeshes, ASystemNamesTheMeshesItIsDrawnWith) {
-  Diagnostics diags;
-  Workspace ws(diags, stdlib_search_path());
-  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_meshes.weld");
-  const auto meshed = robot_system(ws, *ws.robot("meshed").decl);
-  ASSERT_TRUE(meshed) << render_text(diags, ws.sources());
+  RobotCase robots("ok_meshes.weld");
+  const auto meshed = robots.system("meshed");
+  ASSERT_TRUE(meshed) << robots.shown();
   ASSERT_EQ(meshed->meshes.size(), 2u);
   const RobotMesh& link2 = meshed->meshes[0];
   EXPECT_EQ(link2.link, 2);
@@ -156,7 +163,7 @@ TEST(RobotMeshes, ASystemNamesTheMeshesItIsDrawnWith) {
   EXPECT_EQ(base.file, "meshes/base.stl");
   EXPECT_EQ(base.scale, Vec3::Ones()) << "the file in millimetres";
   EXPECT_EQ(frame_from(base.pose).p, Vec3::Zero());
-  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  const auto mini6 = robots.system("mini6");
   ASSERT_TRUE(mini6);
   EXPECT_TRUE(mini6->meshes.empty());
 }
@@ -165,11 +172,9 @@ TEST(RobotMeshes, ASystemNamesTheMeshesItIsDrawnWith) {
 // joints, the ranges and the home given in the controller's values, pulses that count down from
 // a zero pulse; the other joints counted as the model counts them.
 TEST(RobotConvention, IsLoadedAsTheControllerCountsTheJoints) {
-  Diagnostics diags;
-  Workspace ws(diags, stdlib_search_path());
-  ws.load(WELDC_SOURCE_DIR "/tests/cases/robots/ok_convention.weld");
-  const auto system = robot_system(ws, *ws.robot("cart09").decl);
-  ASSERT_TRUE(system) << render_text(diags, ws.sources());
+  RobotCase robots("ok_convention.weld");
+  const auto system = robots.system("cart09");
+  ASSERT_TRUE(system) << robots.shown();
   const RobotModel& robot = system->model;
   const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
   const Joints c = robot.controller.to_controller(q);
@@ -185,7 +190,7 @@ TEST(RobotConvention, IsLoadedAsTheControllerCountsTheJoints) {
   EXPECT_EQ(system->controller.pulses_per_degree[4], -682.67);
   EXPECT_EQ(system->controller.zero_pulse[4], 8192);
   // The model it calibrates counts as its model does.
-  const auto mini6 = robot_system(ws, *ws.robot("mini6").decl);
+  const auto mini6 = robots.system("mini6");
   ASSERT_TRUE(mini6);
   EXPECT_TRUE(mini6->model.controller.identity());
 }

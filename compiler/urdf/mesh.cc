@@ -258,16 +258,10 @@ Part part_of(std::vector<std::vector<Vec3>> pieces) {
   return part;
 }
 
-// The capsule that weighs a trial cut: a quick one, along the direction the points spread along
-// most, of every k-th of them (at most kTrialPoints).
+// A trial cut is weighed by quick capsules: along the direction the points spread along most,
+// of every k-th corner of each side (at most kTrialPoints).
 constexpr size_t kTrialPoints = 500;
-Capsule quick_capsule(const std::vector<Vec3>& points) {
-  const size_t stride = (points.size() + kTrialPoints - 1) / kTrialPoints;
-  std::vector<Vec3> some;
-  some.reserve(kTrialPoints);
-  for (size_t i = 0; i < points.size(); i += stride) some.push_back(points[i]);
-  return capsule_along(some, principal_directions(some).col(0));
-}
+Capsule quick_capsule(const std::vector<Vec3>& some) { return capsule_along(some, principal_directions(some).col(0)); }
 
 // A convex polygon clipped to the side of the plane n.x = c where the sign of (n.x - c) is
 // `side` (Sutherland-Hodgman, one plane), its corners added to `out`; the corners on the plane
@@ -316,55 +310,109 @@ std::optional<std::pair<Part, Part>> cut(const Part& part, const Vec3& n, double
 }
 
 // What a cut of `part` at the plane n.x = c would leave, weighed by the quick capsules of its
-// two parts' corners (in the order cut() gives them), without making the parts: their volume,
-// or nothing where one is empty. `below` and `above` are the corners' room, reused.
-std::optional<double> trial_cut(const Part& part, const Vec3& n, double c, std::vector<Vec3>& below,
-                                std::vector<Vec3>& above) {
-  below.clear();
-  above.clear();
-  bool any_below = false, any_above = false;
+// two parts' corners (in the order cut() gives them), without making the parts: their volume
+// where it is less than `least`, else nothing (as where one part is empty). The corners are
+// walked to count them, then each side's to take every k-th (no side is ever held whole), the
+// side of more corners first: where its capsule alone is `least` or more, the other is not
+// needed. `room` is the walks' memory, reused.
+struct TrialRoom {
+  std::vector<Side> sides;
+  std::vector<Vec3> clipped, some;
+};
+std::optional<double> trial_cut(const Part& part, const Vec3& n, double c, double least, TrialRoom& room) {
+  room.sides.clear();
+  std::array<size_t, 2> count = {0, 0};  // the corners below, above
   for (const auto& piece : part.pieces) {
-    const Side side = side_of(piece, n, c);
-    if (side == Side::kBelow) {
-      below.insert(below.end(), piece.begin(), piece.end());
-      any_below = true;
-    } else if (side == Side::kAbove) {
-      above.insert(above.end(), piece.begin(), piece.end());
-      any_above = true;
+    const Side side = room.sides.emplace_back(side_of(piece, n, c));
+    if (side == Side::kBoth) {
+      for (int s = 0; s < 2; ++s) {
+        room.clipped.clear();
+        clip_into(piece, n, c, s == 0 ? -1 : 1, room.clipped);
+        count[s] += room.clipped.size();
+      }
     } else {
-      clip_into(piece, n, c, -1, below);
-      clip_into(piece, n, c, 1, above);
-      any_below = any_above = true;
+      count[side == Side::kAbove] += piece.size();
     }
   }
-  if (!any_below || !any_above) return std::nullopt;
-  return capsule_volume(quick_capsule(below)) + capsule_volume(quick_capsule(above));
+  if (count[0] == 0 || count[1] == 0) return std::nullopt;
+  // The quick capsule's volume of one side's every k-th corner.
+  auto side_volume = [&](int s) {
+    const size_t stride = (count[s] + kTrialPoints - 1) / kTrialPoints;
+    const Side own = s == 0 ? Side::kBelow : Side::kAbove;
+    size_t at = 0;
+    room.some.clear();
+    auto take = [&](const std::vector<Vec3>& corners) {
+      for (const Vec3& v : corners) {
+        if (at++ % stride == 0) room.some.push_back(v);
+      }
+    };
+    for (size_t i = 0; i < part.pieces.size(); ++i) {
+      if (room.sides[i] == own) {
+        take(part.pieces[i]);
+      } else if (room.sides[i] == Side::kBoth) {
+        room.clipped.clear();
+        clip_into(part.pieces[i], n, c, s == 0 ? -1 : 1, room.clipped);
+        take(room.clipped);
+      }
+    }
+    return capsule_volume(quick_capsule(room.some));
+  };
+  const int first = count[1] > count[0] ? 1 : 0;
+  const double one = side_volume(first);
+  if (!(one < least)) return std::nullopt;
+  const double volume = one + side_volume(1 - first);
+  if (!(volume < least)) return std::nullopt;
+  return volume;
 }
 
-// Where `part` is best cut in two: across one of its principal directions, its capsule's axis
-// or one of the mesh frame's axes (a link's parts are often square to them), at one of fifteen
-// quantiles of its corners: the two capsules of least total volume, if less than its own. The
-// trials are weighed by quick capsules, the cut chosen fitted as every part is.
+// Where `part` is best cut in two: across one of its principal directions (its capsule's axis
+// among them) or one of the mesh frame's axes (a link's parts are often square to them), at one
+// of the sixteenths of its corners along it: the two capsules of least total volume, if less
+// than its own. The trials are weighed by quick capsules, the cut chosen fitted as every part
+// is.
 std::optional<std::pair<Part, Part>> best_cut(const Part& part) {
   if (part.points.size() < 4) return std::nullopt;
   const Mat3 principal = principal_directions(part.points);
-  std::vector<Vec3> directions = {principal.col(0), principal.col(1), principal.col(2),
-                                  Vec3::UnitX(),    Vec3::UnitY(),    Vec3::UnitZ()};
-  if (const Vec3 axis = part.capsule.b - part.capsule.a; axis.norm() > 0) directions.push_back(axis.normalized());
+  // (The capsule's own axis is one of the principal directions: bounding_capsule tries only
+  // those. A frame axis that is one of them, as a box square to the frame has, is tried once.)
+  std::vector<Vec3> directions = {principal.col(0), principal.col(1), principal.col(2)};
+  for (const Vec3 axis : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
+    if (std::none_of(directions.begin(), directions.end(), [&](const Vec3& d) { return std::abs(d.dot(axis)) > 1 - 1e-12; })) {
+      directions.push_back(axis);
+    }
+  }
   double least = capsule_volume(part.capsule);
   std::optional<std::pair<Vec3, double>> plane;
-  std::vector<Vec3> below, above;
+  TrialRoom room;
   std::vector<double> along;
+  along.reserve(part.points.size());
   for (const Vec3& n : directions) {
     along.clear();
     for (const Vec3& p : part.points) along.push_back(n.dot(p));
-    std::sort(along.begin(), along.end());
-    for (int q = 1; q < 16; ++q) {
-      const double c = along[along.size() * q / 16];
-      const std::optional<double> volume = trial_cut(part, n, c, below, above);
-      if (volume && *volume < least) {
+    // The sixteenths of the corners along n: the even ones tried, then the odd ones either side
+    // of the best of them. Each placed as a sort would place it, the ones placed bounding the
+    // rest.
+    auto sixteenth = [&](int q) { return along.begin() + static_cast<std::ptrdiff_t>(along.size() * q / 16); };
+    auto place = [&](int q) {
+      std::nth_element(q == 1 ? along.begin() : sixteenth(q - 1), sixteenth(q), q == 15 ? along.end() : sixteenth(q + 1));
+    };
+    int best = 0;
+    auto trial = [&](int q) {
+      if (const std::optional<double> volume = trial_cut(part, n, *sixteenth(q), least, room)) {
         least = *volume;
-        plane.emplace(n, c);
+        plane.emplace(n, *sixteenth(q));
+        best = q;
+      }
+    };
+    for (int q = 2; q < 16; q += 2) {
+      std::nth_element(q == 2 ? along.begin() : sixteenth(q - 2), sixteenth(q), along.end());
+      trial(q);
+    }
+    if (best != 0) {
+      const int even = best;
+      for (const int q : {even - 1, even + 1}) {
+        place(q);
+        trial(q);
       }
     }
   }
@@ -391,13 +439,13 @@ std::vector<Capsule> bounding_capsules(const std::vector<Triangle>& triangles, i
     Part part;
     std::optional<std::pair<Part, Part>> cut;
   };
-  auto cuttable = [&](Part part) {
+  auto cuttable = [&](Part part, bool may_cut) {
     Cuttable c{std::move(part), {}};
-    if (most > 1) c.cut = best_cut(c.part);
+    if (may_cut) c.cut = best_cut(c.part);
     return c;
   };
   std::vector<Cuttable> parts;
-  parts.push_back(cuttable(part_of(std::move(pieces))));
+  parts.push_back(cuttable(part_of(std::move(pieces)), most > 1));
   // Cut the part whose cut saves the most, while a cut saves a tenth of the whole at least.
   while (static_cast<int>(parts.size()) < most) {
     double total = 0;
@@ -415,8 +463,9 @@ std::vector<Capsule> bounding_capsules(const std::vector<Triangle>& triangles, i
     }
     if (which == parts.size()) break;
     auto [low, high] = std::move(*parts[which].cut);
-    parts[which] = cuttable(std::move(low));
-    parts.insert(parts.begin() + static_cast<std::ptrdiff_t>(which) + 1, cuttable(std::move(high)));
+    const bool more = static_cast<int>(parts.size()) + 1 < most;  // else these two are not cut again
+    parts[which] = cuttable(std::move(low), more);
+    parts.insert(parts.begin() + static_cast<std::ptrdiff_t>(which) + 1, cuttable(std::move(high), more));
   }
   std::vector<Capsule> out;
   for (const Cuttable& p : parts) out.push_back(p.part.capsule);

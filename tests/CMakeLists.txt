@@ -92,3 +92,8 @@ file(GLOB WELDC_STDLIB_PROGRAMS ${PROJECT_SOURCE_DIR}/stdlib/programs/*.weld)
 add_test(NAME LintStdlibOnTheCleanVendorArms
          COMMAND $<TARGET_FILE:weldc> lint ${WELDC_STDLIB_PROGRAMS} --robots fanuc_m10ia,kuka_kr5_arc,abb_irb1600
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The reliability rounds' attacks, each as it was made (tests/faults/faults_test.cc).
+weldc_test(faults_test faults/faults_test.cc)
+target_link_libraries(faults_test PRIVATE weldc_driver)
+target_compile_definitions(faults_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -90,7 +90,7 @@ void finish_block(Run& run, BlockWork& bw, FolderCommitter* committer) {
   if (!bw.unchanged) {
     if (run.incremental) compile_stale_reuses(bw, run.targets, *run.incremental, folder, read, run.keep_jobs);
     for (Work& w : bw.work) refuse_names_too_long(w, run.limits, options.out_dir, bw.block->name.text);
-    BlockFolder files = block_files(*bw.block, bw.work);
+    BlockFolder files = block_files(*bw.block, bw.work, run.limits);
     if (run.incremental) add_cache_file(files, bw.work);
     commit_block(bw, std::move(files), run.disk, options.out_dir, *committer, run.incremental.has_value());
   }
@@ -206,7 +206,12 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
     });
   }
   std::vector<int> given;
-  for (const std::string& path : paths) given.push_back(ws.load(path));
+  for (const std::string& path : paths) {
+    // A file named twice (`B21P.weld *.weld`, or two spellings of one path) is one manifest:
+    // the workspace knows a file by its real path.
+    const int source = ws.load(path);
+    if (source < 0 || std::find(given.begin(), given.end(), source) == given.end()) given.push_back(source);
+  }
   if (std::find(given.begin(), given.end(), -1) != given.end()) return report(run, out, err), 1;
   Resources resources(ws, given, options);
   const Manifests manifests = check_manifests(ws, diags, given, resources, options.common.strict);

@@ -8,6 +8,7 @@
 #include <xxhash.h>
 
 #include "compiler/build/json_text.h"
+#include "compiler/front/json_read.h"
 
 namespace weldc {
 
@@ -17,6 +18,10 @@ namespace {
 
 // Bumped whenever a record's layout changes: an older file is then not read at all.
 constexpr int kCacheFormat = 3;
+
+// How deep weldc's own files nest (a record's job files and its messages are the deepest, at 8): a file
+// nested deeper is not one of them.
+constexpr int kMaxFileDepth = 16;
 
 // 32 hexadecimal digits, high half first: a hash of each file written, so by hand rather than
 // through a format string parsed each time.
@@ -94,7 +99,7 @@ std::optional<Json> place(Span span, const ast::BlockSection& section, const Wor
     return Json{{"in", "section"}, {"begin", span.begin - section.span.begin}, {"end", span.end - section.span.begin}};
   }
   if (is_manifest(manifests, span.file)) return std::nullopt;
-  return Json{{"in", ws.sources().file(span.file).path()}, {"begin", span.begin}, {"end", span.end}};
+  return Json{{"in", ws.real_path(span.file)}, {"begin", span.begin}, {"end", span.end}};
 }
 
 std::optional<Span> found_again(const Json& place, const ast::BlockSection& section, const Workspace& ws) {
@@ -108,7 +113,7 @@ std::optional<Span> found_again(const Json& place, const ast::BlockSection& sect
   }
   for (int s = 0; s < ws.sources().size(); ++s) {
     const SourceFile& file = ws.sources().file(s);
-    if (file.path() == in && end <= file.text().size()) return Span{s, begin, end};
+    if (end <= file.text().size() && ws.real_path(s) == in) return Span{s, begin, end};
   }
   return std::nullopt;
 }
@@ -162,7 +167,7 @@ std::optional<SectionKeys> SectionKeys::make(const Workspace& ws, const std::vec
   h.add(options);
   for (int s = 0; s < ws.sources().size(); ++s) {
     const SourceFile& file = ws.sources().file(s);
-    h.add(file.path());
+    h.add(ws.real_path(s));
     const ast::File* parsed = ws.file(s);
     if (!is_manifest(manifests, s) || parsed == nullptr) {
       h.add(file.text());
@@ -295,7 +300,10 @@ std::string cache_file(const std::vector<std::string>& records, const std::map<s
 }
 
 std::optional<OldBuild> read_cache_file(const std::string& text) {
-  Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  std::string ignored;  // a file that is not one is no cache: the block is compiled
+  std::optional<Json> read = read_json<Json>(text, kMaxFileDepth, &ignored);
+  if (!read) return std::nullopt;
+  Json& file = *read;
   if (!file.is_object() || !file.contains("format") || file["format"] != kCacheFormat || !file.contains("sections") ||
       !file["sections"].is_array() || !file.contains("block_files") || !file["block_files"].is_object()) {
     return std::nullopt;
@@ -422,7 +430,10 @@ std::string block_list_file(const BlockList& list) {
 }
 
 std::optional<BlockList> read_block_list(const std::string& text) {
-  const Json file = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  std::string ignored;
+  const std::optional<Json> read = read_json<Json>(text, kMaxFileDepth, &ignored);
+  if (!read) return std::nullopt;
+  const Json& file = *read;
   if (!file.is_object() || file.value("format", Json()) != kCacheFormat || !file.value("run", Json()).is_string() ||
       !file.value("blocks", Json()).is_array()) {
     return std::nullopt;

@@ -206,7 +206,7 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
 }
 
 
-BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
+BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const NameLimits& limits) {
   BlockFolder folder;
   std::map<std::string, std::string>& files = folder.files;
   std::vector<std::string> robot_order;
@@ -228,8 +228,10 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work) {
   std::string longest_robot;
   for (const std::string& robot : robot_order) {
     const RobotSummary summary = robot_summary(robot, block, by_robot[robot]);
-    files[file_stem(robot) + "/summary.txt"] = summary.text;
-    folder.own.push_back(file_stem(robot) + "/summary.txt");
+    if (file_stem(robot).size() <= limits.name) {
+      files[file_stem(robot) + "/summary.txt"] = summary.text;
+      folder.own.push_back(file_stem(robot) + "/summary.txt");
+    }
     block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", robot, summary.compiled, summary.refused,
                               duration(summary.cycle), duration(summary.arc));
     if (summary.cycle > longest) longest = summary.cycle, longest_robot = robot;

@@ -11,6 +11,7 @@
 
 #include "compiler/backends/backend.h"
 #include "compiler/build/build_cache.h"
+#include "compiler/build/names.h"
 #include "compiler/build/work.h"
 #include "compiler/lower/job.h"
 
@@ -31,7 +32,9 @@ struct BlockFolder {
 // The files of one block: the jobs, index.json, a summary per robot system, and the block's
 // summary: every robot system's total and the block's welding time. The sections' job files
 // are moved out of their outputs, which nothing reads after: a block's jobs are megabytes.
-BlockFolder block_files(const ast::Block& block, std::vector<Work>& work);
+// A robot system whose folder's name is longer than `limits` allow (its sections refused by
+// refuse_names_too_long) has no folder: the block's summary counts its refusals.
+BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const NameLimits& limits);
 
 // The page of a block's sections as far as each got (--view).
 std::string block_view(const ast::Block& block, const std::vector<Work>& work);

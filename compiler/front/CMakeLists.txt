@@ -22,6 +22,7 @@ target_link_libraries(weldc_front PUBLIC weldc_grammar fmt::fmt nlohmann_json::n
 weldc_test(front_test
   diagnostics_test.cc
   format_test.cc
+  json_read_test.cc
   workspace_test.cc
   parse_test.cc
   units_test.cc

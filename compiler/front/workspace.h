@@ -60,6 +60,9 @@ class Workspace {
   int load_stdlib(const std::string& name, Span from = {});
 
   const SourceManager& sources() const { return sources_; }
+  // Where a source is on disk, however the run spelled its path (a link, `..`, relative or
+  // absolute followed): what an incremental build keys a file by.
+  std::string real_path(int source) const { return reader_->identity(sources_.file(source).path()).string(); }
   Diagnostics& diagnostics() { return diags_; }
   // The files that could not be read or parsed: what they declare and import is unknown, so
   // a name they might have declared is not reported missing (the file's own error is).

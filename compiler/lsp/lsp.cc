@@ -11,6 +11,7 @@
 #include "compiler/lsp/names.h"
 #include "compiler/front/file_reader.h"
 #include "compiler/front/format.h"
+#include "compiler/front/json_read.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 #include "compiler/sema/check.h"
@@ -485,12 +486,13 @@ int run_lsp(std::istream& in, std::ostream& out, const std::vector<fs::path>& st
     std::string body(*length, '\0');
     in.read(body.data(), static_cast<std::streamsize>(*length));
     if (static_cast<size_t>(in.gcount()) != *length) return server.exit_code();  // cut off
-    Json message = Json::parse(body, nullptr, false);
-    if (message.is_discarded()) {
-      server.reply_error(Json(nullptr), kParseError, "the message is not JSON");
+    std::string why;
+    std::optional<Json> message = read_json<Json>(body, kMaxLspMessageDepth, &why);
+    if (!message) {
+      server.reply_error(Json(nullptr), kParseError, "the message is not read: " + why);
       continue;
     }
-    if (!server.handle(message)) return server.exit_code();
+    if (!server.handle(*message)) return server.exit_code();
   }
 }
 

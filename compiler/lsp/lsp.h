@@ -12,6 +12,9 @@ namespace weldc {
 
 // The largest message weldc lsp reads; a larger one is skipped, with an error reply.
 inline constexpr size_t kMaxLspMessage = 64u << 20;
+// How deep a message may nest: an editor's deepest (its capabilities in `initialize`) are some
+// ten; deeper is refused unread.
+inline constexpr int kMaxLspMessageDepth = 64;
 
 // Serves one client on `in`/`out` until `exit` or the end of `in`. Exit code 0 after a
 // `shutdown` request, 1 otherwise (as the protocol says). `stdlib` is where the standard

@@ -16,10 +16,10 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // A scripted client: the messages it sends, framed as the protocol frames them.
-std::string framed(const Json& message) {
-  const std::string body = message.dump();
+std::string framed_text(const std::string& body) {
   return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
 }
+std::string framed(const Json& message) { return framed_text(message.dump()); }
 Json request(int id, const std::string& method, Json params = Json::object()) {
   return Json{{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", std::move(params)}};
 }
@@ -146,7 +146,7 @@ TEST(Lsp, BadInputIsAnsweredAndTheServerGoesOn) {
   ASSERT_EQ(s.replies.size(), 7u);
   EXPECT_EQ(s.replies[0]["error"]["code"], -32002);
   EXPECT_EQ(s.replies[0]["id"], 1);
-  EXPECT_EQ(s.replies[1]["error"], Json::parse(R"({"code": -32700, "message": "the message is not JSON"})"));
+  EXPECT_EQ(s.replies[1]["error"], Json::parse(R"({"code": -32700, "message": "the message is not read: not JSON"})"));
   EXPECT_EQ(s.replies[2]["error"],
             Json::parse(R"({"code": -32700, "message": "a message without a valid Content-Length header"})"));
   EXPECT_EQ(s.replies[3]["error"]["code"], -32600);
@@ -155,6 +155,21 @@ TEST(Lsp, BadInputIsAnsweredAndTheServerGoesOn) {
   EXPECT_EQ(s.replies[5]["error"], Json::parse(R"({"code": -32601, "message": "weldc lsp does not do 'textDocument/rename'"})"));
   EXPECT_EQ(s.replies[6]["id"], 4);
   EXPECT_EQ(s.replies[6]["error"]["code"], -32602) << "a didOpen without its document";
+}
+
+// A message nested 150 000 deep (300 KB) before `initialize`: refused unread, and the
+// server goes on (it used to die in nlohmann's recursive copy of the value).
+TEST(Lsp, AMessageNestedTooDeepIsRefusedAndTheServerGoesOn) {
+  const std::string deep = "{\"jsonrpc\":\"2.0\",\"id\":1,\"method\":\"initialize\",\"params\":" +
+                           std::string(150000, '[') + std::string(150000, ']') + "}";
+  const Session s = serve(framed_text(deep) + framed(request(2, "initialize")) + framed(request(3, "shutdown")) +
+                          framed(notification("exit")));
+  EXPECT_EQ(s.code, 0);
+  ASSERT_EQ(s.replies.size(), 3u);
+  EXPECT_EQ(s.replies[0]["error"],
+            Json::parse(R"({"code": -32700, "message": "the message is not read: nested more than 64 deep"})"));
+  EXPECT_EQ(s.replies[1]["id"], 2);
+  EXPECT_TRUE(s.replies[1].contains("result"));
 }
 
 // Hover and go to definition on the standard program of the vertical fillet, opened as an

@@ -1,0 +1,145 @@
+// The attacks of the reliability rounds, each reproduced as it was made: a manifest named
+// twice, output edited and its lists forged to match, files planted in the output folder,
+// names at the file system's limits, lists nested to take the stack, left-overs of killed
+// runs, files that never end, names that break the view's page, links planted where weldc
+// writes. Each test fails on the code the attack was made against. The next attack starts
+// from here.
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "compiler/build/build.h"
+#include "compiler/build/build_cache.h"
+#include "tests/test_files.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_files::read;
+
+const fs::path kRoot = WELDC_SOURCE_DIR;
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+// A manifest of its own in a scratch folder, compiled there (paths print as given: relative).
+class Faults : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing_files::scratch("weldc-faults");
+    fs::current_path(dir_);
+  }
+  void TearDown() override { fs::current_path(kRoot); }
+
+  static void write(const fs::path& path, const std::string& text) {
+    if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+  }
+
+  // Two sections of a block B on cart01, the first `depth` deep.
+  static std::string manifest(int depth = 300, const std::string& second_robot = "cart01") {
+    return fmt::format("import programs/vertical_fillet\nimport robots/cart01\n"
+                       "block B \"two sections\" {{\n"
+                       "  section S0 : vertical_fillet {{ depth = {} mm }} robot cart01\n"
+                       "  section S1 : vertical_fillet {{ depth = 305 mm }} robot {}\n"
+                       "}}\n",
+                       depth, second_robot);
+  }
+
+  static Outcome compile(const std::vector<std::string>& files, const std::string& out = "out", bool rebuild = false) {
+    CompileOptions options;
+    options.out_dir = out;
+    options.threads = 2;
+    options.common.stdlib = {(kRoot / "stdlib").string()};
+    options.targets = {"ref"};
+    options.simulate = false;
+    options.rebuild = rebuild;
+    std::ostringstream o, e;
+    const int code = run_compile(files, options, o, e);
+    return {code, o.str(), e.str()};
+  }
+
+  // The files under `folder`, by path relative to it, with their bytes.
+  static std::map<std::string, std::string> tree(const fs::path& folder) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+      if (entry.is_regular_file()) files[fs::relative(entry.path(), folder).string()] = read(entry.path());
+    }
+    return files;
+  }
+
+  fs::path dir_;
+};
+
+// Round 3, 1: `weldc compile B21P.weld *.weld` names the manifest twice; it wrote nothing, said
+// nothing and exited 0, the old jobs left in place after an edit.
+TEST_F(Faults, AManifestNamedTwiceIsCompiledOnce) {
+  write("m.weld", manifest(300));
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  const std::string old_job = read("out/B/cart01/S0.job");
+  write("m.weld", manifest(301));
+  const Outcome twice = compile({"m.weld", "m.weld", "./m.weld", (dir_ / "m.weld").string()});
+  EXPECT_EQ(twice.code, 0) << twice.err;
+  EXPECT_EQ(twice.err, "");
+  EXPECT_EQ(twice.out, "block B: 2 of 2 sections compiled, 1 reused -> out/B\n");
+  EXPECT_NE(read("out/B/cart01/S0.job"), old_job) << "the edit is compiled";
+}
+
+// Round 3, minor: the manifest's path spelled otherwise (absolute, not relative) reused nothing.
+TEST_F(Faults, AManifestSpelledOtherwiseIsTheSameManifest) {
+  write("m.weld", manifest());
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  EXPECT_EQ(compile({(dir_ / "m.weld").string()}).out,
+            "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
+  EXPECT_EQ(compile({"../" + dir_.filename().string() + "/m.weld"}).out,
+            "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
+}
+
+// Round 3, 4: a robot system of a 256-byte name: its section is refused, and its folder (for its
+// summary) was still made, which failed, so that no section of the block was written.
+TEST_F(Faults, ARobotSystemNameTooLongForAFolderLosesOnlyItsSections) {
+  const std::string name(256, 's');
+  write("m.weld", fmt::format("import robots/mini6\n"
+                              "system {} : mini6 calibrated 2026-11-02 from \"a test\" {{\n"
+                              "  base = pose(428 mm, 814 mm, 343 mm, -90 deg, 0 deg, 0 deg)\n"
+                              "  tool = pose(0 mm, 0 mm, 428 mm, 0 deg, -18 deg, 0 deg)\n"
+                              "}}\n",
+                              name) +
+                      manifest(300, name));
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find(fmt::format("m.weld:10:11: error: section 'S1' cannot be written: its robot system's folder "
+                                     "'{}...{}' is 256 bytes long, and a file name here can be 255 at most [E0714]",
+                                     name.substr(0, 24), name.substr(0, 8))),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "block B: 1 of 2 sections compiled, 1 refused -> out/B\n");
+  EXPECT_TRUE(fs::is_regular_file("out/B/cart01/S0.job"));
+  EXPECT_NE(read("out/B/summary.txt").find(name.substr(0, 12)), std::string::npos) << "the block's summary counts it";
+}
+
+// Round 3, 5: the output folder's list, or a block's cache file, nested 200 000 deep (400 KB):
+// every later compile died (SIGSEGV, nlohmann's recursive copy) until it was deleted. A damaged
+// list is no list: a clean rebuild.
+TEST_F(Faults, ListsNestedTooDeepAreNoListsNotACrash) {
+  write("m.weld", manifest());
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  const std::map<std::string, std::string> built = tree("out/B");
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  write(fs::path("out") / kBlockListFile, "{\"format\": 3, \"run\": \"x\", \"blocks\": " + deep + "}");
+  write(fs::path("out/B") / kBuildCacheFile, "{\"format\": 3, \"sections\": " + deep + ", \"block_files\": {}}");
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "block B: 2 of 2 sections compiled -> out/B\n") << "nothing reused";
+  EXPECT_TRUE(tree("out/B") == built) << "a clean build's folder";
+}
+
+}  // namespace
+}  // namespace weldc

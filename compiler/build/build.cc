@@ -86,7 +86,7 @@ void finish_block(Run& run, BlockWork& bw, FolderCommitter* committer) {
   const std::string folder = file_stem(bw.block->name.text);
   const std::filesystem::path block_dir = std::filesystem::path(options.out_dir) / folder;
   const ReadOld read = [&](const std::string& relative) { return run.disk.read_file(block_dir / relative); };
-  if (run.incremental) bw.unchanged = folder_unchanged(bw, read);
+  if (run.incremental) bw.unchanged = folder_unchanged(bw, read, run.disk, block_dir);
   if (!bw.unchanged) {
     if (run.incremental) compile_stale_reuses(bw, run.targets, *run.incremental, folder, read, run.keep_jobs);
     for (Work& w : bw.work) refuse_names_too_long(w, run.limits, options.out_dir, bw.block->name.text);
@@ -95,7 +95,10 @@ void finish_block(Run& run, BlockWork& bw, FolderCommitter* committer) {
     commit_block(bw, std::move(files), run.disk, options.out_dir, *committer, run.incremental.has_value());
   }
   bw.old.reset();
-  if (bw.unchanged) bw.written = true;
+  if (bw.unchanged) {
+    bw.written = true;
+    clear_leftovers(run.disk, options.out_dir, folder, &bw.output_notes);
+  }
   for (Work& w : bw.work) {
     if (w.output) ++bw.compiled;
   }
@@ -126,18 +129,25 @@ void build_blocks(Run& run, std::vector<BlockWork>& blocks, Resources& resources
       err.flush();
     };
   }
+  // A block passed over is as it was, but for what a killed run left beside it.
+  auto pass_over = [&](BlockWork& bw) {
+    clear_leftovers(run.disk, run.options.out_dir, file_stem(bw.name()), &bw.output_notes);
+  };
   auto prepare = [&](BlockWork& bw) { prepare_block(bw, resources, resolving, run.options, incremental, run.disk); };
   const auto to_compile = static_cast<size_t>(std::count_if(blocks.begin(), blocks.end(), [](const BlockWork& bw) { return !bw.skipped; }));
   if (to_compile >= static_cast<size_t>(run.threads)) {
     parallel_for(blocks.size(), run.threads, [&](size_t b) {
-      if (blocks[b].skipped) return;
+      if (blocks[b].skipped) return pass_over(blocks[b]);
       prepare(blocks[b]);
       for (Work& w : blocks[b].work) compile(blocks[b], w);
       finish_block(run, blocks[b], committer ? &*committer : nullptr);
     }, progress);
   } else {
     for (BlockWork& bw : blocks) {
-      if (bw.skipped) continue;
+      if (bw.skipped) {
+        pass_over(bw);
+        continue;
+      }
       prepare(bw);
       parallel_for(bw.work.size(), run.threads, [&](size_t i) { compile(bw, bw.work[i]); }, progress);
       finish_block(run, bw, committer ? &*committer : nullptr);
@@ -164,7 +174,7 @@ int summarise(Run& run, const std::vector<BlockWork>& blocks, std::ostream& out,
       summary += simulation_text(bw.report);
       continue;
     }
-    for (const std::string& w : bw.output_notes.warnings) run.diags.warning(DiagId::W0709, bw.block->name.span, w);
+    for (const std::string& w : bw.output_notes.warnings) run.diags.warning(DiagId::W0709, bw.place(), w);
     if (!bw.written) {
       run.diags.error(DiagId::E0709, bw.block->name.span, fmt::format("block '{}' not written: {}", name, bw.error))
           .notes.push_back("its output folder is as it was before this run");

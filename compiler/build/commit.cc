@@ -13,15 +13,30 @@
 
 namespace weldc {
 
-bool folder_unchanged(BlockWork& bw, const ReadOld& read) {
+bool folder_unchanged(BlockWork& bw, const ReadOld& read, Disk& disk, const std::filesystem::path& block_dir) {
   std::vector<std::string> order;
   bool all_reused = bw.old.has_value();
+  // What the folder is to hold, and nothing else: a file added to it (an old job, a folder of
+  // a robot system no longer in the block) has it written again.
+  std::set<std::string> expected = {kBuildCacheFile};
   for (const Work& w : bw.work) {
     order.push_back(w.section->id.text);
     all_reused = all_reused && w.reused;
     bw.reused += w.reused ? 1 : 0;
+    if (!w.reused) continue;
+    const std::string robot = file_stem(w.section->robot.text);
+    expected.insert(robot + "/");
+    for (const SectionOutput::Target& t : w.output->targets) {
+      for (const OutputFile& f : t.files) expected.insert(robot + "/" + f.name);
+    }
   }
-  return all_reused && order == bw.old->order && block_files_intact(*bw.old, read);
+  if (!all_reused || order != bw.old->order || !block_files_intact(*bw.old, read)) return false;
+  for (const auto& [name, hash] : bw.old->block_files.items()) {
+    expected.insert(name);
+    if (const size_t slash = name.rfind('/'); slash != std::string::npos) expected.insert(name.substr(0, slash + 1));
+  }
+  const std::optional<std::vector<std::string>> listed = disk.list_folder(block_dir);
+  return listed && std::set<std::string>(listed->begin(), listed->end()) == expected;
 }
 
 void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string& out_dir, const std::string& block) {

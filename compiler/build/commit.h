@@ -14,10 +14,10 @@
 
 namespace weldc {
 
-// Whether the block's folder is already what this run would write: every section reused, in
-// the same order, and the block's own files as the old build wrote them. Counts the reused
-// sections into `bw.reused`.
-bool folder_unchanged(BlockWork& bw, const ReadOld& read);
+// Whether the block's folder `block_dir` is already what this run would write: every section
+// reused, in the same order, the block's own files as the old build wrote them, and no other
+// file or folder in it. Counts the reused sections into `bw.reused`.
+bool folder_unchanged(BlockWork& bw, const ReadOld& read, Disk& disk, const std::filesystem::path& block_dir);
 
 // Where a section's files are written: its robot system's folder and each file's name must
 // fit the file system, or the block's write fails as a whole; so the section is refused (E0714).

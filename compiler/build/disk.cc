@@ -81,8 +81,10 @@ std::optional<std::string> RealDisk::read_file(const fs::path& path) {
 namespace {
 
 // Adds to `entries` one for each thing in the open folder `fd` (closed here) and, within each
-// folder in it, for each of its own: one stat a thing, by its name in its folder.
-bool describe_entries(int fd, const std::string& prefix, std::vector<std::string>& entries) {
+// folder in it, for each of its own: one stat a thing, by its name in its folder. With
+// `numbers`, each entry is its path, a NUL and its stat's numbers; without, its path alone (a
+// folder's with a '/').
+bool describe_entries(int fd, const std::string& prefix, std::vector<std::string>& entries, bool numbers = true) {
   DIR* dir = ::fdopendir(fd);
   if (dir == nullptr) {
     ::close(fd);
@@ -98,16 +100,20 @@ bool describe_entries(int fd, const std::string& prefix, std::vector<std::string
       break;
     }
     const std::string path = prefix + e->d_name;
-    // The name, a NUL (no name holds one), then the numbers as they are: compared, not read.
-    const int64_t numbers[] = {st.st_mode,        st.st_size,         static_cast<int64_t>(st.st_ino),
-                               st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec,
-                               st.st_ctim.tv_nsec};
     std::string& entry = entries.emplace_back(path);
-    entry += '\0';
-    entry.append(reinterpret_cast<const char*>(numbers), sizeof numbers);
+    if (numbers) {
+      // The name, a NUL (no name holds one), then the numbers as they are: compared, not read.
+      const int64_t stat_numbers[] = {st.st_mode,        st.st_size,         static_cast<int64_t>(st.st_ino),
+                                      st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec,
+                                      st.st_ctim.tv_nsec};
+      entry += '\0';
+      entry.append(reinterpret_cast<const char*>(stat_numbers), sizeof stat_numbers);
+    } else if (S_ISDIR(st.st_mode)) {
+      entry += '/';
+    }
     if (S_ISDIR(st.st_mode)) {
       const int sub = ::openat(::dirfd(dir), e->d_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-      if (sub < 0 || !describe_entries(sub, path + "/", entries)) {
+      if (sub < 0 || !describe_entries(sub, path + "/", entries, numbers)) {
         ok = false;
         break;
       }
@@ -127,6 +133,14 @@ std::optional<std::string> RealDisk::describe_folder(const fs::path& dir) {
   std::string description;
   for (const std::string& e : entries) description += e;  // each of a known length after its NUL
   return description;
+}
+
+std::optional<std::vector<std::string>> RealDisk::list_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  std::vector<std::string> entries;
+  if (fd < 0 || !describe_entries(fd, "", entries, /*numbers=*/false)) return std::nullopt;
+  std::sort(entries.begin(), entries.end());
+  return entries;
 }
 
 namespace {

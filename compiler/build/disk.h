@@ -25,6 +25,9 @@ class Disk {
   // descriptions, one taken after weldc wrote the folder, mean that nothing in it was written,
   // added, removed or renamed meanwhile: the change time is the kernel's, which no tool sets back.
   virtual std::optional<std::string> describe_folder(const std::filesystem::path& dir) = 0;
+  // Every file and folder in `dir`, at any depth, by its path relative to `dir` (a folder's with
+  // a '/' after it), in byte order; links not followed. None if it cannot be listed.
+  virtual std::optional<std::vector<std::string>> list_folder(const std::filesystem::path& dir) = 0;
   // Makes what was written durable, as far as the disk keeps its word: `sync` a file or a
   // folder's entries (fsync), `sync_file_system` everything written to the file system that
   // holds `path` (syncfs), one call for all of a block's files.
@@ -59,6 +62,7 @@ class RealDisk : public Disk {
   bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) override;
   std::optional<std::string> read_file(const std::filesystem::path& path) override;
   std::optional<std::string> describe_folder(const std::filesystem::path& dir) override;
+  std::optional<std::vector<std::string>> list_folder(const std::filesystem::path& dir) override;
   bool sync(const std::filesystem::path& path, std::string* error) override;
   bool sync_file_system(const std::filesystem::path& path, std::string* error) override;
   bool rename(const std::filesystem::path& from, const std::filesystem::path& to, std::string* error) override;
@@ -79,6 +83,7 @@ class DiscardingDisk : public Disk {
   bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
   std::optional<std::string> read_file(const std::filesystem::path&) override { return std::nullopt; }
   std::optional<std::string> describe_folder(const std::filesystem::path&) override { return std::nullopt; }
+  std::optional<std::vector<std::string>> list_folder(const std::filesystem::path&) override { return std::nullopt; }
   bool sync(const std::filesystem::path&, std::string*) override { return true; }
   bool sync_file_system(const std::filesystem::path&, std::string*) override { return true; }
   bool rename(const std::filesystem::path&, const std::filesystem::path&, std::string*) override { return true; }

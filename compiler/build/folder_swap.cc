@@ -14,6 +14,18 @@ std::string staged_folder_name(const std::string& folder, int n) {
   return n == 0 ? "." + folder + ".new" : fmt::format(".{}.new-{}", folder, n);
 }
 
+void clear_leftovers(Disk& disk, const fs::path& parent, const std::string& folder, ReplaceNotes* notes) {
+  // One that cannot be removed now is said, and skipped: it must not stop every later run.
+  auto clear = [&](const fs::path& leftover) {
+    if (!disk.exists(leftover)) return;
+    std::string why;
+    if (disk.remove_all(leftover, &why)) return;
+    notes->warnings.push_back(fmt::format("{}; it is left from an earlier run: remove it by hand", why));
+  };
+  clear(parent / ("." + folder + ".old"));
+  for (int n = 0; n < kStagedFolders; ++n) clear(parent / staged_folder_name(folder, n));
+}
+
 std::optional<StagedFolder> stage_folder(Disk& disk, const fs::path& parent, const std::string& folder,
                                         const std::map<std::string, std::string>& files, std::string* error,
                                         ReplaceNotes* notes, const std::set<std::string>& unchanged) {
@@ -28,20 +40,11 @@ std::optional<StagedFolder> stage_folder(Disk& disk, const fs::path& parent, con
                                           "while swapping it: it is put back before being replaced",
                                           target.string(), previous.string()));
   }
-  // Left-overs of runs that were killed, or whose old folder could not be removed. One that
-  // cannot be removed now is said, and skipped: it must not stop every later run.
-  auto clear = [&](const fs::path& leftover) {
-    if (!disk.exists(leftover)) return true;
-    std::string why;
-    if (disk.remove_all(leftover, &why)) return true;
-    notes->warnings.push_back(fmt::format("{}; it is left from an earlier run: remove it by hand", why));
-    return false;
-  };
-  clear(previous);
+  clear_leftovers(disk, parent, folder, notes);
   fs::path staged;
   for (int n = 0; n < kStagedFolders && staged.empty(); ++n) {
     const fs::path name = parent / staged_folder_name(folder, n);
-    if (clear(name)) staged = name;
+    if (!disk.exists(name)) staged = name;
   }
   if (staged.empty()) {
     *error = fmt::format("ten hidden folders '.{}.new*' left from earlier runs cannot be removed", folder);

@@ -48,6 +48,12 @@ bool replace_folder(Disk& disk, const std::filesystem::path& parent, const std::
                     const std::map<std::string, std::string>& files, std::string* error, ReplaceNotes* notes,
                     const std::set<std::string>& unchanged = {});
 
+// Removes what runs that were killed, or whose old folder could not be removed, left beside
+// `parent/folder`: its hidden `.folder.old` and `.folder.new*`. Where `parent/folder` itself
+// is missing, call stage_folder instead: a `.folder.old` may then be its only output. One that
+// cannot be removed is said in `notes`.
+void clear_leftovers(Disk& disk, const std::filesystem::path& parent, const std::string& folder, ReplaceNotes* notes);
+
 // A block's new folder written under its hidden name: not yet durable, not yet in place.
 struct StagedFolder {
   std::filesystem::path parent;

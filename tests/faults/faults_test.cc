@@ -141,5 +141,46 @@ TEST_F(Faults, ListsNestedTooDeepAreNoListsNotACrash) {
   EXPECT_TRUE(tree("out/B") == built) << "a clean build's folder";
 }
 
+// Round 3, 3: files added to a block's folder (an old job of cart01, a whole cart09/) survived
+// the next compile, "its folder unchanged", though docs/compile.md says they are removed.
+TEST_F(Faults, FilesAddedToABlockFolderAreRemoved) {
+  write("m.weld", manifest());
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  const std::map<std::string, std::string> built = tree("out/B");
+  write("out/B/cart01/S45FG_old.job", "001 MOVJ T00\n");
+  write("out/B/cart09/S1.job", "001 MOVJ T00\n");
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "block B: 2 of 2 sections compiled, 2 reused -> out/B\n") << "written again, not unchanged";
+  EXPECT_FALSE(fs::exists("out/B/cart01/S45FG_old.job"));
+  EXPECT_FALSE(fs::exists("out/B/cart09"));
+  EXPECT_TRUE(tree("out/B") == built) << "a clean build's folder";
+  // An empty folder added is as foreign as a file.
+  fs::create_directories("out/B/cart09");
+  EXPECT_EQ(compile({"m.weld"}).out, "block B: 2 of 2 sections compiled, 2 reused -> out/B\n");
+  EXPECT_FALSE(fs::exists("out/B/cart09"));
+  EXPECT_EQ(compile({"m.weld"}).out, "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
+}
+
+// Round 3, 6: a `.B.new` left by a run killed while it synced (13 MB of old jobs) stayed as long
+// as the block did not change; docs/compile.md says the next run removes it. So it does,
+// whether the block is compiled, found unchanged, or passed over unread.
+TEST_F(Faults, WhatAKilledRunLeftBesideABlockIsRemovedByTheNextRun) {
+  write("m.weld", manifest());
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  for (const char* leftover : {"out/.B.new/cart01/S0.job", "out/.B.new-3/cart01/S0.job", "out/.B.old/index.json"}) {
+    write(leftover, "old\n");
+  }
+  const Outcome passed_over = compile({"m.weld"});
+  EXPECT_EQ(passed_over.out, "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
+  EXPECT_EQ(passed_over.err, "");
+  for (const char* leftover : {"out/.B.new", "out/.B.new-3", "out/.B.old"}) EXPECT_FALSE(fs::exists(leftover)) << leftover;
+  // Found unchanged (the list gone, so the block is read and its sections reused).
+  write("out/.B.new/index.json", "old\n");
+  fs::remove(fs::path("out") / kBlockListFile);
+  EXPECT_EQ(compile({"m.weld"}).out, "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
+  EXPECT_FALSE(fs::exists("out/.B.new"));
+}
+
 }  // namespace
 }  // namespace weldc

@@ -23,7 +23,7 @@ bool folder_unchanged(BlockWork& bw, const ReadOld& read, Disk& disk, const std:
     order.push_back(w.section->id.text);
     all_reused = all_reused && w.reused;
     bw.reused += w.reused ? 1 : 0;
-    if (!w.reused) continue;
+    if (!w.reused || !w.output) continue;  // a refused section writes nothing
     const std::string robot = file_stem(w.section->robot.text);
     expected.insert(robot + "/");
     for (const SectionOutput::Target& t : w.output->targets) {

@@ -1185,12 +1185,13 @@ TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
   project.write("../inc/SMALL/.weldc-cache.json", "{\"format\": 1, \"sections\": [{\"section\": \"S45FG\"}]}");
   expect_as_clean(0, "a damaged cache file", {"ref", "tp"});
   // A cache file that names a path for a job file: weldc writes only where a clean build would.
+  // (The edit breaks the file's seal, so nothing of it is read at all.)
   std::string cache = read(out / "inc/SMALL/.weldc-cache.json");
   const std::string name = "\"name\":\"S45FGF.job\"";
   ASSERT_NE(cache.find(name), std::string::npos);
   project.write("../inc/SMALL/.weldc-cache.json", cache.replace(cache.find(name), name.size(), "\"name\":\"../../escape.job\""));
   fs::copy_file(out / "inc/SMALL/cart01/S45FGF.job", out / "inc/escape.job");
-  expect_as_clean(13, "a cache file naming a path", {"ref", "tp"});
+  expect_as_clean(0, "a cache file naming a path", {"ref", "tp"});
 }
 
 // A reused section says again what its compile said, where it now is; the summary of a

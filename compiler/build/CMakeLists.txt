@@ -15,6 +15,7 @@ add_library(weldc_build
   readback.cc
   remember.cc
   resources.cc
+  seal.cc
   view.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc
 )
@@ -40,5 +41,6 @@ weldc_test(build_test
   names_test.cc
   folder_swap_test.cc
   readback_test.cc
+  seal_test.cc
 )
 target_link_libraries(build_test PRIVATE weldc_build weldc_runtime_testdata nlohmann_json::nlohmann_json)

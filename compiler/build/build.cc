@@ -91,7 +91,7 @@ void finish_block(Run& run, BlockWork& bw, FolderCommitter* committer) {
     if (run.incremental) compile_stale_reuses(bw, run.targets, *run.incremental, folder, read, run.keep_jobs);
     for (Work& w : bw.work) refuse_names_too_long(w, run.limits, options.out_dir, bw.block->name.text);
     BlockFolder files = block_files(*bw.block, bw.work, run.limits);
-    if (run.incremental) add_cache_file(files, bw.work);
+    if (run.incremental) add_cache_file(files, bw.work, run.incremental->seal);
     commit_block(bw, std::move(files), run.disk, options.out_dir, *committer, run.incremental.has_value());
   }
   bw.old.reset();
@@ -230,10 +230,10 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
   if (any_blocks && !options.report_only && !(hold = hold_output_folder(run, resources.blocks, err))) {
     return report(run, out, err), 1;
   }
-  if (!options.report_only) {
+  if (!options.report_only && Seal::mine()) {
     if (std::optional<SectionKeys> keys = SectionKeys::make(ws, given, options_key(options, *targets))) {
-      run.incremental.emplace(Incremental{ws, given, std::move(*keys), !options.rebuild && options.view_dir.empty(), disk,
-                                          options.out_dir});
+      run.incremental.emplace(Incremental{ws, given, std::move(*keys), *Seal::mine(),
+                                          !options.rebuild && options.view_dir.empty(), disk, options.out_dir});
     }
   }
   run.keep_jobs = options.report_only || !options.view_dir.empty();
@@ -253,7 +253,7 @@ std::optional<int> compile_blocks(const std::vector<std::string>& paths, const C
   build_blocks(run, blocks, resources, total, passed_over, err);
   if (run.incremental && any_blocks && options.view_dir.empty() && options.section.empty()) {
     remember_blocks(ws, run.incremental->keys.run(), blocks, old_list, !diags.all().empty(), disk, options.out_dir,
-                    run.threads);
+                    run.threads, run.incremental->seal);
   }
   return summarise(run, blocks, out, err);
 }
@@ -287,7 +287,7 @@ int run_compile(const std::vector<std::string>& paths, const CompileOptions& opt
   RealDisk real_disk;
   Disk& disk = options.disk != nullptr ? *options.disk : real_disk;
   std::optional<OldBlockList> old_list;
-  if (!options.report_only) old_list = read_old_block_list(disk, options.out_dir);
+  if (!options.report_only && Seal::mine()) old_list = read_old_block_list(disk, options.out_dir, *Seal::mine());
   // Blocks are passed over unread only where every one of them would be reused in any case.
   if (old_list && !old_list->list.blocks.empty() && !options.rebuild && options.view_dir.empty() &&
       options.section.empty()) {

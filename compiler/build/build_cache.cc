@@ -17,7 +17,7 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 // Bumped whenever a record's layout changes: an older file is then not read at all.
-constexpr int kCacheFormat = 3;
+constexpr int kCacheFormat = 4;
 
 // How deep weldc's own files nest (a record's job files and its messages are the deepest, at 8): a file
 // nested deeper is not one of them.
@@ -278,7 +278,8 @@ std::optional<std::string> section_record(const CachedSection& cached, const ast
   return record.text();
 }
 
-std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files) {
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files,
+                       const Seal& seal) {
   JsonText hashes = JsonText::compact();
   hashes.begin_object();
   for (const auto& [name, contents] : block_files) {
@@ -295,11 +296,12 @@ std::string cache_file(const std::vector<std::string>& records, const std::map<s
     text += i == 0 ? "\n" : ",\n";
     text += records[i];
   }
-  text += fmt::format("\n],\n\"block_files\": {}}}\n", hashes.text());
-  return text;
+  text += fmt::format("\n],\n\"block_files\": {},\n", hashes.text());
+  return seal.sealed(std::move(text));
 }
 
-std::optional<OldBuild> read_cache_file(const std::string& text) {
+std::optional<OldBuild> read_cache_file(const std::string& text, const Seal& seal) {
+  if (!seal.unsealed(text)) return std::nullopt;  // not as this user's weldc wrote it
   std::string ignored;  // a file that is not one is no cache: the block is compiled
   std::optional<Json> read = read_json<Json>(text, kMaxFileDepth, &ignored);
   if (!read) return std::nullopt;
@@ -416,7 +418,7 @@ std::optional<CachedSection> reuse_record(const Json& record, const std::string&
 
 std::string content_hash(std::string_view bytes) { return hex(XXH3_128bits(bytes.data(), bytes.size())); }
 
-std::string block_list_file(const BlockList& list) {
+std::string block_list_file(const BlockList& list, const Seal& seal) {
   // A block a line: a ship's 380 are read back in a few milliseconds.
   std::string text = fmt::format("{{\"format\": {},\n\"run\": \"{}\",\n\"blocks\": [", kCacheFormat, list.run);
   bool first = true;
@@ -425,11 +427,12 @@ std::string block_list_file(const BlockList& list) {
     first = false;
     text += Json{{"block", name}, {"text", block.text}, {"sections", block.sections}, {"folder", block.folder}}.dump();
   }
-  text += "\n]}\n";
-  return text;
+  text += "\n],\n";
+  return seal.sealed(std::move(text));
 }
 
-std::optional<BlockList> read_block_list(const std::string& text) {
+std::optional<BlockList> read_block_list(const std::string& text, const Seal& seal) {
+  if (!seal.unsealed(text)) return std::nullopt;
   std::string ignored;
   const std::optional<Json> read = read_json<Json>(text, kMaxFileDepth, &ignored);
   if (!read) return std::nullopt;

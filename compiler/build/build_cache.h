@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/backends/backend.h"
+#include "compiler/build/seal.h"
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
 #include "compiler/front/workspace.h"
@@ -87,12 +88,13 @@ struct OldBuild {
 };
 
 // The cache file of a block: a record per section (section_record's lines), in manifest
-// order, and the hashes of `block_files` (the folder's files that are no section's).
-std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files);
+// order, and the hashes of `block_files` (the folder's files that are no section's), sealed.
+std::string cache_file(const std::vector<std::string>& records, const std::map<std::string, std::string_view>& block_files,
+                       const Seal& seal);
 
 // A block's cache file read back; none for a file that is not one (an older weldc's, damaged,
-// edited): nothing is reused then.
-std::optional<OldBuild> read_cache_file(const std::string& text);
+// edited, or sealed with another key): nothing is reused then.
+std::optional<OldBuild> read_cache_file(const std::string& text, const Seal& seal);
 
 // A file of the old output (a path relative to the block's folder), none if it cannot be read.
 using ReadOld = std::function<std::optional<std::string>(const std::string& relative)>;
@@ -137,8 +139,9 @@ struct BlockList {
 // The hash a block's text is listed by, and a folder's description by.
 std::string content_hash(std::string_view bytes);
 
-std::string block_list_file(const BlockList& list);
-// None for a file that is not one (an older weldc's, damaged, edited): nothing is passed over.
-std::optional<BlockList> read_block_list(const std::string& text);
+std::string block_list_file(const BlockList& list, const Seal& seal);
+// None for a file that is not one (an older weldc's, damaged, edited, or sealed with another
+// key): nothing is passed over.
+std::optional<BlockList> read_block_list(const std::string& text, const Seal& seal);
 
 }  // namespace weldc

@@ -72,7 +72,7 @@ void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string&
   }
 }
 
-void add_cache_file(BlockFolder& folder, std::vector<Work>& work) {
+void add_cache_file(BlockFolder& folder, std::vector<Work>& work, const Seal& seal) {
   std::vector<std::string> records;
   for (Work& w : work) {
     if (w.record) records.push_back(std::move(*w.record));
@@ -80,7 +80,7 @@ void add_cache_file(BlockFolder& folder, std::vector<Work>& work) {
   }
   std::map<std::string, std::string_view> own;
   for (const std::string& name : folder.own) own[name] = folder.files.at(name);
-  folder.files[kBuildCacheFile] = cache_file(records, own);
+  folder.files[kBuildCacheFile] = cache_file(records, own, seal);
 }
 
 void commit_block(BlockWork& bw, BlockFolder folder, Disk& disk, const std::string& out_dir, FolderCommitter& committer,

@@ -24,8 +24,8 @@ bool folder_unchanged(BlockWork& bw, const ReadOld& read, Disk& disk, const std:
 void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string& out_dir, const std::string& block);
 
 // The block's cache file among its files (an incremental build): a record per section, and
-// the hashes of the block's own files.
-void add_cache_file(BlockFolder& folder, std::vector<Work>& work);
+// the hashes of the block's own files, sealed.
+void add_cache_file(BlockFolder& folder, std::vector<Work>& work, const Seal& seal);
 
 // Stages the block's folder and hands it to the committer, which puts it in place and says so
 // in `bw` (written, or why not; with `describe`, its description's hash for the block list).

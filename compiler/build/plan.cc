@@ -203,7 +203,7 @@ void prepare_block(BlockWork& bw, Resources& resources, std::mutex& resolving, c
   if (!incremental->reuse) return;
   const std::optional<std::string> text =
       disk.read_file(std::filesystem::path(options.out_dir) / file_stem(bw.block->name.text) / kBuildCacheFile);
-  if (text) bw.old = read_cache_file(*text);
+  if (text) bw.old = read_cache_file(*text, incremental->seal);
   if (!bw.old) return;
   for (Work& w : bw.work) {
     const auto it = bw.old->records.find(w.section->id.text);

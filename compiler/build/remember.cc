@@ -40,10 +40,10 @@ BlockList block_list_after(const Workspace& ws, const std::string& run, const st
 
 }  // namespace
 
-std::optional<OldBlockList> read_old_block_list(Disk& disk, const std::string& out_dir) {
+std::optional<OldBlockList> read_old_block_list(Disk& disk, const std::string& out_dir, const Seal& seal) {
   std::optional<std::string> text = disk.read_file(std::filesystem::path(out_dir) / kBlockListFile);
   if (!text) return std::nullopt;
-  BlockList list = read_block_list(*text).value_or(BlockList{});
+  BlockList list = read_block_list(*text, seal).value_or(BlockList{});
   return OldBlockList{std::move(*text), std::move(list)};
 }
 
@@ -55,12 +55,12 @@ std::optional<std::string> folder_description_hash(Disk& disk, const std::filesy
 
 void remember_blocks(const Workspace& ws, const std::string& run, const std::vector<BlockWork>& blocks,
                      const OldBlockList* old_list, bool run_had_messages, Disk& disk, const std::string& out_dir,
-                     int threads) {
+                     int threads, const Seal& seal) {
   const std::filesystem::path path = std::filesystem::path(out_dir) / kBlockListFile;
   const BlockList list = run_had_messages ? BlockList{}
                                           : block_list_after(ws, run, blocks, old_list ? &old_list->list : nullptr, disk,
                                                              out_dir, threads);
-  const std::string text = block_list_file(list);
+  const std::string text = block_list_file(list, seal);
   std::string ignored;  // a list not written costs the next run its time, nothing else
   if (list.blocks.empty()) {
     if (old_list != nullptr) disk.remove_all(path, &ignored);

@@ -20,8 +20,9 @@ struct OldBlockList {
   BlockList list;
 };
 
-// The output folder's block list; none where there is none (a damaged one reads as empty).
-std::optional<OldBlockList> read_old_block_list(Disk& disk, const std::string& out_dir);
+// The output folder's block list; none where there is none (a damaged one, or one not sealed
+// with `seal`, reads as empty).
+std::optional<OldBlockList> read_old_block_list(Disk& disk, const std::string& out_dir, const Seal& seal);
 
 // The hash of a block folder's description, as the block list keeps it: none for a folder
 // that cannot be described.
@@ -33,6 +34,6 @@ std::optional<std::string> folder_description_hash(Disk& disk, const std::filesy
 // passes blocks over would not say again. A list not written costs the next run its time only.
 void remember_blocks(const Workspace& ws, const std::string& run, const std::vector<BlockWork>& blocks,
                      const OldBlockList* old_list, bool run_had_messages, Disk& disk, const std::string& out_dir,
-                     int threads);
+                     int threads, const Seal& seal);
 
 }  // namespace weldc

@@ -83,6 +83,7 @@ struct Incremental {
   const Workspace& ws;
   const std::vector<int>& manifests;
   SectionKeys keys;
+  const Seal& seal;  // the user's key, which vouches for the lists read and seals those written
   bool reuse = true;  // false: --rebuild, the sections compiled anew and remembered
   Disk& disk;
   std::string out_dir;

@@ -14,6 +14,8 @@
 
 #include "compiler/build/build.h"
 #include "compiler/build/build_cache.h"
+#include "compiler/build/disk.h"
+#include "compiler/build/remember.h"
 #include "tests/test_files.h"
 
 namespace weldc {
@@ -133,8 +135,11 @@ TEST_F(Faults, ListsNestedTooDeepAreNoListsNotACrash) {
   ASSERT_EQ(compile({"m.weld"}).code, 0);
   const std::map<std::string, std::string> built = tree("out/B");
   const std::string deep = std::string(200000, '[') + std::string(200000, ']');
-  write(fs::path("out") / kBlockListFile, "{\"format\": 3, \"run\": \"x\", \"blocks\": " + deep + "}");
-  write(fs::path("out/B") / kBuildCacheFile, "{\"format\": 3, \"sections\": " + deep + ", \"block_files\": {}}");
+  // Sealed with this user's key, as weldc itself would: the bound is what stops them.
+  ASSERT_TRUE(Seal::mine());
+  write(fs::path("out") / kBlockListFile, Seal::mine()->sealed("{\"format\": 4, \"run\": \"x\", \"blocks\": " + deep + ",\n"));
+  write(fs::path("out/B") / kBuildCacheFile,
+        Seal::mine()->sealed("{\"format\": 4, \"sections\": " + deep + ", \"block_files\": {},\n"));
   const Outcome run = compile({"m.weld"});
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.out, "block B: 2 of 2 sections compiled -> out/B\n") << "nothing reused";
@@ -180,6 +185,43 @@ TEST_F(Faults, WhatAKilledRunLeftBesideABlockIsRemovedByTheNextRun) {
   fs::remove(fs::path("out") / kBlockListFile);
   EXPECT_EQ(compile({"m.weld"}).out, "block B: 2 of 2 sections compiled, 2 reused, its folder unchanged -> out/B\n");
   EXPECT_FALSE(fs::exists("out/.B.new"));
+}
+
+// Replaces the first `from` in the file with `to`; the test fails if there is none.
+void replace_in(const fs::path& path, const std::string& from, const std::string& to) {
+  std::string text = read(path);
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "no '" << from << "' in " << path;
+  std::ofstream(path, std::ios::binary) << text.replace(at, from.size(), to);
+}
+
+// Round 3, 2: a job edited by hand (one joint 0.8 rad off), its size and hash updated in the
+// block's cache file and the folder's hash in the block list: "its folder unchanged", exit 0,
+// and the forged job survived the next rebuild too; a forged cycle time (99 999 s) reached
+// summary.txt. The lists now carry a seal that only this user's weldc can make.
+TEST_F(Faults, AJobEditedWithItsHashesForgedIsCompiledAgain) {
+  write("m.weld", manifest());
+  ASSERT_EQ(compile({"m.weld"}).code, 0);
+  const std::map<std::string, std::string> built = tree("out/B");
+  const std::string job = read("out/B/cart01/S0.job");
+  const size_t joint = job.find("T01 = ") + 6;
+  std::string forged = job;
+  forged.replace(joint, 7, forged.substr(joint, 1) == "-" ? "-0.5305" : "-0.8000");
+  ASSERT_NE(forged, job);
+  write("out/B/cart01/S0.job", forged);
+  replace_in("out/B/.weldc-cache.json", content_hash(job), content_hash(forged));
+  replace_in("out/B/.weldc-cache.json", "\"cycle_s\":131.1", "\"cycle_s\":99999.1");
+  RealDisk disk;
+  const std::string listed = read(fs::path("out") / kBlockListFile);
+  const size_t folder = listed.find("\"folder\":\"") + 10;
+  replace_in(fs::path("out") / kBlockListFile, listed.substr(folder, 32), *folder_description_hash(disk, "out/B"));
+
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "block B: 2 of 2 sections compiled -> out/B\n") << "nothing of the forged lists is believed";
+  EXPECT_EQ(read("out/B/cart01/S0.job"), job);
+  EXPECT_EQ(read("out/B/cart01/summary.txt").find("99999"), std::string::npos);
+  EXPECT_TRUE(tree("out/B") == built) << "a clean build's folder";
 }
 
 }  // namespace

@@ -36,6 +36,18 @@ bool RealDisk::make_dirs(const fs::path& dir, std::string* error) {
   return !failed(ec, "create folder", dir, error);
 }
 
+bool RealDisk::make_own_folder(const fs::path& dir, std::string* error) {
+  if (::mkdir(dir.c_str(), 0755) == 0) return true;
+  const int code = errno;
+  struct stat st {};
+  if (code == EEXIST && ::lstat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return true;
+  *error = code == EEXIST ? fmt::format("cannot write into '{}': it is not a folder of its own (a link, or a file), "
+                                        "which weldc does not write through",
+                                        dir.string())
+                          : fmt::format("cannot create folder '{}': {}", dir.string(), std::strerror(code));
+  return false;
+}
+
 bool RealDisk::write_file(const fs::path& path, const std::string& contents, std::string* error) {
   // POSIX calls, so that the reason is the errno of the call that failed (a stream's close may
   // overwrite it, and "cannot write: Success" helps nobody).
@@ -43,7 +55,9 @@ bool RealDisk::write_file(const fs::path& path, const std::string& contents, std
     *error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(code));
     return false;
   };
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // Never through a link at `path`: one planted there (at a temporary file's name, say) would
+  // have weldc write wherever it points.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) return fail(errno);
   for (size_t done = 0; done < contents.size();) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);

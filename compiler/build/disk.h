@@ -16,6 +16,9 @@ class Disk {
   virtual ~Disk() = default;
   // Each returns false and sets *error (a sentence) on failure.
   virtual bool make_dirs(const std::filesystem::path& dir, std::string* error) = 0;
+  // Makes the folder `dir` (its parent exists), or takes the one there if it is a folder and
+  // not a link to one: a folder of weldc's own inside one the user named, never a way out of it.
+  virtual bool make_own_folder(const std::filesystem::path& dir, std::string* error) = 0;
   virtual bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) = 0;
   // A file's contents; none if it cannot be read (an incremental build then compiles anew).
   virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
@@ -59,6 +62,7 @@ class Disk {
 class RealDisk : public Disk {
  public:
   bool make_dirs(const std::filesystem::path& dir, std::string* error) override;
+  bool make_own_folder(const std::filesystem::path& dir, std::string* error) override;
   bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) override;
   std::optional<std::string> read_file(const std::filesystem::path& path) override;
   std::optional<std::string> describe_folder(const std::filesystem::path& dir) override;
@@ -80,6 +84,7 @@ class RealDisk : public Disk {
 class DiscardingDisk : public Disk {
  public:
   bool make_dirs(const std::filesystem::path&, std::string*) override { return true; }
+  bool make_own_folder(const std::filesystem::path&, std::string*) override { return true; }
   bool write_file(const std::filesystem::path&, const std::string&, std::string*) override { return true; }
   std::optional<std::string> read_file(const std::filesystem::path&) override { return std::nullopt; }
   std::optional<std::string> describe_folder(const std::filesystem::path&) override { return std::nullopt; }

@@ -166,17 +166,15 @@ Json section_json(const ViewSection& s) {
   return out;
 }
 
-// What may stand inside an inline <script>: nothing that ends it.
+// What may stand inside an inline <script>: no '<' at all, so that nothing in it ends the
+// script (`</script>`) or opens the HTML parser's escaped states (`<!--`, which kept the page
+// from ever loading). In JSON a '<' is only ever inside a string, where \u003c is the same.
 std::string script_safe(const std::string& json) {
   std::string out;
   out.reserve(json.size());
-  for (size_t i = 0; i < json.size(); ++i) {
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
-      out += "<\\/";
-      ++i;
-    } else {
-      out += json[i];
-    }
+  for (const char c : json) {
+    if (c == '<') out += "\\u003c";
+    else out += c;
   }
   return out;
 }
@@ -213,7 +211,9 @@ bool write_view(Disk& disk, const std::filesystem::path& dir, const std::string&
       {"examples/js/renderers/CSS2DRenderer.js", "CSS2DRenderer.js"},
       {"examples/js/loaders/STLLoader.js", "STLLoader.js"},
   };
-  if (!disk.make_dirs(dir / "three", error)) return false;
+  // `dir` is the user's, reached however they reached it; the folder of three.js inside it is
+  // weldc's own, never a link planted there to write elsewhere.
+  if (!disk.make_dirs(dir, error) || !disk.make_own_folder(dir / "three", error)) return false;
   for (const auto& [from, to] : scripts) {
     const std::optional<std::string> text = read_whole(three_dir / from);
     if (!text) {

@@ -224,5 +224,35 @@ TEST_F(Faults, AJobEditedWithItsHashesForgedIsCompiledAgain) {
   EXPECT_TRUE(tree("out/B") == built) << "a clean build's folder";
 }
 
+// Round 3, 9: `weldc view -o DIR` wrote three.js through a `DIR/three` link planted to point
+// elsewhere. The folders weldc makes inside the one named are its own, never a link.
+TEST_F(Faults, TheViewWritesNothingThroughALinkPlantedInItsFolder) {
+  write("m.weld", manifest());
+  fs::create_directories("elsewhere");
+  fs::create_directories("view");
+  fs::create_symlink(dir_ / "elsewhere", "view/three");
+  CompileOptions options;
+  options.view_dir = "view";
+  options.common.stdlib = {(kRoot / "stdlib").string()};
+  std::ostringstream out, err;
+  EXPECT_EQ(run_view({"m.weld"}, options, out, err), 1);
+  EXPECT_NE(err.str().find("error: the view of block 'B' not written: cannot write into 'view/three': it is not a "
+                           "folder of its own (a link, or a file), which weldc does not write through [E0709]"),
+            std::string::npos)
+      << err.str();
+  EXPECT_TRUE(fs::is_empty("elsewhere"));
+}
+
+// A link planted at the name of the temporary file weldc writes a page under (before renaming
+// it into place) is not written through either.
+TEST_F(Faults, NoFileIsWrittenThroughALinkAtItsName) {
+  RealDisk disk;
+  std::string error;
+  fs::create_symlink(dir_ / "target", "planted");
+  EXPECT_FALSE(disk.write_file("planted", "text\n", &error));
+  EXPECT_EQ(error, "cannot write 'planted': Too many levels of symbolic links");
+  EXPECT_FALSE(fs::exists("target"));
+}
+
 }  // namespace
 }  // namespace weldc

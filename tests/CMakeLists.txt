@@ -97,3 +97,5 @@ add_test(NAME LintStdlibOnTheCleanVendorArms
 weldc_test(faults_test faults/faults_test.cc)
 target_link_libraries(faults_test PRIVATE weldc_driver)
 target_compile_definitions(faults_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME FaultsInputsThatNeverEnd COMMAND bash ${PROJECT_SOURCE_DIR}/tests/faults/inputs_that_never_end $<TARGET_FILE:weldc>)
+set_tests_properties(FaultsInputsThatNeverEnd PROPERTIES TIMEOUT 300)

@@ -16,6 +16,8 @@
 
 #include <fmt/format.h>
 
+#include "compiler/front/file_reader.h"
+
 namespace weldc {
 
 namespace fs = std::filesystem;
@@ -74,22 +76,11 @@ bool RealDisk::write_file(const fs::path& path, const std::string& contents, std
 }
 
 std::optional<std::string> RealDisk::read_file(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
-  std::string contents;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ::close(fd);
-      return std::nullopt;
-    }
-    if (n == 0) break;
-    contents.append(buffer, static_cast<size_t>(n));
-  }
-  ::close(fd);
-  return contents;
+  // What weldc wrote into an output folder is a regular file of its own, never a link (one to
+  // /dev/zero grew a run to 11.6 GB), and never larger than a block's output can be.
+  FileReader::Result r = read_regular_file(path, kMaxOutputFileBytes, /*follow_links=*/false);
+  if (r.status != FileReader::Status::kRead) return std::nullopt;
+  return std::move(r.text);
 }
 
 namespace {

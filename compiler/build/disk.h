@@ -2,6 +2,7 @@
 // that tests can make a write fail halfway; and a file written all at once.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -10,6 +11,10 @@
 #include <vector>
 
 namespace weldc {
+
+// The largest file weldc reads back from an output folder: a block's index.json of ten
+// thousand sections is some 40 MB.
+inline constexpr std::uintmax_t kMaxOutputFileBytes = 256u << 20;
 
 class Disk {
  public:
@@ -20,7 +25,8 @@ class Disk {
   // not a link to one: a folder of weldc's own inside one the user named, never a way out of it.
   virtual bool make_own_folder(const std::filesystem::path& dir, std::string* error) = 0;
   virtual bool write_file(const std::filesystem::path& path, const std::string& contents, std::string* error) = 0;
-  // A file's contents; none if it cannot be read (an incremental build then compiles anew).
+  // A file's contents; none if it cannot be read (an incremental build then compiles anew), or
+  // is a link, or not a regular file, or larger than kMaxOutputFileBytes.
   virtual std::optional<std::string> read_file(const std::filesystem::path& path) = 0;
   // What the folder `dir` holds as the file system describes it, every file and folder in it
   // (names, kinds, sizes, inodes, modification and change times, to the nanosecond), as one

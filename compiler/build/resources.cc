@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <type_traits>
 #include <variant>
 
 #include <fmt/format.h>
 
+#include "compiler/front/file_reader.h"
 #include "compiler/lower/lower.h"
 #include "compiler/sema/check.h"
 #include "compiler/urdf/mesh.h"
@@ -194,12 +193,12 @@ void Resources::find_meshes(Diagnostics& diags) {
       if (path.empty()) {
         why = "not found";
         tried.insert(tried.end(), looked.begin(), looked.end());
-      } else if (std::ifstream in(path, std::ios::binary); !in) {
+      } else if (FileReader::Result read = read_regular_file(path, kMostMeshBytes); read.status == FileReader::Status::kTooLarge) {
+        why = fmt::format("{} MB, more than a page carries", read.size >> 20);
+      } else if (read.status != FileReader::Status::kRead) {
         why = "cannot be read";
-      } else {
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        if (bytes.size() > kMostMeshBytes) why = fmt::format("{} MB, more than a page carries", bytes.size() >> 20);
-        else if (!read_stl(path, &why)) why = "not STL: " + why;
+      } else if (bytes = std::move(read.text); !parse_stl(bytes, &why)) {
+        why = "not STL: " + why;
       }
       if (why.empty()) {
         system->drawn.push_back({m.link, frame_from(m.pose), m.scale, std::move(bytes)});

@@ -11,12 +11,13 @@ namespace weldc {
 
 class FileReader {
  public:
-  enum class Status { kRead, kMissing, kDirectory, kTooLarge, kUnreadable };
+  // kNotRegular: a pipe, a device or a socket, which weldc does not read (a pipe with no
+  // writer would hang the read; a device need not end).
+  enum class Status { kRead, kMissing, kDirectory, kNotRegular, kTooLarge, kUnreadable };
   struct Result {
     Status status = Status::kMissing;
     std::string text;        // kRead
-    std::uintmax_t size = 0;  // kTooLarge: how large it is (not regular: how much was read)
-    bool regular = true;      // false for a device or a pipe, which has no size of its own
+    std::uintmax_t size = 0;  // kTooLarge: how large it is
   };
 
   virtual ~FileReader() = default;
@@ -27,6 +28,11 @@ class FileReader {
   // The name under which a file is loaded once and a cycle of imports is seen.
   virtual std::filesystem::path identity(const std::filesystem::path& path) = 0;
 };
+
+// The regular file at `path` (links followed, or not with `follow_links` false), whole, if it
+// holds at most `max_bytes`: never a read that blocks (a pipe is refused before it is opened
+// for reading) or that does not end.
+FileReader::Result read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes, bool follow_links = true);
 
 // The file system.
 class RealFileReader : public FileReader {

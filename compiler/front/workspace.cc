@@ -111,12 +111,10 @@ std::optional<std::string> Workspace::read(const fs::path& path, Span from) {
       return fail(DiagId::E0001, fmt::format("cannot read '{}': no such file", path.string()));
     case FileReader::Status::kDirectory:
       return fail(DiagId::E0001, fmt::format("cannot read '{}': it is a directory", path.string()));
+    case FileReader::Status::kNotRegular:
+      return fail(DiagId::E0001, fmt::format("cannot read '{}': it is not a regular file (a pipe, a device or a socket)",
+                                             path.string()));
     case FileReader::Status::kTooLarge:
-      if (!file.regular) {
-        return fail(DiagId::E0003, fmt::format("'{}' is not a regular file and gives more than the {} MB a weld file may "
-                                               "have: read no further",
-                                               path.string(), kMaxFileBytes >> 20));
-      }
       return fail(DiagId::E0003, fmt::format("'{}' is {:.1f} MB, more than the {} MB a weld file may have",
                                              path.string(), file.size / 1e6, kMaxFileBytes >> 20));
     case FileReader::Status::kUnreadable:

@@ -1,6 +1,9 @@
 #include "compiler/front/workspace.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include "tests/test_files.h"
 
 namespace weldc {
 namespace {
@@ -33,20 +36,22 @@ TEST(Workspace, SaysWhatItCannotRead) {
   EXPECT_EQ(diags.all()[0].message, "cannot read 'missing.weld': no such file");
 }
 
-// A device or a pipe has no size to check before reading: it is read up to the limit and no
-// further (`weldc check /dev/zero` once grew past 1 GB).
-TEST(Workspace, ReadsADeviceOnlyUpToTheLimit) {
-  Diagnostics diags;
-  Workspace ws(diags, {});
-  EXPECT_LT(ws.load("/dev/zero"), 0);
-  ASSERT_EQ(diags.all().size(), 1u);
-  EXPECT_EQ(diags.all()[0].message,
-            "'/dev/zero' is not a regular file and gives more than the 16 MB a weld file may have: read no further");
+// A device or a pipe is not read at all: a pipe nobody writes hung every command that read it
+// (check, compile, fmt, lint, calibrate, import, the language server), and a device need not
+// end (`weldc check /dev/zero` once grew past 1 GB).
+TEST(Workspace, RefusesADeviceAndAPipeUnread) {
+  const std::filesystem::path dir = testing_files::scratch("weldc-workspace");
+  const std::filesystem::path fifo = dir / "section.weld";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string path : {std::string("/dev/zero"), fifo.string()}) {
+    Diagnostics diags;
+    Workspace ws(diags, {});
+    EXPECT_LT(ws.load(path), 0);
+    ASSERT_EQ(diags.all().size(), 1u);
+    EXPECT_EQ(diags.all()[0].message, "cannot read '" + path + "': it is not a regular file (a pipe, a device or a socket)");
+  }
   RealFileReader reader;
-  const FileReader::Result r = reader.read("/dev/zero", 1000);
-  EXPECT_EQ(r.status, FileReader::Status::kTooLarge);
-  EXPECT_FALSE(r.regular);
-  EXPECT_EQ(r.size, 1001u);
+  EXPECT_EQ(reader.read("/dev/zero", 1000).status, FileReader::Status::kNotRegular);
 }
 
 // A UTF-8 byte-order mark, as spreadsheets write before a CSV, is not part of the first name,

@@ -6,8 +6,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -16,6 +14,8 @@
 #include <fmt/format.h>
 #include <libqhull_r/libqhull_r.h>
 #include <libqhull_r/geom_r.h>  // qh_getarea
+
+#include "compiler/front/file_reader.h"
 
 namespace weldc {
 namespace {
@@ -202,12 +202,24 @@ std::string find_mesh(const std::string& filename, const std::vector<std::string
 }
 
 std::optional<StlMesh> read_stl(const std::string& path, std::string* error) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    *error = "it cannot be opened";
-    return std::nullopt;
+  FileReader::Result file = read_regular_file(path, kMaxStlBytes);
+  switch (file.status) {
+    case FileReader::Status::kRead:
+      return parse_stl(file.text, error);
+    case FileReader::Status::kTooLarge:
+      *error = fmt::format("{} MB, more than the {} MB weldc reads of a mesh", file.size >> 20, kMaxStlBytes >> 20);
+      return std::nullopt;
+    case FileReader::Status::kNotRegular:
+    case FileReader::Status::kDirectory:
+      *error = "it is not a regular file";
+      return std::nullopt;
+    default:
+      *error = "it cannot be opened";
+      return std::nullopt;
   }
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+std::optional<StlMesh> parse_stl(const std::string& bytes, std::string* error) {
   if (bytes.size() >= kBinaryHeader) {
     uint32_t count = 0;
     std::memcpy(&count, bytes.data() + 80, sizeof count);

@@ -27,6 +27,10 @@ struct StlMesh {
   std::vector<Triangle> triangles;
 };
 std::optional<StlMesh> read_stl(const std::string& path, std::string* error);
+// The same of an STL file's bytes.
+std::optional<StlMesh> parse_stl(const std::string& bytes, std::string* error);
+// The largest STL file read_stl reads: a binary one of some five million triangles.
+inline constexpr std::uintmax_t kMaxStlBytes = 256u << 20;
 
 // The distinct corners of `triangles`, in a fixed order.
 std::vector<Vec3> distinct_vertices(const std::vector<Triangle>& triangles);

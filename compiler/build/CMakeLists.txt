@@ -9,7 +9,6 @@ add_library(weldc_build
   disk.cc
   emit.cc
   folder_swap.cc
-  json_text.cc
   names.cc
   plan.cc
   readback.cc
@@ -37,7 +36,6 @@ configure_file(view/page.cc.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view/page.html)
 
 weldc_test(build_test
-  json_text_test.cc
   names_test.cc
   folder_swap_test.cc
   readback_test.cc

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <xxhash.h>
 
-#include "compiler/build/json_text.h"
+#include "compiler/front/json_text.h"
 #include "compiler/front/json_read.h"
 
 namespace weldc {

@@ -8,7 +8,7 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
-#include "compiler/build/json_text.h"
+#include "compiler/front/json_text.h"
 #include "compiler/build/names.h"
 #include "compiler/build/view.h"
 

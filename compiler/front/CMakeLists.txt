@@ -7,6 +7,7 @@ add_library(weldc_front
   diagnostics.cc
   file_reader.cc
   format.cc
+  json_text.cc
   parallel.cc
   parse.cc
   sarif.cc
@@ -23,6 +24,7 @@ weldc_test(front_test
   diagnostics_test.cc
   format_test.cc
   json_read_test.cc
+  json_text_test.cc
   workspace_test.cc
   parse_test.cc
   units_test.cc

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <istream>
 #include <map>
+#include <memory>
+#include <set>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include "compiler/front/file_reader.h"
 #include "compiler/front/format.h"
 #include "compiler/front/json_read.h"
+#include "compiler/front/json_text.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 #include "compiler/sema/check.h"
@@ -86,20 +89,43 @@ std::string uri_of(const fs::path& path) {
 // Positions as the protocol counts them: a 0-based line, and UTF-16 code units into it.
 size_t utf8_length(unsigned char lead) { return lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4; }
 
-Json position_of(const std::string& text, uint32_t offset) {
-  int line = 0;
-  size_t start = 0;
-  for (size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      start = i + 1;
-    }
-  }
+// By the file's index of its lines, so that a position costs its line's length and not the
+// text's (an outline of 16 000 sections took 28 s when each position counted lines anew).
+std::pair<int, int> line_and_character(const SourceFile& file, uint32_t offset) {
+  const std::string& text = file.text();
+  offset = std::min<uint32_t>(offset, static_cast<uint32_t>(text.size()));
+  const int line = file.line_column(offset).line;
   int character = 0;
-  for (size_t i = start; i < offset && i < text.size(); i += utf8_length(static_cast<unsigned char>(text[i]))) {
+  for (size_t i = file.line_start(line); i < offset; i += utf8_length(static_cast<unsigned char>(text[i]))) {
     character += utf8_length(static_cast<unsigned char>(text[i])) == 4 ? 2 : 1;
   }
+  return {line - 1, character};
+}
+
+Json position_of(const SourceFile& file, uint32_t offset) {
+  const auto [line, character] = line_and_character(file, offset);
   return Json{{"line", line}, {"character", character}};
+}
+
+// The same, written as text: a reply of thousands of them (an outline, the references of a
+// section type) is written as it is produced, not built as a tree first.
+void write_position(JsonText& out, const SourceFile& file, uint32_t offset) {
+  const auto [line, character] = line_and_character(file, offset);
+  out.begin_object();
+  out.key("line");
+  out.count(static_cast<uint64_t>(line));
+  out.key("character");
+  out.count(static_cast<uint64_t>(character));
+  out.end_object();
+}
+
+void write_range(JsonText& out, const SourceFile& file, Span span) {
+  out.begin_object();
+  out.key("start");
+  write_position(out, file, span.begin);
+  out.key("end");
+  write_position(out, file, std::max(span.end, span.begin));
+  out.end_object();
 }
 
 // The byte offset of a protocol position, clamped to the line's end and the text's.
@@ -120,8 +146,8 @@ size_t offset_of(const std::string& text, const Json& position) {
   return at;
 }
 
-Json range_of(const std::string& text, Span span) {
-  return Json{{"start", position_of(text, span.begin)}, {"end", position_of(text, std::max(span.end, span.begin))}};
+Json range_of(const SourceFile& file, Span span) {
+  return Json{{"start", position_of(file, span.begin)}, {"end", position_of(file, std::max(span.end, span.begin))}};
 }
 
 // A document's checked state: the workspace that read it, and which source it is.
@@ -157,27 +183,32 @@ struct Checked {
   }
 };
 
-Json diagnostics_of(const Checked& checked, const std::string& uri) {
-  Json out = Json::array();
+Json location_of(const Workspace& ws, Span span);
+
+// What `weldc check` would say, file by file: each diagnostic in the file its span is in (one
+// without a place, in the document itself), its secondary labels where they are.
+std::map<int, Json> diagnostics_by_file(const Checked& checked) {
+  std::map<int, Json> out;
   if (checked.source < 0) return out;
-  const std::string& text = checked.ws.sources().file(checked.source).text();
+  out[checked.source] = Json::array();
   for (const Diagnostic& d : checked.diags.all()) {
-    if (d.span.file != checked.source) continue;
+    const int file = d.span.valid() ? d.span.file : checked.source;
+    const SourceFile& text = checked.ws.sources().file(file);
     std::string message = d.message;
     for (const std::string& note : d.notes) message += "\nnote: " + note;
     if (!d.help.empty()) message += "\nhelp: " + d.help;
     Json related = Json::array();
     for (const Label& label : d.secondary) {
-      if (label.span.file != checked.source) continue;
-      related.push_back(Json{{"location", {{"uri", uri}, {"range", range_of(text, label.span)}}}, {"message", label.message}});
+      if (label.span.valid()) related.push_back(Json{{"location", location_of(checked.ws, label.span)}, {"message", label.message}});
     }
-    Json diagnostic{{"range", range_of(text, d.span)},
+    Json diagnostic{{"range", range_of(text, d.span.valid() ? d.span : Span{file, 0, 0})},
                     {"severity", d.severity() == Severity::Error ? 1 : d.severity() == Severity::Warning ? 2 : 3},
                     {"code", info(d.id).id},
                     {"source", "weldc"},
                     {"message", message}};
     if (!related.empty()) diagnostic["relatedInformation"] = related;
-    out.push_back(std::move(diagnostic));
+    auto [it, added] = out.try_emplace(file, Json::array());
+    it->second.push_back(std::move(diagnostic));
   }
   return out;
 }
@@ -186,85 +217,125 @@ Json diagnostics_of(const Checked& checked, const std::string& uri) {
 enum SymbolKind { kModule = 2, kNamespace = 3, kClass = 5, kProperty = 7, kField = 8, kFunction = 12, kVariable = 13,
                   kConstant = 14, kObject = 19, kStruct = 23 };
 
-Json symbol(const std::string& text, const ast::Name& name, int kind, std::string detail, Json children = Json::array()) {
-  const Json range = range_of(text, name.span);
-  Json s{{"name", name.text}, {"kind", kind}, {"range", range}, {"selectionRange", range}, {"children", children}};
-  if (!detail.empty()) s["detail"] = std::move(detail);
-  return s;
+// A DocumentSymbol, its children written between open_symbol and close_symbol.
+void open_symbol(JsonText& out, const SourceFile& file, const ast::Name& name, int kind, std::string_view detail) {
+  out.begin_object();
+  out.key("name");
+  out.value(name.text);
+  out.key("kind");
+  out.count(static_cast<uint64_t>(kind));
+  if (!detail.empty()) {
+    out.key("detail");
+    out.value(detail);
+  }
+  out.key("range");
+  write_range(out, file, name.span);
+  out.key("selectionRange");
+  write_range(out, file, name.span);
+  out.key("children");
+  out.begin_array();
+}
+void close_symbol(JsonText& out) {
+  out.end_array();
+  out.end_object();
+}
+void leaf_symbol(JsonText& out, const SourceFile& file, const ast::Name& name, int kind, std::string_view detail) {
+  open_symbol(out, file, name, kind, detail);
+  close_symbol(out);
 }
 
-Json symbols_of(const Checked& checked) {
-  Json out = Json::array();
+// The document's outline, as the reply's JSON text.
+std::string symbols_of(const Checked& checked) {
+  JsonText out = JsonText::compact();
+  out.begin_array();
   const ast::File* file = checked.source < 0 ? nullptr : checked.ws.file(checked.source);
-  if (file == nullptr) return out;
-  const std::string& text = checked.ws.sources().file(checked.source).text();
+  if (file == nullptr) {
+    out.end_array();
+    return out.text();
+  }
+  const SourceFile& text = checked.ws.sources().file(checked.source);
+  out.reserve(text.text().size() * 2);
   for (const ast::Declaration& decl : file->declarations) {
     std::visit(
         [&](const auto& d) {
           using T = std::decay_t<decltype(d)>;
-          Json children = Json::array();
           if constexpr (std::is_same_v<T, ast::Robot>) {
-            out.push_back(symbol(text, d.name, d.system ? kObject : kClass, d.system ? "robot system" : "robot model"));
+            leaf_symbol(out, text, d.name, d.system ? kObject : kClass, d.system ? "robot system" : "robot model");
           } else if constexpr (std::is_same_v<T, ast::Section>) {
+            open_symbol(out, text, d.name, kStruct, "section type");
             for (const ast::SectionItem& item : d.items) {
-              if (const auto* p = std::get_if<ast::Param>(&item)) children.push_back(symbol(text, p->name, kField, "param"));
-              if (const auto* l = std::get_if<ast::Let>(&item)) children.push_back(symbol(text, l->name, kVariable, "let"));
-              if (const auto* p = std::get_if<ast::Plate>(&item)) children.push_back(symbol(text, p->name, kObject, "plate"));
+              if (const auto* p = std::get_if<ast::Param>(&item)) leaf_symbol(out, text, p->name, kField, "param");
+              if (const auto* l = std::get_if<ast::Let>(&item)) leaf_symbol(out, text, l->name, kVariable, "let");
+              if (const auto* p = std::get_if<ast::Plate>(&item)) leaf_symbol(out, text, p->name, kObject, "plate");
             }
-            out.push_back(symbol(text, d.name, kStruct, "section type", children));
+            close_symbol(out);
           } else if constexpr (std::is_same_v<T, ast::Rules>) {
+            open_symbol(out, text, d.section, kNamespace, "rules");
             for (const ast::RulesItem& item : d.items) {
-              if (const auto* l = std::get_if<ast::Let>(&item)) children.push_back(symbol(text, l->name, kVariable, "let"));
-              if (const auto* p = std::get_if<ast::Point>(&item)) children.push_back(symbol(text, p->name, kConstant, "point"));
+              if (const auto* l = std::get_if<ast::Let>(&item)) leaf_symbol(out, text, l->name, kVariable, "let");
+              if (const auto* p = std::get_if<ast::Point>(&item)) leaf_symbol(out, text, p->name, kConstant, "point");
             }
-            out.push_back(symbol(text, d.section, kNamespace, "rules", children));
+            close_symbol(out);
           } else if constexpr (std::is_same_v<T, ast::Program>) {
-            for (const ast::TeachPoint& t : d.teach) {
-              children.push_back(symbol(text, t.name, kConstant, t.at ? "at " + t.at->text : "fixed"));
-            }
-            for (const ast::Condition& c : d.conditions) children.push_back(symbol(text, c.name, kProperty, "condition"));
-            out.push_back(symbol(text, d.name, kFunction, "program for " + d.section.text, children));
+            open_symbol(out, text, d.name, kFunction, "program for " + d.section.text);
+            for (const ast::TeachPoint& t : d.teach) leaf_symbol(out, text, t.name, kConstant, t.at ? "at " + t.at->text : "fixed");
+            for (const ast::Condition& c : d.conditions) leaf_symbol(out, text, c.name, kProperty, "condition");
+            close_symbol(out);
           } else if constexpr (std::is_same_v<T, ast::Block>) {
-            for (const ast::BlockSection& s : d.sections) children.push_back(symbol(text, s.id, kObject, s.type.text));
-            out.push_back(symbol(text, d.name, kModule, "block", children));
+            open_symbol(out, text, d.name, kModule, "block");
+            for (const ast::BlockSection& s : d.sections) leaf_symbol(out, text, s.id, kObject, s.type.text);
+            close_symbol(out);
           }
         },
         decl);
   }
-  return out;
+  out.end_array();
+  return out.text();
 }
 
 // What hover shows of a declaration: its kind and name, the lines that declare it, and where.
 Json hover_of(const Checked& checked, const NameUse& use) {
-  const NamedDeclaration& d = use.declaration;
+  const NamedDeclaration& d = *use.declaration;
   const SourceFile& file = checked.ws.sources().file(d.name.file);
   std::string lines;
   for (const std::string& line : d.source) lines += line + "\n";
   const std::string name = file.text().substr(d.name.begin, d.name.end - d.name.begin);
   const std::string value = fmt::format("{} `{}`\n```weld\n{}```\n{}:{}", d.kind, name, lines, file.path(),
                                         file.line_column(d.name.begin).line);
-  const std::string& text = checked.ws.sources().file(checked.source).text();
-  return Json{{"contents", {{"kind", "markdown"}, {"value", value}}}, {"range", range_of(text, use.span)}};
+  return Json{{"contents", {{"kind", "markdown"}, {"value", value}}},
+              {"range", range_of(checked.ws.sources().file(checked.source), use.span)}};
 }
 
 Json location_of(const Workspace& ws, Span span) {
   const SourceFile& file = ws.sources().file(span.file);
-  return Json{{"uri", uri_of(file.path())}, {"range", range_of(file.text(), span)}};
+  return Json{{"uri", uri_of(file.path())}, {"range", range_of(file, span)}};
 }
 
-// Every use of the declaration `use` names, in every file of the workspace, in file order.
-Json references_of(const Checked& checked, const NameUse& use, bool with_declaration) {
-  Json out = Json::array();
-  const Span target = use.declaration.name;
+// Every use of the declaration `use` names, in every file of the workspace, in file order, as
+// the reply's JSON text.
+std::string references_of(const Checked& checked, const NameUse& use, bool with_declaration) {
+  JsonText out = JsonText::compact();
+  out.begin_array();
+  const Span target = use.declaration->name;
   for (int source = 0; source < checked.ws.sources().size(); ++source) {
+    const SourceFile& file = checked.ws.sources().file(source);
+    std::string uri;  // once a file
     for (const NameUse& u : names_of(checked.ws, source)) {
-      const Span d = u.declaration.name;
+      const Span d = u.declaration->name;
       if (d.file != target.file || d.begin != target.begin) continue;
       const bool is_declaration = u.span.file == d.file && u.span.begin == d.begin;
-      if (!is_declaration || with_declaration) out.push_back(location_of(checked.ws, u.span));
+      if (is_declaration && !with_declaration) continue;
+      if (uri.empty()) uri = uri_of(file.path());
+      out.begin_object();
+      out.key("uri");
+      out.value(uri);
+      out.key("range");
+      write_range(out, file, u.span);
+      out.end_object();
     }
   }
-  return out;
+  out.end_array();
+  return out.text();
 }
 
 // The name at the request's position in its document, if there is one.
@@ -335,6 +406,8 @@ class Server {
       const Json& doc = params.at("textDocument");
       const std::string uri = doc.at("uri");
       documents_.text[documents_.identity(path_of(uri))] = doc.at("text").get<std::string>();
+      checked_.clear();
+      with_open_.clear();
       publish(uri);
     } else if (method == "textDocument/didChange") {
       const std::string uri = params.at("textDocument").at("uri");
@@ -348,30 +421,42 @@ class Server {
         const size_t end = std::max(begin, offset_of(text, change["range"].at("end")));
         text.replace(begin, end - begin, change.at("text").get<std::string>());
       }
+      checked_.clear();
+      with_open_.clear();
       publish(uri);
     } else if (method == "textDocument/didClose") {
       const std::string uri = params.at("textDocument").at("uri");
       documents_.text.erase(documents_.identity(path_of(uri)));
       last_parsed_.erase(documents_.identity(path_of(uri)));
+      checked_.clear();
+      with_open_.clear();
       notify("textDocument/publishDiagnostics", Json{{"uri", uri}, {"diagnostics", Json::array()}});
+      for (const std::string& other : published_[uri]) {
+        notify("textDocument/publishDiagnostics", Json{{"uri", other}, {"diagnostics", Json::array()}});
+      }
+      published_.erase(uri);
     } else if (method == "textDocument/documentSymbol") {
       const std::string uri = params.at("textDocument").at("uri");
-      reply(id, symbols_of(Checked(documents_, stdlib_, path_of(uri))));
+      reply_text(id, symbols_of(checked_for(uri)));
     } else if (method == "textDocument/hover" || method == "textDocument/definition") {
       const std::string uri = params.at("textDocument").at("uri");
-      const Checked checked(documents_, stdlib_, path_of(uri));
+      const Checked& checked = checked_for(uri);
       const std::optional<NameUse> use = use_at(checked, params);
       if (!use) reply(id, Json(nullptr));
-      else reply(id, method == "textDocument/hover" ? hover_of(checked, *use) : location_of(checked.ws, use->declaration.name));
+      else reply(id, method == "textDocument/hover" ? hover_of(checked, *use) : location_of(checked.ws, use->declaration->name));
     } else if (method == "textDocument/references") {
       // Among the open documents and what they import: a file no open one imports is not read.
       const std::string uri = params.at("textDocument").at("uri");
-      std::vector<fs::path> open;
-      for (const auto& [path, text] : documents_.text) open.push_back(path);
-      const Checked checked(documents_, stdlib_, path_of(uri), open);
+      std::unique_ptr<Checked>& cached = with_open_[documents_.identity(path_of(uri))];
+      if (!cached) {
+        std::vector<fs::path> open;
+        for (const auto& [path, text] : documents_.text) open.push_back(path);
+        cached = std::make_unique<Checked>(documents_, stdlib_, path_of(uri), open);
+      }
+      const Checked& checked = *cached;
       const std::optional<NameUse> use = use_at(checked, params);
       const bool with_declaration = params.value("context", Json::object()).value("includeDeclaration", false);
-      reply(id, use ? references_of(checked, *use, with_declaration) : Json::array());
+      reply_text(id, use ? references_of(checked, *use, with_declaration) : "[]");
     } else if (method == "textDocument/completion") {
       const std::string uri = params.at("textDocument").at("uri");
       const fs::path path = documents_.identity(path_of(uri));
@@ -416,24 +501,51 @@ class Server {
       return reply_error(id, kRequestFailed, fmt::format("not formatted: line {}: {}", line, error.message));
     }
     if (*formatted == text) return reply(id, Json::array());
-    const Json whole = {{"start", position_of(text, 0)}, {"end", position_of(text, static_cast<uint32_t>(text.size()))}};
+    const SourceFile& file = sources.file(source);
+    const Json whole = {{"start", position_of(file, 0)}, {"end", position_of(file, static_cast<uint32_t>(text.size()))}};
     reply(id, Json::array({{{"range", whole}, {"newText", *formatted}}}));
   }
 
+  // The document's diagnostics, and those of every file it reads that has any (an import that
+  // does not parse, a robot system's error): what `weldc check` of it says, each in its file.
+  // A file that had some from this document and has none now is told so.
   void publish(const std::string& uri) {
-    const Checked checked(documents_, stdlib_, path_of(uri));
+    const Checked& checked = checked_for(uri);
     if (checked.source >= 0 && checked.ws.file(checked.source) != nullptr) {
       last_parsed_[documents_.identity(path_of(uri))] = checked.ws.sources().file(checked.source).text();
     }
-    notify("textDocument/publishDiagnostics", Json{{"uri", uri}, {"diagnostics", diagnostics_of(checked, uri)}});
+    std::set<std::string> others;
+    for (auto& [file, diagnostics] : diagnostics_by_file(checked)) {
+      const std::string file_uri = file == checked.source ? uri : uri_of(checked.ws.sources().file(file).path());
+      if (file != checked.source) others.insert(file_uri);
+      notify("textDocument/publishDiagnostics", Json{{"uri", file_uri}, {"diagnostics", std::move(diagnostics)}});
+    }
+    if (checked.source < 0) notify("textDocument/publishDiagnostics", Json{{"uri", uri}, {"diagnostics", Json::array()}});
+    for (const std::string& before : published_[uri]) {
+      if (!others.count(before)) notify("textDocument/publishDiagnostics", Json{{"uri", before}, {"diagnostics", Json::array()}});
+    }
+    published_[uri] = std::move(others);
+  }
+
+  // The document checked as the open documents are now: once for its diagnostics, and reused
+  // by every request until an open document changes (an outline of 16 000 sections then costs
+  // its own work alone, not a check of the block).
+  const Checked& checked_for(const std::string& uri) {
+    std::unique_ptr<Checked>& checked = checked_[documents_.identity(path_of(uri))];
+    if (!checked) checked = std::make_unique<Checked>(documents_, stdlib_, path_of(uri));
+    return *checked;
   }
 
   void reply(const Json& id, Json result) { send(Json{{"jsonrpc", "2.0"}, {"id", id}, {"result", std::move(result)}}); }
+  // A reply whose result is written already, as JSON text.
+  void reply_text(const Json& id, const std::string& result) {
+    send_body("{\"jsonrpc\":\"2.0\",\"id\":" + id.dump() + ",\"result\":" + result + "}");
+  }
   void notify(const std::string& method, Json params) {
     send(Json{{"jsonrpc", "2.0"}, {"method", method}, {"params", std::move(params)}});
   }
-  void send(const Json& message) {
-    const std::string body = message.dump();
+  void send(const Json& message) { send_body(message.dump()); }
+  void send_body(const std::string& body) {
     out_ << "Content-Length: " << body.size() << "\r\n\r\n" << body;
     out_.flush();
   }
@@ -442,6 +554,9 @@ class Server {
   std::vector<fs::path> stdlib_;
   OpenDocuments documents_;
   std::map<fs::path, std::string> last_parsed_;  // each document's last text that parsed
+  std::map<fs::path, std::unique_ptr<Checked>> checked_;  // by document, until an open document changes
+  std::map<fs::path, std::unique_ptr<Checked>> with_open_;  // the same, with every open document loaded after it
+  std::map<std::string, std::set<std::string>> published_;  // by document: the other files it gave diagnostics
   bool initialized_ = false;
   bool shut_down_ = false;
   int exit_code_ = 1;

@@ -41,29 +41,38 @@ class Namer {
   }
 
  private:
-  NamedDeclaration declared(const ast::Name& name, std::string kind, std::vector<std::string> extra = {}) const {
+  using Declared = std::shared_ptr<const NamedDeclaration>;
+  Declared declared(const ast::Name& name, std::string kind, std::vector<std::string> extra = {}) const {
     std::vector<std::string> lines = {line_of(ws_, name.span)};
     lines.insert(lines.end(), extra.begin(), extra.end());
-    return {name.span, std::move(kind), std::move(lines)};
+    return std::make_shared<const NamedDeclaration>(NamedDeclaration{name.span, std::move(kind), std::move(lines)});
   }
-  void use(Span span, const NamedDeclaration& declaration) {
+  void use(Span span, const Declared& declaration) {
     if (span.file == source_) uses_.push_back({span, declaration});
   }
 
   void robot_use(const ast::Name& name) {
     if (const auto robot = ws_.robot(name.text)) use(name.span, robot_declaration(*robot.decl));
   }
-  NamedDeclaration robot_declaration(const ast::Robot& r) const {
+  // Each robot's, section type's and program's declaration made once a file, however many
+  // sections name it.
+  const Declared& robot_declaration(const ast::Robot& r) {
+    Declared& made = robots_[&r];
+    if (made) return made;
     std::vector<std::string> links;
     for (const ast::Numbered& link : r.links) links.push_back(line_of(ws_, link.number_span));
-    return declared(r.name, r.system ? "robot system" : "robot model", links);
+    return made = declared(r.name, r.system ? "robot system" : "robot model", links);
   }
   void section_type_use(const ast::Name& name) {
-    if (const auto type = ws_.section(name.text)) use(name.span, declared(type.decl->name, "section type"));
+    if (const auto type = ws_.section(name.text)) use(name.span, section_type_declaration(*type.decl));
+  }
+  const Declared& section_type_declaration(const ast::Section& s) {
+    Declared& made = section_types_[&s];
+    return made ? made : made = declared(s.name, "section type");
   }
 
   // The names an expression can refer to where it is: parameters and lets, by name.
-  using Visible = std::map<std::string, NamedDeclaration>;
+  using Visible = std::map<std::string, Declared>;
   void expression(const ast::ExprPtr& e, const Visible& scope) {
     if (!e) return;
     std::visit(
@@ -86,9 +95,12 @@ class Namer {
         },
         e->node);
   }
-  // A section type's parameters and lets, as its own expressions and its rules' see them.
-  Visible section_scope(const ast::Section& s) const {
-    Visible scope;
+  // A section type's parameters and lets, as its own expressions and its rules' see them (made
+  // once a file).
+  const Visible& section_scope(const ast::Section& s) {
+    const auto [it, added] = scopes_.try_emplace(&s);
+    Visible& scope = it->second;
+    if (!added) return scope;
     for (const ast::SectionItem& item : s.items) {
       if (const auto* p = std::get_if<ast::Param>(&item)) scope.emplace(p->name.text, declared(p->name, "param"));
       if (const auto* l = std::get_if<ast::Let>(&item)) scope.emplace(l->name.text, declared(l->name, "let"));
@@ -104,7 +116,7 @@ class Namer {
     }
   }
   void visit(const ast::Section& s) {
-    use(s.name.span, declared(s.name, "section type"));
+    use(s.name.span, section_type_declaration(s));
     Visible scope;
     for (const ast::SectionItem& item : s.items) {
       // In order: an item sees what is declared before it, and itself is its declaration.
@@ -149,10 +161,10 @@ class Namer {
     }
   }
   void visit(const ast::Program& p) {
-    use(p.name.span, declared(p.name, "standard program"));
+    use(p.name.span, program_declaration(p));
     section_type_use(p.section);
     if (p.taught_on) robot_use(*p.taught_on);
-    std::map<std::string, NamedDeclaration> points, conditions;
+    std::map<std::string, Declared> points, conditions;
     const auto rules = ws_.rules_for(p.section.text);
     // The H-points where the program was proven: what its bound points were taught at.
     std::optional<weldc::Scope> member;
@@ -204,10 +216,10 @@ class Namer {
       section_type_use(s.type);
       robot_use(s.robot);
       if (s.program) {
-        if (const auto program = ws_.program(s.program->text)) use(s.program->span, declared(program.decl->name, "standard program"));
+        if (const auto program = ws_.program(s.program->text)) use(s.program->span, program_declaration(*program.decl));
       }
       if (const auto type = ws_.section(s.type.text)) {
-        const Visible params = section_scope(*type.decl);
+        const Visible& params = section_scope(*type.decl);
         for (const ast::Field& f : s.values.items) {
           if (const auto it = params.find(f.key.text); it != params.end()) use(f.key.span, it->second);
         }
@@ -215,9 +227,18 @@ class Namer {
     }
   }
 
+  const Declared& program_declaration(const ast::Program& p) {
+    Declared& made = programs_[&p];
+    return made ? made : made = declared(p.name, "standard program");
+  }
+
   const Workspace& ws_;
   int source_;
   std::vector<NameUse> uses_;
+  std::map<const ast::Robot*, Declared> robots_;
+  std::map<const ast::Section*, Declared> section_types_;
+  std::map<const ast::Program*, Declared> programs_;
+  std::map<const ast::Section*, Visible> scopes_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <memory>
 #include <vector>
 
 #include "compiler/front/workspace.h"
@@ -21,7 +22,8 @@ struct NamedDeclaration {
 
 struct NameUse {
   Span span;  // the name as written in the file
-  NamedDeclaration declaration;
+  // Shared by every use of one declaration: a block's 16 000 sections name one section type.
+  std::shared_ptr<const NamedDeclaration> declaration;
 };
 
 // Every name of `source` that names a declaration weldc knows, in file order.

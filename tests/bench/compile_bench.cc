@@ -10,6 +10,8 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -101,6 +103,65 @@ void BM_LspDiagnosticsRoundTripProgram(benchmark::State& state) {
   lsp_round_trip(state, WELDC_SOURCE_DIR "/stdlib/programs/combined.weld", "// ", letters);
 }
 BENCHMARK(BM_LspDiagnosticsRoundTripProgram)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// weldc lsp's outline (documentSymbol) and references on a block of `sections` sections (the
+// example's lines again and again, each section renamed): a session that opens the document
+// and asks ten times, against the anchor of the same session asking nothing (the open is a
+// check of the block, whose diagnostics the server publishes). A request's cost is the
+// difference over ten. The goal: linear, under 100 ms at 16 000 sections.
+std::string big_block(int sections) {
+  std::ifstream in(kManifest);
+  std::string head, line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) {
+    if (line.starts_with("import ")) head += line + "\n";
+    if (line.starts_with("  section ")) lines.push_back(line);
+  }
+  std::string text = head + "block BIG \"a big block\" {\n";
+  for (int i = 0; i < sections; ++i) {
+    std::string l = lines[static_cast<size_t>(i) % lines.size()];
+    l.insert(10, "X" + std::to_string(i));  // after "  section "
+    text += l + "\n";
+  }
+  return text + "}\n";
+}
+
+void lsp_requests(benchmark::State& state, const std::string& method) {
+  const int sections = static_cast<int>(state.range(0));
+  const std::string text = big_block(sections);
+  const std::string uri = "file://" WELDC_SOURCE_DIR "/examples/blocks/BIG.weld";
+  auto framed = [](const nlohmann::json& m) {
+    const std::string body = m.dump();
+    return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  };
+  std::string session = framed({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", nlohmann::json::object()}}) +
+                        framed({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
+                                {"params", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}}});
+  // The first section's type, where the section's line names it: `  section X0S45FG : vertical_fillet`.
+  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("  section X0")), '\n'));
+  const nlohmann::json at = {{"line", line}, {"character", 22}};
+  for (int k = 0; !method.empty() && k < 10; ++k) {
+    nlohmann::json params = {{"textDocument", {{"uri", uri}}}};
+    if (method == "textDocument/references") params.update({{"position", at}, {"context", {{"includeDeclaration", true}}}});
+    session += framed({{"jsonrpc", "2.0"}, {"id", 10 + k}, {"method", method}, {"params", params}});
+  }
+  session += framed({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}}) + framed({{"jsonrpc", "2.0"}, {"method", "exit"}});
+  size_t replied = 0;
+  for (auto _ : state) {
+    std::istringstream input(session);
+    std::ostringstream output;
+    if (weldc::run_lsp(input, output, {WELDC_SOURCE_DIR "/stdlib"}) != 0) state.SkipWithError("weldc lsp failed");
+    replied = output.str().size();
+  }
+  state.counters["sections"] = sections;
+  state.counters["reply_MB"] = static_cast<double>(replied) / 1e6;
+}
+void BM_LspOpenAnchor(benchmark::State& state) { lsp_requests(state, ""); }
+BENCHMARK(BM_LspOpenAnchor)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_LspOutlineTenTimes(benchmark::State& state) { lsp_requests(state, "textDocument/documentSymbol"); }
+BENCHMARK(BM_LspOutlineTenTimes)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_LspReferencesTenTimes(benchmark::State& state) { lsp_requests(state, "textDocument/references"); }
+BENCHMARK(BM_LspReferencesTenTimes)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // weldc fmt's work without the disk: files read once, then parsed and formatted each
 // iteration; the example block (248 sections) alone, and every file of the standard library.

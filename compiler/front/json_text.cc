@@ -1,4 +1,4 @@
-#include "compiler/build/json_text.h"
+#include "compiler/front/json_text.h"
 
 #include <array>
 #include <charconv>

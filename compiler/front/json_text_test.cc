@@ -1,4 +1,4 @@
-#include "compiler/build/json_text.h"
+#include "compiler/front/json_text.h"
 
 #include <cmath>
 #include <limits>
@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "compiler/build/build_cache.h"
 
 namespace weldc {
 namespace {
@@ -93,7 +92,9 @@ TEST(JsonText, NumbersAsDumpWritesThem) {
 TEST(JsonText, NestedAtADepthAsIndexJsonHasItsEntries) {
   JsonText out(2);
   write(out, kDocument);
-  EXPECT_EQ(out.text(), dump_nested(kDocument, 4)) << "an entry of index.json, four spaces in";
+  std::string nested = kDocument.dump(2);  // its lines after the first four spaces in
+  for (size_t at = nested.find('\n'); at != std::string::npos; at = nested.find('\n', at + 1)) nested.insert(at + 1, "    ");
+  EXPECT_EQ(out.text(), nested) << "an entry of index.json, four spaces in";
 }
 
 // Nested deeper than the indentation written in one copy (32 levels), and out again.

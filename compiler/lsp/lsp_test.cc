@@ -172,6 +172,43 @@ TEST(Lsp, AMessageNestedTooDeepIsRefusedAndTheServerGoesOn) {
   EXPECT_TRUE(s.replies[1].contains("result"));
 }
 
+// Round 3, 11: an error in a file the document imports (a syntax error; an import cycle) was
+// published as an empty list for the document and nothing for the file, where `weldc check`
+// reports it. Now each file that has diagnostics gets them, and a file fixed is told so.
+TEST(Lsp, AnImportedFilesErrorsArePublishedInThatFile) {
+  const fs::path dir = testing_files::scratch("weldc-lsp");
+  std::ofstream(dir / "broken.weld") << "section broken \"no end\" {\n  param depth : length in 1 mm .. 2 mm = 1 mm\n";
+  std::ofstream(dir / "a.weld") << "import \"b.weld\"\n";
+  std::ofstream(dir / "b.weld") << "import \"a.weld\"\n";
+  const std::string uri = "file://" + (dir / "main.weld").string();
+  auto open = [&](const std::string& text, int version) {
+    return framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"},
+                                                                           {"version", version}, {"text", text}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + open("import \"broken.weld\"\n", 1) +
+                          framed(notification("textDocument/didClose", {{"textDocument", {{"uri", uri}}}})) +
+                          open("import \"a.weld\"\n", 2) + framed(request(2, "shutdown")) + framed(notification("exit")));
+  ASSERT_EQ(s.replies.size(), 8u) << [&] { std::string all; for (const Json& r : s.replies) all += r.dump() + "\n"; return all; }();
+  auto published = [&](size_t i) { return std::pair{s.replies[i]["params"]["uri"], s.replies[i]["params"]["diagnostics"]}; };
+  // The syntax error, in broken.weld; the document itself clean.
+  EXPECT_EQ(published(1).first, uri);
+  EXPECT_EQ(published(1).second, Json::array());
+  EXPECT_EQ(published(2).first, "file://" + (dir / "broken.weld").string());
+  ASSERT_EQ(published(2).second.size(), 1u);
+  EXPECT_EQ(published(2).second[0]["code"], "E0100");
+  EXPECT_EQ(published(2).second[0]["range"]["start"]["line"], 2);
+  // Closed: both cleared.
+  EXPECT_EQ(published(3), std::pair(Json(uri), Json::array()));
+  EXPECT_EQ(published(4), std::pair(Json("file://" + (dir / "broken.weld").string()), Json::array()));
+  // The cycle a.weld -> b.weld -> a.weld, said where b.weld imports a.weld.
+  EXPECT_EQ(published(5).first, uri);
+  EXPECT_EQ(published(6).first, "file://" + (dir / "b.weld").string());
+  ASSERT_EQ(published(6).second.size(), 1u);
+  EXPECT_EQ(published(6).second[0]["code"], "E0203");
+  EXPECT_EQ(published(6).second[0]["message"],
+            "import cycle: a.weld imports b.weld imports a.weld\nhelp: move what both files need into a third one that imports neither");
+}
+
 // Hover and go to definition on the standard program of the vertical fillet, opened as an
 // editor opens it: a teaching point in the body, an H-point in another file, a condition.
 TEST(Lsp, HoverAndDefinitionNameTheDeclaration) {

@@ -192,7 +192,7 @@ int summarise(Run& run, const std::vector<BlockWork>& blocks, std::ostream& out,
     out << Json{{"blocks", reports}, {"diagnostics", Json::parse(render_json(run.diags, run.ws.sources()))}}.dump(2) << "\n";
   } else {
     report(run, out, err);
-    if (options.common.format == OutputFormat::kText) out << summary;
+    if (options.common.format == OutputFormat::kText) out << printable(summary);
   }
   return run.diags.has_errors() || refused ? 1 : 0;
 }

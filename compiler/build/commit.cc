@@ -55,7 +55,7 @@ void refuse_names_too_long(Work& w, const NameLimits& limits, const std::string&
     return refuse(fmt::format("its robot system's folder '{}' is {} bytes long, and a file name here can be {} at most",
                               shortened(folder), folder.size(), limits.name));
   }
-  const std::string staged = longest_staged_folder_name(file_stem(block));
+  const std::string staged = first_staged_folder_name(file_stem(block));
   const size_t base = out_dir.size() + 1 + staged.size() + 1 + folder.size() + 1;
   if (!w.output) return;
   for (const SectionOutput::Target& target : w.output->targets) {

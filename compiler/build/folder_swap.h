@@ -24,10 +24,9 @@ namespace weldc {
 // `.B.new-9` where earlier runs left ones that cannot be removed.
 inline constexpr int kStagedFolders = 10;
 std::string staged_folder_name(const std::string& folder, int n);
-// The longest of them, which the file system must take for the folder to be written.
-inline std::string longest_staged_folder_name(const std::string& folder) {
-  return staged_folder_name(folder, kStagedFolders - 1);
-}
+// The first of them, which the file system must take for the folder to be written (the others
+// are needed only where earlier runs left hidden folders that cannot be removed).
+inline std::string first_staged_folder_name(const std::string& folder) { return staged_folder_name(folder, 0); }
 
 // What replace_folder did besides its job: left-overs it could not remove (the output is
 // right all the same), or an earlier run's half-done swap it undid. Sentences, for warnings.

@@ -100,7 +100,7 @@ Manifests check_manifests(Workspace& ws, Diagnostics& diags, const std::vector<i
 
 void drop_blocks_too_long_to_stage(Diagnostics& diags, std::vector<const ast::Block*>& blocks, const NameLimits& limits) {
   std::erase_if(blocks, [&](const ast::Block* b) {
-    const size_t hidden = longest_staged_folder_name(file_stem(b->name.text)).size();
+    const size_t hidden = first_staged_folder_name(file_stem(b->name.text)).size();
     if (hidden <= limits.name) return false;
     diags.error(DiagId::E0714, b->name.span,
                 fmt::format("block '{}' cannot be written: its folder's name is {} bytes long, and the hidden name "

@@ -1,4 +1,5 @@
 #include "compiler/calibrate/measurements.h"
+#include "compiler/front/numbers.h"
 
 #include <charconv>
 #include <cmath>
@@ -14,14 +15,6 @@ namespace {
 const std::vector<std::string> kColumns = {"plane", "value_mm", "j1", "j2", "j3", "j4", "j5", "j6"};
 const std::vector<std::string> kJigColumns = {"plane", "value_mm", "x_min", "y_min", "z_min",
                                               "x_max", "y_max", "z_max", "approach"};
-
-std::optional<double> finite_number(const std::string& text) {
-  double v = 0;
-  const char* first = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
-  const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 // A table of named columns, each once and no others, in any order; rows with the wrong
 // number of fields are reported and left out. Cells are read with errors at their place.
@@ -74,8 +67,9 @@ class Table {
 
   std::optional<double> number(const CsvRow& row, const std::string& name) {
     const CsvCell& c = cell(row, name);
-    const auto v = finite_number(c.text);
-    if (!v) diags_.error(DiagId::E0602, span(c), fmt::format("'{}' is not a number ({})", c.text, name));
+    std::string why;
+    const auto v = read_number(c.text, &why);
+    if (!v) diags_.error(DiagId::E0602, span(c), fmt::format("{} ({})", why, name));
     return v;
   }
   // x, y or z, as 0, 1, 2.

@@ -1,4 +1,5 @@
 #include "compiler/driver/options.h"
+#include "compiler/front/numbers.h"
 
 #include <algorithm>
 #include <charconv>
@@ -73,15 +74,9 @@ std::optional<std::vector<double>> numbers(const std::string& text, size_t count
     std::string item = text.substr(begin, end - begin);
     item.erase(0, item.find_first_not_of(' '));
     item.erase(item.find_last_not_of(' ') + 1);
-    double v = 0;
-    const char* first = item.data();
-    if (!item.empty() && item[0] == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, item.data() + item.size(), v);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(v)) {
-      *why = fmt::format("'{}' is not a number", item);
-      return std::nullopt;
-    }
-    out.push_back(v);
+    const std::optional<double> v = read_number(item, why);
+    if (!v) return std::nullopt;
+    out.push_back(*v);
     begin = end + 1;
   }
   if (out.size() != count) {

@@ -8,6 +8,7 @@ add_library(weldc_front
   file_reader.cc
   format.cc
   json_text.cc
+  numbers.cc
   parallel.cc
   parse.cc
   sarif.cc
@@ -25,6 +26,7 @@ weldc_test(front_test
   format_test.cc
   json_read_test.cc
   json_text_test.cc
+  numbers_test.cc
   workspace_test.cc
   parse_test.cc
   units_test.cc

@@ -1,4 +1,5 @@
 #include "compiler/front/csv_manifest.h"
+#include "compiler/front/numbers.h"
 
 #include <charconv>
 #include <cmath>
@@ -115,16 +116,14 @@ class Reader {
 
   // "640", "640 mm", "12.5mm": the number, and the unit if the cell has one.
   ast::ExprPtr number(const CsvCell& cell, const std::string& header_unit) {
-    double value = 0;
-    const char* first = cell.text.data();
-    const char* last = first + cell.text.size();
-    if (first != last && *first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    if (ec != std::errc() || !std::isfinite(value)) {
-      diags_.error(DiagId::E0602, span(cell.begin, cell.end), fmt::format("'{}' is not a number", cell.text));
+    std::string why;
+    const std::optional<ReadNumber> read = read_number_prefix(cell.text, &why);
+    if (!read) {
+      diags_.error(DiagId::E0602, span(cell.begin, cell.end), why);
       return nullptr;
     }
-    const size_t number_end = static_cast<size_t>(ptr - cell.text.data());
+    const double value = read->value;
+    const size_t number_end = read->length;
     // "320,5": a spreadsheet's decimal comma, which would read as 320 in the unit ",5".
     if (number_end + 1 < cell.text.size() && cell.text[number_end] == ',' &&
         std::isdigit(static_cast<unsigned char>(cell.text[number_end + 1]))) {

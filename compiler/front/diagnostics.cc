@@ -253,9 +253,26 @@ std::string render_text(const Diagnostic& d, const SourceManager& sources) {
   return out;
 }
 
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = text[i];
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+    } else if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+      out += fmt::format("\\u00{:02x}", static_cast<unsigned char>(text[++i]));
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::string render_text(const Diagnostics& diags, const SourceManager& sources) {
   std::string out;
-  for (const Diagnostic& d : diags.all()) out += render_text(d, sources);
+  for (const Diagnostic& d : diags.all()) out += printable(render_text(d, sources));
   if (diags.not_shown() > 0) out += fmt::format("weldc: note: {} more errors not shown\n", diags.not_shown());
   const int errors = diags.distinct_error_count(), warnings = diags.distinct_warning_count();
   auto count = [](int n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); };

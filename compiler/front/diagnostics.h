@@ -107,6 +107,11 @@ std::optional<std::string> closest(const std::string& word, const std::vector<st
 std::string render_text(const Diagnostic& d, const SourceManager& sources);
 // All of them, then a count line ("2 errors", "1 error, 3 warnings") when there are any.
 std::string render_text(const Diagnostics& diags, const SourceManager& sources);
+
+// `text` safe to print on a terminal: every control character but the line end and the tab
+// (ESC, CR, a backspace, DEL, the C1 controls) written as \xHH or \u00HH, so that a name (a
+// CSV file's, a section's) cannot move the cursor, recolour or rewrite what weldc printed.
+std::string printable(std::string_view text);
 // {"diagnostics": [...], "errors": N, "warnings": N}: positions 1-based, columns in characters.
 std::string render_json(const Diagnostics& diags, const SourceManager& sources);
 

@@ -1,4 +1,5 @@
 #include "compiler/front/parse.h"
+#include "compiler/front/numbers.h"
 
 #include <algorithm>
 #include <array>
@@ -284,14 +285,13 @@ class Converter {
   }
 
   double number(Node n) {
-    double value = 0;
-    const std::string_view text = n.string_view();
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || !std::isfinite(value)) {
-      diags_.error(DiagId::E0102, span(n), fmt::format("'{}' is outside the range of numbers", text));
+    std::string why;
+    const std::optional<double> value = read_number(n.string_view(), &why);
+    if (!value) {
+      diags_.error(DiagId::E0102, span(n), why);
       return 0;
     }
-    return value;
+    return *value;
   }
 
   std::optional<Node> find(Node n, auto is) const {

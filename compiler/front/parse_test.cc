@@ -90,7 +90,7 @@ TEST(Parse, HugeNumberIsOutOfRange) {
   const auto p = parse_text("rules for s { let x = 1e999 mm }");
   EXPECT_FALSE(p->file);
   EXPECT_EQ(p->errors(),
-            "test.weld:1:23: error: '1e999' is outside the range of numbers [E0102]\n"
+            "test.weld:1:23: error: '1e999' is larger than a number weldc holds (about 1.8e308) [E0102]\n"
             "1 | rules for s { let x = 1e999 mm }\n"
             "  |                       ^^^^^\n"
             "1 error\n");

@@ -359,6 +359,12 @@ class Server {
     const std::string method = message["method"];
     const bool request = message.contains("id");
     const Json id = request ? message["id"] : Json(nullptr);
+    // JSON-RPC's ids are numbers or strings: a request with another is not executed (not even
+    // `shutdown`), and is answered with a null id, its own being no id.
+    if (request && !id.is_number_integer() && !id.is_string()) {
+      reply_error(Json(nullptr), kInvalidRequest, "a request's id is a number or a string");
+      return true;
+    }
     const Json params = message.value("params", Json::object());
     if (method == "exit") {
       exit_code_ = shut_down_ ? 0 : 1;
@@ -411,7 +417,10 @@ class Server {
       publish(uri);
     } else if (method == "textDocument/didChange") {
       const std::string uri = params.at("textDocument").at("uri");
-      std::string& text = documents_.text[documents_.identity(path_of(uri))];
+      // A document never opened is not the server's to change (the protocol's rule): ignored.
+      const auto open = documents_.text.find(documents_.identity(path_of(uri)));
+      if (open == documents_.text.end()) return;
+      std::string& text = open->second;
       for (const Json& change : params.at("contentChanges")) {
         if (!change.contains("range")) {
           text = change.at("text").get<std::string>();

@@ -172,6 +172,26 @@ TEST(Lsp, AMessageNestedTooDeepIsRefusedAndTheServerGoesOn) {
   EXPECT_TRUE(s.replies[1].contains("result"));
 }
 
+// Round 3, minor: a request whose id is an object was executed, `shutdown` too; a didChange of
+// a document never opened created it (and published its diagnostics).
+TEST(Lsp, ARequestWithAnObjectIdIsRefusedAndAChangeOfNoOpenDocumentIgnored) {
+  Json shutdown = request(2, "shutdown");
+  shutdown["id"] = Json{{"x", 1}};
+  const std::string uri = "file:///nowhere/never-opened.weld";
+  const Json change = notification("textDocument/didChange",
+                                   {{"textDocument", {{"uri", uri}, {"version", 2}}}, {"contentChanges", {{{"text", "x"}}}}});
+  const Session s = serve(framed(request(1, "initialize")) + framed(shutdown) + framed(change) +
+                          framed(request(3, "textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})) +
+                          framed(request(4, "shutdown")) + framed(notification("exit")));
+  EXPECT_EQ(s.code, 0);
+  ASSERT_EQ(s.replies.size(), 4u);
+  EXPECT_EQ(s.replies[1], Json::parse(R"({"jsonrpc": "2.0", "id": null,
+                                          "error": {"code": -32600, "message": "a request's id is a number or a string"}})"));
+  EXPECT_EQ(s.replies[2]["id"], 3) << "still running: the shutdown was not executed; no diagnostics published";
+  EXPECT_EQ(s.replies[2]["result"], Json::array());
+  EXPECT_EQ(s.replies[3]["id"], 4);
+}
+
 // Round 3, 11: an error in a file the document imports (a syntax error; an import cycle) was
 // published as an empty list for the document and nothing for the file, where `weldc check`
 // reports it. Now each file that has diagnostics gets them, and a file fixed is told so.

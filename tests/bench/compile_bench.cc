@@ -119,9 +119,8 @@ std::string big_block(int sections) {
   }
   std::string text = head + "block BIG \"a big block\" {\n";
   for (int i = 0; i < sections; ++i) {
-    std::string l = lines[static_cast<size_t>(i) % lines.size()];
-    l.insert(10, "X" + std::to_string(i));  // after "  section "
-    text += l + "\n";
+    const std::string& l = lines[static_cast<size_t>(i) % lines.size()];
+    text += l.substr(0, 10) + "X" + std::to_string(i) + l.substr(10) + "\n";  // after "  section "
   }
   return text + "}\n";
 }

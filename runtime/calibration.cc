@@ -503,6 +503,7 @@ CalibrationResult calibrate(const RobotModel& nominal, const std::vector<PlaneTo
   const std::vector<int> cols = estimated_columns(status);
   const int n = static_cast<int>(cols.size());
   out.estimated = n;
+  out.iteration_limit = options.max_iterations;
 
   std::vector<bool> inlier(m, true);
   // Whether r, and E, are those at p: an evaluation is the costly part of an iteration, and

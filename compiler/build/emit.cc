@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <optional>
+#include <set>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "compiler/front/json_text.h"
 #include "compiler/build/names.h"
 #include "compiler/build/view.h"
+#include "compiler/sema/check.h"
 
 namespace weldc {
 namespace {
@@ -226,9 +228,10 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const 
   block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", "robot", "jobs", "refused", "cycle", "arc");
   double longest = 0;
   std::string longest_robot;
+  std::set<std::string> folders;  // as a file system that tells names apart without case has them
   for (const std::string& robot : robot_order) {
     const RobotSummary summary = robot_summary(robot, block, by_robot[robot]);
-    if (file_stem(robot).size() <= limits.name) {
+    if (file_stem(robot).size() <= limits.name && folders.insert(section_id_key(file_stem(robot))).second) {
       files[file_stem(robot) + "/summary.txt"] = summary.text;
       folder.own.push_back(file_stem(robot) + "/summary.txt");
     }

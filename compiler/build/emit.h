@@ -32,8 +32,8 @@ struct BlockFolder {
 // The files of one block: the jobs, index.json, a summary per robot system, and the block's
 // summary: every robot system's total and the block's welding time. The sections' job files
 // are moved out of their outputs, which nothing reads after: a block's jobs are megabytes.
-// A robot system whose folder's name is longer than `limits` allow (its sections refused by
-// refuse_names_too_long) has no folder: the block's summary counts its refusals.
+// A robot system whose folder's name is longer than `limits` allow, or is another system's
+// but for case (its sections refused), has no folder: the block's summary counts its refusals.
 BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const NameLimits& limits);
 
 // The page of a block's sections as far as each got (--view).

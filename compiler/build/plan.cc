@@ -154,6 +154,9 @@ bool passed_over_rightly(const Workspace& ws, const std::vector<int>& given, con
 std::vector<Work> resolve_block(const ast::Block& block, Resources& resources, const std::string& only) {
   std::vector<Work> work;
   std::map<std::string, const ast::Name*> ids;  // by section_id_key
+  // The robot systems' folders, as a file system that tells names apart without case would
+  // have them: two systems of one folder would write into each other's.
+  std::map<std::string, const ast::Name*> folders;
   for (const ast::BlockSection& s : block.sections) {
     if (!only.empty() && s.id.text != only) continue;
     Work& w = work.emplace_back();
@@ -161,6 +164,17 @@ std::vector<Work> resolve_block(const ast::Block& block, Resources& resources, c
     w.inputs.block = block.name.text;
     if (const auto [it, inserted] = ids.emplace(section_id_key(s.id.text), &s.id); !inserted) {
       report_id_collision(w.diags, s.id, *it->second);
+      continue;
+    }
+    if (const auto [it, inserted] = folders.emplace(section_id_key(file_stem(s.robot.text)), &s.robot);
+        !inserted && it->second->text != s.robot.text) {
+      Diagnostic& d = w.diags.error(DiagId::E0713, s.robot.span,
+                                    fmt::format("section '{}' cannot be written: its robot system '{}' would write the "
+                                                "folder that '{}' writes",
+                                                s.id.text, s.robot.text, it->second->text));
+      d.secondary.push_back({it->second->span, "the other robot system"});
+      d.notes.push_back("folders are told apart without case (and characters a file name cannot hold become '_')");
+      d.help = "give the robot systems names that differ in more than case or punctuation";
       continue;
     }
     resources.resolve(w);

@@ -20,7 +20,12 @@ std::optional<NotACalibration> not_a_calibration(const CalibrationResult& r, dou
     if (!std::isfinite(p.estimate)) return NotACalibration{fmt::format("the estimate of {} is not a finite number", p.name)};
   }
   if (!std::isfinite(r.rms_after_mm)) return NotACalibration{"the residuals are not finite numbers"};
-  if (!r.converged) return NotACalibration{fmt::format("the identification did not converge in {} iterations", r.iterations)};
+  if (!r.converged) {
+    // The limit is a fit's: the robust fit and each refit without the outliers have as many.
+    return NotACalibration{fmt::format("the identification did not converge in the {} iteration{} a fit may take "
+                                       "(--max-iterations; {} in all)",
+                                       r.iteration_limit, r.iteration_limit == 1 ? "" : "s", r.iterations)};
+  }
   if (r.residual_sigma_mm > kResidualsOverNoise * noise_mm) {
     return NotACalibration{fmt::format("the residuals' standard deviation, {:.3f} mm, is more than {:g} times the "
                                        "touches' noise of {:g} mm (the model does not fit these touches)",

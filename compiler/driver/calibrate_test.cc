@@ -259,7 +259,7 @@ TEST(Calibrate, SimulationRefusesWhatWouldBeNoCalibration) {
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
             "weldc: error: a calibration of 'mini6' from 30 simulated touches of 'odd' would not be one: the identification "
-            "did not converge in 200 iterations [E0712]\n"
+            "did not converge in the 100 iterations a fit may take (--max-iterations; 200 in all) [E0712]\n"
             "  = note: no measurement table was written to " + o.output + "\n"
             "  = help: check that the system is a calibration of the model, and that the jig's faces are where the robot "
             "reaches\n"

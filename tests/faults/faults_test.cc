@@ -254,5 +254,46 @@ TEST_F(Faults, NoFileIsWrittenThroughALinkAtItsName) {
   EXPECT_FALSE(fs::exists("target"));
 }
 
+// Round 3, minor: a CSV file named with a terminal's escape codes had them printed raw in the
+// `block ...:` line and the messages (recolouring, or rewriting, what the terminal showed).
+TEST_F(Faults, ControlCharactersInANameAreEscapedWhereverPrinted) {
+  write("bad\x1b[31mred.csv", "section,type,robot,depth [mm]\nS0,vertical_fillet,cart01,300\n");
+  const Outcome run = compile({"bad\x1b[31mred.csv"});
+  EXPECT_EQ(run.out, "block bad\\x1b[31mred: 1 of 1 sections compiled -> out/bad__31mred\n");
+  EXPECT_NE(run.err.find("bad\\x1b[31mred.csv:1:1: warning:"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find('\x1b'), std::string::npos);
+}
+
+// Round 3, minor: block names of 249 and 250 bytes were refused, though the hidden folder they
+// are first written under (`.NAME.new`) fits a 255-byte file name.
+TEST_F(Faults, ABlockNameWhoseHiddenFolderFitsIsWritten) {
+  const std::string name = "B" + std::string(249, 'b');
+  std::string text = manifest();
+  text.replace(text.find("block B "), 8, "block " + name + " ");
+  write("m.weld", text);
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_TRUE(fs::is_regular_file(fs::path("out") / name / "cart01/S0.job"));
+}
+
+// Round 3, minor: robot systems whose names differ only in case had folders of their own,
+// which a file system that tells names apart without case would merge.
+TEST_F(Faults, RobotSystemsThatDifferOnlyInCaseAreRefusedAsSectionIdsAre) {
+  write("m.weld", "import robots/mini6\n"
+                  "system CART01 : mini6 calibrated 2026-11-02 from \"a test\" {\n"
+                  "  base = pose(428 mm, 814 mm, 343 mm, -90 deg, 0 deg, 0 deg)\n"
+                  "  tool = pose(0 mm, 0 mm, 428 mm, 0 deg, -18 deg, 0 deg)\n"
+                  "}\n" +
+                      manifest(300, "CART01"));
+  const Outcome run = compile({"m.weld"});
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find("m.weld:10:57: error: section 'S1' cannot be written: its robot system 'CART01' would write the "
+                         "folder that 'cart01' writes [E0713]"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "block B: 1 of 2 sections compiled, 1 refused -> out/B\n");
+  EXPECT_FALSE(fs::exists("out/B/CART01"));
+}
+
 }  // namespace
 }  // namespace weldc

@@ -128,6 +128,7 @@ struct CalibrationResult {
   int identifiable = 0;  // the parameters the model's structure leaves to estimate
   int estimated = 0;     // those of them these data determine
   int iterations = 0;
+  int iteration_limit = 0;  // a fit's most iterations (options.max_iterations): each fit and refit has as many
   bool converged = false;
   std::vector<std::string> warnings;
   // The estimates' covariance (from residual_sigma_mm) and the touches' joint ranges; no

@@ -3,7 +3,10 @@
 // names at the file system's limits, lists nested to take the stack, left-overs of killed
 // runs, files that never end, names that break the view's page, links planted where weldc
 // writes. Each test fails on the code the attack was made against. The next attack starts
-// from here.
+// from here. Beside them: tests/faults/inputs_that_never_end (pipes and devices given to every
+// command), and the language server's attacks in compiler/lsp/lsp_test.cc, beside its scripted
+// client (a message nested 150 000 deep, an imported file's errors, an object id, a change of
+// a document never opened).
 #include <fstream>
 #include <sstream>
 #include <string>

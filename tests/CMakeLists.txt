@@ -41,15 +41,18 @@ set_tests_properties(ViewInBrowser PROPERTIES TIMEOUT 300)
 
 # weldc lint's SARIF, validated by Microsoft's SARIF validator (scripts/install-deps puts it
 # in /usr/local/lib/weldc-test-tools); the stdlib lints clean.
-find_program(WELDC_SARIF_MULTITOOL sarif-multitool PATHS /usr/local/lib/weldc-test-tools/node_modules/.bin
+# Called as the executable itself, not through npm's node wrapper (bin.js), which a code host's
+# runner would not have either.
+find_program(WELDC_SARIF_MULTITOOL_EXE Sarif.Multitool
+             PATHS /usr/local/lib/weldc-test-tools/node_modules/@microsoft/sarif-multitool-linux
              NO_DEFAULT_PATH DOC "Microsoft's SARIF validator (npm @microsoft/sarif-multitool)")
-if(WELDC_SARIF_MULTITOOL)
+if(WELDC_SARIF_MULTITOOL_EXE)
   add_test(NAME LintSarif COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/lint/sarif_check.py $<TARGET_FILE:weldc>
-           ${WELDC_SARIF_MULTITOOL})
+           ${WELDC_SARIF_MULTITOOL_EXE})
   set_tests_properties(LintSarif PROPERTIES TIMEOUT 600)
 else()
   add_test(NAME LintSarif COMMAND ${CMAKE_COMMAND} -E echo
-           "no sarif-multitool in /usr/local/lib/weldc-test-tools: run scripts/install-deps")
+           "no Sarif.Multitool in /usr/local/lib/weldc-test-tools: run scripts/install-deps")
   set_tests_properties(LintSarif PROPERTIES WILL_FAIL TRUE)
 endif()
 

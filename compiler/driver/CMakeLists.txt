@@ -18,7 +18,10 @@ add_library(weldc_driver
 target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
-target_compile_definitions(weldc_driver PRIVATE WELDC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" WELDC_VERSION="${PROJECT_VERSION}")
+# Where docs/ are published, if they are (SARIF's helpUri and informationUri): none by default.
+set(WELDC_DOCS_URL "" CACHE STRING "the URL of weldc's published docs/ folder, for weldc lint's SARIF")
+target_compile_definitions(weldc_driver PRIVATE WELDC_VERSION="${PROJECT_VERSION}"
+                                               WELDC_DOCS_URL="${WELDC_DOCS_URL}")
 
 add_executable(weldc main.cc)
 target_link_libraries(weldc PRIVATE weldc_driver)

@@ -47,6 +47,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   lint->add_option("files", linted, "the .weld files (programs, rules, section types, or a block manifest) and .job files")->required();
   lint->add_option("--format", lint_format, "output: text (default), json or sarif (SARIF 2.1.0)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
+  lint->add_option("--sarif-root", lint_options.sarif_root,
+                   "with --format=sarif: the folder the files are named relative to, as %SRCROOT% (default: the current one)");
   lint->add_option("--deny", deny, "'warnings': a warning fails the run too")->check(CLI::IsMember({"warnings"}));
   lint->add_option("--rule", lint_options.rules, "only these rules' findings: ID,... (docs/lint.md)")
       ->delimiter(',')

@@ -62,12 +62,13 @@ int run_teach(const std::vector<std::string>& files, const std::string& program,
 int run_sketch(const std::vector<std::string>& files, const std::string& program, const std::string& output,
                const CommonOptions& options, std::ostream& out, std::ostream& err);
 
-// weldc lint FILE... [--robots SYS,...] [--format=text|json|sarif] [--deny warnings] [--rule ID,...]
-//            [--margins] [-j N]:
+// weldc lint FILE... [--robots SYS,...] [--format=text|json|sarif] [--sarif-root DIR] [--deny warnings]
+//            [--rule ID,...] [--margins] [-j N]:
 // the standard programs the files hold and import, against the rules of docs/lint.md.
 struct LintCommandOptions {
   CommonOptions common;
   bool sarif = false;          // --format=sarif (common.format says text or json otherwise)
+  std::string sarif_root;      // --sarif-root: %SRCROOT%, the files named relative to it (default: the current folder)
   bool deny_warnings = false;  // --deny warnings: a warning fails the run
   std::vector<std::string> rules;   // --rule: only these
   std::vector<std::string> robots;  // --robots: the robot systems the range rules try

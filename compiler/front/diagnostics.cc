@@ -12,7 +12,7 @@ const std::vector<DiagInfo> kDiagnostics = {
 #define DIAGNOSTIC(id, severity, summary) {#id, Severity::severity, summary},
 #include "compiler/front/diagnostic_ids.def"
 #undef DIAGNOSTIC
-#define LINT_RULE(enumerator, id, severity, summary) {id, Severity::severity, summary, true},
+#define LINT_RULE(enumerator, id, severity, summary, fix) {id, Severity::severity, summary, true, fix},
 #include "compiler/front/lint_rules.def"
 #undef LINT_RULE
 };

@@ -23,7 +23,7 @@ enum class DiagId {
 #define DIAGNOSTIC(id, severity, summary) id,
 #include "compiler/front/diagnostic_ids.def"
 #undef DIAGNOSTIC
-#define LINT_RULE(enumerator, id, severity, summary) enumerator,
+#define LINT_RULE(enumerator, id, severity, summary, fix) enumerator,
 #include "compiler/front/lint_rules.def"
 #undef LINT_RULE
 };
@@ -33,6 +33,7 @@ struct DiagInfo {
   Severity severity;
   const char* summary;
   bool lint = false;  // a rule of `weldc lint` (compiler/front/lint_rules.def)
+  const char* fix = nullptr;  // a lint rule's: what to do about a finding
 };
 const DiagInfo& info(DiagId id);
 // "error", "warning", "note".

@@ -100,5 +100,13 @@ add_test(NAME LintStdlibOnTheCleanVendorArms
 weldc_test(faults_test faults/faults_test.cc)
 target_link_libraries(faults_test PRIVATE weldc_driver)
 target_compile_definitions(faults_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME FaultsInputsThatNeverEnd COMMAND bash ${PROJECT_SOURCE_DIR}/tests/faults/inputs_that_never_end $<TARGET_FILE:weldc>)
+# The address-space bound that stops a read which never ends: none under the sanitizers, whose
+# shadow memory is reserved in terabytes.
+if(WELDC_SANITIZE OR WELDC_FUZZ)
+  set(WELDC_FAULTS_ADDRESS_LIMIT none)
+else()
+  set(WELDC_FAULTS_ADDRESS_LIMIT 2000000000)
+endif()
+add_test(NAME FaultsInputsThatNeverEnd COMMAND bash ${PROJECT_SOURCE_DIR}/tests/faults/inputs_that_never_end $<TARGET_FILE:weldc>
+         ${WELDC_FAULTS_ADDRESS_LIMIT})
 set_tests_properties(FaultsInputsThatNeverEnd PROPERTIES TIMEOUT 300)

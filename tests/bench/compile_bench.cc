@@ -57,6 +57,18 @@ void BM_CheckBlock(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A message to weldc lsp, framed as the protocol frames it; and a session's start: the
+// server initialized and the document `uri` opened with `text`.
+std::string framed(const nlohmann::json& m) {
+  const std::string body = m.dump();
+  return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
+std::string opening(const std::string& uri, const std::string& text) {
+  return framed({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", nlohmann::json::object()}}) +
+         framed({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
+                 {"params", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}}});
+}
+
 // weldc lsp with a document open: the round trip from an edit (one character, as an editor
 // sends it: incremental) to its diagnostics, ten edits and the opening per session; items/s is
 // round trips per second. The example block (248 sections; the middle digit of a depth), and
@@ -69,13 +81,7 @@ void lsp_round_trip(benchmark::State& state, const std::string& path, const std:
   const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   const int character = static_cast<int>(at - (at == 0 ? -1 : text.rfind('\n', at)) - 1 + anchor.size());
   const std::string uri = "file://" + path;
-  auto framed = [](const nlohmann::json& m) {
-    const std::string body = m.dump();
-    return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
-  };
-  std::string session = framed({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", nlohmann::json::object()}}) +
-                        framed({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
-                                {"params", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}}});
+  std::string session = opening(uri, text);
   constexpr int kEdits = 10;
   for (int k = 0; k < kEdits; ++k) {
     const nlohmann::json range = {{"start", {{"line", line}, {"character", character}}},
@@ -129,13 +135,7 @@ void lsp_requests(benchmark::State& state, const std::string& method) {
   const int sections = static_cast<int>(state.range(0));
   const std::string text = big_block(sections);
   const std::string uri = "file://" WELDC_SOURCE_DIR "/examples/blocks/BIG.weld";
-  auto framed = [](const nlohmann::json& m) {
-    const std::string body = m.dump();
-    return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
-  };
-  std::string session = framed({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", nlohmann::json::object()}}) +
-                        framed({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
-                                {"params", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}}}});
+  std::string session = opening(uri, text);
   // The first section's type, where the section's line names it: `  section X0S45FG : vertical_fillet`.
   const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("  section X0")), '\n'));
   const nlohmann::json at = {{"line", line}, {"character", 22}};

@@ -411,15 +411,17 @@ class Server {
     } else if (method == "textDocument/didOpen") {
       const Json& doc = params.at("textDocument");
       const std::string uri = doc.at("uri");
-      documents_.text[documents_.identity(path_of(uri))] = doc.at("text").get<std::string>();
-      checked_.clear();
-      with_open_.clear();
-      publish(uri);
+      const fs::path identity = documents_.identity(path_of(uri));
+      documents_.text[identity] = doc.at("text").get<std::string>();
+      open_[identity] = OpenDocument{uri, doc.value("version", Json(nullptr))};
+      changed(identity);
     } else if (method == "textDocument/didChange") {
       const std::string uri = params.at("textDocument").at("uri");
       // A document never opened is not the server's to change (the protocol's rule): ignored.
-      const auto open = documents_.text.find(documents_.identity(path_of(uri)));
+      const fs::path identity = documents_.identity(path_of(uri));
+      const auto open = documents_.text.find(identity);
       if (open == documents_.text.end()) return;
+      open_[identity].version = params["textDocument"].value("version", Json(nullptr));
       std::string& text = open->second;
       for (const Json& change : params.at("contentChanges")) {
         if (!change.contains("range")) {
@@ -430,20 +432,20 @@ class Server {
         const size_t end = std::max(begin, offset_of(text, change["range"].at("end")));
         text.replace(begin, end - begin, change.at("text").get<std::string>());
       }
-      checked_.clear();
-      with_open_.clear();
-      publish(uri);
+      changed(identity);
     } else if (method == "textDocument/didClose") {
       const std::string uri = params.at("textDocument").at("uri");
-      documents_.text.erase(documents_.identity(path_of(uri)));
-      last_parsed_.erase(documents_.identity(path_of(uri)));
-      checked_.clear();
-      with_open_.clear();
+      const fs::path identity = documents_.identity(path_of(uri));
+      documents_.text.erase(identity);
+      open_.erase(identity);
+      last_parsed_.erase(identity);
+      reads_.erase(identity);
       notify("textDocument/publishDiagnostics", Json{{"uri", uri}, {"diagnostics", Json::array()}});
       for (const std::string& other : published_[uri]) {
         notify("textDocument/publishDiagnostics", Json{{"uri", other}, {"diagnostics", Json::array()}});
       }
       published_.erase(uri);
+      changed(identity);  // what imports it reads the disk's again
     } else if (method == "textDocument/documentSymbol") {
       const std::string uri = params.at("textDocument").at("uri");
       reply_text(id, symbols_of(checked_for(uri)));
@@ -518,22 +520,54 @@ class Server {
   // The document's diagnostics, and those of every file it reads that has any (an import that
   // does not parse, a robot system's error): what `weldc check` of it says, each in its file.
   // A file that had some from this document and has none now is told so.
+  // An open document that another imports publishes its own list (what its own check says,
+  // lint's findings included), so the importer leaves it alone.
   void publish(const std::string& uri) {
+    const fs::path identity = documents_.identity(path_of(uri));
     const Checked& checked = checked_for(uri);
     if (checked.source >= 0 && checked.ws.file(checked.source) != nullptr) {
-      last_parsed_[documents_.identity(path_of(uri))] = checked.ws.sources().file(checked.source).text();
+      last_parsed_[identity] = checked.ws.sources().file(checked.source).text();
     }
+    std::set<fs::path>& reads = reads_[identity];
+    reads.clear();
+    for (int s = 0; s < checked.ws.sources().size(); ++s) reads.insert(documents_.identity(checked.ws.sources().file(s).path()));
     std::set<std::string> others;
     for (auto& [file, diagnostics] : diagnostics_by_file(checked)) {
-      const std::string file_uri = file == checked.source ? uri : uri_of(checked.ws.sources().file(file).path());
-      if (file != checked.source) others.insert(file_uri);
-      notify("textDocument/publishDiagnostics", Json{{"uri", file_uri}, {"diagnostics", std::move(diagnostics)}});
+      if (file == checked.source) {
+        publish_list(uri, identity, std::move(diagnostics));
+        continue;
+      }
+      const fs::path path = checked.ws.sources().file(file).path();
+      if (open_.count(documents_.identity(path))) continue;
+      const std::string file_uri = uri_of(path);
+      others.insert(file_uri);
+      publish_list(file_uri, {}, std::move(diagnostics));
     }
-    if (checked.source < 0) notify("textDocument/publishDiagnostics", Json{{"uri", uri}, {"diagnostics", Json::array()}});
+    if (checked.source < 0) publish_list(uri, identity, Json::array());
     for (const std::string& before : published_[uri]) {
-      if (!others.count(before)) notify("textDocument/publishDiagnostics", Json{{"uri", before}, {"diagnostics", Json::array()}});
+      if (!others.count(before)) publish_list(before, {}, Json::array());
     }
     published_[uri] = std::move(others);
+  }
+  // With the version of the document it was checked at, when it is an open one.
+  void publish_list(const std::string& uri, const fs::path& identity, Json diagnostics) {
+    Json params{{"uri", uri}, {"diagnostics", std::move(diagnostics)}};
+    if (const auto open = open_.find(identity); open != open_.end() && open->second.version.is_number_integer()) {
+      params["version"] = open->second.version;
+    }
+    notify("textDocument/publishDiagnostics", std::move(params));
+  }
+
+  // After `document` was opened, edited or closed: its diagnostics, and those of every open
+  // document whose last check read it (a program whose rules are being edited), anew.
+  void changed(const fs::path& document) {
+    checked_.clear();
+    with_open_.clear();
+    if (const auto open = open_.find(document); open != open_.end()) publish(open->second.uri);
+    for (const auto& [identity, open] : open_) {
+      const auto reads = reads_.find(identity);
+      if (identity != document && reads != reads_.end() && reads->second.count(document)) publish(open.uri);
+    }
   }
 
   // The document checked as the open documents are now: once for its diagnostics, and reused
@@ -562,6 +596,12 @@ class Server {
   std::ostream& out_;
   std::vector<fs::path> stdlib_;
   OpenDocuments documents_;
+  struct OpenDocument {
+    std::string uri;  // as the editor names it
+    Json version;     // the editor's, as of its last change (null if it gave none)
+  };
+  std::map<fs::path, OpenDocument> open_;  // by identity
+  std::map<fs::path, std::set<fs::path>> reads_;  // by open document: the files its last check read
   std::map<fs::path, std::string> last_parsed_;  // each document's last text that parsed
   std::map<fs::path, std::unique_ptr<Checked>> checked_;  // by document, until an open document changes
   std::map<fs::path, std::unique_ptr<Checked>> with_open_;  // the same, with every open document loaded after it

@@ -30,7 +30,42 @@ Json notification(const std::string& method, Json params = Json::object()) {
 struct Session {
   int code;
   std::vector<Json> replies;
+
+  // The publishDiagnostics notifications, in order, as (uri, their params).
+  std::vector<std::pair<std::string, Json>> published() const {
+    std::vector<std::pair<std::string, Json>> out;
+    for (const Json& r : replies) {
+      if (r.value("method", "") == "textDocument/publishDiagnostics") out.emplace_back(r["params"]["uri"], r["params"]);
+    }
+    return out;
+  }
+  // The reply to request `id`.
+  Json reply(int id) const {
+    for (const Json& r : replies) {
+      if (r.contains("id") && r["id"] == id) return r;
+    }
+    return Json{{"missing reply", id}};
+  }
+  std::string all() const {
+    std::string text;
+    for (const Json& r : replies) text += r.dump() + "\n";
+    return text;
+  }
 };
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+std::string uri_of(const fs::path& path) { return "file://" + path.lexically_normal().string(); }
+std::string opened(const std::string& uri, const std::string& text, int version = 1) {
+  return framed(notification("textDocument/didOpen",
+                             {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", version}, {"text", text}}}}));
+}
+std::string changed_to(const std::string& uri, const std::string& text, int version) {
+  return framed(notification("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", version}}},
+                                                        {"contentChanges", {{{"text", text}}}}}));
+}
 
 // Runs the server on `input` and splits what it wrote into messages.
 Session serve(const std::string& input) {
@@ -227,6 +262,74 @@ TEST(Lsp, AnImportedFilesErrorsArePublishedInThatFile) {
   EXPECT_EQ(published(6).second[0]["code"], "E0203");
   EXPECT_EQ(published(6).second[0]["message"],
             "import cycle: a.weld imports b.weld imports a.weld\nhelp: move what both files need into a third one that imports neither");
+}
+
+// A block whose robot system is broken on disk, not open: check's error is published for the
+// system's file, and a requirement's label in the section type's file is related information.
+TEST(Lsp, ABlocksErrorsInTheFilesItReadsAreShownWhereTheyAre) {
+  const fs::path dir = testing_files::scratch("weldc-lsp");
+  fs::create_directories(dir / "systems");
+  std::string system = text_of(fs::path(WELDC_SOURCE_DIR) / "examples/blocks/systems/cart02.weld");
+  system.replace(system.find("beta = 0.351 deg"), 16, "beta = 0.351 mm");
+  std::ofstream(dir / "systems/cart02.weld") << system;
+  const fs::path corner_v = fs::path(WELDC_SOURCE_DIR) / "tests/cases/imports/lib/corner_v.weld";
+  const std::string block =
+      "import \"systems/cart02.weld\"\n"
+      "import \"" + corner_v.string() + "\"\n"
+      "block B \"demo\" {\n"
+      "  section S1 : corner_v { height = 420 mm, floor_t = 10 mm } robot cart02\n"
+      "}\n";
+  const std::string uri = uri_of(dir / "B.weld");
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri, block, 7) + framed(notification("exit")));
+  const auto published = s.published();
+  ASSERT_EQ(published.size(), 2u) << s.all();
+  EXPECT_EQ(published[0].first, uri);
+  EXPECT_EQ(published[0].second["version"], 7);
+  const Json& requirement = published[0].second["diagnostics"];
+  ASSERT_EQ(requirement.size(), 1u) << requirement.dump(2);
+  EXPECT_EQ(requirement[0]["code"], "E0307");
+  EXPECT_EQ(requirement[0]["relatedInformation"],
+            Json::parse(R"([{"location": {"uri": ")" + uri_of(corner_v) +
+                        R"(", "range": {"start": {"line": 7, "character": 10}, "end": {"line": 7, "character": 41}}},
+                            "message": "this is false for these values"}])"));
+  // The system's file is not open: its list has no version.
+  EXPECT_EQ(published[1].first, uri_of(dir / "systems/cart02.weld"));
+  EXPECT_FALSE(published[1].second.contains("version"));
+  ASSERT_EQ(published[1].second["diagnostics"].size(), 1u);
+  EXPECT_EQ(published[1].second["diagnostics"][0]["code"], "E0302");
+  EXPECT_EQ(published[1].second["diagnostics"][0]["message"], "'beta' must be an angle, not a length");
+  EXPECT_EQ(published[1].second["diagnostics"][0]["range"]["start"], Json::parse(R"({"line": 7, "character": 74})"));
+}
+
+// The rules open with an unsaved edit: the program is checked against the editor's rules, and
+// each edit of them publishes the program's diagnostics anew (and the edit undone, cleared).
+TEST(Lsp, AnOpenImportIsReadAsTheEditorHoldsItAndWhatImportsItIsCheckedAgain) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  const fs::path rules = fs::path(WELDC_SOURCE_DIR) / "stdlib/rules/vertical_fillet.weld";
+  const std::string saved = text_of(rules);
+  std::string renamed = saved;
+  renamed.replace(renamed.find("point H1 "), 9, "point H1a ");
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri_of(program), text_of(program)) +
+                          opened(uri_of(rules), renamed, 1) + changed_to(uri_of(rules), saved, 2) +
+                          framed(notification("exit")));
+  const auto published = s.published();
+  ASSERT_EQ(published.size(), 5u) << s.all();
+  EXPECT_EQ(published[0].first, uri_of(program));
+  EXPECT_EQ(published[0].second["diagnostics"], Json::array());
+  // The rules opened with H1 renamed: their own list, then the program's, against them.
+  EXPECT_EQ(published[1].first, uri_of(rules));
+  EXPECT_EQ(published[1].second["version"], 1);
+  EXPECT_EQ(published[2].first, uri_of(program));
+  ASSERT_EQ(published[2].second["diagnostics"].size(), 1u) << published[2].second.dump(2);
+  EXPECT_EQ(published[2].second["diagnostics"][0]["code"], "E0502");
+  EXPECT_EQ(published[2].second["diagnostics"][0]["message"],
+            "H-point 'H1' is not defined in the rules for 'vertical_fillet'\n"
+            "note: the rules for 'vertical_fillet' define 'H1a', 'H2', 'H3', 'H4'\nhelp: did you mean 'H1a'?");
+  // The edit undone: both clean again.
+  EXPECT_EQ(published[3].first, uri_of(rules));
+  EXPECT_EQ(published[3].second["version"], 2);
+  EXPECT_EQ(published[4].first, uri_of(program));
+  EXPECT_EQ(published[4].second["diagnostics"], Json::array());
 }
 
 // Hover and go to definition on the standard program of the vertical fillet, opened as an

@@ -403,7 +403,7 @@ class Server {
                        {"definitionProvider", true},
                        {"referencesProvider", true},
                        {"documentFormattingProvider", true},
-                       {"completionProvider", Json::object()}}},
+                       {"completionProvider", {{"triggerCharacters", {" ", "{", ","}}}}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
       shut_down_ = true;

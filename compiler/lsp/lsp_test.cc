@@ -115,7 +115,8 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
   EXPECT_EQ(s.replies[0]["result"]["capabilities"],
             Json::parse(R"({"textDocumentSync": {"openClose": true, "change": 2}, "documentSymbolProvider": true,
                             "hoverProvider": true, "definitionProvider": true, "referencesProvider": true,
-                            "documentFormattingProvider": true, "completionProvider": {}})"));
+                            "documentFormattingProvider": true,
+                            "completionProvider": {"triggerCharacters": [" ", "{", ","]}})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -435,7 +436,7 @@ TEST(Lsp, CompletionOffersWhatMayComeThere) {
       framed(request(1, "initialize")) +
       framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", parsed}}}})) +
       framed(notification("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", 2}}}, {"contentChanges", {{{"text", text}}}}})) +
-      at(2, 3, 49) + at(3, 7, 11) + at(4, 11, 12) + at(5, 12, 24) + at(6, 12, 13) + framed(notification("exit")));
+      at(2, 3, 49) + at(3, 7, 11) + at(4, 11, 12) + at(5, 12, 24) + at(6, 12, 14) + framed(notification("exit")));
   ASSERT_EQ(s.replies.size(), 8u);
   EXPECT_NE(s.replies[2]["params"]["diagnostics"], Json::array()) << "the text being typed does not parse";
   auto labels = [](const Json& items) {
@@ -447,14 +448,90 @@ TEST(Lsp, CompletionOffersWhatMayComeThere) {
   EXPECT_EQ(s.replies[3]["result"][0]["kind"], 5);
   EXPECT_EQ(labels(s.replies[4]["result"]), (std::vector<std::string>{"H1", "H2", "H3", "H4"}));
   EXPECT_EQ(labels(s.replies[5]["result"]), std::vector<std::string>{"vup"});
-  const std::vector<std::string> units = labels(s.replies[6]["result"]);
-  ASSERT_EQ(units.size(), 18u);
-  EXPECT_EQ(units[0], "mm");
-  EXPECT_EQ(s.replies[6]["result"][0]["detail"], "length");
+  // After a move's speed, the units of a speed.
+  EXPECT_EQ(labels(s.replies[6]["result"]), (std::vector<std::string>{"mm/s", "cm/min", "m/min"}));
+  EXPECT_EQ(s.replies[6]["result"][0]["detail"], "speed");
   EXPECT_EQ(s.replies[7]["result"], Json::array()) << "after a teaching point's name, nothing";
 }
 
 // Lint's rules are among the diagnostics (but for the range rules): a condition no arc uses.
+// Completion in the places a block and a program leave open: a section's values just after
+// `{`, its robot, its program, its type, the standard member's values, the robot a program is
+// taught on, a move's target, and units of the dimension the place wants.
+TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
+  const std::string uri = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-demo.weld";
+  const std::string head =
+      "import programs/vertical_fillet\n"
+      "import robots/cart01\n"
+      "block B \"demo\" {\n";
+  const std::string program_head =
+      "}\n"
+      "program demo_std for vertical_fillet \"demo\" {\n"
+      "  teach {\n"
+      "    T01 at H1\n"
+      "  }\n";
+  const std::string parsed = head + "  section S1 : vertical_fillet { depth = 330 mm } robot cart01\n" + program_head +
+                             "  condition vup { speed = 12 cm/min }\n"
+                             "  do {\n"
+                             "    touch +y speed 10 mm/s within 100 mm -> P30\n"
+                             "  }\n"
+                             "}\n";
+  const std::vector<std::string> probes = {
+      "  section S1 : vertical_fillet {",                                        // 3
+      "  section S2 : vertical_fillet { depth = 330 mm } robot ",                // 4
+      "  section S3 : vertical_fillet { depth = 330 mm } robot cart01 program ",  // 5
+      "  section S4 : ",                                                          // 6
+      "  section S5 : vertical_fillet { depth = 330 ",                            // 7
+  };
+  const std::vector<std::string> program_probes = {
+      "  proven on { depth = 330 mm, ",                // 13
+      "  taught on ",                                  // 14
+      "  condition vup { speed = 12 cm/min, current = 150 ",  // 15
+      "  do {",                                        // 16
+      "    touch +y speed 10 mm/s within 100 mm -> P30",  // 17
+      "    movel ",                                    // 18
+      "    movej T01 speed 20 ",                       // 19
+      "    touch +y speed 10 mm/s within 100 ",        // 20
+      "    imov (0, -10, 0) ",                         // 21
+  };
+  std::string text = head;
+  for (const std::string& p : probes) text += p + "\n";
+  text += program_head;
+  for (const std::string& p : program_probes) text += p + "\n";
+  auto at = [&](int id, int line, const std::string& probe) {
+    return framed(request(id, "textDocument/completion", {{"textDocument", {{"uri", uri}}},
+                                                          {"position", {{"line", line}, {"character", probe.size()}}}}));
+  };
+  std::string requests;
+  for (size_t i = 0; i < probes.size(); ++i) requests += at(10 + static_cast<int>(i), 3 + static_cast<int>(i), probes[i]);
+  for (size_t i = 0; i < program_probes.size(); ++i) {
+    if (i == 3 || i == 4) continue;
+    requests += at(20 + static_cast<int>(i), 13 + static_cast<int>(i), program_probes[i]);
+  }
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri, parsed) + changed_to(uri, text, 2) + requests +
+                          framed(notification("exit")));
+  auto labels = [&](int id) {
+    std::vector<std::string> out;
+    const Json reply = s.reply(id);
+    for (const Json& item : reply["result"]) out.push_back(item["label"]);
+    return out;
+  };
+  using Labels = std::vector<std::string>;
+  EXPECT_EQ(labels(10), (Labels{"depth", "floor_t", "girder_t", "scallop", "seam"}));
+  EXPECT_EQ(labels(11), (Labels{"cart01"}));
+  EXPECT_EQ(labels(12), (Labels{"demo_std", "vertical_fillet_std"}));
+  EXPECT_EQ(labels(13), (Labels{"vertical_fillet"}));
+  EXPECT_EQ(labels(14), (Labels{"mm", "cm", "m"}));
+  EXPECT_EQ(labels(20), (Labels{"floor_t", "girder_t", "scallop", "seam"}));
+  EXPECT_EQ(labels(21), (Labels{"mini6"}));
+  EXPECT_EQ(labels(22), (Labels{"A"}));
+  EXPECT_EQ(labels(25), (Labels{"T01", "P30"}));
+  EXPECT_EQ(s.reply(25)["result"][1]["detail"], "P variable");
+  EXPECT_EQ(labels(26), (Labels{"%", "mm/s", "cm/min", "m/min"}));
+  EXPECT_EQ(labels(27), (Labels{"mm", "cm", "m"}));
+  EXPECT_EQ(labels(28), (Labels{"mm", "cm", "m"}));
+}
+
 TEST(Lsp, LintFindingsAreDiagnosedToo) {
   const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
   std::ifstream in(program);

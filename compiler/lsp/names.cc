@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <regex>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -255,7 +256,8 @@ std::optional<NameUse> name_at(const std::vector<NameUse>& uses, uint32_t offset
 namespace {
 
 // The protocol's CompletionItemKind numbers.
-enum CompletionKind { kField = 5, kUnit = 11, kValue = 12, kConstant = 21 };
+enum CompletionKind { kFunctionItem = 3, kField = 5, kClassItem = 7, kUnit = 11, kValue = 12, kVariableItem = 6,
+                      kStructItem = 22, kConstant = 21 };
 
 // The program `offset` is in: the last one declared before it.
 const ast::Program* program_at(const ast::File& file, uint32_t offset) {
@@ -267,39 +269,126 @@ const ast::Program* program_at(const ast::File& file, uint32_t offset) {
   return found;
 }
 
+// A number as written just before the cursor (`330 `, `1.5e3`), or a list's closing `)`; what
+// comes before it is the pattern's that uses it.
+constexpr size_t kMaxCompletionContext = 1024;
+
+const std::string kNumber = R"(\d+(?:\.\d*)?(?:[eE][+-]?\d+)?)";
+const std::string kNumberEnd = "(?:" + kNumber + R"(|\))[ \t]*$)";
+
+// The units of `want` (all of them when the place does not say), each with its dimension.
+void add_units(std::vector<Completion>& out, std::optional<Dimension> want) {
+  for (const Unit& u : all_units()) {
+    const bool offered = std::any_of(out.begin(), out.end(), [&](const Completion& c) { return c.label == u.name; });
+    if ((!want || u.dimension == *want) && !offered) out.push_back({std::string(u.name), kUnit, dimension_name(u.dimension)});
+  }
+}
+
+// A section type's parameters not given in `given` (the text of its values so far), or, after
+// `name = 330`, the units of that parameter.
+void add_values(std::vector<Completion>& out, const Workspace& ws, const ast::Section& type, const std::string& given) {
+  static const std::regex after_value(R"((\w+)[ \t]*=[ \t]*)" + kNumberEnd);
+  static const std::regex at_name(R"((?:^|,)[ \t]*$)");
+  std::smatch m;
+  if (std::regex_search(given, m, after_value)) {
+    for (const ast::SectionItem& item : type.items) {
+      const auto* p = std::get_if<ast::Param>(&item);
+      if (p != nullptr && p->name.text == m[1].str()) add_units(out, dimension_named(p->dimension.text));
+    }
+    return;
+  }
+  if (!std::regex_search(given, at_name)) return;
+  for (const ast::SectionItem& item : type.items) {
+    const auto* p = std::get_if<ast::Param>(&item);
+    if (p == nullptr || std::regex_search(given, std::regex("\\b" + p->name.text + "[ \t]*="))) continue;
+    out.push_back({p->name.text, kField, line_of(ws, p->name.span)});
+  }
+}
+
+// What a program's body may move to: its teaching points, then the P variables its body sets.
+void add_targets(std::vector<Completion>& out, const Workspace& ws, const ast::Program& program) {
+  for (const ast::TeachPoint& t : program.teach) out.push_back({t.name.text, kConstant, line_of(ws, t.name.span)});
+  std::set<std::string> variables;
+  for (const ast::Instruction& in : program.body) {
+    if (const auto* touch = std::get_if<ast::Touch>(&in.op)) variables.insert(touch->result.text);
+    if (const auto* getp = std::get_if<ast::GetP>(&in.op)) variables.insert(getp->result.text);
+  }
+  for (const std::string& v : variables) out.push_back({v, kVariableItem, "P variable"});
+}
+
 }  // namespace
 
 std::vector<Completion> completions_at(const Workspace& ws, int source, std::string before, uint32_t offset) {
   const ast::File* file = ws.file(source);
-  // The word being typed is not context.
+  // The word being typed is not context, nor what is far before it on a long line (the
+  // patterns below recurse a character at a time: a line of a megabyte would end the stack).
   before.erase(before.find_last_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/%") + 1);
+  if (before.size() > kMaxCompletionContext) before.erase(0, before.size() - kMaxCompletionContext);
   std::vector<Completion> out;
+  const ast::Program* program = file != nullptr ? program_at(*file, offset) : nullptr;
+  auto section_type = [&](const std::string& name) { return ws.section(name); };
   std::smatch m;
-  static const std::regex after_number(R"((?:^|[^\w.])\d+(?:\.\d*)?(?:[eE][+-]?\d+)?[ \t]*$|\)[ \t]*$)");
+  static const std::regex in_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{([^}]*)$)");
+  static const std::regex after_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{[^}]*\}.*\b(robot|program)[ \t]+$)");
+  static const std::regex after_section_colon(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*$)");
+  static const std::regex in_proven_on(R"(\bproven[ \t]+on[ \t]*\{([^}]*)$)");
+  static const std::regex after_taught_on(R"(\b(?:taught|teach)[ \t]+on[ \t]+$)");
+  static const std::regex after_move(R"(\b(?:movej|movel|movec(?:[ \t]+\w+)?)[ \t]+$)");
   static const std::regex after_at(R"(\bat[ \t]+$)");
   static const std::regex after_arc_on(R"(\barc[ \t]+on[ \t]+$)");
-  static const std::regex in_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{([^}]*)[{,][ \t]*$)");
+  static const std::regex after_number(R"((?:(?:^|[^\w.]))" + kNumber + R"(|\))[ \t]*$)");
+  static const std::regex param_declaration(R"(\bparam[ \t]+\w+[ \t]*:[ \t]*(\w+)\b)");
+  static const std::regex condition_field(R"((\w+)[ \t]*=[ \t]*)" + kNumberEnd);
+  static const std::regex speed_value(R"(\b(home|movej|movel|movec|imov|touch)\b.*\bspeed[ \t]+)" + kNumberEnd);
+  static const std::regex within_value(R"(\bwithin[ \t]+)" + kNumberEnd);
+  static const std::regex joints_or_offset(R"(\b(joints|imov)[ \t]*\([^()]*\)[ \t]*$)");
   if (std::regex_search(before, m, in_section_values)) {
-    const auto type = ws.section(m[1].str());
-    if (!type) return out;
-    const std::string given = m[2].str();
-    for (const ast::SectionItem& item : type.decl->items) {
-      const auto* p = std::get_if<ast::Param>(&item);
-      if (p == nullptr || std::regex_search(given, std::regex("\\b" + p->name.text + "[ \t]*="))) continue;
-      out.push_back({p->name.text, kField, line_of(ws, p->name.span)});
+    if (const auto type = section_type(m[1].str())) add_values(out, ws, *type.decl, m[2].str());
+  } else if (std::regex_search(before, m, after_section_values)) {
+    if (m[2] == "robot") {
+      for (const std::string& name : ws.robot_names()) {
+        const auto robot = ws.robot(name);
+        if (robot.decl->system) out.push_back({name, kClassItem, line_of(ws, robot.decl->name.span)});
+      }
+    } else {
+      for (const ast::Program* p : ws.programs_for(m[1].str())) out.push_back({p->name.text, kFunctionItem, line_of(ws, p->name.span)});
     }
+  } else if (std::regex_search(before, after_section_colon)) {
+    for (const std::string& name : ws.section_names()) out.push_back({name, kStructItem, line_of(ws, ws.section(name).decl->name.span)});
+  } else if (std::regex_search(before, m, in_proven_on)) {
+    if (program == nullptr) return out;
+    if (const auto type = section_type(program->section.text)) add_values(out, ws, *type.decl, m[1].str());
+  } else if (std::regex_search(before, after_taught_on)) {
+    for (const std::string& name : ws.robot_names()) {
+      const auto robot = ws.robot(name);
+      if (!robot.decl->system) out.push_back({name, kClassItem, line_of(ws, robot.decl->name.span)});
+    }
+  } else if (program != nullptr && std::regex_search(before, after_move)) {
+    add_targets(out, ws, *program);
   } else if (std::regex_search(before, after_number)) {
-    for (const Unit& u : all_units()) out.push_back({std::string(u.name), kUnit, dimension_name(u.dimension)});
+    std::optional<Dimension> want;
+    if (std::regex_search(before, m, param_declaration)) {
+      want = dimension_named(m[1].str());
+    } else if (std::regex_search(before, m, speed_value)) {
+      // Joint moves and home take a percentage of the robot's speed too.
+      if (m[1] == "home" || m[1] == "movej") out.push_back({"%", kUnit, "of the robot's speed"});
+      want = dimension_named("speed");
+    } else if (std::regex_search(before, within_value)) {
+      want = dimension_named("length");
+    } else if (std::regex_search(before, m, joints_or_offset)) {
+      want = dimension_named(m[1] == "joints" ? "angle" : "length");
+    } else if (program != nullptr && std::regex_search(before, m, condition_field) &&
+               std::find(kConditionFields.begin(), kConditionFields.end(), m[1].str()) != kConditionFields.end()) {
+      want = condition_dimension(m[1].str());
+    }
+    add_units(out, want);
   } else if (file != nullptr && std::regex_search(before, after_at)) {
-    const ast::Program* program = program_at(*file, offset);
     const auto rules = program ? ws.rules_for(program->section.text) : Declared<ast::Rules>{};
     if (!rules) return out;
     for (const ast::RulesItem& item : rules.decl->items) {
       if (const auto* h = std::get_if<ast::Point>(&item)) out.push_back({h->name.text, kConstant, line_of(ws, h->name.span)});
     }
-  } else if (file != nullptr && std::regex_search(before, after_arc_on)) {
-    const ast::Program* program = program_at(*file, offset);
-    if (program == nullptr) return out;
+  } else if (program != nullptr && std::regex_search(before, after_arc_on)) {
     for (const ast::Condition& c : program->conditions) out.push_back({c.name.text, kValue, line_of(ws, c.name.span)});
   }
   return out;

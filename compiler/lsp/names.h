@@ -32,12 +32,16 @@ std::vector<NameUse> names_of(const Workspace& ws, int source);
 // The use whose span holds `offset` (its end included: the cursor just after a name).
 std::optional<NameUse> name_at(const std::vector<NameUse>& uses, uint32_t offset);
 
-// What may be written after `before` (the text before the cursor on its line): the
-// parameters of a block section's type not given yet (after `{` or `,`), the H-points of the
-// program's rules after `at`, the program's conditions after `arc on`, units after a number
-// or a list. The declarations are `source`'s in `ws` (a version of the file that parsed: text
-// being typed seldom does), the program the last one declared before `offset` there.
-// `kind` is the protocol's CompletionItemKind.
+// What may be written after `before` (the text before the cursor on its line): in a block's
+// section, after `{` or `,`, the parameters of its type not given yet, after its values'
+// `robot` the robot systems, after `program` the programs for its type, after `section ID :`
+// the section types; in a program, the parameters after `proven on {`, the robot models after
+// `taught on`, the teaching points and P variables after `movej`/`movel`/`movec`, the H-points
+// of its rules after `at`, its conditions after `arc on`; after a number or a list, the units
+// of the dimension the place wants (all of them where it does not say). The declarations are
+// `source`'s in `ws` (a version of the file that parsed: text being typed seldom does), the
+// program the last one declared before `offset` there. `kind` is the protocol's
+// CompletionItemKind.
 struct Completion {
   std::string label;
   int kind;

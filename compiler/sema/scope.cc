@@ -114,6 +114,19 @@ std::optional<SectionParameters> checked_parameters(Diagnostics& diags, const as
   return out;
 }
 
+const std::vector<std::string> kConditionFields = {
+    "current", "voltage", "speed", "weave_width", "weave_frequency", "torch_angle", "travel_angle", "file"};
+
+Dimension condition_dimension(const std::string& field) {
+  if (field == "current") return Dimension::of(Dimension::kCurrent);
+  if (field == "voltage") return Dimension::of(Dimension::kVoltage);
+  if (field == "speed") return kSpeed;
+  if (field == "weave_width") return kLength;
+  if (field == "weave_frequency") return Dimension::of(Dimension::kTime, -1);
+  if (field == "torch_angle" || field == "travel_angle") return kAngle;
+  return Dimension::none();  // file: a condition-file number
+}
+
 std::optional<Dimension> dimension_named(const std::string& name) {
   if (name == "length") return kLength;
   if (name == "angle") return kAngle;

@@ -74,4 +74,9 @@ std::optional<std::vector<ParameterRange>> parameter_ranges(Diagnostics& diags, 
 // The dimension named in a param declaration: length, angle, speed, ...
 std::optional<Dimension> dimension_named(const std::string& name);
 
+// A welding condition's fields, and the dimension of each (`file`, a condition-file number,
+// is a number).
+extern const std::vector<std::string> kConditionFields;
+Dimension condition_dimension(const std::string& field);
+
 }  // namespace weldc

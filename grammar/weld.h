@@ -181,8 +181,10 @@ struct call : seq<function_name, call_args> {};
 // A number, a list or a call, with a unit.
 struct with_unit : seq<sor<number, paren_list, call>, opt<star<one<' ', '\t'>>, unit>> {};
 // Any word can be a reference, a parameter named `speed` too: where an expression may
-// end, the next word is never taken as part of it.
-struct reference : word {};
+// end, the next word is never taken as part of it. But not a word that starts an instruction:
+// `movel T01 speed` and `arc on vup` on the next line is a speed missing, not one named `arc`.
+struct instruction_keyword : any_key<kw_home, kw_movej, kw_movel, kw_movec, kw_imov, kw_touch, kw_getp, kw_arc> {};
+struct reference : seq<not_at<instruction_keyword>, word> {};
 struct primary : sor<with_unit, string_literal, reference> {};
 
 // a.x: a component of a point.

@@ -629,6 +629,37 @@ class Converter {
 
 namespace {
 
+// Where the parser stopped, or, when that is on a later line than the text before it (what
+// is missing ends a line: `movel T01 speed` and no value), just after that text: the mistake
+// is said where it was made, not at whatever the next line starts with. Not after a whole
+// declaration or at the file's start (there the word at the stop is the mistake), nor at the
+// file's end.
+uint32_t where_missing(std::string_view text, uint32_t stopped) {
+  uint32_t at = std::min<uint32_t>(stopped, static_cast<uint32_t>(text.size()));
+  bool new_line = false;
+  for (;;) {
+    while (at > 0 && std::isspace(static_cast<unsigned char>(text[at - 1]))) new_line |= text[--at] == '\n';
+    // A comment at the end of the line before is skipped too: the line's first // outside a string.
+    const size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const size_t from = line_start == std::string_view::npos ? 0 : line_start + 1;
+    size_t comment = std::string_view::npos;
+    bool in_string = false;
+    for (size_t i = from; i + 1 < at; ++i) {
+      if (text[i] == '"') in_string = !in_string;
+      if (!in_string && text[i] == '/' && text[i + 1] == '/') {
+        comment = i;
+        break;
+      }
+    }
+    if (!new_line || comment == std::string_view::npos) break;
+    at = static_cast<uint32_t>(comment);
+  }
+  // After a whole declaration (or nothing), what stands at the stop is what is wrong.
+  // At the end of the file what is missing is the end itself (an unclosed brace): said there.
+  const bool after_whole = at == 0 || text[at - 1] == '}';
+  return new_line && !after_whole && stopped < text.size() ? at : stopped;
+}
+
 // Parses the stretch [begin, end) of file `source`, a whole number of its imports and
 // declarations, into `out` and `trivia`: false at a syntax error, which goes to `diags` (as
 // do the conversion's messages).
@@ -652,7 +683,7 @@ bool parse_stretch(const SourceFile& file, int source, uint32_t begin, uint32_t 
     trivia = std::move(state.trivia);
     return true;
   } catch (const pegtl::parse_error& e) {
-    const uint32_t at = begin + static_cast<uint32_t>(e.positions().front().byte);
+    const uint32_t at = where_missing(file.text(), begin + static_cast<uint32_t>(e.positions().front().byte));
     const bool too_deep = e.message() == "maximum parser rule nesting depth exceeded";
     if (too_deep) {
       diags.error(DiagId::E0101, {source, at, at + 1},

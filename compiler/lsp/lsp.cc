@@ -15,6 +15,7 @@
 #include "compiler/front/format.h"
 #include "compiler/front/json_read.h"
 #include "compiler/front/json_text.h"
+#include "compiler/front/units.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 #include "compiler/sema/check.h"
@@ -338,6 +339,56 @@ std::string references_of(const Checked& checked, const NameUse& use, bool with_
   return out.text();
 }
 
+// The import at `offset`, and the file it reads (when there is one).
+std::optional<std::pair<Span, fs::path>> import_at(const Checked& checked, uint32_t offset) {
+  const ast::File* file = checked.source < 0 ? nullptr : checked.ws.file(checked.source);
+  if (file == nullptr) return std::nullopt;
+  for (const ast::Import& import : file->imports) {
+    if (offset < import.span.begin || offset > import.span.end) continue;
+    std::optional<fs::path> path = import.stdlib ? checked.ws.find_in_stdlib(import.target)
+                                                 : fs::path(checked.ws.sources().file(checked.source).path()).parent_path() / import.target;
+    std::error_code ignored;
+    if (!path || !fs::is_regular_file(*path, ignored)) return std::nullopt;
+    return std::pair{import.span, fs::absolute(*path).lexically_normal()};
+  }
+  return std::nullopt;
+}
+
+// The unit written at `offset` (after a number or a list, outside comments and strings), and
+// its span.
+std::optional<std::pair<Span, Unit>> unit_at(const Checked& checked, uint32_t offset) {
+  if (checked.source < 0) return std::nullopt;
+  const std::string& text = checked.ws.sources().file(checked.source).text();
+  auto unit_char = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '/' || c == '%'; };
+  if (offset > text.size()) return std::nullopt;
+  uint32_t begin = offset, end = offset;
+  while (begin > 0 && unit_char(text[begin - 1])) --begin;
+  while (end < text.size() && unit_char(text[end])) ++end;
+  const std::optional<Unit> unit = find_unit(std::string_view(text).substr(begin, end - begin));
+  if (!unit || begin == 0) return std::nullopt;
+  uint32_t before = begin;
+  while (before > 0 && (text[before - 1] == ' ' || text[before - 1] == '\t')) --before;
+  if (before == 0 || !(std::isdigit(static_cast<unsigned char>(text[before - 1])) || text[before - 1] == ')')) return std::nullopt;
+  const size_t line_start = text.rfind('\n', begin);
+  bool in_string = false;
+  for (size_t i = line_start == std::string::npos ? 0 : line_start + 1; i < begin; ++i) {
+    if (text[i] == '"') in_string = !in_string;
+    if (!in_string && text.compare(i, 2, "//") == 0) return std::nullopt;
+  }
+  if (in_string) return std::nullopt;
+  return std::pair{Span{checked.source, begin, end}, *unit};
+}
+
+// What hover says of a unit: its dimension, and what one of it is in the canonical unit.
+Json unit_hover(const Checked& checked, Span span, const Unit& unit) {
+  const double one = to_canonical(1, unit);
+  const std::string canonical = canonical_unit(unit.dimension);
+  std::string value = fmt::format("unit `{}`: {}", unit.name, dimension_name(unit.dimension));
+  if (canonical != unit.name) value += fmt::format(", 1 {} = {:g} {}", unit.name, one, canonical.empty() ? "" : canonical);
+  while (value.back() == ' ') value.pop_back();
+  return Json{{"contents", {{"kind", "markdown"}, {"value", value}}}, {"range", range_of(checked.ws.sources().file(checked.source), span)}};
+}
+
 // The name at the request's position in its document, if there is one.
 std::optional<NameUse> use_at(const Checked& checked, const Json& params) {
   if (checked.source < 0) return std::nullopt;
@@ -452,9 +503,21 @@ class Server {
     } else if (method == "textDocument/hover" || method == "textDocument/definition") {
       const std::string uri = params.at("textDocument").at("uri");
       const Checked& checked = checked_for(uri);
-      const std::optional<NameUse> use = use_at(checked, params);
-      if (!use) reply(id, Json(nullptr));
-      else reply(id, method == "textDocument/hover" ? hover_of(checked, *use) : location_of(checked.ws, use->declaration->name));
+      const bool hover = method == "textDocument/hover";
+      if (const std::optional<NameUse> use = use_at(checked, params)) {
+        return reply(id, hover ? hover_of(checked, *use) : location_of(checked.ws, use->declaration->name));
+      }
+      if (checked.source < 0) return reply(id, Json(nullptr));
+      const SourceFile& file = checked.ws.sources().file(checked.source);
+      const auto offset = static_cast<uint32_t>(offset_of(file.text(), params.at("position")));
+      if (const auto import = import_at(checked, offset)) {
+        // The file it reads: its top, or, for hover, where it was found.
+        if (!hover) return reply(id, Json{{"uri", uri_of(import->second)}, {"range", {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 0}, {"character", 0}}}}}});
+        return reply(id, Json{{"contents", {{"kind", "markdown"}, {"value", fmt::format("file `{}`", import->second.string())}}},
+                              {"range", range_of(file, import->first)}});
+      }
+      if (const auto unit = unit_at(checked, offset); unit && hover) return reply(id, unit_hover(checked, unit->first, unit->second));
+      reply(id, Json(nullptr));
     } else if (method == "textDocument/references") {
       // Among the open documents and what they import: a file no open one imports is not read.
       const std::string uri = params.at("textDocument").at("uri");

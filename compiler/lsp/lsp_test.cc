@@ -391,6 +391,45 @@ TEST(Lsp, HoverAndDefinitionNameTheDeclaration) {
   EXPECT_EQ(s.replies[6]["result"], nullptr);
 }
 
+// Hover and definition on what names no declaration of a section type or a program: the
+// standard member's values (its parameters), an import (the file it reads), a P variable
+// (where the body sets it) and a unit (what it is).
+TEST(Lsp, HoverAndDefinitionKnowTheStandardMemberImportsPVariablesAndUnits) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  const std::string uri = uri_of(program);
+  auto at = [&](int id, const std::string& method, int line, int character) {
+    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri, text_of(program)) +
+                          at(2, "textDocument/definition", 9, 15) +   // proven on { depth = ...
+                          at(3, "textDocument/definition", 5, 9) +    // import rules/vertical_fillet
+                          at(4, "textDocument/hover", 5, 9) +
+                          at(5, "textDocument/hover", 28, 10) +       // getp P01
+                          at(6, "textDocument/definition", 35, 11) +  // movel P01 ...
+                          at(7, "textDocument/hover", 35, 24) +       // ... speed 50 mm/s
+                          at(8, "textDocument/hover", 41, 20) +       // home 1 speed 20 %
+                          at(9, "textDocument/hover", 9, 27) +        // depth = 330 mm
+                          at(10, "textDocument/hover", 0, 30) +       // a comment
+                          framed(notification("exit")));
+  const fs::path stdlib = fs::path(WELDC_SOURCE_DIR) / "stdlib";
+  EXPECT_EQ(s.reply(2)["result"],
+            (Json{{"uri", uri_of(stdlib / "sections/vertical_fillet.weld")},
+                  {"range", Json::parse(R"({"start": {"line": 6, "character": 8}, "end": {"line": 6, "character": 13}})")}}))
+      << s.all();
+  EXPECT_EQ(s.reply(3)["result"],
+            (Json{{"uri", uri_of(stdlib / "rules/vertical_fillet.weld")},
+                  {"range", Json::parse(R"({"start": {"line": 0, "character": 0}, "end": {"line": 0, "character": 0}})")}}));
+  EXPECT_EQ(s.reply(4)["result"]["contents"]["value"], "file `" + (stdlib / "rules/vertical_fillet.weld").lexically_normal().string() + "`");
+  EXPECT_EQ(s.reply(5)["result"]["contents"]["value"],
+            "P variable `P01`\n```weld\ngetp P01\n// the controller's position variable 1\n```\n" + program.string() + ":29");
+  EXPECT_EQ(s.reply(6)["result"]["range"], Json::parse(R"({"start": {"line": 28, "character": 9}, "end": {"line": 28, "character": 12}})"));
+  EXPECT_EQ(s.reply(7)["result"]["contents"]["value"], "unit `mm/s`: speed");
+  EXPECT_EQ(s.reply(7)["result"]["range"], Json::parse(R"({"start": {"line": 35, "character": 23}, "end": {"line": 35, "character": 27}})"));
+  EXPECT_EQ(s.reply(8)["result"]["contents"]["value"], "unit `%`: number, 1 % = 0.01");
+  EXPECT_EQ(s.reply(9)["result"]["contents"]["value"], "unit `mm`: length");
+  EXPECT_EQ(s.reply(10)["result"], nullptr);
+}
+
 // Completion where the text before the cursor says what comes: a block section's parameters
 // not given yet, H-points after `at`, conditions after `arc on`, units after a number.
 TEST(Lsp, CompletionOffersWhatMayComeThere) {

@@ -27,6 +27,17 @@ std::string value_text(const Value& v) {
   return fmt::format("({:g}, {:g}, {:g}) {}", v.x[0], v.x[1], v.x[2], canonical_unit(v.dimension));
 }
 
+// P1 -> 1, P030 -> 30; not a P variable: none.
+std::optional<int> p_variable_number(const std::string& name) {
+  if (name.size() < 2 || name.size() > 4 || name[0] != 'P') return std::nullopt;
+  int number = 0;
+  for (size_t i = 1; i < name.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return std::nullopt;
+    number = number * 10 + (name[i] - '0');
+  }
+  return number;
+}
+
 class Namer {
  public:
   Namer(const Workspace& ws, int source) : ws_(ws), source_(source) {}
@@ -191,8 +202,29 @@ class Namer {
       conditions.emplace(c.name.text, declared(c.name, "welding condition"));
       use(c.name.span, conditions.at(c.name.text));
     }
+    // The standard member's values name the section type's parameters.
+    if (const auto type = ws_.section(p.section.text); type && p.proven_on) {
+      const Visible& params = section_scope(*type.decl);
+      for (const ast::Field& f : p.proven_on->items) {
+        if (const auto it = params.find(f.key.text); it != params.end()) use(f.key.span, it->second);
+      }
+    }
+    // A P variable is declared where the body first sets it (a touch's result, getp), and is
+    // one by its number: P1 and P01 are the same.
+    std::map<int, Declared> variables;
+    auto variable = [&](const ast::Name& n, bool sets) {
+      const std::optional<int> number = p_variable_number(n.text);
+      if (!number) return false;
+      auto it = variables.find(*number);
+      if (it == variables.end() && sets) {
+        it = variables.emplace(*number, declared(n, "P variable", {fmt::format("// the controller's position variable {}", *number)})).first;
+      }
+      if (it != variables.end()) use(n.span, it->second);
+      return true;
+    };
     auto point = [&](const ast::Name& n) {
       if (const auto it = points.find(n.text); it != points.end()) use(n.span, it->second);
+      else variable(n, false);
     };
     for (const ast::Instruction& in : p.body) {
       std::visit(
@@ -205,6 +237,8 @@ class Namer {
               point(op.target);
             } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
               if (const auto it = conditions.find(op.condition.text); it != conditions.end()) use(op.condition.span, it->second);
+            } else if constexpr (std::is_same_v<T, ast::Touch> || std::is_same_v<T, ast::GetP>) {
+              variable(op.result, true);
             }
           },
           in.op);

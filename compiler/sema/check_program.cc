@@ -248,6 +248,7 @@ class ProgramChecker {
   void check_weave(const ast::Instruction& in, const ast::Expr* speed, const std::optional<std::string>& arc) {
     if (speed != nullptr) return;
     if (arc && welding_speed_.count(*arc)) return;
+    if (arc && !conditions_.count(*arc)) return;  // an unknown condition: said at `arc on`, once
     Diagnostic& d = diags_.error(DiagId::E0503, in.span,
                                  arc ? fmt::format("a weaving move needs a welding speed, and condition '{}' gives none", *arc)
                                      : std::string("a weaving move needs the arc on, with a condition that gives its speed"));
@@ -291,7 +292,12 @@ class ProgramChecker {
               set_.insert(ast::variable_number(op.result.text).value_or(-1));
             } else if constexpr (std::is_same_v<T, ast::ArcOn>) {
               if (!conditions_.count(op.condition.text)) {
-                diags_.error(DiagId::E0200, op.condition.span, fmt::format("unknown welding condition '{}'", op.condition.text));
+                Diagnostic& d =
+                    diags_.error(DiagId::E0200, op.condition.span, fmt::format("unknown welding condition '{}'", op.condition.text));
+                const std::vector<std::string> known(conditions_.begin(), conditions_.end());
+                if (auto near = closest(op.condition.text, known)) d.help = fmt::format("did you mean '{}'?", *near);
+                else if (known.empty()) d.notes.push_back("the program declares no condition: condition NAME { current = ..., ... }");
+                else d.notes.push_back(fmt::format("the program's conditions are {}", joined(known)));
               }
               if (arc_on) {
                 Diagnostic& d = diags_.error(DiagId::E0501, in.span, "arc on while the arc is already on");

@@ -46,6 +46,7 @@ std::string describe(const Value& v) {
     case Value::Kind::kBox: return "a box";
     case Value::Kind::kBool: return "a condition";
     case Value::Kind::kString: return "a string";
+    case Value::Kind::kPoisoned: return "a value that could not be computed";
   }
   return "a value";
 }
@@ -94,7 +95,10 @@ std::optional<Value> Evaluator::eval(const ast::Expr& e) {
         } else if constexpr (std::is_same_v<T, ast::Call>) {
           return call(e, node);
         } else if constexpr (std::is_same_v<T, ast::Reference>) {
-          if (const Value* found = lookup_(node.name)) return *found;
+          if (const Value* found = lookup_(node.name)) {
+            if (found->kind == Value::Kind::kPoisoned) return std::nullopt;
+            return *found;
+          }
           Diagnostic& d = diags_.error(DiagId::E0200, e.span, fmt::format("unknown name '{}'", node.name));
           if (help_) help_(d, node.name);
           return std::nullopt;

@@ -23,7 +23,9 @@
 namespace weldc {
 
 struct Value {
-  enum class Kind { kNumber, kVector, kJoints, kPose, kBox, kBool, kString };
+  // kPoisoned: what a `let` whose expression failed holds. Its error is said; a use of it says
+  // nothing more and yields no value, so that one mistake is one diagnostic.
+  enum class Kind { kNumber, kVector, kJoints, kPose, kBox, kBool, kString, kPoisoned };
   Kind kind = Kind::kNumber;
   // kNumber, kVector: the dimension of every component. kJoints: angle. kPose: x, y, z are
   // lengths and rz, ry, rx angles. kBox: its centre (x, y, z), its axes' angles (rz, ry, rx:
@@ -37,6 +39,11 @@ struct Value {
     Value out;
     out.dimension = d;
     out.x[0] = v;
+    return out;
+  }
+  static Value poisoned() {
+    Value out;
+    out.kind = Kind::kPoisoned;
     return out;
   }
   static Value boolean(bool b) {

@@ -165,7 +165,7 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
             scope[i.name.text] = given != values.end() ? given->second : sample(params->at(i.name.text));
           } else if constexpr (std::is_same_v<T, ast::Let>) {
             if (!names.add(i.name)) return;
-            if (auto v = eval.eval(*i.value)) scope[i.name.text] = *v;
+            scope[i.name.text] = eval.eval(*i.value).value_or(Value::poisoned());
           } else if constexpr (std::is_same_v<T, ast::Plate>) {
             if (!names.add(i.name)) return;
             const auto v = eval.eval(*i.shape);
@@ -222,7 +222,11 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
         },
         item);
     const std::optional<Value> v = eval.eval(expr);
-    if (!names.add(name, section, "section type", rules.section.text) || !v) continue;
+    if (!names.add(name, section, "section type", rules.section.text)) continue;
+    if (!v) {
+      scope[name.text] = Value::poisoned();
+      continue;
+    }
     if (std::holds_alternative<ast::Point>(item)) {
       if (v->kind != Value::Kind::kVector || v->dimension != kLength) {
         Diagnostic& d = diags.error(DiagId::E0302, expr.span,

@@ -69,6 +69,16 @@ else()
   set_tests_properties(TextMateGrammar PROPERTIES WILL_FAIL TRUE)
 endif()
 
+# docs/editors.md's Neovim snippet, as written there, in a headless Neovim (Debian's neovim).
+find_program(WELDC_NVIM nvim DOC "Neovim, for the editor snippet's test")
+if(WELDC_NVIM)
+  add_test(NAME NeovimSnippet COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editor/neovim_run $<TARGET_FILE:weldc>)
+  set_tests_properties(NeovimSnippet PROPERTIES TIMEOUT 180)
+else()
+  add_test(NAME NeovimSnippet COMMAND ${CMAKE_COMMAND} -E echo "no nvim: run scripts/install-deps")
+  set_tests_properties(NeovimSnippet PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # The dependency rule of docs/architecture.md, over every include of the code.
 add_test(NAME DependencyRules COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps)
 

@@ -85,6 +85,8 @@ async function main() {
   const program = 'stdlib/programs/vertical_fillet.weld';
   const section = 'stdlib/sections/boxing.weld';
   const robot = 'stdlib/robots/cart01.weld';
+  const model = 'stdlib/robots/mini6.weld';
+  const block = 'examples/blocks/B21P.weld';
   const expected = [
     [program, '// The standard program', '// The standard program of the vertical fillet: proven on the standard member below, taught', 'comment.line.double-slash.weld'],
     [program, 'import rules', 'import', 'keyword.declaration.weld'],
@@ -112,6 +114,22 @@ async function main() {
     [section, 'param depth', '..', 'keyword.operator.weld'],
     [robot, 'calibrated 2026-11-02', '2026-11-02', 'constant.other.date.weld'],
     [robot, 'system cart01', 'cart01', 'entity.name.type.weld'],
+    // An import's path is one token, not a keyword and an operator.
+    [program, 'import rules/vertical_fillet', 'rules/vertical_fillet', 'string.unquoted.import-path.weld'],
+    // A block section's robot and program are names used, not declared.
+    [block, 'section S45FG :', 'S45FG', 'entity.name.type.weld'],
+    [block, 'section S45FG :', 'robot', 'keyword.other.weld'],
+    [block, 'section S45FG :', 'cart01', 'variable.other.robot.weld'],
+    [program, 'taught on mini6', 'mini6', 'variable.other.robot.weld'],
+    // A condition's fields alike, `speed` as `current` and `voltage`.
+    [program, 'condition vup', 'current', 'variable.other.property.weld'],
+    [program, 'condition vup', 'voltage', 'variable.other.property.weld'],
+    [program, 'speed = 12 cm/min', 'speed', 'variable.other.property.weld'],
+    [program, 'home 1 speed 20 %', 'speed', 'keyword.control.weld'],
+    // A volume's ends alike, `from` as `to`.
+    [model, 'volume link 1', 'from', 'variable.other.property.weld'],
+    [model, 'volume link 1', 'to', 'variable.other.property.weld'],
+    [robot, 'calibrated 2026-11-02', 'from', 'keyword.declaration.weld'],
   ];
   for (const [file, context, text, scope] of expected) {
     const got = scopeOf(file, context, text);

@@ -3,11 +3,12 @@
 add_library(weldc_lsp
   lsp.cc
   names.cc
+  text_ranges.cc
 )
 target_link_libraries(weldc_lsp PUBLIC weldc_front PRIVATE weldc_lint weldc_sema nlohmann_json::nlohmann_json fmt::fmt)
 # The server names itself and its version to the editor (initialize's serverInfo).
 target_compile_definitions(weldc_lsp PRIVATE WELDC_VERSION="${PROJECT_VERSION}")
 
-weldc_test(lsp_test lsp_test.cc)
+weldc_test(lsp_test lsp_test.cc text_ranges_test.cc)
 target_link_libraries(lsp_test PRIVATE weldc_lsp nlohmann_json::nlohmann_json)
 target_compile_definitions(lsp_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/lsp/names.h"
+#include "compiler/lsp/text_ranges.h"
 #include "compiler/front/file_reader.h"
 #include "compiler/front/format.h"
 #include "compiler/front/json_read.h"
@@ -19,6 +20,7 @@
 #include "compiler/front/workspace.h"
 #include "compiler/lint/lint.h"
 #include "compiler/sema/check.h"
+#include "compiler/sema/functions.h"
 
 namespace weldc {
 namespace {
@@ -396,6 +398,37 @@ std::optional<NameUse> use_at(const Checked& checked, const Json& params) {
   return name_at(names_of(checked.ws, checked.source), static_cast<uint32_t>(offset_of(text, params.at("position"))));
 }
 
+// Signature help for the call the cursor is in: the function's parameters, the one being
+// written marked; null outside a call of the language's functions.
+Json signature_help(const std::string& text, size_t offset) {
+  const std::optional<CallAt> call = call_at(text, offset);
+  if (!call) return Json(nullptr);
+  const auto& functions = language_functions();
+  const auto f = std::find_if(functions.begin(), functions.end(), [&](const FunctionSignature& s) { return s.name == call->function; });
+  if (f == functions.end()) return Json(nullptr);
+  std::string label = std::string(f->name) + "(";
+  Json parameters = Json::array();
+  for (size_t i = 0; i < f->parameters.size(); ++i) {
+    if (i > 0) label += ", ";
+    parameters.push_back(Json{{"label", {label.size(), label.size() + f->parameters[i].size()}}});
+    label += f->parameters[i];
+  }
+  label += ")";
+  return Json{{"signatures", {{{"label", label}, {"documentation", f->value}, {"parameters", parameters}}}},
+              {"activeSignature", 0},
+              {"activeParameter", std::min<int>(call->argument, static_cast<int>(f->parameters.size()) - 1)}};
+}
+
+// A query's letters in a name in order, case aside (`vfs` finds vertical_fillet_std), as
+// editors' symbol searches match.
+bool matches(std::string_view query, std::string_view name) {
+  size_t at = 0;
+  for (const char c : name) {
+    if (at < query.size() && std::tolower(static_cast<unsigned char>(c)) == std::tolower(static_cast<unsigned char>(query[at]))) ++at;
+  }
+  return at == query.size();
+}
+
 class Server {
  public:
   Server(std::ostream& out, const std::vector<fs::path>& stdlib) : out_(out), stdlib_(stdlib) {}
@@ -454,7 +487,11 @@ class Server {
                        {"definitionProvider", true},
                        {"referencesProvider", true},
                        {"documentFormattingProvider", true},
-                       {"completionProvider", {{"triggerCharacters", {" ", "{", ","}}}}}},
+                       {"completionProvider", {{"triggerCharacters", {" ", "{", ","}}}},
+                       {"documentHighlightProvider", true},
+                       {"foldingRangeProvider", true},
+                       {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
+                       {"workspaceSymbolProvider", true}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
       shut_down_ = true;
@@ -551,6 +588,39 @@ class Server {
         }
       }
       reply(id, items);
+    } else if (method == "textDocument/documentHighlight") {
+      // The uses of the name at the cursor in this document: its declaration written, the rest read.
+      const std::string uri = params.at("textDocument").at("uri");
+      const Checked& checked = checked_for(uri);
+      Json highlights = Json::array();
+      if (checked.source >= 0) {
+        const SourceFile& file = checked.ws.sources().file(checked.source);
+        const std::vector<NameUse> uses = names_of(checked.ws, checked.source);
+        const std::optional<NameUse> use = name_at(uses, static_cast<uint32_t>(offset_of(file.text(), params.at("position"))));
+        for (const NameUse& u : use ? uses : std::vector<NameUse>{}) {
+          const Span d = u.declaration->name, target = use->declaration->name;
+          if (d.file != target.file || d.begin != target.begin) continue;
+          const bool declaration = u.span.file == u.declaration->name.file && u.span.begin == u.declaration->name.begin;
+          highlights.push_back(Json{{"range", range_of(file, u.span)}, {"kind", declaration ? 3 : 2}});
+        }
+      }
+      reply(id, highlights);
+    } else if (method == "textDocument/foldingRange") {
+      const auto open = documents_.text.find(documents_.identity(path_of(params.at("textDocument").at("uri"))));
+      if (open == documents_.text.end()) return reply_error(id, kRequestFailed, "the document is not open");
+      Json ranges = Json::array();
+      for (const FoldingRange& r : folding_ranges(open->second)) {
+        Json range{{"startLine", r.start_line}, {"endLine", r.end_line}};
+        if (!r.kind.empty()) range["kind"] = r.kind;
+        ranges.push_back(std::move(range));
+      }
+      reply(id, ranges);
+    } else if (method == "textDocument/signatureHelp") {
+      const auto open = documents_.text.find(documents_.identity(path_of(params.at("textDocument").at("uri"))));
+      if (open == documents_.text.end()) return reply(id, Json(nullptr));
+      reply(id, signature_help(open->second, offset_of(open->second, params.at("position"))));
+    } else if (method == "workspace/symbol") {
+      reply_text(id, workspace_symbols(params.at("query").get<std::string>()));
     } else if (method == "textDocument/formatting") {
       format(id, params.at("textDocument").at("uri"));
     } else if (request) {
@@ -631,6 +701,76 @@ class Server {
       const auto reads = reads_.find(identity);
       if (identity != document && reads != reads_.end() && reads->second.count(document)) publish(open.uri);
     }
+  }
+
+  // The declarations whose names match `query`, in the open documents and the files they
+  // import, as SymbolInformation: at most kMaxWorkspaceSymbols of them (a ship's blocks hold
+  // hundreds of thousands of sections; the editor asks again as the query grows).
+  std::string workspace_symbols(const std::string& query) {
+    static constexpr size_t kMaxWorkspaceSymbols = 500;
+    JsonText out = JsonText::compact();
+    out.begin_array();
+    if (documents_.text.empty()) {
+      out.end_array();
+      return out.text();
+    }
+    std::vector<fs::path> open;
+    for (const auto& [path, text] : documents_.text) open.push_back(path);
+    const Checked checked(documents_, stdlib_, open.front(), std::vector<fs::path>(open.begin() + 1, open.end()));
+    size_t written = 0;
+    auto symbol = [&](const SourceFile& file, const ast::Name& name, int kind, const std::string& container) {
+      if (written == kMaxWorkspaceSymbols || !matches(query, name.text)) return;
+      ++written;
+      out.begin_object();
+      out.key("name");
+      out.value(name.text);
+      out.key("kind");
+      out.count(static_cast<uint64_t>(kind));
+      out.key("location");
+      out.begin_object();
+      out.key("uri");
+      out.value(uri_of(file.path()));
+      out.key("range");
+      write_range(out, file, name.span);
+      out.end_object();
+      if (!container.empty()) {
+        out.key("containerName");
+        out.value(container);
+      }
+      out.end_object();
+    };
+    for (int source = 0; source < checked.ws.sources().size(); ++source) {
+      const ast::File* file = checked.ws.file(source);
+      if (file == nullptr) continue;
+      const SourceFile& text = checked.ws.sources().file(source);
+      for (const ast::Declaration& decl : file->declarations) {
+        std::visit(
+            [&](const auto& d) {
+              using T = std::decay_t<decltype(d)>;
+              if constexpr (std::is_same_v<T, ast::Robot>) {
+                symbol(text, d.name, d.system ? kObject : kClass, "");
+              } else if constexpr (std::is_same_v<T, ast::Section>) {
+                symbol(text, d.name, kStruct, "");
+                for (const ast::SectionItem& item : d.items) {
+                  if (const auto* p = std::get_if<ast::Param>(&item)) symbol(text, p->name, kField, d.name.text);
+                }
+              } else if constexpr (std::is_same_v<T, ast::Rules>) {
+                for (const ast::RulesItem& item : d.items) {
+                  if (const auto* p = std::get_if<ast::Point>(&item)) symbol(text, p->name, kConstant, "rules for " + d.section.text);
+                }
+              } else if constexpr (std::is_same_v<T, ast::Program>) {
+                symbol(text, d.name, kFunction, "");
+                for (const ast::Condition& c : d.conditions) symbol(text, c.name, kProperty, d.name.text);
+              } else if constexpr (std::is_same_v<T, ast::Block>) {
+                symbol(text, d.name, kModule, "");
+                for (const ast::BlockSection& b : d.sections) symbol(text, b.id, kObject, d.name.text);
+              }
+            },
+            decl);
+      }
+    }
+    out.end_array();
+    return out.text();
   }
 
   // The document checked as the open documents are now: once for its diagnostics, and reused

@@ -116,7 +116,9 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
             Json::parse(R"({"textDocumentSync": {"openClose": true, "change": 2}, "documentSymbolProvider": true,
                             "hoverProvider": true, "definitionProvider": true, "referencesProvider": true,
                             "documentFormattingProvider": true,
-                            "completionProvider": {"triggerCharacters": [" ", "{", ","]}})"));
+                            "completionProvider": {"triggerCharacters": [" ", "{", ","]},
+                            "documentHighlightProvider": true, "foldingRangeProvider": true,
+                            "signatureHelpProvider": {"triggerCharacters": ["(", ","]}, "workspaceSymbolProvider": true})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -428,6 +430,39 @@ TEST(Lsp, HoverAndDefinitionKnowTheStandardMemberImportsPVariablesAndUnits) {
   EXPECT_EQ(s.reply(8)["result"]["contents"]["value"], "unit `%`: number, 1 % = 0.01");
   EXPECT_EQ(s.reply(9)["result"]["contents"]["value"], "unit `mm`: length");
   EXPECT_EQ(s.reply(10)["result"], nullptr);
+}
+
+// The requests an editor sends as the cursor moves and the file is read: the uses of a name
+// highlighted, the folds, the signature of the call being written, symbols across files.
+TEST(Lsp, HighlightsFoldsSignaturesAndWorkspaceSymbols) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  const std::string uri = uri_of(program);
+  auto at = [&](int id, const std::string& method, int line, int character) {
+    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri, text_of(program)) +
+                          at(2, "textDocument/documentHighlight", 13, 5) +  // T01, where it is taught
+                          framed(request(3, "textDocument/foldingRange", {{"textDocument", {{"uri", uri}}}})) +
+                          at(4, "textDocument/signatureHelp", 13, 33) +  // joints(-63.74, 10.55|
+                          at(5, "textDocument/signatureHelp", 13, 3) +   // no call
+                          framed(request(6, "workspace/symbol", {{"query", "vfstd"}})) +
+                          framed(request(7, "workspace/symbol", {{"query", "H3"}})) + framed(notification("exit")));
+  EXPECT_EQ(s.reply(2)["result"], Json::parse(R"([
+      {"range": {"start": {"line": 13, "character": 4}, "end": {"line": 13, "character": 7}}, "kind": 3},
+      {"range": {"start": {"line": 22, "character": 10}, "end": {"line": 22, "character": 13}}, "kind": 2}])"))
+      << s.all();
+  EXPECT_EQ(s.reply(3)["result"], Json::parse(R"([
+      {"startLine": 0, "endLine": 4, "kind": "comment"}, {"startLine": 5, "endLine": 6, "kind": "imports"},
+      {"startLine": 8, "endLine": 42}, {"startLine": 11, "endLine": 16}, {"startLine": 19, "endLine": 41}])"));
+  EXPECT_EQ(s.reply(4)["result"]["signatures"][0]["label"], "joints(j1, j2, j3, j4, j5, j6)");
+  EXPECT_EQ(s.reply(4)["result"]["signatures"][0]["parameters"][1]["label"], Json::parse("[11, 13]"));
+  EXPECT_EQ(s.reply(4)["result"]["activeParameter"], 1);
+  EXPECT_EQ(s.reply(5)["result"], nullptr);
+  EXPECT_EQ(s.reply(6)["result"], (Json::parse(R"([{"name": "vertical_fillet_std", "kind": 12, "location": {"uri": ")" + uri +
+                                                R"(", "range": {"start": {"line": 8, "character": 8}, "end": {"line": 8, "character": 27}}}}])")));
+  ASSERT_EQ(s.reply(7)["result"].size(), 1u);
+  EXPECT_EQ(s.reply(7)["result"][0]["containerName"], "rules for vertical_fillet");
+  EXPECT_EQ(s.reply(7)["result"][0]["location"]["uri"], uri_of(fs::path(WELDC_SOURCE_DIR) / "stdlib/rules/vertical_fillet.weld"));
 }
 
 // Completion where the text before the cursor says what comes: a block section's parameters

@@ -5,6 +5,7 @@ add_library(weldc_sema
   check_block.cc
   check_program.cc
   eval.cc
+  functions.cc
   robots.cc
   scope.cc
 )

@@ -4,6 +4,9 @@
 #include <span>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "compiler/sema/functions.h"
 
 namespace weldc {
 namespace {
@@ -367,7 +370,10 @@ std::optional<Value> Evaluator::call(const ast::Expr& e, const ast::Call& c) {
     return Value::number(std::sqrt(args[0].x[0]), root);
   }
   Diagnostic& d = diags_.error(DiagId::E0200, c.function.span, fmt::format("unknown function '{}'", f));
-  d.notes.push_back("the functions are pose, joints, box, box_at, min, max, abs, sqrt, sin, cos, tan, atan2");
+  std::vector<std::string> names;
+  for (const FunctionSignature& known : language_functions()) names.emplace_back(known.name);
+  if (auto near = closest(f, names)) d.help = fmt::format("did you mean '{}'?", *near);
+  d.notes.push_back(fmt::format("the functions are {}", fmt::join(names, ", ")));
   return std::nullopt;
 }
 

@@ -3,6 +3,7 @@
 add_library(weldc_lsp
   lsp.cc
   names.cc
+  rename.cc
   text_ranges.cc
 )
 target_link_libraries(weldc_lsp PUBLIC weldc_front PRIVATE weldc_lint weldc_sema nlohmann_json::nlohmann_json fmt::fmt)

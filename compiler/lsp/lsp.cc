@@ -10,7 +10,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/lsp/documents.h"
 #include "compiler/lsp/names.h"
+#include "compiler/lsp/rename.h"
 #include "compiler/lsp/text_ranges.h"
 #include "compiler/front/file_reader.h"
 #include "compiler/front/format.h"
@@ -35,33 +37,6 @@ constexpr int kMethodNotFound = -32601;
 constexpr int kInvalidParams = -32602;
 constexpr int kServerNotInitialized = -32002;
 constexpr int kRequestFailed = -32803;
-
-// The open documents, in front of the file system: what the editor shows is what is
-// checked, saved or not, and the files it imports are read from disk as usual.
-class OpenDocuments : public FileReader {
- public:
-  std::map<fs::path, std::string> text;  // by identity
-
-  Result read(const fs::path& path, std::uintmax_t max_bytes) override {
-    if (const auto it = text.find(disk_.identity(path)); it != text.end()) {
-      Result r;
-      if (it->second.size() > max_bytes) {
-        r.status = Status::kTooLarge;
-        r.size = it->second.size();
-      } else {
-        r.status = Status::kRead;
-        r.text = it->second;
-      }
-      return r;
-    }
-    return disk_.read(path, max_bytes);
-  }
-  bool is_file(const fs::path& path) override { return text.count(disk_.identity(path)) > 0 || disk_.is_file(path); }
-  fs::path identity(const fs::path& path) override { return disk_.identity(path); }
-
- private:
-  RealFileReader disk_;
-};
 
 // file:///a/b%20c.weld -> /a/b c.weld; any other URI is taken as a path as it is.
 fs::path path_of(const std::string& uri) {
@@ -480,6 +455,14 @@ class Server {
   void dispatch(const std::string& method, bool request, const Json& id, const Json& params) {
     if (method == "initialize") {
       initialized_ = true;
+      // The workspace's folder: where a rename looks for the files that name what it renames.
+      if (params.contains("workspaceFolders") && params["workspaceFolders"].is_array() && !params["workspaceFolders"].empty()) {
+        root_ = path_of(params["workspaceFolders"][0].at("uri").get<std::string>());
+      } else if (params.value("rootUri", Json(nullptr)).is_string()) {
+        root_ = path_of(params["rootUri"].get<std::string>());
+      } else if (params.value("rootPath", Json(nullptr)).is_string()) {
+        root_ = params["rootPath"].get<std::string>();
+      }
       reply(id, Json{{"capabilities",
                       {{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
                        {"documentSymbolProvider", true},
@@ -491,7 +474,8 @@ class Server {
                        {"documentHighlightProvider", true},
                        {"foldingRangeProvider", true},
                        {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
-                       {"workspaceSymbolProvider", true}}},
+                       {"workspaceSymbolProvider", true},
+                       {"renameProvider", {{"prepareProvider", true}}}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
       shut_down_ = true;
@@ -621,6 +605,36 @@ class Server {
       reply(id, signature_help(open->second, offset_of(open->second, params.at("position"))));
     } else if (method == "workspace/symbol") {
       reply_text(id, workspace_symbols(params.at("query").get<std::string>()));
+    } else if (method == "textDocument/prepareRename") {
+      const std::string uri = params.at("textDocument").at("uri");
+      const auto open = documents_.text.find(documents_.identity(path_of(uri)));
+      if (open == documents_.text.end()) return reply_error(id, kRequestFailed, "the document is not open");
+      const auto offset = static_cast<uint32_t>(offset_of(open->second, params.at("position")));
+      const auto target = rename_target(documents_, stdlib_, path_of(uri), offset);
+      if (const auto* why = std::get_if<std::string>(&target)) return reply_error(id, kRequestFailed, *why);
+      const RenameTarget& t = std::get<RenameTarget>(target);
+      SourceManager sources;
+      const SourceFile& file = sources.file(sources.add(path_of(uri), open->second));
+      reply(id, Json{{"range", range_of(file, Span{0, t.begin, t.end})}, {"placeholder", t.name}});
+    } else if (method == "textDocument/rename") {
+      const std::string uri = params.at("textDocument").at("uri");
+      const auto open = documents_.text.find(documents_.identity(path_of(uri)));
+      if (open == documents_.text.end()) return reply_error(id, kRequestFailed, "the document is not open");
+      const auto offset = static_cast<uint32_t>(offset_of(open->second, params.at("position")));
+      const auto plan = plan_rename(documents_, stdlib_, path_of(uri), offset, params.at("newName").get<std::string>(),
+                                    rename_candidates());
+      if (const auto* why = std::get_if<std::string>(&plan)) return reply_error(id, kRequestFailed, *why);
+      Json changes = Json::object();
+      for (const Renaming::File& f : std::get<Renaming>(plan).files) {
+        SourceManager sources;
+        const SourceFile& file = sources.file(sources.add(f.path, f.text));
+        Json edits = Json::array();
+        for (const auto& [begin, end] : f.spans) {
+          edits.push_back(Json{{"range", range_of(file, Span{0, begin, end})}, {"newText", params["newName"]}});
+        }
+        changes[uri_of(f.path)] = std::move(edits);
+      }
+      reply(id, Json{{"changes", std::move(changes)}});
     } else if (method == "textDocument/formatting") {
       format(id, params.at("textDocument").at("uri"));
     } else if (request) {
@@ -701,6 +715,27 @@ class Server {
       const auto reads = reads_.find(identity);
       if (identity != document && reads != reads_.end() && reads->second.count(document)) publish(open.uri);
     }
+  }
+
+  // Where a rename looks: the open documents and the weld files and tables under the
+  // workspace's folder (hidden folders aside), at most kMaxRenameFiles of them.
+  std::vector<fs::path> rename_candidates() const {
+    static constexpr size_t kMaxRenameFiles = 20000;
+    std::vector<fs::path> out;
+    for (const auto& [path, text] : documents_.text) out.push_back(path);
+    if (root_.empty()) return out;
+    std::error_code error;
+    fs::recursive_directory_iterator it(root_, fs::directory_options::skip_permission_denied, error), end;
+    for (; !error && it != end && out.size() < kMaxRenameFiles; it.increment(error)) {
+      const std::string name = it->path().filename().string();
+      if (it->is_directory(error) && name.starts_with(".")) {
+        it.disable_recursion_pending();
+        continue;
+      }
+      const std::string extension = it->path().extension().string();
+      if (it->is_regular_file(error) && (extension == ".weld" || extension == ".csv")) out.push_back(it->path());
+    }
+    return out;
   }
 
   // The declarations whose names match `query`, in the open documents and the files they
@@ -798,6 +833,7 @@ class Server {
 
   std::ostream& out_;
   std::vector<fs::path> stdlib_;
+  fs::path root_;  // the workspace's folder, if the editor named one
   OpenDocuments documents_;
   struct OpenDocument {
     std::string uri;  // as the editor names it

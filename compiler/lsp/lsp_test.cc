@@ -118,7 +118,8 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
                             "documentFormattingProvider": true,
                             "completionProvider": {"triggerCharacters": [" ", "{", ","]},
                             "documentHighlightProvider": true, "foldingRangeProvider": true,
-                            "signatureHelpProvider": {"triggerCharacters": ["(", ","]}, "workspaceSymbolProvider": true})"));
+                            "signatureHelpProvider": {"triggerCharacters": ["(", ","]}, "workspaceSymbolProvider": true,
+                            "renameProvider": {"prepareProvider": true}})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -178,7 +179,7 @@ TEST(Lsp, BadInputIsAnsweredAndTheServerGoesOn) {
   const std::string huge_header = "Content-Length: " + std::to_string(kMaxLspMessage + 1) + "\r\n\r\n";
   const Session s = serve(framed(request(1, "textDocument/documentSymbol")) + "Content-Length: 7\r\n\r\n{\"id\":1" +
                           "Content-Type: x\r\n\r\n" + huge_header + std::string(kMaxLspMessage + 1, ' ') +
-                          framed(request(2, "initialize")) + framed(request(3, "textDocument/rename")) +
+                          framed(request(2, "initialize")) + framed(request(3, "textDocument/moniker")) +
                           framed(request(4, "textDocument/didOpen")) + framed(notification("exit")));
   EXPECT_EQ(s.code, 1) << "exit without shutdown";
   ASSERT_EQ(s.replies.size(), 7u);
@@ -190,7 +191,7 @@ TEST(Lsp, BadInputIsAnsweredAndTheServerGoesOn) {
   EXPECT_EQ(s.replies[3]["error"]["code"], -32600);
   EXPECT_EQ(s.replies[3]["error"]["message"], "a message of 67108865 bytes: weldc lsp reads at most 64 MiB");
   EXPECT_EQ(s.replies[4]["id"], 2);
-  EXPECT_EQ(s.replies[5]["error"], Json::parse(R"({"code": -32601, "message": "weldc lsp does not do 'textDocument/rename'"})"));
+  EXPECT_EQ(s.replies[5]["error"], Json::parse(R"({"code": -32601, "message": "weldc lsp does not do 'textDocument/moniker'"})"));
   EXPECT_EQ(s.replies[6]["id"], 4);
   EXPECT_EQ(s.replies[6]["error"]["code"], -32602) << "a didOpen without its document";
 }
@@ -463,6 +464,64 @@ TEST(Lsp, HighlightsFoldsSignaturesAndWorkspaceSymbols) {
   ASSERT_EQ(s.reply(7)["result"].size(), 1u);
   EXPECT_EQ(s.reply(7)["result"][0]["containerName"], "rules for vertical_fillet");
   EXPECT_EQ(s.reply(7)["result"][0]["location"]["uri"], uri_of(fs::path(WELDC_SOURCE_DIR) / "stdlib/rules/vertical_fillet.weld"));
+}
+
+// Rename across the files that name a declaration: a robot system in its file, a block and a
+// table under the workspace's folder; refused, with the reason, where the new name is taken,
+// a keyword, not a name, or the name a P variable's number.
+TEST(Lsp, RenameEditsEveryFileThatNamesItOrSaysWhyNot) {
+  const fs::path dir = testing_files::scratch("weldc-lsp-rename");
+  fs::create_directories(dir / "systems");
+  fs::copy_file(fs::path(WELDC_SOURCE_DIR) / "examples/blocks/systems/cart02.weld", dir / "systems/cart02.weld");
+  std::ofstream(dir / "B.weld") << "import programs/vertical_fillet\nimport robots/cart01\nimport \"systems/cart02.weld\"\n"
+                                   "block B \"demo\" {\n"
+                                   "  section S1 : vertical_fillet { depth = 330 mm } robot cart02\n"
+                                   "  section S2 : vertical_fillet { depth = 340 mm } robot cart01\n"
+                                   "}\n";
+  std::ofstream(dir / "T.csv") << "section,type,robot,depth [mm]\nS1,vertical_fillet,cart02,330\nS2,vertical_fillet,cart02,340\n";
+  std::ofstream(dir / "unrelated.weld") << "// cart02 is named in a comment only\n";
+  const std::string system = uri_of(dir / "systems/cart02.weld");
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  auto at = [&](int id, const std::string& method, const std::string& uri, int line, int character, const std::string& name = "") {
+    Json params{{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}};
+    if (!name.empty()) params["newName"] = name;
+    return framed(request(id, method, params));
+  };
+  const Session s = serve(framed(request(1, "initialize", {{"rootUri", uri_of(dir)}})) +
+                          opened(system, text_of(dir / "systems/cart02.weld")) + opened(uri_of(program), text_of(program)) +
+                          at(2, "textDocument/prepareRename", system, 5, 9) +
+                          at(3, "textDocument/rename", system, 5, 9, "cart12") +
+                          at(4, "textDocument/rename", system, 5, 9, "cart01") +
+                          at(5, "textDocument/rename", system, 5, 9, "movel") +
+                          at(6, "textDocument/rename", system, 5, 9, "9x") +
+                          at(7, "textDocument/rename", uri_of(program), 28, 10, "P09") +   // getp P01
+                          at(8, "textDocument/rename", uri_of(program), 13, 5, "T11") +    // T01 at H1
+                          at(9, "textDocument/prepareRename", system, 0, 5) +              // a comment
+                          framed(notification("exit")));
+  EXPECT_EQ(s.reply(2)["result"], Json::parse(R"({"range": {"start": {"line": 5, "character": 7}, "end": {"line": 5, "character": 13}},
+                                                  "placeholder": "cart02"})"))
+      << s.all();
+  const Json changes = s.reply(3)["result"]["changes"];
+  auto edit = [](int line, int from, int to) {
+    return Json{{"range", {{"start", {{"line", line}, {"character", from}}}, {"end", {{"line", line}, {"character", to}}}}},
+                {"newText", "cart12"}};
+  };
+  EXPECT_EQ(changes, (Json{{system, {edit(5, 7, 13)}},
+                           {uri_of(dir / "B.weld"), {edit(4, 56, 62)}},
+                           {uri_of(dir / "T.csv"), {edit(1, 19, 25), edit(2, 19, 25)}}}))
+      << changes.dump(2);
+  EXPECT_EQ(s.reply(4)["error"]["message"],
+            "renaming 'cart02' to 'cart01' would make " + (dir / "systems/cart02.weld").string() +
+                ":6: robot system 'cart01' is declared twice [E0201]");
+  EXPECT_EQ(s.reply(5)["error"]["message"], "'movel' cannot name a robot system: it is one of the language's keywords");
+  EXPECT_EQ(s.reply(6)["error"]["message"], "'9x' is not a name: a letter or _, then letters, digits and _");
+  EXPECT_EQ(s.reply(7)["error"]["message"],
+            "a P variable is the controller's position variable by its number: renumber it where it is set and used");
+  // A teaching point: where it is taught and every move to it, in its program alone.
+  const Json point = s.reply(8)["result"]["changes"];
+  ASSERT_EQ(point.size(), 1u) << s.reply(8).dump(2);
+  EXPECT_EQ(point[uri_of(program)].size(), 2u);
+  EXPECT_EQ(s.reply(9)["error"]["message"], "there is no name here that weldc can rename");
 }
 
 // Completion where the text before the cursor says what comes: a block section's parameters

@@ -198,6 +198,18 @@ class Namer {
         use(t.at->span, declared(h->name, "H-point", at_member));
       }
     }
+    // A `teach on MODEL` block's points are the main teach's, on another arm.
+    for (const ast::TeachVariant& v : p.variants) {
+      robot_use(v.robot);
+      for (const ast::TeachPoint& t : v.points) {
+        if (const auto it = points.find(t.name.text); it != points.end()) use(t.name.span, it->second);
+        if (!t.at || !rules) continue;
+        for (const ast::RulesItem& item : rules.decl->items) {
+          const auto* h = std::get_if<ast::Point>(&item);
+          if (h != nullptr && h->name.text == t.at->text) use(t.at->span, declared(h->name, "H-point"));
+        }
+      }
+    }
     for (const ast::Condition& c : p.conditions) {
       conditions.emplace(c.name.text, declared(c.name, "welding condition"));
       use(c.name.span, conditions.at(c.name.text));

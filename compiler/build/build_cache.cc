@@ -146,7 +146,7 @@ std::optional<Diagnostic> diagnostic_of(const Json& record, const ast::BlockSect
   const std::optional<Span> span = found_again(record.at("span"), section, ws);
   if (!id || !span) return std::nullopt;
   Diagnostic d{*id, *span, record.at("message").get<std::string>(), record.at("label").get<std::string>(), {},
-               record.at("notes").get<std::vector<std::string>>(), record.at("help").get<std::string>()};
+               record.at("notes").get<std::vector<std::string>>(), record.at("help").get<std::string>(), {}};
   for (const Json& label : record.at("secondary")) {
     const std::optional<Span> label_span = found_again(label.at("span"), section, ws);
     if (!label_span) return std::nullopt;

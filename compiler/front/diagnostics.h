@@ -53,6 +53,14 @@ struct Diagnostic {
   std::vector<Label> secondary;   // other spans that explain it
   std::vector<std::string> notes;
   std::string help;               // how to fix it, when we know
+  // An edit that fixes it, where weldc is sure of one: `replacement` in place of `span` (an
+  // empty span inserts there). The language server offers each as a quick fix.
+  struct Fix {
+    std::string title;
+    Span span;
+    std::string replacement;
+  };
+  std::vector<Fix> fixes;
 
   Severity severity() const { return info(id).severity; }
 };

@@ -43,7 +43,7 @@ TEST(Workspace, RefusesADeviceAndAPipeUnread) {
   const std::filesystem::path dir = testing_files::scratch("weldc-workspace");
   const std::filesystem::path fifo = dir / "section.weld";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  for (const std::string path : {std::string("/dev/zero"), fifo.string()}) {
+  for (const std::string& path : {std::string("/dev/zero"), fifo.string()}) {
     Diagnostics diags;
     Workspace ws(diags, {});
     EXPECT_LT(ws.load(path), 0);

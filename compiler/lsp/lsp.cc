@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/lsp/documents.h"
+#include "compiler/lsp/fixes.h"
 #include "compiler/lsp/names.h"
 #include "compiler/lsp/rename.h"
 #include "compiler/lsp/text_ranges.h"
@@ -165,28 +166,33 @@ Json location_of(const Workspace& ws, Span span);
 
 // What `weldc check` would say, file by file: each diagnostic in the file its span is in (one
 // without a place, in the document itself), its secondary labels where they are.
+// A diagnostic as the protocol has it, in the file its span is in (`file`).
+Json diagnostic_json(const Checked& checked, const Diagnostic& d, int file) {
+  const SourceFile& text = checked.ws.sources().file(file);
+  std::string message = d.message;
+  for (const std::string& note : d.notes) message += "\nnote: " + note;
+  if (!d.help.empty()) message += "\nhelp: " + d.help;
+  Json related = Json::array();
+  for (const Label& label : d.secondary) {
+    if (label.span.valid()) related.push_back(Json{{"location", location_of(checked.ws, label.span)}, {"message", label.message}});
+  }
+  Json diagnostic{{"range", range_of(text, d.span.valid() ? d.span : Span{file, 0, 0})},
+                  {"severity", d.severity() == Severity::Error ? 1 : d.severity() == Severity::Warning ? 2 : 3},
+                  {"code", info(d.id).id},
+                  {"source", "weldc"},
+                  {"message", message}};
+  if (!related.empty()) diagnostic["relatedInformation"] = related;
+  return diagnostic;
+}
+
 std::map<int, Json> diagnostics_by_file(const Checked& checked) {
   std::map<int, Json> out;
   if (checked.source < 0) return out;
   out[checked.source] = Json::array();
   for (const Diagnostic& d : checked.diags.all()) {
     const int file = d.span.valid() ? d.span.file : checked.source;
-    const SourceFile& text = checked.ws.sources().file(file);
-    std::string message = d.message;
-    for (const std::string& note : d.notes) message += "\nnote: " + note;
-    if (!d.help.empty()) message += "\nhelp: " + d.help;
-    Json related = Json::array();
-    for (const Label& label : d.secondary) {
-      if (label.span.valid()) related.push_back(Json{{"location", location_of(checked.ws, label.span)}, {"message", label.message}});
-    }
-    Json diagnostic{{"range", range_of(text, d.span.valid() ? d.span : Span{file, 0, 0})},
-                    {"severity", d.severity() == Severity::Error ? 1 : d.severity() == Severity::Warning ? 2 : 3},
-                    {"code", info(d.id).id},
-                    {"source", "weldc"},
-                    {"message", message}};
-    if (!related.empty()) diagnostic["relatedInformation"] = related;
     auto [it, added] = out.try_emplace(file, Json::array());
-    it->second.push_back(std::move(diagnostic));
+    it->second.push_back(diagnostic_json(checked, d, file));
   }
   return out;
 }
@@ -475,7 +481,8 @@ class Server {
                        {"foldingRangeProvider", true},
                        {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
                        {"workspaceSymbolProvider", true},
-                       {"renameProvider", {{"prepareProvider", true}}}}},
+                       {"renameProvider", {{"prepareProvider", true}}},
+                       {"codeActionProvider", {{"codeActionKinds", {"quickfix", "refactor.rewrite"}}}}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
       shut_down_ = true;
@@ -605,6 +612,24 @@ class Server {
       reply(id, signature_help(open->second, offset_of(open->second, params.at("position"))));
     } else if (method == "workspace/symbol") {
       reply_text(id, workspace_symbols(params.at("query").get<std::string>()));
+    } else if (method == "textDocument/codeAction") {
+      const std::string uri = params.at("textDocument").at("uri");
+      const Checked& checked = checked_for(uri);
+      Json actions = Json::array();
+      if (checked.source >= 0) {
+        const SourceFile& file = checked.ws.sources().file(checked.source);
+        const auto begin = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("start")));
+        const auto end = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("end")));
+        for (const CodeAction& a : code_actions(checked.ws, checked.diags, checked.source, begin, std::max(begin, end))) {
+          Json edits = Json::array();
+          for (const TextEdit& e : a.edits) edits.push_back(Json{{"range", range_of(file, e.span)}, {"newText", e.text}});
+          Json action{{"title", a.title}, {"kind", a.kind}, {"edit", {{"changes", {{uri, edits}}}}}};
+          if (a.diagnostic >= 0) action["diagnostics"] = Json::array({diagnostic_json(checked, checked.diags.all()[a.diagnostic], checked.source)});
+          if (a.preferred) action["isPreferred"] = true;
+          actions.push_back(std::move(action));
+        }
+      }
+      reply(id, actions);
     } else if (method == "textDocument/prepareRename") {
       const std::string uri = params.at("textDocument").at("uri");
       const auto open = documents_.text.find(documents_.identity(path_of(uri)));

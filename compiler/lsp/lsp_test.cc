@@ -119,7 +119,8 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
                             "completionProvider": {"triggerCharacters": [" ", "{", ","]},
                             "documentHighlightProvider": true, "foldingRangeProvider": true,
                             "signatureHelpProvider": {"triggerCharacters": ["(", ","]}, "workspaceSymbolProvider": true,
-                            "renameProvider": {"prepareProvider": true}})"));
+                            "renameProvider": {"prepareProvider": true},
+                            "codeActionProvider": {"codeActionKinds": ["quickfix", "refactor.rewrite"]}})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -522,6 +523,58 @@ TEST(Lsp, RenameEditsEveryFileThatNamesItOrSaysWhyNot) {
   ASSERT_EQ(point.size(), 1u) << s.reply(8).dump(2);
   EXPECT_EQ(point[uri_of(program)].size(), 2u);
   EXPECT_EQ(s.reply(9)["error"]["message"], "there is no name here that weldc can rename");
+}
+
+// Code actions: a "did you mean" applied, the unit a bare number lacks, a lint finding
+// allowed above its line, a block section's defaulted parameters written out.
+TEST(Lsp, CodeActionsFixWhatTheDiagnosticsSay) {
+  const std::string uri = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-fixes.weld";
+  const std::string block =
+      "import programs/vertical_fillet\n"
+      "import robots/cart01\n"
+      "block B \"demo\" {\n"
+      "  section S1 : vertical_fillet { depth = 330 mm, seam = 240 mm } robot cart07\n"
+      "  section S2 : vertical_fillet { depth = 330 } robot cart01\n"
+      "}\n";
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  std::string with_spare = text_of(program);
+  with_spare.insert(with_spare.find("  do {"), "  condition spare { current = 150 A, voltage = 20 V, speed = 12 cm/min, file = 13 }\n");
+  auto actions = [&](int id, const std::string& u, int line, int from, int to) {
+    return framed(request(id, "textDocument/codeAction",
+                          {{"textDocument", {{"uri", u}}},
+                           {"range", {{"start", {{"line", line}, {"character", from}}}, {"end", {{"line", line}, {"character", to}}}}},
+                           {"context", {{"diagnostics", Json::array()}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri, block) + opened(uri_of(program), with_spare) +
+                          actions(2, uri, 3, 72, 72) +   // on cart07
+                          actions(3, uri, 4, 41, 41) +   // on 330
+                          actions(4, uri_of(program), 19, 12, 12) +  // on spare
+                          framed(notification("exit")));
+  auto titles = [&](int id) {
+    std::vector<std::string> out;
+    const Json reply = s.reply(id);
+    for (const Json& a : reply["result"]) out.push_back(a["title"]);
+    return out;
+  };
+  using Titles = std::vector<std::string>;
+  EXPECT_EQ(titles(2), (Titles{"change 'cart07' to 'cart01'",
+                               "write the defaults of section 'S1': floor_t = 12 mm, girder_t = 12 mm, scallop = 35 mm"}))
+      << s.all();
+  const Json robot = s.reply(2)["result"][0];
+  EXPECT_EQ(robot["kind"], "quickfix");
+  EXPECT_EQ(robot["isPreferred"], true);
+  EXPECT_EQ(robot["diagnostics"][0]["code"], "E0200");
+  EXPECT_EQ(robot["edit"]["changes"][uri], Json::parse(R"([{"range": {"start": {"line": 3, "character": 71}, "end": {"line": 3, "character": 77}},
+                                                             "newText": "cart01"}])"));
+  EXPECT_EQ(s.reply(2)["result"][1]["edit"]["changes"][uri][0]["newText"], ", floor_t = 12 mm, girder_t = 12 mm, scallop = 35 mm");
+  EXPECT_EQ(s.reply(2)["result"][1]["kind"], "refactor.rewrite");
+  EXPECT_EQ(titles(3)[0], "write it in mm: 330 mm");
+  EXPECT_EQ(s.reply(3)["result"][0]["edit"]["changes"][uri], Json::parse(R"([{"range": {"start": {"line": 4, "character": 44}, "end": {"line": 4, "character": 44}},
+                                                                                 "newText": " mm"}])"));
+  EXPECT_EQ(titles(4), (Titles{"allow 'unused-condition' here, with the reason"}));
+  EXPECT_EQ(s.reply(4)["result"][0]["edit"]["changes"][uri_of(program)],
+            Json::parse(R"([{"range": {"start": {"line": 19, "character": 0}, "end": {"line": 19, "character": 0}},
+                             "newText": "  // lint: allow unused-condition \"…\"\n"}])"));
 }
 
 // Completion where the text before the cursor says what comes: a block section's parameters

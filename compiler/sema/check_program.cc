@@ -225,9 +225,11 @@ class ProgramChecker {
                    percent_allowed ? "a speed must be above 0, and a percentage 1 % to 100 %" : "a speed must be above 0");
       return;
     }
-    diags_.error(DiagId::E0302, speed->span,
-                 fmt::format("a speed must be {}, not {}", percent_allowed ? "a speed or a percentage" : "a speed", describe(*v)))
-        .primary_label = describe(*v);
+    Diagnostic& d = diags_.error(
+        DiagId::E0302, speed->span,
+        fmt::format("a speed must be {}, not {}", percent_allowed ? "a speed or a percentage" : "a speed", describe(*v)));
+    d.primary_label = describe(*v);
+    if (v->kind == Value::Kind::kNumber && v->dimension.dimensionless()) offer_unit(d, *speed, kSpeed);
   }
 
   void read_target(const ast::Name& t) {

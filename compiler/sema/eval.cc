@@ -133,9 +133,21 @@ std::optional<double> Evaluator::quantity(const ast::Expr& e, Dimension want, st
     Diagnostic& d = diags_.error(DiagId::E0302, e.span,
                                  fmt::format("{} must be {}, not {}", what, a_dimension(want), describe(*v)));
     d.primary_label = describe(*v);
+    offer_unit(d, e, want);
     return std::nullopt;
   }
   return v->x[0];
+}
+
+void offer_unit(Diagnostic& d, const ast::Expr& e, Dimension want) {
+  const auto* n = std::get_if<ast::Number>(&e.node);
+  if (n == nullptr || !n->unit.empty() || want.dimensionless()) return;
+  // The unit a welding engineer writes such a value in: the canonical one, but degrees.
+  std::string unit = canonical_unit(want);
+  if (want == kAngle) unit = "deg";
+  if (want == kAngle / Dimension::of(Dimension::kTime)) unit = "deg/s";
+  if (!find_unit(unit)) return;  // a dimension no unit of the language writes alone
+  d.fixes.push_back({fmt::format("write it in {}: {} {}", unit, n->text, unit), Span{e.span.file, e.span.end, e.span.end}, " " + unit});
 }
 
 std::optional<Value> Evaluator::number(const ast::Expr&, const ast::Number& n) {

@@ -125,6 +125,10 @@ class Evaluator {
   std::vector<Value> arguments_;
 };
 
+// Where `e` is a number written without a unit and `want` has one, the fix that writes it:
+// `150` -> `150 mm` (angles in degrees, speeds in mm/s).
+void offer_unit(Diagnostic& d, const ast::Expr& e, Dimension want);
+
 // An evaluator of expressions that name nothing: a robot's, a program's, a range's constants.
 Evaluator constant_evaluator(Diagnostics& diags);
 

@@ -1,0 +1,95 @@
+#include "compiler/lsp/fixes.h"
+
+#include <regex>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "compiler/sema/scope.h"
+
+namespace weldc {
+namespace {
+
+bool touches(Span span, uint32_t begin, uint32_t end) { return span.begin <= end && begin <= span.end; }
+
+std::string_view text_of(const Workspace& ws, Span span) {
+  return std::string_view(ws.sources().file(span.file).text()).substr(span.begin, span.end - span.begin);
+}
+
+// `// lint: allow RULE "…"` on a line of its own above the finding, indented as its line.
+TextEdit allow_above(const Workspace& ws, Span finding, const char* rule) {
+  const SourceFile& file = ws.sources().file(finding.file);
+  const uint32_t line_start = file.line_start(file.line_column(finding.begin).line);
+  const std::string_view line = std::string_view(file.text()).substr(line_start);
+  const std::string indent(line.substr(0, line.find_first_not_of(" \t")));
+  return {Span{finding.file, line_start, line_start}, fmt::format("{}// lint: allow {} \"…\"\n", indent, rule)};
+}
+
+// The parameters `section` leaves to their defaults, written out: `{ a = 1 mm, b = 12 mm }`.
+std::optional<CodeAction> defaults_written(const Workspace& ws, const ast::BlockSection& section) {
+  const auto type = ws.section(section.type.text);
+  if (!type) return std::nullopt;
+  Diagnostics ignored;  // what is wrong with the type is the type's diagnostics'
+  const std::optional<SectionParameters> params = checked_parameters(ignored, *type.decl);
+  if (!params) return std::nullopt;
+  std::vector<std::string> missing;
+  for (const ast::SectionItem& item : type.decl->items) {
+    const auto* p = std::get_if<ast::Param>(&item);
+    if (p == nullptr || !p->default_value) continue;
+    const bool given = std::any_of(section.values.items.begin(), section.values.items.end(),
+                                   [&](const ast::Field& f) { return f.key.text == p->name.text; });
+    if (given) continue;
+    // The default as the type writes it when it is a number, else its value.
+    const ParameterInfo& info = params->at(p->name.text);
+    const std::string value = std::holds_alternative<ast::Number>(p->default_value->node)
+                                  ? std::string(text_of(ws, p->default_value->span))
+                                  : format_value(Value::number(*info.default_value, info.dimension));
+    missing.push_back(fmt::format("{} = {}", p->name.text, value));
+  }
+  if (missing.empty()) return std::nullopt;
+  CodeAction action{fmt::format("write the defaults of section '{}': {}", section.id.text, fmt::join(missing, ", ")),
+                    "refactor.rewrite", -1, false, {}};
+  const std::string list = fmt::format("{}", fmt::join(missing, ", "));
+  if (section.values.items.empty()) {
+    action.edits.push_back({section.values.span, "{ " + list + " }"});
+  } else {
+    const uint32_t after = section.values.items.back().span.end;
+    action.edits.push_back({Span{section.values.span.file, after, after}, ", " + list});
+  }
+  return action;
+}
+
+}  // namespace
+
+std::vector<CodeAction> code_actions(const Workspace& ws, const Diagnostics& diags, int source, uint32_t begin, uint32_t end) {
+  std::vector<CodeAction> out;
+  static const std::regex did_you_mean("^did you mean '([^']+)'\\?$");
+  for (size_t i = 0; i < diags.all().size(); ++i) {
+    const Diagnostic& d = diags.all()[i];
+    if (!d.span.valid() || d.span.file != source || !touches(d.span, begin, end)) continue;
+    const int index = static_cast<int>(i);
+    std::smatch m;
+    if (std::regex_match(d.help, m, did_you_mean)) {
+      out.push_back({fmt::format("change '{}' to '{}'", text_of(ws, d.span), m[1].str()), "quickfix", index, true,
+                     {{d.span, m[1].str()}}});
+    }
+    for (const Diagnostic::Fix& fix : d.fixes) out.push_back({fix.title, "quickfix", index, true, {{fix.span, fix.replacement}}});
+    if (info(d.id).lint) {
+      out.push_back({fmt::format("allow '{}' here, with the reason", info(d.id).id), "quickfix", index, false,
+                     {allow_above(ws, d.span, info(d.id).id)}});
+    }
+  }
+  if (const ast::File* file = ws.file(source)) {
+    for (const ast::Declaration& decl : file->declarations) {
+      const auto* block = std::get_if<ast::Block>(&decl);
+      if (block == nullptr || block->header) continue;  // a table's rows are not rewritten
+      for (const ast::BlockSection& section : block->sections) {
+        if (!touches(section.span, begin, end)) continue;
+        if (auto action = defaults_written(ws, section)) out.push_back(std::move(*action));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace weldc

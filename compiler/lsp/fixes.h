@@ -1,0 +1,30 @@
+// The language server's code actions: the edits that fix a diagnostic (its "did you mean",
+// the unit a bare number lacks, a lint finding allowed with a reason) and the rewrite that
+// writes out the parameters a block's section leaves to their defaults.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compiler/front/workspace.h"
+
+namespace weldc {
+
+struct TextEdit {
+  Span span;  // in the document: replaced, or an empty one inserted at
+  std::string text;
+};
+
+struct CodeAction {
+  std::string title;
+  std::string kind;       // "quickfix" or "refactor.rewrite"
+  int diagnostic = -1;    // the index in `diags` of the diagnostic it fixes, if one
+  bool preferred = false;  // the fix an editor applies on its own ("did you mean")
+  std::vector<TextEdit> edits;
+};
+
+// The actions for the range [begin, end] of `source`, a document checked in `ws` with `diags`.
+std::vector<CodeAction> code_actions(const Workspace& ws, const Diagnostics& diags, int source, uint32_t begin, uint32_t end);
+
+}  // namespace weldc

@@ -1,6 +1,7 @@
 # The language server (weldc lsp): JSON-RPC over stdio, open documents in front of the file
 # system, and what each name of a file refers to. The driver only starts it.
 add_library(weldc_lsp
+  annotations.cc
   fixes.cc
   lsp.cc
   names.cc

@@ -25,27 +25,35 @@ TextEdit allow_above(const Workspace& ws, Span finding, const char* rule) {
   return {Span{finding.file, line_start, line_start}, fmt::format("{}// lint: allow {} \"…\"\n", indent, rule)};
 }
 
-// The parameters `section` leaves to their defaults, written out: `{ a = 1 mm, b = 12 mm }`.
-std::optional<CodeAction> defaults_written(const Workspace& ws, const ast::BlockSection& section) {
+}  // namespace
+
+std::vector<std::string> defaults_not_given(const Workspace& ws, const ast::BlockSection& section) {
+  std::vector<std::string> missing;
   const auto type = ws.section(section.type.text);
-  if (!type) return std::nullopt;
+  if (!type) return missing;
   Diagnostics ignored;  // what is wrong with the type is the type's diagnostics'
   const std::optional<SectionParameters> params = checked_parameters(ignored, *type.decl);
-  if (!params) return std::nullopt;
-  std::vector<std::string> missing;
+  if (!params) return missing;
   for (const ast::SectionItem& item : type.decl->items) {
     const auto* p = std::get_if<ast::Param>(&item);
     if (p == nullptr || !p->default_value) continue;
     const bool given = std::any_of(section.values.items.begin(), section.values.items.end(),
                                    [&](const ast::Field& f) { return f.key.text == p->name.text; });
     if (given) continue;
-    // The default as the type writes it when it is a number, else its value.
     const ParameterInfo& info = params->at(p->name.text);
     const std::string value = std::holds_alternative<ast::Number>(p->default_value->node)
                                   ? std::string(text_of(ws, p->default_value->span))
                                   : format_value(Value::number(*info.default_value, info.dimension));
     missing.push_back(fmt::format("{} = {}", p->name.text, value));
   }
+  return missing;
+}
+
+namespace {
+
+// The parameters `section` leaves to their defaults, written out: `{ a = 1 mm, b = 12 mm }`.
+std::optional<CodeAction> defaults_written(const Workspace& ws, const ast::BlockSection& section) {
+  const std::vector<std::string> missing = defaults_not_given(ws, section);
   if (missing.empty()) return std::nullopt;
   CodeAction action{fmt::format("write the defaults of section '{}': {}", section.id.text, fmt::join(missing, ", ")),
                     "refactor.rewrite", -1, false, {}};

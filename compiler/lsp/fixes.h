@@ -24,6 +24,10 @@ struct CodeAction {
   std::vector<TextEdit> edits;
 };
 
+// The parameters `section` leaves to their defaults, as `name = value` (the value as the type
+// writes it when it is a number), in the type's order.
+std::vector<std::string> defaults_not_given(const Workspace& ws, const ast::BlockSection& section);
+
 // The actions for the range [begin, end] of `source`, a document checked in `ws` with `diags`.
 std::vector<CodeAction> code_actions(const Workspace& ws, const Diagnostics& diags, int source, uint32_t begin, uint32_t end);
 

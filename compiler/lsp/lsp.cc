@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/lsp/annotations.h"
 #include "compiler/lsp/documents.h"
 #include "compiler/lsp/fixes.h"
 #include "compiler/lsp/names.h"
@@ -379,6 +380,31 @@ std::optional<NameUse> use_at(const Checked& checked, const Json& params) {
   return name_at(names_of(checked.ws, checked.source), static_cast<uint32_t>(offset_of(text, params.at("position"))));
 }
 
+// The document's semantic tokens as the protocol packs them: five numbers a token, its line
+// and start relative to the token before, its length (UTF-16 units), type and modifiers.
+std::string semantic_tokens_of(const Checked& checked) {
+  const SourceFile& file = checked.ws.sources().file(checked.source);
+  JsonText out = JsonText::compact();
+  out.begin_object();
+  out.key("data");
+  out.begin_array();
+  int line = 0, character = 0;
+  for (const SemanticToken& t : semantic_tokens(checked.ws, checked.source)) {
+    const auto [token_line, start] = line_and_character(file, t.begin);
+    const int length = line_and_character(file, t.end).second - start;
+    out.count(static_cast<uint64_t>(token_line - line));
+    out.count(static_cast<uint64_t>(token_line == line ? start - character : start));
+    out.count(static_cast<uint64_t>(length));
+    out.count(static_cast<uint64_t>(t.type));
+    out.count(static_cast<uint64_t>(t.modifiers));
+    line = token_line;
+    character = start;
+  }
+  out.end_array();
+  out.end_object();
+  return out.text();
+}
+
 // Signature help for the call the cursor is in: the function's parameters, the one being
 // written marked; null outside a call of the language's functions.
 Json signature_help(const std::string& text, size_t offset) {
@@ -482,7 +508,11 @@ class Server {
                        {"signatureHelpProvider", {{"triggerCharacters", {"(", ","}}}},
                        {"workspaceSymbolProvider", true},
                        {"renameProvider", {{"prepareProvider", true}}},
-                       {"codeActionProvider", {{"codeActionKinds", {"quickfix", "refactor.rewrite"}}}}}},
+                       {"codeActionProvider", {{"codeActionKinds", {"quickfix", "refactor.rewrite"}}}},
+                       {"semanticTokensProvider",
+                        {{"legend", {{"tokenTypes", semantic_token_types()}, {"tokenModifiers", semantic_token_modifiers()}}},
+                         {"full", true}}},
+                       {"inlayHintProvider", true}}},
                      {"serverInfo", {{"name", "weldc"}, {"version", WELDC_VERSION}}}});
     } else if (method == "shutdown") {
       shut_down_ = true;
@@ -612,6 +642,21 @@ class Server {
       reply(id, signature_help(open->second, offset_of(open->second, params.at("position"))));
     } else if (method == "workspace/symbol") {
       reply_text(id, workspace_symbols(params.at("query").get<std::string>()));
+    } else if (method == "textDocument/semanticTokens/full") {
+      const Checked& checked = checked_for(params.at("textDocument").at("uri"));
+      reply_text(id, checked.source < 0 ? "{\"data\":[]}" : semantic_tokens_of(checked));
+    } else if (method == "textDocument/inlayHint") {
+      const Checked& checked = checked_for(params.at("textDocument").at("uri"));
+      Json hints = Json::array();
+      if (checked.source >= 0) {
+        const SourceFile& file = checked.ws.sources().file(checked.source);
+        const auto begin = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("start")));
+        const auto end = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("end")));
+        for (const InlayHint& h : inlay_hints(checked.ws, checked.source, begin, end)) {
+          hints.push_back(Json{{"position", position_of(file, h.at)}, {"label", h.label}, {"kind", h.kind}, {"paddingLeft", h.kind == 2}});
+        }
+      }
+      reply(id, hints);
     } else if (method == "textDocument/codeAction") {
       const std::string uri = params.at("textDocument").at("uri");
       const Checked& checked = checked_for(uri);

@@ -120,7 +120,11 @@ TEST(Lsp, InitializeOpenChangeAndShutDown) {
                             "documentHighlightProvider": true, "foldingRangeProvider": true,
                             "signatureHelpProvider": {"triggerCharacters": ["(", ","]}, "workspaceSymbolProvider": true,
                             "renameProvider": {"prepareProvider": true},
-                            "codeActionProvider": {"codeActionKinds": ["quickfix", "refactor.rewrite"]}})"));
+                            "codeActionProvider": {"codeActionKinds": ["quickfix", "refactor.rewrite"]},
+                            "semanticTokensProvider": {"legend": {"tokenTypes": ["namespace", "type", "class", "function",
+                                "parameter", "variable", "enumMember", "event", "unit"], "tokenModifiers": ["declaration"]},
+                                "full": true},
+                            "inlayHintProvider": true})"));
   EXPECT_EQ(s.replies[0]["result"]["serverInfo"]["name"], "weldc");
 
   // On open: check's error, at the unit, with its id.
@@ -575,6 +579,65 @@ TEST(Lsp, CodeActionsFixWhatTheDiagnosticsSay) {
   EXPECT_EQ(s.reply(4)["result"][0]["edit"]["changes"][uri_of(program)],
             Json::parse(R"([{"range": {"start": {"line": 19, "character": 0}, "end": {"line": 19, "character": 0}},
                              "newText": "  // lint: allow unused-condition \"…\"\n"}])"));
+}
+
+// Semantic tokens say what each name is (declared or used) and where the units are; inlay
+// hints show an H-point's place at the standard member, a let's kind of value, and a block
+// section's defaulted parameters.
+TEST(Lsp, SemanticTokensAndInlayHints) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  const fs::path rules = fs::path(WELDC_SOURCE_DIR) / "stdlib/rules/vertical_fillet.weld";
+  const std::string block_uri = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-hints.weld";
+  const std::string block =
+      "import programs/vertical_fillet\nimport robots/cart01\nblock B \"demo\" {\n"
+      "  section S1 : vertical_fillet { depth = 330 mm, seam = 240 mm } robot cart01\n}\n";
+  auto whole = [](int id, const std::string& uri, int lines) {
+    return framed(request(id, "textDocument/inlayHint",
+                          {{"textDocument", {{"uri", uri}}},
+                           {"range", {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", lines}, {"character", 0}}}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + opened(uri_of(program), text_of(program)) +
+                          opened(uri_of(rules), text_of(rules)) + opened(block_uri, block) +
+                          framed(request(2, "textDocument/semanticTokens/full", {{"textDocument", {{"uri", uri_of(program)}}}})) +
+                          whole(3, uri_of(program), 15) + whole(4, uri_of(rules), 100) + whole(5, block_uri, 10) +
+                          framed(notification("exit")));
+  const Json legend = s.reply(1)["result"]["capabilities"]["semanticTokensProvider"]["legend"];
+  EXPECT_EQ(legend["tokenTypes"], Json::parse(R"(["namespace", "type", "class", "function", "parameter", "variable",
+                                                  "enumMember", "event", "unit"])"));
+  // Decoded: line, character, length, type, declared.
+  const std::vector<int> data = s.reply(2)["result"]["data"];
+  ASSERT_EQ(data.size() % 5, 0u);
+  std::map<std::pair<int, int>, std::pair<std::string, bool>> tokens;
+  int line = 0, character = 0;
+  for (size_t i = 0; i < data.size(); i += 5) {
+    character = data[i] == 0 ? character + data[i + 1] : data[i + 1];
+    line += data[i];
+    tokens[{line, character}] = {legend["tokenTypes"][data[i + 3]], data[i + 4] == 1};
+  }
+  using Token = std::pair<std::string, bool>;
+  EXPECT_EQ(tokens[std::pair(8, 8)], Token("function", true));     // program vertical_fillet_std
+  EXPECT_EQ(tokens[std::pair(8, 32)], Token("type", false));       // for vertical_fillet
+  EXPECT_EQ(tokens[std::pair(9, 14)], Token("parameter", false));  // proven on { depth
+  EXPECT_EQ(tokens[std::pair(9, 26)], Token("unit", false));       // 330 mm
+  EXPECT_EQ(tokens[std::pair(10, 12)], Token("class", false));     // taught on mini6
+  EXPECT_EQ(tokens[std::pair(13, 4)], Token("enumMember", true));  // T01 at H1
+  EXPECT_EQ(tokens[std::pair(13, 11)], Token("enumMember", false));
+  EXPECT_EQ(tokens[std::pair(22, 10)], Token("enumMember", false));  // movel T01
+  EXPECT_EQ(tokens[std::pair(28, 9)], Token("variable", true));      // getp P01
+  EXPECT_EQ(tokens[std::pair(36, 11)], Token("event", false));       // arc on vup
+  EXPECT_EQ(tokens.count(std::pair(0, 3)), 0u) << "nothing in a comment";
+
+  const Json hints = s.reply(3)["result"];
+  ASSERT_EQ(hints.size(), 2u) << hints.dump(2);  // T01 at H1, T02 at H2, up to line 15
+  EXPECT_EQ(hints[0], Json::parse(R"({"position": {"line": 13, "character": 13}, "label": " = (550, 400, -235) mm",
+                                      "kind": 1, "paddingLeft": false})"));
+  const Json lets = s.reply(4)["result"];
+  ASSERT_EQ(lets.size(), 2u) << lets.dump(2);
+  EXPECT_EQ(lets[0]["label"], ": length");
+  EXPECT_EQ(lets[0]["position"], Json::parse(R"({"line": 4, "character": 11})"));
+  EXPECT_EQ(s.reply(5)["result"], Json::parse(R"([{"position": {"line": 3, "character": 64},
+                                                   "label": "floor_t = 12 mm, girder_t = 12 mm, scallop = 35 mm",
+                                                   "kind": 2, "paddingLeft": true}])"));
 }
 
 // Completion where the text before the cursor says what comes: a block section's parameters

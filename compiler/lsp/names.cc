@@ -21,12 +21,6 @@ std::string line_of(const Workspace& ws, Span span) {
   return std::string(start == std::string_view::npos ? line : line.substr(start));
 }
 
-// A value as hover shows it: a point's three coordinates, else as messages write values.
-std::string value_text(const Value& v) {
-  if (v.kind != Value::Kind::kVector) return format_value(v);
-  return fmt::format("({:g}, {:g}, {:g}) {}", v.x[0], v.x[1], v.x[2], canonical_unit(v.dimension));
-}
-
 // P1 -> 1, P030 -> 30; not a P variable: none.
 std::optional<int> p_variable_number(const std::string& name) {
   if (name.size() < 2 || name.size() > 4 || name[0] != 'P') return std::nullopt;
@@ -289,6 +283,11 @@ class Namer {
 };
 
 }  // namespace
+
+std::string value_text(const Value& v) {
+  if (v.kind != Value::Kind::kVector) return format_value(v);
+  return fmt::format("({:g}, {:g}, {:g}) {}", v.x[0], v.x[1], v.x[2], canonical_unit(v.dimension));
+}
 
 std::vector<NameUse> names_of(const Workspace& ws, int source) { return Namer(ws, source).run(); }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compiler/front/workspace.h"
+#include "compiler/sema/eval.h"
 
 namespace weldc {
 
@@ -25,6 +26,10 @@ struct NameUse {
   // Shared by every use of one declaration: a block's 16 000 sections name one section type.
   std::shared_ptr<const NamedDeclaration> declaration;
 };
+
+// A value as hover and inlay hints show it: a point's three coordinates, else as messages
+// write values.
+std::string value_text(const Value& v);
 
 // Every name of `source` that names a declaration weldc knows, in file order.
 std::vector<NameUse> names_of(const Workspace& ws, int source);

@@ -205,7 +205,7 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& s, co
   return scope;
 }
 
-std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& section) {
+std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& section, Scope* names_out) {
   const int errors = diags.error_count();
   Scope scope;  // the rules' own names: each new, and none of the section's
   Scope points;
@@ -240,6 +240,7 @@ std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, co
     scope[name.text] = *v;
   }
   if (diags.error_count() > errors) return std::nullopt;
+  if (names_out != nullptr) *names_out = scope;
   return points;
 }
 

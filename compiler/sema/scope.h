@@ -53,8 +53,9 @@ std::optional<Scope> section_scope(Diagnostics& diags, const ast::Section& secti
                                    const Scope& values = {}, Span values_span = {},
                                    Scope* plates = nullptr);
 
-// The H-points of the rules for a section type, evaluated in `scope`.
-std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& scope);
+// The H-points of the rules for a section type, evaluated in `scope`. `names`, if given,
+// receives every name the rules declare (lets and points) with its value.
+std::optional<Scope> rule_points(Diagnostics& diags, const ast::Rules& rules, const Scope& scope, Scope* names = nullptr);
 
 // The H-points at a program's standard member: its `proven_on` values given to `section`'s
 // parameters, `rules` evaluated there. `plates`, if given, receives the member's plates.

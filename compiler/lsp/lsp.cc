@@ -579,13 +579,7 @@ class Server {
     } else if (method == "textDocument/references") {
       // Among the open documents and what they import: a file no open one imports is not read.
       const std::string uri = params.at("textDocument").at("uri");
-      std::unique_ptr<Checked>& cached = with_open_[documents_.identity(path_of(uri))];
-      if (!cached) {
-        std::vector<fs::path> open;
-        for (const auto& [path, text] : documents_.text) open.push_back(path);
-        cached = std::make_unique<Checked>(documents_, stdlib_, path_of(uri), open);
-      }
-      const Checked& checked = *cached;
+      const Checked& checked = with_every_open(path_of(uri));
       const std::optional<NameUse> use = use_at(checked, params);
       const bool with_declaration = params.value("context", Json::object()).value("includeDeclaration", false);
       reply_text(id, use ? references_of(checked, *use, with_declaration) : "[]");
@@ -598,9 +592,15 @@ class Server {
       const size_t offset = offset_of(text, params.at("position"));
       const size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 is 0
       // The declarations of the last version that parsed: what is being typed seldom does.
-      OpenDocuments parsed = documents_;
-      if (const auto it = last_parsed_.find(path); it != last_parsed_.end()) parsed.text[path] = it->second;
-      const Checked checked(parsed, stdlib_, path);
+      // When that is the text as it is, its check is the document's own.
+      std::unique_ptr<Checked> of_last_parsed;
+      const auto last = last_parsed_.find(path);
+      if (last != last_parsed_.end() && last->second != text) {
+        OpenDocuments parsed = documents_;
+        parsed.text[path] = last->second;
+        of_last_parsed = std::make_unique<Checked>(parsed, stdlib_, path);
+      }
+      const Checked& checked = of_last_parsed ? *of_last_parsed : checked_for(uri);
       Json items = Json::array();
       if (checked.source >= 0) {
         for (const Completion& c : completions_at(checked.ws, checked.source, text.substr(line_start, offset - line_start),
@@ -680,7 +680,8 @@ class Server {
       const auto open = documents_.text.find(documents_.identity(path_of(uri)));
       if (open == documents_.text.end()) return reply_error(id, kRequestFailed, "the document is not open");
       const auto offset = static_cast<uint32_t>(offset_of(open->second, params.at("position")));
-      const auto target = rename_target(documents_, stdlib_, path_of(uri), offset);
+      const Checked& checked = checked_for(uri);
+      const auto target = rename_target(checked.ws, checked.source, offset);
       if (const auto* why = std::get_if<std::string>(&target)) return reply_error(id, kRequestFailed, *why);
       const RenameTarget& t = std::get<RenameTarget>(target);
       SourceManager sources;
@@ -819,9 +820,7 @@ class Server {
       out.end_array();
       return out.text();
     }
-    std::vector<fs::path> open;
-    for (const auto& [path, text] : documents_.text) open.push_back(path);
-    const Checked checked(documents_, stdlib_, open.front(), std::vector<fs::path>(open.begin() + 1, open.end()));
+    const Checked& checked = with_every_open(documents_.text.begin()->first);
     size_t written = 0;
     auto symbol = [&](const SourceFile& file, const ast::Name& name, int kind, const std::string& container) {
       if (written == kMaxWorkspaceSymbols || !matches(query, name.text)) return;
@@ -876,6 +875,17 @@ class Server {
     }
     out.end_array();
     return out.text();
+  }
+
+  // `document` checked with every open document loaded after it, until one changes.
+  const Checked& with_every_open(const fs::path& document) {
+    std::unique_ptr<Checked>& cached = with_open_[documents_.identity(document)];
+    if (!cached) {
+      std::vector<fs::path> open;
+      for (const auto& [path, text] : documents_.text) open.push_back(path);
+      cached = std::make_unique<Checked>(documents_, stdlib_, document, open);
+    }
+    return *cached;
   }
 
   // The document checked as the open documents are now: once for its diagnostics, and reused

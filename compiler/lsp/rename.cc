@@ -41,9 +41,9 @@ using Identity = std::pair<std::string, uint32_t>;
 Identity identity_of(const Workspace& ws, Span declaration) { return {ws.real_path(declaration.file), declaration.begin}; }
 
 // What is named at `offset` of the document's check, if it can be renamed.
-std::variant<NameUse, std::string> use_at_offset(const FileCheck& check, uint32_t offset) {
-  if (check.source < 0 || check.ws.file(check.source) == nullptr) return std::string("the document does not parse: fix its syntax first");
-  const std::optional<NameUse> use = name_at(names_of(check.ws, check.source), offset);
+std::variant<NameUse, std::string> use_at_offset(const Workspace& ws, int source, uint32_t offset) {
+  if (source < 0 || ws.file(source) == nullptr) return std::string("the document does not parse: fix its syntax first");
+  const std::optional<NameUse> use = name_at(names_of(ws, source), offset);
   if (!use) return std::string("there is no name here that weldc can rename");
   if (use->declaration->kind == "P variable") {
     return std::string("a P variable is the controller's position variable by its number: renumber it where it is set and used");
@@ -81,20 +81,18 @@ class Overlay : public FileReader {
 
 }  // namespace
 
-std::variant<RenameTarget, std::string> rename_target(OpenDocuments& documents, const std::vector<fs::path>& stdlib,
-                                                       const fs::path& document, uint32_t offset) {
-  const FileCheck check(documents, stdlib, document);
-  std::variant<NameUse, std::string> use = use_at_offset(check, offset);
+std::variant<RenameTarget, std::string> rename_target(const Workspace& ws, int source, uint32_t offset) {
+  std::variant<NameUse, std::string> use = use_at_offset(ws, source, offset);
   if (const auto* why = std::get_if<std::string>(&use)) return *why;
   const Span span = std::get<NameUse>(use).span;
-  return RenameTarget{span.begin, span.end, check.ws.sources().file(check.source).text().substr(span.begin, span.end - span.begin)};
+  return RenameTarget{span.begin, span.end, ws.sources().file(source).text().substr(span.begin, span.end - span.begin)};
 }
 
 std::variant<Renaming, std::string> plan_rename(OpenDocuments& documents, const std::vector<fs::path>& stdlib,
                                                 const fs::path& document, uint32_t offset, const std::string& new_name,
                                                 const std::vector<fs::path>& candidates) {
   const FileCheck here(documents, stdlib, document);
-  std::variant<NameUse, std::string> found = use_at_offset(here, offset);
+  std::variant<NameUse, std::string> found = use_at_offset(here.ws, here.source, offset);
   if (const auto* why = std::get_if<std::string>(&found)) return *why;
   const NameUse& use = std::get<NameUse>(found);
   const Span declaration = use.declaration->name;
@@ -126,12 +124,23 @@ std::variant<Renaming, std::string> plan_rename(OpenDocuments& documents, const 
   };
   std::map<fs::path, std::multiset<std::string>> errors_before;
   const fs::path declaring_path = documents.identity(declaring.path());
+  const fs::path document_identity = documents.identity(document);
   for (const fs::path& path : files) {
-    const FileCheck check(documents, stdlib, path, declaring_path);
+    // The document's check is `here`'s; each other file is checked with its own imports.
+    std::optional<FileCheck> other;
+    if (path != document_identity) other.emplace(documents, stdlib, path, declaring_path);
+    const FileCheck& check = other ? *other : here;
     if (check.source < 0) continue;
     Renaming::File file{path, check.ws.sources().file(check.source).text(), {}};
+    // Which of this workspace's files declares the target, once a file (a real path is a
+    // system call; a block's every section names its type).
+    std::map<int, bool> declares;
     for (const NameUse& u : names_of(check.ws, check.source)) {
-      if (identity_of(check.ws, u.declaration->name) == target) file.spans.emplace_back(u.span.begin, u.span.end);
+      const Span d = u.declaration->name;
+      if (d.begin != target.second) continue;
+      auto [it, added] = declares.try_emplace(d.file, false);
+      if (added) it->second = check.ws.real_path(d.file) == target.first;
+      if (it->second) file.spans.emplace_back(u.span.begin, u.span.end);
     }
     if (file.spans.empty()) continue;
     // A table's rows all name a parameter by its one header cell.

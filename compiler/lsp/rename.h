@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "compiler/front/source.h"
+#include "compiler/front/workspace.h"
 #include "compiler/lsp/documents.h"
 
 namespace weldc {
@@ -25,14 +26,13 @@ struct Renaming {
   std::vector<File> files;  // by path
 };
 
-// The name at `offset` of `document` that a rename would change: its span there and its text,
+// The name at `offset` of `source` (a document checked in `ws`) that a rename would change: its span there and its text,
 // or why it cannot be renamed.
 struct RenameTarget {
   uint32_t begin, end;
   std::string name;
 };
-std::variant<RenameTarget, std::string> rename_target(OpenDocuments& documents, const std::vector<std::filesystem::path>& stdlib,
-                                                       const std::filesystem::path& document, uint32_t offset);
+std::variant<RenameTarget, std::string> rename_target(const Workspace& ws, int source, uint32_t offset);
 
 // Every use of that name renamed `new_name`, searched in `document`, the declaring file and
 // `candidates` (the open documents, the workspace's files), or why not.

@@ -137,11 +137,27 @@ void lsp_requests(benchmark::State& state, const std::string& method) {
   const std::string uri = "file://" WELDC_SOURCE_DIR "/examples/blocks/BIG.weld";
   std::string session = opening(uri, text);
   // The first section's type, where the section's line names it: `  section X0S45FG : vertical_fillet`.
-  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("  section X0")), '\n'));
+  const size_t section_at = text.find("  section X0");
+  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(section_at), '\n'));
   const nlohmann::json at = {{"line", line}, {"character", 22}};
+  const nlohmann::json on_id = {{"line", line}, {"character", 12}};  // the section's id: X0S45FG
+  const int after_brace = static_cast<int>(text.find('{', section_at) - section_at + 1);
+  const nlohmann::json whole_line = {{"start", {{"line", line}, {"character", 0}}}, {"end", {{"line", line + 1}, {"character", 0}}}};
   for (int k = 0; !method.empty() && k < 10; ++k) {
     nlohmann::json params = {{"textDocument", {{"uri", uri}}}};
     if (method == "textDocument/references") params.update({{"position", at}, {"context", {{"includeDeclaration", true}}}});
+    if (method == "textDocument/hover" || method == "textDocument/definition" || method == "textDocument/documentHighlight" ||
+        method == "textDocument/signatureHelp") {
+      params["position"] = at;
+    }
+    if (method == "textDocument/completion") params["position"] = {{"line", line}, {"character", after_brace}};
+    if (method == "textDocument/prepareRename") params["position"] = on_id;
+    if (method == "textDocument/rename") params.update({{"position", on_id}, {"newName", "X0S45FGa"}});
+    if (method == "textDocument/codeAction") params.update({{"range", whole_line}, {"context", {{"diagnostics", nlohmann::json::array()}}}});
+    if (method == "textDocument/inlayHint") {
+      params["range"] = {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", sections + 10}, {"character", 0}}}};
+    }
+    if (method == "workspace/symbol") params = {{"query", "S45"}};
     session += framed({{"jsonrpc", "2.0"}, {"id", 10 + k}, {"method", method}, {"params", params}});
   }
   session += framed({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}}) + framed({{"jsonrpc", "2.0"}, {"method", "exit"}});
@@ -150,13 +166,29 @@ void lsp_requests(benchmark::State& state, const std::string& method) {
     std::istringstream input(session);
     std::ostringstream output;
     if (weldc::run_lsp(input, output, {WELDC_SOURCE_DIR "/stdlib"}) != 0) state.SkipWithError("weldc lsp failed");
+    if (output.str().find("\"error\":{") != std::string::npos) state.SkipWithError("a request was refused");
     replied = output.str().size();
   }
   state.counters["sections"] = sections;
   state.counters["reply_MB"] = static_cast<double>(replied) / 1e6;
 }
 void BM_LspOpenAnchor(benchmark::State& state) { lsp_requests(state, ""); }
-BENCHMARK(BM_LspOpenAnchor)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LspOpenAnchor)->Arg(248)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Every other request, ten times on the example block's 248 sections, against the anchor's 248
+// and BM_CheckBlock (weldc check of the block) in the same run.
+void BM_LspRequestTenTimes(benchmark::State& state, const char* method) { lsp_requests(state, method); }
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, hover, "textDocument/hover")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, definition, "textDocument/definition")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, completion, "textDocument/completion")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, highlight, "textDocument/documentHighlight")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, folding, "textDocument/foldingRange")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, signature, "textDocument/signatureHelp")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, workspace_symbol, "workspace/symbol")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, prepare_rename, "textDocument/prepareRename")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, rename, "textDocument/rename")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, code_action, "textDocument/codeAction")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, semantic_tokens, "textDocument/semanticTokens/full")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LspRequestTenTimes, inlay_hints, "textDocument/inlayHint")->Arg(248)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_LspOutlineTenTimes(benchmark::State& state) { lsp_requests(state, "textDocument/documentSymbol"); }
 BENCHMARK(BM_LspOutlineTenTimes)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_LspReferencesTenTimes(benchmark::State& state) { lsp_requests(state, "textDocument/references"); }

@@ -12,6 +12,7 @@
 #include "compiler/build/disk.h"
 #include "compiler/front/format.h"
 #include "compiler/front/workspace.h"
+#include "compiler/lower/pendant.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
@@ -23,41 +24,12 @@ namespace weldc {
 using Json = nlohmann::ordered_json;
 namespace {
 
-// The joints at `target` reached as a pendant's jog reaches them: from `from` (if any) in
-// small steps of the torch pose, each solved from the one before, so the arm keeps its
-// configuration on the way instead of jumping to another branch.
-std::optional<IkResult> jog(const Kinematics& kinematics, const std::optional<Joints>& from, const Frame& target) {
-  if (!from) return solve_ik_seedless(kinematics, target);
-  constexpr int kSteps = 50;
-  const Frame start = kinematics.tip(*from);
-  const Eigen::Vector3d turn = rotation_vector(start.R.transpose() * target.R);
-  IkResult r;
-  r.joints = *from;
-  for (int k = 1; k <= kSteps; ++k) {
-    const double s = static_cast<double>(k) / kSteps;
-    Frame step;
-    step.p = start.p + s * (target.p - start.p);
-    step.R = start.R * Eigen::AngleAxisd(s * turn.norm(), turn.normalized()).toRotationMatrix();
-    if (turn.norm() == 0) step.R = start.R;
-    r = solve_ik(kinematics, step, r.joints);
-    if (!r.ok()) return r;
-  }
-  return r;
-}
-
 // A teaching point and the joints teach gives it (a fixed point's as written), as the
 // controller counts them.
 struct Taught {
   const ast::TeachPoint* point;
   Joints joints;
 };
-
-// "joints(-9.53, 14.94, ...) deg", as a pendant shows them: two decimals.
-std::string joints_text(const Joints& q) {
-  std::string joints;
-  for (int i = 0; i < kAxes; ++i) joints += fmt::format("{}{:.2f}", i ? ", " : "", to_deg(q[i]) + 0.0);
-  return fmt::format("joints({}) deg", joints);
-}
 
 std::string_view span_text(const std::string& text, Span s) {
   return std::string_view(text).substr(s.begin, s.end - s.begin);
@@ -79,13 +51,6 @@ std::string with_joints(const std::string& text, const std::vector<Taught>& taug
     done = to;
   }
   return out + text.substr(done);
-}
-
-// Joints as a pendant shows them: to 0.01 deg.
-Joints round_as_pendant(const Joints& controller) {
-  Joints shown;
-  for (int i = 0; i < kAxes; ++i) shown[i] = deg(std::round(to_deg(controller[i]) * 100) / 100);
-  return shown;
 }
 
 // The arm a run teaches on: the program's taught-on robot, or another model's (--robot), with
@@ -249,14 +214,14 @@ int run_teach(const std::vector<std::string>& files, const std::string& program_
       }
       const Value& h = hpoints->at(t.at->text);
       const Frame target{*orientation, Eigen::Vector3d(h.x[0], h.x[1], h.x[2])};
-      std::optional<IkResult> r = jog(kinematics, previous, target);
-      if (!r->ok()) {
+      const IkResult r = jog(kinematics, previous, target);
+      if (!r.ok()) {
         fmt::print(err, "weldc teach: error: '{}' at '{}' on '{}': {}\n", t.name.text, t.at->text, arm.robot.name,
-                   r->describe());
+                   r.describe());
         return 1;
       }
       // Rounded as a pendant shows them; the torch pose kept is that of the rounded joints.
-      shown = round_as_pendant(counted.to_controller(r->joints));
+      shown = round_as_pendant(counted.to_controller(r.joints));
     }
     previous = counted.to_model(shown);
     taught.push_back({&t, shown});

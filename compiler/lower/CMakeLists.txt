@@ -6,6 +6,7 @@ target_link_libraries(weldc_job PUBLIC weldc_front weldc_runtime)
 
 add_library(weldc_lower
   lower.cc
+  pendant.cc
   section_job.cc
   simulate_job.cc
 )

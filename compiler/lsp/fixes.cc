@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "compiler/lower/pendant.h"
+#include "compiler/sema/robots.h"
 #include "compiler/sema/scope.h"
 
 namespace weldc {
@@ -98,6 +100,79 @@ std::vector<CodeAction> code_actions(const Workspace& ws, const Diagnostics& dia
     }
   }
   return out;
+}
+
+std::optional<CodeAction> teach_untaught(FileReader& reader, const std::vector<std::filesystem::path>& stdlib,
+                                         const std::filesystem::path& document, uint32_t begin, uint32_t end) {
+  // A workspace of its own: what the robot's model reports is not the document's diagnostics.
+  Diagnostics diags;
+  Workspace ws(diags, stdlib, &reader);
+  const int source = ws.load(document);
+  const ast::File* file = source < 0 ? nullptr : ws.file(source);
+  if (file == nullptr) return std::nullopt;
+  for (const ast::Declaration& decl : file->declarations) {
+    const auto* p = std::get_if<ast::Program>(&decl);
+    if (p == nullptr) continue;
+    std::vector<const ast::TeachPoint*> untaught;
+    for (const ast::TeachPoint& t : p->teach) {
+      if (t.at && !t.joints && touches(t.span, begin, end)) untaught.push_back(&t);
+    }
+    if (untaught.empty()) continue;
+    std::vector<std::string> names;
+    for (const ast::TeachPoint* t : untaught) names.push_back(t->name.text);
+    CodeAction action{fmt::format("teach {} at the standard member", fmt::join(names, ", ")), "quickfix", -1, false, {}, ""};
+    auto disabled = [&](std::string why) {
+      action.disabled = std::move(why);
+      return action;
+    };
+    const auto type = ws.section(p->section.text);
+    const auto rules = ws.rules_for(p->section.text);
+    if (!type || !rules || !p->proven_on || !p->taught_on) return disabled("the program needs its rules, `proven on` and `taught on` first");
+    const std::optional<Scope> member = standard_member_points(diags, *type.decl, *rules.decl, *p->proven_on);
+    const std::optional<RobotModel> model = robot_model(ws, p->taught_on->text, p->taught_on->span);
+    if (!member || !model) return disabled("its standard member or its robot has errors: see the diagnostics");
+    const Kinematics kinematics(*model);
+    const JointConvention& counted = model->controller;
+    Evaluator eval = constant_evaluator(diags);
+    // Each point's joints as written (the model's), and each taught bound point's torch.
+    std::vector<std::optional<Joints>> written(p->teach.size());
+    std::vector<std::optional<Mat3>> torch(p->teach.size());
+    for (size_t i = 0; i < p->teach.size(); ++i) {
+      const ast::TeachPoint& t = p->teach[i];
+      const std::optional<Value> v = t.joints ? eval.eval(*t.joints) : std::nullopt;
+      if (!v || v->kind != Value::Kind::kJoints) continue;
+      Joints q;
+      for (int k = 0; k < kAxes; ++k) q[k] = v->x[k];
+      written[i] = counted.to_model(q);
+      if (t.at) torch[i] = kinematics.tip(*written[i]).R;
+    }
+    std::optional<Joints> previous;
+    std::optional<Mat3> last_torch;
+    for (size_t i = 0; i < p->teach.size(); ++i) {
+      const ast::TeachPoint& t = p->teach[i];
+      if (written[i]) {
+        previous = written[i];
+        if (torch[i]) last_torch = torch[i];
+        continue;
+      }
+      if (!t.at) continue;
+      std::optional<Mat3> orientation = last_torch;
+      for (size_t j = i + 1; !orientation && j < p->teach.size(); ++j) orientation = torch[j];
+      if (!orientation) return disabled("no bound point is taught yet, so no torch to take: weldc teach --torch POINT=rz,ry,rx");
+      const auto h = member->find(t.at->text);
+      if (h == member->end()) return disabled(fmt::format("'{}' is not an H-point of the rules", t.at->text));
+      const Frame target{*orientation, Eigen::Vector3d(h->second.x[0], h->second.x[1], h->second.x[2])};
+      const IkResult r = jog(kinematics, previous, target);
+      if (!r.ok()) return disabled(fmt::format("'{}' at '{}' on '{}' with the torch before it: {}", t.name.text, t.at->text, model->name, r.describe()));
+      const Joints shown = round_as_pendant(counted.to_controller(r.joints));
+      previous = counted.to_model(shown);
+      last_torch = orientation;
+      if (std::find(untaught.begin(), untaught.end(), &t) == untaught.end()) continue;
+      action.edits.push_back({Span{source, t.at->span.end, t.at->span.end}, " " + joints_text(shown)});
+    }
+    return action;
+  }
+  return std::nullopt;
 }
 
 }  // namespace weldc

@@ -665,10 +665,23 @@ class Server {
         const SourceFile& file = checked.ws.sources().file(checked.source);
         const auto begin = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("start")));
         const auto end = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("end")));
-        for (const CodeAction& a : code_actions(checked.ws, checked.diags, checked.source, begin, std::max(begin, end))) {
-          Json edits = Json::array();
-          for (const TextEdit& e : a.edits) edits.push_back(Json{{"range", range_of(file, e.span)}, {"newText", e.text}});
-          Json action{{"title", a.title}, {"kind", a.kind}, {"edit", {{"changes", {{uri, edits}}}}}};
+        std::vector<CodeAction> found = code_actions(checked.ws, checked.diags, checked.source, begin, std::max(begin, end));
+        if (std::optional<CodeAction> teach = teach_untaught(documents_, stdlib_, path_of(uri), begin, std::max(begin, end))) {
+          // The diagnostic it answers: the program's points not taught yet (E0505).
+          for (size_t i = 0; i < checked.diags.all().size(); ++i) {
+            if (checked.diags.all()[i].id == DiagId::E0505 && checked.diags.all()[i].span.file == checked.source) teach->diagnostic = static_cast<int>(i);
+          }
+          found.push_back(std::move(*teach));
+        }
+        for (const CodeAction& a : found) {
+          Json action{{"title", a.title}, {"kind", a.kind}};
+          if (a.disabled.empty()) {
+            Json edits = Json::array();
+            for (const TextEdit& e : a.edits) edits.push_back(Json{{"range", range_of(file, e.span)}, {"newText", e.text}});
+            action["edit"] = {{"changes", {{uri, edits}}}};
+          } else {
+            action["disabled"] = {{"reason", a.disabled}};
+          }
           if (a.diagnostic >= 0) action["diagnostics"] = Json::array({diagnostic_json(checked, checked.diags.all()[a.diagnostic], checked.source)});
           if (a.preferred) action["isPreferred"] = true;
           actions.push_back(std::move(action));

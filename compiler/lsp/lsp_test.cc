@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -579,6 +580,49 @@ TEST(Lsp, CodeActionsFixWhatTheDiagnosticsSay) {
   EXPECT_EQ(s.reply(4)["result"][0]["edit"]["changes"][uri_of(program)],
             Json::parse(R"([{"range": {"start": {"line": 19, "character": 0}, "end": {"line": 19, "character": 0}},
                              "newText": "  // lint: allow unused-condition \"…\"\n"}])"));
+}
+
+// The quick fix that teaches a point not taught yet: T02's joints taken away, the fix jogs it
+// back from T01 with T01's torch (the program's points share one) to within the pendant's
+// 0.01 deg of what weldc teach wrote; with no point taught, disabled with the reason.
+TEST(Lsp, AnUntaughtPointIsTaughtByAQuickFix) {
+  const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
+  const std::string taught = text_of(program);
+  const std::string t02 = "    T02 at H2 joints(-9.53, 14.94, 5.68, -48.42, -75.94, -17.19) deg";
+  ASSERT_NE(taught.find(t02), std::string::npos);
+  std::string one_untaught = taught;
+  one_untaught.replace(one_untaught.find(t02), t02.size(), "    T02 at H2");
+  std::string none_taught = std::regex_replace(taught, std::regex("(T0[1-4] at H[1-4]) joints\\([^)]*\\) deg"), "$1");
+  const std::string one = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-teach-one.weld";
+  const std::string none = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-teach-none.weld";
+  auto actions = [&](int id, const std::string& u, int line) {
+    return framed(request(id, "textDocument/codeAction",
+                          {{"textDocument", {{"uri", u}}},
+                           {"range", {{"start", {{"line", line}, {"character", 5}}}, {"end", {{"line", line}, {"character", 5}}}}},
+                           {"context", {{"diagnostics", Json::array()}}}}));
+  };
+  const Session s = serve(framed(request(1, "initialize")) + opened(one, one_untaught) + opened(none, none_taught) +
+                          actions(2, one, 14) + actions(3, none, 14) + actions(4, one, 13) + framed(notification("exit")));
+  const Json fix = s.reply(2)["result"];
+  ASSERT_EQ(fix.size(), 1u) << s.all();
+  EXPECT_EQ(fix[0]["title"], "teach T02 at the standard member");
+  EXPECT_EQ(fix[0]["diagnostics"][0]["code"], "E0505");
+  const Json edit = fix[0]["edit"]["changes"][one][0];
+  EXPECT_EQ(edit["range"], Json::parse(R"({"start": {"line": 14, "character": 13}, "end": {"line": 14, "character": 13}})"));
+  std::smatch m;
+  const std::string inserted = edit["newText"];
+  ASSERT_TRUE(std::regex_match(inserted, m, std::regex(" joints\\(([-0-9., ]+)\\) deg"))) << inserted;
+  const std::vector<double> was = {-9.53, 14.94, 5.68, -48.42, -75.94, -17.19};
+  std::istringstream numbers(std::regex_replace(m[1].str(), std::regex(","), " "));
+  for (const double expected : was) {
+    double got = 0;
+    numbers >> got;
+    EXPECT_NEAR(got, expected, 0.0101) << inserted;
+  }
+  EXPECT_EQ(s.reply(3)["result"][0]["disabled"]["reason"],
+            "no bound point is taught yet, so no torch to take: weldc teach --torch POINT=rz,ry,rx");
+  EXPECT_FALSE(s.reply(3)["result"][0].contains("edit"));
+  EXPECT_EQ(s.reply(4)["result"], Json::array()) << "T01 is taught: nothing to teach there";
 }
 
 // Semantic tokens say what each name is (declared or used) and where the units are; inlay

@@ -486,6 +486,7 @@ class Server {
  private:
   void dispatch(const std::string& method, bool request, const Json& id, const Json& params) {
     if (method == "initialize") {
+      if (initialized_) return reply_error(id, kInvalidRequest, "'initialize' was sent already");
       initialized_ = true;
       // The workspace's folder: where a rename looks for the files that name what it renames.
       if (params.contains("workspaceFolders") && params["workspaceFolders"].is_array() && !params["workspaceFolders"].empty()) {
@@ -802,15 +803,16 @@ class Server {
   }
 
   // Where a rename looks: the open documents and the weld files and tables under the
-  // workspace's folder (hidden folders aside), at most kMaxRenameFiles of them.
+  // workspace's folder (hidden folders aside), of its first kMaxRenameEntries entries (a
+  // workspace opened at / is not walked whole).
   std::vector<fs::path> rename_candidates() const {
-    static constexpr size_t kMaxRenameFiles = 20000;
+    static constexpr size_t kMaxRenameEntries = 100000;
     std::vector<fs::path> out;
     for (const auto& [path, text] : documents_.text) out.push_back(path);
     if (root_.empty()) return out;
     std::error_code error;
     fs::recursive_directory_iterator it(root_, fs::directory_options::skip_permission_denied, error), end;
-    for (; !error && it != end && out.size() < kMaxRenameFiles; it.increment(error)) {
+    for (size_t seen = 0; !error && it != end && seen < kMaxRenameEntries; it.increment(error), ++seen) {
       const std::string name = it->path().filename().string();
       if (it->is_directory(error) && name.starts_with(".")) {
         it.disable_recursion_pending();

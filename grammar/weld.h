@@ -102,6 +102,7 @@ struct kw_torch : key<'t', 'o', 'r', 'c', 'h'> {};
 struct kw_cart : key<'c', 'a', 'r', 't'> {};
 struct kw_mesh : key<'m', 'e', 's', 'h'> {};
 struct kw_base : key<'b', 'a', 's', 'e'> {};
+struct kw_controller : key<'c', 'o', 'n', 't', 'r', 'o', 'l', 'l', 'e', 'r'> {};
 struct kw_assumed : key<'a', 's', 's', 'u', 'm', 'e', 'd'> {};
 struct kw_param : key<'p', 'a', 'r', 'a', 'm'> {};
 struct kw_in : key<'i', 'n'> {};
@@ -268,7 +269,11 @@ struct property : seq<key_name, sp, equals, sp, must<field_value>> {};
 // estimates, what the touches tell of the model's accuracy
 struct covariance_parameter : word {};
 struct covariance_item : if_must<kw_covariance, sp, covariance_parameter, sp, assign, sp, value> {};
-struct robot_item : sor<link_item, joint_item, volume_item, mesh_item, home_item, covariance_item, property> {};
+// controller { url = "ftp://10.0.0.11:21/md:/", target = "tp" }: where a system's controller
+// takes its job files, and in which format. (`controller = ...` is a property: a joint's
+// controller value is written so inside a `joint` item, and here only with its braces.)
+struct controller_item : if_must<seq<kw_controller, sp, at<one<'{'>>>, link_fields> {};
+struct robot_item : sor<link_item, joint_item, volume_item, mesh_item, home_item, covariance_item, controller_item, property> {};
 struct robot_end : one<'}'> {};
 struct robot_body : if_must<open_brace, sp, star<robot_item, sp>, robot_end> {};
 struct robot_decl : if_must<kw_robot, sp, decl_name, sp, opt<description, sp>, robot_body> {};

@@ -364,6 +364,29 @@ TEST(CompileErrors, ABlockWithEverySectionRefusedHasAnIndexWithNoJobs) {
   EXPECT_EQ(read(out / "out/BX/index.json"), "{\n  \"block\": \"BX\",\n  \"jobs\": [],\n  \"failed\": [\n    \"S45FL1H\"\n  ]\n}\n");
 }
 
+// A robot system that says where its controller takes its jobs has that address in index.json,
+// as compiled (what weldc deploy reads); a system naming a back-end weldc has not is refused.
+TEST(CompileOutput, IndexJsonRecordsEachControllersAddress) {
+  const fs::path out = scratch();
+  fs::create_directories(out);
+  const fs::path manifest = out / "addressed.weld";
+  std::ofstream(manifest) << "import programs/vertical_fillet\nimport robots/mini6\n\n"
+                             "system cell_a : mini6 calibrated 2026-11-02 from \"test\" {\n"
+                             "  controller { url = \"ftp://10.0.0.11:21/md:/\", target = \"ref\" }\n}\n\n"
+                             "system cell_b : mini6 calibrated 2026-11-02 from \"test\" {\n"
+                             "  controller { url = \"sftp://10.0.0.12/jobs/\", target = \"tq\" }\n}\n\n"
+                             "block BA {\n"
+                             "  section S1 : vertical_fillet { depth = 330 mm } robot cell_a\n"
+                             "  section S2 : vertical_fillet { depth = 340 mm } robot cell_b\n}\n";
+  const CompileRun run = compile({manifest.string()}, out / "out", 2, nullptr, {"ref"}, false);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find(manifest.string() + ":9:57: error: unknown back-end 'tq' [E0200]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("= help: did you mean 'tp'?"), std::string::npos) << run.err;
+  const Json index = Json::parse(read(out / "out/BA/index.json"));
+  EXPECT_EQ(index["controllers"], Json::parse(R"({"cell_a": {"url": "ftp://10.0.0.11:21/md:/", "target": "ref"}})"));
+  EXPECT_EQ(index["failed"], Json::array({"S2"}));
+}
+
 TEST(CompileErrors, RefusesTheBadSectionsPreciselyAndCompilesTheOthers) {
   const fs::path out = scratch();
   const CompileRun run = compile({"examples/blocks/errors/B21P-errors.weld"}, out);

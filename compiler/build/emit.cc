@@ -64,7 +64,16 @@ void value_or_null(JsonText& json, const std::optional<double>& v) {
 // "failed"} writes them, into the file's text as they come (a block's index.json is a
 // megabyte: not copied again); the sections' job files moved into `files` by robot system.
 std::string index_json(const ast::Block& block, std::vector<Work>& work, std::map<std::string, std::string>& files) {
-  std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n  \"jobs\": ";
+  std::string index = "{\n  \"block\": " + Json(block.name.text).dump() + ",\n";
+  // Where each robot system's controller takes its jobs, as compiled: what weldc deploy reads.
+  Json controllers = Json::object();
+  for (const Work& w : work) {
+    if (w.controller && !controllers.contains(w.section->robot.text)) {
+      controllers[w.section->robot.text] = Json{{"url", w.controller->url}, {"target", w.controller->target}};
+    }
+  }
+  if (!controllers.empty()) index += "  \"controllers\": " + dump_nested(controllers, 2) + ",\n";
+  index += "  \"jobs\": ";
   size_t entries_size = 0;
   for (const Work& w : work) {
     if (!w.output) continue;

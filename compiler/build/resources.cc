@@ -6,6 +6,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "compiler/front/file_reader.h"
 #include "compiler/lower/lower.h"
@@ -109,6 +110,7 @@ void Resources::resolve(Work& w) {
   w.inputs.accuracy_tolerance_mm = options_.accuracy_tolerance_mm.value_or(robot->accuracy_tolerance_mm);
   if (options_.simulate) w.inputs.simulation = &robot->simulation;
   w.meshes = &robot->drawn;
+  if (robot->address) w.controller = &*robot->address;
   w.resolved = true;
 }
 
@@ -233,17 +235,33 @@ const Resources::LoadedSystem* Resources::robot_system(const ast::Name& name, Di
   }
   const auto [it, inserted] = robots_.try_emplace(name.text);
   if (inserted && !bad_.count("robot:" + name.text)) {
-    if (auto system = weldc::robot_system(ws_, *robot.decl)) {
+    std::optional<RobotSystem> system = weldc::robot_system(ws_, *robot.decl);
+    // A controller takes one of weldc's formats: known only here, where the back-ends are.
+    if (system && system->address) {
+      const std::vector<std::string> names = backend_names();
+      const std::string& target = system->address->target;
+      if (std::find(names.begin(), names.end(), target) == names.end()) {
+        Diagnostic d{DiagId::E0200, system->address->target_span, fmt::format("unknown back-end '{}'", target), "", {}, {}, "", {}};
+        if (auto near = closest(target, names)) d.help = fmt::format("did you mean '{}'?", *near);
+        d.notes.push_back(fmt::format("the back-ends are {}", fmt::join(names, ", ")));
+        refusals_[name.text] = std::move(d);
+        system.reset();
+      }
+    }
+    if (system) {
       SimulationOptions simulation;
       simulation.limits.clearance_mm = options_.clearance_mm;
       const Placement placement = options_.placement.value_or(system->placement);
       if (placement.offset_mm > 0 || placement.turn_rad > 0) simulation.placement = placement;
       it->second = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(system->model), system->controller, simulation,
                                                                system->uncertainty, system->accuracy_tolerance_mm, name.span,
-                                                               system->meshes, {}});
+                                                               system->meshes, {}, system->address});
     }
   }
   if (!it->second) {
+    // What only the build can say of it (the checker has said the rest), with each section it
+    // refuses: a repeat is counted once.
+    if (const auto refusal = refusals_.find(name.text); refusal != refusals_.end()) diags.report(refusal->second);
     diags.error(DiagId::E0706, name.span, fmt::format("robot system '{}' has errors", name.text));
   }
   return it->second.get();

@@ -52,6 +52,7 @@ class Resources {
     Span first_named;  // the first manifest line naming it
     std::vector<RobotMesh> meshes;
     std::vector<DrawnMesh> drawn;  // its meshes found and read (find_meshes)
+    std::optional<ControllerAddress> address;  // where its controller takes its jobs, if it says
   };
 
   // The standard program a section is welded by: the one it names, or its type's only one.
@@ -66,6 +67,7 @@ class Resources {
   std::map<std::string, std::optional<job::Program>> programs_;
   std::map<const ast::Section*, std::optional<SectionParameters>> parameters_;
   std::map<std::string, std::unique_ptr<LoadedSystem>> robots_;
+  std::map<std::string, Diagnostic> refusals_;  // by robot system: why the build refuses it, where the checker cannot see
   std::unique_ptr<LoadedSystem> robot_for_all_;
 };
 

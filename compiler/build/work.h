@@ -14,6 +14,7 @@
 #include "compiler/build/view.h"
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
+#include "compiler/sema/robots.h"
 #include "compiler/front/workspace.h"
 #include "compiler/lower/job.h"
 #include "compiler/lower/section_job.h"
@@ -32,6 +33,7 @@ struct Work {
   std::optional<SectionOutput> output;  // what it puts in its block's folder
   SectionScene scene;  // --view: what its picture is drawn from
   const std::vector<DrawnMesh>* meshes = nullptr;  // --view: its robot's meshes, found
+  const ControllerAddress* controller = nullptr;  // where its robot's controller takes its jobs, if it says
   // Incremental builds: its key, what the old output's cache file said of it, and what the
   // new one will (none: compiled every time).
   std::string key;

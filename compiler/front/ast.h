@@ -130,6 +130,13 @@ struct Mesh {
   Span span;
 };
 
+// controller { url = "...", target = "tp" }: where a robot system's controller takes its job
+// files, and the back-end it takes them in.
+struct ControllerAddress {
+  Fields fields;
+  Span span;
+};
+
 // home 1 = joints(...) deg: a home position of the controller.
 struct HomePosition {
   int number = 0;
@@ -155,6 +162,7 @@ struct Robot {
   std::vector<Mesh> meshes;
   std::vector<HomePosition> homes;
   std::vector<CovarianceRow> covariance;
+  std::vector<ControllerAddress> controllers;  // at most one: the checker says so
   std::vector<Field> properties;
   Span span;
 };

@@ -249,6 +249,9 @@ class Printer {
     for (const ast::CovarianceRow& c : r.covariance) {
       items.emplace_back(c.span.begin, [&] { code(c.span, {fmt::format("covariance {} = {}", c.parameter.text, expr(*c.row))}); });
     }
+    for (const ast::ControllerAddress& c : r.controllers) {
+      items.emplace_back(c.span.begin, [&] { fields_row(c.span, "controller", c.fields); });
+    }
     for (const ast::Field& p : r.properties) {
       items.emplace_back(p.span.begin, [&] { code(p.span, {field(p)}); });
     }

@@ -42,7 +42,7 @@ inline constexpr bool kept = one_of<
     g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
     g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
     g::volume_item, g::part_link, g::volume_torch, g::volume_cart, g::mesh_item, g::mesh_base, g::home_item, g::home_position,
-    g::covariance_item, g::covariance_parameter, g::section_decl, g::param_item, g::param_range,
+    g::covariance_item, g::covariance_parameter, g::controller_item, g::section_decl, g::param_item, g::param_range,
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
     g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
@@ -462,6 +462,8 @@ class Converter {
         r.homes.push_back({integer(number), span(number), expr(c.children()[1]), span(c)});
       } else if (c.is_type<g::covariance_item>()) {
         r.covariance.push_back({name(*child<g::covariance_parameter>(c)), expr(c.children()[1]), span(c)});
+      } else if (c.is_type<g::controller_item>()) {
+        r.controllers.push_back({fields(*child<g::link_fields>(c)), span(c)});
       } else if (c.is_type<g::property>()) {
         r.properties.push_back(field(c));
       }

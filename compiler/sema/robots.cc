@@ -96,6 +96,7 @@ class RobotReader {
     if (!robot_.meshes.empty()) system.meshes.clear();
     for (const ast::Mesh& m : robot_.meshes) read_mesh(m, system.meshes);
     read_homes(out);
+    read_address(model, system);
     FieldSet properties(robot_.properties,
                         {"base", "tool", "tip_tolerance", "tip_zone", "placement_offset", "placement_turn", "max_tip_speed",
                          "max_touch_speed", "touched", "accuracy_tolerance", "tool_frame", "user_frame", "arc_on_call",
@@ -582,6 +583,69 @@ class RobotReader {
       return;
     }
     into[purpose] = name->value;
+  }
+
+  // Where the controller takes its job files: a unit's address, so a system's only.
+  void read_address(bool model, RobotSystem& system) {
+    for (size_t i = 0; i < robot_.controllers.size(); ++i) {
+      const ast::ControllerAddress& c = robot_.controllers[i];
+      if (i > 0) {
+        Diagnostic& d = diags_.error(DiagId::E0402, c.span, fmt::format("the controller of '{}' is given twice", robot_.name.text));
+        d.secondary.push_back({robot_.controllers[0].span, "first given here"});
+        continue;
+      }
+      if (model) {
+        diags_.error(DiagId::E0400, c.span, fmt::format("robot model '{}' has no controller address: each unit has its own", robot_.name.text))
+            .help = "give `controller { url = ..., target = ... }` in each system of the model";
+        continue;
+      }
+      const std::string where = fmt::format("the controller of '{}'", robot_.name.text);
+      FieldSet fields(c.fields.items, {"url", "target"}, where, diags_);
+      const ast::Field* url = fields.get("url");
+      const ast::Field* target = fields.get("target");
+      for (const auto& [field, name] : {std::pair{url, "url"}, std::pair{target, "target"}}) {
+        if (field == nullptr) {
+          diags_.error(DiagId::E0401, c.span, fmt::format("{} has no '{}'", where, name)).help =
+              "controller { url = \"ftp://10.0.0.11/md:/\", target = \"tp\" }";
+        }
+      }
+      const std::optional<std::string> url_text = string_of(url, "url");
+      const std::optional<std::string> target_text = string_of(target, "target");
+      const std::optional<std::string> why = url_text ? bad_url(*url_text) : std::nullopt;
+      if (why) {
+        diags_.error(DiagId::E0303, url->value->span, fmt::format("the controller url of '{}' {}", robot_.name.text, *why)).help =
+            "ftp://HOST[:PORT]/PATH, ftps://..., sftp://... or file:///PATH; the login in ~/.netrc";
+      }
+      if (url_text && target_text && !why) system.address = ControllerAddress{*url_text, *target_text, target->value->span};
+    }
+  }
+  std::optional<std::string> string_of(const ast::Field* f, const char* name) {
+    if (f == nullptr || !f->value) return std::nullopt;
+    const ast::String* s = std::get_if<ast::String>(&f->value->node);
+    if (s == nullptr || s->value.empty()) {
+      diags_.error(DiagId::E0302, f->value->span, fmt::format("a controller's '{}' is a string in quotes", name));
+      return std::nullopt;
+    }
+    return s->value;
+  }
+  // What is wrong with a controller's address, if anything.
+  static std::optional<std::string> bad_url(const std::string& url) {
+    const size_t scheme_end = url.find("://");
+    const std::string scheme = scheme_end == std::string::npos ? "" : url.substr(0, scheme_end);
+    if (scheme != "ftp" && scheme != "ftps" && scheme != "sftp" && scheme != "file") {
+      if (scheme.empty()) return std::string("has no scheme: weldc sends files by ftp://, ftps://, sftp:// or file://");
+      return fmt::format("uses '{}', which weldc does not send files by: ftp, ftps, sftp or file", scheme);
+    }
+    const std::string rest = url.substr(scheme_end + 3);
+    const std::string authority = rest.substr(0, rest.find('/'));
+    if (authority.find('@') != std::string::npos) return std::string("holds a login: credentials never sit in weld files");
+    if (scheme == "file" && !authority.empty()) return std::string("names a host: a file:// address is a folder of this machine, file:///PATH");
+    if (scheme != "file" && authority.empty()) return std::string("names no host");
+    if (rest.find('/') == std::string::npos) return std::string("names no folder on the controller: end it with / at least");
+    for (const char c : url) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == ' ') return std::string("holds a space or a control character");
+    }
+    return std::nullopt;
   }
 
   void read_speed_limit(const ast::Field* f, const char* name, double& into) {

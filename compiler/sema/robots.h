@@ -57,9 +57,19 @@ struct RobotMesh {
   Span span;                  // of the file's name, for messages
 };
 
+// Where a robot system's controller takes its job files (`controller { url, target }`): an
+// ftp://, ftps://, sftp:// or file:// address, without credentials (those are the user's
+// ~/.netrc's), and the back-end whose files it takes.
+struct ControllerAddress {
+  std::string url;
+  std::string target;
+  Span target_span;  // for the back-end's check, where back-ends are known
+};
+
 struct RobotSystem {
   RobotModel model;
   ControllerSettings controller;
+  std::optional<ControllerAddress> address;  // a system's own; a model has none
   MotionLimits motion;
   // How far its cart may stand from where the jobs assume it (`placement_offset`,
   // `placement_turn`): what `weldc compile` checks every job within.

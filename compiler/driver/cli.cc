@@ -14,6 +14,7 @@
 #include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
 #include "compiler/driver/urdf.h"
+#include "compiler/deploy/deploy.h"
 #include "compiler/lsp/lsp.h"
 #include "compiler/driver/table2.h"
 
@@ -187,6 +188,18 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   fmt_command->add_option("files", formatted, "the .weld files, or folders of them")->required();
   fmt_command->add_flag("--check", fmt_options.check, "write nothing; list the files that would change, exit 1 if any");
   fmt_command->add_flag("--diff", fmt_options.diff, "write nothing; print what would change as a unified diff");
+  std::string deployed;
+  std::vector<std::string> deploy_systems;
+  std::string deploy_netrc;
+  DeployOptions deploy_options;
+  CLI::App* deploy = app.add_subcommand(
+      "deploy", "a compiled block's jobs to each robot system's controller, each file read back and compared (docs/deploy.md)");
+  deploy->add_option("block", deployed, "the block's folder as weldc compile wrote it: OUTDIR/BLOCK")->required();
+  deploy->add_option("--system", deploy_systems, "only these robot systems: NAME,...")->delimiter(',')->allow_extra_args(false);
+  deploy->add_option("--netrc", deploy_netrc, "the credentials file (default $NETRC, else ~/.netrc); others may not read it");
+  deploy->add_flag("--dry-run", deploy_options.dry_run, "say what would be sent and pruned; send nothing");
+  deploy->add_flag("--prune", deploy_options.prune, "remove this block's jobs that an earlier deploy sent and the block no longer has");
+  deploy->add_option("--format", format, "output: text (default) or json (the log)")->check(CLI::IsMember({"text", "json"}));
   CLI::App* table2 = app.add_subcommand(
       "table2", "reproduce the paper's Table 2: calibrated IK of cart01 from the paper's start");
   table2->add_option("--stdlib", stdlib, "a folder searched for the standard library first")->allow_extra_args(false);
@@ -237,6 +250,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return run_table2(stdlib_search_path(stdlib), out, err);
   }
   if (*lsp) return run_lsp(std::cin, out, stdlib_search_path(stdlib));
+  if (*deploy) {
+    deploy_options.systems = deploy_systems;
+    if (!deploy_netrc.empty()) deploy_options.netrc = deploy_netrc;
+    deploy_options.format = options.format;
+    return run_deploy(deployed, deploy_options, out, err);
+  }
   if (*fmt_command) {
     RealDisk disk;
     return run_fmt(formatted, fmt_options, options, disk, out, err);

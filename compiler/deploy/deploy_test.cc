@@ -1,0 +1,191 @@
+#include "compiler/deploy/deploy.h"
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_files.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A real FTP server on localhost (Debian's python3-pyftpdlib), a user `robot` whose home is
+// `root`, on a port the system picks; stopped at the end of the test.
+class FtpServer {
+ public:
+  explicit FtpServer(const fs::path& root) {
+    const std::string script =
+        "import sys\n"
+        "from pyftpdlib.authorizers import DummyAuthorizer\n"
+        "from pyftpdlib.handlers import FTPHandler\n"
+        "from pyftpdlib.servers import FTPServer\n"
+        "import logging; logging.disable(logging.CRITICAL)\n"
+        "a = DummyAuthorizer(); a.add_user('robot', 'secret', sys.argv[1], perm='elradfmw')\n"
+        "FTPHandler.authorizer = a\n"
+        "s = FTPServer(('127.0.0.1', 0), FTPHandler)\n"
+        "print(s.address[1], flush=True)\n"
+        "s.serve_forever()\n";
+    int out[2];
+    if (pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], 1);
+      close(out[0]);
+      execl(WELDC_SYSTEM_PYTHON, WELDC_SYSTEM_PYTHON, "-c", script.c_str(), root.c_str(), nullptr);
+      _exit(127);
+    }
+    close(out[1]);
+    FILE* from = fdopen(out[0], "r");
+    if (from != nullptr && std::fscanf(from, "%d", &port_) != 1) port_ = 0;
+    if (from != nullptr) std::fclose(from);
+  }
+  ~FtpServer() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  int port() const { return port_; }
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+};
+
+// A compiled block's folder as weldc compile writes it: index.json with the controllers and the
+// jobs, and the job files under each robot system's folder.
+void write_block(const fs::path& block, const Json& controllers, const std::map<std::string, std::string>& jobs) {
+  fs::create_directories(block);
+  Json index{{"block", block.filename().string()}, {"controllers", controllers}, {"jobs", Json::array()}, {"failed", Json::array()}};
+  for (const auto& [file, bytes] : jobs) {
+    fs::create_directories((block / file).parent_path());
+    std::ofstream(block / file) << bytes;
+    const std::string robot = fs::path(file).parent_path().string();
+    index["jobs"].push_back({{"section", fs::path(file).stem().string()}, {"robot", robot}, {"target", "ref"}, {"files", {file}}});
+  }
+  std::ofstream(block / "index.json") << index.dump(2) << "\n";
+}
+
+struct Deployed {
+  int code;
+  std::string out, err;
+};
+Deployed deploy(const fs::path& block, DeployOptions options) {
+  std::ostringstream out, err;
+  const int code = run_deploy(block, options, out, err);
+  return {code, out.str(), err.str()};
+}
+
+// Jobs to an FTP server and to a folder: sent, read back, not sent again when the same, sent
+// again when changed; pruned when the block no longer has them (and nothing else); the log says
+// what went where with each file's hash.
+TEST(Deploy, SendsVerifiesSkipsWhatIsThereAndPrunesOnlyItsOwnJobs) {
+  const fs::path dir = testing_files::scratch("weldc-deploy");
+  fs::create_directories(dir / "ftp/md");
+  fs::create_directories(dir / "share");
+  const FtpServer server(dir / "ftp");
+  ASSERT_GT(server.port(), 0) << "the FTP server did not start";
+  const fs::path netrc = dir / "netrc";
+  std::ofstream(netrc) << "machine 127.0.0.1 login robot password secret\n";
+  fs::permissions(netrc, fs::perms::owner_read | fs::perms::owner_write);
+  std::ofstream(dir / "ftp/md/OTHER.job") << "a job of another block\n";
+  const std::string ftp = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/md/";
+  const std::string share = "file://" + (dir / "share").string() + "/";
+  const Json controllers{{"cart01", {{"url", ftp}, {"target", "ref"}}}, {"cart02", {{"url", share}, {"target", "ref"}}}};
+  const fs::path block = dir / "out/B1";
+  write_block(block, controllers, {{"cart01/S1.job", "job one\n"}, {"cart01/S2.job", "job two\n"}, {"cart02/S3.job", "job three\n"}});
+  DeployOptions options;
+  options.netrc = netrc;
+
+  const Deployed first = deploy(block, options);
+  EXPECT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(first.out, "cart01 -> " + ftp + ": 2 sent\ncart02 -> " + share + ": 1 sent\n");
+  EXPECT_EQ(text_of(dir / "ftp/md/S1.job"), "job one\n");
+  EXPECT_EQ(text_of(dir / "ftp/md/S2.job"), "job two\n");
+  EXPECT_EQ(text_of(dir / "share/S3.job"), "job three\n");
+  EXPECT_FALSE(fs::exists(dir / "ftp/md/S1.job.weldc-part")) << "no part left under any name";
+
+  // Again: nothing sent. S2 changed: only it.
+  EXPECT_EQ(deploy(block, options).out, "cart01 -> " + ftp + ": 2 unchanged\ncart02 -> " + share + ": 1 unchanged\n");
+  std::ofstream(block / "cart01/S2.job") << "job two, recompiled\n";
+  EXPECT_EQ(deploy(block, options).out, "cart01 -> " + ftp + ": 1 sent, 1 unchanged\ncart02 -> " + share + ": 1 unchanged\n");
+  EXPECT_EQ(text_of(dir / "ftp/md/S2.job"), "job two, recompiled\n");
+
+  // The block no longer has S1: --prune removes it, and never OTHER.job.
+  fs::remove_all(block);
+  write_block(block, controllers, {{"cart01/S2.job", "job two, recompiled\n"}, {"cart02/S3.job", "job three\n"}});
+  options.prune = true;
+  const Deployed pruned = deploy(block, options);
+  EXPECT_EQ(pruned.out, "cart01 -> " + ftp + ": 1 pruned, 1 unchanged\ncart02 -> " + share + ": 1 unchanged\n") << pruned.err;
+  EXPECT_FALSE(fs::exists(dir / "ftp/md/S1.job"));
+  EXPECT_TRUE(fs::exists(dir / "ftp/md/OTHER.job"));
+
+  const Json log = Json::parse(text_of(dir / "out/B1.deploy.json"));
+  EXPECT_EQ(log["block"], "B1");
+  EXPECT_EQ(log["systems"][0]["files"][0], Json::parse(R"({"name": "S2.job", "action": "unchanged", "bytes": 20,
+                                                           "xxh3": ")" + log["systems"][0]["files"][0]["xxh3"].get<std::string>() + R"("})"));
+  EXPECT_EQ(log["systems"][0]["files"][0]["xxh3"].get<std::string>().size(), 32u);
+  EXPECT_EQ(log["systems"][0]["files"][1], Json::parse(R"({"name": "S1.job", "action": "pruned"})"));
+}
+
+// A wrong login, a controller that is not there, and a credentials file others can read: each
+// said, the other controllers served, the exit status 1 (or 2 for the refused file).
+TEST(Deploy, EachControllersFailureIsSaidAndTheOthersGoOn) {
+  const fs::path dir = testing_files::scratch("weldc-deploy");
+  fs::create_directories(dir / "ftp");
+  fs::create_directories(dir / "share");
+  const FtpServer server(dir / "ftp");
+  ASSERT_GT(server.port(), 0);
+  const fs::path netrc = dir / "netrc";
+  std::ofstream(netrc) << "machine 127.0.0.1 login robot password wrong\n";
+  fs::permissions(netrc, fs::perms::owner_read | fs::perms::owner_write);
+  const std::string ftp = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/";
+  const std::string share = "file://" + (dir / "share").string() + "/";
+  const fs::path block = dir / "out/B2";
+  write_block(block, {{"cart01", {{"url", ftp}, {"target", "ref"}}}, {"cart02", {{"url", share}, {"target", "ref"}}},
+                      {"cart03", {{"url", "ftp://127.0.0.1:1/"}, {"target", "ref"}}}},
+              {{"cart01/S1.job", "one\n"}, {"cart02/S2.job", "two\n"}, {"cart03/S3.job", "three\n"}});
+  DeployOptions options;
+  options.netrc = netrc;
+  options.retries = 1;
+  const Deployed run = deploy(block, options);
+  EXPECT_EQ(run.code, 1);
+  std::istringstream lines(run.out);
+  std::string login, sent, unreachable;
+  std::getline(lines, login);
+  std::getline(lines, sent);
+  std::getline(lines, unreachable);
+  EXPECT_EQ(login, "cart01 -> " + ftp + ": failed: reading S1.job: Access denied: 530");
+  EXPECT_EQ(sent, "cart02 -> " + share + ": 1 sent");
+  // libcurl says how long it tried (`after 0 ms`): the words around it are what is asserted.
+  EXPECT_TRUE(unreachable.starts_with("cart03 -> ftp://127.0.0.1:1/: failed: reading S3.job: Failed to connect to 127.0.0.1 port 1"))
+      << unreachable;
+  EXPECT_TRUE(unreachable.ends_with("Couldn't connect to server")) << unreachable;
+  EXPECT_EQ(text_of(dir / "share/S2.job"), "two\n");
+  EXPECT_FALSE(fs::exists(dir / "ftp/S1.job"));
+
+  fs::permissions(netrc, fs::perms::group_read, fs::perm_options::add);
+  const Deployed refused = deploy(block, options);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_EQ(refused.err, "weldc deploy: error: the credentials file '" + netrc.string() +
+                             "' can be read by others than its owner (mode 640): chmod 600 it, as curl and ftp want\n");
+}
+
+}  // namespace
+}  // namespace weldc

@@ -1,0 +1,203 @@
+#include "compiler/deploy/transfer.h"
+
+#include <cstring>
+
+#include <curl/curl.h>
+#include <fmt/format.h>
+
+#include "compiler/build/disk.h"
+#include "compiler/front/file_reader.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uintmax_t kMaxJobBytes = 256u << 20;
+
+// ftp://, ftps://, sftp://: one libcurl handle a folder, so that its connection is kept from
+// one file to the next.
+class CurlFolder : public ControllerFolder {
+ public:
+  CurlFolder(std::string url, const FolderOptions& options) : url_(std::move(url)), options_(options) {
+    curl_ = curl_easy_init();
+    sftp_ = url_.starts_with("sftp://");
+    // The folder's path on the server, for SFTP's commands (which take paths, not names).
+    const size_t host_end = url_.find('/', url_.find("://") + 3);
+    path_ = host_end == std::string::npos ? "/" : url_.substr(host_end);
+  }
+  ~CurlFolder() override { curl_easy_cleanup(curl_); }
+
+  std::optional<std::string> read(const std::string& name, std::string* error) override {
+    std::string body;
+    prepare(url_ + escaped(name));
+    curl_easy_setopt(curl_, CURLOPT_WRITEFUNCTION, &CurlFolder::append);
+    curl_easy_setopt(curl_, CURLOPT_WRITEDATA, &body);
+    const CURLcode code = curl_easy_perform(curl_);
+    if (code == CURLE_REMOTE_FILE_NOT_FOUND || (code == CURLE_FTP_COULDNT_RETR_FILE && response() == 550)) return std::nullopt;
+    if (code != CURLE_OK) {
+      *error = describe(code, "reading " + name);
+      return std::nullopt;
+    }
+    return body;
+  }
+
+  bool write(const std::string& name, const std::string& bytes, std::string* error) override {
+    const std::string part = name + kPartSuffix;
+    Source source{bytes, 0};
+    prepare(url_ + escaped(part));
+    curl_easy_setopt(curl_, CURLOPT_UPLOAD, 1L);
+    curl_easy_setopt(curl_, CURLOPT_READFUNCTION, &CurlFolder::take);
+    curl_easy_setopt(curl_, CURLOPT_READDATA, &source);
+    curl_easy_setopt(curl_, CURLOPT_INFILESIZE_LARGE, static_cast<curl_off_t>(bytes.size()));
+    // The rename once the whole file is there: FTP's RNFR/RNTO; SFTP's rename does not replace a
+    // file, so the old one is removed first (`*`: if there is one).
+    curl_slist* after = nullptr;
+    if (sftp_) {
+      after = curl_slist_append(after, fmt::format("*rm \"{}{}\"", path_, name).c_str());
+      after = curl_slist_append(after, fmt::format("rename \"{}{}\" \"{}{}\"", path_, part, path_, name).c_str());
+    } else {
+      after = curl_slist_append(after, ("RNFR " + part).c_str());
+      after = curl_slist_append(after, ("RNTO " + name).c_str());
+    }
+    curl_easy_setopt(curl_, CURLOPT_POSTQUOTE, after);
+    const CURLcode code = curl_easy_perform(curl_);
+    curl_easy_setopt(curl_, CURLOPT_POSTQUOTE, nullptr);
+    curl_slist_free_all(after);
+    if (code != CURLE_OK) {
+      *error = describe(code, "writing " + name);
+      return false;
+    }
+    return true;
+  }
+
+  bool remove(const std::string& name, std::string* error) override {
+    prepare(url_);
+    curl_easy_setopt(curl_, CURLOPT_NOBODY, 1L);
+    curl_slist* commands = curl_slist_append(nullptr, sftp_ ? fmt::format("rm \"{}{}\"", path_, name).c_str() : ("DELE " + name).c_str());
+    curl_easy_setopt(curl_, CURLOPT_QUOTE, commands);
+    const CURLcode code = curl_easy_perform(curl_);
+    curl_easy_setopt(curl_, CURLOPT_QUOTE, nullptr);
+    curl_slist_free_all(commands);
+    if (code != CURLE_OK) {
+      *error = describe(code, "removing " + name);
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  struct Source {
+    const std::string& bytes;
+    size_t at;
+  };
+  static size_t append(char* data, size_t size, size_t count, void* body) {
+    auto* out = static_cast<std::string*>(body);
+    if (out->size() + size * count > kMaxJobBytes) return 0;  // no job is this large: stop reading
+    out->append(data, size * count);
+    return size * count;
+  }
+  static size_t take(char* buffer, size_t size, size_t count, void* source) {
+    auto* s = static_cast<Source*>(source);
+    const size_t n = std::min(size * count, s->bytes.size() - s->at);
+    std::memcpy(buffer, s->bytes.data() + s->at, n);
+    s->at += n;
+    return n;
+  }
+  // The handle set for one transfer: the options every one has, the last one's undone.
+  void prepare(const std::string& url) {
+    curl_easy_reset(curl_);
+    curl_easy_setopt(curl_, CURLOPT_URL, url.c_str());
+    curl_easy_setopt(curl_, CURLOPT_ERRORBUFFER, error_buffer_);
+    error_buffer_[0] = '\0';
+    curl_easy_setopt(curl_, CURLOPT_NOSIGNAL, 1L);
+    curl_easy_setopt(curl_, CURLOPT_CONNECTTIMEOUT, options_.timeout_s);
+    curl_easy_setopt(curl_, CURLOPT_LOW_SPEED_LIMIT, 1L);
+    curl_easy_setopt(curl_, CURLOPT_LOW_SPEED_TIME, options_.timeout_s);
+    curl_easy_setopt(curl_, CURLOPT_FTP_RESPONSE_TIMEOUT, options_.timeout_s);
+    if (url_.starts_with("ftps://")) curl_easy_setopt(curl_, CURLOPT_USE_SSL, static_cast<long>(CURLUSESSL_ALL));
+    if (options_.netrc) {
+      curl_easy_setopt(curl_, CURLOPT_NETRC, static_cast<long>(CURL_NETRC_OPTIONAL));
+      curl_easy_setopt(curl_, CURLOPT_NETRC_FILE, options_.netrc->c_str());
+    }
+  }
+  long response() {
+    long code = 0;
+    curl_easy_getinfo(curl_, CURLINFO_RESPONSE_CODE, &code);
+    return code;
+  }
+  std::string describe(CURLcode code, const std::string& doing) {
+    const std::string detail = error_buffer_[0] != '\0' ? error_buffer_ : curl_easy_strerror(code);
+    return fmt::format("{}: {}", doing, detail);
+  }
+  std::string escaped(const std::string& name) {
+    char* e = curl_easy_escape(curl_, name.c_str(), static_cast<int>(name.size()));
+    std::string out = e ? e : name;
+    curl_free(e);
+    return out;
+  }
+
+  std::string url_;
+  FolderOptions options_;
+  CURL* curl_ = nullptr;
+  bool sftp_ = false;
+  std::string path_;
+  char error_buffer_[CURL_ERROR_SIZE] = {};
+};
+
+// file:///PATH: a folder of this machine, written as every weldc output file is (atomically).
+class LocalFolder : public ControllerFolder {
+ public:
+  explicit LocalFolder(fs::path folder) : folder_(std::move(folder)) {}
+
+  std::optional<std::string> read(const std::string& name, std::string* error) override {
+    const FileReader::Result r = read_regular_file(folder_ / name, kMaxJobBytes, false);
+    if (r.status == FileReader::Status::kMissing) return std::nullopt;
+    if (r.status != FileReader::Status::kRead) {
+      *error = fmt::format("reading {}: not a regular file of at most 256 MB", (folder_ / name).string());
+      return std::nullopt;
+    }
+    return r.text;
+  }
+  bool write(const std::string& name, const std::string& bytes, std::string* error) override {
+    std::error_code ec;
+    if (!fs::is_directory(folder_, ec)) {
+      *error = fmt::format("writing {}: the folder {} is not there", name, folder_.string());
+      return false;
+    }
+    return write_file_atomically(disk_, folder_ / name, bytes, error);
+  }
+  bool remove(const std::string& name, std::string* error) override {
+    std::error_code ec;
+    if (!fs::remove(folder_ / name, ec) && ec) {
+      *error = fmt::format("removing {}: {}", name, ec.message());
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  fs::path folder_;
+  RealDisk disk_;
+};
+
+}  // namespace
+
+std::unique_ptr<ControllerFolder> open_controller_folder(const std::string& url, const FolderOptions& options,
+                                                         std::string* error) {
+  static const bool initialized = curl_global_init(CURL_GLOBAL_DEFAULT) == CURLE_OK;
+  if (!initialized) {
+    *error = "libcurl could not be initialized";
+    return nullptr;
+  }
+  std::string folder = url;
+  if (!folder.ends_with('/')) folder += '/';
+  if (folder.starts_with("file://")) return std::make_unique<LocalFolder>(fs::path(folder.substr(7)));
+  if (folder.starts_with("ftp://") || folder.starts_with("ftps://") || folder.starts_with("sftp://")) {
+    return std::make_unique<CurlFolder>(folder, options);
+  }
+  *error = fmt::format("'{}': weldc sends files by ftp://, ftps://, sftp:// or file:// only", url);
+  return nullptr;
+}
+
+}  // namespace weldc

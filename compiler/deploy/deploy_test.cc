@@ -1,11 +1,15 @@
 #include "compiler/deploy/deploy.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -64,6 +68,91 @@ class FtpServer {
   int port() const { return port_; }
 
  private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+};
+
+// A free port on localhost, for a server that cannot say which one it took.
+int free_port() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  if (bind(s, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+      getsockname(s, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    close(s);
+    return 0;
+  }
+  close(s);
+  return ntohs(address.sin_port);
+}
+
+bool accepts(int port) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  const bool ok = connect(s, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  close(s);
+  return ok;
+}
+
+int run(const std::string& command) { return std::system(command.c_str()); }
+
+// A real SSH server on localhost (OpenSSH's sshd, Debian's openssh-server) with a throw-away
+// host key, letting in the user running the test with a throw-away key of theirs; `home` is
+// made the user's HOME, with that key and the server's host key in its .ssh/known_hosts.
+class SshServer {
+ public:
+  explicit SshServer(const fs::path& dir) : dir_(dir) {
+    fs::create_directories(dir / "home/.ssh");
+    // ECDSA keys: libssh2 1.10 (libcurl's, in Debian 12) signs RSA keys only with SHA-1, which
+    // OpenSSH 9 refuses.
+    if (run("ssh-keygen -q -t ecdsa -b 256 -N '' -f " + (dir / "host_key").string()) != 0 ||
+        run("ssh-keygen -q -t ecdsa -b 256 -m PEM -N '' -f " + (dir / "home/.ssh/id_ecdsa").string()) != 0) {
+      return;
+    }
+    fs::copy_file(dir / "home/.ssh/id_ecdsa.pub", dir / "authorized_keys");
+    port_ = free_port();
+    std::ofstream(dir / "sshd_config") << "Port " << port_ << "\nListenAddress 127.0.0.1\nHostKey " << (dir / "host_key").string()
+                                       << "\nPidFile " << (dir / "sshd.pid").string() << "\nAuthorizedKeysFile "
+                                       << (dir / "authorized_keys").string()
+                                       << "\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
+                                          "PermitRootLogin prohibit-password\nStrictModes no\nUsePAM no\n"
+                                          "Subsystem sftp internal-sftp\n";
+    std::ofstream(dir / "home/.ssh/known_hosts") << "[127.0.0.1]:" << port_ << " " << host_key() << "\n";
+    std::error_code ignored;
+    fs::create_directories("/run/sshd", ignored);  // its privilege separation folder, as its service makes it
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string config = (dir / "sshd_config").string();
+      const std::string log = (dir / "sshd.log").string();
+      freopen(log.c_str(), "w", stderr);
+      execl("/usr/sbin/sshd", "/usr/sbin/sshd", "-D", "-e", "-f", config.c_str(), nullptr);
+      _exit(127);
+    }
+    for (int i = 0; i < 100 && !accepts(port_); ++i) usleep(50000);
+    if (!accepts(port_)) port_ = 0;
+    setenv("HOME", (dir / "home").c_str(), 1);
+  }
+  ~SshServer() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  int port() const { return port_; }
+  std::string host_key() const {
+    std::istringstream line(text_of(dir_ / "host_key.pub"));
+    std::string type, key;
+    line >> type >> key;
+    return type + " " + key;
+  }
+
+ private:
+  fs::path dir_;
   pid_t pid_ = -1;
   int port_ = 0;
 };
@@ -185,6 +274,44 @@ TEST(Deploy, EachControllersFailureIsSaidAndTheOthersGoOn) {
   EXPECT_EQ(refused.code, 2);
   EXPECT_EQ(refused.err, "weldc deploy: error: the credentials file '" + netrc.string() +
                              "' can be read by others than its owner (mode 640): chmod 600 it, as curl and ftp want\n");
+}
+
+// SFTP to a real sshd: sent, read back, replaced when changed (SFTP's rename does not replace:
+// the old job is removed first), left alone when the same; a controller whose host key is not
+// the one known is refused, and so is one with no known hosts to check it against.
+TEST(Deploy, SftpToARealSshServerChecksTheHostKey) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-sftp");
+  const SshServer server(dir);
+  ASSERT_GT(server.port(), 0) << text_of(dir / "sshd.log");
+  fs::create_directories(dir / "controller/jobs");
+  const std::string url = "sftp://127.0.0.1:" + std::to_string(server.port()) + (dir / "controller/jobs").string() + "/";
+  const fs::path block = dir / "out/B3";
+  write_block(block, {{"cart01", {{"url", url}, {"target", "ref"}}}}, {{"cart01/S1.job", "one\n"}, {"cart01/S2.job", "two\n"}});
+  const Deployed first = deploy(block, {});
+  EXPECT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(first.out, "cart01 -> " + url + ": 2 sent\n");
+  EXPECT_EQ(text_of(dir / "controller/jobs/S1.job"), "one\n");
+  std::ofstream(block / "cart01/S1.job") << "one, recompiled\n";
+  EXPECT_EQ(deploy(block, {}).out, "cart01 -> " + url + ": 1 sent, 1 unchanged\n");
+  EXPECT_EQ(text_of(dir / "controller/jobs/S1.job"), "one, recompiled\n");
+  EXPECT_FALSE(fs::exists(dir / "controller/jobs/S1.job.weldc-part"));
+
+  // Another host key under the controller's address: refused, nothing sent.
+  std::ofstream(block / "cart01/S2.job") << "two, recompiled\n";
+  run("ssh-keygen -q -t ecdsa -b 256 -N '' -f " + (dir / "other_key").string());
+  std::istringstream other(text_of(dir / "other_key.pub"));
+  std::string type, key;
+  other >> type >> key;
+  std::ofstream(dir / "home/.ssh/known_hosts") << "[127.0.0.1]:" << server.port() << " " << type << " " << key << "\n";
+  DeployOptions once;
+  once.retries = 1;
+  const Deployed stranger = deploy(block, once);
+  EXPECT_EQ(stranger.code, 1);
+  EXPECT_NE(stranger.out.find("cart01 -> " + url + ": failed: reading S1.job: "), std::string::npos) << stranger.out;
+  EXPECT_EQ(text_of(dir / "controller/jobs/S2.job"), "two\n");
+  fs::remove(dir / "home/.ssh/known_hosts");
+  EXPECT_EQ(deploy(block, once).out, "cart01 -> " + url + ": failed: no ~/.ssh/known_hosts to check the controller's host key "
+                                                          "against: add it (ssh-keyscan HOST >> ~/.ssh/known_hosts), having checked the key\n");
 }
 
 }  // namespace

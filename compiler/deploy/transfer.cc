@@ -1,5 +1,9 @@
 #include "compiler/deploy/transfer.h"
 
+#include <pwd.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <cstring>
 
 #include <curl/curl.h>
@@ -19,12 +23,26 @@ constexpr std::uintmax_t kMaxJobBytes = 256u << 20;
 // one file to the next.
 class CurlFolder : public ControllerFolder {
  public:
-  CurlFolder(std::string url, const FolderOptions& options) : url_(std::move(url)), options_(options) {
+  CurlFolder(std::string url, const FolderOptions& options, std::string known_hosts)
+      : url_(std::move(url)), options_(options), known_hosts_(std::move(known_hosts)) {
     curl_ = curl_easy_init();
     sftp_ = url_.starts_with("sftp://");
     // The folder's path on the server, for SFTP's commands (which take paths, not names).
     const size_t host_end = url_.find('/', url_.find("://") + 3);
     path_ = host_end == std::string::npos ? "/" : url_.substr(host_end);
+    if (sftp_) {
+      if (const char* home = std::getenv("HOME")) {
+        for (const char* key : {"id_ed25519", "id_ecdsa", "id_rsa"}) {
+          const fs::path candidate = fs::path(home) / ".ssh" / key;
+          std::error_code ec;
+          if (fs::is_regular_file(candidate, ec)) {
+            ssh_key_ = candidate.string();
+            break;
+          }
+        }
+      }
+      if (const passwd* pw = getpwuid(geteuid())) user_ = pw->pw_name;
+    }
   }
   ~CurlFolder() override { curl_easy_cleanup(curl_); }
 
@@ -120,6 +138,20 @@ class CurlFolder : public ControllerFolder {
       curl_easy_setopt(curl_, CURLOPT_NETRC, static_cast<long>(CURL_NETRC_OPTIONAL));
       curl_easy_setopt(curl_, CURLOPT_NETRC_FILE, options_.netrc->c_str());
     }
+    // SSH: the controller's host key checked against the user's known hosts (libcurl refuses
+    // one it does not find there); the user's own key (~/.ssh/id_rsa) logs in where no
+    // password is given.
+    if (sftp_) {
+      curl_easy_setopt(curl_, CURLOPT_SSH_KNOWNHOSTS, known_hosts_.c_str());
+      if (!ssh_key_.empty()) {
+        curl_easy_setopt(curl_, CURLOPT_SSH_PRIVATE_KEYFILE, ssh_key_.c_str());
+        const std::string pub = ssh_key_ + ".pub";
+        std::error_code ec;
+        if (fs::is_regular_file(pub, ec)) curl_easy_setopt(curl_, CURLOPT_SSH_PUBLIC_KEYFILE, pub.c_str());
+      }
+      // Without a credentials file the login is the user's own, as ssh's.
+      if (!options_.netrc && !user_.empty()) curl_easy_setopt(curl_, CURLOPT_USERNAME, user_.c_str());
+    }
   }
   long response() {
     long code = 0;
@@ -139,6 +171,9 @@ class CurlFolder : public ControllerFolder {
 
   std::string url_;
   FolderOptions options_;
+  std::string known_hosts_;
+  std::string ssh_key_;  // the user's first of ~/.ssh/id_ed25519, id_ecdsa, id_rsa
+  std::string user_;
   CURL* curl_ = nullptr;
   bool sftp_ = false;
   std::string path_;
@@ -193,9 +228,18 @@ std::unique_ptr<ControllerFolder> open_controller_folder(const std::string& url,
   std::string folder = url;
   if (!folder.ends_with('/')) folder += '/';
   if (folder.starts_with("file://")) return std::make_unique<LocalFolder>(fs::path(folder.substr(7)));
-  if (folder.starts_with("ftp://") || folder.starts_with("ftps://") || folder.starts_with("sftp://")) {
-    return std::make_unique<CurlFolder>(folder, options);
+  if (folder.starts_with("sftp://")) {
+    const char* home = std::getenv("HOME");
+    const fs::path known_hosts = home ? fs::path(home) / ".ssh/known_hosts" : fs::path();
+    std::error_code ec;
+    if (known_hosts.empty() || !fs::is_regular_file(known_hosts, ec)) {
+      *error = "no ~/.ssh/known_hosts to check the controller's host key against: add it (ssh-keyscan HOST >> ~/.ssh/known_hosts), "
+               "having checked the key";
+      return nullptr;
+    }
+    return std::make_unique<CurlFolder>(folder, options, known_hosts.string());
   }
+  if (folder.starts_with("ftp://") || folder.starts_with("ftps://")) return std::make_unique<CurlFolder>(folder, options, "");
   *error = fmt::format("'{}': weldc sends files by ftp://, ftps://, sftp:// or file:// only", url);
   return nullptr;
 }

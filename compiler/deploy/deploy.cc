@@ -96,7 +96,10 @@ void deploy_system(SystemDeploy& d, const DeployOptions& options, const std::opt
       there = folder->read(f.name, &error);
       if (!error.empty()) return false;
       if (!there || *there != f.bytes) {
-        error = fmt::format("{} read back from the controller is not the file sent ({} bytes, {} sent)", f.name,
+        // Not left under its own name: a robot must never run a job that is not the one compiled.
+        std::string ignored;
+        folder->remove(f.name, &ignored);
+        error = fmt::format("{} read back from the controller is not the file sent ({} bytes, {} sent): removed", f.name,
                             there ? there->size() : 0, f.bytes.size());
         return false;
       }
@@ -129,6 +132,16 @@ fs::path log_path(const fs::path& block_folder) {
 }  // namespace
 
 int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::ostream& out, std::ostream& err) {
+  // The output folder held as a compile holds it: no compile rewrites the block while it is
+  // sent, and two deploys of it take turns.
+  RealDisk disk;
+  std::string held_error;
+  const fs::path output = block_folder.lexically_normal().has_filename() ? block_folder.lexically_normal().parent_path()
+                                                                         : block_folder.lexically_normal().parent_path().parent_path();
+  const std::unique_ptr<Disk::Hold> hold = disk.hold_folder(output.empty() ? fs::path(".") : output, [&] {
+    fmt::print(err, "weldc deploy: waiting for another weldc run on '{}'\n", output.string());
+  }, &held_error);
+  if (!hold) return usage(err, held_error);
   const FileReader::Result index_file = read_regular_file(block_folder / "index.json", kMaxIndexBytes);
   if (index_file.status != FileReader::Status::kRead) {
     return usage(err, fmt::format("'{}' has no index.json: give a block's folder, as weldc compile wrote it", block_folder.string()));
@@ -207,7 +220,6 @@ int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::
     all = all && d.error.empty();
   }
   if (!options.dry_run) {
-    RealDisk disk;
     std::string error;
     if (!write_file_atomically(disk, log_file, log.dump(2) + "\n", &error)) {
       fmt::print(err, "weldc deploy: error: the log {} cannot be written: {}\n", log_file.string(), error);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -31,18 +32,44 @@ std::string text_of(const fs::path& path) {
 
 // A real FTP server on localhost (Debian's python3-pyftpdlib), a user `robot` whose home is
 // `root`, on a port the system picks; stopped at the end of the test.
+//
+// `fault` makes it misbehave as the tests need: "corrupt" changes each file once it is
+// received (before it is read back), "full" fails every write as a full disk does, "die" ends
+// the server in the middle of receiving a file.
 class FtpServer {
  public:
-  explicit FtpServer(const fs::path& root) {
+  // On `port`, or (0) one the system picks.
+  explicit FtpServer(const fs::path& root, const std::string& fault = "", int port = 0) : port_(port) {
     const std::string script =
-        "import sys\n"
+        "import errno, os, sys\n"
         "from pyftpdlib.authorizers import DummyAuthorizer\n"
-        "from pyftpdlib.handlers import FTPHandler\n"
+        "from pyftpdlib.filesystems import AbstractedFS\n"
+        "from pyftpdlib.handlers import FTPHandler, DTPHandler\n"
         "from pyftpdlib.servers import FTPServer\n"
         "import logging; logging.disable(logging.CRITICAL)\n"
+        "fault = sys.argv[2]\n"
+        "class Handler(FTPHandler):\n"
+        "    def on_file_received(self, path):\n"
+        "        if fault == 'corrupt':\n"
+        "            with open(path, 'ab') as f: f.write(b'garbage')\n"
+        "class Full:\n"
+        "    def __init__(self, f): self.f = f; self.name = f.name; self.closed = False\n"
+        "    def write(self, data): raise OSError(errno.ENOSPC, 'No space left on device')\n"
+        "    def close(self): self.closed = True; self.f.close()\n"
+        "class FullFS(AbstractedFS):\n"
+        "    def open(self, filename, mode):\n"
+        "        f = super().open(filename, mode)\n"
+        "        return Full(f) if 'w' in mode or 'a' in mode else f\n"
+        "class Dying(DTPHandler):\n"
+        "    def handle_read(self):\n"
+        "        super().handle_read()\n"
+        "        if self.receive and self.tot_bytes_received > 0: os._exit(1)\n"
+        "    handle_read_event = handle_read\n"
         "a = DummyAuthorizer(); a.add_user('robot', 'secret', sys.argv[1], perm='elradfmw')\n"
-        "FTPHandler.authorizer = a\n"
-        "s = FTPServer(('127.0.0.1', 0), FTPHandler)\n"
+        "Handler.authorizer = a\n"
+        "if fault == 'full': Handler.abstracted_fs = FullFS\n"
+        "if fault == 'die': Handler.dtp_handler = Dying\n"
+        "s = FTPServer(('127.0.0.1', int(sys.argv[3])), Handler)\n"
         "print(s.address[1], flush=True)\n"
         "s.serve_forever()\n";
     int out[2];
@@ -51,7 +78,9 @@ class FtpServer {
     if (pid_ == 0) {
       dup2(out[1], 1);
       close(out[0]);
-      execl(WELDC_SYSTEM_PYTHON, WELDC_SYSTEM_PYTHON, "-c", script.c_str(), root.c_str(), nullptr);
+      const std::string port = std::to_string(port_);
+      execl(WELDC_SYSTEM_PYTHON, WELDC_SYSTEM_PYTHON, "-c", script.c_str(), root.c_str(), fault.empty() ? "none" : fault.c_str(),
+            port.c_str(), nullptr);
       _exit(127);
     }
     close(out[1]);
@@ -312,6 +341,109 @@ TEST(Deploy, SftpToARealSshServerChecksTheHostKey) {
   fs::remove(dir / "home/.ssh/known_hosts");
   EXPECT_EQ(deploy(block, once).out, "cart01 -> " + url + ": failed: no ~/.ssh/known_hosts to check the controller's host key "
                                                           "against: add it (ssh-keyscan HOST >> ~/.ssh/known_hosts), having checked the key\n");
+}
+
+// The faults of a real transfer, each leaving nothing under a job's own name that is not the
+// whole file, compared: a server that changes a file before it is read back (the file removed),
+// a full disk, a server that dies in the middle of a file (a second deploy completes it), a
+// controller that does not answer.
+TEST(Deploy, NoFaultLeavesAJobUnderItsNameThatIsNotTheFileSent) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-faults");
+  const fs::path netrc = dir / "netrc";
+  fs::create_directories(dir);
+  std::ofstream(netrc) << "machine 127.0.0.1 login robot password secret\n";
+  fs::permissions(netrc, fs::perms::owner_read | fs::perms::owner_write);
+  DeployOptions options;
+  options.netrc = netrc;
+  options.retries = 1;
+  options.timeout_s = 2;
+  const std::string big(1 << 20, 'J');  // received in many pieces
+  auto block_for = [&](const std::string& name, const std::string& url) {
+    const fs::path block = dir / "out" / name;
+    write_block(block, {{"cart01", {{"url", url}, {"target", "ref"}}}}, {{"cart01/S1.job", big}});
+    return block;
+  };
+  {
+    fs::create_directories(dir / "corrupt");
+    const FtpServer server(dir / "corrupt", "corrupt");
+    ASSERT_GT(server.port(), 0);
+    const std::string url = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/";
+    const Deployed run = deploy(block_for("BC", url), options);
+    EXPECT_EQ(run.code, 1);
+    EXPECT_EQ(run.out, "cart01 -> " + url + ": failed: S1.job read back from the controller is not the file sent (1048583 bytes, "
+                                            "1048576 sent): removed\n");
+    EXPECT_FALSE(fs::exists(dir / "corrupt/S1.job"));
+  }
+  {
+    fs::create_directories(dir / "full");
+    const FtpServer server(dir / "full", "full");
+    ASSERT_GT(server.port(), 0);
+    const std::string url = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/";
+    const Deployed run = deploy(block_for("BF", url), options);
+    EXPECT_EQ(run.code, 1);
+    EXPECT_TRUE(run.out.starts_with("cart01 -> " + url + ": failed: writing S1.job: ")) << run.out;
+    EXPECT_FALSE(fs::exists(dir / "full/S1.job"));
+  }
+  {
+    fs::create_directories(dir / "dies");
+    int port = 0;
+    const fs::path block = [&] {
+      const FtpServer server(dir / "dies", "die");
+      port = server.port();
+      const fs::path b = block_for("BD", "ftp://127.0.0.1:" + std::to_string(port) + "/");
+      const Deployed run = deploy(b, options);
+      EXPECT_EQ(run.code, 1);
+      EXPECT_TRUE(run.out.starts_with("cart01 -> ftp://127.0.0.1:" + std::to_string(port) + "/: failed: writing S1.job: ")) << run.out;
+      return b;
+    }();
+    EXPECT_FALSE(fs::exists(dir / "dies/S1.job")) << "a part of the job is only ever under its part name";
+    const FtpServer again(dir / "dies", "", port);
+    ASSERT_EQ(again.port(), port);
+    const Deployed second = deploy(block, options);
+    EXPECT_EQ(second.code, 0) << second.out;
+    EXPECT_EQ(text_of(dir / "dies/S1.job"), big);
+  }
+  {
+    // Listening, never answering: the connection is made, the greeting never comes.
+    const int silent = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    ASSERT_EQ(bind(silent, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    ASSERT_EQ(listen(silent, 4), 0);
+    getsockname(silent, reinterpret_cast<sockaddr*>(&address), &length);
+    const std::string url = "ftp://127.0.0.1:" + std::to_string(ntohs(address.sin_port)) + "/";
+    const Deployed run = deploy(block_for("BT", url), options);
+    close(silent);
+    EXPECT_EQ(run.code, 1);
+    EXPECT_TRUE(run.out.starts_with("cart01 -> " + url + ": failed: reading S1.job: ")) << run.out;
+  }
+}
+
+// Two deploys of one block at once take turns (they hold the output folder as a compile does):
+// both end with every job on the controller, whole.
+TEST(Deploy, TwoDeploysOfOneBlockAtOnceTakeTurns) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-twice");
+  fs::create_directories(dir / "share");
+  const std::string share = "file://" + (dir / "share").string() + "/";
+  const fs::path block = dir / "out/B4";
+  std::map<std::string, std::string> jobs;
+  for (int i = 0; i < 20; ++i) jobs["cart01/S" + std::to_string(i) + ".job"] = std::string(1 << 16, static_cast<char>('a' + i));
+  write_block(block, {{"cart01", {{"url", share}, {"target", "ref"}}}}, jobs);
+  Deployed a, b;
+  std::thread first([&] { a = deploy(block, {}); });
+  std::thread second([&] { b = deploy(block, {}); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a.code, 0);
+  EXPECT_EQ(b.code, 0);
+  EXPECT_EQ(a.out.find("failed"), std::string::npos);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(text_of(dir / "share" / ("S" + std::to_string(i) + ".job")), std::string(1 << 16, static_cast<char>('a' + i)));
+  }
+  const Json log = Json::parse(text_of(dir / "out/B4.deploy.json"));
+  EXPECT_EQ(log["systems"][0]["files"].size(), 20u);
 }
 
 }  // namespace

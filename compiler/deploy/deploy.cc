@@ -177,7 +177,14 @@ int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::
     for (const Json& job : (*index)["jobs"]) {
       if (job.value("robot", "") != system || job.value("target", "") != d.target) continue;
       for (const Json& file : job.value("files", Json::array())) {
-        const std::string local = file.get<std::string>();
+        const std::string local = file.is_string() ? file.get<std::string>() : "";
+        // A job of the block's folder, as the compile names it (ROBOT/NAME), never a path out of it.
+        const fs::path as_path(local);
+        const bool plain = std::distance(as_path.begin(), as_path.end()) == 2 && as_path.is_relative() &&
+                           std::none_of(as_path.begin(), as_path.end(), [](const fs::path& part) {
+                             return part == ".." || part == "." || part.empty();
+                           });
+        if (!plain) return usage(err, fmt::format("{}: '{}' is not a job file of the block's folder", (block_folder / "index.json").string(), local));
         const FileReader::Result r = read_regular_file(block_folder / local, kMaxIndexBytes, false);
         if (r.status != FileReader::Status::kRead) {
           return usage(err, fmt::format("{}: the job file index.json names is not there: compile the block again", (block_folder / local).string()));

@@ -446,5 +446,44 @@ TEST(Deploy, TwoDeploysOfOneBlockAtOnceTakeTurns) {
   EXPECT_EQ(log["systems"][0]["files"].size(), 20u);
 }
 
+// --dry-run sends nothing and writes no log; --format=json prints the log; a folder that is not
+// a compiled block, a block that names no controller, an index naming a file out of its folder,
+// and a --system the block has no controller for: each refused with the reason (exit 2).
+TEST(Deploy, DryRunJsonAndWhatIsRefused) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-refused");
+  fs::create_directories(dir / "share");
+  const std::string share = "file://" + (dir / "share").string() + "/";
+  const fs::path block = dir / "out/B5";
+  write_block(block, {{"cart01", {{"url", share}, {"target", "ref"}}}}, {{"cart01/S1.job", "one\n"}});
+  DeployOptions dry;
+  dry.dry_run = true;
+  dry.format = OutputFormat::kJson;
+  const Deployed run = deploy(block, dry);
+  EXPECT_EQ(run.code, 0);
+  const Json log = Json::parse(run.out);
+  EXPECT_EQ(log["dry_run"], true);
+  EXPECT_EQ(log["systems"][0]["files"][0]["action"], "would send");
+  EXPECT_FALSE(fs::exists(dir / "share/S1.job"));
+  EXPECT_FALSE(fs::exists(dir / "out/B5.deploy.json"));
+
+  EXPECT_EQ(deploy(dir / "share", {}).err,
+            "weldc deploy: error: '" + (dir / "share").string() + "' has no index.json: give a block's folder, as weldc compile wrote it\n");
+  DeployOptions other;
+  other.systems = {"cart09"};
+  EXPECT_EQ(deploy(block, other).err, "weldc deploy: error: --system cart09: block 'B5' has no controller for 'cart09'\n");
+  Json index = Json::parse(text_of(block / "index.json"));
+  index["jobs"][0]["files"] = {"cart01/../../../secret"};
+  std::ofstream(block / "index.json") << index.dump(2);
+  const Deployed escaped = deploy(block, {});
+  EXPECT_EQ(escaped.code, 2);
+  EXPECT_EQ(escaped.err, "weldc deploy: error: " + (block / "index.json").string() +
+                             ": 'cart01/../../../secret' is not a job file of the block's folder\n");
+  index.erase("controllers");
+  std::ofstream(block / "index.json") << index.dump(2);
+  EXPECT_EQ(deploy(block, {}).err,
+            "weldc deploy: error: block 'B5' names no controller: give its robot systems `controller { url = ..., target = ... }` "
+            "and compile it again\n");
+}
+
 }  // namespace
 }  // namespace weldc

@@ -363,23 +363,22 @@ TEST(Deploy, NoFaultLeavesAJobUnderItsNameThatIsNotTheFileSent) {
     write_block(block, {{"cart01", {{"url", url}, {"target", "ref"}}}}, {{"cart01/S1.job", big}});
     return block;
   };
-  {
-    fs::create_directories(dir / "corrupt");
-    const FtpServer server(dir / "corrupt", "corrupt");
-    ASSERT_GT(server.port(), 0);
+  // A deploy to a server with `fault`, its root `dir/fault`: its url and what the deploy said.
+  auto against = [&](const std::string& fault) {
+    fs::create_directories(dir / fault);
+    const FtpServer server(dir / fault, fault);
     const std::string url = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/";
-    const Deployed run = deploy(block_for("BC", url), options);
+    return std::pair{url, deploy(block_for("B" + fault, url), options)};
+  };
+  {
+    const auto [url, run] = against("corrupt");
     EXPECT_EQ(run.code, 1);
     EXPECT_EQ(run.out, "cart01 -> " + url + ": failed: S1.job read back from the controller is not the file sent (1048583 bytes, "
                                             "1048576 sent): removed\n");
     EXPECT_FALSE(fs::exists(dir / "corrupt/S1.job"));
   }
   {
-    fs::create_directories(dir / "full");
-    const FtpServer server(dir / "full", "full");
-    ASSERT_GT(server.port(), 0);
-    const std::string url = "ftp://127.0.0.1:" + std::to_string(server.port()) + "/";
-    const Deployed run = deploy(block_for("BF", url), options);
+    const auto [url, run] = against("full");
     EXPECT_EQ(run.code, 1);
     EXPECT_TRUE(run.out.starts_with("cart01 -> " + url + ": failed: writing S1.job: ")) << run.out;
     EXPECT_FALSE(fs::exists(dir / "full/S1.job"));

@@ -78,30 +78,14 @@ class CurlFolder : public ControllerFolder {
       after = curl_slist_append(after, ("RNFR " + part).c_str());
       after = curl_slist_append(after, ("RNTO " + name).c_str());
     }
-    curl_easy_setopt(curl_, CURLOPT_POSTQUOTE, after);
-    const CURLcode code = curl_easy_perform(curl_);
-    curl_easy_setopt(curl_, CURLOPT_POSTQUOTE, nullptr);
-    curl_slist_free_all(after);
-    if (code != CURLE_OK) {
-      *error = describe(code, "writing " + name);
-      return false;
-    }
-    return true;
+    return perform_with(CURLOPT_POSTQUOTE, after, "writing " + name, error);
   }
 
   bool remove(const std::string& name, std::string* error) override {
     prepare(url_);
     curl_easy_setopt(curl_, CURLOPT_NOBODY, 1L);
     curl_slist* commands = curl_slist_append(nullptr, sftp_ ? fmt::format("rm \"{}{}\"", path_, name).c_str() : ("DELE " + name).c_str());
-    curl_easy_setopt(curl_, CURLOPT_QUOTE, commands);
-    const CURLcode code = curl_easy_perform(curl_);
-    curl_easy_setopt(curl_, CURLOPT_QUOTE, nullptr);
-    curl_slist_free_all(commands);
-    if (code != CURLE_OK) {
-      *error = describe(code, "removing " + name);
-      return false;
-    }
-    return true;
+    return perform_with(CURLOPT_QUOTE, commands, "removing " + name, error);
   }
 
  private:
@@ -109,6 +93,17 @@ class CurlFolder : public ControllerFolder {
     const std::string& bytes;
     size_t at;
   };
+  // The transfer prepared, with `commands` sent as `option` says (before or after it), which
+  // it frees.
+  bool perform_with(CURLoption option, curl_slist* commands, const std::string& doing, std::string* error) {
+    curl_easy_setopt(curl_, option, commands);
+    const CURLcode code = curl_easy_perform(curl_);
+    curl_easy_setopt(curl_, option, nullptr);
+    curl_slist_free_all(commands);
+    if (code == CURLE_OK) return true;
+    *error = describe(code, doing);
+    return false;
+  }
   static size_t append(char* data, size_t size, size_t count, void* body) {
     auto* out = static_cast<std::string*>(body);
     if (out->size() + size * count > kMaxJobBytes) return 0;  // no job is this large: stop reading

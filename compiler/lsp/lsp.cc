@@ -126,6 +126,12 @@ size_t offset_of(const std::string& text, const Json& position) {
   return at;
 }
 
+// The byte offsets of a protocol range, its end not before its start.
+std::pair<uint32_t, uint32_t> offsets_of(const std::string& text, const Json& range) {
+  const auto begin = static_cast<uint32_t>(offset_of(text, range.at("start")));
+  return {begin, std::max(begin, static_cast<uint32_t>(offset_of(text, range.at("end"))))};
+}
+
 Json range_of(const SourceFile& file, Span span) {
   return Json{{"start", position_of(file, span.begin)}, {"end", position_of(file, std::max(span.end, span.begin))}};
 }
@@ -651,8 +657,7 @@ class Server {
       Json hints = Json::array();
       if (checked.source >= 0) {
         const SourceFile& file = checked.ws.sources().file(checked.source);
-        const auto begin = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("start")));
-        const auto end = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("end")));
+        const auto [begin, end] = offsets_of(file.text(), params.at("range"));
         for (const InlayHint& h : inlay_hints(checked.ws, checked.source, begin, end)) {
           hints.push_back(Json{{"position", position_of(file, h.at)}, {"label", h.label}, {"kind", h.kind}, {"paddingLeft", h.kind == 2}});
         }
@@ -664,10 +669,9 @@ class Server {
       Json actions = Json::array();
       if (checked.source >= 0) {
         const SourceFile& file = checked.ws.sources().file(checked.source);
-        const auto begin = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("start")));
-        const auto end = static_cast<uint32_t>(offset_of(file.text(), params.at("range").at("end")));
-        std::vector<CodeAction> found = code_actions(checked.ws, checked.diags, checked.source, begin, std::max(begin, end));
-        if (std::optional<CodeAction> teach = teach_untaught(documents_, stdlib_, path_of(uri), begin, std::max(begin, end))) {
+        const auto [begin, end] = offsets_of(file.text(), params.at("range"));
+        std::vector<CodeAction> found = code_actions(checked.ws, checked.diags, checked.source, begin, end);
+        if (std::optional<CodeAction> teach = teach_untaught(documents_, stdlib_, path_of(uri), begin, end)) {
           // The diagnostic it answers: the program's points not taught yet (E0505).
           for (size_t i = 0; i < checked.diags.all().size(); ++i) {
             if (checked.diags.all()[i].id == DiagId::E0505 && checked.diags.all()[i].span.file == checked.source) teach->diagnostic = static_cast<int>(i);

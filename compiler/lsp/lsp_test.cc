@@ -40,6 +40,14 @@ struct Session {
     }
     return out;
   }
+  // `key` of each item of the result of request `id`: the labels of a completion, the titles
+  // of code actions.
+  std::vector<std::string> each(int id, const std::string& key) const {
+    std::vector<std::string> out;
+    const Json whole = reply(id);  // held: a range over a part of a temporary would outlive it
+    for (const Json& item : whole["result"]) out.push_back(item[key]);
+    return out;
+  }
   // The reply to request `id`.
   Json reply(int id) const {
     for (const Json& r : replies) {
@@ -555,12 +563,7 @@ TEST(Lsp, CodeActionsFixWhatTheDiagnosticsSay) {
                           actions(3, uri, 4, 41, 41) +   // on 330
                           actions(4, uri_of(program), 19, 12, 12) +  // on spare
                           framed(notification("exit")));
-  auto titles = [&](int id) {
-    std::vector<std::string> out;
-    const Json reply = s.reply(id);
-    for (const Json& a : reply["result"]) out.push_back(a["title"]);
-    return out;
-  };
+  auto titles = [&](int id) { return s.each(id, "title"); };
   using Titles = std::vector<std::string>;
   EXPECT_EQ(titles(2), (Titles{"change 'cart07' to 'cart01'",
                                "write the defaults of section 'S1': floor_t = 12 mm, girder_t = 12 mm, scallop = 35 mm"}))
@@ -803,12 +806,7 @@ TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
   }
   const Session s = serve(framed(request(1, "initialize")) + opened(uri, parsed) + changed_to(uri, text, 2) + requests +
                           framed(notification("exit")));
-  auto labels = [&](int id) {
-    std::vector<std::string> out;
-    const Json reply = s.reply(id);
-    for (const Json& item : reply["result"]) out.push_back(item["label"]);
-    return out;
-  };
+  auto labels = [&](int id) { return s.each(id, "label"); };
   using Labels = std::vector<std::string>;
   EXPECT_EQ(labels(10), (Labels{"depth", "floor_t", "girder_t", "scallop", "seam"}));
   EXPECT_EQ(labels(11), (Labels{"cart01"}));

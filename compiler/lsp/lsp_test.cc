@@ -71,6 +71,10 @@ std::string opened(const std::string& uri, const std::string& text, int version 
   return framed(notification("textDocument/didOpen",
                              {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", version}, {"text", text}}}}));
 }
+// Request `id` of `method` at a position of the document `uri`.
+std::string asked(int id, const std::string& method, const std::string& uri, int line, int character) {
+  return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
+}
 std::string changed_to(const std::string& uri, const std::string& text, int version) {
   return framed(notification("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", version}}},
                                                         {"contentChanges", {{{"text", text}}}}}));
@@ -357,9 +361,7 @@ TEST(Lsp, HoverAndDefinitionNameTheDeclaration) {
   std::ifstream in(program);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string uri = "file://" + program.string();
-  auto at = [&](int id, const std::string& method, int line, int character) {
-    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
-  };
+  auto at = [&](int id, const std::string& method, int line, int character) { return asked(id, method, uri, line, character); };
   const Session s = serve(
       framed(request(1, "initialize")) +
       framed(notification("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "weld"}, {"version", 1}, {"text", text}}}})) +
@@ -414,9 +416,7 @@ TEST(Lsp, HoverAndDefinitionNameTheDeclaration) {
 TEST(Lsp, HoverAndDefinitionKnowTheStandardMemberImportsPVariablesAndUnits) {
   const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
   const std::string uri = uri_of(program);
-  auto at = [&](int id, const std::string& method, int line, int character) {
-    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
-  };
+  auto at = [&](int id, const std::string& method, int line, int character) { return asked(id, method, uri, line, character); };
   const Session s = serve(framed(request(1, "initialize")) + opened(uri, text_of(program)) +
                           at(2, "textDocument/definition", 9, 15) +   // proven on { depth = ...
                           at(3, "textDocument/definition", 5, 9) +    // import rules/vertical_fillet
@@ -452,9 +452,7 @@ TEST(Lsp, HoverAndDefinitionKnowTheStandardMemberImportsPVariablesAndUnits) {
 TEST(Lsp, HighlightsFoldsSignaturesAndWorkspaceSymbols) {
   const fs::path program = fs::path(WELDC_SOURCE_DIR) / "stdlib/programs/vertical_fillet.weld";
   const std::string uri = uri_of(program);
-  auto at = [&](int id, const std::string& method, int line, int character) {
-    return framed(request(id, method, {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}}));
-  };
+  auto at = [&](int id, const std::string& method, int line, int character) { return asked(id, method, uri, line, character); };
   const Session s = serve(framed(request(1, "initialize")) + opened(uri, text_of(program)) +
                           at(2, "textDocument/documentHighlight", 13, 5) +  // T01, where it is taught
                           framed(request(3, "textDocument/foldingRange", {{"textDocument", {{"uri", uri}}}})) +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -47,6 +48,7 @@ struct SystemDeploy {
   std::vector<JobFile> files;
   std::vector<std::string> prune;  // the names an earlier deploy sent that the block no longer has
   std::vector<Sent> done;
+  std::vector<std::string> removed;  // taken off the controller: not the file sent when read back
   std::string error;  // why its controller does not have all its jobs
 };
 
@@ -76,7 +78,7 @@ void deploy_system(SystemDeploy& d, const DeployOptions& options, const std::opt
     return;
   }
   std::string error;
-  const std::unique_ptr<ControllerFolder> folder = open_controller_folder(d.url, FolderOptions{netrc, options.timeout_s}, &error);
+  const std::unique_ptr<ControllerFolder> folder = open_controller_folder(d.url, FolderOptions{netrc, options.cacert, options.timeout_s}, &error);
   if (!folder) {
     d.error = error;
     return;
@@ -98,7 +100,7 @@ void deploy_system(SystemDeploy& d, const DeployOptions& options, const std::opt
       if (!there || *there != f.bytes) {
         // Not left under its own name: a robot must never run a job that is not the one compiled.
         std::string ignored;
-        folder->remove(f.name, &ignored);
+        if (folder->remove(f.name, &ignored)) d.removed.push_back(f.name);
         error = fmt::format("{} read back from the controller is not the file sent ({} bytes, {} sent): removed", f.name,
                             there ? there->size() : 0, f.bytes.size());
         return false;
@@ -127,6 +129,36 @@ fs::path log_path(const fs::path& block_folder) {
   const fs::path folder = block_folder.lexically_normal();
   const fs::path name = folder.has_filename() ? folder.filename() : folder.parent_path().filename();
   return (folder.has_filename() ? folder.parent_path() : folder.parent_path().parent_path()) / (name.string() + ".deploy.json");
+}
+
+// The jobs of this block that its deploys have put on `system`'s controller at `url` and not
+// taken off since, as the last log says: what --prune may remove, whatever became of the deploys
+// in between (one that failed half-way, one of other systems only).
+std::set<std::string> held_before(const Json& previous, const std::string& system, const std::string& url) {
+  std::set<std::string> names;
+  const Json held = previous.value("held", Json::object());
+  if (!held.is_object() || !held.contains(system) || !held[system].is_object() || held[system].value("url", "") != url) return names;
+  for (const Json& name : held[system].value("files", Json::array())) {
+    if (name.is_string()) names.insert(name.get<std::string>());
+  }
+  return names;
+}
+
+// The log's "held" after this deploy: every system's as it was, those deployed now with what
+// they were sent or found holding, less what was pruned or removed.
+Json held_after(const Json& previous, const std::vector<SystemDeploy>& deploys) {
+  Json held = previous.value("held", Json::object());
+  if (!held.is_object()) held = Json::object();
+  for (const SystemDeploy& d : deploys) {
+    std::set<std::string> names = held_before(previous, d.system, d.url);
+    for (const Sent& s : d.done) {
+      if (s.action == "sent" || s.action == "unchanged") names.insert(s.name);
+      if (s.action == "pruned") names.erase(s.name);
+    }
+    for (const std::string& name : d.removed) names.erase(name);
+    held[d.system] = {{"url", d.url}, {"files", names}};
+  }
+  return held;
 }
 
 }  // namespace
@@ -162,18 +194,22 @@ int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::
   }
   const NetrcChoice netrc = choose_netrc(options.netrc);
   if (!netrc.error.empty()) return usage(err, netrc.error);
+  if (std::error_code ec; options.cacert && !fs::is_regular_file(*options.cacert, ec)) {
+    return usage(err, fmt::format("--cacert '{}': there is no such file", options.cacert->string()));
+  }
 
   // The previous deploy's log: what --prune may remove (this block's jobs, never another file).
   const fs::path log_file = log_path(block_folder);
   Json previous = Json::object();
   if (const FileReader::Result old = read_regular_file(log_file, kMaxIndexBytes); old.status == FileReader::Status::kRead) {
     previous = read_json<Json>(old.text, kMaxIndexDepth, &why).value_or(Json::object());
+    if (!previous.is_object()) previous = Json::object();
   }
 
   std::vector<SystemDeploy> deploys;
   for (const auto& [system, controller] : controllers.items()) {
     if (!options.systems.empty() && std::find(options.systems.begin(), options.systems.end(), system) == options.systems.end()) continue;
-    SystemDeploy d{system, controller.value("url", ""), controller.value("target", ""), {}, {}, {}, {}};
+    SystemDeploy d{system, controller.value("url", ""), controller.value("target", ""), {}, {}, {}, {}, {}};
     for (const Json& job : (*index)["jobs"]) {
       if (job.value("robot", "") != system || job.value("target", "") != d.target) continue;
       for (const Json& file : job.value("files", Json::array())) {
@@ -192,16 +228,10 @@ int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::
         d.files.push_back({fs::path(local).filename().string(), local, r.text, content_hash(r.text)});
       }
     }
-    if (options.prune && previous.contains("systems")) {
-      for (const Json& s : previous["systems"]) {
-        if (s.value("system", "") != system || s.value("url", "") != d.url) continue;
-        for (const Json& f : s.value("files", Json::array())) {
-          const std::string name = f.value("name", "");
-          const bool still = std::any_of(d.files.begin(), d.files.end(), [&](const JobFile& j) { return j.name == name; });
-          if (!still && f.value("action", "") != "pruned" && std::find(d.prune.begin(), d.prune.end(), name) == d.prune.end()) {
-            d.prune.push_back(name);
-          }
-        }
+    if (options.prune) {
+      for (const std::string& name : held_before(previous, system, d.url)) {
+        const bool still = std::any_of(d.files.begin(), d.files.end(), [&](const JobFile& j) { return j.name == name; });
+        if (!still) d.prune.push_back(name);
       }
     }
     deploys.push_back(std::move(d));
@@ -212,7 +242,7 @@ int run_deploy(const fs::path& block_folder, const DeployOptions& options, std::
   for (SystemDeploy& d : deploys) threads.emplace_back([&d, &options, &netrc] { deploy_system(d, options, netrc.path); });
   for (std::thread& t : threads) t.join();
 
-  Json log{{"block", block}, {"dry_run", options.dry_run}, {"systems", Json::array()}};
+  Json log{{"block", block}, {"dry_run", options.dry_run}, {"systems", Json::array()}, {"held", held_after(previous, deploys)}};
   bool all = true;
   for (const SystemDeploy& d : deploys) {
     Json files = Json::array();

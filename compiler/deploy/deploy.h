@@ -15,6 +15,7 @@ namespace weldc {
 struct DeployOptions {
   std::vector<std::string> systems;  // only these (default: every system the block names a controller for)
   std::optional<std::filesystem::path> netrc;
+  std::optional<std::filesystem::path> cacert;  // ftps://: the certificates a controller's is checked against
   bool dry_run = false;  // say what would be sent, send nothing
   bool prune = false;    // remove the block's jobs an earlier deploy sent that it no longer has
   int retries = 3;       // tries of each file before its controller is given up

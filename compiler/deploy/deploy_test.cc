@@ -35,20 +35,21 @@ std::string text_of(const fs::path& path) {
 //
 // `fault` makes it misbehave as the tests need: "corrupt" changes each file once it is
 // received (before it is read back), "full" fails every write as a full disk does, "die" ends
-// the server in the middle of receiving a file.
+// the server in the middle of receiving a file, "tls" makes it take TLS only (AUTH TLS, on the
+// commands and the files both) with the key and certificate of `pem`.
 class FtpServer {
  public:
   // On `port`, or (0) one the system picks.
-  explicit FtpServer(const fs::path& root, const std::string& fault = "", int port = 0) : port_(port) {
+  explicit FtpServer(const fs::path& root, const std::string& fault = "", int port = 0, const fs::path& pem = "") : port_(port) {
     const std::string script =
         "import errno, os, sys\n"
         "from pyftpdlib.authorizers import DummyAuthorizer\n"
         "from pyftpdlib.filesystems import AbstractedFS\n"
-        "from pyftpdlib.handlers import FTPHandler, DTPHandler\n"
+        "from pyftpdlib.handlers import FTPHandler, DTPHandler, TLS_FTPHandler, TLS_DTPHandler\n"
         "from pyftpdlib.servers import FTPServer\n"
         "import logging; logging.disable(logging.CRITICAL)\n"
         "fault = sys.argv[2]\n"
-        "class Handler(FTPHandler):\n"
+        "class Handler(TLS_FTPHandler if fault == 'tls' else FTPHandler):\n"
         "    def on_file_received(self, path):\n"
         "        if fault == 'corrupt':\n"
         "            with open(path, 'ab') as f: f.write(b'garbage')\n"
@@ -69,6 +70,14 @@ class FtpServer {
         "Handler.authorizer = a\n"
         "if fault == 'full': Handler.abstracted_fs = FullFS\n"
         "if fault == 'die': Handler.dtp_handler = Dying\n"
+        // pyftpdlib 1.5.7 closes a data connection that is readable before its command comes,
+        // which is what libcurl's TLS handshake on it is: kept while the handshake is under way.
+        "class TlsData(TLS_DTPHandler):\n"
+        "    def readable(self): return self._ssl_accepting or super().readable()\n"
+        "if fault == 'tls':\n"
+        "    Handler.dtp_handler = TlsData\n"
+        "    Handler.certfile = sys.argv[4]\n"
+        "    Handler.tls_control_required = Handler.tls_data_required = True\n"
         "s = FTPServer(('127.0.0.1', int(sys.argv[3])), Handler)\n"
         "print(s.address[1], flush=True)\n"
         "s.serve_forever()\n";
@@ -80,7 +89,7 @@ class FtpServer {
       close(out[0]);
       const std::string port = std::to_string(port_);
       execl(WELDC_SYSTEM_PYTHON, WELDC_SYSTEM_PYTHON, "-c", script.c_str(), root.c_str(), fault.empty() ? "none" : fault.c_str(),
-            port.c_str(), nullptr);
+            port.c_str(), pem.c_str(), nullptr);
       _exit(127);
     }
     close(out[1]);
@@ -262,6 +271,44 @@ TEST(Deploy, SendsVerifiesSkipsWhatIsThereAndPrunesOnlyItsOwnJobs) {
   EXPECT_EQ(log["systems"][0]["files"][1], Json::parse(R"({"name": "S1.job", "action": "pruned"})"));
 }
 
+// What --prune removes is every job this block's deploys put on a controller, as the log's
+// "held" keeps them: not forgotten by a deploy of other systems only (--system), nor by one that
+// failed before it reached the job.
+TEST(Deploy, PruneKnowsTheJobsSentBeforeAFailedDeployOrOneOfOtherSystems) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-held");
+  fs::create_directories(dir / "one");
+  fs::create_directories(dir / "two");
+  const std::string one = "file://" + (dir / "one").string() + "/";
+  const std::string two = "file://" + (dir / "two").string() + "/";
+  const Json controllers{{"cart01", {{"url", one}, {"target", "ref"}}}, {"cart02", {{"url", two}, {"target", "ref"}}}};
+  const fs::path block = dir / "out/B6";
+  write_block(block, controllers, {{"cart01/S1.job", "one\n"}, {"cart01/S2.job", "two\n"}, {"cart02/S3.job", "three\n"}});
+  EXPECT_EQ(deploy(block, {}).code, 0);
+
+  // S1 compiled no more; a deploy of cart02 alone, then one whose cart01 cannot be written.
+  fs::remove_all(block);
+  write_block(block, controllers, {{"cart01/S2.job", "two, recompiled\n"}, {"cart02/S3.job", "three\n"}});
+  DeployOptions only_two;
+  only_two.systems = {"cart02"};
+  EXPECT_EQ(deploy(block, only_two).out, "cart02 -> " + two + ": 1 unchanged\n");
+  fs::rename(dir / "one", dir / "one.away");
+  DeployOptions once;
+  once.retries = 1;
+  EXPECT_EQ(deploy(block, once).out, "cart01 -> " + one + ": failed: writing S2.job: the folder " + (dir / "one").string() +
+                                         "/ is not there\ncart02 -> " + two + ": 1 unchanged\n");
+  const Json held = Json::parse(text_of(dir / "out/B6.deploy.json"))["held"];
+  EXPECT_EQ(held, Json::parse(R"({"cart01": {"url": ")" + one + R"(", "files": ["S1.job", "S2.job"]},
+                                  "cart02": {"url": ")" + two + R"(", "files": ["S3.job"]}})"));
+
+  fs::rename(dir / "one.away", dir / "one");
+  DeployOptions prune;
+  prune.prune = true;
+  EXPECT_EQ(deploy(block, prune).out, "cart01 -> " + one + ": 1 pruned, 1 sent\ncart02 -> " + two + ": 1 unchanged\n");
+  EXPECT_FALSE(fs::exists(dir / "one/S1.job"));
+  EXPECT_EQ(text_of(dir / "one/S2.job"), "two, recompiled\n");
+  EXPECT_EQ(Json::parse(text_of(dir / "out/B6.deploy.json"))["held"]["cart01"]["files"], Json::parse(R"(["S2.job"])"));
+}
+
 // A wrong login, a controller that is not there, and a credentials file others can read: each
 // said, the other controllers served, the exit status 1 (or 2 for the refused file).
 TEST(Deploy, EachControllersFailureIsSaidAndTheOthersGoOn) {
@@ -341,6 +388,55 @@ TEST(Deploy, SftpToARealSshServerChecksTheHostKey) {
   fs::remove(dir / "home/.ssh/known_hosts");
   EXPECT_EQ(deploy(block, once).out, "cart01 -> " + url + ": failed: no ~/.ssh/known_hosts to check the controller's host key "
                                                           "against: add it (ssh-keyscan HOST >> ~/.ssh/known_hosts), having checked the key\n");
+}
+
+// FTPS (FTP with AUTH TLS) to a real server that takes nothing in the clear: the controller's
+// certificate checked (a self-signed one refused unless --cacert gives it), the jobs sent and
+// read back over TLS; an ftps:// address never falls back to the clear on a server without TLS.
+TEST(Deploy, FtpsToARealServerChecksItsCertificateAndNeverSendsInTheClear) {
+  const fs::path dir = testing_files::scratch("weldc-deploy-ftps");
+  fs::create_directories(dir / "tls");
+  fs::create_directories(dir / "plain");
+  ASSERT_EQ(run("openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 -subj /CN=127.0.0.1 "
+                "-addext subjectAltName=IP:127.0.0.1 -keyout " + (dir / "key.pem").string() + " -out " + (dir / "cert.pem").string() +
+                " 2>/dev/null"),
+            0);
+  std::ofstream(dir / "server.pem") << text_of(dir / "key.pem") << text_of(dir / "cert.pem");
+  const FtpServer server(dir / "tls", "tls", 0, dir / "server.pem");
+  const FtpServer plain(dir / "plain");
+  ASSERT_GT(server.port(), 0);
+  ASSERT_GT(plain.port(), 0);
+  const fs::path netrc = dir / "netrc";
+  std::ofstream(netrc) << "machine 127.0.0.1 login robot password secret\n";
+  fs::permissions(netrc, fs::perms::owner_read | fs::perms::owner_write);
+  const std::string url = "ftps://127.0.0.1:" + std::to_string(server.port()) + "/";
+  const std::string clear = "ftps://127.0.0.1:" + std::to_string(plain.port()) + "/";
+  const fs::path block = dir / "out/B7";
+  write_block(block, {{"cart01", {{"url", url}, {"target", "ref"}}}, {"cart02", {{"url", clear}, {"target", "ref"}}}},
+              {{"cart01/S1.job", "one\n"}, {"cart02/S2.job", "two\n"}});
+  DeployOptions options;
+  options.netrc = netrc;
+  options.retries = 1;
+  const Deployed unknown = deploy(block, options);
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_TRUE(unknown.out.starts_with("cart01 -> " + url + ": failed: reading S1.job: SSL certificate problem: self-signed certificate"))
+      << unknown.out;
+  options.cacert = dir / "cert.pem";
+  options.systems = {"cart01"};
+  const Deployed known = deploy(block, options);
+  EXPECT_EQ(known.code, 0) << known.err;
+  EXPECT_EQ(known.out, "cart01 -> " + url + ": 1 sent\n");
+  EXPECT_EQ(text_of(dir / "tls/S1.job"), "one\n");
+  EXPECT_EQ(deploy(block, options).out, "cart01 -> " + url + ": 1 unchanged\n");
+
+  // The server without TLS: no login, no file.
+  options.systems = {"cart02"};
+  const Deployed refused = deploy(block, options);
+  EXPECT_EQ(refused.code, 1);
+  EXPECT_TRUE(refused.out.starts_with("cart02 -> " + clear + ": failed: reading S2.job: ")) << refused.out;
+  EXPECT_FALSE(fs::exists(dir / "plain/S2.job"));
+  options.cacert = dir / "none.pem";
+  EXPECT_EQ(deploy(block, options).err, "weldc deploy: error: --cacert '" + (dir / "none.pem").string() + "': there is no such file\n");
 }
 
 // The faults of a real transfer, each leaving nothing under a job's own name that is not the

@@ -27,6 +27,13 @@ class CurlFolder : public ControllerFolder {
       : url_(std::move(url)), options_(options), known_hosts_(std::move(known_hosts)) {
     curl_ = curl_easy_init();
     sftp_ = url_.starts_with("sftp://");
+    // ftps:// is FTP with AUTH TLS on its own port (RFC 4217, as controllers' and most servers'
+    // FTPS is), which libcurl asks for as ftp:// with TLS required; its ftps:// is the older
+    // implicit TLS of port 990.
+    if (url_.starts_with("ftps://")) {
+      url_ = "ftp://" + url_.substr(7);
+      tls_ = true;
+    }
     // The folder's path on the server, for SFTP's commands (which take paths, not names).
     const size_t host_end = url_.find('/', url_.find("://") + 3);
     path_ = host_end == std::string::npos ? "/" : url_.substr(host_end);
@@ -128,7 +135,12 @@ class CurlFolder : public ControllerFolder {
     curl_easy_setopt(curl_, CURLOPT_LOW_SPEED_LIMIT, 1L);
     curl_easy_setopt(curl_, CURLOPT_LOW_SPEED_TIME, options_.timeout_s);
     curl_easy_setopt(curl_, CURLOPT_FTP_RESPONSE_TIMEOUT, options_.timeout_s);
-    if (url_.starts_with("ftps://")) curl_easy_setopt(curl_, CURLOPT_USE_SSL, static_cast<long>(CURLUSESSL_ALL));
+    // TLS on the commands and the files both, or no transfer; the certificate checked (the
+    // system's certificates, or --cacert's) and its name the controller's host.
+    if (tls_) {
+      curl_easy_setopt(curl_, CURLOPT_USE_SSL, static_cast<long>(CURLUSESSL_ALL));
+      if (options_.cacert) curl_easy_setopt(curl_, CURLOPT_CAINFO, options_.cacert->c_str());
+    }
     if (options_.netrc) {
       curl_easy_setopt(curl_, CURLOPT_NETRC, static_cast<long>(CURL_NETRC_OPTIONAL));
       curl_easy_setopt(curl_, CURLOPT_NETRC_FILE, options_.netrc->c_str());
@@ -171,6 +183,7 @@ class CurlFolder : public ControllerFolder {
   std::string user_;
   CURL* curl_ = nullptr;
   bool sftp_ = false;
+  bool tls_ = false;
   std::string path_;
   char error_buffer_[CURL_ERROR_SIZE] = {};
 };

@@ -1,6 +1,6 @@
 // A controller's folder by its url, as a deploy uses it: a file read, a file written whole (under
-// a temporary name, then renamed to its own), a file removed. ftp://, ftps:// and sftp:// go
-// through libcurl; file:/// is a folder of this machine (a mounted share).
+// a temporary name, then renamed to its own), a file removed. ftp://, ftps:// (FTP with AUTH TLS)
+// and sftp:// go through libcurl; file:/// is a folder of this machine (a mounted share).
 #pragma once
 
 #include <filesystem>
@@ -27,6 +27,7 @@ inline constexpr const char* kPartSuffix = ".weldc-part";
 
 struct FolderOptions {
   std::optional<std::filesystem::path> netrc;  // the logins, if any
+  std::optional<std::filesystem::path> cacert;  // ftps://: a controller's certificate checked against these, not the system's
   long timeout_s = 20;  // to connect, and the longest a transfer may stall
 };
 

@@ -190,13 +190,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   fmt_command->add_flag("--diff", fmt_options.diff, "write nothing; print what would change as a unified diff");
   std::string deployed;
   std::vector<std::string> deploy_systems;
-  std::string deploy_netrc;
+  std::string deploy_netrc, deploy_cacert;
   DeployOptions deploy_options;
   CLI::App* deploy = app.add_subcommand(
       "deploy", "a compiled block's jobs to each robot system's controller, each file read back and compared (docs/deploy.md)");
   deploy->add_option("block", deployed, "the block's folder as weldc compile wrote it: OUTDIR/BLOCK")->required();
   deploy->add_option("--system", deploy_systems, "only these robot systems: NAME,...")->delimiter(',')->allow_extra_args(false);
   deploy->add_option("--netrc", deploy_netrc, "the credentials file (default $NETRC, else ~/.netrc); others may not read it");
+  deploy->add_option("--cacert", deploy_cacert, "ftps://: the certificates a controller's is checked against (default the system's)");
   deploy->add_flag("--dry-run", deploy_options.dry_run, "say what would be sent and pruned; send nothing");
   deploy->add_flag("--prune", deploy_options.prune, "remove this block's jobs that an earlier deploy sent and the block no longer has");
   deploy->add_option("--format", format, "output: text (default) or json (the log)")->check(CLI::IsMember({"text", "json"}));
@@ -253,6 +254,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (*deploy) {
     deploy_options.systems = deploy_systems;
     if (!deploy_netrc.empty()) deploy_options.netrc = deploy_netrc;
+    if (!deploy_cacert.empty()) deploy_options.cacert = deploy_cacert;
     deploy_options.format = options.format;
     return run_deploy(deployed, deploy_options, out, err);
   }

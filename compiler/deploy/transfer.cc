@@ -26,6 +26,7 @@ class CurlFolder : public ControllerFolder {
   CurlFolder(std::string url, const FolderOptions& options, std::string known_hosts)
       : url_(std::move(url)), options_(options), known_hosts_(std::move(known_hosts)) {
     curl_ = curl_easy_init();
+    multi_ = curl_multi_init();
     sftp_ = url_.starts_with("sftp://");
     // ftps:// is FTP with AUTH TLS on its own port (RFC 4217, as controllers' and most servers'
     // FTPS is), which libcurl asks for as ftp:// with TLS required; its ftps:// is the older
@@ -51,14 +52,17 @@ class CurlFolder : public ControllerFolder {
       if (const passwd* pw = getpwuid(geteuid())) user_ = pw->pw_name;
     }
   }
-  ~CurlFolder() override { curl_easy_cleanup(curl_); }
+  ~CurlFolder() override {
+    curl_easy_cleanup(curl_);
+    curl_multi_cleanup(multi_);
+  }
 
   std::optional<std::string> read(const std::string& name, std::string* error) override {
     std::string body;
     prepare(url_ + escaped(name));
     curl_easy_setopt(curl_, CURLOPT_WRITEFUNCTION, &CurlFolder::append);
     curl_easy_setopt(curl_, CURLOPT_WRITEDATA, &body);
-    const CURLcode code = curl_easy_perform(curl_);
+    const CURLcode code = perform();
     if (code == CURLE_REMOTE_FILE_NOT_FOUND || (code == CURLE_FTP_COULDNT_RETR_FILE && response() == 550)) return std::nullopt;
     if (code != CURLE_OK) {
       *error = describe(code, "reading " + name);
@@ -104,12 +108,37 @@ class CurlFolder : public ControllerFolder {
   // it frees.
   bool perform_with(CURLoption option, curl_slist* commands, const std::string& doing, std::string* error) {
     curl_easy_setopt(curl_, option, commands);
-    const CURLcode code = curl_easy_perform(curl_);
+    const CURLcode code = perform();
     curl_easy_setopt(curl_, option, nullptr);
     curl_slist_free_all(commands);
     if (code == CURLE_OK) return true;
     *error = describe(code, doing);
     return false;
+  }
+  // The transfer prepared, done. Not curl_easy_perform: libcurl 7.88 (Debian 12's) at times
+  // sets no timer once an FTP server's passive reply is read, and its easy loop then waits out
+  // a whole second of poll before it connects the file's data connection (one transfer in
+  // three, two servers at once on this machine). Polled here at most 10 ms at a time instead,
+  // on the one multi handle of the folder, which keeps the connection from one file to the next.
+  CURLcode perform() {
+    curl_multi_add_handle(multi_, curl_);
+    int running = 1;
+    CURLMcode polled = CURLM_OK;
+    while (polled == CURLM_OK) {
+      polled = curl_multi_perform(multi_, &running);
+      if (polled != CURLM_OK || running == 0) break;
+      long wanted = -1;
+      curl_multi_timeout(multi_, &wanted);
+      const int wait_ms = wanted < 0 || wanted > 10 ? 10 : static_cast<int>(wanted);
+      polled = curl_multi_poll(multi_, nullptr, 0, wait_ms, nullptr);
+    }
+    CURLcode code = polled == CURLM_OK ? CURLE_OK : CURLE_OUT_OF_MEMORY;
+    int left = 0;
+    while (const CURLMsg* message = curl_multi_info_read(multi_, &left)) {
+      if (message->msg == CURLMSG_DONE && message->easy_handle == curl_) code = message->data.result;
+    }
+    curl_multi_remove_handle(multi_, curl_);
+    return code;
   }
   static size_t append(char* data, size_t size, size_t count, void* body) {
     auto* out = static_cast<std::string*>(body);
@@ -182,6 +211,7 @@ class CurlFolder : public ControllerFolder {
   std::string ssh_key_;  // the user's first of ~/.ssh/id_ed25519, id_ecdsa, id_rsa
   std::string user_;
   CURL* curl_ = nullptr;
+  CURLM* multi_ = nullptr;
   bool sftp_ = false;
   bool tls_ = false;
   std::string path_;

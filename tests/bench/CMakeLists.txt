@@ -13,6 +13,13 @@ add_executable(compile_bench compile_bench.cc)
 target_link_libraries(compile_bench PRIVATE weldc_driver benchmark::benchmark)
 target_compile_definitions(compile_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# weldc deploy to real FTP servers against curl -T (the curl tool): whole runs of the binary.
+add_executable(deploy_bench deploy_bench.cc)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(deploy_bench PRIVATE weldc_deploy_test_servers benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(deploy_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WELDC_BINARY="$<TARGET_FILE:weldc>")
+add_dependencies(deploy_bench weldc)
+
 # Ceres is the calibration's anchor: linked here only.
 add_executable(calibration_bench calibration_bench.cc)
 target_link_libraries(calibration_bench PRIVATE weldc_runtime weldc_runtime_testdata benchmark::benchmark Ceres::ceres)

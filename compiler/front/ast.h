@@ -297,12 +297,21 @@ struct BlockSection {
   Fields values;
   Name robot;
   std::optional<Name> program;
+  std::optional<Name> cell;  // the cell its cart is set down in (weldc plan)
+  Span span;
+};
+// Where in the block a cart is set down to weld the sections that name it: between two floors
+// and two girders or longitudinals. Its fields: x and y, lengths in the block's frame.
+struct Cell {
+  Name name;
+  Fields position;
   Span span;
 };
 struct Block {
   Name name;
   std::string description;
   std::vector<BlockSection> sections;
+  std::vector<Cell> cells;
   // A block read from a table (a CSV manifest): its header line, and the parameters it has
   // columns for. A parameter without one takes its default in every row.
   std::optional<Span> header;

@@ -361,12 +361,22 @@ class Printer {
   }
 
   void declaration(const ast::Block& b) {
-    braced(b.span, described("block " + b.name.text, b.description), b.sections.empty(), [&] {
-      for (const ast::BlockSection& s : b.sections) {
-        // The rows of one section type, one after another, line up.
+    // Cells and sections in the order written.
+    std::vector<std::pair<uint32_t, std::function<void()>>> items;
+    for (const ast::Cell& c : b.cells) {
+      items.emplace_back(c.span.begin, [&] { fields_row(c.span, "cell " + c.name.text, c.position, "", "cell"); });
+    }
+    for (const ast::BlockSection& s : b.sections) {
+      // The rows of one section type, one after another, line up.
+      items.emplace_back(s.span.begin, [&] {
         fields_row(s.span, "section " + s.id.text + " : " + s.type.text, s.values,
-                   "robot " + s.robot.text + (s.program ? " program " + s.program->text : ""), "section " + s.type.text);
-      }
+                   "robot " + s.robot.text + (s.program ? " program " + s.program->text : "") + (s.cell ? " cell " + s.cell->text : ""),
+                   "section " + s.type.text);
+      });
+    }
+    std::stable_sort(items.begin(), items.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    braced(b.span, described("block " + b.name.text, b.description), items.empty(), [&] {
+      for (const auto& item : items) item.second();
     });
   }
 

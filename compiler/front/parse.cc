@@ -35,7 +35,7 @@ template <typename Rule>
 inline constexpr bool kept = one_of<
     Rule, g::decl_name, g::key_name, g::model_name, g::dimension_name, g::section_type_name,
     g::robot_name, g::variant_robot, g::point_name, g::teach_point_name, g::target, g::result_var, g::condition_name,
-    g::system_name, g::program_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
+    g::system_name, g::program_name, g::cell_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
     g::number, g::unit, g::string_literal, g::date, g::direction, g::link_number, g::home_number,
     g::pl_number, g::end_number, g::sign, g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed,
     g::weave_flag,
@@ -46,7 +46,7 @@ inline constexpr bool kept = one_of<
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
     g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
-    g::block_decl, g::block_section, g::section_program, g::description, g::source_data,
+    g::block_decl, g::block_section, g::section_program, g::section_cell, g::block_cell, g::description, g::source_data,
     g::teach_item, g::do_item>;
 
 // The rules of the expression grammar's layers: a match of one of them that holds a single
@@ -610,6 +610,10 @@ class Converter {
     b.name = name(*child<g::decl_name>(n));
     b.description = description_of(n);
     for (Node c : n.children()) {
+      if (c.is_type<g::block_cell>()) {
+        b.cells.push_back({name(c.children()[0]), fields(c.children()[1]), span(c)});
+        continue;
+      }
       if (!c.is_type<g::block_section>()) continue;
       ast::BlockSection s;
       s.id = name(c.children()[0]);
@@ -617,6 +621,7 @@ class Converter {
       s.values = fields(c.children()[2]);
       s.robot = name(c.children()[3]);
       if (std::optional<Node> p = child<g::section_program>(c)) s.program = name(p->children()[0]);
+      if (std::optional<Node> cell = child<g::section_cell>(c)) s.cell = name(cell->children()[0]);
       s.span = span(c);
       b.sections.push_back(std::move(s));
     }

@@ -3,8 +3,10 @@
 add_library(weldc_sema
   check.cc
   check_block.cc
+  cells.cc
   check_program.cc
   eval.cc
+  field_set.cc
   functions.cc
   robots.cc
   scope.cc

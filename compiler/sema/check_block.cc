@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "compiler/sema/check.h"
+#include "compiler/sema/cells.h"
 #include "compiler/sema/check_helpers.h"
 #include "compiler/sema/robots.h"
 
@@ -104,6 +105,7 @@ void check_block(Workspace& ws, const ast::Block& b) {
   check_table_columns(ws, b);
   // A column in a unit of the wrong dimension makes every row's value wrong: said once, above.
   const bool units_ok = check_table_units(ws, b);
+  block_cells(diags, b);
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   // Each section type's parameters, checked once for the block's sections of the type (what

@@ -1187,7 +1187,7 @@ TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
   expect_as_clean(13, "a section's value");
   project.edit("examples/blocks/SMALL.weld", "  section S45FG ", "  // the girder's foot next\n  section S45FG ");
   expect_as_clean(14, "a comment, the lines below it moved");
-  project.edit("examples/blocks/SMALL.weld", "robot cart01\n  section S45FGM", "robot cart02\n  section S45FGM");
+  project.edit("examples/blocks/SMALL.weld", "robot cart01 cell B45G\n  section S45FGM", "robot cart02 cell B45G\n  section S45FGM");
   expect_as_clean(13, "a section's robot system");
   project.edit("stdlib/programs/boxing.weld", "speed = 20 cm/min", "speed = 21 cm/min");
   expect_as_clean(0, "a standard program");

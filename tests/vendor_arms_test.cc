@@ -125,7 +125,7 @@ TEST(FanucM10ia, PendantJointsPutTheFlangeWhereTheRosIndustrialUrdfDoes) {
 nlohmann::json compile_one_arm(const std::filesystem::path& root, const std::string& system, const std::string& import_line,
                                const std::string& robot, const std::string& target) {
   std::istringstream in(testing_files::read(WELDC_SOURCE_DIR "/examples/blocks/B22P.weld"));
-  const std::regex import_of(R"(import "systems/(\w+)\.weld")"), section_of(R"(  section .* robot (\w+))");
+  const std::regex import_of(R"(import "systems/(\w+)\.weld")"), section_of(R"(  section .* robot (\w+)( cell \w+)?)");
   std::string block, line;
   while (std::getline(in, line)) {
     std::smatch m;
@@ -135,7 +135,7 @@ nlohmann::json compile_one_arm(const std::filesystem::path& root, const std::str
     }
     if (std::regex_match(line, m, section_of)) {
       if (m[1] != system) continue;
-      line = line.substr(0, line.size() - system.size()) + robot;
+      line = line.substr(0, m.position(1)) + robot + m[2].str();
     }
     block += line + "\n";
   }

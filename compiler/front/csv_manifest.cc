@@ -2,6 +2,7 @@
 #include "compiler/front/numbers.h"
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -39,12 +40,12 @@ class Reader {
     block.name = {std::filesystem::path(file_.path()).stem().string(), {source_, 0, 0}};
     block.header = span(rows.front().begin, rows.front().end);
     for (const Column& c : columns_) {
-      if (c.name != "section" && c.name != "type" && c.name != "robot" && c.name != "program") {
+      if (!is_fixed_column(c.name)) {
         block.columns.push_back({c.name, c.unit, c.unit_span});
       }
     }
     for (size_t r = 1; r < rows.size(); ++r) {
-      if (auto s = section(rows[r])) block.sections.push_back(std::move(*s));
+      if (auto s = section(rows[r], block.cells)) block.sections.push_back(std::move(*s));
     }
     if (diags_.error_count() > errors) return std::nullopt;
     ast::File out;
@@ -100,7 +101,16 @@ class Reader {
     for (const char* required : {"section", "type", "robot"}) {
       if (!seen.count(required)) {
         diags_.error(DiagId::E0601, span(header.begin, header.end), fmt::format("the header has no '{}' column", required))
-            .help = "the header names section, type, robot, optionally program, then the parameters";
+            .help = "the header names section, type, robot, optionally program and cell, then the parameters";
+        ok = false;
+      }
+    }
+    // A cell's place comes with it: the columns cell, cell_x and cell_y go together.
+    const bool any_cell = seen.count("cell") || seen.count("cell_x") || seen.count("cell_y");
+    for (const char* needed : {"cell", "cell_x", "cell_y"}) {
+      if (any_cell && !seen.count(needed)) {
+        diags_.error(DiagId::E0601, span(header.begin, header.end), fmt::format("the header has no '{}' column", needed))
+            .help = "a table with cells has the columns cell, cell_x and cell_y: each row's cell and where it is in the block";
         ok = false;
       }
     }
@@ -145,7 +155,15 @@ class Reader {
     return e;
   }
 
-  std::optional<ast::BlockSection> section(const CsvRow& row) {
+  // The columns that are not a section type's parameters.
+  static bool is_fixed_column(const std::string& name) {
+    return name == "section" || name == "type" || name == "robot" || name == "program" || name == "cell" || name == "cell_x" ||
+           name == "cell_y";
+  }
+
+  // The section of `row`; its cell declared in `cells` the first time a row names it, with its
+  // place (later rows must give the same place).
+  std::optional<ast::BlockSection> section(const CsvRow& row, std::vector<ast::Cell>& cells) {
     if (row.cells.size() != columns_.size()) {
       const uint32_t at = row.cells.size() > columns_.size() ? row.cells[columns_.size()].begin : row.end;
       diags_.error(DiagId::E0600, span(at, std::max(at + 1, row.end)),
@@ -169,6 +187,11 @@ class Reader {
       } else if (column.name == "program") {
         if (cell.text.empty()) continue;
         if (auto n = word(cell, "program")) s.program = std::move(*n); else ok = false;
+      } else if (column.name == "cell") {
+        if (cell.text.empty()) continue;
+        if (auto n = word(cell, "cell")) s.cell = std::move(*n); else ok = false;
+      } else if (column.name == "cell_x" || column.name == "cell_y") {
+        continue;  // read with the cell, below
       } else if (!cell.text.empty()) {  // an empty cell: the parameter's default
         ast::ExprPtr value = number(cell, column.unit);
         if (!value) {
@@ -179,7 +202,44 @@ class Reader {
       }
     }
     if (!ok) return std::nullopt;
+    if (s.cell && !cell_place(row, *s.cell, cells)) return std::nullopt;
     return s;
+  }
+
+  // The place `row` gives its cell `name`: the cell declared with it, or checked against the
+  // place the first row naming it gave.
+  bool cell_place(const CsvRow& row, const ast::Name& name, std::vector<ast::Cell>& cells) {
+    ast::Fields position;
+    position.span = span(row.begin, row.end);
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      const Column& column = columns_[c];
+      if (column.name != "cell_x" && column.name != "cell_y") continue;
+      const CsvCell& cell = row.cells[c];
+      if (cell.text.empty()) {
+        diags_.error(DiagId::E0602, span(cell.begin, std::max(cell.end, cell.begin + 1)),
+                     fmt::format("no {} for cell '{}' in this row", column.name, name.text));
+        return false;
+      }
+      ast::ExprPtr value = number(cell, column.unit);
+      if (!value) return false;
+      position.items.push_back({ast::Name{column.name == "cell_x" ? "x" : "y", column.span}, std::move(value), nullptr, {}});
+    }
+    const auto first = std::find_if(cells.begin(), cells.end(), [&](const ast::Cell& c) { return c.name.text == name.text; });
+    if (first == cells.end()) {
+      cells.push_back({name, std::move(position), span(row.begin, row.end)});
+      return true;
+    }
+    for (size_t i = 0; i < position.items.size(); ++i) {
+      const auto& given = std::get<ast::Number>(position.items[i].value->node);
+      const auto& before = std::get<ast::Number>(first->position.items[i].value->node);
+      if (given.value == before.value && given.unit == before.unit) continue;
+      Diagnostic& d = diags_.error(DiagId::E0201, position.items[i].value->span,
+                                   fmt::format("cell '{}' is given another place than where it was first", name.text));
+      d.secondary.push_back({first->position.items[i].value->span, "first given here"});
+      d.help = "every row of a cell gives it the same cell_x and cell_y";
+      return false;
+    }
+    return true;
   }
 
   struct Column {

@@ -68,7 +68,7 @@ TEST(CsvManifest, MissingAndExtraColumnsAreLocated) {
             "B.csv:1:1: error: the header has no 'robot' column [E0601]\n"
             "1 | section,type,height [mm]\n"
             "  | ^^^^^^^^^^^^^^^^^^^^^^^^\n"
-            "  = help: the header names section, type, robot, optionally program, then the parameters\n"
+            "  = help: the header names section, type, robot, optionally program and cell, then the parameters\n"
             "1 error\n");
   EXPECT_EQ(check_table("B.csv",
                         "section,type,robot,height [mm]\n"

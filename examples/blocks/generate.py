@@ -124,8 +124,39 @@ robot_of = lambda k: 'cart%02d' % (k // per_robot + 1)
 
 
 
+# The cells a cart is set down in (weldc plan): the bay between two floors, and across it between
+# the centre girder and L1 (G), two longitudinals (L1 .. L5: outboard of the one named) or
+# outboard of L6 (L6); the girder's other side is the bay across it (C). A floor's fore face
+# (F) looks into the bay toward the next floor, its aft face (A) into the one before. A
+# section at a longitudinal is welded from the bay inboard of it, a horizontal fillet from the
+# bay it lies in. Frames are 850 mm apart, longitudinals 900 mm, from the girder at y = 0.
+FRAME_SPACING_MM = 850
+LONGITUDINAL_SPACING_MM = 900
+
+
+def cell_of(sid):
+    """The cell of section `sid` ('45FL2H'), its name and its centre (x, y) in mm."""
+    frame, face, place = int(sid[:2]), sid[2], sid[3:]
+    bay = frame if face == 'F' else frame - 1
+    if place == 'GM':
+        across, centre = 'C', -0.5
+    elif place[0] in 'GB':
+        across, centre = 'G', 0.5
+    else:
+        k = int(place[1])
+        if place.endswith('H'):
+            across, centre = 'L%d' % k, k + 0.5
+        elif k == 1:
+            across, centre = 'G', 0.5
+        else:
+            across, centre = 'L%d' % (k - 1), k - 0.5
+    x = (bay - 45 + 0.5) * FRAME_SPACING_MM
+    return 'B%d%s' % (bay, across), (round(x), round(centre * LONGITUDINAL_SPACING_MM))
+
+
 def write_block(name, title, comment, robot_imports, rows, robot_of):
-    """A block manifest: its comment, the programs' and robots' imports, a line a section."""
+    """A block manifest: its comment, the programs' and robots' imports, its cells, a line a
+    section."""
     with open(name + '.weld', 'w') as f:
         f.write(comment)
         for t in TYPES:
@@ -133,9 +164,18 @@ def write_block(name, title, comment, robot_imports, rows, robot_of):
         for line in robot_imports:
             f.write(line + '\n')
         f.write('\nblock %s "%s" {\n' % (name, title))
+        cells = {}
+        for sid, _, _ in rows:
+            cell, place = cell_of(sid)
+            cells.setdefault(cell, place)
+        # The rows lined up, as weldc fmt lines them up.
+        width = max(len(cell) for cell in cells)
+        x_width = max(len('x = %d mm,' % x) for x, _ in cells.values())
+        for cell, (x, y) in sorted(cells.items(), key=lambda c: (c[1][0], c[1][1])):
+            f.write('  cell %-*s { %-*s y = %d mm }\n' % (width, cell, x_width, 'x = %d mm,' % x, y))
         for k, (sid, type_, values) in enumerate(rows):
             fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
-            f.write('  section S%s : %s { %s } robot %s\n' % (sid, type_, fields, robot_of(k)))
+            f.write('  section S%s : %s { %s } robot %s cell %s\n' % (sid, type_, fields, robot_of(k), cell_of(sid)[0]))
         f.write('}\n')
 
 
@@ -148,9 +188,11 @@ params = ['depth', 'floor_t', 'girder_t', 'bottom_t', 'web_t', 'web_h', 'scallop
           'bracket_t', 'height', 'incline', 'width', 'collar_t', 'collar_w']
 with open('B21P.csv', 'w', newline='') as f:
     w = csv.writer(f, lineterminator='\n')
-    w.writerow(['section', 'type', 'robot'] + ['%s [%s]' % (p, UNIT.get(p, 'mm')) for p in params])
+    w.writerow(['section', 'type', 'robot', 'cell', 'cell_x [mm]', 'cell_y [mm]'] +
+               ['%s [%s]' % (p, UNIT.get(p, 'mm')) for p in params])
     for k, (sid, type_, values) in enumerate(rows):
-        w.writerow(['S' + sid, type_, robot_of(k)] + [values.get(p, '') for p in params])
+        cell, (x, y) = cell_of(sid)
+        w.writerow(['S' + sid, type_, robot_of(k), cell, x, y] + [values.get(p, '') for p in params])
 print(len(rows), 'sections')
 
 # B22P: the next ten floors, welded by a cell of vendor arms: a FANUC ARC Mate 100iC / M-10iA on

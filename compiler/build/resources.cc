@@ -57,7 +57,7 @@ Resources::Resources(Workspace& ws, const std::vector<int>& given, const Compile
   }
 }
 
-void Resources::resolve(Work& w) {
+void Resources::resolve(Work& w, const ast::Name* robot_named) {
   const ast::BlockSection& s = *w.section;
   Diagnostics& diags = w.diags;
   auto cannot = [&](std::string why) -> Diagnostic& {
@@ -91,7 +91,7 @@ void Resources::resolve(Work& w) {
                       "or its rules' file, where it is reported");
     return;
   }
-  const LoadedSystem* robot = robot_system(s.robot, diags);
+  const LoadedSystem* robot = robot_system(robot_named ? *robot_named : s.robot, diags);
   if (robot == nullptr) return;
   w.inputs.section = &s;
   w.inputs.type = type.decl;

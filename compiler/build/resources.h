@@ -29,8 +29,9 @@ class Resources {
 
   std::vector<const ast::Block*> blocks;
 
-  // Resolves what a section needs, or reports to `w.diags` why it cannot be compiled.
-  void resolve(Work& w);
+  // Resolves what a section needs, or reports to `w.diags` why it cannot be compiled; welded
+  // by the robot system `robot` names in place of its own, if given (weldc plan's candidates).
+  void resolve(Work& w, const ast::Name* robot = nullptr);
   // W0703 for each robot system the sections named whose links have no volume, at the first
   // manifest line naming it: its path simulation measures no clearance of the arm itself.
   void warn_of_systems_without_link_volumes(Diagnostics& diags) const;

@@ -15,7 +15,7 @@ add_library(weldc_driver
   teach.cc
   urdf.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_deploy weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
+target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_deploy weldc_plan weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
 # Where docs/ are published, if they are (SARIF's helpUri and informationUri): none by default.

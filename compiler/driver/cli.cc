@@ -15,6 +15,7 @@
 #include "compiler/driver/import.h"
 #include "compiler/driver/urdf.h"
 #include "compiler/deploy/deploy.h"
+#include "compiler/plan/plan.h"
 #include "compiler/lsp/lsp.h"
 #include "compiler/driver/table2.h"
 
@@ -92,6 +93,23 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_common(ik, &format, &stdlib);
 
   const std::vector<Subcommand> build_commands = add_build_commands(app, &format, &stdlib, &strict, terminal);
+
+  std::vector<std::string> planned;
+  PlanOptions plan_options;
+  CLI::App* plan = app.add_subcommand(
+      "plan", "which robot system welds which section of a block, in what order, and when it is done (docs/plan.md)");
+  plan->add_option("manifest", planned, "the block manifest (.weld or .csv), then any .weld files its robots or section types are in")
+      ->required();
+  plan->add_option("--systems", plan_options.systems, "the robot systems it may use: NAME,... (default: those the sections name)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  plan->add_option("-o,--output", plan_options.output, "the manifest as planned: each section's robot set, every other byte kept");
+  plan->add_option("-j,--jobs", plan_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
+  plan->add_option("--setup", plan_options.moves.setup_s, "seconds a cart's move to a cell takes besides the distance (default 300)")
+      ->check(CLI::NonNegativeNumber);
+  plan->add_option("--move-speed", plan_options.moves.speed_mm_s, "mm/s a cart is moved at between cells (default 100)")
+      ->check(CLI::PositiveNumber);
+  add_common(plan, &format, &stdlib);
 
   std::vector<std::string> sketched;
   std::string sketch_program, sketch_output;
@@ -231,6 +249,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (*ik) return run_ik(robot, pose, {seed, near}, radians, joints_as, options, out, err);
   for (const Subcommand& command : build_commands) {
     if (*command.app) return command.run(options, out, err);
+  }
+  if (*plan) {
+    plan_options.common = options;
+    return run_plan(planned, plan_options, out, err);
   }
   if (*sketch) return run_sketch(sketched, sketch_program, sketch_output, options, out, err);
   if (*calibrate) {

@@ -1,0 +1,345 @@
+#include "compiler/plan/plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/build/disk.h"
+#include "compiler/build/options.h"
+#include "compiler/build/plan.h"
+#include "compiler/build/resources.h"
+#include "compiler/front/parallel.h"
+#include "compiler/front/workspace.h"
+#include "compiler/plan/feasibility.h"
+#include "compiler/sema/cells.h"
+#include "compiler/sema/check.h"
+
+namespace weldc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using plan::kCannot;
+
+// "5 h 12 min" for a planner; the seconds are in the JSON.
+std::string hours(double s) {
+  const long minutes = std::lround(s / 60);
+  return minutes >= 60 ? fmt::format("{} h {:02} min", minutes / 60, minutes % 60) : fmt::format("{} min", minutes);
+}
+
+double tenths(double s) { return std::round(s * 10) / 10; }
+
+// The systems a plan may use: those given, else those the block's sections name, in the order
+// first named.
+std::vector<std::string> candidate_systems(const ast::Block& block, const std::vector<std::string>& given) {
+  if (!given.empty()) return given;
+  std::vector<std::string> systems;
+  for (const ast::BlockSection& s : block.sections) {
+    if (std::find(systems.begin(), systems.end(), s.robot.text) == systems.end()) systems.push_back(s.robot.text);
+  }
+  return systems;
+}
+
+// The block's cells as the plan's: those its sections name, in the order first named; a section
+// naming none is a cell of its own, with no place.
+std::vector<plan::Cell> plan_cells(const ast::Block& block, const std::map<std::string, CellPlace>& places) {
+  std::vector<plan::Cell> cells;
+  std::map<std::string, size_t> index;
+  for (size_t i = 0; i < block.sections.size(); ++i) {
+    const ast::BlockSection& s = block.sections[i];
+    const std::string name = s.cell ? s.cell->text : s.id.text;
+    auto [it, inserted] = index.emplace(s.cell ? "cell:" + name : "section:" + name, cells.size());
+    if (inserted) {
+      plan::Cell c;
+      c.name = name;
+      if (s.cell) {
+        const CellPlace& p = places.at(name);
+        c.placed = true;
+        c.x_mm = p.x_mm;
+        c.y_mm = p.y_mm;
+      }
+      cells.push_back(std::move(c));
+    }
+    cells[it->second].sections.push_back(static_cast<int>(i));
+  }
+  return cells;
+}
+
+// The manifest's own assignment, timed as a plan is: each system's sections in manifest order,
+// a move wherever the next is in another cell. Its cells may be split between systems.
+struct AsGiven {
+  double finish_s = 0;
+  bool feasible = true;
+  std::string why_not;  // the first section its own system cannot weld
+};
+AsGiven as_given(const ast::Block& block, const plan::Problem& p, const std::vector<std::vector<plan::Candidate>>& of,
+                 const std::vector<int>& cell_of_section) {
+  AsGiven given;
+  for (const ast::BlockSection& s : block.sections) {
+    if (std::find(p.systems.begin(), p.systems.end(), s.robot.text) == p.systems.end()) {
+      given.feasible = false;
+      given.why_not = fmt::format("section '{}' is given '{}', which is not among the systems planned", s.id.text, s.robot.text);
+      return given;
+    }
+  }
+  for (size_t k = 0; k < p.systems.size(); ++k) {
+    double end = 0;
+    int last_cell = -1;
+    for (size_t i = 0; i < block.sections.size(); ++i) {
+      if (block.sections[i].robot.text != p.systems[k]) continue;
+      const plan::Candidate& c = of[i][k];
+      if (!c.weld_s) {
+        if (given.feasible) given.why_not = fmt::format("section '{}' on '{}': {}", block.sections[i].id.text, p.systems[k], c.reason);
+        given.feasible = false;
+        continue;
+      }
+      const int cell = cell_of_section[i];
+      if (cell != last_cell) end += plan::move_s(p.moves, last_cell < 0 ? nullptr : &p.cells[last_cell], p.cells[cell]);
+      end += *c.weld_s;
+      last_cell = cell;
+    }
+    given.finish_s = std::max(given.finish_s, end);
+  }
+  return given;
+}
+
+// Each cell to the system that the manifest gives most of its sections (where it can weld
+// them all): the manifest's assignment as a start for the search.
+std::vector<std::vector<int>> majority_routes(const ast::Block& block, const plan::Problem& p) {
+  std::vector<std::vector<int>> routes(p.systems.size());
+  for (size_t c = 0; c < p.cells.size(); ++c) {
+    std::vector<int> votes(p.systems.size(), 0);
+    for (const int i : p.cells[c].sections) {
+      const auto it = std::find(p.systems.begin(), p.systems.end(), block.sections[i].robot.text);
+      if (it != p.systems.end()) ++votes[it - p.systems.begin()];
+    }
+    int best = -1;
+    for (size_t k = 0; k < p.systems.size(); ++k) {
+      if (p.weld_s[c][k] < kCannot && (best < 0 || votes[k] > votes[best])) best = static_cast<int>(k);
+    }
+    if (best >= 0) routes[best].push_back(static_cast<int>(c));
+  }
+  return routes;
+}
+
+// The manifest's text with each planned section's robot system replaced: every other byte as
+// it was (comments, layout, the sections' order).
+std::string planned_text(std::string_view text, const ast::Block& block, const std::vector<std::string>& robot_of) {
+  std::vector<std::pair<const ast::Name*, std::string>> edits;
+  for (size_t i = 0; i < block.sections.size(); ++i) {
+    if (!robot_of[i].empty() && robot_of[i] != block.sections[i].robot.text) edits.emplace_back(&block.sections[i].robot, robot_of[i]);
+  }
+  std::sort(edits.begin(), edits.end(), [](const auto& a, const auto& b) { return a.first->span.begin < b.first->span.begin; });
+  std::string out;
+  uint32_t at = 0;
+  for (const auto& [name, robot] : edits) {
+    out.append(text.substr(at, name->span.begin - at));
+    out += robot;
+    at = name->span.end;
+  }
+  out.append(text.substr(at));
+  return out;
+}
+
+}  // namespace
+
+int run_plan(const std::vector<std::string>& files, const PlanOptions& options, std::ostream& out, std::ostream& err) {
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_of(options.common));
+  auto refuse = [&]() {
+    if (options.common.format == OutputFormat::kJson) out << render_json(diags, ws.sources());
+    else err << render_text(diags, ws.sources());
+    return 1;
+  };
+  std::vector<int> given;
+  for (const std::string& path : files) {
+    const int source = ws.load(path);
+    if (source < 0 || std::find(given.begin(), given.end(), source) == given.end()) given.push_back(source);
+  }
+  if (std::find(given.begin(), given.end(), -1) != given.end()) return refuse();
+  // Everything checked as weldc check checks it: a plan of a manifest with errors is no plan.
+  for (int source = 0; source < ws.sources().size(); ++source) check_file(ws, source);
+  CompileOptions compile;
+  compile.common = options.common;
+  compile.threads = options.threads;
+  Resources resources(ws, given, compile);
+  check_manifests(ws, diags, given, resources, options.common.strict);
+  if (diags.error_count() > 0) return refuse();
+  if (resources.blocks.size() != 1) {
+    fmt::print(err, "weldc plan: error: the files hold {} blocks: plan one block at a time\n", resources.blocks.size());
+    return 2;
+  }
+  const ast::Block& block = *resources.blocks.front();
+  const std::vector<std::string> systems = candidate_systems(block, options.systems);
+  for (const std::string& name : systems) {
+    const Declared<ast::Robot> robot = ws.robot(name);
+    if (!robot || !robot.decl->system) {
+      Diagnostic& d = diags.error(DiagId::E0200, {}, fmt::format("--systems: there is no robot system '{}'", name));
+      if (auto near = closest(name, ws.robot_names())) d.help = fmt::format("did you mean '{}'?", *near);
+      else d.help = "give the file it is declared in after the manifest";
+    }
+  }
+  if (diags.error_count() > 0) return refuse();
+  const std::map<std::string, CellPlace> places = block_cells(diags, block);
+
+  // 1. Which system can weld which section.
+  const std::vector<std::vector<plan::Candidate>> of =
+      plan::feasibility(resources, block, systems, threads_or_all(options.threads));
+
+  // 2. The problem: cells, each system's time on each.
+  plan::Problem problem;
+  problem.systems = systems;
+  problem.cells = plan_cells(block, places);
+  problem.moves = options.moves;
+  // The sections no system can weld: said, left out of the plan (their cells planned without
+  // them), never dropped from the manifest.
+  std::vector<int> unplanned;
+  std::vector<bool> planned(block.sections.size(), true);
+  for (size_t i = 0; i < block.sections.size(); ++i) {
+    if (std::none_of(of[i].begin(), of[i].end(), [](const plan::Candidate& c) { return c.weld_s.has_value(); })) {
+      unplanned.push_back(static_cast<int>(i));
+      planned[i] = false;
+    }
+  }
+  std::vector<int> cell_of_section(block.sections.size());
+  for (size_t c = 0; c < problem.cells.size(); ++c) {
+    std::vector<double> row(systems.size(), 0);
+    bool any = false;
+    for (const int i : problem.cells[c].sections) {
+      cell_of_section[i] = static_cast<int>(c);
+      if (!planned[i]) continue;
+      any = true;
+      for (size_t k = 0; k < systems.size(); ++k) row[k] = of[i][k].weld_s ? row[k] + *of[i][k].weld_s : kCannot;
+    }
+    if (!any) row.assign(systems.size(), kCannot);
+    problem.weld_s.push_back(std::move(row));
+  }
+  // A cell whose sections no one system can weld all of (each of them can, on some system):
+  // a cell is welded from one placement by one robot, so that is the manifest's mistake.
+  for (const int c : plan::cells_no_system_can_weld(problem)) {
+    const plan::Cell& cell = problem.cells[c];
+    if (!cell.placed || std::none_of(cell.sections.begin(), cell.sections.end(), [&](int i) { return planned[i]; })) continue;
+    std::vector<std::string> who;
+    for (const int i : cell.sections) {
+      if (!planned[i]) continue;
+      std::vector<std::string> can;
+      for (size_t k = 0; k < systems.size(); ++k) {
+        if (of[i][k].weld_s) can.push_back(systems[k]);
+      }
+      who.push_back(fmt::format("'{}' only on {}", block.sections[i].id.text, fmt::join(can, ", ")));
+    }
+    Diagnostic& d = diags.error(DiagId::E0731, places.at(cell.name).decl->name.span,
+                                fmt::format("no one robot system can weld every section of cell '{}'", cell.name));
+    d.notes.push_back(fmt::format("{}", fmt::join(who, "; ")));
+    d.help = "a cell is welded from one placement by one robot: give these sections cells of their own";
+  }
+  if (unplanned.size() == block.sections.size()) {
+    diags.error(DiagId::E0730, block.name.span, fmt::format("no robot system of the plan can weld any section of block '{}'", block.name.text))
+        .notes.push_back(fmt::format("the systems tried: {}", fmt::join(systems, ", ")));
+  }
+  if (diags.error_count() > 0) return refuse();
+
+  // 3. The plans: longest first, then searched from it and from the manifest's own cells.
+  const plan::Plan first = plan::longest_first(problem);
+  plan::Plan best = plan::improved(problem, first);
+  if (plan::Plan from_manifest = plan::improved(problem, plan::timed(problem, majority_routes(block, problem)));
+      from_manifest.feasible && (from_manifest.finish_s < best.finish_s - 1e-6 ||
+                                 (std::abs(from_manifest.finish_s - best.finish_s) <= 1e-6 &&
+                                  from_manifest.move_total_s < best.move_total_s - 1e-6))) {
+    best = std::move(from_manifest);
+  }
+  const double bound = plan::lower_bound(problem);
+  const AsGiven manifest = as_given(block, problem, of, cell_of_section);
+  const double gap = bound > 0 ? (best.finish_s - bound) / bound : 0;
+
+  std::vector<std::string> robot_of(block.sections.size());
+  for (size_t k = 0; k < best.routes.size(); ++k) {
+    for (const int c : best.routes[k].cells) {
+      for (const int i : problem.cells[c].sections) robot_of[i] = systems[k];
+    }
+  }
+  if (!options.output.empty()) {
+    const SourceFile& file = ws.sources().file(block.name.span.file);
+    RealDisk disk;
+    std::string error;
+    if (!write_file_atomically(disk, options.output, planned_text(file.text(), block, robot_of), &error)) {
+      fmt::print(err, "weldc plan: error: {}\n", error);
+      return 1;
+    }
+  }
+
+  Json report{{"block", block.name.text},
+              {"sections", block.sections.size()},
+              {"cells", problem.cells.size()},
+              {"systems", systems},
+              {"moves", {{"setup_s", problem.moves.setup_s}, {"speed_mm_s", problem.moves.speed_mm_s}}},
+              {"finish_s", tenths(best.finish_s)},
+              {"lower_bound_s", tenths(bound)},
+              {"gap", std::round(gap * 10000) / 10000},
+              {"longest_first_s", tenths(first.finish_s)}};
+  report["manifest"] = manifest.feasible ? Json{{"finish_s", tenths(manifest.finish_s)}}
+                                         : Json{{"finish_s", nullptr}, {"cannot", manifest.why_not}};
+  Json robots = Json::array();
+  for (size_t k = 0; k < best.routes.size(); ++k) {
+    const plan::Route& r = best.routes[k];
+    Json cells = Json::array();
+    double clock = 0;
+    for (size_t n = 0; n < r.cells.size(); ++n) {
+      const plan::Cell& cell = problem.cells[r.cells[n]];
+      clock += plan::move_s(problem.moves, n == 0 ? nullptr : &problem.cells[r.cells[n - 1]], cell);
+      Json sections = Json::array();
+      for (const int i : cell.sections) sections.push_back(block.sections[i].id.text);
+      const double weld = problem.weld_s[r.cells[n]][k];
+      cells.push_back({{"cell", cell.name}, {"start_s", tenths(clock)}, {"end_s", tenths(clock + weld)}, {"sections", sections}});
+      clock += weld;
+    }
+    robots.push_back({{"system", systems[k]},
+                      {"weld_s", tenths(r.weld_s)},
+                      {"move_s", tenths(r.move_s)},
+                      {"idle_s", tenths(best.finish_s - r.finish_s())},
+                      {"cells", cells}});
+  }
+  report["robots"] = robots;
+  Json cannot = Json::array();
+  for (const int i : unplanned) {
+    Json why = Json::object();
+    for (size_t k = 0; k < systems.size(); ++k) why[systems[k]] = of[i][k].reason;
+    cannot.push_back({{"section", block.sections[i].id.text}, {"reasons", why}});
+  }
+  report["cannot_be_welded"] = cannot;
+
+  if (options.common.format == OutputFormat::kJson) {
+    out << report.dump(2) << "\n";
+  } else {
+    fmt::print(out, "block {}: {} sections in {} cells, on {}\n", block.name.text, block.sections.size(), problem.cells.size(),
+               fmt::join(systems, ", "));
+    fmt::print(out, "finish {} ({:.0f} s); lower bound {:.0f} s, gap {:.1f} %\n", hours(best.finish_s), best.finish_s, bound,
+               100 * gap);
+    if (manifest.feasible) {
+      fmt::print(out, "the manifest's assignment: {:.0f} s ({:+.1f} %); longest first, nearest next: {:.0f} s ({:+.1f} %)\n",
+                 manifest.finish_s, 100 * (manifest.finish_s - best.finish_s) / best.finish_s, first.finish_s,
+                 100 * (first.finish_s - best.finish_s) / best.finish_s);
+    } else {
+      fmt::print(out, "the manifest's assignment is not one to compare: {}\n", manifest.why_not);
+    }
+    for (size_t k = 0; k < best.routes.size(); ++k) {
+      const plan::Route& r = best.routes[k];
+      fmt::print(out, "{}: {} cells, welding {:.0f} s, moving {:.0f} s, idle {:.0f} s\n", systems[k], r.cells.size(), r.weld_s,
+                 r.move_s, best.finish_s - r.finish_s());
+      std::vector<std::string> cells;
+      for (const int c : r.cells) cells.push_back(problem.cells[c].name);
+      if (!cells.empty()) fmt::print(out, "  {}\n", fmt::join(cells, " "));
+    }
+    for (const int i : unplanned) {
+      fmt::print(out, "section {} cannot be welded by any system:\n", block.sections[i].id.text);
+      for (size_t k = 0; k < systems.size(); ++k) fmt::print(out, "  {}: {}\n", systems[k], of[i][k].reason);
+    }
+  }
+  return unplanned.empty() ? 0 : 1;
+}
+
+}  // namespace weldc

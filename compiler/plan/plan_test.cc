@@ -1,0 +1,158 @@
+#include "compiler/plan/plan.h"
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compiler/build/build.h"
+#include "tests/test_files.h"
+
+namespace weldc {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const fs::path kExamples = WELDC_SOURCE_DIR "/examples/blocks";
+
+// The sections of B21P in `cells`, with the cells' declarations, as a manifest of its own
+// beside the example's systems (written into `dir`, whose systems/ are the example's).
+fs::path small_block(const fs::path& dir, const std::set<std::string>& cells) {
+  fs::create_directories(dir);
+  fs::copy(kExamples / "systems", dir / "systems", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::istringstream example(testing_files::read(kExamples / "B21P.weld"));
+  const std::regex cell_line(R"(  cell (\w+) .*)"), section_line(R"(  section .* cell (\w+))");
+  std::string manifest, line;
+  while (std::getline(example, line)) {
+    std::smatch m;
+    if ((std::regex_match(line, m, cell_line) || std::regex_match(line, m, section_line)) && !cells.count(m[1])) continue;
+    manifest += line + "\n";
+  }
+  std::ofstream(dir / "SMALL.weld") << manifest;
+  return dir / "SMALL.weld";
+}
+
+// A mini6 with a shorter arm on its cart: it reaches none of the sections.
+void short_arm(const fs::path& file) {
+  std::ofstream(file) << "import robots/mini6\n\n"
+                         "system short01 : mini6 calibrated 2026-12-24 from \"test: a shorter arm\" {\n"
+                         "  link 2 { a = 300 mm }\n  link 4 { d = 310 mm }\n"
+                         "  base = pose(428.174 mm, 814.422 mm, 343.116 mm, -90.369 deg, -1.256 deg, 0.279 deg)\n"
+                         "  tool = pose(0.287 mm, 2.941 mm, 428.771 mm, 0 deg, -18 deg, 0 deg)\n}\n";
+}
+
+struct Planned {
+  int code;
+  std::string out, err;
+};
+Planned plan(const std::vector<std::string>& files, PlanOptions options) {
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  std::ostringstream out, err;
+  const int code = run_plan(files, options, out, err);
+  return {code, out.str(), err.str()};
+}
+
+// Every line but its robot system, the manifest as it was.
+std::string without_robots(const std::string& text) { return std::regex_replace(text, std::regex(R"( robot \w+)"), ""); }
+
+// Four cells of B21P (19 sections) on three of its systems: each section planned once, on a
+// system it compiled on; each robot's cells back to back with their moves, the finish time the
+// latest end; the planned manifest the same but for its robot systems, compiling whole; the
+// same plan, byte for byte, on one thread and on two.
+TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
+  const fs::path dir = testing_files::scratch("weldc-plan");
+  const fs::path manifest = small_block(dir, {"B45G", "B45L1", "B45L2", "B45C"});
+  PlanOptions options;
+  options.systems = {"cart01", "cart02", "cart03"};
+  options.common.format = OutputFormat::kJson;
+  options.output = (dir / "PLANNED.weld").string();
+  options.threads = 1;
+  const Planned one = plan({manifest.string()}, options);
+  ASSERT_EQ(one.code, 0) << one.err;
+  const std::string planned_one = testing_files::read(dir / "PLANNED.weld");
+  options.threads = 2;
+  const Planned two = plan({manifest.string()}, options);
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_EQ(planned_one, testing_files::read(dir / "PLANNED.weld"));
+
+  const Json report = Json::parse(one.out);
+  EXPECT_EQ(report["sections"], 19);
+  EXPECT_EQ(report["cells"], 4);
+  std::map<std::string, std::string> robot_of;
+  double finish = 0;
+  for (const Json& robot : report["robots"]) {
+    double last_end = 0;
+    for (const Json& cell : robot["cells"]) {
+      EXPECT_GE(cell["start_s"].get<double>(), last_end + 300 - 0.1) << "a move to each cell: at least its setup";
+      last_end = cell["end_s"];
+      for (const Json& s : cell["sections"]) EXPECT_TRUE(robot_of.emplace(s, robot["system"]).second) << s << " twice";
+    }
+    EXPECT_NEAR(last_end, robot["weld_s"].get<double>() + robot["move_s"].get<double>(), 0.2);
+    EXPECT_NEAR(robot["idle_s"].get<double>(), report["finish_s"].get<double>() - last_end, 0.2);
+    finish = std::max(finish, last_end);
+  }
+  EXPECT_EQ(robot_of.size(), 19u);
+  EXPECT_NEAR(report["finish_s"].get<double>(), finish, 0.1);
+  EXPECT_GE(report["finish_s"].get<double>(), report["lower_bound_s"].get<double>());
+  EXPECT_LE(report["finish_s"].get<double>(), report["longest_first_s"].get<double>());
+  EXPECT_TRUE(report["cannot_be_welded"].empty());
+
+  EXPECT_EQ(without_robots(planned_one), without_robots(testing_files::read(manifest)));
+  std::istringstream lines(planned_one);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, std::regex(R"(section (\w+) .* robot (\w+))"))) EXPECT_EQ(robot_of.at(m[1]), m[2]) << line;
+  }
+  CompileOptions compile;
+  compile.out_dir = (dir / "out").string();
+  compile.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  std::ostringstream out, err;
+  EXPECT_EQ(run_compile({(dir / "PLANNED.weld").string()}, compile, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("19 of 19 sections compiled"), std::string::npos) << out.str();
+}
+
+// A system that can weld none of the block: listed with each section's reason where another
+// can; refused where it is the only one. A system that does not exist, and a manifest with an
+// error: refused, nothing written.
+TEST(Plan, WhatCannotBePlannedIsSaid) {
+  const fs::path dir = testing_files::scratch("weldc-plan-refused");
+  const fs::path manifest = small_block(dir, {"B45C"});
+  short_arm(dir / "short01.weld");
+  PlanOptions options;
+  options.systems = {"cart01", "cart02", "short01"};
+  options.output = (dir / "PLANNED.weld").string();
+  const Planned both = plan({manifest.string(), (dir / "short01.weld").string()}, options);
+  EXPECT_EQ(both.code, 0) << both.err;
+  EXPECT_NE(both.out.find("short01: 0 cells, welding 0 s, moving 0 s"), std::string::npos) << both.out;
+  EXPECT_NE(both.out.find("the manifest's assignment: "), std::string::npos) << both.out;
+
+  options.systems = {"short01"};
+  fs::remove(dir / "PLANNED.weld");
+  const Planned alone = plan({manifest.string(), (dir / "short01.weld").string()}, options);
+  EXPECT_EQ(alone.code, 1);
+  EXPECT_NE(alone.err.find("error: no robot system of the plan can weld any section of block 'B21P' [E0730]"), std::string::npos)
+      << alone.err;
+  EXPECT_NE(alone.err.find("= note: the systems tried: short01"), std::string::npos) << alone.err;
+  EXPECT_FALSE(fs::exists(dir / "PLANNED.weld"));
+
+  options.systems = {"cart09"};
+  const Planned unknown = plan({manifest.string()}, options);
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_EQ(unknown.err, "weldc: error: --systems: there is no robot system 'cart09' [E0200]\n  = help: did you mean 'cart01'?\n1 error\n");
+
+  std::string text = testing_files::read(manifest);
+  text.replace(text.find("cell B45C\n"), 10, "cell B45X\n");
+  std::ofstream(manifest) << text;
+  options.systems = {};
+  const Planned wrong = plan({manifest.string()}, options);
+  EXPECT_EQ(wrong.code, 1);
+  EXPECT_NE(wrong.err.find("error: unknown cell 'B45X' [E0200]"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(fs::exists(dir / "PLANNED.weld"));
+}
+
+}  // namespace
+}  // namespace weldc

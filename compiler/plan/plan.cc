@@ -230,7 +230,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
       for (size_t k = 0; k < systems.size(); ++k) {
         if (of[i][k].weld_s) can.push_back(systems[k]);
       }
-      who.push_back(fmt::format("'{}' only on {}", block.sections[i].id.text, fmt::join(can, ", ")));
+      if (can.size() < systems.size()) who.push_back(fmt::format("'{}' only on {}", block.sections[i].id.text, fmt::join(can, ", ")));
     }
     Diagnostic& d = diags.error(DiagId::E0731, places.at(cell.name).decl->name.span,
                                 fmt::format("no one robot system can weld every section of cell '{}'", cell.name));

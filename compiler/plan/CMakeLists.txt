@@ -1,8 +1,11 @@
 # weldc plan: which robot system welds which section of a block, in what order, and the block's
 # finish time; each section compiled (simulated) on each candidate system.
-add_library(weldc_plan feasibility.cc plan.cc schedule.cc)
-target_link_libraries(weldc_plan PUBLIC weldc_build PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+# CBC (Debian's coinor-libcbc-dev) proves the lower bound.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+add_library(weldc_plan bound.cc feasibility.cc plan.cc schedule.cc)
+target_link_libraries(weldc_plan PUBLIC weldc_build PRIVATE PkgConfig::CBC nlohmann_json::nlohmann_json fmt::fmt)
 
-weldc_test(plan_test schedule_test.cc plan_test.cc)
+weldc_test(plan_test bound_test.cc schedule_test.cc plan_test.cc)
 target_link_libraries(plan_test PRIVATE weldc_plan nlohmann_json::nlohmann_json)
 target_compile_definitions(plan_test PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,6 +15,7 @@
 #include "compiler/build/resources.h"
 #include "compiler/front/parallel.h"
 #include "compiler/front/workspace.h"
+#include "compiler/plan/bound.h"
 #include "compiler/plan/feasibility.h"
 #include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
@@ -24,6 +25,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 using plan::kCannot;
+
+// How far CBC searches for the bound: a count of nodes, not a time, so that the same block
+// gets the same bound on any machine (the time limit is only a cap).
+constexpr int kNodeLimit = 2000;
 
 // "5 h 12 min" for a planner; the seconds are in the JSON.
 std::string hours(double s) {
@@ -243,16 +248,27 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   }
   if (diags.error_count() > 0) return refuse();
 
-  // 3. The plans: longest first, then searched from it and from the manifest's own cells.
+  // 3. The bound, and the plans: longest first, then searched from it, from the manifest's own
+  // cells and from CBC's assignment; the best of them.
+  const plan::AssignmentBound proven = plan::assignment_bound(problem, kNodeLimit, options.time_limit_s);
+  const double bound = std::max(plan::lower_bound(problem), proven.bound_s);
   const plan::Plan first = plan::longest_first(problem);
   plan::Plan best = plan::improved(problem, first);
-  if (plan::Plan from_manifest = plan::improved(problem, plan::timed(problem, majority_routes(block, problem)));
-      from_manifest.feasible && (from_manifest.finish_s < best.finish_s - 1e-6 ||
-                                 (std::abs(from_manifest.finish_s - best.finish_s) <= 1e-6 &&
-                                  from_manifest.move_total_s < best.move_total_s - 1e-6))) {
-    best = std::move(from_manifest);
+  std::vector<std::vector<std::vector<int>>> starts{majority_routes(block, problem)};
+  if (!proven.system_of_cell.empty()) {
+    std::vector<std::vector<int>> routes(systems.size());
+    for (size_t c = 0; c < proven.system_of_cell.size(); ++c) {
+      if (proven.system_of_cell[c] >= 0) routes[proven.system_of_cell[c]].push_back(static_cast<int>(c));
+    }
+    starts.push_back(std::move(routes));
   }
-  const double bound = plan::lower_bound(problem);
+  for (std::vector<std::vector<int>>& start : starts) {
+    plan::Plan other = plan::improved(problem, plan::ordered_routes(problem, std::move(start)));
+    if (other.feasible && (other.finish_s < best.finish_s - 1e-6 ||
+                           (std::abs(other.finish_s - best.finish_s) <= 1e-6 && other.move_total_s < best.move_total_s - 1e-6))) {
+      best = std::move(other);
+    }
+  }
   const AsGiven manifest = as_given(block, problem, of, cell_of_section);
   const double gap = bound > 0 ? (best.finish_s - bound) / bound : 0;
 
@@ -280,6 +296,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
               {"finish_s", tenths(best.finish_s)},
               {"lower_bound_s", tenths(bound)},
               {"gap", std::round(gap * 10000) / 10000},
+              {"bound_proven", proven.optimal},
               {"longest_first_s", tenths(first.finish_s)}};
   report["manifest"] = manifest.feasible ? Json{{"finish_s", tenths(manifest.finish_s)}}
                                          : Json{{"finish_s", nullptr}, {"cannot", manifest.why_not}};

@@ -17,6 +17,7 @@ struct PlanOptions {
   std::string output;                // -o: the manifest as planned (none: the report alone)
   int threads = 0;                   // 0: one per core
   plan::MoveCost moves;
+  double time_limit_s = 10;  // the most CBC may take to prove the bound
 };
 
 // Exit status: 0 every section planned, 1 some cannot be (each said; the rest planned, the

@@ -127,6 +127,11 @@ Plan timed(const Problem& problem, std::vector<std::vector<int>> routes) {
   return plan;
 }
 
+Plan ordered_routes(const Problem& problem, std::vector<std::vector<int>> routes) {
+  for (std::vector<int>& r : routes) r = ordered(problem, std::move(r));
+  return timed(problem, std::move(routes));
+}
+
 Plan longest_first(const Problem& problem) {
   const size_t systems = problem.systems.size();
   std::vector<int> order(problem.cells.size());
@@ -154,8 +159,7 @@ Plan longest_first(const Problem& problem) {
     routes[best].push_back(c);
     end[best] = best_end;
   }
-  for (std::vector<int>& r : routes) r = ordered(problem, std::move(r));
-  return timed(problem, std::move(routes));
+  return ordered_routes(problem, std::move(routes));
 }
 
 Plan improved(const Problem& problem, Plan plan) {

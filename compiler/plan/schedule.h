@@ -55,6 +55,10 @@ struct Plan {
 // The plan of these routes, timed.
 Plan timed(const Problem& problem, std::vector<std::vector<int>> routes);
 
+// The plan of these routes, each ordered to move its cart least (nearest neighbour from each
+// cell, then 2-opt).
+Plan ordered_routes(const Problem& problem, std::vector<std::vector<int>> routes);
+
 // Longest cells first, each to the system on which it would end soonest, appended after that
 // system's nearest cell; then each route ordered by nearest neighbour.
 Plan longest_first(const Problem& problem);

@@ -103,8 +103,10 @@ struct kw_cart : key<'c', 'a', 'r', 't'> {};
 struct kw_mesh : key<'m', 'e', 's', 'h'> {};
 struct kw_base : key<'b', 'a', 's', 'e'> {};
 struct kw_controller : key<'c', 'o', 'n', 't', 'r', 'o', 'l', 'l', 'e', 'r'> {};
-// Not reserved either: a block's body reads it at an item's start, a block section after its robot.
+// Not reserved either: a block's body reads them at an item's start, a block section after its robot.
 struct kw_cell : key<'c', 'e', 'l', 'l'> {};
+struct kw_order : key<'o', 'r', 'd', 'e', 'r'> {};
+struct kw_moves : key<'m', 'o', 'v', 'e', 's'> {};
 struct kw_assumed : key<'a', 's', 's', 'u', 'm', 'e', 'd'> {};
 struct kw_param : key<'p', 'a', 'r', 'a', 'm'> {};
 struct kw_in : key<'i', 'n'> {};
@@ -398,14 +400,18 @@ struct section_robot : if_must<kw_robot, sp, system_name> {};
 struct section_program : if_must<kw_program, sp, program_name> {};
 struct cell_name : name {};
 struct section_cell : if_must<seq<kw_cell, sp, at<name>>, cell_name> {};
-// section S001 : corner_v { height = 640 mm, ... } robot cart01 [program corner_v_std] [cell F45L1]
-struct block_section : if_must<kw_section, sp, decl_name, sp, colon, sp, section_type_name,
-                               sp, fields, sp, section_robot, opt<sp, section_program>, opt<sp, section_cell>> {};
+struct order_number : integer {};
+struct section_order : if_must<seq<kw_order, sp, at<digit>>, order_number> {};
+// section S001 : corner_v { height = 640 mm, ... } robot cart01 [program corner_v_std] [cell F45L1] [order 3]
+struct block_section : if_must<kw_section, sp, decl_name, sp, colon, sp, section_type_name, sp, fields, sp,
+                               section_robot, opt<sp, section_program>, opt<sp, section_cell>, opt<sp, section_order>> {};
 // cell F45L1 { x = 0 mm, y = 1 800 mm }: where in the block a cart is set down to weld the
 // sections that name it.
 struct block_cell : if_must<seq<kw_cell, sp, at<name>>, cell_name, sp, fields> {};
+// moves { setup = 5 min, speed = 100 mm/s }: what moving a cart to a cell costs (weldc plan).
+struct block_moves : if_must<seq<kw_moves, sp, at<one<'{'>>>, fields> {};
 struct block_end : one<'}'> {};
-struct block_body : if_must<open_brace, sp, star<sor<block_cell, block_section>, sp>, block_end> {};
+struct block_body : if_must<open_brace, sp, star<sor<block_cell, block_moves, block_section>, sp>, block_end> {};
 struct block_decl : if_must<kw_block, sp, decl_name, sp, opt<description, sp>, block_body> {};
 
 // --- Files ---------------------------------------------------------------------------------

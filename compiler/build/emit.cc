@@ -12,6 +12,7 @@
 #include "compiler/front/json_text.h"
 #include "compiler/build/names.h"
 #include "compiler/build/view.h"
+#include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
 
 namespace weldc {
@@ -105,12 +106,46 @@ struct RobotSummary {
   std::string text;
   int compiled = 0, refused = 0;
   double cycle = 0, arc = 0;
+  double finish = 0;  // planned (an order given): the last job's end, the cart's moves included
 };
+
+// Where a robot's jobs are planned in time, in their order (weldc plan's): each one's start
+// and end, a move of the cart before each job in another cell than the one before (and before
+// the first), at the block's costs.
+struct Planned {
+  std::vector<std::pair<double, double>> times;  // a job's start and end, s
+};
+Planned planned_times(const ast::Block& block, const std::vector<const Work*>& jobs) {
+  Diagnostics ignored;  // the layout's mistakes are the build's to say (check_layout), before this
+  const std::map<std::string, CellPlace> cells = block_cells(ignored, block);
+  const CartMoves moves = block_moves(ignored, block);
+  Planned planned;
+  double clock = 0;
+  const ast::BlockSection* last = nullptr;
+  auto place_of = [&](const ast::BlockSection* s) -> std::optional<CellPoint> {
+    if (s == nullptr || !s->cell || !cells.count(s->cell->text)) return std::nullopt;
+    return cells.at(s->cell->text).at;
+  };
+  for (const Work* w : jobs) {
+    const ast::BlockSection* s = w->section;
+    if (last == nullptr || !s->cell || !last->cell || s->cell->text != last->cell->text) {
+      clock += cart_move_s(moves, place_of(last), place_of(s));
+    }
+    const double start = clock;
+    if (w->output) clock += w->output->cycle_s;
+    planned.times.emplace_back(start, clock);
+    last = s;
+  }
+  return planned;
+}
 
 RobotSummary robot_summary(const std::string& robot, const ast::Block& block, const std::vector<const Work*>& jobs_of_robot) {
   RobotSummary summary;
   std::string& text = summary.text;
-  text = fmt::format("{}: block {}, jobs in welding order\n\n", robot, block.name.text);
+  const bool ordered = !jobs_of_robot.empty() && jobs_of_robot.front()->section->order.has_value();
+  const Planned planned = ordered ? planned_times(block, jobs_of_robot) : Planned{};
+  text = fmt::format("{}: block {}, jobs in welding order{}\n\n", robot, block.name.text,
+                     ordered ? " (as planned: each job's start and end, the cart's moves between cells included)" : "");
   // Simulated jobs (compile --simulate) say their least clearance too.
   const bool simulated =
       std::any_of(jobs_of_robot.begin(), jobs_of_robot.end(), [](const Work* w) { return w->output.has_value(); }) &&
@@ -122,15 +157,20 @@ RobotSummary robot_summary(const std::string& robot, const ast::Block& block, co
     type_width = std::max(type_width, w->section->type.text.size());
     if (w->output) program_width = std::max(program_width, w->output->program.size());
   }
-  text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10} {:>10}{}\n", "#", "section", id_width, "type", type_width,
-                      "program", program_width, "cycle s", "arc s", simulated ? "  clearance mm" : "");
+  text += fmt::format("{:>4}  {:<{}} {:<{}} {:<{}} {:>10} {:>10}{}{}\n", "#", "section", id_width, "type", type_width,
+                      "program", program_width, "cycle s", "arc s", simulated ? "  clearance mm" : "",
+                      ordered ? "  cell          start s      end s" : "");
   int n = 0;
   for (const Work* w : jobs_of_robot) {
     ++n;
+    const std::string when =
+        ordered ? fmt::format("  {:<12} {:>8.1f} {:>10.1f}", w->section->cell ? w->section->cell->text : "-",
+                              planned.times[n - 1].first, planned.times[n - 1].second)
+                : "";
     if (!w->output) {
       ++summary.refused;
-      fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages\n"), n,
-                     w->section->id.text, id_width, w->section->type.text, type_width);
+      fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} refused: see the compiler's messages{}\n"), n,
+                     w->section->id.text, id_width, w->section->type.text, type_width, when);
       continue;
     }
     ++summary.compiled;
@@ -140,13 +180,15 @@ RobotSummary robot_summary(const std::string& robot, const ast::Block& block, co
     std::string clearance;
     if (job.simulated) clearance = fmt::format("  {:>12}", job.clearance_mm ? fmt::format("{:.1f}", *job.clearance_mm) : "-");
     // A line a section: its format compiled, not parsed again for each of a ship's sections.
-    fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}\n"), n,
+    fmt::format_to(std::back_inserter(text), FMT_COMPILE("{:>4}  {:<{}} {:<{}} {:<{}} {:>10.1f} {:>10.1f}{}{}\n"), n,
                    w->section->id.text, id_width, w->section->type.text, type_width, job.program, program_width, job.cycle_s,
-                   job.arc_s, clearance);
+                   job.arc_s, clearance, when);
   }
+  if (ordered) summary.finish = planned.times.back().second;
   text += fmt::format("\ntotal: {} jobs{}, cycle {} (arc {}), {}\n", summary.compiled,
                       summary.refused ? fmt::format(", {} refused", summary.refused) : "", duration(summary.cycle),
                       duration(summary.arc), simulated ? "simulated" : "home moves not counted");
+  if (ordered) text += fmt::format("planned: done at {} ({:.1f} s), the moves included\n", duration(summary.finish), summary.finish);
   return summary;
 }
 
@@ -227,6 +269,13 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const 
     if (!by_robot.count(robot)) robot_order.push_back(robot);
     by_robot[robot].push_back(&w);
   }
+  // A robot's jobs in its planned order, where the manifest gives one (its sections are ordered
+  // all or none: the build checks it).
+  for (auto& [robot, jobs] : by_robot) {
+    if (std::all_of(jobs.begin(), jobs.end(), [](const Work* w) { return w->section->order.has_value(); })) {
+      std::stable_sort(jobs.begin(), jobs.end(), [](const Work* a, const Work* b) { return *a->section->order < *b->section->order; });
+    }
+  }
   files["index.json"] = index_json(block, work, files);
   folder.own.push_back("index.json");
 
@@ -235,8 +284,8 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const 
   std::string block_text = fmt::format("block {}: {} robot {}, welding at once\n\n", block.name.text, robot_order.size(),
                                        robot_order.size() == 1 ? "system" : "systems");
   block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", "robot", "jobs", "refused", "cycle", "arc");
-  double longest = 0;
-  std::string longest_robot;
+  double longest = 0, planned_finish = 0;
+  std::string longest_robot, planned_robot;
   std::set<std::string> folders;  // as a file system that tells names apart without case has them
   for (const std::string& robot : robot_order) {
     const RobotSummary summary = robot_summary(robot, block, by_robot[robot]);
@@ -247,10 +296,15 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const 
     block_text += fmt::format("{:<12} {:>5} {:>8} {:>18} {:>18}\n", robot, summary.compiled, summary.refused,
                               duration(summary.cycle), duration(summary.arc));
     if (summary.cycle > longest) longest = summary.cycle, longest_robot = robot;
+    if (summary.finish > planned_finish) planned_finish = summary.finish, planned_robot = robot;
   }
   if (!longest_robot.empty()) {
     block_text += fmt::format("\nthe block's welding time: {}, of '{}' (the robot systems weld at once)\n", duration(longest),
                               longest_robot);
+  }
+  if (!planned_robot.empty()) {
+    block_text += fmt::format("as planned, with the carts' moves between cells: done at {}, by '{}'\n", duration(planned_finish),
+                              planned_robot);
   }
   files["summary.txt"] = block_text;
   folder.own.push_back("summary.txt");

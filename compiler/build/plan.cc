@@ -12,6 +12,7 @@
 
 #include "compiler/build/folder_swap.h"
 #include "compiler/front/parallel.h"
+#include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
 
 namespace weldc {
@@ -88,7 +89,13 @@ Manifests check_manifests(Workspace& ws, Diagnostics& diags, const std::vector<i
   manifests.any = !resources.blocks.empty() || manifests.passed_over;
   std::erase_if(resources.blocks, [&](const ast::Block* b) {
     const bool columns = check_table_columns(ws, *b);
-    return !check_table_units(ws, *b) || !columns;
+    // The block's layout (its cells, their moves, each robot's order): a mistake there would
+    // write the jobs in an order, or plan them at times, the manifest does not mean.
+    const int errors = diags.error_count();
+    block_cells(diags, *b);
+    block_moves(diags, *b);
+    check_orders(diags, *b);
+    return !check_table_units(ws, *b) || !columns || diags.error_count() > errors;
   });
   drop_blocks_sharing_a_folder(diags, resources.blocks);
   if (!manifests.any) {

@@ -105,11 +105,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->allow_extra_args(false);
   plan->add_option("-o,--output", plan_options.output, "the manifest as planned: each section's robot set, every other byte kept");
   plan->add_option("-j,--jobs", plan_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
-  plan->add_option("--setup", plan_options.moves.setup_s, "seconds a cart's move to a cell takes besides the distance (default 300)")
-      ->check(CLI::NonNegativeNumber);
   plan->add_option("--time-limit", plan_options.time_limit_s, "seconds CBC may take to prove the lower bound (default 10)")
-      ->check(CLI::PositiveNumber);
-  plan->add_option("--move-speed", plan_options.moves.speed_mm_s, "mm/s a cart is moved at between cells (default 100)")
       ->check(CLI::PositiveNumber);
   add_common(plan, &format, &stdlib);
 

@@ -169,7 +169,7 @@ int run_sketch(const std::vector<std::string>& files, const std::string& program
     return report(diags, ws.sources(), options, out, err);
   }
   // The standard member as a section of its own, welded by the robot the program was taught on.
-  const ast::BlockSection member{{"standard", p.name.span}, p.section, {}, *p.taught_on, p.name, std::nullopt, p.name.span};
+  const ast::BlockSection member{{"standard", p.name.span}, p.section, {}, *p.taught_on, p.name, std::nullopt, std::nullopt, {}, p.name.span};
   Scope plate_values;
   const auto hpoints = standard_member_points(diags, *section.decl, *rules.decl, *p.proven_on, &plate_values);
   const std::optional<RobotModel> model = robot_model(ws, p.taught_on->text, p.taught_on->span);

@@ -298,6 +298,8 @@ struct BlockSection {
   Name robot;
   std::optional<Name> program;
   std::optional<Name> cell;  // the cell its cart is set down in (weldc plan)
+  std::optional<int> order;  // its place in its robot's order (weldc plan writes it)
+  Span order_span;
   Span span;
 };
 // Where in the block a cart is set down to weld the sections that name it: between two floors
@@ -312,6 +314,8 @@ struct Block {
   std::string description;
   std::vector<BlockSection> sections;
   std::vector<Cell> cells;
+  std::optional<Fields> moves;  // what moving a cart to a cell costs, if it says
+  Span moves_span;
   // A block read from a table (a CSV manifest): its header line, and the parameters it has
   // columns for. A parameter without one takes its default in every row.
   std::optional<Span> header;

@@ -366,11 +366,13 @@ class Printer {
     for (const ast::Cell& c : b.cells) {
       items.emplace_back(c.span.begin, [&] { fields_row(c.span, "cell " + c.name.text, c.position, "", "cell"); });
     }
+    if (b.moves) items.emplace_back(b.moves_span.begin, [&] { fields_row(b.moves_span, "moves", *b.moves); });
     for (const ast::BlockSection& s : b.sections) {
       // The rows of one section type, one after another, line up.
       items.emplace_back(s.span.begin, [&] {
         fields_row(s.span, "section " + s.id.text + " : " + s.type.text, s.values,
-                   "robot " + s.robot.text + (s.program ? " program " + s.program->text : "") + (s.cell ? " cell " + s.cell->text : ""),
+                   "robot " + s.robot.text + (s.program ? " program " + s.program->text : "") + (s.cell ? " cell " + s.cell->text : "") +
+                       (s.order ? fmt::format(" order {}", *s.order) : ""),
                    "section " + s.type.text);
       });
     }

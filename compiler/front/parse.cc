@@ -37,7 +37,7 @@ inline constexpr bool kept = one_of<
     g::robot_name, g::variant_robot, g::point_name, g::teach_point_name, g::target, g::result_var, g::condition_name,
     g::system_name, g::program_name, g::cell_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
     g::number, g::unit, g::string_literal, g::date, g::direction, g::link_number, g::home_number,
-    g::pl_number, g::end_number, g::sign, g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed,
+    g::pl_number, g::order_number, g::end_number, g::sign, g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed,
     g::weave_flag,
     g::paren_list, g::call, g::member, g::field, g::fields, g::link_fields,
     g::import_decl, g::robot_decl, g::system_decl, g::link_item, g::joint_item, g::property,
@@ -46,7 +46,7 @@ inline constexpr bool kept = one_of<
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
     g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
-    g::block_decl, g::block_section, g::section_program, g::section_cell, g::block_cell, g::description, g::source_data,
+    g::block_decl, g::block_section, g::section_program, g::section_cell, g::block_cell, g::section_order, g::block_moves, g::description, g::source_data,
     g::teach_item, g::do_item>;
 
 // The rules of the expression grammar's layers: a match of one of them that holds a single
@@ -614,6 +614,16 @@ class Converter {
         b.cells.push_back({name(c.children()[0]), fields(c.children()[1]), span(c)});
         continue;
       }
+      if (c.is_type<g::block_moves>()) {
+        if (b.moves) {
+          Diagnostic& d = diags_.error(DiagId::E0402, span(c), "the block's moves are given twice");
+          d.secondary.push_back({b.moves_span, "first given here"});
+          continue;
+        }
+        b.moves = fields(c.children()[0]);
+        b.moves_span = span(c);
+        continue;
+      }
       if (!c.is_type<g::block_section>()) continue;
       ast::BlockSection s;
       s.id = name(c.children()[0]);
@@ -622,6 +632,10 @@ class Converter {
       s.robot = name(c.children()[3]);
       if (std::optional<Node> p = child<g::section_program>(c)) s.program = name(p->children()[0]);
       if (std::optional<Node> cell = child<g::section_cell>(c)) s.cell = name(cell->children()[0]);
+      if (std::optional<Node> order = child<g::section_order>(c)) {
+        s.order = integer(order->children()[0]);
+        s.order_span = span(order->children()[0]);
+      }
       s.span = span(c);
       b.sections.push_back(std::move(s));
     }

@@ -152,7 +152,7 @@ class RangeRun {
            const std::vector<ParameterRange>& params, const std::string& robot_name, const RobotModel& model)
       : program_(program), params_(params), robot_(model) {
     member_ = ast::BlockSection{{"range", ast.name.span}, ast.section, {}, {robot_name, ast.name.span}, ast.name,
-                                std::nullopt, ast.name.span};
+                                std::nullopt, std::nullopt, {}, ast.name.span};
     in_.block = "lint";
     in_.section = &member_;
     in_.type = &section;

@@ -17,7 +17,7 @@ TEST(AssignmentBound, IsTheBestAssignmentWhereProvenAndNeverAboveAPlan) {
     Problem p;
     p.systems = {"a", "b", "c"};
     for (int c = 0; c < 7; ++c) {
-      p.cells.push_back(Cell{"C" + std::to_string(c), false, 0, 0, {c}});
+      p.cells.push_back(Cell{"C" + std::to_string(c), std::nullopt, {c}});
       p.weld_s.push_back({weld(rng), c % 3 == 0 ? kCannot : weld(rng), weld(rng)});
     }
     // The best assignment, by trying each one.

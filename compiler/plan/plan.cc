@@ -61,12 +61,7 @@ std::vector<plan::Cell> plan_cells(const ast::Block& block, const std::map<std::
     if (inserted) {
       plan::Cell c;
       c.name = name;
-      if (s.cell) {
-        const CellPlace& p = places.at(name);
-        c.placed = true;
-        c.x_mm = p.x_mm;
-        c.y_mm = p.y_mm;
-      }
+      if (s.cell) c.place = places.at(name).at;
       cells.push_back(std::move(c));
     }
     cells[it->second].sections.push_back(static_cast<int>(i));
@@ -131,20 +126,32 @@ std::vector<std::vector<int>> majority_routes(const ast::Block& block, const pla
   return routes;
 }
 
-// The manifest's text with each planned section's robot system replaced: every other byte as
-// it was (comments, layout, the sections' order).
-std::string planned_text(std::string_view text, const ast::Block& block, const std::vector<std::string>& robot_of) {
-  std::vector<std::pair<const ast::Name*, std::string>> edits;
+// The manifest's text with each section's robot system and its place in that system's order
+// set: every other byte as it was (comments, layout, the sections' order).
+std::string planned_text(std::string_view text, const ast::Block& block, const std::vector<std::string>& robot_of,
+                         const std::vector<int>& order_of) {
+  struct Edit {
+    uint32_t begin, end;
+    std::string text;
+  };
+  std::vector<Edit> edits;
   for (size_t i = 0; i < block.sections.size(); ++i) {
-    if (!robot_of[i].empty() && robot_of[i] != block.sections[i].robot.text) edits.emplace_back(&block.sections[i].robot, robot_of[i]);
+    const ast::BlockSection& s = block.sections[i];
+    if (robot_of[i] != s.robot.text) edits.push_back({s.robot.span.begin, s.robot.span.end, robot_of[i]});
+    if (s.order) {
+      edits.push_back({s.order_span.begin, s.order_span.end, std::to_string(order_of[i])});
+    } else {
+      const uint32_t after = s.cell ? s.cell->span.end : s.program ? s.program->span.end : s.robot.span.end;
+      edits.push_back({after, after, fmt::format(" order {}", order_of[i])});
+    }
   }
-  std::sort(edits.begin(), edits.end(), [](const auto& a, const auto& b) { return a.first->span.begin < b.first->span.begin; });
+  std::stable_sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.begin < b.begin; });
   std::string out;
   uint32_t at = 0;
-  for (const auto& [name, robot] : edits) {
-    out.append(text.substr(at, name->span.begin - at));
-    out += robot;
-    at = name->span.end;
+  for (const Edit& e : edits) {
+    out.append(text.substr(at, e.begin - at));
+    out += e.text;
+    at = e.end;
   }
   out.append(text.substr(at));
   return out;
@@ -199,7 +206,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   plan::Problem problem;
   problem.systems = systems;
   problem.cells = plan_cells(block, places);
-  problem.moves = options.moves;
+  problem.moves = block_moves(diags, block);
   // The sections no system can weld: said, left out of the plan (their cells planned without
   // them), never dropped from the manifest.
   std::vector<int> unplanned;
@@ -227,7 +234,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   // a cell is welded from one placement by one robot, so that is the manifest's mistake.
   for (const int c : plan::cells_no_system_can_weld(problem)) {
     const plan::Cell& cell = problem.cells[c];
-    if (!cell.placed || std::none_of(cell.sections.begin(), cell.sections.end(), [&](int i) { return planned[i]; })) continue;
+    if (!cell.place || std::none_of(cell.sections.begin(), cell.sections.end(), [&](int i) { return planned[i]; })) continue;
     std::vector<std::string> who;
     for (const int i : cell.sections) {
       if (!planned[i]) continue;
@@ -272,17 +279,30 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   const AsGiven manifest = as_given(block, problem, of, cell_of_section);
   const double gap = bound > 0 ? (best.finish_s - bound) / bound : 0;
 
+  // Each section's system and place in its order: the route's cells in turn, each cell's
+  // sections in manifest order; a section no system can weld keeps its robot system, after the
+  // planned ones.
   std::vector<std::string> robot_of(block.sections.size());
+  std::vector<int> order_of(block.sections.size(), 0);
+  std::map<std::string, int> placed;
   for (size_t k = 0; k < best.routes.size(); ++k) {
     for (const int c : best.routes[k].cells) {
-      for (const int i : problem.cells[c].sections) robot_of[i] = systems[k];
+      for (const int i : problem.cells[c].sections) {
+        if (!planned[i]) continue;
+        robot_of[i] = systems[k];
+        order_of[i] = ++placed[systems[k]];
+      }
     }
+  }
+  for (const int i : unplanned) {
+    robot_of[i] = block.sections[i].robot.text;
+    order_of[i] = ++placed[robot_of[i]];
   }
   if (!options.output.empty()) {
     const SourceFile& file = ws.sources().file(block.name.span.file);
     RealDisk disk;
     std::string error;
-    if (!write_file_atomically(disk, options.output, planned_text(file.text(), block, robot_of), &error)) {
+    if (!write_file_atomically(disk, options.output, planned_text(file.text(), block, robot_of, order_of), &error)) {
       fmt::print(err, "weldc plan: error: {}\n", error);
       return 1;
     }

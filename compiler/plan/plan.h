@@ -16,7 +16,6 @@ struct PlanOptions {
   std::vector<std::string> systems;  // the candidates (default: those the block's sections name)
   std::string output;                // -o: the manifest as planned (none: the report alone)
   int threads = 0;                   // 0: one per core
-  plan::MoveCost moves;
   double time_limit_s = 10;  // the most CBC may take to prove the bound
 };
 

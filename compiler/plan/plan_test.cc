@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -56,8 +57,10 @@ Planned plan(const std::vector<std::string>& files, PlanOptions options) {
   return {code, out.str(), err.str()};
 }
 
-// Every line but its robot system, the manifest as it was.
-std::string without_robots(const std::string& text) { return std::regex_replace(text, std::regex(R"( robot \w+)"), ""); }
+// Every line but its robot system and its place in that system's order, the manifest as it was.
+std::string without_robots(const std::string& text) {
+  return std::regex_replace(text, std::regex(R"( robot \w+| order \d+)"), "");
+}
 
 // Four cells of B21P (19 sections) on three of its systems: each section planned once, on a
 // system it compiled on; each robot's cells back to back with their moves, the finish time the
@@ -101,11 +104,27 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   EXPECT_LE(report["finish_s"].get<double>(), report["longest_first_s"].get<double>());
   EXPECT_TRUE(report["cannot_be_welded"].empty());
 
+  // The manifest as it was, but for each section's robot and its place in that robot's order.
   EXPECT_EQ(without_robots(planned_one), without_robots(testing_files::read(manifest)));
+  std::map<std::string, std::map<int, std::string>> order_of;
   std::istringstream lines(planned_one);
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
-    if (std::regex_search(line, m, std::regex(R"(section (\w+) .* robot (\w+))"))) EXPECT_EQ(robot_of.at(m[1]), m[2]) << line;
+    if (!std::regex_search(line, m, std::regex(R"(section (\w+) .* robot (\w+) cell \w+ order (\d+)$)"))) continue;
+    EXPECT_EQ(robot_of.at(m[1]), m[2]) << line;
+    EXPECT_TRUE(order_of[m[2]].emplace(std::stoi(m[3]), m[1]).second) << line;
+  }
+  for (const Json& robot : report["robots"]) {
+    std::vector<std::string> sections;
+    for (const Json& cell : robot["cells"]) {
+      for (const Json& s : cell["sections"]) sections.push_back(s);
+    }
+    std::vector<std::string> written;
+    for (const auto& [place, section] : order_of[robot["system"]]) {
+      EXPECT_EQ(place, static_cast<int>(written.size()) + 1);
+      written.push_back(section);
+    }
+    EXPECT_EQ(written, sections) << robot["system"] << ": the order written is the plan's";
   }
   CompileOptions compile;
   compile.out_dir = (dir / "out").string();
@@ -113,6 +132,23 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({(dir / "PLANNED.weld").string()}, compile, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("19 of 19 sections compiled"), std::string::npos) << out.str();
+  // Its summaries as planned: the same finish time, the jobs in the planned order.
+  EXPECT_NE(testing_files::read(dir / "out/B21P/summary.txt").find("as planned, with the carts' moves between cells: done at "),
+            std::string::npos);
+  double latest = 0;
+  for (const Json& robot : report["robots"]) {
+    if (robot["cells"].empty()) continue;  // no jobs: no folder
+    const std::string text = testing_files::read(dir / "out/B21P" / robot["system"].get<std::string>() / "summary.txt");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(planned: done at .* \(([0-9.]+) s\), the moves included)"))) << text;
+    EXPECT_NEAR(std::stod(m[1]), robot["weld_s"].get<double>() + robot["move_s"].get<double>(), 0.2) << text;
+    latest = std::max(latest, std::stod(m[1]));
+  }
+  EXPECT_NEAR(latest, report["finish_s"].get<double>(), 0.2);
+  const Json& first = report["robots"][0];
+  const std::string robot_summary = testing_files::read(dir / "out/B21P" / first["system"].get<std::string>() / "summary.txt");
+  const std::string first_section = first["cells"][0]["sections"][0];
+  EXPECT_NE(robot_summary.find("   1  " + first_section + " "), std::string::npos) << robot_summary;
 }
 
 // A system that can weld none of the block: listed with each section's reason where another

@@ -105,9 +105,8 @@ std::vector<std::vector<int>> routes_of(const Plan& plan) {
 
 }  // namespace
 
-double move_s(const MoveCost& cost, const Cell* from, const Cell& to) {
-  if (from == nullptr || !from->placed || !to.placed) return cost.setup_s;
-  return cost.setup_s + std::hypot(to.x_mm - from->x_mm, to.y_mm - from->y_mm) / cost.speed_mm_s;
+double move_s(const CartMoves& moves, const Cell* from, const Cell& to) {
+  return cart_move_s(moves, from ? from->place : std::nullopt, to.place);
 }
 
 Plan timed(const Problem& problem, std::vector<std::vector<int>> routes) {

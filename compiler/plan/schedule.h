@@ -8,21 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "compiler/sema/cells.h"
+
 namespace weldc::plan {
 
 inline constexpr double kCannot = std::numeric_limits<double>::infinity();
 
-// What moving a cart to a cell costs: a setup (the crane's or the hands' move, the cart set
-// down on its datum bars and clamped) and the distance at the move's speed.
-struct MoveCost {
-  double setup_s = 300;
-  double speed_mm_s = 100;
-};
-
 struct Cell {
   std::string name;  // the block's cell, or the section's id where the section names none
-  bool placed = false;  // has a place in the block (a section without a cell has none)
-  double x_mm = 0, y_mm = 0;
+  std::optional<CellPoint> place;  // none: a section without a cell
   std::vector<int> sections;  // the block's sections welded from it, in manifest order
 };
 
@@ -32,12 +26,12 @@ struct Problem {
   // weld_s[c][k]: how long system k takes to weld cell c's sections (their simulated cycles),
   // kCannot where it cannot weld one of them.
   std::vector<std::vector<double>> weld_s;
-  MoveCost moves;
+  CartMoves moves;
 };
 
 // The time of a move to `to` from `from` (none: the system's first cell): the setup, plus the
 // distance where both cells have a place.
-double move_s(const MoveCost& cost, const Cell* from, const Cell& to);
+double move_s(const CartMoves& moves, const Cell* from, const Cell& to);
 
 struct Route {
   std::vector<int> cells;  // in the order welded

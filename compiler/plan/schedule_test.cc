@@ -12,9 +12,7 @@ namespace {
 Cell cell_at(const std::string& name, double x, double y) {
   Cell c;
   c.name = name;
-  c.placed = true;
-  c.x_mm = x;
-  c.y_mm = y;
+  c.place = CellPoint{x, y};
   return c;
 }
 
@@ -79,7 +77,7 @@ double optimum(const Problem& p) {
 }
 
 TEST(Schedule, AMoveIsItsSetupAndItsDistanceAtTheMovesSpeed) {
-  const MoveCost cost{300, 100};
+  const CartMoves cost{300, 100};
   const Cell a = cell_at("A", 0, 0), b = cell_at("B", 3000, 4000);
   Cell unplaced;
   EXPECT_DOUBLE_EQ(move_s(cost, nullptr, a), 300);

@@ -1,7 +1,9 @@
-// A block's cells: where in the block a cart is set down to weld the sections that name them.
+// A block's layout: its cells (where in the block a cart is set down to weld the sections that
+// name them), what moving a cart between them costs, and each robot's order.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "compiler/front/ast.h"
@@ -9,10 +11,33 @@
 
 namespace weldc {
 
-struct CellPlace {
+struct CellPoint {
   double x_mm = 0, y_mm = 0;  // in the block's frame
+};
+
+struct CellPlace {
+  CellPoint at;
   const ast::Cell* decl = nullptr;
 };
+
+// What moving a cart to a cell costs: a setup (the crane's or the hands' move, the cart set
+// down on its datum bars and clamped) and the distance at the move's speed.
+struct CartMoves {
+  double setup_s = 300;
+  double speed_mm_s = 100;
+};
+
+// A move to a cell at `to` from one at `from`: the setup, and the distance where both have a
+// place (none: a system's first cell, or a section without a cell).
+double cart_move_s(const CartMoves& moves, const std::optional<CellPoint>& from, const std::optional<CellPoint>& to);
+
+// The block's `moves { setup = ..., speed = ... }`, each checked (a time and a speed, above 0;
+// nothing else), the defaults for what it does not say.
+CartMoves block_moves(Diagnostics& diags, const ast::Block& block);
+
+// Each robot system's `order`s: its sections ordered all or none (E0401), each place 1 or more
+// (E0303) and given once (E0201).
+void check_orders(Diagnostics& diags, const ast::Block& block);
 
 // The cells `block` declares, by name, each read: x and y lengths, once each, nothing else; a
 // name declared twice (E0201) and every mistake said into `diags`. A cell with a mistake in its

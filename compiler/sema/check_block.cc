@@ -106,6 +106,8 @@ void check_block(Workspace& ws, const ast::Block& b) {
   // A column in a unit of the wrong dimension makes every row's value wrong: said once, above.
   const bool units_ok = check_table_units(ws, b);
   block_cells(diags, b);
+  block_moves(diags, b);
+  check_orders(diags, b);
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   // Each section type's parameters, checked once for the block's sections of the type (what

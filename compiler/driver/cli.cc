@@ -104,6 +104,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->delimiter(',')
       ->allow_extra_args(false);
   plan->add_option("-o,--output", plan_options.output, "the manifest as planned: each section's robot set, every other byte kept");
+  plan->add_option("--svg", plan_options.svg, "the plan's chart: a Gantt chart of the robots, and the block's cells by robot");
   plan->add_option("-j,--jobs", plan_options.threads, "threads (default: one per core)")->check(CLI::Range(1, 256));
   plan->add_option("--time-limit", plan_options.time_limit_s, "seconds CBC may take to prove the lower bound (default 10)")
       ->check(CLI::PositiveNumber);

@@ -16,6 +16,7 @@
 #include "compiler/front/parallel.h"
 #include "compiler/front/workspace.h"
 #include "compiler/plan/bound.h"
+#include "compiler/plan/chart.h"
 #include "compiler/plan/feasibility.h"
 #include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
@@ -155,6 +156,36 @@ std::string planned_text(std::string_view text, const ast::Block& block, const s
   }
   out.append(text.substr(at));
   return out;
+}
+
+// The plan as its chart draws it: each system's moves and sections in time, the cells by robot.
+plan::Chart chart_of(const ast::Block& block, const plan::Problem& problem, const plan::Plan& plan,
+                     const std::vector<std::vector<plan::Candidate>>& of) {
+  plan::Chart chart;
+  chart.block = block.name.text;
+  chart.finish_s = plan.finish_s;
+  std::vector<int> row_of_cell(problem.cells.size(), -1);
+  for (size_t k = 0; k < plan.routes.size(); ++k) {
+    plan::ChartRow& row = chart.rows.emplace_back();
+    row.system = problem.systems[k];
+    double clock = 0;
+    for (size_t n = 0; n < plan.routes[k].cells.size(); ++n) {
+      const int c = plan.routes[k].cells[n];
+      row_of_cell[c] = static_cast<int>(k);
+      const double move = plan::move_s(problem.moves, n == 0 ? nullptr : &problem.cells[plan.routes[k].cells[n - 1]], problem.cells[c]);
+      row.bars.push_back({clock, clock + move, problem.cells[c].name, ""});
+      clock += move;
+      for (const int i : problem.cells[c].sections) {
+        if (!of[i][k].weld_s) continue;  // a section no system can weld: not planned
+        row.bars.push_back({clock, clock + *of[i][k].weld_s, block.sections[i].id.text, block.sections[i].type.text});
+        clock += *of[i][k].weld_s;
+      }
+    }
+  }
+  for (size_t c = 0; c < problem.cells.size(); ++c) {
+    if (problem.cells[c].place) chart.cells.push_back({problem.cells[c].name, *problem.cells[c].place, row_of_cell[c]});
+  }
+  return chart;
 }
 
 }  // namespace
@@ -298,11 +329,16 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
     robot_of[i] = block.sections[i].robot.text;
     order_of[i] = ++placed[robot_of[i]];
   }
+  // The files asked for, each whole or not at all.
+  std::vector<std::pair<std::string, std::string>> written;
   if (!options.output.empty()) {
-    const SourceFile& file = ws.sources().file(block.name.span.file);
+    written.emplace_back(options.output, planned_text(ws.sources().file(block.name.span.file).text(), block, robot_of, order_of));
+  }
+  if (!options.svg.empty()) written.emplace_back(options.svg, plan::chart_svg(chart_of(block, problem, best, of)));
+  for (const auto& [path, text] : written) {
     RealDisk disk;
     std::string error;
-    if (!write_file_atomically(disk, options.output, planned_text(file.text(), block, robot_of, order_of), &error)) {
+    if (!write_file_atomically(disk, path, text, &error)) {
       fmt::print(err, "weldc plan: error: {}\n", error);
       return 1;
     }

@@ -15,6 +15,7 @@ struct PlanOptions {
   CommonOptions common;
   std::vector<std::string> systems;  // the candidates (default: those the block's sections name)
   std::string output;                // -o: the manifest as planned (none: the report alone)
+  std::string svg;                   // --svg: the plan's chart (none: no picture)
   int threads = 0;                   // 0: one per core
   double time_limit_s = 10;  // the most CBC may take to prove the bound
 };

@@ -73,14 +73,17 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   options.systems = {"cart01", "cart02", "cart03"};
   options.common.format = OutputFormat::kJson;
   options.output = (dir / "PLANNED.weld").string();
+  options.svg = (dir / "plan.svg").string();
   options.threads = 1;
   const Planned one = plan({manifest.string()}, options);
   ASSERT_EQ(one.code, 0) << one.err;
   const std::string planned_one = testing_files::read(dir / "PLANNED.weld");
+  const std::string svg_one = testing_files::read(dir / "plan.svg");
   options.threads = 2;
   const Planned two = plan({manifest.string()}, options);
   EXPECT_EQ(one.out, two.out);
   EXPECT_EQ(planned_one, testing_files::read(dir / "PLANNED.weld"));
+  EXPECT_EQ(svg_one, testing_files::read(dir / "plan.svg"));
 
   const Json report = Json::parse(one.out);
   EXPECT_EQ(report["sections"], 19);
@@ -103,6 +106,20 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   EXPECT_GE(report["finish_s"].get<double>(), report["lower_bound_s"].get<double>());
   EXPECT_LE(report["finish_s"].get<double>(), report["longest_first_s"].get<double>());
   EXPECT_TRUE(report["cannot_be_welded"].empty());
+
+  // The chart: a bar a section (its type in its title) and a move before each cell of each
+  // robot, the finish marked, the four cells from above, each in its robot's colour.
+  const auto count = [&](const std::string& pattern) {
+    const std::regex re(pattern);
+    return std::distance(std::sregex_iterator(svg_one.begin(), svg_one.end(), re), std::sregex_iterator());
+  };
+  EXPECT_EQ(count(R"(<title>S\w+ \(\w+\) \d+-\d+ s</title>)"), 19);
+  EXPECT_EQ(count(R"(<title>move to B45\w+ \d+-\d+ s</title>)"), 4);
+  EXPECT_EQ(count(R"(<title>B45\w+: cart0\d</title>)"), 4);
+  const long finish_min = std::lround(report["finish_s"].get<double>() / 60);
+  EXPECT_NE(svg_one.find(fmt::format(">done {}:{:02}</text>", finish_min / 60, finish_min % 60)), std::string::npos);
+  EXPECT_TRUE(svg_one.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_TRUE(svg_one.ends_with("</svg>\n"));
 
   // The manifest as it was, but for each section's robot and its place in that robot's order.
   EXPECT_EQ(without_robots(planned_one), without_robots(testing_files::read(manifest)));

@@ -1,4 +1,5 @@
 #include "compiler/plan/schedule.h"
+#include "compiler/plan/random_problems.h"
 
 #include <algorithm>
 #include <numeric>
@@ -8,30 +9,6 @@
 
 namespace weldc::plan {
 namespace {
-
-Cell cell_at(const std::string& name, double x, double y) {
-  Cell c;
-  c.name = name;
-  c.place = CellPoint{x, y};
-  return c;
-}
-
-// A block of `cells` cells on a grid 850 by 900 mm, on `systems` systems, each cell's time on
-// each system drawn from `rng`; a system cannot weld a cell one time in `cannot`.
-Problem random_problem(std::mt19937& rng, int cells, int systems, int cannot) {
-  Problem p;
-  for (int k = 0; k < systems; ++k) p.systems.push_back("cart" + std::to_string(k));
-  std::uniform_real_distribution<double> weld(300, 3000), slower(1, 2);
-  std::uniform_int_distribution<int> no(0, cannot);
-  for (int c = 0; c < cells; ++c) {
-    p.cells.push_back(cell_at("C" + std::to_string(c), 850.0 * (c % 8), 900.0 * (c / 8)));
-    const double base = weld(rng);
-    std::vector<double> row;
-    for (int k = 0; k < systems; ++k) row.push_back(cannot > 0 && no(rng) == 0 && k > 0 ? kCannot : base * slower(rng));
-    p.weld_s.push_back(row);
-  }
-  return p;
-}
 
 // The finish time of `plan`, recomputed from its routes alone.
 double finish_of(const Problem& p, const Plan& plan) {

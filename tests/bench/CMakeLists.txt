@@ -10,7 +10,7 @@ target_link_libraries(front_bench PRIVATE weldc_driver benchmark::benchmark)
 target_compile_definitions(front_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(compile_bench compile_bench.cc)
-target_link_libraries(compile_bench PRIVATE weldc_driver benchmark::benchmark)
+target_link_libraries(compile_bench PRIVATE weldc_driver weldc_plan benchmark::benchmark)
 target_compile_definitions(compile_bench PRIVATE WELDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # weldc deploy to real FTP servers against curl -T (the curl tool): whole runs of the binary.

@@ -26,6 +26,8 @@
 #include "compiler/front/format.h"
 #include "compiler/sema/robots.h"
 #include "compiler/lint/lint.h"
+#include "compiler/plan/plan.h"
+#include "compiler/plan/random_problems.h"
 
 namespace {
 
@@ -315,6 +317,44 @@ void BM_SimulateBlock(benchmark::State& state) {
   state.counters["sections/s"] = benchmark::Counter(kSections, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_SimulateBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `weldc plan` of the block on its six systems, feasibility included (1 488 compiles, each
+// path simulated), as a planner runs it: the plan's finish time and its gap to the bound.
+void BM_ProductionPlanBlock(benchmark::State& state) {
+  weldc::PlanOptions options;
+  options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+  options.common.format = weldc::OutputFormat::kJson;
+  options.threads = static_cast<int>(state.range(0));
+  nlohmann::json report;
+  for (auto _ : state) {
+    std::ostringstream out, err;
+    if (weldc::run_plan({kManifest}, options, out, err) != 0) state.SkipWithError(err.str().c_str());
+    report = nlohmann::json::parse(out.str());
+  }
+  state.counters["finish_s"] = report.value("finish_s", 0.0);
+  state.counters["gap_%"] = 100 * report.value("gap", 0.0);
+}
+BENCHMARK(BM_ProductionPlanBlock)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The plan's search alone (longest first, then the local search) on twenty random blocks of
+// 12 to 75 cells (50 to 300 sections) on 2 to 8 systems, some cells only some can weld.
+void BM_ProductionPlanSearch(benchmark::State& state) {
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<int> cells(50, 300), systems(2, 8);
+  std::vector<weldc::plan::Problem> blocks;
+  for (int b = 0; b < 20; ++b) blocks.push_back(weldc::plan::random_problem(rng, cells(rng) / 4, systems(rng), 4));
+  double above = 0;
+  for (auto _ : state) {
+    above = 0;
+    for (const weldc::plan::Problem& p : blocks) {
+      const weldc::plan::Plan plan = weldc::plan::improved(p, weldc::plan::longest_first(p));
+      above += plan.finish_s / weldc::plan::lower_bound(p) - 1;
+    }
+  }
+  state.counters["blocks"] = 20;
+  state.counters["mean_gap_%"] = 100 * above / 20;
+}
+BENCHMARK(BM_ProductionPlanSearch)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

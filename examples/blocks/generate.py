@@ -293,3 +293,55 @@ write_block('B22P', 'VLCC double bottom, frames 53-62, a cell of vendor arms',
             '// carried to each arm.\n\n',
             ['import "systems/%s.weld"' % name for name in VENDOR], rows22, robot22)
 print(len(rows22), 'sections in B22P')
+
+# B21M: B21P's sections on a mixed cell, for weldc plan (docs/plan.md): cart01; two mini6 units
+# at half their joints' speeds (slow02 and slow03: cart02's and cart03's calibrations, their
+# drives derated); the FANUC M-10iA m10ia01 and the UR10e ur10e01; and high01, cart01 on a
+# taller cart (its base 110 mm higher), which cannot reach the deepest cells. The manifest gives
+# them B21P's runs of placements, cart02's to slow02 and so on.
+MINI6_SPEEDS = (180, 180, 180, 360, 360, 360)  # deg/s, as robots/mini6 assumes them
+MIXED = {'cart01': 'cart01', 'cart02': 'slow02', 'cart03': 'slow03', 'cart04': 'm10ia01', 'cart05': 'ur10e01',
+         'cart06': 'high01'}
+
+
+def derated(name, source):
+    with open('systems/%s.weld' % source) as f:
+        lines = f.read().rstrip('\n').split('\n')
+    out = ['// %s: %s\'s mini6 with its drives derated to half their speeds. EXAMPLE DATA for' % (name, source),
+           '// examples/blocks (B21M), written by examples/blocks/generate.py: not a measurement.']
+    for line in lines[2:]:
+        if line.startswith('system '):
+            line = line.replace('system %s ' % source, 'system %s ' % name)
+        if line == '}':
+            out.append('')
+            out += ['  joint %d { speed = %d deg/s }' % (j + 1, s // 2) for j, s in enumerate(MINI6_SPEEDS)]
+        out.append(line)
+    with open('mixed/%s.weld' % name, 'w') as f:
+        f.write('\n'.join(out) + '\n')
+
+
+def taller(name):
+    x, y, z, rz, ry, rx = CART01['base']
+    t = CART01['tool']
+    lines = ['// %s: cart01\'s mini6 on a taller cart, its base 110 mm higher: it cannot reach the deepest' % name,
+             '// cells. EXAMPLE DATA for examples/blocks (B21M), written by examples/blocks/generate.py.', '',
+             'import robots/mini6', '',
+             'system %s : mini6 calibrated 2026-11-02 from "seed paper, Table 1, on a taller cart" {' % name]
+    for link, fields in sorted(CART01['links'].items()):
+        lines.append('  link %d { %s }' % (link, ', '.join('%s = %.3f %s' % (k, v, UNITS[k]) for k, v in fields.items())))
+    lines += ['', '  base = pose(%.3f mm, %.3f mm, %.3f mm, %.3f deg, %.3f deg, %.3f deg)' % (x, y, z + 110, rz, ry, rx),
+              '  tool = pose(%.3f mm, %.3f mm, %.3f mm, %g deg, %g deg, %g deg)' % t, '}']
+    with open('mixed/%s.weld' % name, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+derated('slow02', 'cart02')
+derated('slow03', 'cart03')
+taller('high01')
+write_block('B21M', 'VLCC double bottom, frames 45-52, on a mixed cell',
+            '// B21M: B21P\'s sections on a mixed cell: cart01, two mini6 at half speed (slow02, slow03), a\n'
+            '// FANUC M-10iA (m10ia01), a UR10e (ur10e01) and a mini6 on a taller cart that cannot reach the\n'
+            '// deepest cells (high01). EXAMPLE DATA, written by examples/blocks/generate.py, for weldc plan.\n\n',
+            ['import robots/cart01', 'import "mixed/slow02.weld"', 'import "mixed/slow03.weld"',
+             'import "systems/m10ia01.weld"', 'import "systems/ur10e01.weld"', 'import "mixed/high01.weld"'],
+            rows, lambda k: MIXED[robot_of(k)])

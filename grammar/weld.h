@@ -107,6 +107,8 @@ struct kw_controller : key<'c', 'o', 'n', 't', 'r', 'o', 'l', 'l', 'e', 'r'> {};
 struct kw_cell : key<'c', 'e', 'l', 'l'> {};
 struct kw_order : key<'o', 'r', 'd', 'e', 'r'> {};
 struct kw_moves : key<'m', 'o', 'v', 'e', 's'> {};
+struct kw_weld : key<'w', 'e', 'l', 'd'> {};
+struct kw_before : key<'b', 'e', 'f', 'o', 'r', 'e'> {};
 struct kw_assumed : key<'a', 's', 's', 'u', 'm', 'e', 'd'> {};
 struct kw_param : key<'p', 'a', 'r', 'a', 'm'> {};
 struct kw_in : key<'i', 'n'> {};
@@ -410,8 +412,15 @@ struct block_section : if_must<kw_section, sp, decl_name, sp, colon, sp, section
 struct block_cell : if_must<seq<kw_cell, sp, at<name>>, cell_name, sp, fields> {};
 // moves { setup = 5 min, speed = 100 mm/s }: what moving a cart to a cell costs (weldc plan).
 struct block_moves : if_must<seq<kw_moves, sp, at<one<'{'>>>, fields> {};
+// weld vertical_fillet before horizontal_fillet: in each cell, the sections of one (a section
+// type, or a section's id) before those of the other.
+struct precedence_name : name {};
+struct precedence_before : kw_before {};
+struct block_precedence
+    : if_must<seq<kw_weld, sp, at<name>>, precedence_name, sp, precedence_before, sp, precedence_name> {};
 struct block_end : one<'}'> {};
-struct block_body : if_must<open_brace, sp, star<sor<block_cell, block_moves, block_section>, sp>, block_end> {};
+struct block_body
+    : if_must<open_brace, sp, star<sor<block_cell, block_moves, block_precedence, block_section>, sp>, block_end> {};
 struct block_decl : if_must<kw_block, sp, decl_name, sp, opt<description, sp>, block_body> {};
 
 // --- Files ---------------------------------------------------------------------------------

@@ -27,7 +27,7 @@ template <> inline constexpr auto error_message<rules_end> = "expected let, poin
 template <> inline constexpr auto error_message<teach_end> = "expected a teaching point (T00 fixed joints(...) deg) or '}'";
 template <> inline constexpr auto error_message<program_end> = "expected proven, taught, teach, condition, do or '}'";
 template <> inline constexpr auto error_message<do_end> = "expected an instruction (home, movej, movel, movec, imov, touch, getp, arc) or '}'";
-template <> inline constexpr auto error_message<block_end> = "expected section, cell, moves or '}'";
+template <> inline constexpr auto error_message<block_end> = "expected section, cell, moves, weld or '}'";
 template <> inline constexpr auto error_message<brace> = "expected '{'";
 template <> inline constexpr auto error_message<assign> = "expected '='";
 template <> inline constexpr auto error_message<colon> = "expected ':'";
@@ -73,6 +73,8 @@ template <> inline constexpr auto error_message<program_body> = "expected '{' an
 template <> inline constexpr auto error_message<system_name> = "expected the name of a robot system";
 template <> inline constexpr auto error_message<program_name> = "expected the name of a standard program";
 template <> inline constexpr auto error_message<cell_name> = "expected the name of a cell";
+template <> inline constexpr auto error_message<precedence_name> = "expected a section type or a section's id";
+template <> inline constexpr auto error_message<precedence_before> = "expected 'before': weld A before B";
 template <> inline constexpr auto error_message<order_number> = "expected the section's place in its robot's order, a whole number";
 template <> inline constexpr auto error_message<section_robot> = "expected 'robot' and the robot system that welds the section";
 template <> inline constexpr auto error_message<block_body> = "expected '{' and the block's sections";

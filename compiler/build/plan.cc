@@ -95,6 +95,7 @@ Manifests check_manifests(Workspace& ws, Diagnostics& diags, const std::vector<i
     block_cells(diags, *b);
     block_moves(diags, *b);
     check_orders(diags, *b);
+    check_precedences(diags, *b, ws.section_names());
     return !check_table_units(ws, *b) || !columns || diags.error_count() > errors;
   });
   drop_blocks_sharing_a_folder(diags, resources.blocks);

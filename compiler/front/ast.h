@@ -309,6 +309,12 @@ struct Cell {
   Fields position;
   Span span;
 };
+// weld A before B: in each cell, the sections A names (a section type, or a section's id)
+// before those B names.
+struct Precedence {
+  Name first, then;
+  Span span;
+};
 struct Block {
   Name name;
   std::string description;
@@ -316,6 +322,7 @@ struct Block {
   std::vector<Cell> cells;
   std::optional<Fields> moves;  // what moving a cart to a cell costs, if it says
   Span moves_span;
+  std::vector<Precedence> precedences;
   // A block read from a table (a CSV manifest): its header line, and the parameters it has
   // columns for. A parameter without one takes its default in every row.
   std::optional<Span> header;

@@ -367,6 +367,9 @@ class Printer {
       items.emplace_back(c.span.begin, [&] { fields_row(c.span, "cell " + c.name.text, c.position, "", "cell"); });
     }
     if (b.moves) items.emplace_back(b.moves_span.begin, [&] { fields_row(b.moves_span, "moves", *b.moves); });
+    for (const ast::Precedence& p : b.precedences) {
+      items.emplace_back(p.span.begin, [&] { code(p.span, {"weld " + p.first.text + " before " + p.then.text}); });
+    }
     for (const ast::BlockSection& s : b.sections) {
       // The rows of one section type, one after another, line up.
       items.emplace_back(s.span.begin, [&] {

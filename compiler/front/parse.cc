@@ -35,7 +35,7 @@ template <typename Rule>
 inline constexpr bool kept = one_of<
     Rule, g::decl_name, g::key_name, g::model_name, g::dimension_name, g::section_type_name,
     g::robot_name, g::variant_robot, g::point_name, g::teach_point_name, g::target, g::result_var, g::condition_name,
-    g::system_name, g::program_name, g::cell_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
+    g::system_name, g::program_name, g::cell_name, g::precedence_name, g::field_name, g::reference, g::function_name, g::stdlib_path,
     g::number, g::unit, g::string_literal, g::date, g::direction, g::link_number, g::home_number,
     g::pl_number, g::order_number, g::end_number, g::sign, g::mul_op, g::add_op, g::compare_op, g::assumed, g::fixed,
     g::weave_flag,
@@ -46,7 +46,7 @@ inline constexpr bool kept = one_of<
     g::param_default, g::let_item, g::require_item, g::plate_item, g::rules_decl, g::point_item,
     g::program_decl, g::proven_item, g::taught_item, g::teach_point, g::bound_to, g::condition_item,
     g::home, g::movej, g::movel, g::movec, g::imov, g::touch, g::getp, g::arc_on, g::arc_off,
-    g::block_decl, g::block_section, g::section_program, g::section_cell, g::block_cell, g::section_order, g::block_moves, g::description, g::source_data,
+    g::block_decl, g::block_section, g::section_program, g::section_cell, g::block_cell, g::section_order, g::block_moves, g::block_precedence, g::description, g::source_data,
     g::teach_item, g::do_item>;
 
 // The rules of the expression grammar's layers: a match of one of them that holds a single
@@ -612,6 +612,10 @@ class Converter {
     for (Node c : n.children()) {
       if (c.is_type<g::block_cell>()) {
         b.cells.push_back({name(c.children()[0]), fields(c.children()[1]), span(c)});
+        continue;
+      }
+      if (c.is_type<g::block_precedence>()) {
+        b.precedences.push_back({name(c.children()[0]), name(c.children()[1]), span(c)});
         continue;
       }
       if (c.is_type<g::block_moves>()) {

@@ -50,8 +50,9 @@ std::vector<std::string> candidate_systems(const ast::Block& block, const std::v
   return systems;
 }
 
-// The block's cells as the plan's: those its sections name, in the order first named; a section
-// naming none is a cell of its own, with no place.
+// The block's cells as the plan's: those its sections name, in the order first named, each
+// one's sections in the order the block's precedences ask; a section naming none is a cell of
+// its own, with no place.
 std::vector<plan::Cell> plan_cells(const ast::Block& block, const std::map<std::string, CellPlace>& places) {
   std::vector<plan::Cell> cells;
   std::map<std::string, size_t> index;
@@ -67,6 +68,8 @@ std::vector<plan::Cell> plan_cells(const ast::Block& block, const std::map<std::
     }
     cells[it->second].sections.push_back(static_cast<int>(i));
   }
+  // Each cell's sections in the order its precedences ask (checked before: no cycle).
+  for (plan::Cell& c : cells) c.sections = cell_order(block, c.sections).value_or(c.sections);
   return cells;
 }
 

@@ -33,6 +33,8 @@ fs::path small_block(const fs::path& dir, const std::set<std::string>& cells) {
     if ((std::regex_match(line, m, cell_line) || std::regex_match(line, m, section_line)) && !cells.count(m[1])) continue;
     manifest += line + "\n";
   }
+  // In every cell, its horizontal fillets before its combined sections (a precedence).
+  manifest.replace(manifest.find("  cell "), 0, "  weld horizontal_fillet before combined\n");
   std::ofstream(dir / "SMALL.weld") << manifest;
   return dir / "SMALL.weld";
 }
@@ -120,6 +122,27 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   EXPECT_NE(svg_one.find(fmt::format(">done {}:{:02}</text>", finish_min / 60, finish_min % 60)), std::string::npos);
   EXPECT_TRUE(svg_one.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
   EXPECT_TRUE(svg_one.ends_with("</svg>\n"));
+
+  // Each cell's sections in the plan's order keep the precedence.
+  std::map<std::string, std::string> type_of;
+  {
+    std::istringstream text(testing_files::read(manifest));
+    for (std::string line; std::getline(text, line);) {
+      std::smatch m;
+      if (std::regex_search(line, m, std::regex(R"(section (\w+) : (\w+))"))) type_of[m[1]] = m[2];
+    }
+  }
+  int combined_seen = 0;
+  for (const Json& robot : report["robots"]) {
+    for (const Json& cell : robot["cells"]) {
+      bool combined = false;
+      for (const Json& s : cell["sections"]) {
+        if (type_of.at(s) == "combined") combined = true, ++combined_seen;
+        if (type_of.at(s) == "horizontal_fillet") EXPECT_FALSE(combined) << cell.dump() << ": a horizontal fillet after a combined one";
+      }
+    }
+  }
+  EXPECT_EQ(combined_seen, 3);
 
   // The manifest as it was, but for each section's robot and its place in that robot's order.
   EXPECT_EQ(without_robots(planned_one), without_robots(testing_files::read(manifest)));

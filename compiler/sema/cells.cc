@@ -1,5 +1,6 @@
 #include "compiler/sema/cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -75,6 +76,107 @@ CartMoves block_moves(Diagnostics& diags, const ast::Block& block) {
     *into = *v;
   }
   return moves;
+}
+
+namespace {
+
+// Whether precedence name `name` names section `s`: its id, or its type.
+bool names(const ast::Name& name, const ast::BlockSection& s) { return s.id.text == name.text || s.type.text == name.text; }
+
+std::string cell_key(const ast::BlockSection& s) { return s.cell ? "cell " + s.cell->text : "section " + s.id.text; }
+
+}  // namespace
+
+std::optional<std::vector<int>> cell_order(const ast::Block& block, const std::vector<int>& sections) {
+  // Kahn's, taking the first in manifest order of those whose predecessors are all placed.
+  const size_t n = sections.size();
+  std::vector<std::vector<bool>> before(n, std::vector<bool>(n, false));  // before[a][b]: a before b
+  for (const ast::Precedence& p : block.precedences) {
+    for (size_t a = 0; a < n; ++a) {
+      for (size_t b = 0; b < n; ++b) {
+        if (a != b && names(p.first, block.sections[sections[a]]) && names(p.then, block.sections[sections[b]])) before[a][b] = true;
+      }
+    }
+  }
+  std::vector<int> order;
+  std::vector<bool> placed(n, false);
+  while (order.size() < n) {
+    size_t next = n;
+    for (size_t b = 0; b < n && next == n; ++b) {
+      if (placed[b]) continue;
+      bool free = true;
+      for (size_t a = 0; a < n && free; ++a) free = placed[a] || !before[a][b];
+      if (free) next = b;
+    }
+    if (next == n) return std::nullopt;  // a cycle
+    placed[next] = true;
+    order.push_back(sections[next]);
+  }
+  return order;
+}
+
+void check_precedences(Diagnostics& diags, const ast::Block& block, const std::vector<std::string>& section_types) {
+  if (block.precedences.empty()) return;
+  std::set<std::string> types(section_types.begin(), section_types.end()), ids;
+  for (const ast::BlockSection& s : block.sections) ids.insert(s.id.text);
+  std::vector<std::string> known(types.begin(), types.end());
+  known.insert(known.end(), ids.begin(), ids.end());
+  bool named = true;
+  for (const ast::Precedence& p : block.precedences) {
+    for (const ast::Name* n : {&p.first, &p.then}) {
+      if (types.count(n->text) || ids.count(n->text)) continue;
+      Diagnostic& d = diags.error(DiagId::E0200, n->span, fmt::format("'{}' is no section type, nor a section of block '{}'", n->text, block.name.text));
+      if (auto near = closest(n->text, known)) d.help = fmt::format("did you mean '{}'?", *near);
+      named = false;
+    }
+    // Two sections by their ids: in one cell, where one robot welds them in turn.
+    if (ids.count(p.first.text) && ids.count(p.then.text)) {
+      const auto find = [&](const std::string& id) {
+        return &*std::find_if(block.sections.begin(), block.sections.end(), [&](const ast::BlockSection& s) { return s.id.text == id; });
+      };
+      const ast::BlockSection *a = find(p.first.text), *b = find(p.then.text);
+      if (cell_key(*a) != cell_key(*b)) {
+        Diagnostic& d = diags.error(DiagId::E0732, p.span,
+                                    fmt::format("sections '{}' and '{}' are not in one cell: weldc plans the order of a cell's "
+                                                "sections, not a wait between two robots",
+                                                a->id.text, b->id.text));
+        for (const ast::BlockSection* s : {a, b}) {
+          d.secondary.push_back({s->cell ? s->cell->span : s->id.span, s->cell ? fmt::format("'{}' is welded from here", s->id.text)
+                                                                               : fmt::format("'{}' names no cell", s->id.text)});
+        }
+        named = false;
+      }
+    }
+  }
+  if (!named) return;
+  std::map<std::string, std::vector<int>> cells;
+  for (size_t i = 0; i < block.sections.size(); ++i) cells[cell_key(block.sections[i])].push_back(static_cast<int>(i));
+  for (const auto& [key, sections] : cells) {
+    if (!cell_order(block, sections)) {
+      diags.error(DiagId::E0732, block.precedences.front().span,
+                  fmt::format("the precedences go round in a cycle in {}: no order of its sections keeps them all", key))
+          .help = "drop one of the precedences the cycle is made of";
+      continue;
+    }
+    // An order written (weldc plan -o) keeps every precedence between two sections of one robot.
+    for (const ast::Precedence& p : block.precedences) {
+      for (const int a : sections) {
+        for (const int b : sections) {
+          const ast::BlockSection &first = block.sections[a], &then = block.sections[b];
+          if (a == b || !names(p.first, first) || !names(p.then, then) || !first.order || !then.order ||
+              first.robot.text != then.robot.text || *first.order < *then.order) {
+            continue;
+          }
+          Diagnostic& d = diags.error(DiagId::E0732, then.order_span,
+                                      fmt::format("section '{}' is at place {} of the order of '{}' and '{}' at place {}, which "
+                                                  "'weld {} before {}' forbids",
+                                                  then.id.text, *then.order, then.robot.text, first.id.text, *first.order,
+                                                  p.first.text, p.then.text));
+          d.secondary.push_back({p.span, "the precedence"});
+        }
+      }
+    }
+  }
 }
 
 void check_orders(Diagnostics& diags, const ast::Block& block) {

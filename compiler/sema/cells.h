@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "compiler/front/ast.h"
 #include "compiler/front/diagnostics.h"
@@ -34,6 +35,16 @@ double cart_move_s(const CartMoves& moves, const std::optional<CellPoint>& from,
 // The block's `moves { setup = ..., speed = ... }`, each checked (a time and a speed, above 0;
 // nothing else), the defaults for what it does not say.
 CartMoves block_moves(Diagnostics& diags, const ast::Block& block);
+
+// The sections of one cell (indexes into block.sections, in manifest order) in the order the
+// block's `weld A before B` ask, the rest as the manifest has them; none where they ask for a
+// cycle.
+std::optional<std::vector<int>> cell_order(const ast::Block& block, const std::vector<int>& sections);
+
+// The block's precedences checked: each names one of `section_types` (those declared) or a
+// section's id (E0200), two sections named by id are in one cell, no cell's precedences go
+// round in a cycle, and each ordered robot's order keeps them (E0732).
+void check_precedences(Diagnostics& diags, const ast::Block& block, const std::vector<std::string>& section_types);
 
 // Each robot system's `order`s: its sections ordered all or none (E0401), each place 1 or more
 // (E0303) and given once (E0201).

@@ -108,6 +108,7 @@ void check_block(Workspace& ws, const ast::Block& b) {
   block_cells(diags, b);
   block_moves(diags, b);
   check_orders(diags, b);
+  check_precedences(diags, b, ws.section_names());
   std::map<std::string, const ast::Name*> ids;
   std::set<std::string> robots_checked;
   // Each section type's parameters, checked once for the block's sections of the type (what

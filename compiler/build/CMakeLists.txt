@@ -11,6 +11,7 @@ add_library(weldc_build
   folder_swap.cc
   names.cc
   plan.cc
+  plan_chart.cc
   readback.cc
   remember.cc
   resources.cc

@@ -11,6 +11,7 @@
 
 #include "compiler/front/json_text.h"
 #include "compiler/build/names.h"
+#include "compiler/build/plan_chart.h"
 #include "compiler/build/view.h"
 #include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
@@ -259,23 +260,71 @@ SectionOutput section_output(const job::Job& j, std::vector<std::pair<const Back
 }
 
 
-BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const NameLimits& limits) {
-  BlockFolder folder;
-  std::map<std::string, std::string>& files = folder.files;
-  std::vector<std::string> robot_order;
-  std::map<std::string, std::vector<const Work*>> by_robot;
+namespace {
+
+// The block's robot systems in the order the manifest first names them, and each one's jobs in
+// its planned order where the manifest gives one (its sections are ordered all or none: the
+// build checks it), else in manifest order.
+struct RobotJobs {
+  std::vector<std::string> robots;
+  std::map<std::string, std::vector<const Work*>> jobs;
+};
+RobotJobs jobs_by_robot(const std::vector<Work>& work) {
+  RobotJobs out;
   for (const Work& w : work) {
     const std::string& robot = w.section->robot.text;
-    if (!by_robot.count(robot)) robot_order.push_back(robot);
-    by_robot[robot].push_back(&w);
+    if (!out.jobs.count(robot)) out.robots.push_back(robot);
+    out.jobs[robot].push_back(&w);
   }
-  // A robot's jobs in its planned order, where the manifest gives one (its sections are ordered
-  // all or none: the build checks it).
-  for (auto& [robot, jobs] : by_robot) {
+  for (auto& [robot, jobs] : out.jobs) {
     if (std::all_of(jobs.begin(), jobs.end(), [](const Work* w) { return w->section->order.has_value(); })) {
       std::stable_sort(jobs.begin(), jobs.end(), [](const Work* a, const Work* b) { return *a->section->order < *b->section->order; });
     }
   }
+  return out;
+}
+
+// The plan of a block whose robots' jobs are ordered, as its chart draws it: each robot's
+// moves and jobs at their planned times, the cells by the robot that welds them. None for a
+// block with no order.
+std::optional<Chart> planned_chart(const ast::Block& block, const RobotJobs& robots) {
+  Chart chart;
+  chart.block = block.name.text;
+  std::map<std::string, int> row_of_cell;
+  for (const std::string& robot : robots.robots) {
+    const std::vector<const Work*>& jobs = robots.jobs.at(robot);
+    if (!jobs.front()->section->order) continue;
+    const Planned planned = planned_times(block, jobs);
+    ChartRow& row = chart.rows.emplace_back();
+    row.system = robot;
+    double clock = 0;
+    for (size_t n = 0; n < jobs.size(); ++n) {
+      const ast::BlockSection& s = *jobs[n]->section;
+      const auto [start, end] = planned.times[n];
+      if (start > clock) row.bars.push_back({clock, start, s.cell ? s.cell->text : s.id.text, ""});
+      row.bars.push_back({start, end, s.id.text, s.type.text});
+      clock = end;
+      if (s.cell) row_of_cell.emplace(s.cell->text, static_cast<int>(chart.rows.size()) - 1);
+    }
+    chart.finish_s = std::max(chart.finish_s, clock);
+  }
+  if (chart.rows.empty()) return std::nullopt;
+  Diagnostics ignored;  // the build has said what is wrong with the cells
+  for (const auto& [name, place] : block_cells(ignored, block)) {
+    const auto it = row_of_cell.find(name);
+    chart.cells.push_back({name, place.at, it == row_of_cell.end() ? -1 : it->second});
+  }
+  return chart;
+}
+
+}  // namespace
+
+BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const NameLimits& limits) {
+  BlockFolder folder;
+  std::map<std::string, std::string>& files = folder.files;
+  const RobotJobs robots = jobs_by_robot(work);
+  const std::vector<std::string>& robot_order = robots.robots;
+  const std::map<std::string, std::vector<const Work*>>& by_robot = robots.jobs;
   files["index.json"] = index_json(block, work, files);
   folder.own.push_back("index.json");
 
@@ -288,7 +337,7 @@ BlockFolder block_files(const ast::Block& block, std::vector<Work>& work, const 
   std::string longest_robot, planned_robot;
   std::set<std::string> folders;  // as a file system that tells names apart without case has them
   for (const std::string& robot : robot_order) {
-    const RobotSummary summary = robot_summary(robot, block, by_robot[robot]);
+    const RobotSummary summary = robot_summary(robot, block, by_robot.at(robot));
     if (file_stem(robot).size() <= limits.name && folders.insert(section_id_key(file_stem(robot))).second) {
       files[file_stem(robot) + "/summary.txt"] = summary.text;
       folder.own.push_back(file_stem(robot) + "/summary.txt");
@@ -333,7 +382,8 @@ std::string block_view(const ast::Block& block, const std::vector<Work>& work) {
       }
     }
   }
-  return view_page(block.name.text, sections);
+  const std::optional<Chart> chart = planned_chart(block, jobs_by_robot(work));
+  return view_page(block.name.text, sections, chart ? chart_svg(*chart) : "");
 }
 
 // weldc simulate's report of a block: per section, what its simulation found, or that it was

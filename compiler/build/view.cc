@@ -189,13 +189,14 @@ std::optional<std::string> read_whole(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::string view_page(const std::string& block, const std::vector<ViewSection>& sections) {
+std::string view_page(const std::string& block, const std::vector<ViewSection>& sections, const std::string& plan_svg) {
   Json robots = Json::object(), list = Json::array();
   for (const ViewSection& s : sections) {
     if (s.robot_system != nullptr && !robots.contains(s.robot)) robots[s.robot] = robot_json(*s.robot_system, s.meshes);
     list.push_back(section_json(s));
   }
-  const Json data{{"block", block}, {"robots", robots}, {"sections", list}};
+  Json data{{"block", block}, {"robots", robots}, {"sections", list}};
+  if (!plan_svg.empty()) data["plan_svg"] = plan_svg;
   std::string page = kViewPage;
   const std::string slot = "/*WELDC_DATA*/null";
   page.replace(page.find(slot), slot.size(), script_safe(data.dump()));

@@ -36,7 +36,9 @@ struct ViewSection {
 };
 
 // The page of block `block`, its data inlined.
-std::string view_page(const std::string& block, const std::vector<ViewSection>& sections);
+// `plan_svg`: the chart of the block's plan, where the manifest orders its robots' jobs (none:
+// the page has no plan tab).
+std::string view_page(const std::string& block, const std::vector<ViewSection>& sections, const std::string& plan_svg = "");
 
 // Writes `page` to DIR/<stem>.html, and three.js beside it, each file all at once.
 bool write_view(Disk& disk, const std::filesystem::path& dir, const std::string& stem, const std::string& page,

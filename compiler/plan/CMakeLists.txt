@@ -3,7 +3,7 @@
 # CBC (Debian's coinor-libcbc-dev) proves the lower bound.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
-add_library(weldc_plan bound.cc chart.cc feasibility.cc plan.cc schedule.cc)
+add_library(weldc_plan bound.cc feasibility.cc plan.cc schedule.cc)
 target_link_libraries(weldc_plan PUBLIC weldc_build PRIVATE PkgConfig::CBC nlohmann_json::nlohmann_json fmt::fmt)
 
 weldc_test(plan_test bound_test.cc schedule_test.cc plan_test.cc)

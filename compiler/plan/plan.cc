@@ -12,11 +12,11 @@
 #include "compiler/build/disk.h"
 #include "compiler/build/options.h"
 #include "compiler/build/plan.h"
+#include "compiler/build/plan_chart.h"
 #include "compiler/build/resources.h"
 #include "compiler/front/parallel.h"
 #include "compiler/front/workspace.h"
 #include "compiler/plan/bound.h"
-#include "compiler/plan/chart.h"
 #include "compiler/plan/feasibility.h"
 #include "compiler/sema/cells.h"
 #include "compiler/sema/check.h"
@@ -162,14 +162,14 @@ std::string planned_text(std::string_view text, const ast::Block& block, const s
 }
 
 // The plan as its chart draws it: each system's moves and sections in time, the cells by robot.
-plan::Chart chart_of(const ast::Block& block, const plan::Problem& problem, const plan::Plan& plan,
+Chart chart_of(const ast::Block& block, const plan::Problem& problem, const plan::Plan& plan,
                      const std::vector<std::vector<plan::Candidate>>& of) {
-  plan::Chart chart;
+  Chart chart;
   chart.block = block.name.text;
   chart.finish_s = plan.finish_s;
   std::vector<int> row_of_cell(problem.cells.size(), -1);
   for (size_t k = 0; k < plan.routes.size(); ++k) {
-    plan::ChartRow& row = chart.rows.emplace_back();
+    ChartRow& row = chart.rows.emplace_back();
     row.system = problem.systems[k];
     double clock = 0;
     for (size_t n = 0; n < plan.routes[k].cells.size(); ++n) {
@@ -337,7 +337,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   if (!options.output.empty()) {
     written.emplace_back(options.output, planned_text(ws.sources().file(block.name.span.file).text(), block, robot_of, order_of));
   }
-  if (!options.svg.empty()) written.emplace_back(options.svg, plan::chart_svg(chart_of(block, problem, best, of)));
+  if (!options.svg.empty()) written.emplace_back(options.svg, chart_svg(chart_of(block, problem, best, of)));
   for (const auto& [path, text] : written) {
     RealDisk disk;
     std::string error;

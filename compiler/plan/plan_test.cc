@@ -168,6 +168,7 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   }
   CompileOptions compile;
   compile.out_dir = (dir / "out").string();
+  compile.view_dir = (dir / "view").string();
   compile.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
   std::ostringstream out, err;
   EXPECT_EQ(run_compile({(dir / "PLANNED.weld").string()}, compile, out, err), 0) << err.str();
@@ -189,6 +190,15 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   const std::string robot_summary = testing_files::read(dir / "out/B21P" / first["system"].get<std::string>() / "summary.txt");
   const std::string first_section = first["cells"][0]["sections"][0];
   EXPECT_NE(robot_summary.find("   1  " + first_section + " "), std::string::npos) << robot_summary;
+  // Its page (--view) has the plan's tab: the chart, a bar a section at its planned time.
+  const std::string page = testing_files::read(dir / "view/B21P.html");
+  EXPECT_NE(page.find(R"("plan_svg":"\u003csvg xmlns=)"), std::string::npos);
+  const std::regex bar(R"(\\u003ctitle>S\w+ \(\w+\) \d+-\d+ s\\u003c/title>)");
+  EXPECT_EQ(std::distance(std::sregex_iterator(page.begin(), page.end(), bar), std::sregex_iterator()), 19);
+  EXPECT_NE(page.find(fmt::format("\\u003ctitle>{} ({}) {}-", first_section, type_of.at(first_section),
+                                  std::lround(first["cells"][0]["start_s"].get<double>()))),
+            std::string::npos)
+      << "the first section at the plan's start";
 }
 
 // A system that can weld none of the block: listed with each section's reason where another

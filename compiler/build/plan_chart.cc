@@ -1,4 +1,4 @@
-#include "compiler/plan/chart.h"
+#include "compiler/build/plan_chart.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace weldc::plan {
+namespace weldc {
 namespace {
 
 // Colours told apart at a glance (Okabe and Ito's, then a few more), one a section type, one a
@@ -144,4 +144,4 @@ std::string chart_svg(const Chart& chart) {
   return svg;
 }
 
-}  // namespace weldc::plan
+}  // namespace weldc

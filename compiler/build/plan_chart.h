@@ -9,7 +9,7 @@
 
 #include "compiler/sema/cells.h"
 
-namespace weldc::plan {
+namespace weldc {
 
 struct ChartBar {
   double start_s = 0, end_s = 0;
@@ -37,4 +37,4 @@ struct Chart {
 
 std::string chart_svg(const Chart& chart);
 
-}  // namespace weldc::plan
+}  // namespace weldc

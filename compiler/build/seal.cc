@@ -84,18 +84,18 @@ std::optional<Seal> Seal::of_key_file(const fs::path& path, std::string* error) 
   return seal;
 }
 
+std::optional<fs::path> user_cache_folder() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg == '/') return fs::path(xdg) / "weldc";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/') return fs::path(home) / ".cache" / "weldc";
+  return std::nullopt;
+}
+
 const std::optional<Seal>& Seal::mine() {
   static const std::optional<Seal> seal = []() -> std::optional<Seal> {
-    fs::path cache;
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg == '/') {
-      cache = xdg;
-    } else if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/') {
-      cache = fs::path(home) / ".cache";
-    } else {
-      return std::nullopt;
-    }
+    const std::optional<fs::path> cache = user_cache_folder();
+    if (!cache) return std::nullopt;
     std::string ignored;  // without a key nothing is reused: slower, never wrong
-    return of_key_file(cache / "weldc" / "key", &ignored);
+    return of_key_file(*cache / "key", &ignored);
   }();
   return seal;
 }

@@ -16,6 +16,10 @@
 
 namespace weldc {
 
+// weldc's folder in the user's cache: $XDG_CACHE_HOME/weldc, else ~/.cache/weldc (none
+// where neither is an absolute path). Its key, and what weldc plan remembers, are kept there.
+std::optional<std::filesystem::path> user_cache_folder();
+
 class Seal {
  public:
   // The user's key: $XDG_CACHE_HOME/weldc/key, else ~/.cache/weldc/key, made on first use (32

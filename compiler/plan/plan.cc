@@ -233,8 +233,9 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   const std::map<std::string, CellPlace> places = block_cells(diags, block);
 
   // 1. Which system can weld which section.
-  const std::vector<std::vector<plan::Candidate>> of =
-      plan::feasibility(resources, block, systems, threads_or_all(options.threads));
+  const plan::Feasibility feasible =
+      plan::feasibility(resources, ws, given, compile, block, systems, threads_or_all(options.threads));
+  const std::vector<std::vector<plan::Candidate>>& of = feasible.of;
 
   // 2. The problem: cells, each system's time on each.
   plan::Problem problem;
@@ -356,7 +357,8 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
               {"lower_bound_s", tenths(bound)},
               {"gap", std::round(gap * 10000) / 10000},
               {"bound_proven", proven.optimal},
-              {"longest_first_s", tenths(first.finish_s)}};
+              {"longest_first_s", tenths(first.finish_s)},
+              {"feasibility", {{"compiled", feasible.compiled}, {"remembered", feasible.remembered}}}};
   report["manifest"] = manifest.feasible ? Json{{"finish_s", tenths(manifest.finish_s)}}
                                          : Json{{"finish_s", nullptr}, {"cannot", manifest.why_not}};
   Json robots = Json::array();
@@ -391,8 +393,9 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   if (options.common.format == OutputFormat::kJson) {
     out << report.dump(2) << "\n";
   } else {
-    fmt::print(out, "block {}: {} sections in {} cells, on {}\n", block.name.text, block.sections.size(), problem.cells.size(),
-               fmt::join(systems, ", "));
+    fmt::print(out, "block {}: {} sections in {} cells, on {} ({} sections on systems compiled, {} as the last plan found them)\n",
+               block.name.text, block.sections.size(), problem.cells.size(), fmt::join(systems, ", "), feasible.compiled,
+               feasible.remembered);
     fmt::print(out, "finish {} ({:.0f} s); lower bound {:.0f} s, gap {:.1f} %\n", hours(best.finish_s), best.finish_s, bound,
                100 * gap);
     if (manifest.feasible) {

@@ -1,5 +1,6 @@
 #include "compiler/plan/plan.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -70,6 +71,7 @@ std::string without_robots(const std::string& text) {
 // same plan, byte for byte, on one thread and on two.
 TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   const fs::path dir = testing_files::scratch("weldc-plan");
+  setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);  // what plans remember: this test's own
   const fs::path manifest = small_block(dir, {"B45G", "B45L1", "B45L2", "B45C"});
   PlanOptions options;
   options.systems = {"cart01", "cart02", "cart03"};
@@ -81,13 +83,37 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   ASSERT_EQ(one.code, 0) << one.err;
   const std::string planned_one = testing_files::read(dir / "PLANNED.weld");
   const std::string svg_one = testing_files::read(dir / "plan.svg");
+  // Again, on two threads: the same plan, byte for byte, each section on each system as the
+  // last plan found it; then one section's value edited: its candidates compiled again.
   options.threads = 2;
   const Planned two = plan({manifest.string()}, options);
-  EXPECT_EQ(one.out, two.out);
+  Json first_report = Json::parse(one.out), second_report = Json::parse(two.out);
+  EXPECT_EQ(first_report["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0})"));
+  EXPECT_EQ(second_report["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57})"));
+  first_report.erase("feasibility");
+  second_report.erase("feasibility");
+  EXPECT_EQ(first_report, second_report);
   EXPECT_EQ(planned_one, testing_files::read(dir / "PLANNED.weld"));
   EXPECT_EQ(svg_one, testing_files::read(dir / "plan.svg"));
+  {
+    std::string text = testing_files::read(manifest);
+    const std::string value = "seam = 240 mm } robot cart01 cell B45G";
+    ASSERT_NE(text.find(value), std::string::npos);
+    text.replace(text.find(value), 13, "seam = 241 mm");
+    const fs::path edited = dir / "EDITED.weld";
+    std::ofstream(edited) << text;
+    PlanOptions again = options;
+    again.output.clear();
+    again.svg.clear();
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0})"))
+        << "another manifest file: nothing remembered of it";
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57})"));
+    text.replace(text.find("seam = 241 mm"), 13, "seam = 242 mm");
+    std::ofstream(edited) << text;
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 3, "remembered": 54})"));
+  }
 
-  const Json report = Json::parse(one.out);
+  const Json& report = first_report;
   EXPECT_EQ(report["sections"], 19);
   EXPECT_EQ(report["cells"], 4);
   std::map<std::string, std::string> robot_of;
@@ -206,6 +232,7 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
 // error: refused, nothing written.
 TEST(Plan, WhatCannotBePlannedIsSaid) {
   const fs::path dir = testing_files::scratch("weldc-plan-refused");
+  setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
   const fs::path manifest = small_block(dir, {"B45C"});
   short_arm(dir / "short01.weld");
   PlanOptions options;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
@@ -318,23 +320,41 @@ void BM_SimulateBlock(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// `weldc plan` of the block on its six systems, feasibility included (1 488 compiles, each
-// path simulated), as a planner runs it: the plan's finish time and its gap to the bound.
-void BM_ProductionPlanBlock(benchmark::State& state) {
+// `weldc plan` of the block on its six systems, as a planner runs it: the first time, with its
+// feasibility (1 488 compiles, each path simulated; each iteration's cache folder empty), and
+// again, with what the last plan found remembered. The plan's finish time and its gap to the
+// bound.
+void production_plan(benchmark::State& state, bool remembered) {
   weldc::PlanOptions options;
   options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
   options.common.format = weldc::OutputFormat::kJson;
-  options.threads = static_cast<int>(state.range(0));
+  options.threads = 2;
+  const std::filesystem::path cache = std::filesystem::temp_directory_path() / ("weldc-plan-bench-" + std::to_string(getpid()));
   nlohmann::json report;
-  for (auto _ : state) {
+  auto run = [&] {
     std::ostringstream out, err;
     if (weldc::run_plan({kManifest}, options, out, err) != 0) state.SkipWithError(err.str().c_str());
     report = nlohmann::json::parse(out.str());
+  };
+  setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+  if (remembered) run();
+  for (auto _ : state) {
+    if (!remembered) {
+      state.PauseTiming();
+      std::filesystem::remove_all(cache / "weldc" / "plan");
+      state.ResumeTiming();
+    }
+    run();
   }
+  std::filesystem::remove_all(cache);
   state.counters["finish_s"] = report.value("finish_s", 0.0);
   state.counters["gap_%"] = 100 * report.value("gap", 0.0);
+  state.counters["compiled"] = report["feasibility"].value("compiled", 0);
 }
-BENCHMARK(BM_ProductionPlanBlock)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_ProductionPlanBlock(benchmark::State& state) { production_plan(state, false); }
+BENCHMARK(BM_ProductionPlanBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_ProductionPlanBlockRemembered(benchmark::State& state) { production_plan(state, true); }
+BENCHMARK(BM_ProductionPlanBlockRemembered)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The plan's search alone (longest first, then the local search) on twenty random blocks of
 // 12 to 75 cells (50 to 300 sections) on 2 to 8 systems, some cells only some can weld.

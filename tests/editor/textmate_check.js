@@ -87,6 +87,8 @@ async function main() {
   const robot = 'stdlib/robots/cart01.weld';
   const model = 'stdlib/robots/mini6.weld';
   const block = 'examples/blocks/B21P.weld';
+  const orders = 'tests/cases/blocks/ok_orders.weld';
+  const precedence = 'tests/cases/blocks/fail_precedence_order.weld';
   const expected = [
     [program, '// The standard program', '// The standard program of the vertical fillet: proven on the standard member below, taught', 'comment.line.double-slash.weld'],
     [program, 'import rules', 'import', 'keyword.declaration.weld'],
@@ -130,6 +132,17 @@ async function main() {
     [model, 'volume link 1', 'from', 'variable.other.property.weld'],
     [model, 'volume link 1', 'to', 'variable.other.property.weld'],
     [robot, 'calibrated 2026-11-02', 'from', 'keyword.declaration.weld'],
+    // A block's layout: its cells, a section's cell and order, the moves, a precedence.
+    [block, 'cell B45G  {', 'cell', 'keyword.declaration.weld'],
+    [block, 'cell B45G  {', 'B45G', 'entity.name.variable.weld'],
+    [block, 'section S45FG :', 'cell', 'keyword.other.weld'],
+    [block, 'section S45FG :', 'B45G', 'variable.other.cell.weld'],
+    [orders, 'moves {', 'moves', 'keyword.other.weld'],
+    [orders, 'section S001', 'order', 'keyword.other.weld'],
+    [orders, 'section S001', '2', 'constant.numeric.weld'],
+    [precedence, 'weld S002 before S001', 'weld', 'keyword.other.weld'],
+    [precedence, 'weld S002 before S001', 'S002', 'variable.other.section.weld'],
+    [precedence, 'weld S002 before S001', 'before', 'keyword.other.weld'],
   ];
   for (const [file, context, text, scope] of expected) {
     const got = scopeOf(file, context, text);

@@ -750,7 +750,7 @@ TEST(Lsp, CompletionOffersWhatMayComeThere) {
 
 // Lint's rules are among the diagnostics (but for the range rules): a condition no arc uses.
 // Completion in the places a block and a program leave open: a section's values just after
-// `{`, its robot, its program, its type, the standard member's values, the robot a program is
+// `{`, its robot, its program, its cell, its type, the standard member's values, the robot a program is
 // taught on, a move's target, and units of the dimension the place wants.
 TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
   const std::string uri = "file://" WELDC_SOURCE_DIR "/stdlib/programs/lsp-demo.weld";
@@ -764,7 +764,8 @@ TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
       "  teach {\n"
       "    T01 at H1\n"
       "  }\n";
-  const std::string parsed = head + "  section S1 : vertical_fillet { depth = 330 mm } robot cart01\n" + program_head +
+  const std::string parsed = head + "  cell B45G { x = 425 mm, y = 450 mm }\n  cell B45L1 { x = 425 mm, y = 1350 mm }\n" +
+                             "  section S1 : vertical_fillet { depth = 330 mm } robot cart01\n" + program_head +
                              "  condition vup { speed = 12 cm/min }\n"
                              "  do {\n"
                              "    touch +y speed 10 mm/s within 100 mm -> P30\n"
@@ -776,17 +777,18 @@ TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
       "  section S3 : vertical_fillet { depth = 330 mm } robot cart01 program ",  // 5
       "  section S4 : ",                                                          // 6
       "  section S5 : vertical_fillet { depth = 330 ",                            // 7
+      "  section S6 : vertical_fillet { depth = 330 mm } robot cart01 cell ",     // 8
   };
   const std::vector<std::string> program_probes = {
-      "  proven on { depth = 330 mm, ",                // 13
-      "  taught on ",                                  // 14
-      "  condition vup { speed = 12 cm/min, current = 150 ",  // 15
-      "  do {",                                        // 16
-      "    touch +y speed 10 mm/s within 100 mm -> P30",  // 17
-      "    movel ",                                    // 18
-      "    movej T01 speed 20 ",                       // 19
-      "    touch +y speed 10 mm/s within 100 ",        // 20
-      "    imov (0, -10, 0) ",                         // 21
+      "  proven on { depth = 330 mm, ",                // 14
+      "  taught on ",                                  // 15
+      "  condition vup { speed = 12 cm/min, current = 150 ",  // 16
+      "  do {",                                        // 17
+      "    touch +y speed 10 mm/s within 100 mm -> P30",  // 18
+      "    movel ",                                    // 19
+      "    movej T01 speed 20 ",                       // 20
+      "    touch +y speed 10 mm/s within 100 ",        // 21
+      "    imov (0, -10, 0) ",                         // 22
   };
   std::string text = head;
   for (const std::string& p : probes) text += p + "\n";
@@ -800,7 +802,7 @@ TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
   for (size_t i = 0; i < probes.size(); ++i) requests += at(10 + static_cast<int>(i), 3 + static_cast<int>(i), probes[i]);
   for (size_t i = 0; i < program_probes.size(); ++i) {
     if (i == 3 || i == 4) continue;
-    requests += at(20 + static_cast<int>(i), 13 + static_cast<int>(i), program_probes[i]);
+    requests += at(20 + static_cast<int>(i), 14 + static_cast<int>(i), program_probes[i]);
   }
   const Session s = serve(framed(request(1, "initialize")) + opened(uri, parsed) + changed_to(uri, text, 2) + requests +
                           framed(notification("exit")));
@@ -811,6 +813,7 @@ TEST(Lsp, CompletionKnowsEveryPlaceOfABlockAndAProgram) {
   EXPECT_EQ(labels(12), (Labels{"demo_std", "vertical_fillet_std"}));
   EXPECT_EQ(labels(13), (Labels{"vertical_fillet"}));
   EXPECT_EQ(labels(14), (Labels{"mm", "cm", "m"}));
+  EXPECT_EQ(labels(15), (Labels{"B45G", "B45L1"}));
   EXPECT_EQ(labels(20), (Labels{"floor_t", "girder_t", "scallop", "seam"}));
   EXPECT_EQ(labels(21), (Labels{"mini6"}));
   EXPECT_EQ(labels(22), (Labels{"A"}));

@@ -374,7 +374,7 @@ std::vector<Completion> completions_at(const Workspace& ws, int source, std::str
   auto section_type = [&](const std::string& name) { return ws.section(name); };
   std::smatch m;
   static const std::regex in_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{([^}]*)$)");
-  static const std::regex after_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{[^}]*\}.*\b(robot|program)[ \t]+$)");
+  static const std::regex after_section_values(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*(\w+)[ \t]*\{[^}]*\}.*\b(robot|program|cell)[ \t]+$)");
   static const std::regex after_section_colon(R"(\bsection[ \t]+\w+[ \t]*:[ \t]*$)");
   static const std::regex in_proven_on(R"(\bproven[ \t]+on[ \t]*\{([^}]*)$)");
   static const std::regex after_taught_on(R"(\b(?:taught|teach)[ \t]+on[ \t]+$)");
@@ -394,6 +394,18 @@ std::vector<Completion> completions_at(const Workspace& ws, int source, std::str
       for (const std::string& name : ws.robot_names()) {
         const auto robot = ws.robot(name);
         if (robot.decl->system) out.push_back({name, kClassItem, line_of(ws, robot.decl->name.span)});
+      }
+    } else if (m[2] == "cell") {
+      // The cells of the block the cursor is in: the last to begin before it (the document as
+      // last parsed may end the block before the line being written).
+      if (file == nullptr) return out;
+      const ast::Block* block = nullptr;
+      for (const ast::Declaration& decl : file->declarations) {
+        const auto* b = std::get_if<ast::Block>(&decl);
+        if (b != nullptr && b->span.begin <= offset) block = b;
+      }
+      if (block != nullptr) {
+        for (const ast::Cell& c : block->cells) out.push_back({c.name.text, kVariableItem, line_of(ws, c.name.span)});
       }
     } else {
       for (const ast::Program* p : ws.programs_for(m[1].str())) out.push_back({p->name.text, kFunctionItem, line_of(ws, p->name.span)});

@@ -158,7 +158,7 @@ class Reader {
   // The columns that are not a section type's parameters.
   static bool is_fixed_column(const std::string& name) {
     return name == "section" || name == "type" || name == "robot" || name == "program" || name == "cell" || name == "cell_x" ||
-           name == "cell_y";
+           name == "cell_y" || name == "order";
   }
 
   // The section of `row`; its cell declared in `cells` the first time a row names it, with its
@@ -192,6 +192,20 @@ class Reader {
         if (auto n = word(cell, "cell")) s.cell = std::move(*n); else ok = false;
       } else if (column.name == "cell_x" || column.name == "cell_y") {
         continue;  // read with the cell, below
+      } else if (column.name == "order") {
+        // Its place in its robot's order (weldc plan writes it); the cell's place kept where it
+        // is empty, for the plan to write into.
+        s.order_span = span(cell.begin, cell.end);
+        if (cell.text.empty()) continue;
+        int place = 0;
+        const auto [end, ec] = std::from_chars(cell.text.data(), cell.text.data() + cell.text.size(), place);
+        if (ec != std::errc() || end != cell.text.data() + cell.text.size()) {
+          diags_.error(DiagId::E0602, span(cell.begin, cell.end),
+                       fmt::format("'{}' is not a place in an order: a whole number, 1 or more", cell.text));
+          ok = false;
+          continue;
+        }
+        s.order = place;
       } else if (!cell.text.empty()) {  // an empty cell: the parameter's default
         ast::ExprPtr value = number(cell, column.unit);
         if (!value) {

@@ -139,11 +139,19 @@ std::string planned_text(std::string_view text, const ast::Block& block, const s
     std::string text;
   };
   std::vector<Edit> edits;
+  // A table (a CSV manifest) has its order in a column: its cells written, or the column added
+  // at the end of the header and of each row.
+  const bool table = block.header.has_value();
+  const bool order_column = table && std::any_of(block.sections.begin(), block.sections.end(),
+                                                 [](const ast::BlockSection& s) { return s.order_span.valid(); });
+  if (table && !order_column) edits.push_back({block.header->end, block.header->end, ",order"});
   for (size_t i = 0; i < block.sections.size(); ++i) {
     const ast::BlockSection& s = block.sections[i];
     if (robot_of[i] != s.robot.text) edits.push_back({s.robot.span.begin, s.robot.span.end, robot_of[i]});
-    if (s.order) {
+    if (s.order_span.valid()) {
       edits.push_back({s.order_span.begin, s.order_span.end, std::to_string(order_of[i])});
+    } else if (table) {
+      edits.push_back({s.span.end, s.span.end, fmt::format(",{}", order_of[i])});
     } else {
       const uint32_t after = s.cell ? s.cell->span.end : s.program ? s.program->span.end : s.robot.span.end;
       edits.push_back({after, after, fmt::format(" order {}", order_of[i])});
@@ -207,6 +215,12 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
     if (source < 0 || std::find(given.begin(), given.end(), source) == given.end()) given.push_back(source);
   }
   if (std::find(given.begin(), given.end(), -1) != given.end()) return refuse();
+  // A candidate the files do not declare may be the standard library's (robots/NAME), as a
+  // table's robot systems are.
+  for (const std::string& name : options.systems) {
+    if (ws.robot(name)) continue;
+    if (const std::optional<std::filesystem::path> file = ws.find_in_stdlib("robots/" + name)) ws.load(*file);
+  }
   // Everything checked as weldc check checks it: a plan of a manifest with errors is no plan.
   for (int source = 0; source < ws.sources().size(); ++source) check_file(ws, source);
   CompileOptions compile;

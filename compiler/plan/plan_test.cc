@@ -227,6 +227,44 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
       << "the first section at the plan's start";
 }
 
+// A table (a CSV manifest) planned: its robot column set and an order column added, every
+// other byte as it was; planned again, the same table.
+TEST(Plan, ATableIsPlannedIntoItsColumns) {
+  const fs::path dir = testing_files::scratch("weldc-plan-table");
+  setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  fs::copy(kExamples / "systems", dir / "systems", fs::copy_options::recursive);
+  std::istringstream example(testing_files::read(kExamples / "B21P.csv"));
+  std::string table, line;
+  for (int n = 0; std::getline(example, line) && n < 6; ++n) table += line + "\n";
+  std::ofstream(dir / "B45.csv") << table;
+  std::vector<std::string> files{(dir / "B45.csv").string()};
+  for (const char* s : {"cart02", "cart03"}) files.push_back((dir / "systems" / (std::string(s) + ".weld")).string());
+  PlanOptions options;
+  options.systems = {"cart01", "cart02", "cart03"};
+  options.output = (dir / "PLANNED.csv").string();
+  const Planned first = plan(files, options);
+  ASSERT_EQ(first.code, 0) << first.err << first.out;
+  const std::string planned = testing_files::read(dir / "PLANNED.csv");
+  std::istringstream rows(planned), given(table);
+  std::string row, was;
+  std::getline(rows, row);
+  std::getline(given, was);
+  EXPECT_EQ(row, was + ",order");
+  std::map<std::string, std::set<int>> places;
+  while (std::getline(rows, row) && std::getline(given, was)) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(row, m, std::regex(R"(([^,]+),([^,]+),(cart0[123]),(.*),(\d+))"))) << row;
+    EXPECT_EQ(std::regex_replace(row, std::regex(R"(^([^,]+,[^,]+,)cart0\d(,.*),\d+$)"), "$1$2"),
+              std::regex_replace(was, std::regex(R"(^([^,]+,[^,]+,)cart0\d(,.*)$)"), "$1$2"));
+    EXPECT_TRUE(places[m[3]].insert(std::stoi(m[5])).second) << row;
+  }
+  files[0] = (dir / "PLANNED.csv").string();
+  options.output = (dir / "AGAIN.csv").string();
+  const Planned again = plan(files, options);
+  ASSERT_EQ(again.code, 0) << again.err << again.out;
+  EXPECT_EQ(testing_files::read(dir / "AGAIN.csv"), planned);
+}
+
 // A system that can weld none of the block: listed with each section's reason where another
 // can; refused where it is the only one. A system that does not exist, and a manifest with an
 // error: refused, nothing written.

@@ -384,7 +384,9 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
       const plan::Cell& cell = problem.cells[r.cells[n]];
       clock += plan::move_s(problem.moves, n == 0 ? nullptr : &problem.cells[r.cells[n - 1]], cell);
       Json sections = Json::array();
-      for (const int i : cell.sections) sections.push_back(block.sections[i].id.text);
+      for (const int i : cell.sections) {
+        if (planned[i]) sections.push_back(block.sections[i].id.text);
+      }
       const double weld = problem.weld_s[r.cells[n]][k];
       cells.push_back({{"cell", cell.name}, {"start_s", tenths(clock)}, {"end_s", tenths(clock + weld)}, {"sections", sections}});
       clock += weld;

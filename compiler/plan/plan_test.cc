@@ -265,6 +265,59 @@ TEST(Plan, ATableIsPlannedIntoItsColumns) {
   EXPECT_EQ(testing_files::read(dir / "AGAIN.csv"), planned);
 }
 
+// Sections no candidate can weld: listed with each system's reason, the rest planned, the
+// manifest written with every section (those keep their robot, after its planned ones); exit 1.
+TEST(Plan, SectionsNoSystemCanWeldAreListedAndKept) {
+  const fs::path dir = testing_files::scratch("weldc-plan-unweldable");
+  setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  const fs::path manifest = small_block(dir, {"B45G"});
+  // Joint 1 no further than 5 deg positive: the collar plates need more.
+  std::ofstream(dir / "lefty.weld") << "import robots/mini6\n\n"
+                                       "system lefty : mini6 calibrated 2026-12-24 from \"test: joint 1 to one side\" {\n"
+                                       "  joint 1 { range = -170 deg .. 5 deg }\n"
+                                       "  base = pose(428.174 mm, 814.422 mm, 343.116 mm, -90.369 deg, -1.256 deg, 0.279 deg)\n"
+                                       "  tool = pose(0.287 mm, 2.941 mm, 428.771 mm, 0 deg, -18 deg, 0 deg)\n}\n";
+  PlanOptions options;
+  options.systems = {"lefty"};
+  options.output = (dir / "PLANNED.weld").string();
+  options.common.format = OutputFormat::kJson;
+  const Planned run = plan({manifest.string(), (dir / "lefty.weld").string()}, options);
+  EXPECT_EQ(run.code, 1) << run.err;
+  const Json report = Json::parse(run.out);
+  const Json& cannot = report["cannot_be_welded"];
+  ASSERT_FALSE(cannot.empty());
+  std::set<std::string> unplanned;
+  for (const Json& c : cannot) {
+    unplanned.insert(c["section"].get<std::string>());
+    EXPECT_TRUE(c["reasons"]["lefty"].get<std::string>().starts_with("section '" + c["section"].get<std::string>() + "': "))
+        << c.dump();
+  }
+  size_t planned = 0;
+  for (const Json& cell : report["robots"][0]["cells"]) {
+    for (const Json& s : cell["sections"]) {
+      ++planned;
+      EXPECT_FALSE(unplanned.count(s)) << s;
+    }
+  }
+  EXPECT_EQ(planned + unplanned.size(), 9u);  // cell B45G
+  // Every section in the manifest written: the unplanned on their own robots, after the
+  // robots' planned sections.
+  const std::string text = testing_files::read(dir / "PLANNED.weld"), given = testing_files::read(manifest);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), std::count(given.begin(), given.end(), '\n'));
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, std::regex(R"(section (\w+) .* robot (\w+) cell \w+ order (\d+)$)"))) continue;
+    if (unplanned.count(m[1])) {
+      EXPECT_NE(m[2], "lefty") << line;
+      EXPECT_GT(std::stoi(m[3]), 0) << line;
+    } else {
+      EXPECT_EQ(m[2], "lefty") << line;
+      EXPECT_LE(std::stoi(m[3]), static_cast<int>(planned)) << line;
+    }
+  }
+}
+
 // A system that can weld none of the block: listed with each section's reason where another
 // can; refused where it is the only one. A system that does not exist, and a manifest with an
 // error: refused, nothing written.

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "compiler/front/xml_text.h"
+
 namespace weldc {
 namespace {
 
@@ -17,17 +19,6 @@ constexpr const char* kPalette[] = {"#e69f00", "#56b4e9", "#009e73", "#f0e442", 
                                     "#cc79a7", "#999933", "#882255", "#44aa99", "#aa4499", "#117733"};
 constexpr size_t kColours = sizeof kPalette / sizeof kPalette[0];
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string clock(double s) {
   const long minutes = std::lround(s / 60);
@@ -82,7 +73,7 @@ std::string chart_svg(const Chart& chart) {
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" font-family=\"sans-serif\" font-size=\"11\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{:.0f}\" y=\"20\" font-size=\"14\">block {}: the plan, {} robot systems, done at {} (h:min)</text>\n",
-      kLeft + kWidth + 20, height, kLeft, escaped(chart.block), chart.rows.size(), clock(chart.finish_s));
+      kLeft + kWidth + 20, height, kLeft, xml_escaped(chart.block), chart.rows.size(), clock(chart.finish_s));
   // The time axis.
   const double tick = tick_spacing(span);
   for (double t = 0; t <= span + 1e-9; t += tick) {
@@ -95,14 +86,14 @@ std::string chart_svg(const Chart& chart) {
     const ChartRow& row = chart.rows[r];
     const double y = kTop + kRow * static_cast<double>(r);
     svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", kLeft - 6, y + kRow / 2 + 4,
-                       escaped(row.system));
+                       xml_escaped(row.system));
     for (const ChartBar& b : row.bars) {
       const double x = kLeft + b.start_s * scale, w = std::max(0.5, (b.end_s - b.start_s) * scale);
       const bool move = b.type.empty();
       svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.1f}\" width=\"{:.2f}\" height=\"{:.1f}\" fill=\"{}\" stroke=\"white\" "
                          "stroke-width=\"0.5\"><title>{}{} {}-{} s</title></rect>\n",
                          x, y + (move ? kRow * 0.35 : 3), w, move ? kRow * 0.3 : kRow - 6, move ? "#bbbbbb" : colour_of_type.at(b.type),
-                         move ? "move to " : "", escaped(b.label) + (move ? "" : " (" + escaped(b.type) + ")"),
+                         move ? "move to " : "", xml_escaped(b.label) + (move ? "" : " (" + xml_escaped(b.type) + ")"),
                          std::lround(b.start_s), std::lround(b.end_s));
     }
   }
@@ -114,7 +105,7 @@ std::string chart_svg(const Chart& chart) {
   double lx = kLeft;
   for (const auto& [type, colour] : colour_of_type) {
     svg += fmt::format("<rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"12\" height=\"12\" fill=\"{}\"/><text x=\"{:.0f}\" y=\"{:.0f}\">{}</text>\n",
-                       lx, legend_top, colour, lx + 16, legend_top + 10, escaped(type));
+                       lx, legend_top, colour, lx + 16, legend_top + 10, xml_escaped(type));
     lx += 26 + 6.5 * static_cast<double>(type.size());
   }
   svg += fmt::format("<rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"12\" height=\"4\" fill=\"#bbbbbb\"/><text x=\"{:.0f}\" y=\"{:.0f}\">a move of the cart</text>\n",
@@ -128,15 +119,15 @@ std::string chart_svg(const Chart& chart) {
       const char* colour = c.row < 0 ? "#eeeeee" : kPalette[static_cast<size_t>(c.row) % kColours];
       svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" stroke=\"white\"><title>{}: {}</title></rect>"
                          "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"9\">{}</text>\n",
-                         x, y, side, side, colour, escaped(c.name), c.row < 0 ? "not planned" : escaped(chart.rows[c.row].system),
-                         x + side / 2, y + side / 2 + 3, escaped(c.name));
+                         x, y, side, side, colour, xml_escaped(c.name), c.row < 0 ? "not planned" : xml_escaped(chart.rows[c.row].system),
+                         x + side / 2, y + side / 2 + 3, xml_escaped(c.name));
     }
     // Which colour is which robot.
     double rx = kLeft;
     const double ry = map_top + (max_y - min_y + pitch) * map_scale + 14;
     for (size_t r = 0; r < chart.rows.size(); ++r) {
       svg += fmt::format("<rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"12\" height=\"12\" fill=\"{}\"/><text x=\"{:.0f}\" y=\"{:.0f}\">{}</text>\n",
-                         rx, ry, kPalette[r % kColours], rx + 16, ry + 10, escaped(chart.rows[r].system));
+                         rx, ry, kPalette[r % kColours], rx + 16, ry + 10, xml_escaped(chart.rows[r].system));
       rx += 30 + 6.5 * static_cast<double>(chart.rows[r].system.size());
     }
   }

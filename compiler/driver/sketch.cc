@@ -11,6 +11,7 @@
 #include "compiler/driver/commands.h"
 #include "compiler/build/disk.h"
 #include "compiler/front/workspace.h"
+#include "compiler/front/xml_text.h"
 #include "compiler/lower/lower.h"
 #include "compiler/lower/section_job.h"
 #include "compiler/sema/robots.h"
@@ -82,17 +83,6 @@ class Panel {
   double left_, top_, height_, scale_ = 1, width_ = 0;
 };
 
-// What may stand in an SVG's text.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 const char* colour_of(const job::Instruction& in) {
   if (std::holds_alternative<job::Touch>(in.op)) return "#2a2";
@@ -102,7 +92,7 @@ const char* colour_of(const job::Instruction& in) {
 std::string svg_of(const ast::Program& p, const std::vector<Obstacle>& plates, const Scope& hpoints,
                    const job::Program& program, const PathRecord& path) {
   const std::vector<PathSample>& trace = path.trace;
-  const std::string refusal = escaped(path.refusal);
+  const std::string refusal = xml_escaped(path.refusal);
   // The region of interest: the H-points and the path, with a margin.
   Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
   auto include = [&](const Vec3& q) {

@@ -8,6 +8,7 @@ add_library(weldc_front
   file_reader.cc
   format.cc
   json_text.cc
+  xml_text.cc
   numbers.cc
   parallel.cc
   parse.cc

@@ -115,6 +115,19 @@ int deploy(const Cell& c) {
   return std::system(fmt::format("{} deploy {} --netrc {} > /dev/null", WELDC_BINARY, c.block.string(), c.netrc.string()).c_str());
 }
 
+// Each iteration `send` to controllers emptied first; then every job checked there.
+template <typename Send>
+void sent_to_empty_controllers(benchmark::State& state, Cell& c, const char* who, Send send) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    c.clear();
+    state.ResumeTiming();
+    if (!send()) return state.SkipWithError(fmt::format("{} failed", who).c_str());
+  }
+  if (!c.holds_every_job()) state.SkipWithError(fmt::format("{} did not send every job", who).c_str());
+  c.count(state);
+}
+
 // The anchor: `curl -T "{a,b,...}" URL` a server (one connection for its files), all six at once.
 void BM_DeployAnchorCurlUpload(benchmark::State& state) {
   Cell& c = cell();
@@ -129,14 +142,7 @@ void BM_DeployAnchorCurlUpload(benchmark::State& state) {
     command += fmt::format("curl -sS --netrc-file {} -T '{{{}}}' {} > /dev/null & ", c.netrc.string(), list, c.urls.at(robot));
   }
   command += "wait";
-  for (auto _ : state) {
-    state.PauseTiming();
-    c.clear();
-    state.ResumeTiming();
-    if (std::system(command.c_str()) != 0) return state.SkipWithError("curl failed");
-  }
-  if (!c.holds_every_job()) state.SkipWithError("curl did not send every job");
-  c.count(state);
+  sent_to_empty_controllers(state, c, "curl", [&] { return std::system(command.c_str()) == 0; });
 }
 BENCHMARK(BM_DeployAnchorCurlUpload)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -144,14 +150,7 @@ BENCHMARK(BM_DeployAnchorCurlUpload)->Unit(benchmark::kMillisecond)->UseRealTime
 void BM_DeployExampleBlock(benchmark::State& state) {
   Cell& c = cell();
   if (!c.error.empty()) return state.SkipWithError(c.error.c_str());
-  for (auto _ : state) {
-    state.PauseTiming();
-    c.clear();
-    state.ResumeTiming();
-    if (deploy(c) != 0) return state.SkipWithError("weldc deploy failed");
-  }
-  if (!c.holds_every_job()) state.SkipWithError("weldc deploy did not send every job");
-  c.count(state);
+  sent_to_empty_controllers(state, c, "weldc deploy", [&] { return deploy(c) == 0; });
 }
 BENCHMARK(BM_DeployExampleBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -30,6 +30,20 @@ std::string text_at(const Workspace& ws, Span span) {
   return text.substr(span.begin, span.end - span.begin);
 }
 
+// What `s` on `system` is compiled from in this run, but for its id: sections with the same key
+// (the same type, values and program, on the same system) are compiled once.
+std::string twin_key(const Workspace& ws, const ast::Block& block, const ast::BlockSection& s, const std::string& system) {
+  return fmt::format("{}\n{}\n{}\n{}\n{}", block.header ? text_at(ws, *block.header) : "", s.type.text,
+                     text_at(ws, s.values.span), s.program ? s.program->text : "", system);
+}
+
+// A twin's reason as its own: the compile's messages start with the section they are about.
+std::string reason_of(const std::string& twin_reason, const std::string& twin, const std::string& id) {
+  const std::string twin_says = "section '" + twin + "'";
+  if (!twin_reason.starts_with(twin_says)) return twin_reason;
+  return "section '" + id + "'" + twin_reason.substr(twin_says.size());
+}
+
 // What the last plan of a block remembers: a candidate by the key of its section and system.
 class Remembered {
  public:
@@ -54,9 +68,7 @@ class Remembered {
   // The key of `s` on `system`: every input of its compile, none of what the plan sets (its
   // robot, cell, order).
   std::string key(const ast::BlockSection& s, const std::string& system) const {
-    return content_hash(fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}", keys_->run(), block_.header ? text_at(ws_, *block_.header) : "",
-                                    s.type.text, text_at(ws_, s.values.span), s.program ? s.program->text : "", system,
-                                    s.id.text));
+    return content_hash(keys_->run() + "\n" + twin_key(ws_, block_, s, system) + "\n" + s.id.text);
   }
   const Candidate* find(const std::string& key) const {
     const auto it = last_.find(key);
@@ -92,6 +104,8 @@ Feasibility feasibility(Resources& resources, const Workspace& ws, const std::ve
   out.of.assign(block.sections.size(), std::vector<Candidate>(systems.size()));
   std::vector<std::string> keys(block.sections.size() * systems.size());
   std::vector<size_t> to_compile;
+  std::map<std::string, size_t> compiled_twin;  // by twin key: the pair compiled for it
+  std::vector<std::pair<size_t, size_t>> twins;  // a pair, and the pair whose compile it takes
   for (size_t i = 0; i < block.sections.size(); ++i) {
     for (size_t k = 0; k < systems.size(); ++k) {
       const size_t n = i * systems.size() + k;
@@ -103,7 +117,9 @@ Feasibility feasibility(Resources& resources, const Workspace& ws, const std::ve
           continue;
         }
       }
-      to_compile.push_back(n);
+      const auto [twin, first] = compiled_twin.emplace(twin_key(ws, block, block.sections[i], systems[k]), n);
+      if (first) to_compile.push_back(n);
+      else twins.emplace_back(n, twin->second);
     }
   }
   std::vector<Work> work(to_compile.size());
@@ -132,7 +148,14 @@ Feasibility feasibility(Resources& resources, const Workspace& ws, const std::ve
     }
     if (c.reason.empty()) c.reason = "it cannot be compiled";
   });
+  for (const auto& [n, twin] : twins) {
+    const ast::BlockSection& s = block.sections[n / systems.size()];
+    const Candidate& c = out.of[twin / systems.size()][twin % systems.size()];
+    out.of[n / systems.size()][n % systems.size()] =
+        Candidate{c.weld_s, reason_of(c.reason, block.sections[twin / systems.size()].id.text, s.id.text)};
+  }
   out.compiled = to_compile.size();
+  out.twins = twins.size();
   if (remembered.usable()) {
     std::map<std::string, const Candidate*> now;
     for (size_t n = 0; n < keys.size(); ++n) now[keys[n]] = &out.of[n / systems.size()][n % systems.size()];

@@ -22,6 +22,7 @@ struct Candidate {
 struct Feasibility {
   std::vector<std::vector<Candidate>> of;  // of[i][k]: the block's section i on systems[k]
   size_t compiled = 0, remembered = 0;     // pairs compiled now, and taken from the last plan's
+  size_t twins = 0;  // pairs taken from an identical section's on the same system, compiled now
 };
 
 // Resolving is serial (it fills the shared caches, as the build's does), compiling on
@@ -29,7 +30,8 @@ struct Feasibility {
 // user's cache folder (weldc/plan/, sealed with their key, as the build's lists are): a pair
 // whose every input is as it was then (weldc, the options, every file but the manifest, the
 // section's type, values and program, the system) is not compiled again. Without a key, every
-// pair is compiled.
+// pair is compiled. Sections that differ only in their ids (the same type, values and program)
+// are compiled once a system, their twins given the same verdict.
 Feasibility feasibility(Resources& resources, const Workspace& ws, const std::vector<int>& manifests,
                         const CompileOptions& options, const ast::Block& block, const std::vector<std::string>& systems,
                         int threads);

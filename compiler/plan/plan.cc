@@ -372,7 +372,7 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
               {"gap", std::round(gap * 10000) / 10000},
               {"bound_proven", proven.optimal},
               {"longest_first_s", tenths(first.finish_s)},
-              {"feasibility", {{"compiled", feasible.compiled}, {"remembered", feasible.remembered}}}};
+              {"feasibility", {{"compiled", feasible.compiled}, {"remembered", feasible.remembered}, {"twins", feasible.twins}}}};
   report["manifest"] = manifest.feasible ? Json{{"finish_s", tenths(manifest.finish_s)}}
                                          : Json{{"finish_s", nullptr}, {"cannot", manifest.why_not}};
   Json robots = Json::array();
@@ -409,9 +409,10 @@ int run_plan(const std::vector<std::string>& files, const PlanOptions& options, 
   if (options.common.format == OutputFormat::kJson) {
     out << report.dump(2) << "\n";
   } else {
-    fmt::print(out, "block {}: {} sections in {} cells, on {} ({} sections on systems compiled, {} as the last plan found them)\n",
+    fmt::print(out, "block {}: {} sections in {} cells, on {} ({} sections on systems compiled, {} as the last plan found them{})\n",
                block.name.text, block.sections.size(), problem.cells.size(), fmt::join(systems, ", "), feasible.compiled,
-               feasible.remembered);
+               feasible.remembered,
+               feasible.twins ? fmt::format(", {} as an identical section's", feasible.twins) : std::string());
     fmt::print(out, "finish {} ({:.0f} s); lower bound {:.0f} s, gap {:.1f} %\n", hours(best.finish_s), best.finish_s, bound,
                100 * gap);
     if (manifest.feasible) {

@@ -88,8 +88,8 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   options.threads = 2;
   const Planned two = plan({manifest.string()}, options);
   Json first_report = Json::parse(one.out), second_report = Json::parse(two.out);
-  EXPECT_EQ(first_report["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0})"));
-  EXPECT_EQ(second_report["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57})"));
+  EXPECT_EQ(first_report["feasibility"], Json::parse(R"({"compiled": 54, "remembered": 0, "twins": 3})"));
+  EXPECT_EQ(second_report["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57, "twins": 0})"));
   first_report.erase("feasibility");
   second_report.erase("feasibility");
   EXPECT_EQ(first_report, second_report);
@@ -105,12 +105,12 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
     PlanOptions again = options;
     again.output.clear();
     again.svg.clear();
-    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0})"))
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 54, "remembered": 0, "twins": 3})"))
         << "another manifest file: nothing remembered of it";
-    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57})"));
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57, "twins": 0})"));
     text.replace(text.find("seam = 241 mm"), 13, "seam = 242 mm");
     std::ofstream(edited) << text;
-    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 3, "remembered": 54})"));
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 3, "remembered": 54, "twins": 0})"));
   }
 
   const Json& report = first_report;
@@ -164,7 +164,9 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
       bool combined = false;
       for (const Json& s : cell["sections"]) {
         if (type_of.at(s) == "combined") combined = true, ++combined_seen;
-        if (type_of.at(s) == "horizontal_fillet") EXPECT_FALSE(combined) << cell.dump() << ": a horizontal fillet after a combined one";
+        if (type_of.at(s) == "horizontal_fillet") {
+          EXPECT_FALSE(combined) << cell.dump() << ": a horizontal fillet after a combined one";
+        }
       }
     }
   }
@@ -271,6 +273,13 @@ TEST(Plan, SectionsNoSystemCanWeldAreListedAndKept) {
   const fs::path dir = testing_files::scratch("weldc-plan-unweldable");
   setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
   const fs::path manifest = small_block(dir, {"B45G"});
+  {
+    // A twin of its collar plate (the same but for its id): compiled once, said of each.
+    std::string text = testing_files::read(manifest);
+    const size_t at = text.find("  section S45FL1C : "), end = text.find('\n', at) + 1;
+    text.insert(end, "  section S45TWIN" + text.substr(at + 17, end - at - 17));
+    std::ofstream(manifest) << text;
+  }
   // Joint 1 no further than 5 deg positive: the collar plates need more.
   std::ofstream(dir / "lefty.weld") << "import robots/mini6\n\n"
                                        "system lefty : mini6 calibrated 2026-12-24 from \"test: joint 1 to one side\" {\n"
@@ -292,6 +301,8 @@ TEST(Plan, SectionsNoSystemCanWeldAreListedAndKept) {
     EXPECT_TRUE(c["reasons"]["lefty"].get<std::string>().starts_with("section '" + c["section"].get<std::string>() + "': "))
         << c.dump();
   }
+  EXPECT_TRUE(unplanned.count("S45FL1C") && unplanned.count("S45TWIN"));
+  EXPECT_EQ(report["feasibility"]["twins"], 1);
   size_t planned = 0;
   for (const Json& cell : report["robots"][0]["cells"]) {
     for (const Json& s : cell["sections"]) {
@@ -299,7 +310,7 @@ TEST(Plan, SectionsNoSystemCanWeldAreListedAndKept) {
       EXPECT_FALSE(unplanned.count(s)) << s;
     }
   }
-  EXPECT_EQ(planned + unplanned.size(), 9u);  // cell B45G
+  EXPECT_EQ(planned + unplanned.size(), 10u);  // cell B45G and the twin
   // Every section in the manifest written: the unplanned on their own robots, after the
   // robots' planned sections.
   const std::string text = testing_files::read(dir / "PLANNED.weld"), given = testing_files::read(manifest);

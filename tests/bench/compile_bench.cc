@@ -29,6 +29,7 @@
 #include "compiler/sema/robots.h"
 #include "compiler/lint/lint.h"
 #include "compiler/plan/plan.h"
+#include "compiler/plan/random_blocks.h"
 #include "compiler/plan/random_problems.h"
 
 namespace {
@@ -321,7 +322,7 @@ void BM_SimulateBlock(benchmark::State& state) {
 BENCHMARK(BM_SimulateBlock)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // `weldc plan` of the block on its six systems, as a planner runs it: the first time, with its
-// feasibility (1 488 compiles, each path simulated; each iteration's cache folder empty), and
+// feasibility (1 476 compiles, each path simulated, twins once; each iteration's cache folder empty), and
 // again, with what the last plan found remembered. The plan's finish time and its gap to the
 // bound.
 void production_plan(benchmark::State& state, bool remembered) {
@@ -375,6 +376,50 @@ void BM_ProductionPlanSearch(benchmark::State& state) {
   state.counters["mean_gap_%"] = 100 * above / 20;
 }
 BENCHMARK(BM_ProductionPlanSearch)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `weldc plan -j 2` of the planning test's twenty random blocks (50 to 300 sections, cells
+// copied from B21P's, on 2 to 8 of the example's systems), each with its feasibility (nothing
+// remembered; a section identical to another but for its id compiled once a system).
+void BM_ProductionPlanRandomBlocks(benchmark::State& state) {
+  const std::filesystem::path examples = WELDC_SOURCE_DIR "/examples/blocks";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("weldc-plan-random-bench-" + std::to_string(getpid()));
+  const std::vector<weldc::plan::ExampleCell> pool = weldc::plan::random_block_pool(examples);
+  std::vector<std::pair<weldc::plan::RandomBlock, std::string>> blocks;
+  for (int b = 0; b < 20; ++b) {
+    weldc::plan::RandomBlock block = weldc::plan::numbered_random_block(b, pool);
+    std::filesystem::create_directories(dir / block.name);
+    const std::string manifest = weldc::plan::write_random_block(dir / block.name, examples, block).string();
+    blocks.emplace_back(std::move(block), manifest);
+  }
+  setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  double sections = 0, compiled = 0, twins = 0, gap = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::filesystem::remove_all(dir / "cache");
+    state.ResumeTiming();
+    sections = compiled = twins = gap = 0;
+    for (const auto& [block, manifest] : blocks) {
+      weldc::PlanOptions options;
+      options.common.stdlib = {WELDC_SOURCE_DIR "/stdlib"};
+      options.common.format = weldc::OutputFormat::kJson;
+      options.systems = block.systems;
+      options.threads = 2;
+      std::ostringstream out, err;
+      if (weldc::run_plan({manifest}, options, out, err) != 0) state.SkipWithError(err.str().c_str());
+      const nlohmann::json report = nlohmann::json::parse(out.str());
+      sections += block.sections;
+      compiled += report["feasibility"].value("compiled", 0);
+      twins += report["feasibility"].value("twins", 0);
+      gap += report.value("gap", 0.0);
+    }
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["sections"] = sections;
+  state.counters["compiled"] = compiled;
+  state.counters["twins"] = twins;
+  state.counters["mean_gap_%"] = 100 * gap / 20;
+}
+BENCHMARK(BM_ProductionPlanRandomBlocks)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -7,6 +7,7 @@ add_library(weldc_driver
   compile.cc
   fmt.cc
   import.cc
+  import_ocx.cc
   kinematics.cc
   lint.cc
   options.cc
@@ -15,7 +16,7 @@ add_library(weldc_driver
   teach.cc
   urdf.cc
 )
-target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_deploy weldc_plan weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
+target_link_libraries(weldc_driver PUBLIC weldc_build weldc_calibrate weldc_deploy weldc_plan weldc_ocx weldc_lsp weldc_lower weldc_lint weldc_backends weldc_urdf
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(weldc_driver PRIVATE ${DTL_INCLUDE_DIR})
 # Where docs/ are published, if they are (SARIF's helpUri and informationUri): none by default.
@@ -34,6 +35,7 @@ weldc_test(driver_test
   calibrate_test.cc
   commands_test.cc
   import_test.cc
+  import_ocx_test.cc
   cli_test.cc
   fmt_test.cc
   table2_test.cc

@@ -13,6 +13,7 @@
 #include "compiler/driver/compile.h"
 #include "compiler/driver/fmt.h"
 #include "compiler/driver/import.h"
+#include "compiler/driver/import_ocx.h"
 #include "compiler/driver/urdf.h"
 #include "compiler/deploy/deploy.h"
 #include "compiler/plan/plan.h"
@@ -164,6 +165,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                       "write the system file even if the identification did not converge (marked as such)");
   add_common(calibrate, &format, &stdlib);
 
+  ImportOcxOptions ocx_options;
+  CLI::App* import_ocx = app.add_subcommand("import-ocx", "the weld seams of a ship's 3D model in OCX: fillets of parts' edges on faces, declared butt seams");
+  import_ocx->add_option("model", ocx_options.model, "the OCX file (.3docx)")->required();
+  import_ocx->add_option("--panel", ocx_options.panels, "only the parts of this panel (its name or id; repeatable)");
+  import_ocx->add_option("--region", ocx_options.region, "x0..x1,y0..y1,z0..z1: only the seams whose middle is in it (mm, the model's frame)");
+  import_ocx->add_option("--seams", ocx_options.seams, "write the seams to this CSV file");
+  import_ocx->add_option("--gravity", ocx_options.gravity, "X,Y,Z: down in the model's frame as the block is welded (default 0,0,-1)");
+  add_common(import_ocx, &format, &stdlib);
+
   ImportUrdfOptions urdf_options;
   CLI::App* import_urdf = app.add_subcommand("import-urdf", "a robot model from a URDF file: its chain of six revolute joints, exactly");
   import_urdf->add_option("urdf", urdf_options.urdf, "the .urdf file")->required();
@@ -257,6 +267,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (*calibrate) {
     calibrate_options.common = options;
     return run_calibrate(calibrate_options, out, err);
+  }
+  if (*import_ocx) {
+    ocx_options.common = options;
+    return run_import_ocx(ocx_options, out, err);
   }
   if (*import_urdf) {
     urdf_options.common = options;

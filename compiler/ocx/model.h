@@ -25,6 +25,7 @@ struct Piece {
 struct Contour {
   std::vector<Piece> pieces;  // end to end
   int line = 0;               // the contour's element in the file
+  double open_mm = 0;         // while read: the gap between its ends where no piece closes it
 };
 
 // A plate or a bracket: a planar face, bounded by its outer contour, with holes.

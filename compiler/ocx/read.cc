@@ -1,5 +1,6 @@
 #include "compiler/ocx/read.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -53,6 +54,15 @@ std::optional<std::string> attribute(const xmlNode* n, const char* name) {
   std::string text(reinterpret_cast<const char*>(value));
   xmlFree(value);
   return text;
+}
+
+// The area a closed contour encloses (by Newell's normal).
+double area_of(const Contour& c) {
+  Point normal = Point::Zero();
+  for (const Piece& piece : c.pieces) {
+    for (size_t i = 0; i + 1 < piece.points.size(); ++i) normal += piece.points[i].cross(piece.points[i + 1]);
+  }
+  return normal.norm() / 2;
 }
 
 std::vector<double> numbers_in(const xmlNode* at, const std::string& text, const char* what) {
@@ -158,7 +168,10 @@ class Reader {
   void index(const xmlNode* n) {
     for (const xmlNode* c = n->children; c != nullptr; c = c->next) {
       if (c->type != XML_ELEMENT_NODE) continue;
-      if (const std::optional<std::string> id = attribute(c, "id")) ids_.emplace(*id, c);
+      if (const std::optional<std::string> id = attribute(c, "id")) {
+        ids_.emplace(*id, c);
+        if (const std::optional<std::string> guid = attribute(c, "GUIDRef")) guids_.emplace(*guid, c);
+      }
       if (local_name(c) == "Unit") unit(c);
       index(c);
     }
@@ -236,14 +249,25 @@ class Reader {
     if (c == nullptr) throw Failure{DiagId::E0826, n, fmt::format("<{}> has no <{}>", local_name(n), name)};
     return c;
   }
+  // The element a reference names: by its localRef, else (as some exporters write them) by its
+  // GUIDRef alone.
   const xmlNode* referenced(const xmlNode* ref) const {
-    const std::optional<std::string> id = attribute(ref, "localRef");
-    if (!id) throw Failure{DiagId::E0822, ref, fmt::format("<{}> names no element (no localRef)", local_name(ref))};
-    const auto it = ids_.find(*id);
-    if (it == ids_.end()) throw Failure{DiagId::E0822, ref, fmt::format("<{}> names '{}', which no element of the file is", local_name(ref), *id)};
-    return it->second;
+    if (const std::optional<std::string> id = attribute(ref, "localRef")) {
+      const auto it = ids_.find(*id);
+      if (it == ids_.end()) throw Failure{DiagId::E0822, ref, fmt::format("<{}> names '{}', which no element of the file is", local_name(ref), *id)};
+      return it->second;
+    }
+    if (const std::optional<std::string> guid = attribute(ref, "GUIDRef")) {
+      const auto it = guids_.find(*guid);
+      if (it == guids_.end()) {
+        throw Failure{DiagId::E0822, ref, fmt::format("<{}> names GUID '{}', which no element of the file has", local_name(ref), *guid)};
+      }
+      return it->second;
+    }
+    throw Failure{DiagId::E0822, ref, fmt::format("<{}> names no element (no localRef, no GUIDRef)", local_name(ref))};
   }
 
+  // Every localRef names an element of the file (a GUIDRef alone may name one elsewhere).
   void check_references(const xmlNode* n) const {
     for (const xmlNode* c : elements(n)) {
       if (attribute(c, "localRef")) referenced(c);
@@ -321,35 +345,62 @@ class Reader {
     }
     return pieces;
   }
-  // The pieces of `container` end to end (a piece turned where it runs the other way), closed.
-  Contour closed(const xmlNode* container, std::vector<Piece> pieces, const std::string& whose) const {
-    Contour contour;
-    contour.line = static_cast<int>(xmlGetLineNo(container));
+  // The pieces of `container` as closed loops, each piece end to end with the next: some
+  // exporters write a contour's pieces in no order, some of them backwards, and some write a
+  // plate's holes into its outer contour. Each next piece is one that begins (or, turned, ends)
+  // where the last ended; a loop ends where it comes back to its start.
+  //
+  // A loop that cannot be closed is kept open (open_mm its gap): closed() refuses it where it
+  // bounds a plate, holes() closes it by a straight line and says so.
+  std::vector<Contour> loops(const xmlNode* container, std::vector<Piece> pieces, const std::string& whose) const {
     if (pieces.empty()) throw Failure{DiagId::E0823, container, fmt::format("the {} has no curve", whose)};
     const auto near = [&](const Point& a, const Point& b) { return (a - b).norm() <= tolerance_mm_; };
-    const auto reversed = [](Piece p) {
-      std::reverse(p.points.begin(), p.points.end());
-      return p;
+    const auto touches = [&](const Point& p) {
+      return std::any_of(pieces.begin(), pieces.end(), [&](const Piece& q) { return near(p, q.points.front()) || near(p, q.points.back()); });
     };
-    if (pieces.size() > 1 && !near(pieces[0].points.back(), pieces[1].points.front()) &&
-        !near(pieces[0].points.back(), pieces[1].points.back())) {
-      pieces[0] = reversed(pieces[0]);
-    }
-    for (size_t i = 1; i < pieces.size(); ++i) {
-      const Point& end = pieces[i - 1].points.back();
-      if (!near(end, pieces[i].points.front()) && near(end, pieces[i].points.back())) pieces[i] = reversed(pieces[i]);
-      if (!near(end, pieces[i].points.front())) {
-        throw Failure{DiagId::E0823, container,
-                      fmt::format("the {} is not closed: a piece ends {:.1f} mm from where the next begins", whose,
-                                  (end - pieces[i].points.front()).norm())};
+    std::vector<Contour> out;
+    while (!pieces.empty()) {
+      Contour loop;
+      loop.line = static_cast<int>(xmlGetLineNo(container));
+      loop.pieces.push_back(std::move(pieces.front()));
+      pieces.erase(pieces.begin());
+      // The first piece may be the one written backwards: turned if only its start goes on.
+      if (!touches(loop.pieces[0].points.back()) && touches(loop.pieces[0].points.front())) {
+        std::reverse(loop.pieces[0].points.begin(), loop.pieces[0].points.end());
       }
+      while (!near(loop.pieces.back().points.back(), loop.pieces.front().points.front())) {
+        const Point end = loop.pieces.back().points.back();
+        auto next = std::find_if(pieces.begin(), pieces.end(), [&](const Piece& p) { return near(end, p.points.front()); });
+        if (next == pieces.end()) {
+          next = std::find_if(pieces.begin(), pieces.end(), [&](const Piece& p) { return near(end, p.points.back()); });
+          if (next != pieces.end()) std::reverse(next->points.begin(), next->points.end());
+        }
+        if (next == pieces.end()) {
+          loop.open_mm = (end - loop.pieces.front().points.front()).norm();
+          break;
+        }
+        loop.pieces.push_back(std::move(*next));
+        pieces.erase(next);
+      }
+      out.push_back(std::move(loop));
     }
-    const double gap = (pieces.back().points.back() - pieces.front().points.front()).norm();
-    if (gap > tolerance_mm_) {
-      throw Failure{DiagId::E0823, container, fmt::format("the {} is not closed: its ends are {:.1f} mm apart", whose, gap)};
+    return out;
+  }
+
+  // A plate's boundary: closed, or refused.
+  void must_be_closed(const xmlNode* at, const Contour& c, const std::string& whose) const {
+    if (c.open_mm > 0) throw Failure{DiagId::E0823, at, fmt::format("the {} is not closed: its ends are {:.1f} mm apart", whose, c.open_mm)};
+  }
+  // Holes: one left open by its exporter (a slot's arcs missing) closed by a straight line.
+  std::vector<Contour> holes(const xmlNode* at, std::vector<Contour> loops, const std::string& whose) {
+    for (Contour& h : loops) {
+      if (h.open_mm == 0) continue;
+      diags_.warning(DiagId::W0821, span_of(at), fmt::format("a hole of {} is not closed: its ends are {:.1f} mm apart", whose, h.open_mm))
+          .notes.push_back("it is closed by a straight line between its ends: seams across the gap are interrupted as by such a hole");
+      h.pieces.push_back(Piece{{h.pieces.back().points.back(), h.pieces.front().points.front()}, true});
+      h.open_mm = 0;
     }
-    contour.pieces = std::move(pieces);
-    return contour;
+    return loops;
   }
 
   // ---- holes from the catalogue: a shape in the hole's plane, x along its primary axis.
@@ -410,12 +461,12 @@ class Reader {
     outline.points.push_back(outline.points.front());
     return {outline};
   }
-  Contour hole(const xmlNode* contour) const {
+  std::vector<Contour> hole(const xmlNode* contour) const {
     const xmlNode* hole2d = referenced(required(contour, "HoleRef"));
     const xmlNode* placed = required(contour, "Transformation");
     const Point origin = point_in(placed, "Origin"), x = direction_in(placed, "PrimaryAxis"), y = direction_in(placed, "SecondaryAxis");
-    return closed(contour, hole_shape(hole2d, origin, x, (y - y.dot(x) * x).normalized()),
-                  fmt::format("hole '{}'", attribute(contour, "name").value_or(attribute(contour, "id").value_or(""))));
+    return loops(contour, hole_shape(hole2d, origin, x, (y - y.dot(x) * x).normalized()),
+                 fmt::format("hole '{}'", attribute(contour, "name").value_or(attribute(contour, "id").value_or(""))));
   }
 
   // ---- parts
@@ -442,17 +493,26 @@ class Reader {
     const std::string whose = fmt::format("{} '{}'", p.bracket ? "bracket" : "plate", p.label());
     p.thickness_mm = length_in(required(n, "PlateMaterial"), "Thickness");
     const xmlNode* outer = required(n, "OuterContour");
-    p.outer = closed(outer, curves_in(outer), "outer contour of " + whose);
-    for (const xmlNode* inner : elements(n, "InnerContour")) p.holes.push_back(closed(inner, curves_in(inner), "inner contour of " + whose));
+    // Its outer contour the loop of the largest area (an exporter may write its holes there too).
+    std::vector<Contour> outline = loops(outer, curves_in(outer), "outer contour of " + whose);
+    const auto widest = std::max_element(outline.begin(), outline.end(), [](const Contour& a, const Contour& b) { return area_of(a) < area_of(b); });
+    must_be_closed(outer, *widest, "outer contour of " + whose);
+    p.outer = std::move(*widest);
+    outline.erase(widest);
+    const auto add_holes = [&](const xmlNode* at, std::vector<Contour> more) {
+      for (Contour& h : holes(at, std::move(more), whose)) p.holes.push_back(std::move(h));
+    };
+    add_holes(outer, std::move(outline));
+    for (const xmlNode* inner : elements(n, "InnerContour")) add_holes(inner, loops(inner, curves_in(inner), "inner contour of " + whose));
     for (const char* cuts : {"CutBy", "PlateCutBy"}) {
       for (const xmlNode* by : elements(n, cuts)) {
-        for (const xmlNode* h : elements(by, "Hole2DContour")) p.holes.push_back(hole(h));
+        for (const xmlNode* h : elements(by, "Hole2DContour")) add_holes(h, hole(h));
       }
     }
     // Holes the panel cuts: each in the plates whose face it lies on (seams.cc keeps those).
     if (const xmlNode* panel = ancestor(n, "Panel")) {
       for (const xmlNode* by : elements(panel, "CutBy")) {
-        for (const xmlNode* h : elements(by, "Hole2DContour")) p.holes.push_back(hole(h));
+        for (const xmlNode* h : elements(by, "Hole2DContour")) add_holes(h, hole(h));
       }
     }
     // Its plane: Newell's normal of the outer contour, through the contour's mean point.
@@ -513,7 +573,7 @@ class Reader {
   xmlDoc* doc_ = nullptr;
   Model model_;
   double tolerance_mm_ = 1.0;
-  std::unordered_map<std::string, const xmlNode*> ids_;
+  std::unordered_map<std::string, const xmlNode*> ids_, guids_;  // elements with an id, by it and by their GUID
   std::map<std::string, std::optional<double>> lengths_;  // unit id: mm per unit, none if not a length
 };
 

@@ -129,7 +129,9 @@ Point direction_of(const Piece& p) {
 }
 
 // Seam pieces one after another, each continued by the next segment where it goes on from its
-// end the same way (straight) or smoothly (curved).
+// end smoothly (turning by less than 5 deg): a straight piece while every segment is on its
+// line, a curved one from the first that is not (a curve exported as short lines or spans is
+// one seam, as the robot welds it).
 class Runs {
  public:
   explicit Runs(double tolerance) : tolerance_(tolerance) {}
@@ -139,9 +141,14 @@ class Runs {
       Piece& last = runs_.back();
       const Point end_direction = (last.points.back() - last.points[last.points.size() - 2]).normalized();
       const double turn = end_direction.dot((b - a).normalized());
-      if (last.straight == straight && (last.points.back() - a).norm() <= tolerance_ && turn >= (straight ? kStraightCos : kSmoothCos)) {
-        if (straight) last.points.back() = b;
-        else last.points.push_back(b);
+      if ((last.points.back() - a).norm() <= tolerance_ && turn >= kSmoothCos) {
+        const bool on_line = last.straight && straight && (b - last.points.front()).normalized().dot(direction_of(last)) >= kStraightCos;
+        if (on_line) {
+          last.points.back() = b;
+        } else {
+          last.straight = false;
+          last.points.push_back(b);
+        }
         return;
       }
     }
@@ -154,6 +161,12 @@ class Runs {
       const double turn = direction_of(last).dot(direction_of(first));
       if (first.straight && last.straight && (last.points.back() - first.points.front()).norm() <= tolerance_ && turn >= kStraightCos) {
         first.points.front() = last.points.front();
+        runs_.pop_back();
+      } else if ((last.points.back() - first.points.front()).norm() <= tolerance_ &&
+                 (last.points.back() - last.points[last.points.size() - 2]).normalized().dot((first.points[1] - first.points[0]).normalized()) >= kSmoothCos) {
+        last.points.insert(last.points.end(), std::next(first.points.begin()), first.points.end());
+        last.straight = false;
+        runs_.front() = std::move(last);
         runs_.pop_back();
       }
     }

@@ -1,5 +1,7 @@
 #include "compiler/ocx/seams.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "compiler/ocx/read.h"
@@ -7,6 +9,119 @@
 
 namespace weldc::ocx {
 namespace {
+
 using testing_ocx::OcxWriter;
+
+std::vector<Seam> seams_of(const OcxWriter& w, SeamSettings settings = {}) {
+  SourceManager sources;
+  const int source = sources.add("model.3docx", w.text());
+  Diagnostics diags;
+  const std::optional<Model> model = read_ocx(sources, source, diags);
+  EXPECT_TRUE(model) << render_text(diags, sources);
+  return model ? find_seams(*model, settings) : std::vector<Seam>{};
 }
+
+std::vector<Point> rectangle_xy(double x0, double y0, double x1, double y1, double z) {
+  return {Point(x0, y0, z), Point(x1, y0, z), Point(x1, y1, z), Point(x0, y1, z)};
+}
+std::vector<Point> rectangle_xz(double x0, double z0, double x1, double z1, double y) {
+  return {Point(x0, y, z0), Point(x1, y, z0), Point(x1, y, z1), Point(x0, y, z1)};
+}
+
+// A girder (a plate in y = 400) standing on a bottom plate (z = 0): one horizontal fillet along
+// its foot, clipped to the bottom plate, between the girder's edge and the bottom's face.
+TEST(Seams, APlatesEdgeOnAnothersFaceIsATJointClippedToBoth) {
+  OcxWriter w;
+  w.plate("BOT", "bottom", 20, rectangle_xy(0, 0, 3000, 800, 0));
+  w.plate("GIR", "girder", 16, rectangle_xz(-500, 0, 2500, 1500, 400));
+  const std::vector<Seam> seams = seams_of(w);
+  ASSERT_EQ(seams.size(), 1u);
+  const Seam& s = seams[0];
+  EXPECT_EQ(s.id, "F0001");
+  EXPECT_EQ(s.part_a, "GIR");
+  EXPECT_EQ(s.part_b, "BOT");
+  EXPECT_EQ(s.name_a, "girder");
+  EXPECT_DOUBLE_EQ(s.thickness_a_mm, 16);
+  EXPECT_DOUBLE_EQ(s.thickness_b_mm, 20);
+  EXPECT_EQ(s.kind, "horizontal");
+  EXPECT_NEAR(s.length_mm, 2500, 1e-6) << "from x = 0 (the bottom's end) to 2 500 (the girder's)";
+  EXPECT_TRUE(s.path.straight);
+  EXPECT_FALSE(s.butt);
+}
+
+// A hole in the face across the seam's line interrupts it; a scallop in the edge (a notch in
+// the edge plate's contour) too.
+TEST(Seams, HolesAndScallopsInterruptASeam) {
+  OcxWriter w;
+  w.plate("BOT", "bottom", 20, rectangle_xy(0, 0, 3000, 800, 0), {rectangle_xy(1000, 300, 1200, 500, 0)});
+  // The girder's foot with a scallop 35 mm high, 70 wide at x = 2000.
+  w.plate("GIR", "girder", 16,
+          {Point(0, 400, 0), Point(1965, 400, 0), Point(1965, 400, 35), Point(2035, 400, 35), Point(2035, 400, 0), Point(3000, 400, 0),
+           Point(3000, 400, 1500), Point(0, 400, 1500)});
+  std::vector<Seam> seams = seams_of(w);
+  ASSERT_EQ(seams.size(), 3u);
+  std::vector<double> lengths;
+  for (const Seam& s : seams) lengths.push_back(s.length_mm);
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_NEAR(lengths[0], 765, 1e-6);   // 1 200 to 1 965
+  EXPECT_NEAR(lengths[1], 965, 1e-6);   // 2 035 to 3 000
+  EXPECT_NEAR(lengths[2], 1000, 1e-6);  // 0 to the hole
+}
+
+// A box's corner where each plate's edge meets the other: one seam, not two; vertical.
+TEST(Seams, ACornerJointIsFoundOnce) {
+  OcxWriter w;
+  w.plate("LP", "longitudinal bulkhead", 12, rectangle_xz(0, 0, 2000, 1000, 1000));
+  w.plate("FR", "floor", 12, {Point(0, -1000, 0), Point(0, 1000, 0), Point(0, 1000, 1000), Point(0, -1000, 1000)});
+  const std::vector<Seam> seams = seams_of(w);
+  ASSERT_EQ(seams.size(), 1u);
+  EXPECT_EQ(seams[0].kind, "vertical");
+  EXPECT_NEAR(seams[0].length_mm, 1000, 1e-6);
+}
+
+TEST(Seams, AStiffenersWebOnItsPlate) {
+  OcxWriter w;
+  w.stiffener("L1", Point(0, 300, 0), Point(3000, 300, 0), Point(0, 0, 1), 11, 250);
+  w.plate("BOT", "bottom", 20, rectangle_xy(0, 0, 2000, 800, 0));
+  const std::vector<Seam> seams = seams_of(w);
+  ASSERT_EQ(seams.size(), 1u);
+  EXPECT_EQ(seams[0].part_a, "L1");
+  EXPECT_DOUBLE_EQ(seams[0].thickness_a_mm, 11);
+  EXPECT_NEAR(seams[0].length_mm, 2000, 1e-6) << "clipped to the plate";
+  EXPECT_EQ(seams[0].kind, "horizontal");
+}
+
+// The same joint by the gravity of the welding position: a longitudinal on the bottom welded
+// upright is horizontal; the block turned over (gravity +z), overhead.
+TEST(Seams, KindsByGravity) {
+  const Piece along_x{{Point(0, 0, 0), Point(1000, 0, 0)}, true};
+  const Point up = Point::UnitZ(), down = -Point::UnitZ();
+  EXPECT_EQ(kind_of(along_x, up, up, down), "horizontal");
+  EXPECT_EQ(kind_of(along_x, up, up, up), "overhead");
+  EXPECT_EQ(kind_of(Piece{{Point(0, 0, 0), Point(0, 0, 1000)}, true}, Point::UnitX(), Point::UnitY(), down), "vertical");
+  EXPECT_EQ(kind_of(Piece{{Point(0, 0, 0), Point(1000, 0, 1000)}, true}, Point::UnitY(), Point::UnitZ(), down), "inclined");
+  OcxWriter w;
+  w.stiffener("L1", Point(0, 300, 0), Point(2000, 300, 0), Point(0, 0, 1), 11, 250);
+  w.plate("BOT", "bottom", 20, rectangle_xy(0, 0, 2000, 800, 0));
+  SeamSettings turned;
+  turned.gravity = Point::UnitZ();
+  EXPECT_EQ(seams_of(w, turned)[0].kind, "overhead");
+}
+
+TEST(Seams, ADeclaredButtSeamIsBetweenThePlatesItSplits) {
+  OcxWriter w;
+  w.plate("A", "bottom fore", 20, rectangle_xy(0, 0, 1000, 800, 0));
+  w.plate("B", "bottom aft", 18, rectangle_xy(1000, 0, 2000, 800, 0));
+  w.seam("BS1", Point(1000, 0, 0), Point(1000, 800, 0));
+  const std::vector<Seam> seams = seams_of(w);
+  ASSERT_EQ(seams.size(), 1u) << "parallel plates make no fillet";
+  EXPECT_TRUE(seams[0].butt);
+  EXPECT_EQ(seams[0].id, "B0001");
+  EXPECT_EQ(seams[0].part_a, "A");
+  EXPECT_EQ(seams[0].part_b, "B");
+  EXPECT_NEAR(seams[0].length_mm, 800, 1e-9);
+  EXPECT_EQ(seams[0].kind, "horizontal");
+}
+
+}  // namespace
 }  // namespace weldc::ocx

@@ -157,6 +157,15 @@ TEST(Golden, EveryDiagnosticHasACase) {
       {"E0813", "compiler/urdf/urdf_test.cc"},
       {"E0814", "compiler/urdf/urdf_test.cc"},
       {"W0810", "compiler/urdf/urdf_test.cc"},
+      {"E0820", "compiler/ocx/read_test.cc"},  // OCX files, read by weldc import-ocx
+      {"E0821", "compiler/ocx/read_test.cc"},
+      {"E0822", "compiler/ocx/read_test.cc"},
+      {"E0823", "compiler/ocx/read_test.cc"},
+      {"E0824", "compiler/ocx/read_test.cc"},
+      {"E0825", "compiler/ocx/read_test.cc"},
+      {"E0826", "compiler/ocx/read_test.cc"},
+      {"W0820", "compiler/ocx/read_test.cc"},
+      {"W0821", "compiler/ocx/read_test.cc"},
   };
   std::string shown;
   for (const char* folder : {"tests/cases", "tests/golden"}) {

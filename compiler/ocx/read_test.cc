@@ -90,6 +90,25 @@ TEST(ReadOcx, BadFilesAreRefusedWhereTheyAreWrong) {
             "model.3docx:16:18: error: its coordinates holds a number that is not finite: '2000 NaN 0' [E0824]");
   EXPECT_EQ(refused(replaced("<ocx:Thickness numericvalue=\"12\" unit=\"mm1\"", "<ocx:Thickness numericvalue=\"12\" unit=\"kg1\"")),
             "model.3docx:10:14: error: unit 'kg1' of <Thickness> is not a length [E0825]");
+  std::string no_material = good;
+  no_material.erase(no_material.find("          <ocx:PlateMaterial"), no_material.find("</ocx:PlateMaterial>\n") + 21 - no_material.find("          <ocx:PlateMaterial"));
+  EXPECT_EQ(refused(no_material), "model.3docx:8:10: error: <Plate> has no <PlateMaterial> [E0826]");
+}
+
+// A hole its exporter left open (3DEXPERIENCE drops a slot's arcs): closed by a straight line,
+// said, and the plate read.
+TEST(ReadOcx, AnOpenHoleIsClosedAndSaid) {
+  std::string text = one_plate(false);
+  const size_t inner = text.find("<ocx:InnerContour>");
+  const size_t last = text.rfind("<ocx:Line3D", text.find("</ocx:InnerContour>"));
+  ASSERT_GT(last, inner);
+  const size_t line_start = text.rfind('\n', last) + 1;
+  text.erase(line_start, text.find("</ocx:Line3D>", last) + 14 - line_start);
+  const Read r = read(text);
+  ASSERT_TRUE(r.model) << r.diagnostics;
+  EXPECT_EQ(first_line(r.diagnostics), "model.3docx:32:12: warning: a hole of plate 'floor' is not closed: its ends are 200.0 mm apart [W0821]");
+  ASSERT_EQ(r.model->plates[0].holes.size(), 1u);
+  EXPECT_EQ(r.model->plates[0].holes[0].pieces.size(), 4u) << "three pieces and the line that closes it";
 }
 
 TEST(ReadOcx, APlateThatIsNotFlatIsReportedNotRead) {

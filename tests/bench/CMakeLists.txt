@@ -31,3 +31,9 @@ if(orocos_kdl_FOUND AND WELDC_KDL_PARSER AND WELDC_KDL_PARSER_INCLUDE)
   target_include_directories(urdf_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(urdf_bench PRIVATE weldc_urdf benchmark::benchmark ${WELDC_KDL_PARSER} ${orocos_kdl_LIBRARIES})
 endif()
+
+# libxml2 parsing the same file is the OCX import's anchor.
+add_executable(ocx_bench ocx_bench.cc)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BENCH_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+target_link_libraries(ocx_bench PRIVATE weldc_ocx benchmark::benchmark PkgConfig::BENCH_LIBXML2)

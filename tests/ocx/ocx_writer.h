@@ -100,4 +100,35 @@ class OcxWriter {
   std::string panels_, seams_, sections_, stiffeners_of_next_panel_;
 };
 
+// A double bottom of `bays` bays along x (floors 850 mm apart, 1 500 mm deep), 5 400 mm wide:
+// a bottom plate a bay with five longitudinals on it; a floor a bay, slotted for the
+// longitudinals and scalloped at the girder; a girder a bay along y = 2 700.
+inline std::string double_bottom(int bays) {
+  OcxWriter w;
+  const double spacing = 850, width = 5400, depth = 1500, girder = 2700;
+  for (int b = 0; b < bays; ++b) {
+    const double x0 = b * spacing, x1 = x0 + spacing;
+    const std::string n = std::to_string(b);
+    for (int l = 0; l < 5; ++l) {
+      const double y = 600 + l * 900 + (l >= 2 ? 450 : 0);
+      w.stiffener("L" + n + "_" + std::to_string(l), Point(x0, y, 0), Point(x1, y, 0), Point(0, 0, 1), 11, 250);
+    }
+    w.plate("BOT" + n, "bottom " + n, 20, {Point(x0, 0, 0), Point(x1, 0, 0), Point(x1, width, 0), Point(x0, width, 0)});
+    std::vector<Point> floor{Point(x1, 0, 0)};
+    for (int l = 0; l < 5; ++l) {
+      const double y = 600 + l * 900 + (l >= 2 ? 450 : 0);
+      for (const Point& p : {Point(x1, y - 20, 0), Point(x1, y - 20, 260), Point(x1, y + 20, 260), Point(x1, y + 20, 0)}) floor.push_back(p);
+      if (l == 1) {
+        for (const Point& p : {Point(x1, girder - 35, 0), Point(x1, girder - 35, 35), Point(x1, girder + 35, 35), Point(x1, girder + 35, 0)}) {
+          floor.push_back(p);
+        }
+      }
+    }
+    for (const Point& p : {Point(x1, width, 0), Point(x1, width, depth), Point(x1, 0, depth)}) floor.push_back(p);
+    w.plate("FL" + n, "floor " + n, 13, floor);
+    w.plate("GIR" + n, "girder " + n, 16, {Point(x0, girder, 0), Point(x1, girder, 0), Point(x1, girder, depth), Point(x0, girder, depth)});
+  }
+  return w.text();
+}
+
 }  // namespace weldc::testing_ocx

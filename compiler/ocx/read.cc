@@ -483,13 +483,18 @@ class Reader {
     const xmlNode* panel = ancestor(n, "Panel");
     return panel ? attribute(panel, "name").value_or(attribute(panel, "id").value_or("")) : "";
   }
+  // What every part says of itself: its id, name, panel and line.
+  template <class Part>
+  void identify(Part& part, const xmlNode* n) const {
+    part.id = *attribute(n, "id");
+    part.name = attribute(n, "name").value_or("");
+    part.panel = panel_of(n);
+    part.line = static_cast<int>(xmlGetLineNo(n));
+  }
   void plate(const xmlNode* n) {
     Plate p;
-    p.id = *attribute(n, "id");
-    p.name = attribute(n, "name").value_or("");
-    p.panel = panel_of(n);
+    identify(p, n);
     p.bracket = local_name(n) == "Bracket";
-    p.line = static_cast<int>(xmlGetLineNo(n));
     const std::string whose = fmt::format("{} '{}'", p.bracket ? "bracket" : "plate", p.label());
     p.thickness_mm = length_in(required(n, "PlateMaterial"), "Thickness");
     const xmlNode* outer = required(n, "OuterContour");
@@ -539,10 +544,7 @@ class Reader {
   }
   void stiffener(const xmlNode* n) {
     Stiffener s;
-    s.id = *attribute(n, "id");
-    s.name = attribute(n, "name").value_or("");
-    s.panel = panel_of(n);
-    s.line = static_cast<int>(xmlGetLineNo(n));
+    identify(s, n);
     s.trace = curves_in(required(n, "TraceLine"));
     if (s.trace.empty()) throw Failure{DiagId::E0826, n, fmt::format("stiffener '{}' has no trace line", s.label())};
     if (const xmlNode* inclination = element(n, "Inclination")) s.web_direction = direction_in(inclination, "WebDirection");
@@ -559,10 +561,7 @@ class Reader {
   }
   void seam(const xmlNode* n) {
     DeclaredSeam s;
-    s.id = *attribute(n, "id");
-    s.name = attribute(n, "name").value_or("");
-    s.panel = panel_of(n);
-    s.line = static_cast<int>(xmlGetLineNo(n));
+    identify(s, n);
     s.trace = curves_in(required(n, "TraceLine"));
     model_.seams.push_back(std::move(s));
   }

@@ -185,7 +185,7 @@ std::vector<Piece> nurbs_pieces(const Nurbs& n) {
     bool straight = (pe - pa).norm() > 1e-9;
     for (int i = std::max(first, 0); straight && i <= std::min(last, count - 1); ++i) {
       const Point d = pe - pa;
-      straight = d.cross(n.points[i] - pa).norm() / d.norm() <= 0.01;
+      straight = d.cross(n.points[i] - pa).norm() / d.norm() <= 0.05;
     }
     Piece piece;
     piece.points.push_back(pa);

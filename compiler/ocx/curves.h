@@ -26,7 +26,8 @@ struct Nurbs {
 // Why `n` is not a curve (the knots too few, not ascending, a weight not positive), or empty.
 std::string nurbs_problem(const Nurbs& n);
 // The curve as pieces, split where it is only C0 (a knot repeated `degree` times): a span whose
-// control points lie on a line within 0.01 mm is a straight piece, any other a polyline.
+// control points lie on a line within 0.05 mm (exporters round to 0.01 mm) is a straight
+// piece, any other a polyline.
 std::vector<Piece> nurbs_pieces(const Nurbs& n);
 
 // The length of a piece.

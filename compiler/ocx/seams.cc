@@ -18,7 +18,7 @@ using Ring = std::vector<Point2>;
 const double kParallelCos = std::cos(10.0 * 3.14159265358979323846 / 180);
 // Pieces of a seam continue one another where they turn by less than this.
 const double kStraightCos = std::cos(0.5 * 3.14159265358979323846 / 180);
-const double kSmoothCos = std::cos(5.0 * 3.14159265358979323846 / 180);
+const double kSmoothCos = std::cos(15.0 * 3.14159265358979323846 / 180);
 
 struct Box {
   Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
@@ -129,9 +129,9 @@ Point direction_of(const Piece& p) {
 }
 
 // Seam pieces one after another, each continued by the next segment where it goes on from its
-// end smoothly (turning by less than 5 deg): a straight piece while every segment is on its
-// line, a curved one from the first that is not (a curve exported as short lines or spans is
-// one seam, as the robot welds it).
+// end smoothly (turning by less than 15 deg: exporters facet curves by 10 deg and less): a
+// straight piece while every segment is on its line, a curved one from the first that is not
+// (a curve exported as short lines or spans is one seam, as the robot welds it).
 class Runs {
  public:
   explicit Runs(double tolerance) : tolerance_(tolerance) {}
@@ -218,7 +218,14 @@ bool same_joint(const Seam& a, const Seam& b, double tolerance) {
 
 std::string kind_of(const Piece& path, const Point& a_side, const Point& b_normal, const Point& gravity) {
   const Point g = gravity.normalized();
-  const double along = std::abs(direction_of(path).dot(g));
+  // How steep it runs: the mean over its length (a curved seam's chord says nothing of a ring).
+  double along = 0, length = 0;
+  for (size_t i = 1; i < path.points.size(); ++i) {
+    const Point d = path.points[i] - path.points[i - 1];
+    along += std::abs(d.dot(g));
+    length += d.norm();
+  }
+  along = length > 0 ? along / length : 0;
   const double vertical = std::cos(20.0 * 3.14159265358979323846 / 180), horizontal = std::sin(20.0 * 3.14159265358979323846 / 180);
   if (along >= vertical) return "vertical";
   if (along > horizontal) return "inclined";

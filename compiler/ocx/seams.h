@@ -31,7 +31,8 @@ struct Seam {
 std::vector<Seam> find_seams(const Model& model, const SeamSettings& settings);
 
 // "vertical" etc. of a seam along `path` between the edge of a part on the side `a_side` (a unit
-// vector from the seam into part a) and the face of part b with normal `b_normal`.
+// vector from the seam into part a) and the face of part b with normal `b_normal`; a curved
+// seam by how steep it runs on average over its length.
 std::string kind_of(const Piece& path, const Point& a_side, const Point& b_normal, const Point& gravity);
 
 }  // namespace weldc::ocx

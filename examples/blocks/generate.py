@@ -16,7 +16,9 @@ longitudinal's slot. The dimensions vary as they do in a block: the datum bars s
 the bilge, the longitudinals shrink toward the sides, plate thicknesses follow the scantlings.
 """
 import csv
+import os
 import random
+import sys
 
 rng = random.Random(21)
 # The section types added later draw from a generator of their own, so that the sections
@@ -61,24 +63,28 @@ def system(n):
         f.write('\n'.join(lines) + '\n')
 
 
-for n in range(2, 7):
-    system(n)
+# generate.py --distinct-ship N FILE writes that ship alone (below).
+DISTINCT_SHIP = len(sys.argv) == 4 and sys.argv[1] == '--distinct-ship'
+if not DISTINCT_SHIP:
+    for n in range(2, 7):
+        system(n)
 
 LONGITUDINALS = ['L1', 'L2', 'L3', 'L4', 'L5', 'L6']  # from the centre girder outboard
 
 
-def block_rows(frames, rng, rng_added):
-    """The sections of the floors of `frames`: (id, type, {param: value})."""
+def block_rows(frames, rng, rng_added, resolution=1):
+    """The sections of the floors of `frames`: (id, type, {param: value}); the datum bars'
+    heights (the sections' depths) to `resolution` mm."""
     rows = []
 
     def mm(lo, hi, step=1):
-        return round(rng.uniform(lo, hi) / step) * step
+        return round(round(rng.uniform(lo, hi) / step) * step, 2)
 
     for frame in frames:
         floor_t = rng.choice([11, 12, 12, 13])
         for face in ('F', 'A'):  # the floor's fore and aft faces
             # Datum bars sit lower toward the bilge: depth grows outboard.
-            base_depth = mm(300, 330)
+            base_depth = mm(300, 330, resolution)
             girder = {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
                       'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}
             rows.append(('%d%sG' % (frame, face), 'vertical_fillet', girder))
@@ -91,7 +97,7 @@ def block_rows(frames, rng, rng_added):
                           'height': round(rng_added.uniform(140, 180) / 5) * 5,
                           'incline': rng_added.choice([22, 25, 28]), 'width': round(rng_added.uniform(250, 350) / 10) * 10}))
             for i, lng in enumerate(LONGITUDINALS):
-                depth = base_depth + 8 * i + mm(-4, 4)
+                depth = round(base_depth + 8 * i + mm(-4, 4, resolution), 2)
                 web_h = mm(150, 170) + 12 * (5 - i)  # bigger longitudinals inboard
                 web_t = 12 if i < 3 else 11
                 if face == 'F':
@@ -107,7 +113,7 @@ def block_rows(frames, rng, rng_added):
                                  {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35}))
                 if i < len(LONGITUDINALS) - 1:
                     rows.append(('%d%s%sH' % (frame, face, lng), 'horizontal_fillet',
-                                 {'depth': depth + 4, 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
+                                 {'depth': round(depth + 4, 2), 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
                                   'length': mm(420, 560, 10), 'leg': 6}))
     return rows
 
@@ -154,29 +160,53 @@ def cell_of(sid):
     return 'B%d%s' % (bay, across), (round(x), round(centre * LONGITUDINAL_SPACING_MM))
 
 
+def block_text(name, title, rows, robot_of):
+    """A block: its cells, a line a section."""
+    text = 'block %s "%s" {\n' % (name, title)
+    cells = {}
+    for sid, _, _ in rows:
+        cell, place = cell_of(sid)
+        cells.setdefault(cell, place)
+    # The rows lined up, as weldc fmt lines them up.
+    width = max(len(cell) for cell in cells)
+    x_width = max(len('x = %d mm,' % x) for x, _ in cells.values())
+    for cell, (x, y) in sorted(cells.items(), key=lambda c: (c[1][0], c[1][1])):
+        text += '  cell %-*s { %-*s y = %d mm }\n' % (width, cell, x_width, 'x = %d mm,' % x, y)
+    for k, (sid, type_, values) in enumerate(rows):
+        fields = ', '.join('%s = %g %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
+        text += '  section S%s : %s { %s } robot %s cell %s\n' % (sid, type_, fields, robot_of(k), cell_of(sid)[0])
+    return text + '}\n'
+
+
 def write_block(name, title, comment, robot_imports, rows, robot_of):
-    """A block manifest: its comment, the programs' and robots' imports, its cells, a line a
-    section."""
+    """A block manifest: its comment, the programs' and robots' imports, the block."""
     with open(name + '.weld', 'w') as f:
         f.write(comment)
         for t in TYPES:
             f.write('import programs/%s\n' % t)
         for line in robot_imports:
             f.write(line + '\n')
-        f.write('\nblock %s "%s" {\n' % (name, title))
-        cells = {}
-        for sid, _, _ in rows:
-            cell, place = cell_of(sid)
-            cells.setdefault(cell, place)
-        # The rows lined up, as weldc fmt lines them up.
-        width = max(len(cell) for cell in cells)
-        x_width = max(len('x = %d mm,' % x) for x, _ in cells.values())
-        for cell, (x, y) in sorted(cells.items(), key=lambda c: (c[1][0], c[1][1])):
-            f.write('  cell %-*s { %-*s y = %d mm }\n' % (width, cell, x_width, 'x = %d mm,' % x, y))
-        for k, (sid, type_, values) in enumerate(rows):
-            fields = ', '.join('%s = %d %s' % (p, v, UNIT.get(p, 'mm')) for p, v in values.items())
-            f.write('  section S%s : %s { %s } robot %s cell %s\n' % (sid, type_, fields, robot_of(k), cell_of(sid)[0]))
-        f.write('}\n')
+        f.write('\n' + block_text(name, title, rows, robot_of))
+
+
+# generate.py --distinct-ship N FILE: a ship of N blocks of B21P's frames and design, each drawn
+# from seeds of its own and its datum bars' heights to 0.01 mm (as a CAD model gives them), so
+# that sections repeat only by chance (tests/bench/ship's distinct ship); its robot systems
+# imported from this folder by absolute path. Nothing else is written.
+if DISTINCT_SHIP:
+    here = os.path.dirname(os.path.abspath(__file__))
+    count = int(sys.argv[2])
+    with open(sys.argv[3], 'w') as f:
+        f.write('// A ship of %d distinct blocks like B21P, written by examples/blocks/generate.py --distinct-ship.\n\n' % count)
+        for t in TYPES:
+            f.write('import programs/%s\n' % t)
+        f.write('import robots/cart01\n')
+        for n in range(2, 7):
+            f.write('import "%s/systems/cart%02d.weld"\n' % (here, n))
+        for b in range(count):
+            block = block_rows(range(45, 53), random.Random(1000 + b), random.Random(5000 + b), 0.01)
+            f.write('\n' + block_text('D%03d' % b, 'distinct block %d' % b, block, robot_of))
+    sys.exit(0)
 
 
 write_block('B21P', 'VLCC double bottom, frames 45-52',

@@ -1,6 +1,8 @@
 #include "compiler/ocx/seams.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +108,50 @@ TEST(Seams, KindsByGravity) {
   SeamSettings turned;
   turned.gravity = Point::UnitZ();
   EXPECT_EQ(seams_of(w, turned)[0].kind, "overhead");
+}
+
+// A floor standing on the bottom against a girder, with its scallop at their corner and
+// without: the scallop takes 35 mm off both seams at the corner.
+TEST(Seams, AMissingScallopMakesTheCornerSeamsWhole) {
+  for (const bool scallop : {true, false}) {
+    OcxWriter w;
+    w.plate("BOT", "bottom", 20, rectangle_xy(0, 0, 2000, 2500, 0));
+    w.plate("GIR", "girder", 16, rectangle_xz(0, 0, 2000, 1500, 500));
+    std::vector<Point> floor{Point(1000, 500, 0), Point(1000, 2500, 0), Point(1000, 2500, 1500), Point(1000, 500, 1500)};
+    if (scallop) {
+      floor.erase(floor.begin());
+      floor.insert(floor.begin(), {Point(1000, 535, 0)});
+      floor.insert(floor.end(), {Point(1000, 500, 35), Point(1000, 535, 35)});
+    }
+    w.plate("FL", "floor", 13, floor);
+    std::map<std::string, double> length;  // by the two parts
+    for (const Seam& s : seams_of(w)) length[s.part_a + "/" + s.part_b] += s.length_mm;
+    EXPECT_NEAR(length["FL/BOT"], scallop ? 1965 : 2000, 1e-6);
+    EXPECT_NEAR(length["FL/GIR"], scallop ? 1465 : 1500, 1e-6);
+    EXPECT_NEAR(length["GIR/BOT"], 2000, 1e-6);
+  }
+}
+
+// A bracket (OCX's Bracket) on the bottom against a floor, its plane turned 30 deg about z from
+// the floor's normal: its foot on the bottom, horizontal, 400 mm; its edge on the floor,
+// vertical, 300 mm; its free edge no seam.
+TEST(Seams, ABracketAtANewAngleIsWeldedAlongItsTwoEdges) {
+  const double c = std::cos(30 * 3.14159265358979 / 180), s = std::sin(30 * 3.14159265358979 / 180);
+  const Point foot(0, 1000, 0), along(c, s, 0);
+  OcxWriter w;
+  w.plate("BOT", "bottom", 20, rectangle_xy(-1000, 0, 1000, 2000, 0));
+  w.plate("FL", "floor", 13, {Point(0, 0, 0), Point(0, 2000, 0), Point(0, 2000, 1500), Point(0, 0, 1500)});
+  w.plate("BR", "bracket", 10, {foot, foot + 400 * along, foot + Point(0, 0, 300)}, {}, "Bracket");
+  std::map<std::string, Seam> by_parts;
+  for (const Seam& seam : seams_of(w)) by_parts[seam.part_a + "/" + seam.part_b] = seam;
+  ASSERT_EQ(by_parts.count("BR/BOT"), 1u);
+  ASSERT_EQ(by_parts.count("BR/FL"), 1u);
+  EXPECT_NEAR(by_parts["BR/BOT"].length_mm, 400, 1e-6);
+  EXPECT_EQ(by_parts["BR/BOT"].kind, "horizontal");
+  EXPECT_NEAR(by_parts["BR/FL"].length_mm, 300, 1e-6);
+  EXPECT_EQ(by_parts["BR/FL"].kind, "vertical");
+  EXPECT_DOUBLE_EQ(by_parts["BR/FL"].thickness_a_mm, 10);
+  EXPECT_EQ(by_parts.size(), 3u) << "and the floor's foot";
 }
 
 TEST(Seams, ADeclaredButtSeamIsBetweenThePlatesItSplits) {

@@ -8,6 +8,7 @@ add_library(weldc_driver
   fmt.cc
   import.cc
   import_ocx.cc
+  ocx_manifest.cc
   kinematics.cc
   lint.cc
   options.cc

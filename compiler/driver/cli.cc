@@ -166,10 +166,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_common(calibrate, &format, &stdlib);
 
   ImportOcxOptions ocx_options;
-  CLI::App* import_ocx = app.add_subcommand("import-ocx", "the weld seams of a ship's 3D model in OCX: fillets of parts' edges on faces, declared butt seams");
+  CLI::App* import_ocx = app.add_subcommand("import-ocx", "a ship's 3D model in OCX: its weld seams, and the sections they make as a block manifest");
   import_ocx->add_option("model", ocx_options.model, "the OCX file (.3docx)")->required();
   import_ocx->add_option("--panel", ocx_options.panels, "only the parts of this panel (its name or id; repeatable)");
   import_ocx->add_option("--region", ocx_options.region, "x0..x1,y0..y1,z0..z1: only the seams whose middle is in it (mm, the model's frame)");
+  import_ocx->add_option("-o,--output", ocx_options.output, "write the sections found as this block manifest (.weld)");
+  import_ocx->add_option("--block", ocx_options.block, "the manifest's block name (default: the output file's name)");
+  import_ocx->add_option("--robot", ocx_options.robot, "the stdlib robot the sections name (default cart01; weldc plan assigns them)");
   import_ocx->add_option("--seams", ocx_options.seams, "write the seams to this CSV file");
   import_ocx->add_option("--gravity", ocx_options.gravity, "X,Y,Z: down in the model's frame as the block is welded (default 0,0,-1)");
   add_common(import_ocx, &format, &stdlib);

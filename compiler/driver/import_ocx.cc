@@ -11,14 +11,17 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/build/disk.h"
+#include "compiler/driver/ocx_manifest.h"
 #include "compiler/front/workspace.h"
 #include "compiler/ocx/curves.h"
 #include "compiler/ocx/read.h"
 #include "compiler/ocx/seams.h"
+#include "compiler/ocx/sections.h"
 
 namespace weldc {
 namespace {
 
+namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using ocx::Point;
 
@@ -94,6 +97,24 @@ std::string csv_of(const std::vector<ocx::Seam>& seams) {
 
 const char* const kKinds[] = {"vertical", "horizontal", "overhead", "inclined", "butt"};
 
+// The sections by type, and what no section welds by why.
+void print_sections(const ocx::Recognised& found, std::ostream& out) {
+  std::map<std::string, int> by_type;
+  for (const ocx::FoundSection& s : found.sections) ++by_type[s.type];
+  fmt::print(out, "{} sections in {} cells\n", found.sections.size(), found.cells.size());
+  for (const auto& [type, count] : by_type) fmt::print(out, "  {:<24} {:>5}\n", type, count);
+  std::map<std::string, std::pair<int, double>> by_why;
+  double open = 0;
+  for (const ocx::NotCovered& n : found.not_covered) {
+    auto& [count, length] = by_why[n.why];
+    ++count;
+    length += n.to_mm - n.from_mm;
+    open += n.to_mm - n.from_mm;
+  }
+  fmt::print(out, "not covered: {} pieces of seam (each fillet of a joint apart), {:.1f} m\n", found.not_covered.size(), open / 1000);
+  for (const auto& [why, total] : by_why) fmt::print(out, "  {:>5} {:>8.1f} m  {}\n", total.first, total.second / 1000, why);
+}
+
 }  // namespace
 
 int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& err) {
@@ -123,13 +144,28 @@ int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& e
   std::vector<ocx::Seam> seams = ocx::find_seams(*model, settings);
   if (region) std::erase_if(seams, [&](const ocx::Seam& s) { return !region->holds(middle_of(s.path)); });
 
-  if (!o.seams.empty()) {
-    RealDisk disk;
-    if (!write_file_atomically(disk, o.seams, csv_of(seams), &why)) {
-      diags.error(DiagId::E0709, {}, why);
-      report(diags, ws.sources(), o.common, out, err);
-      return 1;
-    }
+  SectionTypes types(ws);
+  const ocx::Recognised found = ocx::recognise_sections(
+      *model, seams, settings, [&](const std::string& type, const std::vector<ocx::Parameter>& values) { return types.check(type, values); },
+      [&](const std::string& type, const std::string& parameter) { return types.range(type, parameter); });
+  std::optional<std::string> manifest;
+  if (!o.output.empty()) {
+    ManifestHeader header{o.block.empty() ? fs::path(o.output).stem().string() : o.block, "", o.robot, fs::path(o.model).filename().string()};
+    header.title = fmt::format("from {}", header.model);
+    manifest = manifest_of(found, header, diags);
+  }
+  // Both files or neither: a manifest that does not format, or a file that cannot be written,
+  // leaves nothing behind.
+  RealDisk disk;
+  const auto write = [&](const std::string& path, const std::string& text) {
+    if (write_file_atomically(disk, path, text, &why)) return true;
+    diags.error(DiagId::E0709, {}, why);
+    return false;
+  };
+  if ((!o.output.empty() && (!manifest || !write(o.output, *manifest))) || (!o.seams.empty() && !write(o.seams, csv_of(seams)))) {
+    if (!o.output.empty() && manifest) std::filesystem::remove(o.output);
+    report(diags, ws.sources(), o.common, out, err);
+    return 1;
   }
   std::map<std::string, std::pair<int, double>> totals;
   for (const ocx::Seam& s : seams) {
@@ -167,6 +203,19 @@ int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& e
                       {"to_mm", {b.x(), b.y(), b.z()}}});
     }
     report_json["seams"] = list;
+    Json sections = Json::array();
+    for (const ocx::FoundSection& f : found.sections) {
+      Json values = Json::object();
+      for (const ocx::Parameter& p : f.parameters) values[p.name] = value_text(p);
+      sections.push_back({{"id", f.id}, {"type", f.type}, {"cell", f.cell}, {"values", values}, {"seams", f.seams}});
+    }
+    report_json["sections"] = sections;
+    Json open = Json::array();
+    for (const ocx::NotCovered& n : found.not_covered) {
+      open.push_back({{"seam", n.seam}, {"side", n.side}, {"from_mm", std::round(n.from_mm * 10) / 10},
+                      {"to_mm", std::round(n.to_mm * 10) / 10}, {"why", n.why}});
+    }
+    report_json["not_covered"] = open;
     report_json["diagnostics"] = Json::parse(render_json(diags, ws.sources()))["diagnostics"];
     out << report_json.dump(2) << "\n";
     return diags.has_errors() ? 1 : 0;
@@ -182,6 +231,8 @@ int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& e
       fmt::print(out, "plate '{}' (line {}) is not flat ({:.1f} mm off its plane): its seams were not looked for\n",
                  n.name.empty() ? n.id : n.name, n.line, n.off_mm);
     }
+    print_sections(found, out);
+    if (!o.output.empty()) fmt::print(out, "wrote {}\n", o.output);
     if (!o.seams.empty()) fmt::print(out, "wrote {}\n", o.seams);
   }
   return report(diags, ws.sources(), o.common, out, err);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "compiler/driver/cli.h"
 #include "tests/ocx/ocx_writer.h"
 #include "tests/test_files.h"
 
@@ -55,7 +56,17 @@ TEST(ImportOcx, TheSeamsOfABayByKindAndAsATable) {
                          "5 seams, 7.4 m\n"
                          "  vertical       1 seams        1.5 m\n"
                          "  horizontal     4 seams        5.9 m\n"
+                         "0 sections in 0 cells\n"
+                         "not covered: 13 pieces of seam (each fillet of a joint apart), 14.8 m\n"
+                         "      1      0.2 m  'depth' = 1500 mm is outside the range of section type 'girder_foot': 250 mm .. 420 mm\n"
+                         "      4      3.9 m  'depth' = 1500 mm is outside the range of section type 'horizontal_fillet': 250 mm .. 420 mm\n"
+                         "      1      1.5 m  'depth' = 1500 mm is outside the range of section type 'vertical_fillet': 250 mm .. 420 mm\n"
+                         "      1      1.5 m  'depth' = 1500 mm is outside the range of section type 'vertical_fillet_mirrored': 250 mm .. 420 mm\n"
+                         "      5      7.7 m  no section type matches\n"
+                         "      1      0.1 m  under floor 'floor' and its scallop: girder_foot starts 20 mm clear of it\n"
                          "wrote " + options.seams + "\n");
+  // A floor 1 500 mm deep is deeper than any cart's section type reaches: every seam is said
+  // not covered, with the range that stops it.
   // The floor's foot on the bottom in two, either side of the longitudinal's slot, and from its
   // scallop on; the floor's edge on the girder, vertical, from its scallop up; the girder's
   // foot; the longitudinal's, through the floor.
@@ -88,6 +99,137 @@ TEST(ImportOcx, TheSeamsOfABayByKindAndAsATable) {
   EXPECT_NE(import_ocx(options).out.find("3 seams, 4.9 m"), std::string::npos) << "the girder's foot, the floor's first, the longitudinal";
   options.region = "0..1500";
   EXPECT_EQ(import_ocx(options).code, 2);
+}
+
+// One floor (FR45, x = 0, 12 mm, its top 320 mm above its foot) between the centre girder CG
+// (y = 0, 16 mm) and y = 2 400, crossed by longitudinals L1 (y = 900, web 12 x 200) and L2
+// (y = 1 800, 12 x 210) on the bottom plate (18 mm). The floor is scalloped 35 mm at the
+// girder and round each web, slotted tight round the webs, cut out above its joint with the
+// girder (250 mm up), and has drain holes 50 mm wide in its foot: 190 mm from L1's slot either
+// side, 215 mm from L2's. The girder has a drain hole in its foot 20 + 155 mm beyond the floor's
+// scallop, fore. On the fore face, a bracket 10 mm thick, 330 wide, leaning 28 deg, its face on
+// the robot's side 165 mm up the floor, and a collar 10 mm thick, 110 wide, on L1's -y side.
+std::string floor_with_its_sections() {
+  const double t = 12, face = t / 2, top = 320;
+  OcxWriter w;
+  w.stiffener("L1", Point(-850, 900, 0), Point(850, 900, 0), Point(0, 0, 1), 12, 200);
+  w.stiffener("L2", Point(-850, 1800, 0), Point(850, 1800, 0), Point(0, 0, 1), 12, 210);
+  w.plate("BOT", "bottom", 18, {Point(-850, -500, 0), Point(850, -500, 0), Point(850, 2400, 0), Point(-850, 2400, 0)});
+  std::vector<Point> floor{Point(0, 8, 35), Point(0, 8, 250), Point(0, 38, 250), Point(0, 38, top), Point(0, 2400, top), Point(0, 2400, 0)};
+  const auto notch = [&](double y_high, double y_low, double height) {  // along the foot toward -y
+    for (const Point& p : {Point(0, y_high, 0), Point(0, y_high, height), Point(0, y_low, height), Point(0, y_low, 0)}) floor.push_back(p);
+  };
+  const auto slot = [&](double y, double web_h) {
+    for (const Point& p : {Point(0, y + 41, 0), Point(0, y + 41, 35), Point(0, y + 6, 35), Point(0, y + 6, web_h), Point(0, y - 6, web_h),
+                           Point(0, y - 6, 35), Point(0, y - 41, 35), Point(0, y - 41, 0)}) {
+      floor.push_back(p);
+    }
+  };
+  notch(2106, 2056, 25);  // 215 mm beyond L2's slot
+  slot(1800, 210);
+  notch(1544, 1494, 25);  // 215 mm before it
+  notch(1181, 1131, 25);  // 190 mm beyond L1's
+  slot(900, 200);
+  notch(669, 619, 25);  // 190 mm before it
+  floor.push_back(Point(0, 43, 0));
+  floor.push_back(Point(0, 43, 35));
+  w.plate("FL45", "FR45", t, floor);
+  w.plate("CG", "CG", 16,
+          {Point(-850, 0, 0), Point(216, 0, 0), Point(216, 0, 25), Point(266, 0, 25), Point(266, 0, 0), Point(850, 0, 0),
+           Point(850, 0, top), Point(-850, 0, top)});
+  // The bracket's contour is its middle plane: 10 / (2 sin 28 deg) below the face's 165 mm.
+  const double incline = 28 * 3.14159265358979323846 / 180, rise = 165 - 10 / (2 * std::sin(incline)), off = rise * std::tan(incline);
+  w.plate("BR1", "BR1", 10, {Point(face + off, 285, 0), Point(face + off, 615, 0), Point(face, 615, rise), Point(face, 285, rise)}, {},
+          "Bracket");
+  w.plate("COL1", "COL1", 10, {Point(face + 5, 784, 40), Point(face + 5, 894, 40), Point(face + 5, 894, 200), Point(face + 5, 784, 200)});
+  return w.text();
+}
+
+// The sections of that floor's two faces, every parameter measured; what no section welds,
+// with why.
+TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
+  const fs::path dir = testing_files::scratch("weldc-import-ocx-sections");
+  std::ofstream(dir / "floor.3docx") << floor_with_its_sections();
+  ImportOcxOptions options;
+  options.model = (dir / "floor.3docx").string();
+  options.output = (dir / "FR45.weld").string();
+  const Imported run = import_ocx(options);
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out, options.model +
+                         ": OCX 3.1.0 from weldc ocx_writer: 5 plates, 2 stiffeners, 0 declared seams\n"
+                         "24 seams, 9.2 m\n"
+                         "  vertical       7 seams        1.2 m\n"
+                         "  horizontal    17 seams        7.9 m\n"
+                         "12 sections in 4 cells\n"
+                         "  bracket_toe                  1\n"
+                         "  collar_plate                 1\n"
+                         "  combined                     4\n"
+                         "  girder_foot                  1\n"
+                         "  horizontal_fillet            3\n"
+                         "  vertical_fillet              1\n"
+                         "  vertical_fillet_mirrored     1\n"
+                         "not covered: 23 pieces of seam (each fillet of a joint apart), 12.9 m\n"
+                         "      2      0.6 m  'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm\n"
+                         "      1      0.6 m  behind bracket 'BR1'\n"
+                         "      2      0.7 m  bracket_toe welds the bracket's foot only\n"
+                         "      2      0.3 m  collar_plate welds the collar's top edge on the floor only\n"
+                         "      2      0.0 m  horizontal_fillet welds 300 mm .. 560 mm from one placement\n"
+                         "     12     10.4 m  no section type matches\n"
+                         "      1      0.3 m  under bracket 'BR1'\n"
+                         "      1      0.1 m  under floor 'FR45' and its scallop: girder_foot starts 20 mm clear of it\n"
+                         "wrote " + options.output + "\n");
+  // Fore (+x): the girder on the cart's +x (x = -y), so vertical_fillet and the girder's foot to
+  // its drain hole (266 - 6 - 35 - 20 - 50 = 155 mm); the bracket (its face's height and lean
+  // from its middle plane); L1 and L2 combined (the drain holes 190 and 215 mm off their
+  // slots), L1's collar; the floor's foot between the drain holes (313 mm), not the one behind
+  // the bracket nor the 294 mm beyond L2 (too short). Aft (-x): the girder on the cart's -x,
+  // mirrored, and no girder foot (girder_foot has no mirrored type); the foot between the
+  // girder's scallop and L1's drain hole (576 mm) centred 560 mm, the longest one placement
+  // welds.
+  EXPECT_EQ(testing_files::read(dir / "FR45.weld"),
+            "// FR45: written by weldc import-ocx from \"floor.3docx\". Every section's dimensions are measured from\n"
+            "// the model; what is not geometry (fillet legs, welding values) is its type's and program's default.\n"
+            "\n"
+            "import programs/bracket_toe\n"
+            "import programs/collar_plate\n"
+            "import programs/combined\n"
+            "import programs/girder_foot\n"
+            "import programs/horizontal_fillet\n"
+            "import programs/vertical_fillet\n"
+            "import programs/vertical_fillet_mirrored\n"
+            "import robots/cart01\n"
+            "\n"
+            "block FR45 \"from floor.3docx\" {\n"
+            "  cell before_FR45_CG { x = -425 mm, y = 450 mm }\n"
+            "  cell before_FR45_L1 { x = -425 mm, y = 1350 mm }\n"
+            "  cell FR45_CG        { x = 425 mm,  y = 450 mm }\n"
+            "  cell FR45_L1        { x = 425 mm,  y = 1350 mm }\n"
+            "  section FR45F_CG : vertical_fillet { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell FR45_CG\n"
+            "  section FR45F_CG_foot : girder_foot { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, length = 155 mm } robot cart01 cell FR45_CG\n"
+            "  section FR45F_L1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell FR45_CG\n"
+            "  section FR45F_L1_collar : collar_plate { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, collar_t = 10 mm, collar_w = 110 mm } robot cart01 cell FR45_CG\n"
+            "  section FR45F_L2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell FR45_L1\n"
+            "  section FR45F_BR1 : bracket_toe { depth = 320 mm, floor_t = 12 mm, bracket_t = 10 mm, height = 165 mm, incline = 28 deg, width = 330 mm } robot cart01 cell FR45_CG\n"
+            "  section FR45F_L1_L2 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell FR45_L1\n"
+            "  section FR45A_CG : vertical_fillet_mirrored { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell before_FR45_CG\n"
+            "  section FR45A_L1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell before_FR45_CG\n"
+            "  section FR45A_L2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell before_FR45_L1\n"
+            "  section FR45A_CG_L1 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 560 mm } robot cart01 cell before_FR45_CG\n"
+            "  section FR45A_L1_L2 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell before_FR45_L1\n"
+            "}\n");
+  // As it is, it compiles: every section simulated on cart01 and its jobs written.
+  std::ostringstream out, err;
+  EXPECT_EQ(run_cli({"compile", options.output, "-o", (dir / "out").string(), "-j", "1"}, out, err, false), 0) << err.str();
+  EXPECT_EQ(err.str(), "");
+  // As JSON: each section's seams, each piece not covered where it is.
+  options.common.format = OutputFormat::kJson;
+  options.output.clear();
+  const nlohmann::ordered_json report = nlohmann::ordered_json::parse(import_ocx(options).out);
+  ASSERT_EQ(report["sections"].size(), 12u);
+  EXPECT_EQ(report["sections"][1].dump(),
+            R"({"id":"FR45F_CG_foot","type":"girder_foot","cell":"FR45_CG","values":{"depth":"320 mm","floor_t":"12 mm","girder_t":"16 mm","scallop":"35 mm","length":"155 mm"},"seams":["F0015"]})");
+  EXPECT_EQ(report["not_covered"][0].dump(), R"({"seam":"F0001","side":"+x","from_mm":0.0,"to_mm":294.0,"why":"'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm"})");
 }
 
 // A model that does not read: said at its line, and no table written.

@@ -100,9 +100,20 @@ void crossings(const Ring& ring, const Point2& a, const Point2& b, std::vector<d
   }
 }
 
+// Whether the face holds point m of its plane: inside its outline (its edge included, within
+// the tolerance, unless `interior_only`) and out of its holes.
+bool holds(const Face& f, const Point2& m, double tolerance, bool interior_only) {
+  bool in = interior_only ? inside(f.outer, m) && distance_to(f.outer, m) > tolerance
+                          : inside(f.outer, m) || distance_to(f.outer, m) <= tolerance;
+  for (const Ring& h : f.holes) {
+    in = in && !(inside(h, m) && distance_to(h, m) > tolerance) && !(interior_only && distance_to(h, m) <= tolerance);
+  }
+  return in;
+}
+
 // The parts of segment p-q on the face: inside its outline (its edge included, within the
-// tolerance) and out of its holes.
-std::vector<std::pair<double, double>> on_face(const Face& f, const Point& p, const Point& q, double tolerance) {
+// tolerance, unless `interior_only`) and out of its holes.
+std::vector<std::pair<double, double>> on_face(const Face& f, const Point& p, const Point& q, double tolerance, bool interior_only = false) {
   const Point2 a = f.at(p), b = f.at(q);
   std::vector<double> ts{0, 1};
   crossings(f.outer, a, b, ts);
@@ -113,9 +124,7 @@ std::vector<std::pair<double, double>> on_face(const Face& f, const Point& p, co
   for (size_t i = 0; i + 1 < ts.size(); ++i) {
     if ((ts[i + 1] - ts[i]) * length < 1e-6) continue;
     const Point2 m = a + (ts[i] + ts[i + 1]) / 2 * (b - a);
-    bool in = inside(f.outer, m) || distance_to(f.outer, m) <= tolerance;
-    for (const Ring& h : f.holes) in = in && !(inside(h, m) && distance_to(h, m) > tolerance);
-    if (!in) continue;
+    if (!holds(f, m, tolerance, interior_only)) continue;
     if (!out.empty() && std::abs(out.back().second - ts[i]) < 1e-12) out.back().second = ts[i + 1];
     else out.emplace_back(ts[i], ts[i + 1]);
   }
@@ -184,24 +193,32 @@ Point mid_of(const Piece& p) {
   return sum / static_cast<double>(p.points.size());
 }
 
-// The runs of `pieces` (an edge of a part, or a trace line) that lie on face f.
-std::vector<Piece> runs_on(const Face& f, const std::vector<Piece>& pieces, double tolerance) {
+// The runs of `pieces` (an edge of a part, or a trace line) that lie on face f: within `reach`
+// of its plane (its thickness and the tolerance unless said), on its outline.
+std::vector<Piece> runs_on(const Face& f, const std::vector<Piece>& pieces, double tolerance, double reach = -1,
+                           bool interior_only = false) {
   Runs runs(tolerance);
-  const double reach = f.plate->thickness_mm + tolerance;
+  if (reach < 0) reach = f.plate->thickness_mm + tolerance;
   for (const Piece& piece : pieces) {
     for (size_t i = 0; i + 1 < piece.points.size(); ++i) {
       const Point &p = piece.points[i], &q = piece.points[i + 1];
       if (std::abs(f.off(p)) > reach || std::abs(f.off(q)) > reach) continue;
-      for (const auto& [t0, t1] : on_face(f, p, q, tolerance)) runs.add(p + t0 * (q - p), p + t1 * (q - p), piece.straight);
+      if ((f.at(q) - f.at(p)).norm() < tolerance) {
+        // Across the face's thickness (a slot's edge over a web's top): on it where it meets it.
+        const Point2 m = f.at((p + q) / 2);
+        if (holds(f, m, tolerance, interior_only)) runs.add(p, q, piece.straight);
+        continue;
+      }
+      for (const auto& [t0, t1] : on_face(f, p, q, tolerance, interior_only)) runs.add(p + t0 * (q - p), p + t1 * (q - p), piece.straight);
     }
   }
   return runs.close();
 }
 
 // Two seams of the same two parts along the same line: found once from each part's edge at a
-// corner joint.
+// corner joint. (One part's two edges on the other, as a slot's sides on a web, are two.)
 bool same_joint(const Seam& a, const Seam& b, double tolerance) {
-  if (!((a.part_a == b.part_a && a.part_b == b.part_b) || (a.part_a == b.part_b && a.part_b == b.part_a))) return false;
+  if (!(a.part_a == b.part_b && a.part_b == b.part_a)) return false;
   const Point da = direction_of(a.path);
   if (std::abs(da.dot(direction_of(b.path))) < kSmoothCos) return false;
   const Point from = a.path.points.front();
@@ -212,6 +229,41 @@ bool same_joint(const Seam& a, const Seam& b, double tolerance) {
   const double b0 = (b.path.points.front() - from).dot(da), b1 = (b.path.points.back() - from).dot(da);
   const double overlap = std::min(std::max(a0, a1), std::max(b0, b1)) - std::max(std::min(a0, a1), std::min(b0, b1));
   return overlap >= 0.5 * std::min(a.length_mm, b.length_mm);
+}
+
+// A stiffener's web as a face a plate's edge is welded to (a floor slotted round it, a collar
+// against it): a piece of web a straight piece of its trace, as high as its section.
+std::vector<Plate> webs_of(const std::vector<Stiffener>& stiffeners) {
+  std::vector<Plate> webs;
+  for (const Stiffener& st : stiffeners) {
+    if (st.web_direction.norm() == 0 || st.height_mm <= 0) continue;
+    for (const Piece& piece : st.trace) {
+      if (!piece.straight) continue;  // a bent stiffener's web is not flat
+      const Point &p = piece.points.front(), &q = piece.points.back();
+      const Point along = (q - p).normalized();
+      Point up = st.web_direction - st.web_direction.dot(along) * along;
+      if (up.norm() < 1e-9) continue;
+      up = up.normalized() * st.height_mm;
+      Plate web;
+      web.id = st.id;
+      web.name = st.name;
+      web.panel = st.panel;
+      web.thickness_mm = st.web_thickness_mm;
+      const Point corners[] = {p, q, q + up, p + up};
+      for (int i = 0; i < 4; ++i) web.outer.pieces.push_back(Piece{{corners[i], corners[(i + 1) % 4]}, true});
+      web.origin = (p + q + up) / 2;
+      web.normal = along.cross(up).normalized();
+      web.line = st.line;
+      webs.push_back(std::move(web));
+    }
+  }
+  return webs;
+}
+
+double area_of(const Ring& ring) {
+  double twice = 0;
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) twice += ring[j].x() * ring[i].y() - ring[i].x() * ring[j].y();
+  return std::abs(twice) / 2;
 }
 
 }  // namespace
@@ -239,8 +291,22 @@ std::vector<Seam> find_seams(const Model& model, const SeamSettings& settings) {
   const double tolerance = settings.tolerance_mm;
   std::vector<Face> faces;
   for (const Plate& p : model.plates) faces.push_back(face_of(p, tolerance));
+  const std::vector<Plate> webs = webs_of(model.stiffeners);
+  std::vector<Face> web_faces;
+  for (const Plate& w : webs) web_faces.push_back(face_of(w, tolerance));
   std::vector<Seam> found;
-  const auto add = [&](Seam s) {
+  // A's edge (or web) `run` welded to b's face, a lying toward `a_side` from it.
+  const auto add = [&](const std::string& id_a, const std::string& name_a, double thickness_a, const Plate& b, Piece run,
+                       const Point& a_side) {
+    Seam s;
+    s.part_a = id_a;
+    s.name_a = name_a;
+    s.thickness_a_mm = thickness_a;
+    s.part_b = b.id;
+    s.name_b = b.name;
+    s.thickness_b_mm = b.thickness_mm;
+    s.kind = kind_of(run, a_side, b.normal, settings.gravity);
+    s.path = std::move(run);
     s.length_mm = length_of(s.path);
     if (s.length_mm < tolerance) return;
     for (const Seam& other : found) {
@@ -248,25 +314,37 @@ std::vector<Seam> find_seams(const Model& model, const SeamSettings& settings) {
     }
     found.push_back(std::move(s));
   };
-  // A part's edge on a plate's face.
+  const auto side_of = [](const Plate& a, const Piece& run) {
+    const Point mid = mid_of(run), d = direction_of(run);
+    Point side = a.origin - mid;
+    side -= side.dot(d) * d;
+    return side.norm() > 1e-9 ? Point(side.normalized()) : a.normal;
+  };
+  // A part's edge on a plate's face, or on a stiffener's web.
+  for (const Face& a : faces) {
+    for (const std::vector<Face>* onto : {&faces, &web_faces}) {
+      for (const Face& b : *onto) {
+        if (&a == &b || std::abs(a.plate->normal.dot(b.plate->normal)) >= kParallelCos) continue;
+        if (!a.box.meets(b.box, b.plate->thickness_mm + tolerance)) continue;
+        for (Piece& run : runs_on(b, a.plate->outer.pieces, tolerance)) {
+          const Point side = side_of(*a.plate, run);
+          add(a.plate->id, a.plate->name, a.plate->thickness_mm, *b.plate, std::move(run), side);
+        }
+      }
+    }
+  }
+  // A plate lapped on another's face (a collar on a floor, a doubler): the smaller one's edges
+  // where they lie inside the other's outline, the two touching face to face.
   for (const Face& a : faces) {
     for (const Face& b : faces) {
-      if (&a == &b || std::abs(a.plate->normal.dot(b.plate->normal)) >= kParallelCos) continue;
-      if (!a.box.meets(b.box, b.plate->thickness_mm + tolerance)) continue;
-      for (Piece& run : runs_on(b, a.plate->outer.pieces, tolerance)) {
-        Seam s;
-        s.part_a = a.plate->id;
-        s.name_a = a.plate->name;
-        s.thickness_a_mm = a.plate->thickness_mm;
-        s.part_b = b.plate->id;
-        s.name_b = b.plate->name;
-        s.thickness_b_mm = b.plate->thickness_mm;
-        const Point mid = mid_of(run), d = direction_of(run);
-        Point side = a.plate->origin - mid;
-        side -= side.dot(d) * d;
-        s.kind = kind_of(run, side.norm() > 1e-9 ? side.normalized() : Point(a.plate->normal), b.plate->normal, settings.gravity);
-        s.path = std::move(run);
-        add(std::move(s));
+      if (&a == &b || std::abs(a.plate->normal.dot(b.plate->normal)) < kParallelCos) continue;
+      if (area_of(a.outer) >= area_of(b.outer)) continue;
+      const double apart = std::abs(b.off(a.plate->origin)), touching = a.plate->thickness_mm + b.plate->thickness_mm;
+      if (apart < std::max(a.plate->thickness_mm, b.plate->thickness_mm) / 2 || apart > touching + tolerance) continue;
+      if (!a.box.meets(b.box, touching + tolerance)) continue;
+      for (Piece& run : runs_on(b, a.plate->outer.pieces, tolerance, touching + tolerance, true)) {
+        const Point side = side_of(*a.plate, run);
+        add(a.plate->id, a.plate->name, a.plate->thickness_mm, *b.plate, std::move(run), side);
       }
     }
   }
@@ -280,17 +358,8 @@ std::vector<Seam> find_seams(const Model& model, const SeamSettings& settings) {
       if (!box.meets(b.box, b.plate->thickness_mm + tolerance)) continue;
       if (st.web_direction.norm() > 0 && std::abs(st.web_direction.dot(b.plate->normal)) < 0.5) continue;
       for (Piece& run : runs_on(b, st.trace, tolerance)) {
-        Seam s;
-        s.part_a = st.id;
-        s.name_a = st.name;
-        s.thickness_a_mm = st.web_thickness_mm;
-        s.part_b = b.plate->id;
-        s.name_b = b.plate->name;
-        s.thickness_b_mm = b.plate->thickness_mm;
         const Point web = st.web_direction.norm() > 0 ? st.web_direction : Point(b.plate->normal);
-        s.kind = kind_of(run, web, b.plate->normal, settings.gravity);
-        s.path = std::move(run);
-        add(std::move(s));
+        add(st.id, st.name, st.web_thickness_mm, *b.plate, std::move(run), web);
       }
     }
   }

@@ -154,6 +154,39 @@ TEST(Seams, ABracketAtANewAngleIsWeldedAlongItsTwoEdges) {
   EXPECT_EQ(by_parts.size(), 3u) << "and the floor's foot";
 }
 
+// A floor (x = 1000) slotted tight round a longitudinal's web (y = 1500, 12 mm thick, 220 mm
+// high) with scallops of 35 mm at its foot: the floor's edge is welded to the web up each side
+// above the scallop and over the web's top (the boxing weld); a collar 10 mm thick lapped on the
+// floor's +x face, against the web's +y side, is welded to the web and to the floor round its
+// edges where it lies on the floor.
+TEST(Seams, AFloorSlottedRoundAWebAndACollarLappedOnIt) {
+  std::vector<Point> collar;
+  for (const Point& p : std::vector<Point>{Point(1011.5, 1506, 40), Point(1011.5, 1626, 40), Point(1011.5, 1626, 220), Point(1011.5, 1506, 220)}) {
+    collar.push_back(p);
+  }
+  OcxWriter model;
+  model.stiffener("L1", Point(0, 1500, 0), Point(2000, 1500, 0), Point(0, 0, 1), 12, 220);
+  model.plate("BOT", "bottom", 20, rectangle_xy(0, 1000, 2000, 2000, 0));
+  model.plate("FL", "floor", 13,
+              {Point(1000, 1000, 0), Point(1000, 1459, 0), Point(1000, 1459, 35), Point(1000, 1494, 35), Point(1000, 1494, 220),
+               Point(1000, 1506, 220), Point(1000, 1506, 35), Point(1000, 1541, 35), Point(1000, 1541, 0), Point(1000, 2000, 0),
+               Point(1000, 2000, 400), Point(1000, 1000, 400)});
+  model.plate("COL", "collar", 10, collar);
+  std::map<std::string, std::vector<double>> by_parts;
+  for (const Seam& s : seams_of(model)) by_parts[s.part_a + " on " + s.part_b].push_back(std::round(s.length_mm * 10) / 10);
+  const std::map<std::string, std::vector<double>> expected{
+      // The floor's foot either side of the slot; the web's foot the bottom plate's length.
+      {"FL on BOT", {459, 459}},
+      {"L1 on BOT", {2000}},
+      // Up the web's -y side from the scallop, over its top, down its +y side to the scallop.
+      {"FL on L1", {185, 12, 185}},
+      // The collar against the web; its foot, outer edge and top on the floor.
+      {"COL on L1", {180}},
+      {"COL on FL", {120, 180, 120}},
+  };
+  EXPECT_EQ(by_parts, expected);
+}
+
 TEST(Seams, ADeclaredButtSeamIsBetweenThePlatesItSplits) {
   OcxWriter w;
   w.plate("A", "bottom fore", 20, rectangle_xy(0, 0, 1000, 800, 0));

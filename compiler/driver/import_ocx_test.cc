@@ -1,6 +1,7 @@
 #include "compiler/driver/import_ocx.h"
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -109,13 +110,19 @@ TEST(ImportOcx, TheSeamsOfABayByKindAndAsATable) {
 // side, 215 mm from L2's. The girder has a drain hole in its foot 20 + 155 mm beyond the floor's
 // scallop, fore. On the fore face, a bracket 10 mm thick, 330 wide, leaning 28 deg, its face on
 // the robot's side 165 mm up the floor, and a collar 10 mm thick, 110 wide, on L1's -y side.
-std::string floor_with_its_sections() {
+struct Variant {
+  bool girder_scallop = true;     // else the floor's corner at the girder is not scalloped
+  double bracket_incline = 28;    // deg
+  bool hole_between = false;      // a hole 60 mm wide in the floor's foot between L1 and L2
+};
+std::string floor_with_its_sections(const Variant& variant = {}) {
   const double t = 12, face = t / 2, top = 320;
   OcxWriter w;
   w.stiffener("L1", Point(-850, 900, 0), Point(850, 900, 0), Point(0, 0, 1), 12, 200);
   w.stiffener("L2", Point(-850, 1800, 0), Point(850, 1800, 0), Point(0, 0, 1), 12, 210);
   w.plate("BOT", "bottom", 18, {Point(-850, -500, 0), Point(850, -500, 0), Point(850, 2400, 0), Point(-850, 2400, 0)});
-  std::vector<Point> floor{Point(0, 8, 35), Point(0, 8, 250), Point(0, 38, 250), Point(0, 38, top), Point(0, 2400, top), Point(0, 2400, 0)};
+  std::vector<Point> floor{Point(0, 8, variant.girder_scallop ? 35 : 0), Point(0, 8, 250), Point(0, 38, 250), Point(0, 38, top),
+                           Point(0, 2400, top), Point(0, 2400, 0)};
   const auto notch = [&](double y_high, double y_low, double height) {  // along the foot toward -y
     for (const Point& p : {Point(0, y_high, 0), Point(0, y_high, height), Point(0, y_low, height), Point(0, y_low, 0)}) floor.push_back(p);
   };
@@ -128,17 +135,22 @@ std::string floor_with_its_sections() {
   notch(2106, 2056, 25);  // 215 mm beyond L2's slot
   slot(1800, 210);
   notch(1544, 1494, 25);  // 215 mm before it
+  if (variant.hole_between) notch(1367.5, 1307.5, 30);
   notch(1181, 1131, 25);  // 190 mm beyond L1's
   slot(900, 200);
   notch(669, 619, 25);  // 190 mm before it
-  floor.push_back(Point(0, 43, 0));
-  floor.push_back(Point(0, 43, 35));
+  if (variant.girder_scallop) {
+    floor.push_back(Point(0, 43, 0));
+    floor.push_back(Point(0, 43, 35));
+  } else {
+    floor.push_back(Point(0, 8, 0));
+  }
   w.plate("FL45", "FR45", t, floor);
   w.plate("CG", "CG", 16,
           {Point(-850, 0, 0), Point(216, 0, 0), Point(216, 0, 25), Point(266, 0, 25), Point(266, 0, 0), Point(850, 0, 0),
            Point(850, 0, top), Point(-850, 0, top)});
   // The bracket's contour is its middle plane: 10 / (2 sin 28 deg) below the face's 165 mm.
-  const double incline = 28 * 3.14159265358979323846 / 180, rise = 165 - 10 / (2 * std::sin(incline)), off = rise * std::tan(incline);
+  const double incline = variant.bracket_incline * 3.14159265358979323846 / 180, rise = 165 - 10 / (2 * std::sin(incline)), off = rise * std::tan(incline);
   w.plate("BR1", "BR1", 10, {Point(face + off, 285, 0), Point(face + off, 615, 0), Point(face, 615, rise), Point(face, 285, rise)}, {},
           "Bracket");
   w.plate("COL1", "COL1", 10, {Point(face + 5, 784, 40), Point(face + 5, 894, 40), Point(face + 5, 894, 200), Point(face + 5, 784, 200)});
@@ -169,13 +181,13 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
                          "  horizontal_fillet            3\n"
                          "  vertical_fillet              1\n"
                          "  vertical_fillet_mirrored     1\n"
-                         "not covered: 23 pieces of seam (each fillet of a joint apart), 12.9 m\n"
+                         "not covered: 20 pieces of seam (each fillet of a joint apart), 12.5 m\n"
                          "      2      0.6 m  'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm\n"
                          "      1      0.6 m  behind bracket 'BR1'\n"
                          "      2      0.7 m  bracket_toe welds the bracket's foot only\n"
                          "      2      0.3 m  collar_plate welds the collar's top edge on the floor only\n"
                          "      2      0.0 m  horizontal_fillet welds 300 mm .. 560 mm from one placement\n"
-                         "     12     10.4 m  no section type matches\n"
+                         "      9     10.0 m  no section type matches\n"
                          "      1      0.3 m  under bracket 'BR1'\n"
                          "      1      0.1 m  under floor 'FR45' and its scallop: girder_foot starts 20 mm clear of it\n"
                          "wrote " + options.output + "\n");
@@ -230,6 +242,44 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
   EXPECT_EQ(report["sections"][1].dump(),
             R"({"id":"FR45F_CG_foot","type":"girder_foot","cell":"FR45_CG","values":{"depth":"320 mm","floor_t":"12 mm","girder_t":"16 mm","scallop":"35 mm","length":"155 mm"},"seams":["F0015"]})");
   EXPECT_EQ(report["not_covered"][0].dump(), R"({"seam":"F0001","side":"+x","from_mm":0.0,"to_mm":294.0,"why":"'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm"})");
+}
+
+// The variants, worked out by hand: without the scallop at the girder the corner's seam starts
+// at the bottom (no type welds a corner without its scallop); a bracket leaning 35 deg is beyond
+// bracket_toe's range; a hole in the floor's foot between the drain holes leaves two pieces of
+// 125 mm either side of it, too short for a horizontal fillet. The rest is as before.
+TEST(ImportOcx, AMissingScallopABracketAtANewAngleAndAHoleAcrossASeam) {
+  const fs::path dir = testing_files::scratch("weldc-import-ocx-variants");
+  std::ofstream(dir / "floor.3docx") << floor_with_its_sections({false, 35, true});
+  ImportOcxOptions options;
+  options.model = (dir / "floor.3docx").string();
+  options.common.format = OutputFormat::kJson;
+  const nlohmann::ordered_json report = nlohmann::ordered_json::parse(import_ocx(options).out);
+  std::vector<std::string> ids;
+  for (const auto& section : report["sections"]) ids.push_back(section["id"]);
+  EXPECT_EQ(ids, (std::vector<std::string>{"FR45F_L1", "FR45F_L1_collar", "FR45F_L2", "FR45A_L1", "FR45A_L2", "FR45A_CG_L1_1", "FR45A_CG_L1_2"}));
+  std::set<std::string> why;
+  for (const auto& n : report["not_covered"]) {
+    why.insert(fmt::format("{} {} {:.1f}..{:.1f}: {}", n["seam"].get<std::string>(), n["side"].get<std::string>(), n["from_mm"].get<double>(),
+                           n["to_mm"].get<double>(), n["why"].get<std::string>()));
+  }
+  const auto has = [&](const std::string& text) { return why.count(text) > 0; };
+  // The corner from the bottom up, either face (seam F0009: 250 mm).
+  EXPECT_TRUE(has("F0009 +x 0.0..250.0: 'scallop' = 0 mm is outside the range of section type 'vertical_fillet': 25 mm .. 50 mm"));
+  EXPECT_TRUE(has("F0009 -x 0.0..250.0: 'scallop' = 0 mm is outside the range of section type 'vertical_fillet_mirrored': 25 mm .. 50 mm"));
+  // The girder's foot from x = -850 to its drain hole (216): under the floor from its aft face
+  // (-6) to 20 mm beyond its fore face (26), then what girder_foot would have welded.
+  EXPECT_TRUE(has("F0016 +y 844.0..876.0: under floor 'FR45' and its scallop: girder_foot starts 20 mm clear of it"));
+  EXPECT_TRUE(has("F0016 +y 876.0..1066.0: 'scallop' = 0 mm is outside the range of section type 'girder_foot': 25 mm .. 50 mm"));
+  // The bracket's foot on the robot's side; under it.
+  EXPECT_TRUE(has("F0018 +x 0.0..330.0: 'incline' = 35 deg is outside the range of section type 'bracket_toe': 20 deg .. 30 deg"));
+  EXPECT_TRUE(has("F0018 -x 0.0..330.0: under bracket 'BR1'"));
+  // Either side of the new hole (1 181 .. 1 307.5 and 1 367.5 .. 1 494), on both faces.
+  for (const char* text : {"F0004 +x", "F0004 -x", "F0005 +x", "F0005 -x"}) {
+    EXPECT_TRUE(has(std::string(text) + " 0.0..126.5: 'length' = 126.5 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm")) << text;
+  }
+  // Without the scallop the aft foot between the girder and L1's drain hole is 611 mm: two of
+  // 305.5 (above).
 }
 
 // A model that does not read: said at its line, and no table written.

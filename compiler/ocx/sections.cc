@@ -141,8 +141,7 @@ class Recogniser {
     });
     for (size_t i = 0; i < seams_.size(); ++i) {
       const Seam& seam = seams_[i];
-      const std::vector<int> sides = seam.butt ? std::vector<int>{+1} : std::vector<int>{+1, -1};
-      for (int side : sides) {
+      for (int side : sides_of(seam)) {
         for (const auto& [span, why] : coverage_.open(static_cast<int>(i), side, seam.length_mm, settings_.tolerance_mm)) {
           out.not_covered.push_back({seam.id, seam.butt ? "" : axis_label(side * side_axis(seam)), span.first, span.second, why});
         }
@@ -233,6 +232,16 @@ class Recogniser {
     const Point across = normal_of(seam.part_b).cross(direction_of(seam.path));
     if (across.norm() > 0.1) return across.normalized();
     return normal_of(seam.part_a);
+  }
+  // The sides a seam has a fillet on: both of a T-joint; of a plate lapped on another, the one
+  // off the lapped plate's face; a butt seam's one.
+  std::vector<int> sides_of(const Seam& seam) const {
+    if (seam.butt) return {+1};
+    if (std::abs(normal_of(seam.part_a).dot(normal_of(seam.part_b))) >= kAxisCos) {
+      const auto a = plates_.find(seam.part_a);
+      if (a != plates_.end()) return {side_axis(seam).dot(a->second->origin - middle_of(seam.path)) < 0 ? +1 : -1};
+    }
+    return {+1, -1};
   }
   int side_toward(int seam, const Point& d) const { return side_axis(seams_[seam]).dot(d) >= 0 ? +1 : -1; }
   // Where point p is along straight seam i, from its first point.
@@ -534,8 +543,10 @@ class Recogniser {
         // Its top edge on the floor; its other edges are not the type's.
         const bool top_edge = std::abs(direction_of(seams_[i].path).dot(up_)) < 0.1 &&
                               std::abs(up_.dot(seams_[i].path.points.front()) - foot - top) <= settings_.tolerance_mm;
-        if (top_edge) weld_or_refuse(section, i, side_toward(i, up_), 0, seams_[i].length_mm);
-        else if (section >= 0) coverage_.refuse(i, side_toward(i, up_), 0, seams_[i].length_mm, "collar_plate welds the collar's top edge on the floor only");
+        for (int side : sides_of(seams_[i])) {
+          if (top_edge) weld_or_refuse(section, i, side, 0, seams_[i].length_mm);
+          else if (section >= 0) coverage_.refuse(i, side, 0, seams_[i].length_mm, "collar_plate welds the collar's top edge on the floor only");
+        }
       }
     }
   }

@@ -181,7 +181,8 @@ int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& e
                      {"originating_system", model->originating_system},
                      {"plates", model->plates.size()},
                      {"stiffeners", model->stiffeners.size()},
-                     {"declared_seams", model->seams.size()}};
+                     {"declared_seams", model->seams.size()},
+                     {"reference_planes", {{"x", model->x_planes.size()}, {"y", model->y_planes.size()}, {"z", model->z_planes.size()}}}};
     Json non_planar = Json::array();
     for (const ocx::NonPlanar& n : model->non_planar) non_planar.push_back({{"id", n.id}, {"name", n.name}, {"off_mm", n.off_mm}, {"line", n.line}});
     report_json["not_flat"] = non_planar;

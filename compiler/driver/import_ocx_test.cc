@@ -114,10 +114,17 @@ struct Variant {
   bool girder_scallop = true;     // else the floor's corner at the girder is not scalloped
   double bracket_incline = 28;    // deg
   bool hole_between = false;      // a hole 60 mm wide in the floor's foot between L1 and L2
+  bool frame_tables = true;       // the reference planes of frames and longitudinal positions
 };
 std::string floor_with_its_sections(const Variant& variant = {}) {
   const double t = 12, face = t / 2, top = 320;
   OcxWriter w;
+  // The frame tables: frames 44 and 45, the longitudinal positions C (starboard), G, L1, L2.
+  if (variant.frame_tables) {
+    w.ref_plane('X', "44", -850);
+    w.ref_plane('X', "45", 0);
+    for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{{"C", -500}, {"G", 0}, {"L1", 900}, {"L2", 1800}}) w.ref_plane('Y', name, y);
+  }
   w.stiffener("L1", Point(-850, 900, 0), Point(850, 900, 0), Point(0, 0, 1), 12, 200);
   w.stiffener("L2", Point(-850, 1800, 0), Point(850, 1800, 0), Point(0, 0, 1), 12, 210);
   w.plate("BOT", "bottom", 18, {Point(-850, -500, 0), Point(850, -500, 0), Point(850, 2400, 0), Point(-850, 2400, 0)});
@@ -157,8 +164,9 @@ std::string floor_with_its_sections(const Variant& variant = {}) {
   return w.text();
 }
 
-// The sections of that floor's two faces, every parameter measured; what no section welds,
-// with why.
+// The sections of that floor's two faces, every parameter measured, named by the frame tables
+// (S45FG: frame 45's fore face at G; cell B45G: the bay aft-bounded by frame 45, above G); what
+// no section welds, with why.
 TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx-sections");
   std::ofstream(dir / "floor.3docx") << floor_with_its_sections();
@@ -213,22 +221,22 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
             "import robots/cart01\n"
             "\n"
             "block FR45 \"from floor.3docx\" {\n"
-            "  cell before_FR45_CG { x = -425 mm, y = 450 mm }\n"
-            "  cell before_FR45_L1 { x = -425 mm, y = 1350 mm }\n"
-            "  cell FR45_CG        { x = 425 mm,  y = 450 mm }\n"
-            "  cell FR45_L1        { x = 425 mm,  y = 1350 mm }\n"
-            "  section FR45F_CG : vertical_fillet { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell FR45_CG\n"
-            "  section FR45F_CG_foot : girder_foot { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, length = 155 mm } robot cart01 cell FR45_CG\n"
-            "  section FR45F_L1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell FR45_CG\n"
-            "  section FR45F_L1_collar : collar_plate { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, collar_t = 10 mm, collar_w = 110 mm } robot cart01 cell FR45_CG\n"
-            "  section FR45F_L2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell FR45_L1\n"
-            "  section FR45F_BR1 : bracket_toe { depth = 320 mm, floor_t = 12 mm, bracket_t = 10 mm, height = 165 mm, incline = 28 deg, width = 330 mm } robot cart01 cell FR45_CG\n"
-            "  section FR45F_L1_L2 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell FR45_L1\n"
-            "  section FR45A_CG : vertical_fillet_mirrored { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell before_FR45_CG\n"
-            "  section FR45A_L1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell before_FR45_CG\n"
-            "  section FR45A_L2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell before_FR45_L1\n"
-            "  section FR45A_CG_L1 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 560 mm } robot cart01 cell before_FR45_CG\n"
-            "  section FR45A_L1_L2 : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell before_FR45_L1\n"
+            "  cell B44G  { x = -425 mm, y = 450 mm }\n"
+            "  cell B44L1 { x = -425 mm, y = 1350 mm }\n"
+            "  cell B45G  { x = 425 mm,  y = 450 mm }\n"
+            "  cell B45L1 { x = 425 mm,  y = 1350 mm }\n"
+            "  section S45FG : vertical_fillet { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell B45G\n"
+            "  section S45FGF : girder_foot { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, length = 155 mm } robot cart01 cell B45G\n"
+            "  section S45FL1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell B45G\n"
+            "  section S45FL1C : collar_plate { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, collar_t = 10 mm, collar_w = 110 mm } robot cart01 cell B45G\n"
+            "  section S45FL2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell B45L1\n"
+            "  section S45FB : bracket_toe { depth = 320 mm, floor_t = 12 mm, bracket_t = 10 mm, height = 165 mm, incline = 28 deg, width = 330 mm } robot cart01 cell B45G\n"
+            "  section S45FL1H : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell B45L1\n"
+            "  section S45AGM : vertical_fillet_mirrored { depth = 320 mm, floor_t = 12 mm, girder_t = 16 mm, scallop = 35 mm, seam = 250 mm } robot cart01 cell B44G\n"
+            "  section S45AL1 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 200 mm, scallop = 35 mm, fillet = 190 mm } robot cart01 cell B44G\n"
+            "  section S45AL2 : combined { depth = 320 mm, floor_t = 12 mm, web_t = 12 mm, web_h = 210 mm, scallop = 35 mm, fillet = 215 mm } robot cart01 cell B44L1\n"
+            "  section S45AGH : horizontal_fillet  { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 560 mm } robot cart01 cell B44G\n"
+            "  section S45AL1H : horizontal_fillet { depth = 320 mm, floor_t = 12 mm, bottom_t = 18 mm, length = 313 mm } robot cart01 cell B44L1\n"
             "}\n");
   // As it is, it compiles: every section simulated on cart01 and its jobs written.
   std::ostringstream out, err;
@@ -240,17 +248,18 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
   const nlohmann::ordered_json report = nlohmann::ordered_json::parse(import_ocx(options).out);
   ASSERT_EQ(report["sections"].size(), 12u);
   EXPECT_EQ(report["sections"][1].dump(),
-            R"({"id":"FR45F_CG_foot","type":"girder_foot","cell":"FR45_CG","values":{"depth":"320 mm","floor_t":"12 mm","girder_t":"16 mm","scallop":"35 mm","length":"155 mm"},"seams":["F0015"]})");
+            R"({"id":"S45FGF","type":"girder_foot","cell":"B45G","values":{"depth":"320 mm","floor_t":"12 mm","girder_t":"16 mm","scallop":"35 mm","length":"155 mm"},"seams":["F0015"]})");
   EXPECT_EQ(report["not_covered"][0].dump(), R"({"seam":"F0001","side":"+x","from_mm":0.0,"to_mm":294.0,"why":"'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm"})");
 }
 
 // The variants, worked out by hand: without the scallop at the girder the corner's seam starts
 // at the bottom (no type welds a corner without its scallop); a bracket leaning 35 deg is beyond
 // bracket_toe's range; a hole in the floor's foot between the drain holes leaves two pieces of
-// 125 mm either side of it, too short for a horizontal fillet. The rest is as before.
+// 125 mm either side of it, too short for a horizontal fillet. The rest is as before. Without
+// frame tables, sections and cells are named by the parts.
 TEST(ImportOcx, AMissingScallopABracketAtANewAngleAndAHoleAcrossASeam) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx-variants");
-  std::ofstream(dir / "floor.3docx") << floor_with_its_sections({false, 35, true});
+  std::ofstream(dir / "floor.3docx") << floor_with_its_sections({false, 35, true, false});
   ImportOcxOptions options;
   options.model = (dir / "floor.3docx").string();
   options.common.format = OutputFormat::kJson;

@@ -63,8 +63,17 @@ struct NonPlanar {
   int line = 0;
 };
 
+// A reference plane of the ship's frame tables: a frame (x), a longitudinal (y) or a vertical
+// (z) position, by its name.
+struct RefPlane {
+  std::string id, name;
+  double position_mm = 0;
+  const std::string& label() const { return name.empty() ? id : name; }
+};
+
 struct Model {
   std::string schema_version, originating_system;
+  std::vector<RefPlane> x_planes, y_planes, z_planes;  // in the file's order
   std::vector<Plate> plates;
   std::vector<Stiffener> stiffeners;
   std::vector<DeclaredSeam> seams;

@@ -476,6 +476,7 @@ class Reader {
       if ((name == "Plate" || name == "Bracket") && attribute(c, "id")) guarded([&] { plate(c); });
       else if (name == "Stiffener" && attribute(c, "id")) guarded([&] { stiffener(c); });
       else if (name == "Seam" && attribute(c, "id")) guarded([&] { seam(c); });
+      else if (name == "XRefPlanes" || name == "YRefPlanes" || name == "ZRefPlanes") guarded([&] { ref_planes(c); });
       else read_parts(c);
     }
   }
@@ -558,6 +559,16 @@ class Reader {
       }
     }
     model_.stiffeners.push_back(std::move(s));
+  }
+  void ref_planes(const xmlNode* n) {
+    std::vector<RefPlane>& planes = local_name(n)[0] == 'X' ? model_.x_planes : local_name(n)[0] == 'Y' ? model_.y_planes : model_.z_planes;
+    for (const xmlNode* c : elements(n, "RefPlane")) {
+      RefPlane plane;
+      plane.id = attribute(c, "id").value_or("");
+      plane.name = attribute(c, "name").value_or("");
+      plane.position_mm = length(required(c, "ReferenceLocation"));
+      planes.push_back(std::move(plane));
+    }
   }
   void seam(const xmlNode* n) {
     DeclaredSeam s;

@@ -301,8 +301,11 @@ class Recogniser {
     const bool has_aft = fore != frames_.begin(), has_low = port != walls_.begin();
     const double x0 = has_aft ? std::prev(fore)->first : lo_.x(), x1 = fore != frames_.end() ? fore->first : hi_.x();
     const double y0 = has_low ? std::prev(port)->first : lo_.y(), y1 = port != walls_.end() ? port->first : hi_.y();
-    std::string name = name_of(has_aft ? std::prev(fore)->second : "before_" + frames_.begin()->second, 'B') + "_" +
-                       name_of(has_low ? std::prev(port)->second : "below_" + walls_.begin()->second, 'W');
+    // Named by the frame tables' planes at its aft and low ends where the model has them, else
+    // by the parts there.
+    const std::string across = name_of(plane_at(model_.x_planes, x0).value_or(has_aft ? std::prev(fore)->second : "before_" + frames_.begin()->second), 'B');
+    const std::string along = name_of(plane_at(model_.y_planes, y0).value_or(has_low ? std::prev(port)->second : "below_" + walls_.begin()->second), 'W');
+    std::string name = across + (std::isdigit(static_cast<unsigned char>(across.back())) && std::isalpha(static_cast<unsigned char>(along[0])) ? "" : "_") + along;
     const FoundCell cell{name, std::round((x0 + x1) / 2 * 100) / 100, std::round((y0 + y1) / 2 * 100) / 100};
     for (int n = 2;; ++n) {
       const auto [it, inserted] = cells_.emplace(name, FoundCell{name, cell.x_mm, cell.y_mm});
@@ -363,7 +366,7 @@ class Recogniser {
     f.z = up_;
     f.x = f.y.cross(f.z).normalized();
     f.origin = floor.origin + s * floor.thickness_mm / 2 * n;
-    f.base = name_of(floor.label(), 'S') + (s > 0 ? "F" : "A");
+    f.base = name_of(plane_at(model_.x_planes, floor.origin.x()).value_or(floor.label()), 'S') + (s > 0 ? "F" : "A");
     floor_corners(f);
     longitudinals(f);
     brackets(f);
@@ -390,7 +393,8 @@ class Recogniser {
       double low = 1e300, high = -1e300;
       for (const Point& q : seam.path.points) low = std::min(low, up_.dot(q)), high = std::max(high, up_.dot(q));
       const double scallop = low - *foot;
-      const int section = offer(plus ? "vertical_fillet" : "vertical_fillet_mirrored", f.base + "_" + name_of(girder.label(), 'G'),
+      const int section = offer(plus ? "vertical_fillet" : "vertical_fillet_mirrored",
+                                f.base + wall_part(girder.label(), girder.origin.y()) + (plus ? "" : planes_name(girder.origin.y()) ? "M" : "_mirrored"),
                                 {{"depth", *depth}, {"floor_t", floor.thickness_mm}, {"girder_t", girder.thickness_mm},
                                  {"scallop", scallop}, {"seam", high - *foot}},
                                 mid + 100 * f.y + (plus ? -100 : 100) * f.x, {i});
@@ -412,7 +416,7 @@ class Recogniser {
       if (limits && length > limits->second) welded = limits->second;
       const int side = side_toward(i, -f.x);
       const Point to = from + welded * f.y;
-      const int section = offer("girder_foot", f.base + "_" + name_of(girder.label(), 'G') + "_foot",
+      const int section = offer("girder_foot", f.base + wall_part(girder.label(), girder.origin.y()) + (planes_name(girder.origin.y()) ? "F" : "_foot"),
                                 {{"depth", depth}, {"floor_t", f.floor->thickness_mm}, {"girder_t", girder.thickness_mm},
                                  {"scallop", scallop}, {"length", welded}},
                                 from + welded / 2 * f.y - 100 * f.x, {i});
@@ -468,7 +472,7 @@ class Recogniser {
         if (plus >= 0) scallop = std::min(scallop, x_span(f, plus).first - x - half);
       }
       const Point in_cell = p + 100 * f.y + (p.y() > 1 ? -100 : 100) * Point::UnitY();
-      const std::string id = f.base + "_" + name_of(st.label(), 'L');
+      const std::string id = f.base + wall_part(st.label(), p.y());
       std::vector<Parameter> values{{"depth", *depth}, {"floor_t", floor.thickness_mm}, {"web_t", st.web_thickness_mm},
                                     {"web_h", st.height_mm}, {"scallop", scallop}};
       int section = -1;
@@ -520,7 +524,7 @@ class Recogniser {
           low = std::min(low, up_.dot(q) - foot);
         }
       }
-      const std::string name = f.base + "_" + name_of(st.label(), 'L') + "_collar";
+      const std::string name = f.base + wall_part(st.label(), web.y()) + (planes_name(web.y()) ? "C" : "_collar");
       int section = -1;
       if (f.x.dot(c.origin - web) < 0) {
         why_ = fmt::format("collar_plate's collar is on the web's +x side (the cart's): '{}' is on its -x side", c.label());
@@ -577,7 +581,7 @@ class Recogniser {
       if (std::abs(direction_of(seams_[foot_seam].path).dot(f.x)) < kSquareCos) {
         why_ = fmt::format("bracket_toe's bracket stands square to the floor: the foot of '{}' is not along the floor's face", b.label());
       } else {
-        section = offer("bracket_toe", f.base + "_" + name_of(b.label(), 'K'),
+        section = offer("bracket_toe", f.base + (model_.y_planes.empty() ? "_" + name_of(b.label(), 'K') : "B"),
                         {{"depth", *depth}, {"floor_t", floor.thickness_mm}, {"bracket_t", t},
                          {"height", rise + t / (2 * std::sin(incline))}, {"incline", incline * 180 / kPi, true},
                          {"width", seams_[foot_seam].length_mm}},
@@ -603,12 +607,28 @@ class Recogniser {
 
   // The floor's foot on the bottom that no section of this face welds yet: horizontal_fillet,
   // a piece too long for one placement in equal parts where they fit the type's range.
-  // "L1_L2": the walls either side of point p across the ship.
+  // The piece of a section's id that names the wall (a girder, a longitudinal) or the piece of
+  // floor between two walls it welds: the frame tables' name of its position ("_G", "L1H"), else
+  // the parts' ("_CG", "_L1_L2").
+  std::string wall_part(const std::string& label, double y) const {
+    if (const auto plane = plane_at(model_.y_planes, y)) return name_of(*plane, 'W');
+    return "_" + name_of(label, 'W');
+  }
   std::string between(const Point& p) const {
     const auto port = walls_.upper_bound(p.y());
+    if (port != walls_.begin()) {
+      if (const auto plane = plane_at(model_.y_planes, std::prev(port)->first)) return name_of(*plane, 'W') + "H";
+    }
     const std::string low = port != walls_.begin() ? std::prev(port)->second : "edge";
     const std::string high = port != walls_.end() ? port->second : "edge";
-    return name_of(low, 'W') + "_" + name_of(high, 'W');
+    return "_" + name_of(low, 'W') + "_" + name_of(high, 'W');
+  }
+  bool planes_name(double y) const { return plane_at(model_.y_planes, y).has_value(); }
+  static std::optional<std::string> plane_at(const std::vector<RefPlane>& planes, double at) {
+    for (const RefPlane& plane : planes) {
+      if (std::abs(plane.position_mm - at) <= 1) return plane.label();
+    }
+    return std::nullopt;
   }
 
   void floor_foot(const Face& f) {
@@ -632,7 +652,7 @@ class Recogniser {
         const Point middle = at_x(f, i, (a + b) / 2);
         const auto depth = depth_at(*f.floor, middle);
         if (!depth) continue;
-        const std::string id = f.base + "_" + between(middle) + (parts > 1 ? "_" + std::to_string(k + 1) : "");
+        const std::string id = f.base + between(middle) + (parts > 1 ? "_" + std::to_string(k + 1) : "");
         const int section = offer("horizontal_fillet", id,
                                   {{"depth", *depth}, {"floor_t", f.floor->thickness_mm}, {"bottom_t", seam.thickness_b_mm}, {"length", each}},
                                   middle + 100 * f.y, {i});

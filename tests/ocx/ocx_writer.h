@@ -50,6 +50,12 @@ class OcxWriter {
                        "        </ocx:Stiffener>\n      </ocx:StiffenedBy>\n",
                        id, line(a, b, "            "), web.x(), web.y(), web.z());
   }
+  // A reference plane of the frame tables: 'X' (a frame), 'Y' or 'Z', at `position` mm.
+  void ref_plane(char axis, const std::string& name, double position) {
+    planes_[axis - 'X'] += fmt::format("          <ocx:RefPlane id=\"rp{0}\" name=\"{1}\" ocx:GUIDRef=\"g-rp{0}\">\n"
+                                       "            <ocx:ReferenceLocation numericvalue=\"{2}\" unit=\"{3}\" />\n          </ocx:RefPlane>\n",
+                                       ++lines_, name, value(position), unit());
+  }
   // A butt seam the model declares along a-b.
   void seam(const std::string& id, const Point& a, const Point& b) {
     seams_ += fmt::format("    <ocx:Panel id=\"seams_{0}\" name=\"seams {0}\" ocx:GUIDRef=\"g-seams-{0}\">\n      <ocx:SplitBy>\n"
@@ -59,6 +65,12 @@ class OcxWriter {
   }
 
   std::string text() const {
+    std::string frames;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (planes_[axis].empty()) continue;
+      frames += fmt::format("        <ocx:{0}RefPlanes>\n{1}        </ocx:{0}RefPlanes>\n", static_cast<char>('X' + axis), planes_[axis]);
+    }
+    if (!frames.empty()) frames = "    <ocx:CoordinateSystem id=\"cs\" ocx:GUIDRef=\"g-cs\">\n      <ocx:FrameTables>\n" + frames + "      </ocx:FrameTables>\n    </ocx:CoordinateSystem>\n";
     return fmt::format(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         "<ocx:ocxXML xmlns:ocx=\"https://3docx.org/fileadmin//ocx_schema//V310//OCX_Schema.xsd\" schemaVersion=\"3.1.0\">\n"
@@ -66,7 +78,7 @@ class OcxWriter {
         "application_version=\"1\" time_stamp=\"2026-12-24T00:00:00\" />\n"
         "  <ocx:Vessel id=\"vessel\" name=\"test\" ocx:GUIDRef=\"g-vessel\">\n"
         "    <ocx:DistanceTolerance numericvalue=\"{}\" unit=\"{}\" />\n"
-        "{}{}  </ocx:Vessel>\n"
+        "{}{}{}  </ocx:Vessel>\n"
         "  <ocx:ClassCatalogue>\n    <ocx:MaterialCatalogue>\n      <ocx:Material id=\"steel\" name=\"steel\" ocx:GUIDRef=\"g-steel\" />\n"
         "    </ocx:MaterialCatalogue>\n    <ocx:XSectionCatalogue id=\"sections\">\n{}    </ocx:XSectionCatalogue>\n  </ocx:ClassCatalogue>\n"
         "  <unitsml:UnitsML xmlns:unitsml=\"urn:oasis:names:tc:unitsml:schema:xsd:UnitsMLSchema_lite-0.9.18\">\n    <unitsml:UnitSet>\n"
@@ -75,7 +87,7 @@ class OcxWriter {
         "      <unitsml:Unit xml:id=\"kg1\">\n        <unitsml:UnitName xml:lang=\"en-us\">kilogram</unitsml:UnitName>\n"
         "        <unitsml:UnitSymbol type=\"kg\" />\n      </unitsml:Unit>\n    </unitsml:UnitSet>\n  </unitsml:UnitsML>\n"
         "</ocx:ocxXML>\n",
-        value(1), unit(), panels_, seams_, sections_);
+        value(1), unit(), frames, panels_, seams_, sections_);
   }
 
  private:
@@ -98,6 +110,7 @@ class OcxWriter {
   bool metres_;
   mutable int lines_ = 0;
   std::string panels_, seams_, sections_, stiffeners_of_next_panel_;
+  std::string planes_[3];  // the frame tables' X, Y and Z planes
 };
 
 // A double bottom of `bays` bays along x (floors 850 mm apart, 1 500 mm deep), 5 400 mm wide:

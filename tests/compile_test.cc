@@ -1183,7 +1183,7 @@ TEST(CompileIncremental, AfterEachKindOfEditTheOutputIsACleanBuilds) {
     EXPECT_TRUE(tree(out / "inc" / "SMALL") == tree(clean / "SMALL")) << what << ": not a clean build's bytes";
   };
 
-  project.edit("examples/blocks/SMALL.weld", "depth = 309 mm", "depth = 311 mm");
+  project.edit("examples/blocks/SMALL.weld", "depth = 317.85 mm", "depth = 318 mm");
   expect_as_clean(13, "a section's value");
   project.edit("examples/blocks/SMALL.weld", "  section S45FG ", "  // the girder's foot next\n  section S45FG ");
   expect_as_clean(14, "a comment, the lines below it moved");
@@ -1385,7 +1385,8 @@ TEST(Compile, TheVendorArmsBlockCompilesOrRefusesEachSectionToEveryTarget) {
     } else if (target != "urscript") {
       EXPECT_EQ(compiled["m10ia01"], 62) << target;
       EXPECT_EQ(compiled["ma1440_01"], 62) << target;
-      EXPECT_EQ(compiled["ur10e01"], simulated ? 55 : 62) << target;
+      // The UR10e's combined sections: its link 3 passes the web 4.9 mm off, inside the clearance.
+      EXPECT_EQ(compiled["ur10e01"], simulated ? 38 : 62) << target;
       EXPECT_EQ(compiled["kr5arc01"], 62) << target;
       EXPECT_EQ(compiled["irb1600_01"], 62) << target;
     } else {

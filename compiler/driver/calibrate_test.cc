@@ -532,7 +532,7 @@ TEST(Calibrate, PlanWritesAMeasurementTableAndSaysWhatItPredicts) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
             "planned 30 touches of 'mini6' on the reference jig for the 248 sections of " + o.plan +
-                " (1488 points), from 2500 candidates");
+                " (1680 points), from 2500 candidates");
   EXPECT_NE(r.out.find("  predicted tip error at those points: "), std::string::npos) << r.out;
   // The plan is a measurement table a calibration reads.
   Diagnostics diags;

@@ -106,7 +106,7 @@ void print_sections(const ocx::Recognised& found, std::ostream& out) {
   std::map<std::string, std::pair<int, double>> by_why;
   double open = 0;
   for (const ocx::NotCovered& n : found.not_covered) {
-    auto& [count, length] = by_why[n.why];
+    auto& [count, length] = by_why[n.reason];
     ++count;
     length += n.to_mm - n.from_mm;
     open += n.to_mm - n.from_mm;

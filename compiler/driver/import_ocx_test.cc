@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/driver/cli.h"
+#include "compiler/front/workspace.h"
+#include "compiler/sema/scope.h"
+#include "tests/ocx/example_model.h"
 #include "tests/ocx/ocx_writer.h"
 #include "tests/test_files.h"
 
@@ -64,7 +67,7 @@ TEST(ImportOcx, TheSeamsOfABayByKindAndAsATable) {
                          "      1      1.5 m  'depth' = 1500 mm is outside the range of section type 'vertical_fillet': 250 mm .. 420 mm\n"
                          "      1      1.5 m  'depth' = 1500 mm is outside the range of section type 'vertical_fillet_mirrored': 250 mm .. 420 mm\n"
                          "      5      7.7 m  no section type matches\n"
-                         "      1      0.1 m  under floor 'floor' and its scallop: girder_foot starts 20 mm clear of it\n"
+                         "      1      0.1 m  under a floor and its scallop: girder_foot starts 20 mm clear of it\n"
                          "wrote " + options.seams + "\n");
   // A floor 1 500 mm deep is deeper than any cart's section type reaches: every seam is said
   // not covered, with the range that stops it.
@@ -191,13 +194,13 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
                          "  vertical_fillet_mirrored     1\n"
                          "not covered: 20 pieces of seam (each fillet of a joint apart), 12.5 m\n"
                          "      2      0.6 m  'length' = 294 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm\n"
-                         "      1      0.6 m  behind bracket 'BR1'\n"
+                         "      1      0.6 m  behind a bracket\n"
                          "      2      0.7 m  bracket_toe welds the bracket's foot only\n"
                          "      2      0.3 m  collar_plate welds the collar's top edge on the floor only\n"
                          "      2      0.0 m  horizontal_fillet welds 300 mm .. 560 mm from one placement\n"
                          "      9     10.0 m  no section type matches\n"
-                         "      1      0.3 m  under bracket 'BR1'\n"
-                         "      1      0.1 m  under floor 'FR45' and its scallop: girder_foot starts 20 mm clear of it\n"
+                         "      1      0.3 m  under a bracket\n"
+                         "      1      0.1 m  under a floor and its scallop: girder_foot starts 20 mm clear of it\n"
                          "wrote " + options.output + "\n");
   // Fore (+x): the girder on the cart's +x (x = -y), so vertical_fillet and the girder's foot to
   // its drain hole (266 - 6 - 35 - 20 - 50 = 155 mm); the bracket (its face's height and lean
@@ -289,6 +292,90 @@ TEST(ImportOcx, AMissingScallopABracketAtANewAngleAndAHoleAcrossASeam) {
   }
   // Without the scallop the aft foot between the girder and L1's drain hole is 611 mm: two of
   // 305.5 (above).
+}
+
+// A block manifest's sections with their values (mm, deg), its defaults filled in, and each
+// one's cell.
+std::vector<testing_ocx::KnownSection> sections_of(const fs::path& manifest, const std::string& block,
+                                                   std::map<std::string, std::string>* cells) {
+  Diagnostics diags;
+  Workspace ws(diags, stdlib_search_path());
+  EXPECT_GE(ws.load(manifest), 0) << render_text(diags, ws.sources());
+  std::vector<testing_ocx::KnownSection> out;
+  const Declared<ast::Block> b = ws.block(block);
+  if (!b) return out;
+  for (const ast::BlockSection& s : b.decl->sections) {
+    const Declared<ast::Section> type = ws.section(s.type.text);
+    const std::optional<Scope> values = type ? parameter_values(diags, *type.decl, s.values, "the manifest") : std::nullopt;
+    if (!values) continue;
+    testing_ocx::KnownSection known{s.id.text, s.type.text, {}};
+    for (const auto& [name, value] : *values) {
+      known.values[name] = value.dimension == Dimension::of(Dimension::kAngle) ? value.x[0] * 180 / 3.14159265358979323846 : value.x[0];
+    }
+    out.push_back(std::move(known));
+    if (s.cell) (*cells)[s.id.text] = s.cell->text;
+  }
+  EXPECT_FALSE(diags.has_errors()) << render_text(diags, ws.sources());
+  return out;
+}
+
+// The example block B21P from the OCX model of its structure (tests/ocx/example_model.h, by the
+// rules examples/blocks/generate.py writes it by): the same sections, of the same types, in the
+// same cells, every value within 0.1 mm (0.01 deg) — those the model was built from and those it
+// was not (the horizontal fillets' lengths and depths, the depths where the cart stands at the
+// girder and at a bracket).
+TEST(ImportOcx, TheExampleBlockComesBackFromAModelOfItsStructure) {
+  std::map<std::string, std::string> cells, found_cells;
+  const std::vector<testing_ocx::KnownSection> example = sections_of(WELDC_SOURCE_DIR "/examples/blocks/B21P.weld", "B21P", &cells);
+  ASSERT_EQ(example.size(), 248u);
+  const fs::path dir = testing_files::scratch("weldc-import-ocx-example");
+  std::ofstream(dir / "B21P.3docx") << testing_ocx::example_model(example);
+  ImportOcxOptions options;
+  options.model = (dir / "B21P.3docx").string();
+  options.output = (dir / "B21P.weld").string();
+  const Imported run = import_ocx(options);
+  ASSERT_EQ(run.code, 0) << run.err;
+  // What no section welds: the longitudinals' and girder's feet along the block (no type), the
+  // brackets' tops and what is behind and under them, the collars' other edges, the starboard
+  // floor pieces' feet (too short), the girder's foot under each floor.
+  EXPECT_EQ(run.out.substr(run.out.find('\n') + 1),
+            "448 seams, 126.5 m\n"
+            "  vertical     128 seams       21.0 m\n"
+            "  horizontal   320 seams      105.4 m\n"
+            "248 sections in 63 cells\n"
+            "  bracket_toe                 16\n"
+            "  collar_plate                 8\n"
+            "  combined                    96\n"
+            "  girder_foot                 16\n"
+            "  horizontal_fillet           80\n"
+            "  vertical_fillet             16\n"
+            "  vertical_fillet_mirrored    16\n"
+            "not covered: 264 pieces of seam (each fillet of a joint apart), 135.9 m\n"
+            "     16      4.2 m  'length' = 265 mm is outside the range of section type 'horizontal_fillet': 300 mm .. 560 mm\n"
+            "     16      9.6 m  behind a bracket\n"
+            "     32      9.9 m  bracket_toe welds the bracket's foot only\n"
+            "     16      2.3 m  collar_plate welds the collar's top edge on the floor only\n"
+            "    152    103.8 m  no section type matches\n"
+            "     16      5.0 m  under a bracket\n"
+            "     16      1.1 m  under a floor and its scallop: girder_foot starts 20 mm clear of it\n"
+            "wrote " + options.output + "\n");
+  const std::vector<testing_ocx::KnownSection> found = sections_of(options.output, "B21P", &found_cells);
+  std::map<std::string, const testing_ocx::KnownSection*> by_id;
+  for (const auto& s : found) by_id[s.id] = &s;
+  for (const testing_ocx::KnownSection& s : example) {
+    const auto it = by_id.find(s.id);
+    if (it == by_id.end()) {
+      ADD_FAILURE() << s.id << " is not found";
+      continue;
+    }
+    EXPECT_EQ(it->second->type, s.type) << s.id;
+    EXPECT_EQ(found_cells[s.id], cells[s.id]) << s.id;
+    for (const auto& [name, value] : s.values) {
+      EXPECT_NEAR(it->second->values.at(name), value, name == "incline" ? 0.01 : 0.1) << s.id << " " << name;
+    }
+    by_id.erase(it);
+  }
+  for (const auto& [id, s] : by_id) ADD_FAILURE() << id << " (" << s->type << ") is found but not in the example";
 }
 
 // A model that does not read: said at its line, and no table written.

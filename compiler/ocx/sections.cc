@@ -60,46 +60,52 @@ std::string axis_label(const Point& d) {
 struct Claim {
   double from, to;
   int section;      // -1: a reason, not a weld
-  std::string why;
+  std::string why, reason;
 };
 
 class Coverage {
  public:
   explicit Coverage(size_t seams) : claims_(seams) {}
-  void weld(int seam, int side, double from, double to, int section) { of(seam, side).push_back({std::min(from, to), std::max(from, to), section, ""}); }
-  void refuse(int seam, int side, double from, double to, std::string why) {
-    if (std::abs(to - from) > 1e-6) of(seam, side).push_back({std::min(from, to), std::max(from, to), -1, std::move(why)});
+  void weld(int seam, int side, double from, double to, int section) { of(seam, side).push_back({std::min(from, to), std::max(from, to), section, "", ""}); }
+  // Why no section welds a piece; `reason` the same without the parts' names, if it names any.
+  void refuse(int seam, int side, double from, double to, std::string why, std::string reason = "") {
+    if (reason.empty()) reason = why;
+    if (std::abs(to - from) > 1e-6) of(seam, side).push_back({std::min(from, to), std::max(from, to), -1, std::move(why), std::move(reason)});
   }
   bool welded(int seam, int side) const {
     const auto& claims = claims_[seam][side > 0];
     return std::any_of(claims.begin(), claims.end(), [](const Claim& c) { return c.section >= 0; });
   }
   // The pieces of side `side` of a seam `length` long that no section welds, each with why.
-  std::vector<std::pair<std::pair<double, double>, std::string>> open(int seam, int side, double length, double tolerance) const {
+  struct Open {
+    double from, to;
+    std::string why, reason;
+  };
+  std::vector<Open> open(int seam, int side, double length, double tolerance) const {
     const auto& claims = claims_[seam][side > 0];
     std::vector<double> cuts{0, length};
     for (const Claim& c : claims) cuts.insert(cuts.end(), {std::clamp(c.from, 0.0, length), std::clamp(c.to, 0.0, length)});
     std::sort(cuts.begin(), cuts.end());
-    std::vector<std::pair<std::pair<double, double>, std::string>> out;
+    std::vector<Open> out;
     for (size_t i = 0; i + 1 < cuts.size(); ++i) {
       if (cuts[i + 1] - cuts[i] < 1e-6) continue;
       const double m = (cuts[i] + cuts[i + 1]) / 2;
-      std::string why;
+      const Claim* why = nullptr;
       bool done = false;
       for (const Claim& c : claims) {
         if (c.from > m || c.to < m) continue;
         if (c.section >= 0) done = true;
-        else if (why.empty()) why = c.why;
+        else if (!why) why = &c;
       }
       if (done) continue;
-      if (why.empty()) why = "no section type matches";
-      if (!out.empty() && std::abs(out.back().first.second - cuts[i]) < 1e-6 && out.back().second == why) {
-        out.back().first.second = cuts[i + 1];
+      const std::string text = why ? why->why : "no section type matches", reason = why ? why->reason : text;
+      if (!out.empty() && std::abs(out.back().to - cuts[i]) < 1e-6 && out.back().why == text) {
+        out.back().to = cuts[i + 1];
       } else {
-        out.push_back({{cuts[i], cuts[i + 1]}, why});
+        out.push_back({cuts[i], cuts[i + 1], text, reason});
       }
     }
-    std::erase_if(out, [&](const auto& piece) { return piece.first.second - piece.first.first < tolerance; });
+    std::erase_if(out, [&](const Open& piece) { return piece.to - piece.from < tolerance; });
     return out;
   }
 
@@ -142,8 +148,8 @@ class Recogniser {
     for (size_t i = 0; i < seams_.size(); ++i) {
       const Seam& seam = seams_[i];
       for (int side : sides_of(seam)) {
-        for (const auto& [span, why] : coverage_.open(static_cast<int>(i), side, seam.length_mm, settings_.tolerance_mm)) {
-          out.not_covered.push_back({seam.id, seam.butt ? "" : axis_label(side * side_axis(seam)), span.first, span.second, why});
+        for (const Coverage::Open& piece : coverage_.open(static_cast<int>(i), side, seam.length_mm, settings_.tolerance_mm)) {
+          out.not_covered.push_back({seam.id, seam.butt ? "" : axis_label(side * side_axis(seam)), piece.from, piece.to, piece.why, piece.reason});
         }
       }
     }
@@ -427,7 +433,8 @@ class Recogniser {
       }
       coverage_.refuse(i, side, along(i, from - (start + f.floor->thickness_mm) * f.y), along(i, from),
                        fmt::format("under floor '{}' and its scallop: girder_foot starts {:g} mm clear of it", f.floor->label(),
-                                   kGirderFootClearMm));
+                                   kGirderFootClearMm),
+                       fmt::format("under a floor and its scallop: girder_foot starts {:g} mm clear of it", kGirderFootClearMm));
       return;
     }
   }
@@ -594,11 +601,11 @@ class Recogniser {
         if (x1 <= b0 || x0 >= b1) continue;
         const int side = side_toward(i, f.y);
         blocked_.insert({i, side});
-        coverage_.refuse(i, side, 0, seams_[i].length_mm, fmt::format("behind bracket '{}'", b.label()));
+        coverage_.refuse(i, side, 0, seams_[i].length_mm, fmt::format("behind bracket '{}'", b.label()), "behind a bracket");
       }
       const int robot_side = side_toward(foot_seam, f.y);
       weld_or_refuse(section, foot_seam, robot_side, 0, seams_[foot_seam].length_mm);
-      coverage_.refuse(foot_seam, -robot_side, 0, seams_[foot_seam].length_mm, fmt::format("under bracket '{}'", b.label()));
+      coverage_.refuse(foot_seam, -robot_side, 0, seams_[foot_seam].length_mm, fmt::format("under bracket '{}'", b.label()), "under a bracket");
       for (int i : tops) {
         for (int side : {+1, -1}) coverage_.refuse(i, side, 0, seams_[i].length_mm, "bracket_toe welds the bracket's foot only");
       }

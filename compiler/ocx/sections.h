@@ -43,6 +43,7 @@ struct NotCovered {
   std::string seam, side;
   double from_mm = 0, to_mm = 0;
   std::string why;
+  std::string reason;  // why, without the parts' names: what a summary counts by
 };
 
 struct Recognised {

@@ -88,7 +88,7 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   options.threads = 2;
   const Planned two = plan({manifest.string()}, options);
   Json first_report = Json::parse(one.out), second_report = Json::parse(two.out);
-  EXPECT_EQ(first_report["feasibility"], Json::parse(R"({"compiled": 54, "remembered": 0, "twins": 3})"));
+  EXPECT_EQ(first_report["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0, "twins": 0})"));
   EXPECT_EQ(second_report["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57, "twins": 0})"));
   first_report.erase("feasibility");
   second_report.erase("feasibility");
@@ -97,18 +97,18 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
   EXPECT_EQ(svg_one, testing_files::read(dir / "plan.svg"));
   {
     std::string text = testing_files::read(manifest);
-    const std::string value = "seam = 240 mm } robot cart01 cell B45G";
+    const std::string value = "seam = 235 mm } robot cart01 cell B45G";
     ASSERT_NE(text.find(value), std::string::npos);
-    text.replace(text.find(value), 13, "seam = 241 mm");
+    text.replace(text.find(value), 13, "seam = 236 mm");
     const fs::path edited = dir / "EDITED.weld";
     std::ofstream(edited) << text;
     PlanOptions again = options;
     again.output.clear();
     again.svg.clear();
-    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 54, "remembered": 0, "twins": 3})"))
+    EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 57, "remembered": 0, "twins": 0})"))
         << "another manifest file: nothing remembered of it";
     EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 0, "remembered": 57, "twins": 0})"));
-    text.replace(text.find("seam = 241 mm"), 13, "seam = 242 mm");
+    text.replace(text.find("seam = 236 mm"), 13, "seam = 237 mm");
     std::ofstream(edited) << text;
     EXPECT_EQ(Json::parse(plan({edited.string()}, again).out)["feasibility"], Json::parse(R"({"compiled": 3, "remembered": 54, "twins": 0})"));
   }
@@ -170,7 +170,7 @@ TEST(Plan, ASmallBlockIsPlannedWholeTimedRightAndCompiles) {
       }
     }
   }
-  EXPECT_EQ(combined_seen, 3);
+  EXPECT_EQ(combined_seen, 6);  // both faces of each floor at L1 and L2
 
   // The manifest as it was, but for each section's robot and its place in that robot's order.
   EXPECT_EQ(without_robots(planned_one), without_robots(testing_files::read(manifest)));
@@ -310,7 +310,7 @@ TEST(Plan, SectionsNoSystemCanWeldAreListedAndKept) {
       EXPECT_FALSE(unplanned.count(s)) << s;
     }
   }
-  EXPECT_EQ(planned + unplanned.size(), 10u);  // cell B45G and the twin
+  EXPECT_EQ(planned + unplanned.size(), 9u);  // cell B45G's eight and the twin
   // Every section in the manifest written: the unplanned on their own robots, after the
   // robots' planned sections.
   const std::string text = testing_files::read(dir / "PLANNED.weld"), given = testing_files::read(manifest);

@@ -8,11 +8,13 @@ come out the same (fixed seeds).
 
 B21P is a VLCC double-bottom block, frames 45 to 52: eight floors crossed by a centre
 girder and six bottom longitudinals. Every floor face is a row of cart placements: where a
-longitudinal passes, the combined section on the fore face and the boxing on the aft face;
-between longitudinals, the horizontal fillet; at the girder, the vertical fillet on each of
-its sides and the fillet along its foot; between the girder and the first longitudinal, the
-toe of a bracket at the floor's foot; on the fore face, a collar closing the first
-longitudinal's slot. The dimensions vary as they do in a block: the datum bars sit lower toward
+longitudinal passes, the combined section (the boxing and the floor's foot to the drain
+holes either side); between the drain holes, the horizontal fillet; at the girder, the vertical
+fillet on each of its sides (the vertical_fillet where the girder is on the cart's +x: the port
+side from the fore face, the starboard side from the aft face) and the fillet along its foot on
+that side; between the girder and the first longitudinal, the toe of a bracket at the floor's
+foot; on the fore face, a collar closing the first longitudinal's slot. The sections are those
+of one physical structure (block_rows says how), so that the OCX model of it gives them back. The dimensions vary as they do in a block: the datum bars sit lower toward
 the bilge, the longitudinals shrink toward the sides, plate thicknesses follow the scantlings.
 """
 import csv
@@ -72,49 +74,83 @@ if not DISTINCT_SHIP:
 LONGITUDINALS = ['L1', 'L2', 'L3', 'L4', 'L5', 'L6']  # from the centre girder outboard
 
 
+FRAME_SPACING_MM = 850
+LONGITUDINAL_SPACING_MM = 900
+SCALLOP_MM = 35
+DRAIN_MM = 30           # the drain holes in a floor's foot
+CART_FROM_GIRDER_MM = 270  # where a girder section's datum bars rest: the types' girder_x - 430
+
+
 def block_rows(frames, rng, rng_added, resolution=1):
-    """The sections of the floors of `frames`: (id, type, {param: value}); the datum bars'
-    heights (the sections' depths) to `resolution` mm."""
+    """The sections of the floors of `frames`, as one real double bottom has them: (id, type,
+    {param: value}); the datum bars' heights (the sections' depths) to `resolution` mm.
+
+    Each floor is one plate either side of the centre girder (y = 0): its top edge (the datum
+    bars) a line through its heights at the girder and at each longitudinal (L1 .. L6 at y = 900,
+    1800, ...), lower toward the bilge; its foot on the bottom interrupted by the slots (scallops
+    of 35 mm round each web) and by drain holes 30 mm wide, `fillet` mm either side of each slot;
+    its joint with the girder scalloped at the foot and cut out above `seam`. Its two faces see
+    the same plate: the same thickness, heights, slots and drain holes. A section's depth is the
+    top edge's height above the foot where its cart's datum bars rest: 270 mm from the girder's
+    face, at a web, at a bracket's or a horizontal fillet's middle. The girder plates, the
+    longitudinals and the bottom plates are split halfway between floors, so each floor's
+    sections see one girder thickness, one section per longitudinal and one bottom thickness.
+    tests/ocx builds the OCX model of B21P from these rules and recovers B21P from it."""
     rows = []
 
     def mm(lo, hi, step=1):
         return round(round(rng.uniform(lo, hi) / step) * step, 2)
 
     for frame in frames:
-        floor_t = rng.choice([11, 12, 12, 13])
+        floor_t = rng.choice([11, 12, 12, 12])
+        girder_t = rng.choice([14, 15, 16])
+        bottom_t = rng.choice([18, 19, 20])
+        base = mm(300, 330, resolution)
+        tops = [base] + [round(base + 8 * i + mm(-4, 4, resolution), 2) for i in range(1, 7)]  # y = 0, 900, ... 5400
+
+        def depth_at(y):
+            if y <= 0:
+                return base
+            k = min(int(y // LONGITUDINAL_SPACING_MM), 5)
+            t = (y - k * LONGITUDINAL_SPACING_MM) / LONGITUDINAL_SPACING_MM
+            return round(tops[k] + t * (tops[k + 1] - tops[k]), 2)
+
+        webs = [(12 if i < 3 else 11, mm(150, 170) + 12 * (5 - i)) for i in range(6)]  # bigger longitudinals inboard
+        fillets = [mm(150, 200, 5) for _ in range(6)]
+        port, starboard = depth_at(girder_t / 2 + CART_FROM_GIRDER_MM), base
+        seams = {'port': mm(200, port - 40, 5), 'starboard': mm(200, starboard - 40, 5)}
         for face in ('F', 'A'):  # the floor's fore and aft faces
-            # Datum bars sit lower toward the bilge: depth grows outboard.
-            base_depth = mm(300, 330, resolution)
-            girder = {'depth': base_depth, 'floor_t': floor_t, 'girder_t': rng.choice([14, 15, 16]),
-                      'scallop': 35, 'seam': mm(200, base_depth - 40, 5)}
-            rows.append(('%d%sG' % (frame, face), 'vertical_fillet', girder))
-            rows.append(('%d%sGM' % (frame, face), 'vertical_fillet_mirrored', girder))  # the girder's other side
+            # The girder on the cart's +x: the port piece's corner from the fore face, the
+            # starboard piece's from the aft face; its foot on that side.
+            plus, minus = ('port', 'starboard') if face == 'F' else ('starboard', 'port')
+            depth = {'port': port, 'starboard': starboard}
+            corner = lambda side: {'depth': depth[side], 'floor_t': floor_t, 'girder_t': girder_t, 'scallop': SCALLOP_MM,
+                                   'seam': seams[side]}
+            rows.append(('%d%sG' % (frame, face), 'vertical_fillet', corner(plus)))
+            rows.append(('%d%sGM' % (frame, face), 'vertical_fillet_mirrored', corner(minus)))
             rows.append(('%d%sGF' % (frame, face), 'girder_foot',
-                         {'depth': base_depth, 'floor_t': floor_t, 'girder_t': girder['girder_t'], 'scallop': 35,
+                         {'depth': depth[plus], 'floor_t': floor_t, 'girder_t': girder_t, 'scallop': SCALLOP_MM,
                           'length': round(rng_added.uniform(140, 200) / 5) * 5, 'leg': 6}))
             rows.append(('%d%sB' % (frame, face), 'bracket_toe',
-                         {'depth': base_depth, 'floor_t': floor_t, 'bracket_t': 10,
+                         {'depth': depth_at(LONGITUDINAL_SPACING_MM / 2), 'floor_t': floor_t, 'bracket_t': 10,
                           'height': round(rng_added.uniform(140, 180) / 5) * 5,
                           'incline': rng_added.choice([22, 25, 28]), 'width': round(rng_added.uniform(250, 350) / 10) * 10}))
             for i, lng in enumerate(LONGITUDINALS):
-                depth = round(base_depth + 8 * i + mm(-4, 4, resolution), 2)
-                web_h = mm(150, 170) + 12 * (5 - i)  # bigger longitudinals inboard
-                web_t = 12 if i < 3 else 11
-                if face == 'F':
-                    rows.append(('%d%s%s' % (frame, face, lng), 'combined',
-                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35,
-                                  'fillet': mm(150, 250, 5)}))
-                    if i == 0:
-                        rows.append(('%d%s%sC' % (frame, face, lng), 'collar_plate',
-                                     {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'collar_t': 10,
-                                      'collar_w': round(rng_added.uniform(90, 130) / 5) * 5}))
-                else:
-                    rows.append(('%d%s%s' % (frame, face, lng), 'boxing',
-                                 {'depth': depth, 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': 35}))
+                web_t, web_h = webs[i]
+                rows.append(('%d%s%s' % (frame, face, lng), 'combined',
+                             {'depth': tops[i + 1], 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'scallop': SCALLOP_MM,
+                              'fillet': fillets[i]}))
+                if face == 'F' and i == 0:
+                    rows.append(('%d%s%sC' % (frame, face, lng), 'collar_plate',
+                                 {'depth': tops[i + 1], 'floor_t': floor_t, 'web_t': web_t, 'web_h': web_h, 'collar_t': 10,
+                                  'collar_w': round(rng_added.uniform(90, 130) / 5) * 5}))
                 if i < len(LONGITUDINALS) - 1:
+                    # The floor's foot between this longitudinal's drain hole and the next one's.
+                    y0 = (i + 1) * LONGITUDINAL_SPACING_MM + web_t / 2 + SCALLOP_MM + fillets[i] + DRAIN_MM
+                    y1 = (i + 2) * LONGITUDINAL_SPACING_MM - webs[i + 1][0] / 2 - SCALLOP_MM - fillets[i + 1] - DRAIN_MM
                     rows.append(('%d%s%sH' % (frame, face, lng), 'horizontal_fillet',
-                                 {'depth': round(depth + 4, 2), 'floor_t': min(floor_t, 12), 'bottom_t': rng.choice([18, 19, 20]),
-                                  'length': mm(420, 560, 10), 'leg': 6}))
+                                 {'depth': depth_at((y0 + y1) / 2), 'floor_t': floor_t, 'bottom_t': bottom_t,
+                                  'length': round(y1 - y0, 2), 'leg': 6}))
     return rows
 
 
@@ -136,17 +172,18 @@ robot_of = lambda k: 'cart%02d' % (k // per_robot + 1)
 # (F) looks into the bay toward the next floor, its aft face (A) into the one before. A
 # section at a longitudinal is welded from the bay inboard of it, a horizontal fillet from the
 # bay it lies in. Frames are 850 mm apart, longitudinals 900 mm, from the girder at y = 0.
-FRAME_SPACING_MM = 850
-LONGITUDINAL_SPACING_MM = 900
 
 
 def cell_of(sid):
     """The cell of section `sid` ('45FL2H'), its name and its centre (x, y) in mm."""
     frame, face, place = int(sid[:2]), sid[2], sid[3:]
     bay = frame if face == 'F' else frame - 1
-    if place == 'GM':
-        across, centre = 'C', -0.5
-    elif place[0] in 'GB':
+    if place in ('G', 'GM', 'GF'):
+        # The port side's corner is the fore face's vertical fillet and the aft face's mirrored
+        # one; the girder's foot is welded on the side where the girder is on the cart's +x.
+        port = (face == 'F') != (place == 'GM')
+        across, centre = ('G', 0.5) if port else ('C', -0.5)
+    elif place == 'B':
         across, centre = 'G', 0.5
     else:
         k = int(place[1])

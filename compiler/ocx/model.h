@@ -44,6 +44,7 @@ struct Stiffener {
   std::string id, name, panel;
   std::vector<Piece> trace;
   Point web_direction = Point::Zero();
+  Point flange_direction = Point::Zero();  // where its flange (an angle's, a T's) turns; zero for a flat bar
   double web_thickness_mm = 0, height_mm = 0;  // from its section in the catalogue, if it says
   int line = 0;
   const std::string& label() const { return name.empty() ? id : name; }

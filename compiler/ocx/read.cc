@@ -548,7 +548,10 @@ class Reader {
     identify(s, n);
     s.trace = curves_in(required(n, "TraceLine"));
     if (s.trace.empty()) throw Failure{DiagId::E0826, n, fmt::format("stiffener '{}' has no trace line", s.label())};
-    if (const xmlNode* inclination = element(n, "Inclination")) s.web_direction = direction_in(inclination, "WebDirection");
+    if (const xmlNode* inclination = element(n, "Inclination")) {
+      s.web_direction = direction_in(inclination, "WebDirection");
+      if (element(inclination, "FlangeDirection")) s.flange_direction = direction_in(inclination, "FlangeDirection");
+    }
     if (const xmlNode* ref = element(n, "SectionRef")) {
       const xmlNode* section = referenced(ref);
       for (const xmlNode* shape : elements(section)) {

@@ -72,18 +72,6 @@ bool keep_panels(ocx::Model& model, const std::vector<std::string>& panels, std:
   return true;
 }
 
-Point middle_of(const ocx::Piece& p) {
-  // The point halfway along it.
-  const double half = ocx::length_of(p) / 2;
-  double walked = 0;
-  for (size_t i = 1; i < p.points.size(); ++i) {
-    const double step = (p.points[i] - p.points[i - 1]).norm();
-    if (walked + step >= half && step > 0) return p.points[i - 1] + (half - walked) / step * (p.points[i] - p.points[i - 1]);
-    walked += step;
-  }
-  return p.points.front();
-}
-
 std::string csv_of(const std::vector<ocx::Seam>& seams) {
   std::string text = "seam,kind,length_mm,part_a,part_b,thickness_a_mm,thickness_b_mm,x0_mm,y0_mm,z0_mm,x1_mm,y1_mm,z1_mm\n";
   // Ids are the file's (XML IDs: no commas or quotes); names are in the report, not here.
@@ -142,7 +130,7 @@ int run_import_ocx(const ImportOcxOptions& o, std::ostream& out, std::ostream& e
   ocx::SeamSettings settings;
   settings.gravity = Point((*gravity)[0], (*gravity)[1], (*gravity)[2]).normalized();
   std::vector<ocx::Seam> seams = ocx::find_seams(*model, settings);
-  if (region) std::erase_if(seams, [&](const ocx::Seam& s) { return !region->holds(middle_of(s.path)); });
+  if (region) std::erase_if(seams, [&](const ocx::Seam& s) { return !region->holds(ocx::middle_of(s.path)); });
 
   SectionTypes types(ws);
   const ocx::Recognised found = ocx::recognise_sections(

@@ -206,4 +206,15 @@ double length_of(const Piece& p) {
   return length;
 }
 
+Point middle_of(const Piece& p) {
+  const double half = length_of(p) / 2;
+  double walked = 0;
+  for (size_t i = 1; i < p.points.size(); ++i) {
+    const double step = (p.points[i] - p.points[i - 1]).norm();
+    if (walked + step >= half && step > 0) return p.points[i - 1] + (half - walked) / step * (p.points[i] - p.points[i - 1]);
+    walked += step;
+  }
+  return p.points.front();
+}
+
 }  // namespace weldc::ocx

@@ -32,5 +32,7 @@ std::vector<Piece> nurbs_pieces(const Nurbs& n);
 
 // The length of a piece.
 double length_of(const Piece& p);
+// The point halfway along it.
+Point middle_of(const Piece& p);
 
 }  // namespace weldc::ocx

@@ -29,17 +29,6 @@ constexpr double kCartFromGirderMm = 270;
 
 Point direction_of(const Piece& p) { return (p.points.back() - p.points.front()).normalized(); }
 
-Point middle_of(const Piece& p) {
-  const double half = length_of(p) / 2;
-  double walked = 0;
-  for (size_t i = 1; i < p.points.size(); ++i) {
-    const double step = (p.points[i] - p.points[i - 1]).norm();
-    if (walked + step >= half && step > 0) return p.points[i - 1] + (half - walked) / step * (p.points[i] - p.points[i - 1]);
-    walked += step;
-  }
-  return p.points.front();
-}
-
 // A seam or part name as a name in the language: letters, digits and '_', a letter first.
 std::string name_of(const std::string& label, char lead) {
   std::string out;

@@ -32,6 +32,14 @@ Imported import_ocx(ImportOcxOptions options) {
   return {code, out.str(), err.str()};
 }
 
+// The import of model `text`, written as `name` into scratch folder `dir`.
+ImportOcxOptions model_in(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  ImportOcxOptions options;
+  options.model = (dir / name).string();
+  return options;
+}
+
 // A bay of a double bottom: the bottom plate with a longitudinal; the girder along it; a floor
 // across, cut at the girder with a scallop at the corner, and slotted where the longitudinal
 // passes through it.
@@ -48,9 +56,7 @@ std::string bay() {
 
 TEST(ImportOcx, TheSeamsOfABayByKindAndAsATable) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx");
-  std::ofstream(dir / "bay.3docx") << bay();
-  ImportOcxOptions options;
-  options.model = (dir / "bay.3docx").string();
+  ImportOcxOptions options = model_in(dir, "bay.3docx", bay());
   options.seams = (dir / "seams.csv").string();
   const Imported run = import_ocx(options);
   ASSERT_EQ(run.code, 0) << run.err;
@@ -172,9 +178,7 @@ std::string floor_with_its_sections(const Variant& variant = {}) {
 // no section welds, with why.
 TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx-sections");
-  std::ofstream(dir / "floor.3docx") << floor_with_its_sections();
-  ImportOcxOptions options;
-  options.model = (dir / "floor.3docx").string();
+  ImportOcxOptions options = model_in(dir, "floor.3docx", floor_with_its_sections());
   options.output = (dir / "FR45.weld").string();
   const Imported run = import_ocx(options);
   ASSERT_EQ(run.code, 0) << run.err;
@@ -262,9 +266,7 @@ TEST(ImportOcx, AFloorsSectionsAreRecognisedAndWrittenAsAManifest) {
 // frame tables, sections and cells are named by the parts.
 TEST(ImportOcx, AMissingScallopABracketAtANewAngleAndAHoleAcrossASeam) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx-variants");
-  std::ofstream(dir / "floor.3docx") << floor_with_its_sections({false, 35, true, false});
-  ImportOcxOptions options;
-  options.model = (dir / "floor.3docx").string();
+  ImportOcxOptions options = model_in(dir, "floor.3docx", floor_with_its_sections({false, 35, true, false}));
   options.common.format = OutputFormat::kJson;
   const nlohmann::ordered_json report = nlohmann::ordered_json::parse(import_ocx(options).out);
   std::vector<std::string> ids;
@@ -329,9 +331,7 @@ TEST(ImportOcx, TheExampleBlockComesBackFromAModelOfItsStructure) {
   const std::vector<testing_ocx::KnownSection> example = sections_of(WELDC_SOURCE_DIR "/examples/blocks/B21P.weld", "B21P", &cells);
   ASSERT_EQ(example.size(), 248u);
   const fs::path dir = testing_files::scratch("weldc-import-ocx-example");
-  std::ofstream(dir / "B21P.3docx") << testing_ocx::example_model(example);
-  ImportOcxOptions options;
-  options.model = (dir / "B21P.3docx").string();
+  ImportOcxOptions options = model_in(dir, "B21P.3docx", testing_ocx::example_model(example));
   options.output = (dir / "B21P.weld").string();
   const Imported run = import_ocx(options);
   ASSERT_EQ(run.code, 0) << run.err;
@@ -383,9 +383,7 @@ TEST(ImportOcx, ABadModelWritesNothing) {
   const fs::path dir = testing_files::scratch("weldc-import-ocx-bad");
   std::string text = bay();
   text.replace(text.find("coordinates=\"2000 0 0\""), 22, "coordinates=\"2000 nan 0\"");
-  std::ofstream(dir / "bay.3docx") << text;
-  ImportOcxOptions options;
-  options.model = (dir / "bay.3docx").string();
+  ImportOcxOptions options = model_in(dir, "bay.3docx", text);
   options.seams = (dir / "seams.csv").string();
   const Imported run = import_ocx(options);
   EXPECT_EQ(run.code, 1);

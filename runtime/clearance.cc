@@ -23,6 +23,13 @@ struct Placed {
   std::vector<Box> boxes;
 };
 
+// Two parts whose pairs a group asks for.
+struct Wanted {
+  const Placed* a;
+  const Placed* b;
+  int group;
+};
+
 // Two solids to measure, and a distance they cannot be nearer than.
 struct Pair {
   double lower_bound;
@@ -33,16 +40,16 @@ struct Pair {
   const std::string* other;
 };
 
-// Pairs by group: lo * (kAxes + 1) + hi for a pair moved apart by joints lo+1 .. hi,
-// kTorchGroup + k for part k of the torch against the plates, kTipZoneGroup.
-constexpr int kTorchGroup = (kAxes + 1) * (kAxes + 1);
-constexpr int kTipZoneGroup = kTorchGroup + SplitClearance::kTorchParts;
-constexpr int kGroups = kTipZoneGroup + 1;
+// Pairs by group (clearance_groups).
+constexpr int kTorchGroup = clearance_groups::kTorch;
+constexpr int kTipZoneGroup = clearance_groups::kTipZone;
+constexpr int kGroups = clearance_groups::kCount;
 using Groups = std::array<std::vector<Pair>, kGroups>;
 
-// The pairs of `a` and `b`, in `group` (default: by the joints between them).
-void add_pairs(Groups& groups, const Placed& a, const Placed& b, int group = -1) {
-  if (group < 0) group = std::min(a.link, b.link) * (kAxes + 1) + std::max(a.link, b.link);
+bool has(GroupSet set, int group) { return (set >> group & 1) != 0; }
+
+// The pairs of `a` and `b`, in `group`.
+void add_pairs(Groups& groups, const Placed& a, const Placed& b, int group) {
   std::vector<Pair>& pairs = groups[group];
   for (size_t i = 0; i < a.capsules.size(); ++i) {
     const Bound& s = a.spheres[i];
@@ -205,7 +212,13 @@ Clearance clearance(const Kinematics& robot, const Joints& q, const std::vector<
 }
 
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
-                               bool tip_may_touch, double far_mm, const ExactBelow& exact) {
+                               bool tip_may_touch, double far_mm, const ExactBelow& exact, GroupSet groups) {
+  return split_clearance(robot, robot.frames(q), obstacles, tip_may_touch, far_mm, exact, groups);
+}
+
+SplitClearance split_clearance(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames,
+                               const std::vector<Obstacle>& obstacles, bool tip_may_touch, double far_mm,
+                               const ExactBelow& exact, GroupSet groups_asked) {
   static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
   static const std::string kTorch = "torch", kTipZone = "torch tip", kCart = "cart";
   // The solids placed and their pairs, in buffers kept from one call to the next (the path
@@ -224,6 +237,7 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
     std::array<double, SplitClearance::kTorchParts> outside_reach{};
     std::vector<Capsule> inside;
     double inside_reach = 0;
+    std::vector<Wanted> wanted;
   };
   thread_local Scratch s;
   const ArmVolume& volume = robot.robot().volume;
@@ -243,7 +257,36 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
     s.inside_reach = 0;
     for (const Capsule& c : s.inside) s.inside_reach = std::max(s.inside_reach, reach(c));
   }
-  const auto frames = robot.frames(q);  // base, links 1..6, tip
+  // The pairs asked for, and the solids they need placed.
+  std::vector<Wanted>& wanted = s.wanted;
+  wanted.clear();
+  std::array<bool, kAxes> link_needed{};
+  bool torch_needed = false, cart_needed = false, torch_parts_needed = false, plates_needed = false;
+  auto want = [&](const Placed& a, const Placed& b, int group) {
+    if (has(groups_asked, group)) wanted.push_back({&a, &b, group});
+  };
+  s.plates.resize(obstacles.size());
+  for (const Placed& plate : s.plates) {
+    for (int i = 0; i < kAxes; ++i) want(s.links[i], plate, clearance_groups::joints(0, i + 1));
+    for (size_t k = 0; k < s.torch_parts.size(); ++k) want(s.torch_parts[k], plate, kTorchGroup + static_cast<int>(k));
+    if (!tip_may_touch) want(s.tip_zone, plate, kTipZoneGroup);
+  }
+  for (int i = 0; i < kAxes; ++i) {
+    for (int j = i + 2; j < kAxes; ++j) want(s.links[i], s.links[j], clearance_groups::joints(i + 1, j + 1));
+  }
+  for (int i = 0; i < 4; ++i) want(s.torch, s.links[i], clearance_groups::joints(i + 1, kAxes));
+  for (int i = 2; i < kAxes; ++i) want(s.cart, s.links[i], clearance_groups::joints(0, i + 1));
+  want(s.cart, s.torch, clearance_groups::joints(0, kAxes));
+  for (const Wanted& w : wanted) {
+    for (const Placed* p : {w.a, w.b}) {
+      if (p >= &s.links[0] && p <= &s.links[kAxes - 1]) link_needed[p - &s.links[0]] = true;
+      else if (p == &s.torch) torch_needed = true;
+      else if (p == &s.cart) cart_needed = true;
+      else if (p == &s.tip_zone || (p >= &s.torch_parts[0] && p <= &s.torch_parts.back())) torch_parts_needed = true;
+      else plates_needed = true;
+    }
+  }
+
   auto place = [](Placed& part, const Frame& frame, const std::vector<Capsule>& capsules) {
     part.capsules.clear();
     part.spheres.clear();
@@ -255,38 +298,32 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
   for (int i = 0; i < kAxes; ++i) {
     s.links[i].part = &kLinkNames[i];
     s.links[i].link = i + 1;
-    place(s.links[i], frames[i + 1], volume.links[i]);
+    if (link_needed[i]) place(s.links[i], frames[i + 1], volume.links[i]);
   }
   const Frame& tip = frames[kAxes + 1];
-  place(s.torch, tip, volume.torch);
-  for (size_t k = 0; k < s.torch_parts.size(); ++k) {
-    s.torch_parts[k].part = &kTorch;
-    s.torch_parts[k].link = kAxes;
-    place(s.torch_parts[k], tip, s.outside[k]);
+  if (torch_needed) place(s.torch, tip, volume.torch);
+  if (torch_parts_needed) {
+    for (size_t k = 0; k < s.torch_parts.size(); ++k) {
+      s.torch_parts[k].part = &kTorch;
+      s.torch_parts[k].link = kAxes;
+      place(s.torch_parts[k], tip, s.outside[k]);
+    }
+    place(s.tip_zone, tip, s.inside);
   }
-  static const std::vector<Capsule> kNone;
-  place(s.tip_zone, tip, tip_may_touch ? kNone : s.inside);
-  s.cart.boxes.clear();
-  for (const Box& b : volume.cart) s.cart.boxes.push_back(frames[0] * b);
-  s.plates.resize(obstacles.size());
-  for (size_t k = 0; k < obstacles.size(); ++k) {
-    s.plates[k].part = &obstacles[k].name;
-    s.plates[k].boxes.assign(1, obstacles[k].box);
+  if (cart_needed) {
+    s.cart.boxes.clear();
+    for (const Box& b : volume.cart) s.cart.boxes.push_back(frames[0] * b);
+  }
+  if (plates_needed) {
+    for (size_t k = 0; k < obstacles.size(); ++k) {
+      s.plates[k].part = &obstacles[k].name;
+      s.plates[k].boxes.assign(1, obstacles[k].box);
+    }
   }
 
   Groups& groups = s.groups;
   for (auto& group : groups) group.clear();
-  for (const Placed& plate : s.plates) {
-    for (const Placed& p : s.links) add_pairs(groups, p, plate);
-    for (size_t k = 0; k < s.torch_parts.size(); ++k) add_pairs(groups, s.torch_parts[k], plate, kTorchGroup + static_cast<int>(k));
-    add_pairs(groups, s.tip_zone, plate, kTipZoneGroup);
-  }
-  for (int i = 0; i < kAxes; ++i) {
-    for (int j = i + 2; j < kAxes; ++j) add_pairs(groups, s.links[i], s.links[j]);
-  }
-  for (int i = 0; i < 4; ++i) add_pairs(groups, s.torch, s.links[i]);
-  for (int i = 2; i < kAxes; ++i) add_pairs(groups, s.cart, s.links[i]);
-  add_pairs(groups, s.cart, s.torch);
+  for (const Wanted& w : wanted) add_pairs(groups, *w.a, *w.b, w.group);
   SplitClearance out = nearest_by_group(groups, far_mm, exact);
   for (size_t k = 0; k < s.torch_parts.size(); ++k) out.torch[k].reach_mm = s.outside_reach[k];
   out.tip_zone_reach_mm = s.inside_reach;

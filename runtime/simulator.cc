@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <fmt/format.h>
 
 namespace weldc {
@@ -46,6 +47,86 @@ double weave_bend(const std::optional<Weave>& w) {
   if (!w) return 0;
   const double omega = 2 * kPi * w->frequency_hz;
   return 0.5 * w->width_mm * omega * omega / 8;
+}
+
+// [k][i]: how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis
+// (0-based) where the arm is, for the joints that move each group asked for relative to its
+// inner link (lo .. hi - 1 of a group moved apart by joints lo+1 .. hi).
+using Levers = std::array<Joints, kAxes>;
+Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
+                 Joints* from_base = nullptr) {
+  namespace cg = clearance_groups;
+  std::array<int, kAxes> first_axis;
+  first_axis.fill(kAxes);
+  for (int g = 0; g < cg::kTorch; ++g) {
+    const int lo = g / (kAxes + 1), hi = g % (kAxes + 1);
+    if ((groups >> g & 1) && hi > lo) first_axis[hi - 1] = std::min(first_axis[hi - 1], lo);
+  }
+  Levers out;
+  // Joint i turns about frames[i]'s z axis, through its origin.
+  const ArmVolume& volume = robot.robot().volume;
+  for (int k = 0; k < kAxes; ++k) {
+    out[k].setZero();
+    if (first_axis[k] > k) continue;
+    auto add = [&](const Frame& frame, const Capsule& c) {
+      const Vec3 a = frame * c.a, b = frame * c.b;
+      for (int i = first_axis[k]; i <= k; ++i) {
+        const Vec3 z = frames[i].R.col(2);
+        // Farthest at an end: the distance from a line is convex along a segment.
+        const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
+        out[k][i] = std::max(out[k][i], std::sqrt(farthest) + c.radius);
+      }
+    };
+    for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
+    if (k == kAxes - 1) {
+      for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
+    }
+  }
+  if (from_base != nullptr) {
+    from_base->setZero();
+    for (int k = 0; k < kAxes; ++k) {
+      auto add = [&](const Frame& frame, const Capsule& c) {
+        for (const Vec3& p : {c.a, c.b}) (*from_base)[k] = std::max((*from_base)[k], (frame * p - frames[0].p).norm() + c.radius);
+      };
+      for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
+      if (k == kAxes - 1) {
+        for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
+      }
+    }
+  }
+  return out;
+}
+
+// How far any point of the outer link of a pair moved apart by joints lo+1 .. hi can have
+// moved relative to the inner one when the joints change by at most `e`: turned joint by joint
+// from the outermost in, each turn moves a point by the angle times its distance from that
+// joint's axis, which is its distance at the origin (`lever`) plus how far the outer turns have
+// moved it (the axes of the inner joints not yet turned stay where they were).
+double levered_motion(const Joints& lever, const Joints& e, int lo, int hi) {
+  double moved = 0;
+  for (int i = hi - 1; i >= lo; --i) moved += e[i] * (lever[i] + moved);
+  return moved;
+}
+
+// A weave's quarter period as a fraction of a move of `duration_s` (0: none).
+double weave_quarter(const std::optional<Weave>& w, double duration_s) {
+  if (!w || w->frequency_hz <= 0 || duration_s <= 0) return 0;
+  return 1 / (4 * w->frequency_hz * duration_s);
+}
+
+// The joints' rates where the arm at `q` follows `pose_at` at `fraction` of a move of
+// `duration_s`: the tip's twist (by a central difference of the path, exact to a micrometre per
+// second) through the inverse of the Jacobian.
+template <typename PoseAt>
+Joints joint_rate(const Kinematics& robot, const Joints& q, PoseAt& pose_at, double fraction, double duration_s) {
+  constexpr double kHalfSpan_s = 1e-4;
+  const double h = kHalfSpan_s / duration_s;
+  const Frame before = pose_at(fraction - h, fraction * duration_s - kHalfSpan_s);
+  const Frame after = pose_at(fraction + h, fraction * duration_s + kHalfSpan_s);
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << (after.p - before.p) / (2 * kHalfSpan_s), before.R * rotation_vector(before.R.transpose() * after.R) / (2 * kHalfSpan_s);
+  const Jacobian J = robot.jacobian(q);
+  return J.partialPivLu().solve(twist);
 }
 
 PathFault make_fault(PathFaultKind kind, double fraction, const Vec3& tip, int joint = -1, double value = 0,
@@ -188,8 +269,53 @@ void PathSimulator::accept(const Joints& q, const Frame& tip, double dt) {
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip});
 }
 
-bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, Budget* budget) {
-  *budget = Budget();
+void PathSimulator::set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q,
+                                const Vec3& tip, GroupSet groups, Budgets* budgets) const {
+  namespace cg = clearance_groups;
+  if (budgets->origins.size() >= 8) {  // keep the origins some group still counts from
+    std::vector<Origin> kept;
+    std::array<int, cg::kCount> renumbered;
+    renumbered.fill(-1);
+    for (int g = 0; g < cg::kCount; ++g) {
+      if (budgets->mm[g] == kInfinity || (groups >> g & 1)) continue;
+      int& to = renumbered[budgets->origin[g]];
+      if (to < 0) {
+        to = static_cast<int>(kept.size());
+        kept.push_back(budgets->origins[budgets->origin[g]]);
+      }
+      budgets->origin[g] = to;
+    }
+    budgets->origins = std::move(kept);
+  }
+  const int origin = static_cast<int>(budgets->origins.size());
+  budgets->origins.push_back({q, tip, {}, {}, true});
+  const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
+  const Levers levers = levers_at(robot_, frames, groups);
+  for (int g = 0; g < cg::kCount; ++g) {
+    if (!(groups >> g & 1)) continue;
+    budgets->origin[g] = origin;
+    if (g == cg::kTipZone) {
+      budgets->mm[g] = split.tip_zone.measured()
+                           ? split.tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm
+                           : kInfinity;
+      budgets->reach_mm[g] = split.tip_zone_reach_mm;
+    } else if (g >= cg::kTorch) {
+      budgets->mm[g] = split.torch[g - cg::kTorch].mm + slack;
+      budgets->reach_mm[g] = split.torch[g - cg::kTorch].reach_mm;
+    } else {
+      budgets->mm[g] = split.by_joints_mm[g / (kAxes + 1)][g % (kAxes + 1)] + slack;
+      if (budgets->mm[g] < kInfinity) budgets->lever[g] = levers[g % (kAxes + 1) - 1];
+    }
+  }
+}
+
+bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip, double fraction, bool tip_may_touch,
+                            GroupSet groups, Budgets* budgets) {
+  namespace cg = clearance_groups;
+  if (groups == kAllGroups) {
+    budgets->mm.fill(kInfinity);
+    budgets->origins.clear();
+  }
   if (!has_solids_) return true;
   // Pairs farther apart than this by their bound are taken at their bound: it steps far enough.
   const double far_mm = limits_.clearance_mm + 1;
@@ -197,25 +323,49 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
   // placement runs report none); the rest are bounds, enough to step by.
   ExactBelow exact{limits_.clearance_mm, limits_.tip_zone_clearance_mm};
   if (limits_.whole_path) exact.nearest_mm = report.nearest.measured() ? std::max(exact.nearest_mm, report.nearest.mm) : kInfinity;
-  // A move starts where the one before it ended: that measure, taken again if it measured as
-  // much as this one asks for.
-  const auto covers = [&](const LastMeasure& m) {
-    return m.q == q && m.tip_may_touch == tip_may_touch &&
-           (!m.split.nearest.bound || m.exact.nearest_mm >= exact.nearest_mm) &&
-           (!m.split.tip_zone.bound || m.exact.tip_zone_mm >= exact.tip_zone_mm);
+  SplitClearance partial;
+  const SplitClearance* split = &partial;
+  std::optional<std::array<Frame, kAxes + 2>> frames;  // at q, once
+  const auto frames_at = [&]() -> const std::array<Frame, kAxes + 2>& {
+    if (!frames) frames = robot_.frames(q);
+    return *frames;
   };
-  if (!last_measure_ || !covers(*last_measure_)) {
-    last_measure_ = LastMeasure{q, tip_may_touch, exact, split_clearance(robot_, q, plates_, tip_may_touch, far_mm, exact)};
+  if (groups == kAllGroups) {
+    const size_t end = ends_seen_++;
+    if (compared_ends_ != nullptr && end < compared_ends_->size() && clear_by((*compared_ends_)[end], q, tip_may_touch)) {
+      return true;
+    }
+    // A move starts where the one before it ended: that measure, taken again if it measured as
+    // much as this one asks for.
+    const auto covers = [&](const LastMeasure& m) {
+      return m.q == q && m.tip_may_touch == tip_may_touch &&
+             (!m.split.nearest.bound || m.exact.nearest_mm >= exact.nearest_mm) &&
+             (!m.split.tip_zone.bound || m.exact.tip_zone_mm >= exact.tip_zone_mm);
+    };
+    if (!last_measure_ || !covers(*last_measure_)) {
+      last_measure_ = LastMeasure{q, tip_may_touch, exact,
+                                  split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, kAllGroups)};
+    }
+    split = &last_measure_->split;
+    if (kept_ends_ != nullptr) {
+      MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
+      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base);
+      kept_ends_->push_back(std::move(e));
+    }
+  } else {
+    partial = split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, groups);
   }
-  const SplitClearance& split = last_measure_->split;
-  const Clearance& c = split.nearest;
+  // The groups measured, from where they were measured (a run checking the moves' ends only
+  // steps by none).
+  if (limits_.whole_path) set_budgets(*split, frames_at(), q, tip, groups, budgets);
+  const Clearance& c = split->nearest;
   if (!c.measured()) return true;
   if (!c.bound && (!report.nearest.measured() || c.mm < report.nearest.mm)) {
     report.nearest = c;
     report.nearest_tip = robot_.tip(q).p;
     report.nearest_fraction = fraction;
   }
-  const Clearance& tip_zone = split.tip_zone;
+  const Clearance& tip_zone = split->tip_zone;
   for (const auto& [pair, limit] : {std::pair{&c, limits_.clearance_mm}, std::pair{&tip_zone, limits_.tip_zone_clearance_mm}}) {
     if (pair->measured() && pair->mm < limit) {
       PathFault f;
@@ -229,51 +379,73 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, double fraction
       return false;
     }
   }
-  const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
-  // The torch's parts and its tip zone, each by how far it is from the tip (infinite where
-  // there is no such pair).
-  for (size_t k = 0; k < split.torch.size(); ++k) budget->torch[k] = {split.torch[k].reach_mm, split.torch[k].mm + slack};
-  if (tip_zone.measured()) {
-    budget->torch.back() = {split.tip_zone_reach_mm,
-                            tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm};
-  }
-  for (int lo = 0; lo <= kAxes; ++lo) {
-    for (int hi = lo; hi <= kAxes; ++hi) budget->joints[lo][hi] = split.by_joints_mm[lo][hi] + slack;
-  }
   return true;
 }
 
-PathSimulator::Budget::Budget(double each) {
-  torch.fill({0, each});
-  for (auto& row : joints) row.fill(each);
-}
-
-double PathSimulator::room(const Budget& budget, const Excursion& excursion) const {
-  double factor = kInfinity;
-  for (const TorchBudget& part : budget.torch) {
-    const double moved = excursion.tip_mm + excursion.turn_rad * part.reach_mm;
-    if (moved > 0 && part.mm < kInfinity) factor = std::min(factor, part.mm / moved);
-  }
-  for (int lo = 0; lo <= kAxes; ++lo) {
+bool PathSimulator::clear_by(const MoveEnd& end, const Joints& q, bool tip_may_touch) const {
+  namespace cg = clearance_groups;
+  if (end.split.tip_zone.measured() == tip_may_touch) return false;  // not the same kind of move
+  const Frame& base = robot_.base();
+  const double offset_mm = (base.p - end.base.p).norm(), base_turn = rotation_angle(end.base.R, base.R);
+  const Frame tip = robot_.tip(q);
+  const double tip_mm = (tip.p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip.R);
+  const Joints dq = (q - end.q).cwiseAbs();
+  for (int lo = 0; lo < kAxes; ++lo) {
     for (int hi = lo + 1; hi <= kAxes; ++hi) {
-      if (budget.joints[lo][hi] == kInfinity) continue;
-      const double step = motion_bound(reach_, excursion.joints, lo, hi);
-      if (step > 0) factor = std::min(factor, budget.joints[lo][hi] / step);
+      const double mm = end.split.by_joints_mm[lo][hi];
+      if (mm == kInfinity) continue;
+      const double by_joints = levered_motion(end.levers[hi - 1], dq, lo, hi);
+      // The plates (inner side 0) stay where they were; the base moved, and turned.
+      const double moved = lo > 0 ? by_joints : by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints);
+      if (mm - moved < limits_.clearance_mm) return false;
     }
   }
-  return factor;
+  for (const SplitClearance::TorchPart& part : end.split.torch) {
+    if (part.mm - (tip_mm + tip_turn * part.reach_mm) < limits_.clearance_mm) return false;
+  }
+  const Clearance& zone = end.split.tip_zone;
+  return !zone.measured() || zone.mm - (tip_mm + tip_turn * end.split.tip_zone_reach_mm) >= limits_.tip_zone_clearance_mm;
+}
+
+template <typename Reach>
+double PathSimulator::room(Budgets& budgets, Reach reach, GroupSet* stale) const {
+  namespace cg = clearance_groups;
+  for (Origin& o : budgets.origins) o.reached = reach(o);
+  double least = kInfinity;
+  *stale = 0;
+  for (int g = 0; g < cg::kCount; ++g) {
+    if (budgets.mm[g] == kInfinity) continue;
+    const Origin& o = budgets.origins[budgets.origin[g]];
+    const double moved = g >= cg::kTorch ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
+                                         : levered_motion(budgets.lever[g], o.reached.joints, g / (kAxes + 1), g % (kAxes + 1));
+    if (moved <= 0) continue;
+    const double factor = budgets.mm[g] / moved;
+    least = std::min(least, factor);
+    if (factor < 1 && !o.fresh) *stale |= GroupSet{1} << g;
+  }
+  // The torch's groups are measured together: one placement of the torch serves them all.
+  constexpr GroupSet kTorchGroups = kAllGroups & ~((GroupSet{1} << cg::kTorch) - 1);
+  if (*stale & kTorchGroups) *stale |= kTorchGroups;
+  return least;
+}
+
+void PathSimulator::advance(Budgets& budgets) {
+  for (Origin& o : budgets.origins) {
+    o.excursion = o.reached;
+    o.fresh = false;
+  }
 }
 
 MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s) {
   MoveReport report;
   report.seconds = duration_s;
   const Joints from = q_, dq = to - from;
-  Budget budget;
-  if (!measure(report, q_, 0, false, &budget)) return report;
+  Budgets budgets;
+  if (!measure(report, q_, tip().p, 0, false, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {
     accept(to, robot_.tip(to), duration_s);
     report.samples = 1;
-    measure(report, q_, 1, false, &budget);
+    measure(report, q_, tip().p, 1, false, kAllGroups, &budgets);
     return report;
   }
   // Joint interpolation passes singular configurations freely and keeps within the limits
@@ -281,34 +453,36 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
   const double widest = dq.cwiseAbs().maxCoeff();
   const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
   double s = 0, ds = coarsest;
-  Joints origin = q_;  // where the last measure was
-  bool fresh = true;   // nothing moved since the last measure
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
     const Joints q = from + next * dq;
     // Joint interpolation: monotone, so the farthest is the latest; the torch moves with all
     // the joints, by their bound.
-    Excursion excursion;
-    excursion.joints = (q - origin).cwiseAbs();
-    excursion.tip_mm = motion_bound(reach_, excursion.joints, 0, kAxes);
-    const double factor = room(budget, excursion);
+    GroupSet stale = 0;
+    const double factor = room(
+        budgets,
+        [&](const Origin& o) {
+          Excursion e;
+          e.joints = (q - o.q).cwiseAbs();
+          e.tip_mm = motion_bound(reach_, e.joints, 0, kAxes);
+          return e;
+        },
+        &stale);
     if (factor < 1) {
-      if (!fresh) {  // measure here, where the samples so far are proven clear
-        if (!measure(report, q_, s, false, &budget)) return report;
-        origin = q_;
-        fresh = true;
+      if (stale != 0) {  // measure here, where the samples so far are proven clear
+        if (!measure(report, q_, tip().p, s, false, stale, &budgets)) return report;
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
       continue;
     }
+    advance(budgets);
     accept(q, robot_.tip(q), (next - s) * duration_s);
     ++report.samples;
-    fresh = false;
     s = next;
     ds = std::min(coarsest, 2 * ds);
   }
-  measure(report, q_, 1, false, &budget);
+  measure(report, q_, tip().p, 1, false, kAllGroups, &budgets);
   return report;
 }
 
@@ -344,16 +518,20 @@ struct PathSimulator::Course {
 };
 
 template <typename PoseAt>
-MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s,
-                                 double bend_mm_s2, bool tip_may_touch) {
+MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_fraction_step, double quarter,
+                                 double speed_mm_s, double bend_mm_s2, bool tip_may_touch) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
-  Budget budget;
-  if (!measure(report, q_, 0, tip_may_touch, &budget)) return report;
+  Budgets budgets;
+  if (!measure(report, q_, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {
     const Frame end = pose_at(1.0, duration_s);
-    const IkResult r = solve_ik(robot_, end, q_, ik_);
+    // From where the whole path ended this move, if it is known: the displaced arm's answer is
+    // a few degrees from it on the branch the whole path took, where from the move's start it
+    // is as far as the move is long.
+    const bool compared = compared_ends_ != nullptr && ends_seen_ < compared_ends_->size();
+    const IkResult r = solve_ik(robot_, end, compared ? (*compared_ends_)[ends_seen_].q : q_, ik_);
     if (!r.ok()) {
       report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
       return report;
@@ -368,7 +546,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     accept(r.joints, end, duration_s);
     report.samples = 1;
-    measure(report, q_, 1, tip_may_touch, &budget);
+    measure(report, q_, end.p, 1, tip_may_touch, kAllGroups, &budgets);
     return report;
   }
   const double wrist_offset = robot.links[4].dtheta;
@@ -386,10 +564,6 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
   const double finest = max_fraction_step * kFinestStep;
   double s = 0, ds = max_fraction_step;
   Frame last_target = tip();
-  Joints origin = q_;               // where the last measure was
-  Vec3 origin_tip = last_target.p;  // and the tip then
-  Excursion excursion;              // since then
-  bool fresh = true;                // nothing moved since the last measure
   // The last sample solved but not taken: after a measure the loop comes back to it.
   struct Solved {
     double fraction;
@@ -397,11 +571,17 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     IkResult ik;
   };
   std::optional<Solved> pending;
+  // The sample before the last taken, to seed the next solve by the joints' first-order step:
+  // from there most solves need one Newton step, from the last sample two.
+  std::optional<std::pair<double, Joints>> before;
   while (s < 1) {
-    const double next = std::min(1.0, s + ds);
+    double next = std::min(1.0, s + ds);
+    if (quarter > 0) next = std::min(next, (std::floor(s / quarter + 1e-9) + 1) * quarter);
     if (!pending || pending->fraction != next) {
       const Frame t = pose_at(next, next * duration_s);
-      pending = Solved{next, t, solve_ik(robot_, t, q_, ik_)};
+      Joints seed = q_;
+      if (before) seed += (q_ - before->second) * ((next - s) / (s - before->first));
+      pending = Solved{next, t, solve_ik(robot_, t, seed, ik_)};
     }
     const Frame& target = pending->target;
     const IkResult& r = pending->ik;
@@ -424,19 +604,21 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     // samples: its tip along the chord (a weave's curve strays from it by less than its bend)
     // while it turns, each part's points moving by the turn times their distance from the tip.
     const double step_s = (next - s) * duration_s;
-    Excursion reached = excursion;
-    reached.joints = reached.joints.cwiseMax((r.joints - origin).cwiseAbs());
-    reached.tip_mm = std::max(reached.tip_mm, std::max((last_target.p - origin_tip).norm(), (target.p - origin_tip).norm()) +
-                                                  bend_mm_s2 * step_s * step_s);
-    reached.turn_rad += rotation_angle(last_target.R, target.R);
-    const double factor = room(budget, reached);
+    const double bend_mm = bend_mm_s2 * step_s * step_s, turn_rad = rotation_angle(last_target.R, target.R);
+    GroupSet stale = 0;
+    const double factor = room(
+        budgets,
+        [&](const Origin& o) {
+          Excursion e = o.excursion;
+          e.joints = e.joints.cwiseMax((r.joints - o.q).cwiseAbs());
+          e.tip_mm = std::max(e.tip_mm, std::max((last_target.p - o.tip).norm(), (target.p - o.tip).norm()) + bend_mm);
+          e.turn_rad += turn_rad;
+          return e;
+        },
+        &stale);
     if (factor < 1) {
-      if (!fresh) {  // measure here, where the samples so far are proven clear
-        if (!measure(report, q_, s, tip_may_touch, &budget)) return finish();
-        origin = q_;
-        origin_tip = last_target.p;
-        excursion = Excursion();
-        fresh = true;
+      if (stale != 0) {  // measure those here, where the samples so far are proven clear
+        if (!measure(report, q_, last_target.p, s, tip_may_touch, stale, &budgets)) return finish();
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
@@ -444,12 +626,20 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     const double dt = (next - s) * duration_s;
     // A joint too fast (its controller value's rate: what its motor turns at): the move goes
-    // on, to say how slow all of it must run.
-    const Joints turn = robot.controller.to_controller_change(dq);
+    // on, to say how slow all of it must run. Between two samples of a straight path the rate
+    // is nearly constant, their difference says it. A weave's rate swings within each quarter
+    // period: the rate is the travel's plus the weave's times the cosine of its phase, and so
+    // peaks at its crossings of the seam, where it is taken, from the Jacobian.
+    const double quarters = quarter > 0 ? next / quarter : 0;
+    const bool crossing = quarter > 0 && std::abs(quarters - std::round(quarters)) < 1e-6 &&
+                          static_cast<long>(std::round(quarters)) % 2 == 0;
+    Joints turn = Joints::Zero();
+    if (crossing) turn = robot.controller.to_controller_change(joint_rate(robot_, r.joints, pose_at, next, duration_s));
+    if (quarter == 0 && dt > 0) turn = robot.controller.to_controller_change(dq) / dt;
     for (int i = 0; i < kAxes && dt > 0; ++i) {
-      const double ratio = std::abs(turn[i]) / dt / robot.max_speed[i];
+      const double ratio = std::abs(turn[i]) / robot.max_speed[i];
       if (ratio > 1 + 1e-9 && (!too_fast || ratio > too_fast_ratio)) {
-        too_fast = make_fault(PathFaultKind::kJointSpeed, next, target.p, i, std::abs(turn[i]) / dt, robot.max_speed[i]);
+        too_fast = make_fault(PathFaultKind::kJointSpeed, next, target.p, i, std::abs(turn[i]), robot.max_speed[i]);
         too_fast_ratio = ratio;
         too_fast->slower_mm_s = speed_mm_s / ratio;
       }
@@ -496,15 +686,15 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
       }
     }
     last_tip = target.p;
+    before.emplace(s, q_);
     accept(r.joints, target, dt);
     ++report.samples;
-    excursion = reached;
-    fresh = false;
+    advance(budgets);
     last_target = target;
     s = next;
     ds = std::min(max_fraction_step, 2 * ds);
   }
-  measure(report, q_, 1, tip_may_touch, &budget);
+  measure(report, q_, last_target.p, 1, tip_may_touch, kAllGroups, &budgets);
   return finish();
 }
 
@@ -516,16 +706,14 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
   double step = 1;
   if (length > 0) step = std::min(step, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
-  if (weave && weave->frequency_hz > 0 && duration > 0) {
-    step = std::min(step, 1 / (weave->frequency_hz * limits_.weave_samples * duration));
-  }
+  const double quarter = weave_quarter(weave, duration);
   const Vec3 tangent = length > 0 ? Vec3(chord / length) : Vec3::Zero();
   auto pose_at = [&](double s, double t) {
     Frame f{slerp(from.R, to.R, s), from.p + s * chord};
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, step, speed_mm_s, weave_bend(weave), tip_may_touch);
+  return follow(pose_at, duration, step, quarter, speed_mm_s, weave_bend(weave), tip_may_touch);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
@@ -551,7 +739,6 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
   const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
   double step = std::min(1.0, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
-  if (weave && weave->frequency_hz > 0) step = std::min(step, 1 / (weave->frequency_hz * limits_.weave_samples * duration));
   auto pose_at = [&](double s, double t) {
     const double a = s * sweep;
     const Vec3 radial = std::cos(a) * x_axis + std::sin(a) * y_axis;
@@ -560,7 +747,8 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
     return f;
   };
   const double speed = length / duration;
-  return follow(pose_at, duration, step, speed_mm_s, weave_bend(weave) + speed * speed / radius / 8, tip_may_touch);
+  return follow(pose_at, duration, step, weave_quarter(weave, duration), speed_mm_s,
+                weave_bend(weave) + speed * speed / radius / 8, tip_may_touch);
 }
 
 MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {

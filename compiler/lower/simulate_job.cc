@@ -56,6 +56,16 @@ class JobRun {
     sim_.record(trace);
   }
 
+  // The whole path's run keeps its moves' ends; the placement's runs compare theirs to them.
+  JobRun& keep_ends(std::vector<MoveEnd>* ends) {
+    sim_.keep_ends(ends);
+    return *this;
+  }
+  JobRun& compare_to(const std::vector<MoveEnd>* ends) {
+    sim_.compare_to(ends);
+    return *this;
+  }
+
   std::variant<job::Simulation, Failure> run() {
     for (size_t k = 0; k < p_.body.size(); ++k) {
       const job::Instruction& in = p_.body[k];
@@ -212,12 +222,12 @@ std::string signed_value(double v, int decimals) {
 
 // Robust, or the first displacement within the tolerance that breaks the job, and why.
 std::string check_placement(const job::Job& job, const Kinematics& robot, const std::vector<Obstacle>& plates,
-                            const SimulationOptions& options) {
+                            const SimulationOptions& options, const std::vector<MoveEnd>& whole_path_ends) {
   SimulationLimits limits = options.limits;
   limits.whole_path = false;
   for (const Displacement& d : placement_samples(*options.placement)) {
     const Kinematics moved(displaced(robot.robot(), d));
-    const auto outcome = JobRun(job, moved, plates, limits, nullptr, nullptr).run();
+    const auto outcome = JobRun(job, moved, plates, limits, nullptr, nullptr).compare_to(&whole_path_ends).run();
     if (const Failure* f = std::get_if<Failure>(&outcome)) {
       return fmt::format("fails: with the cart off by ({}, {}, {}) mm and {} deg, {}", signed_value(d.offset_mm.x(), 0),
                          signed_value(d.offset_mm.y(), 0), signed_value(d.offset_mm.z(), 0),
@@ -233,8 +243,11 @@ std::optional<job::Simulation> simulate_job(const job::Job& job, const Kinematic
                                             const std::vector<Obstacle>& plates, const SimulationOptions& options,
                                             Span section, Diagnostics& diags) {
   PathRecord* record = options.record;
+  std::vector<MoveEnd> ends;
   auto outcome = JobRun(job, robot, plates, options.limits, record ? &record->trace : nullptr,
-                        record ? &record->segments : nullptr).run();
+                        record ? &record->segments : nullptr)
+                     .keep_ends(options.placement ? &ends : nullptr)
+                     .run();
   if (const Failure* f = std::get_if<Failure>(&outcome)) {
     if (record != nullptr) {
       record->refusal = f->message;
@@ -251,7 +264,7 @@ std::optional<job::Simulation> simulate_job(const job::Job& job, const Kinematic
   }
   job::Simulation sim = std::get<job::Simulation>(std::move(outcome));
   if (options.placement) {
-    sim.placement = check_placement(job, robot, plates, options);
+    sim.placement = check_placement(job, robot, plates, options, ends);
     if (sim.placement != "robust") {
       Diagnostic& d = diags.warning(DiagId::W0720, section, fmt::format("section '{}': {}", job.section, sim.placement));
       d.primary_label = fmt::format("welded by '{}'", job.robot);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -62,12 +63,30 @@ struct ExactBelow {
   double nearest_mm = SplitClearance::kNone;
   double tip_zone_mm = SplitClearance::kNone;
 };
+// The groups of SplitClearance, a bit each: the pairs moved apart by joints lo+1 .. hi at
+// joints_group(lo, hi), the torch's parts at torch_group(k), the tip zone last.
+namespace clearance_groups {
+constexpr int joints(int lo, int hi) { return lo * (kAxes + 1) + hi; }
+constexpr int kTorch = (kAxes + 1) * (kAxes + 1);
+constexpr int torch(int k) { return kTorch + k; }
+constexpr int kTipZone = kTorch + SplitClearance::kTorchParts;
+constexpr int kCount = kTipZone + 1;
+}  // namespace clearance_groups
+using GroupSet = std::uint64_t;
+static_assert(clearance_groups::kCount <= 64);
+inline constexpr GroupSet kAllGroups = (GroupSet{1} << clearance_groups::kCount) - 1;
 // Each group's distance is a lower bound within a micrometre of it (a group whose pairs are all at
 // least `far_mm` apart by their bounding spheres: that cruder bound), which is enough to step
-// by; FCL measures only what `exact` asks for (by default the nearest and the tip zone).
+// by; FCL measures only what `exact` asks for (by default the nearest and the tip zone). Only
+// the groups in `groups` are measured (the others, and `nearest` and `tip_zone`, as if the
+// groups had no pairs): the path simulator measures again only the pairs whose budget ran out.
 SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const std::vector<Obstacle>& obstacles,
                                bool tip_may_touch, double far_mm = std::numeric_limits<double>::infinity(),
-                               const ExactBelow& exact = {});
+                               const ExactBelow& exact = {}, GroupSet groups = kAllGroups);
+// The same where the robot's frames at q (Kinematics::frames) are known.
+SplitClearance split_clearance(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames,
+                               const std::vector<Obstacle>& obstacles, bool tip_may_touch, double far_mm,
+                               const ExactBelow& exact, GroupSet groups);
 
 // The torch's capsules without the tip zone: each end within `tip_zone_mm` of the tip moved
 // out along its capsule to that distance; a capsule wholly inside is left out.

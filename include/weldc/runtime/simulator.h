@@ -41,10 +41,10 @@ struct SimulationLimits {
   double reversal_rad = deg(20);
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
-  // samples, and the samples per weaving period.
+  // samples. A weave is sampled at its crossings of the seam and at its extremes, four times a
+  // period, where its offset and its rate are largest (PathSimulator::follow).
   double step_mm = 2;
   double step_rad = deg(1);
-  int weave_samples = 12;
   // False: each move is checked only where it ends (the touches still cast), with no joint
   // speed or path check. What the placement tolerance check runs, many times per job.
   bool whole_path = true;
@@ -116,6 +116,20 @@ SolidReach solid_reach(const RobotModel& robot);
 // the farthest such a point can be from that joint's axis.
 double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link);
 
+// Where a move started or ended on the whole path's run, as a run of the same job with the
+// robot displaced (the placement tolerance) compares its own: the arm, and how far each group of
+// its solids was from the plates and from itself.
+struct MoveEnd {
+  Frame base;  // the robot's [W]_T_base
+  Joints q;
+  Frame tip;
+  SplitClearance split;
+  // [k][i]: how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis,
+  // and (from_base) from the base's origin.
+  std::array<Joints, kAxes> levers;
+  Joints from_base;
+};
+
 class PathSimulator {
  public:
   PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits = {});
@@ -142,39 +156,70 @@ class PathSimulator {
 
   // Where every accepted sample goes from now on (none: not kept).
   void record(std::vector<PathSample>* trace) { trace_ = trace; }
+  // A whole path's run: where each of its moves starts and ends goes to `ends`, in order.
+  void keep_ends(std::vector<MoveEnd>* ends) { kept_ends_ = ends; }
+  // A run checking the moves' ends only, of the job whose whole path `ends` kept (its robot
+  // displaced): a move's end is not measured where the one it corresponds to was clear by more
+  // than any solid can have moved between the two (the base's displacement, the joints'
+  // difference, the torch's), and measured where it was not.
+  void compare_to(const std::vector<MoveEnd>* ends) { compared_ends_ = ends; }
 
  private:
   struct Course;  // the per-move state of the sampling loop
   template <typename PoseAt>
   // `bend_mm_s2`: an eighth of the tip's largest acceleration along the path (its weave's, its
   // circle's), so that bend_mm_s2 * dt^2 bounds how far the path strays from a sample's chord.
-  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double speed_mm_s, double bend_mm_s2,
-                    bool tip_may_touch);
+  // `quarter`: a weave's quarter period as a fraction of the move (0: no weave), every multiple
+  // of which is a sample.
+  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double quarter, double speed_mm_s,
+                    double bend_mm_s2, bool tip_may_touch);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
-  // How far the parts may move before the next measure, by the groups of SplitClearance:
-  // the torch against the plates by the tip's motion, every other pair by its joints'.
-  struct TorchBudget {
-    double reach_mm;  // the farthest its points are from the tip
-    double mm;
-  };
-  struct Budget {
-    explicit Budget(double each = std::numeric_limits<double>::infinity());
-    // The torch's parts of SplitClearance, and after them its tip zone.
-    std::array<TorchBudget, SplitClearance::kTorchParts + 1> torch;
-    std::array<std::array<double, kAxes + 1>, kAxes + 1> joints;
-  };
-  // How far the parts can have moved since the last measure: each joint's farthest from where
-  // it was then, the tip's farthest (with its path's bend between samples), and the torch's
-  // turning since. Farthest, not the sum of the steps: a weave swings the joints to and fro.
+  // How far the parts can have moved since a measure: each joint's farthest from where it was
+  // then, the tip's farthest (with its path's bend between samples), and the torch's turning
+  // since. Farthest, not the sum of the steps: a weave swings the joints to and fro.
   struct Excursion {
     Joints joints = Joints::Zero();
     double tip_mm = 0;
     double turn_rad = 0;
   };
-  // By what factor the parts stay within `budget` after `excursion` (below 1: the step is too
-  // long, and about that much shorter would fit).
-  double room(const Budget& budget, const Excursion& excursion) const;
-  bool measure(MoveReport& report, const Joints& q, double fraction, bool tip_may_touch, Budget* budget);
+  // Where some groups were last measured, and how far the parts have moved since.
+  struct Origin {
+    Joints q;
+    Vec3 tip;
+    Excursion excursion;  // up to the last sample taken
+    Excursion reached;    // with the sample being tried
+    bool fresh = true;    // no sample taken since
+  };
+  // How far the parts may move before each group of SplitClearance (clearance_groups) must be
+  // measured again: the torch's parts and its tip zone against the plates by the tip's motion
+  // and the torch's turning, every other pair by its joints'. Each group keeps the origin it was
+  // measured at: the pairs near the plates while welding are measured often, the arm's own pairs
+  // rarely, and a measure takes only the groups whose budget ran out.
+  struct Budgets {
+    std::array<double, clearance_groups::kCount> mm;
+    std::array<double, clearance_groups::kCount> reach_mm{};  // the torch's groups: the farthest their points are from the tip
+    std::array<int, clearance_groups::kCount> origin{};
+    // The pairs moved apart by joints: [g][i], how far the solids of the group's outer link are
+    // from joint i's axis (0-based) at the group's origin.
+    std::array<Joints, clearance_groups::kCount> lever;
+    std::vector<Origin> origins;
+  };
+  // Each origin's excursion extended by the sample tried (`reach(origin)`: its `reached`), and
+  // by what factor every group stays within its budget (below 1: the step is too long, and
+  // about that much shorter would fit); `stale`: the groups short of room measured before the
+  // last sample taken.
+  template <typename Reach>
+  double room(Budgets& budgets, Reach reach, GroupSet* stale) const;
+  // The sample tried is taken: every origin's excursion is what it reached.
+  static void advance(Budgets& budgets);
+  // The budgets of `groups` from what `split` measured of them at `q` (the arm's frames there),
+  // the tip at `tip`.
+  void set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q, const Vec3& tip,
+                   GroupSet groups, Budgets* budgets) const;
+  // Measures `groups` at `q` (the tip at `tip`): their budgets from there, the move's nearest
+  // pair and its fault (false) from what they measure.
+  bool measure(MoveReport& report, const Joints& q, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups,
+               Budgets* budgets);
   void accept(const Joints& q, const Frame& tip, double dt);
 
   Kinematics robot_;
@@ -189,6 +234,11 @@ class PathSimulator {
     SplitClearance split;
   };
   std::optional<LastMeasure> last_measure_;
+  // Whether the arm at `q` is proven clear by `end`, the compared run's measure there.
+  bool clear_by(const MoveEnd& end, const Joints& q, bool tip_may_touch) const;
+  std::vector<MoveEnd>* kept_ends_ = nullptr;
+  const std::vector<MoveEnd>* compared_ends_ = nullptr;
+  size_t ends_seen_ = 0;  // the measures at a move's start or end so far
   IkOptions ik_;
   Joints q_ = Joints::Zero();
   bool placed_ = false;

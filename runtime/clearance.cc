@@ -69,14 +69,18 @@ void add_pairs(Groups& groups, const Placed& a, const Placed& b, int group) {
   }
 }
 
-double exact(const Pair& pair) {
-  return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
-}
-
 // How near two solids can be at most, to a micrometre (while apart), cheaper than FCL measures it.
 double tight_bound(const Pair& pair) {
   return pair.box != nullptr ? distance_lower_bound(*pair.capsule, *pair.box)
                              : distance_lower_bound(*pair.capsule, *pair.other_capsule);
+}
+
+// The distance: while the two are apart the closed form the bound is (its micrometre given back,
+// within FCL's accuracy of FCL's answer, at a tenth of its cost); where they touch or overlap,
+// FCL's, which says how deep.
+double exact(const Pair& pair) {
+  if (const double bound = tight_bound(pair); bound > 0) return bound + kLowerBoundSlack_mm;
+  return pair.box != nullptr ? distance(*pair.capsule, *pair.box) : distance(*pair.capsule, *pair.other_capsule);
 }
 
 // A group's nearest pair found so far: its distance (or bound) and which pair.

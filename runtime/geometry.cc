@@ -125,8 +125,8 @@ double distance_lower_bound(const Capsule& capsule, const Box& box) {
     const double t = qa > 0 ? std::clamp(-qb / (2 * qa), lo, hi) : lo;
     least = std::min(least, (qa * t + qb) * t + qc);
   }
-  // Rounding, and FCL's own accuracy: a micrometre less, so that it stays a bound.
-  return std::sqrt(std::max(0.0, least)) - capsule.radius - 1e-3;
+  // A micrometre less, so that it stays a bound.
+  return std::sqrt(std::max(0.0, least)) - capsule.radius - kLowerBoundSlack_mm;
 }
 
 double distance_lower_bound(const Capsule& one, const Capsule& other) {
@@ -142,7 +142,7 @@ double distance_lower_bound(const Capsule& one, const Capsule& other) {
   }
   const double apart = (w + s * u - t * v).norm();
   // Rounding: a micrometre less, so that it stays a bound.
-  return apart - one.radius - other.radius - 1e-3;
+  return apart - one.radius - other.radius - kLowerBoundSlack_mm;
 }
 
 bool strictly_inside(const Box& box, const Vec3& point) {

@@ -259,14 +259,23 @@ PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plat
 
 void PathSimulator::place(const Joints& q) {
   q_ = q;
+  tip_of_q_.reset();
   placed_ = true;
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, robot_.tip(q_)});
 }
 
 void PathSimulator::accept(const Joints& q, const Frame& tip, double dt) {
   q_ = q;
+  tip_of_q_.reset();
   time_s_ += dt;
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip});
+}
+
+void PathSimulator::accept(const Joints& q, double dt) {
+  q_ = q;
+  tip_of_q_.reset();
+  time_s_ += dt;
+  if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip()});
 }
 
 void PathSimulator::set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q,
@@ -309,8 +318,9 @@ void PathSimulator::set_budgets(const SplitClearance& split, const std::array<Fr
   }
 }
 
-bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip, double fraction, bool tip_may_touch,
-                            GroupSet groups, Budgets* budgets) {
+bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups,
+                            Budgets* budgets) {
+  const Joints& q = q_;
   namespace cg = clearance_groups;
   if (groups == kAllGroups) {
     budgets->mm.fill(kInfinity);
@@ -332,7 +342,7 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip
   };
   if (groups == kAllGroups) {
     const size_t end = ends_seen_++;
-    if (compared_ends_ != nullptr && end < compared_ends_->size() && clear_by((*compared_ends_)[end], q, tip_may_touch)) {
+    if (compared_ends_ != nullptr && end < compared_ends_->size() && clear_by((*compared_ends_)[end], tip_may_touch)) {
       return true;
     }
     // A move starts where the one before it ended: that measure, taken again if it measured as
@@ -362,7 +372,7 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip
   if (!c.measured()) return true;
   if (!c.bound && (!report.nearest.measured() || c.mm < report.nearest.mm)) {
     report.nearest = c;
-    report.nearest_tip = robot_.tip(q).p;
+    report.nearest_tip = this->tip().p;
     report.nearest_fraction = fraction;
   }
   const Clearance& tip_zone = split->tip_zone;
@@ -371,7 +381,7 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip
       PathFault f;
       f.kind = PathFaultKind::kCollision;
       f.fraction = fraction;
-      f.tip = robot_.tip(q).p;
+      f.tip = this->tip().p;
       f.value = pair->mm;
       f.limit = limit;
       f.contact = *pair;
@@ -382,14 +392,13 @@ bool PathSimulator::measure(MoveReport& report, const Joints& q, const Vec3& tip
   return true;
 }
 
-bool PathSimulator::clear_by(const MoveEnd& end, const Joints& q, bool tip_may_touch) const {
+bool PathSimulator::clear_by(const MoveEnd& end, bool tip_may_touch) const {
   namespace cg = clearance_groups;
   if (end.split.tip_zone.measured() == tip_may_touch) return false;  // not the same kind of move
   const Frame& base = robot_.base();
   const double offset_mm = (base.p - end.base.p).norm(), base_turn = rotation_angle(end.base.R, base.R);
-  const Frame tip = robot_.tip(q);
-  const double tip_mm = (tip.p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip.R);
-  const Joints dq = (q - end.q).cwiseAbs();
+  const double tip_mm = (tip().p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip().R);
+  const Joints dq = (q_ - end.q).cwiseAbs();
   for (int lo = 0; lo < kAxes; ++lo) {
     for (int hi = lo + 1; hi <= kAxes; ++hi) {
       const double mm = end.split.by_joints_mm[lo][hi];
@@ -441,11 +450,11 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
   report.seconds = duration_s;
   const Joints from = q_, dq = to - from;
   Budgets budgets;
-  if (!measure(report, q_, tip().p, 0, false, kAllGroups, &budgets)) return report;
+  if (!measure(report, tip().p, 0, false, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {
-    accept(to, robot_.tip(to), duration_s);
+    accept(to, duration_s);
     report.samples = 1;
-    measure(report, q_, tip().p, 1, false, kAllGroups, &budgets);
+    measure(report, tip().p, 1, false, kAllGroups, &budgets);
     return report;
   }
   // Joint interpolation passes singular configurations freely and keeps within the limits
@@ -470,19 +479,19 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
         &stale);
     if (factor < 1) {
       if (stale != 0) {  // measure here, where the samples so far are proven clear
-        if (!measure(report, q_, tip().p, s, false, stale, &budgets)) return report;
+        if (!measure(report, tip().p, s, false, stale, &budgets)) return report;
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
       continue;
     }
     advance(budgets);
-    accept(q, robot_.tip(q), (next - s) * duration_s);
+    accept(q, (next - s) * duration_s);
     ++report.samples;
     s = next;
     ds = std::min(coarsest, 2 * ds);
   }
-  measure(report, q_, tip().p, 1, false, kAllGroups, &budgets);
+  measure(report, tip().p, 1, false, kAllGroups, &budgets);
   return report;
 }
 
@@ -524,7 +533,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
   Budgets budgets;
-  if (!measure(report, q_, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
+  if (!measure(report, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {
     const Frame end = pose_at(1.0, duration_s);
     // From where the whole path ended this move, if it is known: the displaced arm's answer is
@@ -546,7 +555,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     accept(r.joints, end, duration_s);
     report.samples = 1;
-    measure(report, q_, end.p, 1, tip_may_touch, kAllGroups, &budgets);
+    measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
     return report;
   }
   const double wrist_offset = robot.links[4].dtheta;
@@ -618,7 +627,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
         &stale);
     if (factor < 1) {
       if (stale != 0) {  // measure those here, where the samples so far are proven clear
-        if (!measure(report, q_, last_target.p, s, tip_may_touch, stale, &budgets)) return finish();
+        if (!measure(report, last_target.p, s, tip_may_touch, stale, &budgets)) return finish();
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
@@ -694,7 +703,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     s = next;
     ds = std::min(max_fraction_step, 2 * ds);
   }
-  measure(report, q_, last_target.p, 1, tip_may_touch, kAllGroups, &budgets);
+  measure(report, last_target.p, 1, tip_may_touch, kAllGroups, &budgets);
   return finish();
 }
 

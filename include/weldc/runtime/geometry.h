@@ -42,6 +42,9 @@ double distance(const Vec3& point, const Box& box);
 // along a face or touches an edge counts as entering there.
 std::optional<double> ray_entry(const Box& box, const Vec3& origin, const Vec3& direction);
 
+// How much less than the closed-form distance distance_lower_bound returns, mm: rounding, and
+// FCL's own accuracy.
+inline constexpr double kLowerBoundSlack_mm = 1e-3;
 // While the two are apart, no more than distance(capsule, box) and within a micrometre of it;
 // where they touch or overlap, 0 or less (how deep is FCL's to say): what tells, without FCL,
 // which pairs FCL need not measure. (The squared distance from a point of the segment to the

@@ -138,7 +138,10 @@ class PathSimulator {
   void place(const Joints& q);
   bool placed() const { return placed_; }
   const Joints& joints() const { return q_; }
-  Frame tip() const { return robot_.tip(q_); }
+  const Frame& tip() const {
+    if (!tip_of_q_) tip_of_q_ = robot_.tip(q_);
+    return *tip_of_q_;
+  }
   const Kinematics& robot() const { return robot_; }
 
   // Synchronous joint interpolation, every joint at `fraction` of its speed or slower.
@@ -216,11 +219,12 @@ class PathSimulator {
   // the tip at `tip`.
   void set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q, const Vec3& tip,
                    GroupSet groups, Budgets* budgets) const;
-  // Measures `groups` at `q` (the tip at `tip`): their budgets from there, the move's nearest
-  // pair and its fault (false) from what they measure.
-  bool measure(MoveReport& report, const Joints& q, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups,
-               Budgets* budgets);
+  // Measures `groups` where the arm is (its origin's tip at `tip`, the sample's target): their
+  // budgets from there, the move's nearest pair and its fault (false) from what they measure.
+  bool measure(MoveReport& report, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups, Budgets* budgets);
   void accept(const Joints& q, const Frame& tip, double dt);
+  // The same where the tip is where the joints put it (a joint move's samples).
+  void accept(const Joints& q, double dt);
 
   Kinematics robot_;
   std::vector<Obstacle> plates_;
@@ -234,13 +238,14 @@ class PathSimulator {
     SplitClearance split;
   };
   std::optional<LastMeasure> last_measure_;
-  // Whether the arm at `q` is proven clear by `end`, the compared run's measure there.
-  bool clear_by(const MoveEnd& end, const Joints& q, bool tip_may_touch) const;
+  // Whether the arm where it is is proven clear by `end`, the compared run's measure there.
+  bool clear_by(const MoveEnd& end, bool tip_may_touch) const;
   std::vector<MoveEnd>* kept_ends_ = nullptr;
   const std::vector<MoveEnd>* compared_ends_ = nullptr;
   size_t ends_seen_ = 0;  // the measures at a move's start or end so far
   IkOptions ik_;
   Joints q_ = Joints::Zero();
+  mutable std::optional<Frame> tip_of_q_;  // robot_.tip(q_), once asked for
   bool placed_ = false;
   double time_s_ = 0;
   std::vector<PathSample>* trace_ = nullptr;

@@ -81,6 +81,34 @@ TEST(Clearance, SplitGivesBoundsWhereNoMeasureIsAsked) {
   EXPECT_EQ(measured.torch[1].mm, SplitClearance::kNone) << "no second part";
 }
 
+// What the path simulator measures again when a budget runs out: only some groups, each as the
+// whole measure has it, the others as if they had no pairs.
+TEST(Clearance, AMeasureOfSomeGroupsGivesWhatTheWholeGivesForThem) {
+  RobotModel model = paper_mini6();
+  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
+  model.volume.tip_zone_mm = 10;
+  model.volume.links[1] = {{{-350, 0, 0}, {0, 0, 0}, 30}};
+  model.volume.links[3] = {{{0, -290, 0}, {0, -40, 0}, 25}};
+  const Kinematics robot(model);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  const Vec3 tip = robot.tip(q).p;
+  const std::vector<Obstacle> plates = {{"floor", box_between(tip - Vec3(400, 400, 30), tip - Vec3(-400, -400, 20))},
+                                        {"web", box_between(tip + Vec3(15, -400, -30), tip + Vec3(27, 400, 300))}};
+  namespace cg = clearance_groups;
+  const SplitClearance whole = split_clearance(robot, q, plates, false);
+  const GroupSet torch = (GroupSet{1} << cg::torch(0)) | (GroupSet{1} << cg::torch(1)) | (GroupSet{1} << cg::kTipZone);
+  const GroupSet elbow = GroupSet{1} << cg::joints(2, 4);
+  const SplitClearance some = split_clearance(robot, robot.frames(q), plates, false, SplitClearance::kNone, {}, torch | elbow);
+  EXPECT_EQ(some.torch[0].mm, whole.torch[0].mm);
+  EXPECT_EQ(some.torch[1].mm, whole.torch[1].mm);
+  EXPECT_EQ(some.tip_zone.mm, whole.tip_zone.mm);
+  EXPECT_EQ(some.by_joints_mm[2][4], whole.by_joints_mm[2][4]);
+  EXPECT_LT(whole.by_joints_mm[2][4], SplitClearance::kNone) << "the upper arm and the forearm are a pair";
+  EXPECT_LT(whole.by_joints_mm[0][4], SplitClearance::kNone) << "the forearm and the plates are a pair";
+  EXPECT_EQ(some.by_joints_mm[0][4], SplitClearance::kNone) << "not asked for";
+  EXPECT_EQ(some.nearest.mm, std::min({whole.torch[0].mm, whole.torch[1].mm, whole.by_joints_mm[2][4]}));
+}
+
 TEST(Clearance, ARobotWithoutSolidsMeasuresNothing) {
   const Kinematics robot(paper_mini6());
   EXPECT_FALSE(clearance(robot, Joints::Zero(), {{"floor", box_between({0, 0, 0}, {1, 1, 1})}}, false).measured());

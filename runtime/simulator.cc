@@ -20,11 +20,16 @@ constexpr double kFinestStep = 1.0 / 4096;
 // How fast the torch turns on a move whose tip stays put (a controller's orientation speed).
 constexpr double kOrientationSpeed_rad_s = deg(90);
 
-// The rotation taking `from` to `to`, `fraction` of the way (slerp).
-Mat3 slerp(const Mat3& from, const Mat3& to, double fraction) {
-  const Eigen::Quaterniond a(from), b(to);
-  return a.slerp(fraction, b).toRotationMatrix();
-}
+// The rotation taking `from` to `to`, `fraction` of the way (slerp): at a constant rate, by the
+// shorter way, rotation_angle(from, to) in all.
+class Slerp {
+ public:
+  Slerp(const Mat3& from, const Mat3& to) : from_(from), to_(to) {}
+  Mat3 at(double fraction) const { return from_.slerp(fraction, to_).toRotationMatrix(); }
+
+ private:
+  Eigen::Quaterniond from_, to_;
+};
 
 double rotation_angle(const Mat3& from, const Mat3& to) { return rotation_vector(from.transpose() * to).norm(); }
 
@@ -49,64 +54,6 @@ double weave_bend(const std::optional<Weave>& w) {
   return 0.5 * w->width_mm * omega * omega / 8;
 }
 
-// [k][i]: how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis
-// (0-based) where the arm is, for the joints that move each group asked for relative to its
-// inner link (lo .. hi - 1 of a group moved apart by joints lo+1 .. hi).
-using Levers = std::array<Joints, kAxes>;
-Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
-                 Joints* from_base = nullptr) {
-  namespace cg = clearance_groups;
-  std::array<int, kAxes> first_axis;
-  first_axis.fill(kAxes);
-  for (int g = 0; g < cg::kTorch; ++g) {
-    const int lo = g / (kAxes + 1), hi = g % (kAxes + 1);
-    if ((groups >> g & 1) && hi > lo) first_axis[hi - 1] = std::min(first_axis[hi - 1], lo);
-  }
-  Levers out;
-  // Joint i turns about frames[i]'s z axis, through its origin.
-  const ArmVolume& volume = robot.robot().volume;
-  for (int k = 0; k < kAxes; ++k) {
-    out[k].setZero();
-    if (first_axis[k] > k) continue;
-    auto add = [&](const Frame& frame, const Capsule& c) {
-      const Vec3 a = frame * c.a, b = frame * c.b;
-      for (int i = first_axis[k]; i <= k; ++i) {
-        const Vec3 z = frames[i].R.col(2);
-        // Farthest at an end: the distance from a line is convex along a segment.
-        const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
-        out[k][i] = std::max(out[k][i], std::sqrt(farthest) + c.radius);
-      }
-    };
-    for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
-    if (k == kAxes - 1) {
-      for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
-    }
-  }
-  if (from_base != nullptr) {
-    from_base->setZero();
-    for (int k = 0; k < kAxes; ++k) {
-      auto add = [&](const Frame& frame, const Capsule& c) {
-        for (const Vec3& p : {c.a, c.b}) (*from_base)[k] = std::max((*from_base)[k], (frame * p - frames[0].p).norm() + c.radius);
-      };
-      for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
-      if (k == kAxes - 1) {
-        for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
-      }
-    }
-  }
-  return out;
-}
-
-// How far any point of the outer link of a pair moved apart by joints lo+1 .. hi can have
-// moved relative to the inner one when the joints change by at most `e`: turned joint by joint
-// from the outermost in, each turn moves a point by the angle times its distance from that
-// joint's axis, which is its distance at the origin (`lever`) plus how far the outer turns have
-// moved it (the axes of the inner joints not yet turned stay where they were).
-double levered_motion(const Joints& lever, const Joints& e, int lo, int hi) {
-  double moved = 0;
-  for (int i = hi - 1; i >= lo; --i) moved += e[i] * (lever[i] + moved);
-  return moved;
-}
 
 // A weave's quarter period as a fraction of a move of `duration_s` (0: none).
 double weave_quarter(const std::optional<Weave>& w, double duration_s) {
@@ -246,6 +193,59 @@ SolidReach solid_reach(const RobotModel& robot) {
 double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link) {
   double moved = 0;
   for (int i = from_link; i < link; ++i) moved += std::abs(dq[i]) * reach[i][link];
+  return moved;
+}
+
+Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
+                 Joints* from_base) {
+  namespace cg = clearance_groups;
+  std::array<int, kAxes> first_axis;
+  first_axis.fill(kAxes);
+  for (int g = 0; g < cg::kTorch; ++g) {
+    const int lo = g / (kAxes + 1), hi = g % (kAxes + 1);
+    if ((groups >> g & 1) && hi > lo) first_axis[hi - 1] = std::min(first_axis[hi - 1], lo);
+  }
+  Levers out;
+  // Joint i turns about frames[i]'s z axis, through its origin.
+  const ArmVolume& volume = robot.robot().volume;
+  for (int k = 0; k < kAxes; ++k) {
+    out[k].setZero();
+    if (first_axis[k] > k) continue;
+    auto add = [&](const Frame& frame, const Capsule& c) {
+      const Vec3 a = frame * c.a, b = frame * c.b;
+      for (int i = first_axis[k]; i <= k; ++i) {
+        const Vec3 z = frames[i].R.col(2);
+        // Farthest at an end: the distance from a line is convex along a segment.
+        const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
+        out[k][i] = std::max(out[k][i], std::sqrt(farthest) + c.radius);
+      }
+    };
+    for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
+    if (k == kAxes - 1) {
+      for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
+    }
+  }
+  if (from_base != nullptr) {
+    from_base->setZero();
+    for (int k = 0; k < kAxes; ++k) {
+      auto add = [&](const Frame& frame, const Capsule& c) {
+        for (const Vec3& p : {c.a, c.b}) (*from_base)[k] = std::max((*from_base)[k], (frame * p - frames[0].p).norm() + c.radius);
+      };
+      for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);
+      if (k == kAxes - 1) {
+        for (const Capsule& c : volume.torch) add(frames[kAxes + 1], c);
+      }
+    }
+  }
+  return out;
+}
+
+double levered_motion(const Joints& lever, const Joints& e, int lo, int hi) {
+  // Turned joint by joint from the outermost in, each turn moves a point by the angle times its
+  // distance from that joint's axis: its distance where the levers were taken plus how far the
+  // outer turns have moved it (the axes of the inner joints, not yet turned, stay where they were).
+  double moved = 0;
+  for (int i = hi - 1; i >= lo; --i) moved += e[i] * (lever[i] + moved);
   return moved;
 }
 
@@ -422,6 +422,7 @@ double PathSimulator::room(Budgets& budgets, Reach reach, GroupSet* stale) const
   for (Origin& o : budgets.origins) o.reached = reach(o);
   double least = kInfinity;
   *stale = 0;
+  GroupSet soon = 0;
   for (int g = 0; g < cg::kCount; ++g) {
     if (budgets.mm[g] == kInfinity) continue;
     const Origin& o = budgets.origins[budgets.origin[g]];
@@ -431,7 +432,11 @@ double PathSimulator::room(Budgets& budgets, Reach reach, GroupSet* stale) const
     const double factor = budgets.mm[g] / moved;
     least = std::min(least, factor);
     if (factor < 1 && !o.fresh) *stale |= GroupSet{1} << g;
+    if (factor < 2 && !o.fresh) soon |= GroupSet{1} << g;
   }
+  // A measure's own cost is most of it: the groups that would soon run out are measured with
+  // the ones that have.
+  if (*stale != 0) *stale |= soon;
   // The torch's groups are measured together: one placement of the torch serves them all.
   constexpr GroupSet kTorchGroups = kAllGroups & ~((GroupSet{1} << cg::kTorch) - 1);
   if (*stale & kTorchGroups) *stale |= kTorchGroups;
@@ -527,8 +532,8 @@ struct PathSimulator::Course {
 };
 
 template <typename PoseAt>
-MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_fraction_step, double quarter,
-                                 double speed_mm_s, double bend_mm_s2, bool tip_may_touch) {
+MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
+                                 double quarter, double speed_mm_s, double bend_mm_s2, bool tip_may_touch) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
@@ -613,7 +618,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     // samples: its tip along the chord (a weave's curve strays from it by less than its bend)
     // while it turns, each part's points moving by the turn times their distance from the tip.
     const double step_s = (next - s) * duration_s;
-    const double bend_mm = bend_mm_s2 * step_s * step_s, turn_rad = rotation_angle(last_target.R, target.R);
+    const double bend_mm = bend_mm_s2 * step_s * step_s, turn_step = (next - s) * turn_rad;
     GroupSet stale = 0;
     const double factor = room(
         budgets,
@@ -621,7 +626,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
           Excursion e = o.excursion;
           e.joints = e.joints.cwiseMax((r.joints - o.q).cwiseAbs());
           e.tip_mm = std::max(e.tip_mm, std::max((last_target.p - o.tip).norm(), (target.p - o.tip).norm()) + bend_mm);
-          e.turn_rad += turn_rad;
+          e.turn_rad += turn_step;
           return e;
         },
         &stale);
@@ -670,7 +675,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double max_f
     }
     const double travel_before = course.travel, turn_before = course.turn;
     course.travel += (target.p - last_tip).norm();
-    course.turn += rotation_angle(last_target.R, target.R);
+    course.turn += turn_step;
     for (int i = 0; i < kAxes; ++i) {
       Course::Run& run = course.runs[i];
       if (dq[i] == 0) continue;
@@ -717,12 +722,13 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
   const double quarter = weave_quarter(weave, duration);
   const Vec3 tangent = length > 0 ? Vec3(chord / length) : Vec3::Zero();
+  const Slerp torch(from.R, to.R);
   auto pose_at = [&](double s, double t) {
-    Frame f{slerp(from.R, to.R, s), from.p + s * chord};
+    Frame f{torch.at(s), from.p + s * chord};
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, step, quarter, speed_mm_s, weave_bend(weave), tip_may_touch);
+  return follow(pose_at, duration, turn, step, quarter, speed_mm_s, weave_bend(weave), tip_may_touch);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
@@ -748,15 +754,16 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
   const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
   double step = std::min(1.0, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
+  const Slerp torch(from.R, to.R);
   auto pose_at = [&](double s, double t) {
     const double a = s * sweep;
     const Vec3 radial = std::cos(a) * x_axis + std::sin(a) * y_axis;
-    Frame f{slerp(from.R, to.R, s), s == 1 ? to.p : Vec3(center + radius * radial)};
+    Frame f{torch.at(s), s == 1 ? to.p : Vec3(center + radius * radial)};
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(normal.cross(radial), f.R);
     return f;
   };
   const double speed = length / duration;
-  return follow(pose_at, duration, step, weave_quarter(weave, duration), speed_mm_s,
+  return follow(pose_at, duration, turn, step, weave_quarter(weave, duration), speed_mm_s,
                 weave_bend(weave) + speed * speed / radius / 8, tip_may_touch);
 }
 

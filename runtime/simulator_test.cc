@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "runtime/testdata/paper_robots.h"
+#include "weldc/runtime/ik.h"
+#include "weldc/runtime/placement.h"
 
 namespace weldc {
 namespace {
@@ -219,6 +221,152 @@ TEST(Simulator, TheMotionBoundCoversEveryPointOfTheSolids) {
   EXPECT_EQ(checked, 2 * (1 + 2 + 3 + 4 + 5 + 6) + 2);
   // Tighter than one bound for every solid: link 2 moves far less than the torch.
   EXPECT_LT(motion_bound(reach, dq, 0, 2), 0.5 * motion_bound(reach, dq, 0, kAxes));
+}
+
+// The bound the simulator steps by, taken where the arm is: every point of a link's solids
+// moves no farther relative to an inner link than it says, and it is tighter than the bound
+// that holds for every configuration.
+TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolidsAndIsTighter) {
+  RobotModel model = robot_with_solids();
+  model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
+  model.volume.links[2] = {{{0, 0, 0}, {0, 0, 80}, 40}};
+  model.volume.links[4] = {{{0, 0, -30}, {0, 0, 30}, 20}};
+  model.volume.links[5] = {{{0, 0, 0}, {0, 0, 40}, 15}};
+  const Kinematics robot(model);
+  const SolidReach reach = solid_reach(robot.robot());
+  const auto a = robot.frames(kStart);
+  const Levers levers = levers_at(robot, a, kAllGroups);
+  const ArmVolume& volume = robot.robot().volume;
+  int checked = 0;
+  double levered_sum = 0, reach_sum = 0;
+  for (const Joints& dq : {joints_deg(3, -2, 4, 5, -3, 6), joints_deg(-8, 6, -7, 9, 8, -10)}) {
+    for (int link = 1; link <= kAxes; ++link) {
+      std::vector<std::pair<int, Capsule>> solids;  // in frames[index]
+      for (const Capsule& c : volume.links[link - 1]) solids.push_back({link, c});
+      if (link == kAxes) {
+        for (const Capsule& c : volume.torch) solids.push_back({kAxes + 1, c});
+      }
+      for (int from = 0; from < link; ++from) {
+        // Relative to link `from`: the joints before it as they were.
+        Joints q = kStart + dq;
+        for (int i = 0; i < from; ++i) q[i] = kStart[i];
+        const auto moved = robot.frames(q);
+        const double bound = levered_motion(levers[link - 1], dq.cwiseAbs(), from, link);
+        for (const auto& [frame, c] : solids) {
+          for (const Vec3& p : {c.a, c.b}) {
+            EXPECT_LE((moved[frame] * p - a[frame] * p).norm(), bound) << link << " " << from;
+            ++checked;
+          }
+        }
+        levered_sum += bound;
+        reach_sum += motion_bound(reach, dq.cwiseAbs(), from, link);
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2 * 2 * (1 + 2 + 3 + 4 + 5 + 6 * 2));
+  EXPECT_LT(levered_sum, 0.8 * reach_sum) << "taken where the arm is, the bound is tighter";
+}
+
+// The placement check's runs compare their moves' ends with the whole path's: where the
+// displaced cart brings the torch nearer than the clearance, the end is measured and refused
+// as it would be measured alone; where it keeps far, the same verdict without a measure.
+TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
+  const RobotModel model = robot_with_solids();
+  const Kinematics robot(model);
+  // A joint move, as to a teaching point (the displaced cart takes the arm with it), to where
+  // the arm already is: its start and end measured.
+  const Joints from = kStart, to = kStart;
+  // A plate along the torch, 9 mm from its side (its radius 10).
+  const Frame tip = robot.tip(to);
+  const Vec3 axis = tip.R.col(2), across = axis.cross(Vec3::UnitZ()).normalized();
+  Box box;
+  box.pose.R.col(0) = across.cross(axis);
+  box.pose.R.col(1) = across;
+  box.pose.R.col(2) = axis;
+  box.pose.p = tip.p + 25 * across - 150 * axis;
+  box.size = Vec3(200, 12, 300);
+  const Obstacle plate{"web", box};
+  SimulationLimits limits;
+  std::vector<MoveEnd> ends;
+  PathSimulator whole(robot, {plate}, limits);
+  whole.keep_ends(&ends);
+  whole.place(from);
+  const MoveReport nominal = whole.joint_move(to, 0.2);
+  ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
+  ASSERT_EQ(ends.size(), 2u) << "the move's start and end";
+  ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
+  limits.whole_path = false;
+  for (const double toward : {0.0, 6.0, -6.0}) {
+    Displacement d;
+    d.offset_mm = toward * across;
+    const Kinematics moved(displaced(model, d));
+    auto run = [&](bool compared) {
+      PathSimulator sim(moved, {plate}, limits);
+      if (compared) sim.compare_to(&ends);
+      sim.place(from);
+      return sim.joint_move(to, 0.2);
+    };
+    const MoveReport alone = run(false), compared = run(true);
+    EXPECT_EQ(alone.ok(), toward <= 0) << toward;
+    ASSERT_EQ(compared.ok(), alone.ok()) << toward;
+    if (!alone.ok()) EXPECT_EQ(compared.fault->describe(), alone.fault->describe());
+  }
+}
+
+// A weave is sampled where its offset and its rate peak: the tip reaches each side of the
+// seam, and a joint too fast for the weave is found at the rate it turns at its crossing.
+TEST(Simulator, AWeaveIsSampledAtItsExtremesAndItsRateAtItsCrossings) {
+  RobotModel model = paper_mini6();
+  const Kinematics free(model);
+  const Joints from_q = joints_deg(0, -20, 40, 0, 30, 0);
+  const Frame from = free.tip(from_q);
+  Frame to = from;
+  to.p += Vec3(0, 30, 0);
+  const Weave weave{6, 3};
+  const double speed = 5;
+  // The path as the controller runs it, and the joints there by the IK, to differentiate.
+  const double duration = 30 / speed;
+  const Vec3 along = Vec3::UnitY(), side = along.cross(from.R.col(2)).normalized();
+  auto pose = [&](double t) {
+    Frame f = from;
+    f.p += speed * t * along + 0.5 * weave.width_mm * std::sin(2 * kPi * weave.frequency_hz * t) * side;
+    return f;
+  };
+  std::vector<PathSample> trace;
+  PathSimulator sim(free, {});
+  sim.record(&trace);
+  sim.place(from_q);
+  ASSERT_TRUE(sim.linear_move(to, speed, weave, true).ok());
+  double widest = 0;
+  for (const PathSample& s : trace) widest = std::max(widest, std::abs((s.tip.p - from.p).dot(side)));
+  EXPECT_NEAR(widest, 3, 1e-9) << "a sample at the weave's extreme";
+  // The peak rate of each joint over the move, by central differences of the IK every 1/200 s.
+  Joints peak = Joints::Zero();
+  Joints seed = from_q;
+  for (double t = 0.005; t < duration - 0.005; t += 0.005) {
+    const IkResult before = solve_ik(free, pose(t - 1e-4), seed), after = solve_ik(free, pose(t + 1e-4), seed);
+    ASSERT_TRUE(before.ok() && after.ok());
+    peak = peak.cwiseMax(((after.joints - before.joints) / 2e-4).cwiseAbs());
+    seed = after.joints;
+  }
+  const int joint = [&] {
+    Eigen::Index i;
+    peak.maxCoeff(&i);
+    return static_cast<int>(i);
+  }();
+  // Held just under that peak, the joint is too fast, at the rate it peaks at.
+  model.max_speed[joint] = 0.98 * peak[joint];
+  const Kinematics limited(model);
+  PathSimulator slow(limited, {});
+  slow.place(from_q);
+  const MoveReport r = slow.linear_move(to, speed, weave, true);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.fault->kind, PathFaultKind::kJointSpeed);
+  EXPECT_EQ(r.fault->joint, joint);
+  EXPECT_NEAR(r.fault->value, peak[joint], 0.005 * peak[joint]);
+  // At a crossing of the seam.
+  const double quarters = r.fault->fraction * duration * 4 * weave.frequency_hz;
+  EXPECT_NEAR(quarters, 2 * std::round(quarters / 2), 1e-6);
 }
 
 }  // namespace

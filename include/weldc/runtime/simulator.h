@@ -116,6 +116,19 @@ SolidReach solid_reach(const RobotModel& robot);
 // the farthest such a point can be from that joint's axis.
 double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link);
 
+// The same taken where the arm is, tighter: [k][i], how far the solids of link k + 1 (link 6:
+// and the torch's) are from joint i's axis (0-based) at the configuration whose frames
+// (Kinematics::frames) are given, for the joints that move the groups of `groups` (the pairs
+// moved apart by joints lo+1 .. hi: joints lo .. hi - 1 of link hi; the others 0). `from_base`:
+// how far each link's solids are from the base's origin.
+using Levers = std::array<Joints, kAxes>;
+Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
+                 Joints* from_base = nullptr);
+// How far any point of link `hi`'s solids (6: and the torch's) can move relative to link `lo`
+// (0: the base) when the joints change by at most `e` from where `lever` (its row of Levers)
+// was taken.
+double levered_motion(const Joints& lever, const Joints& e, int lo, int hi);
+
 // Where a move started or ended on the whole path's run, as a run of the same job with the
 // robot displaced (the placement tolerance) compares its own: the arm, and how far each group of
 // its solids was from the plates and from itself.
@@ -172,10 +185,11 @@ class PathSimulator {
   template <typename PoseAt>
   // `bend_mm_s2`: an eighth of the tip's largest acceleration along the path (its weave's, its
   // circle's), so that bend_mm_s2 * dt^2 bounds how far the path strays from a sample's chord.
+  // `turn_rad`: how far the torch turns over the move, at a constant rate (slerped);
   // `quarter`: a weave's quarter period as a fraction of the move (0: no weave), every multiple
   // of which is a sample.
-  MoveReport follow(PoseAt pose_at, double duration_s, double max_fraction_step, double quarter, double speed_mm_s,
-                    double bend_mm_s2, bool tip_may_touch);
+  MoveReport follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step, double quarter,
+                    double speed_mm_s, double bend_mm_s2, bool tip_may_touch);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
   // How far the parts can have moved since a measure: each joint's farthest from where it was
   // then, the tip's farthest (with its path's bend between samples), and the torch's turning

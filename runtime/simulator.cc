@@ -278,8 +278,8 @@ void PathSimulator::accept(const Joints& q, double dt) {
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip()});
 }
 
-void PathSimulator::set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q,
-                                const Vec3& tip, GroupSet groups, Budgets* budgets) const {
+void PathSimulator::set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip,
+                                GroupSet groups, Budgets* budgets) const {
   namespace cg = clearance_groups;
   if (budgets->origins.size() >= 8) {  // keep the origins some group still counts from
     std::vector<Origin> kept;
@@ -299,7 +299,6 @@ void PathSimulator::set_budgets(const SplitClearance& split, const std::array<Fr
   const int origin = static_cast<int>(budgets->origins.size());
   budgets->origins.push_back({q, tip, {}, {}, true});
   const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
-  const Levers levers = levers_at(robot_, frames, groups);
   for (int g = 0; g < cg::kCount; ++g) {
     if (!(groups >> g & 1)) continue;
     budgets->origin[g] = origin;
@@ -361,27 +360,33 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
       MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
       e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base);
       kept_ends_->push_back(std::move(e));
+      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, q, tip, groups, budgets);
+      return report_measured(report, *split, fraction);
     }
   } else {
     partial = split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, groups);
   }
   // The groups measured, from where they were measured (a run checking the moves' ends only
   // steps by none).
-  if (limits_.whole_path) set_budgets(*split, frames_at(), q, tip, groups, budgets);
-  const Clearance& c = split->nearest;
+  if (limits_.whole_path) set_budgets(*split, levers_at(robot_, frames_at(), groups), q, tip, groups, budgets);
+  return report_measured(report, *split, fraction);
+}
+
+bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& split, double fraction) const {
+  const Clearance& c = split.nearest;
   if (!c.measured()) return true;
   if (!c.bound && (!report.nearest.measured() || c.mm < report.nearest.mm)) {
     report.nearest = c;
-    report.nearest_tip = this->tip().p;
+    report.nearest_tip = tip().p;
     report.nearest_fraction = fraction;
   }
-  const Clearance& tip_zone = split->tip_zone;
+  const Clearance& tip_zone = split.tip_zone;
   for (const auto& [pair, limit] : {std::pair{&c, limits_.clearance_mm}, std::pair{&tip_zone, limits_.tip_zone_clearance_mm}}) {
     if (pair->measured() && pair->mm < limit) {
       PathFault f;
       f.kind = PathFaultKind::kCollision;
       f.fraction = fraction;
-      f.tip = this->tip().p;
+      f.tip = tip().p;
       f.value = pair->mm;
       f.limit = limit;
       f.contact = *pair;
@@ -661,7 +666,9 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // The margin at every sample, by the solve's Cholesky factorisation; the value itself
     // where it is within three margins, and at every eighth sample, for the report.
     const double margin = limits_.singularity_margin;
-    if (!r.above_margin || report.samples % 8 == 0) {
+    // (At the eighth samples, only where it may be below the least so far.)
+    if (!r.above_margin ||
+        (report.samples % 8 == 0 && !singular_values_exceed(robot_, r.joints, report.least_singular_value))) {
       const double sigma = r.above_margin ? smallest_singular_value(robot_, r.joints) : r.smallest_singular_value;
       report.least_singular_value = std::min(report.least_singular_value, sigma);
       if (sigma < margin) {

@@ -229,10 +229,12 @@ class PathSimulator {
   double room(Budgets& budgets, Reach reach, GroupSet* stale) const;
   // The sample tried is taken: every origin's excursion is what it reached.
   static void advance(Budgets& budgets);
-  // The budgets of `groups` from what `split` measured of them at `q` (the arm's frames there),
-  // the tip at `tip`.
-  void set_budgets(const SplitClearance& split, const std::array<Frame, kAxes + 2>& frames, const Joints& q, const Vec3& tip,
-                   GroupSet groups, Budgets* budgets) const;
+  // The budgets of `groups` from what `split` measured of them at `q` (`levers` there), the tip
+  // at `tip`.
+  void set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip, GroupSet groups,
+                   Budgets* budgets) const;
+  // The move's nearest pair and its fault (false) from what a measure found, `fraction` along.
+  bool report_measured(MoveReport& report, const SplitClearance& split, double fraction) const;
   // Measures `groups` where the arm is (its origin's tip at `tip`, the sample's target): their
   // budgets from there, the move's nearest pair and its fault (false) from what they measure.
   bool measure(MoveReport& report, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups, Budgets* budgets);

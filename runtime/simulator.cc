@@ -134,9 +134,13 @@ std::string PathFault::describe() const {
       return fmt::format("joint {} would turn at {:.0f} deg/s, above its limit {:.0f} deg/s: the move keeps it at "
                          "{:.1f} mm/s or slower",
                          joint + 1, to_deg(value), to_deg(limit), slower_mm_s);
-    case PathFaultKind::kSingular:
-      return fmt::format("the arm comes near a singularity: smallest singular value {:.4f}, below the margin {:g}", value,
-                         limit);
+    case PathFaultKind::kSingular: {
+      // Found where it first comes below the margin: as many places as show it below.
+      int places = 4;
+      while (places < 6 && fmt::format("{:.{}f}", value, places) == fmt::format("{:.{}f}", limit, places)) ++places;
+      return fmt::format("the arm comes near a singularity: smallest singular value {:.{}f}, below the margin {:g}", value,
+                         places, limit);
+    }
     case PathFaultKind::kWristFlip:
       return fmt::format("the wrist flips: joint 5 crosses 0 deg at {:.1f} deg", to_deg(value));
     case PathFaultKind::kJointTurnsBack:
@@ -615,6 +619,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       report.fault = fault_of(r, robot, next, target.p, limits_.singularity_margin);
       return finish();
     }
+    // A step on which the joints turn much more than the tip's travel allowed for: shorter.
+    if (jump > 2 * limits_.joint_step_rad && ds > finest) {
+      ds *= std::max(0.1, limits_.joint_step_rad / jump);
+      continue;
+    }
     if (jump > kJump_rad) {
       report.fault = make_fault(PathFaultKind::kJointJump, next, target.p, static_cast<int>(widest), jump, kJump_rad);
       return finish();
@@ -670,6 +679,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     if (!r.above_margin ||
         (report.samples % 8 == 0 && !singular_values_exceed(robot_, r.joints, report.least_singular_value))) {
       const double sigma = r.above_margin ? smallest_singular_value(robot_, r.joints) : r.smallest_singular_value;
+      // Below the margin: found where it first comes below, as short a step as it takes.
+      if (sigma < margin && ds > finest) {
+        ds /= 2;
+        continue;
+      }
       report.least_singular_value = std::min(report.least_singular_value, sigma);
       if (sigma < margin) {
         report.fault = make_fault(PathFaultKind::kSingular, next, target.p, -1, sigma, margin);
@@ -677,6 +691,10 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       }
     }
     if (std::signbit(r.joints[4] + wrist_offset) != wrist_side) {
+      if (ds > finest) {  // where it flips
+        ds /= 2;
+        continue;
+      }
       report.fault = make_fault(PathFaultKind::kWristFlip, next, target.p, 4, r.joints[4], -wrist_offset);
       return finish();
     }
@@ -712,8 +730,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     ++report.samples;
     advance(budgets);
     last_target = target;
+    const double step_fraction = next - s;
     s = next;
     ds = std::min(max_fraction_step, 2 * ds);
+    // The joints' turn sets the step where it outruns the tip's travel.
+    if (jump > 0) ds = std::min(ds, step_fraction * limits_.joint_step_rad / jump);
   }
   measure(report, last_target.p, 1, tip_may_touch, kAllGroups, &budgets);
   return finish();

@@ -41,10 +41,12 @@ struct SimulationLimits {
   double reversal_rad = deg(20);
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
-  // samples. A weave is sampled at its crossings of the seam and at its extremes, four times a
-  // period, where its offset and its rate are largest (PathSimulator::follow).
-  double step_mm = 2;
+  // samples; where the joints turn faster than the tip travels, they set the step. A weave is
+  // sampled at its crossings of the seam and at its extremes, four times a period, where its
+  // offset and its rate are largest (PathSimulator::follow).
+  double step_mm = 8;
   double step_rad = deg(1);
+  double joint_step_rad = deg(1);
   // False: each move is checked only where it ends (the touches still cast), with no joint
   // speed or path check. What the placement tolerance check runs, many times per job.
   bool whole_path = true;

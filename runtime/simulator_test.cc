@@ -130,6 +130,31 @@ TEST(Simulator, AJointMoveThroughTheFloorIsRefusedWithItsPart) {
   EXPECT_LT(sim.joints()[1], deg(20)) << "the arm stops before the floor";
 }
 
+// A line is sampled by the tip's travel where the joints follow it slowly, and by the joints
+// where they turn faster (near the wrist's singularity): never more than 8 mm of travel or 2 deg
+// of a joint between two samples.
+TEST(Simulator, ALineIsSampledByItsTravelOrByItsJoints) {
+  const Kinematics robot(paper_mini6());
+  const Joints from = joints_deg(0, -20, 40, 0, 25, 0);
+  Frame to = robot.tip(from);
+  to.p += to.R * Vec3(0, 40, 0);  // across the wrist, near its singularity
+  to.p += Vec3(200, 0, 0);
+  std::vector<PathSample> trace;
+  PathSimulator sim(robot, {});
+  sim.record(&trace);
+  sim.place(from);
+  ASSERT_TRUE(sim.linear_move(to, 20, std::nullopt, false).ok());
+  double longest_mm = 0, widest_rad = 0;
+  for (size_t k = 1; k < trace.size(); ++k) {
+    longest_mm = std::max(longest_mm, (trace[k].tip.p - trace[k - 1].tip.p).norm());
+    widest_rad = std::max(widest_rad, (trace[k].joints - trace[k - 1].joints).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(longest_mm, 8 + 1e-9);
+  EXPECT_GT(longest_mm, 4) << "where the joints allow, long steps of the tip";
+  EXPECT_LE(widest_rad, deg(2));
+  EXPECT_GT(trace.size(), (to.p - robot.tip(from).p).norm() / 8 + 10) << "more samples where the wrist turns fast";
+}
+
 TEST(Simulator, ALineThroughTheWristSingularityIsRefused) {
   const Kinematics robot(paper_mini6());
   PathSimulator sim(robot, {});

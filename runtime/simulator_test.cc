@@ -22,6 +22,16 @@ RobotModel robot_with_solids() {
 
 const Joints kStart = joints_deg(0, -20, 40, 0, 30, 0);
 
+// The same with a capsule on every link: what the motion bounds are held to.
+RobotModel robot_with_every_link_solid() {
+  RobotModel model = robot_with_solids();
+  model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
+  model.volume.links[2] = {{{0, 0, 0}, {0, 0, 80}, 40}};
+  model.volume.links[4] = {{{0, 0, -30}, {0, 0, 30}, 20}};
+  model.volume.links[5] = {{{0, 0, 0}, {0, 0, 40}, 15}};
+  return model;
+}
+
 TEST(Simulator, TheTipFollowsTheLineAndItsWeaveAsForwardKinematicsSays) {
   const Kinematics robot(paper_mini6());
   PathSimulator sim(robot, {});
@@ -208,12 +218,7 @@ TEST(Simulator, ATouchStopsAtThePlateOrFailsBeyondItsSearch) {
 }
 
 TEST(Simulator, TheMotionBoundCoversEveryPointOfTheSolids) {
-  RobotModel model = robot_with_solids();
-  model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
-  model.volume.links[2] = {{{0, 0, 0}, {0, 0, 80}, 40}};
-  model.volume.links[4] = {{{0, 0, -30}, {0, 0, 30}, 20}};
-  model.volume.links[5] = {{{0, 0, 0}, {0, 0, 40}, 15}};
-  const Kinematics robot(model);
+  const Kinematics robot(robot_with_every_link_solid());
   const SolidReach reach = solid_reach(robot.robot());
   // Any point of a link's solids or the torch moves no farther than the bound for a small
   // joint change, from the base and from every link before it.
@@ -252,12 +257,7 @@ TEST(Simulator, TheMotionBoundCoversEveryPointOfTheSolids) {
 // moves no farther relative to an inner link than it says, and it is tighter than the bound
 // that holds for every configuration.
 TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolidsAndIsTighter) {
-  RobotModel model = robot_with_solids();
-  model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
-  model.volume.links[2] = {{{0, 0, 0}, {0, 0, 80}, 40}};
-  model.volume.links[4] = {{{0, 0, -30}, {0, 0, 30}, 20}};
-  model.volume.links[5] = {{{0, 0, 0}, {0, 0, 40}, 15}};
-  const Kinematics robot(model);
+  const Kinematics robot(robot_with_every_link_solid());
   const SolidReach reach = solid_reach(robot.robot());
   const auto a = robot.frames(kStart);
   const Levers levers = levers_at(robot, a, kAllGroups);

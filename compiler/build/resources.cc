@@ -33,7 +33,7 @@ Resources::Resources(Workspace& ws, const std::vector<int>& given, const Compile
                      const RobotModel* robot_for_all)
     : ws_(ws), options_(options) {
   if (robot_for_all != nullptr) {
-    robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1, {}, {}, {}});
+    robot_for_all_ = std::make_unique<LoadedSystem>(LoadedSystem{Kinematics(*robot_for_all), {}, {}, std::nullopt, 0.1, {}, {}, {}, std::nullopt});
   }
   for (int source = 0; source < ws.sources().size(); ++source) {
     const ast::File* file = ws.file(source);

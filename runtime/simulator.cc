@@ -345,19 +345,23 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
   };
   if (groups == kAllGroups) {
     const size_t end = ends_seen_++;
-    if (compared_ends_ != nullptr && end < compared_ends_->size() && clear_by((*compared_ends_)[end], tip_may_touch)) {
-      return true;
+    // Only the groups the compared run's measure there does not prove clear: the nearest pair,
+    // if it is nearer than the clearance, is in one of them.
+    GroupSet asked = kAllGroups;
+    if (compared_ends_ != nullptr && end < compared_ends_->size()) {
+      asked = unproven_by((*compared_ends_)[end], tip_may_touch);
+      if (asked == 0) return true;
     }
     // A move starts where the one before it ended: that measure, taken again if it measured as
     // much as this one asks for.
     const auto covers = [&](const LastMeasure& m) {
-      return m.q == q && m.tip_may_touch == tip_may_touch &&
+      return m.q == q && m.tip_may_touch == tip_may_touch && (asked & ~m.groups) == 0 &&
              (!m.split.nearest.bound || m.exact.nearest_mm >= exact.nearest_mm) &&
              (!m.split.tip_zone.bound || m.exact.tip_zone_mm >= exact.tip_zone_mm);
     };
     if (!last_measure_ || !covers(*last_measure_)) {
-      last_measure_ = LastMeasure{q, tip_may_touch, exact,
-                                  split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, kAllGroups)};
+      last_measure_ = LastMeasure{q, tip_may_touch, exact, asked,
+                                  split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, asked)};
     }
     split = &last_measure_->split;
     if (kept_ends_ != nullptr) {
@@ -401,13 +405,14 @@ bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& sp
   return true;
 }
 
-bool PathSimulator::clear_by(const MoveEnd& end, bool tip_may_touch) const {
+GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) const {
   namespace cg = clearance_groups;
-  if (end.split.tip_zone.measured() == tip_may_touch) return false;  // not the same kind of move
+  if (end.split.tip_zone.measured() == tip_may_touch) return kAllGroups;  // not the same kind of move
   const Frame& base = robot_.base();
   const double offset_mm = (base.p - end.base.p).norm(), base_turn = rotation_angle(end.base.R, base.R);
   const double tip_mm = (tip().p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip().R);
   const Joints dq = (q_ - end.q).cwiseAbs();
+  GroupSet unproven = 0;
   for (int lo = 0; lo < kAxes; ++lo) {
     for (int hi = lo + 1; hi <= kAxes; ++hi) {
       const double mm = end.split.by_joints_mm[lo][hi];
@@ -415,14 +420,18 @@ bool PathSimulator::clear_by(const MoveEnd& end, bool tip_may_touch) const {
       const double by_joints = levered_motion(end.levers[hi - 1], dq, lo, hi);
       // The plates (inner side 0) stay where they were; the base moved, and turned.
       const double moved = lo > 0 ? by_joints : by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints);
-      if (mm - moved < limits_.clearance_mm) return false;
+      if (mm - moved < limits_.clearance_mm) unproven |= GroupSet{1} << cg::joints(lo, hi);
     }
   }
-  for (const SplitClearance::TorchPart& part : end.split.torch) {
-    if (part.mm - (tip_mm + tip_turn * part.reach_mm) < limits_.clearance_mm) return false;
+  for (int k = 0; k < SplitClearance::kTorchParts; ++k) {
+    const SplitClearance::TorchPart& part = end.split.torch[k];
+    if (part.mm - (tip_mm + tip_turn * part.reach_mm) < limits_.clearance_mm) unproven |= GroupSet{1} << cg::torch(k);
   }
   const Clearance& zone = end.split.tip_zone;
-  return !zone.measured() || zone.mm - (tip_mm + tip_turn * end.split.tip_zone_reach_mm) >= limits_.tip_zone_clearance_mm;
+  if (zone.measured() && zone.mm - (tip_mm + tip_turn * end.split.tip_zone_reach_mm) < limits_.tip_zone_clearance_mm) {
+    unproven |= GroupSet{1} << cg::kTipZone;
+  }
+  return unproven;
 }
 
 template <typename Reach>

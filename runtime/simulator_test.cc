@@ -334,7 +334,9 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
     const MoveReport alone = run(false), compared = run(true);
     EXPECT_EQ(alone.ok(), toward <= 0) << toward;
     ASSERT_EQ(compared.ok(), alone.ok()) << toward;
-    if (!alone.ok()) EXPECT_EQ(compared.fault->describe(), alone.fault->describe());
+    if (!alone.ok()) {
+      EXPECT_EQ(compared.fault->describe(), alone.fault->describe());
+    }
   }
 }
 

@@ -253,11 +253,13 @@ class PathSimulator {
     Joints q;
     bool tip_may_touch;
     ExactBelow exact;
+    GroupSet groups;  // what was measured
     SplitClearance split;
   };
   std::optional<LastMeasure> last_measure_;
-  // Whether the arm where it is is proven clear by `end`, the compared run's measure there.
-  bool clear_by(const MoveEnd& end, bool tip_may_touch) const;
+  // The groups the arm where it is is not proven clear of by `end`, the compared run's measure
+  // there.
+  GroupSet unproven_by(const MoveEnd& end, bool tip_may_touch) const;
   std::vector<MoveEnd>* kept_ends_ = nullptr;
   const std::vector<MoveEnd>* compared_ends_ = nullptr;
   size_t ends_seen_ = 0;  // the measures at a move's start or end so far

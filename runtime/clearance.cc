@@ -176,6 +176,28 @@ SplitClearance nearest_by_group(const Groups& groups, double far_mm, const Exact
   return out;
 }
 
+// Farther apart than this by their spheres, a torch group's pairs are one facing without a plane:
+// the torch travels this far before they matter.
+constexpr double kFacingFar_mm = 150;
+
+// SplitClearance::facings of the torch's groups asked for.
+void add_facings(const Groups& groups, GroupSet asked, std::vector<SplitClearance::Facing>& out) {
+  for (int g = kTorchGroup; g <= kTipZoneGroup; ++g) {
+    if (!has(asked, g)) continue;
+    double far = SplitClearance::kNone;
+    for (const Pair& pair : groups[g]) {
+      if (pair.lower_bound >= kFacingFar_mm) {
+        far = std::min(far, pair.lower_bound);
+        continue;
+      }
+      SplitClearance::Facing f{g, 0, Vec3::Zero()};
+      f.mm = distance_lower_bound(*pair.capsule, *pair.box, &f.normal);
+      out.push_back(f);
+    }
+    if (far < SplitClearance::kNone) out.push_back({g, far, Vec3::Zero()});
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -222,7 +244,7 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
 
 SplitClearance split_clearance(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames,
                                const std::vector<Obstacle>& obstacles, bool tip_may_touch, double far_mm,
-                               const ExactBelow& exact, GroupSet groups_asked) {
+                               const ExactBelow& exact, GroupSet groups_asked, bool facings) {
   static const std::array<std::string, kAxes> kLinkNames = {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6"};
   static const std::string kTorch = "torch", kTipZone = "torch tip", kCart = "cart";
   // The solids placed and their pairs, in buffers kept from one call to the next (the path
@@ -331,6 +353,7 @@ SplitClearance split_clearance(const Kinematics& robot, const std::array<Frame, 
   SplitClearance out = nearest_by_group(groups, far_mm, exact);
   for (size_t k = 0; k < s.torch_parts.size(); ++k) out.torch[k].reach_mm = s.outside_reach[k];
   out.tip_zone_reach_mm = s.inside_reach;
+  if (facings) add_facings(groups, groups_asked, out.facings);
   return out;
 }
 

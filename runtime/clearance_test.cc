@@ -109,6 +109,57 @@ TEST(Clearance, AMeasureOfSomeGroupsGivesWhatTheWholeGivesForThem) {
   EXPECT_EQ(some.nearest.mm, std::min({whole.torch[0].mm, whole.torch[1].mm, whole.by_joints_mm[2][4]}));
 }
 
+// The torch's facings: a plane between each of its solids and each plate, so that moved by t the
+// solid keeps at least the facing's distance less t's part toward the plate (a far pair: less
+// all of t). A plate across which the torch moves keeps its distance.
+TEST(Clearance, TheTorchKeepsItsFacingsDistanceLessItsMotionTowardThePlate) {
+  RobotModel model = paper_mini6();
+  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
+  model.volume.tip_zone_mm = 10;
+  const Kinematics robot(model);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  // A floor 20 mm beyond the tip across the torch, a web 30 mm to its side along it, and a plate
+  // far away; each by its centre and size in the tool's frame.
+  const Frame tool = robot.tip(q);
+  const auto plates_moved_by = [&](const Vec3& t) {  // the plates moved by -t: the torch by t
+    auto plate = [&](const char* name, const Vec3& centre, const Vec3& size) {
+      return Obstacle{name, Box{{tool.R, tool * centre - t}, size}};
+    };
+    return std::vector<Obstacle>{plate("floor", {0, 0, 25}, {800, 800, 10}), plate("web", {36, 0, -150}, {12, 800, 400}),
+                                 plate("far", {900, 900, 0}, {10, 10, 10})};
+  };
+  namespace cg = clearance_groups;
+  const SplitClearance at = split_clearance(robot, robot.frames(q), plates_moved_by(Vec3::Zero()), false,
+                                            SplitClearance::kNone, {}, kAllGroups, true);
+  ASSERT_FALSE(at.facings.empty());
+  int planes = 0, far = 0;
+  for (const SplitClearance::Facing& f : at.facings) (f.normal.isZero() ? far : planes) += 1;
+  EXPECT_EQ(planes, 3 * 2) << "the torch's two parts outside its tip zone and the tip zone, against the floor and the web";
+  EXPECT_EQ(far, 3) << "the far plate, once for each group";
+  std::srand(3);
+  auto random = [](double r) { return r * (2.0 * std::rand() / RAND_MAX - 1); };
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 t(random(15), random(15), random(15));
+    const SplitClearance moved = split_clearance(robot, q, plates_moved_by(t), false);
+    std::array<double, cg::kCount> least;
+    least.fill(SplitClearance::kNone);
+    for (const SplitClearance::Facing& f : at.facings) {
+      least[f.group] = std::min(least[f.group], f.mm - (f.normal.isZero() ? t.norm() : f.normal.dot(t)));
+    }
+    for (int part = 0; part < SplitClearance::kTorchParts; ++part) {
+      if (least[cg::torch(part)] > 0) EXPECT_GE(moved.torch[part].mm, least[cg::torch(part)] - 1e-6) << k;
+    }
+    if (least[cg::kTipZone] > 0) EXPECT_GE(moved.tip_zone.mm, least[cg::kTipZone] - 1e-6) << k;
+  }
+  // Along the seam, between the floor and the web, the torch keeps its distance from both.
+  const Vec3 along = tool.R * Vec3(0, 100, 0);
+  double least_along = SplitClearance::kNone;
+  for (const SplitClearance::Facing& f : at.facings) {
+    if (!f.normal.isZero()) least_along = std::min(least_along, f.mm - f.normal.dot(along));
+  }
+  EXPECT_NEAR(least_along, std::min({at.torch[0].mm, at.torch[1].mm, at.tip_zone.mm}), 2e-3);
+}
+
 TEST(Clearance, ARobotWithoutSolidsMeasuresNothing) {
   const Kinematics robot(paper_mini6());
   EXPECT_FALSE(clearance(robot, Joints::Zero(), {{"floor", box_between({0, 0, 0}, {1, 1, 1})}}, false).measured());

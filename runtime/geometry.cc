@@ -90,7 +90,7 @@ double distance(const Vec3& point, const Box& box) {
   return (local.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
 }
 
-double distance_lower_bound(const Capsule& capsule, const Box& box) {
+double distance_lower_bound(const Capsule& capsule, const Box& box, Vec3* normal) {
   // In the box's frame the segment is a + t d, t in [0, 1]. Its squared distance from the box
   // is the sum over the axes of (|a_k + t d_k| - h_k)^2 where that is positive: a convex
   // quadratic in t between the points where a term starts or stops counting (at most six).
@@ -109,7 +109,7 @@ double distance_lower_bound(const Capsule& capsule, const Box& box) {
   for (size_t i = 1; i < count; ++i) {  // insertion sort: eight at most
     for (size_t j = i; j > 0 && knots[j] < knots[j - 1]; --j) std::swap(knots[j], knots[j - 1]);
   }
-  double least = std::numeric_limits<double>::infinity();
+  double least = std::numeric_limits<double>::infinity(), least_at = 0;
   for (size_t i = 0; i + 1 < count; ++i) {
     const double lo = knots[i], hi = knots[i + 1], mid = 0.5 * (lo + hi);
     // On [lo, hi] each counting term is (s (a_k + t d_k) - h_k)^2 for the side s it is on.
@@ -123,7 +123,16 @@ double distance_lower_bound(const Capsule& capsule, const Box& box) {
       qc += offset * offset;
     }
     const double t = qa > 0 ? std::clamp(-qb / (2 * qa), lo, hi) : lo;
-    least = std::min(least, (qa * t + qb) * t + qc);
+    if (const double squared = (qa * t + qb) * t + qc; squared < least) {
+      least = squared;
+      least_at = t;
+    }
+  }
+  if (normal != nullptr) {
+    const Vec3 nearest = a + least_at * d;
+    const Vec3 across = nearest.cwiseMax(-half).cwiseMin(half) - nearest;
+    const double apart = across.norm();
+    *normal = apart > 0 ? Vec3(box.pose.R * (across / apart)) : Vec3::Zero();
   }
   // A micrometre less, so that it stays a bound.
   return std::sqrt(std::max(0.0, least)) - capsule.radius - kLowerBoundSlack_mm;

@@ -86,5 +86,36 @@ TEST(Geometry, TheLowerBoundsHoldAndAreTight) {
   EXPECT_GT(apart, 500) << "enough of them apart to say the bound is tight";
 }
 
+// The normal the bound gives is a plane's between the two: a capsule translated by t stays at
+// least the bound less t's part along the normal from the box, however far it moves across it.
+TEST(Geometry, TheBoundsNormalIsAPlaneBetweenThem) {
+  std::srand(11);
+  auto random = [](double lo, double hi) { return lo + (hi - lo) * std::rand() / RAND_MAX; };
+  auto point = [&](double r) { return Vec3(random(-r, r), random(-r, r), random(-r, r)); };
+  int apart = 0, across = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Capsule c{point(300), point(300), random(1, 20)};
+    Box box;
+    box.pose.R = Eigen::AngleAxisd(random(0, 3), point(1).normalized()).toRotationMatrix();
+    box.pose.p = point(100);
+    box.size = Vec3(random(5, 400), random(5, 400), random(5, 40));
+    Vec3 normal;
+    const double bound = distance_lower_bound(c, box, &normal);
+    if (bound <= 0) continue;
+    ++apart;
+    EXPECT_NEAR(normal.norm(), 1, 1e-12) << k;
+    for (int j = 0; j < 5; ++j) {
+      const Vec3 t = point(60);
+      const double left = bound - normal.dot(t);
+      if (left <= 0) continue;
+      const Capsule moved{c.a + t, c.b + t, c.radius};
+      EXPECT_GE(distance(moved, box), left - 5e-4) << k << " " << j;
+      if (left > bound - t.norm() + 1) ++across;  // farther than its motion alone would say
+    }
+  }
+  EXPECT_GT(apart, 500);
+  EXPECT_GT(across, 1000) << "a motion across the normal costs less than its length";
+}
+
 }  // namespace
 }  // namespace weldc

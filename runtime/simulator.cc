@@ -169,37 +169,6 @@ std::string PathFault::describe() const {
   return {};
 }
 
-SolidReach solid_reach(const RobotModel& robot) {
-  // Joint i turns about an axis through the origin of the frame before link i, and moves
-  // links i..6 and the torch. A point of link k's solids is no farther from that origin than
-  // the links' lengths between them plus the point's distance from link k's own origin.
-  std::array<double, kAxes + 1> solid{};  // per link (and the torch, at 6): farthest point, mm
-  for (int k = 0; k < kAxes; ++k) {
-    for (const Capsule& c : robot.volume.links[k]) solid[k] = std::max(solid[k], std::max(c.a.norm(), c.b.norm()) + c.radius);
-  }
-  const Frame tool = frame_from(robot.flange) * frame_from(robot.tool);  // 6_T_E
-  for (const Capsule& c : robot.volume.torch) {
-    solid[kAxes] = std::max(solid[kAxes], std::max((tool * c.a).norm(), (tool * c.b).norm()) + c.radius);
-  }
-  solid[kAxes] = std::max(solid[kAxes], tool.p.norm());  // the tip itself
-  SolidReach reach{};
-  for (int i = 0; i < kAxes; ++i) {
-    double chain = 0;
-    for (int k = i; k < kAxes; ++k) {
-      chain += std::hypot(robot.links[k].a, robot.links[k].d);
-      reach[i][k + 1] = chain + solid[k];
-    }
-    reach[i][kAxes] = std::max(reach[i][kAxes], chain + solid[kAxes]);
-  }
-  return reach;
-}
-
-double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link) {
-  double moved = 0;
-  for (int i = from_link; i < link; ++i) moved += std::abs(dq[i]) * reach[i][link];
-  return moved;
-}
-
 Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
                  Joints* from_base) {
   namespace cg = clearance_groups;
@@ -254,7 +223,7 @@ double levered_motion(const Joints& lever, const Joints& e, int lo, int hi) {
 }
 
 PathSimulator::PathSimulator(const Kinematics& robot, std::vector<Obstacle> plates, SimulationLimits limits)
-    : robot_(robot), plates_(std::move(plates)), limits_(limits), reach_(solid_reach(robot.robot())) {
+    : robot_(robot), plates_(std::move(plates)), limits_(limits) {
   const ArmVolume& v = robot.robot().volume;
   has_solids_ = !v.torch.empty() || std::any_of(v.links.begin(), v.links.end(), [](const auto& l) { return !l.empty(); });
   ik_.restarts = 0;  // stay on the branch the path is on
@@ -283,7 +252,7 @@ void PathSimulator::accept(const Joints& q, double dt) {
 }
 
 void PathSimulator::set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip,
-                                GroupSet groups, Budgets* budgets) const {
+                                double fraction, GroupSet groups, Budgets* budgets) const {
   namespace cg = clearance_groups;
   if (budgets->origins.size() >= 8) {  // keep the origins some group still counts from
     std::vector<Origin> kept;
@@ -301,11 +270,18 @@ void PathSimulator::set_budgets(const SplitClearance& split, const Levers& lever
     budgets->origins = std::move(kept);
   }
   const int origin = static_cast<int>(budgets->origins.size());
-  budgets->origins.push_back({q, tip, {}, {}, true});
+  budgets->origins.push_back({q, tip, fraction, {}, {}, true});
+  if (groups >> cg::kTorch & 1) {  // the torch's groups are measured together, and their facings
+    budgets->facings = split.facings;
+    budgets->toward.assign(split.facings.size(), 0);
+    budgets->toward_reached = budgets->toward;
+  }
   const double slack = limits_.clearance_tolerance_mm - limits_.clearance_mm;
   for (int g = 0; g < cg::kCount; ++g) {
     if (!(groups >> g & 1)) continue;
     budgets->origin[g] = origin;
+    // The torch's groups in a joint move: as link 6's solids and the torch's move, from the base.
+    if (g >= cg::kTorch) budgets->lever[g] = levers[kAxes - 1];
     if (g == cg::kTipZone) {
       budgets->mm[g] = split.tip_zone.measured()
                            ? split.tip_zone.mm + limits_.clearance_tolerance_mm - limits_.tip_zone_clearance_mm
@@ -361,31 +337,36 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
     };
     if (!last_measure_ || !covers(*last_measure_)) {
       last_measure_ = LastMeasure{q, tip_may_touch, exact, asked,
-                                  split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, asked)};
+                                  split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, asked,
+                                                  limits_.whole_path)};
     }
     split = &last_measure_->split;
     if (kept_ends_ != nullptr) {
       MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
       e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base);
       kept_ends_->push_back(std::move(e));
-      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, q, tip, groups, budgets);
-      return report_measured(report, *split, fraction);
+      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, q, tip, fraction, groups, budgets);
+      return report_measured(report, *split, fraction, this->tip().p);
     }
   } else {
-    partial = split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, groups);
+    partial = split_clearance(robot_, frames_at(), plates_, tip_may_touch, far_mm, exact, groups, true);
   }
   // The groups measured, from where they were measured (a run checking the moves' ends only
   // steps by none).
-  if (limits_.whole_path) set_budgets(*split, levers_at(robot_, frames_at(), groups), q, tip, groups, budgets);
-  return report_measured(report, *split, fraction);
+  // (The torch's groups with link 6's against the plates: a joint move bounds them by its levers.)
+  constexpr GroupSet kLinkSix = GroupSet{1} << cg::joints(0, kAxes);
+  const GroupSet levered = groups >> cg::kTorch & 1 ? groups | kLinkSix : groups;
+  if (limits_.whole_path) set_budgets(*split, levers_at(robot_, frames_at(), levered), q, tip, fraction, groups, budgets);
+  return report_measured(report, *split, fraction, this->tip().p);
 }
 
-bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& split, double fraction) const {
+bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& split, double fraction,
+                                    const Vec3& tip) const {
   const Clearance& c = split.nearest;
   if (!c.measured()) return true;
   if (!c.bound && (!report.nearest.measured() || c.mm < report.nearest.mm)) {
     report.nearest = c;
-    report.nearest_tip = tip().p;
+    report.nearest_tip = tip;
     report.nearest_fraction = fraction;
   }
   const Clearance& tip_zone = split.tip_zone;
@@ -394,7 +375,7 @@ bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& sp
       PathFault f;
       f.kind = PathFaultKind::kCollision;
       f.fraction = fraction;
-      f.tip = tip().p;
+      f.tip = tip;
       f.value = pair->mm;
       f.limit = limit;
       f.contact = *pair;
@@ -403,6 +384,47 @@ bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& sp
     }
   }
   return true;
+}
+
+double PathSimulator::measured_clear_at(const Budgets& budgets, GroupSet groups) {
+  double earliest = 1;
+  for (int g = 0; g < clearance_groups::kCount; ++g) {
+    if ((groups >> g & 1) && budgets.mm[g] < kInfinity) earliest = std::min(earliest, budgets.origins[budgets.origin[g]].fraction);
+  }
+  return earliest;
+}
+
+template <typename ArmAt>
+void PathSimulator::first_too_near(MoveReport& report, GroupSet groups, bool tip_may_touch, double clear, double too_near,
+                                   double finest, ArmAt arm_at) const {
+  const ExactBelow exact{limits_.clearance_mm, limits_.tip_zone_clearance_mm};
+  // The fault at `fraction`, if the arm is too near there.
+  const auto fault_at = [&](double fraction) -> std::optional<MoveReport> {
+    const std::optional<Joints> q = arm_at(fraction);
+    if (!q) return std::nullopt;
+    const auto frames = robot_.frames(*q);
+    MoveReport at;
+    const SplitClearance split =
+        split_clearance(robot_, frames, plates_, tip_may_touch, limits_.clearance_mm + 1, exact, groups);
+    if (report_measured(at, split, fraction, frames.back().p)) return std::nullopt;
+    return at;
+  };
+  if (!arm_at(clear) || fault_at(clear)) return;  // not known clear there: the fault stays where it was found
+  std::optional<MoveReport> first;
+  while (too_near - clear > finest) {
+    const double mid = 0.5 * (clear + too_near);
+    if (std::optional<MoveReport> at = fault_at(mid)) {
+      too_near = mid;
+      first = std::move(at);
+    } else {
+      clear = mid;
+    }
+  }
+  if (!first) return;
+  report.fault = first->fault;
+  report.nearest = first->nearest;
+  report.nearest_tip = first->nearest_tip;
+  report.nearest_fraction = first->nearest_fraction;
 }
 
 GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) const {
@@ -435,19 +457,50 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
 }
 
 template <typename Reach>
-double PathSimulator::room(Budgets& budgets, Reach reach, GroupSet* stale) const {
+double PathSimulator::room(Budgets& budgets, Reach reach, const Chord* chord, GroupSet* stale) const {
   namespace cg = clearance_groups;
   for (Origin& o : budgets.origins) o.reached = reach(o);
+  // The torch's groups by their facings: each plate's by how far the tip has come toward it (the
+  // farthest of the chord's ends, and the path's bend), the rest by how far it has come.
+  std::array<double, cg::kCount> by_facings;
+  by_facings.fill(kInfinity);
+  const bool facing = chord != nullptr && !budgets.facings.empty();
+  if (facing) {
+    const Origin& o = budgets.origins[budgets.origin[budgets.facings.front().group]];
+    for (size_t i = 0; i < budgets.facings.size(); ++i) {
+      const SplitClearance::Facing& f = budgets.facings[i];
+      double toward = o.reached.tip_mm;
+      if (!f.normal.isZero()) {
+        toward = std::max(budgets.toward[i],
+                          std::max(f.normal.dot(chord->from - o.tip), f.normal.dot(chord->to - o.tip)) + chord->bend_mm);
+      }
+      budgets.toward_reached[i] = toward;
+      const double moved = std::max(0.0, toward) + o.reached.turn_rad * budgets.reach_mm[f.group];
+      const double slack = limits_.clearance_tolerance_mm -
+                           (f.group == cg::kTipZone ? limits_.tip_zone_clearance_mm : limits_.clearance_mm);
+      if (moved > 0) by_facings[f.group] = std::min(by_facings[f.group], (f.mm + slack) / moved);
+    }
+  }
   double least = kInfinity;
   *stale = 0;
   GroupSet soon = 0;
   for (int g = 0; g < cg::kCount; ++g) {
     if (budgets.mm[g] == kInfinity) continue;
     const Origin& o = budgets.origins[budgets.origin[g]];
-    const double moved = g >= cg::kTorch ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
-                                         : levered_motion(budgets.lever[g], o.reached.joints, g / (kAxes + 1), g % (kAxes + 1));
-    if (moved <= 0) continue;
-    const double factor = budgets.mm[g] / moved;
+    double factor = kInfinity;
+    if (g >= cg::kTorch && facing) {
+      factor = by_facings[g];
+    } else {
+      // The torch's groups by the tip's motion and the torch's turn along a line, by the joints'
+      // levers in a joint move.
+      const bool by_tip = g >= cg::kTorch && chord != nullptr;
+      const double moved = by_tip ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
+                                  : levered_motion(budgets.lever[g], o.reached.joints, g < cg::kTorch ? g / (kAxes + 1) : 0,
+                                                   g < cg::kTorch ? g % (kAxes + 1) : kAxes);
+      if (moved <= 0) continue;
+      factor = budgets.mm[g] / moved;
+    }
+    if (factor == kInfinity) continue;
     least = std::min(least, factor);
     if (factor < 1 && !o.fresh) *stale |= GroupSet{1} << g;
     if (factor < 2 && !o.fresh) soon |= GroupSet{1} << g;
@@ -466,6 +519,7 @@ void PathSimulator::advance(Budgets& budgets) {
     o.excursion = o.reached;
     o.fresh = false;
   }
+  budgets.toward = budgets.toward_reached;
 }
 
 MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s) {
@@ -484,25 +538,29 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
   // its ends are within: only the clearance is left to check on the way.
   const double widest = dq.cwiseAbs().maxCoeff();
   const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
+  const auto arm_at = [&](double f) -> std::optional<Joints> { return from + f * dq; };
   double s = 0, ds = coarsest;
   while (s < 1) {
     const double next = std::min(1.0, s + ds);
     const Joints q = from + next * dq;
     // Joint interpolation: monotone, so the farthest is the latest; the torch moves with all
-    // the joints, by their bound.
+    // the joints, by their levers.
     GroupSet stale = 0;
     const double factor = room(
         budgets,
         [&](const Origin& o) {
           Excursion e;
           e.joints = (q - o.q).cwiseAbs();
-          e.tip_mm = motion_bound(reach_, e.joints, 0, kAxes);
           return e;
         },
-        &stale);
+        nullptr, &stale);
     if (factor < 1) {
       if (stale != 0) {  // measure here, where the samples so far are proven clear
-        if (!measure(report, tip().p, s, false, stale, &budgets)) return report;
+        const double clear = measured_clear_at(budgets, stale);
+        if (!measure(report, tip().p, s, false, stale, &budgets)) {
+          first_too_near(report, stale, false, clear, s, coarsest * kFinestStep, arm_at);
+          return report;
+        }
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
@@ -514,7 +572,10 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
     s = next;
     ds = std::min(coarsest, 2 * ds);
   }
-  measure(report, tip().p, 1, false, kAllGroups, &budgets);
+  const double clear = measured_clear_at(budgets, kAllGroups);
+  if (!measure(report, tip().p, 1, false, kAllGroups, &budgets)) {
+    first_too_near(report, kAllGroups, false, clear, 1, coarsest * kFinestStep, arm_at);
+  }
   return report;
 }
 
@@ -594,6 +655,12 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     return report;
   };
   const double finest = max_fraction_step * kFinestStep;
+  // The arm on the path, solved from where it is: where a clearance fault first occurs.
+  const auto arm_on_path = [&](double f) -> std::optional<Joints> {
+    const IkResult at = solve_ik(robot_, pose_at(f, f * duration_s), q_, ik_);
+    if (!at.ok()) return std::nullopt;
+    return at.joints;
+  };
   double s = 0, ds = max_fraction_step;
   Frame last_target = tip();
   // The last sample solved but not taken: after a measure the loop comes back to it.
@@ -642,6 +709,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // while it turns, each part's points moving by the turn times their distance from the tip.
     const double step_s = (next - s) * duration_s;
     const double bend_mm = bend_mm_s2 * step_s * step_s, turn_step = (next - s) * turn_rad;
+    const Chord chord{last_target.p, target.p, bend_mm};
     GroupSet stale = 0;
     const double factor = room(
         budgets,
@@ -652,10 +720,14 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
           e.turn_rad += turn_step;
           return e;
         },
-        &stale);
+        &chord, &stale);
     if (factor < 1) {
       if (stale != 0) {  // measure those here, where the samples so far are proven clear
-        if (!measure(report, last_target.p, s, tip_may_touch, stale, &budgets)) return finish();
+        const double clear = measured_clear_at(budgets, stale);
+        if (!measure(report, last_target.p, s, tip_may_touch, stale, &budgets)) {
+          first_too_near(report, stale, tip_may_touch, clear, s, finest, arm_on_path);
+          return finish();
+        }
       } else {
         ds *= std::max(0.1, 0.9 * factor);
       }
@@ -745,7 +817,10 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // The joints' turn sets the step where it outruns the tip's travel.
     if (jump > 0) ds = std::min(ds, step_fraction * limits_.joint_step_rad / jump);
   }
-  measure(report, last_target.p, 1, tip_may_touch, kAllGroups, &budgets);
+  const double clear = measured_clear_at(budgets, kAllGroups);
+  if (!measure(report, last_target.p, 1, tip_may_touch, kAllGroups, &budgets)) {
+    first_too_near(report, kAllGroups, tip_may_touch, clear, 1, finest, arm_on_path);
+  }
   return finish();
 }
 

@@ -120,7 +120,38 @@ TEST(Simulator, AThinPlateBetweenFixedStepsIsHit) {
   EXPECT_EQ(r.fault->contact.other, "fin");
   EXPECT_GT(r.fault->fraction, 0.3);
   EXPECT_LT(r.fault->fraction, 0.7);
-  EXPECT_GT(r.fault->value, 5 - 0.5 - 1e-9) << "found before it comes nearer than the tolerance";
+  EXPECT_LT(r.fault->value, 5);
+  EXPECT_GT(r.fault->value, 5 - 0.01) << "found where it first comes nearer than the clearance";
+}
+
+// A line down to the floor: it stops where the torch first comes nearer than the clearance, not
+// where a measure happens to find it, whatever the sampling: a millimetre's travel earlier the
+// torch is clear.
+TEST(Simulator, ALineIsRefusedWhereItFirstComesTooNear) {
+  const Kinematics robot(robot_with_solids());
+  const Frame from = robot.tip(kStart);
+  const double below = from.p.z() - 100;
+  const Obstacle floor{"floor", box_between(Vec3(-3000, -3000, below - 20), Vec3(3000, 3000, below))};
+  std::vector<double> fractions;
+  for (const double step_mm : {2.0, 8.0, 30.0}) {
+    SimulationLimits limits;
+    limits.step_mm = step_mm;
+    PathSimulator sim(robot, {floor}, limits);
+    sim.place(kStart);
+    const MoveReport r = sim.linear_move({from.R, from.p - Vec3(0, 0, 200)}, 50, std::nullopt, false);
+    ASSERT_FALSE(r.ok()) << step_mm;
+    ASSERT_EQ(r.fault->kind, PathFaultKind::kCollision);
+    EXPECT_LT(r.fault->value, 5);
+    EXPECT_GT(r.fault->value, 5 - 0.01) << step_mm << ": " << r.fault->describe();
+    EXPECT_NEAR(r.fault->tip.z(), from.p.z() - 200 * r.fault->fraction, 1e-6);
+    fractions.push_back(r.fault->fraction);
+  }
+  EXPECT_NEAR(fractions[1], fractions[0], 1e-3);
+  EXPECT_NEAR(fractions[2], fractions[0], 1e-3);
+  const double earlier = fractions[0] - 1.0 / 200;
+  const IkResult there = solve_ik(robot, {from.R, from.p - Vec3(0, 0, 200 * earlier)}, kStart);
+  ASSERT_TRUE(there.ok());
+  EXPECT_GT(split_clearance(robot, there.joints, {floor}, false).nearest.mm, 5) << "the torch, outside its tip zone";
 }
 
 TEST(Simulator, AJointMoveThroughTheFloorIsRefusedWithItsPart) {
@@ -217,53 +248,14 @@ TEST(Simulator, ATouchStopsAtThePlateOrFailsBeyondItsSearch) {
   EXPECT_EQ(away.fault->describe(), "the touch finds no plate in its direction");
 }
 
-TEST(Simulator, TheMotionBoundCoversEveryPointOfTheSolids) {
-  const Kinematics robot(robot_with_every_link_solid());
-  const SolidReach reach = solid_reach(robot.robot());
-  // Any point of a link's solids or the torch moves no farther than the bound for a small
-  // joint change, from the base and from every link before it.
-  const Joints dq = joints_deg(0.3, -0.2, 0.4, 0.5, -0.3, 0.6);
-  const auto a = robot.frames(kStart), b = robot.frames(kStart + dq);
-  const ArmVolume& volume = robot.robot().volume;
-  int checked = 0;
-  for (int link = 1; link <= kAxes; ++link) {
-    const bool torch = link == kAxes;
-    for (const Capsule& c : volume.links[link - 1]) {
-      for (int from = 0; from < link; ++from) {
-        // Relative to link `from`: both placed by its frame, the joints before it taken as they were.
-        Joints q = kStart + dq;
-        for (int i = 0; i < from; ++i) q[i] = kStart[i];
-        const auto moved = robot.frames(q);
-        for (const Vec3& p : {c.a, c.b}) {
-          EXPECT_LE((moved[link] * p - a[link] * p).norm(), motion_bound(reach, dq, from, link)) << link << " " << from;
-          ++checked;
-        }
-      }
-    }
-    if (!torch) continue;
-    for (const Capsule& c : volume.torch) {
-      for (const Vec3& p : {c.a, c.b}) {
-        EXPECT_LE(((b[7] * p) - (a[7] * p)).norm(), motion_bound(reach, dq, 0, kAxes));
-        ++checked;
-      }
-    }
-  }
-  EXPECT_EQ(checked, 2 * (1 + 2 + 3 + 4 + 5 + 6) + 2);
-  // Tighter than one bound for every solid: link 2 moves far less than the torch.
-  EXPECT_LT(motion_bound(reach, dq, 0, 2), 0.5 * motion_bound(reach, dq, 0, kAxes));
-}
-
 // The bound the simulator steps by, taken where the arm is: every point of a link's solids
-// moves no farther relative to an inner link than it says, and it is tighter than the bound
-// that holds for every configuration.
-TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolidsAndIsTighter) {
+// (link 6's: and the torch's) moves no farther relative to an inner link than it says.
+TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolids) {
   const Kinematics robot(robot_with_every_link_solid());
-  const SolidReach reach = solid_reach(robot.robot());
   const auto a = robot.frames(kStart);
   const Levers levers = levers_at(robot, a, kAllGroups);
   const ArmVolume& volume = robot.robot().volume;
   int checked = 0;
-  double levered_sum = 0, reach_sum = 0;
   for (const Joints& dq : {joints_deg(3, -2, 4, 5, -3, 6), joints_deg(-8, 6, -7, 9, 8, -10)}) {
     for (int link = 1; link <= kAxes; ++link) {
       std::vector<std::pair<int, Capsule>> solids;  // in frames[index]
@@ -283,13 +275,10 @@ TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolidsAndIsTighter) {
             ++checked;
           }
         }
-        levered_sum += bound;
-        reach_sum += motion_bound(reach, dq.cwiseAbs(), from, link);
       }
     }
   }
   EXPECT_EQ(checked, 2 * 2 * (1 + 2 + 3 + 4 + 5 + 6 * 2));
-  EXPECT_LT(levered_sum, 0.8 * reach_sum) << "taken where the arm is, the bound is tighter";
 }
 
 // The placement check's runs compare their moves' ends with the whole path's: where the

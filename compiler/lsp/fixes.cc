@@ -58,7 +58,7 @@ std::optional<CodeAction> defaults_written(const Workspace& ws, const ast::Block
   const std::vector<std::string> missing = defaults_not_given(ws, section);
   if (missing.empty()) return std::nullopt;
   CodeAction action{fmt::format("write the defaults of section '{}': {}", section.id.text, fmt::join(missing, ", ")),
-                    "refactor.rewrite", -1, false, {}};
+                    "refactor.rewrite", -1, false, {}, {}};
   const std::string list = fmt::format("{}", fmt::join(missing, ", "));
   if (section.values.items.empty()) {
     action.edits.push_back({section.values.span, "{ " + list + " }"});
@@ -81,12 +81,12 @@ std::vector<CodeAction> code_actions(const Workspace& ws, const Diagnostics& dia
     std::smatch m;
     if (std::regex_match(d.help, m, did_you_mean)) {
       out.push_back({fmt::format("change '{}' to '{}'", text_of(ws, d.span), m[1].str()), "quickfix", index, true,
-                     {{d.span, m[1].str()}}});
+                     {{d.span, m[1].str()}}, {}});
     }
-    for (const Diagnostic::Fix& fix : d.fixes) out.push_back({fix.title, "quickfix", index, true, {{fix.span, fix.replacement}}});
+    for (const Diagnostic::Fix& fix : d.fixes) out.push_back({fix.title, "quickfix", index, true, {{fix.span, fix.replacement}}, {}});
     if (info(d.id).lint) {
       out.push_back({fmt::format("allow '{}' here, with the reason", info(d.id).id), "quickfix", index, false,
-                     {allow_above(ws, d.span, info(d.id).id)}});
+                     {allow_above(ws, d.span, info(d.id).id)}, {}});
     }
   }
   if (const ast::File* file = ws.file(source)) {

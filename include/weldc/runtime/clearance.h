@@ -56,6 +56,19 @@ struct SplitClearance {
   std::array<std::array<double, kAxes + 1>, kAxes + 1> by_joints_mm;
   Clearance nearest;   // of all but the tip zone
   Clearance tip_zone;  // the tip zone against the plates, if measured
+  // Where asked for (split_clearance's `facings`): the torch's solids (its parts, the tip zone)
+  // against the plates, pair by pair, each with a plane between the two. A solid of the torch
+  // translated by t and turned by angle a about the tip stays at least
+  // mm - normal.dot(t) - a * reach from the plate: it comes nearer only as fast as it moves
+  // toward the plate, not as fast as it moves (a torch along a seam, parallel to its plates).
+  // A group's pairs far apart are one facing without a plane (zero normal): the least of their
+  // bounds, which the solid comes nearer by as much as it moves.
+  struct Facing {
+    int group;    // clearance_groups::torch(k) or kTipZone
+    double mm;    // apart across the plane, no more than the distance
+    Vec3 normal;  // the plane's, unit, from the torch's solid toward the plate; zero: none
+  };
+  std::vector<Facing> facings;
 };
 // Which of split_clearance's answers FCL measures: the nearest pair of all where its bound is
 // below `nearest_mm`, the tip zone where below `tip_zone_mm`. The rest are bounds.
@@ -84,9 +97,10 @@ SplitClearance split_clearance(const Kinematics& robot, const Joints& q, const s
                                bool tip_may_touch, double far_mm = std::numeric_limits<double>::infinity(),
                                const ExactBelow& exact = {}, GroupSet groups = kAllGroups);
 // The same where the robot's frames at q (Kinematics::frames) are known.
+// `facings`: SplitClearance::facings of the torch's groups measured.
 SplitClearance split_clearance(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames,
                                const std::vector<Obstacle>& obstacles, bool tip_may_touch, double far_mm,
-                               const ExactBelow& exact, GroupSet groups);
+                               const ExactBelow& exact, GroupSet groups, bool facings = false);
 
 // The torch's capsules without the tip zone: each end within `tip_zone_mm` of the tip moved
 // out along its capsule to that distance; a capsule wholly inside is left out.

@@ -50,7 +50,10 @@ inline constexpr double kLowerBoundSlack_mm = 1e-3;
 // which pairs FCL need not measure. (The squared distance from a point of the segment to the
 // box is a convex quadratic along the segment between the points where it crosses the planes
 // of the box's faces: its least value in closed form, piece by piece.)
-double distance_lower_bound(const Capsule& capsule, const Box& box);
+// `normal` (if given): the unit direction from the capsule's nearest point to the box's, the
+// normal of a plane between the two they are that far apart across; zero where the capsule's
+// segment meets the box.
+double distance_lower_bound(const Capsule& capsule, const Box& box, Vec3* normal = nullptr);
 // The same for two capsules: their segments' distance in closed form, less the radii.
 double distance_lower_bound(const Capsule& capsule, const Capsule& other);
 bool strictly_inside(const Box& box, const Vec3& point);

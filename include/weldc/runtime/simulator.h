@@ -107,20 +107,9 @@ struct MoveReport {
   bool ok() const { return !fault; }
 };
 
-// How far from joint i's axis any point of link k's solids can be, mm, configuration-free:
-// [i][k] for k = i+1 .. 6 (6: link 6 and the torch).
-using SolidReach = std::array<std::array<double, kAxes + 1>, kAxes>;
-SolidReach solid_reach(const RobotModel& robot);
-
-// The bound of the motion conservative advancement steps by: how far any point of link
-// `link`'s solids (6: and the torch's) can move relative to link `from_link` (0: the base)
-// when the joints change by `dq`, mm: the sum over the joints between of the change times
-// the farthest such a point can be from that joint's axis.
-double motion_bound(const SolidReach& reach, const Joints& dq, int from_link, int link);
-
-// The same taken where the arm is, tighter: [k][i], how far the solids of link k + 1 (link 6:
-// and the torch's) are from joint i's axis (0-based) at the configuration whose frames
-// (Kinematics::frames) are given, for the joints that move the groups of `groups` (the pairs
+// What the bound of the motion conservative advancement steps by is taken from, where the arm
+// is: [k][i], how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis
+// (0-based) at the configuration whose frames (Kinematics::frames) are given, for the joints that move the groups of `groups` (the pairs
 // moved apart by joints lo+1 .. hi: joints lo .. hi - 1 of link hi; the others 0). `from_base`:
 // how far each link's solids are from the base's origin.
 using Levers = std::array<Joints, kAxes>;
@@ -205,13 +194,15 @@ class PathSimulator {
   struct Origin {
     Joints q;
     Vec3 tip;
+    double fraction;  // along the move
     Excursion excursion;  // up to the last sample taken
     Excursion reached;    // with the sample being tried
     bool fresh = true;    // no sample taken since
   };
   // How far the parts may move before each group of SplitClearance (clearance_groups) must be
   // measured again: the torch's parts and its tip zone against the plates by the tip's motion
-  // and the torch's turning, every other pair by its joints'. Each group keeps the origin it was
+  // toward each plate and the torch's turning along a line or a circle, by the joints' (as link
+  // 6's solids against the plates) in a joint move; every other pair by its joints'. Each group keeps the origin it was
   // measured at: the pairs near the plates while welding are measured often, the arm's own pairs
   // rarely, and a measure takes only the groups whose budget ran out.
   struct Budgets {
@@ -219,24 +210,48 @@ class PathSimulator {
     std::array<double, clearance_groups::kCount> reach_mm{};  // the torch's groups: the farthest their points are from the tip
     std::array<int, clearance_groups::kCount> origin{};
     // The pairs moved apart by joints: [g][i], how far the solids of the group's outer link are
-    // from joint i's axis (0-based) at the group's origin.
+    // from joint i's axis (0-based) at the group's origin (the torch's groups: link 6's and the
+    // torch's solids).
     std::array<Joints, clearance_groups::kCount> lever;
     std::vector<Origin> origins;
+    // The torch's groups' facings (SplitClearance::facings) where they were last measured, and
+    // how far the tip has moved toward each facing's plate since: up to the last sample taken,
+    // and with the sample being tried. Used where the tip runs along a line or a circle.
+    std::vector<SplitClearance::Facing> facings;
+    std::vector<double> toward, toward_reached;
+  };
+  // A line's or a circle's sample tried: the chord its tip runs along from the last sample, and
+  // how far the path strays from it.
+  struct Chord {
+    Vec3 from, to;
+    double bend_mm;
   };
   // Each origin's excursion extended by the sample tried (`reach(origin)`: its `reached`), and
   // by what factor every group stays within its budget (below 1: the step is too long, and
   // about that much shorter would fit); `stale`: the groups short of room measured before the
-  // last sample taken.
+  // last sample taken. With `chord` the torch's groups are bounded by their facings: by how far
+  // the tip moves toward each plate.
   template <typename Reach>
-  double room(Budgets& budgets, Reach reach, GroupSet* stale) const;
+  double room(Budgets& budgets, Reach reach, const Chord* chord, GroupSet* stale) const;
   // The sample tried is taken: every origin's excursion is what it reached.
   static void advance(Budgets& budgets);
   // The budgets of `groups` from what `split` measured of them at `q` (`levers` there), the tip
   // at `tip`.
-  void set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip, GroupSet groups,
-                   Budgets* budgets) const;
-  // The move's nearest pair and its fault (false) from what a measure found, `fraction` along.
-  bool report_measured(MoveReport& report, const SplitClearance& split, double fraction) const;
+  void set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip, double fraction,
+                   GroupSet groups, Budgets* budgets) const;
+  // The move's nearest pair and its fault (false) from what a measure found, `fraction` along,
+  // the tip at `tip`.
+  bool report_measured(MoveReport& report, const SplitClearance& split, double fraction, const Vec3& tip) const;
+  // The earliest fraction of the move where `groups` were last measured (clear).
+  static double measured_clear_at(const Budgets& budgets, GroupSet groups);
+  // A measure of `groups` found the arm nearer than the clearance `too_near` along: the fault
+  // where it first comes that near after `clear` (where they measured clear), found by halving
+  // to `finest`, the arm's joints at a fraction given by `arm_at` (none: it cannot tell).
+  // Where it first comes that near, not where a measure happened to find it: the value reported
+  // is the clearance's as it crosses, whatever the sampling.
+  template <typename ArmAt>
+  void first_too_near(MoveReport& report, GroupSet groups, bool tip_may_touch, double clear, double too_near, double finest,
+                      ArmAt arm_at) const;
   // Measures `groups` where the arm is (its origin's tip at `tip`, the sample's target): their
   // budgets from there, the move's nearest pair and its fault (false) from what they measure.
   bool measure(MoveReport& report, const Vec3& tip, double fraction, bool tip_may_touch, GroupSet groups, Budgets* budgets);
@@ -247,7 +262,6 @@ class PathSimulator {
   Kinematics robot_;
   std::vector<Obstacle> plates_;
   SimulationLimits limits_;
-  SolidReach reach_{};
   bool has_solids_ = false;
   struct LastMeasure {
     Joints q;

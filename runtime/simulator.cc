@@ -31,7 +31,11 @@ class Slerp {
   Eigen::Quaterniond from_, to_;
 };
 
-double rotation_angle(const Mat3& from, const Mat3& to) { return rotation_vector(from.transpose() * to).norm(); }
+// The difference of two rotations by the angle between them is 2 sqrt(2) sin(angle / 2) in
+// Frobenius norm: exact, with no product of the two nor an atan2.
+double rotation_angle(const Mat3& from, const Mat3& to) {
+  return 2 * std::asin(std::min(1.0, (to - from).norm() / (2 * std::sqrt(2.0))));
+}
 
 // The side of the seam a weave swings to: across the travel and the torch's axis.
 Vec3 weave_side(const Vec3& tangent, const Mat3& torch) {
@@ -170,7 +174,7 @@ std::string PathFault::describe() const {
 }
 
 Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
-                 Joints* from_base) {
+                 Joints* from_base, Joints* from_tip) {
   namespace cg = clearance_groups;
   std::array<int, kAxes> first_axis;
   first_axis.fill(kAxes);
@@ -179,14 +183,17 @@ Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& fr
     if ((groups >> g & 1) && hi > lo) first_axis[hi - 1] = std::min(first_axis[hi - 1], lo);
   }
   Levers out;
+  if (from_tip != nullptr) from_tip->setZero();
   // Joint i turns about frames[i]'s z axis, through its origin.
   const ArmVolume& volume = robot.robot().volume;
+  const Vec3& tip = frames[kAxes + 1].p;
   for (int k = 0; k < kAxes; ++k) {
     out[k].setZero();
     if (first_axis[k] > k) continue;
     auto add = [&](const Frame& frame, const Capsule& c) {
       const Vec3 a = frame * c.a, b = frame * c.b;
-      for (int i = first_axis[k]; i <= k; ++i) {
+      if (from_tip != nullptr) (*from_tip)[k] = std::max((*from_tip)[k], std::max((a - tip).norm(), (b - tip).norm()) + c.radius);
+      for (int i = first_axis[k]; i < kAxes; ++i) {
         const Vec3 z = frames[i].R.col(2);
         // Farthest at an end: the distance from a line is convex along a segment.
         const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
@@ -211,6 +218,16 @@ Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& fr
     }
   }
   return out;
+}
+
+double motion_from_tip(const Joints& lever, double from_tip_mm, const Joints& e, int link, double tip_mm,
+                       double turn_rad) {
+  // Relative to the tool, the joints beyond the link turn it as levered_motion turns a link
+  // relative to the base, from the link's side (the tool's axes, not yet turned, stay); the tool
+  // itself moves its points by the tip's motion and its turn times their distance from the tip.
+  double beyond = 0;
+  for (int i = link; i < kAxes; ++i) beyond += e[i] * (lever[i] + beyond);
+  return tip_mm + turn_rad * from_tip_mm + beyond;
 }
 
 double levered_motion(const Joints& lever, const Joints& e, int lo, int hi) {
@@ -251,8 +268,8 @@ void PathSimulator::accept(const Joints& q, double dt) {
   if (trace_ != nullptr) trace_->push_back({time_s_, q_, tip()});
 }
 
-void PathSimulator::set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip,
-                                double fraction, GroupSet groups, Budgets* budgets) const {
+void PathSimulator::set_budgets(const SplitClearance& split, const Levers& levers, const Joints& from_tip, const Joints& q,
+                                const Vec3& tip, double fraction, GroupSet groups, Budgets* budgets) const {
   namespace cg = clearance_groups;
   if (budgets->origins.size() >= 8) {  // keep the origins some group still counts from
     std::vector<Origin> kept;
@@ -292,7 +309,11 @@ void PathSimulator::set_budgets(const SplitClearance& split, const Levers& lever
       budgets->reach_mm[g] = split.torch[g - cg::kTorch].reach_mm;
     } else {
       budgets->mm[g] = split.by_joints_mm[g / (kAxes + 1)][g % (kAxes + 1)] + slack;
-      if (budgets->mm[g] < kInfinity) budgets->lever[g] = levers[g % (kAxes + 1) - 1];
+      if (budgets->mm[g] == kInfinity) continue;
+      const int lo = g / (kAxes + 1), hi = g % (kAxes + 1);
+      budgets->lever[g] = levers[hi - 1];
+      budgets->from_tip[g] = from_tip[hi - 1];
+      if (lo > 0) budgets->inner_lever[g] = levers[lo - 1];
     }
   }
 }
@@ -343,9 +364,10 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
     split = &last_measure_->split;
     if (kept_ends_ != nullptr) {
       MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
-      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base);
+      Joints from_tip;
+      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base, &from_tip);
       kept_ends_->push_back(std::move(e));
-      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, q, tip, fraction, groups, budgets);
+      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, from_tip, q, tip, fraction, groups, budgets);
       return report_measured(report, *split, fraction, this->tip().p);
     }
   } else {
@@ -353,10 +375,19 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
   }
   // The groups measured, from where they were measured (a run checking the moves' ends only
   // steps by none).
-  // (The torch's groups with link 6's against the plates: a joint move bounds them by its levers.)
-  constexpr GroupSet kLinkSix = GroupSet{1} << cg::joints(0, kAxes);
-  const GroupSet levered = groups >> cg::kTorch & 1 ? groups | kLinkSix : groups;
-  if (limits_.whole_path) set_budgets(*split, levers_at(robot_, frames_at(), levered), q, tip, fraction, groups, budgets);
+  // (The torch's groups with link 6's against the plates: a joint move bounds them by its levers;
+  // a pair of links with the inner link's against the plates: a line, by each one's motion.)
+  GroupSet levered = groups >> cg::kTorch & 1 ? groups | GroupSet{1} << cg::joints(0, kAxes) : groups;
+  for (int lo = 1; lo < kAxes; ++lo) {
+    for (int hi = lo + 1; hi <= kAxes; ++hi) {
+      if (groups >> cg::joints(lo, hi) & 1) levered |= GroupSet{1} << cg::joints(0, lo);
+    }
+  }
+  if (limits_.whole_path) {
+    Joints from_tip;
+    const Levers levers = levers_at(robot_, frames_at(), levered, nullptr, &from_tip);
+    set_budgets(*split, levers, from_tip, q, tip, fraction, groups, budgets);
+  }
   return report_measured(report, *split, fraction, this->tip().p);
 }
 
@@ -427,11 +458,18 @@ void PathSimulator::first_too_near(MoveReport& report, GroupSet groups, bool tip
   report.nearest_fraction = first->nearest_fraction;
 }
 
+void PathSimulator::compare_to(const std::vector<MoveEnd>* ends) {
+  compared_ends_ = ends;
+  if (ends == nullptr || ends->empty()) return;
+  const Frame& base = robot_.base(), &was = ends->front().base;  // every end's: the job's robot stays put
+  base_offset_mm_ = (base.p - was.p).norm();
+  base_turn_rad_ = rotation_angle(was.R, base.R);
+}
+
 GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) const {
   namespace cg = clearance_groups;
   if (end.split.tip_zone.measured() == tip_may_touch) return kAllGroups;  // not the same kind of move
-  const Frame& base = robot_.base();
-  const double offset_mm = (base.p - end.base.p).norm(), base_turn = rotation_angle(end.base.R, base.R);
+  const double offset_mm = base_offset_mm_, base_turn = base_turn_rad_;
   const double tip_mm = (tip().p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip().R);
   const Joints dq = (q_ - end.q).cwiseAbs();
   GroupSet unproven = 0;
@@ -494,9 +532,16 @@ double PathSimulator::room(Budgets& budgets, Reach reach, const Chord* chord, Gr
       // The torch's groups by the tip's motion and the torch's turn along a line, by the joints'
       // levers in a joint move.
       const bool by_tip = g >= cg::kTorch && chord != nullptr;
-      const double moved = by_tip ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
-                                  : levered_motion(budgets.lever[g], o.reached.joints, g < cg::kTorch ? g / (kAxes + 1) : 0,
-                                                   g < cg::kTorch ? g % (kAxes + 1) : kAxes);
+      const int lo = g < cg::kTorch ? g / (kAxes + 1) : 0, hi = g < cg::kTorch ? g % (kAxes + 1) : kAxes;
+      double moved = by_tip ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
+                            : levered_motion(budgets.lever[g], o.reached.joints, lo, hi);
+      // A pair of links along a line: each link's own motion in [W], the outer one's from the
+      // tip's, where the wrist turns more than the arm.
+      if (g < cg::kTorch && chord != nullptr) {
+        const Excursion& e = o.reached;
+        const double inner = lo > 0 ? levered_motion(budgets.inner_lever[g], e.joints, 0, lo) : 0;
+        moved = std::min(moved, motion_from_tip(budgets.lever[g], budgets.from_tip[g], e.joints, hi, e.tip_mm, e.turn_rad) + inner);
+      }
       if (moved <= 0) continue;
       factor = budgets.mm[g] / moved;
     }

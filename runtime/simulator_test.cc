@@ -281,6 +281,45 @@ TEST(Simulator, TheLeveredBoundCoversEveryPointOfTheSolids) {
   EXPECT_EQ(checked, 2 * 2 * (1 + 2 + 3 + 4 + 5 + 6 * 2));
 }
 
+// The same from the torch's side: a point of a link's solids moves in [W] no farther than the
+// tip's motion, the torch's turn times the point's distance from the tip, and the joints beyond
+// the link levered from it; where the wrist turns and the arm hardly does, far less than the
+// bound from the base.
+TEST(Simulator, TheBoundFromTheTipCoversEveryPointOfTheSolids) {
+  const Kinematics robot(robot_with_every_link_solid());
+  const auto a = robot.frames(kStart);
+  Joints from_tip;
+  const Levers levers = levers_at(robot, a, kAllGroups, nullptr, &from_tip);
+  const ArmVolume& volume = robot.robot().volume;
+  // A turn of every joint, and a line's 5 mm step with the torch kept as it is.
+  const IkResult step = solve_ik(robot, {a[kAxes + 1].R, a[kAxes + 1].p + Vec3(3, 4, 0)}, kStart);
+  ASSERT_TRUE(step.ok());
+  int checked = 0;
+  std::vector<int> tighter;
+  for (const Joints& dq : {joints_deg(0.2, -0.1, 0.3, 5, -3, 6), Joints(step.joints - kStart)}) {
+    const auto b = robot.frames(kStart + dq);
+    const double tip_mm = (b[kAxes + 1].p - a[kAxes + 1].p).norm();
+    const double turn = Eigen::AngleAxisd(a[kAxes + 1].R.transpose() * b[kAxes + 1].R).angle();
+    for (int link = 1; link <= kAxes; ++link) {
+      std::vector<std::pair<int, Capsule>> solids;  // in frames[index]
+      for (const Capsule& c : volume.links[link - 1]) solids.push_back({link, c});
+      if (link == kAxes) {
+        for (const Capsule& c : volume.torch) solids.push_back({kAxes + 1, c});
+      }
+      const double bound = motion_from_tip(levers[link - 1], from_tip[link - 1], dq.cwiseAbs(), link, tip_mm, turn);
+      for (const auto& [frame, c] : solids) {
+        for (const Vec3& p : {c.a, c.b}) {
+          EXPECT_LE((b[frame] * p - a[frame] * p).norm(), bound) << link;
+          ++checked;
+        }
+      }
+      if (bound < levered_motion(levers[link - 1], dq.cwiseAbs(), 0, link)) tighter.push_back(link);
+    }
+  }
+  EXPECT_EQ(checked, 2 * (2 * kAxes + 2));
+  EXPECT_EQ(tighter, (std::vector<int>{5, 6})) << "along the line, the wrist's links";
+}
+
 // The placement check's runs compare their moves' ends with the whole path's: where the
 // displaced cart brings the torch nearer than the clearance, the end is measured and refused
 // as it would be measured alone; where it keeps far, the same verdict without a measure.

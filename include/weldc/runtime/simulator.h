@@ -110,15 +110,22 @@ struct MoveReport {
 // What the bound of the motion conservative advancement steps by is taken from, where the arm
 // is: [k][i], how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis
 // (0-based) at the configuration whose frames (Kinematics::frames) are given, for the joints that move the groups of `groups` (the pairs
-// moved apart by joints lo+1 .. hi: joints lo .. hi - 1 of link hi; the others 0). `from_base`:
-// how far each link's solids are from the base's origin.
+// moved apart by joints lo+1 .. hi: joints lo .. 5 of link hi, those beyond it too; the others
+// 0). `from_base`: how far each link's solids are from the base's origin; `from_tip`: those
+// links' from the tip.
 using Levers = std::array<Joints, kAxes>;
 Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
-                 Joints* from_base = nullptr);
+                 Joints* from_base = nullptr, Joints* from_tip = nullptr);
 // How far any point of link `hi`'s solids (6: and the torch's) can move relative to link `lo`
 // (0: the base) when the joints change by at most `e` from where `lever` (its row of Levers)
 // was taken.
 double levered_motion(const Joints& lever, const Joints& e, int lo, int hi);
+// How far any point of link `link`'s solids (6: and the torch's) can move in [W] when the joints
+// beyond it change by at most `e`, the tip moves by `tip_mm` and the torch turns by `turn_rad`
+// from where `lever` (its row of Levers) and `from_tip_mm` were taken: a line's bound, where the
+// tip's motion is known and the wrist's joints turn more than the arm's.
+double motion_from_tip(const Joints& lever, double from_tip_mm, const Joints& e, int link, double tip_mm,
+                       double turn_rad);
 
 // Where a move started or ended on the whole path's run, as a run of the same job with the
 // robot displaced (the placement tolerance) compares its own: the arm, and how far each group of
@@ -169,7 +176,7 @@ class PathSimulator {
   // displaced): a move's end is not measured where the one it corresponds to was clear by more
   // than any solid can have moved between the two (the base's displacement, the joints'
   // difference, the torch's), and measured where it was not.
-  void compare_to(const std::vector<MoveEnd>* ends) { compared_ends_ = ends; }
+  void compare_to(const std::vector<MoveEnd>* ends);
 
  private:
   struct Course;  // the per-move state of the sampling loop
@@ -213,6 +220,11 @@ class PathSimulator {
     // from joint i's axis (0-based) at the group's origin (the torch's groups: link 6's and the
     // torch's solids).
     std::array<Joints, clearance_groups::kCount> lever;
+    // The pairs moved apart by joints along a line: how far the outer link's solids are from the
+    // tip, and the levers of the inner link (lo >= 1) from the base, at the group's origin; the
+    // group's motion is then at most the outer link's in [W] (motion_from_tip) and the inner's.
+    std::array<double, clearance_groups::kCount> from_tip{};
+    std::array<Joints, clearance_groups::kCount> inner_lever;
     std::vector<Origin> origins;
     // The torch's groups' facings (SplitClearance::facings) where they were last measured, and
     // how far the tip has moved toward each facing's plate since: up to the last sample taken,
@@ -237,8 +249,8 @@ class PathSimulator {
   static void advance(Budgets& budgets);
   // The budgets of `groups` from what `split` measured of them at `q` (`levers` there), the tip
   // at `tip`.
-  void set_budgets(const SplitClearance& split, const Levers& levers, const Joints& q, const Vec3& tip, double fraction,
-                   GroupSet groups, Budgets* budgets) const;
+  void set_budgets(const SplitClearance& split, const Levers& levers, const Joints& from_tip, const Joints& q,
+                   const Vec3& tip, double fraction, GroupSet groups, Budgets* budgets) const;
   // The move's nearest pair and its fault (false) from what a measure found, `fraction` along,
   // the tip at `tip`.
   bool report_measured(MoveReport& report, const SplitClearance& split, double fraction, const Vec3& tip) const;
@@ -276,6 +288,8 @@ class PathSimulator {
   GroupSet unproven_by(const MoveEnd& end, bool tip_may_touch) const;
   std::vector<MoveEnd>* kept_ends_ = nullptr;
   const std::vector<MoveEnd>* compared_ends_ = nullptr;
+  // How far the base stands from where the compared run's stood: its offset, mm, and its turn.
+  double base_offset_mm_ = 0, base_turn_rad_ = 0;
   size_t ends_seen_ = 0;  // the measures at a move's start or end so far
   IkOptions ik_;
   Joints q_ = Joints::Zero();

@@ -15,30 +15,59 @@ double reach_margin_mm(const Kinematics& kinematics, const Joints& q) {
   const Vec3 wrist = frames[4].p;
   const Vec3 centre = elbow + elbow_axis * (wrist - elbow).dot(elbow_axis);
   const Vec3 u = wrist - centre, v = elbow_axis.cross(u);
-  auto distance = [&](double q3) {
-    const Vec3 d = centre + std::cos(q3 - q[2]) * u + std::sin(q3 - q[2]) * v - shoulder;
+  // How far it is from that axis with joint 3 turned by phi from q[2], given cos and sin of phi.
+  auto distance_at = [&](double c, double s) {
+    const Vec3 d = centre + c * u + s * v - shoulder;
     return std::sqrt(std::max(0.0, d.squaredNorm() - std::pow(d.dot(shoulder_axis), 2)));
   };
+  auto distance = [&](double q3) { return distance_at(std::cos(q3 - q[2]), std::sin(q3 - q[2])); };
   // Its extremes over joint 3's range (the others held: its controller value may depend on
   // them): a sweep, each extreme then narrowed to 1e-9 rad between its neighbours (the
-  // distance has one peak and one dip per turn).
+  // distance has one peak and one dip per turn). The sweep turns by a rotation a step, not a
+  // sine and cosine each: its rounding (1e-13 over a turn) only says where to narrow.
   const JointRange range = model_range(kinematics.robot(), q, 2);
   const int steps = std::max(2, static_cast<int>(std::ceil((range.max - range.min) / deg(0.5))));
   const double step = (range.max - range.min) / steps;
   auto narrowed = [&](int k, double sign) {
+    // Golden-section search: one new evaluation a step.
+    constexpr double kInverseGolden = 0.6180339887498949;
     double lo = range.min + std::max(0, k - 1) * step, hi = range.min + std::min(steps, k + 1) * step;
+    double a = hi - kInverseGolden * (hi - lo), b = lo + kInverseGolden * (hi - lo);
+    double fa = sign * distance(a), fb = sign * distance(b);
     while (hi - lo > 1e-9) {
-      const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
-      if (sign * distance(a) < sign * distance(b)) lo = a;
-      else hi = b;
+      if (fa < fb) {
+        lo = a;
+        a = b;
+        fa = fb;
+        b = lo + kInverseGolden * (hi - lo);
+        fb = sign * distance(b);
+      } else {
+        hi = b;
+        b = a;
+        fb = fa;
+        a = hi - kInverseGolden * (hi - lo);
+        fa = sign * distance(a);
+      }
     }
     return distance(0.5 * (lo + hi));
   };
+  const double step_cos = std::cos(step), step_sin = std::sin(step);
+  double c = std::cos(range.min - q[2]), s = std::sin(range.min - q[2]);
   int farthest = 0, nearest = 0;
+  double most = distance_at(c, s), least = most;
   for (int k = 1; k <= steps; ++k) {
-    const double d = distance(range.min + k * step);
-    if (d > distance(range.min + farthest * step)) farthest = k;
-    if (d < distance(range.min + nearest * step)) nearest = k;
+    const double turned_c = c * step_cos - s * step_sin;
+    s = s * step_cos + c * step_sin;
+    c = turned_c;
+    const double d = distance_at(c, s);
+    if (d > most) {
+      most = d;
+      farthest = k;
+    }
+    if (d < least) {
+      least = d;
+      nearest = k;
+    }
   }
   const double here = distance(q[2]);
   return std::min(narrowed(farthest, 1) - here, here - narrowed(nearest, -1));

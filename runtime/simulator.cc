@@ -24,11 +24,30 @@ constexpr double kOrientationSpeed_rad_s = deg(90);
 // shorter way, rotation_angle(from, to) in all.
 class Slerp {
  public:
-  Slerp(const Mat3& from, const Mat3& to) : from_(from), to_(to) {}
-  Mat3 at(double fraction) const { return from_.slerp(fraction, to_).toRotationMatrix(); }
+  Slerp(const Mat3& from, const Mat3& to) : from_matrix_(from), from_(from), to_(to) {
+    // The shorter way; the angle between once, not at every sample as Eigen's slerp takes it.
+    double cos_half = from_.dot(to_);
+    if (cos_half < 0) {
+      to_.coeffs() = -to_.coeffs();
+      cos_half = -cos_half;
+    }
+    half_angle_ = std::acos(std::min(1.0, cos_half));
+    sin_half_angle_ = std::sin(half_angle_);
+  }
+  Mat3 at(double fraction) const {
+    if (half_angle_ == 0) return from_matrix_;  // the torch keeps its orientation: most welds
+    if (sin_half_angle_ < 1e-9) return from_.slerp(fraction, to_).toRotationMatrix();  // nearly none
+    const double a = std::sin((1 - fraction) * half_angle_) / sin_half_angle_;
+    const double b = std::sin(fraction * half_angle_) / sin_half_angle_;
+    Eigen::Quaterniond q;
+    q.coeffs() = a * from_.coeffs() + b * to_.coeffs();
+    return q.toRotationMatrix();
+  }
 
  private:
+  Mat3 from_matrix_;
   Eigen::Quaterniond from_, to_;
+  double half_angle_ = 0, sin_half_angle_ = 0;
 };
 
 // The difference of two rotations by the angle between them is 2 sqrt(2) sin(angle / 2) in
@@ -337,7 +356,10 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
   const SplitClearance* split = &partial;
   std::optional<std::array<Frame, kAxes + 2>> frames;  // at q, once
   const auto frames_at = [&]() -> const std::array<Frame, kAxes + 2>& {
-    if (!frames) frames = robot_.frames(q);
+    if (!frames) {
+      frames = robot_.frames(q);
+      tip_of_q_ = frames->back();  // the tip the fault and the nearest pair are reported at
+    }
     return *frames;
   };
   if (groups == kAllGroups) {

@@ -747,7 +747,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       const Frame t = pose_at(next, next * duration_s);
       Joints seed = q_;
       if (before) seed += (q_ - before->second) * ((next - s) / (s - before->first));
-      pending = Solved{next, t, solve_ik(robot_, t, seed, ik_)};
+      // The solve computes the singular value itself only below the least the move has had so
+      // far (and three margins): above it, the value changes nothing the move reports.
+      IkOptions ik = ik_;
+      ik.margin = std::min(ik_.margin, report.least_singular_value);
+      pending = Solved{next, t, solve_ik(robot_, t, seed, ik)};
     }
     const Frame& target = pending->target;
     const IkResult& r = pending->ik;

@@ -1,6 +1,7 @@
 #include "weldc/runtime/simulator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -316,6 +317,7 @@ void PathSimulator::set_budgets(const SplitClearance& split, const Levers& lever
   for (int g = 0; g < cg::kCount; ++g) {
     if (!(groups >> g & 1)) continue;
     budgets->origin[g] = origin;
+    budgets->live &= ~(GroupSet{1} << g);
     // The torch's groups in a joint move: as link 6's solids and the torch's move, from the base.
     if (g >= cg::kTorch) budgets->lever[g] = levers[kAxes - 1];
     if (g == cg::kTipZone) {
@@ -328,7 +330,10 @@ void PathSimulator::set_budgets(const SplitClearance& split, const Levers& lever
       budgets->reach_mm[g] = split.torch[g - cg::kTorch].reach_mm;
     } else {
       budgets->mm[g] = split.by_joints_mm[g / (kAxes + 1)][g % (kAxes + 1)] + slack;
-      if (budgets->mm[g] == kInfinity) continue;
+    }
+    if (budgets->mm[g] == kInfinity) continue;
+    budgets->live |= GroupSet{1} << g;
+    if (g < cg::kTorch) {
       const int lo = g / (kAxes + 1), hi = g % (kAxes + 1);
       budgets->lever[g] = levers[hi - 1];
       budgets->from_tip[g] = from_tip[hi - 1];
@@ -343,6 +348,7 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
   namespace cg = clearance_groups;
   if (groups == kAllGroups) {
     budgets->mm.fill(kInfinity);
+    budgets->live = 0;
     budgets->origins.clear();
   }
   if (!has_solids_) return true;
@@ -441,8 +447,8 @@ bool PathSimulator::report_measured(MoveReport& report, const SplitClearance& sp
 
 double PathSimulator::measured_clear_at(const Budgets& budgets, GroupSet groups) {
   double earliest = 1;
-  for (int g = 0; g < clearance_groups::kCount; ++g) {
-    if ((groups >> g & 1) && budgets.mm[g] < kInfinity) earliest = std::min(earliest, budgets.origins[budgets.origin[g]].fraction);
+  for (GroupSet live = groups & budgets.live; live != 0; live &= live - 1) {
+    earliest = std::min(earliest, budgets.origins[budgets.origin[std::countr_zero(live)]].fraction);
   }
   return earliest;
 }
@@ -544,8 +550,8 @@ double PathSimulator::room(Budgets& budgets, Reach reach, const Chord* chord, Gr
   double least = kInfinity;
   *stale = 0;
   GroupSet soon = 0;
-  for (int g = 0; g < cg::kCount; ++g) {
-    if (budgets.mm[g] == kInfinity) continue;
+  for (GroupSet live = budgets.live; live != 0; live &= live - 1) {
+    const int g = std::countr_zero(live);
     const Origin& o = budgets.origins[budgets.origin[g]];
     double factor = kInfinity;
     if (g >= cg::kTorch && facing) {

@@ -216,6 +216,7 @@ class PathSimulator {
     std::array<double, clearance_groups::kCount> mm;
     std::array<double, clearance_groups::kCount> reach_mm{};  // the torch's groups: the farthest their points are from the tip
     std::array<int, clearance_groups::kCount> origin{};
+    GroupSet live = 0;  // the groups with a budget (the others have no pairs, or none measured)
     // The pairs moved apart by joints: [g][i], how far the solids of the group's outer link are
     // from joint i's axis (0-based) at the group's origin (the torch's groups: link 6's and the
     // torch's solids).

@@ -213,7 +213,8 @@ Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& fr
     auto add = [&](const Frame& frame, const Capsule& c) {
       const Vec3 a = frame * c.a, b = frame * c.b;
       if (from_tip != nullptr) (*from_tip)[k] = std::max((*from_tip)[k], std::max((a - tip).norm(), (b - tip).norm()) + c.radius);
-      for (int i = first_axis[k]; i < kAxes; ++i) {
+      // The joints beyond the link too where the bound from the tip is asked for.
+      for (int i = first_axis[k]; i < (from_tip != nullptr ? kAxes : k + 1); ++i) {
         const Vec3 z = frames[i].R.col(2);
         // Farthest at an end: the distance from a line is convex along a segment.
         const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
@@ -392,8 +393,8 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
     split = &last_measure_->split;
     if (kept_ends_ != nullptr) {
       MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
-      Joints from_tip;
-      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base, &from_tip);
+      Joints from_tip = Joints::Zero();
+      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base, budgets->joint_move ? nullptr : &from_tip);
       kept_ends_->push_back(std::move(e));
       if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, from_tip, q, tip, fraction, groups, budgets);
       return report_measured(report, *split, fraction, this->tip().p);
@@ -412,8 +413,9 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
     }
   }
   if (limits_.whole_path) {
-    Joints from_tip;
-    const Levers levers = levers_at(robot_, frames_at(), levered, nullptr, &from_tip);
+    // (A joint move bounds no pair from the tip: its tip does not run along a chord.)
+    Joints from_tip = Joints::Zero();
+    const Levers levers = levers_at(robot_, frames_at(), levered, nullptr, budgets->joint_move ? nullptr : &from_tip);
     set_budgets(*split, levers, from_tip, q, tip, fraction, groups, budgets);
   }
   return report_measured(report, *split, fraction, this->tip().p);
@@ -600,6 +602,7 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
   report.seconds = duration_s;
   const Joints from = q_, dq = to - from;
   Budgets budgets;
+  budgets.joint_move = true;
   if (!measure(report, tip().p, 0, false, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {
     accept(to, duration_s);

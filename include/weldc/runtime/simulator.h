@@ -110,9 +110,9 @@ struct MoveReport {
 // What the bound of the motion conservative advancement steps by is taken from, where the arm
 // is: [k][i], how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis
 // (0-based) at the configuration whose frames (Kinematics::frames) are given, for the joints that move the groups of `groups` (the pairs
-// moved apart by joints lo+1 .. hi: joints lo .. 5 of link hi, those beyond it too; the others
-// 0). `from_base`: how far each link's solids are from the base's origin; `from_tip`: those
-// links' from the tip.
+// moved apart by joints lo+1 .. hi: joints lo .. hi - 1 of link hi; the others 0). `from_base`:
+// how far each link's solids are from the base's origin; `from_tip`: those links' from the tip,
+// and their rows' joints beyond them too (hi .. 5), what motion_from_tip takes.
 using Levers = std::array<Joints, kAxes>;
 Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& frames, GroupSet groups,
                  Joints* from_base = nullptr, Joints* from_tip = nullptr);
@@ -232,6 +232,7 @@ class PathSimulator {
     // and with the sample being tried. Used where the tip runs along a line or a circle.
     std::vector<SplitClearance::Facing> facings;
     std::vector<double> toward, toward_reached;
+    bool joint_move = false;  // no pair bounded from the tip, which runs along no chord
   };
   // A line's or a circle's sample tried: the chord its tip runs along from the last sample, and
   // how far the path strays from it.

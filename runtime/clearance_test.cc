@@ -17,6 +17,15 @@ RobotModel robot_with_a_torch() {
   return r;
 }
 
+// mini6 with the wire (15 mm of stick-out, 1 mm of radius) and then the nozzle, 10 mm of radius,
+// its last `tip_zone_mm` the tip zone.
+RobotModel robot_with_wire_and_nozzle(double tip_zone_mm) {
+  RobotModel r = paper_mini6();
+  r.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
+  r.volume.tip_zone_mm = tip_zone_mm;
+  return r;
+}
+
 TEST(Clearance, IsTheNearestPartAndObstacle) {
   const Kinematics robot(robot_with_a_torch());
   const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
@@ -31,11 +40,7 @@ TEST(Clearance, IsTheNearestPartAndObstacle) {
 }
 
 TEST(Clearance, TheTipZoneMayTouchOnlyWhenAsked) {
-  // The wire (15 mm of stick-out, its tip zone), then the nozzle, 10 mm of radius.
-  RobotModel model = paper_mini6();
-  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
-  model.volume.tip_zone_mm = 15;
-  const Kinematics robot(model);
+  const Kinematics robot(robot_with_wire_and_nozzle(15));  // the wire its tip zone
   const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
   // A plate square to the torch that the wire's end is 0.5 mm into.
   Box box;
@@ -56,10 +61,7 @@ TEST(Clearance, TheTipZoneMayTouchOnlyWhenAsked) {
 // What the simulator steps by: bounds within a micrometre of the distances, FCL's measure only
 // where asked; and the torch's parts each with how far it reaches from the tip.
 TEST(Clearance, SplitGivesBoundsWhereNoMeasureIsAsked) {
-  RobotModel model = paper_mini6();
-  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
-  model.volume.tip_zone_mm = 20;  // the wire wholly inside
-  const Kinematics robot(model);
+  const Kinematics robot(robot_with_wire_and_nozzle(20));  // the wire wholly inside
   const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
   Box box;
   box.pose = robot.tip(q) * Frame{Eigen::Matrix3d::Identity(), Vec3(0, 40, 0)};
@@ -84,9 +86,7 @@ TEST(Clearance, SplitGivesBoundsWhereNoMeasureIsAsked) {
 // What the path simulator measures again when a budget runs out: only some groups, each as the
 // whole measure has it, the others as if they had no pairs.
 TEST(Clearance, AMeasureOfSomeGroupsGivesWhatTheWholeGivesForThem) {
-  RobotModel model = paper_mini6();
-  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
-  model.volume.tip_zone_mm = 10;
+  RobotModel model = robot_with_wire_and_nozzle(10);
   model.volume.links[1] = {{{-350, 0, 0}, {0, 0, 0}, 30}};
   model.volume.links[3] = {{{0, -290, 0}, {0, -40, 0}, 25}};
   const Kinematics robot(model);
@@ -113,10 +113,7 @@ TEST(Clearance, AMeasureOfSomeGroupsGivesWhatTheWholeGivesForThem) {
 // solid keeps at least the facing's distance less t's part toward the plate (a far pair: less
 // all of t). A plate across which the torch moves keeps its distance.
 TEST(Clearance, TheTorchKeepsItsFacingsDistanceLessItsMotionTowardThePlate) {
-  RobotModel model = paper_mini6();
-  model.volume.torch = {{{0, 0, 0}, {0, 0, -15}, 1}, {{0, 0, -15}, {0, 0, -300}, 10}};
-  model.volume.tip_zone_mm = 10;
-  const Kinematics robot(model);
+  const Kinematics robot(robot_with_wire_and_nozzle(10));
   const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
   // A floor 20 mm beyond the tip across the torch, a web 30 mm to its side along it, and a plate
   // far away; each by its centre and size in the tool's frame.
@@ -147,9 +144,13 @@ TEST(Clearance, TheTorchKeepsItsFacingsDistanceLessItsMotionTowardThePlate) {
       least[f.group] = std::min(least[f.group], f.mm - (f.normal.isZero() ? t.norm() : f.normal.dot(t)));
     }
     for (int part = 0; part < SplitClearance::kTorchParts; ++part) {
-      if (least[cg::torch(part)] > 0) EXPECT_GE(moved.torch[part].mm, least[cg::torch(part)] - 1e-6) << k;
+      if (least[cg::torch(part)] > 0) {
+        EXPECT_GE(moved.torch[part].mm, least[cg::torch(part)] - 1e-6) << k;
+      }
     }
-    if (least[cg::kTipZone] > 0) EXPECT_GE(moved.tip_zone.mm, least[cg::kTipZone] - 1e-6) << k;
+    if (least[cg::kTipZone] > 0) {
+      EXPECT_GE(moved.tip_zone.mm, least[cg::kTipZone] - 1e-6) << k;
+    }
   }
   // Along the seam, between the floor and the web, the torch keeps its distance from both.
   const Vec3 along = tool.R * Vec3(0, 100, 0);

@@ -189,6 +189,9 @@ std::string PathFault::describe() const {
       return fmt::format("the touch starts inside plate '{}'", contact.other);
     case PathFaultKind::kDegenerateCircle:
       return "the circle's three points are in line";
+    case PathFaultKind::kWeaveTooLong:
+      return fmt::format("the weave swings {:.0f} times in the move, more than the {:g} the simulation follows", value,
+                         limit);
   }
   return {};
 }
@@ -692,6 +695,12 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
+  // Four samples a period: a weave of more periods than that bounds is refused before the first.
+  if (limits_.whole_path && quarter > 0 && quarter < 0.25 / limits_.most_weave_periods) {
+    report.fault = make_fault(PathFaultKind::kWeaveTooLong, 0, tip().p, -1, std::floor(0.25 / quarter + 1e-9),
+                              limits_.most_weave_periods);
+    return report;
+  }
   Budgets budgets;
   if (!measure(report, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
   if (!limits_.whole_path) {

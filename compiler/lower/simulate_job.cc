@@ -21,7 +21,8 @@ DiagId id_of(PathFaultKind kind) {
     case PathFaultKind::kTouchMissed:
     case PathFaultKind::kTouchStartsInside: return DiagId::E0705;
     case PathFaultKind::kUnreachable:
-    case PathFaultKind::kDegenerateCircle: return DiagId::E0725;
+    case PathFaultKind::kDegenerateCircle:
+    case PathFaultKind::kWeaveTooLong: return DiagId::E0725;
   }
   return DiagId::E0725;
 }
@@ -34,6 +35,7 @@ std::string help_for(const PathFault& f) {
     case PathFaultKind::kJointTurnsBack:
     case PathFaultKind::kJointJump: return "teach a point between that keeps the wrist away from its singularity";
     case PathFaultKind::kCollision: return "teach the standard program so that the part keeps clear, or check the section's dimensions";
+    case PathFaultKind::kWeaveTooLong: return "check the move's speed and the weave's frequency";
     default: return {};
   }
 }

@@ -47,6 +47,10 @@ struct SimulationLimits {
   double step_mm = 8;
   double step_rad = deg(1);
   double joint_step_rad = deg(1);
+  // The most periods a weave may swing in one move: each is four samples, and a move past this
+  // (a speed or a frequency off by powers of ten: a real weld swings a few hundred times) is
+  // refused rather than followed for as long as it takes.
+  double most_weave_periods = 10000;
   // False: each move is checked only where it ends (the touches still cast), with no joint
   // speed or path check. What the placement tolerance check runs, many times per job.
   bool whole_path = true;
@@ -71,6 +75,7 @@ enum class PathFaultKind {
   kTouchMissed,          // a touch finds no plate within its search length
   kTouchStartsInside,    // a touch starts inside a plate
   kDegenerateCircle,     // a circle's three points are in line or coincide
+  kWeaveTooLong,         // a weave swings more periods in one move than the simulation follows
 };
 
 // What stops a move, where, and by how much.
@@ -79,7 +84,7 @@ struct PathFault {
   double fraction = 0;     // how far along the move, 0 to 1
   Vec3 tip = Vec3::Zero();  // where the tip is (or was to be) there, in [W]
   int joint = -1;          // 0-based, for the joint faults
-  double value = 0;        // rad, rad/s, the singular value, mm (clearance, touch distance)
+  double value = 0;        // rad, rad/s, the singular value, mm (clearance, touch distance), periods
   double limit = 0;        // what `value` is held against, in the same unit
   double slower_mm_s = 0;  // kJointSpeed: the tip speed at which the joint keeps its limit
   Clearance contact;       // kCollision: the pair

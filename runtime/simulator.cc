@@ -100,6 +100,9 @@ Joints joint_rate(const Kinematics& robot, const Joints& q, PoseAt& pose_at, dou
   return J.partialPivLu().solve(twist);
 }
 
+// A weave's joint rate above this share of its limit is near it: its periods are all sampled.
+constexpr double kNearSpeed = 0.9;
+
 PathFault make_fault(PathFaultKind kind, double fraction, const Vec3& tip, int joint = -1, double value = 0,
                      double limit = 0) {
   PathFault f;
@@ -691,10 +694,14 @@ struct PathSimulator::Course {
 
 template <typename PoseAt>
 MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
-                                 double quarter, double speed_mm_s, double bend_mm_s2, bool tip_may_touch) {
+                                 const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2,
+                                 bool tip_may_touch) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
+  const double quarter = weave_quarter(weave, duration_s), period = 4 * quarter;
+  const double bend_mm_s2 = path_bend_mm_s2 + weave_bend(weave);
+  const double sway_mm = weave ? weave->width_mm / 2 : 0;  // the most the weave strays from its seam
   // Four samples a period: a weave of more periods than that bounds is refused before the first.
   if (limits_.whole_path && quarter > 0 && quarter < 0.25 / limits_.most_weave_periods) {
     report.fault = make_fault(PathFaultKind::kWeaveTooLong, 0, tip().p, -1, std::floor(0.25 / quarter + 1e-9),
@@ -758,13 +765,50 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
   // The sample before the last taken, to seed the next solve by the joints' first-order step:
   // from there most solves need one Newton step, from the last sample two.
   std::optional<std::pair<double, Joints>> before;
+  // A weave is sampled a period at a time, four samples (its extremes and its crossings of the
+  // seam), and between such periods, where the step spans more than two, it jumps whole periods
+  // from crossing to crossing: the periods between differ from the ones sampled by no more than
+  // the seam's own step does. The period being sampled, from the crossing it began at, and the
+  // last one sampled whole: its samples' joints by phase (1-3, and 4: the next crossing) less
+  // the crossing's, to seed the next period's solves, and how far they swung off the period's
+  // course, what a jump adds to the joints' excursion.
+  struct SampledPeriod {
+    double start = -1;  // fraction of the crossing it began at (-1: none yet)
+    Joints start_q;
+    std::array<std::optional<Joints>, 5> shape;  // of the last period sampled whole
+    std::array<std::optional<Joints>, 5> building;
+    Joints sway = Joints::Zero();
+    double whole_at = -1;  // where the last period sampled whole ended: a jump starts only there
+    bool near = true;  // and it came near a fault somewhere
+    bool near_building = false, near_now = false;
+  } sampled;
+  const auto quarter_at = [&](double f) { return std::floor(f / quarter + 1e-9); };
+  const auto on_quarter = [&](double f) { return std::abs(f / quarter - std::round(f / quarter)) < 1e-6; };
   while (s < 1) {
     double next = std::min(1.0, s + ds);
-    if (quarter > 0) next = std::min(next, (std::floor(s / quarter + 1e-9) + 1) * quarter);
+    bool jumps = false;  // over whole periods, from a crossing to a crossing
+    if (quarter > 0) {
+      const double k = quarter_at(s), periods = std::floor(ds / period);
+      if (on_quarter(s) && k > 0 && static_cast<long>(std::round(k)) % 4 == 0 && periods >= 2 && sampled.whole_at == s && !sampled.near) {
+        next = std::min(1.0, (std::round(k) + 4 * (periods - 1)) * quarter);
+        jumps = next < 1;
+      } else {
+        next = std::min(next, (k + 1) * quarter);
+      }
+    }
     if (!pending || pending->fraction != next) {
       const Frame t = pose_at(next, next * duration_s);
       Joints seed = q_;
-      if (before) seed += (q_ - before->second) * ((next - s) / (s - before->first));
+      const int phase = quarter > 0 && on_quarter(next) && sampled.start >= 0
+                            ? static_cast<int>(std::round((next - sampled.start) / quarter))
+                            : -1;
+      if (jumps) {
+        seed += *sampled.shape[4] * std::round((next - s) / period);
+      } else if (phase >= 1 && phase <= 4 && sampled.shape[phase]) {
+        seed = sampled.start_q + *sampled.shape[phase];
+      } else if (before) {
+        seed += (q_ - before->second) * ((next - s) / (s - before->first));
+      }
       // The solve computes the singular value itself only below the least the move has had so
       // far (and three margins): above it, the value changes nothing the move reports.
       IkOptions ik = ik_;
@@ -796,15 +840,18 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // The arm moves with the joints; the torch as the controller moves the tool between the
     // samples: its tip along the chord (a weave's curve strays from it by less than its bend)
     // while it turns, each part's points moving by the turn times their distance from the tip.
+    // A jump's chord runs along the seam from crossing to crossing: the weave strays from it
+    // by its half width, the joints swing off their course by as much as the last period's did.
     const double step_s = (next - s) * duration_s;
-    const double bend_mm = bend_mm_s2 * step_s * step_s, turn_step = (next - s) * turn_rad;
+    const double bend_mm = jumps ? sway_mm + path_bend_mm_s2 * step_s * step_s : bend_mm_s2 * step_s * step_s;
+    const double turn_step = (next - s) * turn_rad;
     const Chord chord{last_target.p, target.p, bend_mm};
     GroupSet stale = 0;
     const double factor = room(
         budgets,
         [&](const Origin& o) {
           Excursion e = o.excursion;
-          e.joints = e.joints.cwiseMax((r.joints - o.q).cwiseAbs());
+          e.joints = e.joints.cwiseMax((r.joints - o.q).cwiseAbs() + (jumps ? sampled.sway : Joints::Zero()));
           e.tip_mm = std::max(e.tip_mm, std::max((last_target.p - o.tip).norm(), (target.p - o.tip).norm()) + bend_mm);
           e.turn_rad += turn_step;
           return e;
@@ -841,6 +888,18 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
         too_fast_ratio = ratio;
         too_fast->slower_mm_s = speed_mm_s / ratio;
       }
+    }
+    // Near a fault (a joint near its limit or its speed, the wrist near its flip or a
+    // singularity) a weave's periods are all sampled: none is jumped over where one might hide it.
+    if (quarter > 0) {
+      bool near = !r.above_margin || std::abs(r.joints[4] + wrist_offset) < 2 * (sampled.sway[4] + limits_.joint_step_rad);
+      const Joints at = robot.controller.to_controller(r.joints);
+      for (int i = 0; i < kAxes && !near; ++i) {
+        const double room = 2 * (sampled.sway[i] + limits_.joint_step_rad);
+        near = std::abs(turn[i]) > kNearSpeed * robot.max_speed[i] || at[i] - robot.limits[i].min < room ||
+               robot.limits[i].max - at[i] < room;
+      }
+      sampled.near_now = near;
     }
     // The margin at every sample, by the solve's Cholesky factorisation; the value itself
     // where it is within three margins, and at every eighth sample, for the report.
@@ -903,8 +962,35 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     const double step_fraction = next - s;
     s = next;
     ds = std::min(max_fraction_step, 2 * ds);
-    // The joints' turn sets the step where it outruns the tip's travel.
-    if (jump > 0) ds = std::min(ds, step_fraction * limits_.joint_step_rad / jump);
+    if (quarter == 0) {
+      // The joints' turn sets the step where it outruns the tip's travel.
+      if (jump > 0) ds = std::min(ds, step_fraction * limits_.joint_step_rad / jump);
+    } else if (on_quarter(s) && static_cast<long>(std::round(quarter_at(s))) % 4 == 0) {
+      // A crossing that ends a period sampled whole: its shape, and the step by its joints'
+      // turn over the period rather than by the swing within it.
+      if (sampled.start >= 0 && std::abs(s - sampled.start - period) < 1e-6 * period) {
+        sampled.building[4] = q_ - sampled.start_q;
+        if (std::all_of(sampled.building.begin() + 1, sampled.building.end(), [](const auto& q) { return q.has_value(); })) {
+          sampled.shape = sampled.building;
+          sampled.near = sampled.near_building || sampled.near_now;
+          sampled.whole_at = s;
+          sampled.sway.setZero();
+          for (int p = 1; p <= 3; ++p) {
+            sampled.sway = sampled.sway.cwiseMax((*sampled.shape[p] - (p / 4.0) * *sampled.shape[4]).cwiseAbs());
+          }
+          const double turned = sampled.shape[4]->cwiseAbs().maxCoeff();
+          if (turned > 0) ds = std::min(ds, period * limits_.joint_step_rad / turned);
+        }
+      }
+      sampled.start = s;
+      sampled.start_q = q_;
+      sampled.building = {};
+      sampled.near_building = sampled.near_now;
+    } else if (sampled.start >= 0 && on_quarter(s)) {
+      const long phase = std::lround((s - sampled.start) / quarter);
+      if (phase >= 1 && phase <= 3) sampled.building[phase] = q_ - sampled.start_q;
+      sampled.near_building = sampled.near_building || sampled.near_now;
+    }
   }
   const double clear = measured_clear_at(budgets, kAllGroups);
   if (!measure(report, last_target.p, 1, tip_may_touch, kAllGroups, &budgets)) {
@@ -921,7 +1007,6 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
   double step = 1;
   if (length > 0) step = std::min(step, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
-  const double quarter = weave_quarter(weave, duration);
   const Vec3 tangent = length > 0 ? Vec3(chord / length) : Vec3::Zero();
   const Slerp torch(from.R, to.R);
   auto pose_at = [&](double s, double t) {
@@ -929,7 +1014,7 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, turn, step, quarter, speed_mm_s, weave_bend(weave), tip_may_touch);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, 0, tip_may_touch);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
@@ -964,8 +1049,7 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
     return f;
   };
   const double speed = length / duration;
-  return follow(pose_at, duration, turn, step, weave_quarter(weave, duration), speed_mm_s,
-                weave_bend(weave) + speed * speed / radius / 8, tip_may_touch);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, speed * speed / radius / 8, tip_may_touch);
 }
 
 MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {

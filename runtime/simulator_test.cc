@@ -448,5 +448,72 @@ TEST(Simulator, AWeaveOfMorePeriodsThanTheSimulationFollowsIsRefusedBeforeItsFir
   EXPECT_TRUE(held.linear_move(to, 2, Weave{4, 2}, true).ok());
 }
 
+TEST(Simulator, AWeaveFarFromAFaultIsSampledAPeriodAStepAndNearOneEveryPeriod) {
+  RobotModel model = paper_mini6();
+  const Kinematics free(model);
+  // Across the arm's reach, 40 mm, the wrist nearest the base's axis halfway: the shoulder and
+  // the elbow turn one way and back, their extremes within the move.
+  Frame from = free.tip(kStart), to = from;
+  const auto frames = free.frames(kStart);
+  const Vec3 radial = frames[5].p - frames[0].p;  // from the base's axis to the wrist
+  const Vec3 along = Vec3(-radial.y(), radial.x(), 0).normalized();
+  from.p -= 20 * along;
+  to.p += 20 * along;
+  const IkResult start = solve_ik(free, from, kStart);
+  ASSERT_TRUE(start.ok());
+  const Weave weave{4, 2};
+  const double speed = 2;  // 20 s: 40 periods, 160 quarters
+  PathSimulator sim(free, {});
+  sim.place(start.joints);
+  const MoveReport r = sim.linear_move(to, speed, weave, true);
+  ASSERT_TRUE(r.ok()) << r.fault->describe();
+  EXPECT_LT(r.samples, 120) << "periods jumped over: 160 quarters";
+  // The joints at every quarter, as the controller passes them.
+  const double duration = 40 / speed;
+  const Vec3 side = along.cross(from.R.col(2)).normalized();
+  std::vector<Joints> quarters;
+  Joints seed = start.joints;
+  for (int k = 1; k <= 160; ++k) {
+    const double t = k * duration / 160;
+    Frame f = from;
+    f.p += speed * t * along + 0.5 * weave.width_mm * std::sin(2 * kPi * weave.frequency_hz * t) * side;
+    const IkResult ik = solve_ik(free, f, seed);
+    ASSERT_TRUE(ik.ok());
+    quarters.push_back(seed = ik.joints);
+  }
+  // A joint whose highest or lowest is in the middle half of the move, held to a limit just
+  // inside it: a jump over that period would pass it unsampled.
+  int joint = -1, extreme_at = -1;
+  double sign = 1;  // +1: its highest, -1: its lowest
+  for (int i = 0; i < kAxes && joint < 0; ++i) {
+    for (double direction : {1.0, -1.0}) {
+      int at = 0;
+      for (int k = 0; k < 160; ++k) {
+        if (direction * quarters[k][i] > direction * quarters[at][i]) at = k;
+      }
+      if (at >= 40 && at < 120 && joint < 0) {
+        joint = i;
+        extreme_at = at;
+        sign = direction;
+      }
+    }
+  }
+  ASSERT_GE(joint, 0);
+  const double limit = quarters[extreme_at][joint] - sign * deg(0.001);
+  (sign > 0 ? model.limits[joint].max : model.limits[joint].min) = limit;
+  int first_beyond = 0;
+  while (sign * quarters[first_beyond][joint] <= sign * limit) ++first_beyond;
+  const Kinematics limited(model);
+  PathSimulator held(limited, {});
+  held.place(start.joints);
+  const MoveReport beyond = held.linear_move(to, speed, weave, true);
+  ASSERT_FALSE(beyond.ok());
+  EXPECT_EQ(beyond.fault->kind, PathFaultKind::kJointLimit);
+  EXPECT_EQ(beyond.fault->joint, joint);
+  // Where it first goes beyond: within the quarter before the first one found beyond.
+  EXPECT_LE(beyond.fault->fraction, (first_beyond + 1) / 160.0 + 1e-9);
+  EXPECT_GE(beyond.fault->fraction, first_beyond / 160.0);
+}
+
 }  // namespace
 }  // namespace weldc

@@ -42,8 +42,9 @@ struct SimulationLimits {
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
   // samples; where the joints turn faster than the tip travels, they set the step. A weave is
-  // sampled at its crossings of the seam and at its extremes, four times a period, where its
-  // offset and its rate are largest (PathSimulator::follow).
+  // sampled a period at a time at its crossings of the seam and at its extremes, where its
+  // offset and its rate are largest, and jumps whole periods between as far as the step
+  // allows, except where a fault may be near (PathSimulator::follow).
   double step_mm = 8;
   double step_rad = deg(1);
   double joint_step_rad = deg(1);
@@ -186,13 +187,12 @@ class PathSimulator {
  private:
   struct Course;  // the per-move state of the sampling loop
   template <typename PoseAt>
-  // `bend_mm_s2`: an eighth of the tip's largest acceleration along the path (its weave's, its
-  // circle's), so that bend_mm_s2 * dt^2 bounds how far the path strays from a sample's chord.
+  // `path_bend_mm_s2`: an eighth of the seam's largest acceleration (a circle's), so that it
+  // times dt^2 bounds how far the seam strays from a sample's chord (the weave's is added);
   // `turn_rad`: how far the torch turns over the move, at a constant rate (slerped);
-  // `quarter`: a weave's quarter period as a fraction of the move (0: no weave), every multiple
-  // of which is a sample.
-  MoveReport follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step, double quarter,
-                    double speed_mm_s, double bend_mm_s2, bool tip_may_touch);
+  // `weave`: its quarter periods are the samples of the periods sampled.
+  MoveReport follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
+                    const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2, bool tip_may_touch);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
   // How far the parts can have moved since a measure: each joint's farthest from where it was
   // then, the tip's farthest (with its path's bend between samples), and the torch's turning

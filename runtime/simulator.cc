@@ -180,7 +180,7 @@ std::string PathFault::describe() const {
       if (value <= 0) return fmt::format("{} hits {}, {:.1f} mm deep", contact.part, contact.other, -value);
       // To hundredths, or as many more places as it takes to show it nearer than the clearance.
       int places = 2;
-      while (places < 4 && fmt::format("{:.{}f}", value, places) == fmt::format("{:.{}f}", limit, places)) ++places;
+      while (places < 6 && fmt::format("{:.{}f}", value, places) == fmt::format("{:.{}f}", limit, places)) ++places;
       return fmt::format("{} comes {:.{}f} mm from {}, nearer than the clearance {:g} mm", contact.part, value, places,
                          contact.other, limit);
     }

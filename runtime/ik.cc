@@ -643,10 +643,6 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
 
 }  // namespace
 
-bool singular_values_exceed(const Kinematics& kinematics, const Joints& q, double x) {
-  return singular_values_exceed(scaled_tip_jacobian(kinematics, q), x);
-}
-
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
   const Jacobian J = scaled_tip_jacobian(kinematics, q);
   // sqrt of the smallest eigenvalue of J^T J: a third of the cost of an SVD, and accurate

@@ -810,9 +810,10 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
         seed += (q_ - before->second) * ((next - s) / (s - before->first));
       }
       // The solve computes the singular value itself only below the least the move has had so
-      // far (and three margins): above it, the value changes nothing the move reports.
+      // far and three margins (above, the value changes nothing the move reports), and at every
+      // eighth sample below the least: the report's, by the factorisation the solve ends with.
       IkOptions ik = ik_;
-      ik.margin = std::min(ik_.margin, report.least_singular_value);
+      ik.margin = report.samples % 8 == 0 ? report.least_singular_value : std::min(ik_.margin, report.least_singular_value);
       pending = Solved{next, t, solve_ik(robot_, t, seed, ik)};
     }
     const Frame& target = pending->target;
@@ -892,7 +893,8 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // Near a fault (a joint near its limit or its speed, the wrist near its flip or a
     // singularity) a weave's periods are all sampled: none is jumped over where one might hide it.
     if (quarter > 0) {
-      bool near = !r.above_margin || std::abs(r.joints[4] + wrist_offset) < 2 * (sampled.sway[4] + limits_.joint_step_rad);
+      const bool near_singular = !r.above_margin && r.smallest_singular_value <= ik_.margin;
+      bool near = near_singular || std::abs(r.joints[4] + wrist_offset) < 2 * (sampled.sway[4] + limits_.joint_step_rad);
       const Joints at = robot.controller.to_controller(r.joints);
       for (int i = 0; i < kAxes && !near; ++i) {
         const double room = 2 * (sampled.sway[i] + limits_.joint_step_rad);
@@ -905,9 +907,8 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // where it is within three margins, and at every eighth sample, for the report.
     const double margin = limits_.singularity_margin;
     // (At the eighth samples, only where it may be below the least so far.)
-    if (!r.above_margin ||
-        (report.samples % 8 == 0 && !singular_values_exceed(robot_, r.joints, report.least_singular_value))) {
-      const double sigma = r.above_margin ? smallest_singular_value(robot_, r.joints) : r.smallest_singular_value;
+    if (!r.above_margin) {
+      const double sigma = r.smallest_singular_value;
       // Below the margin: found where it first comes below, as short a step as it takes.
       if (sigma < margin && ds > finest) {
         ds /= 2;

@@ -79,9 +79,6 @@ struct IkResult {
 // The smallest singular value of the Jacobian at q, positions scaled by the arm's length:
 // 0 at a singularity, of the order of 1 far from one.
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q);
-// Whether every singular value of that Jacobian exceeds x: one Cholesky factorisation, a fifth
-// of the cost of the value itself.
-bool singular_values_exceed(const Kinematics& kinematics, const Joints& q, double x);
 
 // The solution continuous with `seed`: the one the damped Newton path from the seed
 // reaches, among its 2*pi-equivalents within limits the one closest to the seed.

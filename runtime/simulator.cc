@@ -377,6 +377,12 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
   };
   if (groups == kAllGroups) {
     const size_t end = ends_seen_++;
+    // A run that checks the moves' ends only: a move's start is where the one before it ended,
+    // checked there with the same tip zone already.
+    if (!limits_.whole_path && end_checked_ && end_checked_->first == q && end_checked_->second == tip_may_touch) {
+      return true;
+    }
+    if (!limits_.whole_path) end_checked_.emplace(q, tip_may_touch);  // if clear: a fault ends the run
     // Only the groups the compared run's measure there does not prove clear: the nearest pair,
     // if it is nearer than the clearance, is in one of them.
     GroupSet asked = kAllGroups;

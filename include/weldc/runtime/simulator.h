@@ -14,6 +14,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "weldc/runtime/clearance.h"
@@ -290,6 +291,8 @@ class PathSimulator {
     SplitClearance split;
   };
   std::optional<LastMeasure> last_measure_;
+  // A run checking the moves' ends only: the arm and tip zone its last end was checked with.
+  std::optional<std::pair<Joints, bool>> end_checked_;
   // The groups the arm where it is is not proven clear of by `end`, the compared run's measure
   // there.
   GroupSet unproven_by(const MoveEnd& end, bool tip_may_touch) const;

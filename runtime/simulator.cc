@@ -795,9 +795,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     bool jumps = false;  // over whole periods, from a crossing to a crossing
     if (quarter > 0) {
       const double k = quarter_at(s), periods = std::floor(ds / period);
-      if (on_quarter(s) && k > 0 && static_cast<long>(std::round(k)) % 4 == 0 && periods >= 2 && sampled.whole_at == s && !sampled.near) {
+      // (To the move's end too, where the weave has stopped on its seam after its last period.)
+      if (on_quarter(s) && k > 0 && static_cast<long>(std::round(k)) % 4 == 0 && periods >= 2 &&
+          sampled.whole_at == s && !sampled.near) {
         next = std::min(1.0, (std::round(k) + 4 * (periods - 1)) * quarter);
-        jumps = next < 1;
+        jumps = true;
       } else {
         next = std::min(next, (k + 1) * quarter);
       }

@@ -515,5 +515,49 @@ TEST(Simulator, AWeaveFarFromAFaultIsSampledAPeriodAStepAndNearOneEveryPeriod) {
   EXPECT_GE(beyond.fault->fraction, first_beyond / 160.0);
 }
 
+// A weave's jumps keep the clearance: posts beside the seam halfway along, which only the
+// weave's extremes there come nearer than the clearance to (its crossings keep clear of them),
+// stop it there.
+TEST(Simulator, AWeaveJumpsNoPeriodThatComesTooNear) {
+  RobotModel model = paper_mini6();
+  model.volume.torch = {{{0, 0, 0}, {0, 0, -300}, 10}};
+  const Kinematics robot(model);
+  const Frame from = robot.tip(kStart);
+  // Across the torch's axis, in the arm's plane (its joints turn little along it).
+  const Vec3 z = from.R.col(2), along = Vec3::UnitX().cross(z).normalized(), side = along.cross(z).normalized();
+  Frame to = from;
+  to.p += 40 * along;
+  const Weave weave{4, 2};  // 40 periods at 2 mm/s; the torch swings 2 mm to each side
+  PathSimulator free(robot, {});
+  free.place(kStart);
+  const MoveReport clear = free.linear_move(to, 2, weave, false);
+  ASSERT_TRUE(clear.ok()) << clear.fault->describe();
+  ASSERT_LT(clear.samples, 80) << "periods jumped over";
+  // Each post's face 16.5 mm off the seam, 1 mm along it (19.5 to 20.5 mm), along the torch 40
+  // to 80 mm from the tip: 6.5 mm from the torch (10 mm of radius) at the crossings, 4.5 mm at
+  // the extremes.
+  std::vector<Obstacle> posts;
+  for (double sign : {-1.0, 1.0}) {
+    Frame pose;
+    pose.R.col(0) = side;
+    pose.R.col(1) = along;
+    pose.R.col(2) = z;
+    pose.p = from.p + 20 * along - 60 * z + sign * 17 * side;
+    posts.push_back({sign < 0 ? "post A" : "post B", Box{pose, Vec3(1, 1, 40)}});
+  }
+  PathSimulator sim(robot, posts);
+  sim.place(kStart);
+  const MoveReport r = sim.linear_move(to, 2, weave, false);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.fault->kind, PathFaultKind::kCollision);
+  EXPECT_EQ(r.fault->contact.part, "torch");
+  // Where an extreme first comes within 5 mm: the torch's round side 14.5 mm off the post's face
+  // laterally, 3.84 mm before it along the seam (15.7 mm of the 40), the period's extreme after.
+  EXPECT_GT(r.fault->fraction, 15.6 / 40) << r.fault->describe();
+  EXPECT_LT(r.fault->fraction, 16.7 / 40) << r.fault->describe();
+  EXPECT_LT(r.fault->value, 5);
+  EXPECT_GT(r.fault->value, 5 - 0.02) << "found where it first comes nearer than the clearance";
+}
+
 }  // namespace
 }  // namespace weldc

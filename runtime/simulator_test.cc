@@ -426,19 +426,16 @@ TEST(Simulator, AWeaveIsSampledAtItsExtremesAndItsRateAtItsCrossings) {
 
 TEST(Simulator, AWeaveOfMorePeriodsThanTheSimulationFollowsIsRefusedBeforeItsFirst) {
   const Kinematics robot(paper_mini6());
-  PathSimulator sim(robot, {});
-  std::vector<PathSample> trace;
-  sim.record(&trace);
-  sim.place(kStart);
-  const size_t placed = trace.size();
   Frame to = robot.tip(kStart);
   to.p += Vec3(0, 30, 0);
   // 30 mm at 0.001 mm/s: 30 000 s, a 2 Hz weave's 60 000 periods.
+  PathSimulator sim(robot, {});
+  sim.place(kStart);
   const MoveReport r = sim.linear_move(to, 0.001, Weave{4, 2}, true);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.fault->describe(), "the weave swings 60000 times in the move, more than the 10000 the simulation follows");
   EXPECT_EQ(r.fault->fraction, 0);
-  EXPECT_EQ(trace.size(), placed) << "no sample taken";
+  EXPECT_EQ(r.samples, 0) << "no sample taken";
   // Held to 50 periods: 30 mm at 1 mm/s swings 60 times, refused; at 2 mm/s 30, followed.
   SimulationLimits limits;
   limits.most_weave_periods = 50;

@@ -404,11 +404,12 @@ bool PathSimulator::measure(MoveReport& report, const Vec3& tip, double fraction
     }
     split = &last_measure_->split;
     if (kept_ends_ != nullptr) {
-      MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}};
-      Joints from_tip = Joints::Zero();
-      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base, budgets->joint_move ? nullptr : &from_tip);
+      MoveEnd e{robot_.base(), q, frames_at().back(), *split, {}, {}, {}};
+      // (The levers from the tip at a joint move's ends too: the compared runs bound by them.)
+      e.levers = levers_at(robot_, frames_at(), kAllGroups, &e.from_base, &e.from_tip);
       kept_ends_->push_back(std::move(e));
-      if (limits_.whole_path) set_budgets(*split, kept_ends_->back().levers, from_tip, q, tip, fraction, groups, budgets);
+      const MoveEnd& kept = kept_ends_->back();
+      if (limits_.whole_path) set_budgets(*split, kept.levers, kept.from_tip, q, tip, fraction, groups, budgets);
       return report_measured(report, *split, fraction, this->tip().p);
     }
   } else {
@@ -520,17 +521,34 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
       const double mm = end.split.by_joints_mm[lo][hi];
       if (mm == kInfinity) continue;
       const double by_joints = levered_motion(end.levers[hi - 1], dq, lo, hi);
-      // The plates (inner side 0) stay where they were; the base moved, and turned.
-      const double moved = lo > 0 ? by_joints : by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints);
+      // The plates (inner side 0) stay where they were; the base moved, and turned; or the link
+      // moved with the tool, which the touches brought back near where it was.
+      const double moved =
+          lo > 0 ? by_joints
+                 : std::min(by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints),
+                            motion_from_tip(end.levers[hi - 1], end.from_tip[hi - 1], dq, hi, tip_mm, tip_turn));
       if (mm - moved < limits_.clearance_mm) unproven |= GroupSet{1} << cg::joints(lo, hi);
     }
   }
+  // The torch's solids by their facings where the whole path measured them: each comes nearer
+  // its plate only as far as the tip moved toward it, and the turn about the tip swings it.
+  const Vec3 tip_moved = tip().p - end.tip.p;
+  const auto reach_of = [&](int g) { return g == cg::kTipZone ? end.split.tip_zone_reach_mm : end.split.torch[g - cg::kTorch].reach_mm; };
+  GroupSet faced = 0;
+  for (const SplitClearance::Facing& f : end.split.facings) {
+    faced |= GroupSet{1} << f.group;
+    const double toward = f.normal.isZero() ? tip_mm : std::max(0.0, f.normal.dot(tip_moved));
+    const double limit = f.group == cg::kTipZone ? limits_.tip_zone_clearance_mm : limits_.clearance_mm;
+    if (f.mm - (toward + tip_turn * reach_of(f.group)) < limit) unproven |= GroupSet{1} << f.group;
+  }
   for (int k = 0; k < SplitClearance::kTorchParts; ++k) {
     const SplitClearance::TorchPart& part = end.split.torch[k];
+    if (faced >> cg::torch(k) & 1) continue;
     if (part.mm - (tip_mm + tip_turn * part.reach_mm) < limits_.clearance_mm) unproven |= GroupSet{1} << cg::torch(k);
   }
   const Clearance& zone = end.split.tip_zone;
-  if (zone.measured() && zone.mm - (tip_mm + tip_turn * end.split.tip_zone_reach_mm) < limits_.tip_zone_clearance_mm) {
+  if (!(faced >> cg::kTipZone & 1) && zone.measured() &&
+      zone.mm - (tip_mm + tip_turn * end.split.tip_zone_reach_mm) < limits_.tip_zone_clearance_mm) {
     unproven |= GroupSet{1} << cg::kTipZone;
   }
   return unproven;

@@ -368,6 +368,57 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   }
 }
 
+// The same where a line brings the tip back where the whole path had it, as after a touch: the
+// displaced cart's joints differ, and the forearm, not the torch, comes nearer the plate beside
+// it. The compared run bounds the forearm's motion by the tip's and the joints' beyond it.
+TEST(Simulator, ADisplacedRunThatBringsTheTipBackFindsTheForearmAsItWouldAlone) {
+  const RobotModel model = robot_with_every_link_solid();
+  const Kinematics robot(model);
+  const Frame from = robot.tip(kStart);
+  Frame to = from;
+  to.p += Vec3(0, 40, 0);
+  const auto frames = robot.frames(solve_ik(robot, to, kStart).joints);
+  // A plate beside the forearm's outer half (link 4's capsule), 6 mm from its side.
+  const Vec3 a = frames[4] * Vec3(0, -290, 0), b = frames[4] * Vec3(0, -40, 0);
+  const Vec3 axis = (b - a).normalized(), out = axis.cross(Vec3::UnitZ()).normalized();
+  Box box;
+  box.pose.R.col(0) = axis;
+  box.pose.R.col(1) = out;
+  box.pose.R.col(2) = axis.cross(out);
+  box.pose.p = a + 0.75 * (b - a) + (25 + 6 + 6) * out;
+  box.size = Vec3(100, 12, 100);
+  const Obstacle plate{"web", box};
+  SimulationLimits limits;
+  std::vector<MoveEnd> ends;
+  PathSimulator whole(robot, {plate}, limits);
+  whole.keep_ends(&ends);
+  whole.place(kStart);
+  const MoveReport nominal = whole.linear_move(to, 20, std::nullopt, false);
+  ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
+  ASSERT_EQ(nominal.nearest.part, "link 4");
+  ASSERT_NEAR(nominal.nearest.mm, 6, 0.01);
+  limits.whole_path = false;
+  int refused = 0;
+  for (const Displacement& d : placement_samples(Placement{})) {
+    const Kinematics moved(displaced(model, d));
+    // Touched: the displaced arm starts with its tip where the whole path's did.
+    const Joints start = solve_ik(moved, from, kStart).joints;
+    auto run = [&](bool compared) {
+      PathSimulator sim(moved, {plate}, limits);
+      if (compared) sim.compare_to(&ends);
+      sim.place(start);
+      return sim.linear_move(to, 20, std::nullopt, false);
+    };
+    const MoveReport alone = run(false), compared = run(true);
+    ASSERT_EQ(compared.ok(), alone.ok()) << d.offset_mm.transpose() << ", " << d.turn_rad;
+    if (alone.ok()) continue;
+    ++refused;
+    EXPECT_EQ(alone.fault->contact.part, "link 4");
+    EXPECT_EQ(compared.fault->describe(), alone.fault->describe());
+  }
+  EXPECT_EQ(refused, 9) << "of the 24 displacements, the ones that bring the forearm within 5 mm";
+}
+
 // A weave is sampled where its offset and its rate peak: the tip reaches each side of the
 // seam, and a joint too fast for the weave is found at the rate it turns at its crossing.
 TEST(Simulator, AWeaveIsSampledAtItsExtremesAndItsRateAtItsCrossings) {

@@ -143,9 +143,10 @@ struct MoveEnd {
   Frame tip;
   SplitClearance split;
   // [k][i]: how far the solids of link k + 1 (link 6: and the torch's) are from joint i's axis,
-  // and (from_base) from the base's origin.
+  // and (from_base) from the base's origin, (from_tip) from the tip (Levers, levers_at).
   std::array<Joints, kAxes> levers;
   Joints from_base;
+  Joints from_tip;
 };
 
 class PathSimulator {
@@ -182,7 +183,8 @@ class PathSimulator {
   // A run checking the moves' ends only, of the job whose whole path `ends` kept (its robot
   // displaced): a move's end is not measured where the one it corresponds to was clear by more
   // than any solid can have moved between the two (the base's displacement, the joints'
-  // difference, the torch's), and measured where it was not.
+  // difference, the torch's; the torch's solids toward the plate each faced, a link by the
+  // tip's motion and the joints' beyond it where that is less), and measured where it was not.
   void compare_to(const std::vector<MoveEnd>* ends);
 
  private:

@@ -68,6 +68,7 @@ weldc_test(runtime_test
   ik_test.cc
   kinematics_test.cc
   margins_test.cc
+  placement_test.cc
   simulator_test.cc
 )
 target_link_libraries(runtime_test PRIVATE weldc_runtime weldc_runtime_testdata)

@@ -1,5 +1,7 @@
 #include "weldc/runtime/placement.h"
 
+#include <Eigen/QR>
+
 namespace weldc {
 
 std::vector<Displacement> placement_samples(const Placement& t) {
@@ -25,6 +27,37 @@ RobotModel displaced(const RobotModel& robot, const Displacement& d) {
   const Frame moved{rot_z(d.turn_rad) * base.R, base.p + d.offset_mm};
   out.base = xyz_zyx_of(moved);
   return out;
+}
+
+void DisplacedSeeds::begin(const Displacement& d) {
+  const Eigen::Vector4d now(d.offset_mm.x(), d.offset_mm.y(), d.offset_mm.z(), d.turn_rad * 1000);
+  const auto runs = static_cast<Eigen::Index>(displacements_.size());
+  weights_.clear();
+  if (runs > 0) {
+    Eigen::Matrix<double, 4, Eigen::Dynamic> before(4, runs);
+    for (Eigen::Index j = 0; j < runs; ++j) before.col(j) = displacements_[j];
+    // The least combination: the runs before span more than one way to it from the fifth on.
+    const Eigen::VectorXd w = before.completeOrthogonalDecomposition().solve(now);
+    if ((before * w - now).norm() <= 1e-9 * now.norm()) weights_.assign(w.data(), w.data() + w.size());
+  }
+  displacements_.push_back(now);
+  answers_.emplace_back(whole_path_.size());
+}
+
+std::optional<Joints> DisplacedSeeds::seed(size_t end) const {
+  if (weights_.empty() || end >= whole_path_.size()) return std::nullopt;
+  Joints q = whole_path_[end];
+  for (size_t j = 0; j < weights_.size(); ++j) {
+    if (std::abs(weights_[j]) < 1e-9) continue;
+    const std::optional<Joints>& a = answers_[j][end];
+    if (!a) return std::nullopt;
+    q += weights_[j] * (*a - whole_path_[end]);
+  }
+  return q;
+}
+
+void DisplacedSeeds::answer(size_t end, const Joints& q) {
+  if (!answers_.empty() && end < whole_path_.size()) answers_.back()[end] = q;
 }
 
 }  // namespace weldc

@@ -516,17 +516,20 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
   const double tip_mm = (tip().p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip().R);
   const Joints dq = (q_ - end.q).cwiseAbs();
   GroupSet unproven = 0;
-  for (int lo = 0; lo < kAxes; ++lo) {
-    for (int hi = lo + 1; hi <= kAxes; ++hi) {
+  for (int hi = 1; hi <= kAxes; ++hi) {
+    const Joints& lever = end.levers[hi - 1];
+    // levered_motion from joint lo up, for every lo at once: each joint further in adds its turn.
+    double by_joints = 0;
+    for (int lo = hi - 1; lo >= 0; --lo) {
+      by_joints += dq[lo] * (lever[lo] + by_joints);
       const double mm = end.split.by_joints_mm[lo][hi];
       if (mm == kInfinity) continue;
-      const double by_joints = levered_motion(end.levers[hi - 1], dq, lo, hi);
       // The plates (inner side 0) stay where they were; the base moved, and turned; or the link
       // moved with the tool, which the touches brought back near where it was.
       const double moved =
           lo > 0 ? by_joints
                  : std::min(by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints),
-                            motion_from_tip(end.levers[hi - 1], end.from_tip[hi - 1], dq, hi, tip_mm, tip_turn));
+                            motion_from_tip(lever, end.from_tip[hi - 1], dq, hi, tip_mm, tip_turn));
       if (mm - moved < limits_.clearance_mm) unproven |= GroupSet{1} << cg::joints(lo, hi);
     }
   }
@@ -740,7 +743,16 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // a few degrees from it on the branch the whole path took, where from the move's start it
     // is as far as the move is long.
     const bool compared = compared_ends_ != nullptr && ends_seen_ < compared_ends_->size();
-    const IkResult r = solve_ik(robot_, end, compared ? (*compared_ends_)[ends_seen_].q : q_, ik_);
+    const std::optional<Joints> predicted = seeds_ != nullptr ? seeds_->seed(ends_seen_) : std::nullopt;
+    IkResult r;
+    if (predicted) r = solve_ik(robot_, end, *predicted, ik_);
+    // An answer far from its prediction is on another branch than the runs before found: the
+    // whole path's is the one to keep to.
+    constexpr double kNearPrediction_rad = 0.1;
+    if (!predicted || !r.ok() || (r.joints - *predicted).cwiseAbs().maxCoeff() > kNearPrediction_rad) {
+      r = solve_ik(robot_, end, compared ? (*compared_ends_)[ends_seen_].q : q_, ik_);
+    }
+    if (seeds_ != nullptr && r.ok()) seeds_->answer(ends_seen_, r.joints);
     if (!r.ok()) {
       report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
       return report;

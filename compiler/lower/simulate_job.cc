@@ -67,6 +67,10 @@ class JobRun {
     sim_.compare_to(ends);
     return *this;
   }
+  JobRun& seed_by(DisplacedSeeds* seeds) {
+    sim_.seed_by(seeds);
+    return *this;
+  }
 
   std::variant<job::Simulation, Failure> run() {
     for (size_t k = 0; k < p_.body.size(); ++k) {
@@ -227,9 +231,14 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
                             const SimulationOptions& options, const std::vector<MoveEnd>& whole_path_ends) {
   SimulationLimits limits = options.limits;
   limits.whole_path = false;
+  std::vector<Joints> whole_path;
+  for (const MoveEnd& e : whole_path_ends) whole_path.push_back(e.q);
+  DisplacedSeeds seeds(std::move(whole_path));
   for (const Displacement& d : placement_samples(*options.placement)) {
     const Kinematics moved(displaced(robot.robot(), d));
-    const auto outcome = JobRun(job, moved, plates, limits, nullptr, nullptr).compare_to(&whole_path_ends).run();
+    seeds.begin(d);
+    const auto outcome =
+        JobRun(job, moved, plates, limits, nullptr, nullptr).compare_to(&whole_path_ends).seed_by(&seeds).run();
     if (const Failure* f = std::get_if<Failure>(&outcome)) {
       return fmt::format("fails: with the cart off by ({}, {}, {}) mm and {} deg, {}", signed_value(d.offset_mm.x(), 0),
                          signed_value(d.offset_mm.y(), 0), signed_value(d.offset_mm.z(), 0),

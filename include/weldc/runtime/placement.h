@@ -2,6 +2,7 @@
 // assumes it, and the displacements a job is checked at within that tolerance.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "weldc/runtime/robot_model.h"
@@ -28,5 +29,32 @@ std::vector<Displacement> placement_samples(const Placement& tolerance);
 // The robot with its cart displaced: W_T_R moved by the offset and turned about the
 // vertical through its origin.
 RobotModel displaced(const RobotModel& robot, const Displacement& d);
+
+// The displaced runs' answers where the moves end, and from them the next run's seeds: to
+// first order the joints change linearly with the displacement, so a run displaced by a
+// combination of the displacements run before it (from the fifth of the tolerance's samples
+// on, every one) starts each solve from the same combination of their changes, about a
+// millimetre from its answer instead of the 10 to 30 mm the cart was moved by. The first runs,
+// whose displacement the ones before do not span, start from the whole path's joints.
+class DisplacedSeeds {
+ public:
+  // Each end's joints on the whole path, numbered as PathSimulator::keep_ends keeps them.
+  explicit DisplacedSeeds(std::vector<Joints> whole_path) : whole_path_(std::move(whole_path)) {}
+
+  // A run displaced by `d` begins.
+  void begin(const Displacement& d);
+  // Its seed for the end numbered `end`, where the runs before it predict one.
+  std::optional<Joints> seed(size_t end) const;
+  // What it solved the end numbered `end` to.
+  void answer(size_t end, const Joints& q);
+
+ private:
+  std::vector<Joints> whole_path_;
+  // Each run's displacement (the offset, mm, then the turn times a metre's reach) and answers.
+  std::vector<Eigen::Vector4d> displacements_;
+  std::vector<std::vector<std::optional<Joints>>> answers_;
+  // How the current run's displacement combines the ones before it (empty: it does not).
+  std::vector<double> weights_;
+};
 
 }  // namespace weldc

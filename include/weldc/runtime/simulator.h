@@ -20,6 +20,7 @@
 #include "weldc/runtime/clearance.h"
 #include "weldc/runtime/ik.h"
 #include "weldc/runtime/kinematics.h"
+#include "weldc/runtime/placement.h"
 #include "weldc/runtime/thresholds.h"
 
 namespace weldc {
@@ -186,6 +187,9 @@ class PathSimulator {
   // difference, the torch's; the torch's solids toward the plate each faced, a link by the
   // tip's motion and the joints' beyond it where that is less), and measured where it was not.
   void compare_to(const std::vector<MoveEnd>* ends);
+  // Such a run's solves where moves end start from what `seeds` predicts from the runs
+  // before (where it predicts, and where the answer is near it), and give it their answers.
+  void seed_by(DisplacedSeeds* seeds) { seeds_ = seeds; }
 
  private:
   struct Course;  // the per-move state of the sampling loop
@@ -300,6 +304,7 @@ class PathSimulator {
   GroupSet unproven_by(const MoveEnd& end, bool tip_may_touch) const;
   std::vector<MoveEnd>* kept_ends_ = nullptr;
   const std::vector<MoveEnd>* compared_ends_ = nullptr;
+  DisplacedSeeds* seeds_ = nullptr;
   // How far the base stands from where the compared run's stood: its offset, mm, and its turn.
   double base_offset_mm_ = 0, base_turn_rad_ = 0;
   size_t ends_seen_ = 0;  // the measures at a move's start or end so far

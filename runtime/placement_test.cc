@@ -1,0 +1,60 @@
+#include "weldc/runtime/placement.h"
+
+#include <gtest/gtest.h>
+
+namespace weldc {
+namespace {
+
+// Joints that change with the displacement as a linear map: what the seeds are exact for.
+Joints joints_at(const Joints& whole_path, const Displacement& d) {
+  Joints q = whole_path;
+  q[0] += 0.002 * d.offset_mm.x() - 0.5 * d.turn_rad;
+  q[1] += 0.001 * d.offset_mm.y() + 0.0005 * d.offset_mm.z();
+  q[2] -= 0.003 * d.offset_mm.z();
+  q[3] += 0.7 * d.turn_rad;
+  q[5] += 0.0004 * d.offset_mm.x() + 0.0002 * d.offset_mm.y();
+  return q;
+}
+
+// The tolerance's corners and its axes: every run from the one whose displacement the runs
+// before it combine to is seeded, and exactly where the joints change linearly.
+TEST(DisplacedSeeds, ARunTheRunsBeforeSpanIsSeededByTheirCombination) {
+  const std::vector<Joints> ends = {Joints::Constant(0.3), Joints::Constant(-0.2)};
+  DisplacedSeeds seeds(ends);
+  std::vector<int> unseeded;
+  const std::vector<Displacement> runs = placement_samples(Placement{});
+  for (size_t run = 0; run < runs.size(); ++run) {
+    seeds.begin(runs[run]);
+    for (size_t end = 0; end < ends.size(); ++end) {
+      const Joints answer = joints_at(ends[end], runs[run]);
+      if (const std::optional<Joints> seed = seeds.seed(end)) {
+        EXPECT_LT((*seed - answer).cwiseAbs().maxCoeff(), 1e-12) << run;
+      } else if (end == 0) {
+        unseeded.push_back(static_cast<int>(run));
+      }
+      seeds.answer(end, answer);
+    }
+  }
+  // The first corner, and the two that differ from it along x and y only; after the one along z
+  // too, four independent displacements span them all.
+  EXPECT_EQ(unseeded, (std::vector<int>{0, 1, 2, 4}));
+}
+
+// An end a run before did not solve (a joint move's, or after it stopped) gives no seed.
+TEST(DisplacedSeeds, AnEndARunBeforeDidNotSolveIsNotSeeded) {
+  const std::vector<Joints> ends = {Joints::Zero(), Joints::Zero()};
+  DisplacedSeeds seeds(ends);
+  const std::vector<Displacement> runs = placement_samples(Placement{});
+  for (int run = 0; run < 3; ++run) {
+    seeds.begin(runs[run]);
+    seeds.answer(0, joints_at(ends[0], runs[run]));
+    if (run != 1) seeds.answer(1, joints_at(ends[1], runs[run]));
+  }
+  seeds.begin(runs[3]);  // (+8, +8, -8) mm, -1 deg: the second and third less the first
+  EXPECT_TRUE(seeds.seed(0).has_value());
+  EXPECT_FALSE(seeds.seed(1).has_value());
+  EXPECT_FALSE(seeds.seed(2).has_value()) << "no such end";
+}
+
+}  // namespace
+}  // namespace weldc

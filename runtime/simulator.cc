@@ -101,7 +101,16 @@ Joints joint_rate(const Kinematics& robot, const Joints& q, PoseAt& pose_at, dou
 }
 
 // A weave's joint rate above this share of its limit is near it: its periods are all sampled.
+// A line's, too: it is sampled every joint step, never a stretched one.
 constexpr double kNearSpeed = 0.9;
+// Where a line's or a circle's joints run straight, its samples may be this many steps (of the
+// tip, the torch and the joints) apart; straight: each joint's answer within kStraight of the
+// step's largest turn (and kStraightAbs_rad) of the first-order prediction from the two samples
+// before. A joint that strays that little from the prediction strays a quarter as much from
+// its chord between the samples: it cannot turn back, or peak past a limit, unseen.
+constexpr double kStretch = 4;
+constexpr double kStraight = 0.1;
+constexpr double kStraightAbs_rad = 1e-5;
 
 PathFault make_fault(PathFaultKind kind, double fraction, const Vec3& tip, int joint = -1, double value = 0,
                      double limit = 0) {
@@ -796,6 +805,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     double fraction;
     Frame target;
     IkResult ik;
+    std::optional<Joints> predicted;  // the first-order seed it was solved from, if it was
   };
   std::optional<Solved> pending;
   // The sample before the last taken, to seed the next solve by the joints' first-order step:
@@ -818,6 +828,30 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     bool near = true;  // and it came near a fault somewhere
     bool near_building = false, near_now = false;
   } sampled;
+  // How far the joints may turn in the next sample: one joint step, kStretch where they ran
+  // straight over the last.
+  double joint_step = limits_.joint_step_rad;
+  // Whether a sample's joints `r`, `dq` from the last over `step_s`, ran straight (kStraight)
+  // and far from every fault: not above 90% of a joint's speed, not near a limit or the wrist's
+  // flip, and the singular values computed on the move so far all above six margins (the
+  // value itself is computed only at every eighth sample: stretched, those would be too few).
+  const auto runs_straight = [&](const IkResult& r, const std::optional<Joints>& predicted, const Joints& dq,
+                                 double step_s, const MoveReport& so_far) {
+    if (!predicted || !r.above_margin || so_far.least_singular_value < 2 * ik_.margin || step_s <= 0) return false;
+    const double widest = dq.cwiseAbs().maxCoeff();
+    const Joints rate = robot.controller.to_controller_change(dq) / step_s;
+    const Joints at = robot.controller.to_controller(r.joints);
+    for (int i = 0; i < kAxes; ++i) {
+      const double off = std::abs(r.joints[i] - (*predicted)[i]);
+      if (off > kStraight * widest + kStraightAbs_rad) return false;
+      // (Its rate, changing by under 2 * off / step_s across the step, stays under its speed;
+      // nothing between the samples comes nearer a limit than `off` past the nearer of the two.)
+      if (std::abs(rate[i]) + 2 * off / step_s > kNearSpeed * robot.max_speed[i]) return false;
+      if (at[i] - robot.limits[i].min < off || robot.limits[i].max - at[i] < off) return false;
+    }
+    // (Nor does the wrist cross its zero and back.)
+    return std::abs(r.joints[4] + robot.links[4].dtheta) > std::abs(r.joints[4] - (*predicted)[4]);
+  };
   const auto quarter_at = [&](double f) { return std::floor(f / quarter + 1e-9); };
   const auto on_quarter = [&](double f) { return std::abs(f / quarter - std::round(f / quarter)) < 1e-6; };
   while (s < 1) {
@@ -837,6 +871,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     if (!pending || pending->fraction != next) {
       const Frame t = pose_at(next, next * duration_s);
       Joints seed = q_;
+      std::optional<Joints> predicted;
       const int phase = quarter > 0 && on_quarter(next) && sampled.start >= 0
                             ? static_cast<int>(std::round((next - sampled.start) / quarter))
                             : -1;
@@ -846,13 +881,14 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
         seed = sampled.start_q + *sampled.shape[phase];
       } else if (before) {
         seed += (q_ - before->second) * ((next - s) / (s - before->first));
+        predicted = seed;
       }
       // The solve computes the singular value itself only below the least the move has had so
       // far and three margins (above, the value changes nothing the move reports), and at every
       // eighth sample below the least: the report's, by the factorisation the solve ends with.
       IkOptions ik = ik_;
       ik.margin = report.samples % 8 == 0 ? report.least_singular_value : std::min(ik_.margin, report.least_singular_value);
-      pending = Solved{next, t, solve_ik(robot_, t, seed, ik)};
+      pending = Solved{next, t, solve_ik(robot_, t, seed, ik), predicted};
     }
     const Frame& target = pending->target;
     const IkResult& r = pending->ik;
@@ -868,8 +904,16 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       return finish();
     }
     // A step on which the joints turn much more than the tip's travel allowed for: shorter.
-    if (jump > 2 * limits_.joint_step_rad && ds > finest) {
+    if (jump > 2 * joint_step && ds > finest) {
       ds *= std::max(0.1, limits_.joint_step_rad / jump);
+      continue;
+    }
+    // One stretched beyond a joint step where the joints no longer run straight: one step.
+    const double step_s = (next - s) * duration_s;
+    const bool straight = quarter == 0 && runs_straight(r, pending->predicted, dq, step_s, report);
+    const bool stretched = jump > 2 * limits_.joint_step_rad || next - s > max_fraction_step * (1 + 1e-9);
+    if (stretched && !straight && ds > finest) {
+      ds = std::min(max_fraction_step, ds * std::min(1.0, limits_.joint_step_rad / jump));
       continue;
     }
     if (jump > kJump_rad) {
@@ -881,7 +925,6 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // while it turns, each part's points moving by the turn times their distance from the tip.
     // A jump's chord runs along the seam from crossing to crossing: the weave strays from it
     // by its half width, the joints swing off their course by as much as the last period's did.
-    const double step_s = (next - s) * duration_s;
     const double bend_mm = jumps ? sway_mm + path_bend_mm_s2 * step_s * step_s : bend_mm_s2 * step_s * step_s;
     const double turn_step = (next - s) * turn_rad;
     const Chord chord{last_target.p, target.p, bend_mm};
@@ -1000,10 +1043,12 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     last_target = target;
     const double step_fraction = next - s;
     s = next;
-    ds = std::min(max_fraction_step, 2 * ds);
+    ds = std::min(straight && quarter == 0 ? kStretch * max_fraction_step : max_fraction_step, 2 * ds);
     if (quarter == 0) {
-      // The joints' turn sets the step where it outruns the tip's travel.
-      if (jump > 0) ds = std::min(ds, step_fraction * limits_.joint_step_rad / jump);
+      // The joints' turn sets the step where it outruns the tip's travel: a joint step, or
+      // kStretch of them where they ran straight.
+      joint_step = straight ? kStretch * limits_.joint_step_rad : limits_.joint_step_rad;
+      if (jump > 0) ds = std::min(ds, step_fraction * joint_step / jump);
     } else if (on_quarter(s) && static_cast<long>(std::round(quarter_at(s))) % 4 == 0) {
       // A crossing that ends a period sampled whole: its shape, and the step by its joints'
       // turn over the period rather than by the swing within it.

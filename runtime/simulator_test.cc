@@ -196,6 +196,84 @@ TEST(Simulator, ALineIsSampledByItsTravelOrByItsJoints) {
   EXPECT_GT(trace.size(), (to.p - robot.tip(from).p).norm() / 8 + 10) << "more samples where the wrist turns fast";
 }
 
+// Where the joints run straight, far from a singularity, a line's samples are up to four joint
+// steps and four tip steps apart; the joints between two samples keep to their chord by what
+// the samples' straightness test promises.
+TEST(Simulator, ALineWhoseJointsRunStraightIsSampledByLongerSteps) {
+  const Kinematics robot(paper_mini6());
+  const Joints from = joints_deg(30, 0, 20, 30, 70, 0);
+  for (const Vec3& along : {Vec3(0, 300, 0), Vec3(300, 0, 0), Vec3(0, 0, -200)}) {
+    Frame to = robot.tip(from);
+    to.p += along;
+    std::vector<PathSample> trace;
+    PathSimulator sim(robot, {});
+    sim.record(&trace);
+    sim.place(from);
+    ASSERT_TRUE(sim.linear_move(to, 20, std::nullopt, false).ok());
+    double longest_mm = 0;
+    for (size_t k = 1; k < trace.size(); ++k) {
+      const Joints& a = trace[k - 1].joints;
+      const Joints& b = trace[k].joints;
+      longest_mm = std::max(longest_mm, (trace[k].tip.p - trace[k - 1].tip.p).norm());
+      // The joints where the tip is halfway between the two samples, from their chord's middle.
+      Frame middle{trace[k - 1].tip.R, 0.5 * (trace[k - 1].tip.p + trace[k].tip.p)};
+      middle.R = Eigen::Quaterniond(trace[k - 1].tip.R).slerp(0.5, Eigen::Quaterniond(trace[k].tip.R)).toRotationMatrix();
+      const IkResult mid = solve_ik(robot, middle, 0.5 * (a + b));
+      ASSERT_TRUE(mid.ok());
+      const double turn = (b - a).cwiseAbs().maxCoeff();
+      EXPECT_LE((mid.joints - 0.5 * (a + b)).cwiseAbs().maxCoeff(), 0.05 * turn + 1e-5) << along.transpose() << " " << k;
+    }
+    EXPECT_GT(longest_mm, 16) << along.transpose();
+    EXPECT_LE(longest_mm, 32 + 1e-9) << along.transpose();
+  }
+}
+
+// A fault on a line sampled by longer steps is found where sampling it finely finds it: a
+// singularity, and a joint limit halfway along.
+TEST(Simulator, ALineSampledByLongerStepsFindsItsFaultsWhereFineSamplingDoes) {
+  RobotModel model = paper_mini6();
+  SimulationLimits fine;
+  fine.step_mm = 0.5;
+  fine.joint_step_rad = deg(0.05);
+  const auto fault_on = [&](const RobotModel& m, const Joints& from, const Vec3& along, const SimulationLimits& limits) {
+    const Kinematics robot(m);
+    Frame to = robot.tip(from);
+    to.p += along;
+    PathSimulator sim(robot, {}, limits);
+    sim.place(from);
+    return sim.linear_move(to, 20, std::nullopt, false).fault;
+  };
+  // Toward the wrist's singularity, from a pose far from it.
+  const Joints toward_wrist = joints_deg(0, -20, 40, 0, 60, 0);
+  const std::optional<PathFault> singular = fault_on(model, toward_wrist, Vec3(0, 300, 0), {});
+  const std::optional<PathFault> singular_fine = fault_on(model, toward_wrist, Vec3(0, 300, 0), fine);
+  ASSERT_TRUE(singular && singular_fine);
+  EXPECT_EQ(singular->kind, PathFaultKind::kSingular);
+  EXPECT_EQ(singular_fine->kind, PathFaultKind::kSingular);
+  EXPECT_NEAR(singular->fraction, singular_fine->fraction, 0.002);
+  // Joint 3 held to where it is halfway along a line it runs straight on.
+  const Joints from = joints_deg(30, 0, 20, 30, 70, 0);
+  const Kinematics free(model);
+  Frame half = free.tip(from);
+  half.p += Vec3(150, 0, 0);
+  const IkResult at_half = solve_ik(free, half, from);
+  ASSERT_TRUE(at_half.ok());
+  const double j3 = model.controller.to_controller(at_half.joints)[2];
+  const double start_j3 = model.controller.to_controller(from)[2];
+  if (j3 > start_j3) {
+    model.limits[2].max = j3;
+  } else {
+    model.limits[2].min = j3;
+  }
+  const std::optional<PathFault> limit = fault_on(model, from, Vec3(300, 0, 0), {});
+  const std::optional<PathFault> limit_fine = fault_on(model, from, Vec3(300, 0, 0), fine);
+  ASSERT_TRUE(limit && limit_fine);
+  EXPECT_EQ(limit->kind, PathFaultKind::kJointLimit);
+  EXPECT_EQ(limit->joint, 2);
+  EXPECT_NEAR(limit->fraction, 0.5, 0.002);
+  EXPECT_NEAR(limit->fraction, limit_fine->fraction, 0.002);
+}
+
 TEST(Simulator, ALineThroughTheWristSingularityIsRefused) {
   const Kinematics robot(paper_mini6());
   PathSimulator sim(robot, {});

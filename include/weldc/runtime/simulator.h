@@ -43,7 +43,9 @@ struct SimulationLimits {
   double reversal_rad = deg(20);
   double reversal_travel_mm = 50;
   // Sampling: the most the tip travels (mm), the torch or a joint turns (rad), between two
-  // samples; where the joints turn faster than the tip travels, they set the step. A weave is
+  // samples; where the joints turn faster than the tip travels, they set the step. Where the
+  // joints run straight, far from a fault, a line's samples may be four times as far apart
+  // (PathSimulator::follow: each such sample tested for it). A weave is
   // sampled a period at a time at its crossings of the seam and at its extremes, where its
   // offset and its rate are largest, and jumps whole periods between as far as the step
   // allows, except where a fault may be near (PathSimulator::follow).

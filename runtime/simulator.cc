@@ -808,9 +808,11 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     std::optional<Joints> predicted;  // the first-order seed it was solved from, if it was
   };
   std::optional<Solved> pending;
-  // The sample before the last taken, to seed the next solve by the joints' first-order step:
-  // from there most solves need one Newton step, from the last sample two.
-  std::optional<std::pair<double, Joints>> before;
+  // The two samples before the last taken, to seed the next solve by the joints' course through
+  // the three (a line's or a circle's; the first-order step where there are two): from there
+  // most solves need one Newton step, from the last sample two. The first-order step is what
+  // the straightness test holds a sample to.
+  std::optional<std::pair<double, Joints>> before, before_that;
   // A weave is sampled a period at a time, four samples (its extremes and its crossings of the
   // seam), and between such periods, where the step spans more than two, it jumps whole periods
   // from crossing to crossing: the periods between differ from the ones sampled by no more than
@@ -879,6 +881,13 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
         seed += *sampled.shape[4] * std::round((next - s) / period);
       } else if (phase >= 1 && phase <= 4 && sampled.shape[phase]) {
         seed = sampled.start_q + *sampled.shape[phase];
+      } else if (before && before_that && quarter == 0) {
+        const double x0 = before_that->first, x1 = before->first, x2 = s;
+        const double l0 = (next - x1) * (next - x2) / ((x0 - x1) * (x0 - x2));
+        const double l1 = (next - x0) * (next - x2) / ((x1 - x0) * (x1 - x2));
+        const double l2 = (next - x0) * (next - x1) / ((x2 - x0) * (x2 - x1));
+        seed = l0 * before_that->second + l1 * before->second + l2 * q_;
+        predicted = q_ + (q_ - before->second) * ((next - s) / (s - before->first));
       } else if (before) {
         seed += (q_ - before->second) * ((next - s) / (s - before->first));
         predicted = seed;
@@ -1036,6 +1045,7 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       }
     }
     last_tip = target.p;
+    before_that = before;
     before.emplace(s, q_);
     accept(r.joints, target, dt);
     ++report.samples;

@@ -653,7 +653,9 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
     return report;
   }
   // Joint interpolation passes singular configurations freely and keeps within the limits
-  // its ends are within: only the clearance is left to check on the way.
+  // its ends are within: only the clearance is left to check on the way, which the budgets
+  // keep over a step of any length (the joints' excursion over it is their change). The steps
+  // start at a degree and grow to kStretch degrees where the budgets allow.
   const double widest = dq.cwiseAbs().maxCoeff();
   const double coarsest = widest > 0 ? std::min(1.0, limits_.step_rad / widest) : 1.0;
   const auto arm_at = [&](double f) -> std::optional<Joints> { return from + f * dq; };
@@ -688,7 +690,7 @@ MoveReport PathSimulator::interpolate_joints(const Joints& to, double duration_s
     accept(q, (next - s) * duration_s);
     ++report.samples;
     s = next;
-    ds = std::min(coarsest, 2 * ds);
+    ds = std::min(kStretch * coarsest, 2 * ds);
   }
   const double clear = measured_clear_at(budgets, kAllGroups);
   if (!measure(report, tip().p, 1, false, kAllGroups, &budgets)) {

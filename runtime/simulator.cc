@@ -608,8 +608,9 @@ double PathSimulator::room(Budgets& budgets, Reach reach, const Chord* chord, Gr
       double moved = by_tip ? o.reached.tip_mm + o.reached.turn_rad * budgets.reach_mm[g]
                             : levered_motion(budgets.lever[g], o.reached.joints, lo, hi);
       // A pair of links along a line: each link's own motion in [W], the outer one's from the
-      // tip's, where the wrist turns more than the arm.
-      if (g < cg::kTorch && chord != nullptr) {
+      // tip's, where the wrist turns more than the arm (only where the levers leave the pair
+      // less than twice its motion: what the factor is beyond that changes nothing).
+      if (g < cg::kTorch && chord != nullptr && budgets.mm[g] < 2 * moved) {
         const Excursion& e = o.reached;
         const double inner = lo > 0 ? levered_motion(budgets.inner_lever[g], e.joints, 0, lo) : 0;
         moved = std::min(moved, motion_from_tip(budgets.lever[g], budgets.from_tip[g], e.joints, hi, e.tip_mm, e.turn_rad) + inner);

@@ -183,8 +183,10 @@ Frame Kinematics::flange(const LinkAngles& angles, JointAxes* axes) const {
   return T;
 }
 
+// The forward kinematics from scratch take their angles from the grid, as a seed's do: to the
+// same last bit or one past it, at a third of the library's sine and cosine.
 Frame Kinematics::flange(const Joints& q) const {
-  const LinkAngles angles = link_angles(q);
+  const LinkAngles angles = link_angles_from_grid(q);
   Frame T = base_;
   for (int i = 0; i < kAxes; ++i) then_link(i, angles.cos[i], angles.sin[i], &T);
   return T;
@@ -193,7 +195,7 @@ Frame Kinematics::flange(const Joints& q) const {
 Frame Kinematics::tip(const Joints& q) const { return flange(q) * tool_; }
 
 std::array<Frame, kAxes + 2> Kinematics::frames(const Joints& q) const {
-  return frames(link_angles(q));
+  return frames(link_angles_from_grid(q));
 }
 
 std::array<Frame, kAxes + 2> Kinematics::frames(const LinkAngles& angles) const {
@@ -208,7 +210,7 @@ std::array<Frame, kAxes + 2> Kinematics::frames(const LinkAngles& angles) const 
 }
 
 Frame Kinematics::flange(const Joints& q, JointAxes* axes) const {
-  return flange(link_angles(q), axes);
+  return flange(link_angles_from_grid(q), axes);
 }
 
 Jacobian jacobian_of(const JointAxes& axes, const Vec3& point, double position_scale) {

@@ -535,10 +535,10 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
       if (mm == kInfinity) continue;
       // The plates (inner side 0) stay where they were; the base moved, and turned; or the link
       // moved with the tool, which the touches brought back near where it was.
-      const double moved =
-          lo > 0 ? by_joints
-                 : std::min(by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints),
-                            motion_from_tip(lever, end.from_tip[hi - 1], dq, hi, tip_mm, tip_turn));
+      double moved = lo > 0 ? by_joints : by_joints + offset_mm + base_turn * (end.from_base[hi - 1] + by_joints);
+      if (lo == 0 && mm - moved < limits_.clearance_mm) {
+        moved = std::min(moved, motion_from_tip(lever, end.from_tip[hi - 1], dq, hi, tip_mm, tip_turn));
+      }
       if (mm - moved < limits_.clearance_mm) unproven |= GroupSet{1} << cg::joints(lo, hi);
     }
   }

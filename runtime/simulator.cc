@@ -522,7 +522,9 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
   namespace cg = clearance_groups;
   if (end.split.tip_zone.measured() == tip_may_touch) return kAllGroups;  // not the same kind of move
   const double offset_mm = base_offset_mm_, base_turn = base_turn_rad_;
-  const double tip_mm = (tip().p - end.tip.p).norm(), tip_turn = rotation_angle(end.tip.R, tip().R);
+  // (The tip as a solve placed it, to the IK's tolerance.)
+  const double tip_mm = (tip().p - end.tip.p).norm() + ik_.position_tolerance_mm;
+  const double tip_turn = rotation_angle(end.tip.R, tip().R) + ik_.orientation_tolerance_rad;
   const Joints dq = (q_ - end.q).cwiseAbs();
   GroupSet unproven = 0;
   for (int hi = 1; hi <= kAxes; ++hi) {
@@ -549,7 +551,7 @@ GroupSet PathSimulator::unproven_by(const MoveEnd& end, bool tip_may_touch) cons
   GroupSet faced = 0;
   for (const SplitClearance::Facing& f : end.split.facings) {
     faced |= GroupSet{1} << f.group;
-    const double toward = f.normal.isZero() ? tip_mm : std::max(0.0, f.normal.dot(tip_moved));
+    const double toward = f.normal.isZero() ? tip_mm : std::max(0.0, f.normal.dot(tip_moved)) + ik_.position_tolerance_mm;
     const double limit = f.group == cg::kTipZone ? limits_.tip_zone_clearance_mm : limits_.clearance_mm;
     if (f.mm - (toward + tip_turn * reach_of(f.group)) < limit) unproven |= GroupSet{1} << f.group;
   }
@@ -778,6 +780,9 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
       }
     }
     accept(r.joints, end, duration_s);
+    // The tip where the solve put it, to its tolerance (unproven_by allows for it): no forward
+    // kinematics for what most ends need only to be proven clear by the whole path's measure.
+    tip_of_q_ = end;
     report.samples = 1;
     measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
     return report;

@@ -22,6 +22,17 @@ RobotModel robot_with_solids() {
 
 const Joints kStart = joints_deg(0, -20, 40, 0, 30, 0);
 
+// A box of `size` centred at `center`, its x and y axes along the unit vectors `x` and `y`.
+Box plate_along(const Vec3& x, const Vec3& y, const Vec3& center, const Vec3& size) {
+  Box box;
+  box.pose.R.col(0) = x;
+  box.pose.R.col(1) = y;
+  box.pose.R.col(2) = x.cross(y);
+  box.pose.p = center;
+  box.size = size;
+  return box;
+}
+
 // The same with a capsule on every link: what the motion bounds are held to.
 RobotModel robot_with_every_link_solid() {
   RobotModel model = robot_with_solids();
@@ -410,13 +421,7 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   // A plate along the torch, 9 mm from its side (its radius 10).
   const Frame tip = robot.tip(to);
   const Vec3 axis = tip.R.col(2), across = axis.cross(Vec3::UnitZ()).normalized();
-  Box box;
-  box.pose.R.col(0) = across.cross(axis);
-  box.pose.R.col(1) = across;
-  box.pose.R.col(2) = axis;
-  box.pose.p = tip.p + 25 * across - 150 * axis;
-  box.size = Vec3(200, 12, 300);
-  const Obstacle plate{"web", box};
+  const Obstacle plate{"web", plate_along(across.cross(axis), across, tip.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
   SimulationLimits limits;
   std::vector<MoveEnd> ends;
   PathSimulator whole(robot, {plate}, limits);
@@ -459,13 +464,7 @@ TEST(Simulator, ADisplacedRunThatBringsTheTipBackFindsTheForearmAsItWouldAlone) 
   // A plate beside the forearm's outer half (link 4's capsule), 6 mm from its side.
   const Vec3 a = frames[4] * Vec3(0, -290, 0), b = frames[4] * Vec3(0, -40, 0);
   const Vec3 axis = (b - a).normalized(), out = axis.cross(Vec3::UnitZ()).normalized();
-  Box box;
-  box.pose.R.col(0) = axis;
-  box.pose.R.col(1) = out;
-  box.pose.R.col(2) = axis.cross(out);
-  box.pose.p = a + 0.75 * (b - a) + (25 + 6 + 6) * out;
-  box.size = Vec3(100, 12, 100);
-  const Obstacle plate{"web", box};
+  const Obstacle plate{"web", plate_along(axis, out, a + 0.75 * (b - a) + (25 + 6 + 6) * out, Vec3(100, 12, 100))};
   SimulationLimits limits;
   std::vector<MoveEnd> ends;
   PathSimulator whole(robot, {plate}, limits);

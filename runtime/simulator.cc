@@ -231,9 +231,11 @@ Levers levers_at(const Kinematics& robot, const std::array<Frame, kAxes + 2>& fr
       // The joints beyond the link too where the bound from the tip is asked for.
       for (int i = first_axis[k]; i < (from_tip != nullptr ? kAxes : k + 1); ++i) {
         const Vec3 z = frames[i].R.col(2);
-        // Farthest at an end: the distance from a line is convex along a segment.
+        // Farthest at an end: the distance from a line is convex along a segment. (Of the
+        // segment alone: a capsule is the points within its radius of it, so its distance from
+        // anything changes by no more than the segment's points move.)
         const double farthest = std::max(z.cross(a - frames[i].p).squaredNorm(), z.cross(b - frames[i].p).squaredNorm());
-        out[k][i] = std::max(out[k][i], std::sqrt(farthest) + c.radius);
+        out[k][i] = std::max(out[k][i], std::sqrt(farthest));
       }
     };
     for (const Capsule& c : volume.links[k]) add(frames[k + 1], c);

@@ -29,16 +29,37 @@ RobotModel displaced(const RobotModel& robot, const Displacement& d) {
   return out;
 }
 
+namespace {
+
+// A displacement's terms: the offset (mm) and the turn times a metre's reach, then, for the
+// second-order seeds, their products two at a time.
+Eigen::VectorXd terms_of(const Eigen::Vector4d& d, bool second_order) {
+  Eigen::VectorXd out(second_order ? 14 : 4);
+  out.head<4>() = d;
+  if (second_order) {
+    int k = 4;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = i; j < 4; ++j) out[k++] = d[i] * d[j];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void DisplacedSeeds::begin(const Displacement& d) {
   const Eigen::Vector4d now(d.offset_mm.x(), d.offset_mm.y(), d.offset_mm.z(), d.turn_rad * 1000);
   const auto runs = static_cast<Eigen::Index>(displacements_.size());
   weights_.clear();
-  if (runs > 0) {
-    Eigen::Matrix<double, 4, Eigen::Dynamic> before(4, runs);
-    for (Eigen::Index j = 0; j < runs; ++j) before.col(j) = displacements_[j];
-    // The least combination: the runs before span more than one way to it from the fifth on.
-    const Eigen::VectorXd w = before.completeOrthogonalDecomposition().solve(now);
-    if ((before * w - now).norm() <= 1e-9 * now.norm()) weights_.assign(w.data(), w.data() + w.size());
+  // The least combination of the runs before whose terms are this run's: to second order where
+  // they span it, else to first order.
+  for (const bool second_order : {true, false}) {
+    if (runs == 0 || !weights_.empty()) break;
+    const Eigen::VectorXd want = terms_of(now, second_order);
+    Eigen::MatrixXd before(want.size(), runs);
+    for (Eigen::Index j = 0; j < runs; ++j) before.col(j) = terms_of(displacements_[j], second_order);
+    const Eigen::VectorXd w = before.completeOrthogonalDecomposition().solve(want);
+    if ((before * w - want).norm() <= 1e-9 * want.norm()) weights_.assign(w.data(), w.data() + w.size());
   }
   displacements_.push_back(now);
   answers_.emplace_back(whole_path_.size());

@@ -40,6 +40,39 @@ TEST(DisplacedSeeds, ARunTheRunsBeforeSpanIsSeededByTheirCombination) {
   EXPECT_EQ(unseeded, (std::vector<int>{0, 1, 2, 4}));
 }
 
+// Joints that change with the displacement to second order as well: its products two at a time.
+Joints joints_to_second_order(const Joints& whole_path, const Displacement& d) {
+  Joints q = joints_at(whole_path, d);
+  const Vec3& o = d.offset_mm;
+  const double turn = d.turn_rad * 1000;
+  q[0] += 2e-5 * o.x() * o.y() - 3e-6 * o.x() * o.x();
+  q[1] += 1e-5 * o.z() * turn + 4e-6 * turn * turn;
+  q[4] -= 5e-6 * o.y() * o.y() + 2e-6 * o.x() * turn;
+  q[2] += 3e-6 * o.z() * o.z() - 1e-6 * o.y() * o.z() + 2e-6 * o.x() * o.z() - 3e-6 * o.y() * turn;
+  return q;
+}
+
+// Once the runs before span a run's displacement and its products two at a time, its seeds are
+// exact to second order: the corners that the ones before span so (the eighth, whose three
+// offsets' signs the seven before combine to, and from the twelfth on all but the thirteenth),
+// and each axis's second run. The corners give the squares only as their sum: an offset's first
+// run alone, its own square not yet spanned, is seeded to first order; the turn's, after the
+// three offsets', is spanned.
+TEST(DisplacedSeeds, ARunTheRunsBeforeSpanToSecondOrderIsSeededExactlyToSecondOrder) {
+  const std::vector<Joints> ends = {Joints::Constant(0.3)};
+  DisplacedSeeds seeds(ends);
+  std::vector<int> inexact;
+  const std::vector<Displacement> runs = placement_samples(Placement{});
+  for (size_t run = 0; run < runs.size(); ++run) {
+    seeds.begin(runs[run]);
+    const Joints answer = joints_to_second_order(ends[0], runs[run]);
+    const std::optional<Joints> seed = seeds.seed(0);
+    if (!seed || (*seed - answer).cwiseAbs().maxCoeff() > 1e-12) inexact.push_back(static_cast<int>(run));
+    seeds.answer(0, answer);
+  }
+  EXPECT_EQ(inexact, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 12, 16, 18, 20}));
+}
+
 // An end a run before did not solve (a joint move's, or after it stopped) gives no seed.
 TEST(DisplacedSeeds, AnEndARunBeforeDidNotSolveIsNotSeeded) {
   const std::vector<Joints> ends = {Joints::Zero(), Joints::Zero()};

@@ -34,8 +34,11 @@ RobotModel displaced(const RobotModel& robot, const Displacement& d);
 // first order the joints change linearly with the displacement, so a run displaced by a
 // combination of the displacements run before it (from the fifth of the tolerance's samples
 // on, every one) starts each solve from the same combination of their changes, about a
-// millimetre from its answer instead of the 10 to 30 mm the cart was moved by. The first runs,
-// whose displacement the ones before do not span, start from the whole path's joints.
+// millimetre from its answer instead of the 10 to 30 mm the cart was moved by. Where the runs
+// before also span its displacement's products two at a time (ten of the 24 samples), the
+// combination that matches those too is exact to second order, and most solves need one Newton
+// step. The first runs, whose displacement the ones before do not span, start from the whole
+// path's joints.
 class DisplacedSeeds {
  public:
   // Each end's joints on the whole path, numbered as PathSimulator::keep_ends keeps them.

@@ -738,7 +738,7 @@ struct PathSimulator::Course {
 template <typename PoseAt>
 MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
                                  const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2,
-                                 bool tip_may_touch) {
+                                 bool tip_may_touch, const Joints* taught) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
@@ -759,6 +759,17 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
     // a few degrees from it on the branch the whole path took, where from the move's start it
     // is as far as the move is long.
     const bool compared = compared_ends_ != nullptr && ends_seen_ < compared_ends_->size();
+    // A teaching point is joints, which the controller ends the move at: where the whole path
+    // ended it too, its limits and singular values, which do not depend on where the cart
+    // stands, were checked there. Only the clearance is left, as at any end.
+    constexpr double kSameJoints_rad = 1e-6;  // far above a solve's own tolerance
+    if (taught != nullptr && compared && (*taught - (*compared_ends_)[ends_seen_].q).cwiseAbs().maxCoeff() <= kSameJoints_rad) {
+      accept(*taught, end, duration_s);
+      tip_of_q_ = end;  // the teaching point as this robot reaches it
+      report.samples = 1;
+      measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
+      return report;
+    }
     const std::optional<Joints> predicted = seeds_ != nullptr ? seeds_->seed(ends_seen_) : std::nullopt;
     IkResult r;
     if (predicted) r = solve_ik(robot_, end, *predicted, ik_);
@@ -1103,7 +1114,8 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
   return finish();
 }
 
-MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch) {
+MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch,
+                                      const Joints* taught) {
   const Frame from = tip();
   const Vec3 chord = to.p - from.p;
   const double length = chord.norm(), turn = rotation_angle(from.R, to.R);
@@ -1118,11 +1130,11 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, turn, step, weave, speed_mm_s, 0, tip_may_touch);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, 0, tip_may_touch, taught);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
-                                        bool tip_may_touch) {
+                                        bool tip_may_touch, const Joints* taught) {
   const Frame from = tip();
   const Vec3 u = via - from.p, v = to.p - from.p, w = u.cross(v);
   if (w.squaredNorm() <= 1e-12 * u.squaredNorm() * v.squaredNorm() || w.squaredNorm() == 0) {
@@ -1153,7 +1165,7 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
     return f;
   };
   const double speed = length / duration;
-  return follow(pose_at, duration, turn, step, weave, speed_mm_s, speed * speed / radius / 8, tip_may_touch);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, speed * speed / radius / 8, tip_may_touch, taught);
 }
 
 MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {

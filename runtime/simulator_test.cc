@@ -451,6 +451,49 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   }
 }
 
+// A displaced run's line to a teaching point ends at the point's joints, as the controller
+// ends it, with no solve; near a plate the verdict is the one a solve there gives.
+TEST(Simulator, ADisplacedLineToATeachingPointEndsAtItsJoints) {
+  const RobotModel model = robot_with_solids();
+  const Kinematics robot(model);
+  // The line runs 40 mm toward a plate along the torch, and ends 9 mm from it.
+  const Frame start = robot.tip(kStart);
+  const Vec3 axis = start.R.col(2), across = axis.cross(Vec3::UnitZ()).normalized();
+  const IkResult point = solve_ik(robot, {start.R, start.p + 40 * across}, kStart);
+  ASSERT_TRUE(point.ok());
+  const Joints& taught = point.joints;
+  const Frame end = robot.tip(taught);
+  const Obstacle plate{"web", plate_along(across.cross(axis), across, end.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
+  SimulationLimits limits;
+  std::vector<MoveEnd> ends;
+  PathSimulator whole(robot, {plate}, limits);
+  whole.keep_ends(&ends);
+  whole.place(kStart);
+  const MoveReport nominal = whole.linear_move(end, 20, std::nullopt, false, &taught);
+  ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
+  ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
+  limits.whole_path = false;
+  for (const double toward : {0.0, 6.0, -6.0}) {
+    Displacement d;
+    d.offset_mm = toward * across;
+    const Kinematics moved(displaced(model, d));
+    PathSimulator alone(moved, {plate}, limits), compared(moved, {plate}, limits);
+    compared.compare_to(&ends);
+    alone.place(kStart);
+    compared.place(kStart);
+    const MoveReport solved = alone.linear_move(moved.tip(taught), 20, std::nullopt, false);
+    const MoveReport at_joints = compared.linear_move(moved.tip(taught), 20, std::nullopt, false, &taught);
+    EXPECT_EQ(solved.ok(), toward <= 0) << toward;
+    ASSERT_EQ(at_joints.ok(), solved.ok()) << toward;
+    if (solved.ok()) {
+      EXPECT_EQ(compared.joints(), taught) << toward;
+    } else {
+      EXPECT_EQ(solved.fault->fraction, 1) << "where the line ends";
+      EXPECT_EQ(at_joints.fault->describe(), solved.fault->describe());
+    }
+  }
+}
+
 // The same where a line brings the tip back where the whole path had it, as after a touch: the
 // displaced cart's joints differ, and the forearm, not the torch, comes nearer the plate beside
 // it. The compared run bounds the forearm's motion by the tip's and the joints' beyond it.

@@ -122,6 +122,12 @@ class JobRun {
     return it->second;
   }
 
+  // The joints a target stands for, if it is a teaching point.
+  const Joints* taught_joints(const job::Target& t) const {
+    const job::TeachRef* r = std::get_if<job::TeachRef>(&t);
+    return r != nullptr ? &job_.points[r->index].joints : nullptr;
+  }
+
   std::optional<Failure> not_placed(size_t k) const {
     return fail(k, DiagId::E0725, "weldc cannot know where the arm starts this move",
                 "start the program with a home move or a joint move to a teaching point");
@@ -174,13 +180,14 @@ class JobRun {
   std::optional<Failure> step(size_t k, const job::Instruction& in, const job::MoveL& op) {
     const std::optional<Frame> to = pose_of(op.target);
     if (!to || !sim_.placed()) return not_placed(k);
-    return book(k, sim_.linear_move(*to, op.speed.value, weave_of(in, op.weave), tip_may_touch(in)));
+    return book(k, sim_.linear_move(*to, op.speed.value, weave_of(in, op.weave), tip_may_touch(in), taught_joints(op.target)));
   }
 
   std::optional<Failure> step(size_t k, const job::Instruction& in, const job::MoveC& op) {
     const std::optional<Frame> via = pose_of(op.via), to = pose_of(op.target);
     if (!via || !to || !sim_.placed()) return not_placed(k);
-    return book(k, sim_.circular_move(via->p, *to, op.speed.value, weave_of(in, op.weave), tip_may_touch(in)));
+    return book(k, sim_.circular_move(via->p, *to, op.speed.value, weave_of(in, op.weave), tip_may_touch(in),
+                                      taught_joints(op.target)));
   }
 
   std::optional<Failure> step(size_t k, const job::Instruction& in, const job::IMov& op) {

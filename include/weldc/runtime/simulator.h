@@ -171,10 +171,13 @@ class PathSimulator {
   // The same, timed by the tip's chord at `speed_mm_s`, no joint faster than its limit.
   MoveReport joint_move_at(const Joints& to, double speed_mm_s);
   // The tip along a straight line, the torch's orientation slerped from where it is to `to`.
-  MoveReport linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch);
+  // `taught`: the joints `to` stands for, where it is a teaching point (the controller ends the
+  // move at them).
+  MoveReport linear_move(const Frame& to, double speed_mm_s, std::optional<Weave> weave, bool tip_may_touch,
+                         const Joints* taught = nullptr);
   // The tip along the circle from where it is through `via` to `to`'s position.
   MoveReport circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
-                           bool tip_may_touch);
+                           bool tip_may_touch, const Joints* taught = nullptr);
   // Touch-sensing: the tip along `direction` (a unit vector) until it meets a plate, if one
   // lies within `search_mm`; the arm stops there, the tip in contact.
   MoveReport touch(const Vec3& direction, double speed_mm_s, double search_mm);
@@ -201,7 +204,8 @@ class PathSimulator {
   // `turn_rad`: how far the torch turns over the move, at a constant rate (slerped);
   // `weave`: its quarter periods are the samples of the periods sampled.
   MoveReport follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
-                    const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2, bool tip_may_touch);
+                    const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2, bool tip_may_touch,
+                    const Joints* taught);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
   // How far the parts can have moved since a measure: each joint's farthest from where it was
   // then, the tip's farthest (with its path's bend between samples), and the torch's turning

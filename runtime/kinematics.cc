@@ -25,6 +25,12 @@ Kinematics::Kinematics(RobotModel robot)
   }
 }
 
+void Kinematics::set_base(const XyzZyx& base) {
+  robot_.base = base;
+  placement_ = frame_from(base);
+  base_ = placement_ * frame_from(robot_.mount);
+}
+
 JointSines joint_sines(const Joints& q) {
   JointSines out;
   out.q = q;

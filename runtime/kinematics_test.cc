@@ -42,6 +42,23 @@ TEST(Kinematics, Mini6SecondJointLiftsTheArm) {
   expect_position(mini6.tip(joints_deg(0, 90, 0, 0, 0, 0)), 430, 1570, -10);
 }
 
+// A cart set elsewhere: the same arm with its base moved is the arm of a model given that base.
+TEST(Kinematics, ABaseSetElsewhereIsTheModelWithThatBase) {
+  RobotModel model = paper_cart01();
+  Kinematics moved(model);
+  model.base.x += 8;
+  model.base.z -= 3;
+  model.base.rz += deg(1);
+  moved.set_base(model.base);
+  const Kinematics fresh(model);
+  const Joints q = joints_deg(10, -20, 30, -40, 50, -60);
+  EXPECT_TRUE(moved.base().p.isApprox(fresh.base().p, 1e-15));
+  EXPECT_TRUE(moved.base().R.isApprox(fresh.base().R, 1e-15));
+  EXPECT_TRUE(moved.tip(q).p.isApprox(fresh.tip(q).p, 1e-15));
+  EXPECT_TRUE(moved.tip(q).R.isApprox(fresh.tip(q).R, 1e-15));
+  EXPECT_GT((moved.tip(q).p - Kinematics(paper_cart01()).tip(q).p).norm(), 8) << "and not where it was";
+}
+
 TEST(Kinematics, Cart01Example1AsSpecified) {
   // The paper's robot: FK of Table 2's example 1 on cart01.
   const Kinematics cart01(paper_cart01());

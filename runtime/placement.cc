@@ -21,11 +21,14 @@ std::vector<Displacement> placement_samples(const Placement& t) {
   return out;
 }
 
+XyzZyx displaced_base(const RobotModel& robot, const Displacement& d) {
+  const Frame base = frame_from(robot.base);
+  return xyz_zyx_of(Frame{rot_z(d.turn_rad) * base.R, base.p + d.offset_mm});
+}
+
 RobotModel displaced(const RobotModel& robot, const Displacement& d) {
   RobotModel out = robot;
-  const Frame base = frame_from(robot.base);
-  const Frame moved{rot_z(d.turn_rad) * base.R, base.p + d.offset_mm};
-  out.base = xyz_zyx_of(moved);
+  out.base = displaced_base(robot, d);
   return out;
 }
 

@@ -241,8 +241,9 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
   std::vector<Joints> whole_path;
   for (const MoveEnd& e : whole_path_ends) whole_path.push_back(e.q);
   DisplacedSeeds seeds(std::move(whole_path));
+  Kinematics moved = robot;  // one copy of the model, its base set for each run
   for (const Displacement& d : placement_samples(*options.placement)) {
-    const Kinematics moved(displaced(robot.robot(), d));
+    moved.set_base(displaced_base(robot.robot(), d));
     seeds.begin(d);
     const auto outcome =
         JobRun(job, moved, plates, limits, nullptr, nullptr).compare_to(&whole_path_ends).seed_by(&seeds).run();

@@ -49,6 +49,9 @@ class Kinematics {
   explicit Kinematics(RobotModel robot);
 
   const RobotModel& robot() const { return robot_; }
+  // The same robot with its base at `base` (W_T_R): a cart set elsewhere, without copying the
+  // rest of its model.
+  void set_base(const XyzZyx& base);
 
   // The torch tip [E] in [W].
   Frame tip(const Joints& q) const;

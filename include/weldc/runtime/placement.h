@@ -26,8 +26,9 @@ struct Displacement {
 // x, y, z offsets and the turn, each at its bound), then each of the four alone.
 std::vector<Displacement> placement_samples(const Placement& tolerance);
 
-// The robot with its cart displaced: W_T_R moved by the offset and turned about the
-// vertical through its origin.
+// The robot's base with its cart displaced: W_T_R moved by the offset and turned about the
+// vertical through its origin; and the robot with that base.
+XyzZyx displaced_base(const RobotModel& robot, const Displacement& d);
 RobotModel displaced(const RobotModel& robot, const Displacement& d);
 
 // The displaced runs' answers where the moves end, and from them the next run's seeds: to

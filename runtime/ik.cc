@@ -22,6 +22,17 @@ Jacobian scaled_tip_jacobian(const Kinematics& kinematics, const Joints& q) {
   return J;
 }
 
+// The smallest singular value of a scaled Jacobian: the square root of the smallest eigenvalue
+// of J^T J, a third of the cost of an SVD, and accurate to ~1e-8 absolute, far below any
+// threshold that matters here. An eigenvalue within rounding of zero (1e-15 of the largest) is
+// zero: what is below that is the last bits of the arithmetic, which would print as a different
+// tiny value for every build.
+double smallest_singular_value_of(const Mat6& J) {
+  const Eigen::SelfAdjointEigenSolver<Mat6> eigen(J.transpose() * J, Eigen::EigenvaluesOnly);
+  const double smallest = eigen.eigenvalues()[0], largest = eigen.eigenvalues()[kAxes - 1];
+  return smallest <= 1e-15 * largest ? 0 : std::sqrt(smallest);
+}
+
 bool all_finite(const Joints& q) { return q.allFinite(); }
 
 bool all_finite(const Frame& f) { return f.R.allFinite() && f.p.allFinite(); }
@@ -386,11 +397,12 @@ bool singular_values_exceed(const Mat6& J, double x) {
 // configurations that fail it.
 bool is_singular(const Problem& problem, const LocalResult& at, double* smallest, bool* above_margin) {
   const double threshold = problem.options().singular_threshold, margin = problem.options().margin;
-  if (singular_values_exceed(problem.scaled_tip_jacobian(at.error), std::max(threshold, margin))) {
+  const Mat6 J = problem.scaled_tip_jacobian(at.error);
+  if (singular_values_exceed(J, std::max(threshold, margin))) {
     *above_margin = margin > 0;
     return false;
   }
-  *smallest = smallest_singular_value(problem.kinematics(), at.q);
+  *smallest = smallest_singular_value_of(J);
   *above_margin = margin > 0 && *smallest > margin;
   return *smallest < threshold;
 }
@@ -644,14 +656,7 @@ IkResult solve_with_restarts(const Kinematics& kinematics, const Frame& target,
 }  // namespace
 
 double smallest_singular_value(const Kinematics& kinematics, const Joints& q) {
-  const Jacobian J = scaled_tip_jacobian(kinematics, q);
-  // sqrt of the smallest eigenvalue of J^T J: a third of the cost of an SVD, and accurate
-  // to ~1e-8 absolute, far below any threshold that matters here. An eigenvalue within
-  // rounding of zero (1e-15 of the largest) is zero: what is below that is the last bits of
-  // the arithmetic, which would print as a different tiny value for every build.
-  const Eigen::SelfAdjointEigenSolver<Mat6> eigen(J.transpose() * J, Eigen::EigenvaluesOnly);
-  const double smallest = eigen.eigenvalues()[0], largest = eigen.eigenvalues()[kAxes - 1];
-  return smallest <= 1e-15 * largest ? 0 : std::sqrt(smallest);
+  return smallest_singular_value_of(scaled_tip_jacobian(kinematics, q));
 }
 
 const char* to_string(IkStatus status) {

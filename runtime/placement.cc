@@ -1,5 +1,7 @@
 #include "weldc/runtime/placement.h"
 
+#include <algorithm>
+
 #include <Eigen/QR>
 
 namespace weldc {
@@ -50,32 +52,61 @@ Eigen::VectorXd terms_of(const Eigen::Vector4d& d, bool second_order) {
 
 }  // namespace
 
-void DisplacedSeeds::begin(const Displacement& d) {
-  const Eigen::Vector4d now(d.offset_mm.x(), d.offset_mm.y(), d.offset_mm.z(), d.turn_rad * 1000);
-  const auto runs = static_cast<Eigen::Index>(displacements_.size());
-  weights_.clear();
-  // The least combination of the runs before whose terms are this run's: to second order where
-  // they span it, else to first order.
-  for (const bool second_order : {true, false}) {
-    if (runs == 0 || !weights_.empty()) break;
-    const Eigen::VectorXd want = terms_of(now, second_order);
-    Eigen::MatrixXd before(want.size(), runs);
-    for (Eigen::Index j = 0; j < runs; ++j) before.col(j) = terms_of(displacements_[j], second_order);
-    const Eigen::VectorXd w = before.completeOrthogonalDecomposition().solve(want);
-    if ((before * w - want).norm() <= 1e-9 * want.norm()) weights_.assign(w.data(), w.data() + w.size());
+// Each run's least combination of the runs before it whose terms are its own: to second order
+// where they span it, else to first order, else none (empty).
+std::vector<std::vector<double>> combinations_of(const std::vector<Displacement>& runs) {
+  std::vector<Eigen::Vector4d> displacements;
+  for (const Displacement& d : runs) displacements.emplace_back(d.offset_mm.x(), d.offset_mm.y(), d.offset_mm.z(), d.turn_rad * 1000);
+  std::vector<std::vector<double>> out(runs.size());
+  for (size_t run = 1; run < runs.size(); ++run) {
+    const auto before_count = static_cast<Eigen::Index>(run);
+    for (const bool second_order : {true, false}) {
+      const Eigen::VectorXd want = terms_of(displacements[run], second_order);
+      Eigen::MatrixXd before(want.size(), before_count);
+      for (Eigen::Index j = 0; j < before_count; ++j) before.col(j) = terms_of(displacements[j], second_order);
+      const Eigen::VectorXd w = before.completeOrthogonalDecomposition().solve(want);
+      if ((before * w - want).norm() <= 1e-9 * want.norm()) {
+        out[run].assign(w.data(), w.data() + w.size());
+        break;
+      }
+    }
   }
-  displacements_.push_back(now);
-  answers_.emplace_back(whole_path_.size());
+  return out;
+}
+
+bool same_runs(const std::vector<Displacement>& a, const std::vector<Displacement>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Displacement& x, const Displacement& y) {
+    return x.offset_mm == y.offset_mm && x.turn_rad == y.turn_rad;
+  });
+}
+
+DisplacedSeeds::DisplacedSeeds(std::vector<Joints> whole_path, const std::vector<Displacement>& runs)
+    : whole_path_(std::move(whole_path)) {
+  // The same for every job checked with the same tolerance: made once a thread.
+  thread_local std::vector<Displacement> last_runs;
+  thread_local std::shared_ptr<const std::vector<std::vector<double>>> last_combinations;
+  if (!last_combinations || !same_runs(last_runs, runs)) {
+    last_runs = runs;
+    last_combinations = std::make_shared<const std::vector<std::vector<double>>>(combinations_of(runs));
+  }
+  combinations_ = last_combinations;
+}
+
+void DisplacedSeeds::begin(size_t run) {
+  weights_ = run < combinations_->size() ? &(*combinations_)[run] : nullptr;
+  answers_.resize(run + 1);
+  answers_[run].assign(whole_path_.size(), std::nullopt);
 }
 
 std::optional<Joints> DisplacedSeeds::seed(size_t end) const {
-  if (weights_.empty() || end >= whole_path_.size()) return std::nullopt;
+  if (weights_ == nullptr || weights_->empty() || end >= whole_path_.size()) return std::nullopt;
+  const std::vector<double>& weights = *weights_;
   Joints q = whole_path_[end];
-  for (size_t j = 0; j < weights_.size(); ++j) {
-    if (std::abs(weights_[j]) < 1e-9) continue;
+  for (size_t j = 0; j < weights.size(); ++j) {
+    if (std::abs(weights[j]) < 1e-9) continue;
     const std::optional<Joints>& a = answers_[j][end];
     if (!a) return std::nullopt;
-    q += weights_[j] * (*a - whole_path_[end]);
+    q += weights[j] * (*a - whole_path_[end]);
   }
   return q;
 }

@@ -20,11 +20,11 @@ Joints joints_at(const Joints& whole_path, const Displacement& d) {
 // before it combine to is seeded, and exactly where the joints change linearly.
 TEST(DisplacedSeeds, ARunTheRunsBeforeSpanIsSeededByTheirCombination) {
   const std::vector<Joints> ends = {Joints::Constant(0.3), Joints::Constant(-0.2)};
-  DisplacedSeeds seeds(ends);
-  std::vector<int> unseeded;
   const std::vector<Displacement> runs = placement_samples(Placement{});
+  DisplacedSeeds seeds(ends, runs);
+  std::vector<int> unseeded;
   for (size_t run = 0; run < runs.size(); ++run) {
-    seeds.begin(runs[run]);
+    seeds.begin(run);
     for (size_t end = 0; end < ends.size(); ++end) {
       const Joints answer = joints_at(ends[end], runs[run]);
       if (const std::optional<Joints> seed = seeds.seed(end)) {
@@ -60,11 +60,11 @@ Joints joints_to_second_order(const Joints& whole_path, const Displacement& d) {
 // three offsets', is spanned.
 TEST(DisplacedSeeds, ARunTheRunsBeforeSpanToSecondOrderIsSeededExactlyToSecondOrder) {
   const std::vector<Joints> ends = {Joints::Constant(0.3)};
-  DisplacedSeeds seeds(ends);
-  std::vector<int> inexact;
   const std::vector<Displacement> runs = placement_samples(Placement{});
+  DisplacedSeeds seeds(ends, runs);
+  std::vector<int> inexact;
   for (size_t run = 0; run < runs.size(); ++run) {
-    seeds.begin(runs[run]);
+    seeds.begin(run);
     const Joints answer = joints_to_second_order(ends[0], runs[run]);
     const std::optional<Joints> seed = seeds.seed(0);
     if (!seed || (*seed - answer).cwiseAbs().maxCoeff() > 1e-12) inexact.push_back(static_cast<int>(run));
@@ -73,17 +73,38 @@ TEST(DisplacedSeeds, ARunTheRunsBeforeSpanToSecondOrderIsSeededExactlyToSecondOr
   EXPECT_EQ(inexact, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 12, 16, 18, 20}));
 }
 
+// The combinations are kept from one job to the next: runs of another list combine their own,
+// not the last one's.
+TEST(DisplacedSeeds, OtherRunsCombineTheirOwn) {
+  const std::vector<Joints> ends = {Joints::Constant(0.3)};
+  const auto along = [](double x, double y) { return Displacement{Vec3(x, y, 0), 0}; };
+  // The third run twice the first and once the second, then once each.
+  for (const double twice : {2.0, 1.0, 2.0}) {
+    const std::vector<Displacement> runs = {along(8, 0), along(0, 8), along(8 * twice, 8)};
+    DisplacedSeeds seeds(ends, runs);
+    for (size_t run = 0; run < runs.size(); ++run) {
+      seeds.begin(run);
+      const Joints answer = joints_at(ends[0], runs[run]);
+      if (run == 2) {
+        ASSERT_TRUE(seeds.seed(0).has_value()) << twice;
+        EXPECT_LT((*seeds.seed(0) - answer).cwiseAbs().maxCoeff(), 1e-12) << twice;
+      }
+      seeds.answer(0, answer);
+    }
+  }
+}
+
 // An end a run before did not solve (a joint move's, or after it stopped) gives no seed.
 TEST(DisplacedSeeds, AnEndARunBeforeDidNotSolveIsNotSeeded) {
   const std::vector<Joints> ends = {Joints::Zero(), Joints::Zero()};
-  DisplacedSeeds seeds(ends);
   const std::vector<Displacement> runs = placement_samples(Placement{});
+  DisplacedSeeds seeds(ends, runs);
   for (int run = 0; run < 3; ++run) {
-    seeds.begin(runs[run]);
+    seeds.begin(run);
     seeds.answer(0, joints_at(ends[0], runs[run]));
     if (run != 1) seeds.answer(1, joints_at(ends[1], runs[run]));
   }
-  seeds.begin(runs[3]);  // (+8, +8, -8) mm, -1 deg: the second and third less the first
+  seeds.begin(3);  // (+8, +8, -8) mm, -1 deg: the second and third less the first
   EXPECT_TRUE(seeds.seed(0).has_value());
   EXPECT_FALSE(seeds.seed(1).has_value());
   EXPECT_FALSE(seeds.seed(2).has_value()) << "no such end";

@@ -240,11 +240,13 @@ std::string check_placement(const job::Job& job, const Kinematics& robot, const 
   limits.whole_path = false;
   std::vector<Joints> whole_path;
   for (const MoveEnd& e : whole_path_ends) whole_path.push_back(e.q);
-  DisplacedSeeds seeds(std::move(whole_path));
+  const std::vector<Displacement> runs = placement_samples(*options.placement);
+  DisplacedSeeds seeds(std::move(whole_path), runs);
   Kinematics moved = robot;  // one copy of the model, its base set for each run
-  for (const Displacement& d : placement_samples(*options.placement)) {
+  for (size_t run = 0; run < runs.size(); ++run) {
+    const Displacement& d = runs[run];
     moved.set_base(displaced_base(robot.robot(), d));
-    seeds.begin(d);
+    seeds.begin(run);
     const auto outcome =
         JobRun(job, moved, plates, limits, nullptr, nullptr).compare_to(&whole_path_ends).seed_by(&seeds).run();
     if (const Failure* f = std::get_if<Failure>(&outcome)) {

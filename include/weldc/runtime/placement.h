@@ -2,6 +2,7 @@
 // assumes it, and the displacements a job is checked at within that tolerance.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -42,11 +43,13 @@ RobotModel displaced(const RobotModel& robot, const Displacement& d);
 // path's joints.
 class DisplacedSeeds {
  public:
-  // Each end's joints on the whole path, numbered as PathSimulator::keep_ends keeps them.
-  explicit DisplacedSeeds(std::vector<Joints> whole_path) : whole_path_(std::move(whole_path)) {}
+  // Each end's joints on the whole path, numbered as PathSimulator::keep_ends keeps them, and
+  // the runs' displacements in the order they run (how each combines the ones before it
+  // depends only on them: made once a thread for the same runs).
+  DisplacedSeeds(std::vector<Joints> whole_path, const std::vector<Displacement>& runs);
 
-  // A run displaced by `d` begins.
-  void begin(const Displacement& d);
+  // The run numbered `run` begins (after the ones before it).
+  void begin(size_t run);
   // Its seed for the end numbered `end`, where the runs before it predict one.
   std::optional<Joints> seed(size_t end) const;
   // What it solved the end numbered `end` to.
@@ -54,11 +57,11 @@ class DisplacedSeeds {
 
  private:
   std::vector<Joints> whole_path_;
-  // Each run's displacement (the offset, mm, then the turn times a metre's reach) and answers.
-  std::vector<Eigen::Vector4d> displacements_;
+  // How each run's displacement combines the ones before it (empty: it does not).
+  std::shared_ptr<const std::vector<std::vector<double>>> combinations_;
+  // Each run's answers so far, and the current run's combination.
   std::vector<std::vector<std::optional<Joints>>> answers_;
-  // How the current run's displacement combines the ones before it (empty: it does not).
-  std::vector<double> weights_;
+  const std::vector<double>* weights_ = nullptr;
 };
 
 }  // namespace weldc

@@ -735,10 +735,62 @@ struct PathSimulator::Course {
   double turn = 0;    // rad, of the torch so far (the sum of its turns between samples)
 };
 
+MoveReport PathSimulator::end_of_move(const Frame& end, double duration_s, bool tip_may_touch, const Joints* taught) {
+  MoveReport report;
+  report.seconds = duration_s;
+  const RobotModel& robot = robot_.robot();
+  Budgets budgets;
+  if (!measure(report, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
+  // From where the whole path ended this move, if it is known: the displaced arm's answer is
+  // a few degrees from it on the branch the whole path took, where from the move's start it
+  // is as far as the move is long.
+  const bool compared = compared_ends_ != nullptr && ends_seen_ < compared_ends_->size();
+  // A teaching point is joints, which the controller ends the move at: where the whole path
+  // ended it too, its limits and singular values, which do not depend on where the cart
+  // stands, were checked there. Only the clearance is left, as at any end.
+  constexpr double kSameJoints_rad = 1e-6;  // far above a solve's own tolerance
+  if (taught != nullptr && compared && (*taught - (*compared_ends_)[ends_seen_].q).cwiseAbs().maxCoeff() <= kSameJoints_rad) {
+    accept(*taught, end, duration_s);
+    tip_of_q_ = end;  // the teaching point as this robot reaches it
+    report.samples = 1;
+    measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
+    return report;
+  }
+  const std::optional<Joints> predicted = seeds_ != nullptr ? seeds_->seed(ends_seen_) : std::nullopt;
+  IkResult r;
+  if (predicted) r = solve_ik(robot_, end, *predicted, ik_);
+  // An answer far from its prediction is on another branch than the runs before found: the
+  // whole path's is the one to keep to.
+  constexpr double kNearPrediction_rad = 0.1;
+  if (!predicted || !r.ok() || (r.joints - *predicted).cwiseAbs().maxCoeff() > kNearPrediction_rad) {
+    r = solve_ik(robot_, end, compared ? (*compared_ends_)[ends_seen_].q : q_, ik_);
+  }
+  if (seeds_ != nullptr && r.ok()) seeds_->answer(ends_seen_, r.joints);
+  if (!r.ok()) {
+    report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
+    return report;
+  }
+  // The value itself only where the solve's factorisation says it is near the margin.
+  if (!r.above_margin) {
+    report.least_singular_value = r.smallest_singular_value;
+    if (report.least_singular_value < limits_.singularity_margin) {
+      report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
+      return report;
+    }
+  }
+  accept(r.joints, end, duration_s);
+  // The tip where the solve put it, to its tolerance (unproven_by allows for it): no forward
+  // kinematics for what most ends need only to be proven clear by the whole path's measure.
+  tip_of_q_ = end;
+  report.samples = 1;
+  measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
+  return report;
+}
+
 template <typename PoseAt>
 MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
                                  const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2,
-                                 bool tip_may_touch, const Joints* taught) {
+                                 bool tip_may_touch) {
   MoveReport report;
   report.seconds = duration_s;
   const RobotModel& robot = robot_.robot();
@@ -746,60 +798,13 @@ MoveReport PathSimulator::follow(PoseAt pose_at, double duration_s, double turn_
   const double bend_mm_s2 = path_bend_mm_s2 + weave_bend(weave);
   const double sway_mm = weave ? weave->width_mm / 2 : 0;  // the most the weave strays from its seam
   // Four samples a period: a weave of more periods than that bounds is refused before the first.
-  if (limits_.whole_path && quarter > 0 && quarter < 0.25 / limits_.most_weave_periods) {
+  if (quarter > 0 && quarter < 0.25 / limits_.most_weave_periods) {
     report.fault = make_fault(PathFaultKind::kWeaveTooLong, 0, tip().p, -1, std::floor(0.25 / quarter + 1e-9),
                               limits_.most_weave_periods);
     return report;
   }
   Budgets budgets;
   if (!measure(report, tip().p, 0, tip_may_touch, kAllGroups, &budgets)) return report;
-  if (!limits_.whole_path) {
-    const Frame end = pose_at(1.0, duration_s);
-    // From where the whole path ended this move, if it is known: the displaced arm's answer is
-    // a few degrees from it on the branch the whole path took, where from the move's start it
-    // is as far as the move is long.
-    const bool compared = compared_ends_ != nullptr && ends_seen_ < compared_ends_->size();
-    // A teaching point is joints, which the controller ends the move at: where the whole path
-    // ended it too, its limits and singular values, which do not depend on where the cart
-    // stands, were checked there. Only the clearance is left, as at any end.
-    constexpr double kSameJoints_rad = 1e-6;  // far above a solve's own tolerance
-    if (taught != nullptr && compared && (*taught - (*compared_ends_)[ends_seen_].q).cwiseAbs().maxCoeff() <= kSameJoints_rad) {
-      accept(*taught, end, duration_s);
-      tip_of_q_ = end;  // the teaching point as this robot reaches it
-      report.samples = 1;
-      measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
-      return report;
-    }
-    const std::optional<Joints> predicted = seeds_ != nullptr ? seeds_->seed(ends_seen_) : std::nullopt;
-    IkResult r;
-    if (predicted) r = solve_ik(robot_, end, *predicted, ik_);
-    // An answer far from its prediction is on another branch than the runs before found: the
-    // whole path's is the one to keep to.
-    constexpr double kNearPrediction_rad = 0.1;
-    if (!predicted || !r.ok() || (r.joints - *predicted).cwiseAbs().maxCoeff() > kNearPrediction_rad) {
-      r = solve_ik(robot_, end, compared ? (*compared_ends_)[ends_seen_].q : q_, ik_);
-    }
-    if (seeds_ != nullptr && r.ok()) seeds_->answer(ends_seen_, r.joints);
-    if (!r.ok()) {
-      report.fault = fault_of(r, robot, 1, end.p, limits_.singularity_margin);
-      return report;
-    }
-    // The value itself only where the solve's factorisation says it is near the margin.
-    if (!r.above_margin) {
-      report.least_singular_value = r.smallest_singular_value;
-      if (report.least_singular_value < limits_.singularity_margin) {
-        report.fault = make_fault(PathFaultKind::kSingular, 1, end.p, -1, report.least_singular_value, limits_.singularity_margin);
-        return report;
-      }
-    }
-    accept(r.joints, end, duration_s);
-    // The tip where the solve put it, to its tolerance (unproven_by allows for it): no forward
-    // kinematics for what most ends need only to be proven clear by the whole path's measure.
-    tip_of_q_ = end;
-    report.samples = 1;
-    measure(report, end.p, 1, tip_may_touch, kAllGroups, &budgets);
-    return report;
-  }
   const double wrist_offset = robot.links[4].dtheta;
   const bool wrist_side = std::signbit(q_[4] + wrist_offset);
   Course course;
@@ -1120,6 +1125,7 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
   const Vec3 chord = to.p - from.p;
   const double length = chord.norm(), turn = rotation_angle(from.R, to.R);
   const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
+  if (!limits_.whole_path) return end_of_move(to, duration, tip_may_touch, taught);
   double step = 1;
   if (length > 0) step = std::min(step, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
@@ -1130,7 +1136,7 @@ MoveReport PathSimulator::linear_move(const Frame& to, double speed_mm_s, std::o
     if (weave) f.p += weave_offset(*weave, t, duration) * weave_side(tangent, f.R);
     return f;
   };
-  return follow(pose_at, duration, turn, step, weave, speed_mm_s, 0, tip_may_touch, taught);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, 0, tip_may_touch);
 }
 
 MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double speed_mm_s, std::optional<Weave> weave,
@@ -1154,6 +1160,7 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
   const double sweep = angle_to(to.p);  // via lies between 0 and it, by the normal's choice
   const double length = radius * sweep, turn = rotation_angle(from.R, to.R);
   const double duration = std::max(length / speed_mm_s, turn / kOrientationSpeed_rad_s);
+  if (!limits_.whole_path) return end_of_move(to, duration, tip_may_touch, taught);
   double step = std::min(1.0, limits_.step_mm / length);
   if (turn > 0) step = std::min(step, limits_.step_rad / turn);
   const Slerp torch(from.R, to.R);
@@ -1165,7 +1172,7 @@ MoveReport PathSimulator::circular_move(const Vec3& via, const Frame& to, double
     return f;
   };
   const double speed = length / duration;
-  return follow(pose_at, duration, turn, step, weave, speed_mm_s, speed * speed / radius / 8, tip_may_touch, taught);
+  return follow(pose_at, duration, turn, step, weave, speed_mm_s, speed * speed / radius / 8, tip_may_touch);
 }
 
 MoveReport PathSimulator::touch(const Vec3& direction, double speed_mm_s, double search_mm) {

@@ -204,8 +204,11 @@ class PathSimulator {
   // `turn_rad`: how far the torch turns over the move, at a constant rate (slerped);
   // `weave`: its quarter periods are the samples of the periods sampled.
   MoveReport follow(PoseAt pose_at, double duration_s, double turn_rad, double max_fraction_step,
-                    const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2, bool tip_may_touch,
-                    const Joints* taught);
+                    const std::optional<Weave>& weave, double speed_mm_s, double path_bend_mm_s2, bool tip_may_touch);
+  // A run checking the moves' ends only (SimulationLimits::whole_path false): the move's start,
+  // then its end, `end`, solved from the whole path's or the seeds' joints there (`taught`: the
+  // joints it stands for, a teaching point's).
+  MoveReport end_of_move(const Frame& end, double duration_s, bool tip_may_touch, const Joints* taught);
   MoveReport interpolate_joints(const Joints& to, double duration_s);
   // How far the parts can have moved since a measure: each joint's farthest from where it was
   // then, the tip's farthest (with its path's bend between samples), and the torch's turning

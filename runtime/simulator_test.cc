@@ -33,7 +33,16 @@ Box plate_along(const Vec3& x, const Vec3& y, const Vec3& center, const Vec3& si
   return box;
 }
 
-// The same with a capsule on every link: what the motion bounds are held to.
+// Across the torch's axis at `tip`, level.
+Vec3 torch_side(const Frame& tip) { return tip.R.col(2).cross(Vec3::UnitZ()).normalized(); }
+
+// A plate along the torch at `tip`, on torch_side's side, 9 mm from it (its radius 10).
+Obstacle plate_beside_torch(const Frame& tip) {
+  const Vec3 axis = tip.R.col(2), across = torch_side(tip);
+  return {"web", plate_along(across.cross(axis), across, tip.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
+}
+
+// robot_with_solids with a capsule on every link: what the motion bounds are held to.
 RobotModel robot_with_every_link_solid() {
   RobotModel model = robot_with_solids();
   model.volume.links[0] = {{{0, 0, -200}, {0, 0, 0}, 60}};
@@ -418,10 +427,9 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   // A joint move, as to a teaching point (the displaced cart takes the arm with it), to where
   // the arm already is: its start and end measured.
   const Joints from = kStart, to = kStart;
-  // A plate along the torch, 9 mm from its side (its radius 10).
   const Frame tip = robot.tip(to);
-  const Vec3 axis = tip.R.col(2), across = axis.cross(Vec3::UnitZ()).normalized();
-  const Obstacle plate{"web", plate_along(across.cross(axis), across, tip.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
+  const Vec3 across = torch_side(tip);
+  const Obstacle plate = plate_beside_torch(tip);
   SimulationLimits limits;
   std::vector<MoveEnd> ends;
   PathSimulator whole(robot, {plate}, limits);
@@ -458,12 +466,12 @@ TEST(Simulator, ADisplacedLineToATeachingPointEndsAtItsJoints) {
   const Kinematics robot(model);
   // The line runs 40 mm toward a plate along the torch, and ends 9 mm from it.
   const Frame start = robot.tip(kStart);
-  const Vec3 axis = start.R.col(2), across = axis.cross(Vec3::UnitZ()).normalized();
+  const Vec3 across = torch_side(start);
   const IkResult point = solve_ik(robot, {start.R, start.p + 40 * across}, kStart);
   ASSERT_TRUE(point.ok());
   const Joints& taught = point.joints;
   const Frame end = robot.tip(taught);
-  const Obstacle plate{"web", plate_along(across.cross(axis), across, end.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
+  const Obstacle plate = plate_beside_torch(end);
   SimulationLimits limits;
   std::vector<MoveEnd> ends;
   PathSimulator whole(robot, {plate}, limits);

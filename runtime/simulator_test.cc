@@ -42,6 +42,19 @@ Obstacle plate_beside_torch(const Frame& tip) {
   return {"web", plate_along(across.cross(axis), across, tip.p + 25 * across - 150 * axis, Vec3(200, 12, 300))};
 }
 
+// One move from `start` on the whole path among `plates`, and the ends it kept for a displaced
+// run to compare with.
+template <typename Move>
+std::pair<MoveReport, std::vector<MoveEnd>> whole_path_of(const Kinematics& robot, std::vector<Obstacle> plates,
+                                                         const Joints& start, Move move) {
+  std::vector<MoveEnd> ends;
+  PathSimulator whole(robot, std::move(plates));
+  whole.keep_ends(&ends);
+  whole.place(start);
+  const MoveReport report = move(whole);
+  return {report, std::move(ends)};
+}
+
 // robot_with_solids with a capsule on every link: what the motion bounds are held to.
 RobotModel robot_with_every_link_solid() {
   RobotModel model = robot_with_solids();
@@ -430,15 +443,11 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   const Frame tip = robot.tip(to);
   const Vec3 across = torch_side(tip);
   const Obstacle plate = plate_beside_torch(tip);
-  SimulationLimits limits;
-  std::vector<MoveEnd> ends;
-  PathSimulator whole(robot, {plate}, limits);
-  whole.keep_ends(&ends);
-  whole.place(from);
-  const MoveReport nominal = whole.joint_move(to, 0.2);
+  const auto [nominal, ends] = whole_path_of(robot, {plate}, from, [&](PathSimulator& s) { return s.joint_move(to, 0.2); });
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_EQ(ends.size(), 2u) << "the move's start and end";
   ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
+  SimulationLimits limits;
   limits.whole_path = false;
   for (const double toward : {0.0, 6.0, -6.0}) {
     Displacement d;
@@ -472,14 +481,12 @@ TEST(Simulator, ADisplacedLineToATeachingPointEndsAtItsJoints) {
   const Joints& taught = point.joints;
   const Frame end = robot.tip(taught);
   const Obstacle plate = plate_beside_torch(end);
-  SimulationLimits limits;
-  std::vector<MoveEnd> ends;
-  PathSimulator whole(robot, {plate}, limits);
-  whole.keep_ends(&ends);
-  whole.place(kStart);
-  const MoveReport nominal = whole.linear_move(end, 20, std::nullopt, false, &taught);
+  const auto [nominal, ends] = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
+    return s.linear_move(end, 20, std::nullopt, false, &taught);
+  });
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
+  SimulationLimits limits;
   limits.whole_path = false;
   for (const double toward : {0.0, 6.0, -6.0}) {
     Displacement d;
@@ -516,15 +523,13 @@ TEST(Simulator, ADisplacedRunThatBringsTheTipBackFindsTheForearmAsItWouldAlone) 
   const Vec3 a = frames[4] * Vec3(0, -290, 0), b = frames[4] * Vec3(0, -40, 0);
   const Vec3 axis = (b - a).normalized(), out = axis.cross(Vec3::UnitZ()).normalized();
   const Obstacle plate{"web", plate_along(axis, out, a + 0.75 * (b - a) + (25 + 6 + 6) * out, Vec3(100, 12, 100))};
-  SimulationLimits limits;
-  std::vector<MoveEnd> ends;
-  PathSimulator whole(robot, {plate}, limits);
-  whole.keep_ends(&ends);
-  whole.place(kStart);
-  const MoveReport nominal = whole.linear_move(to, 20, std::nullopt, false);
+  const auto [nominal, ends] = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
+    return s.linear_move(to, 20, std::nullopt, false);
+  });
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_EQ(nominal.nearest.part, "link 4");
   ASSERT_NEAR(nominal.nearest.mm, 6, 0.01);
+  SimulationLimits limits;
   limits.whole_path = false;
   int refused = 0;
   for (const Displacement& d : placement_samples(Placement{})) {

@@ -443,7 +443,9 @@ TEST(Simulator, ADisplacedRunComparedWithTheWholePathFindsWhatItWouldAlone) {
   const Frame tip = robot.tip(to);
   const Vec3 across = torch_side(tip);
   const Obstacle plate = plate_beside_torch(tip);
-  const auto [nominal, ends] = whole_path_of(robot, {plate}, from, [&](PathSimulator& s) { return s.joint_move(to, 0.2); });
+  const auto whole = whole_path_of(robot, {plate}, from, [&](PathSimulator& s) { return s.joint_move(to, 0.2); });
+  const MoveReport& nominal = whole.first;
+  const std::vector<MoveEnd>& ends = whole.second;
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_EQ(ends.size(), 2u) << "the move's start and end";
   ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
@@ -481,9 +483,11 @@ TEST(Simulator, ADisplacedLineToATeachingPointEndsAtItsJoints) {
   const Joints& taught = point.joints;
   const Frame end = robot.tip(taught);
   const Obstacle plate = plate_beside_torch(end);
-  const auto [nominal, ends] = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
+  const auto whole = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
     return s.linear_move(end, 20, std::nullopt, false, &taught);
   });
+  const MoveReport& nominal = whole.first;
+  const std::vector<MoveEnd>& ends = whole.second;
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_NEAR(nominal.nearest.mm, 9, 0.01) << nominal.nearest.part;
   SimulationLimits limits;
@@ -523,9 +527,11 @@ TEST(Simulator, ADisplacedRunThatBringsTheTipBackFindsTheForearmAsItWouldAlone) 
   const Vec3 a = frames[4] * Vec3(0, -290, 0), b = frames[4] * Vec3(0, -40, 0);
   const Vec3 axis = (b - a).normalized(), out = axis.cross(Vec3::UnitZ()).normalized();
   const Obstacle plate{"web", plate_along(axis, out, a + 0.75 * (b - a) + (25 + 6 + 6) * out, Vec3(100, 12, 100))};
-  const auto [nominal, ends] = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
+  const auto whole = whole_path_of(robot, {plate}, kStart, [&](PathSimulator& s) {
     return s.linear_move(to, 20, std::nullopt, false);
   });
+  const MoveReport& nominal = whole.first;
+  const std::vector<MoveEnd>& ends = whole.second;
   ASSERT_TRUE(nominal.ok()) << nominal.fault->describe();
   ASSERT_EQ(nominal.nearest.part, "link 4");
   ASSERT_NEAR(nominal.nearest.mm, 6, 0.01);
